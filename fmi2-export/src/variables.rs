@@ -1,0 +1,257 @@
+//! Variable descriptions (generated from modelDescription.xml by `fmi2-codegen`) and the
+//! value store that the FMI layer and a model share.
+
+use std::sync::Arc;
+
+/// Base type of a scalar variable.
+#[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
+pub enum Kind {
+    /// fmi2Real (f64).
+    Real,
+    /// fmi2Integer (i32).
+    Integer,
+    /// fmi2Boolean.
+    Boolean,
+    /// fmi2String.
+    String,
+}
+
+/// FMI 2.0 causality.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Causality {
+    /// Set by the environment before initialisation (or later if tunable).
+    Parameter,
+    /// Computed from parameters.
+    CalculatedParameter,
+    /// Set by the environment during the simulation.
+    Input,
+    /// Computed by the model.
+    Output,
+    /// Internal.
+    Local,
+    /// The independent variable (time).
+    Independent,
+}
+
+/// FMI 2.0 variability.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Variability {
+    /// Never changes.
+    Constant,
+    /// Fixed after initialisation.
+    Fixed,
+    /// May change at event instants (for CS: between steps).
+    Tunable,
+    /// Changes at discrete instants.
+    Discrete,
+    /// Changes continuously.
+    Continuous,
+}
+
+/// FMI 2.0 `initial` attribute (after applying the standard's defaults).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Initial {
+    /// Start value is the initial value.
+    Exact,
+    /// Start value is a guess.
+    Approx,
+    /// Computed during initialisation.
+    Calculated,
+}
+
+/// Start value as written in the model description.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Start {
+    /// No start value.
+    None,
+    /// Real start.
+    Real(f64),
+    /// Integer start.
+    Integer(i32),
+    /// Boolean start.
+    Boolean(bool),
+    /// String start.
+    String(&'static str),
+}
+
+/// One scalar variable of the model description.
+#[derive(Debug, Clone, Copy)]
+pub struct VariableInfo {
+    /// Variable name, e.g. `F_mid[3]`.
+    pub name: &'static str,
+    /// Value reference.
+    pub vr: u32,
+    /// Base type.
+    pub kind: Kind,
+    /// Causality.
+    pub causality: Causality,
+    /// Variability.
+    pub variability: Variability,
+    /// Initial attribute.
+    pub initial: Initial,
+    /// Start value.
+    pub start: Start,
+    /// Lower limit (inclusive), if declared.
+    pub min: Option<f64>,
+    /// Upper limit (inclusive), if declared.
+    pub max: Option<f64>,
+}
+
+/// A current value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// Real value.
+    Real(f64),
+    /// Integer value.
+    Integer(i32),
+    /// Boolean value.
+    Boolean(bool),
+    /// String value.
+    String(String),
+}
+
+impl Value {
+    fn from_start(v: &VariableInfo) -> Value {
+        match (v.kind, v.start) {
+            (_, Start::Real(x)) => Value::Real(x),
+            (_, Start::Integer(x)) => Value::Integer(x),
+            (_, Start::Boolean(x)) => Value::Boolean(x),
+            (_, Start::String(x)) => Value::String(x.to_string()),
+            (Kind::Real, Start::None) => Value::Real(0.0),
+            (Kind::Integer, Start::None) => Value::Integer(0),
+            (Kind::Boolean, Start::None) => Value::Boolean(false),
+            (Kind::String, Start::None) => Value::String(String::new()),
+        }
+    }
+}
+
+/// Lookup from (kind, value reference) to position in the variable table.
+#[derive(Debug)]
+struct Index {
+    sorted: Vec<(Kind, u32, usize)>,
+}
+
+impl Index {
+    fn new(vars: &[VariableInfo]) -> Index {
+        let mut sorted: Vec<(Kind, u32, usize)> = vars
+            .iter()
+            .enumerate()
+            .map(|(i, v)| (v.kind, v.vr, i))
+            .collect();
+        sorted.sort();
+        Index { sorted }
+    }
+
+    fn find(&self, kind: Kind, vr: u32) -> Option<usize> {
+        self.sorted
+            .binary_search_by(|(k, r, _)| (*k, *r).cmp(&(kind, vr)))
+            .ok()
+            .map(|p| self.sorted[p].2)
+    }
+}
+
+/// The current values of all variables of one instance, initialised from the start values.
+///
+/// The FMI layer writes parameters and inputs into it (after checking the standard's rules);
+/// the model reads them and writes its outputs. Accessors by value reference panic on a
+/// reference that the model description does not declare: that is a bug in the model code,
+/// and the FMI layer turns the panic into `fmi2Fatal`.
+#[derive(Debug, Clone)]
+pub struct Store {
+    vars: &'static [VariableInfo],
+    index: Arc<Index>,
+    values: Vec<Value>,
+    changed: bool,
+}
+
+impl Store {
+    /// A store holding every variable's start value.
+    pub fn new(vars: &'static [VariableInfo]) -> Store {
+        Store {
+            vars,
+            index: Arc::new(Index::new(vars)),
+            values: vars.iter().map(Value::from_start).collect(),
+            changed: true,
+        }
+    }
+
+    /// The variable table.
+    pub fn variables(&self) -> &'static [VariableInfo] {
+        self.vars
+    }
+
+    /// Position of the variable with this kind and value reference.
+    pub fn position(&self, kind: Kind, vr: u32) -> Option<usize> {
+        self.index.find(kind, vr)
+    }
+
+    /// Value at a position.
+    pub fn value_at(&self, pos: usize) -> &Value {
+        &self.values[pos]
+    }
+
+    /// Replaces the value at a position (no checks: the FMI layer checks before calling).
+    pub fn put_at(&mut self, pos: usize, value: Value) {
+        self.values[pos] = value;
+        self.changed = true;
+    }
+
+    /// True if a value was written since the last [`Store::clear_changed`].
+    pub fn changed(&self) -> bool {
+        self.changed
+    }
+
+    /// Marks the current values as seen by the model.
+    pub fn clear_changed(&mut self) {
+        self.changed = false;
+    }
+
+    fn pos(&self, kind: Kind, vr: u32) -> usize {
+        self.index
+            .find(kind, vr)
+            .unwrap_or_else(|| panic!("model code uses undeclared {kind:?} value reference {vr}"))
+    }
+
+    /// Name of the variable with this real value reference (for messages).
+    pub fn name_of(&self, kind: Kind, vr: u32) -> &'static str {
+        self.vars[self.pos(kind, vr)].name
+    }
+
+    /// Real value by value reference.
+    pub fn real(&self, vr: u32) -> f64 {
+        match self.values[self.pos(Kind::Real, vr)] {
+            Value::Real(x) => x,
+            _ => unreachable!("index maps Real references to Real values"),
+        }
+    }
+
+    /// Integer value by value reference.
+    pub fn integer(&self, vr: u32) -> i32 {
+        match self.values[self.pos(Kind::Integer, vr)] {
+            Value::Integer(x) => x,
+            _ => unreachable!("index maps Integer references to Integer values"),
+        }
+    }
+
+    /// Boolean value by value reference.
+    pub fn boolean(&self, vr: u32) -> bool {
+        match self.values[self.pos(Kind::Boolean, vr)] {
+            Value::Boolean(x) => x,
+            _ => unreachable!("index maps Boolean references to Boolean values"),
+        }
+    }
+
+    /// String value by value reference.
+    pub fn string(&self, vr: u32) -> &str {
+        match &self.values[self.pos(Kind::String, vr)] {
+            Value::String(x) => x,
+            _ => unreachable!("index maps String references to String values"),
+        }
+    }
+
+    /// Writes a real output (does not mark the store changed: outputs are the model's own).
+    pub fn set_real(&mut self, vr: u32, x: f64) {
+        let p = self.pos(Kind::Real, vr);
+        self.values[p] = Value::Real(x);
+    }
+}

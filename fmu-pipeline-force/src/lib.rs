@@ -1,0 +1,1 @@
+//! PipelineForce FMU: the pumping force interval generator. Built in the next issue.

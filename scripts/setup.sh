@@ -1,0 +1,24 @@
+#!/usr/bin/env bash
+# Installs what the build and the tests need on a fresh Debian machine:
+#  - libclang-dev (bindgen in the fmi-sys crate reads the FMI 2.0 headers with it)
+#  - a Python venv at .venv with fmpy 0.3.32 and pytest (the FMU tests run in standard tools)
+# Idempotent: a second run only checks.
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+
+if ! ls /usr/lib/llvm-*/lib/libclang.so /usr/lib/*/libclang-[0-9]*.so* >/dev/null 2>&1; then
+  echo "setup: installing libclang-dev (needed by bindgen in fmi-sys)" >&2
+  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+  $SUDO apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends libclang-dev >/dev/null
+fi
+
+VENV="$ROOT/.venv"
+if [ ! -x "$VENV/bin/python" ]; then
+  echo "setup: creating Python venv at $VENV" >&2
+  python3 -m venv "$VENV"
+fi
+if ! "$VENV/bin/python" -c "import fmpy, pytest; assert fmpy.__version__ == '0.3.32'" >/dev/null 2>&1; then
+  echo "setup: installing fmpy 0.3.32 and pytest into the venv" >&2
+  "$VENV/bin/pip" install -q --disable-pip-version-check -r "$ROOT/tests/requirements.txt"
+fi
