@@ -141,7 +141,7 @@
       <Real unit="s" start="2.0"/>
     </ScalarVariable>
     <!-- 41 --><ScalarVariable name="corr_cross" valueReference="54" causality="parameter" variability="fixed" description="Uniform correlation coefficient between the six force channels (joint coupling only), in [-0.2, 1]">
-      <Real unit="1" start="0.0"/>
+      <Real unit="1" min="-0.2" max="1" start="0.0"/>
     </ScalarVariable>
     <!-- 42 --><ScalarVariable name="mass_model" valueReference="60" causality="parameter" variability="fixed" description="0: the paper's diagonal inertia (I1 = 1/2 m d^2, Ij = 1/3 m l^2); 1: consistent mass matrix of the planar chain about the pose">
       <Integer min="0" max="1" start="0"/>
@@ -152,7 +152,7 @@
     <!-- 44 --><ScalarVariable name="bounds_enabled" valueReference="62" causality="parameter" variability="fixed" description="Compute the exact interval bounds (off for sample-only Monte Carlo instances)">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 45 --><ScalarVariable name="allow_conditional_stability" valueReference="63" causality="parameter" variability="fixed" description="Accept Newmark parameters outside unconditional stability (gamma < 1/2 or beta < gamma/2)">
+    <!-- 45 --><ScalarVariable name="allow_conditional_stability" valueReference="63" causality="parameter" variability="fixed" description="Accept Newmark parameters outside unconditional stability (gamma &lt; 1/2 or beta &lt; gamma/2)">
       <Boolean start="false"/>
     </ScalarVariable>
     <!-- 46 --><ScalarVariable name="F_mid[2]" valueReference="102" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 2">
@@ -173,22 +173,22 @@
     <!-- 51 --><ScalarVariable name="F_mid[7]" valueReference="107" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 7">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="F_rad[2]" valueReference="112" causality="input" variability="continuous" description="Radius (>= 0) of the force magnitude interval at the pipe bend of joint 2">
+    <!-- 52 --><ScalarVariable name="F_rad[2]" valueReference="112" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 2">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="F_rad[3]" valueReference="113" causality="input" variability="continuous" description="Radius (>= 0) of the force magnitude interval at the pipe bend of joint 3">
+    <!-- 53 --><ScalarVariable name="F_rad[3]" valueReference="113" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 3">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="F_rad[4]" valueReference="114" causality="input" variability="continuous" description="Radius (>= 0) of the force magnitude interval at the pipe bend of joint 4">
+    <!-- 54 --><ScalarVariable name="F_rad[4]" valueReference="114" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 4">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="F_rad[5]" valueReference="115" causality="input" variability="continuous" description="Radius (>= 0) of the force magnitude interval at the pipe bend of joint 5">
+    <!-- 55 --><ScalarVariable name="F_rad[5]" valueReference="115" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 5">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="F_rad[6]" valueReference="116" causality="input" variability="continuous" description="Radius (>= 0) of the force magnitude interval at the pipe bend of joint 6">
+    <!-- 56 --><ScalarVariable name="F_rad[6]" valueReference="116" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 6">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="F_rad[7]" valueReference="117" causality="input" variability="continuous" description="Radius (>= 0) of the force magnitude interval at the pipe bend of joint 7">
+    <!-- 57 --><ScalarVariable name="F_rad[7]" valueReference="117" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 7">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
     <!-- 58 --><ScalarVariable name="dir_x[2]" valueReference="122" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 2">

@@ -1,0 +1,462 @@
+//! Exact response bounds over the interval process in O(N): the covariance recursion of
+//! `bounds.md` section 4, for the held inputs of co-simulation (section 4.1).
+//!
+//! The force on channel b is F_b = Fm_b + Fr_b u_b with the unit process u. Its history on
+//! the communication grid t_0, t_1, … lies in the ellipsoid uᵀ P⁻¹ u ≤ 1 with
+//! P[(b,n),(c,m)] = exp(−|t_n − t_m|/ℓ) R_c[b,c]. Any output y = gᵀ d_k is affine in u, and
+//! its exact bounds over the ellipsoid are y_mid ± sqrt(gᵀ Σ_dd g), where Σ is the second
+//! moment the response would have if u were the Gaussian AR(1) process with that
+//! covariance (no random numbers are drawn: Σ is propagated deterministically):
+//!
+//! - at each communication point after the first, u_new = a u_old + sqrt(1 − a²) L_c w with
+//!   a = exp(−Δ/ℓ): the cross-moment S = E[z uᵀ] scales by a; E[u uᵀ] stays R_c;
+//! - over the sub-steps of a communication step u is held, and each Newmark sub-step
+//!   z' = A z + B τ', τ' = G D u propagates Σ exactly.
+//!
+//! Block structure (what makes it cheap): z = (d, v, a) in three N-blocks, and the Newmark
+//! step is δ = d' − d = Σ_c Ad_c z_c + W u (W = K̂⁻¹ G D), z'_b = e_b δ + Σ_c f_bc z_c with
+//! scalar e, f. The u-block of Σ stays R_c and is never propagated; a sub-step costs about a dozen
+//! N×N products instead of dense (3N + C)² products.
+
+use crate::newmark::Newmark;
+use crate::{Mat, Vector};
+
+/// Second moments of the augmented state (z, u) for one ellipsoid.
+#[derive(Debug, Clone)]
+pub struct Covariance<const N: usize, const C: usize> {
+    /// P[a][b] = E[z_a z_bᵀ], a, b ∈ {d, v, a}.
+    p: [[Mat<N, N>; 3]; 3],
+    /// S[a] = E[z_a uᵀ].
+    s: [Mat<N, C>; 3],
+    /// R_c = E[u uᵀ] (constant).
+    r: Mat<C, C>,
+}
+
+impl<const N: usize, const C: usize> Covariance<N, C> {
+    /// The moments at the start: d = v = 0 exactly, the initial acceleration
+    /// a_0 = M⁻¹ G (Fm + D u_0) depends on u_0 through `accel_per_u` = M⁻¹ G D.
+    pub fn start(r: Mat<C, C>, accel_per_u: &Mat<N, C>) -> Self {
+        let zero = Mat::<N, N>::zeros();
+        let mut p = [[zero; 3]; 3];
+        p[2][2] = accel_per_u * r * accel_per_u.transpose();
+        let zc = Mat::<N, C>::zeros();
+        Covariance {
+            p,
+            s: [zc, zc, accel_per_u * r],
+            r,
+        }
+    }
+
+    /// Advances the process to the next communication point: u_new = a u_old + noise.
+    pub fn advance_process(&mut self, a: f64) {
+        for s in &mut self.s {
+            *s *= a;
+        }
+    }
+
+    /// One Newmark sub-step with u held; `w` = K̂⁻¹ G D and `w_r` = w R_c for this step.
+    pub fn substep(&mut self, nm: &Newmark<N>, w: &Mat<N, C>, w_r: &Mat<N, C>) {
+        let (p, s) = (&self.p, &self.s);
+        let ad = &nm.ad;
+        // X_b = Cov(δ, z_b), Y = Cov(δ, u), Rr = Cov(δ, δ)
+        let x: [Mat<N, N>; 3] = std::array::from_fn(|b| {
+            ad[0] * p[0][b] + ad[1] * p[1][b] + ad[2] * p[2][b] + w * s[b].transpose()
+        });
+        let y = ad[0] * s[0] + ad[1] * s[1] + ad[2] * s[2] + w_r;
+        let rr = x[0] * ad[0].transpose()
+            + x[1] * ad[1].transpose()
+            + x[2] * ad[2].transpose()
+            + y * w.transpose();
+        let (e, f) = (&nm.e, &nm.f);
+        // F P: fp[a][d] = Σ_c f_ac P_cd;  F X: fx[b] = Σ_c f_bc X_c
+        let fp: [[Mat<N, N>; 3]; 3] = std::array::from_fn(|a| {
+            std::array::from_fn(|d| p[0][d] * f[a][0] + p[1][d] * f[a][1] + p[2][d] * f[a][2])
+        });
+        let fx: [Mat<N, N>; 3] =
+            std::array::from_fn(|b| x[0] * f[b][0] + x[1] * f[b][1] + x[2] * f[b][2]);
+        let mut next = self.p;
+        for a in 0..3 {
+            for b in a..3 {
+                let ffp = fp[a][0] * f[b][0] + fp[a][1] * f[b][1] + fp[a][2] * f[b][2];
+                let blk = rr * (e[a] * e[b]) + fx[b] * e[a] + fx[a].transpose() * e[b] + ffp;
+                if a == b {
+                    // keep the diagonal blocks exactly symmetric: the formula assumes it, and
+                    // a rounding asymmetry would otherwise grow from step to step
+                    next[a][a] = (blk + blk.transpose()) * 0.5;
+                } else {
+                    next[a][b] = blk;
+                    next[b][a] = blk.transpose();
+                }
+            }
+        }
+        let s_next: [Mat<N, C>; 3] =
+            std::array::from_fn(|a| y * e[a] + s[0] * f[a][0] + s[1] * f[a][1] + s[2] * f[a][2]);
+        self.p = next;
+        self.s = s_next;
+    }
+
+    /// gᵀ E[d dᵀ] g: the squared half-width of the output gᵀ d.
+    pub fn displacement_variance(&self, g: &Vector<N>) -> f64 {
+        (g.transpose() * self.p[0][0] * g)[(0, 0)].max(0.0)
+    }
+
+    /// Squared half-width of displacement component i.
+    pub fn component_variance(&self, i: usize) -> f64 {
+        self.p[0][0][(i, i)].max(0.0)
+    }
+
+    /// The channel correlation R_c this ellipsoid was built with.
+    pub fn correlation(&self) -> &Mat<C, C> {
+        &self.r
+    }
+}
+
+/// The uniform correlation matrix (1 on the diagonal, ρ elsewhere).
+pub fn uniform_correlation<const C: usize>(rho: f64) -> Mat<C, C> {
+    Mat::<C, C>::from_fn(|i, j| if i == j { 1.0 } else { rho })
+}
+
+#[cfg(test)]
+mod tests {
+    //! The recursion against the direct O(N²) ellipsoid form (bounds.md section 3) on the
+    //! boom: same Newmark integrator, but the sensitivity g_k of every output to every u
+    //! component is built column by column from deterministic runs, and the bound is
+    //! sqrt(gᵀ P g) with P assembled explicitly.
+    use super::*;
+    use crate::kinematics::Chain;
+    use crate::newmark::Motion;
+    use crate::params::BoomParams;
+    use crate::structure::Structure;
+    use crate::DOF;
+    use rand::{Rng, SeedableRng};
+
+    const B: usize = 6;
+
+    /// A small case: boom with a coarse internal step, a few communication steps.
+    struct Case {
+        nm: Newmark<DOF>,
+        minv: Mat<DOF, DOF>,
+        /// per communication step: G (DOF×B) and radius D
+        g: Vec<Mat<DOF, B>>,
+        rad: Vec<[f64; B]>,
+        dt: Vec<f64>,
+        sub: usize,
+        ell: f64,
+        rho: f64,
+        tip: Vector<DOF>,
+    }
+
+    impl Case {
+        fn new(steps: usize, sub: usize, rho: f64, vary: bool) -> Case {
+            let p = BoomParams::paper();
+            let chain = Chain::new(&p.length, &p.pose);
+            let st = Structure::new(&p, &chain).unwrap();
+            let dt0 = 0.3;
+            let h = dt0 / sub as f64;
+            let nm = Newmark::new(&st.mass, &st.damping, &st.stiffness, h, 0.25, 0.5).unwrap();
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+            let mut g = vec![];
+            let mut rad = vec![];
+            let mut dirs = [[0.0, 1.0]; B];
+            for n in 0..steps {
+                if vary || n == 0 {
+                    for d in &mut dirs {
+                        let ang: f64 = rng.gen_range(0.0..std::f64::consts::TAU);
+                        *d = [ang.cos(), ang.sin()];
+                    }
+                }
+                g.push(chain.force_map(&dirs));
+                let scale = if vary {
+                    1.0 + 0.5 * (n as f64).sin()
+                } else {
+                    1.0
+                };
+                rad.push(std::array::from_fn(|b| scale * 1000.0 * (1.0 + b as f64)));
+            }
+            Case {
+                nm,
+                minv: st.mass.try_inverse().unwrap(),
+                g,
+                rad,
+                dt: vec![dt0; steps],
+                sub,
+                ell: 0.8,
+                rho,
+                tip: chain.tip_vertical_gradient(),
+            }
+        }
+
+        fn wd(&self, n: usize) -> Mat<DOF, B> {
+            self.nm.khat_inv
+                * self.g[n]
+                * Mat::<B, B>::from_diagonal(&Vector::<B>::from(self.rad[n]))
+        }
+
+        /// Deterministic response d at the end of every communication step to the
+        /// unit-process history u[n][b] (the deviation part only: Fm = 0).
+        fn respond(&self, u: &[[f64; B]]) -> Vec<Vector<DOF>> {
+            let mut z = Motion::<DOF>::rest();
+            let force = |n: usize| {
+                let f = Vector::<B>::from_fn(|b, _| self.rad[n][b] * u[n][b]);
+                self.g[n] * f
+            };
+            z.a = self.minv * force(0);
+            let mut out = vec![];
+            for n in 0..self.g.len() {
+                let tau = force(n);
+                for _ in 0..self.sub {
+                    z = self.nm.step(&z, &tau);
+                }
+                out.push(z.d);
+            }
+            out
+        }
+
+        fn recursion_joint(&self) -> Vec<Covariance<DOF, B>> {
+            let r = uniform_correlation::<B>(self.rho);
+            let d0 = Mat::<B, B>::from_diagonal(&Vector::<B>::from(self.rad[0]));
+            let mut cov = Covariance::<DOF, B>::start(r, &(self.minv * self.g[0] * d0));
+            let mut out = vec![];
+            for n in 0..self.g.len() {
+                if n > 0 {
+                    cov.advance_process((-self.dt[n - 1] / self.ell).exp());
+                }
+                let w = self.wd(n);
+                let wr = w * r;
+                for _ in 0..self.sub {
+                    cov.substep(&self.nm, &w, &wr);
+                }
+                out.push(cov.clone());
+            }
+            out
+        }
+
+        fn recursion_channel(&self, b: usize) -> Vec<Covariance<DOF, 1>> {
+            let r = Mat::<1, 1>::new(1.0);
+            let col = |m: Mat<DOF, B>| Mat::<DOF, 1>::from_column_slice(m.column(b).as_slice());
+            let a0 = col(self.minv * self.g[0]) * self.rad[0][b];
+            let mut cov = Covariance::<DOF, 1>::start(r, &a0);
+            let mut out = vec![];
+            for n in 0..self.g.len() {
+                if n > 0 {
+                    cov.advance_process((-self.dt[n - 1] / self.ell).exp());
+                }
+                let w = col(self.wd(n));
+                for _ in 0..self.sub {
+                    cov.substep(&self.nm, &w, &w);
+                }
+                out.push(cov.clone());
+            }
+            out
+        }
+
+        /// Time correlation on the communication grid.
+        fn rho_t(&self, n: usize, m: usize) -> f64 {
+            let t = |k: usize| self.dt[..k].iter().sum::<f64>();
+            (-(t(n) - t(m)).abs() / self.ell).exp()
+        }
+
+        /// Sensitivities: sens[k][(n, b)] = ∂d_k/∂u_{n,b} (DOF vector).
+        fn sensitivities(&self) -> Vec<Vec<Vector<DOF>>> {
+            let steps = self.g.len();
+            let mut sens = vec![vec![Vector::<DOF>::zeros(); steps * B]; steps];
+            for n in 0..steps {
+                for b in 0..B {
+                    let mut u = vec![[0.0; B]; steps];
+                    u[n][b] = 1.0;
+                    for (k, d) in self.respond(&u).into_iter().enumerate() {
+                        sens[k][n * B + b] = d;
+                    }
+                }
+            }
+            sens
+        }
+
+        /// Direct joint bound of gᵀ d_k: sqrt(sᵀ P s), s_(n,b) = gᵀ ∂d_k/∂u_(n,b).
+        fn direct_joint(&self, sens: &[Vector<DOF>], g: &Vector<DOF>) -> f64 {
+            let steps = self.g.len();
+            let s: Vec<f64> = sens.iter().map(|x| g.dot(x)).collect();
+            let mut q = 0.0;
+            for n in 0..steps {
+                for m in 0..steps {
+                    for b in 0..B {
+                        for c in 0..B {
+                            let r = if b == c { 1.0 } else { self.rho };
+                            q += s[n * B + b] * self.rho_t(n, m) * r * s[m * B + c];
+                        }
+                    }
+                }
+            }
+            q.sqrt()
+        }
+
+        /// Direct independent bound: Σ_b sqrt over channel b's own ellipsoid.
+        fn direct_independent(&self, sens: &[Vector<DOF>], g: &Vector<DOF>) -> f64 {
+            let steps = self.g.len();
+            let s: Vec<f64> = sens.iter().map(|x| g.dot(x)).collect();
+            (0..B)
+                .map(|b| {
+                    let mut q = 0.0;
+                    for n in 0..steps {
+                        for m in 0..steps {
+                            q += s[n * B + b] * self.rho_t(n, m) * s[m * B + b];
+                        }
+                    }
+                    q.sqrt()
+                })
+                .sum()
+        }
+    }
+
+    fn outputs(case: &Case) -> Vec<Vector<DOF>> {
+        let mut gs: Vec<Vector<DOF>> = (0..DOF)
+            .map(|i| Vector::<DOF>::from_fn(|j, _| (i == j) as u8 as f64))
+            .collect();
+        gs.push(case.tip);
+        gs
+    }
+
+    fn assert_rel(a: f64, b: f64, what: &str) {
+        let scale = a.abs().max(b.abs());
+        assert!(
+            (a - b).abs() <= 1e-9 * scale + 1e-300,
+            "{what}: recursion {a:e} vs direct {b:e}"
+        );
+    }
+
+    fn check_joint(case: &Case) {
+        let rec = case.recursion_joint();
+        let sens = case.sensitivities();
+        for (k, cov) in rec.iter().enumerate() {
+            for (o, g) in outputs(case).iter().enumerate() {
+                let direct = case.direct_joint(&sens[k], g);
+                assert_rel(
+                    cov.displacement_variance(g).sqrt(),
+                    direct,
+                    &format!("step {k}, output {o}"),
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn recursion_equals_direct_form_joint() {
+        check_joint(&Case::new(12, 3, 0.0, false));
+    }
+
+    #[test]
+    fn recursion_equals_direct_form_cross_correlated_time_varying() {
+        check_joint(&Case::new(12, 4, 0.6, true));
+        check_joint(&Case::new(10, 2, -0.15, true));
+    }
+
+    #[test]
+    fn recursion_equals_direct_form_independent() {
+        let case = Case::new(12, 3, 0.0, true);
+        let per: Vec<Vec<Covariance<DOF, 1>>> = (0..B).map(|b| case.recursion_channel(b)).collect();
+        let sens = case.sensitivities();
+        for k in 0..case.g.len() {
+            for (o, g) in outputs(&case).iter().enumerate() {
+                let rec: f64 = per
+                    .iter()
+                    .map(|c| c[k].displacement_variance(g).sqrt())
+                    .sum();
+                assert_rel(
+                    rec,
+                    case.direct_independent(&sens[k], g),
+                    &format!("step {k}, output {o}"),
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn worst_case_force_attains_the_bound() {
+        // u* = P s / sqrt(sᵀ P s) for output (tip, step k) reaches exactly the upper bound
+        let case = Case::new(10, 3, 0.4, true);
+        let steps = case.g.len();
+        let sens = case.sensitivities();
+        for (k, g) in [
+            (4usize, case.tip),
+            (9, Vector::<DOF>::from_fn(|j, _| (j == 2) as u8 as f64)),
+        ] {
+            let s: Vec<f64> = sens[k].iter().map(|x| g.dot(x)).collect();
+            let mut ps = vec![0.0; steps * B];
+            for n in 0..steps {
+                for b in 0..B {
+                    for m in 0..steps {
+                        for c in 0..B {
+                            let r = if b == c { 1.0 } else { case.rho };
+                            ps[n * B + b] += case.rho_t(n, m) * r * s[m * B + c];
+                        }
+                    }
+                }
+            }
+            let bound = case.recursion_joint()[k].displacement_variance(&g).sqrt();
+            let norm = s.iter().zip(&ps).map(|(a, b)| a * b).sum::<f64>().sqrt();
+            let u: Vec<[f64; B]> = (0..steps)
+                .map(|n| std::array::from_fn(|b| ps[n * B + b] / norm))
+                .collect();
+            let y = g.dot(&case.respond(&u)[k]);
+            assert_rel(y, bound, "worst-case response vs bound");
+        }
+    }
+
+    /// uᵀ P⁻¹ u for the separable exponential kernel: R_c⁻¹-weighted AR(1) innovations.
+    fn process_norm(case: &Case, u: &[[f64; B]]) -> f64 {
+        let rinv = uniform_correlation::<B>(case.rho).try_inverse().unwrap();
+        let v = |x: &[f64; B]| Vector::<B>::from(*x);
+        let mut q = (v(&u[0]).transpose() * rinv * v(&u[0]))[(0, 0)];
+        for n in 1..u.len() {
+            let a = (-case.dt[n - 1] / case.ell).exp();
+            let e = v(&u[n]) - v(&u[n - 1]) * a;
+            q += (e.transpose() * rinv * e)[(0, 0)] / (1.0 - a * a);
+        }
+        q
+    }
+
+    #[test]
+    fn admissible_samples_are_contained() {
+        let case = Case::new(15, 3, 0.3, true);
+        let rec = case.recursion_joint();
+        let lc = uniform_correlation::<B>(case.rho).cholesky().unwrap().l();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(11);
+        let mut worst: f64 = 0.0;
+        for _ in 0..200 {
+            // an AR(1) path scaled onto the ellipsoid's surface (norm exactly 1)
+            let mut u = vec![[0.0; B]; case.g.len()];
+            let w = |rng: &mut rand_chacha::ChaCha8Rng| {
+                lc * Vector::<B>::from_fn(|_, _| rng.gen_range(-1.0..1.0))
+            };
+            let mut x = w(&mut rng);
+            for n in 0..u.len() {
+                if n > 0 {
+                    let a = (-case.dt[n - 1] / case.ell).exp();
+                    x = x * a + w(&mut rng) * (1.0 - a * a).sqrt();
+                }
+                u[n] = x.into();
+            }
+            let norm = process_norm(&case, &u).sqrt();
+            for row in &mut u {
+                for x in row.iter_mut() {
+                    *x /= norm;
+                }
+            }
+            assert!((process_norm(&case, &u) - 1.0).abs() < 1e-9);
+            for (k, d) in case.respond(&u).iter().enumerate() {
+                for g in outputs(&case) {
+                    let ratio = g.dot(d).abs() / rec[k].displacement_variance(&g).sqrt();
+                    assert!(
+                        ratio <= 1.0 + 1e-9,
+                        "sample outside the bound: ratio {ratio}"
+                    );
+                    worst = worst.max(ratio);
+                }
+            }
+        }
+        assert!(
+            worst > 0.3,
+            "samples should come near the bound, best ratio {worst}"
+        );
+    }
+}

@@ -1,0 +1,310 @@
+//! Planar Denavit–Hartenberg kinematics of the boom about its working pose.
+//!
+//! Reading of Table 2 (`paper-data.md`): joint 1 slews about the vertical axis and is
+//! disregarded; joints 2–7 are parallel horizontal pitch axes, so the in-plane chain uses
+//! the D-H link lengths a_i = l_i along each section with α = 0 between the pitch axes;
+//! the offsets d_i are lateral (along the pitch axes) and do not change in-plane motion.
+//!
+//! Coordinates in the vertical plane: x horizontal (away from the truck), z up, origin at
+//! joint 2 (top of the turret). Section i (i = 2..7) has absolute elevation
+//! φ_i = Σ_{j=2..i} q_j, q_j the D-H joint angles of the pose.
+//!
+//! Generalised coordinates θ_i (i = 2..7, index i−2 in vectors): the absolute rotation of
+//! section i about its working elevation, positive counter-clockwise (raising a section
+//! that points in +x). These are the coordinates in which the paper's chain stiffness
+//! `K = [k2+k3, −k3; −k3, k3+k4, …]` is the joint springs: joint j's rotation is
+//! θ_j − θ_{j−1} (θ_1 ≡ 0, the turret).
+//!
+//! Pipe bends: the bend of joint j sits on the pin of joint j, the base of section j
+//! (end of section j−1). Its position is p_j = Σ_{i=2..j−1} l_i (cos φ_i, sin φ_i), so
+//! ∂p_j/∂θ_i = l_i (−sin φ_i, cos φ_i) for 2 ≤ i < j and 0 otherwise. A force F at the
+//! bend does virtual work δW = F·δp_j, so its generalised force is τ = J_jᵀ F:
+//! τ_i = l_i (−F_x sin φ_i + F_z cos φ_i) for every section i proximal to the bend.
+//! The paper's eq. 8, Q = F_x l sin θ + F_y l cos θ, is the single term of rod i with
+//! its own length (and its own sign convention for x); the exact Jᵀ F also loads every
+//! proximal section. The bend of joint 2 sits on the turret pin: it does no work on the
+//! in-plane coordinates (its reaction goes into the turret).
+
+use crate::{Mat, Vector, DOF};
+
+/// A 4×4 homogeneous D-H transform, standard convention:
+/// Rot_z(θ) · Trans_z(d) · Trans_x(a) · Rot_x(α).
+pub fn dh_transform(theta: f64, d: f64, a: f64, alpha: f64) -> [[f64; 4]; 4] {
+    let (st, ct) = theta.sin_cos();
+    let (sa, ca) = alpha.sin_cos();
+    [
+        [ct, -st * ca, st * sa, a * ct],
+        [st, ct * ca, -ct * sa, a * st],
+        [0.0, sa, ca, d],
+        [0.0, 0.0, 0.0, 1.0],
+    ]
+}
+
+fn mul4(a: &[[f64; 4]; 4], b: &[[f64; 4]; 4]) -> [[f64; 4]; 4] {
+    let mut c = [[0.0; 4]; 4];
+    for i in 0..4 {
+        for j in 0..4 {
+            c[i][j] = (0..4).map(|k| a[i][k] * b[k][j]).sum();
+        }
+    }
+    c
+}
+
+/// In-plane positions (x, z) of the D-H frame origins of joints 2..8 (index 0 = joint 2
+/// at the origin, index 6 = the boom tip) for joint angles q_2..q_7 (rad), by chaining D-H
+/// transforms of the planar reading (α = 0, lateral offsets d_i).
+pub fn frame_origins(
+    q: &[f64; DOF],
+    length: &[f64; DOF],
+    lateral: &[f64; DOF],
+) -> [[f64; 2]; DOF + 1] {
+    let mut t = [
+        [1.0, 0.0, 0.0, 0.0],
+        [0.0, 1.0, 0.0, 0.0],
+        [0.0, 0.0, 1.0, 0.0],
+        [0.0, 0.0, 0.0, 1.0],
+    ];
+    let mut out = [[0.0; 2]; DOF + 1];
+    for i in 0..DOF {
+        t = mul4(&t, &dh_transform(q[i], lateral[i], length[i], 0.0));
+        // the chain's x-y plane is the vertical plane: y of the D-H base is up (z here)
+        out[i + 1] = [t[0][3], t[1][3]];
+    }
+    out
+}
+
+/// The boom's in-plane geometry about the working pose.
+#[derive(Debug, Clone)]
+pub struct Chain {
+    /// Section lengths l_2..l_7 (m).
+    pub length: [f64; DOF],
+    /// Absolute elevations φ_2..φ_7 (rad).
+    pub elevation: [f64; DOF],
+}
+
+impl Chain {
+    /// The chain for rod lengths l_1..l_7 and D-H joint angles q_1..q_7 (rad).
+    pub fn new(length: &[f64; 7], pose: &[f64; 7]) -> Chain {
+        let mut elevation = [0.0; DOF];
+        let mut phi = 0.0;
+        for i in 0..DOF {
+            phi += pose[i + 1];
+            elevation[i] = phi;
+        }
+        let mut l = [0.0; DOF];
+        l.copy_from_slice(&length[1..]);
+        Chain {
+            length: l,
+            elevation,
+        }
+    }
+
+    /// ∂p/∂θ_i = l_i (−sin φ_i, cos φ_i): velocity of a point beyond section i per unit θ_i'.
+    fn lever(&self, i: usize) -> [f64; 2] {
+        let (s, c) = self.elevation[i].sin_cos();
+        [-self.length[i] * s, self.length[i] * c]
+    }
+
+    /// Jacobian (2 × DOF, rows x and z) of the bend at joint `j` (2..=7) with respect to θ.
+    pub fn bend_jacobian(&self, j: usize) -> Mat<2, DOF> {
+        assert!((2..=7).contains(&j), "bend joint {j} out of 2..=7");
+        let mut jac = Mat::<2, DOF>::zeros();
+        for i in 0..(j - 2) {
+            let [x, z] = self.lever(i);
+            jac[(0, i)] = x;
+            jac[(1, i)] = z;
+        }
+        jac
+    }
+
+    /// Generalised force matrix G (DOF × 6): column b is τ per unit force magnitude at the
+    /// bend of joint b+2 along the direction (dir_x, dir_z): τ = Σ_b G[:, b] F_b.
+    pub fn force_map(&self, directions: &[[f64; 2]; 6]) -> Mat<DOF, 6> {
+        let mut g = Mat::<DOF, 6>::zeros();
+        for (b, dir) in directions.iter().enumerate() {
+            let col = self.bend_jacobian(b + 2).transpose() * Vector::<2>::new(dir[0], dir[1]);
+            g.set_column(b, &col);
+        }
+        g
+    }
+
+    /// Gradient of the tip's vertical position with respect to θ (m/rad):
+    /// δz_tip = Σ_i l_i cos φ_i θ_i (linearised kinematics).
+    pub fn tip_vertical_gradient(&self) -> Vector<DOF> {
+        Vector::from_fn(|i, _| self.lever(i)[1])
+    }
+
+    /// Consistent mass matrix (kg·m²) of uniform rods: Σ_i m_i J_ciᵀ J_ci + diag(m_i l_i²/12),
+    /// J_ci the Jacobian of the centre of section i (full lever for proximal sections, half
+    /// for its own). Diagonal: ⅓ m_i l_i² + l_i² Σ_{k>i} m_k; off-diagonal coupling through
+    /// cos(φ_i − φ_j).
+    pub fn consistent_mass(&self, mass: &[f64; DOF]) -> Mat<DOF, DOF> {
+        let mut m = Mat::<DOF, DOF>::zeros();
+        for rod in 0..DOF {
+            let mut jc = Mat::<2, DOF>::zeros();
+            for i in 0..=rod {
+                let [x, z] = self.lever(i);
+                let share = if i == rod { 0.5 } else { 1.0 };
+                jc[(0, i)] = share * x;
+                jc[(1, i)] = share * z;
+            }
+            m += jc.transpose() * jc * mass[rod];
+            m[(rod, rod)] += mass[rod] * self.length[rod].powi(2) / 12.0;
+        }
+        m
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::params::BoomParams;
+
+    fn pose_q(p: &BoomParams) -> [f64; DOF] {
+        let mut q = [0.0; DOF];
+        q.copy_from_slice(&p.pose[1..]);
+        q
+    }
+
+    fn lengths(p: &BoomParams) -> [f64; DOF] {
+        let mut l = [0.0; DOF];
+        l.copy_from_slice(&p.length[1..]);
+        l
+    }
+
+    /// Joint angles from absolute deviations: q_j = q0_j + θ_j − θ_{j−1}.
+    fn q_of_theta(q0: &[f64; DOF], theta: &[f64; DOF]) -> [f64; DOF] {
+        let mut q = *q0;
+        for j in 0..DOF {
+            q[j] += theta[j] - if j > 0 { theta[j - 1] } else { 0.0 };
+        }
+        q
+    }
+
+    /// Centres of the sections from D-H frame origins at deviation θ.
+    fn centres(p: &BoomParams, theta: &[f64; DOF]) -> [[f64; 2]; DOF] {
+        let o = frame_origins(
+            &q_of_theta(&pose_q(p), theta),
+            &lengths(p),
+            &[-0.6, -0.3, 0.335, -0.235, 0.065, 0.01],
+        );
+        let mut c = [[0.0; 2]; DOF];
+        for i in 0..DOF {
+            c[i] = [(o[i][0] + o[i + 1][0]) / 2.0, (o[i][1] + o[i + 1][1]) / 2.0];
+        }
+        c
+    }
+
+    #[test]
+    fn frame_origins_follow_the_elevations() {
+        let p = BoomParams::paper();
+        let chain = Chain::new(&p.length, &p.pose);
+        let o = frame_origins(&pose_q(&p), &lengths(&p), &[0.1; DOF]);
+        let (mut x, mut z) = (0.0, 0.0);
+        for i in 0..DOF {
+            x += chain.length[i] * chain.elevation[i].cos();
+            z += chain.length[i] * chain.elevation[i].sin();
+            assert!((o[i + 1][0] - x).abs() < 1e-12 && (o[i + 1][1] - z).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn consistent_mass_equals_kinetic_energy_of_dh_chain() {
+        // M_ij from central differences of the D-H centre positions (independent of the
+        // analytic levers): T = ½ θ'ᵀ M θ' with v_c = ∂c/∂θ θ'.
+        let p = BoomParams::paper();
+        let chain = Chain::new(&p.length, &p.pose);
+        let mut m_rods = [0.0; DOF];
+        m_rods.copy_from_slice(&p.mass[1..]);
+        let analytic = chain.consistent_mass(&m_rods);
+        let eps = 1e-6;
+        let mut jac = vec![[[0.0; 2]; DOF]; DOF]; // jac[dof][rod] = ∂c_rod/∂θ_dof
+        for k in 0..DOF {
+            let mut tp = [0.0; DOF];
+            let mut tm = [0.0; DOF];
+            tp[k] = eps;
+            tm[k] = -eps;
+            let (cp, cm) = (centres(&p, &tp), centres(&p, &tm));
+            for r in 0..DOF {
+                jac[k][r] = [
+                    (cp[r][0] - cm[r][0]) / (2.0 * eps),
+                    (cp[r][1] - cm[r][1]) / (2.0 * eps),
+                ];
+            }
+        }
+        for i in 0..DOF {
+            for j in 0..DOF {
+                let mut mij: f64 = (0..DOF)
+                    .map(|r| {
+                        m_rods[r] * (jac[i][r][0] * jac[j][r][0] + jac[i][r][1] * jac[j][r][1])
+                    })
+                    .sum();
+                if i == j {
+                    mij += m_rods[i] * chain.length[i].powi(2) / 12.0;
+                }
+                let scale = analytic[(i, i)].max(analytic[(j, j)]);
+                assert!(
+                    (mij - analytic[(i, j)]).abs() < 1e-6 * scale,
+                    "M[{i}][{j}]: {mij} vs {}",
+                    analytic[(i, j)]
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn force_map_is_virtual_work_of_the_dh_bend_points() {
+        let p = BoomParams::paper();
+        let chain = Chain::new(&p.length, &p.pose);
+        let dirs = [
+            [0.6, 0.8],
+            [0.0, 1.0],
+            [-0.8, 0.6],
+            [1.0, 0.0],
+            [0.28, -0.96],
+            [0.0, -1.0],
+        ];
+        let g = chain.force_map(&dirs);
+        let eps = 1e-6;
+        for k in 0..DOF {
+            let mut tp = [0.0; DOF];
+            let mut tm = [0.0; DOF];
+            tp[k] = eps;
+            tm[k] = -eps;
+            let l = lengths(&p);
+            let lat = [0.0; DOF];
+            let op = frame_origins(&q_of_theta(&pose_q(&p), &tp), &l, &lat);
+            let om = frame_origins(&q_of_theta(&pose_q(&p), &tm), &l, &lat);
+            for b in 0..6 {
+                // bend of joint b+2 = frame origin index b (joint 2 at the origin)
+                let dx = (op[b][0] - om[b][0]) / (2.0 * eps);
+                let dz = (op[b][1] - om[b][1]) / (2.0 * eps);
+                let work = dx * dirs[b][0] + dz * dirs[b][1];
+                assert!(
+                    (work - g[(k, b)]).abs() < 1e-6,
+                    "G[{k}][{b}] {} vs δW {work}",
+                    g[(k, b)]
+                );
+            }
+        }
+        assert_eq!(
+            g.column(0).norm(),
+            0.0,
+            "bend of joint 2 is on the turret pin"
+        );
+    }
+
+    #[test]
+    fn diagonal_of_consistent_mass_includes_distal_rods() {
+        let p = BoomParams::paper();
+        let chain = Chain::new(&p.length, &p.pose);
+        let mut m = [0.0; DOF];
+        m.copy_from_slice(&p.mass[1..]);
+        let mc = chain.consistent_mass(&m);
+        for i in 0..DOF {
+            let distal: f64 = m[i + 1..].iter().sum();
+            let want = m[i] * chain.length[i].powi(2) / 3.0 + chain.length[i].powi(2) * distal;
+            assert!((mc[(i, i)] - want).abs() < 1e-9 * want);
+        }
+    }
+}

@@ -1,0 +1,164 @@
+//! The Boom FMU's parameters, read from the FMI value store, and their checks.
+//!
+//! Defaults are the start values of `modelDescription/Boom.xml` (the paper's Tables 1–4
+//! read as `../shared/design/paper-data.md` says); [`BoomParams::paper`] returns them
+//! without an FMU instance, for tests and the orchestrator.
+
+use crate::variables::{vr, VARIABLES};
+use fmi2_export::Store;
+
+/// Which inertia model builds M.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum MassModel {
+    /// The paper's diagonal inertia: I_j = ⅓ m_j l_j² (rod about its end).
+    PaperDiagonal,
+    /// The consistent mass matrix of the planar chain about the working pose.
+    Consistent,
+}
+
+/// How the six force channels share one ellipsoid.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Coupling {
+    /// One ellipsoid over all channels with the cross-correlation R_c (the paper).
+    Joint,
+    /// One ellipsoid per channel; the half-widths add.
+    Independent,
+}
+
+/// Every parameter of the Boom FMU, in SI units except where stated.
+#[derive(Debug, Clone, PartialEq)]
+pub struct BoomParams {
+    /// Rod masses m_1..m_7 (kg).
+    pub mass: [f64; 7],
+    /// Rod lengths l_1..l_7 (m).
+    pub length: [f64; 7],
+    /// Joint stiffnesses k_1..k_7 (N·m/rad); k_1 unused (joint 1 disregarded).
+    pub stiffness: [f64; 7],
+    /// Joint damping c_1..c_7 (N·m·s/rad); c_1 unused.
+    pub damping: [f64; 7],
+    /// Turntable radius d_1 (m), for I_1 = ½ m_1 d_1² only.
+    pub turntable_radius: f64,
+    /// Working pose: D-H joint angles (rad), index 0 = slew (unused in plane).
+    pub pose: [f64; 7],
+    /// Inertia model.
+    pub mass_model: MassModel,
+    /// Newmark β.
+    pub beta: f64,
+    /// Newmark γ.
+    pub gamma: f64,
+    /// Accept conditionally stable Newmark parameters.
+    pub allow_conditional_stability: bool,
+    /// Largest internal step (s).
+    pub h_internal: f64,
+    /// Correlation time ℓ of the force process (s).
+    pub corr_time: f64,
+    /// Uniform correlation between the force channels.
+    pub corr_cross: f64,
+    /// Ellipsoid coupling of the channels.
+    pub coupling: Coupling,
+    /// Compute bounds (false: midpoint and sample only).
+    pub bounds_enabled: bool,
+}
+
+fn array(store: &Store, refs: &[u32; 7]) -> [f64; 7] {
+    refs.map(|r| store.real(r))
+}
+
+impl BoomParams {
+    /// Reads the parameters from the store, checking each; the error names the variable.
+    pub fn from_store(store: &Store) -> Result<BoomParams, String> {
+        let mass_model = match store.integer(vr::MASS_MODEL) {
+            0 => MassModel::PaperDiagonal,
+            1 => MassModel::Consistent,
+            x => {
+                return Err(format!(
+                    "mass_model = {x} must be 0 (paper) or 1 (consistent)"
+                ))
+            }
+        };
+        let coupling = match store.integer(vr::COUPLING) {
+            0 => Coupling::Joint,
+            1 => Coupling::Independent,
+            x => {
+                return Err(format!(
+                    "coupling = {x} must be 0 (joint) or 1 (independent)"
+                ))
+            }
+        };
+        let p = BoomParams {
+            mass: array(store, &vr::M),
+            length: array(store, &vr::L),
+            stiffness: array(store, &vr::K),
+            damping: array(store, &vr::C),
+            turntable_radius: store.real(vr::D1),
+            pose: array(store, &vr::POSE).map(f64::to_radians),
+            mass_model,
+            beta: store.real(vr::BETA),
+            gamma: store.real(vr::GAMMA),
+            allow_conditional_stability: store.boolean(vr::ALLOW_CONDITIONAL_STABILITY),
+            h_internal: store.real(vr::H_INTERNAL),
+            corr_time: store.real(vr::CORR_TIME),
+            corr_cross: store.real(vr::CORR_CROSS),
+            coupling,
+            bounds_enabled: store.boolean(vr::BOUNDS_ENABLED),
+        };
+        p.check()?;
+        Ok(p)
+    }
+
+    /// The paper's case: the start values of the model description.
+    pub fn paper() -> BoomParams {
+        BoomParams::from_store(&Store::new(VARIABLES)).expect("start values are valid")
+    }
+
+    /// Checks signs and ranges (matrix definiteness is checked when M, C, K are built).
+    pub fn check(&self) -> Result<(), String> {
+        let positive = |name: &str, values: &[f64; 7], unit: &str| {
+            for (i, x) in values.iter().enumerate() {
+                if !(*x > 0.0) || !x.is_finite() {
+                    return Err(format!("{name}[{}] = {x} {unit} must be positive", i + 1));
+                }
+            }
+            Ok(())
+        };
+        let non_negative = |name: &str, values: &[f64; 7], unit: &str| {
+            for (i, x) in values.iter().enumerate() {
+                if !(*x >= 0.0) || !x.is_finite() {
+                    return Err(format!(
+                        "{name}[{}] = {x} {unit} must not be negative",
+                        i + 1
+                    ));
+                }
+            }
+            Ok(())
+        };
+        positive("m", &self.mass, "kg")?;
+        positive("l", &self.length, "m")?;
+        non_negative("k", &self.stiffness, "N.m/rad")?;
+        non_negative("c", &self.damping, "N.m.s/rad")?;
+        if !(self.turntable_radius >= 0.0) {
+            return Err(format!(
+                "d1 = {} m must not be negative",
+                self.turntable_radius
+            ));
+        }
+        crate::newmark::check_parameters(self.beta, self.gamma, self.allow_conditional_stability)?;
+        if !(self.h_internal > 0.0) || !self.h_internal.is_finite() {
+            return Err(format!(
+                "h_internal = {} s must be positive",
+                self.h_internal
+            ));
+        }
+        if !(self.corr_time > 0.0) {
+            return Err(format!("corr_time = {} s must be positive", self.corr_time));
+        }
+        let lower = -1.0 / (crate::BENDS as f64 - 1.0);
+        if !(self.corr_cross >= lower && self.corr_cross <= 1.0) {
+            return Err(format!(
+                "corr_cross = {} must lie in [{lower}, 1] (a uniform correlation matrix of 6 channels is positive semi-definite only there)",
+                self.corr_cross
+            ));
+        }
+        Ok(())
+    }
+}
