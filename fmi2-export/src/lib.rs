@@ -10,6 +10,9 @@
 //!
 //! C types come from the `fmi-sys` crate (bindgen on the standard's headers).
 
+// `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod instance;
 pub mod logger;
 pub mod state;

@@ -429,12 +429,12 @@ mod tests {
                 lc * Vector::<B>::from_fn(|_, _| rng.gen_range(-1.0..1.0))
             };
             let mut x = w(&mut rng);
-            for n in 0..u.len() {
+            for (n, un) in u.iter_mut().enumerate() {
                 if n > 0 {
                     let a = (-case.dt[n - 1] / case.ell).exp();
                     x = x * a + w(&mut rng) * (1.0 - a * a).sqrt();
                 }
-                u[n] = x.into();
+                *un = x.into();
             }
             let norm = process_norm(&case, &u).sqrt();
             for row in &mut u {

@@ -13,6 +13,9 @@
 //! [`newmark`] (the integrator), [`bounds`] (the covariance recursion), [`model`] (the
 //! FMI adapter).
 
+// `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
 pub mod bounds;
 pub mod kinematics;
 pub mod model;
