@@ -1,0 +1,68 @@
+#!/usr/bin/env python3
+"""Packs one FMI 2.0 co-simulation FMU from a model description and a built shared library.
+
+usage: pack_fmu.py MODEL_DESCRIPTION.xml LIBRARY.so DOC_DIR OUT.fmu
+
+The archive holds modelDescription.xml (the file itself, byte for byte), binaries/linux64/
+<modelIdentifier>.so and documentation/ (index.html generated from the model description
+plus every file of DOC_DIR). It is written to OUT.fmu.tmp and renamed, so a crash never
+leaves a half-written FMU under the final name.
+"""
+import html
+import os
+import sys
+import xml.etree.ElementTree as ET
+import zipfile
+
+
+def index_html(md_path, doc_dir):
+    root = ET.parse(md_path).getroot()
+    cs = root.find("CoSimulation")
+    rows = []
+    for v in root.find("ModelVariables"):
+        t = next(iter(v))
+        rows.append(
+            "<tr>" + "".join(f"<td>{html.escape(str(x))}</td>" for x in (
+                v.get("name"), v.get("valueReference"), v.get("causality", "local"),
+                v.get("variability", "continuous"), t.tag, t.get("unit", ""), t.get("start", ""),
+                v.get("description", ""))) + "</tr>")
+    extra = ""
+    notes = os.path.join(doc_dir, "model.md")
+    if os.path.exists(notes):
+        with open(notes, encoding="utf-8") as f:
+            extra = f"<pre>{html.escape(f.read())}</pre>"
+    return f"""<!DOCTYPE html>
+<html><head><meta charset="utf-8"><title>{html.escape(root.get('modelName'))}</title>
+<style>body{{font-family:sans-serif}} td,th{{border:1px solid #ccc;padding:2px 6px}} table{{border-collapse:collapse}}</style>
+</head><body>
+<h1>{html.escape(root.get('modelName'))} (FMI 2.0 co-simulation, modelIdentifier {html.escape(cs.get('modelIdentifier'))})</h1>
+<p>{html.escape(root.get('description', ''))}</p>
+{extra}
+<h2>Variables</h2>
+<table><tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>
+{''.join(rows)}
+</table></body></html>
+"""
+
+
+def main():
+    if len(sys.argv) != 5:
+        sys.exit(__doc__)
+    md, lib, doc_dir, out = sys.argv[1:]
+    root = ET.parse(md).getroot()
+    ident = root.find("CoSimulation").get("modelIdentifier")
+    os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
+    tmp = out + ".tmp"
+    with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
+        z.write(md, "modelDescription.xml")
+        z.write(lib, f"binaries/linux64/{ident}.so")
+        z.writestr("documentation/index.html", index_html(md, doc_dir))
+        if os.path.isdir(doc_dir):
+            for name in sorted(os.listdir(doc_dir)):
+                z.write(os.path.join(doc_dir, name), f"documentation/{name}")
+    os.replace(tmp, out)
+    print(f"wrote {out}")
+
+
+if __name__ == "__main__":
+    main()
