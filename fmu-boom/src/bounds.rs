@@ -55,42 +55,90 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
     }
 
     /// One Newmark sub-step with u held; `w` = K̂⁻¹ G D and `w_r` = w R_c for this step.
+    ///
+    /// With δ = Σ_c Ad_c z_c + W u: X_b = Cov(δ, z_b), Y = Cov(δ, u), Rr = Cov(δ, δ) take
+    /// 19 N×N products; the new blocks are then scalar combinations (f has the pattern
+    /// [[1,0,0],[0,·,·],[0,·,·]] of the δ form), done in one pass over the entries.
     pub fn substep(&mut self, nm: &Newmark<N>, w: &Mat<N, C>, w_r: &Mat<N, C>) {
         let (p, s) = (&self.p, &self.s);
-        let ad = &nm.ad;
-        // X_b = Cov(δ, z_b), Y = Cov(δ, u), Rr = Cov(δ, δ)
-        let x: [Mat<N, N>; 3] = std::array::from_fn(|b| {
-            ad[0] * p[0][b] + ad[1] * p[1][b] + ad[2] * p[2][b] + w * s[b].transpose()
-        });
-        let y = ad[0] * s[0] + ad[1] * s[1] + ad[2] * s[2] + w_r;
-        let rr = x[0] * ad[0].transpose()
-            + x[1] * ad[1].transpose()
-            + x[2] * ad[2].transpose()
-            + y * w.transpose();
-        let (e, f) = (&nm.e, &nm.f);
-        // F P: fp[a][d] = Σ_c f_ac P_cd;  F X: fx[b] = Σ_c f_bc X_c
-        let fp: [[Mat<N, N>; 3]; 3] = std::array::from_fn(|a| {
-            std::array::from_fn(|d| p[0][d] * f[a][0] + p[1][d] * f[a][1] + p[2][d] * f[a][2])
-        });
-        let fx: [Mat<N, N>; 3] =
-            std::array::from_fn(|b| x[0] * f[b][0] + x[1] * f[b][1] + x[2] * f[b][2]);
-        let mut next = self.p;
-        for a in 0..3 {
-            for b in a..3 {
-                let ffp = fp[a][0] * f[b][0] + fp[a][1] * f[b][1] + fp[a][2] * f[b][2];
-                let blk = rr * (e[a] * e[b]) + fx[b] * e[a] + fx[a].transpose() * e[b] + ffp;
-                if a == b {
-                    // keep the diagonal blocks exactly symmetric: the formula assumes it, and
-                    // a rounding asymmetry would otherwise grow from step to step
-                    next[a][a] = (blk + blk.transpose()) * 0.5;
+        let (ad, ad_t) = (&nm.ad, &nm.ad_t);
+        let mut x = [Mat::<N, N>::zeros(); 3];
+        for (b, xb) in x.iter_mut().enumerate() {
+            // P_cb for c > b is P_bcᵀ (only the blocks a ≤ b are trusted)
+            for c in 0..3 {
+                if c <= b {
+                    xb.gemm(1.0, &ad[c], &p[c][b], 1.0);
                 } else {
-                    next[a][b] = blk;
-                    next[b][a] = blk.transpose();
+                    xb.gemm(1.0, &ad[c], &p[b][c].transpose(), 1.0);
+                }
+            }
+            xb.gemm(1.0, w, &s[b].transpose(), 1.0);
+        }
+        let mut y = *w_r;
+        for c in 0..3 {
+            y.gemm(1.0, &ad[c], &s[c], 1.0);
+        }
+        let mut rr = Mat::<N, N>::zeros();
+        for c in 0..3 {
+            rr.gemm(1.0, &x[c], &ad_t[c], 1.0);
+        }
+        rr.gemm(1.0, &y, &w.transpose(), 1.0);
+
+        let e = nm.e;
+        let [_, [_, al, be], [_, ga, et]] = nm.f;
+        debug_assert!(nm.f[0] == [1.0, 0.0, 0.0] && nm.f[1][0] == 0.0 && nm.f[2][0] == 0.0);
+        let mut next = [[Mat::<N, N>::zeros(); 3]; 3];
+        for i in 0..N {
+            for j in 0..N {
+                let (p00, p01, p02) = (p[0][0][(i, j)], p[0][1][(i, j)], p[0][2][(i, j)]);
+                let (p11, p12, p22) = (p[1][1][(i, j)], p[1][2][(i, j)], p[2][2][(i, j)]);
+                let p21 = p[1][2][(j, i)];
+                let r = rr[(i, j)];
+                // (F X)_b at (i, j) and at (j, i)
+                let fx = |m: (usize, usize)| {
+                    let (x1, x2) = (x[1][m], x[2][m]);
+                    [x[0][m], al * x1 + be * x2, ga * x1 + et * x2]
+                };
+                let (fij, fji) = (fx((i, j)), fx((j, i)));
+                let fpf = [
+                    [p00, al * p01 + be * p02, ga * p01 + et * p02],
+                    [
+                        0.0,
+                        al * al * p11 + al * be * (p12 + p21) + be * be * p22,
+                        al * ga * p11 + al * et * p12 + be * ga * p21 + be * et * p22,
+                    ],
+                    [
+                        0.0,
+                        0.0,
+                        ga * ga * p11 + ga * et * (p12 + p21) + et * et * p22,
+                    ],
+                ];
+                for a in 0..3 {
+                    for b in a..3 {
+                        next[a][b][(i, j)] =
+                            e[a] * e[b] * r + e[a] * fij[b] + e[b] * fji[a] + fpf[a][b];
+                    }
                 }
             }
         }
-        let s_next: [Mat<N, C>; 3] =
-            std::array::from_fn(|a| y * e[a] + s[0] * f[a][0] + s[1] * f[a][1] + s[2] * f[a][2]);
+        for a in 0..3 {
+            // keep the diagonal blocks exactly symmetric: the formula assumes it, and a
+            // rounding asymmetry would otherwise grow from step to step
+            let d = next[a][a];
+            next[a][a] = (d + d.transpose()) * 0.5;
+            for b in 0..a {
+                next[a][b] = next[b][a].transpose();
+            }
+        }
+        let mut s_next = [Mat::<N, C>::zeros(); 3];
+        for i in 0..N {
+            for k in 0..C {
+                let (yy, s1, s2) = (y[(i, k)], s[1][(i, k)], s[2][(i, k)]);
+                s_next[0][(i, k)] = yy + s[0][(i, k)];
+                s_next[1][(i, k)] = e[1] * yy + al * s1 + be * s2;
+                s_next[2][(i, k)] = e[2] * yy + ga * s1 + et * s2;
+            }
+        }
         self.p = next;
         self.s = s_next;
     }

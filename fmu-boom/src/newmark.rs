@@ -55,6 +55,8 @@ pub struct Newmark<const N: usize> {
     pub h: f64,
     /// δ = d' − d = Σ_c ad[c] z_c + khat_inv τ', with z = (d, v, a).
     pub ad: [Mat<N, N>; 3],
+    /// The transposes of `ad` (used by the bound recursion).
+    pub ad_t: [Mat<N, N>; 3],
     /// K̂⁻¹.
     pub khat_inv: Mat<N, N>,
     /// z'_b = e[b] δ + Σ_c f[b][c] z_c.
@@ -112,6 +114,7 @@ impl<const N: usize> Newmark<N> {
         ];
         Ok(Newmark {
             h,
+            ad_t: ad.map(|m| m.transpose()),
             ad,
             khat_inv,
             e: [1.0, a1, a0],
