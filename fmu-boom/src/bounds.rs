@@ -59,6 +59,7 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
     /// With δ = Σ_c Ad_c z_c + W u: X_b = Cov(δ, z_b), Y = Cov(δ, u), Rr = Cov(δ, δ) take
     /// 19 N×N products; the new blocks are then scalar combinations (f has the pattern
     /// [[1,0,0],[0,·,·],[0,·,·]] of the δ form), done in one pass over the entries.
+    #[allow(clippy::needless_range_loop)] // block indices a, b read as in the formulas
     pub fn substep(&mut self, nm: &Newmark<N>, w: &Mat<N, C>, w_r: &Mat<N, C>) {
         let (p, s) = (&self.p, &self.s);
         let (ad, ad_t) = (&nm.ad, &nm.ad_t);
