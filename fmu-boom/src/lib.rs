@@ -10,8 +10,8 @@
 //!
 //! Modules, one concern each: [`params`] (parameters and their checks), [`kinematics`]
 //! (planar D-H chain, Jacobians, consistent mass), [`structure`] (M, C, K),
-//! [`newmark`] (the integrator), [`bounds`] (the covariance recursion), [`model`] (the
-//! FMI adapter).
+//! [`newmark`] (the integrator), [`bounds`] (the covariance recursion), [`simulation`]
+//! (one run with held inputs), [`model`] (the FMI adapter).
 
 // `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -21,6 +21,7 @@ pub mod kinematics;
 pub mod model;
 pub mod newmark;
 pub mod params;
+pub mod simulation;
 pub mod structure;
 
 /// Names and value references generated from `modelDescription/Boom.xml`.

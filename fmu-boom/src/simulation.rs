@@ -1,0 +1,332 @@
+//! The boom run itself, independent of FMI: held bend forces in, midpoint, sample and
+//! bounds out. The FMU adapter ([`crate::model`]) and tests drive it the same way.
+//!
+//! Time stepping: a communication step Δ is split into m = ⌈Δ / h_internal⌉ equal
+//! sub-steps of Δ/m (so any Δ > 0 is accepted and the internal step never exceeds
+//! `h_internal`); the Newmark matrices are rebuilt only when Δ/m changes. Inputs are held
+//! over the step (FMI 2.0 without input derivatives). The boom starts at rest, undeformed,
+//! at the working pose (gravity is balanced by the hydraulics at the pose; θ are
+//! deviations), with the initial acceleration M⁻¹ τ(t₀) from the inputs of the first step.
+//!
+//! Bounds: θ_i ± sqrt(Σ_ii) (deg); offsets l_i sin θ (monotone for |θ| ≤ 90°, so the bounds
+//! of the offset are the offsets of the angle bounds); the tip's vertical displacement is
+//! bounded as its own linear output gᵀ θ, not as a sum of offsets. With bounds disabled
+//! the bound outputs are NaN (not a number that could be mistaken for a bound).
+
+use crate::bounds::{uniform_correlation, Covariance};
+use crate::kinematics::Chain;
+use crate::newmark::{Motion, Newmark};
+use crate::params::{BoomParams, Coupling};
+use crate::structure::Structure;
+use crate::{Mat, Vector, BENDS, DOF};
+
+/// Tolerance on |dir| − 1 for the force direction inputs.
+const DIRECTION_TOLERANCE: f64 = 1e-6;
+
+/// The bound recursion(s) of the chosen coupling.
+#[derive(Debug, Clone)]
+enum Bounds {
+    Joint(Box<Covariance<DOF, BENDS>>),
+    Independent(Box<[Covariance<DOF, 1>; BENDS]>),
+}
+
+/// The bend forces held over one communication step (index b = bend of joint b + 2).
+#[derive(Debug, Clone, PartialEq)]
+pub struct BendInputs {
+    /// Force magnitude midpoints Fm (N).
+    pub mid: [f64; BENDS],
+    /// Force magnitude radii Fr ≥ 0 (N).
+    pub radius: [f64; BENDS],
+    /// One admissible realisation of the magnitudes (N).
+    pub sample: [f64; BENDS],
+    /// Unit directions (x horizontal, z up) of the forces.
+    pub directions: [[f64; 2]; BENDS],
+}
+
+impl BendInputs {
+    /// No force; directions straight up.
+    pub fn zero() -> BendInputs {
+        BendInputs {
+            mid: [0.0; BENDS],
+            radius: [0.0; BENDS],
+            sample: [0.0; BENDS],
+            directions: [[0.0, 1.0]; BENDS],
+        }
+    }
+
+    /// Checks radii and directions (|dir| = 1 within 1e-6, then normalised exactly);
+    /// the error names the FMU variable.
+    pub fn checked(mut self) -> Result<BendInputs, String> {
+        for (b, dir) in self.directions.iter_mut().enumerate() {
+            let [x, z] = *dir;
+            let norm = x.hypot(z);
+            if !((norm - 1.0).abs() <= DIRECTION_TOLERANCE) {
+                return Err(format!(
+                    "dir_x[{j}] = {x}, dir_z[{j}] = {z} is not a unit direction (norm {norm})",
+                    j = b + 2
+                ));
+            }
+            *dir = [x / norm, z / norm];
+        }
+        for (b, r) in self.radius.iter().enumerate() {
+            if !(*r >= 0.0) {
+                return Err(format!("F_rad[{}] = {r} N must not be negative", b + 2));
+            }
+        }
+        Ok(self)
+    }
+}
+
+/// Every output at one time, in the FMU's units (deg, m); index i = rod i + 1.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct BoomOutputs {
+    /// Angular offsets under the midpoint force (deg).
+    pub theta_mid: [f64; 7],
+    /// Exact lower bounds of the angular offsets (deg).
+    pub theta_lower: [f64; 7],
+    /// Exact upper bounds of the angular offsets (deg).
+    pub theta_upper: [f64; 7],
+    /// Angular offsets under the sample force (deg).
+    pub theta_sample: [f64; 7],
+    /// Boom end offsets l sin θ_mid (m).
+    pub offset_mid: [f64; 7],
+    /// Lower bounds of the end offsets (m).
+    pub offset_lower: [f64; 7],
+    /// Upper bounds of the end offsets (m).
+    pub offset_upper: [f64; 7],
+    /// End offsets under the sample force (m).
+    pub offset_sample: [f64; 7],
+    /// Vertical tip displacement under the midpoint force (m).
+    pub tip_mid: f64,
+    /// Exact lower bound of the vertical tip displacement (m).
+    pub tip_lower: f64,
+    /// Exact upper bound of the vertical tip displacement (m).
+    pub tip_upper: f64,
+    /// Vertical tip displacement under the sample force (m).
+    pub tip_sample: f64,
+    /// Absolute section elevations, pose plus θ_mid (deg); section 1 is the turret, 90°.
+    pub section_angle: [f64; 7],
+}
+
+/// One boom run: the structure about its pose, the midpoint and sample motions and the
+/// bound recursion.
+#[derive(Debug, Clone)]
+pub struct BoomSimulation {
+    params: BoomParams,
+    chain: Chain,
+    structure: Structure,
+    mass_inverse: Mat<DOF, DOF>,
+    tip_gradient: Vector<DOF>,
+    newmark: Option<Newmark<DOF>>,
+    mid: Motion<DOF>,
+    sample: Motion<DOF>,
+    bounds: Option<Bounds>,
+    /// Time of the previous communication point (the process advances from it).
+    previous_point: Option<f64>,
+}
+
+impl BoomSimulation {
+    /// Builds the run for checked parameters; fails if M, K or K̂ is not positive definite.
+    pub fn new(params: BoomParams) -> Result<BoomSimulation, String> {
+        let chain = Chain::new(&params.length, &params.pose);
+        let structure = Structure::new(&params, &chain)?;
+        let mass_inverse = structure
+            .mass
+            .try_inverse()
+            .ok_or("mass matrix is singular")?;
+        let sim = BoomSimulation {
+            tip_gradient: chain.tip_vertical_gradient(),
+            params,
+            chain,
+            structure,
+            mass_inverse,
+            newmark: None,
+            mid: Motion::rest(),
+            sample: Motion::rest(),
+            bounds: None,
+            previous_point: None,
+        };
+        // build the first step's matrices now so that a bad combination fails here
+        Newmark::<DOF>::new(
+            &sim.structure.mass,
+            &sim.structure.damping,
+            &sim.structure.stiffness,
+            sim.params.h_internal,
+            sim.params.beta,
+            sim.params.gamma,
+        )?;
+        Ok(sim)
+    }
+
+    /// The parameters of this run.
+    pub fn params(&self) -> &BoomParams {
+        &self.params
+    }
+
+    /// The structure (M, C, K) of this run.
+    pub fn structure(&self) -> &Structure {
+        &self.structure
+    }
+
+    /// The geometry of this run.
+    pub fn chain(&self) -> &Chain {
+        &self.chain
+    }
+
+    /// The Newmark step for sub-step h, rebuilt only when h changes.
+    fn newmark_for(&mut self, h: f64) -> Result<(), String> {
+        let current = self.newmark.as_ref().map(|n| n.h);
+        if current.is_none_or(|c| (c - h).abs() > 1e-12 * h) {
+            let s = &self.structure;
+            let p = &self.params;
+            self.newmark = Some(Newmark::new(
+                &s.mass,
+                &s.damping,
+                &s.stiffness,
+                h,
+                p.beta,
+                p.gamma,
+            )?);
+        }
+        Ok(())
+    }
+
+    /// Starts (first step) or advances (later steps) the moments and initial accelerations.
+    fn begin_step(&mut self, time: f64, g: &Mat<DOF, BENDS>, inputs: &BendInputs) {
+        match self.previous_point {
+            None => {
+                self.mid.a = self.mass_inverse * (g * Vector::from(inputs.mid));
+                self.sample.a = self.mass_inverse * (g * Vector::from(inputs.sample));
+                if self.params.bounds_enabled {
+                    let per_u = self.mass_inverse * g * Mat::from_diagonal(&Vector::from(inputs.radius));
+                    self.bounds = Some(match self.params.coupling {
+                        Coupling::Joint => Bounds::Joint(Box::new(Covariance::start(
+                            uniform_correlation(self.params.corr_cross),
+                            &per_u,
+                        ))),
+                        Coupling::Independent => {
+                            Bounds::Independent(Box::new(std::array::from_fn(|b| {
+                                Covariance::start(Mat::<1, 1>::new(1.0), &column(&per_u, b))
+                            })))
+                        }
+                    });
+                }
+            }
+            Some(t_prev) => {
+                let a = (-(time - t_prev) / self.params.corr_time).exp();
+                match &mut self.bounds {
+                    Some(Bounds::Joint(c)) => c.advance_process(a),
+                    Some(Bounds::Independent(cs)) => {
+                        cs.iter_mut().for_each(|c| c.advance_process(a))
+                    }
+                    None => {}
+                }
+            }
+        }
+        self.previous_point = Some(time);
+    }
+
+    /// Advances from `time` by `step` (s) with `inputs` (checked by [`BendInputs::checked`])
+    /// held over the step.
+    pub fn step(&mut self, time: f64, step: f64, inputs: &BendInputs) -> Result<(), String> {
+        if !(step > 0.0) || !step.is_finite() {
+            return Err(format!("communication step {step} s must be positive"));
+        }
+        let substeps = (step / self.params.h_internal * (1.0 - 1e-12))
+            .ceil()
+            .max(1.0);
+        if substeps > 1e9 {
+            return Err(format!(
+                "communication step {step} s needs {substeps} internal steps of h_internal = {} s",
+                self.params.h_internal
+            ));
+        }
+        self.newmark_for(step / substeps)?;
+        let g = self.chain.force_map(&inputs.directions);
+        self.begin_step(time, &g, inputs);
+        let nm = self.newmark.as_ref().expect("built above");
+        let kg = nm.khat_inv * g;
+        let (load_mid, load_sample) = (kg * Vector::from(inputs.mid), kg * Vector::from(inputs.sample));
+        let w = kg * Mat::from_diagonal(&Vector::from(inputs.radius));
+        let joint_w_r = match &self.bounds {
+            Some(Bounds::Joint(c)) => Some(w * c.correlation()),
+            _ => None,
+        };
+        for _ in 0..substeps as u64 {
+            self.mid = nm.step_preloaded(&self.mid, &load_mid);
+            self.sample = nm.step_preloaded(&self.sample, &load_sample);
+            match &mut self.bounds {
+                Some(Bounds::Joint(c)) => c.substep(nm, &w, joint_w_r.as_ref().expect("joint")),
+                Some(Bounds::Independent(cs)) => {
+                    for (b, c) in cs.iter_mut().enumerate() {
+                        let wb = column(&w, b);
+                        c.substep(nm, &wb, &wb);
+                    }
+                }
+                None => {}
+            }
+        }
+        Ok(())
+    }
+
+    /// Half-width (rad or m) of gᵀ θ, or of θ_i when `component` is given: NaN with
+    /// bounds disabled, 0 before the first step (the start state is exact).
+    fn half_width(&self, g: &Vector<DOF>, component: Option<usize>) -> f64 {
+        if !self.params.bounds_enabled {
+            return f64::NAN;
+        }
+        match &self.bounds {
+            None => 0.0,
+            Some(Bounds::Joint(c)) => match component {
+                Some(i) => c.component_variance(i).sqrt(),
+                None => c.displacement_variance(g).sqrt(),
+            },
+            Some(Bounds::Independent(cs)) => cs
+                .iter()
+                .map(|c| match component {
+                    Some(i) => c.component_variance(i).sqrt(),
+                    None => c.displacement_variance(g).sqrt(),
+                })
+                .sum(),
+        }
+    }
+
+    /// Every output at the current time (deg, m).
+    pub fn outputs(&self) -> BoomOutputs {
+        let deg = f64::to_degrees;
+        let l = &self.params.length;
+        // l sin θ is monotone on [−90°, 90°]; a bound beyond that is clamped to ±l
+        let quarter = std::f64::consts::FRAC_PI_2;
+        let offset = |i: usize, theta: f64| l[i + 1] * theta.clamp(-quarter, quarter).sin();
+        let mut out = BoomOutputs::default();
+        out.section_angle[0] = 90.0;
+        for i in 0..DOF {
+            let (mid, sample) = (self.mid.d[i], self.sample.d[i]);
+            let hw = self.half_width(&self.tip_gradient, Some(i));
+            let (lo, hi) = (mid - hw, mid + hw);
+            let k = i + 1;
+            out.theta_mid[k] = deg(mid);
+            out.theta_lower[k] = deg(lo);
+            out.theta_upper[k] = deg(hi);
+            out.theta_sample[k] = deg(sample);
+            out.offset_mid[k] = offset(i, mid);
+            out.offset_lower[k] = offset(i, lo);
+            out.offset_upper[k] = offset(i, hi);
+            out.offset_sample[k] = offset(i, sample);
+            out.section_angle[k] = deg(self.chain.elevation[i] + mid);
+        }
+        let g = &self.tip_gradient;
+        out.tip_mid = g.dot(&self.mid.d);
+        let hw = self.half_width(g, None);
+        out.tip_lower = out.tip_mid - hw;
+        out.tip_upper = out.tip_mid + hw;
+        out.tip_sample = g.dot(&self.sample.d);
+        out
+    }
+}
+
+/// Column b of a DOF × BENDS matrix as a DOF × 1 matrix.
+fn column(m: &Mat<DOF, BENDS>, b: usize) -> Mat<DOF, 1> {
+    Mat::<DOF, 1>::from_column_slice(m.column(b).as_slice())
+}
+
