@@ -62,46 +62,46 @@
     <!-- 14 --><ScalarVariable name="l[7]" valueReference="17" causality="parameter" variability="fixed" description="Length of rod 7 (Table 1; D-H link length a)">
       <Real unit="m" start="4.25"/>
     </ScalarVariable>
-    <!-- 15 --><ScalarVariable name="k[1]" valueReference="21" causality="parameter" variability="fixed" description="Stiffness of joint 1 (Table 4 read with the text; k[1] unused, joint 1 disregarded)">
+    <!-- 15 --><ScalarVariable name="k[1]" valueReference="21" causality="parameter" variability="fixed" description="Stiffness of joint 1 (Table 4 read with the text; k[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m/rad" min="0" start="0.55125"/>
     </ScalarVariable>
-    <!-- 16 --><ScalarVariable name="k[2]" valueReference="22" causality="parameter" variability="fixed" description="Stiffness of joint 2 (Table 4 read with the text; k[1] unused, joint 1 disregarded)">
+    <!-- 16 --><ScalarVariable name="k[2]" valueReference="22" causality="parameter" variability="fixed" description="Stiffness of joint 2 (Table 4 read with the text; k[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m/rad" min="0" start="15735.5"/>
     </ScalarVariable>
-    <!-- 17 --><ScalarVariable name="k[3]" valueReference="23" causality="parameter" variability="fixed" description="Stiffness of joint 3 (Table 4 read with the text; k[1] unused, joint 1 disregarded)">
+    <!-- 17 --><ScalarVariable name="k[3]" valueReference="23" causality="parameter" variability="fixed" description="Stiffness of joint 3 (Table 4 read with the text; k[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m/rad" min="0" start="29246.8"/>
     </ScalarVariable>
-    <!-- 18 --><ScalarVariable name="k[4]" valueReference="24" causality="parameter" variability="fixed" description="Stiffness of joint 4 (Table 4 read with the text; k[1] unused, joint 1 disregarded)">
+    <!-- 18 --><ScalarVariable name="k[4]" valueReference="24" causality="parameter" variability="fixed" description="Stiffness of joint 4 (Table 4 read with the text; k[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m/rad" min="0" start="46476.7"/>
     </ScalarVariable>
-    <!-- 19 --><ScalarVariable name="k[5]" valueReference="25" causality="parameter" variability="fixed" description="Stiffness of joint 5 (Table 4 read with the text; k[1] unused, joint 1 disregarded)">
+    <!-- 19 --><ScalarVariable name="k[5]" valueReference="25" causality="parameter" variability="fixed" description="Stiffness of joint 5 (Table 4 read with the text; k[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m/rad" min="0" start="51541.595"/>
     </ScalarVariable>
-    <!-- 20 --><ScalarVariable name="k[6]" valueReference="26" causality="parameter" variability="fixed" description="Stiffness of joint 6 (Table 4 read with the text; k[1] unused, joint 1 disregarded)">
+    <!-- 20 --><ScalarVariable name="k[6]" valueReference="26" causality="parameter" variability="fixed" description="Stiffness of joint 6 (Table 4 read with the text; k[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m/rad" min="0" start="8147.526"/>
     </ScalarVariable>
-    <!-- 21 --><ScalarVariable name="k[7]" valueReference="27" causality="parameter" variability="fixed" description="Stiffness of joint 7 (Table 4 read with the text; k[1] unused, joint 1 disregarded)">
+    <!-- 21 --><ScalarVariable name="k[7]" valueReference="27" causality="parameter" variability="fixed" description="Stiffness of joint 7 (Table 4 read with the text; k[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m/rad" min="0" start="1248.642"/>
     </ScalarVariable>
-    <!-- 22 --><ScalarVariable name="c[1]" valueReference="31" causality="parameter" variability="fixed" description="Damping of joint 1 (Table 3 read with the text; c[1] unused, joint 1 disregarded)">
+    <!-- 22 --><ScalarVariable name="c[1]" valueReference="31" causality="parameter" variability="fixed" description="Damping of joint 1 (Table 3 read with the text; c[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m.s/rad" min="0" start="0"/>
     </ScalarVariable>
-    <!-- 23 --><ScalarVariable name="c[2]" valueReference="32" causality="parameter" variability="fixed" description="Damping of joint 2 (Table 3 read with the text; c[1] unused, joint 1 disregarded)">
+    <!-- 23 --><ScalarVariable name="c[2]" valueReference="32" causality="parameter" variability="fixed" description="Damping of joint 2 (Table 3 read with the text; c[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m.s/rad" min="0" start="88000.0"/>
     </ScalarVariable>
-    <!-- 24 --><ScalarVariable name="c[3]" valueReference="33" causality="parameter" variability="fixed" description="Damping of joint 3 (Table 3 read with the text; c[1] unused, joint 1 disregarded)">
+    <!-- 24 --><ScalarVariable name="c[3]" valueReference="33" causality="parameter" variability="fixed" description="Damping of joint 3 (Table 3 read with the text; c[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m.s/rad" min="0" start="30000.0"/>
     </ScalarVariable>
-    <!-- 25 --><ScalarVariable name="c[4]" valueReference="34" causality="parameter" variability="fixed" description="Damping of joint 4 (Table 3 read with the text; c[1] unused, joint 1 disregarded)">
+    <!-- 25 --><ScalarVariable name="c[4]" valueReference="34" causality="parameter" variability="fixed" description="Damping of joint 4 (Table 3 read with the text; c[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m.s/rad" min="0" start="20000.0"/>
     </ScalarVariable>
-    <!-- 26 --><ScalarVariable name="c[5]" valueReference="35" causality="parameter" variability="fixed" description="Damping of joint 5 (Table 3 read with the text; c[1] unused, joint 1 disregarded)">
+    <!-- 26 --><ScalarVariable name="c[5]" valueReference="35" causality="parameter" variability="fixed" description="Damping of joint 5 (Table 3 read with the text; c[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m.s/rad" min="0" start="29000.0"/>
     </ScalarVariable>
-    <!-- 27 --><ScalarVariable name="c[6]" valueReference="36" causality="parameter" variability="fixed" description="Damping of joint 6 (Table 3 read with the text; c[1] unused, joint 1 disregarded)">
+    <!-- 27 --><ScalarVariable name="c[6]" valueReference="36" causality="parameter" variability="fixed" description="Damping of joint 6 (Table 3 read with the text; c[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m.s/rad" min="0" start="3000.0"/>
     </ScalarVariable>
-    <!-- 28 --><ScalarVariable name="c[7]" valueReference="37" causality="parameter" variability="fixed" description="Damping of joint 7 (Table 3 read with the text; c[1] unused, joint 1 disregarded)">
+    <!-- 28 --><ScalarVariable name="c[7]" valueReference="37" causality="parameter" variability="fixed" description="Damping of joint 7 (Table 3 read with the text; c[1] is unused: the slewing joint is disregarded)">
       <Real unit="N.m.s/rad" min="0" start="1500.0"/>
     </ScalarVariable>
     <!-- 29 --><ScalarVariable name="d1" valueReference="40" causality="parameter" variability="fixed" description="Turntable radius for I1 = 1/2 m1 d1^2 (1.05 m reproduces the printed k1 = 0.55125; joint 1 is disregarded, so it does not affect the response)">
@@ -425,25 +425,25 @@
     <!-- 135 --><ScalarVariable name="tip_sample" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Vertical tip displacement under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 136 --><ScalarVariable name="section_angle[1]" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 1 (pose plus theta_mid; section 1 is the vertical turret, 90 deg)">
+    <!-- 136 --><ScalarVariable name="section_angle[1]" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 1 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 137 --><ScalarVariable name="section_angle[2]" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 2 (pose plus theta_mid; section 1 is the vertical turret, 90 deg)">
+    <!-- 137 --><ScalarVariable name="section_angle[2]" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 2 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 138 --><ScalarVariable name="section_angle[3]" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 3 (pose plus theta_mid; section 1 is the vertical turret, 90 deg)">
+    <!-- 138 --><ScalarVariable name="section_angle[3]" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 3 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 139 --><ScalarVariable name="section_angle[4]" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 4 (pose plus theta_mid; section 1 is the vertical turret, 90 deg)">
+    <!-- 139 --><ScalarVariable name="section_angle[4]" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 4 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 140 --><ScalarVariable name="section_angle[5]" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 5 (pose plus theta_mid; section 1 is the vertical turret, 90 deg)">
+    <!-- 140 --><ScalarVariable name="section_angle[5]" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 5 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 141 --><ScalarVariable name="section_angle[6]" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 6 (pose plus theta_mid; section 1 is the vertical turret, 90 deg)">
+    <!-- 141 --><ScalarVariable name="section_angle[6]" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 6 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 142 --><ScalarVariable name="section_angle[7]" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 7 (pose plus theta_mid; section 1 is the vertical turret, 90 deg)">
+    <!-- 142 --><ScalarVariable name="section_angle[7]" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 7 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
   </ModelVariables>
