@@ -57,17 +57,32 @@ fn modal(p: &BoomParams) -> Vec<(f64, f64)> {
 
 fn main() {
     let paper = BoomParams::paper();
-    let consistent = BoomParams { mass_model: MassModel::Consistent, ..paper.clone() };
+    let consistent = BoomParams {
+        mass_model: MassModel::Consistent,
+        ..paper.clone()
+    };
     println!("## Modes (|λ|/2π in Hz, damping ratio −Re λ/|λ|; overdamped modes show ratio 1)\n");
-    for (name, p) in [("paper diagonal (mass_model 0)", &paper), ("consistent (mass_model 1)", &consistent)] {
-        let m: Vec<String> = modal(p).iter().map(|(f, z)| format!("{f:.3} Hz / {z:.2}")).collect();
+    for (name, p) in [
+        ("paper diagonal (mass_model 0)", &paper),
+        ("consistent (mass_model 1)", &consistent),
+    ] {
+        let m: Vec<String> = modal(p)
+            .iter()
+            .map(|(f, z)| format!("{f:.3} Hz / {z:.2}"))
+            .collect();
         println!("- {name}: {}", m.join(", "));
     }
     println!("\n## Max half-width over 60 s, Fr = 1 kN at every bend (straight down), Fm = 0, corr_time 2 s, comm step 0.01 s\n");
     println!("| case | θ2 | θ3 | θ4 | θ5 | θ6 | θ7 (deg) | tip (m) |");
     println!("|---|---|---|---|---|---|---|---|");
-    let independent = BoomParams { coupling: Coupling::Independent, ..paper.clone() };
-    let correlated = BoomParams { corr_cross: 0.9, ..paper.clone() };
+    let independent = BoomParams {
+        coupling: Coupling::Independent,
+        ..paper.clone()
+    };
+    let correlated = BoomParams {
+        corr_cross: 0.9,
+        ..paper.clone()
+    };
     for (name, p) in [
         ("mass_model 0, joint, corr_cross 0", &paper),
         ("mass_model 0, joint, corr_cross 0.9", &correlated),
@@ -78,12 +93,17 @@ fn main() {
         let cells: Vec<String> = t[1..].iter().map(|x| format!("{x:.4}")).collect();
         println!("| {name} | {} | {tip:.4} |", cells.join(" | "));
     }
-    println!("\n## Held-input bound against the communication step (tip, max over 60 s, mass_model 0)\n");
+    println!(
+        "\n## Held-input bound against the communication step (tip, max over 60 s, mass_model 0)\n"
+    );
     println!("| comm step (s) | tip half-width (m) | relative to 0.001 s |");
     println!("|---|---|---|");
     let reference = max_half_widths(&paper, 0.001, 60.0).1;
     for comm in [0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001] {
         let tip = max_half_widths(&paper, comm, 60.0).1;
-        println!("| {comm} | {tip:.5} | {:+.2} % |", 100.0 * (tip / reference - 1.0));
+        println!(
+            "| {comm} | {tip:.5} | {:+.2} % |",
+            100.0 * (tip / reference - 1.0)
+        );
     }
 }

@@ -198,7 +198,8 @@ impl BoomSimulation {
                 self.mid.a = self.mass_inverse * (g * Vector::from(inputs.mid));
                 self.sample.a = self.mass_inverse * (g * Vector::from(inputs.sample));
                 if self.params.bounds_enabled {
-                    let per_u = self.mass_inverse * g * Mat::from_diagonal(&Vector::from(inputs.radius));
+                    let per_u =
+                        self.mass_inverse * g * Mat::from_diagonal(&Vector::from(inputs.radius));
                     self.bounds = Some(match self.params.coupling {
                         Coupling::Joint => Bounds::Joint(Box::new(Covariance::start(
                             uniform_correlation(self.params.corr_cross),
@@ -246,7 +247,10 @@ impl BoomSimulation {
         self.begin_step(time, &g, inputs);
         let nm = self.newmark.as_ref().expect("built above");
         let kg = nm.khat_inv * g;
-        let (load_mid, load_sample) = (kg * Vector::from(inputs.mid), kg * Vector::from(inputs.sample));
+        let (load_mid, load_sample) = (
+            kg * Vector::from(inputs.mid),
+            kg * Vector::from(inputs.sample),
+        );
         let w = kg * Mat::from_diagonal(&Vector::from(inputs.radius));
         let joint_w_r = match &self.bounds {
             Some(Bounds::Joint(c)) => Some(w * c.correlation()),
@@ -329,4 +333,3 @@ impl BoomSimulation {
 fn column(m: &Mat<DOF, BENDS>, b: usize) -> Mat<DOF, 1> {
     Mat::<DOF, 1>::from_column_slice(m.column(b).as_slice())
 }
-
