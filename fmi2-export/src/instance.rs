@@ -8,7 +8,7 @@
 use crate::logger::{Level, Logger};
 use crate::state::{allowed, set_refusal, Func, State};
 use crate::variables::{Kind, Store, Value};
-use crate::{Context, Model};
+use crate::{Context, Experiment, Model};
 use fmi_sys::fmi2 as ffi;
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
@@ -27,6 +27,8 @@ pub struct Instance<M: Model> {
     model: M,
     /// Current simulation time (s).
     time: f64,
+    /// Stop time from fmi2SetupExperiment, if defined.
+    stop_time: Option<f64>,
     /// True once the model has computed outputs for the current values.
     outputs_current: bool,
     /// Strings handed out by fmi2GetString (valid until the next call).
@@ -66,7 +68,11 @@ impl<M: Model> Instance<M> {
         if self.state == State::InitializationMode
             && (!self.outputs_current || self.store.changed())
         {
-            if let Err(e) = self.model.initialize(&mut self.store, self.time) {
+            let experiment = Experiment {
+                start_time: self.time,
+                stop_time: self.stop_time,
+            };
+            if let Err(e) = self.model.initialize(&mut self.store, &experiment) {
                 return Err(self.model_failed(e));
             }
             self.store.clear_changed();
@@ -186,6 +192,7 @@ pub unsafe fn instantiate<M: Model>(
             state: State::Instantiated,
             model,
             time: 0.0,
+            stop_time: None,
             outputs_current: false,
             string_buffer: Vec::new(),
         });
@@ -225,7 +232,7 @@ pub unsafe fn set_debug_logging<M: Model>(
     }
 }
 
-/// fmi2SetupExperiment: records the start time (tolerance and stop time are not used).
+/// fmi2SetupExperiment: records the start and stop time (the tolerance is not used).
 ///
 /// # Safety
 /// As [`guard`].
@@ -246,6 +253,7 @@ pub unsafe fn setup_experiment<M: Model>(
                 ));
             }
             inst.time = start_time;
+            inst.stop_time = (stop_time_defined != 0).then_some(stop_time);
             Ok(OK)
         })
     }
@@ -303,6 +311,7 @@ pub unsafe fn reset<M: Model>(c: ffi::fmi2Component) -> ffi::fmi2Status {
             inst.model = M::new(&inst.context)?;
             inst.store = Store::new(M::variables());
             inst.time = 0.0;
+            inst.stop_time = None;
             inst.outputs_current = false;
             inst.state = State::Instantiated;
             Ok(OK)

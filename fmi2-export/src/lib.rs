@@ -30,6 +30,15 @@ pub struct Context {
     pub resource_location: Option<String>,
 }
 
+/// The experiment set up by fmi2SetupExperiment.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Experiment {
+    /// Start time (s).
+    pub start_time: f64,
+    /// Stop time (s), if the environment defined one.
+    pub stop_time: Option<f64>,
+}
+
 /// A co-simulation model. All methods are plain Rust; errors are messages that name the
 /// offending variable and value, and become `fmi2Error` with the message logged.
 pub trait Model: Clone + Send + 'static {
@@ -44,10 +53,11 @@ pub trait Model: Clone + Send + 'static {
     /// A fresh model for an instance (fmi2Instantiate and fmi2Reset).
     fn new(context: &Context) -> Result<Self, String>;
 
-    /// Checks the parameters and inputs in `store`, prepares the simulation from `start_time`
-    /// and writes the outputs at that time. Called at fmi2ExitInitializationMode, and when
-    /// outputs are read during initialisation after a value changed.
-    fn initialize(&mut self, store: &mut Store, start_time: f64) -> Result<(), String>;
+    /// Checks the parameters and inputs in `store`, prepares the simulation from the
+    /// experiment's start time and writes the outputs at that time. Called at
+    /// fmi2ExitInitializationMode, and when outputs are read during initialisation after a
+    /// value changed.
+    fn initialize(&mut self, store: &mut Store, experiment: &Experiment) -> Result<(), String>;
 
     /// Advances from `time` by `step` (s, > 0) with the inputs in `store` held over the
     /// step, and writes the outputs at `time + step`.

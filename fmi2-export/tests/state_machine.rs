@@ -61,7 +61,7 @@ impl Model for Toy {
     fn new(_: &Context) -> Result<Self, String> {
         Ok(Toy { y: 0.0 })
     }
-    fn initialize(&mut self, store: &mut Store, _t: f64) -> Result<(), String> {
+    fn initialize(&mut self, store: &mut Store, _e: &Experiment) -> Result<(), String> {
         self.y = store.real(VR_P);
         store.set_real(VR_Y, self.y);
         Ok(())

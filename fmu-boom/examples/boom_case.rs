@@ -22,8 +22,8 @@ fn max_half_widths(p: &BoomParams, comm: f64, stop: f64) -> ([f64; 7], f64) {
     for k in 0..n {
         sim.step(k as f64 * comm, comm, &inputs).expect("step");
         let o = sim.outputs();
-        for i in 0..7 {
-            theta[i] = theta[i].max(o.theta_upper[i] - o.theta_mid[i]);
+        for (t, (hi, mid)) in theta.iter_mut().zip(o.theta_upper.iter().zip(&o.theta_mid)) {
+            *t = t.max(hi - mid);
         }
         tip = tip.max(o.tip_upper - o.tip_mid);
     }

@@ -5,7 +5,7 @@ use crate::params::BoomParams;
 use crate::simulation::{BendInputs, BoomOutputs, BoomSimulation};
 use crate::variables::{vr, GUID, MODEL_IDENTIFIER, VARIABLES};
 use crate::BENDS;
-use fmi2_export::{Context, Model, Store, VariableInfo};
+use fmi2_export::{Context, Experiment, Model, Store, VariableInfo};
 
 /// The Boom model behind the FMU (see the module documentation).
 #[derive(Debug, Clone, Default)]
@@ -68,7 +68,7 @@ impl Model for BoomModel {
         Ok(BoomModel::default())
     }
 
-    fn initialize(&mut self, store: &mut Store, _start_time: f64) -> Result<(), String> {
+    fn initialize(&mut self, store: &mut Store, _experiment: &Experiment) -> Result<(), String> {
         let sim = BoomSimulation::new(BoomParams::from_store(store)?)?;
         read_inputs(store)?;
         write_outputs(store, &sim.outputs());
