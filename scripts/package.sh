@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
-# Builds the release cdylibs and writes the FMUs to target/fmu/ (Boom.fmu; PipelineForce.fmu
-# once that crate exports an FMU). Usage: scripts/package.sh
+# Builds the release cdylibs and writes the FMUs to target/fmu/: Boom.fmu and
+# PipelineForce.fmu. Usage: scripts/package.sh
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-cargo build --release --quiet -p fmu-boom
+cargo build --release --quiet -p fmu-boom -p fmu-pipeline-force
 python3 scripts/pack_fmu.py modelDescription/Boom.xml target/release/libfmu_boom.so \
   fmu-boom/documentation target/fmu/Boom.fmu
+python3 scripts/pack_fmu.py modelDescription/PipelineForce.xml target/release/libfmu_pipeline_force.so \
+  fmu-pipeline-force/documentation target/fmu/PipelineForce.fmu

@@ -1,1 +1,31 @@
-//! PipelineForce FMU: the pumping force interval generator. Built in the next issue.
+//! PipelineForce FMU: the uncertain force that pumped concrete exerts where the pipe bends
+//! at boom joints 2–7 (paper section 3), as an interval process with one admissible sample.
+//!
+//! Modules, one concern each: [`pump`] (stroke and changeover pulsation), [`bends`] (pipe
+//! geometry, pressure along the pipe, bend force and direction), [`interval`] (exact range
+//! over the box of uncertain concrete parameters), [`sample`] (admissible realisation in a
+//! Karhunen–Loève basis and its norm), [`table`] (CSV force histories, e.g. from DEM),
+//! [`params`] (parameters and checks), [`model`] (the FMI adapter).
+//!
+//! Units: SI inside (Pa, m³/s, N, rad); the FMU's pressures are in MPa, flows in m³/h,
+//! angles in degrees, as its model description states.
+
+// `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+// Per-bend quantities live in parallel arrays indexed by bend; indexed loops read as the formulas.
+#![allow(clippy::needless_range_loop)]
+
+pub mod bends;
+pub mod interval;
+pub mod model;
+pub mod params;
+pub mod pump;
+pub mod sample;
+pub mod table;
+
+/// Names and value references generated from `modelDescription/PipelineForce.xml`.
+pub mod variables {
+    include!(concat!(env!("OUT_DIR"), "/pipeline_force_variables.rs"));
+}
+
+fmi2_export::export_fmu!(model::PipelineForceModel);

@@ -1,0 +1,181 @@
+//! The FMI adapter: parameters and section angles from the value store, the force
+//! interval, its sample and the diagnostics back into it.
+//!
+//! At every communication point t (including the start) the outputs are those at t for the
+//! pose held over the step: the bend geometry from `section_angle`, the pump pulsation at
+//! t, the force interval (physics box or force table) and F_sample = F_mid + F_rad u(t).
+
+use crate::bends::{pressure, BendGeometry, BENDS};
+use crate::params::PipelineParams;
+use crate::sample::Sample;
+use crate::table::{resolve, ForceTable};
+use crate::variables::{vr, GUID, MODEL_IDENTIFIER, VARIABLES};
+use fmi2_export::{Context, Experiment, Model, Store, VariableInfo};
+use std::sync::Arc;
+
+/// Sample horizon when neither `sample_horizon` nor a stop time is given (s).
+const DEFAULT_HORIZON: f64 = 60.0;
+
+/// A running instance after initialisation.
+#[derive(Debug, Clone)]
+struct Running {
+    params: PipelineParams,
+    table: Option<Arc<ForceTable>>,
+    sample: Option<Sample>,
+}
+
+/// The PipelineForce model behind the FMU.
+#[derive(Debug, Clone)]
+pub struct PipelineForceModel {
+    resource_location: Option<String>,
+    running: Option<Running>,
+}
+
+/// The force interval and its parts at one time.
+#[derive(Debug, Clone)]
+pub struct BendForces {
+    /// Bend geometry for the pose.
+    pub geometry: BendGeometry,
+    /// Midpoints (N).
+    pub mid: [f64; BENDS],
+    /// Radii (N).
+    pub radius: [f64; BENDS],
+    /// Midpoint pressure at each bend (Pa).
+    pub pressure: [f64; BENDS],
+}
+
+/// The force interval at time t for section elevations (rad) from the physics model or the
+/// table.
+pub fn bend_forces(
+    params: &PipelineParams,
+    table: Option<&ForceTable>,
+    elevation: &[f64; 7],
+    t: f64,
+) -> BendForces {
+    let geometry = params.pipe.geometry(elevation);
+    let s = params.pump.at(t);
+    let area = params.pipe.area();
+    let mid_state = params.uncertain.midpoint(s);
+    let pressure = std::array::from_fn(|b| {
+        pressure(&mid_state, geometry.friction_length[b], geometry.height[b])
+    });
+    let (mid, radius) = match table {
+        Some(tab) => tab.interval(t),
+        None => {
+            let mut mid = [0.0; BENDS];
+            let mut radius = [0.0; BENDS];
+            for b in 0..BENDS {
+                let (lo, hi) = params.uncertain.force_range(
+                    s,
+                    area,
+                    geometry.angle[b],
+                    geometry.friction_length[b],
+                    geometry.height[b],
+                );
+                mid[b] = 0.5 * (lo + hi);
+                radius[b] = 0.5 * (hi - lo);
+            }
+            (mid, radius)
+        }
+    };
+    BendForces {
+        geometry,
+        mid,
+        radius,
+        pressure,
+    }
+}
+
+impl Running {
+    fn write_outputs(&mut self, store: &mut Store, t: f64) {
+        let elevation: [f64; 7] = vr::SECTION_ANGLE.map(|r| store.real(r).to_radians());
+        let f = bend_forces(&self.params, self.table.as_deref(), &elevation, t);
+        let (u, norm) = match &mut self.sample {
+            Some(s) => (s.value(t), s.record(t)),
+            None => ([0.0; BENDS], 0.0),
+        };
+        for b in 0..BENDS {
+            let [dx, dz] = f.geometry.direction[b];
+            store.set_real(vr::F_MID[b], f.mid[b]);
+            store.set_real(vr::F_RAD[b], f.radius[b]);
+            store.set_real(vr::DIR_X[b], dx);
+            store.set_real(vr::DIR_Z[b], dz);
+            store.set_real(vr::F_SAMPLE[b], f.mid[b] + f.radius[b] * u[b]);
+            store.set_real(vr::FX_MID[b], f.mid[b] * dx);
+            store.set_real(vr::FZ_MID[b], f.mid[b] * dz);
+            store.set_real(vr::BEND_ANGLE[b], f.geometry.angle[b].to_degrees());
+            store.set_real(vr::PRESSURE_MID[b], f.pressure[b] / 1e6);
+        }
+        let s = self.params.pump.at(t);
+        let ub = &self.params.uncertain;
+        store.set_real(
+            vr::P_OUTLET_MID,
+            s.pressure * ub.outlet_pressure.mid() / 1e6,
+        );
+        store.set_real(vr::FLOW_MID, s.flow * ub.flow.mid() * 3600.0);
+        store.set_real(vr::SAMPLE_NORM, norm);
+    }
+}
+
+impl Model for PipelineForceModel {
+    const MODEL_IDENTIFIER: &'static str = MODEL_IDENTIFIER;
+    const GUID: &'static str = GUID;
+
+    fn variables() -> &'static [VariableInfo] {
+        VARIABLES
+    }
+
+    fn new(context: &Context) -> Result<Self, String> {
+        Ok(PipelineForceModel {
+            resource_location: context.resource_location.clone(),
+            running: None,
+        })
+    }
+
+    fn initialize(&mut self, store: &mut Store, experiment: &Experiment) -> Result<(), String> {
+        let params = PipelineParams::from_store(store)?;
+        let table = if params.force_table.is_empty() {
+            None
+        } else {
+            let path = resolve(&params.force_table, self.resource_location.as_deref());
+            Some(Arc::new(ForceTable::load(
+                &path,
+                params.table_rel_radius,
+                params.table_periodic,
+            )?))
+        };
+        let start = experiment.start_time;
+        let horizon = if params.sample_horizon > 0.0 {
+            params.sample_horizon
+        } else {
+            match experiment.stop_time {
+                Some(stop) if stop > start => stop - start,
+                _ => DEFAULT_HORIZON,
+            }
+        };
+        let sample = params.sample_enabled.then(|| {
+            Sample::new(
+                params.sample_seed,
+                params.corr_time,
+                params.corr_cross,
+                start,
+                horizon,
+                params.sample_modes,
+            )
+        });
+        let mut running = Running {
+            params,
+            table,
+            sample,
+        };
+        running.write_outputs(store, start);
+        self.running = Some(running);
+        Ok(())
+    }
+
+    fn do_step(&mut self, store: &mut Store, time: f64, step: f64) -> Result<(), String> {
+        let running = self.running.as_mut().ok_or("model is not initialised")?;
+        running.write_outputs(store, time + step);
+        Ok(())
+    }
+}

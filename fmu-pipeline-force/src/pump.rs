@@ -1,0 +1,97 @@
+//! Two-cylinder piston pump with S-valve changeover: the pulsation that drives boom bounce.
+//!
+//! Each stroke of period T delivers concrete at a steady rate; in the last `changeover`
+//! seconds of every stroke the S-valve swings to the other cylinder, the outlet pressure
+//! sags and the flow stalls. The changeover is a raised-cosine window
+//! w(τ) = ½ (1 − cos(2π (τ − (T − t_c)) / t_c)) for τ = t mod T in [T − t_c, T), else 0,
+//! so the pulsation is smooth and has period T. Over it
+//! - the outlet pressure is p(t) = p · (1 − pressure_drop · w),
+//! - the flow is q(t) = q̄ · (1 − flow_stall · w) / (1 − flow_stall · w̄), w̄ = t_c / (2T)
+//!   the mean of w, so q̄ is exactly the mean flow rate.
+//!
+//! Both factors are positive and independent of the uncertain parameters, which keeps the
+//! bend force monotone in each of them (see [`crate::interval`]).
+
+/// Pump timing and pulsation depth.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Pump {
+    /// Stroke period T (s).
+    pub stroke_period: f64,
+    /// Changeover duration t_c (s), 0 ≤ t_c < T.
+    pub changeover: f64,
+    /// Fraction of the outlet pressure lost at the deepest point of the changeover.
+    pub pressure_drop: f64,
+    /// Fraction of the flow lost at the deepest point of the changeover.
+    pub flow_stall: f64,
+}
+
+/// Multiplicative factors of the nominal outlet pressure and mean flow at one time.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Pulsation {
+    /// p(t) / p.
+    pub pressure: f64,
+    /// q(t) / q̄ (mean 1 over a stroke).
+    pub flow: f64,
+}
+
+impl Pump {
+    /// The changeover window w(t) in [0, 1].
+    pub fn window(&self, t: f64) -> f64 {
+        let tau = t.rem_euclid(self.stroke_period);
+        let start = self.stroke_period - self.changeover;
+        if self.changeover <= 0.0 || tau < start {
+            0.0
+        } else {
+            0.5 * (1.0 - (2.0 * std::f64::consts::PI * (tau - start) / self.changeover).cos())
+        }
+    }
+
+    /// Pressure and flow factors at time t (s).
+    pub fn at(&self, t: f64) -> Pulsation {
+        let w = self.window(t);
+        let mean_w = self.changeover / (2.0 * self.stroke_period);
+        Pulsation {
+            pressure: 1.0 - self.pressure_drop * w,
+            flow: (1.0 - self.flow_stall * w) / (1.0 - self.flow_stall * mean_w),
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn pump() -> Pump {
+        Pump {
+            stroke_period: 2.2,
+            changeover: 0.25,
+            pressure_drop: 0.5,
+            flow_stall: 0.9,
+        }
+    }
+
+    #[test]
+    fn pulsation_has_the_stroke_period() {
+        let p = pump();
+        for k in 0..200 {
+            let t = 0.0137 * k as f64;
+            let (a, b) = (p.at(t), p.at(t + p.stroke_period));
+            assert!((a.pressure - b.pressure).abs() < 1e-12 && (a.flow - b.flow).abs() < 1e-12);
+        }
+        // the deepest point is the middle of the changeover
+        let dip = p.at(2.2 - 0.125);
+        assert!((dip.pressure - 0.5).abs() < 1e-12);
+        assert_eq!(p.at(1.0).pressure, 1.0);
+    }
+
+    #[test]
+    fn mean_flow_is_the_nominal_flow() {
+        let p = pump();
+        let n = 220_000;
+        let mean: f64 = (0..n)
+            .map(|k| p.at((k as f64 + 0.5) * 2.2 / n as f64).flow)
+            .sum::<f64>()
+            / n as f64;
+        assert!((mean - 1.0).abs() < 1e-9, "{mean}");
+    }
+}

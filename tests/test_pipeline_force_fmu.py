@@ -1,0 +1,138 @@
+"""The PipelineForce FMU in fmpy: validation, pulsation, table mode, bad parameters."""
+import math
+import os
+import shutil
+import tempfile
+import zipfile
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from fmpy.validation import validate_fmu
+
+from conftest import Instance, fmu_path
+
+BENDS = range(2, 8)
+
+
+@pytest.fixture(scope="module")
+def pf():
+    return fmu_path("PipelineForce")
+
+
+def test_validate_fmu_reports_no_problems(pf):
+    assert validate_fmu(pf) == []
+
+
+def test_pulsation_period_from_the_output(pf):
+    period = 2.2
+    res = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=2 * period, output_interval=0.005,
+                       start_values={"stroke_period": period},
+                       output=["F_mid[4]", "p_outlet_mid", "sample_norm"])
+    t, f = res["time"], res["F_mid[4]"]
+    # the force dips once per stroke, at the middle of the changeover
+    low = f < 0.5 * (f.max() + f.min())
+    starts = t[1:][low[1:] & ~low[:-1]]
+    assert len(starts) == 2, starts
+    assert abs((starts[1] - starts[0]) - period) < 0.006
+    dip = t[np.argmin(f[t < period])]
+    assert abs(dip - (period - 0.125)) < 0.006, dip
+    assert np.all(res["sample_norm"] <= 1.0 + 1e-9)
+
+
+def test_interval_contains_the_sample_and_directions_are_unit(pf):
+    out = [f"{n}[{j}]" for n in ("F_mid", "F_rad", "F_sample", "dir_x", "dir_z") for j in BENDS]
+    res = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=10.0, output_interval=0.01, output=out)
+    for j in BENDS:
+        assert np.allclose(np.hypot(res[f"dir_x[{j}]"], res[f"dir_z[{j}]"]), 1.0, atol=1e-12)
+        assert np.all(res[f"F_rad[{j}]"] >= 0)
+    # an admissible sample need not stay in the pointwise interval, but it is close to it
+    worst = max(np.max(np.abs(res[f"F_sample[{j}]"] - res[f"F_mid[{j}]"]) / np.maximum(res[f"F_rad[{j}]"], 1e-9))
+                for j in BENDS)
+    assert 0.05 < worst < 3.0, worst
+
+
+def fmu_with_resource(pf, name, text):
+    tmp = tempfile.mkdtemp(prefix="boomsim-pf-")
+    path = os.path.join(tmp, "PipelineForce.fmu")
+    shutil.copy(pf, path)
+    with zipfile.ZipFile(path, "a") as z:
+        z.writestr(f"resources/{name}", text)
+    return path, tmp
+
+
+DEM = "# two DEM runs\nrun,time,F2,F3,F4,F5,F6,F7\n" + "".join(
+    f"{r},{k * 0.1:.1f}," + ",".join(f"{1000 * (b + 1) + 100 * r + 10 * k:.1f}" for b in range(6)) + "\n"
+    for r in (0, 1) for k in range(31))
+
+
+def test_table_mode_reads_resources_and_gives_the_envelope(pf):
+    path, tmp = fmu_with_resource(pf, "dem.csv", DEM)
+    try:
+        res = simulate_fmu(path, fmi_type="CoSimulation", stop_time=2.0, output_interval=0.05,
+                           start_values={"force_table": "dem.csv"},
+                           output=["F_mid[3]", "F_rad[3]", "F_mid[7]", "dir_z[3]"])
+        # run r at t: 1000 (b+1) + 100 r + 100 t → envelope mid +50, radius 50
+        t = res["time"]
+        assert np.allclose(res["F_mid[3]"], 2000 + 50 + 100 * t, atol=1e-9)
+        assert np.allclose(res["F_rad[3]"], 50.0, atol=1e-9)
+        assert np.allclose(res["F_mid[7]"], 6000 + 50 + 100 * t, atol=1e-9)
+    finally:
+        shutil.rmtree(tmp)
+
+
+def test_malformed_table_names_file_and_line(pf):
+    bad = "time,F2,F3,F4,F5,F6,F7\n0,1,2,3,4,5,6\n0.1,1,2,oops,4,5,6\n"
+    path, tmp = fmu_with_resource(pf, "bad.csv", bad)
+    inst = Instance(path)
+    try:
+        with pytest.raises(Exception):
+            inst.initialize({"force_table": "bad.csv"})
+        assert any("bad.csv:3: column \"F4\": \"oops\" is not a number" in m for m in inst.errors()), inst.messages
+    finally:
+        inst.close()
+        shutil.rmtree(tmp)
+
+
+BAD = [
+    ({"density_lower": 2500.0, "density_upper": 2400.0},
+     "density_lower = 2500 kg/m3 must not exceed density_upper = 2400 kg/m3"),
+    ({"p_outlet_lower": 7.0}, "p_outlet_lower = 7 MPa must not exceed p_outlet_upper = 6.5 MPa"),
+    ({"pipe_diameter": 0.0}, "pipe_diameter = 0 m must be positive"),
+    ({"density_lower": -1.0}, "density_lower = -1 kg/m3 must be positive"),
+    ({"stroke_period": 0.0}, "stroke_period = 0 s must be positive"),
+    ({"changeover_time": 3.0}, "changeover_time = 3 s must be shorter than stroke_period = 2.2 s"),
+    ({"corr_time": 0.0}, "corr_time = 0 s must be positive"),
+    ({"corr_cross": -0.2}, "corr_cross = -0.2 must lie in (-0.2, 1]"),
+    ({"force_table": "missing.csv"}, "missing.csv: cannot read"),
+]
+
+
+@pytest.mark.parametrize("values,message", BAD)
+def test_bad_parameters_give_clean_errors(pf, values, message):
+    inst = Instance(pf)
+    try:
+        with pytest.raises(Exception):
+            inst.initialize(values)
+        assert any(message in m for m in inst.errors()), inst.messages
+    finally:
+        inst.close()
+
+
+def test_non_finite_input_is_refused(pf):
+    inst = Instance(pf)
+    try:
+        inst.initialize()
+        with pytest.raises(Exception):
+            inst.set("section_angle[3]", math.nan)
+        assert any("section_angle[3] = NaN is not finite" in m for m in inst.errors())
+    finally:
+        inst.close()
+
+
+def test_sample_is_independent_of_the_step_size(pf):
+    a = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=4.0, output_interval=0.02,
+                     start_values={"sample_horizon": 10.0, "sample_seed": 3}, output=["F_sample[5]"])
+    b = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=4.0, output_interval=0.04,
+                     start_values={"sample_horizon": 10.0, "sample_seed": 3}, output=["F_sample[5]"])
+    assert np.allclose(a["F_sample[5]"][::2], b["F_sample[5]"], rtol=1e-12, atol=1e-9)
