@@ -70,10 +70,10 @@
       <Real unit="kg/m3" start="2450.0"/>
     </ScalarVariable>
     <!-- 17 --><ScalarVariable name="p_outlet_lower" valueReference="22" causality="parameter" variability="fixed" description="Pump outlet pressure during delivery, lower end">
-      <Real unit="MPa" start="5.5"/>
+      <Real unit="MPa" start="5.0"/>
     </ScalarVariable>
     <!-- 18 --><ScalarVariable name="p_outlet_upper" valueReference="23" causality="parameter" variability="fixed" description="Pump outlet pressure during delivery, upper end">
-      <Real unit="MPa" start="6.5"/>
+      <Real unit="MPa" start="6.0"/>
     </ScalarVariable>
     <!-- 19 --><ScalarVariable name="flow_lower" valueReference="24" causality="parameter" variability="fixed" description="Mean concrete flow rate, lower end">
       <Real unit="m3/h" start="55.0"/>
@@ -82,10 +82,10 @@
       <Real unit="m3/h" start="65.0"/>
     </ScalarVariable>
     <!-- 21 --><ScalarVariable name="friction_lower" valueReference="26" causality="parameter" variability="fixed" description="Friction pressure gradient along the pipe at the mean flow, lower end">
-      <Real unit="MPa/m" start="0.01"/>
+      <Real unit="MPa/m" start="0.05"/>
     </ScalarVariable>
     <!-- 22 --><ScalarVariable name="friction_upper" valueReference="27" causality="parameter" variability="fixed" description="Friction pressure gradient along the pipe at the mean flow, upper end">
-      <Real unit="MPa/m" start="0.02"/>
+      <Real unit="MPa/m" start="0.07"/>
     </ScalarVariable>
     <!-- 23 --><ScalarVariable name="corr_time" valueReference="30" causality="parameter" variability="fixed" description="Correlation time l of the force interval process, rho(t) = exp(-|t|/l) (bind to the Boom FMU&#x27;s)">
       <Real unit="s" start="2.0"/>

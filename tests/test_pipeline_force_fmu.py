@@ -97,7 +97,7 @@ def test_malformed_table_names_file_and_line(pf):
 BAD = [
     ({"density_lower": 2500.0, "density_upper": 2400.0},
      "density_lower = 2500 kg/m3 must not exceed density_upper = 2400 kg/m3"),
-    ({"p_outlet_lower": 7.0}, "p_outlet_lower = 7 MPa must not exceed p_outlet_upper = 6.5 MPa"),
+    ({"p_outlet_lower": 7.0}, "p_outlet_lower = 7 MPa must not exceed p_outlet_upper = 6 MPa"),
     ({"pipe_diameter": 0.0}, "pipe_diameter = 0 m must be positive"),
     ({"density_lower": -1.0}, "density_lower = -1 kg/m3 must be positive"),
     ({"stroke_period": 0.0}, "stroke_period = 0 s must be positive"),
