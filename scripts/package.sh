@@ -9,3 +9,5 @@ python3 scripts/pack_fmu.py modelDescription/Boom.xml target/release/libfmu_boom
   fmu-boom/documentation target/fmu/Boom.fmu
 python3 scripts/pack_fmu.py modelDescription/PipelineForce.xml target/release/libfmu_pipeline_force.so \
   fmu-pipeline-force/documentation target/fmu/PipelineForce.fmu
+python3 scripts/pack_ssp.py systems/boom-pumping target/systems/boom-pumping.ssp \
+  target/fmu/PipelineForce.fmu target/fmu/Boom.fmu

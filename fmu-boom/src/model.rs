@@ -69,8 +69,9 @@ impl Model for BoomModel {
     }
 
     fn initialize(&mut self, store: &mut Store, _experiment: &Experiment) -> Result<(), String> {
+        // inputs are checked when they are used, at the first step: during initialisation a
+        // master may set them one at a time, so they can be inconsistent in between
         let sim = BoomSimulation::new(BoomParams::from_store(store)?)?;
-        read_inputs(store)?;
         write_outputs(store, &sim.outputs());
         self.simulation = Some(sim);
         Ok(())

@@ -1,1 +1,285 @@
-fn main() {}
+//! `boomsim`: the command line. Every failure prints one line `boomsim: <cause>` on stderr
+//! and exits with status 1; success exits with 0.
+
+use anyhow::{bail, Context, Result};
+use clap::{Parser, Subcommand, ValueEnum};
+use orchestrator::fmu::{extract, Fmu};
+use orchestrator::master::{self, Algorithm, RunOptions, Simulation};
+use orchestrator::model_description::ModelDescription;
+use orchestrator::output::{csv, write_atomically};
+use orchestrator::system::open_system;
+use std::io::IsTerminal;
+use std::path::PathBuf;
+use std::time::{Duration, Instant};
+
+#[derive(Parser)]
+#[command(
+    name = "boomsim",
+    version,
+    about = "FMI 2.0 co-simulation of concrete pump booms with guaranteed swing bounds"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Clone, Copy, ValueEnum)]
+enum AlgorithmArg {
+    /// All components step from the values exchanged at the same point.
+    Jacobi,
+    /// Components step in the order of the connection graph.
+    GaussSeidel,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Run a system (.ssp, .ssd beside its FMUs, or a single .fmu) and write a CSV.
+    Run {
+        /// The system.
+        system: PathBuf,
+        /// Stop time (s); default: the DefaultExperiment.
+        #[arg(long)]
+        stop_time: Option<f64>,
+        /// Start time (s); default: the DefaultExperiment or 0.
+        #[arg(long)]
+        start_time: Option<f64>,
+        /// Communication step (s); default: a single FMU's DefaultExperiment stepSize.
+        #[arg(long)]
+        step: Option<f64>,
+        /// Master algorithm.
+        #[arg(long, value_enum, default_value = "jacobi")]
+        algorithm: AlgorithmArg,
+        /// Parameter setting component.variable=value (repeatable).
+        #[arg(long = "param")]
+        params: Vec<String>,
+        /// Comma-separated component.variable list to record (default: every output).
+        #[arg(long, value_delimiter = ',')]
+        output: Vec<String>,
+        /// Result CSV (written atomically).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// Show an FMU's variables, causality, units and capabilities.
+    Info {
+        /// The FMU.
+        fmu: PathBuf,
+    },
+    /// Structural checks of an FMU; one line per problem, non-zero exit if any.
+    Check {
+        /// The FMU.
+        fmu: PathBuf,
+    },
+}
+
+fn parse_param(s: &str) -> Result<(String, String, String)> {
+    let (lhs, value) = s
+        .split_once('=')
+        .with_context(|| format!("--param {s:?}: expected component.variable=value"))?;
+    let (comp, var) = lhs
+        .split_once('.')
+        .with_context(|| format!("--param {s:?}: expected component.variable=value"))?;
+    Ok((comp.to_string(), var.to_string(), value.to_string()))
+}
+
+/// A progress bar on stderr for runs over a second, only on a terminal.
+struct Progress {
+    started: Instant,
+    bar: Option<indicatif::ProgressBar>,
+    enabled: bool,
+}
+
+impl Progress {
+    fn new() -> Progress {
+        Progress {
+            started: Instant::now(),
+            bar: None,
+            enabled: std::io::stderr().is_terminal(),
+        }
+    }
+
+    fn update(&mut self, k: usize, n: usize) {
+        if !self.enabled {
+            return;
+        }
+        if self.bar.is_none() && self.started.elapsed() > Duration::from_secs(1) {
+            let bar = indicatif::ProgressBar::new(n as u64);
+            bar.set_style(
+                indicatif::ProgressStyle::with_template(
+                    "{elapsed_precise} [{bar:40}] {pos}/{len} steps, eta {eta}",
+                )
+                .expect("valid template")
+                .progress_chars("=> "),
+            );
+            self.bar = Some(bar);
+        }
+        if let Some(b) = &self.bar {
+            b.set_position(k as u64);
+        }
+    }
+
+    fn finish(&self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
+}
+
+#[allow(clippy::too_many_arguments)]
+fn run(
+    system: PathBuf,
+    stop_time: Option<f64>,
+    start_time: Option<f64>,
+    step: Option<f64>,
+    algorithm: AlgorithmArg,
+    params: Vec<String>,
+    output: Vec<String>,
+    out: PathBuf,
+) -> Result<()> {
+    let opened = open_system(&system)?;
+    let spec = &opened.spec;
+    let overrides: Vec<(String, String, String)> = params
+        .iter()
+        .map(|p| parse_param(p))
+        .collect::<Result<_>>()?;
+    let mut cache = master::FmuCache::default();
+    let mut sim = Simulation::new(spec, &mut cache, &overrides)?;
+    let single_step = (spec.components.len() == 1)
+        .then(|| sim.components[0].instance.fmu().md.default_experiment.2)
+        .flatten();
+    let Some(step) = step.or(single_step) else {
+        bail!("--step is required: the system defines no communication step");
+    };
+    let start = start_time.or(spec.start_time).unwrap_or(0.0);
+    let Some(stop) = stop_time.or(spec.stop_time) else {
+        bail!("--stop-time is required: the system defines no stop time");
+    };
+    master::check_times(start, stop, step)?;
+    let probes = if output.is_empty() {
+        sim.all_outputs()
+    } else {
+        sim.probes(&output)?
+    };
+    let opts = RunOptions {
+        start,
+        stop,
+        step,
+        algorithm: match algorithm {
+            AlgorithmArg::Jacobi => Algorithm::Jacobi,
+            AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
+        },
+    };
+    let mut rows: Vec<(f64, Vec<f64>)> = Vec::with_capacity(master::step_count(&opts) + 1);
+    let mut progress = Progress::new();
+    let result = master::run(
+        &mut sim,
+        &opts,
+        |t, sim| {
+            let mut row = Vec::with_capacity(probes.len());
+            sim.sample(&probes, &mut row)?;
+            rows.push((t, row));
+            Ok(())
+        },
+        |k, n| progress.update(k, n),
+    );
+    progress.finish();
+    result?;
+    let headers: Vec<String> = probes.iter().map(|p| p.header.clone()).collect();
+    write_atomically(&out, csv(&headers, &rows).as_bytes())?;
+    Ok(())
+}
+
+fn info(path: PathBuf) -> Result<()> {
+    let fmu = Fmu::open(&path)?;
+    let md = &fmu.md;
+    println!("model:       {}", md.model_name);
+    println!("description: {}", md.description);
+    println!(
+        "identifier:  {} (FMI 2.0 co-simulation)",
+        md.model_identifier
+    );
+    println!("guid:        {}", md.guid);
+    println!(
+        "capabilities: canGetAndSetFMUstate={} canHandleVariableCommunicationStepSize={} canBeInstantiatedOnlyOncePerProcess={}",
+        md.can_get_and_set_state, md.variable_step, md.only_once_per_process
+    );
+    let (s, e, h) = md.default_experiment;
+    let show = |x: Option<f64>| x.map(|v| v.to_string()).unwrap_or_else(|| "-".into());
+    println!(
+        "default experiment: start {} stop {} step {}",
+        show(s),
+        show(e),
+        show(h)
+    );
+    println!(
+        "{:<28} {:>6} {:<11} {:<11} {:<8} {:<10} {:<12} description",
+        "name", "vr", "causality", "variability", "type", "unit", "start"
+    );
+    for v in &md.variables {
+        println!(
+            "{:<28} {:>6} {:<11} {:<11} {:<8} {:<10} {:<12} {}",
+            v.name,
+            v.vr,
+            v.causality,
+            v.variability,
+            v.var_type.name(),
+            v.unit.as_deref().unwrap_or(""),
+            v.start.as_deref().unwrap_or(""),
+            v.description
+        );
+    }
+    Ok(())
+}
+
+fn check(path: PathBuf) -> Result<()> {
+    if !path.exists() {
+        bail!("{}: no such file", path.display());
+    }
+    let dir = tempfile::tempdir()?;
+    extract(&path, dir.path())?;
+    let text =
+        std::fs::read_to_string(dir.path().join("modelDescription.xml")).with_context(|| {
+            format!(
+                "{}: the archive has no modelDescription.xml",
+                path.display()
+            )
+        })?;
+    let problems = ModelDescription::problems_in(&text);
+    if !problems.is_empty() {
+        for p in &problems {
+            eprintln!("{}: {p}", path.display());
+        }
+        bail!("{}: {} problem(s)", path.display(), problems.len());
+    }
+    let fmu = Fmu::open(&path)?;
+    drop(fmu.instantiate("check")?);
+    println!(
+        "{}: ok ({} variables)",
+        path.display(),
+        fmu.md.variables.len()
+    );
+    Ok(())
+}
+
+fn main() {
+    let cli = Cli::parse();
+    let result = match cli.command {
+        Command::Run {
+            system,
+            stop_time,
+            start_time,
+            step,
+            algorithm,
+            params,
+            output,
+            out,
+        } => run(
+            system, stop_time, start_time, step, algorithm, params, output, out,
+        ),
+        Command::Info { fmu } => info(fmu),
+        Command::Check { fmu } => check(fmu),
+    };
+    if let Err(e) = result {
+        eprintln!("boomsim: {e:#}");
+        std::process::exit(1);
+    }
+}

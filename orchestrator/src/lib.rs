@@ -1,0 +1,20 @@
+//! boomsim's library: importing any FMI 2.0 co-simulation FMU, SSP systems, a fixed-step
+//! master and result output. The `boomsim` binary (`main.rs`) holds only the command line.
+//!
+//! Modules: [`fmu`] (archive, loading, symbol checks), [`model_description`] (lenient
+//! reading, strict checks), [`instance`] (safe calls, logging), [`ssp`] (SSD/SSV reading),
+//! [`system`] (what a run is given), [`master`] (initialisation and stepping), [`output`]
+//! (atomic CSV), [`xmltext`] (namespace-agnostic XML), [`error`].
+
+// `!(x > 0.0)` is deliberate: it rejects NaN together with the out-of-range values.
+#![allow(clippy::neg_cmp_op_on_partial_ord)]
+
+pub mod error;
+pub mod fmu;
+pub mod instance;
+pub mod master;
+pub mod model_description;
+pub mod output;
+pub mod ssp;
+pub mod system;
+pub mod xmltext;

@@ -1,0 +1,559 @@
+//! The fixed-step co-simulation master: instantiation of a system, initialisation with
+//! output-to-input propagation, Jacobi or Gauss–Seidel stepping, recording.
+//!
+//! - Jacobi (default): at each communication point every input receives the outputs of the
+//!   same point, then every component steps.
+//! - Gauss–Seidel: components step in the order of the connection graph (a topological
+//!   order; in a cycle, file order decides where it is cut); each component's inputs are set
+//!   just before it steps, from the outputs its upstream components already advanced.
+//! - Initialisation: parameters are set in the instantiated state, then in initialisation
+//!   mode the connected outputs are propagated to inputs repeatedly until no input changes
+//!   (at most [`MAX_INIT_PASSES`] passes); an unresolved loop is an error naming the
+//!   connections that still change.
+
+use crate::error::{Error, Result};
+use crate::fmu::Fmu;
+use crate::instance::Instance;
+use crate::model_description::{VarType, Variable};
+use crate::ssp::SystemSpec;
+use std::collections::HashMap;
+use std::path::PathBuf;
+use std::sync::Arc;
+
+/// Passes of output-to-input propagation allowed during initialisation.
+pub const MAX_INIT_PASSES: usize = 50;
+
+/// The stepping scheme.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Algorithm {
+    /// All components step from the same exchanged values.
+    Jacobi,
+    /// Components step in dependency order with the freshest values.
+    GaussSeidel,
+}
+
+/// A typed value.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Value {
+    /// Real.
+    Real(f64),
+    /// Integer.
+    Integer(i32),
+    /// Boolean.
+    Boolean(bool),
+    /// String.
+    String(String),
+}
+
+impl Value {
+    /// Parses `text` as a value of type `ty`; the error names `what`.
+    pub fn parse(ty: VarType, text: &str, what: &str) -> Result<Value> {
+        let bad = || Error::System(format!("{what}: {text:?} is not a valid {}", ty.name()));
+        Ok(match ty {
+            VarType::Real => Value::Real(text.trim().parse().map_err(|_| bad())?),
+            VarType::Integer => Value::Integer(text.trim().parse().map_err(|_| bad())?),
+            VarType::Boolean => match text.trim() {
+                "true" | "1" => Value::Boolean(true),
+                "false" | "0" => Value::Boolean(false),
+                _ => return Err(bad()),
+            },
+            VarType::String => Value::String(text.to_string()),
+        })
+    }
+
+    /// As a number for recording (booleans 0/1; strings NaN).
+    pub fn as_f64(&self) -> f64 {
+        match self {
+            Value::Real(x) => *x,
+            Value::Integer(x) => *x as f64,
+            Value::Boolean(b) => *b as u8 as f64,
+            Value::String(_) => f64::NAN,
+        }
+    }
+}
+
+/// A component of a running system.
+#[derive(Debug)]
+pub struct Component {
+    /// Name in the system.
+    pub name: String,
+    /// The instance.
+    pub instance: Instance,
+}
+
+/// A resolved connection.
+#[derive(Debug, Clone)]
+struct Link {
+    from: usize,
+    from_var: Variable,
+    to: usize,
+    to_var: Variable,
+}
+
+/// A (component, variable) reference to record.
+#[derive(Debug, Clone)]
+pub struct Probe {
+    /// Component index.
+    pub component: usize,
+    /// The variable.
+    pub variable: Variable,
+    /// Column header `component.variable`.
+    pub header: String,
+}
+
+/// A system ready to run: instances, connections, parameter settings.
+#[derive(Debug)]
+pub struct Simulation {
+    /// Components in system order.
+    pub components: Vec<Component>,
+    links: Vec<Link>,
+    parameters: Vec<(usize, Variable, Value)>,
+    order: Vec<usize>,
+}
+
+/// Cache of opened FMUs: one import per file, many instances.
+#[derive(Debug, Default)]
+pub struct FmuCache {
+    fmus: HashMap<PathBuf, Arc<Fmu>>,
+}
+
+impl FmuCache {
+    /// The FMU at `path`, opened once.
+    pub fn get(&mut self, path: &std::path::Path) -> Result<Arc<Fmu>> {
+        if let Some(f) = self.fmus.get(path) {
+            return Ok(f.clone());
+        }
+        let f = Fmu::open(path)?;
+        self.fmus.insert(path.to_path_buf(), f.clone());
+        Ok(f)
+    }
+}
+
+fn connectable(from: &Variable, to: &Variable) -> std::result::Result<(), String> {
+    if !matches!(
+        from.causality.as_str(),
+        "output" | "parameter" | "calculatedParameter"
+    ) {
+        return Err(format!(
+            "{} has causality {} and cannot drive a connection",
+            from.name, from.causality
+        ));
+    }
+    if to.causality != "input" {
+        return Err(format!(
+            "{} has causality {} and cannot receive a connection (inputs only)",
+            to.name, to.causality
+        ));
+    }
+    if from.var_type != to.var_type {
+        return Err(format!(
+            "types differ: {} is {}, {} is {}",
+            from.name,
+            from.var_type.name(),
+            to.name,
+            to.var_type.name()
+        ));
+    }
+    Ok(())
+}
+
+impl Simulation {
+    /// Instantiates every component of `spec` and resolves connections and parameters
+    /// (`overrides` are `component.variable=value` settings applied after the SSP's).
+    pub fn new(
+        spec: &SystemSpec,
+        cache: &mut FmuCache,
+        overrides: &[(String, String, String)],
+    ) -> Result<Simulation> {
+        let mut components = Vec::new();
+        for c in &spec.components {
+            let fmu = cache.get(&c.source)?;
+            components.push(Component {
+                name: c.name.clone(),
+                instance: fmu.instantiate(&c.name)?,
+            });
+        }
+        let index = |name: &str| components.iter().position(|c| c.name == name);
+        let var = |ci: usize, name: &str| -> Result<Variable> {
+            let c = &components[ci];
+            c.instance.fmu().md.variable(name).cloned().ok_or_else(|| {
+                Error::System(format!("component {}: no variable named {name:?}", c.name))
+            })
+        };
+        let mut links = Vec::new();
+        for c in &spec.connections {
+            let from = index(&c.from.0).ok_or_else(|| {
+                Error::System(format!("connection names unknown component {:?}", c.from.0))
+            })?;
+            let to = index(&c.to.0).ok_or_else(|| {
+                Error::System(format!("connection names unknown component {:?}", c.to.0))
+            })?;
+            let (fv, tv) = (var(from, &c.from.1)?, var(to, &c.to.1)?);
+            connectable(&fv, &tv).map_err(|e| {
+                Error::System(format!(
+                    "connection {}.{} -> {}.{}: {e}",
+                    c.from.0, c.from.1, c.to.0, c.to.1
+                ))
+            })?;
+            links.push(Link {
+                from,
+                from_var: fv,
+                to,
+                to_var: tv,
+            });
+        }
+        let mut parameters = Vec::new();
+        let mut add = |ci: usize, name: &str, text: &str| -> Result<()> {
+            let v = var(ci, name)?;
+            let what = format!("{}.{}", components[ci].name, name);
+            let settable = matches!(v.causality.as_str(), "parameter" | "input")
+                || (v.causality == "local" && v.variability != "constant" && v.start.is_some());
+            if !settable || v.variability == "constant" {
+                return Err(Error::System(format!(
+                    "{what} is not settable (causality {}, variability {})",
+                    v.causality, v.variability
+                )));
+            }
+            parameters.push((ci, v.clone(), Value::parse(v.var_type, text, &what)?));
+            Ok(())
+        };
+        for (ci, c) in spec.components.iter().enumerate() {
+            for p in &c.parameters {
+                add(ci, &p.name, &p.value)?;
+            }
+        }
+        for (comp, name, value) in overrides {
+            let ci = index(comp).ok_or_else(|| {
+                Error::System(format!("--param {comp}.{name}: unknown component {comp:?}"))
+            })?;
+            add(ci, name, value)?;
+        }
+        let order = dependency_order(components.len(), &links);
+        Ok(Simulation {
+            components,
+            links,
+            parameters,
+            order,
+        })
+    }
+
+    /// Every output of every component, as probes.
+    pub fn all_outputs(&self) -> Vec<Probe> {
+        let mut out = Vec::new();
+        for (ci, c) in self.components.iter().enumerate() {
+            for v in c.instance.fmu().md.outputs() {
+                out.push(Probe {
+                    component: ci,
+                    variable: v.clone(),
+                    header: format!("{}.{}", c.name, v.name),
+                });
+            }
+        }
+        out
+    }
+
+    /// Probes for `component.variable` names; the error names an unknown one.
+    pub fn probes(&self, names: &[String]) -> Result<Vec<Probe>> {
+        names
+            .iter()
+            .map(|n| {
+                let (comp, var) = n.split_once('.').ok_or_else(|| {
+                    Error::System(format!("--output {n:?}: expected component.variable"))
+                })?;
+                let ci = self
+                    .components
+                    .iter()
+                    .position(|c| c.name == comp)
+                    .ok_or_else(|| {
+                        Error::System(format!("--output {n}: unknown component {comp:?}"))
+                    })?;
+                let v = self.components[ci]
+                    .instance
+                    .fmu()
+                    .md
+                    .variable(var)
+                    .cloned()
+                    .ok_or_else(|| {
+                        Error::System(format!(
+                            "--output {n}: component {comp} has no variable {var:?}"
+                        ))
+                    })?;
+                Ok(Probe {
+                    component: ci,
+                    variable: v,
+                    header: n.clone(),
+                })
+            })
+            .collect()
+    }
+
+    /// Reads one value.
+    pub fn get(&mut self, ci: usize, v: &Variable) -> Result<Value> {
+        let inst = &mut self.components[ci].instance;
+        Ok(match v.var_type {
+            VarType::Real => {
+                let mut x = [0.0];
+                inst.get_real(&[v.vr], &mut x)?;
+                Value::Real(x[0])
+            }
+            VarType::Integer => {
+                let mut x = [0];
+                inst.get_integer(&[v.vr], &mut x)?;
+                Value::Integer(x[0])
+            }
+            VarType::Boolean => {
+                let mut x = [false];
+                inst.get_boolean(&[v.vr], &mut x)?;
+                Value::Boolean(x[0])
+            }
+            VarType::String => Value::String(inst.get_string(&[v.vr])?.remove(0)),
+        })
+    }
+
+    /// Writes one value.
+    pub fn set(&mut self, ci: usize, v: &Variable, value: &Value) -> Result<()> {
+        let inst = &mut self.components[ci].instance;
+        match value {
+            Value::Real(x) => inst.set_real(&[v.vr], &[*x]),
+            Value::Integer(x) => inst.set_integer(&[v.vr], &[*x]),
+            Value::Boolean(x) => inst.set_boolean(&[v.vr], &[*x]),
+            Value::String(x) => inst.set_string(&[v.vr], std::slice::from_ref(x)),
+        }
+    }
+
+    /// Reads the probes' current values into `row`.
+    pub fn sample(&mut self, probes: &[Probe], row: &mut Vec<f64>) -> Result<()> {
+        for p in probes {
+            let v = self.get(p.component, &p.variable)?;
+            row.push(v.as_f64());
+        }
+        Ok(())
+    }
+
+    /// Propagates connected values into the inputs of the components `targets` (all when
+    /// None): every source is read before any input is set, so a direct feed-through cannot
+    /// leak into the same exchange. With `count_changes`, returns how many inputs changed.
+    fn exchange(&mut self, targets: Option<usize>, count_changes: bool) -> Result<usize> {
+        let links: Vec<Link> = self
+            .links
+            .iter()
+            .filter(|l| targets.is_none_or(|t| t == l.to))
+            .cloned()
+            .collect();
+        let mut values = Vec::with_capacity(links.len());
+        for l in &links {
+            values.push(self.get(l.from, &l.from_var)?);
+        }
+        let mut changed = 0;
+        if count_changes {
+            for (l, v) in links.iter().zip(&values) {
+                if self.get(l.to, &l.to_var)? != *v {
+                    changed += 1;
+                }
+            }
+        }
+        for (l, v) in links.iter().zip(&values) {
+            self.set(l.to, &l.to_var, v)?;
+        }
+        Ok(changed)
+    }
+
+    /// Sets up, applies parameters, initialises with propagation until inputs settle.
+    pub fn initialize(&mut self, start: f64, stop: Option<f64>) -> Result<()> {
+        for c in &mut self.components {
+            c.instance.setup_experiment(start, stop)?;
+        }
+        let params = self.parameters.clone();
+        for (ci, v, value) in &params {
+            self.set(*ci, v, value)?;
+        }
+        for c in &mut self.components {
+            c.instance.enter_initialization_mode()?;
+        }
+        let mut settled = self.links.is_empty();
+        for _ in 0..MAX_INIT_PASSES {
+            if settled {
+                break;
+            }
+            settled = self.exchange(None, true)? == 0;
+        }
+        if !settled {
+            let mut still = Vec::new();
+            for l in self.links.clone() {
+                let v = self.get(l.from, &l.from_var)?;
+                if self.get(l.to, &l.to_var)? != v {
+                    still.push(format!(
+                        "{}.{} -> {}.{}",
+                        self.components[l.from].name,
+                        l.from_var.name,
+                        self.components[l.to].name,
+                        l.to_var.name
+                    ));
+                }
+            }
+            return Err(Error::System(format!(
+                "initialisation: an algebraic loop did not settle in {MAX_INIT_PASSES} passes (still changing: {})",
+                still.join(", ")
+            )));
+        }
+        for c in &mut self.components {
+            c.instance.exit_initialization_mode()?;
+        }
+        Ok(())
+    }
+
+    /// One communication step from `t` by `h`.
+    pub fn step(&mut self, t: f64, h: f64, algorithm: Algorithm) -> Result<()> {
+        match algorithm {
+            Algorithm::Jacobi => {
+                self.exchange(None, false)?;
+                for c in &mut self.components {
+                    c.instance.do_step(t, h)?;
+                }
+            }
+            Algorithm::GaussSeidel => {
+                for k in 0..self.order.len() {
+                    let ci = self.order[k];
+                    self.exchange(Some(ci), false)?;
+                    self.components[ci].instance.do_step(t, h)?;
+                }
+            }
+        }
+        Ok(())
+    }
+
+    /// fmi2Terminate on every component.
+    pub fn terminate(&mut self) -> Result<()> {
+        for c in &mut self.components {
+            c.instance.terminate()?;
+        }
+        Ok(())
+    }
+}
+
+/// A topological order of the components along connections (file order breaks cycles).
+fn dependency_order(n: usize, links: &[Link]) -> Vec<usize> {
+    let mut indegree = vec![0usize; n];
+    for l in links.iter().filter(|l| l.from != l.to) {
+        indegree[l.to] += 1;
+    }
+    let mut done = vec![false; n];
+    let mut order = Vec::with_capacity(n);
+    while order.len() < n {
+        // the first ready component, or (in a cycle) the first one not yet placed
+        let next = (0..n)
+            .find(|&i| !done[i] && indegree[i] == 0)
+            .or_else(|| (0..n).find(|&i| !done[i]))
+            .expect("n > placed");
+        done[next] = true;
+        order.push(next);
+        for l in links.iter().filter(|l| l.from == next && l.to != next) {
+            indegree[l.to] = indegree[l.to].saturating_sub(1);
+        }
+    }
+    order
+}
+
+/// Options of one run.
+#[derive(Debug, Clone)]
+pub struct RunOptions {
+    /// Start time (s).
+    pub start: f64,
+    /// Stop time (s).
+    pub stop: f64,
+    /// Communication step (s).
+    pub step: f64,
+    /// Stepping scheme.
+    pub algorithm: Algorithm,
+}
+
+/// Checks step and times; the error names the offending option.
+pub fn check_times(start: f64, stop: f64, step: f64) -> Result<()> {
+    if !(step > 0.0) || !step.is_finite() {
+        return Err(Error::System(format!(
+            "--step {step}: the communication step must be positive"
+        )));
+    }
+    if !(stop > start) || !stop.is_finite() {
+        return Err(Error::System(format!(
+            "--stop-time {stop}: the stop time must be after the start time {start}"
+        )));
+    }
+    Ok(())
+}
+
+/// Number of communication steps of a run (the last one ends at `stop` to 1e-9 of a step).
+pub fn step_count(opts: &RunOptions) -> usize {
+    ((opts.stop - opts.start) / opts.step - 1e-9)
+        .ceil()
+        .max(1.0) as usize
+}
+
+/// Runs the simulation, calling `record(time, sim)` after initialisation and after every
+/// step and `progress(k, n)` after step k of n.
+pub fn run(
+    sim: &mut Simulation,
+    opts: &RunOptions,
+    mut record: impl FnMut(f64, &mut Simulation) -> Result<()>,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<()> {
+    check_times(opts.start, opts.stop, opts.step)?;
+    sim.initialize(opts.start, Some(opts.stop))?;
+    record(opts.start, sim)?;
+    let n = step_count(opts);
+    for k in 0..n {
+        let t = opts.start + k as f64 * opts.step;
+        let h = if k + 1 == n { opts.stop - t } else { opts.step };
+        sim.step(t, h, opts.algorithm)?;
+        record(t + h, sim)?;
+        progress(k + 1, n);
+    }
+    sim.terminate()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn link(from: usize, to: usize) -> Link {
+        let v = Variable {
+            name: "x".into(),
+            vr: 0,
+            var_type: VarType::Real,
+            causality: "output".into(),
+            variability: "continuous".into(),
+            start: None,
+            unit: None,
+            description: String::new(),
+        };
+        Link {
+            from,
+            from_var: v.clone(),
+            to,
+            to_var: v,
+        }
+    }
+
+    #[test]
+    fn order_follows_connections_and_cuts_cycles_in_file_order() {
+        assert_eq!(
+            dependency_order(3, &[link(2, 1), link(1, 0)]),
+            vec![2, 1, 0]
+        );
+        assert_eq!(dependency_order(2, &[link(0, 1), link(1, 0)]), vec![0, 1]);
+        assert_eq!(dependency_order(3, &[]), vec![0, 1, 2]);
+    }
+
+    #[test]
+    fn step_count_hits_the_stop_time() {
+        let o = RunOptions {
+            start: 0.0,
+            stop: 1.0,
+            step: 0.1,
+            algorithm: Algorithm::Jacobi,
+        };
+        assert_eq!(step_count(&o), 10);
+        let o = RunOptions { stop: 1.05, ..o };
+        assert_eq!(step_count(&o), 11);
+    }
+}
