@@ -333,9 +333,7 @@ mod tests {
         for text in [
             SSD.to_string(),
             plain,
-            SSD.replace("ssd:", "x:")
-                .replace("xmlns:x=", "xmlns:x=")
-                .replace("xmlns:ssd", "xmlns:x"),
+            SSD.replace("ssd:", "x:").replace("xmlns:ssd", "xmlns:x"),
         ] {
             let p = write(dir.path(), "s.ssd", &text);
             let s = read_ssd(&p, dir.path()).unwrap();
