@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs every test: installs what is missing (scripts/setup.sh), checks formatting and
-# lints, runs the Rust tests, packs the FMUs and runs the Python tests in standard tools.
+# lints, packs the FMUs and the SSP, runs the Rust tests and the Python tests in standard
+# tools (fmpy, libcosimpy, pythonfmu).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -9,9 +10,9 @@ echo "== cargo fmt --check" >&2
 cargo fmt --all -- --check
 echo "== cargo clippy" >&2
 cargo clippy --workspace --all-targets --quiet -- -D warnings
+echo "== package FMUs and the system (the orchestrator's tests load them)" >&2
+bash scripts/package.sh
 echo "== cargo test" >&2
 cargo test --workspace --quiet
-echo "== package FMUs" >&2
-bash scripts/package.sh
 echo "== pytest (fmpy)" >&2
 .venv/bin/python -m pytest -q tests

@@ -38,13 +38,13 @@ enum Command {
         /// The system.
         system: PathBuf,
         /// Stop time (s); default: the DefaultExperiment.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         stop_time: Option<f64>,
         /// Start time (s); default: the DefaultExperiment or 0.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         start_time: Option<f64>,
         /// Communication step (s); default: a single FMU's DefaultExperiment stepSize.
-        #[arg(long)]
+        #[arg(long, allow_negative_numbers = true)]
         step: Option<f64>,
         /// Master algorithm.
         #[arg(long, value_enum, default_value = "jacobi")]
