@@ -18,7 +18,7 @@ if [ ! -x "$VENV/bin/python" ]; then
   echo "setup: creating Python venv at $VENV" >&2
   python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import fmpy, pytest; assert fmpy.__version__ == '0.3.32'" >/dev/null 2>&1; then
-  echo "setup: installing fmpy 0.3.32 and pytest into the venv" >&2
+if ! "$VENV/bin/python" -c "import fmpy, pytest; assert fmpy.__version__ == '0.3.32'; import pythonfmu, libcosimpy" >/dev/null 2>&1; then
+  echo "setup: installing fmpy 0.3.32, pytest, pythonfmu 0.7.0 and libcosimpy 0.0.6 into the venv" >&2
   "$VENV/bin/pip" install -q --disable-pip-version-check -r "$ROOT/tests/requirements.txt"
 fi

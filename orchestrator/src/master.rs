@@ -109,6 +109,51 @@ pub struct Simulation {
     links: Vec<Link>,
     parameters: Vec<(usize, Variable, Value)>,
     order: Vec<usize>,
+    /// Real links grouped by (source, destination): one get and one set per group.
+    real_groups: Vec<RealGroup>,
+    /// Links of other types, transferred one by one.
+    other_links: Vec<Link>,
+}
+
+/// Real connections from one component to another, transferred in one call each way.
+#[derive(Debug, Clone)]
+struct RealGroup {
+    from: usize,
+    to: usize,
+    from_vrs: Vec<u32>,
+    to_vrs: Vec<u32>,
+    buffer: Vec<f64>,
+}
+
+fn group_links(links: &[Link]) -> (Vec<RealGroup>, Vec<Link>) {
+    let mut groups: Vec<RealGroup> = Vec::new();
+    let mut others = Vec::new();
+    for l in links {
+        if l.from_var.var_type != VarType::Real {
+            others.push(l.clone());
+            continue;
+        }
+        let g = match groups
+            .iter_mut()
+            .position(|g| g.from == l.from && g.to == l.to)
+        {
+            Some(i) => &mut groups[i],
+            None => {
+                groups.push(RealGroup {
+                    from: l.from,
+                    to: l.to,
+                    from_vrs: vec![],
+                    to_vrs: vec![],
+                    buffer: vec![],
+                });
+                groups.last_mut().expect("just pushed")
+            }
+        };
+        g.from_vrs.push(l.from_var.vr);
+        g.to_vrs.push(l.to_var.vr);
+        g.buffer.push(0.0);
+    }
+    (groups, others)
 }
 
 /// Cache of opened FMUs: one import per file, many instances.
@@ -229,11 +274,14 @@ impl Simulation {
             add(ci, name, value)?;
         }
         let order = dependency_order(components.len(), &links);
+        let (real_groups, other_links) = group_links(&links);
         Ok(Simulation {
             components,
             links,
             parameters,
             order,
+            real_groups,
+            other_links,
         })
     }
 
@@ -321,25 +369,44 @@ impl Simulation {
         }
     }
 
-    /// Reads the probes' current values into `row`.
+    /// Reads the probes' current values into `row` (Reals batched per component).
     pub fn sample(&mut self, probes: &[Probe], row: &mut Vec<f64>) -> Result<()> {
-        for p in probes {
-            let v = self.get(p.component, &p.variable)?;
-            row.push(v.as_f64());
+        let start = row.len();
+        row.resize(start + probes.len(), f64::NAN);
+        let mut vrs = Vec::new();
+        let mut cols = Vec::new();
+        let mut values = Vec::new();
+        for ci in 0..self.components.len() {
+            vrs.clear();
+            cols.clear();
+            for (k, p) in probes.iter().enumerate() {
+                if p.component == ci && p.variable.var_type == VarType::Real {
+                    vrs.push(p.variable.vr);
+                    cols.push(k);
+                }
+            }
+            if vrs.is_empty() {
+                continue;
+            }
+            values.resize(vrs.len(), 0.0);
+            self.components[ci].instance.get_real(&vrs, &mut values)?;
+            for (c, v) in cols.iter().zip(&values) {
+                row[start + c] = *v;
+            }
+        }
+        for (k, p) in probes.iter().enumerate() {
+            if p.variable.var_type != VarType::Real {
+                row[start + k] = self.get(p.component, &p.variable)?.as_f64();
+            }
         }
         Ok(())
     }
 
-    /// Propagates connected values into the inputs of the components `targets` (all when
-    /// None): every source is read before any input is set, so a direct feed-through cannot
-    /// leak into the same exchange. With `count_changes`, returns how many inputs changed.
-    fn exchange(&mut self, targets: Option<usize>, count_changes: bool) -> Result<usize> {
-        let links: Vec<Link> = self
-            .links
-            .iter()
-            .filter(|l| targets.is_none_or(|t| t == l.to))
-            .cloned()
-            .collect();
+    /// The initialisation exchange: every connected value propagated (every source read
+    /// before any input is set, so a direct feed-through cannot leak into the same pass);
+    /// with `count_changes`, returns how many inputs changed.
+    fn exchange(&mut self, count_changes: bool) -> Result<usize> {
+        let links = self.links.clone();
         let mut values = Vec::with_capacity(links.len());
         for l in &links {
             values.push(self.get(l.from, &l.from_var)?);
@@ -356,6 +423,44 @@ impl Simulation {
             self.set(l.to, &l.to_var, v)?;
         }
         Ok(changed)
+    }
+
+    /// The stepping exchange into `targets` (all when None): batched Real transfers, every
+    /// source read before any input is set.
+    fn transfer(&mut self, targets: Option<usize>) -> Result<()> {
+        let comps = &mut self.components;
+        for g in self
+            .real_groups
+            .iter_mut()
+            .filter(|g| targets.is_none_or(|t| t == g.to))
+        {
+            comps[g.from]
+                .instance
+                .get_real(&g.from_vrs, &mut g.buffer)?;
+        }
+        let mut others = Vec::with_capacity(self.other_links.len());
+        for l in self
+            .other_links
+            .iter()
+            .filter(|l| targets.is_none_or(|t| t == l.to))
+        {
+            others.push((l.clone(), Value::Real(0.0)));
+        }
+        for (l, v) in &mut others {
+            *v = self.get(l.from, &l.from_var)?;
+        }
+        let comps = &mut self.components;
+        for g in self
+            .real_groups
+            .iter()
+            .filter(|g| targets.is_none_or(|t| t == g.to))
+        {
+            comps[g.to].instance.set_real(&g.to_vrs, &g.buffer)?;
+        }
+        for (l, v) in &others {
+            self.set(l.to, &l.to_var, v)?;
+        }
+        Ok(())
     }
 
     /// Sets up, applies parameters, initialises with propagation until inputs settle.
@@ -375,7 +480,7 @@ impl Simulation {
             if settled {
                 break;
             }
-            settled = self.exchange(None, true)? == 0;
+            settled = self.exchange(true)? == 0;
         }
         if !settled {
             let mut still = Vec::new();
@@ -406,7 +511,7 @@ impl Simulation {
     pub fn step(&mut self, t: f64, h: f64, algorithm: Algorithm) -> Result<()> {
         match algorithm {
             Algorithm::Jacobi => {
-                self.exchange(None, false)?;
+                self.transfer(None)?;
                 for c in &mut self.components {
                     c.instance.do_step(t, h)?;
                 }
@@ -414,7 +519,7 @@ impl Simulation {
             Algorithm::GaussSeidel => {
                 for k in 0..self.order.len() {
                     let ci = self.order[k];
-                    self.exchange(Some(ci), false)?;
+                    self.transfer(Some(ci))?;
                     self.components[ci].instance.do_step(t, h)?;
                 }
             }

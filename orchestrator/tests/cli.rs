@@ -207,7 +207,6 @@ fn bad_archives_and_libraries() {
         "no binary for this platform (binaries/linux64/Boom.so)",
     );
     // a real shared library without the FMI functions
-    let other = std::fs::read(root().join("target/release/libfmu_pipeline_force.so")).unwrap();
     let md = boom_md().replace(r#"modelIdentifier="Boom""#, r#"modelIdentifier="Other""#);
     rewrite_zip(
         &fmu("Boom"),
@@ -231,7 +230,6 @@ fn bad_archives_and_libraries() {
         ],
         "missing required symbol(s): fmi2GetTypesPlatform",
     );
-    let _ = other;
     let broken = boom_md().replacen("<ModelVariables>", "<ModelVariables>\n<Broken", 1);
     rewrite_zip(
         &fmu("Boom"),

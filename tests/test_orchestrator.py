@@ -1,0 +1,206 @@
+"""boomsim against the standard tools: fmpy on a single FMU, an FMU nobody here wrote
+(pythonfmu), and libcosim on the shipped system."""
+import csv
+import os
+import shutil
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+
+from conftest import ROOT, fmu_path
+
+BOOMSIM = ROOT / "target" / "release" / "boomsim"
+SYSTEM = ROOT / "target" / "systems" / "boom-pumping.ssp"
+
+
+def boomsim(*args, env=None):
+    if not BOOMSIM.exists():
+        pytest.fail(f"{BOOMSIM} is missing: run scripts/package.sh first")
+    return subprocess.run([str(BOOMSIM), *map(str, args)], capture_output=True, text=True, env=env)
+
+
+def python_host_env():
+    """pythonfmu's binary expects its host process to provide libpython's symbols (it is
+    made for Python hosts such as fmpy): a native host like boomsim preloads libpython and
+    points the embedded interpreter at this venv's packages."""
+    import sysconfig
+    lib = os.path.join(sysconfig.get_config_var("LIBDIR"), sysconfig.get_config_var("LDLIBRARY"))
+    if not os.path.exists(lib):
+        pytest.skip(f"this Python has no shared libpython ({lib}) for pythonfmu FMUs in a native host")
+    env = dict(os.environ)
+    env["LD_PRELOAD"] = lib
+    env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
+    return env
+
+
+def read_csv(path):
+    with open(path) as f:
+        rows = list(csv.reader(f))
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    return {h: data[:, i] for i, h in enumerate(header)}
+
+
+@pytest.fixture()
+def tmp():
+    d = tempfile.mkdtemp(prefix="boomsim-orch-")
+    yield d
+    shutil.rmtree(d)
+
+
+def test_single_fmu_equals_fmpy(tmp):
+    names = ["theta_mid[3]", "theta_upper[4]", "tip_lower", "offset_sample[5]"]
+    sv = {"F_mid[4]": 3000.0, "F_rad[4]": 500.0, "dir_x[4]": 0.6, "dir_z[4]": 0.8, "F_sample[4]": 3200.0,
+          "F_mid[7]": 800.0, "F_rad[7]": 100.0}
+    ref = simulate_fmu(fmu_path("Boom"), fmi_type="CoSimulation", stop_time=3.0, output_interval=0.01,
+                       start_values=sv, output=names)
+    out = os.path.join(tmp, "boom.csv")
+    params = [a for k, v in sv.items() for a in ("--param", f"Boom.{k}={v!r}")]
+    r = boomsim("run", fmu_path("Boom"), "--step", 0.01, "--stop-time", 3.0, *params,
+                "--output", ",".join(f"Boom.{n}" for n in names), "--out", out)
+    assert r.returncode == 0, r.stderr
+    got = read_csv(out)
+    assert len(got["time"]) == len(ref["time"])
+    assert np.allclose(got["time"], ref["time"], rtol=0, atol=1e-12)
+    for n in names:
+        scale = max(1.0, np.max(np.abs(ref[n])))
+        assert np.max(np.abs(got[f"Boom.{n}"] - ref[n])) <= 1e-12 * scale, n
+
+
+INTEGRATOR = '''
+from pythonfmu import Fmi2Causality, Fmi2Slave, Fmi2Variability, Real
+
+
+class Integrator(Fmi2Slave):
+    """y' = k u, explicit Euler over each communication step."""
+
+    author = "boomsim tests"
+    description = "Integrates its input"
+
+    def __init__(self, **kwargs):
+        super().__init__(**kwargs)
+        self.k = 1.0
+        self.u = 0.0
+        self.y = 0.0
+        self.register_variable(Real("k", causality=Fmi2Causality.parameter, variability=Fmi2Variability.fixed))
+        self.register_variable(Real("u", causality=Fmi2Causality.input))
+        self.register_variable(Real("y", causality=Fmi2Causality.output))
+
+    def do_step(self, current_time, step_size):
+        self.y += self.k * self.u * step_size
+        return True
+'''
+
+
+@pytest.fixture(scope="module")
+def integrator_fmu():
+    d = tempfile.mkdtemp(prefix="boomsim-pyfmu-")
+    script = os.path.join(d, "integrator.py")
+    with open(script, "w") as f:
+        f.write(INTEGRATOR)
+    pythonfmu = os.path.join(os.path.dirname(sys.executable), "pythonfmu")
+    r = subprocess.run([pythonfmu, "build", "-f", script, "--dest", d], capture_output=True, text=True)
+    assert r.returncode == 0, r.stderr
+    yield os.path.join(d, "Integrator.fmu")
+    shutil.rmtree(d)
+
+
+def test_third_party_fmu_alone(integrator_fmu, tmp):
+    out = os.path.join(tmp, "i.csv")
+    r = boomsim("run", integrator_fmu, "--step", 0.1, "--stop-time", 1.0,
+                "--param", "Integrator.k=3", "--param", "Integrator.u=2", "--out", out, env=python_host_env())
+    assert r.returncode == 0, r.stderr
+    got = read_csv(out)
+    assert np.allclose(got["Integrator.y"], 6.0 * got["time"], atol=1e-12)
+
+
+def test_third_party_fmu_connected_to_ours(integrator_fmu, tmp):
+    res = os.path.join(tmp, "resources")
+    os.makedirs(res)
+    shutil.copy(integrator_fmu, res)
+    shutil.copy(fmu_path("PipelineForce"), res)
+    ssd = os.path.join(tmp, "mixed.ssd")
+    with open(ssd, "w") as f:
+        f.write('''<?xml version="1.0"?>
+<SystemStructureDescription xmlns="http://ssp-standard.org/SSP1/SystemStructureDescription" version="1.0" name="mixed">
+  <System name="mixed">
+    <Elements>
+      <Component name="pf" source="resources/PipelineForce.fmu"/>
+      <Component name="integ" source="resources/Integrator.fmu"/>
+    </Elements>
+    <Connections>
+      <Connection startElement="pf" startConnector="F_mid[4]" endElement="integ" endConnector="u"/>
+    </Connections>
+  </System>
+</SystemStructureDescription>''')
+    out = os.path.join(tmp, "m.csv")
+    h = 0.05
+    r = boomsim("run", ssd, "--step", h, "--stop-time", 3.0, "--param", "integ.k=0.5",
+                "--output", "pf.F_mid[4],integ.y", "--out", out, env=python_host_env())
+    assert r.returncode == 0, r.stderr
+    got = read_csv(out)
+    # Jacobi: y(t_{n+1}) = y(t_n) + k h F(t_n)
+    expected = np.concatenate([[0.0], np.cumsum(0.5 * h * got["pf.F_mid[4]"][:-1])])
+    assert np.allclose(got["integ.y"], expected, rtol=1e-12, atol=1e-9)
+    assert got["integ.y"][-1] > 0
+
+
+def libcosim_run(ssd_dir, steps, watch):
+    from libcosimpy.CosimExecution import CosimExecution
+    from libcosimpy.CosimObserver import CosimObserver
+    from libcosimpy.CosimEnums import CosimVariableType
+    from libcosimpy.CosimLogging import log_output_level, CosimLogLevel
+    log_output_level(CosimLogLevel.ERROR)
+    ex = CosimExecution.from_ssp_file(ssp_path=str(ssd_dir))
+    obs = CosimObserver.create_time_series()
+    assert ex.add_observer(observer=obs)
+    refs = {}
+    for comp, var in watch:
+        idx = ex.slave_index_from_instance_name(comp)
+        vr = next(v.reference for v in ex.slave_variables(idx) if v.name.decode() == var)
+        obs.start_time_series(idx, value_reference=vr, variable_type=CosimVariableType.REAL)
+        refs[(comp, var)] = (idx, vr)
+    assert ex.step(step_count=steps)
+    out = {}
+    for key, (idx, vr) in refs.items():
+        # from_step >= 1 (libcosimpy 0.0.6 drops the last sample when from_step = 0)
+        times, steps_, values = obs.time_series_real_samples(idx, vr, from_step=1, sample_count=steps)
+        out[key] = (np.array(times) * 1e-9, np.array(values))
+    return out
+
+
+def test_libcosim_and_boomsim_jacobi_agree_on_the_system(tmp):
+    # the system unpacked, with a PipelineForce-only parameter set that fixes the sample
+    # horizon (libcosim does not pass a stop time to the FMUs; boomsim does)
+    import zipfile
+    with zipfile.ZipFile(SYSTEM) as z:
+        z.extractall(tmp)
+    ssd_path = os.path.join(tmp, "SystemStructure.ssd")
+    text = open(ssd_path).read()
+    pf_binding = '<ssd:ParameterBinding source="resources/process.ssv"/>'
+    first = text.index(pf_binding)
+    text = text[:first] + '<ssd:ParameterBinding source="resources/pf.ssv"/>' + text[first + len(pf_binding):]
+    open(ssd_path, "w").write(text)
+    ssv = open(os.path.join(tmp, "resources", "process.ssv")).read()
+    ssv = ssv.replace("</ssv:Parameters>",
+                      '<ssv:Parameter name="sample_horizon"><ssv:Real value="30"/></ssv:Parameter></ssv:Parameters>')
+    open(os.path.join(tmp, "resources", "pf.ssv"), "w").write(ssv)
+    steps, h = 300, 0.01
+    watch = [("boom", f"theta_{w}[{i}]") for w in ("mid", "lower", "upper", "sample") for i in (3, 5, 7)]
+    watch += [("boom", "tip_upper"), ("pf", "F_mid[4]"), ("pf", "F_sample[6]"), ("pf", "sample_norm")]
+    lc = libcosim_run(ssd_path, steps, watch)
+    out = os.path.join(tmp, "b.csv")
+    r = boomsim("run", ssd_path, "--step", h, "--stop-time", steps * h,
+                "--output", ",".join(f"{c}.{v}" for c, v in watch), "--out", out)
+    assert r.returncode == 0, r.stderr
+    got = read_csv(out)
+    for key in watch:
+        t_lc, v_lc = lc[key]
+        assert len(t_lc) == steps
+        ours = got[f"{key[0]}.{key[1]}"][1:]
+        assert np.allclose(got["time"][1:], t_lc, atol=1e-9)
+        scale = max(1.0, np.max(np.abs(v_lc)))
+        assert np.max(np.abs(ours - v_lc)) <= 1e-9 * scale, (key, np.max(np.abs(ours - v_lc)))
