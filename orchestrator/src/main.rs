@@ -43,7 +43,7 @@ enum Command {
         /// Start time (s); default: the DefaultExperiment or 0.
         #[arg(long, allow_negative_numbers = true)]
         start_time: Option<f64>,
-        /// Communication step (s); default: a single FMU's DefaultExperiment stepSize.
+        /// Communication step (s); default: the SSD's OSP base step or a single FMU's stepSize.
         #[arg(long, allow_negative_numbers = true)]
         step: Option<f64>,
         /// Master algorithm.
@@ -143,10 +143,7 @@ fn run(
         .collect::<Result<_>>()?;
     let mut cache = master::FmuCache::default();
     let mut sim = Simulation::new(spec, &mut cache, &overrides)?;
-    let single_step = (spec.components.len() == 1)
-        .then(|| sim.components[0].instance.fmu().md.default_experiment.2)
-        .flatten();
-    let Some(step) = step.or(single_step) else {
+    let Some(step) = step.or(spec.step) else {
         bail!("--step is required: the system defines no communication step");
     };
     let start = start_time.or(spec.start_time).unwrap_or(0.0);

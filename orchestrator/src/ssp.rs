@@ -28,6 +28,35 @@ struct RawExperiment {
     start_time: Option<f64>,
     #[serde(rename = "@stopTime", default)]
     stop_time: Option<f64>,
+    #[serde(rename = "Annotations", default)]
+    annotations: Option<RawAnnotations>,
+}
+
+/// `DefaultExperiment/Annotations/Annotation` (the OSP one carries the base step).
+#[derive(Debug, Deserialize)]
+struct RawAnnotations {
+    #[serde(rename = "Annotation", default)]
+    annotations: Vec<RawAnnotation>,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawAnnotation {
+    #[serde(rename = "@type", default)]
+    kind: Option<String>,
+    #[serde(rename = "Algorithm", default)]
+    algorithm: Option<RawAlgorithm>,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawAlgorithm {
+    #[serde(rename = "FixedStepAlgorithm", default)]
+    fixed_step: Option<RawFixedStep>,
+}
+
+#[derive(Debug, Deserialize)]
+struct RawFixedStep {
+    #[serde(rename = "@baseStepSize", default)]
+    base_step: Option<f64>,
 }
 
 #[derive(Debug, Deserialize)]
@@ -174,6 +203,9 @@ pub struct SystemSpec {
     pub start_time: Option<f64>,
     /// DefaultExperiment stop time.
     pub stop_time: Option<f64>,
+    /// Communication step from the OSP annotation of the DefaultExperiment
+    /// (`osp:FixedStepAlgorithm baseStepSize`, as libcosim reads it).
+    pub step: Option<f64>,
 }
 
 fn parse_xml<T: for<'de> Deserialize<'de>>(text: &str, path: &Path) -> Result<T> {
@@ -278,6 +310,15 @@ pub fn read_ssd(path: &Path, base: &Path) -> Result<SystemSpec> {
         }
     }
     let de = raw.default_experiment;
+    let step = de
+        .as_ref()
+        .and_then(|d| d.annotations.as_ref())
+        .and_then(|a| {
+            a.annotations
+                .iter()
+                .filter(|x| x.kind.as_deref() == Some("com.opensimulationplatform"))
+                .find_map(|x| x.algorithm.as_ref()?.fixed_step.as_ref()?.base_step)
+        });
     Ok(SystemSpec {
         name: raw
             .system
@@ -288,6 +329,7 @@ pub fn read_ssd(path: &Path, base: &Path) -> Result<SystemSpec> {
         connections,
         start_time: de.as_ref().and_then(|d| d.start_time),
         stop_time: de.as_ref().and_then(|d| d.stop_time),
+        step,
     })
 }
 
@@ -297,7 +339,8 @@ mod tests {
 
     const SSD: &str = r#"<?xml version="1.0" encoding="UTF-8"?>
 <ssd:SystemStructureDescription xmlns:ssd="http://ssp-standard.org/SSP1/SystemStructureDescription"
-  xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues" version="1.0" name="s">
+  xmlns:ssv="http://ssp-standard.org/SSP1/SystemStructureParameterValues"
+  xmlns:ssc="http://ssp-standard.org/SSP1/SystemStructureCommon" xmlns:osp="https://opensimulationplatform.com/SSP/OSPAnnotations" version="1.0" name="s">
   <ssd:System name="sys">
     <ssd:Elements>
       <ssd:Component name="a" source="resources/A.fmu">
@@ -313,7 +356,7 @@ mod tests {
       <ssd:Connection startElement="a" startConnector="y" endElement="b" endConnector="u"/>
     </ssd:Connections>
   </ssd:System>
-  <ssd:DefaultExperiment startTime="0" stopTime="4"/>
+  <ssd:DefaultExperiment startTime="0" stopTime="4"><ssd:Annotations><ssc:Annotation type="com.opensimulationplatform"><osp:Algorithm><osp:FixedStepAlgorithm baseStepSize="0.05"/></osp:Algorithm></ssc:Annotation></ssd:Annotations></ssd:DefaultExperiment>
 </ssd:SystemStructureDescription>"#;
 
     fn write(dir: &Path, name: &str, text: &str) -> PathBuf {
@@ -349,6 +392,7 @@ mod tests {
             assert_eq!(s.components[1].source, dir.path().join("resources/B.fmu"));
             assert_eq!(s.connections[0].to, ("b".into(), "u".into()));
             assert_eq!(s.stop_time, Some(4.0));
+            assert_eq!(s.step, Some(0.05));
         }
     }
 

@@ -69,6 +69,7 @@ pub fn open_system(path: &Path) -> Result<OpenedSystem> {
                 connections: vec![],
                 start_time: md.default_experiment.0,
                 stop_time: md.default_experiment.1,
+                step: md.default_experiment.2,
             };
             Ok(OpenedSystem {
                 spec,

@@ -20,7 +20,18 @@ pub fn strip_prefixes(text: &str) -> Result<String, String> {
     for event in reader {
         let event = event.map_err(|e| {
             let p = e.position();
-            format!("line {}, column {}: {}", p.row + 1, p.column + 1, e.msg())
+            let full = e.msg().to_string();
+            let msg = full.as_str();
+            // the message may start with its own "row:col " position
+            let msg = match msg.split_once(' ') {
+                Some((pos, rest))
+                    if pos.contains(':') && pos.chars().all(|c| c.is_ascii_digit() || c == ':') =>
+                {
+                    rest
+                }
+                _ => msg,
+            };
+            format!("line {}, column {}: {msg}", p.row + 1, p.column + 1)
         })?;
         let written = match event {
             ReadEvent::StartElement {
