@@ -79,3 +79,14 @@ class Instance:
         self.slave.freeInstance()
         if self.own_dir:
             shutil.rmtree(self.unzipdir, ignore_errors=True)
+
+
+def assert_initialisation_fails(fmu, values, message):
+    """Initialising `fmu` with `values` fails, and the FMU's log says `message`."""
+    inst = Instance(fmu)
+    try:
+        with pytest.raises(Exception):
+            inst.initialize(values)
+        assert any(message in m for m in inst.errors()), inst.messages
+    finally:
+        inst.close()

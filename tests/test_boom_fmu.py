@@ -6,7 +6,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
-from conftest import Instance, fmu_path
+from conftest import Instance, assert_initialisation_fails, fmu_path
 
 JOINTS = range(2, 8)
 
@@ -171,13 +171,7 @@ BAD_PARAMETERS = [
 
 @pytest.mark.parametrize("values,message", BAD_PARAMETERS)
 def test_bad_parameters_fail_initialisation_with_a_message(boom, values, message):
-    inst = Instance(boom)
-    try:
-        with pytest.raises(Exception):
-            inst.initialize(values)
-        assert any(message in m for m in inst.errors()), inst.messages
-    finally:
-        inst.close()
+    assert_initialisation_fails(boom, values, message)
 
 
 def test_conditionally_stable_newmark_needs_the_flag(boom):

@@ -10,7 +10,7 @@ import pytest
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from conftest import Instance, fmu_path
+from conftest import Instance, assert_initialisation_fails, fmu_path
 
 BENDS = range(2, 8)
 
@@ -110,13 +110,7 @@ BAD = [
 
 @pytest.mark.parametrize("values,message", BAD)
 def test_bad_parameters_give_clean_errors(pf, values, message):
-    inst = Instance(pf)
-    try:
-        with pytest.raises(Exception):
-            inst.initialize(values)
-        assert any(message in m for m in inst.errors()), inst.messages
-    finally:
-        inst.close()
+    assert_initialisation_fails(pf, values, message)
 
 
 def test_non_finite_input_is_refused(pf):
