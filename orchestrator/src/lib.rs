@@ -16,5 +16,6 @@ pub mod master;
 pub mod model_description;
 pub mod output;
 pub mod ssp;
+pub mod study;
 pub mod system;
 pub mod xmltext;

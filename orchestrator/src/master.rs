@@ -163,6 +163,22 @@ pub struct FmuCache {
 }
 
 impl FmuCache {
+    /// Opens every FMU of `spec` (so that instances can later be made from `&self`).
+    pub fn preload(&mut self, spec: &SystemSpec) -> Result<()> {
+        for c in &spec.components {
+            self.get(&c.source)?;
+        }
+        Ok(())
+    }
+
+    /// An FMU opened before (see [`FmuCache::preload`]).
+    pub fn loaded(&self, path: &std::path::Path) -> Result<Arc<Fmu>> {
+        self.fmus
+            .get(path)
+            .cloned()
+            .ok_or_else(|| Error::System(format!("{}: FMU was not loaded", path.display())))
+    }
+
     /// The FMU at `path`, opened once.
     pub fn get(&mut self, path: &std::path::Path) -> Result<Arc<Fmu>> {
         if let Some(f) = self.fmus.get(path) {
@@ -210,9 +226,20 @@ impl Simulation {
         cache: &mut FmuCache,
         overrides: &[(String, String, String)],
     ) -> Result<Simulation> {
+        cache.preload(spec)?;
+        Simulation::from_loaded(spec, cache, overrides)
+    }
+
+    /// As [`Simulation::new`] with every FMU already loaded: callable from many threads on
+    /// one shared cache (one import, many instances).
+    pub fn from_loaded(
+        spec: &SystemSpec,
+        cache: &FmuCache,
+        overrides: &[(String, String, String)],
+    ) -> Result<Simulation> {
         let mut components = Vec::new();
         for c in &spec.components {
-            let fmu = cache.get(&c.source)?;
+            let fmu = cache.loaded(&c.source)?;
             components.push(Component {
                 name: c.name.clone(),
                 instance: fmu.instantiate(&c.name)?,

@@ -1,0 +1,381 @@
+//! The bounds study (core): one co-simulation with the Boom FMU's bounds on, N Monte Carlo
+//! co-simulations with admissible samples (bounds off), and the checks that the bounds
+//! contain every sample.
+//!
+//! Every sample is its own co-simulation with `pf.sample_seed = seed + index`, run on a
+//! rayon pool of `jobs` threads from one import of each FMU; results are collected by sample
+//! index, so they are bitwise identical for any number of jobs.
+//!
+//! Component names expected in the system: `boom` (the Boom FMU) and `pf` (PipelineForce).
+
+use crate::error::{Error, Result};
+use crate::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
+use crate::ssp::SystemSpec;
+use rayon::prelude::*;
+
+/// The outputs a study compares: (bounded quantity, unit), one per rod and the tip.
+pub fn quantities() -> Vec<(String, &'static str)> {
+    let mut q = Vec::new();
+    for i in 1..=7 {
+        q.push((format!("theta[{i}]"), "deg"));
+    }
+    for i in 1..=7 {
+        q.push((format!("offset[{i}]"), "m"));
+    }
+    q.push(("tip".to_string(), "m"));
+    q
+}
+
+/// `boom.theta_lower[3]` for quantity `theta[3]` and kind `lower`.
+fn column(quantity: &str, kind: &str) -> String {
+    match quantity.split_once('[') {
+        Some((base, rest)) => format!("boom.{base}_{kind}[{rest}"),
+        None => format!("boom.{quantity}_{kind}"),
+    }
+}
+
+/// Time series of named columns on the communication grid.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Series {
+    /// Column names (`component.variable`).
+    pub headers: Vec<String>,
+    /// Communication points (s).
+    pub times: Vec<f64>,
+    /// rows[k][c]: column c at times[k].
+    pub rows: Vec<Vec<f64>>,
+}
+
+impl Series {
+    /// Column index by name.
+    pub fn col(&self, name: &str) -> Result<usize> {
+        self.headers.iter().position(|h| h == name).ok_or_else(|| {
+            Error::System(format!(
+                "the system has no output {name} (is it the boom-pumping system?)"
+            ))
+        })
+    }
+}
+
+/// What a study runs.
+#[derive(Debug, Clone)]
+pub struct StudyOptions {
+    /// Number of Monte Carlo samples.
+    pub samples: usize,
+    /// Seed of sample 0 (sample s uses seed + s).
+    pub seed: u64,
+    /// Start, stop, step, algorithm.
+    pub run: RunOptions,
+    /// Threads for the Monte Carlo.
+    pub jobs: usize,
+    /// Extra `component.variable=value` settings for every run.
+    pub overrides: Vec<(String, String, String)>,
+}
+
+/// Runs one co-simulation and records `names`.
+pub fn run_once(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+    run: &RunOptions,
+    names: &[String],
+) -> Result<Series> {
+    let mut sim = Simulation::from_loaded(spec, cache, overrides)?;
+    let probes = sim.probes(names)?;
+    let mut times = Vec::with_capacity(master::step_count(run) + 1);
+    let mut rows = Vec::with_capacity(times.capacity());
+    master::run(
+        &mut sim,
+        run,
+        |t, sim| {
+            let mut row = Vec::with_capacity(probes.len());
+            sim.sample(&probes, &mut row)?;
+            times.push(t);
+            rows.push(row);
+            Ok(())
+        },
+        |_, _| {},
+    )?;
+    Ok(Series {
+        headers: names.to_vec(),
+        times,
+        rows,
+    })
+}
+
+/// The bounds run's columns: lower, mid, upper of every quantity and the bend forces.
+pub fn bounds_columns() -> Vec<String> {
+    let mut c = Vec::new();
+    for (q, _) in quantities() {
+        for kind in ["lower", "mid", "upper"] {
+            c.push(column(&q, kind));
+        }
+    }
+    for j in 2..=7 {
+        c.push(format!("pf.F_mid[{j}]"));
+        c.push(format!("pf.F_rad[{j}]"));
+    }
+    c
+}
+
+/// A sample run's columns: the sample of every quantity and the sample's norm.
+pub fn sample_columns() -> Vec<String> {
+    let mut c: Vec<String> = quantities()
+        .iter()
+        .map(|(q, _)| column(q, "sample"))
+        .collect();
+    c.push("pf.sample_norm".into());
+    c
+}
+
+/// Results of the bounds run and the Monte Carlo.
+#[derive(Debug, Clone)]
+pub struct StudyRuns {
+    /// The bounds run.
+    pub bounds: Series,
+    /// One series per sample, in sample order.
+    pub samples: Vec<Series>,
+    /// Wall time of the bounds run (s).
+    pub bounds_seconds: f64,
+    /// Wall time of the whole Monte Carlo (s).
+    pub monte_carlo_seconds: f64,
+}
+
+/// Runs the bounds co-simulation and the Monte Carlo.
+pub fn run_study(
+    spec: &SystemSpec,
+    cache: &mut FmuCache,
+    opts: &StudyOptions,
+    progress: impl Fn(usize) + Sync,
+) -> Result<StudyRuns> {
+    if opts.samples == 0 || opts.samples > 100_000 {
+        return Err(Error::System(format!(
+            "--samples {}: choose between 1 and 100000",
+            opts.samples
+        )));
+    }
+    if opts.jobs == 0 {
+        return Err(Error::System("--jobs 0: at least one job is needed".into()));
+    }
+    cache.preload(spec)?;
+    let mut bound_overrides = opts.overrides.clone();
+    bound_overrides.push(("boom".into(), "bounds_enabled".into(), "true".into()));
+    let t = std::time::Instant::now();
+    let bounds = run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())?;
+    let bounds_seconds = t.elapsed().as_secs_f64();
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(opts.jobs)
+        .build()
+        .map_err(|e| Error::System(format!("cannot start {} threads: {e}", opts.jobs)))?;
+    let cache: &FmuCache = cache;
+    let t = std::time::Instant::now();
+    let done = std::sync::atomic::AtomicUsize::new(0);
+    let samples: Vec<Series> = pool.install(|| {
+        (0..opts.samples)
+            .into_par_iter()
+            .map(|s| {
+                let mut o = opts.overrides.clone();
+                o.push(("boom".into(), "bounds_enabled".into(), "false".into()));
+                o.push(("pf".into(), "sample_enabled".into(), "true".into()));
+                o.push((
+                    "pf".into(),
+                    "sample_seed".into(),
+                    ((opts.seed + s as u64) % (i32::MAX as u64)).to_string(),
+                ));
+                let r = run_once(spec, cache, &o, &opts.run, &sample_columns());
+                progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
+                r
+            })
+            .collect::<Result<Vec<Series>>>()
+    })?;
+    Ok(StudyRuns {
+        bounds,
+        samples,
+        bounds_seconds,
+        monte_carlo_seconds: t.elapsed().as_secs_f64(),
+    })
+}
+
+/// Per-quantity results of the checks.
+#[derive(Debug, Clone, PartialEq)]
+pub struct QuantityCheck {
+    /// Quantity name (`theta[3]`, `tip`, ...).
+    pub name: String,
+    /// Unit.
+    pub unit: &'static str,
+    /// Points (sample, time) outside the bounds beyond the tolerance.
+    pub outside: usize,
+    /// Worst excess beyond the bounds (in the quantity's unit; ≤ 0 when contained).
+    pub worst_excess: f64,
+    /// Max over samples and time of |sample − mid| / half-width (where the half-width > 0).
+    pub coverage: f64,
+    /// Bounds run: points where lower ≤ mid ≤ upper fails.
+    pub disordered: usize,
+    /// Envelope of the bounds over the run: (min lower, max upper).
+    pub bound_range: (f64, f64),
+    /// Envelope of the samples over the run: (min, max).
+    pub sample_range: (f64, f64),
+}
+
+/// All checks of a study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Checks {
+    /// Per quantity.
+    pub quantities: Vec<QuantityCheck>,
+    /// Largest sample norm seen (must be ≤ 1).
+    pub max_sample_norm: f64,
+    /// Relative tolerance of the containment check (of the largest half-width).
+    pub tolerance: f64,
+}
+
+impl Checks {
+    /// True when every sample is inside the bounds, every norm ≤ 1 and the bounds ordered.
+    pub fn passed(&self) -> bool {
+        self.max_sample_norm <= 1.0 + 1e-9
+            && self
+                .quantities
+                .iter()
+                .all(|q| q.outside == 0 && q.disordered == 0)
+    }
+}
+
+/// Containment, coverage, sample norms and ordering.
+pub fn check(runs: &StudyRuns) -> Result<Checks> {
+    let tolerance = 1e-9;
+    let b = &runs.bounds;
+    let mut quantities_out = Vec::new();
+    let mut max_norm: f64 = 0.0;
+    for s in &runs.samples {
+        let c = s.col("pf.sample_norm")?;
+        for row in &s.rows {
+            max_norm = max_norm.max(row[c]);
+        }
+    }
+    for (q, unit) in quantities() {
+        let (lo, mid, hi) = (
+            b.col(&column(&q, "lower"))?,
+            b.col(&column(&q, "mid"))?,
+            b.col(&column(&q, "upper"))?,
+        );
+        let max_half = b
+            .rows
+            .iter()
+            .map(|r| 0.5 * (r[hi] - r[lo]))
+            .fold(0.0, f64::max);
+        let tol = tolerance * max_half.max(1e-300);
+        let mut check = QuantityCheck {
+            name: q.clone(),
+            unit,
+            outside: 0,
+            worst_excess: f64::NEG_INFINITY,
+            coverage: 0.0,
+            disordered: b
+                .rows
+                .iter()
+                .filter(|r| !(r[lo] <= r[mid] && r[mid] <= r[hi]))
+                .count(),
+            bound_range: (
+                b.rows.iter().map(|r| r[lo]).fold(f64::INFINITY, f64::min),
+                b.rows
+                    .iter()
+                    .map(|r| r[hi])
+                    .fold(f64::NEG_INFINITY, f64::max),
+            ),
+            sample_range: (f64::INFINITY, f64::NEG_INFINITY),
+        };
+        for s in &runs.samples {
+            let c = s.col(&column(&q, "sample"))?;
+            if s.rows.len() != b.rows.len() {
+                return Err(Error::System(
+                    "a sample run has a different time grid from the bounds run".into(),
+                ));
+            }
+            for (k, row) in s.rows.iter().enumerate() {
+                let (l, m, h, v) = (b.rows[k][lo], b.rows[k][mid], b.rows[k][hi], row[c]);
+                let excess = (l - v).max(v - h);
+                check.worst_excess = check.worst_excess.max(excess);
+                if excess > tol {
+                    check.outside += 1;
+                }
+                let half = 0.5 * (h - l);
+                if half > tol {
+                    check.coverage = check.coverage.max((v - m).abs() / half);
+                }
+                check.sample_range = (check.sample_range.0.min(v), check.sample_range.1.max(v));
+            }
+        }
+        quantities_out.push(check);
+    }
+    Ok(Checks {
+        quantities: quantities_out,
+        max_sample_norm: max_norm,
+        tolerance,
+    })
+}
+
+/// Default run options of a study when neither command line nor system gives them.
+pub fn default_run(spec: &SystemSpec, stop: Option<f64>, step: Option<f64>) -> RunOptions {
+    RunOptions {
+        start: spec.start_time.unwrap_or(0.0),
+        stop: stop.or(spec.stop_time).unwrap_or(30.0),
+        step: step.or(spec.step).unwrap_or(0.01),
+        algorithm: Algorithm::Jacobi,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn columns_name_the_boom_outputs() {
+        assert_eq!(column("theta[3]", "lower"), "boom.theta_lower[3]");
+        assert_eq!(column("tip", "sample"), "boom.tip_sample");
+        assert_eq!(bounds_columns().len(), 15 * 3 + 12);
+    }
+
+    fn series(headers: &[&str], rows: Vec<Vec<f64>>) -> Series {
+        Series {
+            headers: headers.iter().map(|s| s.to_string()).collect(),
+            times: (0..rows.len()).map(|k| k as f64).collect(),
+            rows,
+        }
+    }
+
+    #[test]
+    fn containment_counts_points_outside() {
+        let mut bh: Vec<String> = bounds_columns();
+        bh.sort();
+        let bhr: Vec<&str> = bh.iter().map(|s| s.as_str()).collect();
+        // bounds [−1, 1] around 0 for every quantity
+        let brow: Vec<f64> = bh
+            .iter()
+            .map(|h| {
+                if h.contains("_lower") {
+                    -1.0
+                } else if h.contains("_upper") {
+                    1.0
+                } else {
+                    0.0
+                }
+            })
+            .collect();
+        let bounds = series(&bhr, vec![brow.clone(), brow]);
+        let sh = sample_columns();
+        let shr: Vec<&str> = sh.iter().map(|s| s.as_str()).collect();
+        let inside: Vec<f64> = sh.iter().map(|_| 0.5).collect();
+        let mut outside = inside.clone();
+        outside[2] = 1.25; // theta[3]
+        let runs = StudyRuns {
+            bounds,
+            samples: vec![series(&shr, vec![inside.clone(), outside])],
+            bounds_seconds: 0.0,
+            monte_carlo_seconds: 0.0,
+        };
+        let c = check(&runs).unwrap();
+        assert!(!c.passed());
+        let t3 = &c.quantities[2];
+        assert_eq!((t3.name.as_str(), t3.outside), ("theta[3]", 1));
+        assert!((t3.worst_excess - 0.25).abs() < 1e-12);
+        assert!((c.quantities[0].coverage - 0.5).abs() < 1e-12);
+    }
+}
