@@ -72,9 +72,9 @@ impl<M: Model> Instance<M> {
                 start_time: self.time,
                 stop_time: self.stop_time,
             };
-            if let Err(e) = self.model.initialize(&mut self.store, &experiment) {
-                return Err(self.model_failed(e));
-            }
+            // a failure here is reported but changes nothing: during initialisation the
+            // environment may still be setting values one at a time
+            self.model.initialize(&mut self.store, &experiment)?;
             self.store.clear_changed();
             self.outputs_current = true;
         }
@@ -223,6 +223,9 @@ pub unsafe fn set_debug_logging<M: Model>(
 ) -> ffi::fmi2Status {
     unsafe {
         guard::<M>(c, Func::SetDebugLogging, |inst| {
+            if n > 0 && categories.is_null() {
+                return Err("categories is NULL with nCategories > 0".into());
+            }
             let list: Vec<String> = (0..n)
                 .map(|i| c_str(*categories.add(i)).unwrap_or("").to_string())
                 .collect();
@@ -281,7 +284,9 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: ffi::fmi2Component) -> ffi::
     unsafe {
         guard::<M>(c, Func::ExitInitializationMode, |inst| {
             inst.outputs_current = false;
-            inst.refresh_outputs()?;
+            if let Err(e) = inst.refresh_outputs() {
+                return Err(inst.model_failed(e));
+            }
             inst.state = State::StepComplete;
             Ok(OK)
         })

@@ -62,6 +62,9 @@ impl Model for Toy {
         Ok(Toy { y: 0.0 })
     }
     fn initialize(&mut self, store: &mut Store, _e: &Experiment) -> Result<(), String> {
+        if store.real(VR_P) > 100.0 {
+            return Err(format!("p = {} is refused by the toy", store.real(VR_P)));
+        }
         self.y = store.real(VR_P);
         store.set_real(VR_Y, self.y);
         Ok(())
@@ -381,4 +384,42 @@ fn instances_are_independent_across_threads() {
             "instance {k}: {y}"
         );
     }
+}
+
+#[test]
+fn a_failed_read_during_initialisation_can_be_corrected() {
+    let cb = callbacks();
+    let c = new_instance(&cb);
+    unsafe {
+        assert_eq!(fmi2EnterInitializationMode(c), fmi2Status_fmi2OK);
+    }
+    assert_eq!(set(c, VR_P, 200.0), fmi2Status_fmi2OK);
+    let mut y = 0.0;
+    assert_eq!(
+        unsafe { fmi2GetReal(c, &VR_Y, 1, &mut y) },
+        fmi2Status_fmi2Error
+    );
+    assert_eq!(
+        set(c, VR_P, 3.0),
+        fmi2Status_fmi2OK,
+        "still in initialisation mode"
+    );
+    assert_eq!(unsafe { fmi2ExitInitializationMode(c) }, fmi2Status_fmi2OK);
+    assert_eq!(get(c, VR_Y), 3.0);
+    unsafe { fmi2FreeInstance(c) };
+}
+
+#[test]
+fn set_debug_logging_with_null_categories_is_refused() {
+    let cb = callbacks();
+    let c = new_instance(&cb);
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(c, 1, 2, std::ptr::null()) },
+        fmi2Status_fmi2Error
+    );
+    assert_eq!(
+        unsafe { fmi2SetDebugLogging(c, 1, 0, std::ptr::null()) },
+        fmi2Status_fmi2OK
+    );
+    unsafe { fmi2FreeInstance(c) };
 }

@@ -10,7 +10,6 @@ use crate::error::{file_error, Error, Result};
 use crate::instance::Instance;
 use crate::model_description::ModelDescription;
 use fmi_sys::fmi2::Fmi2Binding;
-use std::io::Read;
 use std::path::{Component, Path, PathBuf};
 use std::sync::Arc;
 
@@ -22,6 +21,8 @@ pub struct Fmu {
     pub md: ModelDescription,
     /// The library (all required symbols present).
     pub(crate) binding: Fmi2Binding,
+    /// Live instances (enforces canBeInstantiatedOnlyOncePerProcess).
+    pub(crate) instances: std::sync::atomic::AtomicUsize,
     dir: tempfile::TempDir,
 }
 
@@ -89,11 +90,10 @@ pub fn extract(path: &Path, dir: &Path) -> Result<()> {
         if let Some(parent) = target.parent() {
             std::fs::create_dir_all(parent).map_err(|e| file_error(parent, e.to_string()))?;
         }
-        let mut bytes = Vec::with_capacity(entry.size() as usize);
-        entry
-            .read_to_end(&mut bytes)
+        let mut file =
+            std::fs::File::create(&target).map_err(|e| file_error(&target, e.to_string()))?;
+        std::io::copy(&mut entry, &mut file)
             .map_err(|e| file_error(path, format!("cannot read entry {name}: {e}")))?;
-        std::fs::write(&target, bytes).map_err(|e| file_error(&target, e.to_string()))?;
     }
     Ok(())
 }
@@ -191,6 +191,7 @@ impl Fmu {
             path: path.to_path_buf(),
             md,
             binding,
+            instances: std::sync::atomic::AtomicUsize::new(0),
             dir,
         }))
     }

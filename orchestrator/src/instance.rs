@@ -97,6 +97,19 @@ unsafe impl Send for SavedState {}
 
 impl Instance {
     pub(crate) fn new(fmu: Arc<Fmu>, name: &str) -> Result<Instance> {
+        if fmu.md.only_once_per_process
+            && fmu
+                .instances
+                .fetch_add(1, std::sync::atomic::Ordering::SeqCst)
+                > 0
+        {
+            fmu.instances
+                .fetch_sub(1, std::sync::atomic::Ordering::SeqCst);
+            return Err(Error::System(format!(
+                "{}: the FMU declares canBeInstantiatedOnlyOncePerProcess and already has an instance",
+                fmu.path.display()
+            )));
+        }
         let log = Box::<LogBuffer>::default();
         type Variadic = unsafe extern "C" fn(
             *mut c_void,
@@ -319,6 +332,7 @@ impl Instance {
 
     /// fmi2SetBoolean.
     pub fn set_boolean(&mut self, vr: &[u32], values: &[bool]) -> Result<()> {
+        assert_eq!(vr.len(), values.len());
         let v: Vec<i32> = values.iter().map(|&b| b as i32).collect();
         let s = unsafe {
             self.b()
@@ -329,6 +343,7 @@ impl Instance {
 
     /// fmi2GetBoolean.
     pub fn get_boolean(&mut self, vr: &[u32], values: &mut [bool]) -> Result<()> {
+        assert_eq!(vr.len(), values.len());
         let mut v = vec![0i32; vr.len()];
         let s = unsafe {
             self.b()
@@ -343,6 +358,7 @@ impl Instance {
 
     /// fmi2SetString.
     pub fn set_string(&mut self, vr: &[u32], values: &[String]) -> Result<()> {
+        assert_eq!(vr.len(), values.len());
         let c: Vec<CString> = values
             .iter()
             .map(|s| {
@@ -408,6 +424,11 @@ impl Instance {
 
 impl Drop for Instance {
     fn drop(&mut self) {
+        if self.fmu.md.only_once_per_process {
+            self.fmu
+                .instances
+                .fetch_sub(1, std::sync::atomic::Ordering::SeqCst);
+        }
         if !self.component.is_null() {
             // SAFETY: the component came from fmi2Instantiate of this binding.
             unsafe { self.fmu.binding.fmi2FreeInstance(self.component) };

@@ -7,6 +7,8 @@ use orchestrator::fmu::{extract, Fmu};
 use orchestrator::master::{self, Algorithm, RunOptions, Simulation};
 use orchestrator::model_description::ModelDescription;
 use orchestrator::output::{csv, write_atomically};
+use orchestrator::report::StudyConfig;
+use orchestrator::study_cmd;
 use orchestrator::system::open_system;
 use std::io::IsTerminal;
 use std::path::PathBuf;
@@ -56,6 +58,47 @@ enum Command {
         #[arg(long, value_delimiter = ',')]
         output: Vec<String>,
         /// Result CSV (written atomically).
+        #[arg(long)]
+        out: PathBuf,
+    },
+    /// The bounds study: bounds run, Monte Carlo, checks, Table 8, figures, report.
+    Study {
+        /// The system (default: target/systems/boom-pumping.ssp).
+        system: Option<PathBuf>,
+        /// Monte Carlo samples (default 200).
+        #[arg(long)]
+        samples: Option<usize>,
+        /// Seed of sample 0 (sample s uses seed + s; default 1).
+        #[arg(long)]
+        seed: Option<u64>,
+        /// Stop time (s; default 30).
+        #[arg(long)]
+        stop_time: Option<f64>,
+        /// Communication step (s; default the system's).
+        #[arg(long)]
+        step: Option<f64>,
+        /// Monte Carlo threads (default: all cores).
+        #[arg(long)]
+        jobs: Option<usize>,
+        /// Parameter setting component.variable=value (repeatable).
+        #[arg(long = "param")]
+        params: Vec<String>,
+        /// Scale interval component.variable=lo..hi (repeatable; arrays scale every element).
+        #[arg(long = "param-interval")]
+        param_intervals: Vec<String>,
+        /// Latin-hypercube points beside the box vertices (default 4).
+        #[arg(long)]
+        lhs: Option<usize>,
+        /// Keep every sample's CSV in DIR/samples/.
+        #[arg(long)]
+        keep_samples: bool,
+        /// A study.toml with the same keys (the command line wins).
+        #[arg(long)]
+        config: Option<PathBuf>,
+        /// Replace DIR even if it is not a previous study.
+        #[arg(long)]
+        force: bool,
+        /// Output directory (written atomically).
         #[arg(long)]
         out: PathBuf,
     },
@@ -185,6 +228,44 @@ fn run(
     Ok(())
 }
 
+fn study(cli: StudyConfig, config: Option<PathBuf>, force: bool, out: PathBuf) -> Result<()> {
+    let cfg = match &config {
+        Some(p) => cli.over(StudyConfig::load(p)?),
+        None => cli,
+    };
+    ctrlc::set_handler(|| {
+        orchestrator::study::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed)
+    })
+    .context("cannot install the Ctrl-C handler")?;
+    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let bar = std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(0);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(
+                "{elapsed_precise} [{bar:40}] {pos}/{len} samples, eta {eta}",
+            )
+            .expect("valid template")
+            .progress_chars("=> "),
+        );
+        b
+    });
+    let outcome = study_cmd::execute(cfg, &out, force, &command, |k, n| {
+        if let Some(b) = &bar {
+            b.set_length(n as u64);
+            b.set_position(k as u64);
+        }
+    });
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let outcome = outcome?;
+    println!("{}", outcome.summary);
+    if !outcome.passed {
+        bail!("containment check failed: see {}/report.md", out.display());
+    }
+    Ok(())
+}
+
 fn info(path: PathBuf) -> Result<()> {
     let fmu = Fmu::open(&path)?;
     let md = &fmu.md;
@@ -272,6 +353,35 @@ fn main() {
         } => run(
             system, stop_time, start_time, step, algorithm, params, output, out,
         ),
+        Command::Study {
+            system,
+            samples,
+            seed,
+            stop_time,
+            step,
+            jobs,
+            params,
+            param_intervals,
+            lhs,
+            keep_samples,
+            config,
+            force,
+            out,
+        } => {
+            let cli = StudyConfig {
+                system,
+                samples,
+                seed,
+                stop_time,
+                step,
+                jobs,
+                params,
+                param_intervals,
+                lhs,
+                keep_samples,
+            };
+            study(cli, config, force, out)
+        }
         Command::Info { fmu } => info(fmu),
         Command::Check { fmu } => check(fmu),
     };

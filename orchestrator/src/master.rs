@@ -267,6 +267,14 @@ impl Simulation {
                     c.from.0, c.from.1, c.to.0, c.to.1
                 ))
             })?;
+            if links.iter().any(|l: &Link| {
+                l.to == to && l.to_var.vr == tv.vr && l.to_var.var_type == tv.var_type
+            }) {
+                return Err(Error::System(format!(
+                    "connection {}.{} -> {}.{}: the input already has a connection",
+                    c.from.0, c.from.1, c.to.0, c.to.1
+                )));
+            }
             links.push(Link {
                 from,
                 from_var: fv,

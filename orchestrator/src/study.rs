@@ -12,6 +12,18 @@ use crate::error::{Error, Result};
 use crate::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
 use crate::ssp::SystemSpec;
 use rayon::prelude::*;
+use std::sync::atomic::{AtomicBool, Ordering};
+
+/// Set (e.g. by a Ctrl-C handler) to stop a running study between samples.
+pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+
+fn check_interrupt() -> Result<()> {
+    if INTERRUPTED.load(Ordering::Relaxed) {
+        Err(Error::System("interrupted: no results were written".into()))
+    } else {
+        Ok(())
+    }
+}
 
 /// The outputs a study compares: (bounded quantity, unit), one per rod and the tip.
 pub fn quantities() -> Vec<(String, &'static str)> {
@@ -27,7 +39,7 @@ pub fn quantities() -> Vec<(String, &'static str)> {
 }
 
 /// `boom.theta_lower[3]` for quantity `theta[3]` and kind `lower`.
-fn column(quantity: &str, kind: &str) -> String {
+pub fn column(quantity: &str, kind: &str) -> String {
     match quantity.split_once('[') {
         Some((base, rest)) => format!("boom.{base}_{kind}[{rest}"),
         None => format!("boom.{quantity}_{kind}"),
@@ -162,6 +174,7 @@ pub fn run_study(
     let t = std::time::Instant::now();
     let bounds = run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())?;
     let bounds_seconds = t.elapsed().as_secs_f64();
+    check_interrupt()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.jobs)
         .build()
@@ -173,6 +186,7 @@ pub fn run_study(
         (0..opts.samples)
             .into_par_iter()
             .map(|s| {
+                check_interrupt()?;
                 let mut o = opts.overrides.clone();
                 o.push(("boom".into(), "bounds_enabled".into(), "false".into()));
                 o.push(("pf".into(), "sample_enabled".into(), "true".into()));
@@ -378,4 +392,163 @@ mod tests {
         assert!((t3.worst_excess - 0.25).abs() < 1e-12);
         assert!((c.quantities[0].coverage - 0.5).abs() < 1e-12);
     }
+}
+
+/// A scale interval on a parameter (all elements of an array parameter `k` → `k[1..]`).
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParamInterval {
+    /// Component.
+    pub component: String,
+    /// Variable or array name.
+    pub name: String,
+    /// Lower scale factor.
+    pub lower: f64,
+    /// Upper scale factor.
+    pub upper: f64,
+}
+
+impl ParamInterval {
+    /// Parses `comp.var=lo..hi`.
+    pub fn parse(text: &str) -> Result<ParamInterval> {
+        let bad = || {
+            Error::System(format!("--param-interval {text:?}: expected component.variable=lower..upper (scale factors)"))
+        };
+        let (lhs, rhs) = text.split_once('=').ok_or_else(bad)?;
+        let (component, name) = lhs.split_once('.').ok_or_else(bad)?;
+        let (lo, hi) = rhs.split_once("..").ok_or_else(bad)?;
+        let (lower, upper): (f64, f64) = (
+            lo.trim().parse().map_err(|_| bad())?,
+            hi.trim().parse().map_err(|_| bad())?,
+        );
+        if !(lower <= upper) || !lower.is_finite() || !upper.is_finite() {
+            return Err(Error::System(format!(
+                "--param-interval {text}: lower {lower} exceeds upper {upper}"
+            )));
+        }
+        Ok(ParamInterval {
+            component: component.into(),
+            name: name.into(),
+            lower,
+            upper,
+        })
+    }
+}
+
+/// The `component.variable=value` settings that scale every interval parameter by the
+/// corresponding factor (base values: the overrides, else the start values).
+pub fn scaled_overrides(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    base: &[(String, String, String)],
+    intervals: &[ParamInterval],
+    factors: &[f64],
+) -> Result<Vec<(String, String, String)>> {
+    let mut out = base.to_vec();
+    for (iv, f) in intervals.iter().zip(factors) {
+        let comp = spec
+            .components
+            .iter()
+            .find(|c| c.name == iv.component)
+            .ok_or_else(|| {
+                Error::System(format!(
+                    "--param-interval {}.{}: unknown component {:?}",
+                    iv.component, iv.name, iv.component
+                ))
+            })?;
+        let fmu = cache.loaded(&comp.source)?;
+        let targets: Vec<_> = fmu
+            .md
+            .variables
+            .iter()
+            .filter(|v| {
+                v.name == iv.name
+                    || v.name
+                        .strip_prefix(iv.name.as_str())
+                        .is_some_and(|r| r.starts_with('['))
+            })
+            .collect();
+        if targets.is_empty() {
+            return Err(Error::System(format!(
+                "--param-interval {}.{}: no such parameter",
+                iv.component, iv.name
+            )));
+        }
+        for v in targets {
+            if v.causality != "parameter" || v.var_type != crate::model_description::VarType::Real {
+                return Err(Error::System(format!(
+                    "--param-interval {}.{}: {} is not a Real parameter",
+                    iv.component, iv.name, v.name
+                )));
+            }
+            let given = base
+                .iter()
+                .rev()
+                .find(|(c, n, _)| c == &iv.component && n == &v.name)
+                .map(|(_, _, x)| x.clone());
+            let text = given
+                .or_else(|| {
+                    comp.parameters
+                        .iter()
+                        .rev()
+                        .find(|p| p.name == v.name)
+                        .map(|p| p.value.clone())
+                })
+                .or_else(|| v.start.clone());
+            let x: f64 = text
+                .as_deref()
+                .and_then(|t| t.trim().parse().ok())
+                .ok_or_else(|| {
+                    Error::System(format!(
+                        "--param-interval: {}.{} has no numeric value to scale",
+                        iv.component, v.name
+                    ))
+                })?;
+            out.push((iv.component.clone(), v.name.clone(), format!("{:?}", x * f)));
+        }
+    }
+    Ok(out)
+}
+
+/// The scale-factor points of the box: every vertex, then `lhs` Latin-hypercube points.
+#[allow(clippy::needless_range_loop)] // k picks the k-th stratum of every dimension
+pub fn box_points(intervals: &[ParamInterval], lhs: usize, seed: u64) -> Vec<Vec<f64>> {
+    use rand::{Rng, SeedableRng};
+    let d = intervals.len();
+    let mut points = Vec::new();
+    for mask in 0..(1usize << d) {
+        points.push(
+            intervals
+                .iter()
+                .enumerate()
+                .map(|(i, iv)| {
+                    if mask >> i & 1 == 1 {
+                        iv.upper
+                    } else {
+                        iv.lower
+                    }
+                })
+                .collect(),
+        );
+    }
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    let mut strata: Vec<Vec<usize>> = (0..d).map(|_| (0..lhs).collect()).collect();
+    for s in &mut strata {
+        for i in (1..s.len()).rev() {
+            let j = rng.gen_range(0..=i);
+            s.swap(i, j);
+        }
+    }
+    for k in 0..lhs {
+        points.push(
+            intervals
+                .iter()
+                .enumerate()
+                .map(|(i, iv)| {
+                    let u = (strata[i][k] as f64 + rng.gen::<f64>()) / lhs as f64;
+                    iv.lower + (iv.upper - iv.lower) * u
+                })
+                .collect(),
+        );
+    }
+    points
 }

@@ -1,0 +1,294 @@
+//! `boomsim study`: runs the study and writes its directory atomically (everything is
+//! written into a temporary sibling directory that is renamed at the end, so DIR is
+//! complete or absent; an interrupted or failed study leaves no DIR).
+
+use crate::error::{file_error, Error, Result};
+use crate::master::FmuCache;
+use crate::output::csv;
+use crate::plot::{figure5, figure6};
+use crate::report::{
+    bounds_csv, envelope_csv, report_md, table8, table8_csv, table8_md, StudyConfig,
+};
+use crate::study::{
+    box_points, check, column, default_run, run_once, run_study, scaled_overrides, ParamInterval,
+    StudyOptions,
+};
+use crate::system::open_system;
+use std::path::{Path, PathBuf};
+
+/// Marker file that identifies a directory written by `boomsim study`.
+pub const MARKER: &str = ".boomsim-study";
+
+/// What `study` reports back.
+#[derive(Debug)]
+pub struct StudyOutcome {
+    /// True if every check passed.
+    pub passed: bool,
+    /// One-paragraph summary.
+    pub summary: String,
+}
+
+fn parse_param(s: &str) -> Result<(String, String, String)> {
+    let bad = || Error::System(format!("--param {s:?}: expected component.variable=value"));
+    let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
+    let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
+    Ok((comp.into(), var.into(), value.into()))
+}
+
+/// Refuses an existing DIR that is not a previous study unless `force`.
+fn check_out_dir(out: &Path, force: bool) -> Result<()> {
+    if out.exists() && !out.join(MARKER).exists() && !force {
+        return Err(file_error(
+            out,
+            "exists and is not a previous study (use --force to replace it)",
+        ));
+    }
+    if out.exists() && !out.is_dir() {
+        return Err(file_error(out, "exists and is not a directory"));
+    }
+    Ok(())
+}
+
+/// Runs the study described by `cfg` into `out`; `command` is the line that reproduces it.
+pub fn execute(
+    cfg: StudyConfig,
+    out: &Path,
+    force: bool,
+    command: &str,
+    progress: impl Fn(usize, usize) + Sync,
+) -> Result<StudyOutcome> {
+    check_out_dir(out, force)?;
+    let samples = cfg.samples.unwrap_or(200);
+    if samples == 0 || samples > 100_000 {
+        return Err(Error::System(format!(
+            "--samples {samples}: choose between 1 and 100000"
+        )));
+    }
+    let system: PathBuf = cfg
+        .system
+        .clone()
+        .unwrap_or_else(|| PathBuf::from("target/systems/boom-pumping.ssp"));
+    let opened = open_system(&system)?;
+    let spec = &opened.spec;
+    let overrides: Vec<(String, String, String)> = cfg
+        .params
+        .iter()
+        .map(|p| parse_param(p))
+        .collect::<Result<_>>()?;
+    let intervals: Vec<ParamInterval> = cfg
+        .param_intervals
+        .iter()
+        .map(|p| ParamInterval::parse(p))
+        .collect::<Result<_>>()?;
+    let jobs = cfg.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
+    let run = default_run(spec, cfg.stop_time, cfg.step);
+    crate::master::check_times(run.start, run.stop, run.step)?;
+    let mut cache = FmuCache::default();
+    cache.preload(spec)?;
+    for c in ["boom", "pf"] {
+        if !spec.components.iter().any(|x| x.name == c) {
+            return Err(Error::System(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));
+        }
+    }
+    let seed = cfg.seed.unwrap_or(1);
+    let opts = StudyOptions {
+        samples,
+        seed,
+        run: run.clone(),
+        jobs,
+        overrides: overrides.clone(),
+    };
+    let runs = run_study(spec, &mut cache, &opts, |k| progress(k, samples))?;
+    // one deterministic run for the timings: bounds off, no sample
+    let mut plain = overrides.clone();
+    plain.push(("boom".into(), "bounds_enabled".into(), "false".into()));
+    plain.push(("pf".into(), "sample_enabled".into(), "false".into()));
+    let t = std::time::Instant::now();
+    run_once(
+        spec,
+        &cache,
+        &plain,
+        &run,
+        &["boom.theta_mid[3]".to_string()],
+    )?;
+    let one_run = t.elapsed().as_secs_f64();
+    let checks = check(&runs)?;
+    let table = table8(&checks, &runs.bounds);
+    let interval_text = if intervals.is_empty() {
+        None
+    } else {
+        Some(interval_study(
+            spec,
+            &cache,
+            &overrides,
+            &intervals,
+            cfg.lhs.unwrap_or(4),
+            seed,
+            &run,
+        )?)
+    };
+    let parameters = parameter_table(spec, &cache, &overrides)?;
+    let parent = match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    };
+    let tmp = tempfile::Builder::new()
+        .prefix(".boomsim-study-partial-")
+        .tempdir_in(&parent)
+        .map_err(|e| file_error(&parent, format!("cannot create a temporary directory: {e}")))?;
+    let write = |name: &str, text: &str| {
+        std::fs::write(tmp.path().join(name), text)
+            .map_err(|e| file_error(tmp.path().join(name), e.to_string()))
+    };
+    write("bounds.csv", &bounds_csv(&runs.bounds))?;
+    write("mc_envelope.csv", &envelope_csv(&runs))?;
+    write("table8.csv", &table8_csv(&table, &checks))?;
+    write("table8.md", &table8_md(&table, &checks))?;
+    write("figure5.svg", &figure5(&runs.bounds)?)?;
+    write("figure6.svg", &figure6(&runs)?)?;
+    let report = report_md(
+        command,
+        &StudyConfig {
+            jobs: Some(jobs),
+            seed: Some(seed),
+            ..cfg.clone()
+        },
+        &parameters,
+        &runs,
+        &checks,
+        &table,
+        one_run,
+        interval_text.as_deref(),
+    );
+    write("report.md", &report)?;
+    if cfg.keep_samples {
+        std::fs::create_dir(tmp.path().join("samples"))
+            .map_err(|e| file_error(tmp.path(), e.to_string()))?;
+        for (k, s) in runs.samples.iter().enumerate() {
+            let rows: Vec<(f64, Vec<f64>)> = s
+                .times
+                .iter()
+                .copied()
+                .zip(s.rows.iter().cloned())
+                .collect();
+            write(
+                &format!("samples/sample_{k:05}.csv"),
+                &csv(&s.headers, &rows),
+            )?;
+        }
+    }
+    write(MARKER, "written by boomsim study\n")?;
+    if crate::study::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
+        return Err(Error::System("interrupted: no results were written".into()));
+    }
+    if out.exists() {
+        std::fs::remove_dir_all(out)
+            .map_err(|e| file_error(out, format!("cannot replace: {e}")))?;
+    }
+    let kept = tmp.keep();
+    std::fs::rename(&kept, out)
+        .map_err(|e| file_error(out, format!("cannot move the results into place: {e}")))?;
+    let tip = checks.quantities.last().expect("tip");
+    let summary = format!(
+        "Study of {} ({} s at {} s, {} samples, {} jobs): containment {} ({} points outside), largest sample norm {:.4}; tip vertical displacement bounded in [{:.4}, {:.4}] m; bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
+        system.display(),
+        run.stop - run.start,
+        run.step,
+        samples,
+        jobs,
+        if checks.passed() { "PASS" } else { "FAIL" },
+        checks.quantities.iter().map(|q| q.outside).sum::<usize>(),
+        checks.max_sample_norm,
+        tip.bound_range.0,
+        tip.bound_range.1,
+        runs.bounds_seconds,
+        runs.monte_carlo_seconds,
+        out.display()
+    );
+    Ok(StudyOutcome {
+        passed: checks.passed(),
+        summary,
+    })
+}
+
+/// Every parameter of every component with its value and where it came from.
+fn parameter_table(
+    spec: &crate::ssp::SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+) -> Result<Vec<(String, String, String, String)>> {
+    let mut rows = Vec::new();
+    for c in &spec.components {
+        let fmu = cache.loaded(&c.source)?;
+        for v in fmu
+            .md
+            .variables
+            .iter()
+            .filter(|v| v.causality == "parameter")
+        {
+            let (value, origin) = if let Some((_, _, x)) = overrides
+                .iter()
+                .rev()
+                .find(|(cc, n, _)| cc == &c.name && n == &v.name)
+            {
+                (x.clone(), "command line / study.toml")
+            } else if let Some(p) = c.parameters.iter().rev().find(|p| p.name == v.name) {
+                (p.value.clone(), "system parameter set")
+            } else {
+                (v.start.clone().unwrap_or_default(), "FMU default")
+            };
+            rows.push((
+                c.name.clone(),
+                v.name.clone(),
+                value,
+                format!("{origin}: {}", v.description),
+            ));
+        }
+    }
+    Ok(rows)
+}
+
+/// Bounds runs at the vertices and Latin-hypercube points of the parameter box; the union
+/// envelope as Markdown.
+fn interval_study(
+    spec: &crate::ssp::SystemSpec,
+    cache: &FmuCache,
+    base: &[(String, String, String)],
+    intervals: &[ParamInterval],
+    lhs: usize,
+    seed: u64,
+    run: &crate::master::RunOptions,
+) -> Result<String> {
+    let names: Vec<String> = crate::study::quantities()
+        .iter()
+        .flat_map(|(q, _)| ["lower", "upper"].map(|k| column(q, k)))
+        .collect();
+    let mut lo = vec![f64::INFINITY; names.len() / 2];
+    let mut hi = vec![f64::NEG_INFINITY; names.len() / 2];
+    let points = box_points(intervals, lhs, seed);
+    for p in &points {
+        let mut o = scaled_overrides(spec, cache, base, intervals, p)?;
+        o.push(("boom".into(), "bounds_enabled".into(), "true".into()));
+        let s = run_once(spec, cache, &o, run, &names)?;
+        for row in &s.rows {
+            for q in 0..lo.len() {
+                lo[q] = lo[q].min(row[2 * q]);
+                hi[q] = hi[q].max(row[2 * q + 1]);
+            }
+        }
+    }
+    let mut text = format!(
+        "Scale intervals: {}. {} bounds runs: the {} vertices of the box and {lhs} Latin-hypercube points. The union of their bounds is an estimate of the bound over the box, not a guarantee: it is exact only if every output is monotone in each interval parameter, which is not shown here.\n\n| quantity | union lower | union upper |\n|---|---|---|\n",
+        intervals.iter().map(|i| format!("{}.{} ∈ [{}, {}]", i.component, i.name, i.lower, i.upper)).collect::<Vec<_>>().join(", "),
+        points.len(),
+        1usize << intervals.len()
+    );
+    for (q, (l, h)) in crate::study::quantities().iter().zip(lo.iter().zip(&hi)) {
+        text.push_str(&format!("| {} ({}) | {l:.6} | {h:.6} |\n", q.0, q.1));
+    }
+    Ok(text)
+}
