@@ -73,7 +73,8 @@ fn series_of(s: &Series, name: &str) -> Result<Vec<(f64, f64)>> {
         .collect())
 }
 
-/// Figure 5: the six bend forces (kN), midpoint black, interval band grey-blue.
+/// Figure 5: the six bend forces (kN), midpoint near-black (#141414), interval band blue
+/// (#5A78C8).
 pub fn figure5(bounds: &Series) -> Result<String> {
     let mut panels = Vec::new();
     for j in 2..=7 {
@@ -92,7 +93,7 @@ pub fn figure5(bounds: &Series) -> Result<String> {
             curves: vec![
                 (kn(&|m, r| m + r), band),
                 (kn(&|m, r| m - r), band),
-                (kn(&|m, _| m), BLACK),
+                (kn(&|m, _| m), RGBColor(20, 20, 20)),
             ],
         });
     }
@@ -104,8 +105,8 @@ pub fn figure5(bounds: &Series) -> Result<String> {
     )
 }
 
-/// Figure 6: per joint 2–7, the Monte Carlo angle curves (grey), upper bound (red), lower
-/// bound (blue).
+/// Figure 6: per joint 2–7, the Monte Carlo angle curves (grey #A0A0A0), upper bound (red),
+/// lower bound (blue).
 pub fn figure6(runs: &StudyRuns) -> Result<String> {
     let mut panels = Vec::new();
     for i in 2..=7 {

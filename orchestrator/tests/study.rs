@@ -40,3 +40,53 @@ fn short_study_contains_every_sample_and_is_deterministic() {
     // samples differ from each other
     assert_ne!(one.samples[0].rows, one.samples[1].rows);
 }
+
+#[test]
+fn cosimulated_bounds_equal_the_boom_driven_alone_with_the_same_forces() {
+    use orchestrator::fmu::Fmu;
+    use orchestrator::study::run_once;
+    let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
+    let opened = open_system(&root.join("target/systems/boom-pumping.ssp")).unwrap();
+    let mut cache = FmuCache::default();
+    cache.preload(&opened.spec).unwrap();
+    let run = default_run(&opened.spec, Some(2.0), Some(0.02));
+    let inputs: Vec<String> = ["F_mid", "F_rad", "dir_x", "dir_z", "F_sample"]
+        .iter()
+        .flat_map(|n| (2..=7).map(move |j| format!("{n}[{j}]")))
+        .collect();
+    let outputs = [
+        "theta_lower[3]",
+        "theta_upper[6]",
+        "tip_upper",
+        "theta_sample[4]",
+    ];
+    let mut names: Vec<String> = inputs.iter().map(|n| format!("pf.{n}")).collect();
+    names.extend(outputs.iter().map(|n| format!("boom.{n}")));
+    let cosim = run_once(&opened.spec, &cache, &[], &run, &names).unwrap();
+    // the Boom alone, fed at each communication point with what PipelineForce produced there
+    let boom = Fmu::open(&root.join("target/fmu/Boom.fmu")).unwrap();
+    let vr = |n: &str| boom.variable(n).unwrap().vr;
+    let in_vrs: Vec<u32> = inputs.iter().map(|n| vr(n)).collect();
+    let out_vrs: Vec<u32> = outputs.iter().map(|n| vr(n)).collect();
+    let ssv = [("corr_time", 2.0), ("corr_cross", 0.0)];
+    let mut inst = boom.instantiate("alone").unwrap();
+    inst.setup_experiment(0.0, Some(2.0)).unwrap();
+    for (n, v) in ssv {
+        inst.set_real(&[vr(n)], &[v]).unwrap();
+    }
+    inst.enter_initialization_mode().unwrap();
+    inst.exit_initialization_mode().unwrap();
+    for k in 0..cosim.times.len() - 1 {
+        let values: Vec<f64> = cosim.rows[k][..inputs.len()].to_vec();
+        inst.set_real(&in_vrs, &values).unwrap();
+        let (t, t1) = (cosim.times[k], cosim.times[k + 1]);
+        inst.do_step(t, t1 - t).unwrap();
+        let mut y = vec![0.0; out_vrs.len()];
+        inst.get_real(&out_vrs, &mut y).unwrap();
+        assert_eq!(
+            &y[..],
+            &cosim.rows[k + 1][inputs.len()..],
+            "step {k}: coupling added error"
+        );
+    }
+}

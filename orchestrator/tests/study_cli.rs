@@ -1,0 +1,278 @@
+//! `boomsim study` end to end: results, figures, determinism, bad input, interruption.
+
+use std::path::{Path, PathBuf};
+use std::process::Command;
+
+fn root() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
+}
+
+fn boomsim(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_boomsim"))
+        .current_dir(root())
+        .args(args)
+        .output()
+        .unwrap()
+}
+
+/// Parses the SVG fully (valid XML) and returns the number of panels (x-axis labels) and
+/// of curves (polylines) drawn in each of `colours`.
+fn svg_counts(path: &Path, colours: &[&str]) -> (usize, Vec<usize>) {
+    let text = std::fs::read_to_string(path).unwrap();
+    let mut curves = vec![0; colours.len()];
+    for e in xml::reader::EventReader::new(text.as_bytes()) {
+        if let xml::reader::XmlEvent::StartElement {
+            name, attributes, ..
+        } = e.expect("valid SVG")
+        {
+            if name.local_name == "polyline" {
+                if let Some(stroke) = attributes.iter().find(|a| a.name.local_name == "stroke") {
+                    if let Some(k) = colours
+                        .iter()
+                        .position(|c| c.eq_ignore_ascii_case(&stroke.value))
+                    {
+                        curves[k] += 1;
+                    }
+                }
+            }
+        }
+    }
+    (text.matches("t (s)").count(), curves)
+}
+
+#[test]
+fn short_study_writes_everything_and_is_deterministic_across_jobs() {
+    let dir = tempfile::tempdir().unwrap();
+    let (a, b) = (dir.path().join("a"), dir.path().join("b"));
+    for (out, jobs) in [(&a, "1"), (&b, "2")] {
+        let o = boomsim(&[
+            "study",
+            "--samples",
+            "20",
+            "--stop-time",
+            "3",
+            "--jobs",
+            jobs,
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+        assert!(String::from_utf8_lossy(&o.stdout).contains("containment PASS (0 points outside)"));
+    }
+    for f in ["bounds.csv", "mc_envelope.csv", "table8.csv"] {
+        assert_eq!(
+            std::fs::read(a.join(f)).unwrap(),
+            std::fs::read(b.join(f)).unwrap(),
+            "{f} differs between --jobs 1 and 2"
+        );
+    }
+    let table = std::fs::read_to_string(a.join("table8.csv")).unwrap();
+    assert_eq!(
+        table
+            .lines()
+            .filter(|l| l.split(',').next().unwrap().parse::<usize>().is_ok())
+            .count(),
+        7,
+        "{table}"
+    );
+    let report = std::fs::read_to_string(a.join("report.md")).unwrap();
+    for want in [
+        "Containment: **PASS**",
+        "| theta[3] (deg) | 0 |",
+        "Honest account",
+        "Reproduce:",
+        "| boom | `k[2]` | 15735.5 |",
+    ] {
+        assert!(report.contains(want), "report lacks {want:?}");
+    }
+    // coverage > 0 for the joint angles
+    let row = report
+        .lines()
+        .find(|l| l.starts_with("| theta[4] (deg)"))
+        .unwrap();
+    let coverage: f64 = row.split('|').nth(4).unwrap().trim().parse().unwrap();
+    assert!(coverage > 0.0 && coverage <= 1.0 + 1e-9, "{row}");
+    let (p5, c5) = svg_counts(&a.join("figure5.svg"), &["#5A78C8", "#141414"]);
+    assert_eq!(
+        (p5, c5),
+        (6, vec![12, 6]),
+        "figure 5: six panels, two band edges and a midpoint each"
+    );
+    let (p6, c6) = svg_counts(&a.join("figure6.svg"), &["#A0A0A0", "#FF0000", "#0000FF"]);
+    assert_eq!(
+        (p6, c6),
+        (6, vec![6 * 20, 6, 6]),
+        "figure 6: six panels, 20 samples grey, upper red, lower blue"
+    );
+}
+
+#[test]
+fn parameter_intervals_add_a_union_envelope() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let o = boomsim(&[
+        "study",
+        "--samples",
+        "2",
+        "--stop-time",
+        "1",
+        "--param-interval",
+        "boom.k=0.9..1.1",
+        "--lhs",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("4 bounds runs: the 2 vertices of the box and 2 Latin-hypercube points"),
+        "{report}"
+    );
+    assert!(report.contains("is an estimate of the bound over the box, not a guarantee"));
+}
+
+fn fails(args: &[&str], want: &str) {
+    let o = boomsim(args);
+    let err = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success(), "expected failure: {args:?}");
+    assert!(
+        err.contains(want),
+        "{args:?}: stderr lacks {want:?}:\n{err}"
+    );
+}
+
+#[test]
+fn bad_input_is_refused_with_a_message() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let o = out.to_str().unwrap();
+    fails(
+        &["study", "--samples", "0", "--out", o],
+        "--samples 0: choose between 1 and 100000",
+    );
+    fails(
+        &["study", "--samples", "1000000", "--out", o],
+        "--samples 1000000: choose between 1 and 100000",
+    );
+    fails(
+        &[
+            "study",
+            "--samples",
+            "2",
+            "--param-interval",
+            "boom.stiffness=0.9..1.1",
+            "--out",
+            o,
+        ],
+        "boom.stiffness: no such parameter",
+    );
+    fails(
+        &[
+            "study",
+            "--samples",
+            "2",
+            "--param-interval",
+            "boom.k=1.1..0.9",
+            "--out",
+            o,
+        ],
+        "lower 1.1 exceeds upper 0.9",
+    );
+    std::fs::create_dir(&out).unwrap();
+    std::fs::write(out.join("precious.txt"), "x").unwrap();
+    fails(
+        &["study", "--samples", "2", "--out", o],
+        "exists and is not a previous study (use --force to replace it)",
+    );
+    assert!(out.join("precious.txt").exists());
+    let boom = root().join("target/fmu/Boom.fmu");
+    fails(
+        &[
+            "study",
+            boom.to_str().unwrap(),
+            "--samples",
+            "2",
+            "--out",
+            dir.path().join("t").to_str().unwrap(),
+        ],
+        "the system has no component \"boom\"",
+    );
+    let toml = dir.path().join("study.toml");
+    std::fs::write(&toml, "samples = 3\nstop_tme = 2\n").unwrap();
+    fails(
+        &[
+            "study",
+            "--config",
+            toml.to_str().unwrap(),
+            "--out",
+            dir.path().join("u").to_str().unwrap(),
+        ],
+        "unknown field `stop_tme`",
+    );
+    assert!(!dir.path().join("t").exists() && !dir.path().join("u").exists());
+}
+
+#[test]
+fn a_previous_study_is_replaced_and_a_toml_fixes_the_case() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let toml = dir.path().join("study.toml");
+    std::fs::write(
+        &toml,
+        "samples = 3\nstop_time = 1.0\nseed = 7\nparams = [\"pf.corr_time=1.5\"]\n",
+    )
+    .unwrap();
+    for _ in 0..2 {
+        let o = boomsim(&[
+            "study",
+            "--config",
+            toml.to_str().unwrap(),
+            "--out",
+            out.to_str().unwrap(),
+        ]);
+        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("Samples 3, seed 7, stop time 1 s"),
+        "{report}"
+    );
+    assert!(report.contains("| pf | `corr_time` | 1.5 | command line / study.toml"));
+}
+
+#[test]
+fn an_interrupted_study_leaves_no_directory() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let mut child = Command::new(env!("CARGO_BIN_EXE_boomsim"))
+        .current_dir(root())
+        .args([
+            "study",
+            "--samples",
+            "5000",
+            "--stop-time",
+            "30",
+            "--jobs",
+            "1",
+            "--out",
+            out.to_str().unwrap(),
+        ])
+        .stdout(std::process::Stdio::null())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    std::thread::sleep(std::time::Duration::from_millis(1500));
+    // SIGINT, as Ctrl-C sends it
+    unsafe { libc_kill(child.id() as i32, 2) };
+    let status = child.wait().unwrap();
+    assert!(!status.success());
+    assert!(!out.exists(), "no partial result directory");
+    let leftovers: Vec<_> = std::fs::read_dir(dir.path()).unwrap().collect();
+    assert!(leftovers.is_empty(), "{leftovers:?}");
+}
+
+extern "C" {
+    #[link_name = "kill"]
+    fn libc_kill(pid: i32, sig: i32) -> i32;
+}
