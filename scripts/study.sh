@@ -1,10 +1,12 @@
 #!/usr/bin/env bash
-# The main job on the paper's default case. Until `boomsim study` exists (issue 5), this
-# builds the FMUs and prints the Boom model's figures for the default case: modes of both
-# mass models, the bound under a reference interval load, the held-input bound against the
-# communication step.
+# The main job: the study on the paper's default case. Installs what is missing, builds the
+# FMUs, the system and boomsim, then runs `boomsim study` into results/default-study
+# (replaced if it is a previous study). Extra arguments go to `boomsim study`.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+bash scripts/setup.sh
 bash scripts/package.sh
-cargo run --release --quiet -p fmu-boom --example boom_case
+mkdir -p results
+target/release/boomsim study --out results/default-study "$@"
+echo "report: results/default-study/report.md" >&2

@@ -65,13 +65,9 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
         let (ad, ad_t) = (&nm.ad, &nm.ad_t);
         let mut x = [Mat::<N, N>::zeros(); 3];
         for (b, xb) in x.iter_mut().enumerate() {
-            // P_cb for c > b is P_bcᵀ (only the blocks a ≤ b are trusted)
+            // every block is stored (the lower ones as exact transposes of the upper ones)
             for c in 0..3 {
-                if c <= b {
-                    xb.gemm(1.0, &ad[c], &p[c][b], 1.0);
-                } else {
-                    xb.gemm(1.0, &ad[c], &p[b][c].transpose(), 1.0);
-                }
+                xb.gemm(1.0, &ad[c], &p[c][b], 1.0);
             }
             xb.gemm(1.0, w, &s[b].transpose(), 1.0);
         }

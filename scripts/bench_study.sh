@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# Timings of the default study on this machine: the bounds run, one deterministic run,
+# the Monte Carlo per sample and in total, with 1 and 2 jobs (speed-up), and the ratio of
+# the Monte Carlo to the bounds run. Usage: scripts/bench_study.sh (after scripts/package.sh)
+set -euo pipefail
+ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+cd "$ROOT"
+tmp=$(mktemp -d)
+trap 'rm -rf "$tmp"' EXIT
+for jobs in 1 2; do
+  start=$(date +%s.%N)
+  target/release/boomsim study --jobs "$jobs" --out "$tmp/j$jobs" > /dev/null
+  end=$(date +%s.%N)
+  echo "== --jobs $jobs: whole study $(echo "$end - $start" | bc) s"
+  sed -n '/^## Timings/,/^## The case/p' "$tmp/j$jobs/report.md" | grep '^|'
+done
+mc1=$(grep "Monte Carlo, .* total" "$tmp/j1/report.md" | cut -d'|' -f3)
+mc2=$(grep "Monte Carlo, .* total" "$tmp/j2/report.md" | cut -d'|' -f3)
+echo "speed-up from 1 to 2 jobs: $(echo "scale=2; $mc1 / $mc2" | bc)"
+b=$(grep "^| bounds run" "$tmp/j1/report.md" | cut -d'|' -f3)
+per=$(grep "per sample" "$tmp/j1/report.md" | cut -d'|' -f3)
+echo "bounds run / one Monte Carlo sample (1 job): $(echo "scale=2; $b / $per" | bc)"
+cmp -s "$tmp/j1/mc_envelope.csv" "$tmp/j2/mc_envelope.csv" && echo "mc_envelope.csv identical for 1 and 2 jobs"
