@@ -93,7 +93,7 @@
     <!-- 24 --><ScalarVariable name="corr_cross" valueReference="31" causality="parameter" variability="fixed" description="Uniform correlation between the six bend forces, in (-0.2, 1] (bind to the Boom FMU&#x27;s)">
       <Real unit="1" min="-0.2" max="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 25 --><ScalarVariable name="sample_seed" valueReference="40" causality="parameter" variability="fixed" description="Seed of the admissible sample (the sample is a function of seed and time only)">
+    <!-- 25 --><ScalarVariable name="sample_seed" valueReference="40" causality="parameter" variability="tunable" description="Seed of the admissible sample (a function of seed and time only); 0: the zero realisation. Tunable for branching: changing it from 0 after initialisation starts a sample from that time, zero there, admissible with the zero history before">
       <Integer start="1"/>
     </ScalarVariable>
     <!-- 26 --><ScalarVariable name="sample_enabled" valueReference="41" causality="parameter" variability="fixed" description="Produce the admissible sample F_sample (off: F_sample = F_mid)">

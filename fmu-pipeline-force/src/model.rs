@@ -22,6 +22,10 @@ struct Running {
     params: PipelineParams,
     table: Option<Arc<ForceTable>>,
     sample: Option<Sample>,
+    /// The seed the sample was made with (0: the zero realisation).
+    seed: u64,
+    /// Stop time of the experiment, if defined (for the horizon of a branched sample).
+    stop_time: Option<f64>,
 }
 
 /// The PipelineForce model behind the FMU.
@@ -154,19 +158,26 @@ impl Model for PipelineForceModel {
             }
         };
         let sample = params.sample_enabled.then(|| {
-            Sample::new(
-                params.sample_seed,
-                params.corr_time,
-                params.corr_cross,
-                start,
-                horizon,
-                params.sample_modes,
-            )
+            if params.sample_seed == 0 {
+                Sample::zero(params.corr_time, params.corr_cross, start)
+            } else {
+                Sample::new(
+                    params.sample_seed,
+                    params.corr_time,
+                    params.corr_cross,
+                    start,
+                    horizon,
+                    params.sample_modes,
+                )
+            }
         });
+        let seed = params.sample_seed;
         let mut running = Running {
             params,
             table,
             sample,
+            seed,
+            stop_time: experiment.stop_time,
         };
         running.write_outputs(store, start);
         self.running = Some(running);
@@ -175,6 +186,21 @@ impl Model for PipelineForceModel {
 
     fn do_step(&mut self, store: &mut Store, time: f64, step: f64) -> Result<(), String> {
         let running = self.running.as_mut().ok_or("model is not initialised")?;
+        let seed = store.integer(vr::SAMPLE_SEED) as u32 as u64;
+        if seed != running.seed {
+            if let Some(sample) = &mut running.sample {
+                let p = &running.params;
+                let horizon = match running.stop_time {
+                    Some(stop) if stop > time => stop - time,
+                    _ if p.sample_horizon > 0.0 => p.sample_horizon,
+                    _ => DEFAULT_HORIZON,
+                };
+                sample
+                    .branch(seed, time, horizon, p.sample_modes)
+                    .map_err(|e| format!("sample_seed = {seed}: {e}"))?;
+            }
+            running.seed = seed;
+        }
         running.write_outputs(store, time + step);
         Ok(())
     }

@@ -96,6 +96,58 @@ fn modes(ell: f64, a: f64, count: usize) -> Vec<Mode> {
         .collect()
 }
 
+/// The `count` leading eigenpairs of the process started at zero, exp(−|s − s'|/ℓ) −
+/// exp(−(s + s')/ℓ) on [0, L] (the exponential kernel conditioned on u(0) = 0):
+/// φ = sin(ω s)/sqrt(L/2 − sin(2ωL)/(4ω)) with ω + c tan(ωL) = 0, λ = 2c/(ω² + c²).
+fn conditioned_modes(ell: f64, length: f64, count: usize) -> Vec<Mode> {
+    let c = 1.0 / ell;
+    let pi = std::f64::consts::PI;
+    let eps = 1e-12;
+    (0..count)
+        .map(|k| {
+            let lo = (k as f64 + 0.5) * pi / length;
+            let hi = (k as f64 + 1.0) * pi / length;
+            let omega = bisect(
+                |w| w + c * (w * length).tan(),
+                lo + eps / length,
+                hi - eps / length,
+            );
+            Mode {
+                omega,
+                even: false,
+                norm: (length / 2.0 - (2.0 * omega * length).sin() / (4.0 * omega)).sqrt(),
+                sqrt_lambda: (2.0 * c / (omega * omega + c * c)).sqrt(),
+            }
+        })
+        .collect()
+}
+
+/// Coefficients uniform on the unit sphere of dimension `modes` × BENDS, from `seed`.
+fn sphere_coefficients(seed: u64, modes: usize) -> Vec<[f64; BENDS]> {
+    let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+    // standard normals by Box–Muller, then normalised: a uniform direction on the sphere
+    let mut normal = || {
+        let u1: f64 = 1.0 - rng.gen::<f64>();
+        let u2: f64 = rng.gen();
+        (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
+    };
+    let mut coefficients: Vec<[f64; BENDS]> = (0..modes)
+        .map(|_| std::array::from_fn(|_| normal()))
+        .collect();
+    let total: f64 = coefficients
+        .iter()
+        .flatten()
+        .map(|x| x * x)
+        .sum::<f64>()
+        .sqrt();
+    for row in &mut coefficients {
+        for x in row.iter_mut() {
+            *x /= total;
+        }
+    }
+    coefficients
+}
+
 /// The symmetric square root of the uniform correlation matrix (valid for ρ ∈ (−1/5, 1]).
 fn correlation_root(rho: f64) -> SMatrix<f64, BENDS, BENDS> {
     let r = SMatrix::<f64, BENDS, BENDS>::from_fn(|i, j| if i == j { 1.0 } else { rho });
@@ -114,6 +166,8 @@ pub struct Sample {
     start: f64,
     horizon: f64,
     ell: f64,
+    /// modes of the centred interval (true) or of the process started at zero at `start`
+    centred: bool,
     /// last grid point (time, whitened value) and the norm so far
     last: Option<(f64, SVector<f64, BENDS>)>,
     norm: f64,
@@ -123,48 +177,76 @@ impl Sample {
     /// The sample for `seed` on [start, start + horizon] with `count` modes per channel.
     pub fn new(seed: u64, ell: f64, rho: f64, start: f64, horizon: f64, count: usize) -> Sample {
         let modes = modes(ell, horizon / 2.0, count);
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
-        // standard normals by Box–Muller, then normalised: a uniform direction on the sphere
-        let mut normal = || {
-            let u1: f64 = 1.0 - rng.gen::<f64>();
-            let u2: f64 = rng.gen();
-            (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
-        };
-        let mut coefficients: Vec<[f64; BENDS]> = (0..modes.len())
-            .map(|_| std::array::from_fn(|_| normal()))
-            .collect();
-        let total: f64 = coefficients
-            .iter()
-            .flatten()
-            .map(|x| x * x)
-            .sum::<f64>()
-            .sqrt();
-        for row in &mut coefficients {
-            for x in row.iter_mut() {
-                *x /= total;
-            }
-        }
         Sample {
+            coefficients: sphere_coefficients(seed, modes.len()),
             modes,
-            coefficients,
             root: correlation_root(rho),
             start,
             horizon,
             ell,
+            centred: true,
             last: None,
             norm: 0.0,
         }
     }
 
+    /// The zero realisation (F_sample = F_mid), e.g. for a shared warm-up before branching.
+    pub fn zero(ell: f64, rho: f64, start: f64) -> Sample {
+        Sample {
+            modes: vec![],
+            coefficients: vec![],
+            root: correlation_root(rho),
+            start,
+            horizon: 0.0,
+            ell,
+            centred: true,
+            last: None,
+            norm: 0.0,
+        }
+    }
+
+    /// True for the zero realisation.
+    pub fn is_zero(&self) -> bool {
+        self.modes.is_empty()
+    }
+
+    /// Continues a zero realisation from time `t` with the sample `seed`, zero at `t` (the
+    /// Karhunen–Loève basis of the process started at zero on [t, t + horizon]). The history
+    /// so far is zero, so its norm and the tracker carry over unchanged: on any grid the
+    /// whole history stays admissible (the conditioned kernel is the Schur complement of
+    /// the full one at the point t, where the value is 0).
+    pub fn branch(&mut self, seed: u64, t: f64, horizon: f64, count: usize) -> Result<(), String> {
+        if !self.is_zero() {
+            return Err("sample_seed can change after initialisation only from 0 (the zero realisation), at the branch time".into());
+        }
+        if !(horizon > 0.0) {
+            return Err(format!(
+                "no time left after the branch at t = {t} s for a sample"
+            ));
+        }
+        self.modes = conditioned_modes(self.ell, horizon, count);
+        self.coefficients = sphere_coefficients(seed, self.modes.len());
+        self.start = t;
+        self.horizon = horizon;
+        self.centred = false;
+        Ok(())
+    }
+
     /// Whitened channels ũ(t).
     fn whitened(&self, t: f64) -> SVector<f64, BENDS> {
         let end = self.start + self.horizon;
-        let (tt, decay) = if t > end {
+        let (tt, decay) = if self.is_zero() {
+            return SVector::zeros();
+        } else if t > end {
             (end, (-(t - end) / self.ell).exp())
         } else {
             (t, 1.0)
         };
-        let s = tt - self.start - self.horizon / 2.0;
+        let s = if self.centred {
+            tt - self.start - self.horizon / 2.0
+        } else {
+            tt - self.start
+        };
         let mut u = SVector::<f64, BENDS>::zeros();
         for (mode, a) in self.modes.iter().zip(&self.coefficients) {
             let phi = mode.value(s);
@@ -231,6 +313,59 @@ mod tests {
                 .map(|i| phi(-a + (i as f64 + 0.5) * h).powi(2) * h)
                 .sum();
             assert!((l2 - 1.0).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn conditioned_modes_are_eigenfunctions_of_the_process_started_at_zero() {
+        let (ell, len) = (1.5, 6.0);
+        let n = 20_000;
+        let h = len / n as f64;
+        let kernel = |s: f64, x: f64| (-(s - x).abs() / ell).exp() - (-(s + x) / ell).exp();
+        for m in conditioned_modes(ell, len, 6) {
+            let lambda = m.sqrt_lambda * m.sqrt_lambda;
+            let phi = |s: f64| m.value(s) / m.sqrt_lambda;
+            for s in [0.3, 2.0, 5.9] {
+                let integral: f64 = (0..n)
+                    .map(|i| {
+                        let x = (i as f64 + 0.5) * h;
+                        kernel(s, x) * phi(x) * h
+                    })
+                    .sum();
+                assert!(
+                    (integral - lambda * phi(s)).abs() < 1e-5,
+                    "{integral} vs {}",
+                    lambda * phi(s)
+                );
+            }
+            let l2: f64 = (0..n).map(|i| phi((i as f64 + 0.5) * h).powi(2) * h).sum();
+            assert!((l2 - 1.0).abs() < 1e-6);
+        }
+    }
+
+    #[test]
+    fn branch_after_a_zero_warm_up_stays_admissible() {
+        for (seed, dt) in [(3u64, 0.01), (4, 0.05)] {
+            let mut s = Sample::zero(2.0, 0.3, 0.0);
+            let mut t = 0.0;
+            while t < 5.0 {
+                assert_eq!(s.record(t), 0.0);
+                assert_eq!(s.value(t), [0.0; BENDS]);
+                t += dt;
+            }
+            s.branch(seed, t, 20.0, 10).unwrap();
+            assert_eq!(s.value(t), [0.0; BENDS], "the branch starts from zero");
+            let mut norm = 0.0;
+            while t < 40.0 {
+                norm = s.record(t);
+                assert!(norm <= 1.0 + 1e-9, "norm {norm} at {t}");
+                t += dt;
+            }
+            assert!(norm > 0.3, "{norm}");
+            assert!(
+                s.branch(5, t, 1.0, 3).is_err(),
+                "only a zero realisation can branch"
+            );
         }
     }
 

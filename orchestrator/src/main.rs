@@ -92,6 +92,9 @@ enum Command {
         /// Keep every sample's CSV in DIR/samples/.
         #[arg(long)]
         keep_samples: bool,
+        /// Share the warm-up up to this time (s) between the samples (FMU states).
+        #[arg(long)]
+        branch_at: Option<f64>,
         /// A study.toml with the same keys (the command line wins).
         #[arg(long)]
         config: Option<PathBuf>,
@@ -364,6 +367,7 @@ fn main() {
             param_intervals,
             lhs,
             keep_samples,
+            branch_at,
             config,
             force,
             out,
@@ -379,6 +383,7 @@ fn main() {
                 param_intervals,
                 lhs,
                 keep_samples,
+                branch_at,
             };
             study(cli, config, force, out)
         }

@@ -562,6 +562,56 @@ impl Simulation {
         Ok(())
     }
 
+    /// Saves every component's FMU state.
+    pub fn save_states(&mut self) -> Result<Vec<crate::instance::SavedState>> {
+        self.components
+            .iter_mut()
+            .map(|c| c.instance.get_state())
+            .collect()
+    }
+
+    /// Restores states saved by [`Simulation::save_states`] at `time`.
+    pub fn restore_states(
+        &mut self,
+        states: &[crate::instance::SavedState],
+        time: f64,
+    ) -> Result<()> {
+        for (c, s) in self.components.iter_mut().zip(states) {
+            c.instance.set_state(s, time)?;
+        }
+        Ok(())
+    }
+
+    /// Frees saved states.
+    pub fn free_states(&mut self, states: Vec<crate::instance::SavedState>) -> Result<()> {
+        for (c, s) in self.components.iter_mut().zip(states) {
+            c.instance.free_state(s)?;
+        }
+        Ok(())
+    }
+
+    /// Sets `component.variable` to `text` now (e.g. a tunable parameter between steps).
+    pub fn set_now(&mut self, component: &str, variable: &str, text: &str) -> Result<()> {
+        let ci = self
+            .components
+            .iter()
+            .position(|c| c.name == component)
+            .ok_or_else(|| Error::System(format!("unknown component {component:?}")))?;
+        let v = self.components[ci]
+            .instance
+            .fmu()
+            .md
+            .variable(variable)
+            .cloned()
+            .ok_or_else(|| {
+                Error::System(format!(
+                    "component {component}: no variable named {variable:?}"
+                ))
+            })?;
+        let value = Value::parse(v.var_type, text, &format!("{component}.{variable}"))?;
+        self.set(ci, &v, &value)
+    }
+
     /// fmi2Terminate on every component.
     pub fn terminate(&mut self) -> Result<()> {
         for c in &mut self.components {
@@ -635,20 +685,33 @@ pub fn run(
     sim: &mut Simulation,
     opts: &RunOptions,
     mut record: impl FnMut(f64, &mut Simulation) -> Result<()>,
-    mut progress: impl FnMut(usize, usize),
+    progress: impl FnMut(usize, usize),
 ) -> Result<()> {
     check_times(opts.start, opts.stop, opts.step)?;
     sim.initialize(opts.start, Some(opts.stop))?;
     record(opts.start, sim)?;
+    advance(sim, opts, 0..step_count(opts), record, progress)?;
+    sim.terminate()
+}
+
+/// Performs the communication steps `steps` (indices on the grid start + k·step; the last
+/// step of the run ends exactly at the stop time), recording after each.
+pub fn advance(
+    sim: &mut Simulation,
+    opts: &RunOptions,
+    steps: std::ops::Range<usize>,
+    mut record: impl FnMut(f64, &mut Simulation) -> Result<()>,
+    mut progress: impl FnMut(usize, usize),
+) -> Result<()> {
     let n = step_count(opts);
-    for k in 0..n {
+    for k in steps {
         let t = opts.start + k as f64 * opts.step;
         let h = if k + 1 == n { opts.stop - t } else { opts.step };
         sim.step(t, h, opts.algorithm)?;
         record(t + h, sim)?;
         progress(k + 1, n);
     }
-    sim.terminate()
+    Ok(())
 }
 
 #[cfg(test)]

@@ -215,6 +215,8 @@ pub struct StudyConfig {
     /// Keep every sample's CSV in `samples/`.
     #[serde(default)]
     pub keep_samples: bool,
+    /// Share the warm-up up to this time (s) between the samples.
+    pub branch_at: Option<f64>,
 }
 
 impl StudyConfig {
@@ -247,6 +249,7 @@ impl StudyConfig {
             },
             lhs: self.lhs.or(other.lhs),
             keep_samples: self.keep_samples || other.keep_samples,
+            branch_at: self.branch_at.or(other.branch_at),
         }
     }
 }
@@ -301,13 +304,17 @@ pub fn report_md(
     ));
     s.push_str("## The case\n\n");
     s.push_str(&format!(
-        "Samples {}, seed {}, stop time {} s, communication step {} s, Jacobi master, jobs {}.\n\n",
+        "Samples {}, seed {}, stop time {} s, communication step {} s, Jacobi master, jobs {}{}.\n\n",
         runs.samples.len(),
         config.seed.unwrap_or(1),
         runs.bounds.times.last().copied().unwrap_or(0.0),
         runs.bounds.times.get(1).copied().unwrap_or(0.0)
             - runs.bounds.times.first().copied().unwrap_or(0.0),
-        config.jobs.unwrap_or(0)
+        config.jobs.unwrap_or(0),
+        match config.branch_at {
+            Some(tb) => format!(", warm-up shared up to t = {tb} s (samples are the zero realisation before it and start from zero there)"),
+            None => String::new(),
+        }
     ));
     s.push_str("Every parameter (component, name, value, source):\n\n| component | parameter | value | source |\n|---|---|---|---|\n");
     for (c, n, v, src) in parameters {

@@ -81,6 +81,8 @@ pub struct StudyOptions {
     pub jobs: usize,
     /// Extra `component.variable=value` settings for every run.
     pub overrides: Vec<(String, String, String)>,
+    /// Share the warm-up up to this time (s) between the samples (FMU states).
+    pub branch_at: Option<f64>,
 }
 
 /// Runs one co-simulation and records `names`.
@@ -180,33 +182,144 @@ pub fn run_study(
         .build()
         .map_err(|e| Error::System(format!("cannot start {} threads: {e}", opts.jobs)))?;
     let cache: &FmuCache = cache;
+    if opts.seed == 0 {
+        return Err(Error::System(
+            "--seed 0: seed 0 is the zero realisation; sample seeds start at 1".into(),
+        ));
+    }
     let t = std::time::Instant::now();
     let done = std::sync::atomic::AtomicUsize::new(0);
-    let samples: Vec<Series> = pool.install(|| {
-        (0..opts.samples)
-            .into_par_iter()
-            .map(|s| {
-                check_interrupt()?;
-                let mut o = opts.overrides.clone();
-                o.push(("boom".into(), "bounds_enabled".into(), "false".into()));
-                o.push(("pf".into(), "sample_enabled".into(), "true".into()));
-                o.push((
-                    "pf".into(),
-                    "sample_seed".into(),
-                    ((opts.seed + s as u64) % (i32::MAX as u64)).to_string(),
-                ));
-                let r = run_once(spec, cache, &o, &opts.run, &sample_columns());
-                progress(done.fetch_add(1, std::sync::atomic::Ordering::Relaxed) + 1);
-                r
-            })
-            .collect::<Result<Vec<Series>>>()
-    })?;
+    let sample_overrides = |seed: u64| {
+        let mut o = opts.overrides.clone();
+        o.push(("boom".into(), "bounds_enabled".into(), "false".into()));
+        o.push(("pf".into(), "sample_enabled".into(), "true".into()));
+        o.push(("pf".into(), "sample_seed".into(), seed.to_string()));
+        o
+    };
+    // sample s uses seed + s (0 is the zero realisation, so seeds wrap within 1..i32::MAX)
+    let seed_of = |s: usize| ((opts.seed + s as u64 - 1) % (i32::MAX as u64 - 1)) + 1;
+    let samples: Vec<Series> = match opts.branch_at {
+        None => pool.install(|| {
+            (0..opts.samples)
+                .into_par_iter()
+                .map(|s| {
+                    check_interrupt()?;
+                    let r = run_once(
+                        spec,
+                        cache,
+                        &sample_overrides(seed_of(s)),
+                        &opts.run,
+                        &sample_columns(),
+                    );
+                    progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                    r
+                })
+                .collect::<Result<Vec<Series>>>()
+        })?,
+        Some(tb) => {
+            let kb = branch_step(&opts.run, tb)?;
+            pool.install(|| {
+                (0..opts.samples)
+                    .into_par_iter()
+                    .map_init(
+                        || warm_up(spec, cache, &sample_overrides(0), &opts.run, kb),
+                        |warm, s| {
+                            check_interrupt()?;
+                            let (sim, states, prefix) =
+                                warm.as_mut().map_err(|e| Error::System(e.to_string()))?;
+                            let r = branch(sim, states, prefix, &opts.run, kb, seed_of(s));
+                            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                            r
+                        },
+                    )
+                    .collect::<Result<Vec<Series>>>()
+            })?
+        }
+    };
     Ok(StudyRuns {
         bounds,
         samples,
         bounds_seconds,
         monte_carlo_seconds: t.elapsed().as_secs_f64(),
     })
+}
+
+/// The grid index of the branch time; the error names the option.
+fn branch_step(run: &RunOptions, tb: f64) -> Result<usize> {
+    let n = master::step_count(run);
+    let k = ((tb - run.start) / run.step).round();
+    if !(k >= 1.0 && (k as usize) < n) {
+        return Err(Error::System(format!(
+            "--branch-at {tb}: must lie on the run, after the first and before the last communication step ({} .. {} s)",
+            run.start + run.step,
+            run.stop - run.step
+        )));
+    }
+    Ok(k as usize)
+}
+
+/// A warm-up shared by the samples: the run with the zero realisation up to step `kb`, its
+/// FMU states and its recorded rows.
+type WarmUp = (Simulation, Vec<crate::instance::SavedState>, Series);
+
+fn warm_up(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+    run: &RunOptions,
+    kb: usize,
+) -> Result<WarmUp> {
+    let mut sim = Simulation::from_loaded(spec, cache, overrides)?;
+    let names = sample_columns();
+    let probes = sim.probes(&names)?;
+    let mut prefix = Series {
+        headers: names,
+        times: vec![],
+        rows: vec![],
+    };
+    let mut record = |t: f64, sim: &mut Simulation| {
+        let mut row = Vec::with_capacity(probes.len());
+        sim.sample(&probes, &mut row)?;
+        prefix.times.push(t);
+        prefix.rows.push(row);
+        Ok(())
+    };
+    master::check_times(run.start, run.stop, run.step)?;
+    sim.initialize(run.start, Some(run.stop))?;
+    record(run.start, &mut sim)?;
+    master::advance(&mut sim, run, 0..kb, &mut record, |_, _| {})?;
+    let states = sim.save_states()?;
+    Ok((sim, states, prefix))
+}
+
+/// One sample from the shared warm-up: restore, start the sample (`pf.sample_seed`), run on.
+fn branch(
+    sim: &mut Simulation,
+    states: &[crate::instance::SavedState],
+    prefix: &Series,
+    run: &RunOptions,
+    kb: usize,
+    seed: u64,
+) -> Result<Series> {
+    let tb = *prefix.times.last().expect("warm-up recorded");
+    sim.restore_states(states, tb)?;
+    sim.set_now("pf", "sample_seed", &seed.to_string())?;
+    let probes = sim.probes(&prefix.headers)?;
+    let mut out = prefix.clone();
+    master::advance(
+        sim,
+        run,
+        kb..master::step_count(run),
+        |t, sim| {
+            let mut row = Vec::with_capacity(probes.len());
+            sim.sample(&probes, &mut row)?;
+            out.times.push(t);
+            out.rows.push(row);
+            Ok(())
+        },
+        |_, _| {},
+    )?;
+    Ok(out)
 }
 
 /// Per-quantity results of the checks.

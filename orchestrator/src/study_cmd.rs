@@ -101,6 +101,7 @@ pub fn execute(
         run: run.clone(),
         jobs,
         overrides: overrides.clone(),
+        branch_at: cfg.branch_at,
     };
     let runs = run_study(spec, &mut cache, &opts, |k| progress(k, samples))?;
     // one deterministic run for the timings: bounds off, no sample

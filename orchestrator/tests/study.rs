@@ -22,6 +22,7 @@ fn short_study_contains_every_sample_and_is_deterministic() {
         run: default_run(&opened.spec, Some(3.0), Some(0.01)),
         jobs: 1,
         overrides: vec![],
+        branch_at: None,
     };
     let one = run_study(&opened.spec, &mut cache, &opts, |_| {}).unwrap();
     opts.jobs = 2;
@@ -89,4 +90,43 @@ fn cosimulated_bounds_equal_the_boom_driven_alone_with_the_same_forces() {
             "step {k}: coupling added error"
         );
     }
+}
+
+#[test]
+fn branched_samples_share_the_warm_up_and_stay_inside() {
+    let ssp = Path::new(env!("CARGO_MANIFEST_DIR")).join("../target/systems/boom-pumping.ssp");
+    let opened = open_system(&ssp).unwrap();
+    let mut cache = FmuCache::default();
+    let mut opts = StudyOptions {
+        samples: 8,
+        seed: 3,
+        run: default_run(&opened.spec, Some(3.0), Some(0.01)),
+        jobs: 2,
+        overrides: vec![],
+        branch_at: Some(1.0),
+    };
+    let runs = run_study(&opened.spec, &mut cache, &opts, |_| {}).unwrap();
+    let c = check(&runs).unwrap();
+    assert!(c.passed(), "{c:#?}");
+    let kb = 100;
+    let theta4 = runs.samples[0].col("boom.theta_sample[4]").unwrap();
+    for s in &runs.samples[1..] {
+        assert_eq!(s.rows[..=kb], runs.samples[0].rows[..=kb], "shared warm-up");
+        assert_ne!(
+            s.rows[kb + 20][theta4],
+            runs.samples[0].rows[kb + 20][theta4],
+            "samples differ after the branch"
+        );
+    }
+    opts.jobs = 1;
+    let again = run_study(&opened.spec, &mut cache, &opts, |_| {}).unwrap();
+    assert_eq!(
+        again.samples, runs.samples,
+        "deterministic for any number of jobs"
+    );
+    opts.branch_at = Some(5.0);
+    assert!(run_study(&opened.spec, &mut cache, &opts, |_| {})
+        .unwrap_err()
+        .to_string()
+        .contains("--branch-at 5: must lie on the run"));
 }
