@@ -262,7 +262,7 @@ fn study(cli: StudyConfig, config: Option<PathBuf>, force: bool, out: PathBuf) -
         b.finish_and_clear();
     }
     let outcome = outcome?;
-    println!("{}", outcome.summary);
+    println!("{}\n{}", outcome.checks, outcome.summary);
     if !outcome.passed {
         bail!("containment check failed: see {}/report.md", out.display());
     }

@@ -173,6 +173,8 @@ pub fn run_study(
     cache.preload(spec)?;
     let mut bound_overrides = opts.overrides.clone();
     bound_overrides.push(("boom".into(), "bounds_enabled".into(), "true".into()));
+    // the bounds do not depend on the sample; skip computing one
+    bound_overrides.push(("pf".into(), "sample_enabled".into(), "false".into()));
     let t = std::time::Instant::now();
     let bounds = run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())?;
     let bounds_seconds = t.elapsed().as_secs_f64();

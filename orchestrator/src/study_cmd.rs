@@ -26,6 +26,8 @@ pub struct StudyOutcome {
     pub passed: bool,
     /// One-paragraph summary.
     pub summary: String,
+    /// The checks as a table (printed as well as written).
+    pub checks: String,
 }
 
 fn parse_param(s: &str) -> Result<(String, String, String)> {
@@ -33,6 +35,21 @@ fn parse_param(s: &str) -> Result<(String, String, String)> {
     let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
     let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
     Ok((comp.into(), var.into(), value.into()))
+}
+
+/// The shipped system: `../systems/boom-pumping.ssp` beside the `boomsim` executable
+/// (`target/release/boomsim` → `target/systems/`), else `target/systems/` of the current
+/// directory.
+pub fn default_system() -> PathBuf {
+    let beside = std::env::current_exe().ok().and_then(|e| {
+        e.parent()
+            .and_then(|d| d.parent())
+            .map(|t| t.join("systems/boom-pumping.ssp"))
+    });
+    match beside {
+        Some(p) if p.exists() => p,
+        _ => PathBuf::from("target/systems/boom-pumping.ssp"),
+    }
 }
 
 /// Refuses an existing DIR that is not a previous study unless `force`.
@@ -64,10 +81,7 @@ pub fn execute(
             "--samples {samples}: choose between 1 and 100000"
         )));
     }
-    let system: PathBuf = cfg
-        .system
-        .clone()
-        .unwrap_or_else(|| PathBuf::from("target/systems/boom-pumping.ssp"));
+    let system: PathBuf = cfg.system.clone().unwrap_or_else(default_system);
     let opened = open_system(&system)?;
     let spec = &opened.spec;
     let overrides: Vec<(String, String, String)> = cfg
@@ -213,6 +227,7 @@ pub fn execute(
     Ok(StudyOutcome {
         passed: checks.passed(),
         summary,
+        checks: crate::report::checks_md(&checks),
     })
 }
 
