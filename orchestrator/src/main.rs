@@ -63,38 +63,9 @@ enum Command {
     },
     /// The bounds study: bounds run, Monte Carlo, checks, Table 8, figures, report.
     Study {
-        /// The system (default: target/systems/boom-pumping.ssp).
-        system: Option<PathBuf>,
-        /// Monte Carlo samples (default 200).
-        #[arg(long)]
-        samples: Option<usize>,
-        /// Seed of sample 0 (sample s uses seed + s; default 1).
-        #[arg(long)]
-        seed: Option<u64>,
-        /// Stop time (s; default 30).
-        #[arg(long)]
-        stop_time: Option<f64>,
-        /// Communication step (s; default the system's).
-        #[arg(long)]
-        step: Option<f64>,
-        /// Monte Carlo threads (default: all cores).
-        #[arg(long)]
-        jobs: Option<usize>,
-        /// Parameter setting component.variable=value (repeatable).
-        #[arg(long = "param")]
-        params: Vec<String>,
-        /// Scale interval component.variable=lo..hi (repeatable; arrays scale every element).
-        #[arg(long = "param-interval")]
-        param_intervals: Vec<String>,
-        /// Latin-hypercube points beside the box vertices (default 4).
-        #[arg(long)]
-        lhs: Option<usize>,
-        /// Keep every sample's CSV in DIR/samples/.
-        #[arg(long)]
-        keep_samples: bool,
-        /// Share the warm-up up to this time (s) between the samples (FMU states).
-        #[arg(long)]
-        branch_at: Option<f64>,
+        /// What to run.
+        #[command(flatten)]
+        case: StudyConfig,
         /// A study.toml with the same keys (the command line wins).
         #[arg(long)]
         config: Option<PathBuf>,
@@ -357,36 +328,11 @@ fn main() {
             system, stop_time, start_time, step, algorithm, params, output, out,
         ),
         Command::Study {
-            system,
-            samples,
-            seed,
-            stop_time,
-            step,
-            jobs,
-            params,
-            param_intervals,
-            lhs,
-            keep_samples,
-            branch_at,
+            case,
             config,
             force,
             out,
-        } => {
-            let cli = StudyConfig {
-                system,
-                samples,
-                seed,
-                stop_time,
-                step,
-                jobs,
-                params,
-                param_intervals,
-                lhs,
-                keep_samples,
-                branch_at,
-            };
-            study(cli, config, force, out)
-        }
+        } => study(case, config, force, out),
         Command::Info { fmu } => info(fmu),
         Command::Check { fmu } => check(fmu),
     };

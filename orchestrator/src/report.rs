@@ -188,34 +188,45 @@ pub fn checks_md(c: &Checks) -> String {
     s
 }
 
-/// Everything `boomsim study` was asked to do (command line merged over `study.toml`).
-#[derive(Debug, Clone, Default, serde::Deserialize)]
+/// Everything `boomsim study` was asked to do: the command line (clap) merged over a
+/// `study.toml` (serde) with the same keys.
+#[derive(Debug, Clone, Default, serde::Deserialize, clap::Args)]
 #[serde(deny_unknown_fields)]
 pub struct StudyConfig {
-    /// The system (default: the shipped boom-pumping.ssp).
+    /// The system (default: the shipped boom-pumping.ssp beside the executable).
     pub system: Option<std::path::PathBuf>,
     /// Monte Carlo samples (default 200).
+    #[arg(long)]
     pub samples: Option<usize>,
-    /// Seed of sample 0 (default 1).
+    /// Seed of sample 0 (sample s uses seed + s; default 1; 0 is the zero realisation).
+    #[arg(long)]
     pub seed: Option<u64>,
     /// Stop time (s; default 30).
+    #[arg(long)]
     pub stop_time: Option<f64>,
     /// Communication step (s; default the system's, else 0.01).
+    #[arg(long)]
     pub step: Option<f64>,
-    /// Threads (default: all cores).
+    /// Monte Carlo threads (default: all cores).
+    #[arg(long)]
     pub jobs: Option<usize>,
-    /// `component.variable=value` settings.
+    /// Parameter setting component.variable=value (repeatable).
+    #[arg(long = "param")]
     #[serde(default)]
     pub params: Vec<String>,
-    /// `component.variable=lo..hi` scale intervals.
+    /// Scale interval component.variable=lo..hi (repeatable; arrays scale every element).
+    #[arg(long = "param-interval")]
     #[serde(default)]
     pub param_intervals: Vec<String>,
-    /// Latin-hypercube points beside the vertices (default 4).
+    /// Latin-hypercube points beside the box vertices (default 4).
+    #[arg(long)]
     pub lhs: Option<usize>,
-    /// Keep every sample's CSV in `samples/`.
+    /// Keep every sample's CSV in DIR/samples/.
+    #[arg(long)]
     #[serde(default)]
     pub keep_samples: bool,
-    /// Share the warm-up up to this time (s) between the samples.
+    /// Share the warm-up up to this time (s) between the samples (FMU states).
+    #[arg(long)]
     pub branch_at: Option<f64>,
 }
 
