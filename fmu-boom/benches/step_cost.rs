@@ -1,10 +1,12 @@
 //! Cost per internal Newmark step of the paper's 6-DOF boom, release build:
-//! midpoint and sample trajectories only, plus the bound recursion (joint and independent).
+//! midpoint and sample trajectories only, plus the bound recursion (joint and independent,
+//! one update per sub-step, and lifted over the ten sub-steps of a 10 ms communication
+//! step, which is what the FMU does for m ≥ 2).
 //!
 //! Run: `cargo bench -p fmu-boom --bench step_cost`. Prints ns per internal step (median of
 //! several repetitions). A figure to record, not a test: nothing fails on wall time.
 
-use fmu_boom::bounds::{uniform_correlation, Covariance};
+use fmu_boom::bounds::{uniform_correlation, Covariance, Lift};
 use fmu_boom::kinematics::Chain;
 use fmu_boom::newmark::{Motion, Newmark};
 use fmu_boom::params::BoomParams;
@@ -85,12 +87,30 @@ fn main() {
         }
         cs[0].component_variance(2)
     });
+    // the FMU's path for a 10 ms communication step with 1 ms sub-steps: one lifted update
+    // per communication step (ten internal steps)
+    let m = 10;
+    let lift = Lift::new(&nm, m);
+    let wm: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lift.lm[b] * g * radius);
+    let wm_r = wm.map(|x| x * r);
+    let lifted = median_ns_per_step(|| {
+        let mut c = Covariance::<DOF, BENDS>::start(r, &per_u);
+        for _ in 0..STEPS / m {
+            c.lifted_step(&lift, &wm, &wm_r);
+        }
+        c.component_variance(2)
+    });
     println!("internal steps per run: {STEPS}, median of {REPEATS} runs");
     println!("midpoint + sample trajectories:            {mid_only:8.1} ns/step");
     println!("bound recursion, joint ellipsoid:          {joint:8.1} ns/step");
     println!("bound recursion, 6 independent ellipsoids: {independent:8.1} ns/step");
     println!(
-        "total with bounds (joint, the default):    {:8.1} ns/step",
+        "total with bounds, one update per sub-step: {:8.1} ns/step",
         mid_only + joint
+    );
+    println!("bound recursion, lifted over m = {m}:        {lifted:8.1} ns/internal step");
+    println!(
+        "total with bounds as the FMU runs (m = {m}): {:8.1} ns/internal step",
+        mid_only + lifted
     );
 }

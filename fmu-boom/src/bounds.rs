@@ -140,6 +140,50 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
         self.s = s_next;
     }
 
+    /// A whole communication step of `m` sub-steps at once with u held (see [`Lift`]):
+    /// z_m = A^m z + W_m u, W_m = L_m G D, so P' = A^m P A^mᵀ + A^m S W_mᵀ + W_m Sᵀ A^mᵀ
+    /// + W_m R W_mᵀ and S' = A^m S + W_m R. Equal to `m` calls of [`Covariance::substep`]
+    /// up to rounding; about 70 N×N products instead of 19 per sub-step.
+    #[allow(clippy::needless_range_loop)] // block indices a, b, c read as in the formulas
+    pub fn lifted_step(&mut self, lift: &Lift<N>, wm: &[Mat<N, C>; 3], wm_r: &[Mat<N, C>; 3]) {
+        let (p, s) = (&self.p, &self.s);
+        let mut ap = [[Mat::<N, N>::zeros(); 3]; 3];
+        for a in 0..3 {
+            for d in 0..3 {
+                for c in 0..3 {
+                    ap[a][d].gemm(1.0, &lift.am[a][c], &p[c][d], 1.0);
+                }
+            }
+        }
+        let mut as_ = [Mat::<N, C>::zeros(); 3];
+        for a in 0..3 {
+            for c in 0..3 {
+                as_[a].gemm(1.0, &lift.am[a][c], &s[c], 1.0);
+            }
+        }
+        let s_next: [Mat<N, C>; 3] = std::array::from_fn(|a| as_[a] + wm_r[a]);
+        let mut next = [[Mat::<N, N>::zeros(); 3]; 3];
+        for a in 0..3 {
+            for b in a..3 {
+                let blk = &mut next[a][b];
+                for d in 0..3 {
+                    blk.gemm(1.0, &ap[a][d], &lift.am_t[b][d], 1.0);
+                }
+                blk.gemm(1.0, &s_next[a], &wm[b].transpose(), 1.0);
+                blk.gemm(1.0, &wm[a], &as_[b].transpose(), 1.0);
+            }
+        }
+        for a in 0..3 {
+            let d = next[a][a];
+            next[a][a] = (d + d.transpose()) * 0.5;
+            for b in 0..a {
+                next[a][b] = next[b][a].transpose();
+            }
+        }
+        self.p = next;
+        self.s = s_next;
+    }
+
     /// gᵀ E[d dᵀ] g: the squared half-width of the output gᵀ d.
     pub fn displacement_variance(&self, g: &Vector<N>) -> f64 {
         (g.transpose() * self.p[0][0] * g)[(0, 0)].max(0.0)
@@ -153,6 +197,72 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
     /// The channel correlation R_c this ellipsoid was built with.
     pub fn correlation(&self) -> &Mat<C, C> {
         &self.r
+    }
+}
+
+/// The map of `m` Newmark sub-steps with a held load, in 3×3 blocks of N×N:
+/// z_m = A^m z_0 + L_m τ, L_m = Σ_{i<m} A^i B (A_bc = e_b Ad_c + f_bc I, B_b = e_b K̂⁻¹).
+/// Built once per (sub-step, m); the bound of a communication step then costs one lifted
+/// update instead of m sub-step updates.
+#[derive(Debug, Clone)]
+pub struct Lift<const N: usize> {
+    /// Sub-steps per communication step.
+    pub m: usize,
+    /// Sub-step size (s).
+    pub h: f64,
+    /// A^m.
+    pub am: [[Mat<N, N>; 3]; 3],
+    /// Transposed blocks: am_t[b][d] = am[b][d]ᵀ.
+    pub am_t: [[Mat<N, N>; 3]; 3],
+    /// L_m (block rows).
+    pub lm: [Mat<N, N>; 3],
+}
+
+#[allow(clippy::needless_range_loop)] // block indices read as in the formulas
+fn block_mul<const N: usize>(
+    x: &[[Mat<N, N>; 3]; 3],
+    y: &[[Mat<N, N>; 3]; 3],
+) -> [[Mat<N, N>; 3]; 3] {
+    let mut z = [[Mat::<N, N>::zeros(); 3]; 3];
+    for a in 0..3 {
+        for b in 0..3 {
+            for c in 0..3 {
+                z[a][b].gemm(1.0, &x[a][c], &y[c][b], 1.0);
+            }
+        }
+    }
+    z
+}
+
+impl<const N: usize> Lift<N> {
+    /// The lifted map of `m` ≥ 1 sub-steps of `nm`.
+    pub fn new(nm: &Newmark<N>, m: usize) -> Lift<N> {
+        let eye = Mat::<N, N>::identity();
+        let a: [[Mat<N, N>; 3]; 3] =
+            std::array::from_fn(|b| std::array::from_fn(|c| nm.ad[c] * nm.e[b] + eye * nm.f[b][c]));
+        let bm: [Mat<N, N>; 3] = std::array::from_fn(|b| nm.khat_inv * nm.e[b]);
+        let mut am = a;
+        let mut term = bm;
+        let mut lm = bm;
+        for _ in 1..m {
+            term = std::array::from_fn(|r| {
+                (0..3)
+                    .map(|c| a[r][c] * term[c])
+                    .fold(Mat::<N, N>::zeros(), |acc, x| acc + x)
+            });
+            for r in 0..3 {
+                lm[r] += term[r];
+            }
+            am = block_mul(&a, &am);
+        }
+        let am_t = std::array::from_fn(|b| std::array::from_fn(|d| am[b][d].transpose()));
+        Lift {
+            m,
+            h: nm.h,
+            am,
+            am_t,
+            lm,
+        }
     }
 }
 
@@ -379,6 +489,39 @@ mod tests {
                     cov.displacement_variance(g).sqrt(),
                     direct,
                     &format!("step {k}, output {o}"),
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn lifted_step_equals_its_substeps() {
+        let case = Case::new(10, 7, 0.4, true);
+        let r = uniform_correlation::<B>(case.rho);
+        let d0 = Mat::<B, B>::from_diagonal(&Vector::<B>::from(case.rad[0]));
+        let start = Covariance::<DOF, B>::start(r, &(case.minv * case.g[0] * d0));
+        let (mut sub, mut lifted) = (start.clone(), start);
+        let lift = Lift::new(&case.nm, case.sub);
+        for n in 0..case.g.len() {
+            if n > 0 {
+                let a = (-case.dt[n - 1] / case.ell).exp();
+                sub.advance_process(a);
+                lifted.advance_process(a);
+            }
+            let w = case.wd(n);
+            let wr = w * r;
+            for _ in 0..case.sub {
+                sub.substep(&case.nm, &w, &wr);
+            }
+            let gd = case.g[n] * Mat::<B, B>::from_diagonal(&Vector::<B>::from(case.rad[n]));
+            let wm: [Mat<DOF, B>; 3] = std::array::from_fn(|b| lift.lm[b] * gd);
+            let wm_r = wm.map(|x| x * r);
+            lifted.lifted_step(&lift, &wm, &wm_r);
+            for g in outputs(&case) {
+                assert_rel(
+                    lifted.displacement_variance(&g).sqrt(),
+                    sub.displacement_variance(&g).sqrt(),
+                    "lifted vs sub-steps",
                 );
             }
         }

@@ -3,7 +3,10 @@
 //!
 //! Time stepping: a communication step Δ is split into m = ⌈Δ / h_internal⌉ equal
 //! sub-steps of Δ/m (so any Δ > 0 is accepted and the internal step never exceeds
-//! `h_internal`); the Newmark matrices are rebuilt only when Δ/m changes. Inputs are held
+//! `h_internal`); the Newmark matrices are rebuilt only when Δ/m changes. The midpoint and
+//! the sample take the m sub-steps; the bound, needed only at communication points, takes
+//! them at once through the lifted map A^m, L_m ([`crate::bounds::Lift`], equal to the
+//! sub-steps up to rounding, tested). Inputs are held
 //! over the step (FMI 2.0 without input derivatives). The boom starts at rest, undeformed,
 //! at the working pose (gravity is balanced by the hydraulics at the pose; θ are
 //! deviations), with the initial acceleration M⁻¹ τ(t₀) from the inputs of the first step.
@@ -13,7 +16,7 @@
 //! bounded as its own linear output gᵀ θ, not as a sum of offsets. With bounds disabled
 //! the bound outputs are NaN (not a number that could be mistaken for a bound).
 
-use crate::bounds::{uniform_correlation, Covariance};
+use crate::bounds::{uniform_correlation, Covariance, Lift};
 use crate::kinematics::Chain;
 use crate::newmark::{Motion, Newmark};
 use crate::params::{BoomParams, Coupling};
@@ -118,6 +121,8 @@ pub struct BoomSimulation {
     mass_inverse: Mat<DOF, DOF>,
     tip_gradient: Vector<DOF>,
     newmark: Option<Newmark<DOF>>,
+    /// The lifted sub-step map for the bound recursion (rebuilt when h or m changes).
+    lift: Option<Lift<DOF>>,
     mid: Motion<DOF>,
     sample: Motion<DOF>,
     bounds: Option<Bounds>,
@@ -141,6 +146,7 @@ impl BoomSimulation {
             structure,
             mass_inverse,
             newmark: None,
+            lift: None,
             mid: Motion::rest(),
             sample: Motion::rest(),
             bounds: None,
@@ -251,20 +257,45 @@ impl BoomSimulation {
             kg * Vector::from(inputs.mid),
             kg * Vector::from(inputs.sample),
         );
-        let w = kg * Mat::from_diagonal(&Vector::from(inputs.radius));
-        let joint_w_r = match &self.bounds {
-            Some(Bounds::Joint(c)) => Some(w * c.correlation()),
-            _ => None,
-        };
+        let radius = Mat::from_diagonal(&Vector::from(inputs.radius));
         for _ in 0..substeps as u64 {
             self.mid = nm.step_preloaded(&self.mid, &load_mid);
             self.sample = nm.step_preloaded(&self.sample, &load_sample);
+        }
+        // the bound: one sub-step update, or for m ≥ 2 the m sub-steps at once (cheaper; the
+        // u-block stays R_c and the inputs are held)
+        let m = substeps as usize;
+        if m == 1 {
+            let w = kg * radius;
             match &mut self.bounds {
-                Some(Bounds::Joint(c)) => c.substep(nm, &w, joint_w_r.as_ref().expect("joint")),
+                Some(Bounds::Joint(c)) => {
+                    let w_r = w * c.correlation();
+                    c.substep(nm, &w, &w_r);
+                }
                 Some(Bounds::Independent(cs)) => {
                     for (b, c) in cs.iter_mut().enumerate() {
                         let wb = column(&w, b);
                         c.substep(nm, &wb, &wb);
+                    }
+                }
+                None => {}
+            }
+        } else if self.bounds.is_some() {
+            if self.lift.as_ref().is_none_or(|l| l.m != m || l.h != nm.h) {
+                self.lift = Some(Lift::new(nm, m));
+            }
+            let lift = self.lift.as_ref().expect("built above");
+            let gd = g * radius;
+            let wm: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lift.lm[b] * gd);
+            match &mut self.bounds {
+                Some(Bounds::Joint(c)) => {
+                    let wm_r = wm.map(|x| x * c.correlation());
+                    c.lifted_step(lift, &wm, &wm_r);
+                }
+                Some(Bounds::Independent(cs)) => {
+                    for (b, c) in cs.iter_mut().enumerate() {
+                        let wb = wm.map(|x| column(&x, b));
+                        c.lifted_step(lift, &wb, &wb);
                     }
                 }
                 None => {}
