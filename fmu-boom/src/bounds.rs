@@ -141,9 +141,10 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
     }
 
     /// A whole communication step of `m` sub-steps at once with u held (see [`Lift`]):
-    /// z_m = A^m z + W_m u, W_m = L_m G D, so P' = A^m P A^mᵀ + A^m S W_mᵀ + W_m Sᵀ A^mᵀ
-    /// + W_m R W_mᵀ and S' = A^m S + W_m R. Equal to `m` calls of [`Covariance::substep`]
-    /// up to rounding; about 70 N×N products instead of 19 per sub-step.
+    /// z_m = A^m z + W_m u with W_m = L_m G D, so that
+    /// P' = A^m P A^mᵀ + A^m S W_mᵀ + W_m Sᵀ A^mᵀ + W_m R W_mᵀ and S' = A^m S + W_m R.
+    /// Equal to `m` calls of [`Covariance::substep`] up to rounding; about 70 N×N products
+    /// instead of 19 per sub-step.
     #[allow(clippy::needless_range_loop)] // block indices a, b, c read as in the formulas
     pub fn lifted_step(&mut self, lift: &Lift<N>, wm: &[Mat<N, C>; 3], wm_r: &[Mat<N, C>; 3]) {
         let (p, s) = (&self.p, &self.s);
