@@ -190,10 +190,14 @@ impl Model for PipelineForceModel {
         if seed != running.seed {
             if let Some(sample) = &mut running.sample {
                 let p = &running.params;
-                let horizon = match running.stop_time {
-                    Some(stop) if stop > time => stop - time,
-                    _ if p.sample_horizon > 0.0 => p.sample_horizon,
-                    _ => DEFAULT_HORIZON,
+                // the same order as at initialisation: sample_horizon, else the time left
+                let horizon = if p.sample_horizon > 0.0 {
+                    p.sample_horizon
+                } else {
+                    match running.stop_time {
+                        Some(stop) if stop > time => stop - time,
+                        _ => DEFAULT_HORIZON,
+                    }
                 };
                 sample
                     .branch(seed, time, horizon, p.sample_modes)

@@ -276,6 +276,7 @@ pub fn report_md(
     table: &[Table8Row],
     one_run_seconds: f64,
     intervals: Option<&str>,
+    default_case: bool,
 ) -> String {
     let mut s = String::new();
     s.push_str("# Boom swing bounds — study report\n\n");
@@ -294,7 +295,12 @@ pub fn report_md(
         .map(|r| r.angle_half / PAPER_TABLE8[2].0)
         .unwrap_or(f64::NAN);
     s.push_str(&format!(
-        "\nHonest account of the differences. The paper's excitation comes from an unpublished EDEM run (its Figure 5 exists only as a caption), so its force magnitudes are unknown. Here the forces come from the PipelineForce FMU's pump and pipe model (kN-scale: pressure × pipe area at each bend). With the paper's stiffness read as N·m/rad the boom is very soft (first mode 0.036 Hz) and the linear model turns kN forces into deflections far beyond small angles: our rod-3 half-width is {ratio:.3e} times the paper's. The bounds are still the exact bounds of the linear model for the force process it receives (the checks below), but absolute values are outside the model's validity; Table 8's magnitude corresponds to force radii of about 10 N per bend with this stiffness, or to stiffness about 1000 times larger (k in kN·m/rad). Offsets are l sin θ with θ clamped to ±90°.\n\n"
+        "\nHonest account of the differences. The paper's excitation comes from an unpublished EDEM run (its Figure 5 exists only as a caption), so its force magnitudes are unknown. Here the forces come from the PipelineForce FMU's pump and pipe model (pressure × pipe area at each bend). Our rod-3 angular half-width is {ratio:.3} times the paper's. The bounds are the exact bounds of the linear model for the force process it receives (see the checks); the model linearises about the working pose, so angles beyond a few degrees are outside its validity (offsets are l sin θ with θ clamped to ±90°).{}\n\n",
+        if default_case {
+            " For this default case (the paper's stiffness read as N·m/rad: first mode 0.036 Hz; kN-scale pumping forces) the deflections are hundreds of degrees: Table 8's magnitude corresponds to force radii of about 10 N per bend with this stiffness, or to a stiffness about 1000 times larger (k in kN·m/rad), which gives half-widths of 2.6–5.3° for rods 2–7."
+        } else {
+            ""
+        }
     ));
     s.push_str("## Checks\n\n");
     s.push_str(&checks_md(checks));

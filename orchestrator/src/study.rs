@@ -198,8 +198,19 @@ pub fn run_study(
         o.push(("pf".into(), "sample_seed".into(), seed.to_string()));
         o
     };
-    // sample s uses seed + s (0 is the zero realisation, so seeds wrap within 1..i32::MAX)
-    let seed_of = |s: usize| ((opts.seed + s as u64 - 1) % (i32::MAX as u64 - 1)) + 1;
+    // sample s uses seed + s (0 is the zero realisation; seeds are FMI Integers)
+    if opts
+        .seed
+        .checked_add(opts.samples as u64 - 1)
+        .is_none_or(|last| last > i32::MAX as u64)
+    {
+        return Err(Error::System(format!(
+            "--seed {}: seed + samples - 1 must not exceed {} (sample seeds are FMI Integers)",
+            opts.seed,
+            i32::MAX
+        )));
+    }
+    let seed_of = |s: usize| opts.seed + s as u64;
     let samples: Vec<Series> = match opts.branch_at {
         None => pool.install(|| {
             (0..opts.samples)
@@ -220,22 +231,38 @@ pub fn run_study(
         })?,
         Some(tb) => {
             let kb = branch_step(&opts.run, tb)?;
-            pool.install(|| {
-                (0..opts.samples)
+            // one warm-up per job, each serving a contiguous chunk of samples
+            let chunk = opts.samples.div_ceil(opts.jobs);
+            let chunks: Vec<std::ops::Range<usize>> = (0..opts.samples)
+                .step_by(chunk)
+                .map(|a| a..(a + chunk).min(opts.samples))
+                .collect();
+            let per_chunk: Vec<Vec<Series>> = pool.install(|| {
+                chunks
                     .into_par_iter()
-                    .map_init(
-                        || warm_up(spec, cache, &sample_overrides(0), &opts.run, kb),
-                        |warm, s| {
+                    .map(|range| {
+                        check_interrupt()?;
+                        let (mut sim, states, prefix) =
+                            warm_up(spec, cache, &sample_overrides(0), &opts.run, kb)?;
+                        let mut out = Vec::with_capacity(range.len());
+                        for s in range {
                             check_interrupt()?;
-                            let (sim, states, prefix) =
-                                warm.as_mut().map_err(|e| Error::System(e.to_string()))?;
-                            let r = branch(sim, states, prefix, &opts.run, kb, seed_of(s));
+                            out.push(branch(
+                                &mut sim,
+                                &states,
+                                &prefix,
+                                &opts.run,
+                                kb,
+                                seed_of(s),
+                            )?);
                             progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-                            r
-                        },
-                    )
-                    .collect::<Result<Vec<Series>>>()
-            })?
+                        }
+                        sim.free_states(states)?;
+                        Ok(out)
+                    })
+                    .collect::<Result<Vec<Vec<Series>>>>()
+            })?;
+            per_chunk.into_iter().flatten().collect()
         }
     };
     Ok(StudyRuns {
@@ -249,7 +276,14 @@ pub fn run_study(
 /// The grid index of the branch time; the error names the option.
 fn branch_step(run: &RunOptions, tb: f64) -> Result<usize> {
     let n = master::step_count(run);
-    let k = ((tb - run.start) / run.step).round();
+    let exact = (tb - run.start) / run.step;
+    let k = exact.round();
+    if (exact - k).abs() > 1e-9 * k.abs().max(1.0) {
+        return Err(Error::System(format!(
+            "--branch-at {tb}: not a communication point (multiples of {} s from {} s)",
+            run.step, run.start
+        )));
+    }
     if !(k >= 1.0 && (k as usize) < n) {
         return Err(Error::System(format!(
             "--branch-at {tb}: must lie on the run, after the first and before the last communication step ({} .. {} s)",
@@ -376,7 +410,13 @@ pub fn check(runs: &StudyRuns) -> Result<Checks> {
     for s in &runs.samples {
         let c = s.col("pf.sample_norm")?;
         for row in &s.rows {
-            max_norm = max_norm.max(row[c]);
+            // a NaN norm must fail the check, not vanish in max()
+            if !(row[c] <= max_norm) {
+                max_norm = row[c];
+            }
+            if max_norm.is_nan() {
+                break;
+            }
         }
     }
     for (q, unit) in quantities() {
@@ -413,16 +453,21 @@ pub fn check(runs: &StudyRuns) -> Result<Checks> {
         };
         for s in &runs.samples {
             let c = s.col(&column(&q, "sample"))?;
-            if s.rows.len() != b.rows.len() {
+            if s.times != b.times {
                 return Err(Error::System(
                     "a sample run has a different time grid from the bounds run".into(),
                 ));
             }
             for (k, row) in s.rows.iter().enumerate() {
                 let (l, m, h, v) = (b.rows[k][lo], b.rows[k][mid], b.rows[k][hi], row[c]);
-                let excess = (l - v).max(v - h);
+                // NaN anywhere counts as outside (a comparison with NaN is false)
+                let excess = if v.is_finite() {
+                    (l - v).max(v - h)
+                } else {
+                    f64::INFINITY
+                };
                 check.worst_excess = check.worst_excess.max(excess);
-                if excess > tol {
+                if !(excess <= tol) {
                     check.outside += 1;
                 }
                 let half = 0.5 * (h - l);

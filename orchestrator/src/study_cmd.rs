@@ -52,8 +52,94 @@ pub fn default_system() -> PathBuf {
     }
 }
 
+/// The directory `out` is written beside.
+fn parent_of(out: &Path) -> PathBuf {
+    match out.parent() {
+        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
+        _ => PathBuf::from("."),
+    }
+}
+
+/// Moves the finished `tmp` directory to `out`, replacing a previous `out` through a backup
+/// sibling that is restored if the move fails.
+fn swap_into_place(tmp: tempfile::TempDir, out: &Path) -> Result<()> {
+    let kept = tmp.keep();
+    let backup = if out.exists() {
+        let b = parent_of(out).join(format!(".boomsim-study-old-{}", std::process::id()));
+        std::fs::rename(out, &b)
+            .map_err(|e| file_error(out, format!("cannot move the previous study aside: {e}")))?;
+        Some(b)
+    } else {
+        None
+    };
+    if let Err(e) = std::fs::rename(&kept, out) {
+        if let Some(b) = &backup {
+            let _ = std::fs::rename(b, out);
+        }
+        let _ = std::fs::remove_dir_all(&kept);
+        return Err(file_error(
+            out,
+            format!("cannot move the results into place: {e}"),
+        ));
+    }
+    if let Some(b) = backup {
+        std::fs::remove_dir_all(&b)
+            .map_err(|e| file_error(&b, format!("cannot remove the previous study: {e}")))?;
+    }
+    Ok(())
+}
+
+/// The parameters both components read and that must agree: the force process
+/// (`corr_time`, `corr_cross`) and the section lengths the pipe runs along.
+fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
+    let value = |c: &str, n: &str| {
+        parameters
+            .iter()
+            .find(|(cc, nn, _, _)| cc == c && nn == n)
+            .map(|r| r.2.clone())
+    };
+    let mut shared: Vec<String> = vec!["corr_time".into(), "corr_cross".into()];
+    shared.extend((2..=7).map(|i| format!("l[{i}]")));
+    for n in shared {
+        if let (Some(b), Some(p)) = (value("boom", &n), value("pf", &n)) {
+            let same = match (b.trim().parse::<f64>(), p.trim().parse::<f64>()) {
+                (Ok(x), Ok(y)) => x == y,
+                _ => b.trim() == p.trim(),
+            };
+            if !same {
+                return Err(Error::System(format!(
+                    "boom.{n} = {b} but pf.{n} = {p}: the bounds (boom) and the samples (pf) must describe the same force process and geometry; set both"
+                )));
+            }
+        }
+    }
+    Ok(())
+}
+
 /// Refuses an existing DIR that is not a previous study unless `force`.
 fn check_out_dir(out: &Path, force: bool) -> Result<()> {
+    let parent = parent_of(out);
+    if !parent.is_dir() {
+        return Err(file_error(
+            out,
+            format!("the parent directory {} does not exist", parent.display()),
+        ));
+    }
+    if out.exists() {
+        // never replace the working directory or one of its ancestors
+        let (o, cwd) = (
+            std::fs::canonicalize(out),
+            std::env::current_dir().and_then(std::fs::canonicalize),
+        );
+        if let (Ok(o), Ok(cwd)) = (o, cwd) {
+            if cwd.starts_with(&o) {
+                return Err(file_error(
+                    out,
+                    "is the working directory or contains it: choose another --out",
+                ));
+            }
+        }
+    }
     if out.exists() && !out.join(MARKER).exists() && !force {
         return Err(file_error(
             out,
@@ -108,6 +194,22 @@ pub fn execute(
             return Err(Error::System(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));
         }
     }
+    check_shared(&parameter_table(spec, &cache, &overrides)?)?;
+    for iv in &intervals {
+        let shared = ["corr_time", "corr_cross", "l"];
+        if shared.contains(&iv.name.as_str()) {
+            return Err(Error::System(format!(
+                "--param-interval {}.{}: {} is read by both components; intervals on shared parameters are not supported",
+                iv.component, iv.name, iv.name
+            )));
+        }
+    }
+    if intervals.len() > 10 {
+        return Err(Error::System(format!(
+            "{} parameter intervals: at most 10 (2^10 vertex runs)",
+            intervals.len()
+        )));
+    }
     let seed = cfg.seed.unwrap_or(1);
     let opts = StudyOptions {
         samples,
@@ -147,10 +249,7 @@ pub fn execute(
         )?)
     };
     let parameters = parameter_table(spec, &cache, &overrides)?;
-    let parent = match out.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    };
+    let parent = parent_of(out);
     let tmp = tempfile::Builder::new()
         .prefix(".boomsim-study-partial-")
         .tempdir_in(&parent)
@@ -178,6 +277,7 @@ pub fn execute(
         &table,
         one_run,
         interval_text.as_deref(),
+        cfg.system.is_none() && cfg.params.is_empty() && cfg.param_intervals.is_empty(),
     );
     write("report.md", &report)?;
     if cfg.keep_samples {
@@ -200,13 +300,7 @@ pub fn execute(
     if crate::study::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
         return Err(Error::System("interrupted: no results were written".into()));
     }
-    if out.exists() {
-        std::fs::remove_dir_all(out)
-            .map_err(|e| file_error(out, format!("cannot replace: {e}")))?;
-    }
-    let kept = tmp.keep();
-    std::fs::rename(&kept, out)
-        .map_err(|e| file_error(out, format!("cannot move the results into place: {e}")))?;
+    swap_into_place(tmp, out)?;
     let tip = checks.quantities.last().expect("tip");
     let summary = format!(
         "Study of {} ({} s at {} s, {} samples, {} jobs): containment {} ({} points outside), largest sample norm {:.4}; tip vertical displacement bounded in [{:.4}, {:.4}] m; bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",

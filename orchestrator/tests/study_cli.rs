@@ -220,7 +220,7 @@ fn a_previous_study_is_replaced_and_a_toml_fixes_the_case() {
     let toml = dir.path().join("study.toml");
     std::fs::write(
         &toml,
-        "samples = 3\nstop_time = 1.0\nseed = 7\nparams = [\"pf.corr_time=1.5\"]\n",
+        "samples = 3\nstop_time = 1.0\nseed = 7\nparams = [\"pf.corr_time=1.5\", \"boom.corr_time=1.5\"]\n",
     )
     .unwrap();
     for _ in 0..2 {
@@ -239,6 +239,25 @@ fn a_previous_study_is_replaced_and_a_toml_fixes_the_case() {
         "{report}"
     );
     assert!(report.contains("| pf | `corr_time` | 1.5 | command line / study.toml"));
+    // one side only would make the bounds and the samples describe different processes
+    std::fs::write(
+        &toml,
+        "samples = 3\nstop_time = 1.0\nparams = [\"pf.corr_time=0.3\"]\n",
+    )
+    .unwrap();
+    let o = boomsim(&[
+        "study",
+        "--config",
+        toml.to_str().unwrap(),
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(!o.status.success());
+    assert!(
+        String::from_utf8_lossy(&o.stderr).contains("boom.corr_time = 2.0 but pf.corr_time = 0.3"),
+        "{}",
+        String::from_utf8_lossy(&o.stderr)
+    );
 }
 
 #[test]
