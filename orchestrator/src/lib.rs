@@ -9,6 +9,7 @@
 // `!(x > 0.0)` is deliberate: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod dem_mesh;
 pub mod error;
 pub mod fmu;
 pub mod instance;
