@@ -6,8 +6,9 @@ use clap::{Parser, Subcommand, ValueEnum};
 use orchestrator::fmu::{extract, Fmu};
 use orchestrator::master::{self, Algorithm, RunOptions, Simulation};
 use orchestrator::model_description::ModelDescription;
-use orchestrator::output::{csv, write_atomically};
+use orchestrator::output::write_atomically;
 use orchestrator::report::StudyConfig;
+use orchestrator::study::Series;
 use orchestrator::study_cmd;
 use orchestrator::system::open_system;
 use std::io::IsTerminal;
@@ -88,16 +89,6 @@ enum Command {
     },
 }
 
-fn parse_param(s: &str) -> Result<(String, String, String)> {
-    let (lhs, value) = s
-        .split_once('=')
-        .with_context(|| format!("--param {s:?}: expected component.variable=value"))?;
-    let (comp, var) = lhs
-        .split_once('.')
-        .with_context(|| format!("--param {s:?}: expected component.variable=value"))?;
-    Ok((comp.to_string(), var.to_string(), value.to_string()))
-}
-
 /// A progress bar on stderr for runs over a second, only on a terminal.
 struct Progress {
     started: Instant,
@@ -156,7 +147,7 @@ fn run(
     let spec = &opened.spec;
     let overrides: Vec<(String, String, String)> = params
         .iter()
-        .map(|p| parse_param(p))
+        .map(|p| Ok(master::parse_setting(p)?))
         .collect::<Result<_>>()?;
     let mut cache = master::FmuCache::default();
     let mut sim = Simulation::new(spec, &mut cache, &overrides)?;
@@ -182,23 +173,17 @@ fn run(
             AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
         },
     };
-    let mut rows: Vec<(f64, Vec<f64>)> = Vec::with_capacity(master::step_count(&opts) + 1);
+    let mut series = Series::new(probes.iter().map(|p| p.header.clone()).collect());
     let mut progress = Progress::new();
     let result = master::run(
         &mut sim,
         &opts,
-        |t, sim| {
-            let mut row = Vec::with_capacity(probes.len());
-            sim.sample(&probes, &mut row)?;
-            rows.push((t, row));
-            Ok(())
-        },
+        |t, sim| series.record(t, sim, &probes),
         |k, n| progress.update(k, n),
     );
     progress.finish();
     result?;
-    let headers: Vec<String> = probes.iter().map(|p| p.header.clone()).collect();
-    write_atomically(&out, csv(&headers, &rows).as_bytes())?;
+    write_atomically(&out, series.to_csv().as_bytes())?;
     Ok(())
 }
 

@@ -657,6 +657,14 @@ pub struct RunOptions {
     pub algorithm: Algorithm,
 }
 
+/// Parses a `component.variable=value` setting (`--param`); the error quotes it.
+pub fn parse_setting(s: &str) -> Result<(String, String, String)> {
+    let bad = || Error::System(format!("--param {s:?}: expected component.variable=value"));
+    let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
+    let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
+    Ok((comp.into(), var.into(), value.into()))
+}
+
 /// Checks step and times; the error names the offending option.
 pub fn check_times(start: f64, stop: f64, step: f64) -> Result<()> {
     if !(step > 0.0) || !step.is_finite() {

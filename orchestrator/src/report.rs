@@ -16,17 +16,6 @@ pub const PAPER_TABLE8: [(f64, f64); 7] = [
 /// The paper's total end displacement (±m), the sum of the rows' offsets.
 pub const PAPER_TOTAL: f64 = 1.05;
 
-/// `bounds.csv`: the bounds run as recorded.
-pub fn bounds_csv(b: &Series) -> String {
-    let rows: Vec<(f64, Vec<f64>)> = b
-        .times
-        .iter()
-        .copied()
-        .zip(b.rows.iter().cloned())
-        .collect();
-    csv(&b.headers, &rows)
-}
-
 /// `mc_envelope.csv`: per time, the min and max over the samples of every quantity.
 pub fn envelope_csv(runs: &StudyRuns) -> String {
     let mut headers = Vec::new();

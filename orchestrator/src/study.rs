@@ -58,6 +58,35 @@ pub struct Series {
 }
 
 impl Series {
+    /// An empty series of these columns.
+    pub fn new(headers: Vec<String>) -> Series {
+        Series {
+            headers,
+            times: vec![],
+            rows: vec![],
+        }
+    }
+
+    /// Appends the probes' values at time `t` (the probes are this series' columns).
+    pub fn record(&mut self, t: f64, sim: &mut Simulation, probes: &[master::Probe]) -> Result<()> {
+        let mut row = Vec::with_capacity(probes.len());
+        sim.sample(probes, &mut row)?;
+        self.times.push(t);
+        self.rows.push(row);
+        Ok(())
+    }
+
+    /// CSV text with a `time` column.
+    pub fn to_csv(&self) -> String {
+        let rows: Vec<(f64, Vec<f64>)> = self
+            .times
+            .iter()
+            .copied()
+            .zip(self.rows.iter().cloned())
+            .collect();
+        crate::output::csv(&self.headers, &rows)
+    }
+
     /// Column index by name.
     pub fn col(&self, name: &str) -> Result<usize> {
         self.headers.iter().position(|h| h == name).ok_or_else(|| {
@@ -95,25 +124,14 @@ pub fn run_once(
 ) -> Result<Series> {
     let mut sim = Simulation::from_loaded(spec, cache, overrides)?;
     let probes = sim.probes(names)?;
-    let mut times = Vec::with_capacity(master::step_count(run) + 1);
-    let mut rows = Vec::with_capacity(times.capacity());
+    let mut series = Series::new(names.to_vec());
     master::run(
         &mut sim,
         run,
-        |t, sim| {
-            let mut row = Vec::with_capacity(probes.len());
-            sim.sample(&probes, &mut row)?;
-            times.push(t);
-            rows.push(row);
-            Ok(())
-        },
+        |t, sim| series.record(t, sim, &probes),
         |_, _| {},
     )?;
-    Ok(Series {
-        headers: names.to_vec(),
-        times,
-        rows,
-    })
+    Ok(series)
 }
 
 /// The bounds run's columns: lower, mid, upper of every quantity and the bend forces.
@@ -308,18 +326,8 @@ fn warm_up(
     let mut sim = Simulation::from_loaded(spec, cache, overrides)?;
     let names = sample_columns();
     let probes = sim.probes(&names)?;
-    let mut prefix = Series {
-        headers: names,
-        times: vec![],
-        rows: vec![],
-    };
-    let mut record = |t: f64, sim: &mut Simulation| {
-        let mut row = Vec::with_capacity(probes.len());
-        sim.sample(&probes, &mut row)?;
-        prefix.times.push(t);
-        prefix.rows.push(row);
-        Ok(())
-    };
+    let mut prefix = Series::new(names);
+    let mut record = |t: f64, sim: &mut Simulation| prefix.record(t, sim, &probes);
     master::check_times(run.start, run.stop, run.step)?;
     sim.initialize(run.start, Some(run.stop))?;
     record(run.start, &mut sim)?;
@@ -346,13 +354,7 @@ fn branch(
         sim,
         run,
         kb..master::step_count(run),
-        |t, sim| {
-            let mut row = Vec::with_capacity(probes.len());
-            sim.sample(&probes, &mut row)?;
-            out.times.push(t);
-            out.rows.push(row);
-            Ok(())
-        },
+        |t, sim| out.record(t, sim, &probes),
         |_, _| {},
     )?;
     Ok(out)

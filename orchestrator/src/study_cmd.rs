@@ -4,11 +4,8 @@
 
 use crate::error::{file_error, Error, Result};
 use crate::master::FmuCache;
-use crate::output::csv;
 use crate::plot::{figure5, figure6};
-use crate::report::{
-    bounds_csv, envelope_csv, report_md, table8, table8_csv, table8_md, StudyConfig,
-};
+use crate::report::{envelope_csv, report_md, table8, table8_csv, table8_md, StudyConfig};
 use crate::study::{
     box_points, check, column, default_run, run_once, run_study, scaled_overrides, ParamInterval,
     StudyOptions,
@@ -28,13 +25,6 @@ pub struct StudyOutcome {
     pub summary: String,
     /// The checks as a table (printed as well as written).
     pub checks: String,
-}
-
-fn parse_param(s: &str) -> Result<(String, String, String)> {
-    let bad = || Error::System(format!("--param {s:?}: expected component.variable=value"));
-    let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
-    let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
-    Ok((comp.into(), var.into(), value.into()))
 }
 
 /// The shipped system: `../systems/boom-pumping.ssp` beside the `boomsim` executable
@@ -173,7 +163,7 @@ pub fn execute(
     let overrides: Vec<(String, String, String)> = cfg
         .params
         .iter()
-        .map(|p| parse_param(p))
+        .map(|p| crate::master::parse_setting(p))
         .collect::<Result<_>>()?;
     let intervals: Vec<ParamInterval> = cfg
         .param_intervals
@@ -194,7 +184,8 @@ pub fn execute(
             return Err(Error::System(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));
         }
     }
-    check_shared(&parameter_table(spec, &cache, &overrides)?)?;
+    let parameters = parameter_table(spec, &cache, &overrides)?;
+    check_shared(&parameters)?;
     for iv in &intervals {
         let shared = ["corr_time", "corr_cross", "l"];
         if shared.contains(&iv.name.as_str()) {
@@ -248,7 +239,6 @@ pub fn execute(
             &run,
         )?)
     };
-    let parameters = parameter_table(spec, &cache, &overrides)?;
     let parent = parent_of(out);
     let tmp = tempfile::Builder::new()
         .prefix(".boomsim-study-partial-")
@@ -258,7 +248,7 @@ pub fn execute(
         std::fs::write(tmp.path().join(name), text)
             .map_err(|e| file_error(tmp.path().join(name), e.to_string()))
     };
-    write("bounds.csv", &bounds_csv(&runs.bounds))?;
+    write("bounds.csv", &runs.bounds.to_csv())?;
     write("mc_envelope.csv", &envelope_csv(&runs))?;
     write("table8.csv", &table8_csv(&table, &checks))?;
     write("table8.md", &table8_md(&table, &checks))?;
@@ -284,16 +274,7 @@ pub fn execute(
         std::fs::create_dir(tmp.path().join("samples"))
             .map_err(|e| file_error(tmp.path(), e.to_string()))?;
         for (k, s) in runs.samples.iter().enumerate() {
-            let rows: Vec<(f64, Vec<f64>)> = s
-                .times
-                .iter()
-                .copied()
-                .zip(s.rows.iter().cloned())
-                .collect();
-            write(
-                &format!("samples/sample_{k:05}.csv"),
-                &csv(&s.headers, &rows),
-            )?;
+            write(&format!("samples/sample_{k:05}.csv"), &s.to_csv())?;
         }
     }
     write(MARKER, "written by boomsim study\n")?;
