@@ -1,16 +1,25 @@
 #!/usr/bin/env bash
 # Installs what the build and the tests need on a fresh Debian machine:
 #  - libclang-dev (bindgen in the fmi-sys crate reads the FMI 2.0 headers with it)
+#  - liggghts (the DEM engine of `boomsim dem`; its smoke runs are part of the tests)
 #  - a Python venv at .venv with fmpy 0.3.32 and pytest (the FMU tests run in standard tools)
 # Idempotent: a second run only checks.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 
+SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
+APT_UPDATED=""
+apt_install() {
+  [ -n "$APT_UPDATED" ] || { $SUDO apt-get update -qq; APT_UPDATED=1; }
+  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends "$@" >/dev/null
+}
 if ! ls /usr/lib/llvm-*/lib/libclang.so /usr/lib/*/libclang-[0-9]*.so* >/dev/null 2>&1; then
   echo "setup: installing libclang-dev (needed by bindgen in fmi-sys)" >&2
-  SUDO=""; [ "$(id -u)" -ne 0 ] && SUDO="sudo"
-  $SUDO apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y -qq --no-install-recommends libclang-dev >/dev/null
+  apt_install libclang-dev
+fi
+if ! command -v liggghts >/dev/null 2>&1; then
+  echo "setup: installing liggghts 3.8 (the DEM engine of boomsim dem, about 40 packages)" >&2
+  apt_install liggghts
 fi
 
 VENV="$ROOT/.venv"

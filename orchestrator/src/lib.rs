@@ -4,12 +4,13 @@
 //! Modules: [`fmu`] (archive, loading, symbol checks), [`model_description`] (lenient
 //! reading, strict checks), [`instance`] (safe calls, logging), [`ssp`] (SSD/SSV reading),
 //! [`system`] (what a run is given), [`master`] (initialisation and stepping), [`output`]
-//! (atomic CSV), [`xmltext`] (namespace-agnostic XML), [`error`].
+//! (atomic CSV), [`xmltext`] (namespace-agnostic XML), [`error`]; [`dem`] the LIGGGHTS
+//! excitation (`boomsim dem`).
 
 // `!(x > 0.0)` is deliberate: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-pub mod dem_mesh;
+pub mod dem;
 pub mod error;
 pub mod fmu;
 pub mod instance;

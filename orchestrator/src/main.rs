@@ -3,6 +3,7 @@
 
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
+use orchestrator::dem;
 use orchestrator::fmu::{extract, Fmu};
 use orchestrator::master::{self, Algorithm, RunOptions, Simulation};
 use orchestrator::model_description::ModelDescription;
@@ -77,6 +78,11 @@ enum Command {
         #[arg(long)]
         out: PathBuf,
     },
+    /// The DEM excitation with LIGGGHTS: virtual slump test and Z-bend pipe forces.
+    Dem {
+        #[command(subcommand)]
+        command: DemCommand,
+    },
     /// Show an FMU's variables, causality, units and capabilities.
     Info {
         /// The FMU.
@@ -87,6 +93,16 @@ enum Command {
         /// The FMU.
         fmu: PathBuf,
     },
+}
+
+#[derive(Subcommand)]
+enum DemCommand {
+    /// Virtual slump test (Abrams cone) over several seeds; --calibrate adjusts kappa to
+    /// the target slump and writes a Table 7.
+    Slump(dem::command::SlumpArgs),
+    /// Concrete pumped through a Z-bend pipe: bend force histories over several seeds, the
+    /// PipelineForce force table and the identified interval process.
+    Pipe(dem::command::PipeArgs),
 }
 
 /// A progress bar on stderr for runs over a second, only on a terminal.
@@ -187,27 +203,35 @@ fn run(
     Ok(())
 }
 
+/// Ctrl-C sets the study's interrupt flag (runs stop cleanly) instead of killing boomsim.
+fn catch_ctrl_c() -> Result<()> {
+    ctrlc::set_handler(|| {
+        orchestrator::study::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed)
+    })
+    .context("cannot install the Ctrl-C handler")
+}
+
+/// A progress bar with `template` on stderr, only on a terminal.
+fn progress_bar(template: &str) -> Option<indicatif::ProgressBar> {
+    std::io::stderr().is_terminal().then(|| {
+        let b = indicatif::ProgressBar::new(0);
+        b.set_style(
+            indicatif::ProgressStyle::with_template(template)
+                .expect("valid template")
+                .progress_chars("=> "),
+        );
+        b
+    })
+}
+
 fn study(cli: StudyConfig, config: Option<PathBuf>, force: bool, out: PathBuf) -> Result<()> {
     let cfg = match &config {
         Some(p) => cli.over(StudyConfig::load(p)?),
         None => cli,
     };
-    ctrlc::set_handler(|| {
-        orchestrator::study::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed)
-    })
-    .context("cannot install the Ctrl-C handler")?;
+    catch_ctrl_c()?;
     let command = std::env::args().collect::<Vec<_>>().join(" ");
-    let bar = std::io::stderr().is_terminal().then(|| {
-        let b = indicatif::ProgressBar::new(0);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(
-                "{elapsed_precise} [{bar:40}] {pos}/{len} samples, eta {eta}",
-            )
-            .expect("valid template")
-            .progress_chars("=> "),
-        );
-        b
-    });
+    let bar = progress_bar("{elapsed_precise} [{bar:40}] {pos}/{len} samples, eta {eta}");
     let outcome = study_cmd::execute(cfg, &out, force, &command, |k, n| {
         if let Some(b) = &bar {
             b.set_length(n as u64);
@@ -221,6 +245,48 @@ fn study(cli: StudyConfig, config: Option<PathBuf>, force: bool, out: PathBuf) -
     println!("{}\n{}", outcome.checks, outcome.summary);
     if !outcome.passed {
         bail!("containment check failed: see {}/report.md", out.display());
+    }
+    Ok(())
+}
+
+/// Runs a `dem` command with a progress bar (steps of the engine runs, from the thermo
+/// output); Ctrl-C stops the engine and marks its run folder failed.
+fn dem_command(command: DemCommand) -> Result<()> {
+    catch_ctrl_c()?;
+    let bar = progress_bar("{elapsed_precise} [{bar:30}] {pos}/{len} steps, eta {eta} {msg}");
+    let progress = |label: &str, done: u64, total: u64| {
+        if let Some(b) = &bar {
+            b.set_message(label.to_string());
+            b.set_length(total);
+            b.set_position(done);
+        }
+    };
+    let finish = || {
+        if let Some(b) = &bar {
+            b.finish_and_clear();
+        }
+    };
+    match command {
+        DemCommand::Slump(args) => {
+            let outcome = dem::command::slump(&args, &progress);
+            finish();
+            let outcome = outcome?;
+            println!("{}", outcome.summary);
+            if !outcome.reached {
+                bail!(
+                    "the calibration did not reach {} mm within {} % in {} iterations: see {}/table7.md",
+                    args.target_mm,
+                    100.0 * args.tolerance,
+                    args.max_iterations,
+                    args.common.out.display()
+                );
+            }
+        }
+        DemCommand::Pipe(args) => {
+            let outcome = dem::command::pipe(&args, &progress);
+            finish();
+            println!("{}", outcome?.summary);
+        }
     }
     Ok(())
 }
@@ -318,6 +384,7 @@ fn main() {
             force,
             out,
         } => study(case, config, force, out),
+        Command::Dem { command } => dem_command(command),
         Command::Info { fmu } => info(fmu),
         Command::Check { fmu } => check(fmu),
     };

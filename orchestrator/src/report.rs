@@ -217,6 +217,11 @@ pub struct StudyConfig {
     /// Share the warm-up up to this time (s) between the samples (FMU states).
     #[arg(long)]
     pub branch_at: Option<f64>,
+    /// A force table (`boomsim dem pipe`'s force_table.csv) for the PipelineForce FMU: binds
+    /// pf.force_table and the `# key = value` parameters of its comment lines (corr_time
+    /// for both components, table_periodic); explicit --param settings win.
+    #[arg(long)]
+    pub force_table: Option<std::path::PathBuf>,
 }
 
 impl StudyConfig {
@@ -250,6 +255,7 @@ impl StudyConfig {
             lhs: self.lhs.or(other.lhs),
             keep_samples: self.keep_samples || other.keep_samples,
             branch_at: self.branch_at.or(other.branch_at),
+            force_table: self.force_table.or(other.force_table),
         }
     }
 }
@@ -284,7 +290,11 @@ pub fn report_md(
         .map(|r| r.angle_half / PAPER_TABLE8[2].0)
         .unwrap_or(f64::NAN);
     s.push_str(&format!(
-        "\nHonest account of the differences. The paper's excitation comes from an unpublished EDEM run (its Figure 5 exists only as a caption), so its force magnitudes are unknown. Here the forces come from the PipelineForce FMU's pump and pipe model (pressure × pipe area at each bend). Our rod-3 angular half-width is {ratio:.3} times the paper's. The bounds are the exact bounds of the linear model for the force process it receives (see the checks); the model linearises about the working pose, so angles beyond a few degrees are outside its validity (offsets are l sin θ with θ clamped to ±90°).{}\n\n",
+        "\nHonest account of the differences. The paper's excitation comes from an unpublished EDEM run (its Figure 5 exists only as a caption), so its force magnitudes are unknown. Here the forces come from {}. Our rod-3 angular half-width is {ratio:.3} times the paper's. The bounds are the exact bounds of the linear model for the force process it receives (see the checks); the model linearises about the working pose, so angles beyond a few degrees are outside its validity (offsets are l sin θ with θ clamped to ±90°).{}\n\n",
+        match &config.force_table {
+            Some(t) => format!("the DEM force table {} (LIGGGHTS runs of `boomsim dem pipe`, envelope over the runs)", t.display()),
+            None => "the PipelineForce FMU's pump and pipe model (pressure × pipe area at each bend)".to_string(),
+        },
         if default_case {
             " For this default case (the paper's stiffness read as N·m/rad: first mode 0.036 Hz; kN-scale pumping forces) the deflections are hundreds of degrees: Table 8's magnitude corresponds to force radii of about 10 N per bend with this stiffness, or to a stiffness about 1000 times larger (k in kN·m/rad), which gives half-widths of 2.6–5.3° for rods 2–7."
         } else {

@@ -142,6 +142,40 @@ fn check_out_dir(out: &Path, force: bool) -> Result<()> {
     Ok(())
 }
 
+/// The settings that make the PipelineForce FMU read `table`: pf.force_table (absolute
+/// path) and the table's `# key = value` comment parameters: corr_time and corr_cross for
+/// both components, table_periodic and table_rel_radius for pf. Unknown keys are refused.
+pub fn force_table_settings(table: &Path) -> Result<Vec<(String, String, String)>> {
+    let text = std::fs::read_to_string(table)
+        .map_err(|e| file_error(table, format!("cannot read the force table: {e}")))?;
+    let path = std::fs::canonicalize(table).map_err(|e| file_error(table, e.to_string()))?;
+    let mut out = vec![(
+        "pf".to_string(),
+        "force_table".to_string(),
+        path.display().to_string(),
+    )];
+    for (key, value) in crate::dem::pipe::table_parameters(&text) {
+        let components: &[&str] = match key.as_str() {
+            "corr_time" | "corr_cross" => &["boom", "pf"],
+            "table_periodic" | "table_rel_radius" => &["pf"],
+            _ if !TABLE_NOTES.contains(&key.as_str()) => {
+                return Err(file_error(
+                    table,
+                    format!("unknown parameter `{key}` in a comment line (known: corr_time, corr_cross, table_periodic, table_rel_radius)"),
+                ))
+            }
+            _ => &[],
+        };
+        for c in components {
+            out.push((c.to_string(), key.clone(), value.clone()));
+        }
+    }
+    Ok(out)
+}
+
+/// `# key = value` comment keys of a force table that are notes, not parameters.
+const TABLE_NOTES: [&str; 3] = ["radius_ratio", "runs", "source"];
+
 /// Runs the study described by `cfg` into `out`; `command` is the line that reproduces it.
 pub fn execute(
     cfg: StudyConfig,
@@ -160,11 +194,13 @@ pub fn execute(
     let system: PathBuf = cfg.system.clone().unwrap_or_else(default_system);
     let opened = open_system(&system)?;
     let spec = &opened.spec;
-    let overrides: Vec<(String, String, String)> = cfg
-        .params
-        .iter()
-        .map(|p| crate::master::parse_setting(p))
-        .collect::<Result<_>>()?;
+    let mut overrides: Vec<(String, String, String)> = match &cfg.force_table {
+        Some(table) => force_table_settings(table)?,
+        None => Vec::new(),
+    };
+    for p in &cfg.params {
+        overrides.push(crate::master::parse_setting(p)?);
+    }
     let intervals: Vec<ParamInterval> = cfg
         .param_intervals
         .iter()
@@ -267,7 +303,10 @@ pub fn execute(
         &table,
         one_run,
         interval_text.as_deref(),
-        cfg.system.is_none() && cfg.params.is_empty() && cfg.param_intervals.is_empty(),
+        cfg.system.is_none()
+            && cfg.params.is_empty()
+            && cfg.param_intervals.is_empty()
+            && cfg.force_table.is_none(),
     );
     write("report.md", &report)?;
     if cfg.keep_samples {

@@ -1,0 +1,761 @@
+//! Concrete pumped through a Z-bend pipe (the paper's Figure 4): the force-time history on
+//! each bend, the PipelineForce force table, and the interval process identified from
+//! several seeds.
+//!
+//! Flow (deck `orchestrator/dem/pipe.lmp`): particles are inserted at v̄ in the first
+//! `drive_length` of the inlet (aggregate at its share of the demand, mortar at twice
+//! its share, so the zone stays full) and every particle is relaxed towards the pump
+//! velocity along the local centre-line tangent t: f = m (v(t) − v·t)/τ t, a distributed
+//! pressure gradient (a drive at the inlet only jammed the plug in bend 1 against the wall
+//! friction). v(t) is the PipelineForce pump law v̄ (1 − s w(t)) / (1 − s t_c/2T), w the
+//! raised-cosine changeover window of period T and length t_c, s the flow stall.
+//! Particles leave through a disk at the outlet end (counted and deleted). After
+//! `fill_time` the deck writes `forces.txt` every `force_every` steps for `measure_time`,
+//! each row the mean over the preceding `force_every` steps (instantaneous atoms, mass and
+//! momentum; cumulative counts).
+//!
+//! Sign convention: forces are those exerted BY the particles ON each mesh, N, in the
+//! frame x horizontal (inlet flow direction), z up; the weight of a resting fill shows as
+//! f_z < 0.
+//!
+//! Mapping to the boom (documented in `orchestrator/dem/README.md`): the force on a bend
+//! of turn φ from pressure and momentum is 2 sin(φ/2)(pA + ρAv²) along the bisector
+//! t_in − t_out (the PipelineForce FMU's direction). The DEM bend force is projected on
+//! that bisector, and boom bend j (turn φ_j at the default pose) takes the history of the
+//! DEM bend turning the same way (bend 1 turns up, counter-clockwise; bend 2 down),
+//! scaled by sin(|φ_j|/2)/sin(α/2). The force component across the bisector (mostly the
+//! weight of the concrete in the bend) is reported but not carried into the table.
+
+use super::engine::{self, DeckCase, Launch, RunRequest};
+use super::material::Concrete;
+use super::mesh::{disk_x, ZBend, SEGMENTS};
+use super::parse::Table;
+use crate::error::{Error, Result};
+use std::path::{Path, PathBuf};
+
+/// The deck body.
+pub const DECK: &str = include_str!("../../dem/pipe.lmp");
+
+/// Gravity (m/s²), along −z in the decks.
+pub const GRAVITY: f64 = 9.81;
+
+/// Largest accepted fraction of the inserted particles lost through the walls.
+pub const MAX_LOST_FRACTION: f64 = 0.01;
+
+/// The D-H joint angles of the Boom FMU's default pose (deg), read from its
+/// modelDescription (the single source of truth).
+pub fn default_pose() -> [f64; 7] {
+    let md = crate::model_description::ModelDescription::parse(include_str!(
+        "../../../modelDescription/Boom.xml"
+    ))
+    .expect("the shipped Boom.xml parses");
+    std::array::from_fn(|i| {
+        md.variable(&format!("pose[{}]", i + 1))
+            .and_then(|v| v.start.as_deref())
+            .and_then(|s| s.parse().ok())
+            .expect("Boom.xml gives every pose start value")
+    })
+}
+
+/// Turn angles (deg, counter-clockwise positive) of the boom's six bends (joints 2–7) for
+/// D-H joint angles `pose` (deg): section elevations ψ_1 = 90° (the vertical turret),
+/// ψ_i = Σ_{j=2..i} pose_j, and the bend of joint j turns from ψ_{j−1} to ψ_j.
+pub fn boom_turns(pose: &[f64; 7]) -> [f64; 6] {
+    let mut elevation = [90.0; 7];
+    let mut psi = 0.0;
+    for i in 1..7 {
+        psi += pose[i];
+        elevation[i] = psi;
+    }
+    std::array::from_fn(|b| elevation[b + 1] - elevation[b])
+}
+
+/// One pipe case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PipeCase {
+    /// The concrete.
+    pub concrete: Concrete,
+    /// The pipe.
+    pub pipe: ZBend,
+    /// Mean pump velocity v̄ (m/s).
+    pub v_mean: f64,
+    /// Stroke period T (s).
+    pub stroke_period: f64,
+    /// Changeover time t_c (s).
+    pub changeover: f64,
+    /// Flow stall s (fraction of the velocity lost mid-changeover).
+    pub flow_stall: f64,
+    /// Length of the driven inlet zone (m).
+    pub drive_length: f64,
+    /// Relaxation time of the drive (s).
+    pub drive_tau: f64,
+    /// Fill time before the measurement (s).
+    pub fill_time: f64,
+    /// Measurement time (s).
+    pub measure_time: f64,
+    /// Force output interval (s); the forces are averaged over it.
+    pub output_interval: f64,
+    /// Time step as a fraction of the Rayleigh time.
+    pub dt_fraction: f64,
+    /// Thermo output interval (steps).
+    pub thermo_every: u64,
+}
+
+impl PipeCase {
+    /// Refuses non-physical values, naming them.
+    pub fn validate(&self) -> Result<()> {
+        self.concrete.validate()?;
+        self.pipe.validate()?;
+        let r_max = self
+            .concrete
+            .particle_radius(0)
+            .max(self.concrete.particle_radius(1));
+        if !(self.pipe.radius > 2.0 * r_max) {
+            return Err(Error::System(format!(
+                "pipe radius {} m holds no particle of radius {r_max} m",
+                self.pipe.radius
+            )));
+        }
+        for (name, v) in [
+            ("mean velocity", self.v_mean),
+            ("stroke period", self.stroke_period),
+            ("drive length", self.drive_length),
+            ("drive relaxation time", self.drive_tau),
+            ("fill time", self.fill_time),
+            ("measurement time", self.measure_time),
+            ("output interval", self.output_interval),
+        ] {
+            if !(v > 0.0 && v.is_finite()) {
+                return Err(Error::System(format!("{name} = {v}: must be > 0")));
+            }
+        }
+        if !(self.changeover >= 0.0 && self.changeover < self.stroke_period) {
+            return Err(Error::System(format!(
+                "changeover time = {} s: must be in [0, stroke period {} s)",
+                self.changeover, self.stroke_period
+            )));
+        }
+        if !(self.flow_stall >= 0.0 && self.flow_stall < 1.0) {
+            return Err(Error::System(format!(
+                "flow stall = {}: must be in [0, 1)",
+                self.flow_stall
+            )));
+        }
+        if !(self.drive_length < self.pipe.inlet) {
+            return Err(Error::System(format!(
+                "drive length {} m must be shorter than the inlet straight {} m",
+                self.drive_length, self.pipe.inlet
+            )));
+        }
+        self.concrete.check_time_step(self.dt())?;
+        if self.output_steps() == 0 {
+            return Err(Error::System(format!(
+                "output interval {} s is below the time step {} s",
+                self.output_interval,
+                self.dt()
+            )));
+        }
+        Ok(())
+    }
+
+    /// The time step (s).
+    pub fn dt(&self) -> f64 {
+        self.dt_fraction * self.concrete.rayleigh_time()
+    }
+
+    /// Steps between force outputs.
+    pub fn output_steps(&self) -> u64 {
+        (self.output_interval / self.dt()).round() as u64
+    }
+
+    /// Steps of the fill and measurement phases (both whole numbers of output intervals).
+    pub fn phase_steps(&self) -> [u64; 2] {
+        let out = self.output_steps().max(1);
+        let whole = |t: f64| ((t / self.dt()) / out as f64).ceil() as u64 * out;
+        [whole(self.fill_time), whole(self.measure_time)]
+    }
+
+    /// The pump velocity (m/s) at time t, the PipelineForce pump law.
+    pub fn pump_velocity(&self, t: f64) -> f64 {
+        let (p, c) = (self.stroke_period, self.changeover);
+        let tau = t.rem_euclid(p);
+        let w = if c <= 0.0 || tau < p - c {
+            0.0
+        } else {
+            0.5 * (1.0 - (std::f64::consts::TAU * (tau - (p - c)) / c).cos())
+        };
+        self.v_mean * (1.0 - self.flow_stall * w) / (1.0 - self.flow_stall * c / (2.0 * p))
+    }
+
+    /// Particles expected in the full pipe (packing 0.6).
+    pub fn expected_particles(&self) -> f64 {
+        0.6 * self.pipe.volume() / self.concrete.mean_particle_volume()
+    }
+
+    /// The run folder's deck (header + `body`, normally [`DECK`]) and meshes for `seed`.
+    pub fn request(&self, name: &str, seed: u64, body: &str) -> RunRequest {
+        let z = &self.pipe;
+        let mut deck = self.concrete.deck_header(
+            "Z-bend pipe (boomsim dem pipe); forces by the particles on each mesh (N).",
+            seed,
+            self.dt(),
+            self.dt_fraction,
+        );
+        deck.num("pipe_radius", z.radius);
+        deck.num("bend_radius", z.bend_radius);
+        deck.num("bend_angle", z.angle.to_degrees());
+        deck.num("inlet_length", z.inlet);
+        deck.num("middle_length", z.middle);
+        deck.num("outlet_length", z.outlet);
+        let p = z.points();
+        for (k, q) in p.iter().enumerate() {
+            deck.num(&format!("p{k}x"), q[0]);
+            deck.num(&format!("p{k}z"), q[2]);
+        }
+        let margin = z.radius + 4.0 * self.concrete.particle_radius(0);
+        let zmax = p.iter().map(|q| q[2]).fold(0.0, f64::max);
+        deck.num("xlo", -margin);
+        deck.num("xhi", p[5][0] + margin);
+        deck.num("ylo", -margin);
+        deck.num("yhi", margin);
+        deck.num("zlo", -margin);
+        deck.num("zhi", zmax + margin);
+        deck.num("v_mean", self.v_mean);
+        deck.num("stroke_period", self.stroke_period);
+        deck.num("changeover_time", self.changeover);
+        deck.num("flow_stall", self.flow_stall);
+        deck.num("drive_length", self.drive_length);
+        deck.num("drive_tau", self.drive_tau);
+        let [fill, measure] = self.phase_steps();
+        deck.int("fill_steps", fill);
+        deck.int("measure_steps", measure);
+        deck.int("force_every", self.output_steps());
+        deck.int("thermo_every", self.thermo_every);
+        let mut files: Vec<(String, String)> = z
+            .segment_meshes(32, 12)
+            .iter()
+            .zip(SEGMENTS)
+            .map(|(m, name)| (format!("{name}.stl"), m.to_stl(name)))
+            .collect();
+        files.push((
+            "outlet_disk.stl".into(),
+            // flat, slightly wider than the pipe; the deck moves it upstream by r_agg
+            disk_x(p[5], z.radius * 1.02, 32).to_stl("outlet_disk"),
+        ));
+        RunRequest {
+            name: name.into(),
+            deck: deck.render(body),
+            files,
+            total_steps: fill + measure,
+        }
+    }
+}
+
+impl DeckCase for PipeCase {
+    fn validate(&self) -> Result<()> {
+        PipeCase::validate(self)
+    }
+
+    fn request(&self, name: &str, seed: u64, body: &str) -> RunRequest {
+        PipeCase::request(self, name, seed, body)
+    }
+}
+
+/// The measured histories of one run (measurement phase only).
+#[derive(Debug, Clone, PartialEq)]
+pub struct PipeRun {
+    /// Time since the start of the measurement (s).
+    pub time: Vec<f64>,
+    /// Force (x, z) by the particles on bend 1 and bend 2 (N).
+    pub bend: [Vec<[f64; 2]>; 2],
+    /// Total force (x, z) on all five meshes (N).
+    pub walls: Vec<[f64; 2]>,
+    /// Particle mass in the domain (kg).
+    pub mass: Vec<f64>,
+    /// Total momentum (x, z) (kg m/s) at the end of each interval.
+    pub momentum: Vec<[f64; 2]>,
+    /// Drive force (x, z) applied to the particles (N).
+    pub drive: Vec<[f64; 2]>,
+    /// Cumulative inserted mass (kg).
+    pub inserted_mass: Vec<f64>,
+    /// Cumulative mass through the outlet (kg).
+    pub outflow_mass: Vec<f64>,
+    /// Particles inserted, passed the outlet, present, at the end.
+    pub counts: [f64; 3],
+}
+
+impl PipeRun {
+    /// Reads `forces.txt`.
+    pub fn read(path: &Path) -> Result<PipeRun> {
+        let t = Table::read(path)?;
+        PipeRun::from_table(&t).map_err(|m| crate::error::file_error(path, m))
+    }
+
+    /// The histories from the table's columns; every row closes one output interval of
+    /// the measurement, times are counted from its start.
+    pub fn from_table(t: &Table) -> std::result::Result<PipeRun, String> {
+        if t.rows.len() < 3 {
+            return Err(format!(
+                "{} force rows: the measurement needs at least 3",
+                t.rows.len()
+            ));
+        }
+        let c = |n: &str| t.column(n);
+        let time = c("time")?;
+        let t0 = time[0] - (time[1] - time[0]);
+        let xz = |name: &str| -> std::result::Result<Vec<[f64; 2]>, String> {
+            let (x, z) = (c(&format!("{name}_fx"))?, c(&format!("{name}_fz"))?);
+            Ok(x.into_iter().zip(z).map(|(a, b)| [a, b]).collect())
+        };
+        let mut walls = vec![[0.0; 2]; time.len()];
+        for name in SEGMENTS {
+            for (w, f) in walls.iter_mut().zip(xz(name)?) {
+                w[0] += f[0];
+                w[1] += f[1];
+            }
+        }
+        let last =
+            |n: &str| -> std::result::Result<f64, String> { Ok(*c(n)?.last().expect("rows")) };
+        Ok(PipeRun {
+            // times relative to the first output, which closes the first interval
+            time: time.iter().map(|x| x - t0).collect(),
+            bend: [xz("bend1")?, xz("bend2")?],
+            walls,
+            mass: c("mass")?,
+            momentum: c("px")?
+                .into_iter()
+                .zip(c("pz")?)
+                .map(|(a, b)| [a, b])
+                .collect(),
+            drive: xz("drive")?,
+            inserted_mass: c("inserted_mass")?,
+            outflow_mass: c("outflow_mass")?,
+            counts: [last("inserted")?, last("outflow")?, last("atoms")?],
+        })
+    }
+
+    /// Particles lost through the walls: inserted − passed the outlet − present.
+    pub fn lost(&self) -> f64 {
+        (self.counts[0] - self.counts[1] - self.counts[2]).max(0.0)
+    }
+
+    /// The force of bend k (0, 1) projected on its outward bisector, N.
+    pub fn along_bisector(&self, pipe: &ZBend, k: usize) -> Vec<f64> {
+        let (a, b) = pipe.bend_directions()[k];
+        let d = [a[0] - b[0], a[1] - b[1]];
+        let n = d[0].hypot(d[1]);
+        self.bend[k]
+            .iter()
+            .map(|f| (f[0] * d[0] + f[1] * d[1]) / n)
+            .collect()
+    }
+
+    /// The momentum balance of the particles over the measurement, x and z (N): the time
+    /// mean of the force on all walls against what the other terms require,
+    /// ΣF_walls = F_drive + m g (−ẑ) + J_in − J_out − ΔP/T, with J_in = v̄ Δm_in/T (the
+    /// particles are inserted at v̄ along x) and J_out ≈ v̄ Δm_out/T (they leave along x
+    /// at about the mean velocity), ΔP the momentum change between the first and last rows.
+    /// Returns ((walls, predicted), scale) per component, the scale being |ΣF_x| for x and
+    /// the weight m g for z.
+    pub fn balance(&self, v_mean: f64) -> [((f64, f64), f64); 2] {
+        let n = self.time.len();
+        let span = self.time[n - 1] - self.time[0];
+        let mean = |v: &dyn Fn(usize) -> f64| (0..n).map(v).sum::<f64>() / n as f64;
+        let dp = |i: usize| (self.momentum[n - 1][i] - self.momentum[0][i]) / span;
+        let flux = v_mean
+            * ((self.inserted_mass[n - 1] - self.inserted_mass[0])
+                - (self.outflow_mass[n - 1] - self.outflow_mass[0]))
+            / span;
+        let walls_x = mean(&|k| self.walls[k][0]);
+        let walls_z = mean(&|k| self.walls[k][1]);
+        let weight = GRAVITY * mean(&|k| self.mass[k]);
+        let expect_x = mean(&|k| self.drive[k][0]) + flux - dp(0);
+        let expect_z = mean(&|k| self.drive[k][1]) - weight - dp(1);
+        [
+            ((walls_x, expect_x), walls_x.abs()),
+            ((walls_z, expect_z), weight),
+        ]
+    }
+}
+
+/// Maps the DEM bend histories (along their bisectors) to the boom's six bends with the
+/// turn angles `turns` (deg): module doc.
+pub fn map_to_boom(bisector: &[Vec<f64>; 2], alpha: f64, turns: &[f64; 6]) -> Vec<[f64; 6]> {
+    let scale: [(usize, f64); 6] = std::array::from_fn(|j| {
+        let k = if turns[j] >= 0.0 { 0 } else { 1 };
+        (
+            k,
+            (turns[j].abs().to_radians() / 2.0).sin() / (alpha / 2.0).sin(),
+        )
+    });
+    (0..bisector[0].len())
+        .map(|i| std::array::from_fn(|j| bisector[scale[j].0][i] * scale[j].1))
+        .collect()
+}
+
+/// The interval process identified from several runs.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Identified {
+    /// Runs used.
+    pub runs: usize,
+    /// Fitted correlation time l (s) of the exponential kernel exp(−|τ|/l).
+    pub corr_time: f64,
+    /// Mean radius over mean |midpoint| of the envelope, over time and both DEM bends.
+    pub radius_ratio: f64,
+    /// Time-mean envelope midpoint of each DEM bend (N, along the bisector).
+    pub mean_mid: [f64; 2],
+    /// Time-mean envelope radius of each DEM bend (N).
+    pub mean_rad: [f64; 2],
+    /// The normalised autocorrelation at lags 0, dt, 2 dt, … to its first zero crossing.
+    pub autocorrelation: Vec<f64>,
+}
+
+/// Identifies the interval process from the bisector histories of `runs` (same grid,
+/// spacing `dt`): the envelope over runs gives midpoint and radius; the deviations of the
+/// runs from their mean over runs give the pooled autocorrelation ρ(τ), and l is the
+/// least-squares fit of ln ρ(τ) = −τ/l over the lags before ρ first drops below 0.1.
+pub fn identify(runs: &[[Vec<f64>; 2]], dt: f64) -> Result<Identified> {
+    if runs.len() < 2 {
+        return Err(Error::System(format!(
+            "{} run(s): identifying an interval process needs at least 2 seeds",
+            runs.len()
+        )));
+    }
+    let n = runs
+        .iter()
+        .flat_map(|r| r.iter().map(Vec::len))
+        .min()
+        .unwrap_or(0);
+    if n < 4 {
+        return Err(Error::System(format!(
+            "{n} force samples per run: too few to identify a correlation time"
+        )));
+    }
+    let mut mean_mid = [0.0; 2];
+    let mut mean_rad = [0.0; 2];
+    let mut deviations: Vec<Vec<f64>> = Vec::new();
+    for k in 0..2 {
+        let mut dev = vec![vec![0.0; n]; runs.len()];
+        for i in 0..n {
+            let values: Vec<f64> = runs.iter().map(|r| r[k][i]).collect();
+            let (lo, hi) = values
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                    (a.min(v), b.max(v))
+                });
+            mean_mid[k] += (hi + lo) / 2.0 / n as f64;
+            mean_rad[k] += (hi - lo) / 2.0 / n as f64;
+            let mean = values.iter().sum::<f64>() / values.len() as f64;
+            for (r, v) in values.iter().enumerate() {
+                dev[r][i] = v - mean;
+            }
+        }
+        deviations.extend(dev);
+    }
+    let energy: f64 = deviations.iter().flatten().map(|x| x * x).sum();
+    if !(energy > 0.0) {
+        return Err(Error::System(
+            "the runs are identical: no spread to identify (different seeds expected)".into(),
+        ));
+    }
+    // lags up to half the record, stopping at the first zero crossing
+    let mut autocorrelation = Vec::new();
+    for lag in 0..n / 2 {
+        let s: f64 = deviations
+            .iter()
+            .map(|d| (0..n - lag).map(|i| d[i] * d[i + lag]).sum::<f64>())
+            .sum();
+        // unbiased per lag, normalised by the lag-0 value
+        let rho = s / (n - lag) as f64 / (energy / n as f64);
+        autocorrelation.push(rho);
+        if rho <= 0.0 {
+            break;
+        }
+    }
+    let (mut stt, mut stl) = (0.0, 0.0);
+    for (lag, &rho) in autocorrelation.iter().enumerate().skip(1) {
+        if rho < 0.1 {
+            break;
+        }
+        let tau = lag as f64 * dt;
+        stt += tau * tau;
+        stl += tau * rho.ln();
+    }
+    let corr_time = if stl < 0.0 {
+        -stt / stl
+    } else {
+        // ρ fell below 0.1 within one lag: shorter than the output interval
+        dt / (0.1f64.ln().abs())
+    };
+    let radius_ratio = (mean_rad[0] + mean_rad[1])
+        / (mean_mid[0].abs() + mean_mid[1].abs()).max(f64::MIN_POSITIVE);
+    Ok(Identified {
+        runs: runs.len(),
+        corr_time,
+        radius_ratio,
+        mean_mid,
+        mean_rad,
+        autocorrelation,
+    })
+}
+
+/// One run of a force table: its id, times (s) and the six boom bend forces (N).
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableRun {
+    /// Run id (the seed).
+    pub id: u64,
+    /// Times (s).
+    pub time: Vec<f64>,
+    /// F2 … F7 (N).
+    pub force: Vec<[f64; 6]>,
+}
+
+/// The force table in the PipelineForce format: `run,time,F2..F7` (N), preceded by
+/// comment lines (`#`) with the provenance and the identified parameters as
+/// `# key = value` lines that `boomsim study --force-table` binds. With `period` (s) each
+/// run ends with its first row repeated one period later, so a periodic table (whose
+/// period is its own length) repeats with exactly that period.
+pub fn force_table_csv(comments: &[String], runs: &[TableRun], period: Option<f64>) -> String {
+    let mut s = String::new();
+    for c in comments {
+        s.push_str(&format!("# {c}\n"));
+    }
+    s.push_str("run,time,F2,F3,F4,F5,F6,F7\n");
+    for TableRun { id, time, force } in runs {
+        let closing = period.map(|p| (time[0] + p, force[0]));
+        for (t, f) in time
+            .iter()
+            .copied()
+            .zip(force.iter().copied())
+            .chain(closing)
+        {
+            s.push_str(&format!("{id},{t:?}"));
+            for x in f {
+                s.push_str(&format!(",{x:?}"));
+            }
+            s.push('\n');
+        }
+    }
+    s
+}
+
+/// The `# key = value` parameters of a force table's comment lines.
+pub fn table_parameters(text: &str) -> Vec<(String, String)> {
+    text.lines()
+        .filter_map(|l| l.trim().strip_prefix('#'))
+        .filter_map(|l| l.split_once('='))
+        .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+        .filter(|(k, _)| !k.is_empty() && !k.contains(' '))
+        .collect()
+}
+
+/// Runs one pipe case for `seed` in `parent/NAME`, checks the particle loss (particles
+/// that left the box other than through the outlet, and those outside the pipe at the
+/// end, at most [`MAX_LOST_FRACTION`] of the inserted ones), and returns
+/// the measured histories.
+pub fn run_one(
+    launch: &Launch,
+    case: &PipeCase,
+    name: &str,
+    seed: u64,
+    progress: &(dyn Fn(u64, u64) + Sync),
+) -> Result<(PipeRun, PathBuf)> {
+    launch.run(case, name, seed, progress, |out| {
+        let run = PipeRun::read(&out.dir.join("forces.txt"))?;
+        // left the box, plus still in the box but outside the pipe at the end
+        let lost = run.lost() + out.text.value("outside").unwrap_or(0.0);
+        engine::check_loss(
+            lost,
+            run.counts[0],
+            MAX_LOST_FRACTION,
+            "inserted were lost through the pipe wall",
+            &out.dir,
+        )?;
+        Ok(run)
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_pose_turns_downwards_at_every_joint() {
+        let pose = default_pose();
+        assert_eq!(pose, [0.0, 50.0, -30.0, -30.0, -10.0, -25.0, -35.0]);
+        let turns = boom_turns(&pose);
+        // turret 90° → 50° is a turn of −40°, then the joint angles themselves
+        assert_eq!(turns, [-40.0, -30.0, -30.0, -10.0, -25.0, -35.0]);
+    }
+
+    #[test]
+    fn mapping_scales_by_the_half_angle_sine_and_picks_the_turn_sense() {
+        let bis = [vec![100.0, 200.0], vec![-50.0, 10.0]];
+        let turns = [90.0, -90.0, -45.0, 0.0, 30.0, -180.0];
+        let m = map_to_boom(&bis, std::f64::consts::FRAC_PI_2, &turns);
+        let s = |deg: f64| (deg.to_radians() / 2.0).sin() / (45f64.to_radians()).sin();
+        assert!((m[0][0] - 100.0).abs() < 1e-12 && (m[1][0] - 200.0).abs() < 1e-12);
+        assert!((m[0][1] + 50.0).abs() < 1e-12);
+        assert!((m[1][2] - 10.0 * s(45.0)).abs() < 1e-12);
+        assert_eq!(m[0][3], 0.0, "a straight joint carries nothing");
+        assert!((m[1][4] - 200.0 * s(30.0)).abs() < 1e-12);
+        assert!((m[0][5] + 50.0 * 2f64.sqrt()).abs() < 1e-12, "{}", m[0][5]);
+    }
+
+    #[test]
+    fn bisector_projection_of_a_pure_momentum_force() {
+        // a 90° bend: momentum flux Φ in along +x, out along +z: the force on the bend is
+        // Φ (t_in − t_out) = Φ (1, −1), magnitude √2 Φ along the bisector
+        let pipe = ZBend {
+            radius: 0.06,
+            bend_radius: 0.3,
+            angle: std::f64::consts::FRAC_PI_2,
+            inlet: 0.5,
+            middle: 0.5,
+            outlet: 0.5,
+        };
+        let run = PipeRun {
+            time: vec![0.0],
+            bend: [vec![[10.0, -10.0]], vec![[-10.0, 10.0]]],
+            walls: vec![[0.0; 2]],
+            mass: vec![0.0],
+            momentum: vec![[0.0; 2]],
+            drive: vec![[0.0; 2]],
+            inserted_mass: vec![0.0],
+            outflow_mass: vec![0.0],
+            counts: [0.0; 3],
+        };
+        assert!((run.along_bisector(&pipe, 0)[0] - 10.0 * 2f64.sqrt()).abs() < 1e-12);
+        // bend 2 turns from +z back to +x: bisector (−1, 1)
+        assert!((run.along_bisector(&pipe, 1)[0] - 10.0 * 2f64.sqrt()).abs() < 1e-12);
+    }
+
+    #[test]
+    fn identify_recovers_the_correlation_time_of_an_ar1_process() {
+        // runs = a common deterministic part + independent AR(1) noise with l = 0.2 s
+        use rand::{Rng, SeedableRng};
+        let (dt, l, n): (f64, f64, usize) = (0.01, 0.2, 4000);
+        let a: f64 = (-dt / l).exp();
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
+        let runs: Vec<[Vec<f64>; 2]> = (0..6)
+            .map(|_| {
+                std::array::from_fn(|_| {
+                    let mut x: f64 = 0.0;
+                    (0..n)
+                        .map(|i| {
+                            let g: f64 = (0..12).map(|_| rng.gen::<f64>()).sum::<f64>() - 6.0;
+                            x = a * x + (1.0 - a * a).sqrt() * g;
+                            1000.0 + 100.0 * (i as f64 * dt).sin() + 50.0 * x
+                        })
+                        .collect()
+                })
+            })
+            .collect();
+        let id = identify(&runs, dt).unwrap();
+        assert!((id.corr_time - l).abs() < 0.1 * l, "{}", id.corr_time);
+        assert!((id.autocorrelation[0] - 1.0).abs() < 1e-12);
+        assert!(id.mean_mid[0] > 900.0 && id.mean_mid[0] < 1100.0);
+        assert!(
+            id.radius_ratio > 0.01 && id.radius_ratio < 0.2,
+            "{}",
+            id.radius_ratio
+        );
+        assert!(identify(&runs[..1], dt)
+            .unwrap_err()
+            .to_string()
+            .contains("at least 2"));
+        let same = vec![runs[0].clone(), runs[0].clone()];
+        assert!(identify(&same, dt)
+            .unwrap_err()
+            .to_string()
+            .contains("identical"));
+    }
+
+    fn run(id: u64, time: Vec<f64>, force: Vec<[f64; 6]>) -> TableRun {
+        TableRun { id, time, force }
+    }
+
+    #[test]
+    fn table_text_round_trips_parameters_and_rows() {
+        let text = force_table_csv(
+            &[
+                "DEM force table".into(),
+                "corr_time = 0.35".into(),
+                "table_periodic = true".into(),
+            ],
+            &[
+                run(1, vec![0.0, 0.1], vec![[1.0; 6], [2.0; 6]]),
+                run(2, vec![0.0], vec![[3.0; 6]]),
+            ],
+            None,
+        );
+        assert!(text.contains("\nrun,time,F2,F3,F4,F5,F6,F7\n1,0.0,1.0,1.0"));
+        assert_eq!(text.lines().filter(|l| l.starts_with("2,")).count(), 1);
+        let periodic = force_table_csv(
+            &[],
+            &[run(1, vec![0.05, 0.15], vec![[1.0; 6], [2.0; 6]])],
+            Some(0.2),
+        );
+        assert!(
+            periodic.ends_with("1,0.15,2.0,2.0,2.0,2.0,2.0,2.0\n1,0.25,1.0,1.0,1.0,1.0,1.0,1.0\n"),
+            "{periodic}"
+        );
+        let p = table_parameters(&text);
+        assert_eq!(
+            p,
+            vec![
+                ("corr_time".to_string(), "0.35".to_string()),
+                ("table_periodic".to_string(), "true".to_string())
+            ]
+        );
+    }
+
+    #[test]
+    fn pump_velocity_has_the_mean_and_the_stall() {
+        let case = PipeCase {
+            concrete: Concrete::paper(),
+            pipe: ZBend {
+                radius: 0.0625,
+                bend_radius: 0.275,
+                angle: std::f64::consts::FRAC_PI_2,
+                inlet: 0.5,
+                middle: 0.5,
+                outlet: 0.3,
+            },
+            v_mean: 1.2,
+            stroke_period: 2.2,
+            changeover: 0.25,
+            flow_stall: 0.9,
+            drive_length: 0.2,
+            drive_tau: 0.005,
+            fill_time: 1.0,
+            measure_time: 2.2,
+            output_interval: 0.01,
+            dt_fraction: 0.15,
+            thermo_every: 1000,
+        };
+        let n = 22000;
+        let mean: f64 = (0..n)
+            .map(|i| case.pump_velocity(2.2 * i as f64 / n as f64))
+            .sum::<f64>()
+            / n as f64;
+        assert!((mean - 1.2).abs() < 1e-6, "{mean}");
+        let deepest = case.pump_velocity(2.2 - 0.125);
+        assert!((deepest / case.pump_velocity(0.5) - 0.1).abs() < 1e-12);
+        assert!(case.validate().is_ok());
+        let bad = PipeCase {
+            flow_stall: 1.0,
+            ..case.clone()
+        };
+        assert!(bad
+            .validate()
+            .unwrap_err()
+            .to_string()
+            .contains("flow stall"));
+        let [_, measure] = case.phase_steps();
+        assert_eq!(measure % case.output_steps(), 0);
+        let req = case.request("r", 1, DECK);
+        assert_eq!(req.files.len(), 6);
+        assert!(req.deck.contains("variable bend_angle equal 90.0"));
+    }
+}
