@@ -64,3 +64,24 @@ def test_dem_force_table_loads_and_gives_the_envelope_of_the_runs(table):
         assert np.allclose(res[f"F_rad[{j}]"][inside], rad[inside], rtol=1e-9, atol=1e-9), j
     # the DEM forces are not all zero
     assert np.abs(res["F_mid[3]"][inside]).max() > 0.01
+
+
+def test_dem_force_table_repeats_with_its_period(table):
+    runs, params = read_runs(table)
+    assert params["table_periodic"] == "true"
+    first, last = runs[1][0, 0], runs[1][-1, 0]
+    period = last - first
+    # the table ends with its first row one period later: the wrap is continuous
+    assert np.allclose(runs[1][-1, 1:], runs[1][0, 1:])
+    pf = fmu_path("PipelineForce")
+    res = simulate_fmu(pf, fmi_type="CoSimulation", start_time=0.0, stop_time=float(last + 2 * period),
+                       output_interval=0.01,
+                       start_values={"force_table": str(table), "table_periodic": True,
+                                     "corr_time": float(params["corr_time"])},
+                       output=["F_mid[3]"])
+    t = res["time"]
+    later = (t > last + 0.02) & (t < last + period - 0.02)
+    assert later.sum() > 10
+    a = np.interp(first + (t - first) % period, runs[1][:, 0], runs[1][:, 2])
+    b = np.interp(first + (t - first) % period, runs[2][:, 0], runs[2][:, 2])
+    assert np.allclose(res["F_mid[3]"][later], ((a + b) / 2)[later], rtol=1e-9, atol=1e-9)

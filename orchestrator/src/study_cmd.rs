@@ -174,7 +174,42 @@ pub fn force_table_settings(table: &Path) -> Result<Vec<(String, String, String)
 }
 
 /// `# key = value` comment keys of a force table that are notes, not parameters.
-const TABLE_NOTES: [&str; 3] = ["radius_ratio", "runs", "source"];
+const TABLE_NOTES: [&str; 4] = ["radius_ratio", "runs", "source", "pose"];
+
+/// Refuses a study whose Boom pose differs from the pose a force table was mapped for
+/// (`# pose = q1,…,q7` in deg; the mapping to the six bends depends on it).
+fn check_table_pose(table: &Path, parameters: &[(String, String, String, String)]) -> Result<()> {
+    let text = std::fs::read_to_string(table)
+        .map_err(|e| file_error(table, format!("cannot read the force table: {e}")))?;
+    let Some((_, pose)) = crate::dem::pipe::table_parameters(&text)
+        .into_iter()
+        .find(|(k, _)| k == "pose")
+    else {
+        return Ok(());
+    };
+    for (i, q) in pose.split(',').enumerate() {
+        let name = format!("pose[{}]", i + 1);
+        let Ok(q) = q.trim().parse::<f64>() else {
+            return Err(file_error(
+                table,
+                format!("`pose` entry {q:?} is not a number"),
+            ));
+        };
+        let value = parameters
+            .iter()
+            .find(|(c, n, _, _)| c == "boom" && *n == name)
+            .and_then(|(_, _, v, _)| v.parse::<f64>().ok());
+        if let Some(v) = value {
+            if (v - q).abs() > 1e-9 {
+                return Err(file_error(
+                    table,
+                    format!("mapped for boom.{name} = {q} deg, the study has {v} deg: rerun `boomsim dem pipe --pose` for this pose"),
+                ));
+            }
+        }
+    }
+    Ok(())
+}
 
 /// Runs the study described by `cfg` into `out`; `command` is the line that reproduces it.
 pub fn execute(
@@ -222,6 +257,9 @@ pub fn execute(
     }
     let parameters = parameter_table(spec, &cache, &overrides)?;
     check_shared(&parameters)?;
+    if let Some(table) = &cfg.force_table {
+        check_table_pose(table, &parameters)?;
+    }
     for iv in &intervals {
         let shared = ["corr_time", "corr_cross", "l"];
         if shared.contains(&iv.name.as_str()) {

@@ -25,10 +25,9 @@ fn boomsim_env(args: &[&str], env: &[(&str, &str)]) -> (bool, String, String) {
 }
 
 fn boomsim(args: &[&str]) -> (bool, String, String) {
-    assert!(
-        Command::new("liggghts").arg("-h").output().is_ok(),
-        "liggghts is not installed: run scripts/setup.sh"
-    );
+    let on_path = std::env::var_os("PATH")
+        .is_some_and(|paths| std::env::split_paths(&paths).any(|d| d.join("liggghts").is_file()));
+    assert!(on_path, "liggghts is not installed: run scripts/setup.sh");
     boomsim_env(args, &[])
 }
 
@@ -371,6 +370,28 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
     assert!(report.contains("Containment: **PASS**"), "{report}");
     assert!(report.contains("the DEM force table"), "{report}");
     assert!(report.contains("force_table.csv"));
+    // a study at another pose than the table was mapped for is refused
+    let (ok, _, stderr) = boomsim_env(
+        &[
+            "study",
+            "--force-table",
+            out.join("force_table.csv").to_str().unwrap(),
+            "--param",
+            "boom.pose[3]=-20",
+            "--samples",
+            "2",
+            "--stop-time",
+            "1",
+            "--force",
+            "--out",
+            root().join("target/dem-smoke/study-pose").to_str().unwrap(),
+        ],
+        &[],
+    );
+    assert!(
+        !ok && stderr.contains("mapped for boom.pose[3] = -30"),
+        "{stderr}"
+    );
     assert!(
         report.contains(&format!("| pf | `corr_time` | {corr}")) || report.contains("corr_time"),
         "{report}"

@@ -19,6 +19,26 @@ use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 use std::sync::Mutex;
 
+/// Largest seed (LIGGGHTS gets the seed-th prime above 10000).
+pub const MAX_SEED: u64 = 100_000;
+
+/// The result files a command writes into `--out`; a new run removes them (and `runs/`)
+/// first, so no file of an earlier run survives beside a new one.
+pub const RESULT_FILES: [&str; 12] = [
+    "table7.md",
+    "table7.csv",
+    "calibration.csv",
+    "slump.toml",
+    "force_table.csv",
+    "bend_forces.csv",
+    "balance.csv",
+    "process.toml",
+    "process.ssv",
+    "pf_table.ssv",
+    "report.md",
+    ".boomsim-dem",
+];
+
 /// Progress of a batch of runs: (label, steps done over all runs, total steps).
 pub type Progress<'a> = &'a (dyn Fn(&str, u64, u64) + Sync);
 
@@ -106,11 +126,26 @@ impl CommonArgs {
         if self.seeds == 0 {
             return Err(Error::System("--seeds must be at least 1".into()));
         }
-        if self.seed.checked_add(self.seeds as u64).is_none() {
-            return Err(Error::System(format!("--seed {} is too large", self.seed)));
+        if self.seed + self.seeds as u64 > MAX_SEED {
+            return Err(Error::System(format!(
+                "--seed {} with --seeds {}: seeds go up to {MAX_SEED}",
+                self.seed, self.seeds
+            )));
         }
         let engine = Engine::locate(self.processes)?;
+        // a previous run's results must not sit beside this one's: remove them first
         let runs = self.out.join("runs");
+        for name in RESULT_FILES {
+            let p = self.out.join(name);
+            if p.is_file() {
+                std::fs::remove_file(&p)
+                    .map_err(|e| file_error(&p, format!("cannot remove the old result: {e}")))?;
+            }
+        }
+        if runs.is_dir() {
+            std::fs::remove_dir_all(&runs)
+                .map_err(|e| file_error(&runs, format!("cannot remove the old runs: {e}")))?;
+        }
         std::fs::create_dir_all(&runs)
             .map_err(|e| file_error(&runs, format!("cannot create the output directory: {e}")))?;
         Ok((engine, runs))
@@ -220,6 +255,11 @@ pub fn slump(args: &SlumpArgs, progress: Progress) -> Result<SlumpOutcome> {
         return Err(Error::System(format!(
             "--target-mm {}: must be in (0, 300 mm), the full-size cone height",
             args.target_mm
+        )));
+    }
+    if args.calibrate && !(kappa0 > 0.0) {
+        return Err(Error::System(format!(
+            "--kappa {kappa0}: a calibration starts from kappa > 0 (it searches on log kappa)"
         )));
     }
     if !(args.tolerance > 0.0 && args.tolerance < 1.0) {
@@ -584,7 +624,7 @@ fn write_pipe_results(
             ]
         })
         .collect();
-    let dt = case.output_steps() as f64 * case.dt();
+    let dt = case.output_interval();
     let identified = if runs.len() >= 2 {
         Some(pipe::identify(&bisectors, dt)?)
     } else {
@@ -606,21 +646,31 @@ fn write_pipe_results(
     ];
     // periodic when the measurement spans whole strokes (the pulsation repeats)
     let span = case.phase_steps()[1] as f64 * case.dt();
-    let strokes = span / case.stroke_period;
-    let periodic = (strokes - strokes.round()).abs() < 0.02 && strokes.round() >= 1.0;
+    let periodic = case.measures_whole_strokes();
     comments.push(format!("table_periodic = {periodic}"));
     if let Some(id) = &identified {
         comments.push(format!("corr_time = {}", id.corr_time));
         comments.push(format!("radius_ratio = {}", id.radius_ratio));
     }
     comments.push(format!("runs = {}", runs.len()));
-    // each row averages the interval before it: tabulated at the interval midpoints
+    comments.push(format!(
+        "pose = {}",
+        args.pose()?
+            .iter()
+            .map(|x| x.to_string())
+            .collect::<Vec<_>>()
+            .join(",")
+    ));
+    // each row averages the interval before it: tabulated at the interval midpoints, on
+    // the pump clock modulo whole strokes (so the changeovers fall where the FMU's pump
+    // has them)
+    let phase = case.measurement_phase();
     let table_rows: Vec<pipe::TableRun> = runs
         .iter()
         .zip(&bisectors)
         .map(|((seed, r), b)| pipe::TableRun {
             id: *seed,
-            time: r.time.iter().map(|t| t - dt / 2.0).collect(),
+            time: r.time.iter().map(|t| phase + t - dt / 2.0).collect(),
             force: pipe::map_to_boom(b, case.pipe.angle, turns),
         })
         .collect();
@@ -722,6 +772,9 @@ fn write_pipe_results(
                 id.corr_time,
                 id.autocorrelation.iter().take(6).map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(", ")
             ));
+            if id.corr_time <= 1.5 * dt {
+                report.push_str(&format!("Note: l is within 1.5 output intervals ({dt:.4} s): the forces decorrelate between the runs faster than the output resolves, so l is an upper bound set by the sampling (the run-to-run scatter is particle noise). Shorten --output-interval to resolve it.\n\n"));
+            }
             process.push_str(&format!(
                 "corr_time = {}\nradius_ratio = {}\nmean_mid_N = [{}, {}]\nmean_rad_N = [{}, {}]\n",
                 id.corr_time, id.radius_ratio, id.mean_mid[0], id.mean_mid[1], id.mean_rad[0], id.mean_rad[1]

@@ -268,6 +268,13 @@ fn execute(
     progress: &(dyn Fn(u64, u64) + Sync),
 ) -> Result<EngineText> {
     let deck = dir.join("deck.in");
+    let interrupted = || crate::study::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed);
+    if interrupted() {
+        return Err(Error::System(format!(
+            "interrupted (Ctrl-C) before the run started (deck: {})",
+            deck.display()
+        )));
+    }
     let stderr = std::fs::File::create(dir.join("stderr.txt"))
         .map_err(|e| file_error(dir, format!("cannot create stderr.txt: {e}")))?;
     let mut child = engine
@@ -290,6 +297,11 @@ fn execute(
     if let Some(out) = child.stdout.take() {
         for line in std::io::BufReader::new(out).lines() {
             let Ok(line) = line else { break };
+            if interrupted() {
+                // a signal to boomsim alone does not reach the engine
+                let _ = child.kill();
+                break;
+            }
             let _ = writeln!(screen, "{line}");
             if let Line::ThermoRow(row) = reader.read(&line) {
                 progress((row[0].max(0.0) as u64).min(total_steps), total_steps);
@@ -301,9 +313,7 @@ fn execute(
     let status = child
         .wait()
         .map_err(|e| Error::System(format!("waiting for LIGGGHTS: {e}")))?;
-    if crate::study::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
-        let _ = child.kill();
-        let _ = child.wait();
+    if interrupted() {
         return Err(Error::System(format!(
             "interrupted (Ctrl-C) (deck: {})",
             deck.display()

@@ -17,9 +17,9 @@
 //! - Rolling friction: the paper's coefficients with the `epsd2` model.
 //! - Restitution: LIGGGHTS accepts only e > 0.05; Table 5's 0.05 (aggregate–mortar), 0.01
 //!   (mortar–mortar) and 0.03 (mortar–steel) run at 0.051 (stated in each deck.in).
-//! - κ is bounded so a resting cohesive contact overlaps at most 5 % of its radius
-//!   ([`Concrete::cohesion_overlap`]); stronger cohesion on the softened moduli makes the
-//!   packing creep and never settle.
+//! - κ is bounded so a resting cohesive contact overlaps at most 0.2 R* (10 % of the
+//!   radius of equal spheres; [`Concrete::cohesion_overlap`]); stronger cohesion on the
+//!   softened moduli makes the packing creep and never settle.
 //! - The aggregate share is not in the paper: 45 % of the particle mass (a C30 mix has
 //!   about 1000–1100 kg of coarse aggregate per m³ of concrete of 2400 kg).
 //! - `radius_scale` > 1 coarse-grains the particles (both radii), used for the smoke runs
@@ -80,9 +80,11 @@ pub const PAIRS: [(usize, usize); 6] = [(1, 1), (1, 2), (1, 3), (2, 2), (2, 3), 
 /// aggregate–mortar 0.05, mortar–mortar 0.01, mortar–steel 0.03) are raised to this.
 pub const LIGGGHTS_MIN_RESTITUTION: f64 = 0.051;
 
-/// Largest accepted equilibrium overlap δ/R of a cohesive contact at rest (see
-/// [`Concrete::cohesion_overlap`]); above it the softened packing never comes to rest.
-pub const MAX_COHESION_OVERLAP: f64 = 0.05;
+/// Largest accepted equilibrium overlap δ/R* of a cohesive contact at rest (see
+/// [`Concrete::cohesion_overlap`]; 0.2 R* is 10 % of the radius of two equal spheres).
+/// Above it the softened packing never comes to rest: the deck author's runs settled at
+/// κ = 1e4 (0.072 for mortar–mortar), crept at 3e4 (0.65) and exploded at 1e5.
+pub const MAX_COHESION_OVERLAP: f64 = 0.2;
 
 /// Largest accepted time step as a fraction of the Rayleigh time (the usual DEM limit is
 /// 20–30 %; above it contacts are resolved by too few steps).
@@ -243,10 +245,11 @@ impl Concrete {
         Ok(())
     }
 
-    /// The equilibrium overlap δ/R of an unloaded cohesive contact, largest over the
-    /// particle pairs: the sjkr force k π R δ balances the Hertz force (4/3) E* √R δ^{3/2}
-    /// at δ/R = (3π k / (4 E*))², E* the effective (softened) modulus of the pair and R
-    /// its effective radius.
+    /// The equilibrium overlap δ/R* of an unloaded cohesive contact, largest over the
+    /// particle pairs: the sjkr force k A, with A = 2π R* δ the area of the lens where the
+    /// spheres intersect (LIGGGHTS' `cohesion_model_sjkr.h`), balances the Hertz force
+    /// (4/3) E* √R* δ^{3/2} at δ/R* = (3π k / (2 E*))², E* the effective (softened)
+    /// modulus of the pair and R* its effective radius.
     pub fn cohesion_overlap(&self) -> f64 {
         PAIRS
             .iter()
@@ -257,7 +260,7 @@ impl Concrete {
                     |t: usize| (1.0 - self.materials[t].poisson.powi(2)) / self.youngs_modulus(t);
                 let e_star = 1.0 / (inv(i - 1) + inv(j - 1));
                 let k = self.cohesion_scale * p.surface_energy;
-                (3.0 * std::f64::consts::PI * k / (4.0 * e_star)).powi(2)
+                (3.0 * std::f64::consts::PI * k / (2.0 * e_star)).powi(2)
             })
             .fold(0.0, f64::max)
     }
@@ -526,7 +529,8 @@ mod tests {
         let c = Concrete::paper();
         // mortar–mortar: E* = E / (2 (1 − ν²)), k = 1e4 · 6.69
         let e_star = 2.3e6 / (2.0 * (1.0 - 0.15f64 * 0.15));
-        let by_hand = (3.0 * std::f64::consts::PI * 6.69e4 / (4.0 * e_star)).powi(2);
+        let by_hand = (3.0 * std::f64::consts::PI * 6.69e4 / (2.0 * e_star)).powi(2);
+        assert!((by_hand - 0.0719).abs() < 1e-3, "{by_hand}");
         assert!(
             (c.cohesion_overlap() - by_hand).abs() < 1e-9 * by_hand,
             "{}",

@@ -194,6 +194,12 @@ pub fn parse_dump(text: &str) -> std::result::Result<Vec<Particle>, (usize, Stri
             f[i].parse::<f64>()
                 .map_err(|_| (k + 1, format!("`{}` is not a number", f[i])))
         };
+        if let Some(v) = f
+            .iter()
+            .find(|v| v.parse::<f64>().is_ok_and(|x| !x.is_finite()))
+        {
+            return Err((k + 1, format!("`{v}` is not finite (the run diverged)")));
+        }
         out.push(Particle {
             id: num(id)? as u64,
             kind: num(kind)? as u32,
@@ -253,6 +259,13 @@ impl Table {
             let row: std::result::Result<Vec<f64>, _> =
                 t.split_whitespace().map(|s| s.parse::<f64>()).collect();
             let row = row.map_err(|_| (k + 1, "a field is not a number".to_string()))?;
+            if let Some(i) = row.iter().position(|x| !x.is_finite()) {
+                let name = cols.get(i).map(String::as_str).unwrap_or("?");
+                return Err((
+                    k + 1,
+                    format!("column `{name}` is {} (the run diverged)", row[i]),
+                ));
+            }
             if row.len() != cols.len() {
                 return Err((
                     k + 1,
@@ -316,7 +329,7 @@ mod tests {
     #[test]
     fn recorded_pipe_output_parses_into_columns() {
         let t = Table::parse(&fixture("pipe_forces.txt")).unwrap();
-        assert_eq!(t.columns.len(), 28);
+        assert_eq!(t.columns.len(), 30);
         assert_eq!(t.columns[4], "bend1_fx");
         let bend = t.column("bend1_fx").unwrap();
         assert!(bend.iter().all(|x| x.is_finite()) && bend.iter().any(|x| x.abs() > 1.0));
@@ -395,6 +408,10 @@ ITEM: TIMESTEP\n10\nITEM: NUMBER OF ATOMS\n2\nITEM: BOX BOUNDS ff ff ff\n0 1\n0 
         assert_eq!(t.column("fz").unwrap(), vec![1.5, 2.5]);
         assert!(t.column("fx").unwrap_err().contains("no column `fx`"));
         assert_eq!(Table::parse("# a b\n1 2 3\n").unwrap_err().0, 2);
+        let (line, m) = Table::parse("# a b\n1 2\n1 nan\n").unwrap_err();
+        assert_eq!(line, 3);
+        assert!(m.contains("column `b` is NaN"), "{m}");
+        assert!(Table::parse("# a\n-inf\n").is_err());
         assert_eq!(Table::parse("1 2\n").unwrap_err().0, 1);
     }
 }

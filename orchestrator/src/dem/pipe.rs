@@ -21,10 +21,11 @@
 //! Mapping to the boom (documented in `orchestrator/dem/README.md`): the force on a bend
 //! of turn φ from pressure and momentum is 2 sin(φ/2)(pA + ρAv²) along the bisector
 //! t_in − t_out (the PipelineForce FMU's direction). The DEM bend force is projected on
-//! that bisector, and boom bend j (turn φ_j at the default pose) takes the history of the
-//! DEM bend turning the same way (bend 1 turns up, counter-clockwise; bend 2 down),
-//! scaled by sin(|φ_j|/2)/sin(α/2). The force component across the bisector (mostly the
-//! weight of the concrete in the bend) is reported but not carried into the table.
+//! that bisector after removing the weight of the concrete in the bend (a static load
+//! whose projection would depend on how the DEM pipe is oriented), and boom bend j (turn
+//! φ_j at the default pose) takes the history of the DEM bend turning the same way (bend
+//! 1 turns up, counter-clockwise; bend 2 down), scaled by sin(|φ_j|/2)/sin(α/2). The
+//! force component across the bisector is not carried into the table.
 
 use super::engine::{self, DeckCase, Launch, RunRequest};
 use super::material::Concrete;
@@ -129,9 +130,9 @@ impl PipeCase {
                 return Err(Error::System(format!("{name} = {v}: must be > 0")));
             }
         }
-        if !(self.changeover >= 0.0 && self.changeover < self.stroke_period) {
+        if !(self.changeover > 0.0 && self.changeover < self.stroke_period) {
             return Err(Error::System(format!(
-                "changeover time = {} s: must be in [0, stroke period {} s)",
+                "changeover time = {} s: must be in (0, stroke period {} s) (the deck's changeover window divides by it)",
                 self.changeover, self.stroke_period
             )));
         }
@@ -147,32 +148,60 @@ impl PipeCase {
                 self.drive_length, self.pipe.inlet
             )));
         }
-        self.concrete.check_time_step(self.dt())?;
-        if self.output_steps() == 0 {
+        if self.pipe.angle > std::f64::consts::FRAC_PI_2 + 1e-12 {
             return Err(Error::System(format!(
-                "output interval {} s is below the time step {} s",
-                self.output_interval,
-                self.dt()
+                "bend angle = {}°: the pipe deck supports bends up to 90° (it assigns particles to the segments by their x position and their projection on the middle straight, which holds only up to 90°)",
+                self.pipe.angle.to_degrees()
             )));
         }
-        Ok(())
+        self.concrete.check_time_step(self.dt())
     }
 
-    /// The time step (s).
-    pub fn dt(&self) -> f64 {
-        self.dt_fraction * self.concrete.rayleigh_time()
+    /// The force output interval (s): the requested one rounded so that a stroke holds a
+    /// whole number of them (the table then repeats with the stroke period exactly).
+    pub fn output_interval(&self) -> f64 {
+        self.stroke_period / (self.stroke_period / self.output_interval).round().max(1.0)
     }
 
-    /// Steps between force outputs.
+    /// Steps per output interval: the interval over the largest step allowed by
+    /// `dt_fraction` of the Rayleigh time, rounded up.
     pub fn output_steps(&self) -> u64 {
-        (self.output_interval / self.dt()).round() as u64
+        let dt_max = self.dt_fraction * self.concrete.rayleigh_time();
+        ((self.output_interval() / dt_max).ceil() as u64).max(1)
     }
 
-    /// Steps of the fill and measurement phases (both whole numbers of output intervals).
+    /// The time step (s): the output interval over [`PipeCase::output_steps`] (at most
+    /// `dt_fraction` of the Rayleigh time).
+    pub fn dt(&self) -> f64 {
+        self.output_interval() / self.output_steps() as f64
+    }
+
+    /// Output intervals of the fill and of the measurement (at least one each).
+    pub fn phase_intervals(&self) -> [u64; 2] {
+        let n = |t: f64| ((t / self.output_interval()).round() as u64).max(1);
+        [n(self.fill_time), n(self.measure_time)]
+    }
+
+    /// Steps of the fill and measurement phases.
     pub fn phase_steps(&self) -> [u64; 2] {
-        let out = self.output_steps().max(1);
-        let whole = |t: f64| ((t / self.dt()) / out as f64).ceil() as u64 * out;
-        [whole(self.fill_time), whole(self.measure_time)]
+        let [f, m] = self.phase_intervals();
+        [f * self.output_steps(), m * self.output_steps()]
+    }
+
+    /// Output intervals per stroke.
+    pub fn intervals_per_stroke(&self) -> u64 {
+        (self.stroke_period / self.output_interval()).round() as u64
+    }
+
+    /// Whether the measurement spans whole strokes (then the table is periodic).
+    pub fn measures_whole_strokes(&self) -> bool {
+        self.phase_intervals()[1].is_multiple_of(self.intervals_per_stroke())
+    }
+
+    /// The pump phase (s) at the start of the measurement: the fill time modulo the
+    /// stroke period (the deck's pump clock starts with the fill).
+    pub fn measurement_phase(&self) -> f64 {
+        (self.phase_intervals()[0] % self.intervals_per_stroke()) as f64 * self.output_interval()
     }
 
     /// The pump velocity (m/s) at time t, the PipelineForce pump law.
@@ -268,6 +297,8 @@ pub struct PipeRun {
     pub time: Vec<f64>,
     /// Force (x, z) by the particles on bend 1 and bend 2 (N).
     pub bend: [Vec<[f64; 2]>; 2],
+    /// Mass of the particles in bend 1 and bend 2 (kg).
+    pub bend_mass: [Vec<f64>; 2],
     /// Total force (x, z) on all five meshes (N).
     pub walls: Vec<[f64; 2]>,
     /// Particle mass in the domain (kg).
@@ -320,6 +351,7 @@ impl PipeRun {
             // times relative to the first output, which closes the first interval
             time: time.iter().map(|x| x - t0).collect(),
             bend: [xz("bend1")?, xz("bend2")?],
+            bend_mass: [c("bend1_mass")?, c("bend2_mass")?],
             walls,
             mass: c("mass")?,
             momentum: c("px")?
@@ -339,14 +371,18 @@ impl PipeRun {
         (self.counts[0] - self.counts[1] - self.counts[2]).max(0.0)
     }
 
-    /// The force of bend k (0, 1) projected on its outward bisector, N.
+    /// The pumping force of bend k (0, 1) on its outward bisector (N): the wall force
+    /// less the weight of the concrete in the bend (m_b g downwards, a static load that
+    /// would otherwise enter with the sign of the DEM pipe's orientation), projected on
+    /// the bisector t_in − t_out.
     pub fn along_bisector(&self, pipe: &ZBend, k: usize) -> Vec<f64> {
         let (a, b) = pipe.bend_directions()[k];
         let d = [a[0] - b[0], a[1] - b[1]];
         let n = d[0].hypot(d[1]);
         self.bend[k]
             .iter()
-            .map(|f| (f[0] * d[0] + f[1] * d[1]) / n)
+            .zip(&self.bend_mass[k])
+            .map(|(f, m)| (f[0] * d[0] + (f[1] + m * GRAVITY) * d[1]) / n)
             .collect()
     }
 
@@ -605,7 +641,8 @@ mod tests {
     #[test]
     fn bisector_projection_of_a_pure_momentum_force() {
         // a 90° bend: momentum flux Φ in along +x, out along +z: the force on the bend is
-        // Φ (t_in − t_out) = Φ (1, −1), magnitude √2 Φ along the bisector
+        // Φ (t_in − t_out) = Φ (1, −1), magnitude √2 Φ along the bisector; the weight of
+        // the concrete in each bend (2 kg, 0.5 kg) is removed first
         let pipe = ZBend {
             radius: 0.06,
             bend_radius: 0.3,
@@ -616,7 +653,11 @@ mod tests {
         };
         let run = PipeRun {
             time: vec![0.0],
-            bend: [vec![[10.0, -10.0]], vec![[-10.0, 10.0]]],
+            bend: [
+                vec![[10.0, -10.0 - 2.0 * GRAVITY]],
+                vec![[-10.0, 10.0 - 0.5 * GRAVITY]],
+            ],
+            bend_mass: [vec![2.0], vec![0.5]],
             walls: vec![[0.0; 2]],
             mass: vec![0.0],
             momentum: vec![[0.0; 2]],
