@@ -394,10 +394,15 @@ fn write_slump_results(
             r.aggregate_mass_fraction
         ));
     }
+    let fill_top =
+        chosen.iter().map(|(_, r)| r.initial_top).sum::<f64>() / chosen.len().max(1) as f64;
     md.push_str(&format!(
-        "| mean | | {:.1} | | {target} | {:+.1} % |\n\nThe paper's virtual runs: 201.2, 203.69, 201, 201.6, 199.61, 200.13, 201.49 mm against 197.5 mm (about 3 % error).\n",
+        "| mean | | {:.1} | | {target} | {:+.1} % |\n\nSlump = mould height − pile top within {:.0} mm of the axis; the cut fill's top there was {:.1} mm before the lift (mould {:.0} mm).\n\nThe paper's virtual runs: 201.2, 203.69, 201, 201.6, 199.61, 200.13, 201.49 mm against 197.5 mm (about 3 % error).\n",
         mean * 1e3,
-        100.0 * (mean * 1e3 - target) / target
+        100.0 * (mean * 1e3 - target) / target,
+        case.axis_radius() * 1e3,
+        fill_top * 1e3,
+        case.cone[2] * 1e3
     ));
     if args.calibrate {
         md.push_str(&format!(

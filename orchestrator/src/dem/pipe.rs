@@ -390,7 +390,9 @@ impl PipeRun {
     /// mean of the force on all walls against what the other terms require,
     /// ΣF_walls = F_drive + m g (−ẑ) + J_in − J_out − ΔP/T, with J_in = v̄ Δm_in/T (the
     /// particles are inserted at v̄ along x) and J_out ≈ v̄ Δm_out/T (they leave along x
-    /// at about the mean velocity), ΔP the momentum change between the first and last rows.
+    /// at about the mean velocity; this neglects the covariance of the pulsating exit
+    /// velocity and the outflow rate, a few % of J_out), ΔP the momentum change between the
+    /// first and last rows.
     /// Returns ((walls, predicted), scale) per component, the scale being |ΣF_x| for x and
     /// the weight m g for z.
     pub fn balance(&self, v_mean: f64) -> [((f64, f64), f64); 2] {

@@ -201,6 +201,10 @@ pub struct SlumpResult {
     pub slump: f64,
     /// Pile top at the axis (m).
     pub top: f64,
+    /// Top of the cut fill at the axis before the lift (m), the same measure on
+    /// `initial.dump`: the slump is counted from the mould height (the standard), and the
+    /// fill's top is this close to it.
+    pub initial_top: f64,
     /// Spread diameter (m).
     pub spread: f64,
     /// Particles in the cone after the cut.
@@ -220,11 +224,13 @@ pub fn measure(
     densities: [f64; 2],
 ) -> SlumpResult {
     let rho = |p: &Particle| p.position[0].hypot(p.position[1]);
-    let top = last
-        .iter()
-        .filter(|p| rho(p) <= axis_radius)
-        .map(|p| p.position[2] + p.radius)
-        .fold(0.0f64, f64::max);
+    let top_of = |ps: &[Particle]| {
+        ps.iter()
+            .filter(|p| rho(p) <= axis_radius)
+            .map(|p| p.position[2] + p.radius)
+            .fold(0.0f64, f64::max)
+    };
+    let top = top_of(last);
     let mut reach: Vec<f64> = last.iter().map(|p| rho(p) + p.radius).collect();
     reach.sort_by(f64::total_cmp);
     let p95 = if reach.is_empty() {
@@ -245,6 +251,7 @@ pub fn measure(
     SlumpResult {
         slump: cone_height - top.min(cone_height),
         top,
+        initial_top: top_of(initial),
         spread: 2.0 * p95,
         particles: initial.len(),
         final_particles: last.len(),
@@ -292,10 +299,11 @@ pub fn run_one(
             None => "nan".to_string(), // TOML's NaN: a modified deck printed none
         };
         let toml = format!(
-            "# slump run (SI units)\nseed = {seed}\nkappa = {:e}\nslump_m = {}\nengine_slump_m = {engine_slump}\ntop_m = {}\nspread_m = {}\nparticles = {}\nfinal_particles = {}\naggregate_mass_fraction = {}\nsimulated_time_s = {}\n",
+            "# slump run (SI units)\nseed = {seed}\nkappa = {:e}\nslump_m = {}\nengine_slump_m = {engine_slump}\ntop_m = {}\ninitial_top_m = {}\nspread_m = {}\nparticles = {}\nfinal_particles = {}\naggregate_mass_fraction = {}\nsimulated_time_s = {}\n",
             c.cohesion_scale,
             r.slump,
             r.top,
+            r.initial_top,
             r.spread,
             r.particles,
             r.final_particles,
@@ -440,6 +448,7 @@ mod tests {
         last.push(particle(99, 2, 1.0, 0.004, 0.004));
         let r = measure(&initial, &last, 0.3, 0.025, [2600.0, 2200.0]);
         assert!((r.top - 0.1).abs() < 1e-12);
+        assert!((r.initial_top - 0.2975).abs() < 1e-12, "the cut fill's top");
         assert!((r.slump - 0.2).abs() < 1e-12);
         // 42 reaches sorted: index round(41 · 0.95) = 39 is the mortar particle k = 38
         // (the aggregate one sits at index 3), 0.19 + 0.004; the stray one is ignored
