@@ -142,10 +142,20 @@ fn check_out_dir(out: &Path, force: bool) -> Result<()> {
     Ok(())
 }
 
+/// What a force table binds: the settings and the Boom pose it was mapped for.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TableBinding {
+    /// pf.force_table and the comment parameters, as (component, variable, value).
+    pub settings: Vec<(String, String, String)>,
+    /// `# pose = q1,…,q7` (deg), if the table records one.
+    pub pose: Option<Vec<f64>>,
+}
+
 /// The settings that make the PipelineForce FMU read `table`: pf.force_table (absolute
 /// path) and the table's `# key = value` comment parameters: corr_time and corr_cross for
-/// both components, table_periodic and table_rel_radius for pf. Unknown keys are refused.
-pub fn force_table_settings(table: &Path) -> Result<Vec<(String, String, String)>> {
+/// both components, table_periodic and table_rel_radius for pf; and the pose it was
+/// mapped for. Unknown keys are refused.
+pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
     let text = std::fs::read_to_string(table)
         .map_err(|e| file_error(table, format!("cannot read the force table: {e}")))?;
     let path = std::fs::canonicalize(table).map_err(|e| file_error(table, e.to_string()))?;
@@ -154,7 +164,16 @@ pub fn force_table_settings(table: &Path) -> Result<Vec<(String, String, String)
         "force_table".to_string(),
         path.display().to_string(),
     )];
+    let mut pose = None;
     for (key, value) in crate::dem::pipe::table_parameters(&text) {
+        if key == "pose" {
+            let q: std::result::Result<Vec<f64>, _> =
+                value.split(',').map(|q| q.trim().parse::<f64>()).collect();
+            pose = Some(q.map_err(|_| {
+                file_error(table, format!("`pose = {value}`: not a list of numbers"))
+            })?);
+            continue;
+        }
         let components: &[&str] = match key.as_str() {
             "corr_time" | "corr_cross" => &["boom", "pf"],
             "table_periodic" | "table_rel_radius" => &["pf"],
@@ -170,31 +189,24 @@ pub fn force_table_settings(table: &Path) -> Result<Vec<(String, String, String)
             out.push((c.to_string(), key.clone(), value.clone()));
         }
     }
-    Ok(out)
+    Ok(TableBinding {
+        settings: out,
+        pose,
+    })
 }
 
 /// `# key = value` comment keys of a force table that are notes, not parameters.
-const TABLE_NOTES: [&str; 4] = ["radius_ratio", "runs", "source", "pose"];
+const TABLE_NOTES: [&str; 3] = ["radius_ratio", "runs", "source"];
 
-/// Refuses a study whose Boom pose differs from the pose a force table was mapped for
-/// (`# pose = q1,…,q7` in deg; the mapping to the six bends depends on it).
-fn check_table_pose(table: &Path, parameters: &[(String, String, String, String)]) -> Result<()> {
-    let text = std::fs::read_to_string(table)
-        .map_err(|e| file_error(table, format!("cannot read the force table: {e}")))?;
-    let Some((_, pose)) = crate::dem::pipe::table_parameters(&text)
-        .into_iter()
-        .find(|(k, _)| k == "pose")
-    else {
-        return Ok(());
-    };
-    for (i, q) in pose.split(',').enumerate() {
+/// Refuses a study whose Boom pose differs from the pose (deg) a force table was mapped
+/// for (the mapping to the six bends depends on it).
+fn check_table_pose(
+    table: &Path,
+    pose: &[f64],
+    parameters: &[(String, String, String, String)],
+) -> Result<()> {
+    for (i, q) in pose.iter().enumerate() {
         let name = format!("pose[{}]", i + 1);
-        let Ok(q) = q.trim().parse::<f64>() else {
-            return Err(file_error(
-                table,
-                format!("`pose` entry {q:?} is not a number"),
-            ));
-        };
         let value = parameters
             .iter()
             .find(|(c, n, _, _)| c == "boom" && *n == name)
@@ -229,10 +241,14 @@ pub fn execute(
     let system: PathBuf = cfg.system.clone().unwrap_or_else(default_system);
     let opened = open_system(&system)?;
     let spec = &opened.spec;
-    let mut overrides: Vec<(String, String, String)> = match &cfg.force_table {
-        Some(table) => force_table_settings(table)?,
-        None => Vec::new(),
+    let binding = match &cfg.force_table {
+        Some(table) => Some(force_table_settings(table)?),
+        None => None,
     };
+    let mut overrides: Vec<(String, String, String)> = binding
+        .as_ref()
+        .map(|b| b.settings.clone())
+        .unwrap_or_default();
     for p in &cfg.params {
         overrides.push(crate::master::parse_setting(p)?);
     }
@@ -257,8 +273,11 @@ pub fn execute(
     }
     let parameters = parameter_table(spec, &cache, &overrides)?;
     check_shared(&parameters)?;
-    if let Some(table) = &cfg.force_table {
-        check_table_pose(table, &parameters)?;
+    if let (Some(table), Some(pose)) = (
+        &cfg.force_table,
+        binding.as_ref().and_then(|b| b.pose.as_ref()),
+    ) {
+        check_table_pose(table, pose, &parameters)?;
     }
     for iv in &intervals {
         let shared = ["corr_time", "corr_cross", "l"];

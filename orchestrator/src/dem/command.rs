@@ -591,7 +591,6 @@ pub const BALANCE_TOLERANCE: f64 = 0.02;
 pub fn pipe(args: &PipeArgs, progress: Progress) -> Result<PipeOutcome> {
     let case = args.case()?;
     let pose = args.pose()?;
-    let turns = pipe::boom_turns(&pose);
     let body = args.common.body(pipe::DECK)?;
     let (engine, runs_dir) = args.common.prepare()?;
     let jobs = args.common.jobs(&engine);
@@ -610,16 +609,17 @@ pub fn pipe(args: &PipeArgs, progress: Progress) -> Result<PipeOutcome> {
             pipe::run_one(&launch, &case, &format!("seed{seed}"), seed, report)
                 .map(|(r, _)| (seed, r))
         })?;
-    write_pipe_results(args, &case, &turns, &runs)
+    write_pipe_results(args, &case, &pose, &runs)
 }
 
 fn write_pipe_results(
     args: &PipeArgs,
     case: &PipeCase,
-    turns: &[f64; 6],
+    pose: &[f64; 7],
     runs: &[(u64, PipeRun)],
 ) -> Result<PipeOutcome> {
     let out = &args.common.out;
+    let turns = &pipe::boom_turns(pose);
     let bisectors: Vec<[Vec<f64>; 2]> = runs
         .iter()
         .map(|(_, r)| {
@@ -660,8 +660,7 @@ fn write_pipe_results(
     comments.push(format!("runs = {}", runs.len()));
     comments.push(format!(
         "pose = {}",
-        args.pose()?
-            .iter()
+        pose.iter()
             .map(|x| x.to_string())
             .collect::<Vec<_>>()
             .join(",")
@@ -801,7 +800,7 @@ fn write_pipe_results(
         .as_bytes(),
     )?;
     report.push_str(&format!(
-        "## Use\n\n`boomsim study --force-table {}` runs the bounds and the Monte Carlo with this excitation (binds pf.force_table, pf.table_periodic and corr_time of both components). In an SSP: bind `pf_table.ssv` to the PipelineForce component and `process.ssv` to both.\n\nMapping to the boom's six bends (turns at joints 2–7: {:?}°): F_j = (DEM bend force on its bisector) × sin(|φ_j|/2)/sin(α/2), the bend turning the same way (bend 1 up, bend 2 down); the component across the bisector (the weight in the bend) is not carried.\n",
+        "## Use\n\n`boomsim study --force-table {}` runs the bounds and the Monte Carlo with this excitation (binds pf.force_table, pf.table_periodic and corr_time of both components). In an SSP: bind `pf_table.ssv` to the PipelineForce component and `process.ssv` to both.\n\nMapping to the boom's six bends (turns at joints 2–7: {:?}°): F_j = (DEM bend force less the weight of the concrete in the bend, on its bisector) × sin(|φ_j|/2)/sin(α/2), the bend turning the same way (bend 1 up, bend 2 down); the component across the bisector is not carried.\n",
         table.display(),
         turns
     ));

@@ -7,7 +7,7 @@
 //! the reason. A folder named without a suffix is therefore always complete.
 
 use super::material::MAX_RAYLEIGH_FRACTION;
-use super::parse::{EngineText, Line, LineReader};
+use super::parse::{EngineReader, EngineText, Line};
 use crate::error::{file_error, Error, Result};
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
@@ -56,6 +56,20 @@ impl Deck {
         s.push_str(body);
         s
     }
+}
+
+/// LIGGGHTS seeds must be primes above 10000: the `seed`-th prime above 10000.
+pub fn seed_prime(seed: u64) -> u64 {
+    let is_prime = |n: u64| {
+        n > 1
+            && (2..)
+                .take_while(|d| d * d <= n)
+                .all(|d| !n.is_multiple_of(d))
+    };
+    (10_001..)
+        .filter(|&n| is_prime(n))
+        .nth(seed as usize)
+        .expect("primes")
 }
 
 /// The engine to run: the LIGGGHTS binary and the number of MPI processes.
@@ -292,8 +306,8 @@ fn execute(
         })?;
     let mut screen = std::fs::File::create(dir.join("stdout.txt"))
         .map_err(|e| file_error(dir, format!("cannot create stdout.txt: {e}")))?;
-    let mut text = String::new();
-    let mut reader = LineReader::default();
+    let mut parsed = EngineText::default();
+    let mut reader = EngineReader::default();
     if let Some(out) = child.stdout.take() {
         for line in std::io::BufReader::new(out).lines() {
             let Ok(line) = line else { break };
@@ -303,11 +317,9 @@ fn execute(
                 break;
             }
             let _ = writeln!(screen, "{line}");
-            if let Line::ThermoRow(row) = reader.read(&line) {
+            if let Line::ThermoRow(row) = reader.feed(&mut parsed, &line) {
                 progress((row[0].max(0.0) as u64).min(total_steps), total_steps);
             }
-            text.push_str(&line);
-            text.push('\n');
         }
     }
     let status = child
@@ -319,7 +331,6 @@ fn execute(
             deck.display()
         )));
     }
-    let mut parsed = EngineText::parse(&text);
     if parsed.error.is_none() {
         // with MPI the error may reach only the log
         let log = std::fs::read_to_string(dir.join("log.liggghts")).unwrap_or_default();
@@ -357,6 +368,13 @@ fn execute(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn seeds_are_primes_above_10000() {
+        assert_eq!(seed_prime(0), 10007);
+        assert_eq!(seed_prime(1), 10009);
+        assert_ne!(seed_prime(2), seed_prime(3));
+    }
 
     #[test]
     fn deck_header_defines_variables_before_the_body() {

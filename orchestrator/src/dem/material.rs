@@ -314,7 +314,7 @@ impl Concrete {
             self.radius_scale,
             self.rayleigh_time(),
         ));
-        deck.int("seed", super::slump::seed_prime(seed));
+        deck.int("seed", super::engine::seed_prime(seed));
         deck.num("dt", dt);
         self.deck_variables(&mut deck);
         deck

@@ -83,23 +83,9 @@ impl EngineText {
     /// Reads a whole screen or log text.
     pub fn parse(text: &str) -> EngineText {
         let mut out = EngineText::default();
-        let mut reader = LineReader::default();
-        let mut header: Vec<String> = Vec::new();
+        let mut reader = EngineReader::default();
         for line in text.lines() {
-            match reader.read(line) {
-                Line::ThermoHeader(h) => header = h,
-                Line::ThermoRow(row) => {
-                    for (name, v) in header.iter().zip(row) {
-                        out.thermo.entry(name.clone()).or_default().push(v);
-                    }
-                }
-                Line::Phase(name, n) => out.phases.push((name, n)),
-                Line::Value(name, v) => out.values.push((name, v)),
-                Line::Error(e) => {
-                    out.error.get_or_insert(e);
-                }
-                Line::Other => {}
-            }
+            reader.feed(&mut out, line);
         }
         out
     }
@@ -127,6 +113,35 @@ impl EngineText {
         self.thermo
             .get(column)
             .map(|c| c.iter().cloned().fold(f64::NEG_INFINITY, f64::max))
+    }
+}
+
+/// Collects an [`EngineText`] one line at a time (a run's screen output as it streams).
+#[derive(Debug, Default)]
+pub struct EngineReader {
+    lines: LineReader,
+    header: Vec<String>,
+}
+
+impl EngineReader {
+    /// Adds one line to `out` and returns its classification.
+    pub fn feed(&mut self, out: &mut EngineText, line: &str) -> Line {
+        let kind = self.lines.read(line);
+        match &kind {
+            Line::ThermoHeader(h) => self.header = h.clone(),
+            Line::ThermoRow(row) => {
+                for (name, v) in self.header.iter().zip(row) {
+                    out.thermo.entry(name.clone()).or_default().push(*v);
+                }
+            }
+            Line::Phase(name, n) => out.phases.push((name.clone(), *n)),
+            Line::Value(name, v) => out.values.push((name.clone(), *v)),
+            Line::Error(e) => {
+                out.error.get_or_insert_with(|| e.clone());
+            }
+            Line::Other => {}
+        }
+        kind
     }
 }
 

@@ -180,20 +180,6 @@ impl DeckCase for SlumpCase {
     }
 }
 
-/// LIGGGHTS seeds must be primes above 10000: the `seed`-th prime above 10000.
-pub fn seed_prime(seed: u64) -> u64 {
-    let is_prime = |n: u64| {
-        n > 1
-            && (2..)
-                .take_while(|d| d * d <= n)
-                .all(|d| !n.is_multiple_of(d))
-    };
-    (10_001..)
-        .filter(|&n| is_prime(n))
-        .nth(seed as usize)
-        .expect("primes")
-}
-
 /// The result of one slump run.
 #[derive(Debug, Clone, Copy, PartialEq)]
 pub struct SlumpResult {
@@ -491,13 +477,6 @@ mod tests {
         assert!(!cal.reached);
         assert_eq!(cal.iterates.len(), 2);
         assert!((cal.iterates[1].kappa - 2e4).abs() < 1e-9);
-    }
-
-    #[test]
-    fn seeds_are_primes_above_10000() {
-        assert_eq!(seed_prime(0), 10007);
-        assert_eq!(seed_prime(1), 10009);
-        assert_ne!(seed_prime(2), seed_prime(3));
     }
 
     #[test]
