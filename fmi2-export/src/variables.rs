@@ -125,21 +125,23 @@ impl Value {
     }
 }
 
-/// Lookup from (kind, value reference) to position in the variable table.
+/// Lookup from (kind, value reference), and from name, to position in the variable table.
 #[derive(Debug)]
 struct Index {
     sorted: Vec<(Kind, u32, usize)>,
+    by_name: std::collections::HashMap<&'static str, usize>,
 }
 
 impl Index {
-    fn new(vars: &[VariableInfo]) -> Index {
+    fn new(vars: &'static [VariableInfo]) -> Index {
         let mut sorted: Vec<(Kind, u32, usize)> = vars
             .iter()
             .enumerate()
             .map(|(i, v)| (v.kind, v.vr, i))
             .collect();
         sorted.sort();
-        Index { sorted }
+        let by_name = vars.iter().enumerate().map(|(i, v)| (v.name, i)).collect();
+        Index { sorted, by_name }
     }
 
     fn find(&self, kind: Kind, vr: u32) -> Option<usize> {
@@ -253,5 +255,25 @@ impl Store {
     pub fn set_real(&mut self, vr: u32, x: f64) {
         let p = self.pos(Kind::Real, vr);
         self.values[p] = Value::Real(x);
+    }
+
+    /// Writes a boolean output (does not mark the store changed).
+    pub fn set_boolean(&mut self, vr: u32, x: bool) {
+        let p = self.pos(Kind::Boolean, vr);
+        self.values[p] = Value::Boolean(x);
+    }
+}
+
+/// The store's current values by variable name: how the model crates read their
+/// parameters in an FMU instance.
+impl model_params::Parameters for Store {
+    fn value(&self, name: &str) -> Option<model_params::Value> {
+        let pos = *self.index.by_name.get(name)?;
+        Some(match &self.values[pos] {
+            Value::Real(x) => model_params::Value::Real(*x),
+            Value::Integer(x) => model_params::Value::Integer(*x),
+            Value::Boolean(x) => model_params::Value::Boolean(*x),
+            Value::String(x) => model_params::Value::Text(x.clone()),
+        })
     }
 }

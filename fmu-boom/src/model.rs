@@ -1,10 +1,10 @@
 //! The FMI adapter: parameters and inputs from the value store into a
 //! [`BoomSimulation`], its outputs back into the store (angles in degrees).
 
-use crate::params::BoomParams;
-use crate::simulation::{BendInputs, BoomOutputs, BoomSimulation};
 use crate::variables::{vr, GUID, MODEL_IDENTIFIER, VARIABLES};
-use crate::BENDS;
+use boom_model::params::BoomParams;
+use boom_model::simulation::{BendInputs, BoomOutputs, BoomSimulation};
+use boom_model::BENDS;
 use fmi2_export::{Context, Experiment, Model, Store, VariableInfo};
 
 /// The Boom model behind the FMU (see the module documentation).
@@ -71,7 +71,7 @@ impl Model for BoomModel {
     fn initialize(&mut self, store: &mut Store, _experiment: &Experiment) -> Result<(), String> {
         // inputs are checked when they are used, at the first step: during initialisation a
         // master may set them one at a time, so they can be inconsistent in between
-        let sim = BoomSimulation::new(BoomParams::from_store(store)?)?;
+        let sim = BoomSimulation::new(BoomParams::from_parameters(store)?)?;
         write_outputs(store, &sim.outputs());
         self.simulation = Some(sim);
         Ok(())

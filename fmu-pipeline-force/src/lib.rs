@@ -1,27 +1,13 @@
-//! PipelineForce FMU: the uncertain force that pumped concrete exerts where the pipe bends
-//! at boom joints 2–7 (paper section 3), as an interval process with one admissible sample.
-//!
-//! Modules, one concern each: [`pump`] (stroke and changeover pulsation), [`bends`] (pipe
-//! geometry, pressure along the pipe, bend force and direction), [`interval`] (exact range
-//! over the box of uncertain concrete parameters), [`sample`] (admissible realisation in a
-//! Karhunen–Loève basis and its norm), [`table`] (CSV force histories, e.g. from DEM),
-//! [`params`] (parameters and checks), [`model`] (the FMI adapter).
-//!
-//! Units: SI inside (Pa, m³/s, N, rad); the FMU's pressures are in MPa, flows in m³/h,
-//! angles in degrees, as its model description states.
+//! PipelineForce FMU: the uncertain force that pumped concrete exerts on boom sections 2–7
+//! (paper section 3), as an interval process with one admissible sample, as an FMI 2.0
+//! co-simulation component. The physics is the plain library `pipeline-force-model`; this
+//! crate is the thin adapter ([`model`]) between it and the shared FMI layer
+//! (`fmi2-export`).
 
-// `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
 // Per-bend quantities live in parallel arrays indexed by bend; indexed loops read as the formulas.
 #![allow(clippy::needless_range_loop)]
 
-pub mod bends;
-pub mod interval;
 pub mod model;
-pub mod params;
-pub mod pump;
-pub mod sample;
-pub mod table;
 
 /// Names and value references generated from `modelDescription/PipelineForce.xml`.
 pub mod variables {

@@ -5,12 +5,13 @@
 //! pose held over the step: the bend geometry from `section_angle`, the pump pulsation at
 //! t, the force interval (physics box or force table) and F_sample = F_mid + F_rad u(t).
 
-use crate::bends::{pressure, BendGeometry, BENDS};
-use crate::params::PipelineParams;
-use crate::sample::Sample;
-use crate::table::{resolve, ForceTable};
 use crate::variables::{vr, GUID, MODEL_IDENTIFIER, VARIABLES};
 use fmi2_export::{Context, Experiment, Model, Store, VariableInfo};
+use pipeline_force_model::bends::BENDS;
+use pipeline_force_model::forces::bend_forces;
+use pipeline_force_model::params::PipelineParams;
+use pipeline_force_model::sample::Sample;
+use pipeline_force_model::table::{resolve, ForceTable};
 use std::sync::Arc;
 
 /// Sample horizon when neither `sample_horizon` nor a stop time is given (s).
@@ -33,61 +34,6 @@ struct Running {
 pub struct PipelineForceModel {
     resource_location: Option<String>,
     running: Option<Running>,
-}
-
-/// The force interval and its parts at one time.
-#[derive(Debug, Clone)]
-pub struct BendForces {
-    /// Bend geometry for the pose.
-    pub geometry: BendGeometry,
-    /// Midpoints (N).
-    pub mid: [f64; BENDS],
-    /// Radii (N).
-    pub radius: [f64; BENDS],
-    /// Midpoint pressure at each bend (Pa).
-    pub pressure: [f64; BENDS],
-}
-
-/// The force interval at time t for section elevations (rad) from the physics model or the
-/// table.
-pub fn bend_forces(
-    params: &PipelineParams,
-    table: Option<&ForceTable>,
-    elevation: &[f64; 7],
-    t: f64,
-) -> BendForces {
-    let geometry = params.pipe.geometry(elevation);
-    let s = params.pump.at(t);
-    let area = params.pipe.area();
-    let mid_state = params.uncertain.midpoint(s);
-    let pressure = std::array::from_fn(|b| {
-        pressure(&mid_state, geometry.friction_length[b], geometry.height[b])
-    });
-    let (mid, radius) = match table {
-        Some(tab) => tab.interval(t),
-        None => {
-            let mut mid = [0.0; BENDS];
-            let mut radius = [0.0; BENDS];
-            for b in 0..BENDS {
-                let (lo, hi) = params.uncertain.force_range(
-                    s,
-                    area,
-                    geometry.angle[b],
-                    geometry.friction_length[b],
-                    geometry.height[b],
-                );
-                mid[b] = 0.5 * (lo + hi);
-                radius[b] = 0.5 * (hi - lo);
-            }
-            (mid, radius)
-        }
-    };
-    BendForces {
-        geometry,
-        mid,
-        radius,
-        pressure,
-    }
 }
 
 impl Running {
@@ -137,7 +83,7 @@ impl Model for PipelineForceModel {
     }
 
     fn initialize(&mut self, store: &mut Store, experiment: &Experiment) -> Result<(), String> {
-        let params = PipelineParams::from_store(store)?;
+        let params = PipelineParams::from_parameters(store)?;
         let table = if params.force_table.is_empty() {
             None
         } else {

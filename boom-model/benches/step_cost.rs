@@ -3,15 +3,15 @@
 //! one update per sub-step, and lifted over the ten sub-steps of a 10 ms communication
 //! step, which is what the FMU does for m ≥ 2).
 //!
-//! Run: `cargo bench -p fmu-boom --bench step_cost`. Prints ns per internal step (median of
+//! Run: `cargo bench -p boom-model --bench step_cost`. Prints ns per internal step (median of
 //! several repetitions). A figure to record, not a test: nothing fails on wall time.
 
-use fmu_boom::bounds::{uniform_correlation, Covariance, Lift};
-use fmu_boom::kinematics::Chain;
-use fmu_boom::newmark::{Motion, Newmark};
-use fmu_boom::params::BoomParams;
-use fmu_boom::structure::Structure;
-use fmu_boom::{Mat, Vector, BENDS, DOF};
+use boom_model::bounds::{uniform_correlation, Covariance, Lift};
+use boom_model::kinematics::Chain;
+use boom_model::newmark::{Motion, Newmark};
+use boom_model::params::BoomParams;
+use boom_model::structure::Structure;
+use boom_model::{Mat, Vector, BENDS, DOF};
 use std::hint::black_box;
 use std::time::Instant;
 
@@ -31,7 +31,7 @@ fn median_ns_per_step(mut run: impl FnMut() -> f64) -> f64 {
 }
 
 fn main() {
-    let p = BoomParams::paper();
+    let p = BoomParams::defaults();
     let chain = Chain::new(&p.length, &p.pose);
     let s = Structure::new(&p, &chain).unwrap();
     let nm = Newmark::<DOF>::new(&s.mass, &s.damping, &s.stiffness, 1e-3, 0.25, 0.5).unwrap();

@@ -304,7 +304,7 @@ mod tests {
 
     impl Case {
         fn new(steps: usize, sub: usize, rho: f64, vary: bool) -> Case {
-            let p = BoomParams::paper();
+            let p = BoomParams::defaults();
             let chain = Chain::new(&p.length, &p.pose);
             let st = Structure::new(&p, &chain).unwrap();
             let dt0 = 0.3;

@@ -1,11 +1,12 @@
 //! The Boom FMU's parameters, read from the FMI value store, and their checks.
 //!
 //! Defaults are the start values of `modelDescription/Boom.xml` (the paper's Tables 1–4
-//! read as `../shared/design/paper-data.md` says); [`BoomParams::paper`] returns them
-//! without an FMU instance, for tests and the orchestrator.
+//! read as `../shared/design/paper-data.md` says); [`BoomParams::defaults`] returns them
+//! without an FMU instance, for tests and the orchestrator. Values are read by variable
+//! name from any [`Parameters`] source: the FMU's value store, the start values, or a
+//! study's settings on top of them.
 
-use crate::variables::{vr, VARIABLES};
-use fmi2_export::Store;
+use model_params::{Parameters, Starts};
 
 /// Which inertia model builds M.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -60,14 +61,19 @@ pub struct BoomParams {
     pub bounds_enabled: bool,
 }
 
-fn array(store: &Store, refs: &[u32; 7]) -> [f64; 7] {
-    refs.map(|r| store.real(r))
+/// The array parameter `name[1..7]`.
+fn array(p: &impl Parameters, name: &str) -> Result<[f64; 7], String> {
+    let mut out = [0.0; 7];
+    for (i, x) in out.iter_mut().enumerate() {
+        *x = p.real(&format!("{name}[{}]", i + 1))?;
+    }
+    Ok(out)
 }
 
 impl BoomParams {
-    /// Reads the parameters from the store, checking each; the error names the variable.
-    pub fn from_store(store: &Store) -> Result<BoomParams, String> {
-        let mass_model = match store.integer(vr::MASS_MODEL) {
+    /// Reads the parameters by name, checking each; the error names the variable.
+    pub fn from_parameters(store: &impl Parameters) -> Result<BoomParams, String> {
+        let mass_model = match store.integer("mass_model")? {
             0 => MassModel::PaperDiagonal,
             1 => MassModel::Consistent,
             x => {
@@ -76,7 +82,7 @@ impl BoomParams {
                 ))
             }
         };
-        let coupling = match store.integer(vr::COUPLING) {
+        let coupling = match store.integer("coupling")? {
             0 => Coupling::Joint,
             1 => Coupling::Independent,
             x => {
@@ -86,29 +92,29 @@ impl BoomParams {
             }
         };
         let p = BoomParams {
-            mass: array(store, &vr::M),
-            length: array(store, &vr::L),
-            stiffness: array(store, &vr::K),
-            damping: array(store, &vr::C),
-            turntable_radius: store.real(vr::D1),
-            pose: array(store, &vr::POSE).map(f64::to_radians),
+            mass: array(store, "m")?,
+            length: array(store, "l")?,
+            stiffness: array(store, "k")?,
+            damping: array(store, "c")?,
+            turntable_radius: store.real("d1")?,
+            pose: array(store, "pose")?.map(f64::to_radians),
             mass_model,
-            beta: store.real(vr::BETA),
-            gamma: store.real(vr::GAMMA),
-            allow_conditional_stability: store.boolean(vr::ALLOW_CONDITIONAL_STABILITY),
-            h_internal: store.real(vr::H_INTERNAL),
-            corr_time: store.real(vr::CORR_TIME),
-            corr_cross: store.real(vr::CORR_CROSS),
+            beta: store.real("beta")?,
+            gamma: store.real("gamma")?,
+            allow_conditional_stability: store.boolean("allow_conditional_stability")?,
+            h_internal: store.real("h_internal")?,
+            corr_time: store.real("corr_time")?,
+            corr_cross: store.real("corr_cross")?,
             coupling,
-            bounds_enabled: store.boolean(vr::BOUNDS_ENABLED),
+            bounds_enabled: store.boolean("bounds_enabled")?,
         };
         p.check()?;
         Ok(p)
     }
 
-    /// The paper's case: the start values of the model description.
-    pub fn paper() -> BoomParams {
-        BoomParams::from_store(&Store::new(VARIABLES)).expect("start values are valid")
+    /// The defaults: the start values of the model description.
+    pub fn defaults() -> BoomParams {
+        BoomParams::from_parameters(&Starts(crate::starts::STARTS)).expect("start values are valid")
     }
 
     /// Checks signs and ranges (matrix definiteness is checked when M, C, K are built).

@@ -106,7 +106,7 @@ mod tests {
     #[test]
     fn paper_case_frequencies_match_paper_data_notes() {
         // paper-data.md: about 0.03, 0.09, 0.13, 0.17, 0.20, 0.30 Hz for the text reading
-        let p = BoomParams::paper();
+        let p = BoomParams::defaults();
         let s = Structure::new(&p, &Chain::new(&p.length, &p.pose)).unwrap();
         let f = s.natural_frequencies();
         let want = [0.03, 0.09, 0.13, 0.17, 0.20, 0.30];
@@ -117,7 +117,7 @@ mod tests {
 
     #[test]
     fn zero_joint_stiffness_is_rejected_by_name() {
-        let mut p = BoomParams::paper();
+        let mut p = BoomParams::defaults();
         p.stiffness[3] = 0.0;
         let err = Structure::new(&p, &Chain::new(&p.length, &p.pose)).unwrap_err();
         assert!(

@@ -4,8 +4,7 @@
 use crate::bends::{Pipe, BENDS};
 use crate::interval::{Interval, ParameterBox};
 use crate::pump::Pump;
-use crate::variables::vr;
-use fmi2_export::Store;
+use model_params::{Parameters, Starts};
 
 /// Every parameter, in SI units.
 #[derive(Debug, Clone, PartialEq)]
@@ -53,26 +52,32 @@ fn non_negative(name: &str, x: f64, unit: &str) -> Result<f64, String> {
 }
 
 impl PipelineParams {
-    /// Reads and checks the parameters; errors name the variable and value.
-    pub fn from_store(store: &Store) -> Result<PipelineParams, String> {
-        let r = |v: u32| store.real(v);
+    /// The defaults: the start values of the model description.
+    pub fn defaults() -> PipelineParams {
+        PipelineParams::from_parameters(&Starts(crate::starts::STARTS))
+            .expect("start values are valid")
+    }
+
+    /// Reads the parameters by name and checks them; errors name the variable and value.
+    pub fn from_parameters(store: &impl Parameters) -> Result<PipelineParams, String> {
+        let r = |v: &str| store.real(v);
         let mut length = [0.0; BENDS];
         for (b, l) in length.iter_mut().enumerate() {
-            *l = positive(&format!("l[{}]", b + 2), r(vr::L[b]), "m")?;
+            *l = positive(&format!("l[{}]", b + 2), r(&format!("l[{}]", b + 2))?, "m")?;
         }
         let pipe = Pipe {
             length,
-            diameter: positive("pipe_diameter", r(vr::PIPE_DIAMETER), "m")?,
-            inlet_length: non_negative("inlet_length", r(vr::INLET_LENGTH), "m")?,
-            inlet_rise: r(vr::INLET_RISE),
+            diameter: positive("pipe_diameter", r("pipe_diameter")?, "m")?,
+            inlet_length: non_negative("inlet_length", r("inlet_length")?, "m")?,
+            inlet_rise: r("inlet_rise")?,
             bend_equivalent_length: non_negative(
                 "bend_equivalent_length",
-                r(vr::BEND_EQUIVALENT_LENGTH),
+                r("bend_equivalent_length")?,
                 "m",
             )?,
         };
-        let stroke = positive("stroke_period", r(vr::STROKE_PERIOD), "s")?;
-        let changeover = non_negative("changeover_time", r(vr::CHANGEOVER_TIME), "s")?;
+        let stroke = positive("stroke_period", r("stroke_period")?, "s")?;
+        let changeover = non_negative("changeover_time", r("changeover_time")?, "s")?;
         if !(changeover < stroke) {
             return Err(format!(
                 "changeover_time = {changeover} s must be shorter than stroke_period = {stroke} s"
@@ -81,51 +86,33 @@ impl PipelineParams {
         let pump = Pump {
             stroke_period: stroke,
             changeover,
-            pressure_drop: r(vr::PRESSURE_DROP),
-            flow_stall: r(vr::FLOW_STALL),
+            pressure_drop: r("pressure_drop")?,
+            flow_stall: r("flow_stall")?,
         };
-        let interval = |name: &str, unit: &str, lo: u32, hi: u32, scale: f64| {
-            Interval::new(name, unit, r(lo), r(hi)).map(|i| Interval {
+        let interval = |name: &str, unit: &str, lo: &str, hi: &str, scale: f64| {
+            Interval::new(name, unit, r(lo)?, r(hi)?).map(|i| Interval {
                 lower: i.lower * scale,
                 upper: i.upper * scale,
             })
         };
-        let density = interval(
-            "density",
-            "kg/m3",
-            vr::DENSITY_LOWER,
-            vr::DENSITY_UPPER,
-            1.0,
-        )?;
+        let density = interval("density", "kg/m3", "density_lower", "density_upper", 1.0)?;
         positive("density_lower", density.lower, "kg/m3")?;
-        let outlet_pressure = interval(
-            "p_outlet",
-            "MPa",
-            vr::P_OUTLET_LOWER,
-            vr::P_OUTLET_UPPER,
-            1e6,
-        )?;
+        let outlet_pressure = interval("p_outlet", "MPa", "p_outlet_lower", "p_outlet_upper", 1e6)?;
         non_negative("p_outlet_lower", outlet_pressure.lower / 1e6, "MPa")?;
-        let flow = interval("flow", "m3/h", vr::FLOW_LOWER, vr::FLOW_UPPER, 1.0 / 3600.0)?;
+        let flow = interval("flow", "m3/h", "flow_lower", "flow_upper", 1.0 / 3600.0)?;
         non_negative("flow_lower", flow.lower * 3600.0, "m3/h")?;
-        let friction = interval(
-            "friction",
-            "MPa/m",
-            vr::FRICTION_LOWER,
-            vr::FRICTION_UPPER,
-            1e6,
-        )?;
+        let friction = interval("friction", "MPa/m", "friction_lower", "friction_upper", 1e6)?;
         non_negative("friction_lower", friction.lower / 1e6, "MPa/m")?;
-        let corr_time = positive("corr_time", r(vr::CORR_TIME), "s")?;
-        let corr_cross = r(vr::CORR_CROSS);
+        let corr_time = positive("corr_time", r("corr_time")?, "s")?;
+        let corr_cross = r("corr_cross")?;
         let lowest = -1.0 / (BENDS as f64 - 1.0);
         if !(corr_cross > lowest && corr_cross <= 1.0) {
             return Err(format!(
                 "corr_cross = {corr_cross} must lie in ({lowest}, 1]"
             ));
         }
-        let seed = store.integer(vr::SAMPLE_SEED);
-        let modes = store.integer(vr::SAMPLE_MODES);
+        let seed = store.integer("sample_seed")?;
+        let modes = store.integer("sample_modes")?;
         if !(1..=200).contains(&modes) {
             return Err(format!("sample_modes = {modes} must lie in 1..200"));
         }
@@ -141,12 +128,12 @@ impl PipelineParams {
             corr_time,
             corr_cross,
             sample_seed: seed as u32 as u64,
-            sample_enabled: store.boolean(vr::SAMPLE_ENABLED),
+            sample_enabled: store.boolean("sample_enabled")?,
             sample_modes: modes as usize,
-            sample_horizon: non_negative("sample_horizon", r(vr::SAMPLE_HORIZON), "s")?,
-            force_table: store.string(vr::FORCE_TABLE).to_string(),
-            table_rel_radius: non_negative("table_rel_radius", r(vr::TABLE_REL_RADIUS), "")?,
-            table_periodic: store.boolean(vr::TABLE_PERIODIC),
+            sample_horizon: non_negative("sample_horizon", r("sample_horizon")?, "s")?,
+            force_table: store.string("force_table")?,
+            table_rel_radius: non_negative("table_rel_radius", r("table_rel_radius")?, "")?,
+            table_periodic: store.boolean("table_periodic")?,
         })
     }
 }

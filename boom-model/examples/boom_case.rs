@@ -2,11 +2,11 @@
 //! bound under a reference interval load for each mass model and coupling, and how the
 //! held-input bound depends on the communication step.
 //!
-//! Run: `cargo run --release -p fmu-boom --example boom_case`
+//! Run: `cargo run --release -p boom-model --example boom_case`
 
-use fmu_boom::params::{BoomParams, Coupling, MassModel};
-use fmu_boom::simulation::{BendInputs, BoomSimulation};
-use fmu_boom::{Mat, BENDS, DOF};
+use boom_model::params::{BoomParams, Coupling, MassModel};
+use boom_model::simulation::{BendInputs, BoomSimulation};
+use boom_model::{Mat, BENDS, DOF};
 
 /// Reference load: Fm = 0, Fr = 1 kN at every bend, straight down, over `stop` seconds.
 fn max_half_widths(p: &BoomParams, comm: f64, stop: f64) -> ([f64; 7], f64) {
@@ -56,7 +56,7 @@ fn modal(p: &BoomParams) -> Vec<(f64, f64)> {
 }
 
 fn main() {
-    let paper = BoomParams::paper();
+    let paper = BoomParams::defaults();
     let consistent = BoomParams {
         mass_model: MassModel::Consistent,
         ..paper.clone()

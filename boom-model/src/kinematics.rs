@@ -197,7 +197,7 @@ mod tests {
 
     #[test]
     fn frame_origins_follow_the_elevations() {
-        let p = BoomParams::paper();
+        let p = BoomParams::defaults();
         let chain = Chain::new(&p.length, &p.pose);
         let o = frame_origins(&pose_q(&p), &lengths(&p), &[0.1; DOF]);
         let (mut x, mut z) = (0.0, 0.0);
@@ -212,7 +212,7 @@ mod tests {
     fn consistent_mass_equals_kinetic_energy_of_dh_chain() {
         // M_ij from central differences of the D-H centre positions (independent of the
         // analytic levers): T = ½ θ'ᵀ M θ' with v_c = ∂c/∂θ θ'.
-        let p = BoomParams::paper();
+        let p = BoomParams::defaults();
         let chain = Chain::new(&p.length, &p.pose);
         let mut m_rods = [0.0; DOF];
         m_rods.copy_from_slice(&p.mass[1..]);
@@ -254,7 +254,7 @@ mod tests {
 
     #[test]
     fn force_map_is_virtual_work_of_the_dh_bend_points() {
-        let p = BoomParams::paper();
+        let p = BoomParams::defaults();
         let chain = Chain::new(&p.length, &p.pose);
         let dirs = [
             [0.6, 0.8],
@@ -296,7 +296,7 @@ mod tests {
 
     #[test]
     fn diagonal_of_consistent_mass_includes_distal_rods() {
-        let p = BoomParams::paper();
+        let p = BoomParams::defaults();
         let chain = Chain::new(&p.length, &p.pose);
         let mut m = [0.0; DOF];
         m.copy_from_slice(&p.mass[1..]);
