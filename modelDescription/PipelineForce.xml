@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <fmiModelDescription fmiVersion="2.0" modelName="PipelineForce" guid="{3d0c9e71-8a45-4f2b-b6d1-7e9a2c5f4b10}"
-  description="Pumping force interval generator: two-cylinder piston pump with S-valve changeover, pressure along the boom pipe, bend forces 2 sin(phi/2)(pA + rho A v^2) at joints 2..7 as an interval process with an admissible sample, or a DEM force table"
+  description="Pumping force interval generator: two-cylinder piston pump with S-valve changeover; the net load of the concrete on each boom section 2..7 (section momentum balance: plug inertia -rho A l a(t) along the section, at the pin of its joint) or, as a named choice, the thrust on one elbow 2 sin(phi/2)(pA + rho A v^2); as an interval process with an admissible sample, or a DEM force table"
   author="boomsim" version="0.1.0" generationTool="boomsim fmi2-export" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="PipelineForce" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canRunAsynchronuously="false" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="false" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
@@ -12,6 +12,7 @@
     <Unit name="deg"><BaseUnit rad="1" factor="0.017453292519943295"/></Unit>
     <Unit name="s"><BaseUnit s="1"/></Unit>
     <Unit name="N"><BaseUnit kg="1" m="1" s="-2"/></Unit>
+    <Unit name="m/s2"><BaseUnit m="1" s="-2"/></Unit>
     <Unit name="1"/>
   </UnitDefinitions>
   <LogCategories>
@@ -114,203 +115,210 @@
     <!-- 31 --><ScalarVariable name="table_periodic" valueReference="52" causality="parameter" variability="fixed" description="Repeat the force table with its own length as period">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 32 --><ScalarVariable name="section_angle[1]" valueReference="101" causality="input" variability="continuous" description="Absolute elevation of boom section 1 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 32 --><ScalarVariable name="force_model" valueReference="53" causality="parameter" variability="fixed" description="0 (default): section momentum balance, the net load on each section (plug inertia -rho A l a(t) along its axis; pressure and steady flow give none); 1: thrust on one elbow, 2 sin(phi/2)(pA + rho A v^2) along its bisector (the load a clamp at the bend takes, not the net load on a section)">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- 33 --><ScalarVariable name="radius_floor" valueReference="54" causality="parameter" variability="fixed" description="Smallest force radius at every joint: an allowance for what the model leaves out (partly empty end sections, slug impacts; about the weight of the concrete in the 4.25 m tip section, 1.2 kN); 0 = the model's exact range alone">
+      <Real unit="N" min="0" start="1000.0"/>
+    </ScalarVariable>
+    <!-- 34 --><ScalarVariable name="section_angle[1]" valueReference="101" causality="input" variability="continuous" description="Absolute elevation of boom section 1 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="90.0"/>
     </ScalarVariable>
-    <!-- 33 --><ScalarVariable name="section_angle[2]" valueReference="102" causality="input" variability="continuous" description="Absolute elevation of boom section 2 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 35 --><ScalarVariable name="section_angle[2]" valueReference="102" causality="input" variability="continuous" description="Absolute elevation of boom section 2 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="50.0"/>
     </ScalarVariable>
-    <!-- 34 --><ScalarVariable name="section_angle[3]" valueReference="103" causality="input" variability="continuous" description="Absolute elevation of boom section 3 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 36 --><ScalarVariable name="section_angle[3]" valueReference="103" causality="input" variability="continuous" description="Absolute elevation of boom section 3 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="20.0"/>
     </ScalarVariable>
-    <!-- 35 --><ScalarVariable name="section_angle[4]" valueReference="104" causality="input" variability="continuous" description="Absolute elevation of boom section 4 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 37 --><ScalarVariable name="section_angle[4]" valueReference="104" causality="input" variability="continuous" description="Absolute elevation of boom section 4 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="-10.0"/>
     </ScalarVariable>
-    <!-- 36 --><ScalarVariable name="section_angle[5]" valueReference="105" causality="input" variability="continuous" description="Absolute elevation of boom section 5 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 38 --><ScalarVariable name="section_angle[5]" valueReference="105" causality="input" variability="continuous" description="Absolute elevation of boom section 5 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="-20.0"/>
     </ScalarVariable>
-    <!-- 37 --><ScalarVariable name="section_angle[6]" valueReference="106" causality="input" variability="continuous" description="Absolute elevation of boom section 6 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 39 --><ScalarVariable name="section_angle[6]" valueReference="106" causality="input" variability="continuous" description="Absolute elevation of boom section 6 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="-45.0"/>
     </ScalarVariable>
-    <!-- 38 --><ScalarVariable name="section_angle[7]" valueReference="107" causality="input" variability="continuous" description="Absolute elevation of boom section 7 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 40 --><ScalarVariable name="section_angle[7]" valueReference="107" causality="input" variability="continuous" description="Absolute elevation of boom section 7 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="-80.0"/>
     </ScalarVariable>
-    <!-- 39 --><ScalarVariable name="F_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force magnitude at the bend of joint 2">
+    <!-- 41 --><ScalarVariable name="F_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 2 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 2's pipe along its axis, at the pin of joint 2 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 40 --><ScalarVariable name="F_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force magnitude at the bend of joint 3">
+    <!-- 42 --><ScalarVariable name="F_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 3 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 3's pipe along its axis, at the pin of joint 3 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 41 --><ScalarVariable name="F_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force magnitude at the bend of joint 4">
+    <!-- 43 --><ScalarVariable name="F_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 4 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 4's pipe along its axis, at the pin of joint 4 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 42 --><ScalarVariable name="F_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force magnitude at the bend of joint 5">
+    <!-- 44 --><ScalarVariable name="F_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 5 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 5's pipe along its axis, at the pin of joint 5 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 43 --><ScalarVariable name="F_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force magnitude at the bend of joint 6">
+    <!-- 45 --><ScalarVariable name="F_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 6 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 6's pipe along its axis, at the pin of joint 6 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 44 --><ScalarVariable name="F_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force magnitude at the bend of joint 7">
+    <!-- 46 --><ScalarVariable name="F_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 7 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 7's pipe along its axis, at the pin of joint 7 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 45 --><ScalarVariable name="F_rad[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Radius of the force magnitude interval at the bend of joint 2 (exact range over the parameter box)">
+    <!-- 47 --><ScalarVariable name="F_rad[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 2: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 46 --><ScalarVariable name="F_rad[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Radius of the force magnitude interval at the bend of joint 3 (exact range over the parameter box)">
+    <!-- 48 --><ScalarVariable name="F_rad[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 3: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 47 --><ScalarVariable name="F_rad[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Radius of the force magnitude interval at the bend of joint 4 (exact range over the parameter box)">
+    <!-- 49 --><ScalarVariable name="F_rad[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 4: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 48 --><ScalarVariable name="F_rad[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Radius of the force magnitude interval at the bend of joint 5 (exact range over the parameter box)">
+    <!-- 50 --><ScalarVariable name="F_rad[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 5: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 49 --><ScalarVariable name="F_rad[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Radius of the force magnitude interval at the bend of joint 6 (exact range over the parameter box)">
+    <!-- 51 --><ScalarVariable name="F_rad[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 6: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 50 --><ScalarVariable name="F_rad[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Radius of the force magnitude interval at the bend of joint 7 (exact range over the parameter box)">
+    <!-- 52 --><ScalarVariable name="F_rad[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 7: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 51 --><ScalarVariable name="dir_x[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at the bend of joint 2 (bisector, out of the bend)">
+    <!-- 53 --><ScalarVariable name="dir_x[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 2 (force_model 0: the axis of section 2, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="dir_x[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at the bend of joint 3 (bisector, out of the bend)">
+    <!-- 54 --><ScalarVariable name="dir_x[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 3 (force_model 0: the axis of section 3, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="dir_x[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at the bend of joint 4 (bisector, out of the bend)">
+    <!-- 55 --><ScalarVariable name="dir_x[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 4 (force_model 0: the axis of section 4, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="dir_x[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at the bend of joint 5 (bisector, out of the bend)">
+    <!-- 56 --><ScalarVariable name="dir_x[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 5 (force_model 0: the axis of section 5, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="dir_x[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at the bend of joint 6 (bisector, out of the bend)">
+    <!-- 57 --><ScalarVariable name="dir_x[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 6 (force_model 0: the axis of section 6, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="dir_x[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at the bend of joint 7 (bisector, out of the bend)">
+    <!-- 58 --><ScalarVariable name="dir_x[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 7 (force_model 0: the axis of section 7, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="dir_z[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at the bend of joint 2">
+    <!-- 59 --><ScalarVariable name="dir_z[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 2">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 58 --><ScalarVariable name="dir_z[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at the bend of joint 3">
+    <!-- 60 --><ScalarVariable name="dir_z[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 3">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="dir_z[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at the bend of joint 4">
+    <!-- 61 --><ScalarVariable name="dir_z[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 4">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 60 --><ScalarVariable name="dir_z[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at the bend of joint 5">
+    <!-- 62 --><ScalarVariable name="dir_z[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 5">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 61 --><ScalarVariable name="dir_z[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at the bend of joint 6">
+    <!-- 63 --><ScalarVariable name="dir_z[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 6">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 62 --><ScalarVariable name="dir_z[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at the bend of joint 7">
+    <!-- 64 --><ScalarVariable name="dir_z[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 7">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 63 --><ScalarVariable name="F_sample[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force magnitude at the bend of joint 2">
+    <!-- 65 --><ScalarVariable name="F_sample[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 64 --><ScalarVariable name="F_sample[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force magnitude at the bend of joint 3">
+    <!-- 66 --><ScalarVariable name="F_sample[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 65 --><ScalarVariable name="F_sample[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force magnitude at the bend of joint 4">
+    <!-- 67 --><ScalarVariable name="F_sample[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 66 --><ScalarVariable name="F_sample[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force magnitude at the bend of joint 5">
+    <!-- 68 --><ScalarVariable name="F_sample[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 67 --><ScalarVariable name="F_sample[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force magnitude at the bend of joint 6">
+    <!-- 69 --><ScalarVariable name="F_sample[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 68 --><ScalarVariable name="F_sample[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force magnitude at the bend of joint 7">
+    <!-- 70 --><ScalarVariable name="F_sample[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 69 --><ScalarVariable name="Fx_mid[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at the bend of joint 2">
+    <!-- 71 --><ScalarVariable name="Fx_mid[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="Fx_mid[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at the bend of joint 3">
+    <!-- 72 --><ScalarVariable name="Fx_mid[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 71 --><ScalarVariable name="Fx_mid[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at the bend of joint 4">
+    <!-- 73 --><ScalarVariable name="Fx_mid[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 72 --><ScalarVariable name="Fx_mid[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at the bend of joint 5">
+    <!-- 74 --><ScalarVariable name="Fx_mid[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 73 --><ScalarVariable name="Fx_mid[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at the bend of joint 6">
+    <!-- 75 --><ScalarVariable name="Fx_mid[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 74 --><ScalarVariable name="Fx_mid[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at the bend of joint 7">
+    <!-- 76 --><ScalarVariable name="Fx_mid[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 75 --><ScalarVariable name="Fz_mid[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at the bend of joint 2">
+    <!-- 77 --><ScalarVariable name="Fz_mid[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 76 --><ScalarVariable name="Fz_mid[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at the bend of joint 3">
+    <!-- 78 --><ScalarVariable name="Fz_mid[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 77 --><ScalarVariable name="Fz_mid[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at the bend of joint 4">
+    <!-- 79 --><ScalarVariable name="Fz_mid[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 78 --><ScalarVariable name="Fz_mid[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at the bend of joint 5">
+    <!-- 80 --><ScalarVariable name="Fz_mid[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 79 --><ScalarVariable name="Fz_mid[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at the bend of joint 6">
+    <!-- 81 --><ScalarVariable name="Fz_mid[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 80 --><ScalarVariable name="Fz_mid[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at the bend of joint 7">
+    <!-- 82 --><ScalarVariable name="Fz_mid[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 81 --><ScalarVariable name="bend_angle[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 2">
+    <!-- 83 --><ScalarVariable name="bend_angle[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 2">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 82 --><ScalarVariable name="bend_angle[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 3">
+    <!-- 84 --><ScalarVariable name="bend_angle[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 3">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="bend_angle[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 4">
+    <!-- 85 --><ScalarVariable name="bend_angle[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 4">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 84 --><ScalarVariable name="bend_angle[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 5">
+    <!-- 86 --><ScalarVariable name="bend_angle[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 5">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 85 --><ScalarVariable name="bend_angle[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 6">
+    <!-- 87 --><ScalarVariable name="bend_angle[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 6">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="bend_angle[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 7">
+    <!-- 88 --><ScalarVariable name="bend_angle[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 7">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 87 --><ScalarVariable name="pressure_mid[2]" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 2">
+    <!-- 89 --><ScalarVariable name="pressure_mid[2]" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 2">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 88 --><ScalarVariable name="pressure_mid[3]" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 3">
+    <!-- 90 --><ScalarVariable name="pressure_mid[3]" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 3">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 89 --><ScalarVariable name="pressure_mid[4]" valueReference="284" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 4">
+    <!-- 91 --><ScalarVariable name="pressure_mid[4]" valueReference="284" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 4">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 90 --><ScalarVariable name="pressure_mid[5]" valueReference="285" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 5">
+    <!-- 92 --><ScalarVariable name="pressure_mid[5]" valueReference="285" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 5">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 91 --><ScalarVariable name="pressure_mid[6]" valueReference="286" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 6">
+    <!-- 93 --><ScalarVariable name="pressure_mid[6]" valueReference="286" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 6">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 92 --><ScalarVariable name="pressure_mid[7]" valueReference="287" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 7">
+    <!-- 94 --><ScalarVariable name="pressure_mid[7]" valueReference="287" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 7">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 93 --><ScalarVariable name="p_outlet_mid" valueReference="290" causality="output" variability="continuous" initial="calculated" description="Midpoint of the pump outlet pressure, with the changeover pulsation">
+    <!-- 95 --><ScalarVariable name="p_outlet_mid" valueReference="290" causality="output" variability="continuous" initial="calculated" description="Midpoint of the pump outlet pressure, with the changeover pulsation">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 94 --><ScalarVariable name="flow_mid" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Midpoint of the instantaneous flow rate, with the changeover stall">
+    <!-- 96 --><ScalarVariable name="flow_mid" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Midpoint of the instantaneous flow rate, with the changeover stall">
       <Real unit="m3/h"/>
     </ScalarVariable>
-    <!-- 95 --><ScalarVariable name="sample_norm" valueReference="292" causality="output" variability="continuous" initial="calculated" description="u^T P^-1 u of the sample history so far on the communication grid (admissible: &lt;= 1)">
+    <!-- 97 --><ScalarVariable name="sample_norm" valueReference="292" causality="output" variability="continuous" initial="calculated" description="u^T P^-1 u of the sample history so far on the communication grid (admissible: &lt;= 1)">
       <Real unit="1"/>
+    </ScalarVariable>
+    <!-- 98 --><ScalarVariable name="accel_mid" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete's acceleration along the pipe from the flow pulsation (mean flow / pipe area x d(flow factor)/dt)">
+      <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
       <Unknown index="41" dependencies=""/>
       <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
@@ -366,10 +374,11 @@
       <Unknown index="93" dependencies=""/>
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
       <Unknown index="41"/>
       <Unknown index="42"/>
       <Unknown index="43"/>
@@ -425,6 +434,9 @@
       <Unknown index="93"/>
       <Unknown index="94"/>
       <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

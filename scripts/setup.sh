@@ -2,6 +2,7 @@
 # Installs what the build and the tests need on a fresh Debian machine:
 #  - libclang-dev (bindgen in the fmi-sys crate reads the FMI 2.0 headers with it)
 #  - liggghts (the DEM engine of `boomsim dem`; its smoke runs are part of the tests)
+#  - fonts-dejavu-core (DejaVu Sans: the text of the study's PNG figures)
 #  - a Python venv at .venv with fmpy 0.3.32 and pytest (the FMU tests run in standard tools)
 # Idempotent: a second run only checks.
 set -euo pipefail
@@ -21,13 +22,17 @@ if ! command -v liggghts >/dev/null 2>&1; then
   echo "setup: installing liggghts 3.8 (the DEM engine of boomsim dem, about 40 packages)" >&2
   apt_install liggghts
 fi
+if [ ! -f /usr/share/fonts/truetype/dejavu/DejaVuSans.ttf ]; then
+  echo "setup: installing fonts-dejavu-core (DejaVu Sans, the text of the PNG figures)" >&2
+  apt_install fonts-dejavu-core
+fi
 
 VENV="$ROOT/.venv"
 if [ ! -x "$VENV/bin/python" ]; then
   echo "setup: creating Python venv at $VENV" >&2
   python3 -m venv "$VENV"
 fi
-if ! "$VENV/bin/python" -c "import fmpy, pytest; assert fmpy.__version__ == '0.3.32'; import pythonfmu, libcosimpy" >/dev/null 2>&1; then
-  echo "setup: installing fmpy 0.3.32, pytest, pythonfmu 0.7.0 and libcosimpy 0.0.6 into the venv" >&2
+if ! "$VENV/bin/python" -c "import fmpy, pytest, scipy; assert fmpy.__version__ == '0.3.32'; import pythonfmu, libcosimpy" >/dev/null 2>&1; then
+  echo "setup: installing fmpy 0.3.32, pytest, scipy, pythonfmu 0.7.0 and libcosimpy 0.0.6 into the venv" >&2
   "$VENV/bin/pip" install -q --disable-pip-version-check -r "$ROOT/tests/requirements.txt"
 fi

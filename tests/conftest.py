@@ -1,9 +1,12 @@
-"""Shared helpers: where the packed FMUs are, and FMU instances with a capturing logger."""
+"""Shared helpers: where the packed FMUs and boomsim are, CSV results, the boom's chain
+matrix, and FMU instances with a capturing logger."""
+import csv
 import os
 import pathlib
 import shutil
 import tempfile
 
+import numpy as np
 import pytest
 from fmpy import extract, read_model_description
 from fmpy.fmi2 import (FMU2Slave, fmi2CallbackFunctions, fmi2CallbackLoggerTYPE,
@@ -12,6 +15,30 @@ from fmpy.fmi1 import calloc, free
 
 ROOT = pathlib.Path(__file__).resolve().parent.parent
 FMU_DIR = pathlib.Path(os.environ.get("BOOMSIM_FMU_DIR", ROOT / "target" / "fmu"))
+
+
+BOOMSIM = ROOT / "target" / "release" / "boomsim"
+
+
+def read_csv(path):
+    """A CSV result (comment lines `#` skipped) as {column: array}."""
+    with open(path) as f:
+        rows = [r for r in csv.reader(f) if r and not r[0].startswith("#")]
+    header, data = rows[0], np.array(rows[1:], dtype=float)
+    return {h: data[:, i] for i, h in enumerate(header)}
+
+
+def chain_matrix(x):
+    """The boom's 6×6 chain matrix of joint coefficients x[1..6] (x[0], joint 1, unused):
+    joint i+2 couples the absolute rotations θ_{i+1} (or the turret) and θ_{i+2}."""
+    K = np.zeros((6, 6))
+    for n in range(6):
+        K[n, n] += x[n + 1]
+        if n > 0:
+            K[n - 1, n - 1] += x[n + 1]
+            K[n - 1, n] -= x[n + 1]
+            K[n, n - 1] -= x[n + 1]
+    return K
 
 
 def fmu_path(name):

@@ -6,7 +6,7 @@ import pytest
 from fmpy import read_model_description, simulate_fmu
 from fmpy.validation import validate_fmu
 
-from conftest import Instance, assert_initialisation_fails, fmu_path
+from conftest import Instance, assert_initialisation_fails, chain_matrix, fmu_path
 
 JOINTS = range(2, 8)
 
@@ -19,8 +19,9 @@ def boom():
 @pytest.fixture(scope="module")
 def starts(boom):
     md = read_model_description(boom)
-    return {v.name: float(v.start) for v in md.modelVariables
-            if v.start is not None and v.type == "Real"}
+    parse = {"Real": float, "Integer": int, "Boolean": lambda x: x in ("true", "1", True)}
+    return {v.name: parse[v.type](v.start) for v in md.modelVariables
+            if v.start is not None and v.type in parse}
 
 
 def test_validate_fmu_reports_no_problems(boom):
@@ -30,20 +31,20 @@ def test_validate_fmu_reports_no_problems(boom):
 def static_deflection(starts, forces):
     """K⁻¹ Jᵀ F from the documented conventions, written independently in numpy.
 
-    θ_i (i = 2..7) are absolute section rotations; K is the joint-spring chain; the bend of
-    joint j sits at the base of section j, so its force loads sections 2..j−1 with lever
-    l_i (−sin φ_i, cos φ_i). Returns (θ in degrees for rods 2..7, tip vertical displacement).
+    θ_i (i = 2..7) are absolute section rotations; K is the joint-spring chain plus the
+    geometric stiffness of gravity, diag(−g sin φ_i l_i (m_i/2 + Σ distal m)) with the line's
+    mass added along every section; the bend of joint j sits at the base of section j, so its
+    force loads sections 2..j−1 with lever l_i (−sin φ_i, cos φ_i). Returns (θ in degrees for
+    rods 2..7, tip vertical displacement).
     """
     k = [starts[f"k[{i}]"] for i in range(1, 8)]
     l = np.array([starts[f"l[{i}]"] for i in JOINTS])
     phi = np.cumsum([math.radians(starts[f"pose[{i}]"]) for i in JOINTS])
-    K = np.zeros((6, 6))
-    for n in range(6):
-        K[n, n] += k[n + 1]
-        if n > 0:
-            K[n - 1, n - 1] += k[n + 1]
-            K[n - 1, n] -= k[n + 1]
-            K[n, n - 1] -= k[n + 1]
+    K = chain_matrix(k)
+    if starts["gravity_stiffness"]:
+        m = np.array([starts[f"m[{i}]"] for i in JOINTS]) + starts["line_mass"] * l
+        lever = np.array([0.5 * m[i] + m[i + 1:].sum() for i in range(6)])
+        K += np.diag(-9.80665 * np.sin(phi) * l * lever)
     tau = np.zeros(6)
     for j, (F, dx, dz) in forces.items():
         for i in range(j - 2):
@@ -67,8 +68,10 @@ def test_constant_force_gives_static_deflection_and_ordered_bounds(boom, starts)
     outputs = [f"theta_{w}[{i}]" for w in ("lower", "mid", "upper", "sample") for i in JOINTS]
     outputs += [f"offset_{w}[{i}]" for w in ("lower", "mid", "upper") for i in JOINTS]
     outputs += ["tip_lower", "tip_mid", "tip_upper"]
+    # damping × 100 so that the free vibration dies out within the run (statics only)
+    heavy = {f"c[{i}]": 100 * starts[f"c[{i}]"] for i in JOINTS}
     res = simulate_fmu(boom, fmi_type="CoSimulation", stop_time=400.0, output_interval=0.1,
-                       start_values=force_start_values(), output=outputs)
+                       start_values={**force_start_values(), **heavy}, output=outputs)
     theta_static, tip_static = static_deflection(starts, FORCES)
     theta_end = np.array([res[f"theta_mid[{i}]"][-1] for i in JOINTS])
     scale = np.max(np.abs(theta_static))
@@ -163,7 +166,13 @@ BAD_PARAMETERS = [
     ({"l[5]": 0.0}, "l[5] = 0 m must be positive"),
     ({"beta": 0.1}, "not unconditionally stable"),
     ({"gamma": 0.4}, "not unconditionally stable"),
-    ({"k[4]": 0.0}, "stiffness matrix is not positive definite"),
+    ({"k[4]": 0.0}, "k[4] = 0 N.m/rad must be positive"),
+    ({"line_mass": -1.0}, "line_mass = -1 is outside its declared range"),
+    ({"validity_limit": 0.0}, "validity_limit = 0 deg must be positive"),
+    ({"validity_limit": -2.0}, "validity_limit = -2 deg must be positive"),
+    # Table 4 as printed (N.m/rad): gravity makes the pose unstable
+    ({f"k[{i}]": k for i, k in zip(range(2, 8), [15735.5, 29246.8, 46476.7, 51541.595, 8147.526, 1248.642])},
+     "the boom cannot hold the pose pose[2..7] = [50.0000, -30.0000, -30.0000, -10.0000, -25.0000, -35.0000] deg"),
     ({"h_internal": 0.0}, "h_internal = 0 s must be positive"),
     ({"corr_time": -1.0}, "corr_time = -1 s must be positive"),
 ]

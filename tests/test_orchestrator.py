@@ -1,6 +1,5 @@
 """boomsim against the standard tools: fmpy on a single FMU, an FMU nobody here wrote
 (pythonfmu), and libcosim on the shipped system."""
-import csv
 import os
 import shutil
 import subprocess
@@ -11,9 +10,7 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import ROOT, fmu_path
-
-BOOMSIM = ROOT / "target" / "release" / "boomsim"
+from conftest import BOOMSIM, ROOT, fmu_path, read_csv
 SYSTEM = ROOT / "target" / "systems" / "boom-pumping.ssp"
 
 
@@ -35,13 +32,6 @@ def python_host_env():
     env["LD_PRELOAD"] = lib
     env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
     return env
-
-
-def read_csv(path):
-    with open(path) as f:
-        rows = list(csv.reader(f))
-    header, data = rows[0], np.array(rows[1:], dtype=float)
-    return {h: data[:, i] for i, h in enumerate(header)}
 
 
 @pytest.fixture()

@@ -24,10 +24,10 @@ def test_validate_fmu_reports_no_problems(pf):
     assert validate_fmu(pf) == []
 
 
-def test_pulsation_period_from_the_output(pf):
+def test_elbow_thrust_dips_once_per_stroke(pf):
     period = 2.2
     res = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=2 * period, output_interval=0.005,
-                       start_values={"stroke_period": period},
+                       start_values={"stroke_period": period, "force_model": 1},
                        output=["F_mid[4]", "p_outlet_mid", "sample_norm"])
     t, f = res["time"], res["F_mid[4]"]
     # the force dips once per stroke, at the middle of the changeover
@@ -38,6 +38,34 @@ def test_pulsation_period_from_the_output(pf):
     dip = t[np.argmin(f[t < period])]
     assert abs(dip - (period - 0.125)) < 0.006, dip
     assert np.all(res["sample_norm"] <= 1.0 + 1e-9)
+
+
+def test_section_load_is_the_plug_inertia_with_zero_mean(pf):
+    """Default model: F_j = −ρ l_j q̄ s_q'(t) along section j, written independently here."""
+    period, tc, stall = 2.2, 0.25, 0.9
+    dt = 0.001
+    res = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=period, output_interval=dt,
+                       output=["F_mid[3]", "F_rad[3]", "accel_mid", "dir_x[3]", "dir_z[3]"])
+    t = res["time"]
+    tau = np.mod(t, period) - (period - tc)
+    inside = (tau >= 0) & (tau < tc)
+    wdot = np.where(inside, math.pi / tc * np.sin(2 * math.pi * np.clip(tau, 0, tc) / tc), 0.0)
+    sdot = -stall * wdot / (1 - stall * tc / (2 * period))
+    area = math.pi * 0.125 ** 2 / 4
+    q_lo, q_hi = 55 / 3600, 65 / 3600
+    mid = -9.25 * sdot * (2350 * q_lo + 2450 * q_hi) / 2
+    rad = np.maximum(9.25 * np.abs(sdot) * (2450 * q_hi - 2350 * q_lo) / 2, 1000.0)
+    assert np.allclose(res["F_mid[3]"], mid, rtol=1e-9, atol=1e-6)
+    assert np.allclose(res["F_rad[3]"], rad, rtol=1e-9, atol=1e-6)
+    assert np.allclose(res["accel_mid"], 60 / 3600 * sdot / area, rtol=1e-9, atol=1e-9)
+    # zero mean over a stroke (the static part is held at the loaded pose), about 16 m/s²
+    # and 4.4 kN at the deepest changeover (physics.md §3)
+    assert abs(np.mean(res["F_mid[3]"][:-1])) < 1e-3 * np.max(np.abs(mid))
+    assert 15.5 < np.max(np.abs(res["accel_mid"])) < 16.5
+    assert 4.2e3 < np.max(np.abs(res["F_mid[3]"])) < 4.6e3
+    # along section 3 (elevation 20° at the default pose)
+    assert np.allclose(res["dir_x[3]"], math.cos(math.radians(20)), atol=1e-12)
+    assert np.allclose(res["dir_z[3]"], math.sin(math.radians(20)), atol=1e-12)
 
 
 def test_interval_contains_the_sample_and_directions_are_unit(pf):
@@ -105,6 +133,8 @@ BAD = [
     ({"corr_time": 0.0}, "corr_time = 0 s must be positive"),
     ({"corr_cross": -0.2}, "corr_cross = -0.2 must lie in (-0.2, 1]"),
     ({"force_table": "missing.csv"}, "missing.csv: cannot read"),
+    ({"force_model": 2}, "force_model = 2 is outside its declared range"),
+    ({"radius_floor": -1.0}, "radius_floor = -1 is outside its declared range"),
 ]
 
 

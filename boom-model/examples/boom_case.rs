@@ -1,12 +1,15 @@
-//! Figures for the Boom FMU's documentation: modal properties of both mass models, the
-//! bound under a reference interval load for each mass model and coupling, and how the
+//! Figures for the Boom FMU's documentation (`fmu-boom/documentation/model.md`): the modes
+//! of the readings of the paper's data, the self-weight and the stiffness eigenvalue at the
+//! default pose, the bound under a reference interval load for each coupling, and how the
 //! held-input bound depends on the communication step.
 //!
 //! Run: `cargo run --release -p boom-model --example boom_case`
 
+use boom_model::kinematics::Chain;
 use boom_model::params::{BoomParams, Coupling, MassModel};
 use boom_model::simulation::{BendInputs, BoomSimulation};
-use boom_model::{Mat, BENDS, DOF};
+use boom_model::structure::Structure;
+use boom_model::{BENDS, DOF};
 
 /// Reference load: Fm = 0, Fr = 1 kN at every bend, straight down, over `stop` seconds.
 fn max_half_widths(p: &BoomParams, comm: f64, stop: f64) -> ([f64; 7], f64) {
@@ -30,77 +33,152 @@ fn max_half_widths(p: &BoomParams, comm: f64, stop: f64) -> ([f64; 7], f64) {
     (theta, tip)
 }
 
-fn modal(p: &BoomParams) -> Vec<(f64, f64)> {
-    let sim = BoomSimulation::new(p.clone()).unwrap();
-    let s = sim.structure();
-    let minv = s.mass.try_inverse().unwrap();
-    let mut a = nalgebra::SMatrix::<f64, 12, 12>::zeros();
-    for i in 0..DOF {
-        a[(i, i + DOF)] = 1.0;
+fn modes_line(p: &BoomParams) -> String {
+    match Structure::new(p, &Chain::new(&p.length, &p.pose)) {
+        Ok(s) => s
+            .modes()
+            .iter()
+            .map(|m| format!("{:.3} Hz / {:.2} %", m.frequency, 100.0 * m.damping))
+            .collect::<Vec<_>>()
+            .join(", "),
+        Err(e) => format!("refused: {e}"),
     }
-    let (mk, mc): (Mat<DOF, DOF>, Mat<DOF, DOF>) = (-minv * s.stiffness, -minv * s.damping);
-    for i in 0..DOF {
-        for j in 0..DOF {
-            a[(i + DOF, j)] = mk[(i, j)];
-            a[(i + DOF, j + DOF)] = mc[(i, j)];
-        }
-    }
-    let mut modes: Vec<(f64, f64)> = a
-        .complex_eigenvalues()
-        .iter()
-        .filter(|l| l.im >= 0.0)
-        .map(|l| (l.norm() / (2.0 * std::f64::consts::PI), -l.re / l.norm()))
-        .collect();
-    modes.sort_by(|x, y| x.0.total_cmp(&y.0));
-    modes
 }
 
 fn main() {
-    let paper = BoomParams::defaults();
-    let consistent = BoomParams {
-        mass_model: MassModel::Consistent,
-        ..paper.clone()
+    let defaults = BoomParams::defaults();
+    let literal = BoomParams {
+        stiffness: defaults.stiffness.map(|k| k / 1000.0),
+        mass_model: MassModel::PaperDiagonal,
+        line_mass: 0.0,
+        gravity_stiffness: false,
+        ..defaults.clone()
     };
-    println!("## Modes (|λ|/2π in Hz, damping ratio −Re λ/|λ|; overdamped modes show ratio 1)\n");
+    println!("## Modes (|λ|/2π, damping ratio −Re λ/|λ|)\n");
     for (name, p) in [
-        ("paper diagonal (mass_model 0)", &paper),
-        ("consistent (mass_model 1)", &consistent),
+        (
+            "literal: k as printed (N·m/rad), diagonal I, empty line, no K_g (paper-literal)",
+            literal.clone(),
+        ),
+        (
+            "literal with K_g",
+            BoomParams {
+                gravity_stiffness: true,
+                ..literal.clone()
+            },
+        ),
+        (
+            "k × 1000, diagonal I, empty line, no K_g",
+            BoomParams {
+                mass_model: MassModel::PaperDiagonal,
+                line_mass: 0.0,
+                gravity_stiffness: false,
+                ..defaults.clone()
+            },
+        ),
+        (
+            "k × 1000, consistent M, empty line, no K_g",
+            BoomParams {
+                line_mass: 0.0,
+                gravity_stiffness: false,
+                ..defaults.clone()
+            },
+        ),
+        (
+            "k × 1000, consistent M, full line, K_g (the default)",
+            defaults.clone(),
+        ),
     ] {
-        let m: Vec<String> = modal(p)
+        println!("- {name}: {}", modes_line(&p));
+    }
+    let chain = Chain::new(&defaults.length, &defaults.pose);
+    let s = Structure::new(&defaults, &chain).expect("defaults");
+    println!("\n## Default pose\n");
+    println!("| mode | f (Hz) | ζ (%) |\n|---|---|---|");
+    for (i, m) in s.modes().iter().enumerate() {
+        println!(
+            "| {} | {:.4} | {:.3} |",
+            i + 1,
+            m.frequency,
+            100.0 * m.damping
+        );
+    }
+    let (lowest, _) = boom_model::structure::smallest_eigen(&s.stiffness);
+    let (lowest_joint, _) = boom_model::structure::smallest_eigen(&s.joint_stiffness);
+    println!(
+        "\nSmallest eigenvalue of K + K_g: {lowest:.4e} N·m/rad (of K alone: {lowest_joint:.4e})"
+    );
+    println!(
+        "K_g diagonal (N·m/rad): {}",
+        s.gravity_stiffness
             .iter()
-            .map(|(f, z)| format!("{f:.3} Hz / {z:.2}"))
-            .collect();
-        println!("- {name}: {}", m.join(", "));
+            .map(|x| format!("{x:.4e}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    );
+    for (name, p) in [
+        ("full line", defaults.clone()),
+        (
+            "sections only",
+            BoomParams {
+                line_mass: 0.0,
+                ..defaults.clone()
+            },
+        ),
+    ] {
+        let st = Structure::new(&p, &chain).expect("defaults");
+        let [theta, joint, moment] = st.self_weight(&chain, &p.section_masses());
+        println!("\nSelf-weight, {name} (for information):\n");
+        println!("| joint | 2 | 3 | 4 | 5 | 6 | 7 |\n|---|---|---|---|---|---|---|");
+        let row = |v: &[f64; DOF], f: &dyn Fn(f64) -> String| {
+            v.iter().map(|x| f(*x)).collect::<Vec<_>>().join(" | ")
+        };
+        println!(
+            "| gravity moment (kN·m) | {} |",
+            row(&moment, &|x| format!("{:.1}", x / 1e3))
+        );
+        println!(
+            "| joint rotation M/k (deg) | {} |",
+            row(&joint, &|x| format!("{:.3}", x.to_degrees()))
+        );
+        println!(
+            "| section rotation (deg) | {} |",
+            row(&theta, &|x| format!("{:.3}", x.to_degrees()))
+        );
     }
     println!("\n## Max half-width over 60 s, Fr = 1 kN at every bend (straight down), Fm = 0, corr_time 2 s, comm step 0.01 s\n");
     println!("| case | θ2 | θ3 | θ4 | θ5 | θ6 | θ7 (deg) | tip (m) |");
     println!("|---|---|---|---|---|---|---|---|");
-    let independent = BoomParams {
-        coupling: Coupling::Independent,
-        ..paper.clone()
-    };
-    let correlated = BoomParams {
-        corr_cross: 0.9,
-        ..paper.clone()
-    };
     for (name, p) in [
-        ("mass_model 0, joint, corr_cross 0", &paper),
-        ("mass_model 0, joint, corr_cross 0.9", &correlated),
-        ("mass_model 0, independent", &independent),
-        ("mass_model 1, joint, corr_cross 0", &consistent),
+        ("default, joint, corr_cross 0", defaults.clone()),
+        (
+            "default, joint, corr_cross 0.9",
+            BoomParams {
+                corr_cross: 0.9,
+                ..defaults.clone()
+            },
+        ),
+        (
+            "default, independent",
+            BoomParams {
+                coupling: Coupling::Independent,
+                ..defaults.clone()
+            },
+        ),
+        ("literal (paper-literal)", literal.clone()),
     ] {
-        let (t, tip) = max_half_widths(p, 0.01, 60.0);
+        let (t, tip) = max_half_widths(&p, 0.01, 60.0);
         let cells: Vec<String> = t[1..].iter().map(|x| format!("{x:.4}")).collect();
         println!("| {name} | {} | {tip:.4} |", cells.join(" | "));
     }
     println!(
-        "\n## Held-input bound against the communication step (tip, max over 60 s, mass_model 0)\n"
+        "\n## Held-input bound against the communication step (tip, max over 60 s, default)\n"
     );
     println!("| comm step (s) | tip half-width (m) | relative to 0.001 s |");
     println!("|---|---|---|");
-    let reference = max_half_widths(&paper, 0.001, 60.0).1;
+    let reference = max_half_widths(&defaults, 0.001, 60.0).1;
     for comm in [0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001] {
-        let tip = max_half_widths(&paper, comm, 60.0).1;
+        let tip = max_half_widths(&defaults, comm, 60.0).1;
         println!(
             "| {comm} | {tip:.5} | {:+.2} % |",
             100.0 * (tip / reference - 1.0)

@@ -27,6 +27,9 @@
 
 use crate::{Mat, Vector, DOF};
 
+/// Standard gravity (m/s²).
+pub const GRAVITY: f64 = 9.80665;
+
 /// A 4×4 homogeneous D-H transform, standard convention:
 /// Rot_z(θ) · Trans_z(d) · Trans_x(a) · Rot_x(α).
 pub fn dh_transform(theta: f64, d: f64, a: f64, alpha: f64) -> [[f64; 4]; 4] {
@@ -132,6 +135,27 @@ impl Chain {
     /// δz_tip = Σ_i l_i cos φ_i θ_i (linearised kinematics).
     pub fn tip_vertical_gradient(&self) -> Vector<DOF> {
         Vector::from_fn(|i, _| self.lever(i)[1])
+    }
+
+    /// Mass beyond the start of each section that its weight lever sees (kg):
+    /// μ'_i = ½ m_i + Σ_{r>i} m_r (the centre of section i, and every distal section whole).
+    pub fn weight_levers(mass: &[f64; DOF]) -> [f64; DOF] {
+        std::array::from_fn(|i| 0.5 * mass[i] + mass[i + 1..].iter().sum::<f64>())
+    }
+
+    /// Generalised gravity force at the pose (N·m), τ_g,i = −∂V/∂θ_i = −g μ'_i l_i cos φ_i:
+    /// the static load that the cylinders hold at the loaded pose (V = Σ_r m_r g z_r).
+    pub fn gravity_load(&self, mass: &[f64; DOF]) -> Vector<DOF> {
+        let mu = Chain::weight_levers(mass);
+        Vector::from_fn(|i, _| -GRAVITY * mu[i] * self.length[i] * self.elevation[i].cos())
+    }
+
+    /// Geometric stiffness of gravity about the pose (N·m/rad), diagonal in the absolute
+    /// coordinates: ∂²V/∂θ_i² = −g μ'_i l_i sin φ_i. Negative (softening) for a section that
+    /// points up, positive for one that hangs down.
+    pub fn gravity_stiffness(&self, mass: &[f64; DOF]) -> Vector<DOF> {
+        let mu = Chain::weight_levers(mass);
+        Vector::from_fn(|i, _| -GRAVITY * mu[i] * self.length[i] * self.elevation[i].sin())
     }
 
     /// Consistent mass matrix (kg·m²) of uniform rods: Σ_i m_i J_ciᵀ J_ci + diag(m_i l_i²/12),
@@ -292,6 +316,57 @@ mod tests {
             0.0,
             "bend of joint 2 is on the turret pin"
         );
+    }
+
+    #[test]
+    fn gravity_load_and_stiffness_are_derivatives_of_the_dh_potential() {
+        // V(θ) = g Σ_r m_r z_r with the centres from chained D-H transforms (independent of
+        // the lever formulas): τ_g = −∇V and K_g = ∇²V at the pose, by central differences
+        let p = BoomParams::defaults();
+        let chain = Chain::new(&p.length, &p.pose);
+        let m = p.section_masses();
+        let potential = |theta: &[f64; DOF]| -> f64 {
+            let c = centres(&p, theta);
+            (0..DOF).map(|r| m[r] * GRAVITY * c[r][1]).sum()
+        };
+        let (tau, kg) = (chain.gravity_load(&m), chain.gravity_stiffness(&m));
+        let eps = 1e-4;
+        for i in 0..DOF {
+            let mut tp = [0.0; DOF];
+            let mut tm = [0.0; DOF];
+            tp[i] = eps;
+            tm[i] = -eps;
+            let grad = (potential(&tp) - potential(&tm)) / (2.0 * eps);
+            assert!((-grad - tau[i]).abs() < 1e-6 * tau.abs().max(), "τ_g[{i}]");
+            let hess =
+                (potential(&tp) - 2.0 * potential(&[0.0; DOF]) + potential(&tm)) / eps.powi(2);
+            assert!(
+                (hess - kg[i]).abs() < 1e-4 * kg.abs().max(),
+                "K_g[{i}]: {hess} vs {}",
+                kg[i]
+            );
+            for j in 0..DOF {
+                if i != j {
+                    // off-diagonal: absolute coordinates decouple the weight levers
+                    let mut tpp = [0.0; DOF];
+                    tpp[i] = eps;
+                    tpp[j] = eps;
+                    let mut tpm = tpp;
+                    tpm[j] = -eps;
+                    let mut tmp = tpp;
+                    tmp[i] = -eps;
+                    let mut tmm = tpm;
+                    tmm[i] = -eps;
+                    let mixed = (potential(&tpp) - potential(&tpm) - potential(&tmp)
+                        + potential(&tmm))
+                        / (4.0 * eps * eps);
+                    assert!(
+                        mixed.abs() < 1e-4 * kg.abs().max(),
+                        "K_g[{i}][{j}] = {mixed}"
+                    );
+                }
+            }
+        }
     }
 
     #[test]

@@ -15,13 +15,18 @@
 
 // `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
+// Per-section and per-block quantities live in parallel arrays; indexed loops read as the
+// formulas they implement.
+#![allow(clippy::needless_range_loop)]
 
 pub mod bounds;
 pub mod kinematics;
 pub mod newmark;
+pub mod nonlinear;
 pub mod params;
 pub mod simulation;
 pub mod structure;
+pub mod worst_case;
 
 /// Start values of `modelDescription/Boom.xml`: the model's defaults.
 pub mod starts {

@@ -59,6 +59,12 @@ pub struct BoomParams {
     pub coupling: Coupling,
     /// Compute bounds (false: midpoint and sample only).
     pub bounds_enabled: bool,
+    /// Mass of the concrete in the delivery line per metre of sections 2..7 (kg/m).
+    pub line_mass: f64,
+    /// Include the geometric stiffness of gravity about the pose.
+    pub gravity_stiffness: bool,
+    /// Largest rotation bound for which the linear model is taken as valid (rad).
+    pub validity_limit: f64,
 }
 
 /// The array parameter `name[1..7]`.
@@ -107,9 +113,17 @@ impl BoomParams {
             corr_cross: store.real("corr_cross")?,
             coupling,
             bounds_enabled: store.boolean("bounds_enabled")?,
+            line_mass: store.real("line_mass")?,
+            gravity_stiffness: store.boolean("gravity_stiffness")?,
+            validity_limit: store.real("validity_limit")?.to_radians(),
         };
         p.check()?;
         Ok(p)
+    }
+
+    /// Mass of sections 2..7 with the concrete in the line (kg): m_i + line_mass · l_i.
+    pub fn section_masses(&self) -> [f64; crate::DOF] {
+        std::array::from_fn(|i| self.mass[i + 1] + self.line_mass * self.length[i + 1])
     }
 
     /// The defaults: the start values of the model description.
@@ -141,11 +155,31 @@ impl BoomParams {
         positive("m", &self.mass, "kg")?;
         positive("l", &self.length, "m")?;
         non_negative("k", &self.stiffness, "N.m/rad")?;
+        for (i, k) in self.stiffness.iter().enumerate().skip(1) {
+            if !(*k > 0.0) {
+                return Err(format!(
+                    "k[{}] = {k} N.m/rad must be positive: every joint 2..7 is held by its cylinder",
+                    i + 1
+                ));
+            }
+        }
         non_negative("c", &self.damping, "N.m.s/rad")?;
         if !(self.turntable_radius >= 0.0) {
             return Err(format!(
                 "d1 = {} m must not be negative",
                 self.turntable_radius
+            ));
+        }
+        if !(self.line_mass >= 0.0) || !self.line_mass.is_finite() {
+            return Err(format!(
+                "line_mass = {} kg/m must not be negative (0 = empty line)",
+                self.line_mass
+            ));
+        }
+        if !(self.validity_limit > 0.0) || !self.validity_limit.is_finite() {
+            return Err(format!(
+                "validity_limit = {} deg must be positive",
+                self.validity_limit.to_degrees()
             ));
         }
         crate::newmark::check_parameters(self.beta, self.gamma, self.allow_conditional_stability)?;

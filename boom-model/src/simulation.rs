@@ -15,12 +15,18 @@
 //! of the offset are the offsets of the angle bounds); the tip's vertical displacement is
 //! bounded as its own linear output gᵀ θ, not as a sum of offsets. With bounds disabled
 //! the bound outputs are NaN (not a number that could be mistaken for a bound).
+//!
+//! Validity: the model is linear about the pose, so it is trusted only for small
+//! rotations. After every step each rotation bound of rods 2..7 (with bounds disabled: the
+//! midpoint and the sample) is held against ±`validity_limit`; the first time one leaves
+//! it, [`BoomSimulation::take_warnings`] hands out one warning (rod, time, value) and
+//! [`BoomOutputs::valid`] stays false for the rest of the run.
 
 use crate::bounds::{uniform_correlation, Covariance, Lift};
 use crate::kinematics::Chain;
 use crate::newmark::{Motion, Newmark};
 use crate::params::{BoomParams, Coupling};
-use crate::structure::Structure;
+use crate::structure::{Mode, Structure};
 use crate::{Mat, Vector, BENDS, DOF};
 
 /// Tolerance on |dir| − 1 for the force direction inputs.
@@ -109,6 +115,8 @@ pub struct BoomOutputs {
     pub tip_sample: f64,
     /// Absolute section elevations, pose plus θ_mid (deg); section 1 is the turret, 90°.
     pub section_angle: [f64; 7],
+    /// True while every rotation bound has stayed within ±validity_limit since the start.
+    pub valid: bool,
 }
 
 /// One boom run: the structure about its pose, the midpoint and sample motions and the
@@ -128,6 +136,12 @@ pub struct BoomSimulation {
     bounds: Option<Bounds>,
     /// Time of the previous communication point (the process advances from it).
     previous_point: Option<f64>,
+    /// The damped modes at the pose, computed once.
+    modes: [Mode; DOF],
+    /// Every rotation bound within ±validity_limit so far.
+    valid: bool,
+    /// Warnings not yet handed out.
+    warnings: Vec<String>,
 }
 
 impl BoomSimulation {
@@ -139,6 +153,7 @@ impl BoomSimulation {
             .mass
             .try_inverse()
             .ok_or("mass matrix is singular")?;
+        let modes = structure.modes();
         let sim = BoomSimulation {
             tip_gradient: chain.tip_vertical_gradient(),
             params,
@@ -151,6 +166,9 @@ impl BoomSimulation {
             sample: Motion::rest(),
             bounds: None,
             previous_point: None,
+            modes,
+            valid: true,
+            warnings: Vec::new(),
         };
         // build the first step's matrices now so that a bad combination fails here
         Newmark::<DOF>::new(
@@ -177,6 +195,43 @@ impl BoomSimulation {
     /// The geometry of this run.
     pub fn chain(&self) -> &Chain {
         &self.chain
+    }
+
+    /// The six damped modes at the pose, ascending in frequency.
+    pub fn modes(&self) -> &[Mode; DOF] {
+        &self.modes
+    }
+
+    /// The warnings raised since the last call (the validity warning, once per run).
+    pub fn take_warnings(&mut self) -> Vec<String> {
+        std::mem::take(&mut self.warnings)
+    }
+
+    /// Holds every rotation bound (bounds off: the midpoint and the sample) at `time`
+    /// against ±validity_limit; the first excursion clears `valid` and raises a warning.
+    fn check_validity(&mut self, time: f64) {
+        if !self.valid {
+            return;
+        }
+        let limit = self.params.validity_limit;
+        for i in 0..DOF {
+            let extremes = if self.params.bounds_enabled {
+                let hw = self.half_width(&self.tip_gradient, Some(i));
+                [self.mid.d[i] - hw, self.mid.d[i] + hw]
+            } else {
+                [self.mid.d[i], self.sample.d[i]]
+            };
+            if let Some(x) = extremes.into_iter().find(|x| !(x.abs() <= limit)) {
+                self.valid = false;
+                self.warnings.push(format!(
+                    "the linear model is outside its range: the rotation bound of rod {} is {:.4} deg at t = {time:.4} s, beyond validity_limit = ±{} deg (small rotations about the pose); results past this time are those of the linear model, not of the boom",
+                    i + 2,
+                    x.to_degrees(),
+                    limit.to_degrees()
+                ));
+                return;
+            }
+        }
     }
 
     /// The Newmark step for sub-step h, rebuilt only when h changes.
@@ -239,15 +294,7 @@ impl BoomSimulation {
         if !(step > 0.0) || !step.is_finite() {
             return Err(format!("communication step {step} s must be positive"));
         }
-        let substeps = (step / self.params.h_internal * (1.0 - 1e-12))
-            .ceil()
-            .max(1.0);
-        if substeps > 1e9 {
-            return Err(format!(
-                "communication step {step} s needs {substeps} internal steps of h_internal = {} s",
-                self.params.h_internal
-            ));
-        }
+        let substeps = substeps(step, self.params.h_internal)? as f64;
         self.newmark_for(step / substeps)?;
         let g = self.chain.force_map(&inputs.directions);
         self.begin_step(time, &g, inputs);
@@ -301,6 +348,7 @@ impl BoomSimulation {
                 None => {}
             }
         }
+        self.check_validity(time + step);
         Ok(())
     }
 
@@ -356,8 +404,21 @@ impl BoomSimulation {
         out.tip_lower = out.tip_mid - hw;
         out.tip_upper = out.tip_mid + hw;
         out.tip_sample = g.dot(&self.sample.d);
+        out.valid = self.valid;
         out
     }
+}
+
+/// The number of equal internal sub-steps of a communication step `step` (s):
+/// ⌈step / h_internal⌉ (so a sub-step never exceeds `h_internal`); refused beyond 10⁹.
+pub fn substeps(step: f64, h_internal: f64) -> Result<usize, String> {
+    let m = (step / h_internal * (1.0 - 1e-12)).ceil().max(1.0);
+    if !(m <= 1e9) {
+        return Err(format!(
+            "communication step {step} s needs {m} internal steps of h_internal = {h_internal} s"
+        ));
+    }
+    Ok(m as usize)
 }
 
 /// Column b of a DOF × BENDS matrix as a DOF × 1 matrix.

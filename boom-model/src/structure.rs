@@ -1,14 +1,31 @@
 //! The boom's mass, damping and stiffness matrices (paper section 5.2) in the absolute
-//! section coordinates θ_2..θ_7 of [`crate::kinematics`].
+//! section coordinates θ_2..θ_7 of [`crate::kinematics`], about the loaded working pose.
 //!
-//! - K: the chain of joint springs, potential ½ Σ_j k_j (θ_j − θ_{j−1})² with θ_1 ≡ 0:
-//!   K = [k2+k3, −k3; −k3, k3+k4, −k4; …; −k7, k7] (N·m/rad).
+//! - Section masses: m_i + line_mass · l_i (the concrete in the delivery line is spread
+//!   along every section, so the rod formulas hold for the filled section).
+//! - M: the consistent mass matrix of the planar chain (default), or the paper's diagonal
+//!   I_j = ⅓ m_j l_j² (kg·m²), which leaves out the distal sections.
+//! - K = K_joint + K_g (N·m/rad): the chain of joint springs, potential
+//!   ½ Σ_j k_j (θ_j − θ_{j−1})² with θ_1 ≡ 0, K_joint = [k2+k3, −k3; −k3, k3+k4, −k4; …;
+//!   −k7, k7], plus the geometric stiffness of gravity K_g = diag(−g sin φ_i l_i μ'_i)
+//!   ([`Chain::gravity_stiffness`]) when `gravity_stiffness` is on. The pose is the loaded
+//!   equilibrium: the cylinders hold the static load (the weight's generalised force
+//!   [`Chain::gravity_load`]), so θ is the vibration about it and the weight's first-order
+//!   term does not appear; its second-order term is K_g.
 //! - C: the same chain in c (N·m·s/rad).
-//! - M: the paper's diagonal I_j = ⅓ m_j l_j² (kg·m²), or the consistent mass matrix.
 
 use crate::kinematics::Chain;
 use crate::params::{BoomParams, MassModel};
-use crate::{Mat, DOF};
+use crate::{Mat, Vector, DOF};
+
+/// One mode of the damped structure at the pose.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Mode {
+    /// Natural frequency |λ|/2π (Hz).
+    pub frequency: f64,
+    /// Damping ratio −Re λ / |λ|.
+    pub damping: f64,
+}
 
 /// The linear structure M θ'' + C θ' + K θ = τ.
 #[derive(Debug, Clone)]
@@ -17,8 +34,12 @@ pub struct Structure {
     pub mass: Mat<DOF, DOF>,
     /// Damping matrix, N·m·s/rad.
     pub damping: Mat<DOF, DOF>,
-    /// Stiffness matrix, N·m/rad.
+    /// Stiffness matrix used by the dynamics, K_joint + K_g (N·m/rad).
     pub stiffness: Mat<DOF, DOF>,
+    /// The joint springs alone, K_joint (N·m/rad).
+    pub joint_stiffness: Mat<DOF, DOF>,
+    /// Diagonal of the gravity stiffness K_g (N·m/rad; zero when it is switched off).
+    pub gravity_stiffness: Vector<DOF>,
 }
 
 /// The tridiagonal chain matrix of joint coefficients x_2..x_7 (x_1 unused).
@@ -37,24 +58,57 @@ pub fn chain_matrix(x: &[f64; 7]) -> Mat<DOF, DOF> {
     m
 }
 
+/// Smallest eigenvalue of a symmetric matrix and its unit eigenvector.
+pub fn smallest_eigen(a: &Mat<DOF, DOF>) -> (f64, Vector<DOF>) {
+    let e = nalgebra::SymmetricEigen::new(*a);
+    let i = e.eigenvalues.imin();
+    (e.eigenvalues[i], e.eigenvectors.column(i).into_owned())
+}
+
+fn degrees(x: &[f64]) -> String {
+    let parts: Vec<String> = x.iter().map(|v| format!("{:.4}", v.to_degrees())).collect();
+    parts.join(", ")
+}
+
 impl Structure {
-    /// Builds M, C, K and checks that M and K are positive definite.
+    /// Builds M, C, K about the pose; fails if M is not positive definite or if K (with K_g)
+    /// is not: the error then names the pose and the softest mode (the boom cannot hold it).
     pub fn new(p: &BoomParams, chain: &Chain) -> Result<Structure, String> {
-        let mut rods = [0.0; DOF];
-        rods.copy_from_slice(&p.mass[1..]);
+        let rods = p.section_masses();
         let mass = match p.mass_model {
             MassModel::PaperDiagonal => {
-                Mat::<DOF, DOF>::from_diagonal(&crate::Vector::<DOF>::from_fn(|i, _| {
+                Mat::<DOF, DOF>::from_diagonal(&Vector::<DOF>::from_fn(|i, _| {
                     rods[i] * chain.length[i].powi(2) / 3.0
                 }))
             }
             MassModel::Consistent => chain.consistent_mass(&rods),
         };
-        let stiffness = chain_matrix(&p.stiffness);
+        let joint_stiffness = chain_matrix(&p.stiffness);
         let damping = chain_matrix(&p.damping);
-        if nalgebra::Cholesky::new(stiffness).is_none() {
+        if nalgebra::Cholesky::new(joint_stiffness).is_none() {
             return Err(format!(
                 "stiffness matrix is not positive definite (k[2..7] = {:?} N.m/rad; every k[2..7] must be > 0)",
+                &p.stiffness[1..]
+            ));
+        }
+        let gravity_stiffness = if p.gravity_stiffness {
+            chain.gravity_stiffness(&rods)
+        } else {
+            Vector::<DOF>::zeros()
+        };
+        let stiffness = joint_stiffness + Mat::<DOF, DOF>::from_diagonal(&gravity_stiffness);
+        let (lowest, shape) = smallest_eigen(&stiffness);
+        if !(lowest > 0.0) || nalgebra::Cholesky::new(stiffness).is_none() {
+            let dominant = shape.iamax();
+            let shape = shape / shape[dominant];
+            let parts: Vec<String> = shape.iter().map(|x| format!("{x:.2}")).collect();
+            return Err(format!(
+                "the boom cannot hold the pose pose[2..7] = [{}] deg (section elevations [{}] deg): K + K_g is not positive definite; softest mode: eigenvalue {lowest:.4e} N.m/rad, shape theta[2..7] = ({}), mostly section {}, whose gravity stiffness {:.4e} N.m/rad the joint springs k[2..7] = {:?} N.m/rad cannot carry (gravity_stiffness = false drops K_g)",
+                degrees(&p.pose[1..]),
+                degrees(&chain.elevation),
+                parts.join(", "),
+                dominant + 2,
+                gravity_stiffness[dominant],
                 &p.stiffness[1..]
             ));
         }
@@ -65,6 +119,8 @@ impl Structure {
             mass,
             damping,
             stiffness,
+            joint_stiffness,
+            gravity_stiffness,
         })
     }
 
@@ -85,11 +141,99 @@ impl Structure {
         out.copy_from_slice(&w);
         out
     }
+
+    /// The six modes of the damped structure, ascending in frequency: the eigenvalues λ of
+    /// the first-order system [[0, I], [−M⁻¹K, −M⁻¹C]]. An underdamped mode is a complex pair
+    /// (f = |λ|/2π, ζ = −Re λ/|λ|); an overdamped mode is a pair of real eigenvalues λ₁, λ₂,
+    /// read as ω = sqrt(λ₁λ₂), ζ = −(λ₁+λ₂)/(2ω) (real eigenvalues are paired in order of
+    /// magnitude, exact for one overdamped mode).
+    pub fn modes(&self) -> [Mode; DOF] {
+        let minv = self
+            .mass
+            .try_inverse()
+            .expect("M checked positive definite");
+        let mut a = nalgebra::SMatrix::<f64, { 2 * DOF }, { 2 * DOF }>::zeros();
+        a.view_mut((0, DOF), (DOF, DOF))
+            .copy_from(&Mat::<DOF, DOF>::identity());
+        a.view_mut((DOF, 0), (DOF, DOF))
+            .copy_from(&(-minv * self.stiffness));
+        a.view_mut((DOF, DOF), (DOF, DOF))
+            .copy_from(&(-minv * self.damping));
+        let lambda = a.complex_eigenvalues();
+        let scale = lambda.iter().map(|l| l.norm()).fold(0.0, f64::max);
+        let mut modes = Vec::with_capacity(DOF);
+        let mut real = Vec::new();
+        for l in lambda.iter() {
+            if l.im.abs() <= 1e-12 * scale {
+                real.push(l.re);
+            } else if l.im > 0.0 {
+                modes.push(Mode {
+                    frequency: l.norm() / (2.0 * std::f64::consts::PI),
+                    damping: -l.re / l.norm(),
+                });
+            }
+        }
+        real.sort_by(|a, b| b.total_cmp(a));
+        for pair in real.chunks(2) {
+            if let [l1, l2] = pair {
+                let w = (l1 * l2).abs().sqrt();
+                modes.push(Mode {
+                    frequency: w / (2.0 * std::f64::consts::PI),
+                    damping: -(l1 + l2) / (2.0 * w),
+                });
+            }
+        }
+        modes.sort_by(|a, b| a.frequency.total_cmp(&b.frequency));
+        let mut out = [Mode {
+            frequency: f64::NAN,
+            damping: f64::NAN,
+        }; DOF];
+        for (o, m) in out.iter_mut().zip(modes) {
+            *o = m;
+        }
+        out
+    }
+
+    /// The rotations the weight would cause if the cylinders did not hold it at the pose
+    /// (for information: the loaded pose absorbs them), first order: θ = K_joint⁻¹ τ_g
+    /// (absolute section rotations, rad) and the joint rotations θ_j − θ_{j−1}, which are
+    /// the gravity moment about each joint over its stiffness, M_j / k_j. Returns
+    /// (section rotations, joint rotations, moments M_j in N·m).
+    pub fn self_weight(&self, chain: &Chain, section_masses: &[f64; DOF]) -> [[f64; DOF]; 3] {
+        let tau = chain.gravity_load(section_masses);
+        let theta = self
+            .joint_stiffness
+            .cholesky()
+            .expect("K_joint checked positive definite")
+            .solve(&tau);
+        let joint: [f64; DOF] =
+            std::array::from_fn(|j| theta[j] - if j > 0 { theta[j - 1] } else { 0.0 });
+        // the moment about joint j is the generalised force summed over the distal sections
+        let moment: [f64; DOF] = std::array::from_fn(|j| tau.rows(j, DOF - j).sum());
+        [theta.into(), joint, moment]
+    }
+
+    /// Smallest eigenvalue of K + K_g (N·m/rad): positive when the boom holds the pose.
+    pub fn stiffness_min_eigenvalue(&self) -> f64 {
+        smallest_eigen(&self.stiffness).0
+    }
 }
 
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The first version's reading: k as printed in N·m/rad, diagonal inertia, empty line.
+    fn literal() -> BoomParams {
+        let mut p = BoomParams::defaults();
+        for k in &mut p.stiffness {
+            *k /= 1000.0;
+        }
+        p.mass_model = MassModel::PaperDiagonal;
+        p.line_mass = 0.0;
+        p.gravity_stiffness = false;
+        p
+    }
 
     #[test]
     fn chain_matrix_is_the_papers() {
@@ -104,9 +248,9 @@ mod tests {
     }
 
     #[test]
-    fn paper_case_frequencies_match_paper_data_notes() {
+    fn literal_reading_frequencies_match_paper_data_notes() {
         // paper-data.md: about 0.03, 0.09, 0.13, 0.17, 0.20, 0.30 Hz for the text reading
-        let p = BoomParams::defaults();
+        let p = literal();
         let s = Structure::new(&p, &Chain::new(&p.length, &p.pose)).unwrap();
         let f = s.natural_frequencies();
         let want = [0.03, 0.09, 0.13, 0.17, 0.20, 0.30];
@@ -116,13 +260,136 @@ mod tests {
     }
 
     #[test]
+    fn default_modes_match_the_independent_model_of_physics_md() {
+        // physics.md §2, k × 1000, consistent M, full line, K_g: 0.247, 1.04, 2.61 Hz,
+        // modes 4–6 in 4.97–13.4 Hz, damping 0.4–2.3 %
+        let p = BoomParams::defaults();
+        let s = Structure::new(&p, &Chain::new(&p.length, &p.pose)).unwrap();
+        let modes = s.modes();
+        for (m, want) in modes.iter().zip([0.247, 1.04, 2.61]) {
+            assert!(
+                (m.frequency - want).abs() < 0.006 * want.max(1.0),
+                "{modes:?}"
+            );
+        }
+        assert!(
+            modes[3].frequency > 4.9 && modes[5].frequency < 13.5,
+            "{modes:?}"
+        );
+        assert!(
+            modes.iter().all(|m| m.damping > 0.003 && m.damping < 0.025),
+            "{modes:?}"
+        );
+        // the undamped frequencies are within the light damping of |λ|
+        for (m, f) in modes.iter().zip(s.natural_frequencies()) {
+            assert!((m.frequency - f).abs() < 0.01 * f, "{} vs {f}", m.frequency);
+        }
+        assert!(s.stiffness_min_eigenvalue() > 0.0);
+    }
+
+    #[test]
+    fn modes_of_a_single_oscillator_are_exact() {
+        // an uncoupled diagonal system: each mode is ω = sqrt(k/m), ζ = c/(2 sqrt(km)),
+        // including an overdamped one (ζ = 2)
+        let m = Mat::<DOF, DOF>::from_diagonal(&Vector::from([1.0, 2.0, 3.0, 4.0, 5.0, 6.0]));
+        let k = Mat::<DOF, DOF>::from_diagonal(&Vector::from([1.0, 8.0, 27.0, 64.0, 125.0, 216.0]));
+        let zeta = [0.01, 0.02, 0.05, 0.1, 0.3, 2.0];
+        let c = Mat::<DOF, DOF>::from_fn(|i, j| {
+            if i == j {
+                2.0 * zeta[i] * (k[(i, i)] * m[(i, i)]).sqrt()
+            } else {
+                0.0
+            }
+        });
+        let s = Structure {
+            mass: m,
+            damping: c,
+            stiffness: k,
+            joint_stiffness: k,
+            gravity_stiffness: Vector::zeros(),
+        };
+        for (i, mode) in s.modes().iter().enumerate() {
+            let w = (k[(i, i)] / m[(i, i)]).sqrt();
+            assert!(
+                (mode.frequency - w / (2.0 * std::f64::consts::PI)).abs() < 1e-9,
+                "{i}"
+            );
+            assert!(
+                (mode.damping - zeta[i]).abs() < 1e-9,
+                "{i}: {}",
+                mode.damping
+            );
+        }
+    }
+
+    #[test]
+    fn literal_reading_with_gravity_cannot_hold_the_pose() {
+        let mut p = literal();
+        p.gravity_stiffness = true;
+        let err = Structure::new(&p, &Chain::new(&p.length, &p.pose)).unwrap_err();
+        assert!(
+            err.contains("the boom cannot hold the pose pose[2..7] = [50.0000, -30.0000"),
+            "{err}"
+        );
+        assert!(err.contains("softest mode"), "{err}");
+        assert!(err.contains("mostly section 2"), "{err}");
+    }
+
+    #[test]
     fn zero_joint_stiffness_is_rejected_by_name() {
         let mut p = BoomParams::defaults();
         p.stiffness[3] = 0.0;
-        let err = Structure::new(&p, &Chain::new(&p.length, &p.pose)).unwrap_err();
-        assert!(
-            err.contains("stiffness matrix is not positive definite"),
-            "{err}"
-        );
+        let err = p.check().unwrap_err();
+        assert!(err.contains("k[4] = 0 N.m/rad must be positive"), "{err}");
+    }
+
+    #[test]
+    fn self_weight_moments_and_rotations_match_physics_md() {
+        // physics.md §1: the sections alone 1287, 750, 376, 156, 22.9, 0.8 kN·m about
+        // joints 2..7 and M/k of 4.7°, 1.5°, 0.46°, 0.17°, 0.16°, 0.03° with k × 1000; with
+        // the full line 1622, 981, 514, 223, 35, 1.2 kN·m
+        let mut p = BoomParams::defaults();
+        let chain = Chain::new(&p.length, &p.pose);
+        let s = Structure::new(&p, &chain).unwrap();
+        let [_, _, full] = s.self_weight(&chain, &p.section_masses());
+        for (m, want) in full.iter().zip([1622.0, 981.0, 514.0, 223.0, 35.0, 1.2]) {
+            assert!((-m / 1e3 - want).abs() < 0.01 * want + 0.1, "{full:?}");
+        }
+        p.line_mass = 0.0;
+        let s = Structure::new(&p, &chain).unwrap();
+        let [_, joint, moment] = s.self_weight(&chain, &p.section_masses());
+        let want_m = [1287.0, 750.0, 376.0, 156.0, 22.9, 0.8];
+        let want_deg = [4.7, 1.5, 0.46, 0.17, 0.16, 0.03];
+        for j in 0..DOF {
+            // a downward moment (negative) about every joint
+            assert!(
+                (-moment[j] / 1e3 - want_m[j]).abs() < 0.01 * want_m[j] + 0.1,
+                "M{}: {}",
+                j + 2,
+                moment[j]
+            );
+            let deg = joint[j].to_degrees();
+            assert!(
+                (-deg - want_deg[j]).abs() < 0.02 * want_deg[j] + 0.01,
+                "joint {}: {deg}",
+                j + 2
+            );
+            assert!((joint[j] - moment[j] / p.stiffness[j + 1]).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn line_mass_adds_along_every_section_and_lowers_the_frequencies() {
+        let mut p = BoomParams::defaults();
+        let chain = Chain::new(&p.length, &p.pose);
+        let full = Structure::new(&p, &chain).unwrap().natural_frequencies();
+        p.line_mass = 0.0;
+        let empty = Structure::new(&p, &chain).unwrap().natural_frequencies();
+        // physics.md §5: a full line lowers the frequencies by 10–15 %
+        for (f, e) in full.iter().zip(&empty) {
+            assert!(f < e && *f > 0.8 * e, "{full:?} vs {empty:?}");
+        }
+        let m = BoomParams::defaults().section_masses();
+        assert!((m[0] - (3352.785 + 29.45243112740431 * 11.85)).abs() < 1e-9);
     }
 }

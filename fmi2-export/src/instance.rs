@@ -14,6 +14,7 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
 const OK: ffi::fmi2Status = ffi::fmi2Status_fmi2OK;
+const WARNING: ffi::fmi2Status = ffi::fmi2Status_fmi2Warning;
 const DISCARD: ffi::fmi2Status = ffi::fmi2Status_fmi2Discard;
 const ERROR: ffi::fmi2Status = ffi::fmi2Status_fmi2Error;
 const FATAL: ffi::fmi2Status = ffi::fmi2Status_fmi2Fatal;
@@ -60,6 +61,19 @@ impl<M: Model> Instance<M> {
     fn model_failed(&mut self, message: String) -> String {
         self.state = State::Error;
         message
+    }
+
+    /// Logs the model's pending warnings; `fmi2Warning` if there were any, else `fmi2OK`.
+    fn report_warnings(&mut self) -> ffi::fmi2Status {
+        let warnings = self.model.take_warnings();
+        for w in &warnings {
+            self.logger.log(Level::Warning, w);
+        }
+        if warnings.is_empty() {
+            OK
+        } else {
+            WARNING
+        }
     }
 
     /// Brings the outputs up to date with the current parameters and inputs
@@ -288,7 +302,7 @@ pub unsafe fn exit_initialization_mode<M: Model>(c: ffi::fmi2Component) -> ffi::
                 return Err(inst.model_failed(e));
             }
             inst.state = State::StepComplete;
-            Ok(OK)
+            Ok(inst.report_warnings())
         })
     }
 }
@@ -440,7 +454,7 @@ pub unsafe fn do_step<M: Model>(c: ffi::fmi2Component, t: f64, h: f64) -> ffi::f
             }
             inst.store.clear_changed();
             inst.time = t + h;
-            Ok(OK)
+            Ok(inst.report_warnings())
         })
     }
 }

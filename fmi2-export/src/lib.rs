@@ -62,6 +62,13 @@ pub trait Model: Clone + Send + 'static {
     /// Advances from `time` by `step` (s, > 0) with the inputs in `store` held over the
     /// step, and writes the outputs at `time + step`.
     fn do_step(&mut self, store: &mut Store, time: f64, step: f64) -> Result<(), String>;
+
+    /// Warnings raised by the last `initialize` or `do_step` (taken, so each is reported
+    /// once): the layer logs each through the environment's logger (category
+    /// `logStatusWarning`) and the call returns `fmi2Warning`.
+    fn take_warnings(&mut self) -> Vec<String> {
+        Vec::new()
+    }
 }
 
 /// Defines every FMI 2.0 co-simulation C entry point for the model type `$model`.

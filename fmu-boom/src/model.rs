@@ -54,6 +54,20 @@ fn write_outputs(store: &mut Store, out: &BoomOutputs) {
     store.set_real(vr::TIP_LOWER, out.tip_lower);
     store.set_real(vr::TIP_UPPER, out.tip_upper);
     store.set_real(vr::TIP_SAMPLE, out.tip_sample);
+    store.set_boolean(vr::VALID, out.valid);
+}
+
+/// The calculated parameters: the damped modes at the pose and the smallest eigenvalue of
+/// K + K_g, computed once when the run is built.
+fn write_calculated(store: &mut Store, sim: &BoomSimulation) {
+    for (i, mode) in sim.modes().iter().enumerate() {
+        store.set_real(vr::MODE_FREQUENCY[i], mode.frequency);
+        store.set_real(vr::MODE_DAMPING[i], mode.damping);
+    }
+    store.set_real(
+        vr::STIFFNESS_MIN_EIGENVALUE,
+        sim.structure().stiffness_min_eigenvalue(),
+    );
 }
 
 impl Model for BoomModel {
@@ -72,6 +86,7 @@ impl Model for BoomModel {
         // inputs are checked when they are used, at the first step: during initialisation a
         // master may set them one at a time, so they can be inconsistent in between
         let sim = BoomSimulation::new(BoomParams::from_parameters(store)?)?;
+        write_calculated(store, &sim);
         write_outputs(store, &sim.outputs());
         self.simulation = Some(sim);
         Ok(())
@@ -83,5 +98,12 @@ impl Model for BoomModel {
         sim.step(time, step, &inputs)?;
         write_outputs(store, &sim.outputs());
         Ok(())
+    }
+
+    fn take_warnings(&mut self) -> Vec<String> {
+        self.simulation
+            .as_mut()
+            .map(BoomSimulation::take_warnings)
+            .unwrap_or_default()
     }
 }

@@ -45,7 +45,7 @@ impl Running {
             None => ([0.0; BENDS], 0.0),
         };
         for b in 0..BENDS {
-            let [dx, dz] = f.geometry.direction[b];
+            let [dx, dz] = f.direction[b];
             store.set_real(vr::F_MID[b], f.mid[b]);
             store.set_real(vr::F_RAD[b], f.radius[b]);
             store.set_real(vr::DIR_X[b], dx);
@@ -64,6 +64,7 @@ impl Running {
         );
         store.set_real(vr::FLOW_MID, s.flow * ub.flow.mid() * 3600.0);
         store.set_real(vr::SAMPLE_NORM, norm);
+        store.set_real(vr::ACCEL_MID, f.acceleration);
     }
 }
 

@@ -110,6 +110,21 @@ impl<P: Parameters> Parameters for WithSettings<'_, P> {
     }
 }
 
+/// `name = value` settings alone (text; the last one of a name wins): e.g. a component's
+/// start values, then its system bindings, then command-line settings, in that order.
+#[derive(Debug, Clone, Default, PartialEq)]
+pub struct Named(pub Vec<(String, String)>);
+
+impl Parameters for Named {
+    fn value(&self, name: &str) -> Option<Value> {
+        self.0
+            .iter()
+            .rev()
+            .find(|(n, _)| n == name)
+            .map(|(_, v)| Value::Text(v.clone()))
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

@@ -11,7 +11,7 @@ use orchestrator::output::write_atomically;
 use orchestrator::report::StudyConfig;
 use orchestrator::study::Series;
 use orchestrator::study_cmd;
-use orchestrator::system::open_system;
+use orchestrator::system::{open_system, parameter_set};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -53,9 +53,13 @@ enum Command {
         /// Master algorithm.
         #[arg(long, value_enum, default_value = "jacobi")]
         algorithm: AlgorithmArg,
-        /// Parameter setting component.variable=value (repeatable).
+        /// Parameter setting component.variable=value (repeatable; wins over --param-set).
         #[arg(long = "param")]
         params: Vec<String>,
+        /// A parameter set: the name of one the system ships (e.g. paper-literal) or a .ssv
+        /// file with component.variable names (repeatable, applied in order).
+        #[arg(long = "param-set")]
+        param_sets: Vec<String>,
         /// Comma-separated component.variable list to record (default: every output).
         #[arg(long, value_delimiter = ',')]
         output: Vec<String>,
@@ -83,6 +87,9 @@ enum Command {
         #[command(subcommand)]
         command: DemCommand,
     },
+    /// The nonlinear reference chain (large rotations, gravity, preloaded springs, forces
+    /// turning with the sections) and its linearisation, driven by a force table.
+    Nonlinear(orchestrator::nonlinear_cmd::NonlinearArgs),
     /// Show an FMU's variables, causality, units and capabilities.
     Info {
         /// The FMU.
@@ -156,15 +163,19 @@ fn run(
     step: Option<f64>,
     algorithm: AlgorithmArg,
     params: Vec<String>,
+    param_sets: Vec<String>,
     output: Vec<String>,
     out: PathBuf,
 ) -> Result<()> {
     let opened = open_system(&system)?;
     let spec = &opened.spec;
-    let overrides: Vec<(String, String, String)> = params
-        .iter()
-        .map(|p| Ok(master::parse_setting(p)?))
-        .collect::<Result<_>>()?;
+    let mut overrides: Vec<(String, String, String)> = Vec::new();
+    for set in &param_sets {
+        overrides.extend(parameter_set(&opened, set)?);
+    }
+    for p in &params {
+        overrides.push(master::parse_setting(p)?);
+    }
     let mut cache = master::FmuCache::default();
     let mut sim = Simulation::new(spec, &mut cache, &overrides)?;
     let Some(step) = step.or(spec.step) else {
@@ -198,6 +209,9 @@ fn run(
         |k, n| progress.update(k, n),
     );
     progress.finish();
+    for w in sim.warnings() {
+        eprintln!("boomsim: warning: {w}");
+    }
     result?;
     write_atomically(&out, series.to_csv().as_bytes())?;
     Ok(())
@@ -244,7 +258,11 @@ fn study(cli: StudyConfig, config: Option<PathBuf>, force: bool, out: PathBuf) -
     let outcome = outcome?;
     println!("{}\n{}", outcome.checks, outcome.summary);
     if !outcome.passed {
-        bail!("containment check failed: see {}/report.md", out.display());
+        bail!(
+            "study check failed ({}): see {}/report.md",
+            outcome.failed,
+            out.display()
+        );
     }
     Ok(())
 }
@@ -373,10 +391,11 @@ fn main() {
             step,
             algorithm,
             params,
+            param_sets,
             output,
             out,
         } => run(
-            system, stop_time, start_time, step, algorithm, params, output, out,
+            system, stop_time, start_time, step, algorithm, params, param_sets, output, out,
         ),
         Command::Study {
             case,
@@ -385,6 +404,9 @@ fn main() {
             out,
         } => study(case, config, force, out),
         Command::Dem { command } => dem_command(command),
+        Command::Nonlinear(args) => {
+            orchestrator::nonlinear_cmd::execute(&args).map_err(anyhow::Error::from)
+        }
         Command::Info { fmu } => info(fmu),
         Command::Check { fmu } => check(fmu),
     };

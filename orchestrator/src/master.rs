@@ -190,6 +190,42 @@ impl FmuCache {
     }
 }
 
+/// Every parameter value of `component` as text, in the order they apply (later ones
+/// win): the model description's start values, the system's parameter bindings, then the
+/// `component.variable=value` overrides for it. This is what the component's instance
+/// receives in a co-simulation, for code that calls a model's library directly.
+pub fn component_settings(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    component: &str,
+    overrides: &[(String, String, String)],
+) -> Result<Vec<(String, String)>> {
+    let c = spec
+        .components
+        .iter()
+        .find(|c| c.name == component)
+        .ok_or_else(|| Error::System(format!("the system has no component {component:?}")))?;
+    let fmu = cache.loaded(&c.source)?;
+    let mut out: Vec<(String, String)> = fmu
+        .md
+        .variables
+        .iter()
+        .filter_map(|v| Some((v.name.clone(), v.start.clone()?)))
+        .collect();
+    out.extend(
+        c.parameters
+            .iter()
+            .map(|p| (p.name.clone(), p.value.clone())),
+    );
+    out.extend(
+        overrides
+            .iter()
+            .filter(|(cc, _, _)| cc == component)
+            .map(|(_, n, v)| (n.clone(), v.clone())),
+    );
+    Ok(out)
+}
+
 fn connectable(from: &Variable, to: &Variable) -> std::result::Result<(), String> {
     if !matches!(
         from.causality.as_str(),
@@ -610,6 +646,21 @@ impl Simulation {
             })?;
         let value = Value::parse(v.var_type, text, &format!("{component}.{variable}"))?;
         self.set(ci, &v, &value)
+    }
+
+    /// The warnings the components logged so far (status fmi2Warning), as
+    /// `component: message`, in order per component.
+    pub fn warnings(&self) -> Vec<String> {
+        self.components
+            .iter()
+            .flat_map(|c| {
+                c.instance
+                    .messages()
+                    .into_iter()
+                    .filter(|(status, _, _)| *status == fmi_sys::fmi2::fmi2Status_fmi2Warning)
+                    .map(move |(_, _, m)| format!("{}: {m}", c.name))
+            })
+            .collect()
     }
 
     /// fmi2Terminate on every component.

@@ -1,10 +1,16 @@
-//! The study's figures as SVG (plotters): the paper's Figure 5 (bend forces, midpoint and
-//! interval band) and Figure 6 (per joint: Monte Carlo curves grey, upper bound red, lower
-//! bound blue).
+//! The study's figures (plotters, SVG; the same picture as PNG through resvg): the paper's
+//! Figure 5 (bend forces, midpoint and interval band) and Figure 6 (per joint: Monte Carlo
+//! curves grey, upper bound red, lower bound blue).
+//!
+//! Every curve is decimated to the pixel columns of its panel before it is drawn
+//! ([`decimate`], then [`drop_hidden_points`]), so a figure's size does not grow with the
+//! number of time steps while every excursion stays visible.
 
 use crate::error::{Error, Result};
-use crate::study::{Series, StudyRuns};
+use crate::study::{column, Series, StudyRuns};
 use plotters::prelude::*;
+use resvg::{tiny_skia, usvg};
+use std::sync::{Arc, OnceLock};
 
 fn plot_error<E: std::fmt::Debug>(e: E) -> Error {
     Error::System(format!("cannot draw the figure: {e:?}"))
@@ -21,6 +27,109 @@ fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
     }
     let pad = 0.05 * (hi - lo).max(1e-12 * hi.abs().max(1.0));
     (lo - pad, hi + pad)
+}
+
+/// The points of a curve (x ascending, e.g. time) that matter when it is drawn `columns`
+/// pixel columns wide over `x_range` (x in column `floor((x - x0) / (x1 - x0) * columns)`,
+/// clamped to the range): of each column the point with the least y and the one with the
+/// greatest y, in their original order, and the curve's first and last point. The line
+/// through them covers, in every column, the same y range as the full curve, so no
+/// excursion is lost at that resolution. At most 2 points per column plus the 2 endpoints.
+///
+/// Points with a non-finite coordinate cannot be drawn and are left out; an empty or
+/// reversed `x_range` or zero `columns` leaves the finite points as they are.
+pub fn decimate(points: &[(f64, f64)], x_range: (f64, f64), columns: usize) -> Vec<(f64, f64)> {
+    let finite: Vec<(f64, f64)> = points
+        .iter()
+        .copied()
+        .filter(|(x, y)| x.is_finite() && y.is_finite())
+        .collect();
+    let (x0, x1) = x_range;
+    let width = x1 - x0;
+    if columns == 0 || !(width > 0.0) || !width.is_finite() || finite.len() <= 2 {
+        return finite;
+    }
+    let last = (columns - 1) as f64;
+    let column = |x: f64| ((x - x0) / width * columns as f64).floor().clamp(0.0, last);
+    let mut kept: Vec<usize> = Vec::with_capacity(2 * columns.min(finite.len()) + 2);
+    kept.push(0);
+    let mut keep = |k: usize| {
+        if kept.last() != Some(&k) {
+            kept.push(k);
+        }
+    };
+    // the open column: its index and the positions of its least and greatest y
+    let (mut open, mut lo, mut hi) = (column(finite[0].0), 0, 0);
+    for (k, &(x, y)) in finite.iter().enumerate().skip(1) {
+        let c = column(x);
+        if c == open {
+            if y < finite[lo].1 {
+                lo = k;
+            }
+            if y > finite[hi].1 {
+                hi = k;
+            }
+        } else {
+            keep(lo.min(hi));
+            keep(lo.max(hi));
+            (open, lo, hi) = (c, k, k);
+        }
+    }
+    keep(lo.min(hi));
+    keep(lo.max(hi));
+    keep(finite.len() - 1);
+    kept.into_iter().map(|k| finite[k]).collect()
+}
+
+/// How far (px) [`drop_hidden_points`] lets a drawn curve move: half a pixel, the rounding the
+/// chart applies to every point anyway.
+pub const PIXEL_TOLERANCE: f64 = 0.5;
+
+/// The most points (count) one kept segment may stand for; bounds the work per curve.
+const LONGEST_RUN: usize = 48;
+
+/// Distance (px) of `p` from the segment `a`–`b`.
+fn distance_to_segment(p: (f64, f64), a: (f64, f64), b: (f64, f64)) -> f64 {
+    let (dx, dy) = (b.0 - a.0, b.1 - a.1);
+    let length2 = dx * dx + dy * dy;
+    let s = if length2 > 0.0 {
+        (((p.0 - a.0) * dx + (p.1 - a.1) * dy) / length2).clamp(0.0, 1.0)
+    } else {
+        0.0
+    };
+    (p.0 - a.0 - s * dx).hypot(p.1 - a.1 - s * dy)
+}
+
+/// Leaves out the points of a curve that its drawing does not need: `pixel` maps a point to
+/// where the chart draws it (px, unrounded), and a point is left out when the segment
+/// between the points kept around it passes within `tolerance` (px) of it (a point on its
+/// neighbour, or on the straight line through its neighbours, first of all). The first and
+/// the last point are kept, and one point in every 48 of a straight run. With
+/// [`PIXEL_TOLERANCE`] the line drawn moves by at most half a pixel: a turn (a column's
+/// minimum or maximum) further out than that stays.
+pub fn drop_hidden_points(
+    points: &[(f64, f64)],
+    pixel: impl Fn(&(f64, f64)) -> (f64, f64),
+    tolerance: f64,
+) -> Vec<(f64, f64)> {
+    let n = points.len();
+    if n <= 2 {
+        return points.to_vec();
+    }
+    let px: Vec<(f64, f64)> = points.iter().map(pixel).collect();
+    let mut kept = vec![points[0]];
+    let mut anchor = 0;
+    for k in 2..n {
+        // can one segment from the anchor to k stand for every point between them?
+        let covered = k - anchor <= LONGEST_RUN
+            && (anchor + 1..k).all(|m| distance_to_segment(px[m], px[anchor], px[k]) <= tolerance);
+        if !covered {
+            kept.push(points[k - 1]);
+            anchor = k - 1;
+        }
+    }
+    kept.push(points[n - 1]);
+    kept
 }
 
 /// One panel: several (points, colour) curves.
@@ -53,9 +162,25 @@ fn draw(panels: &[Panel], rows: usize, cols: usize, title: &str) -> Result<Strin
                 .y_desc(p.y_label.as_str())
                 .draw()
                 .map_err(plot_error)?;
+            // where plotters draws a point, unrounded: it maps the ranges onto the plotting
+            // area's first to last pixel, y upwards
+            let (xs, ys) = chart.plotting_area().get_pixel_range();
+            let steps = (
+                f64::from(xs.end - xs.start - 1),
+                f64::from(ys.end - ys.start - 1),
+            );
+            let pixel = |p: &(f64, f64)| {
+                (
+                    f64::from(xs.start) + (p.0 - t.0) / (t.1 - t.0) * steps.0,
+                    f64::from(ys.end - 1) - (p.1 - y.0) / (y.1 - y.0) * steps.1,
+                )
+            };
+            let columns = (xs.end - xs.start - 1).max(1) as usize;
             for (points, colour) in &p.curves {
+                let kept =
+                    drop_hidden_points(&decimate(points, t, columns), pixel, PIXEL_TOLERANCE);
                 chart
-                    .draw_series(LineSeries::new(points.iter().copied(), colour))
+                    .draw_series(LineSeries::new(kept, colour))
                     .map_err(plot_error)?;
             }
         }
@@ -73,9 +198,97 @@ fn series_of(s: &Series, name: &str) -> Result<Vec<(f64, f64)>> {
         .collect())
 }
 
+/// A figure in both formats: the SVG text and the same picture as PNG.
+#[derive(Debug, Clone)]
+pub struct Figure {
+    /// The figure as SVG text (drawn by plotters).
+    pub svg: String,
+    /// The same figure as PNG bytes ([`svg_to_png`]: the SVG's pixel size, white background).
+    pub png: Vec<u8>,
+}
+
+impl Figure {
+    /// The figure of this SVG text, its PNG rendered by [`svg_to_png`].
+    pub fn from_svg(svg: String) -> Result<Figure> {
+        let png = svg_to_png(&svg)?;
+        Ok(Figure { svg, png })
+    }
+}
+
+/// Where Debian's fonts-dejavu-core puts DejaVu Sans, the face the figures' text uses.
+const DEJAVU_DIR: &str = "/usr/share/fonts/truetype/dejavu";
+
+/// The font database of the PNG rendering, loaded once per process: the system's fonts, with
+/// the generic family `sans-serif` (the figures' text) resolved to DejaVu Sans, else to the
+/// first family found; `serif` (resvg's fallback) too if its default face is missing.
+/// Without any font it is empty and the PNG has no text.
+fn fonts() -> Arc<usvg::fontdb::Database> {
+    static FONTS: OnceLock<Arc<usvg::fontdb::Database>> = OnceLock::new();
+    FONTS
+        .get_or_init(|| {
+            use usvg::fontdb::{Database, Family, Query};
+            let mut db = Database::new();
+            db.load_system_fonts();
+            let has = |db: &Database, family: Family| {
+                let families = [family];
+                db.query(&Query {
+                    families: &families,
+                    ..Query::default()
+                })
+                .is_some()
+            };
+            if !has(&db, Family::Name("DejaVu Sans")) {
+                db.load_fonts_dir(DEJAVU_DIR);
+            }
+            let sans = if has(&db, Family::Name("DejaVu Sans")) {
+                Some("DejaVu Sans".to_string())
+            } else {
+                db.faces()
+                    .find_map(|f| f.families.first().map(|(name, _)| name.clone()))
+            };
+            if let Some(sans) = sans {
+                if !has(&db, Family::Serif) {
+                    db.set_serif_family(sans.clone());
+                }
+                db.set_sans_serif_family(sans);
+            }
+            Arc::new(db)
+        })
+        .clone()
+}
+
+/// Renders SVG text to PNG bytes at the SVG's own pixel size (scale 1, 96 dpi) on a white
+/// background. Text needs system fonts (DejaVu Sans for `sans-serif`); without them the
+/// PNG is still written, without text.
+pub fn svg_to_png(svg: &str) -> Result<Vec<u8>> {
+    let png_error =
+        |e: &dyn std::fmt::Display| Error::System(format!("cannot render the figure as PNG: {e}"));
+    let options = usvg::Options {
+        font_family: "DejaVu Sans".into(),
+        fontdb: fonts(),
+        ..usvg::Options::default()
+    };
+    let tree = usvg::Tree::from_str(svg, &options).map_err(|e| png_error(&e))?;
+    let size = tree.size().to_int_size();
+    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height()).ok_or_else(|| {
+        png_error(&format!(
+            "{} x {} pixels is not a drawable size",
+            size.width(),
+            size.height()
+        ))
+    })?;
+    pixmap.fill(tiny_skia::Color::WHITE);
+    resvg::render(
+        &tree,
+        tiny_skia::Transform::identity(),
+        &mut pixmap.as_mut(),
+    );
+    pixmap.encode_png().map_err(|e| png_error(&e))
+}
+
 /// Figure 5: the six bend forces (kN), midpoint near-black (#141414), interval band blue
 /// (#5A78C8).
-pub fn figure5(bounds: &Series) -> Result<String> {
+pub fn figure5(bounds: &Series) -> Result<Figure> {
     let mut panels = Vec::new();
     for j in 2..=7 {
         let mid = series_of(bounds, &format!("pf.F_mid[{j}]"))?;
@@ -97,44 +310,320 @@ pub fn figure5(bounds: &Series) -> Result<String> {
             ],
         });
     }
-    draw(
+    Figure::from_svg(draw(
         &panels,
         2,
         3,
         "Figure 5: pipe-bend forces, midpoint and interval",
-    )
+    )?)
 }
 
-/// Figure 6: per joint 2–7, the Monte Carlo angle curves (grey #A0A0A0), upper bound (red),
-/// lower bound (blue).
-pub fn figure6(runs: &StudyRuns) -> Result<String> {
+/// Figure 6: per joint 2–7 and for the tip, the Monte Carlo curves (grey #A0A0A0), the
+/// upper bound (red), the lower bound (blue) and the attained worst case (green #009600:
+/// the admissible history that reaches the upper bound at the marked time).
+pub fn figure6(runs: &StudyRuns, worst: &crate::worst_case::WorstCases) -> Result<Figure> {
     let mut panels = Vec::new();
-    for i in 2..=7 {
+    let panel = |quantity: &str, title: String, y_label: &str| -> Result<Panel> {
         let mut curves = Vec::new();
         for s in &runs.samples {
             curves.push((
-                series_of(s, &format!("boom.theta_sample[{i}]"))?,
+                series_of(s, &column(quantity, "sample"))?,
                 RGBColor(160, 160, 160),
             ));
         }
-        curves.push((
-            series_of(&runs.bounds, &format!("boom.theta_upper[{i}]"))?,
-            RED,
-        ));
-        curves.push((
-            series_of(&runs.bounds, &format!("boom.theta_lower[{i}]"))?,
-            BLUE,
-        ));
-        panels.push(Panel {
-            title: format!("joint {i}"),
-            y_label: "angular offset (deg)".into(),
+        curves.push((series_of(&runs.bounds, &column(quantity, "upper"))?, RED));
+        curves.push((series_of(&runs.bounds, &column(quantity, "lower"))?, BLUE));
+        if let Some(a) = worst.attained.iter().find(|a| a.quantity == quantity) {
+            let t = &runs.bounds.times;
+            curves.push((
+                t.iter()
+                    .copied()
+                    .zip(a.trajectory.iter().copied())
+                    .collect(),
+                RGBColor(0, 150, 0),
+            ));
+        }
+        Ok(Panel {
+            title,
+            y_label: y_label.into(),
             curves,
-        });
+        })
+    };
+    for i in 2..=7 {
+        panels.push(panel(
+            &format!("theta[{i}]"),
+            format!("joint {i}"),
+            "angular offset (deg)",
+        )?);
     }
-    draw(
+    panels.push(panel("tip", "tip (vertical)".into(), "displacement (m)")?);
+    Figure::from_svg(draw(
         &panels,
         2,
-        3,
-        "Figure 6: Monte Carlo samples inside the bounds",
-    )
+        4,
+        "Figure 6: Monte Carlo samples inside the bounds; the worst case (green) reaches them",
+    )?)
+}
+
+/// One curve of the resonance chart: its label, colour and value per swept point.
+type SweepCurve = (&'static str, RGBColor, fn(&crate::sweep::SweepPoint) -> f64);
+
+/// The resonance chart of a sweep: the tip's largest half-width (red), its midpoint's
+/// largest excursion (black) and its largest |bound| (blue) against the swept value —
+/// strokes per minute for the pump's stroke period — with the boom's first mode `f1` (Hz)
+/// marked where the stroke rate matches it (and its second harmonic, dashed grey).
+pub fn sweep_figure(
+    sweep: &crate::sweep::SweepSpec,
+    points: &[crate::sweep::SweepPoint],
+    f1: f64,
+) -> Result<Figure> {
+    let x = |p: &crate::sweep::SweepPoint| {
+        if sweep.is_stroke_period() {
+            60.0 / p.value
+        } else {
+            p.value
+        }
+    };
+    let mut pts: Vec<&crate::sweep::SweepPoint> = points.iter().collect();
+    pts.sort_by(|a, b| x(a).total_cmp(&x(b)));
+    let xr = range(pts.iter().map(|p| x(p)));
+    let yr = (0.0, range(pts.iter().map(|p| p.tip_bound)).1);
+    let x_label = if sweep.is_stroke_period() {
+        "strokes per minute (60 / pf.stroke_period)".to_string()
+    } else {
+        format!("{}.{}", sweep.component, sweep.variable)
+    };
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (900, 560)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_error)?;
+        let mut chart = ChartBuilder::on(&root)
+            .caption(
+                "Resonance chart: the tip's swing against the swept parameter",
+                ("sans-serif", 20),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(70)
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+            .map_err(plot_error)?;
+        chart
+            .configure_mesh()
+            .x_desc(x_label.as_str())
+            .y_desc("tip (m)")
+            .draw()
+            .map_err(plot_error)?;
+        let curves: [SweepCurve; 3] = [
+            ("largest |bound|", BLUE, |p| p.tip_bound),
+            ("largest half-width", RED, |p| p.tip_half_width),
+            ("midpoint amplitude", BLACK, |p| p.tip_mid_amplitude),
+        ];
+        for (label, colour, f) in curves {
+            chart
+                .draw_series(LineSeries::new(pts.iter().map(|p| (x(p), f(p))), colour))
+                .map_err(plot_error)?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+        }
+        if sweep.is_stroke_period() {
+            for (spm, colour, label) in [
+                (
+                    60.0 * f1,
+                    RGBColor(0, 150, 0),
+                    format!("first mode {f1:.3} Hz"),
+                ),
+                (
+                    30.0 * f1,
+                    RGBColor(150, 150, 150),
+                    "its second harmonic".to_string(),
+                ),
+            ] {
+                if spm >= xr.0 && spm <= xr.1 {
+                    chart
+                        .draw_series(LineSeries::new([(spm, yr.0), (spm, yr.1)], colour))
+                        .map_err(plot_error)?
+                        .label(label)
+                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+                }
+            }
+        }
+        chart
+            .configure_series_labels()
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(plot_error)?;
+        root.present().map_err(plot_error)?;
+    }
+    Figure::from_svg(svg)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// (column, least y, greatest y) of every column a curve touches.
+    fn column_ranges(points: &[(f64, f64)], columns: usize) -> Vec<(usize, f64, f64)> {
+        let mut out: Vec<(usize, f64, f64)> = Vec::new();
+        for &(x, y) in points {
+            let c = ((x * columns as f64).floor() as usize).min(columns - 1);
+            match out.last_mut() {
+                Some(last) if last.0 == c => {
+                    last.1 = last.1.min(y);
+                    last.2 = last.2.max(y);
+                }
+                _ => out.push((c, y, y)),
+            }
+        }
+        out
+    }
+
+    /// `n` points on x in [0, 1].
+    fn curve(n: usize, f: impl Fn(f64) -> f64) -> Vec<(f64, f64)> {
+        (0..n)
+            .map(|k| {
+                let x = k as f64 / (n - 1) as f64;
+                (x, f(x))
+            })
+            .collect()
+    }
+
+    #[test]
+    fn a_spike_inside_a_column_is_kept() {
+        let mut points = curve(1001, |_| 0.0);
+        points[503] = (points[503].0, 7.0);
+        points[507] = (points[507].0, -3.0);
+        let d = decimate(&points, (0.0, 1.0), 10);
+        assert!(
+            d.contains(&points[503]) && d.contains(&points[507]),
+            "{d:?}"
+        );
+        assert!(d.len() <= 2 * 10 + 2, "{} points", d.len());
+    }
+
+    #[test]
+    fn a_monotone_curve_keeps_its_endpoints() {
+        let points = curve(3001, |x| x * x);
+        let d = decimate(&points, (0.0, 1.0), 50);
+        assert_eq!(d.first(), points.first());
+        assert_eq!(d.last(), points.last());
+        assert!(d.len() <= 2 * 50 + 2, "{} points", d.len());
+        assert!(d.windows(2).all(|w| w[0].0 < w[1].0), "time order");
+    }
+
+    #[test]
+    fn every_column_keeps_its_y_range_in_time_order() {
+        // deterministic noise on a slow wave
+        let points = curve(3001, |x| {
+            (9.0 * x).sin() + 0.3 * ((x * 7919.0).sin() * 104_729.0).fract()
+        });
+        for columns in [1, 7, 340, 5000] {
+            let d = decimate(&points, (0.0, 1.0), columns);
+            assert!(d.len() <= 2 * columns + 2, "{columns}: {} points", d.len());
+            assert!(d.windows(2).all(|w| w[0].0 < w[1].0), "time order");
+            assert_eq!(
+                column_ranges(&d, columns),
+                column_ranges(&points, columns),
+                "{columns} columns"
+            );
+        }
+    }
+
+    #[test]
+    fn decimation_leaves_out_what_cannot_be_drawn() {
+        let points = vec![
+            (0.0, 1.0),
+            (0.5, f64::NAN),
+            (f64::INFINITY, 2.0),
+            (1.0, 3.0),
+        ];
+        assert_eq!(
+            decimate(&points, (0.0, 1.0), 4),
+            vec![(0.0, 1.0), (1.0, 3.0)]
+        );
+        assert_eq!(decimate(&[], (0.0, 1.0), 4), vec![]);
+        // no usable range or no columns: the finite points as they are
+        let line = curve(5, |x| x);
+        assert_eq!(decimate(&line, (1.0, 1.0), 4), line);
+        assert_eq!(decimate(&line, (0.0, f64::NAN), 4), line);
+        assert_eq!(decimate(&line, (0.0, 1.0), 0), line);
+        // points outside the range fall into the first or last column
+        let d = decimate(&curve(11, |x| 4.0 * x - 2.0), (0.25, 0.75), 2);
+        assert!(d.len() <= 2 * 2 + 2, "{d:?}");
+    }
+
+    /// Pixels of points already in pixels.
+    fn round(p: &(f64, f64)) -> (f64, f64) {
+        (p.0.round(), p.1.round())
+    }
+
+    #[test]
+    fn points_on_one_pixel_or_one_straight_line_are_left_out() {
+        let flat: Vec<(f64, f64)> = (0..40).map(|k| (k as f64 * 0.1, 5.0)).collect();
+        assert_eq!(
+            drop_hidden_points(&flat, round, PIXEL_TOLERANCE),
+            vec![flat[0], flat[39]]
+        );
+        // a longer run keeps a point every LONGEST_RUN points
+        let long: Vec<(f64, f64)> = (0..1000).map(|k| (k as f64, 5.0)).collect();
+        let kept = drop_hidden_points(&long, round, PIXEL_TOLERANCE);
+        assert_eq!(kept.len(), 1000 / LONGEST_RUN + 2, "{kept:?}");
+        let diagonal: Vec<(f64, f64)> = (0..40).map(|k| (k as f64, 2.0 * k as f64)).collect();
+        assert_eq!(
+            drop_hidden_points(&diagonal, round, PIXEL_TOLERANCE),
+            vec![(0.0, 0.0), (39.0, 78.0)]
+        );
+    }
+
+    #[test]
+    fn a_turn_further_out_than_the_tolerance_is_kept() {
+        // up and straight back down the same column: the top is not between its neighbours
+        let spike = vec![(0.0, 0.0), (1.0, 0.0), (1.0, 9.0), (1.0, 0.0), (2.0, 0.0)];
+        assert_eq!(drop_hidden_points(&spike, round, PIXEL_TOLERANCE), spike);
+        let bump = vec![(0.0, 0.0), (5.0, 1.0), (10.0, 0.0)];
+        assert_eq!(drop_hidden_points(&bump, round, PIXEL_TOLERANCE), bump);
+        assert_eq!(
+            drop_hidden_points(&bump, round, 1.0),
+            vec![(0.0, 0.0), (10.0, 0.0)]
+        );
+        // a tolerance that nothing meets keeps every point
+        let wave = curve(50, |x| (20.0 * x).sin());
+        assert_eq!(drop_hidden_points(&wave, round, f64::NAN), wave);
+    }
+
+    #[test]
+    fn every_left_out_point_is_within_the_tolerance_of_the_line_drawn() {
+        let points: Vec<(f64, f64)> = curve(3001, |x| 100.0 * (25.0 * x).sin())
+            .into_iter()
+            .map(|(x, y)| (340.0 * x, y))
+            .collect();
+        let kept = drop_hidden_points(&points, round, PIXEL_TOLERANCE);
+        assert!(kept.len() < points.len() / 4, "{} points", kept.len());
+        let px = round;
+        for p in &points {
+            let d = kept
+                .windows(2)
+                .map(|w| distance_to_segment(px(p), px(&w[0]), px(&w[1])))
+                .fold(f64::INFINITY, f64::min);
+            assert!(d <= PIXEL_TOLERANCE, "{p:?} is {d} px from the line");
+        }
+    }
+
+    #[test]
+    fn an_svg_renders_to_a_png_and_bad_svg_is_an_error() {
+        let svg = r##"<svg width="30" height="20" xmlns="http://www.w3.org/2000/svg"><rect x="5" y="5" width="10" height="10" fill="#FF0000"/></svg>"##;
+        let png = svg_to_png(svg).unwrap();
+        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
+        assert_eq!(
+            &png[16..24],
+            &[0, 0, 0, 30, 0, 0, 0, 20],
+            "IHDR width, height"
+        );
+        let e = svg_to_png("not an svg").unwrap_err().to_string();
+        assert!(e.starts_with("cannot render the figure as PNG: "), "{e}");
+        let e = svg_to_png(r#"<svg width="0" height="0" xmlns="http://www.w3.org/2000/svg"/>"#)
+            .unwrap_err()
+            .to_string();
+        assert!(e.starts_with("cannot render the figure as PNG: "), "{e}");
+    }
 }

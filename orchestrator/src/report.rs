@@ -1,7 +1,10 @@
 //! The study's written results: CSV tables, the Table 8 comparison and the report text.
 
 use crate::output::csv;
-use crate::study::{column, quantities, Checks, Series, StudyRuns};
+use crate::study::{column, quantities, Checks, Series, StudyRuns, Validity};
+use crate::sweep::{SweepPoint, SweepSpec};
+use crate::worst_case::WorstCases;
+use boom_model::structure::Mode;
 
 /// The paper's Table 8: (angular offset ±deg, boom end offset ±m) for rods 1..7.
 pub const PAPER_TABLE8: [(f64, f64); 7] = [
@@ -72,6 +75,15 @@ pub struct Table8Row {
     pub offset_half: f64,
 }
 
+impl Table8Row {
+    /// Our half-widths over the paper's (angle, offset); NaN where the paper gives 0.
+    pub fn ratios(&self) -> (f64, f64) {
+        let (pa, po) = PAPER_TABLE8[self.rod - 1];
+        let ratio = |ours: f64, paper: f64| if paper > 0.0 { ours / paper } else { f64::NAN };
+        (ratio(self.angle_half, pa), ratio(self.offset_half, po))
+    }
+}
+
 /// Our Table 8 from the bounds run (with the checks' envelopes).
 pub fn table8(checks: &Checks, bounds: &Series) -> Vec<Table8Row> {
     let half = |q: &str| -> f64 {
@@ -106,22 +118,24 @@ pub fn table8(checks: &Checks, bounds: &Series) -> Vec<Table8Row> {
 /// `table8.csv`.
 pub fn table8_csv(rows: &[Table8Row], checks: &Checks) -> String {
     let mut s = String::from(
-        "rod,angle_lower_deg,angle_upper_deg,angle_half_width_deg,paper_angle_half_width_deg,offset_lower_m,offset_upper_m,offset_half_width_m,paper_offset_half_width_m\n",
+        "rod,angle_lower_deg,angle_upper_deg,angle_half_width_deg,paper_angle_half_width_deg,angle_ratio,offset_lower_m,offset_upper_m,offset_half_width_m,paper_offset_half_width_m,offset_ratio\n",
     );
     for r in rows {
         let (pa, po) = PAPER_TABLE8[r.rod - 1];
+        let (ra, ro) = r.ratios();
         s.push_str(&format!(
-            "{},{:?},{:?},{:?},{pa:?},{:?},{:?},{:?},{po:?}\n",
-            r.rod, r.angle.0, r.angle.1, r.angle_half, r.offset.0, r.offset.1, r.offset_half
+            "{},{:?},{:?},{:?},{pa:?},{ra:?},{:?},{:?},{:?},{po:?},{ro:?}\n",
+            r.rod, r.angle.0, r.angle.1, r.angle_half, r.offset.0, r.offset.1, r.offset_half,
         ));
     }
     let tip = checks.quantities.last().expect("tip");
     let sum: f64 = rows.iter().map(|r| r.offset_half).sum();
     s.push_str(&format!(
-        "total_sum_of_offsets,,,,,,,{sum:?},{PAPER_TOTAL:?}\n"
+        "total_sum_of_offsets,,,,,,,,{sum:?},{PAPER_TOTAL:?},{:?}\n",
+        sum / PAPER_TOTAL
     ));
     s.push_str(&format!(
-        "tip_exact,,,,,{:?},{:?},,\n",
+        "tip_exact,,,,,,{:?},{:?},,,\n",
         tip.bound_range.0, tip.bound_range.1
     ));
     s
@@ -130,13 +144,29 @@ pub fn table8_csv(rows: &[Table8Row], checks: &Checks) -> String {
 /// `table8.md`.
 pub fn table8_md(rows: &[Table8Row], checks: &Checks) -> String {
     let mut s = String::from(
-        "| rod | our angular offset (deg) | ± (deg) | paper ± (deg) | our end offset (m) | ± (m) | paper ± (m) |\n|---|---|---|---|---|---|---|\n",
+        "| rod | our angular offset (deg) | ± (deg) | paper ± (deg) | ratio ours / paper | our end offset (m) | ± (m) | paper ± (m) | ratio ours / paper |\n|---|---|---|---|---|---|---|---|---|\n",
     );
+    let shown = |x: f64| {
+        if x.is_finite() {
+            format!("{x:.2}")
+        } else {
+            "—".to_string()
+        }
+    };
     for r in rows {
         let (pa, po) = PAPER_TABLE8[r.rod - 1];
+        let (ra, ro) = r.ratios();
         s.push_str(&format!(
-            "| {} | [{:.4}, {:.4}] | {:.4} | {pa} | [{:.4}, {:.4}] | {:.4} | {po} |\n",
-            r.rod, r.angle.0, r.angle.1, r.angle_half, r.offset.0, r.offset.1, r.offset_half
+            "| {} | [{:.4}, {:.4}] | {:.4} | {pa} | {} | [{:.4}, {:.4}] | {:.4} | {po} | {} |\n",
+            r.rod,
+            r.angle.0,
+            r.angle.1,
+            r.angle_half,
+            shown(ra),
+            r.offset.0,
+            r.offset.1,
+            r.offset_half,
+            shown(ro)
         ));
     }
     let sum: f64 = rows.iter().map(|r| r.offset_half).sum();
@@ -203,6 +233,11 @@ pub struct StudyConfig {
     #[arg(long = "param")]
     #[serde(default)]
     pub params: Vec<String>,
+    /// A parameter set: the name of one the system ships (e.g. paper-literal) or a .ssv
+    /// file with component.variable names (repeatable, applied in order; --param wins).
+    #[arg(long = "param-set")]
+    #[serde(default)]
+    pub param_sets: Vec<String>,
     /// Scale interval component.variable=lo..hi (repeatable; arrays scale every element).
     #[arg(long = "param-interval")]
     #[serde(default)]
@@ -217,6 +252,11 @@ pub struct StudyConfig {
     /// Share the warm-up up to this time (s) between the samples (FMU states).
     #[arg(long)]
     pub branch_at: Option<f64>,
+    /// A one-parameter sweep of bounds runs component.variable=A..B:N, e.g.
+    /// pf.stroke_period=1.5..8:40 (the stroke-rate resonance chart): sweep.csv and a figure
+    /// (given twice, the last one counts).
+    #[arg(long, overrides_with = "sweep")]
+    pub sweep: Option<String>,
     /// A force table (`boomsim dem pipe`'s force_table.csv) for the PipelineForce FMU: binds
     /// pf.force_table and the `# key = value` parameters of its comment lines (corr_time
     /// for both components, table_periodic); explicit --param settings win.
@@ -247,6 +287,11 @@ impl StudyConfig {
             } else {
                 self.params
             },
+            param_sets: if self.param_sets.is_empty() {
+                other.param_sets
+            } else {
+                self.param_sets
+            },
             param_intervals: if self.param_intervals.is_empty() {
                 other.param_intervals
             } else {
@@ -256,9 +301,169 @@ impl StudyConfig {
             keep_samples: self.keep_samples || other.keep_samples,
             branch_at: self.branch_at.or(other.branch_at),
             force_table: self.force_table.or(other.force_table),
+            sweep: self.sweep.or(other.sweep),
         }
     }
 }
+
+/// Largest accepted |response − bound| / half-width of an attained worst case.
+pub const ATTAINED_TOLERANCE: f64 = 1e-6;
+
+/// Target of the nonlinear check: the nonlinear chain within this fraction of the tip's
+/// half-width of the linear response.
+pub const NONLINEAR_TARGET: f64 = 0.05;
+
+/// What the study found beyond containment: the boom at the pose, the validity, the
+/// attained worst cases, the nonlinear check and the optional sweep.
+#[derive(Debug, Clone)]
+pub struct Findings {
+    /// The damped modes at the pose (the Boom FMU's calculated parameters).
+    pub modes: [Mode; 6],
+    /// Smallest eigenvalue of K + K_g (N·m/rad).
+    pub stiffness_min: f64,
+    /// Self-weight (section rotations, joint rotations in rad; moments about the joints in
+    /// N·m), for information.
+    pub self_weight: [[f64; 6]; 3],
+    /// The linear model's validity over the bounds run.
+    pub validity: Validity,
+    /// The attained worst cases and the nonlinear check.
+    pub worst: WorstCases,
+    /// Wall time of the worst cases and the nonlinear check (s).
+    pub worst_seconds: f64,
+    /// The sweep, its points and its wall time (s).
+    pub sweep: Option<(SweepSpec, Vec<SweepPoint>, f64)>,
+}
+
+impl Findings {
+    /// Every attained worst case meets its bound to [`ATTAINED_TOLERANCE`] with norm ≤ 1.
+    pub fn attained(&self) -> bool {
+        self.worst.worst_error() <= ATTAINED_TOLERANCE && self.worst.largest_norm() <= 1.0 + 1e-9
+    }
+}
+
+/// The boom at the pose: modes, the stiffness eigenvalue, the self-weight.
+pub fn boom_md(f: &Findings) -> String {
+    let mut s = String::from("| mode | frequency (Hz) | damping ratio |\n|---|---|---|\n");
+    for (i, m) in f.modes.iter().enumerate() {
+        s.push_str(&format!(
+            "| {} | {:.4} | {:.4} ({:.2} %) |\n",
+            i + 1,
+            m.frequency,
+            m.damping,
+            100.0 * m.damping
+        ));
+    }
+    let [theta, joint, moment] = f.self_weight;
+    s.push_str(&format!(
+        "\nSmallest eigenvalue of K + K_g: {:.4e} N·m/rad ({}). Self-weight, for information (the loaded pose absorbs it: the cylinders hold the static load, the FMU computes the vibration about it): gravity moment about joints 2–7 {} kN·m; joint rotation M/k {} deg; section rotations {} deg.\n",
+        f.stiffness_min,
+        if f.stiffness_min > 0.0 { "positive: the boom holds the pose" } else { "NOT positive: the boom cannot hold the pose" },
+        moment.iter().map(|m| format!("{:.1}", m / 1e3)).collect::<Vec<_>>().join(", "),
+        joint.iter().map(|x| format!("{:.3}", x.to_degrees())).collect::<Vec<_>>().join(", "),
+        theta.iter().map(|x| format!("{:.3}", x.to_degrees())).collect::<Vec<_>>().join(", "),
+    ));
+    s
+}
+
+/// The attained worst cases as Markdown.
+pub fn worst_case_md(f: &Findings) -> String {
+    let w = &f.worst;
+    let mut s = format!(
+        "For each quantity, at the communication point where its half-width is largest, the admissible force history u* = P s / sqrt(sᵀ P s) (s: the sensitivity of the quantity to the unit process, from the Boom's own discrete map and the bounds run's inputs) is written as a PipelineForce force table `worst_case/<quantity>.csv` (F = F_mid + F_rad u*), run through the same Boom FMU (alone, its inputs replayed from the bounds run, the table as `F_sample`) and held against the bound. Bound attained: **{}** (largest |response − bound| / half-width {:.2e}, tolerance {ATTAINED_TOLERANCE:e}; largest norm u*ᵀP⁻¹u* {:.12}).\n\n| quantity | at t (s) | upper bound | FMU response | half-width | constructed half-width | relative error | norm | table |\n|---|---|---|---|---|---|---|---|---|\n",
+        if f.attained() { "PASS" } else { "FAIL" },
+        w.worst_error(),
+        w.largest_norm()
+    );
+    for a in &w.attained {
+        s.push_str(&format!(
+            "| {} ({}) | {:.2} | {:.6} | {:.6} | {:.6} | {:.6} | {:.2e} | {:.12} | `worst_case/{}.csv` |\n",
+            a.quantity, a.unit, a.time, a.upper, a.response, a.half_width, a.constructed_half_width, a.relative_error, a.norm, a.file
+        ));
+    }
+    s
+}
+
+/// Linear validity and the nonlinear check as Markdown.
+pub fn validity_md(f: &Findings) -> String {
+    let v = &f.validity;
+    let mut s = format!(
+        "Linear validity: **{}** — the largest rotation bound of rods 2–7 over the run is {:.4}° (rod {}), validity_limit ±{}°{}.\n\n",
+        if v.passed() { "PASS" } else { "FAIL" },
+        v.largest.0,
+        v.largest.1,
+        v.limit,
+        match v.first_exceeded {
+            Some((t, rod, x)) => format!("; first left at t = {t} s by rod {rod} ({x:.4}°): the results past that time are those of the linear model, not of the boom"),
+            None => String::new(),
+        }
+    );
+    match &f.worst.nonlinear {
+        Ok(n) => {
+            let ratio = n.tip_difference / n.tip_half_width;
+            s.push_str(&format!(
+                "Nonlinear check: the nonlinear chain (large rotations, gravity, joint springs preloaded to hold the pose, forces turning with the sections; Runge–Kutta 4) driven by the tip's worst-case history differs from the Boom FMU's linear response by at most {:.4} m at the tip over the run, {:.2} % of the tip's half-width {:.4} m ({}; target < {:.0} %). The nonlinearity alone (the same integrator on the linearised equations) is {:.4} m; the rest is the difference of the two integrators (Newmark-β with held inputs against Runge–Kutta).\n\n| rod | largest |θ_nonlinear − θ_FMU| (deg) | rod half-width (deg) | ratio |\n|---|---|---|---|\n",
+                n.tip_difference,
+                100.0 * ratio,
+                n.tip_half_width,
+                if ratio < NONLINEAR_TARGET { "within the target: the linear model is valid at these amplitudes" } else { "ABOVE the target: the linearisation is not accurate at these amplitudes" },
+                100.0 * NONLINEAR_TARGET,
+                n.tip_nonlinearity
+            ));
+            for i in 0..6 {
+                s.push_str(&format!(
+                    "| {} | {:.5} | {:.5} | {:.3} |\n",
+                    i + 2,
+                    n.rod_difference[i],
+                    n.rod_half_width[i],
+                    n.rod_difference[i] / n.rod_half_width[i]
+                ));
+            }
+        }
+        Err(why) => s.push_str(&format!("Nonlinear check: not applicable — {why}.\n")),
+    }
+    s
+}
+
+/// The sweep as Markdown (a summary; the points are in `sweep.csv`).
+pub fn sweep_md(f: &Findings) -> String {
+    let Some((sweep, points, seconds)) = &f.sweep else {
+        return String::new();
+    };
+    let peak = points.iter().fold(
+        &points[0],
+        |a, p| if p.tip_bound > a.tip_bound { p } else { a },
+    );
+    let f1 = f.modes[0].frequency;
+    let mut s = format!(
+        "{}.{} swept over {} values from {} to {} (one bounds run each, {:.2} s in all, {:.3} s per value). Largest tip bound {:.4} m at {}.{} = {} ({}); tip half-width there {:.4} m, midpoint amplitude {:.4} m. The quantities are maxima over the study's horizon from rest, not the periodic steady state. `sweep.csv`, `sweep.svg`, `sweep.png`.\n",
+        sweep.component,
+        sweep.variable,
+        sweep.count,
+        sweep.from,
+        sweep.to,
+        seconds,
+        seconds / sweep.count as f64,
+        peak.tip_bound,
+        sweep.component,
+        sweep.variable,
+        peak.value,
+        if sweep.is_stroke_period() { format!("{:.1} strokes per minute", 60.0 / peak.value) } else { "—".to_string() },
+        peak.tip_half_width,
+        peak.tip_mid_amplitude
+    );
+    if sweep.is_stroke_period() {
+        s.push_str(&format!(
+            "\nThe boom's first mode, {f1:.4} Hz, is excited when the stroke rate matches it: {:.1} strokes per minute (stroke period {:.2} s); its second harmonic at {:.1} strokes per minute. An operator should not pump near these rates at this pose.\n",
+            60.0 * f1,
+            1.0 / f1,
+            30.0 * f1
+        ));
+    }
+    s
+}
+
+/// Why the paper's Table 8 rows 2 and 7 cannot be matched (physics.md §4).
+pub const TABLE8_ROWS_2_AND_7: &str = "Rows 2 and 7 of the paper's Table 8 (0.07° and 0.12°, beside 2.07° on rod 3) do not follow from any reading tried — units, the swapped table captions, both mass models, absolute or relative rotations, several force mappings: with the chain stiffness, θ₂ is the whole moment about joint 2 over k₂, so a tiny rod-2 rotation beside a large rod-3 one needs loads that cancel at the base (a static equivalent of −282, +172, −22, +13, +13, −26 kN). The two rows also break the paper's own eq. 28: 11.85 m · sin 0.07° = 0.0145 m, not 0.002 m; 4.25 m · sin 0.12° = 0.0089 m, not 0.001 m. Table 8 is therefore a magnitude to hold the results against (about 1–2°, ±1.05 m summed), not a case to reproduce; the ratio column says how far each row is.";
 
 /// The report text.
 #[allow(clippy::too_many_arguments)]
@@ -269,38 +474,52 @@ pub fn report_md(
     runs: &StudyRuns,
     checks: &Checks,
     table: &[Table8Row],
+    findings: &Findings,
     one_run_seconds: f64,
     intervals: Option<&str>,
-    default_case: bool,
 ) -> String {
     let mut s = String::new();
     s.push_str("# Boom swing bounds — study report\n\n");
     s.push_str(&format!("Reproduce: `{command}`\n\n"));
     s.push_str("## Result\n\n");
+    let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
+    let tip = checks.quantities.last().expect("tip");
     s.push_str(&format!(
-        "Containment: **{}** — {} Monte Carlo samples, every joint angle, end offset and the tip at every communication point inside the bounds ({}).\n\n",
-        if checks.passed() { "PASS" } else { "FAIL" },
+        "- Containment: **{}** — {} Monte Carlo samples, every joint angle, end offset and the tip at every communication point inside the bounds ({}).\n- Bound attained: **{}** — for the tip and every rod an admissible force history reaches the upper bound (largest relative error {:.1e}).\n- Linear validity: **{}** — largest rotation bound {:.3}° against ±{}°.\n- First mode {:.4} Hz, damping ratio {:.2} %; tip vertical displacement bounded in [{:.4}, {:.4}] m over {} s.\n\n",
+        pass(checks.passed()),
         runs.samples.len(),
-        if checks.passed() { "0 points outside".to_string() } else { format!("{} points outside", checks.quantities.iter().map(|q| q.outside).sum::<usize>()) }
+        if checks.passed() { "0 points outside".to_string() } else { format!("{} points outside", checks.quantities.iter().map(|q| q.outside).sum::<usize>()) },
+        pass(findings.attained()),
+        findings.worst.worst_error(),
+        pass(findings.validity.passed()),
+        findings.validity.largest.0,
+        findings.validity.limit,
+        findings.modes[0].frequency,
+        100.0 * findings.modes[0].damping,
+        tip.bound_range.0,
+        tip.bound_range.1,
+        runs.bounds.times.last().copied().unwrap_or(0.0) - runs.bounds.times.first().copied().unwrap_or(0.0),
     ));
-    s.push_str("## Table 8 beside the paper\n\n");
+    s.push_str("## The boom at the working pose\n\n");
+    s.push_str(&boom_md(findings));
+    s.push_str("\n## Table 8 beside the paper\n\n");
     s.push_str(&table8_md(table, checks));
-    let ratio = table
-        .get(2)
-        .map(|r| r.angle_half / PAPER_TABLE8[2].0)
-        .unwrap_or(f64::NAN);
     s.push_str(&format!(
-        "\nHonest account of the differences. The paper's excitation comes from an unpublished EDEM run (its Figure 5 exists only as a caption), so its force magnitudes are unknown. Here the forces come from {}. Our rod-3 angular half-width is {ratio:.3} times the paper's. The bounds are the exact bounds of the linear model for the force process it receives (see the checks); the model linearises about the working pose, so angles beyond a few degrees are outside its validity (offsets are l sin θ with θ clamped to ±90°).{}\n\n",
+        "\nWhere the forces come from: {}. The paper's own excitation is an unpublished EDEM run (its Figure 5 exists only as a caption), so its force magnitudes are unknown; the bounds here are the exact bounds of the linear model for the force process it receives (see the checks), valid while the rotations stay small (see the validity).\n\n{TABLE8_ROWS_2_AND_7}\n\n",
         match &config.force_table {
-            Some(t) => format!("the DEM force table {} (LIGGGHTS runs of `boomsim dem pipe`, envelope over the runs)", t.display()),
-            None => "the PipelineForce FMU's pump and pipe model (pressure × pipe area at each bend)".to_string(),
+            Some(t) => format!("the force table {} (midpoint and radius its envelope over the runs)", t.display()),
+            None => "the PipelineForce FMU (see its force_model and radius_floor in the parameter table: by default the section momentum balance — the plug inertia of the concrete in each section's pipe as the pump's flow pulses, zero mean over a stroke — with a radius of at least radius_floor)".to_string(),
         },
-        if default_case {
-            " For this default case (the paper's stiffness read as N·m/rad: first mode 0.036 Hz; kN-scale pumping forces) the deflections are hundreds of degrees: Table 8's magnitude corresponds to force radii of about 10 N per bend with this stiffness, or to a stiffness about 1000 times larger (k in kN·m/rad), which gives half-widths of 2.6–5.3° for rods 2–7."
-        } else {
-            ""
-        }
     ));
+    s.push_str("## Attained worst case\n\n");
+    s.push_str(&worst_case_md(findings));
+    s.push_str("\n## Linear validity\n\n");
+    s.push_str(&validity_md(findings));
+    if findings.sweep.is_some() {
+        s.push_str("\n## Resonance chart\n\n");
+        s.push_str(&sweep_md(findings));
+    }
+    s.push('\n');
     s.push_str("## Checks\n\n");
     s.push_str(&checks_md(checks));
     if let Some(iv) = intervals {
@@ -317,6 +536,15 @@ pub fn report_md(
         runs.monte_carlo_seconds,
         runs.monte_carlo_seconds / n,
         runs.monte_carlo_seconds / runs.bounds_seconds.max(1e-12)
+    ));
+    s.push_str(&format!(
+        "Bounds run in Monte Carlo samples (bounds run / one deterministic run): {:.2}. Worst cases (7 adjoint passes and replays) and the nonlinear check: {:.3} s.{}\n\n",
+        runs.bounds_seconds / one_run_seconds.max(1e-12),
+        findings.worst_seconds,
+        match &findings.sweep {
+            Some((sw, _, t)) => format!(" Sweep: {t:.3} s for {} values ({:.4} s per value).", sw.count, t / sw.count as f64),
+            None => String::new(),
+        }
     ));
     s.push_str("## The case\n\n");
     s.push_str(&format!(

@@ -206,6 +206,9 @@ pub struct SystemSpec {
     /// Communication step from the OSP annotation of the DefaultExperiment
     /// (`osp:FixedStepAlgorithm baseStepSize`, as libcosim reads it).
     pub step: Option<f64>,
+    /// File stems of the `.ssv` files the components bind (`process` for
+    /// `resources/process.ssv`).
+    pub bound_sets: Vec<String>,
 }
 
 fn parse_xml<T: for<'de> Deserialize<'de>>(text: &str, path: &Path) -> Result<T> {
@@ -261,12 +264,18 @@ pub fn read_ssd(path: &Path, base: &Path) -> Result<SystemSpec> {
         return Err(file_error(path, "nested systems are not supported"));
     }
     let mut components = Vec::new();
+    let mut bound_sets = Vec::new();
     for c in elements.components {
         let mut parameters = Vec::new();
         for b in c.bindings.map(|b| b.bindings).unwrap_or_default() {
             let prefix = b.prefix.as_deref();
             match (b.source, b.values) {
-                (Some(src), _) => parameters.extend(read_ssv(&base.join(src), prefix)?),
+                (Some(src), _) => {
+                    if let Some(stem) = Path::new(&src).file_stem().and_then(|s| s.to_str()) {
+                        bound_sets.push(stem.to_string());
+                    }
+                    parameters.extend(read_ssv(&base.join(src), prefix)?)
+                }
                 (None, Some(v)) => parameters.extend(parameters_of(v.set, prefix, path)?),
                 (None, None) => {}
             }
@@ -330,6 +339,7 @@ pub fn read_ssd(path: &Path, base: &Path) -> Result<SystemSpec> {
         start_time: de.as_ref().and_then(|d| d.start_time),
         stop_time: de.as_ref().and_then(|d| d.stop_time),
         step,
+        bound_sets,
     })
 }
 

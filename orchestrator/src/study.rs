@@ -17,7 +17,8 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// Set (e.g. by a Ctrl-C handler) to stop a running study between samples.
 pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
-fn check_interrupt() -> Result<()> {
+/// An error if the study was interrupted (Ctrl-C).
+pub fn check_interrupt() -> Result<()> {
     if INTERRUPTED.load(Ordering::Relaxed) {
         Err(Error::System("interrupted: no results were written".into()))
     } else {
@@ -145,8 +146,67 @@ pub fn bounds_columns() -> Vec<String> {
     for j in 2..=7 {
         c.push(format!("pf.F_mid[{j}]"));
         c.push(format!("pf.F_rad[{j}]"));
+        c.push(format!("pf.dir_x[{j}]"));
+        c.push(format!("pf.dir_z[{j}]"));
     }
+    c.push("boom.valid".into());
     c
+}
+
+/// Whether the bounds run stayed in the linear model's range (the Boom's `valid` output).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Validity {
+    /// The Boom's validity_limit (deg).
+    pub limit: f64,
+    /// The largest |rotation bound| of rods 2..7 over the run (deg), and its rod.
+    pub largest: (f64, usize),
+    /// The first communication point where `valid` was false: (time, rod, rotation bound).
+    pub first_exceeded: Option<(f64, usize, f64)>,
+}
+
+impl Validity {
+    /// True when every rotation bound stayed within ±limit.
+    pub fn passed(&self) -> bool {
+        self.first_exceeded.is_none()
+    }
+}
+
+/// The validity of the bounds run for the Boom's `validity_limit` (deg).
+pub fn validity(bounds: &Series, limit: f64) -> Result<Validity> {
+    let valid = bounds.col("boom.valid")?;
+    let cols: Vec<(usize, usize)> = (2..=7)
+        .map(|i| {
+            Ok((
+                bounds.col(&column(&format!("theta[{i}]"), "lower"))?,
+                bounds.col(&column(&format!("theta[{i}]"), "upper"))?,
+            ))
+        })
+        .collect::<Result<_>>()?;
+    let mut largest = (0.0, 2);
+    let mut first_exceeded = None;
+    for (t, row) in bounds.times.iter().zip(&bounds.rows) {
+        for (i, (lo, hi)) in cols.iter().enumerate() {
+            let x = if row[*lo].abs() > row[*hi].abs() {
+                row[*lo]
+            } else {
+                row[*hi]
+            };
+            if !(x.abs() <= largest.0) {
+                largest = (x.abs(), i + 2);
+            }
+            if first_exceeded.is_none() && !(row[valid] > 0.5) && !(x.abs() <= limit) {
+                first_exceeded = Some((*t, i + 2, x));
+            }
+        }
+        if first_exceeded.is_none() && !(row[valid] > 0.5) {
+            first_exceeded = Some((*t, largest.1, largest.0));
+        }
+    }
+    Ok(Validity {
+        limit,
+        largest,
+        first_exceeded,
+    })
 }
 
 /// A sample run's columns: the sample of every quantity and the sample's norm.
@@ -506,7 +566,7 @@ mod tests {
     fn columns_name_the_boom_outputs() {
         assert_eq!(column("theta[3]", "lower"), "boom.theta_lower[3]");
         assert_eq!(column("tip", "sample"), "boom.tip_sample");
-        assert_eq!(bounds_columns().len(), 15 * 3 + 12);
+        assert_eq!(bounds_columns().len(), 15 * 3 + 24 + 1);
     }
 
     fn series(headers: &[&str], rows: Vec<Vec<f64>>) -> Series {

@@ -4,8 +4,10 @@
 
 use crate::error::{file_error, Error, Result};
 use crate::master::FmuCache;
-use crate::plot::{figure5, figure6};
-use crate::report::{envelope_csv, report_md, table8, table8_csv, table8_md, StudyConfig};
+use crate::plot::{figure5, figure6, Figure};
+use crate::report::{
+    envelope_csv, report_md, table8, table8_csv, table8_md, Findings, StudyConfig,
+};
 use crate::study::{
     box_points, check, column, default_run, run_once, run_study, scaled_overrides, ParamInterval,
     StudyOptions,
@@ -21,6 +23,8 @@ pub const MARKER: &str = ".boomsim-study";
 pub struct StudyOutcome {
     /// True if every check passed.
     pub passed: bool,
+    /// The checks that failed, comma-separated (empty when all passed).
+    pub failed: String,
     /// One-paragraph summary.
     pub summary: String,
     /// The checks as a table (printed as well as written).
@@ -153,8 +157,9 @@ pub struct TableBinding {
 
 /// The settings that make the PipelineForce FMU read `table`: pf.force_table (absolute
 /// path) and the table's `# key = value` comment parameters: corr_time and corr_cross for
-/// both components, table_periodic and table_rel_radius for pf; and the pose it was
-/// mapped for. Unknown keys are refused.
+/// both components, table_periodic, table_rel_radius and force_model (the load model the
+/// table's forces mean, e.g. `force_model = 0` for a `boomsim dem pipe` section table) for
+/// pf; and the pose it was mapped for, if it records one. Unknown keys are refused.
 pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
     let text = std::fs::read_to_string(table)
         .map_err(|e| file_error(table, format!("cannot read the force table: {e}")))?;
@@ -176,11 +181,11 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
         }
         let components: &[&str] = match key.as_str() {
             "corr_time" | "corr_cross" => &["boom", "pf"],
-            "table_periodic" | "table_rel_radius" => &["pf"],
+            "table_periodic" | "table_rel_radius" | "force_model" => &["pf"],
             _ if !TABLE_NOTES.contains(&key.as_str()) => {
                 return Err(file_error(
                     table,
-                    format!("unknown parameter `{key}` in a comment line (known: corr_time, corr_cross, table_periodic, table_rel_radius)"),
+                    format!("unknown parameter `{key}` in a comment line (known: corr_time, corr_cross, table_periodic, table_rel_radius, force_model)"),
                 ))
             }
             _ => &[],
@@ -249,6 +254,14 @@ pub fn execute(
         .as_ref()
         .map(|b| b.settings.clone())
         .unwrap_or_default();
+    let mut from_sets = Vec::new();
+    for set in &cfg.param_sets {
+        for (c, v, x) in crate::system::parameter_set(&opened, set)? {
+            from_sets.push((set.clone(), c.clone(), v.clone(), x.clone()));
+            overrides.push((c, v, x));
+        }
+    }
+    let explicit_from = overrides.len();
     for p in &cfg.params {
         overrides.push(crate::master::parse_setting(p)?);
     }
@@ -271,7 +284,7 @@ pub fn execute(
             return Err(Error::System(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));
         }
     }
-    let parameters = parameter_table(spec, &cache, &overrides)?;
+    let parameters = parameter_table(spec, &cache, &overrides, &from_sets, explicit_from)?;
     check_shared(&parameters)?;
     if let (Some(table), Some(pose)) = (
         &cfg.force_table,
@@ -319,6 +332,11 @@ pub fn execute(
     let one_run = t.elapsed().as_secs_f64();
     let checks = check(&runs)?;
     let table = table8(&checks, &runs.bounds);
+    let sweep = match &cfg.sweep {
+        Some(text) => Some(crate::sweep::SweepSpec::parse(text)?),
+        None => None,
+    };
+    let findings = findings(spec, &cache, &overrides, &runs, &run, jobs, sweep)?;
     let interval_text = if intervals.is_empty() {
         None
     } else {
@@ -337,16 +355,22 @@ pub fn execute(
         .prefix(".boomsim-study-partial-")
         .tempdir_in(&parent)
         .map_err(|e| file_error(&parent, format!("cannot create a temporary directory: {e}")))?;
-    let write = |name: &str, text: &str| {
-        std::fs::write(tmp.path().join(name), text)
+    let write_bytes = |name: &str, bytes: &[u8]| {
+        std::fs::write(tmp.path().join(name), bytes)
             .map_err(|e| file_error(tmp.path().join(name), e.to_string()))
+    };
+    let write = |name: &str, text: &str| write_bytes(name, text.as_bytes());
+    // each figure as SVG and the same picture as PNG
+    let write_figure = |stem: &str, figure: &Figure| {
+        write(&format!("{stem}.svg"), &figure.svg)?;
+        write_bytes(&format!("{stem}.png"), &figure.png)
     };
     write("bounds.csv", &runs.bounds.to_csv())?;
     write("mc_envelope.csv", &envelope_csv(&runs))?;
     write("table8.csv", &table8_csv(&table, &checks))?;
     write("table8.md", &table8_md(&table, &checks))?;
-    write("figure5.svg", &figure5(&runs.bounds)?)?;
-    write("figure6.svg", &figure6(&runs)?)?;
+    write_figure("figure5", &figure5(&runs.bounds)?)?;
+    write_figure("figure6", &figure6(&runs, &findings.worst)?)?;
     let report = report_md(
         command,
         &StudyConfig {
@@ -358,14 +382,23 @@ pub fn execute(
         &runs,
         &checks,
         &table,
+        &findings,
         one_run,
         interval_text.as_deref(),
-        cfg.system.is_none()
-            && cfg.params.is_empty()
-            && cfg.param_intervals.is_empty()
-            && cfg.force_table.is_none(),
     );
     write("report.md", &report)?;
+    std::fs::create_dir(tmp.path().join("worst_case"))
+        .map_err(|e| file_error(tmp.path(), e.to_string()))?;
+    for a in &findings.worst.attained {
+        write(&format!("worst_case/{}.csv", a.file), &a.table)?;
+    }
+    if let Some((sw, points, _)) = &findings.sweep {
+        write("sweep.csv", &crate::sweep::sweep_csv(sw, points))?;
+        write_figure(
+            "sweep",
+            &crate::plot::sweep_figure(sw, points, findings.modes[0].frequency)?,
+        )?;
+    }
     if cfg.keep_samples {
         std::fs::create_dir(tmp.path().join("samples"))
             .map_err(|e| file_error(tmp.path(), e.to_string()))?;
@@ -379,34 +412,100 @@ pub fn execute(
     }
     swap_into_place(tmp, out)?;
     let tip = checks.quantities.last().expect("tip");
+    let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let summary = format!(
-        "Study of {} ({} s at {} s, {} samples, {} jobs): containment {} ({} points outside), largest sample norm {:.4}; tip vertical displacement bounded in [{:.4}, {:.4}] m; bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
+        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m; validity {} (largest rotation bound {:.2}° of ±{}°); containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e}); bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
         system.display(),
         run.stop - run.start,
         run.step,
         samples,
         jobs,
-        if checks.passed() { "PASS" } else { "FAIL" },
-        checks.quantities.iter().map(|q| q.outside).sum::<usize>(),
-        checks.max_sample_norm,
+        findings.modes[0].frequency,
         tip.bound_range.0,
         tip.bound_range.1,
+        pass(findings.validity.passed()),
+        findings.validity.largest.0,
+        findings.validity.limit,
+        pass(checks.passed()),
+        checks.quantities.iter().map(|q| q.outside).sum::<usize>(),
+        checks.max_sample_norm,
+        pass(findings.attained()),
+        findings.worst.worst_error(),
         runs.bounds_seconds,
         runs.monte_carlo_seconds,
         out.display()
     );
+    let mut failed = Vec::new();
+    if !checks.passed() {
+        failed.push("containment");
+    }
+    if !findings.validity.passed() {
+        failed.push("linear validity");
+    }
+    if !findings.attained() {
+        failed.push("bound attained");
+    }
     Ok(StudyOutcome {
-        passed: checks.passed(),
+        passed: failed.is_empty(),
+        failed: failed.join(", "),
         summary,
         checks: crate::report::checks_md(&checks),
     })
 }
 
+/// The boom at the pose, the validity, the worst cases with the nonlinear check and the
+/// optional sweep, for the study's case.
+fn findings(
+    spec: &crate::ssp::SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+    runs: &crate::study::StudyRuns,
+    run: &crate::master::RunOptions,
+    jobs: usize,
+    sweep: Option<crate::sweep::SweepSpec>,
+) -> Result<Findings> {
+    let params = crate::worst_case::boom_params(spec, cache, overrides)?;
+    let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
+    let structure =
+        boom_model::structure::Structure::new(&params, &chain).map_err(Error::System)?;
+    let validity = crate::study::validity(&runs.bounds, params.validity_limit.to_degrees())?;
+    let t = std::time::Instant::now();
+    let worst = crate::worst_case::worst_cases(spec, cache, overrides, &runs.bounds)?;
+    let worst_seconds = t.elapsed().as_secs_f64();
+    let sweep = match sweep {
+        Some(sw) => {
+            let pool = rayon::ThreadPoolBuilder::new()
+                .num_threads(jobs)
+                .build()
+                .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
+            let t = std::time::Instant::now();
+            let points = crate::sweep::run_sweep(spec, cache, overrides, run, &sw, &pool)?;
+            Some((sw, points, t.elapsed().as_secs_f64()))
+        }
+        None => None,
+    };
+    Ok(Findings {
+        modes: structure.modes(),
+        stiffness_min: structure.stiffness_min_eigenvalue(),
+        self_weight: structure.self_weight(&chain, &params.section_masses()),
+        validity,
+        worst,
+        worst_seconds,
+        sweep,
+    })
+}
+
 /// Every parameter of every component with its value and where it came from.
+///
+/// `overrides` are the settings in the order they apply; `from_sets` holds (set, component,
+/// variable, value) of those that came from a parameter set, and the settings from index
+/// `explicit_from` on came from the command line or study.toml.
 fn parameter_table(
     spec: &crate::ssp::SystemSpec,
     cache: &FmuCache,
     overrides: &[(String, String, String)],
+    from_sets: &[(String, String, String, String)],
+    explicit_from: usize,
 ) -> Result<Vec<(String, String, String, String)>> {
     let mut rows = Vec::new();
     for c in &spec.components {
@@ -417,16 +516,31 @@ fn parameter_table(
             .iter()
             .filter(|v| v.causality == "parameter")
         {
-            let (value, origin) = if let Some((_, _, x)) = overrides
+            let explicit = overrides[explicit_from..]
                 .iter()
                 .rev()
-                .find(|(cc, n, _)| cc == &c.name && n == &v.name)
-            {
-                (x.clone(), "command line / study.toml")
+                .find(|(cc, n, _)| cc == &c.name && n == &v.name);
+            let set = from_sets
+                .iter()
+                .rev()
+                .find(|(_, cc, n, _)| cc == &c.name && n == &v.name);
+            let earlier = overrides[..explicit_from]
+                .iter()
+                .rev()
+                .find(|(cc, n, _)| cc == &c.name && n == &v.name);
+            let (value, origin) = if let Some((_, _, x)) = explicit {
+                (x.clone(), "command line / study.toml".to_string())
+            } else if let Some((name, _, _, x)) = set {
+                (x.clone(), format!("parameter set {name}"))
+            } else if let Some((_, _, x)) = earlier {
+                (x.clone(), "force table".to_string())
             } else if let Some(p) = c.parameters.iter().rev().find(|p| p.name == v.name) {
-                (p.value.clone(), "system parameter set")
+                (p.value.clone(), "system parameter set".to_string())
             } else {
-                (v.start.clone().unwrap_or_default(), "FMU default")
+                (
+                    v.start.clone().unwrap_or_default(),
+                    "FMU default".to_string(),
+                )
             };
             rows.push((
                 c.name.clone(),

@@ -452,8 +452,9 @@ fn bad_systems_and_commands() {
 
 #[test]
 fn algebraic_loop_that_does_not_settle_is_reported() {
-    // PipelineForce's outputs depend on section_angle; feeding its own dir_x back into its
-    // section angle makes a loop through a direct feed-through that keeps changing
+    // PipelineForce's outputs depend on section_angle (in the elbow model the force
+    // magnitude too); feeding its own F_mid back into its section angle makes a loop through
+    // a direct feed-through that keeps changing
     let dir = tempfile::tempdir().unwrap();
     let s = ssd_with(dir.path(), "s6", |s| {
         s.replacen(
@@ -463,28 +464,53 @@ fn algebraic_loop_that_does_not_settle_is_reported() {
         )
     });
     let o = dir.path().join("o.csv");
-    fails_with(
-        &[
-            "run",
-            s.to_str().unwrap(),
-            "--step",
-            "0.01",
-            "--stop-time",
-            "0.1",
-            "--out",
-            o.to_str().unwrap(),
-        ],
-        "an algebraic loop did not settle in 50 passes (still changing: ",
-    );
-    let (_, _, err) = boomsim(&[
+    let args = [
         "run",
         s.to_str().unwrap(),
+        "--param",
+        "pf.force_model=1",
         "--step",
         "0.01",
         "--stop-time",
         "0.1",
         "--out",
         o.to_str().unwrap(),
-    ]);
+    ];
+    fails_with(
+        &args,
+        "an algebraic loop did not settle in 50 passes (still changing: ",
+    );
+    let (_, _, err) = boomsim(&args);
     assert!(err.contains("pf.F_mid[4] -> pf.section_angle[3]"), "{err}");
+}
+
+#[test]
+fn a_run_outside_the_linear_range_prints_the_fmus_warning_once() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = dir.path().join("o.csv");
+    let (ok, _, err) = boomsim(&[
+        "run",
+        ssp().to_str().unwrap(),
+        "--param-set",
+        "paper-literal",
+        "--stop-time",
+        "2",
+        "--output",
+        "boom.valid,boom.theta_upper[6]",
+        "--out",
+        o.to_str().unwrap(),
+    ]);
+    assert!(ok, "{err}");
+    assert_eq!(
+        err.matches("boomsim: warning: boom: the linear model is outside its range")
+            .count(),
+        1,
+        "{err}"
+    );
+    let text = std::fs::read_to_string(&o).unwrap();
+    let last = text.lines().last().unwrap();
+    assert!(
+        last.split(',').nth(1) == Some("0.0"),
+        "valid is false at the end: {last}"
+    );
 }

@@ -330,11 +330,34 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
         assert!(weight > 10.0, "weight in the pipe {weight} N");
         assert!(run.lost() <= 0.01 * run.counts[0], "lost {}", run.lost());
         assert!(run.counts[1] > 0.0, "concrete left through the outlet");
+        // the DEM section (bend 1 + middle + bend 2): concrete in it, part of the drive on it
+        let pipe = orchestrator::dem::mesh::ZBend {
+            radius: 0.035,
+            bend_radius: 0.12,
+            angle: std::f64::consts::FRAC_PI_2,
+            inlet: 0.2,
+            middle: 0.2,
+            outlet: 0.2,
+        };
+        let s = run.section(&pipe);
+        let m = orchestrator::dem::pipe::mean(&s.mass);
+        let total = orchestrator::dem::pipe::mean(&run.mass);
+        assert!(m > 0.3 * total && m < total, "section {m} kg of {total} kg");
+        let rho = s.density(&pipe);
+        assert!(rho > 500.0 && rho < 2600.0, "bulk density {rho} kg/m3");
+        let drive = |d: &[[f64; 2]]| d.iter().map(|f| f[1]).sum::<f64>() / d.len() as f64;
+        let (ds, dt) = (drive(&run.section_drive), drive(&run.drive));
+        assert!(ds > 0.0 && ds < dt, "section drive {ds} N of {dt} N (z)");
+        assert!(s.fluctuation.iter().all(|f| f.is_finite()));
     }
     // the force table: PipelineForce columns, both runs, identified parameters
     let table = std::fs::read_to_string(out.join("force_table.csv")).unwrap();
     assert!(table.contains("\nrun,time,F2,F3,F4,F5,F6,F7\n"), "{table}");
     let params = orchestrator::dem::pipe::table_parameters(&table);
+    let param = |k: &str| params.iter().find(|(n, _)| n == k).map(|(_, v)| v.as_str());
+    // the section quantity: force_model 0, valid at any pose
+    assert_eq!(param("force_model"), Some("0"), "{table}");
+    assert_eq!(param("pose"), None, "{table}");
     let corr: f64 = params
         .iter()
         .find(|(k, _)| k == "corr_time")
@@ -346,6 +369,52 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
     let process = toml_of(&out.join("process.toml"));
     assert_eq!(process["corr_time"].as_float().unwrap(), corr);
     assert!(process["radius_ratio"].as_float().unwrap() > 0.0);
+    // F_j = the section fluctuation × l_j / l_DEM: proportional channels, zero mean per run
+    let lengths = orchestrator::dem::pipe::boom_section_lengths();
+    let rows: Vec<Vec<f64>> = table
+        .lines()
+        .filter(|l| !l.starts_with('#') && !l.starts_with("run,"))
+        .map(|l| l.split(',').map(|x| x.parse().unwrap()).collect())
+        .collect();
+    for seed in [1.0, 2.0] {
+        let run: Vec<&Vec<f64>> = rows.iter().filter(|r| r[0] == seed).collect();
+        // the periodic table closes with its first row repeated: leave it out of the mean
+        let body = &run[..run.len() - 1];
+        for j in 0..6 {
+            let mean = body.iter().map(|r| r[2 + j]).sum::<f64>() / body.len() as f64;
+            let scale = body.iter().map(|r| r[2 + j].abs()).fold(0.0, f64::max);
+            assert!(mean.abs() < 1e-9 * scale.max(1.0), "F{} mean {mean}", j + 2);
+        }
+        for r in body {
+            for j in 1..6 {
+                let want = r[2] * lengths[j] / lengths[0];
+                assert!((r[2 + j] - want).abs() < 1e-9 * (1.0 + want.abs()), "{r:?}");
+            }
+        }
+        assert!(
+            body.iter().any(|r| r[2].abs() > 1.0),
+            "a non-zero excitation"
+        );
+    }
+    // the section against the physics plug inertia, per time and in the report
+    let section = std::fs::read_to_string(out.join("section_force.csv")).unwrap();
+    assert!(
+        section.starts_with("run,time_s,pump_clock_s,resultant_N,fluctuation_N,physics_N,"),
+        "{section}"
+    );
+    assert_eq!(section.lines().count(), 1 + 2 * 60);
+    let pipe_report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        pipe_report.contains("## The section load against the physics plug inertia"),
+        "{pipe_report}"
+    );
+    let ratio = process["dem_physics_ratio_rms"].as_float().unwrap();
+    // the same quantity at the same flow: the DEM plug follows the pump within a factor 2
+    assert!(ratio > 0.5 && ratio < 2.0, "DEM / physics RMS {ratio}");
+    assert!(
+        stdout.contains("DEM/physics section fluctuation ratio"),
+        "{stdout}"
+    );
     // the study runs with the DEM excitation
     let study = root().join("target/dem-smoke/study");
     let (ok, stdout, stderr) = boomsim_env(
@@ -368,10 +437,15 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
     assert!(ok, "{stdout}\n{stderr}");
     let report = std::fs::read_to_string(study.join("report.md")).unwrap();
     assert!(report.contains("Containment: **PASS**"), "{report}");
-    assert!(report.contains("the DEM force table"), "{report}");
+    assert!(report.contains("the force table"), "{report}");
     assert!(report.contains("force_table.csv"));
-    // a study at another pose than the table was mapped for is refused
-    let (ok, _, stderr) = boomsim_env(
+    // the table's `# force_model = 0` is bound to the PipelineForce FMU
+    assert!(
+        report.contains("| pf | `force_model` | 0 | force table"),
+        "{report}"
+    );
+    // the section table holds at any pose (the FMU takes the directions from the pose)
+    let (ok, stdout, stderr) = boomsim_env(
         &[
             "study",
             "--force-table",
@@ -388,10 +462,7 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
         ],
         &[],
     );
-    assert!(
-        !ok && stderr.contains("mapped for boom.pose[3] = -30"),
-        "{stderr}"
-    );
+    assert!(ok, "{stdout}\n{stderr}");
     assert!(
         report.contains(&format!("| pf | `corr_time` | {corr}")) || report.contains("corr_time"),
         "{report}"

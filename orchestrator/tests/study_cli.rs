@@ -57,7 +57,7 @@ fn short_study_writes_everything_and_is_deterministic_across_jobs() {
             out.to_str().unwrap(),
         ]);
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
-        assert!(String::from_utf8_lossy(&o.stdout).contains("containment PASS (0 points outside)"));
+        assert!(String::from_utf8_lossy(&o.stdout).contains("containment PASS (0 points outside"));
     }
     for f in ["bounds.csv", "mc_envelope.csv", "table8.csv"] {
         assert_eq!(
@@ -79,9 +79,9 @@ fn short_study_writes_everything_and_is_deterministic_across_jobs() {
     for want in [
         "Containment: **PASS**",
         "| theta[3] (deg) | 0 |",
-        "Honest account",
+        "Where the forces come from",
         "Reproduce:",
-        "| boom | `k[2]` | 15735.5 |",
+        "| boom | `k[2]` | 15735500.0 |",
     ] {
         assert!(report.contains(want), "report lacks {want:?}");
     }
@@ -98,11 +98,153 @@ fn short_study_writes_everything_and_is_deterministic_across_jobs() {
         (6, vec![12, 6]),
         "figure 5: six panels, two band edges and a midpoint each"
     );
-    let (p6, c6) = svg_counts(&a.join("figure6.svg"), &["#A0A0A0", "#FF0000", "#0000FF"]);
+    let (p6, c6) = svg_counts(
+        &a.join("figure6.svg"),
+        &["#A0A0A0", "#FF0000", "#0000FF", "#009600"],
+    );
     assert_eq!(
         (p6, c6),
-        (6, vec![6 * 20, 6, 6]),
-        "figure 6: six panels, 20 samples grey, upper red, lower blue"
+        (7, vec![7 * 20, 7, 7, 7]),
+        "figure 6: joints 2–7 and the tip, 20 samples grey, upper red, lower blue, worst case green"
+    );
+    // the worst cases: one force table per quantity, bound attained, norm 1
+    for q in [
+        "tip", "theta_2", "theta_3", "theta_4", "theta_5", "theta_6", "theta_7",
+    ] {
+        let t = std::fs::read_to_string(a.join(format!("worst_case/{q}.csv"))).unwrap();
+        assert!(t.contains("\ntime,F2,F3,F4,F5,F6,F7\n"), "{q}: {t}");
+        assert_eq!(
+            t.lines().filter(|l| !l.starts_with('#')).count(),
+            302,
+            "{q}"
+        );
+    }
+    for want in [
+        "Bound attained: **PASS**",
+        "Linear validity: **PASS**",
+        "| 1.000000000000 | `worst_case/tip.csv` |",
+        "Nonlinear check: the nonlinear chain",
+        "Rows 2 and 7 of the paper's Table 8",
+        "| mode | frequency (Hz) | damping ratio |",
+    ] {
+        assert!(report.contains(want), "report lacks {want:?}");
+    }
+    for f in ["figure5.png", "figure6.png"] {
+        assert!(
+            std::fs::read(a.join(f))
+                .unwrap()
+                .starts_with(b"\x89PNG\r\n\x1a\n"),
+            "{f}"
+        );
+    }
+}
+
+#[test]
+fn sweep_writes_the_resonance_chart() {
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let o = boomsim(&[
+        "study",
+        "--samples",
+        "2",
+        "--stop-time",
+        "20",
+        "--sweep",
+        "pf.stroke_period=2..6:9",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
+    let mut lines = csv.lines();
+    assert_eq!(
+        lines.next().unwrap(),
+        "pf.stroke_period,strokes_per_minute,tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid"
+    );
+    let rows: Vec<Vec<f64>> = lines
+        .map(|l| {
+            l.split(',')
+                .map(|x| match x {
+                    "true" => 1.0,
+                    "false" => 0.0,
+                    _ => x.parse().unwrap(),
+                })
+                .collect()
+        })
+        .collect();
+    assert_eq!(rows.len(), 9);
+    for (k, r) in rows.iter().enumerate() {
+        assert!((r[0] - (2.0 + 0.5 * k as f64)).abs() < 1e-12, "{r:?}");
+        assert!((r[1] - 60.0 / r[0]).abs() < 1e-12, "{r:?}");
+        assert!(
+            r[2] > 0.0 && r[3] >= 0.0 && r[4] >= r[2].max(r[3]) - 1e-12,
+            "{r:?}"
+        );
+        assert_eq!(r[6], 1.0, "valid");
+    }
+    // the midpoint resonates where the stroke rate meets the first mode (4.04 s)
+    let peak = rows
+        .iter()
+        .fold(&rows[0], |a, r| if r[3] > a[3] { r } else { a });
+    assert!((peak[0] - 4.0).abs() < 0.01, "peak at {peak:?}");
+    for f in ["sweep.svg", "sweep.png"] {
+        assert!(out.join(f).exists(), "{f}");
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("## Resonance chart"), "{report}");
+    assert!(report.contains("14.8 strokes per minute"), "{report}");
+}
+
+#[test]
+fn the_paper_literal_set_reproduces_the_first_version_and_fails_validity() {
+    // the first version's reading (Table 4 in N.m/rad, diagonal inertia, empty line, no
+    // gravity stiffness, elbow thrust): its bounds of the first version, to the digit the
+    // first version printed, and the validity check fails (hundreds of degrees)
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("s");
+    let o = boomsim(&[
+        "study",
+        "--param-set",
+        "paper-literal",
+        "--samples",
+        "4",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(!o.status.success());
+    assert!(
+        stderr.contains("study check failed (linear validity)"),
+        "{stderr}"
+    );
+    let stdout = String::from_utf8_lossy(&o.stdout);
+    assert!(
+        stdout.contains("tip vertical displacement bounded in [-1305.4446, 243.1763] m"),
+        "{stdout}"
+    );
+    assert!(stdout.contains("validity FAIL"), "{stdout}");
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("| 3 | [-1782.1647, 321.3702] | 843.4977 |"),
+        "{report}"
+    );
+    assert!(report.contains("| boom | `k[2]` | 15735.5 | parameter set paper-literal"));
+    // with the gravity stiffness on, the boom cannot hold the pose
+    let o = boomsim(&[
+        "study",
+        "--param-set",
+        "paper-literal",
+        "--param",
+        "boom.gravity_stiffness=true",
+        "--samples",
+        "2",
+        "--out",
+        dir.path().join("t").to_str().unwrap(),
+    ]);
+    let stderr = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        !o.status.success() && stderr.contains("the boom cannot hold the pose pose[2..7]"),
+        "{stderr}"
     );
 }
 
@@ -197,6 +339,36 @@ fn bad_input_is_refused_with_a_message() {
             dir.path().join("t").to_str().unwrap(),
         ],
         "the system has no component \"boom\"",
+    );
+    let fresh = dir.path().join("v");
+    let o = fresh.to_str().unwrap();
+    fails(
+        &["study", "--samples", "2", "--param-set", "no-such-set", "--out", o],
+        "--param-set no-such-set: neither a .ssv file nor a parameter set of the system (it ships: paper-literal)",
+    );
+    fails(
+        &[
+            "study",
+            "--samples",
+            "2",
+            "--sweep",
+            "pf.stroke_period=2..6",
+            "--out",
+            o,
+        ],
+        "--sweep \"pf.stroke_period=2..6\": no ':N'",
+    );
+    fails(
+        &[
+            "study",
+            "--samples",
+            "2",
+            "--param",
+            "boom.validity_limit=0",
+            "--out",
+            o,
+        ],
+        "validity_limit = 0 deg must be positive",
     );
     let toml = dir.path().join("study.toml");
     std::fs::write(&toml, "samples = 3\nstop_tme = 2\n").unwrap();

@@ -1,8 +1,20 @@
-//! The force interval at one time: the bend geometry of the pose, the pump pulsation and
-//! the exact range over the parameter box (or a force table's envelope).
+//! The force interval at one time: the geometry of the pose, the pump pulsation and the
+//! exact range over the parameter box (or a force table's envelope), for the chosen load
+//! model ([`ForceModel`]).
+//!
+//! - Section model (default): force j is the plug-inertia load on section j along its axis
+//!   t_j = (cos ψ_j, sin ψ_j), applied at the pin of joint j ([`crate::section`]); its
+//!   midpoint has zero mean over a stroke.
+//! - Elbow model: force j is the thrust on the elbow at joint j along its bisector
+//!   ([`crate::bends`]).
+//!
+//! The radius is max(exact radius, `radius_floor`): the floor is the allowance for what
+//! the model leaves out (partly empty end sections, slug impacts), stated as a parameter.
+//! A force table replaces midpoint and radius (its own envelope, no floor); the directions
+//! still come from the model and the pose.
 
 use crate::bends::{pressure, BendGeometry, BENDS};
-use crate::params::PipelineParams;
+use crate::params::{ForceModel, PipelineParams};
 use crate::table::ForceTable;
 
 /// The force interval and its parts at one time.
@@ -10,16 +22,20 @@ use crate::table::ForceTable;
 pub struct BendForces {
     /// Bend geometry for the pose.
     pub geometry: BendGeometry,
+    /// Unit direction (x, z) of each force as applied: the section axis (section model) or
+    /// the elbow's bisector (elbow model).
+    pub direction: [[f64; 2]; BENDS],
     /// Midpoints (N).
     pub mid: [f64; BENDS],
     /// Radii (N).
     pub radius: [f64; BENDS],
     /// Midpoint pressure at each bend (Pa).
     pub pressure: [f64; BENDS],
+    /// Midpoint acceleration of the concrete along the pipe (m/s²).
+    pub acceleration: f64,
 }
 
-/// The force interval at time t for section elevations (rad) from the physics model or the
-/// table.
+/// The force interval at time t for section elevations ψ_1..ψ_7 (rad).
 pub fn bend_forces(
     params: &PipelineParams,
     table: Option<&ForceTable>,
@@ -33,29 +49,49 @@ pub fn bend_forces(
     let pressure = std::array::from_fn(|b| {
         pressure(&mid_state, geometry.friction_length[b], geometry.height[b])
     });
-    let (mid, radius) = match table {
+    let rate = params.pump.flow_rate_derivative(t);
+    let direction = match params.force_model {
+        ForceModel::Section => std::array::from_fn(|b| {
+            let psi = elevation[b + 1];
+            [psi.cos(), psi.sin()]
+        }),
+        ForceModel::Elbow => geometry.direction,
+    };
+    let (mid, mut radius) = match table {
         Some(tab) => tab.interval(t),
         None => {
             let mut mid = [0.0; BENDS];
             let mut radius = [0.0; BENDS];
             for b in 0..BENDS {
-                let (lo, hi) = params.uncertain.force_range(
-                    s,
-                    area,
-                    geometry.angle[b],
-                    geometry.friction_length[b],
-                    geometry.height[b],
-                );
+                let (lo, hi) = match params.force_model {
+                    ForceModel::Section => {
+                        params.uncertain.section_range(params.pipe.length[b], rate)
+                    }
+                    ForceModel::Elbow => params.uncertain.force_range(
+                        s,
+                        area,
+                        geometry.angle[b],
+                        geometry.friction_length[b],
+                        geometry.height[b],
+                    ),
+                };
                 mid[b] = 0.5 * (lo + hi);
                 radius[b] = 0.5 * (hi - lo);
             }
             (mid, radius)
         }
     };
+    if table.is_none() {
+        for r in &mut radius {
+            *r = r.max(params.radius_floor);
+        }
+    }
     BendForces {
         geometry,
+        direction,
         mid,
         radius,
         pressure,
+        acceleration: params.uncertain.flow.mid() * rate / area,
     }
 }

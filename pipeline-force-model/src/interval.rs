@@ -1,7 +1,15 @@
 //! The exact range of the bend force over the box of uncertain concrete parameters.
 //!
-//! Uncertain inputs, each an interval: density ρ, outlet pressure p, mean flow q̄,
-//! friction gradient G_f. At time t the pump scales p and q̄ by the positive, parameter-free
+//! Section model (the default, [`ParameterBox::section_range`]): the load on section i is
+//! the plug inertia F = −ρ l_i q̄ s_q'(t) ([`crate::section`]). Of the uncertain inputs only
+//! the density ρ and the mean flow q̄ enter (outlet pressure and friction do not: they load
+//! no section, see the momentum balance); the changeover time and the flow stall shape
+//! s_q'(t) and are fixed parameters. For fixed t, F is the product ρ q̄ (both positive) times
+//! a constant −l_i s_q'(t): monotone in each of ρ and q̄, so its extremes over the box are at
+//! vertices (the argument below); the four vertices are evaluated.
+//!
+//! Elbow model ([`ParameterBox::force_range`], the load on one elbow): uncertain inputs,
+//! each an interval: density ρ, outlet pressure p, mean flow q̄, friction gradient G_f. At time t the pump scales p and q̄ by the positive, parameter-free
 //! factors s_p(t), s_q(t) ([`crate::pump`]), and the friction loss scales with the flow, so
 //! the force on a bend of angle φ at friction length L and height z is
 //!
@@ -96,6 +104,21 @@ impl ParameterBox {
         )
     }
 
+    /// Exact (min, max) over the box of the plug-inertia load (N) on a section of length
+    /// `length` (m) when the flow factor changes at `flow_rate_derivative` (1/s): the four
+    /// (ρ, q̄) vertices.
+    pub fn section_range(&self, length: f64, flow_rate_derivative: f64) -> (f64, f64) {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for rho in self.density.ends() {
+            for q in self.flow.ends() {
+                let x = crate::section::plug_force(rho, q, length, flow_rate_derivative);
+                lo = lo.min(x);
+                hi = hi.max(x);
+            }
+        }
+        (lo, hi)
+    }
+
     /// Exact (min, max) of the force magnitude over the box for one bend.
     pub fn force_range(
         &self,
@@ -181,6 +204,46 @@ mod tests {
             // the grid includes the vertices, so the range is attained (to rounding)
             let tol = 1e-12 * hi.abs().max(lo.abs());
             assert!((seen_lo - lo).abs() <= tol && (seen_hi - hi).abs() <= tol);
+        }
+    }
+
+    /// The section load over a dense grid of (ρ, q̄, and the other two, which must not
+    /// matter) never leaves the vertex range, for both signs of the flow-rate change.
+    #[test]
+    fn section_range_is_exact_on_a_dense_grid() {
+        let bx = boxed();
+        for rate in [-11.3, 0.0, 4.2] {
+            let (lo, hi) = bx.section_range(9.25, rate);
+            let n = 21;
+            let (mut seen_lo, mut seen_hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for a in 0..n {
+                for c in 0..n {
+                    let f = crate::section::plug_force(
+                        lin(bx.density, a, n),
+                        lin(bx.flow, c, n),
+                        9.25,
+                        rate,
+                    );
+                    let tol = 1e-12 * hi.abs().max(lo.abs()).max(1.0);
+                    assert!(f >= lo - tol && f <= hi + tol, "{f} outside [{lo}, {hi}]");
+                    seen_lo = seen_lo.min(f);
+                    seen_hi = seen_hi.max(f);
+                }
+            }
+            assert_eq!(
+                (seen_lo, seen_hi),
+                (lo, hi),
+                "attained at the grid's vertices"
+            );
+            if rate != 0.0 {
+                // the spread is the density × flow spread of the box
+                let want = 9.25 * rate.abs() * (2450.0 * 65.0 - 2350.0 * 55.0) / 3600.0;
+                assert!(
+                    ((hi - lo) - want).abs() < 1e-9 * want,
+                    "{} vs {want}",
+                    hi - lo
+                );
+            }
         }
     }
 

@@ -23,6 +23,7 @@ pub mod interval;
 pub mod params;
 pub mod pump;
 pub mod sample;
+pub mod section;
 pub mod table;
 
 /// Start values of `modelDescription/PipelineForce.xml`: the model's defaults.

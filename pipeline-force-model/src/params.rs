@@ -6,6 +6,17 @@ use crate::interval::{Interval, ParameterBox};
 use crate::pump::Pump;
 use model_params::{Parameters, Starts};
 
+/// What load the FMU applies at joints 2..7.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum ForceModel {
+    /// The net load on each section: the plug inertia of the concrete in its pipe along
+    /// the section's axis, at the pin of the joint at its base ([`crate::section`]).
+    Section,
+    /// The thrust on one elbow, 2 sin(φ/2)(pA + ρAv²) along its bisector: the load a clamp
+    /// or bracket at the bend takes, not the net load on a section ([`crate::bends`]).
+    Elbow,
+}
+
 /// Every parameter, in SI units.
 #[derive(Debug, Clone, PartialEq)]
 pub struct PipelineParams {
@@ -33,6 +44,10 @@ pub struct PipelineParams {
     pub table_rel_radius: f64,
     /// Repeat the table periodically.
     pub table_periodic: bool,
+    /// The load model.
+    pub force_model: ForceModel,
+    /// Smallest force radius (N): the allowance for what the model leaves out.
+    pub radius_floor: f64,
 }
 
 fn positive(name: &str, x: f64, unit: &str) -> Result<f64, String> {
@@ -134,6 +149,16 @@ impl PipelineParams {
             force_table: store.string("force_table")?,
             table_rel_radius: non_negative("table_rel_radius", r("table_rel_radius")?, "")?,
             table_periodic: store.boolean("table_periodic")?,
+            force_model: match store.integer("force_model")? {
+                0 => ForceModel::Section,
+                1 => ForceModel::Elbow,
+                x => {
+                    return Err(format!(
+                        "force_model = {x} must be 0 (section momentum balance) or 1 (elbow thrust)"
+                    ))
+                }
+            },
+            radius_floor: non_negative("radius_floor", r("radius_floor")?, "N")?,
         })
     }
 }

@@ -46,6 +46,26 @@ impl Pump {
         }
     }
 
+    /// dw/dt (1/s): (π/t_c) sin(2π (τ − (T − t_c))/t_c) in the changeover, else 0.
+    pub fn window_rate(&self, t: f64) -> f64 {
+        let tau = t.rem_euclid(self.stroke_period);
+        let start = self.stroke_period - self.changeover;
+        if self.changeover <= 0.0 || tau < start {
+            0.0
+        } else {
+            let c = self.changeover;
+            std::f64::consts::PI / c * (2.0 * std::f64::consts::PI * (tau - start) / c).sin()
+        }
+    }
+
+    /// d/dt of the flow factor q(t)/q̄ (1/s): −flow_stall · dw/dt / (1 − flow_stall · w̄).
+    /// The concrete's acceleration along the pipe is q̄/A times this; it has zero mean
+    /// over a stroke (the derivative of a periodic function).
+    pub fn flow_rate_derivative(&self, t: f64) -> f64 {
+        let mean_w = self.changeover / (2.0 * self.stroke_period);
+        -self.flow_stall * self.window_rate(t) / (1.0 - self.flow_stall * mean_w)
+    }
+
     /// Pressure and flow factors at time t (s).
     pub fn at(&self, t: f64) -> Pulsation {
         let w = self.window(t);
@@ -82,6 +102,27 @@ mod tests {
         let dip = p.at(2.2 - 0.125);
         assert!((dip.pressure - 0.5).abs() < 1e-12);
         assert_eq!(p.at(1.0).pressure, 1.0);
+    }
+
+    #[test]
+    fn flow_rate_derivative_is_the_derivative_and_has_zero_mean() {
+        let p = pump();
+        let h = 1e-6;
+        for k in 0..400 {
+            let t = 1.9 + 0.00071 * k as f64;
+            let fd = (p.at(t + h).flow - p.at(t - h).flow) / (2.0 * h);
+            assert!((fd - p.flow_rate_derivative(t)).abs() < 1e-5, "t = {t}");
+        }
+        let n = 220_000;
+        let mean: f64 = (0..n)
+            .map(|k| p.flow_rate_derivative((k as f64 + 0.5) * 2.2 / n as f64))
+            .sum::<f64>()
+            / n as f64;
+        assert!(mean.abs() < 1e-9, "{mean}");
+        // deepest deceleration a quarter into the changeover: −s π/t_c / (1 − s w̄)
+        let peak = p.flow_rate_derivative(2.2 - 0.25 + 0.0625);
+        let want = -0.9 * std::f64::consts::PI / 0.25 / (1.0 - 0.9 * 0.25 / 4.4);
+        assert!((peak - want).abs() < 1e-9, "{peak} vs {want}");
     }
 
     #[test]

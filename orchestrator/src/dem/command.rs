@@ -5,8 +5,10 @@
 //! `<run>.failed/` with `FAILED.txt`), and the results written atomically into DIR:
 //! slump: `table7.md`, `table7.csv`, `slump.toml` (with `--calibrate` also
 //! `calibration.csv`, and `slump.toml` holds the calibrated κ); pipe: `force_table.csv`
-//! (PipelineForce format), `bend_forces.csv` (the DEM bends), `process.toml`,
-//! `process.ssv`, `pf_table.ssv`, `report.md`.
+//! (PipelineForce format, the DEM section's load fluctuation scaled to the boom sections),
+//! `section_force.csv` (the DEM section against the physics plug inertia),
+//! `bend_forces.csv` (the DEM bends), `balance.csv`, `process.toml`, `process.ssv`,
+//! `pf_table.ssv`, `report.md`.
 
 use super::engine::{Engine, Launch};
 use super::material::Concrete;
@@ -24,13 +26,14 @@ pub const MAX_SEED: u64 = 100_000;
 
 /// The result files a command writes into `--out`; a new run removes them (and `runs/`)
 /// first, so no file of an earlier run survives beside a new one.
-pub const RESULT_FILES: [&str; 12] = [
+pub const RESULT_FILES: [&str; 13] = [
     "table7.md",
     "table7.csv",
     "calibration.csv",
     "slump.toml",
     "force_table.csv",
     "bend_forces.csv",
+    "section_force.csv",
     "balance.csv",
     "process.toml",
     "process.ssv",
@@ -498,8 +501,9 @@ pub struct PipeArgs {
     /// Relaxation time of the drive towards the pump velocity (s).
     #[arg(long, default_value_t = 0.005)]
     pub drive_tau: f64,
-    /// Boom D-H joint angles 1–7 (deg) for the mapping, comma-separated (default: the
-    /// Boom FMU's default pose).
+    /// Boom D-H joint angles 1–7 (deg), comma-separated (default: the Boom FMU's default
+    /// pose), for the bend forces scaled to the boom's bends in report.md (information;
+    /// the section force table does not depend on the pose).
     #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
     pub pose: Vec<f64>,
 }
@@ -612,6 +616,55 @@ pub fn pipe(args: &PipeArgs, progress: Progress) -> Result<PipeOutcome> {
     write_pipe_results(args, &case, &pose, &runs)
 }
 
+/// The DEM section's statistics of one run against the physics plug inertia (N).
+struct SectionStats {
+    mass: f64,
+    density: f64,
+    mean: f64,
+    dem: pipe::Spread,
+    physics: pipe::Spread,
+    walls: pipe::Spread,
+    drive: pipe::Spread,
+    across: pipe::Spread,
+    correlation: Option<f64>,
+}
+
+impl SectionStats {
+    fn new(s: &pipe::SectionSeries, physics: &[f64], case: &PipeCase) -> SectionStats {
+        SectionStats {
+            mass: pipe::mean(&s.mass),
+            density: s.density(&case.pipe),
+            mean: pipe::mean(&s.resultant),
+            dem: pipe::spread(&s.fluctuation),
+            physics: pipe::spread(physics),
+            walls: pipe::spread(&s.walls),
+            drive: pipe::spread(&s.drive),
+            across: pipe::spread(&s.across),
+            correlation: pipe::correlation(&s.fluctuation, physics),
+        }
+    }
+
+    /// DEM over physics, peak-to-peak and RMS (None without a physics fluctuation).
+    fn ratios(&self) -> (Option<f64>, Option<f64>) {
+        let r = |a: f64, b: f64| (b > 0.0).then(|| a / b);
+        (
+            r(self.dem.peak_to_peak, self.physics.peak_to_peak),
+            r(self.dem.rms, self.physics.rms),
+        )
+    }
+}
+
+/// A ratio for the report ("n/a" without one).
+fn ratio_text(r: Option<f64>) -> String {
+    r.map(|x| format!("{x:.3}")).unwrap_or_else(|| "n/a".into())
+}
+
+/// The mean of the ratios that exist (None if none does).
+fn mean_ratio(r: impl Iterator<Item = Option<f64>>) -> Option<f64> {
+    let v: Vec<f64> = r.flatten().collect();
+    (!v.is_empty()).then(|| pipe::mean(&v))
+}
+
 fn write_pipe_results(
     args: &PipeArgs,
     case: &PipeCase,
@@ -629,9 +682,32 @@ fn write_pipe_results(
             ]
         })
         .collect();
+    let sections: Vec<pipe::SectionSeries> =
+        runs.iter().map(|(_, r)| r.section(&case.pipe)).collect();
+    let physics: Vec<Vec<f64>> = runs
+        .iter()
+        .zip(&sections)
+        .map(|((_, r), s)| case.plug_inertia(s.density(&case.pipe), &r.time))
+        .collect();
+    let stats: Vec<SectionStats> = sections
+        .iter()
+        .zip(&physics)
+        .map(|(s, p)| SectionStats::new(s, p, case))
+        .collect();
+    let (ratio_pp, ratio_rms) = (
+        mean_ratio(stats.iter().map(|s| s.ratios().0)),
+        mean_ratio(stats.iter().map(|s| s.ratios().1)),
+    );
+    let l_dem = pipe::section_length(&case.pipe);
+    let lengths = pipe::boom_section_lengths();
+    let axis = pipe::section_axis(&case.pipe);
     let dt = case.output_interval();
     let identified = if runs.len() >= 2 {
-        Some(pipe::identify(&bisectors, dt)?)
+        let channels: Vec<Vec<Vec<f64>>> = sections
+            .iter()
+            .map(|s| vec![s.fluctuation.clone()])
+            .collect();
+        Some(pipe::identify(&channels, dt)?)
     } else {
         None
     };
@@ -645,9 +721,11 @@ fn write_pipe_results(
             case.v_mean
         ),
         format!(
-            "mapping: F_j is the DEM bend force on its bisector times sin(|phi_j|/2)/sin(alpha/2), for the boom turns phi_2..7 {:?} deg (bend 1 for phi > 0, bend 2 for phi < 0)",
-            turns
+            "mapping: F_j = (DEM section resultant along its axis) less its run mean, times l_j / l_DEM; section bend1 + middle + bend2 (meshes + weight of the concrete in them - the drive on its particles), axis (cos a, sin a) = ({:.4}, {:.4}), l_DEM = {l_dem} m (extent along the axis), l_2..7 = {:?} m (PipelineForce defaults)",
+            axis[0], axis[1], lengths
         ),
+        "meaning: the net load of the concrete in section j's pipe along its axis at the pin of joint j (PipelineForce force_model 0, directions from the section angles: any pose)".into(),
+        "force_model = 0".into(),
     ];
     // periodic when the measurement spans whole strokes (the pulsation repeats)
     let span = case.phase_steps()[1] as f64 * case.dt();
@@ -658,26 +736,19 @@ fn write_pipe_results(
         comments.push(format!("radius_ratio = {}", id.radius_ratio));
     }
     comments.push(format!("runs = {}", runs.len()));
-    comments.push(format!(
-        "pose = {}",
-        pose.iter()
-            .map(|x| x.to_string())
-            .collect::<Vec<_>>()
-            .join(",")
-    ));
     // each row averages the interval before it: tabulated at the interval midpoints, on
     // the pump clock modulo whole strokes (so the changeovers fall where the FMU's pump
     // has them)
     let phase = case.measurement_phase();
-    let table_rows: Vec<pipe::TableRun> = runs
-        .iter()
-        .zip(&bisectors)
-        .map(|((seed, r), b)| pipe::TableRun {
+    let clock = |r: &PipeRun| -> Vec<f64> { r.time.iter().map(|t| phase + t - dt / 2.0).collect() };
+    let mut table_rows = Vec::new();
+    for ((seed, r), s) in runs.iter().zip(&sections) {
+        table_rows.push(pipe::TableRun {
             id: *seed,
-            time: r.time.iter().map(|t| phase + t - dt / 2.0).collect(),
-            force: pipe::map_to_boom(b, case.pipe.angle, turns),
-        })
-        .collect();
+            time: clock(r),
+            force: pipe::map_section_to_boom(&s.fluctuation, l_dem, &lengths)?,
+        });
+    }
     let table = out.join("force_table.csv");
     write_atomically(
         &table,
@@ -696,6 +767,24 @@ fn write_pipe_results(
         }
     }
     write_atomically(&out.join("bend_forces.csv"), raw.as_bytes())?;
+    let mut section_csv = String::from(
+        "run,time_s,pump_clock_s,resultant_N,fluctuation_N,physics_N,walls_N,drive_N,across_N,mass_kg\n",
+    );
+    for (((seed, r), s), p) in runs.iter().zip(&sections).zip(&physics) {
+        for (i, (t, c)) in r.time.iter().zip(clock(r)).enumerate() {
+            section_csv.push_str(&format!(
+                "{seed},{t:?},{c:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}\n",
+                s.resultant[i],
+                s.fluctuation[i],
+                p[i],
+                s.walls[i],
+                s.drive[i],
+                s.across[i],
+                s.mass[i]
+            ));
+        }
+    }
+    write_atomically(&out.join("section_force.csv"), section_csv.as_bytes())?;
     let mut report = format!(
         "# DEM pipe run (boomsim dem pipe)\n\nZ-bend: two bends of {}° with centre-line radius {} m, pipe diameter {} m, straights {} / {} / {} m; mean velocity {:.3} m/s pulsating with the PipelineForce pump law (stroke {} s, changeover {} s, stall {}). Particles: ~{:.0} expected in the full pipe, radius scale {}, softening {}, kappa {:.4e} 1/m, dt {:.3e} s ({} of the Rayleigh time); fill {} s, measurement {:.3} s, output every {:.4} s (forces averaged over each interval).\n\n",
         args.bend_angle,
@@ -725,7 +814,6 @@ fn write_pipe_results(
     );
     for ((seed, r), b) in runs.iter().zip(&bisectors) {
         let [((wx, ex), sx), ((wz, ez), sz)] = r.balance(case.v_mean);
-        let mean = |v: &[f64]| v.iter().sum::<f64>() / v.len() as f64;
         let (rx, rz) = (
             (wx - ex).abs() / sx.max(1e-300),
             (wz - ez).abs() / sz.max(1e-300),
@@ -737,8 +825,8 @@ fn write_pipe_results(
             r.counts[0],
             r.counts[1],
             r.lost(),
-            mean(&b[0]),
-            mean(&b[1]),
+            pipe::mean(&b[0]),
+            pipe::mean(&b[1]),
             100.0 * rx,
             100.0 * rz
         ));
@@ -758,20 +846,72 @@ fn write_pipe_results(
             "FAIL — the runs are not steady; lengthen the fill or the measurement"
         }
     ));
+    // the section against the physics plug inertia
+    let area = std::f64::consts::PI * case.pipe.radius * case.pipe.radius;
+    report.push_str(&format!(
+        "## The section load against the physics plug inertia\n\nDEM section: bend 1 + middle straight + bend 2 (the boom section's straight pipe with its elbows at the swivels), axis t = (cos α, sin α) = ({:.4}, {:.4}) along the flow; extent along t l_DEM = {l_dem:.4} m (centre line {:.4} m), volume {:.4e} m³, pipe area A = {area:.4e} m². Resultant along t = the three meshes' force + the weight of the concrete in them (m_s g ẑ) − the deck's drive on the section's particles (the stand-in for the pressure gradient, whose reaction a real line carries in its wall tension); its run mean is the static/steady part (not an excitation), its deviation from that mean the fluctuation the table carries. Physics: the plug inertia −ρ A l_DEM a(t) of the PipelineForce section model, ρ the DEM concrete's bulk density in the section (time-mean mass / volume), a(t) the concrete's acceleration from the same pump law at v̄ = {:.3} m/s, averaged over each output interval like the DEM rows. Per output interval in `section_force.csv` (time_s from the start of the measurement, pump_clock_s as the force table; resultant, fluctuation, physics, walls = meshes + weight without the drive's share, drive = the drive on the section's particles, across = the resultant normal to t, in N; mass in kg).\n\n| seed | mass in the section (kg) | bulk density (kg/m³) | resultant mean (N) | DEM fluctuation p-p (N) | DEM fluctuation RMS (N) | physics p-p (N) | physics RMS (N) | ratio p-p | ratio RMS | correlation | walls alone p-p / RMS (N) | drive on the section p-p / RMS (N) | across t, RMS (N) |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        axis[0],
+        axis[1],
+        pipe::section_centre_line(&case.pipe),
+        pipe::section_volume(&case.pipe),
+        case.v_mean
+    ));
+    for ((seed, _), st) in runs.iter().zip(&stats) {
+        let (pp, rms) = st.ratios();
+        report.push_str(&format!(
+            "| {seed} | {:.3} | {:.0} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {} | {} | {:.2} / {:.2} | {:.2} / {:.2} | {:.2} |\n",
+            st.mass,
+            st.density,
+            st.mean,
+            st.dem.peak_to_peak,
+            st.dem.rms,
+            st.physics.peak_to_peak,
+            st.physics.rms,
+            ratio_text(pp),
+            ratio_text(rms),
+            st.correlation.map(|c| format!("{c:.3}")).unwrap_or_else(|| "n/a".into()),
+            st.walls.peak_to_peak,
+            st.walls.rms,
+            st.drive.peak_to_peak,
+            st.drive.rms,
+            st.across.rms
+        ));
+    }
+    let density = pipe::mean(&stats.iter().map(|s| s.density).collect::<Vec<_>>());
+    let dem_pp = pipe::mean(&stats.iter().map(|s| s.dem.peak_to_peak).collect::<Vec<_>>());
+    let (v_hi, v_lo) = (
+        case.pump_velocity(0.0),
+        case.pump_velocity(case.stroke_period - case.changeover / 2.0),
+    );
+    let flux = density * area * case.v_mean * case.v_mean;
+    let flux_range = density * area * (v_hi * v_hi - v_lo * v_lo);
+    let cos = case.pipe.angle.cos().abs();
+    report.push_str(&format!(
+        "\nDEM over physics fluctuation, mean over the runs: peak-to-peak {}, RMS {}. The deck's drive relaxes every particle towards the pump velocity (relaxation time {} s), so most of the fluctuation is the drive's: the agreement checks that the DEM plug moves as one body at its bulk density; what the DEM adds are the walls' share (friction and bend forces changing with the flow) and the run-to-run scatter (below).\n\nMomentum flux through each end of the section (along x at the bends' outer ends): ρ A v̄² = {flux:.2} N at the mean velocity, pulsating between ρ A v_min² and ρ A v_max² (range {flux_range:.2} N, {:.1} % of the DEM fluctuation's peak-to-peak {dem_pp:.2} N). It is part of the resultant, but projected on t it enters with |cos α| = {cos:.3} ({:.2} N range), and the inflow and the outflow cancel for an incompressible plug; the same holds for the particles' contact forces across the two cuts.\n\n",
+        ratio_text(ratio_pp),
+        ratio_text(ratio_rms),
+        case.drive_tau,
+        100.0 * flux_range / dem_pp.max(f64::MIN_POSITIVE),
+        cos * flux_range
+    ));
     let mut process = format!(
-        "# interval process identified by boomsim dem pipe (SI units)\nruns = {}\nbend_angle_deg = {}\noutput_interval_s = {dt}\nperiodic = {periodic}\n",
+        "# interval process identified by boomsim dem pipe (SI units)\n# quantity: the DEM section's resultant along its axis less its run mean (N), before the l_j / l_DEM scaling\nruns = {}\nbend_angle_deg = {}\noutput_interval_s = {dt}\nperiodic = {periodic}\nsection_length_m = {l_dem}\n",
         runs.len(),
         args.bend_angle
     );
+    if let Some(r) = ratio_pp {
+        process.push_str(&format!("dem_physics_ratio_peak_to_peak = {r}\n"));
+    }
+    if let Some(r) = ratio_rms {
+        process.push_str(&format!("dem_physics_ratio_rms = {r}\n"));
+    }
     match &identified {
         Some(id) => {
             report.push_str(&format!(
-                "## Identified interval process\n\nEnvelope over the {} runs: midpoint {:.1} / {:.1} N and radius {:.1} / {:.1} N on bends 1 / 2 (time means, along the bisectors); radius ratio {:.3}. Correlation time from the pooled autocorrelation of the runs' deviations from their mean: l = {:.4} s (fit of exp(−τ/l) down to ρ = 0.1; ρ at the first lags: {}).\n\n",
+                "## Identified interval process\n\nEnvelope over the {} runs of the section fluctuation (N, along the axis, before the l_j / l_DEM scaling): mean |midpoint| {:.2} N, mean radius {:.2} N; radius ratio {:.3}. Correlation time from the pooled autocorrelation of the runs' deviations from their mean: l = {:.4} s (fit of exp(−τ/l) down to ρ = 0.1; ρ at the first lags: {}).\n\n",
                 id.runs,
-                id.mean_mid[0],
-                id.mean_mid[1],
+                id.mean_abs_mid[0],
                 id.mean_rad[0],
-                id.mean_rad[1],
                 id.radius_ratio,
                 id.corr_time,
                 id.autocorrelation.iter().take(6).map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(", ")
@@ -780,8 +920,8 @@ fn write_pipe_results(
                 report.push_str(&format!("Note: l is within 1.5 output intervals ({dt:.4} s): the forces decorrelate between the runs faster than the output resolves, so l is an upper bound set by the sampling (the run-to-run scatter is particle noise). Shorten --output-interval to resolve it.\n\n"));
             }
             process.push_str(&format!(
-                "corr_time = {}\nradius_ratio = {}\nmean_mid_N = [{}, {}]\nmean_rad_N = [{}, {}]\n",
-                id.corr_time, id.radius_ratio, id.mean_mid[0], id.mean_mid[1], id.mean_rad[0], id.mean_rad[1]
+                "corr_time = {}\nradius_ratio = {}\nmean_abs_mid_N = {}\nmean_rad_N = {}\n",
+                id.corr_time, id.radius_ratio, id.mean_abs_mid[0], id.mean_rad[0]
             ));
             write_atomically(&out.join("process.ssv"), ssv("dem-process", &[("corr_time", "Real", id.corr_time.to_string())]).as_bytes())?;
         }
@@ -795,19 +935,28 @@ fn write_pipe_results(
             &[
                 ("force_table", "String", table_abs.display().to_string()),
                 ("table_periodic", "Boolean", periodic.to_string()),
+                ("force_model", "Integer", "0".into()),
             ],
         )
         .as_bytes(),
     )?;
+    let elbow: Vec<[f64; 6]> = bisectors
+        .iter()
+        .flat_map(|b| pipe::map_to_boom(b, case.pipe.angle, turns))
+        .collect();
+    let elbow_mean: [f64; 6] =
+        std::array::from_fn(|j| pipe::mean(&elbow.iter().map(|f| f[j]).collect::<Vec<_>>()));
     report.push_str(&format!(
-        "## Use\n\n`boomsim study --force-table {}` runs the bounds and the Monte Carlo with this excitation (binds pf.force_table, pf.table_periodic and corr_time of both components). In an SSP: bind `pf_table.ssv` to the PipelineForce component and `process.ssv` to both.\n\nMapping to the boom's six bends (turns at joints 2–7: {:?}°): F_j = (DEM bend force less the weight of the concrete in the bend, on its bisector) × sin(|φ_j|/2)/sin(α/2), the bend turning the same way (bend 1 up, bend 2 down); the component across the bisector is not carried.\n",
+        "## Use\n\n`boomsim study --force-table {}` runs the bounds and the Monte Carlo with this excitation (binds pf.force_table, pf.table_periodic, pf.force_model = 0 and corr_time of both components). In an SSP: bind `pf_table.ssv` to the PipelineForce component and `process.ssv` to both.\n\nMapping to the boom's sections 2–7: F_j = (section fluctuation) × l_j / l_DEM with l_j = {:?} m and l_DEM = {l_dem:.4} m, applied by the FMU along section j's axis at the pin of joint j (force_model 0); the table does not depend on the pose.\n\nBend forces (information, `bend_forces.csv`; the previous mapping's table): the DEM bend force less the weight of the concrete in it, on its bisector, scaled to the boom's bends at the pose (turns at joints 2–7: {:?}°) by sin(|φ_j|/2)/sin(α/2), has the means {} N — elbow loads of the kind force_model 1 describes (what a clamp takes), not a net load on a section.\n",
         table.display(),
-        turns
+        lengths,
+        turns,
+        elbow_mean.iter().map(|f| format!("{f:.2}")).collect::<Vec<_>>().join(", ")
     ));
     write_atomically(&out.join("process.toml"), process.as_bytes())?;
     write_atomically(&out.join("report.md"), report.as_bytes())?;
     let summary = format!(
-        "pipe: {} runs; {}momentum balance worst {:.2} %; force table {}",
+        "pipe: {} runs; {}DEM/physics section fluctuation ratio {} (RMS), {} (peak-to-peak); momentum balance worst {:.2} %; force table {}",
         runs.len(),
         identified
             .as_ref()
@@ -816,6 +965,8 @@ fn write_pipe_results(
                 id.corr_time, id.radius_ratio
             ))
             .unwrap_or_default(),
+        ratio_text(ratio_rms),
+        ratio_text(ratio_pp),
         100.0 * worst,
         table.display()
     );

@@ -1,6 +1,7 @@
 //! Concrete pumped through a Z-bend pipe (the paper's Figure 4): the force-time history on
-//! each bend, the PipelineForce force table, and the interval process identified from
-//! several seeds.
+//! each mesh, the net load on the DEM section (bend 1 + middle + bend 2) against the
+//! physics plug inertia, the PipelineForce force table, and the interval process identified
+//! from several seeds.
 //!
 //! Flow (deck `orchestrator/dem/pipe.lmp`): particles are inserted at v̄ in the first
 //! `drive_length` of the inlet (aggregate at its share of the demand, mortar at twice
@@ -18,20 +19,49 @@
 //! frame x horizontal (inlet flow direction), z up; the weight of a resting fill shows as
 //! f_z < 0.
 //!
-//! Mapping to the boom (documented in `orchestrator/dem/README.md`): the force on a bend
-//! of turn φ from pressure and momentum is 2 sin(φ/2)(pA + ρAv²) along the bisector
-//! t_in − t_out (the PipelineForce FMU's direction). The DEM bend force is projected on
-//! that bisector after removing the weight of the concrete in the bend (a static load
-//! whose projection would depend on how the DEM pipe is oriented), and boom bend j (turn
-//! φ_j at the default pose) takes the history of the DEM bend turning the same way (bend
-//! 1 turns up, counter-clockwise; bend 2 down), scaled by sin(|φ_j|/2)/sin(α/2). The
-//! force component across the bisector is not carried into the table.
+//! Mapping to the boom (documented in `orchestrator/dem/README.md`): the force table means
+//! what the PipelineForce FMU's `force_model = 0` means, the net load of the concrete in one
+//! boom section's pipe, from swivel to swivel, along the section's axis
+//! (`pipeline_force_model::section`). Pressure and steady flow give no such load; what is
+//! left is the plug inertia −ρ A l a(t), zero mean over a stroke.
+//!
+//! - The DEM section is bend 1 + the middle straight + bend 2 ([`SECTION_MESHES`]): the
+//!   middle straight plays the boom section's straight pipe and the two bends its elbows at
+//!   the swivels, so the section resultant holds what a boom section's pipe holds (the
+//!   bends' wall forces, which alone are the elbow thrusts of `force_model = 1`, and the
+//!   straight's friction). Its axis t = (cos α, sin α) is the middle straight's flow
+//!   direction.
+//! - Section resultant along t (N), per output interval: the sum of the three meshes'
+//!   forces, plus the weight of the concrete in them (m_s g ẑ, with m_s from the deck's
+//!   `bend1_mass`, `middle_mass`, `bend2_mass`: a static load held at the loaded pose),
+//!   minus the deck's drive on the section's particles (`section_drive_*`). The drive is the
+//!   deck's stand-in for the pressure gradient; in a real line the reaction of the pressure
+//!   gradient is carried by the pipe wall's tension (N = pA at the couplings), which the
+//!   DEM's unconnected meshes lack. Without it the meshes see the wall friction only and
+//!   the drive, not the walls, takes the plug inertia. By the particles' momentum balance
+//!   the resultant is then −dP_s/dt + the contact forces and momentum fluxes across the two
+//!   cuts (at the bends' outer ends, along x): at α = 90° these are normal to t and drop
+//!   out of the projection; otherwise they enter with cos α, and the fluxes cancel for an
+//!   incompressible plug (ρAv² in = out).
+//! - The fluctuation (the resultant less its time mean over the run: the mean is the
+//!   static/steady part, not an excitation) is scaled to boom section j by l_j / l_DEM:
+//!   plug inertia is proportional to the plug's length. l_DEM = [`section_length`], the
+//!   section's extent along t, middle + 2 R_b sin α: the bends' concrete accelerates
+//!   along the local tangent, and its inertia projected on t integrates to ρ A a (P4 − P1)·t,
+//!   not ρ A a times the centre-line length middle + 2 R_b α. l_j are the PipelineForce
+//!   defaults ([`boom_section_lengths`]). The table does not depend on the pose: the FMU
+//!   applies force j along section j's axis at the pin of joint j (force_model 0), so it
+//!   carries `# force_model = 0`.
+//!
+//! The bends' forces on their bisectors ([`PipeRun::along_bisector`], `bend_forces.csv`)
+//! remain information (the elbow load a clamp takes), no longer the table.
 
 use super::engine::{self, DeckCase, Launch, RunRequest};
 use super::material::Concrete;
 use super::mesh::{disk_x, ZBend, SEGMENTS};
 use super::parse::Table;
 use crate::error::{Error, Result};
+use pipeline_force_model::pump::Pump;
 use std::path::{Path, PathBuf};
 
 /// The deck body.
@@ -216,6 +246,40 @@ impl PipeCase {
         self.v_mean * (1.0 - self.flow_stall * w) / (1.0 - self.flow_stall * c / (2.0 * p))
     }
 
+    /// The pump law the deck drives, as the PipelineForce [`Pump`] (stroke period,
+    /// changeover, flow stall; `pressure_drop` 0: the deck prescribes the flow only):
+    /// [`PipeCase::pump_velocity`] is v̄ times its flow factor.
+    pub fn pump(&self) -> Pump {
+        Pump {
+            stroke_period: self.stroke_period,
+            changeover: self.changeover,
+            pressure_drop: 0.0,
+            flow_stall: self.flow_stall,
+        }
+    }
+
+    /// The physics plug inertia of the DEM section along its axis (N, positive along the
+    /// flow), `pipeline_force_model::section::plug_force` −ρ A l a with ρ = `density`
+    /// (kg/m³), A the pipe area, l = [`section_length`] and a the concrete's acceleration
+    /// from [`PipeCase::pump`] at the mean velocity v̄, averaged like the DEM rows over
+    /// each output interval: the interval ending at measurement time t (s, as
+    /// [`PipeRun::time`]) has a = v̄ (s_q(t) − s_q(t − Δ))/Δ on the pump clock.
+    pub fn plug_inertia(&self, density: f64, times: &[f64]) -> Vec<f64> {
+        let pump = self.pump();
+        let dt = self.output_interval();
+        let start = self.measurement_phase();
+        let area = std::f64::consts::PI * self.pipe.radius * self.pipe.radius;
+        let length = section_length(&self.pipe);
+        times
+            .iter()
+            .map(|t| {
+                let (b, a) = (start + t, start + t - dt);
+                let rate = (pump.at(b).flow - pump.at(a).flow) / dt;
+                pipeline_force_model::section::plug_force(density, self.v_mean * area, length, rate)
+            })
+            .collect()
+    }
+
     /// Particles expected in the full pipe (packing 0.6).
     pub fn expected_particles(&self) -> f64 {
         0.6 * self.pipe.volume() / self.concrete.mean_particle_volume()
@@ -297,8 +361,15 @@ pub struct PipeRun {
     pub time: Vec<f64>,
     /// Force (x, z) by the particles on bend 1 and bend 2 (N).
     pub bend: [Vec<[f64; 2]>; 2],
-    /// Mass of the particles in bend 1 and bend 2 (kg).
+    /// Mass of the particles in bend 1 and bend 2 (kg), at the end of each interval.
     pub bend_mass: [Vec<f64>; 2],
+    /// Force (x, z) by the particles on the middle straight (N).
+    pub middle: Vec<[f64; 2]>,
+    /// Mass of the particles in the middle straight (kg), at the end of each interval.
+    pub middle_mass: Vec<f64>,
+    /// Drive force (x, z) applied to the particles of the DEM section (bend 1 + middle +
+    /// bend 2) (N), part of `drive`.
+    pub section_drive: Vec<[f64; 2]>,
     /// Total force (x, z) on all five meshes (N).
     pub walls: Vec<[f64; 2]>,
     /// Particle mass in the domain (kg).
@@ -347,11 +418,18 @@ impl PipeRun {
         }
         let last =
             |n: &str| -> std::result::Result<f64, String> { Ok(*c(n)?.last().expect("rows")) };
+        // the section columns came with the section mapping: an older deck body lacks them
+        let newer = |e: String| {
+            format!("{e}; the section mapping needs middle_mass and section_drive_fx/fz (written by the current orchestrator/dem/pipe.lmp: update a --deck copy)")
+        };
         Ok(PipeRun {
             // times relative to the first output, which closes the first interval
             time: time.iter().map(|x| x - t0).collect(),
             bend: [xz("bend1")?, xz("bend2")?],
             bend_mass: [c("bend1_mass")?, c("bend2_mass")?],
+            middle: xz("middle")?,
+            middle_mass: c("middle_mass").map_err(newer)?,
+            section_drive: xz("section_drive").map_err(newer)?,
             walls,
             mass: c("mass")?,
             momentum: c("px")?
@@ -416,8 +494,194 @@ impl PipeRun {
     }
 }
 
+/// The meshes of the DEM section, in flow order (names as in [`SEGMENTS`]): module doc.
+pub const SECTION_MESHES: [&str; 3] = ["bend1", "middle", "bend2"];
+
+/// The DEM section's axis t (x, z): the middle straight's flow direction (cos α, sin α).
+pub fn section_axis(pipe: &ZBend) -> [f64; 2] {
+    [pipe.angle.cos(), pipe.angle.sin()]
+}
+
+/// The DEM section's extent along its axis (m), l_DEM = (P4 − P1)·t = middle + 2 R_b sin α:
+/// the length whose plug inertia ρ A l_DEM a equals the section's inertia projected on t
+/// (module doc).
+pub fn section_length(pipe: &ZBend) -> f64 {
+    pipe.middle + 2.0 * pipe.bend_radius * pipe.angle.sin()
+}
+
+/// The DEM section's centre-line length (m): middle + 2 R_b α.
+pub fn section_centre_line(pipe: &ZBend) -> f64 {
+    pipe.middle + 2.0 * pipe.bend_radius * pipe.angle
+}
+
+/// The DEM section's inner volume (m³): π r² times its centre-line length (Pappus).
+pub fn section_volume(pipe: &ZBend) -> f64 {
+    std::f64::consts::PI * pipe.radius * pipe.radius * section_centre_line(pipe)
+}
+
+/// The lengths l_2..l_7 (m) of the boom sections' pipes: the PipelineForce defaults
+/// (11.85, 9.25, 9, 11.635, 7.31, 4.25 m).
+pub fn boom_section_lengths() -> [f64; 6] {
+    pipeline_force_model::params::PipelineParams::defaults()
+        .pipe
+        .length
+}
+
+/// The DEM section's load histories (module doc), one value per output interval; forces
+/// in N, positive along the axis t (the flow) or along n = (−sin α, cos α).
+#[derive(Debug, Clone, PartialEq)]
+pub struct SectionSeries {
+    /// Net load along t: the three meshes' force plus the weight of the concrete in the
+    /// section, minus the drive on its particles.
+    pub resultant: Vec<f64>,
+    /// `resultant` less its time mean over the run: the excitation the table carries.
+    pub fluctuation: Vec<f64>,
+    /// The three meshes' force plus the weight, along t, without the drive's share
+    /// (information: what the walls alone see).
+    pub walls: Vec<f64>,
+    /// The drive on the section's particles along t.
+    pub drive: Vec<f64>,
+    /// The net load across the axis, along n (not carried by the table).
+    pub across: Vec<f64>,
+    /// Particle mass in the section (kg), at the end of each interval.
+    pub mass: Vec<f64>,
+}
+
+impl SectionSeries {
+    /// The concrete's bulk density in the section (kg/m³): time-mean mass over
+    /// [`section_volume`].
+    pub fn density(&self, pipe: &ZBend) -> f64 {
+        mean(&self.mass) / section_volume(pipe)
+    }
+}
+
+impl PipeRun {
+    /// The DEM section's histories (module doc): meshes bend 1 + middle + bend 2, weight
+    /// m_s g ẑ added back, the section's drive subtracted, projected on t and n.
+    pub fn section(&self, pipe: &ZBend) -> SectionSeries {
+        let t = section_axis(pipe);
+        let n = [-t[1], t[0]];
+        let dot = |a: [f64; 2], b: [f64; 2]| a[0] * b[0] + a[1] * b[1];
+        let mut s = SectionSeries {
+            resultant: Vec::new(),
+            fluctuation: Vec::new(),
+            walls: Vec::new(),
+            drive: Vec::new(),
+            across: Vec::new(),
+            mass: Vec::new(),
+        };
+        // the deck's columns have equal lengths; a hand-made run is cut to its shortest
+        let rows = [
+            self.time.len(),
+            self.bend[0].len(),
+            self.bend[1].len(),
+            self.bend_mass[0].len(),
+            self.bend_mass[1].len(),
+            self.middle.len(),
+            self.middle_mass.len(),
+            self.section_drive.len(),
+        ]
+        .into_iter()
+        .min()
+        .unwrap_or(0);
+        for i in 0..rows {
+            let m = self.bend_mass[0][i] + self.middle_mass[i] + self.bend_mass[1][i];
+            let (b1, mid, b2) = (self.bend[0][i], self.middle[i], self.bend[1][i]);
+            let walls = [b1[0] + mid[0] + b2[0], b1[1] + mid[1] + b2[1] + m * GRAVITY];
+            let d = self.section_drive[i];
+            let net = [walls[0] - d[0], walls[1] - d[1]];
+            s.resultant.push(dot(net, t));
+            s.walls.push(dot(walls, t));
+            s.drive.push(dot(d, t));
+            s.across.push(dot(net, n));
+            s.mass.push(m);
+        }
+        s.fluctuation = fluctuation(&s.resultant);
+        s
+    }
+}
+
+/// The mean of `x` (0 for an empty series).
+pub fn mean(x: &[f64]) -> f64 {
+    if x.is_empty() {
+        0.0
+    } else {
+        x.iter().sum::<f64>() / x.len() as f64
+    }
+}
+
+/// `x` less its mean.
+pub fn fluctuation(x: &[f64]) -> Vec<f64> {
+    let m = mean(x);
+    x.iter().map(|v| v - m).collect()
+}
+
+/// Statistics of a series' fluctuation about its mean (units of the series).
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub struct Spread {
+    /// Largest minus smallest value.
+    pub peak_to_peak: f64,
+    /// Root mean square of the deviation from the mean.
+    pub rms: f64,
+}
+
+/// Peak-to-peak and RMS of `x` about its mean (both 0 for an empty series).
+pub fn spread(x: &[f64]) -> Spread {
+    if x.is_empty() {
+        return Spread {
+            peak_to_peak: 0.0,
+            rms: 0.0,
+        };
+    }
+    let (lo, hi) = x
+        .iter()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+            (a.min(v), b.max(v))
+        });
+    let f = fluctuation(x);
+    Spread {
+        peak_to_peak: hi - lo,
+        rms: (f.iter().map(|v| v * v).sum::<f64>() / f.len() as f64).sqrt(),
+    }
+}
+
+/// The correlation coefficient of two series of equal length (None when either is constant
+/// or they are shorter than 2).
+pub fn correlation(a: &[f64], b: &[f64]) -> Option<f64> {
+    if a.len() != b.len() || a.len() < 2 {
+        return None;
+    }
+    let (fa, fb) = (fluctuation(a), fluctuation(b));
+    let sab: f64 = fa.iter().zip(&fb).map(|(x, y)| x * y).sum();
+    let saa: f64 = fa.iter().map(|x| x * x).sum();
+    let sbb: f64 = fb.iter().map(|x| x * x).sum();
+    (saa > 0.0 && sbb > 0.0).then(|| sab / (saa * sbb).sqrt())
+}
+
+/// The boom table from the DEM section's fluctuation (N, along the section axis): F_j =
+/// fluctuation × l_j / l_DEM for the boom sections' pipe lengths `lengths` (m) and the DEM
+/// section's `dem_length` (m, [`section_length`]); module doc. Refuses a non-positive or
+/// non-finite `dem_length`.
+pub fn map_section_to_boom(
+    fluctuation: &[f64],
+    dem_length: f64,
+    lengths: &[f64; 6],
+) -> Result<Vec<[f64; 6]>> {
+    if !(dem_length > 0.0 && dem_length.is_finite()) {
+        return Err(Error::System(format!(
+            "DEM section length l_DEM = {dem_length} m: must be > 0"
+        )));
+    }
+    Ok(fluctuation
+        .iter()
+        .map(|f| std::array::from_fn(|j| f * lengths[j] / dem_length))
+        .collect())
+}
+
 /// Maps the DEM bend histories (along their bisectors) to the boom's six bends with the
-/// turn angles `turns` (deg): module doc.
+/// turn angles `turns` (deg), the elbow loads of the previous (bend) mapping, kept as
+/// information: boom bend j takes the DEM bend turning the same way (bend 1 for φ_j ≥ 0),
+/// scaled by sin(|φ_j|/2)/sin(α/2).
 pub fn map_to_boom(bisector: &[Vec<f64>; 2], alpha: f64, turns: &[f64; 6]) -> Vec<[f64; 6]> {
     let scale: [(usize, f64); 6] = std::array::from_fn(|j| {
         let k = if turns[j] >= 0.0 { 0 } else { 1 };
@@ -438,25 +702,39 @@ pub struct Identified {
     pub runs: usize,
     /// Fitted correlation time l (s) of the exponential kernel exp(−|τ|/l).
     pub corr_time: f64,
-    /// Mean radius over mean |midpoint| of the envelope, over time and both DEM bends.
+    /// Mean envelope radius over the mean |midpoint(t)|, over time and the channels: the
+    /// run-to-run spread relative to the common signal.
     pub radius_ratio: f64,
-    /// Time-mean envelope midpoint of each DEM bend (N, along the bisector).
-    pub mean_mid: [f64; 2],
-    /// Time-mean envelope radius of each DEM bend (N).
-    pub mean_rad: [f64; 2],
+    /// Time-mean envelope midpoint of each channel (N).
+    pub mean_mid: Vec<f64>,
+    /// Time mean of the envelope midpoint's magnitude |midpoint(t)| of each channel (N).
+    pub mean_abs_mid: Vec<f64>,
+    /// Time-mean envelope radius of each channel (N).
+    pub mean_rad: Vec<f64>,
     /// The normalised autocorrelation at lags 0, dt, 2 dt, … to its first zero crossing.
     pub autocorrelation: Vec<f64>,
 }
 
-/// Identifies the interval process from the bisector histories of `runs` (same grid,
-/// spacing `dt`): the envelope over runs gives midpoint and radius; the deviations of the
-/// runs from their mean over runs give the pooled autocorrelation ρ(τ), and l is the
-/// least-squares fit of ln ρ(τ) = −τ/l over the lags before ρ first drops below 0.1.
-pub fn identify(runs: &[[Vec<f64>; 2]], dt: f64) -> Result<Identified> {
+/// Identifies the interval process from `runs`, each a list of channels (the same channels
+/// in every run, on the same time grid of spacing `dt`, s): per channel the envelope over
+/// runs gives midpoint and radius; the deviations of the runs from their mean over runs,
+/// pooled over the channels, give the autocorrelation ρ(τ), and l is the least-squares fit
+/// of ln ρ(τ) = −τ/l over the lags before ρ first drops below 0.1.
+pub fn identify(runs: &[Vec<Vec<f64>>], dt: f64) -> Result<Identified> {
     if runs.len() < 2 {
         return Err(Error::System(format!(
             "{} run(s): identifying an interval process needs at least 2 seeds",
             runs.len()
+        )));
+    }
+    let channels = runs[0].len();
+    if channels == 0 || runs.iter().any(|r| r.len() != channels) {
+        return Err(Error::System(format!(
+            "runs with {} channels: every run needs the same number (at least 1)",
+            runs.iter()
+                .map(|r| r.len().to_string())
+                .collect::<Vec<_>>()
+                .join(", ")
         )));
     }
     let n = runs
@@ -469,10 +747,11 @@ pub fn identify(runs: &[[Vec<f64>; 2]], dt: f64) -> Result<Identified> {
             "{n} force samples per run: too few to identify a correlation time"
         )));
     }
-    let mut mean_mid = [0.0; 2];
-    let mut mean_rad = [0.0; 2];
+    let mut mean_mid = vec![0.0; channels];
+    let mut mean_abs_mid = vec![0.0; channels];
+    let mut mean_rad = vec![0.0; channels];
     let mut deviations: Vec<Vec<f64>> = Vec::new();
-    for k in 0..2 {
+    for k in 0..channels {
         let mut dev = vec![vec![0.0; n]; runs.len()];
         for i in 0..n {
             let values: Vec<f64> = runs.iter().map(|r| r[k][i]).collect();
@@ -482,6 +761,7 @@ pub fn identify(runs: &[[Vec<f64>; 2]], dt: f64) -> Result<Identified> {
                     (a.min(v), b.max(v))
                 });
             mean_mid[k] += (hi + lo) / 2.0 / n as f64;
+            mean_abs_mid[k] += ((hi + lo) / 2.0).abs() / n as f64;
             mean_rad[k] += (hi - lo) / 2.0 / n as f64;
             let mean = values.iter().sum::<f64>() / values.len() as f64;
             for (r, v) in values.iter().enumerate() {
@@ -525,13 +805,14 @@ pub fn identify(runs: &[[Vec<f64>; 2]], dt: f64) -> Result<Identified> {
         // ρ fell below 0.1 within one lag: shorter than the output interval
         dt / (0.1f64.ln().abs())
     };
-    let radius_ratio = (mean_rad[0] + mean_rad[1])
-        / (mean_mid[0].abs() + mean_mid[1].abs()).max(f64::MIN_POSITIVE);
+    let radius_ratio =
+        mean_rad.iter().sum::<f64>() / mean_abs_mid.iter().sum::<f64>().max(f64::MIN_POSITIVE);
     Ok(Identified {
         runs: runs.len(),
         corr_time,
         radius_ratio,
         mean_mid,
+        mean_abs_mid,
         mean_rad,
         autocorrelation,
     })
@@ -660,6 +941,9 @@ mod tests {
                 vec![[-10.0, 10.0 - 0.5 * GRAVITY]],
             ],
             bend_mass: [vec![2.0], vec![0.5]],
+            middle: vec![[0.0; 2]],
+            middle_mass: vec![0.0],
+            section_drive: vec![[0.0; 2]],
             walls: vec![[0.0; 2]],
             mass: vec![0.0],
             momentum: vec![[0.0; 2]],
@@ -680,18 +964,20 @@ mod tests {
         let (dt, l, n): (f64, f64, usize) = (0.01, 0.2, 4000);
         let a: f64 = (-dt / l).exp();
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(7);
-        let runs: Vec<[Vec<f64>; 2]> = (0..6)
+        let runs: Vec<Vec<Vec<f64>>> = (0..6)
             .map(|_| {
-                std::array::from_fn(|_| {
-                    let mut x: f64 = 0.0;
-                    (0..n)
-                        .map(|i| {
-                            let g: f64 = (0..12).map(|_| rng.gen::<f64>()).sum::<f64>() - 6.0;
-                            x = a * x + (1.0 - a * a).sqrt() * g;
-                            1000.0 + 100.0 * (i as f64 * dt).sin() + 50.0 * x
-                        })
-                        .collect()
-                })
+                (0..2)
+                    .map(|_| {
+                        let mut x: f64 = 0.0;
+                        (0..n)
+                            .map(|i| {
+                                let g: f64 = (0..12).map(|_| rng.gen::<f64>()).sum::<f64>() - 6.0;
+                                x = a * x + (1.0 - a * a).sqrt() * g;
+                                1000.0 + 100.0 * (i as f64 * dt).sin() + 50.0 * x
+                            })
+                            .collect()
+                    })
+                    .collect()
             })
             .collect();
         let id = identify(&runs, dt).unwrap();
@@ -753,14 +1039,14 @@ mod tests {
         );
     }
 
-    #[test]
-    fn pump_velocity_has_the_mean_and_the_stall() {
-        let case = PipeCase {
+    /// The default pipe case's timing on a small Z-bend of turn `angle_deg`.
+    fn case_at(angle_deg: f64) -> PipeCase {
+        PipeCase {
             concrete: Concrete::paper(),
             pipe: ZBend {
                 radius: 0.0625,
                 bend_radius: 0.275,
-                angle: std::f64::consts::FRAC_PI_2,
+                angle: angle_deg.to_radians(),
                 inlet: 0.5,
                 middle: 0.5,
                 outlet: 0.3,
@@ -776,7 +1062,12 @@ mod tests {
             output_interval: 0.01,
             dt_fraction: 0.15,
             thermo_every: 1000,
-        };
+        }
+    }
+
+    #[test]
+    fn pump_velocity_has_the_mean_and_the_stall() {
+        let case = case_at(90.0);
         let n = 22000;
         let mean: f64 = (0..n)
             .map(|i| case.pump_velocity(2.2 * i as f64 / n as f64))
@@ -800,5 +1091,168 @@ mod tests {
         let req = case.request("r", 1, DECK);
         assert_eq!(req.files.len(), 6);
         assert!(req.deck.contains("variable bend_angle equal 90.0"));
+    }
+
+    #[test]
+    fn the_pump_is_the_pipeline_force_law_and_the_plug_inertia_its_interval_mean() {
+        let case = case_at(90.0);
+        let pump = case.pump();
+        for k in 0..300 {
+            let t = 0.0073 * k as f64;
+            let v = case.v_mean * pump.at(t).flow;
+            assert!((case.pump_velocity(t) - v).abs() < 1e-12, "t = {t}");
+        }
+        // the interval mean of −ρ A l v̄ s_q'(t), by the midpoint rule on 1000 sub-steps
+        let (rho, dt) = (2100.0, case.output_interval());
+        let area = std::f64::consts::PI * 0.0625f64.powi(2);
+        let l = section_length(&case.pipe);
+        let n = case.intervals_per_stroke() as usize;
+        let times: Vec<f64> = (1..=n).map(|i| i as f64 * dt).collect();
+        let plug = case.plug_inertia(rho, &times);
+        let start = case.measurement_phase();
+        for (t, f) in times.iter().zip(&plug) {
+            let m = 1000;
+            let avg = (0..m)
+                .map(|k| {
+                    pump.flow_rate_derivative(start + t - dt + (k as f64 + 0.5) * dt / m as f64)
+                })
+                .sum::<f64>()
+                / m as f64;
+            let want = -rho * area * l * case.v_mean * avg;
+            assert!(
+                (f - want).abs() < 1e-5 * (1.0 + want.abs()),
+                "t = {t}: {f} vs {want}"
+            );
+        }
+        // zero mean over a stroke, and a deceleration pushes the section forwards
+        assert!(mean(&plug).abs() < 1e-9, "{}", mean(&plug));
+        assert!(spread(&plug).peak_to_peak > 0.0);
+        let deepest = plug.iter().cloned().fold(f64::NEG_INFINITY, f64::max);
+        assert!(deepest > 0.0);
+    }
+
+    #[test]
+    fn section_length_is_the_extent_along_the_middle_straight() {
+        for deg in [90.0, 60.0, 30.0] {
+            let pipe = case_at(deg).pipe;
+            let p = pipe.points();
+            let t = section_axis(&pipe);
+            let along = (p[4][0] - p[1][0]) * t[0] + (p[4][2] - p[1][2]) * t[1];
+            assert!((section_length(&pipe) - along).abs() < 1e-12, "{deg}°");
+            assert!(section_length(&pipe) < section_centre_line(&pipe));
+        }
+        let pipe = case_at(90.0).pipe;
+        assert!((section_length(&pipe) - (0.5 + 2.0 * 0.275)).abs() < 1e-12);
+        assert!((section_centre_line(&pipe) - (0.5 + 0.275 * std::f64::consts::PI)).abs() < 1e-12);
+        assert_eq!(
+            boom_section_lengths(),
+            [11.85, 9.25, 9.0, 11.635, 7.31, 4.25]
+        );
+    }
+
+    /// A run of one stroke whose section meshes carry `plug` (N along t, split 3 : 5 : 2
+    /// over bend 1, middle and bend 2), the weight of a time-varying fill, constant wall
+    /// friction and a constant drive on the section (and a constant load across the axis).
+    fn synthetic_run(case: &PipeCase, plug: &[f64]) -> PipeRun {
+        let t = section_axis(&case.pipe);
+        let n = plug.len();
+        let time: Vec<f64> = (1..=n).map(|i| i as f64 * case.output_interval()).collect();
+        let mass = |k: usize, i: usize| [1.0, 0.8, 1.1][k] * (1.0 + 0.05 * (i as f64).sin());
+        let friction = [[3.0, 1.0], [0.5, 4.0], [2.0, -1.0]];
+        let share = [0.3, 0.5, 0.2];
+        let mesh = |k: usize| -> Vec<[f64; 2]> {
+            (0..n)
+                .map(|i| {
+                    [
+                        share[k] * plug[i] * t[0] + friction[k][0],
+                        share[k] * plug[i] * t[1] + friction[k][1] - mass(k, i) * GRAVITY,
+                    ]
+                })
+                .collect()
+        };
+        PipeRun {
+            time: time.clone(),
+            bend: [mesh(0), mesh(2)],
+            bend_mass: [
+                (0..n).map(|i| mass(0, i)).collect(),
+                (0..n).map(|i| mass(2, i)).collect(),
+            ],
+            middle: mesh(1),
+            middle_mass: (0..n).map(|i| mass(1, i)).collect(),
+            section_drive: vec![[4.5, 2.0]; n],
+            walls: vec![[0.0; 2]; n],
+            mass: vec![3.0; n],
+            momentum: vec![[0.0; 2]; n],
+            drive: vec![[0.0; 2]; n],
+            inserted_mass: vec![0.0; n],
+            outflow_mass: vec![0.0; n],
+            counts: [0.0; 3],
+        }
+    }
+
+    #[test]
+    fn pure_plug_inertia_with_weight_and_friction_maps_to_the_scaled_fluctuation() {
+        let lengths = boom_section_lengths();
+        for deg in [90.0, 60.0] {
+            let case = case_at(deg);
+            let n = case.intervals_per_stroke() as usize;
+            let times: Vec<f64> = (1..=n).map(|i| i as f64 * case.output_interval()).collect();
+            let plug = case.plug_inertia(2300.0, &times);
+            let run = synthetic_run(&case, &plug);
+            let s = run.section(&case.pipe);
+            // the constant friction less the drive is the steady part; the rest is the plug
+            let t = section_axis(&case.pipe);
+            let steady = (5.5 - 4.5) * t[0] + (4.0 - 2.0) * t[1];
+            for (i, p) in plug.iter().enumerate() {
+                assert!((s.resultant[i] - p - steady).abs() < 1e-9, "{deg}° row {i}");
+                assert!((s.fluctuation[i] - p).abs() < 1e-9, "{deg}° row {i}");
+                let across = (5.5 - 4.5) * -t[1] + (4.0 - 2.0) * t[0];
+                assert!((s.across[i] - across).abs() < 1e-9);
+            }
+            let l = section_length(&case.pipe);
+            let table = map_section_to_boom(&s.fluctuation, l, &lengths).unwrap();
+            for (row, p) in table.iter().zip(&plug) {
+                for j in 0..6 {
+                    assert!((row[j] - p * lengths[j] / l).abs() < 1e-9 * (1.0 + p.abs()));
+                }
+            }
+            // the physics plug inertia at the section's bulk density is the same history
+            let physics = case.plug_inertia(s.density(&case.pipe), &run.time);
+            let scale = s.density(&case.pipe) / 2300.0;
+            for (a, b) in physics.iter().zip(&plug) {
+                assert!((a - scale * b).abs() < 1e-9 * (1.0 + b.abs()));
+            }
+            assert!((correlation(&s.fluctuation, &physics).unwrap() - 1.0).abs() < 1e-12);
+        }
+    }
+
+    #[test]
+    fn zero_fluctuation_gives_a_zero_table() {
+        let case = case_at(90.0);
+        let run = synthetic_run(&case, &[0.0; 20]);
+        let s = run.section(&case.pipe);
+        let table = map_section_to_boom(&s.fluctuation, 1.05, &boom_section_lengths()).unwrap();
+        assert_eq!(table.len(), 20);
+        assert!(table.iter().flatten().all(|f| f.abs() < 1e-12), "{table:?}");
+        // the time-varying fill's weight comes back out to round-off
+        assert!(spread(&s.fluctuation).peak_to_peak < 1e-12);
+        assert!(
+            map_section_to_boom(&s.fluctuation, 0.0, &boom_section_lengths())
+                .unwrap_err()
+                .to_string()
+                .contains("l_DEM")
+        );
+    }
+
+    #[test]
+    fn spread_and_correlation_of_known_series() {
+        let x = [1.0, -1.0, 1.0, -1.0];
+        let s = spread(&x);
+        assert_eq!((s.peak_to_peak, s.rms), (2.0, 1.0));
+        let y = [-2.0, 2.0, -2.0, 2.0];
+        assert!((correlation(&x, &y).unwrap() + 1.0).abs() < 1e-12);
+        assert!(correlation(&x, &y[..3]).is_none());
+        assert!(correlation(&x, &[2.0; 4]).is_none(), "a constant series");
+        assert_eq!(spread(&[]).rms, 0.0);
     }
 }

@@ -1,0 +1,343 @@
+//! The study's attained worst case and its nonlinear check (boom-pumping systems).
+//!
+//! For the tip and for each rod 2..7, at the communication point where its half-width is
+//! largest, the admissible force history that reaches the upper bound is constructed from
+//! the Boom's own discrete map ([`boom_model::worst_case`]), with the bounds run's
+//! recorded inputs (radius and directions at every point), and written as a force table in
+//! the PipelineForce format (`worst_case/<quantity>.csv`: `time,F2..F7`, N). It is then run
+//! through the same Boom FMU — alone, its inputs replayed from the bounds run with
+//! `F_sample` = the worst case ([`crate::replay`]) — and the response at that point is held
+//! against the bound, and the history's norm u*ᵀP⁻¹u* (computed independently from the
+//! table) against 1.
+//!
+//! The nonlinear chain ([`boom_model::nonlinear`]: large rotations, gravity, preloaded
+//! springs, forces that turn with the sections) is driven by the tip's worst case with the
+//! directions at the pose; its difference from the FMU's (linear) response is reported, and
+//! the part that is the nonlinearity alone (the same integrator on the linearised equations).
+
+use crate::error::{Error, Result};
+use crate::master::{component_settings, FmuCache};
+use crate::replay::replay;
+use crate::ssp::SystemSpec;
+use crate::study::{column, Series};
+use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
+use boom_model::params::BoomParams;
+use boom_model::worst_case::{process_norm, worst_case, HeldHistory, Quantity};
+use boom_model::{BENDS, DOF};
+use model_params::Named;
+
+/// The largest Runge–Kutta sub-step of the nonlinear check (s).
+const NONLINEAR_STEP: f64 = 1e-3;
+
+/// The attained worst case of one quantity.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Attained {
+    /// Study quantity name (`tip`, `theta[3]`).
+    pub quantity: String,
+    /// File stem of its force table (`tip`, `theta_3`).
+    pub file: String,
+    /// Unit of the quantity (m or deg).
+    pub unit: &'static str,
+    /// Communication point index k and its time (s).
+    pub step: usize,
+    /// Time of k (s).
+    pub time: f64,
+    /// The bounds run's upper bound at k.
+    pub upper: f64,
+    /// The bounds run's half-width at k.
+    pub half_width: f64,
+    /// The half-width of the constructed history, sqrt(sᵀPs), in the quantity's unit.
+    pub constructed_half_width: f64,
+    /// The replayed FMU's response at k.
+    pub response: f64,
+    /// |response − upper| / half-width.
+    pub relative_error: f64,
+    /// u*ᵀ P⁻¹ u* of the table (must be ≤ 1; 1 up to rounding).
+    pub norm: f64,
+    /// The replayed response at every communication point (for the figures).
+    pub trajectory: Vec<f64>,
+    /// The replayed FMU under this worst case: the sample of every quantity (`tip`, then
+    /// `theta[2..7]` in deg) at every communication point.
+    pub replayed: Series,
+    /// The worst-case forces F_mid + F_rad u* per communication point (N).
+    pub forces: Vec<[f64; BENDS]>,
+    /// The force table text.
+    pub table: String,
+}
+
+/// The nonlinear chain against the linear FMU under the tip's worst case.
+#[derive(Debug, Clone, PartialEq)]
+pub struct NonlinearCheck {
+    /// Largest |tip_nonlinear − tip_FMU| over the run (m).
+    pub tip_difference: f64,
+    /// The tip's half-width at its worst point (m).
+    pub tip_half_width: f64,
+    /// The same for the nonlinearity alone: nonlinear against the linearised chain, same
+    /// integrator (m).
+    pub tip_nonlinearity: f64,
+    /// Per rod 2..7: largest |θ_nonlinear − θ_FMU| over the run (deg).
+    pub rod_difference: [f64; DOF],
+    /// Per rod 2..7: the rod's largest half-width over the run (deg).
+    pub rod_half_width: [f64; DOF],
+    /// The nonlinear tip response at every communication point (m).
+    pub tip_trajectory: Vec<f64>,
+}
+
+/// Everything the worst-case part of a study produced.
+#[derive(Debug, Clone, PartialEq)]
+pub struct WorstCases {
+    /// One per quantity: the tip, then rods 2..7.
+    pub attained: Vec<Attained>,
+    /// The nonlinear check, or why it does not apply.
+    pub nonlinear: std::result::Result<NonlinearCheck, String>,
+}
+
+impl WorstCases {
+    /// Largest relative error of the attainment over the quantities.
+    pub fn worst_error(&self) -> f64 {
+        self.attained
+            .iter()
+            .map(|a| a.relative_error)
+            .fold(0.0, f64::max)
+    }
+
+    /// Largest norm over the quantities.
+    pub fn largest_norm(&self) -> f64 {
+        self.attained.iter().map(|a| a.norm).fold(0.0, f64::max)
+    }
+}
+
+/// The Boom parameters a system run gives the `boom` component.
+pub fn boom_params(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+) -> Result<BoomParams> {
+    let settings = component_settings(spec, cache, "boom", overrides)?;
+    BoomParams::from_parameters(&Named(settings)).map_err(|e| Error::System(format!("boom: {e}")))
+}
+
+/// A bounds-run column by name.
+fn values<'a>(s: &'a Series, name: &str) -> Result<impl Iterator<Item = f64> + 'a> {
+    let c = s.col(name)?;
+    Ok(s.rows.iter().map(move |r| r[c]))
+}
+
+/// The six per-joint columns `pf.{base}[2..7]` as rows.
+fn joint_rows(s: &Series, base: &str) -> Result<Vec<[f64; BENDS]>> {
+    let cols: Vec<usize> = (2..=7)
+        .map(|j| s.col(&format!("pf.{base}[{j}]")))
+        .collect::<Result<_>>()?;
+    Ok(s.rows
+        .iter()
+        .map(|r| std::array::from_fn(|b| r[cols[b]]))
+        .collect())
+}
+
+/// The attained worst cases and the nonlinear check from the bounds run `bounds` (which
+/// records pf.F_mid, pf.F_rad, pf.dir_x, pf.dir_z and the boom's bounds).
+pub fn worst_cases(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+    bounds: &Series,
+) -> Result<WorstCases> {
+    let params = boom_params(spec, cache, overrides)?;
+    let mid = joint_rows(bounds, "F_mid")?;
+    let (dx, dz) = (joint_rows(bounds, "dir_x")?, joint_rows(bounds, "dir_z")?);
+    let history = HeldHistory {
+        times: bounds.times.clone(),
+        radius: joint_rows(bounds, "F_rad")?,
+        directions: dx
+            .iter()
+            .zip(&dz)
+            .map(|(x, z)| std::array::from_fn(|b| [x[b], z[b]]))
+            .collect(),
+    };
+    let mut quantities = vec![("tip".to_string(), "tip".to_string(), "m", Quantity::Tip)];
+    for i in 0..DOF {
+        quantities.push((
+            format!("theta[{}]", i + 2),
+            format!("theta_{}", i + 2),
+            "deg",
+            Quantity::Rotation(i),
+        ));
+    }
+    let mut attained = Vec::new();
+    for (name, file, unit, quantity) in quantities {
+        let upper: Vec<f64> = values(bounds, &column(&name, "upper"))?.collect();
+        let middle: Vec<f64> = values(bounds, &column(&name, "mid"))?.collect();
+        let (k, hw) = (1..upper.len())
+            .map(|k| (k, upper[k] - middle[k]))
+            .fold((1, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
+        let wc = worst_case(&params, &history, quantity, k).map_err(Error::System)?;
+        let scale = if unit == "deg" {
+            1f64.to_degrees()
+        } else {
+            1.0
+        };
+        let forces: Vec<[f64; BENDS]> = (0..history.times.len())
+            .map(|n| std::array::from_fn(|b| mid[n][b] + history.radius[n][b] * wc.u[n][b]))
+            .collect();
+        let norm = process_norm(
+            &history.times,
+            &wc.u,
+            params.corr_time,
+            params.corr_cross,
+            params.coupling,
+        );
+        let replayed = replay_worst_case(spec, cache, overrides, bounds, &forces)?;
+        let trajectory: Vec<f64> = values(&replayed, &column(&name, "sample"))?.collect();
+        let response = trajectory[k];
+        attained.push(Attained {
+            table: force_table(&name, k, history.times[k], norm, &history.times, &forces),
+            replayed,
+            forces,
+            quantity: name,
+            file,
+            unit,
+            step: k,
+            time: history.times[k],
+            upper: upper[k],
+            half_width: hw,
+            constructed_half_width: wc.half_width * scale,
+            response,
+            relative_error: (response - upper[k]).abs() / hw.max(f64::MIN_POSITIVE),
+            norm,
+            trajectory,
+        });
+    }
+    let nonlinear = nonlinear_check(&params, &history, &attained)?;
+    Ok(WorstCases {
+        attained,
+        nonlinear,
+    })
+}
+
+/// The worst-case force table in the PipelineForce format.
+fn force_table(
+    quantity: &str,
+    k: usize,
+    time: f64,
+    norm: f64,
+    times: &[f64],
+    forces: &[[f64; BENDS]],
+) -> String {
+    let mut s = format!(
+        "# worst case of {quantity}: the admissible force history (F = F_mid + F_rad u*) that reaches its upper bound at t = {time} s (communication point {k})\n# u*^T P^-1 u* = {norm:.12}\ntime,F2,F3,F4,F5,F6,F7\n"
+    );
+    for (t, f) in times.iter().zip(forces) {
+        s.push_str(&format!("{t:?}"));
+        for x in f {
+            s.push_str(&format!(",{x:?}"));
+        }
+        s.push('\n');
+    }
+    s
+}
+
+/// The study quantities whose samples a replay records: the tip and rods 2..7.
+fn replayed_quantities() -> Vec<String> {
+    std::iter::once("tip".to_string())
+        .chain((2..=7).map(|i| format!("theta[{i}]")))
+        .collect()
+}
+
+/// The Boom FMU alone, its inputs those of the bounds run and `F_sample` the worst case;
+/// returns the sample response of the tip and of every rod at every communication point
+/// (columns named as the bounds run's, `boom.tip_sample`, `boom.theta_sample[3]`, ...).
+fn replay_worst_case(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+    bounds: &Series,
+    forces: &[[f64; BENDS]],
+) -> Result<Series> {
+    let mut headers = Vec::new();
+    let mut sources = Vec::new();
+    for base in ["F_mid", "F_rad", "dir_x", "dir_z"] {
+        for j in 2..=7 {
+            headers.push(format!("{base}[{j}]"));
+            sources.push(bounds.col(&format!("pf.{base}[{j}]"))?);
+        }
+    }
+    for j in 2..=7 {
+        headers.push(format!("F_sample[{j}]"));
+    }
+    let inputs = Series {
+        headers,
+        times: bounds.times.clone(),
+        rows: bounds
+            .rows
+            .iter()
+            .zip(forces)
+            .map(|(r, f)| {
+                sources
+                    .iter()
+                    .map(|&c| r[c])
+                    .chain(f.iter().copied())
+                    .collect()
+            })
+            .collect(),
+    };
+    let mut o = overrides.to_vec();
+    o.push(("boom".into(), "bounds_enabled".into(), "false".into()));
+    let columns: Vec<String> = replayed_quantities()
+        .iter()
+        .map(|q| column(q, "sample"))
+        .collect();
+    let outputs: Vec<String> = columns
+        .iter()
+        .map(|c| c.strip_prefix("boom.").expect("boom column").to_string())
+        .collect();
+    let mut out = replay(spec, cache, "boom", &o, &inputs, &outputs)?;
+    out.headers = columns;
+    Ok(out)
+}
+
+/// The nonlinear chain under the tip's worst case (directions at the pose, turning with the
+/// sections) against the FMU's response to the same history.
+fn nonlinear_check(
+    params: &BoomParams,
+    history: &HeldHistory,
+    attained: &[Attained],
+) -> Result<std::result::Result<NonlinearCheck, String>> {
+    let chain = match NonlinearChain::new(params) {
+        Ok(c) => c,
+        Err(why) => return Ok(Err(why)),
+    };
+    let tip = &attained[0];
+    let force = ForceHistory {
+        times: history.times.clone(),
+        magnitudes: tip.forces.clone(),
+        directions: history.directions[0],
+    };
+    let nl = chain
+        .simulate(&force, Dynamics::Nonlinear, NONLINEAR_STEP)
+        .map_err(Error::System)?;
+    let lin = chain
+        .simulate(&force, Dynamics::Linearised, NONLINEAR_STEP)
+        .map_err(Error::System)?;
+    let tip_nl: Vec<f64> = nl.iter().map(|t| chain.tip_vertical(t)).collect();
+    let tip_lin: Vec<f64> = lin.iter().map(|t| chain.tip_vertical(t)).collect();
+    let max_diff =
+        |a: &mut dyn Iterator<Item = (f64, f64)>| a.map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
+    let mut rod_difference = [0.0; DOF];
+    let mut rod_half_width = [0.0; DOF];
+    for i in 0..DOF {
+        let fmu = values(
+            &tip.replayed,
+            &column(&format!("theta[{}]", i + 2), "sample"),
+        )?;
+        rod_difference[i] = max_diff(&mut nl.iter().map(|t| t[i].to_degrees()).zip(fmu));
+        rod_half_width[i] = attained[i + 1].half_width;
+    }
+    Ok(Ok(NonlinearCheck {
+        tip_difference: max_diff(&mut tip_nl.iter().copied().zip(tip.trajectory.iter().copied())),
+        tip_half_width: tip.half_width,
+        tip_nonlinearity: max_diff(&mut tip_nl.iter().copied().zip(tip_lin)),
+        rod_difference,
+        rod_half_width,
+        tip_trajectory: tip_nl,
+    }))
+}

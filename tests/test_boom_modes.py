@@ -1,0 +1,93 @@
+"""The Boom FMU's defaults in fmpy, as a user would check them: a short force pulse, then the
+free vibration's frequency and decay against the FMU's own calculated parameters; the
+validity guard; the first version's reading refused with gravity stiffness on."""
+import math
+
+import numpy as np
+import pytest
+from fmpy import simulate_fmu
+from scipy.optimize import least_squares
+from scipy.signal import butter, filtfilt
+
+from conftest import Instance, fmu_path
+
+
+@pytest.fixture(scope="module")
+def boom():
+    return fmu_path("Boom")
+
+
+def pulse(times, values, name="F_mid[5]"):
+    signal = np.array(list(zip(times, values)), dtype=[("time", np.float64), (name, np.float64)])
+    return signal
+
+
+def test_free_vibration_after_a_pulse_gives_the_first_mode(boom):
+    # 20 kN up at the pin of joint 5 for 0.2 s, then free vibration for 200 s
+    dt = 0.02
+    res = simulate_fmu(boom, fmi_type="CoSimulation", stop_time=200.0, output_interval=dt,
+                       input=pulse([0.0, 0.2, 0.2, 200.0], [2e4, 2e4, 0.0, 0.0]),
+                       output=["tip_mid", "mode_frequency[1]", "mode_damping[1]", "mode_frequency[2]"])
+    f1, z1 = res["mode_frequency[1]"][0], res["mode_damping[1]"][0]
+    # the FMU's own figures are credible: first mode 0.2–0.35 Hz, 0.2–3 % damping
+    assert 0.2 < f1 < 0.35 and 0.002 < z1 < 0.03, (f1, z1)
+    assert res["mode_frequency[2]"][0] > 2.5 * f1
+    t, y = res["time"], res["tip_mid"]
+    # keep the first mode: zero-phase low-pass between the first and the second mode
+    b, a = butter(4, 0.6 / (0.5 / dt))
+    yf = filtfilt(b, a, y)
+    window = (t > 20.0) & (t < 180.0)
+    tw, yw = t[window], yf[window]
+    # start values from zero crossings and the envelope
+    crossings = tw[1:][np.sign(yw[1:]) != np.sign(yw[:-1])]
+    wd0 = math.pi / np.mean(np.diff(crossings))
+
+    def residual(p):
+        amp, sigma, wd, phase = p
+        return amp * np.exp(-sigma * (tw - tw[0])) * np.cos(wd * (tw - tw[0]) + phase) - yw
+
+    fit = least_squares(residual, [np.max(np.abs(yw)), 0.005, wd0, 0.0], x_scale="jac")
+    amp, sigma, wd, _ = fit.x
+    omega = math.hypot(wd, sigma)
+    f_measured, zeta_measured = omega / (2 * math.pi), sigma / omega
+    assert np.sqrt(np.mean(fit.fun ** 2)) < 0.01 * abs(amp), "one damped mode should describe it"
+    assert 0.2 < f_measured < 0.35 and 0.002 < zeta_measured < 0.03, (f_measured, zeta_measured)
+    assert abs(f_measured - f1) <= 0.02 * f1, (f_measured, f1)
+    assert abs(zeta_measured - z1) <= 0.02 * z1, (zeta_measured, z1)
+
+
+def test_validity_guard_warns_once_and_clears_valid(boom):
+    inst = Instance(boom)
+    try:
+        inst.initialize({"F_mid[5]": 3e5, "validity_limit": 2.0})
+        vr_valid = inst.vr["valid"]
+        assert inst.slave.getBoolean([vr_valid]) == [True]
+        t = 0.0
+        for _ in range(300):
+            inst.slave.doStep(t, 0.01)
+            t += 0.01
+        assert inst.slave.getBoolean([vr_valid]) == [False]
+        warnings = [m for s, c, m in inst.messages if s == 1]
+        assert len(warnings) == 1, inst.messages
+        assert "outside its range" in warnings[0] and "validity_limit = ±2 deg" in warnings[0], warnings
+        assert [c for s, c, m in inst.messages if s == 1] == ["logStatusWarning"]
+    finally:
+        inst.close()
+
+
+def test_literal_reading_is_refused_with_gravity_stiffness_and_runs_without(boom):
+    literal = {f"k[{i}]": k for i, k in zip(range(2, 8), [15735.5, 29246.8, 46476.7, 51541.595, 8147.526, 1248.642])}
+    literal.update({"mass_model": 0, "line_mass": 0.0})
+    inst = Instance(boom)
+    try:
+        with pytest.raises(Exception):
+            inst.initialize(literal)
+        assert any("the boom cannot hold the pose" in m and "softest mode" in m for m in inst.errors()), inst.messages
+    finally:
+        inst.close()
+    res = simulate_fmu(boom, fmi_type="CoSimulation", stop_time=2.0, output_interval=0.01,
+                       start_values={**literal, "gravity_stiffness": False},
+                       output=["mode_frequency[1]", "stiffness_min_eigenvalue"])
+    # paper-data.md: about 0.036 Hz for the literal reading with the paper's diagonal inertia
+    assert abs(res["mode_frequency[1]"][0] - 0.036) < 0.002
+    assert res["stiffness_min_eigenvalue"][0] > 0
