@@ -1,10 +1,11 @@
 #!/usr/bin/env python3
 """Packs one FMI 2.0 co-simulation FMU from a model description and a built shared library.
 
-usage: pack_fmu.py MODEL_DESCRIPTION.xml LIBRARY.so DOC_DIR OUT.fmu
+usage: pack_fmu.py MODEL_DESCRIPTION.xml LIBRARY.so DOC_DIR OUT.fmu [LIBRARY.dll]
 
 The archive holds modelDescription.xml (the file itself, byte for byte), binaries/linux64/
-<modelIdentifier>.so and documentation/ (index.html generated from the model description
+<modelIdentifier>.so, with LIBRARY.dll also binaries/win64/<modelIdentifier>.dll, and
+documentation/ (index.html generated from the model description, naming the platforms,
 plus every file of DOC_DIR). It is written to OUT.fmu.tmp and renamed, so a crash never
 leaves a half-written FMU under the final name.
 """
@@ -15,7 +16,7 @@ import xml.etree.ElementTree as ET
 import zipfile
 
 
-def index_html(md_path, doc_dir):
+def index_html(md_path, doc_dir, platforms):
     root = ET.parse(md_path).getroot()
     cs = root.find("CoSimulation")
     rows = []
@@ -37,6 +38,7 @@ def index_html(md_path, doc_dir):
 </head><body>
 <h1>{html.escape(root.get('modelName'))} (FMI 2.0 co-simulation, modelIdentifier {html.escape(cs.get('modelIdentifier'))})</h1>
 <p>{html.escape(root.get('description', ''))}</p>
+<p>Platforms: {html.escape(", ".join(platforms))}</p>
 {extra}
 <h2>Variables</h2>
 <table><tr><th>name</th><th>vr</th><th>causality</th><th>variability</th><th>type</th><th>unit</th><th>start</th><th>description</th></tr>
@@ -46,22 +48,30 @@ def index_html(md_path, doc_dir):
 
 
 def main():
-    if len(sys.argv) != 5:
+    if len(sys.argv) not in (5, 6):
         sys.exit(__doc__)
-    md, lib, doc_dir, out = sys.argv[1:]
+    md, lib, doc_dir, out = sys.argv[1:5]
     root = ET.parse(md).getroot()
     ident = root.find("CoSimulation").get("modelIdentifier")
+    binaries = {f"binaries/linux64/{ident}.so": lib}
+    if len(sys.argv) == 6:
+        binaries[f"binaries/win64/{ident}.dll"] = sys.argv[5]
+    for path in binaries.values():
+        if not os.path.isfile(path):
+            sys.exit(f"pack_fmu.py: no such library {path}")
+    platforms = [name.split("/")[1] for name in binaries]
     os.makedirs(os.path.dirname(os.path.abspath(out)), exist_ok=True)
     tmp = out + ".tmp"
     with zipfile.ZipFile(tmp, "w", zipfile.ZIP_DEFLATED) as z:
         z.write(md, "modelDescription.xml")
-        z.write(lib, f"binaries/linux64/{ident}.so")
-        z.writestr("documentation/index.html", index_html(md, doc_dir))
+        for name, path in binaries.items():
+            z.write(path, name)
+        z.writestr("documentation/index.html", index_html(md, doc_dir, platforms))
         if os.path.isdir(doc_dir):
             for name in sorted(os.listdir(doc_dir)):
                 z.write(os.path.join(doc_dir, name), f"documentation/{name}")
     os.replace(tmp, out)
-    print(f"wrote {out}")
+    print(f"wrote {out} ({', '.join(platforms)})")
 
 
 if __name__ == "__main__":

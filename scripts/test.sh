@@ -16,3 +16,8 @@ echo "== cargo test" >&2
 cargo test --workspace --quiet
 echo "== pytest (fmpy)" >&2
 .venv/bin/python -m pytest -q tests
+echo "== soak: 10^5 steps, FMU states saved and restored every 25, RSS flat (issue 14)" >&2
+bash scripts/soak.sh --ci
+echo "== fuzz smoke: every target from its corpus, 10 s each (issue 14)" >&2
+cargo fmt --manifest-path fuzz/Cargo.toml -- --check
+bash scripts/fuzz.sh 10

@@ -47,6 +47,12 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
         }
     }
 
+    /// The moments from their blocks: P[a][b] = E[z_a z_bᵀ] (symmetric as a whole),
+    /// S[a] = E[z_a uᵀ], R = E[u uᵀ] (e.g. a periodic steady state).
+    pub fn from_blocks(p: [[Mat<N, N>; 3]; 3], s: [Mat<N, C>; 3], r: Mat<C, C>) -> Self {
+        Covariance { p, s, r }
+    }
+
     /// Advances the process to the next communication point: u_new = a u_old + noise.
     pub fn advance_process(&mut self, a: f64) {
         for s in &mut self.s {

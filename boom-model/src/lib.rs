@@ -25,6 +25,7 @@ pub mod newmark;
 pub mod nonlinear;
 pub mod params;
 pub mod simulation;
+pub mod steady;
 pub mod structure;
 pub mod worst_case;
 

@@ -153,7 +153,7 @@ impl BoomSimulation {
             .mass
             .try_inverse()
             .ok_or("mass matrix is singular")?;
-        let modes = structure.modes();
+        let modes = structure.try_modes()?;
         let sim = BoomSimulation {
             tip_gradient: chain.tip_vertical_gradient(),
             params,
@@ -424,4 +424,22 @@ pub fn substeps(step: f64, h_internal: f64) -> Result<usize, String> {
 /// Column b of a DOF × BENDS matrix as a DOF × 1 matrix.
 fn column(m: &Mat<DOF, BENDS>, b: usize) -> Mat<DOF, 1> {
     Mat::<DOF, 1>::from_column_slice(m.column(b).as_slice())
+}
+
+#[cfg(test)]
+mod extreme_scale {
+    use super::*;
+
+    /// Fuzz finding (fmi_boom, issue 14): a section length of 1.6e-83 m made the modes'
+    /// Schur iteration run forever inside fmi2GetInteger during initialisation. It must end
+    /// (an error, or modes) at once.
+    #[test]
+    fn a_tiny_section_length_ends_with_an_error_not_a_hang() {
+        let mut p = BoomParams::defaults();
+        p.length[3] = 1.6283261805209704e-83;
+        match BoomSimulation::new(p) {
+            Err(e) => assert!(e.contains("modes"), "{e}"),
+            Ok(sim) => assert!(sim.modes().iter().all(|m| m.frequency.is_finite())),
+        }
+    }
 }

@@ -58,6 +58,10 @@ pub fn chain_matrix(x: &[f64; 7]) -> Mat<DOF, DOF> {
     m
 }
 
+/// Most QR iterations of the modes' Schur decomposition (a 12 x 12 system converges in a
+/// few dozen).
+pub const SCHUR_ITERATIONS: usize = 10_000;
+
 /// Smallest eigenvalue of a symmetric matrix and its unit eigenvector.
 pub fn smallest_eigen(a: &Mat<DOF, DOF>) -> (f64, Vector<DOF>) {
     let e = nalgebra::SymmetricEigen::new(*a);
@@ -147,11 +151,27 @@ impl Structure {
     /// (f = |λ|/2π, ζ = −Re λ/|λ|); an overdamped mode is a pair of real eigenvalues λ₁, λ₂,
     /// read as ω = sqrt(λ₁λ₂), ζ = −(λ₁+λ₂)/(2ω) (real eigenvalues are paired in order of
     /// magnitude, exact for one overdamped mode).
+    ///
+    /// A first-order system whose Schur decomposition does not converge (extreme parameter
+    /// scales: the QR iteration is bounded) gives NaN modes; [`Structure::try_modes`] says so.
     pub fn modes(&self) -> [Mode; DOF] {
+        self.try_modes().unwrap_or(
+            [Mode {
+                frequency: f64::NAN,
+                damping: f64::NAN,
+            }; DOF],
+        )
+    }
+
+    /// As [`Structure::modes`], or an error if the eigenvalues cannot be computed (a
+    /// non-finite system matrix, or a Schur iteration that does not converge in
+    /// [`SCHUR_ITERATIONS`]; nalgebra's own `complex_eigenvalues` iterates without bound and
+    /// hung on such a case, found by fuzzing the Boom FMU with a section length of 1.6e-83 m).
+    pub fn try_modes(&self) -> Result<[Mode; DOF], String> {
         let minv = self
             .mass
             .try_inverse()
-            .expect("M checked positive definite");
+            .ok_or("the mass matrix is singular")?;
         let mut a = nalgebra::SMatrix::<f64, { 2 * DOF }, { 2 * DOF }>::zeros();
         a.view_mut((0, DOF), (DOF, DOF))
             .copy_from(&Mat::<DOF, DOF>::identity());
@@ -159,7 +179,12 @@ impl Structure {
             .copy_from(&(-minv * self.stiffness));
         a.view_mut((DOF, DOF), (DOF, DOF))
             .copy_from(&(-minv * self.damping));
-        let lambda = a.complex_eigenvalues();
+        if !a.iter().all(|x| x.is_finite()) {
+            return Err("the modes cannot be computed: M^-1 K or M^-1 C is not finite (parameters of extreme scale)".into());
+        }
+        let lambda = nalgebra::Schur::try_new(a, f64::EPSILON, SCHUR_ITERATIONS)
+            .ok_or_else(|| format!("the modes did not converge in {SCHUR_ITERATIONS} iterations (parameters of extreme scale)"))?
+            .complex_eigenvalues();
         let scale = lambda.iter().map(|l| l.norm()).fold(0.0, f64::max);
         let mut modes = Vec::with_capacity(DOF);
         let mut real = Vec::new();
@@ -191,7 +216,7 @@ impl Structure {
         for (o, m) in out.iter_mut().zip(modes) {
             *o = m;
         }
-        out
+        Ok(out)
     }
 
     /// The rotations the weight would cause if the cylinders did not hold it at the pose

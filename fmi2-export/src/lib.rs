@@ -76,7 +76,10 @@ pub trait Model: Clone + Send + 'static {
 #[macro_export]
 macro_rules! export_fmu {
     ($model:ty) => {
-        mod fmi2_entry_points {
+        /// The `fmi2*` C entry points, public so that Rust code (the fuzz targets) can
+        /// call them through their C ABI as an importer would.
+        #[allow(missing_docs)]
+        pub mod fmi2_entry_points {
             use super::*;
             use $crate::ffi::*;
             use $crate::instance as i;

@@ -125,11 +125,28 @@ impl Value {
     }
 }
 
+/// Largest value reference served by the direct tables of [`Index`] (larger ones are
+/// looked up by binary search).
+const DENSE_VR_LIMIT: u32 = 1 << 16;
+
 /// Lookup from (kind, value reference), and from name, to position in the variable table.
+/// Value references up to [`DENSE_VR_LIMIT`] are found in a direct table per kind (one load:
+/// the recording of every output reads 126 values per step), the others by binary search.
 #[derive(Debug)]
 struct Index {
     sorted: Vec<(Kind, u32, usize)>,
+    /// dense[kind][vr] = position + 1, or 0 where the kind has no such reference.
+    dense: [Vec<u32>; 4],
     by_name: std::collections::HashMap<&'static str, usize>,
+}
+
+fn kind_index(kind: Kind) -> usize {
+    match kind {
+        Kind::Real => 0,
+        Kind::Integer => 1,
+        Kind::Boolean => 2,
+        Kind::String => 3,
+    }
 }
 
 impl Index {
@@ -140,11 +157,29 @@ impl Index {
             .map(|(i, v)| (v.kind, v.vr, i))
             .collect();
         sorted.sort();
+        let mut dense: [Vec<u32>; 4] = Default::default();
+        for &(kind, vr, pos) in sorted.iter().filter(|(_, vr, _)| *vr < DENSE_VR_LIMIT) {
+            let table = &mut dense[kind_index(kind)];
+            if table.len() <= vr as usize {
+                table.resize(vr as usize + 1, 0);
+            }
+            table[vr as usize] = pos as u32 + 1;
+        }
         let by_name = vars.iter().enumerate().map(|(i, v)| (v.name, i)).collect();
-        Index { sorted, by_name }
+        Index {
+            sorted,
+            dense,
+            by_name,
+        }
     }
 
     fn find(&self, kind: Kind, vr: u32) -> Option<usize> {
+        if vr < DENSE_VR_LIMIT {
+            return match self.dense[kind_index(kind)].get(vr as usize) {
+                Some(&p) if p > 0 => Some(p as usize - 1),
+                _ => None,
+            };
+        }
         self.sorted
             .binary_search_by(|(k, r, _)| (*k, *r).cmp(&(kind, vr)))
             .ok()
@@ -275,5 +310,53 @@ impl model_params::Parameters for Store {
             Value::Boolean(x) => model_params::Value::Boolean(*x),
             Value::String(x) => model_params::Value::Text(x.clone()),
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn var(name: &'static str, kind: Kind, vr: u32) -> VariableInfo {
+        VariableInfo {
+            name,
+            vr,
+            kind,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Initial::Calculated,
+            start: Start::None,
+            min: None,
+            max: None,
+        }
+    }
+
+    /// The direct tables and the binary search find the same positions: per kind (a Real
+    /// and an Integer may share a reference), beyond the direct tables' limit, and nothing
+    /// for an undeclared reference.
+    #[test]
+    fn lookup_by_kind_and_reference() {
+        let vars: &'static [VariableInfo] = Box::leak(Box::new([
+            var("a", Kind::Real, 7),
+            var("b", Kind::Integer, 7),
+            var("c", Kind::Real, 0),
+            var("d", Kind::Boolean, DENSE_VR_LIMIT + 5),
+            var("e", Kind::String, 3),
+        ]));
+        let index = Index::new(vars);
+        assert_eq!(index.find(Kind::Real, 7), Some(0));
+        assert_eq!(index.find(Kind::Integer, 7), Some(1));
+        assert_eq!(index.find(Kind::Real, 0), Some(2));
+        assert_eq!(index.find(Kind::Boolean, DENSE_VR_LIMIT + 5), Some(3));
+        assert_eq!(index.find(Kind::String, 3), Some(4));
+        for (kind, vr) in [
+            (Kind::Real, 3),
+            (Kind::Real, 8),
+            (Kind::Boolean, 7),
+            (Kind::Integer, u32::MAX),
+            (Kind::String, 0),
+        ] {
+            assert_eq!(index.find(kind, vr), None, "{kind:?} {vr}");
+        }
     }
 }

@@ -4,23 +4,28 @@
 //! Modules: [`fmu`] (archive, loading, symbol checks), [`model_description`] (lenient
 //! reading, strict checks), [`instance`] (safe calls, logging), [`ssp`] (SSD/SSV reading),
 //! [`system`] (what a run is given), [`master`] (initialisation and stepping), [`output`]
-//! (atomic CSV), [`xmltext`] (namespace-agnostic XML), [`error`]; [`dem`] the LIGGGHTS
+//! (atomic CSV), [`binary_check`] (ELF/PE bounds before loading), [`xmltext`] (namespace-agnostic XML), [`error`]; [`dem`] the LIGGGHTS
 //! excitation (`boomsim dem`).
 
 // `!(x > 0.0)` is deliberate: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod binary_check;
+pub mod csvtext;
 pub mod dem;
+pub mod envelope;
 pub mod error;
 pub mod fmu;
 pub mod instance;
 pub mod master;
 pub mod model_description;
 pub mod nonlinear_cmd;
+pub mod outdir;
 pub mod output;
 pub mod plot;
 pub mod replay;
 pub mod report;
+pub mod shard;
 pub mod ssp;
 pub mod study;
 pub mod study_cmd;

@@ -5,11 +5,9 @@ use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
 use orchestrator::dem;
 use orchestrator::fmu::{extract, Fmu};
-use orchestrator::master::{self, Algorithm, RunOptions, Simulation};
+use orchestrator::master::{self, Algorithm, CsvRecorder, RunOptions, Simulation};
 use orchestrator::model_description::ModelDescription;
-use orchestrator::output::write_atomically;
 use orchestrator::report::StudyConfig;
-use orchestrator::study::Series;
 use orchestrator::study_cmd;
 use orchestrator::system::{open_system, parameter_set};
 use std::io::IsTerminal;
@@ -87,6 +85,10 @@ enum Command {
         #[command(subcommand)]
         command: DemCommand,
     },
+    /// The steady pumping bound over the working range (a vibration reach diagram), a
+    /// steady-state sweep or parameter box; sharded by index (`--shard`, Slurm arrays,
+    /// Kubernetes indexed jobs) and merged with `envelope merge`.
+    Envelope(orchestrator::envelope::EnvelopeArgs),
     /// The nonlinear reference chain (large rotations, gravity, preloaded springs, forces
     /// turning with the sections) and its linearisation, driven by a force table.
     Nonlinear(orchestrator::nonlinear_cmd::NonlinearArgs),
@@ -200,20 +202,22 @@ fn run(
             AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
         },
     };
-    let mut series = Series::new(probes.iter().map(|p| p.header.clone()).collect());
+    let mut csv = CsvRecorder::create(&sim, &probes, &out)?;
     let mut progress = Progress::new();
     let result = master::run(
         &mut sim,
         &opts,
-        |t, sim| series.record(t, sim, &probes),
+        |t, sim| csv.record(t, sim),
         |k, n| progress.update(k, n),
     );
     progress.finish();
     for w in sim.warnings() {
         eprintln!("boomsim: warning: {w}");
     }
-    result?;
-    write_atomically(&out, series.to_csv().as_bytes())?;
+    if let Some(end) = result? {
+        eprintln!("boomsim: note: {}", end.note());
+    }
+    csv.finish()?;
     Ok(())
 }
 
@@ -264,6 +268,14 @@ fn study(cli: StudyConfig, config: Option<PathBuf>, force: bool, out: PathBuf) -
             out.display()
         );
     }
+    Ok(())
+}
+
+/// Runs `boomsim envelope` (Ctrl-C stops between points and writes nothing).
+fn envelope(args: orchestrator::envelope::EnvelopeArgs) -> Result<()> {
+    catch_ctrl_c()?;
+    let outcome = orchestrator::envelope::execute(&args)?;
+    println!("{}", outcome.summary);
     Ok(())
 }
 
@@ -381,7 +393,38 @@ fn check(path: PathBuf) -> Result<()> {
     Ok(())
 }
 
+/// A closed stdout (`boomsim info X | head -1`) ends boomsim quietly, as it ends `cat` or
+/// `grep`: SIGPIPE gets its default action back (Rust ignores it, which turns a write to a
+/// closed pipe into a panic of `println!`). Windows has no SIGPIPE: there the panic of a
+/// failed print to stdout ends the process with status 0 and no message.
+fn quiet_on_closed_stdout() {
+    #[cfg(windows)]
+    {
+        let default = std::panic::take_hook();
+        std::panic::set_hook(Box::new(move |info| {
+            if info
+                .payload_as_str()
+                .is_some_and(|m| m.starts_with("failed printing to stdout"))
+            {
+                std::process::exit(0);
+            }
+            default(info);
+        }));
+    }
+    #[cfg(unix)]
+    {
+        extern "C" {
+            fn signal(signum: std::ffi::c_int, handler: usize) -> usize;
+        }
+        const SIGPIPE: std::ffi::c_int = 13;
+        const SIG_DFL: usize = 0;
+        // SAFETY: restoring the default action of SIGPIPE before any thread is started.
+        unsafe { signal(SIGPIPE, SIG_DFL) };
+    }
+}
+
 fn main() {
+    quiet_on_closed_stdout();
     let cli = Cli::parse();
     let result = match cli.command {
         Command::Run {
@@ -404,6 +447,7 @@ fn main() {
             out,
         } => study(case, config, force, out),
         Command::Dem { command } => dem_command(command),
+        Command::Envelope(args) => envelope(args),
         Command::Nonlinear(args) => {
             orchestrator::nonlinear_cmd::execute(&args).map_err(anyhow::Error::from)
         }

@@ -10,10 +10,13 @@
 //!   mode the connected outputs are propagated to inputs repeatedly until no input changes
 //!   (at most [`MAX_INIT_PASSES`] passes); an unresolved loop is an error naming the
 //!   connections that still change.
+//! - Early end: a component whose fmi2DoStep returns fmi2Discard and whose fmi2Terminated
+//!   status is true ends the run at the last complete communication point ([`EarlyEnd`]);
+//!   a discard without termination is an error (a fixed step cannot be retried smaller).
 
 use crate::error::{Error, Result};
 use crate::fmu::Fmu;
-use crate::instance::Instance;
+use crate::instance::{Instance, StepEnd};
 use crate::model_description::{VarType, Variable};
 use crate::ssp::SystemSpec;
 use std::collections::HashMap;
@@ -99,6 +102,48 @@ pub struct Probe {
     pub variable: Variable,
     /// Column header `component.variable`.
     pub header: String,
+}
+
+/// How to read a list of probes ([`Simulation::sample_plan`]), computed once per run.
+#[derive(Debug, Clone)]
+pub struct SamplePlan {
+    width: usize,
+    /// (component, value references, columns) of the Real probes.
+    reals: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    /// (column, component, variable) of the others.
+    others: Vec<(usize, usize, Variable)>,
+}
+
+/// Records probes into a result CSV while a run goes (what `boomsim run` writes): one
+/// sampling plan, one row buffer, a streaming [`crate::output::CsvWriter`].
+pub struct CsvRecorder {
+    plan: SamplePlan,
+    row: Vec<f64>,
+    csv: crate::output::CsvWriter,
+}
+
+impl CsvRecorder {
+    /// Starts the CSV at `path` with the probes' headers.
+    pub fn create(sim: &Simulation, probes: &[Probe], path: &std::path::Path) -> Result<Self> {
+        let headers: Vec<String> = probes.iter().map(|p| p.header.clone()).collect();
+        Ok(CsvRecorder {
+            plan: sim.sample_plan(probes),
+            row: Vec::with_capacity(probes.len()),
+            csv: crate::output::CsvWriter::create(path, &headers)?,
+        })
+    }
+
+    /// Appends the probes' values at time `t`.
+    pub fn record(&mut self, t: f64, sim: &mut Simulation) -> Result<()> {
+        self.row.clear();
+        sim.sample_with(&self.plan, &mut self.row)?;
+        self.csv.row(t, &self.row)
+    }
+
+    /// Completes the file (renamed into place).
+    pub fn finish(self) -> Result<()> {
+        self.csv.finish()
+    }
 }
 
 /// A system ready to run: instances, connections, parameter settings.
@@ -442,33 +487,59 @@ impl Simulation {
 
     /// Reads the probes' current values into `row` (Reals batched per component).
     pub fn sample(&mut self, probes: &[Probe], row: &mut Vec<f64>) -> Result<()> {
-        let start = row.len();
-        row.resize(start + probes.len(), f64::NAN);
-        let mut vrs = Vec::new();
-        let mut cols = Vec::new();
-        let mut values = Vec::new();
+        let plan = self.sample_plan(probes);
+        self.sample_with(&plan, row)
+    }
+
+    /// The calls that read `probes`: one fmi2GetReal per component, other types one by one.
+    pub fn sample_plan(&self, probes: &[Probe]) -> SamplePlan {
+        let mut reals = Vec::new();
         for ci in 0..self.components.len() {
-            vrs.clear();
-            cols.clear();
-            for (k, p) in probes.iter().enumerate() {
-                if p.component == ci && p.variable.var_type == VarType::Real {
-                    vrs.push(p.variable.vr);
-                    cols.push(k);
-                }
-            }
-            if vrs.is_empty() {
-                continue;
-            }
-            values.resize(vrs.len(), 0.0);
-            self.components[ci].instance.get_real(&vrs, &mut values)?;
-            for (c, v) in cols.iter().zip(&values) {
-                row[start + c] = *v;
+            let (vrs, cols): (Vec<u32>, Vec<usize>) = probes
+                .iter()
+                .enumerate()
+                .filter(|(_, p)| p.component == ci && p.variable.var_type == VarType::Real)
+                .map(|(k, p)| (p.variable.vr, k))
+                .unzip();
+            if !vrs.is_empty() {
+                reals.push((ci, vrs, cols));
             }
         }
-        for (k, p) in probes.iter().enumerate() {
-            if p.variable.var_type != VarType::Real {
-                row[start + k] = self.get(p.component, &p.variable)?.as_f64();
+        let others = probes
+            .iter()
+            .enumerate()
+            .filter(|(_, p)| p.variable.var_type != VarType::Real)
+            .map(|(k, p)| (k, p.component, p.variable.clone()))
+            .collect();
+        SamplePlan {
+            width: probes.len(),
+            reals,
+            others,
+        }
+    }
+
+    /// Appends the planned probes' current values to `row`.
+    pub fn sample_with(&mut self, plan: &SamplePlan, row: &mut Vec<f64>) -> Result<()> {
+        let start = row.len();
+        row.resize(start + plan.width, f64::NAN);
+        for (ci, vrs, cols) in &plan.reals {
+            let values = &mut row[start..];
+            // read straight into the row when the component's columns are contiguous
+            let first = cols[0];
+            if cols.iter().enumerate().all(|(i, &c)| c == first + i) {
+                self.components[*ci]
+                    .instance
+                    .get_real(vrs, &mut values[first..first + cols.len()])?;
+            } else {
+                let mut buf = vec![0.0; vrs.len()];
+                self.components[*ci].instance.get_real(vrs, &mut buf)?;
+                for (&c, v) in cols.iter().zip(buf) {
+                    values[c] = v;
+                }
             }
+        }
+        for (k, ci, v) in &plan.others {
+            row[start + k] = self.get(*ci, v)?.as_f64();
         }
         Ok(())
     }
@@ -578,24 +649,36 @@ impl Simulation {
         Ok(())
     }
 
-    /// One communication step from `t` by `h`.
-    pub fn step(&mut self, t: f64, h: f64, algorithm: Algorithm) -> Result<()> {
-        match algorithm {
-            Algorithm::Jacobi => {
-                self.transfer(None)?;
-                for c in &mut self.components {
-                    c.instance.do_step(t, h)?;
+    /// One communication step from `t` by `h`; `Some` when a component asked to terminate
+    /// during it (the step is then incomplete and the components after it did not step).
+    pub fn step(&mut self, t: f64, h: f64, algorithm: Algorithm) -> Result<Option<EarlyEnd>> {
+        for k in 0..self.components.len() {
+            let ci = match algorithm {
+                Algorithm::Jacobi => {
+                    if k == 0 {
+                        self.transfer(None)?;
+                    }
+                    k
                 }
-            }
-            Algorithm::GaussSeidel => {
-                for k in 0..self.order.len() {
+                Algorithm::GaussSeidel => {
                     let ci = self.order[k];
                     self.transfer(Some(ci))?;
-                    self.components[ci].instance.do_step(t, h)?;
+                    ci
                 }
+            };
+            let c = &mut self.components[ci];
+            if let StepEnd::Terminated {
+                last_successful_time,
+            } = c.instance.do_step(t, h)?
+            {
+                return Ok(Some(EarlyEnd {
+                    component: c.name.clone(),
+                    time: t,
+                    last_successful_time,
+                }));
             }
         }
-        Ok(())
+        Ok(None)
     }
 
     /// Saves every component's FMU state.
@@ -695,6 +778,39 @@ fn dependency_order(n: usize, links: &[Link]) -> Vec<usize> {
     order
 }
 
+/// A run that a component ended before its stop time (fmi2Discard with fmi2Terminated).
+#[derive(Debug, Clone, PartialEq)]
+pub struct EarlyEnd {
+    /// The component that asked to terminate.
+    pub component: String,
+    /// The last complete communication point (s): the results end there.
+    pub time: f64,
+    /// The component's fmi2LastSuccessfulTime, if it reported one.
+    pub last_successful_time: Option<f64>,
+}
+
+impl EarlyEnd {
+    /// The note for the user: who ended the run, when, and what was kept.
+    pub fn note(&self) -> String {
+        let last = self
+            .last_successful_time
+            .map(|t| format!(", its last successful time {t} s"))
+            .unwrap_or_default();
+        format!(
+            "{} asked to terminate in the step from t = {} s (fmi2DoStep returned fmi2Discard, fmi2Terminated is true{last}): the run ends there; results up to t = {} s, the last complete communication point",
+            self.component, self.time, self.time
+        )
+    }
+
+    /// The early end as an error, for a caller that needs the whole run (`what`).
+    pub fn into_error(self, what: &str) -> Error {
+        Error::System(format!(
+            "{} asked to terminate at t = {} s (fmi2Discard with fmi2Terminated): {what} needs the whole run",
+            self.component, self.time
+        ))
+    }
+}
+
 /// Options of one run.
 #[derive(Debug, Clone)]
 pub struct RunOptions {
@@ -739,38 +855,43 @@ pub fn step_count(opts: &RunOptions) -> usize {
 }
 
 /// Runs the simulation, calling `record(time, sim)` after initialisation and after every
-/// step and `progress(k, n)` after step k of n.
+/// complete step and `progress(k, n)` after step k of n; `Some` when a component ended the
+/// run early (every component is terminated either way).
 pub fn run(
     sim: &mut Simulation,
     opts: &RunOptions,
     mut record: impl FnMut(f64, &mut Simulation) -> Result<()>,
     progress: impl FnMut(usize, usize),
-) -> Result<()> {
+) -> Result<Option<EarlyEnd>> {
     check_times(opts.start, opts.stop, opts.step)?;
     sim.initialize(opts.start, Some(opts.stop))?;
     record(opts.start, sim)?;
-    advance(sim, opts, 0..step_count(opts), record, progress)?;
-    sim.terminate()
+    let end = advance(sim, opts, 0..step_count(opts), record, progress)?;
+    sim.terminate()?;
+    Ok(end)
 }
 
 /// Performs the communication steps `steps` (indices on the grid start + k·step; the last
-/// step of the run ends exactly at the stop time), recording after each.
+/// step of the run ends exactly at the stop time), recording after each; stops before
+/// recording a step in which a component asked to terminate, and returns that.
 pub fn advance(
     sim: &mut Simulation,
     opts: &RunOptions,
     steps: std::ops::Range<usize>,
     mut record: impl FnMut(f64, &mut Simulation) -> Result<()>,
     mut progress: impl FnMut(usize, usize),
-) -> Result<()> {
+) -> Result<Option<EarlyEnd>> {
     let n = step_count(opts);
     for k in steps {
         let t = opts.start + k as f64 * opts.step;
         let h = if k + 1 == n { opts.stop - t } else { opts.step };
-        sim.step(t, h, opts.algorithm)?;
+        if let Some(end) = sim.step(t, h, opts.algorithm)? {
+            return Ok(Some(end));
+        }
         record(t + h, sim)?;
         progress(k + 1, n);
     }
-    Ok(())
+    Ok(None)
 }
 
 #[cfg(test)]

@@ -10,7 +10,7 @@
 //! nonlinear chain and of its linearisation (the same Runge–Kutta integrator), written
 //! atomically.
 
-use crate::error::{file_error, Error, Result};
+use crate::error::{Error, Result};
 use crate::master::{component_settings, FmuCache};
 use crate::system::{open_system, parameter_set};
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
@@ -43,75 +43,44 @@ pub struct NonlinearArgs {
 
 /// Reads a one-run force table: times and magnitudes F2..F7 (N).
 pub fn read_table(path: &Path) -> Result<(Vec<f64>, Vec<[f64; BENDS]>)> {
-    let text =
-        std::fs::read_to_string(path).map_err(|e| file_error(path, format!("cannot read: {e}")))?;
-    let mut lines = text
-        .lines()
-        .enumerate()
-        .filter(|(_, l)| !l.trim().is_empty() && !l.trim_start().starts_with('#'));
-    let (_, header) = lines
-        .next()
-        .ok_or_else(|| file_error(path, "no header line"))?;
-    let names: Vec<&str> = header.split(',').map(str::trim).collect();
-    let col = |n: &str| {
-        names
-            .iter()
-            .position(|h| *h == n)
-            .ok_or_else(|| file_error(path, format!("no column {n:?}")))
-    };
-    let time = col("time")?;
+    let csv = crate::csvtext::CsvText::read(path)?;
+    let hint = "the PipelineForce table format: time,F2..F7";
+    let time = csv.column("time", hint)?;
     let forces: Vec<usize> = (2..=7)
-        .map(|j| col(&format!("F{j}")))
+        .map(|j| csv.column(&format!("F{j}"), hint))
         .collect::<Result<_>>()?;
-    let run = names.iter().position(|h| *h == "run");
+    let run = csv.optional_column("run");
     let (mut times, mut rows) = (Vec::new(), Vec::new());
-    let mut first_run: Option<String> = None;
-    for (i, line) in lines {
-        let cells: Vec<&str> = line.split(',').map(str::trim).collect();
-        let cell = |c: usize, what: &str| -> Result<f64> {
-            let text = cells.get(c).copied().unwrap_or("");
-            text.parse::<f64>()
-                .ok()
-                .filter(|x| x.is_finite())
-                .ok_or_else(|| {
-                    file_error(
-                        path,
-                        format!("line {}: {what} = {text:?} is not a finite number", i + 1),
-                    )
-                })
-        };
+    let mut first_run: Option<&str> = None;
+    for (line, cells) in csv.rows() {
         if let Some(r) = run {
-            let id = cells.get(r).copied().unwrap_or("").to_string();
-            match &first_run {
+            let id = cells.get(r).map(String::as_str).unwrap_or("");
+            match first_run {
                 None => first_run = Some(id),
-                Some(f) if *f != id => {
-                    return Err(file_error(
-                        path,
-                        format!(
-                        "line {}: a second run ({id}): the nonlinear chain takes one force history",
-                        i + 1
-                    ),
+                Some(f) if f != id => {
+                    return Err(csv.error(
+                        *line,
+                        &format!(
+                            "a second run ({id}): the nonlinear chain takes one force history"
+                        ),
                     ))
                 }
                 _ => {}
             }
         }
-        let t = cell(time, "time")?;
+        let t = csv.number(*line, cells, time)?;
         if times.last().is_some_and(|&p| !(t > p)) {
-            return Err(file_error(
-                path,
-                format!("line {}: time {t} does not increase", i + 1),
-            ));
+            return Err(csv.error(*line, &format!("time {t} does not increase")));
         }
         times.push(t);
         let mut f = [0.0; BENDS];
         for (b, &c) in forces.iter().enumerate() {
-            f[b] = cell(c, &format!("F{}", b + 2))?;
+            f[b] = csv.number(*line, cells, c)?;
         }
         rows.push(f);
     }
     if times.len() < 2 {
-        return Err(file_error(path, "at least two rows are needed"));
+        return Err(csv.file_error("at least two rows are needed"));
     }
     Ok((times, rows))
 }

@@ -371,7 +371,7 @@ type SweepCurve = (&'static str, RGBColor, fn(&crate::sweep::SweepPoint) -> f64)
 /// The resonance chart of a sweep: the tip's largest half-width (red), its midpoint's
 /// largest excursion (black) and its largest |bound| (blue) against the swept value —
 /// strokes per minute for the pump's stroke period — with the boom's first mode `f1` (Hz)
-/// marked where the stroke rate matches it (and its second harmonic, dashed grey).
+/// marked where the stroke rate matches it (and where the stroke's second harmonic meets it, grey).
 pub fn sweep_figure(
     sweep: &crate::sweep::SweepSpec,
     points: &[crate::sweep::SweepPoint],
@@ -435,7 +435,7 @@ pub fn sweep_figure(
                 (
                     30.0 * f1,
                     RGBColor(150, 150, 150),
-                    "its second harmonic".to_string(),
+                    "the stroke's 2nd harmonic meets it".to_string(),
                 ),
             ] {
                 if spm >= xr.0 && spm <= xr.1 {
@@ -452,6 +452,184 @@ pub fn sweep_figure(
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .draw()
+            .map_err(plot_error)?;
+        root.present().map_err(plot_error)?;
+    }
+    Figure::from_svg(svg)
+}
+
+/// A colour on the scale from low (blue) through cyan and yellow to high (red), x in [0, 1].
+fn heat(x: f64) -> RGBColor {
+    let x = x.clamp(0.0, 1.0);
+    let stops = [
+        (0.0, (40, 70, 180)),
+        (0.33, (60, 190, 200)),
+        (0.66, (250, 220, 60)),
+        (1.0, (200, 30, 30)),
+    ];
+    let k = stops
+        .iter()
+        .rposition(|s| s.0 <= x)
+        .unwrap_or(0)
+        .min(stops.len() - 2);
+    let (a, b) = (stops[k], stops[k + 1]);
+    let t = (x - a.0) / (b.0 - a.0);
+    let mix = |p: u8, q: u8| (f64::from(p) + t * (f64::from(q) - f64::from(p))).round() as u8;
+    RGBColor(
+        mix(a.1 .0, b.1 .0),
+        mix(a.1 .1, b.1 .1),
+        mix(a.1 .2, b.1 .2),
+    )
+}
+
+/// The vibration reach diagram of an envelope: the tip positions of the computed poses over
+/// reach (from the slewing axis) and height (above the ground plane of the turret base),
+/// each cell coloured by the worst tip half-width found there (scale on the right), the
+/// truck drawn at the origin, the default pose's boom drawn and its tip marked.
+pub fn reach_diagram(
+    points: &[crate::envelope::results::Parsed],
+    base_height: f64,
+    default_pose: &[f64],
+    default: Option<&crate::envelope::results::Parsed>,
+) -> Result<Figure> {
+    let ok: Vec<&crate::envelope::results::Parsed> = points
+        .iter()
+        .filter(|p| p.status == "ok" && p.get("tip_half_width_m").is_finite())
+        .collect();
+    let lengths = boom_model::params::BoomParams::defaults().length;
+    // the default pose's boom, from joint 2 at (0, base height)
+    let mut boom = vec![(0.0, base_height)];
+    let mut phi = 0.0_f64;
+    for (d, q) in default_pose.iter().enumerate() {
+        phi += q.to_radians();
+        let last = *boom.last().expect("starts at joint 2");
+        boom.push((
+            last.0 + lengths[d + 1] * phi.cos(),
+            last.1 + lengths[d + 1] * phi.sin(),
+        ));
+    }
+    let xs = ok
+        .iter()
+        .map(|p| p.get("reach_m"))
+        .chain(boom.iter().map(|b| b.0))
+        .chain([-10.0, 2.0]);
+    let ys = ok
+        .iter()
+        .map(|p| p.get("height_m"))
+        .chain(boom.iter().map(|b| b.1))
+        .chain([-2.0, base_height]);
+    let (xr, yr) = (range(xs), range(ys));
+    let cell = ((xr.1 - xr.0).max(yr.1 - yr.0) / 60.0).max(0.25);
+    let mut cells: std::collections::BTreeMap<(i64, i64), f64> = std::collections::BTreeMap::new();
+    for p in &ok {
+        let key = (
+            (p.get("reach_m") / cell).floor() as i64,
+            (p.get("height_m") / cell).floor() as i64,
+        );
+        let hw = p.get("tip_half_width_m");
+        let e = cells.entry(key).or_insert(hw);
+        *e = e.max(hw);
+    }
+    let (lo, hi) = cells
+        .values()
+        .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
+            (a.min(*v), b.max(*v))
+        });
+    let scale = |v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
+    let mut svg = String::new();
+    {
+        let root = SVGBackend::with_string(&mut svg, (1000, 760)).into_drawing_area();
+        root.fill(&WHITE).map_err(plot_error)?;
+        let (main, bar) = root.split_horizontally(860);
+        let mut chart = ChartBuilder::on(&main)
+            .caption(
+                "Vibration reach diagram: worst steady-pumping tip half-width",
+                ("sans-serif", 20),
+            )
+            .margin(12)
+            .x_label_area_size(40)
+            .y_label_area_size(60)
+            .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
+            .map_err(plot_error)?;
+        chart
+            .configure_mesh()
+            .x_desc("reach from the slewing axis (m)")
+            .y_desc("height above the turret base (m)")
+            .draw()
+            .map_err(plot_error)?;
+        chart
+            .draw_series(cells.iter().map(|((i, j), v)| {
+                let (x0, y0) = (*i as f64 * cell, *j as f64 * cell);
+                Rectangle::new([(x0, y0), (x0 + cell, y0 + cell)], heat(scale(*v)).filled())
+            }))
+            .map_err(plot_error)?;
+        // the truck: chassis, wheels, turret up to joint 2, the ground plane
+        let grey = RGBColor(110, 110, 110);
+        chart
+            .draw_series([
+                Rectangle::new([(-9.0, -1.4), (2.0, 0.0)], grey.filled()),
+                Rectangle::new([(-0.6, 0.0), (0.6, base_height)], grey.filled()),
+            ])
+            .map_err(plot_error)?;
+        chart
+            .draw_series([-7.5, -5.5, -1.0].map(|x| Circle::new((x, -1.4), 6, BLACK.filled())))
+            .map_err(plot_error)?;
+        chart
+            .draw_series(LineSeries::new(
+                [(xr.0, 0.0), (xr.1, 0.0)],
+                RGBColor(60, 60, 60),
+            ))
+            .map_err(plot_error)?;
+        chart
+            .draw_series(LineSeries::new(boom.iter().copied(), BLACK.stroke_width(3)))
+            .map_err(plot_error)?
+            .label("default pose")
+            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
+        if let Some(tip) = boom.last() {
+            chart
+                .draw_series([Cross::new(*tip, 8, BLACK.stroke_width(3))])
+                .map_err(plot_error)?;
+            if let Some(d) = default {
+                chart
+                    .draw_series([Text::new(
+                        format!("default pose: ±{:.2} m", d.get("tip_half_width_m")),
+                        (tip.0 + 0.5, tip.1 + 0.5),
+                        ("sans-serif", 14),
+                    )])
+                    .map_err(plot_error)?;
+            }
+        }
+        chart
+            .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
+            .background_style(WHITE.mix(0.8))
+            .border_style(BLACK)
+            .draw()
+            .map_err(plot_error)?;
+        // the colour scale
+        let mut scale_chart = ChartBuilder::on(&bar)
+            .margin_top(40)
+            .margin_bottom(52)
+            .margin_right(20)
+            .y_label_area_size(80)
+            .caption("half-width (m)", ("sans-serif", 13))
+            .build_cartesian_2d(0.0..1.0, lo.min(hi)..hi.max(lo + 1e-9))
+            .map_err(plot_error)?;
+        scale_chart
+            .configure_mesh()
+            .disable_x_mesh()
+            .disable_x_axis()
+            .y_labels(8)
+            .y_label_style(("sans-serif", 13))
+            .draw()
+            .map_err(plot_error)?;
+        let n = 64;
+        scale_chart
+            .draw_series((0..n).map(|k| {
+                let (a, b) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+                let (ya, yb) = (lo + a * (hi - lo), lo + b * (hi - lo));
+                Rectangle::new([(0.0, ya), (1.0, yb)], heat(a).filled())
+            }))
             .map_err(plot_error)?;
         root.present().map_err(plot_error)?;
     }

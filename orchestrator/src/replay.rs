@@ -61,7 +61,13 @@ pub fn replay(
         sim.components[0]
             .instance
             .set_real(&input_vrs, &inputs.rows[k])?;
-        sim.components[0].instance.do_step(t, h)?;
+        if let crate::instance::StepEnd::Terminated { .. } =
+            sim.components[0].instance.do_step(t, h)?
+        {
+            return Err(Error::System(format!(
+                "replay: {component} asked to terminate at t = {t} s: the replay needs the whole run"
+            )));
+        }
         out.record(t + h, &mut sim, &probes)?;
     }
     sim.terminate()?;

@@ -269,7 +269,12 @@ impl StudyConfig {
     pub fn load(path: &std::path::Path) -> crate::error::Result<StudyConfig> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| crate::error::file_error(path, format!("cannot read: {e}")))?;
-        toml::from_str(&text)
+        StudyConfig::parse(&text, path)
+    }
+
+    /// Parses `study.toml` text; errors name `path`.
+    pub fn parse(text: &str, path: &std::path::Path) -> crate::error::Result<StudyConfig> {
+        toml::from_str(text)
             .map_err(|e| crate::error::file_error(path, e.to_string().replace('\n', " ")))
     }
 
@@ -332,6 +337,9 @@ pub struct Findings {
     pub worst_seconds: f64,
     /// The sweep, its points and its wall time (s).
     pub sweep: Option<(SweepSpec, Vec<SweepPoint>, f64)>,
+    /// Steady pumping at the pose (the envelope's periodic steady state), if the load is
+    /// periodic (not with a force table).
+    pub steady: Option<crate::envelope::evaluate::PointResult>,
 }
 
 impl Findings {
@@ -435,7 +443,7 @@ pub fn sweep_md(f: &Findings) -> String {
     );
     let f1 = f.modes[0].frequency;
     let mut s = format!(
-        "{}.{} swept over {} values from {} to {} (one bounds run each, {:.2} s in all, {:.3} s per value). Largest tip bound {:.4} m at {}.{} = {} ({}); tip half-width there {:.4} m, midpoint amplitude {:.4} m. The quantities are maxima over the study's horizon from rest, not the periodic steady state. `sweep.csv`, `sweep.svg`, `sweep.png`.\n",
+        "{}.{} swept over {} values from {} to {} in steady pumping at the default pose (the periodic steady state of each value, computed as `boomsim envelope --sweep` does; {:.2} s in all, {:.4} s per value). Largest tip bound {:.4} m at {}.{} = {} ({}); tip half-width there {:.4} m, midpoint amplitude {:.4} m. `sweep.csv`, `sweep.svg`, `sweep.png`.\n",
         sweep.component,
         sweep.variable,
         sweep.count,
@@ -453,7 +461,7 @@ pub fn sweep_md(f: &Findings) -> String {
     );
     if sweep.is_stroke_period() {
         s.push_str(&format!(
-            "\nThe boom's first mode, {f1:.4} Hz, is excited when the stroke rate matches it: {:.1} strokes per minute (stroke period {:.2} s); its second harmonic at {:.1} strokes per minute. An operator should not pump near these rates at this pose.\n",
+            "\nThe boom's first mode, {f1:.4} Hz, is excited when the stroke rate matches it: {:.1} strokes per minute (stroke period {:.2} s), and at {:.1} strokes per minute, where the stroke's second harmonic meets it. An operator should not pump near these rates at this pose.\n",
             60.0 * f1,
             1.0 / f1,
             30.0 * f1
@@ -485,7 +493,7 @@ pub fn report_md(
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let tip = checks.quantities.last().expect("tip");
     s.push_str(&format!(
-        "- Containment: **{}** — {} Monte Carlo samples, every joint angle, end offset and the tip at every communication point inside the bounds ({}).\n- Bound attained: **{}** — for the tip and every rod an admissible force history reaches the upper bound (largest relative error {:.1e}).\n- Linear validity: **{}** — largest rotation bound {:.3}° against ±{}°.\n- First mode {:.4} Hz, damping ratio {:.2} %; tip vertical displacement bounded in [{:.4}, {:.4}] m over {} s.\n\n",
+        "- Containment: **{}** — {} Monte Carlo samples, every joint angle, end offset and the tip at every communication point inside the bounds ({}).\n- Bound attained: **{}** — for the tip and every rod an admissible force history reaches the upper bound (largest relative error {:.1e}).\n- Linear validity: **{}** — largest rotation bound {:.3}° against ±{}°.\n- First mode {:.4} Hz, damping ratio {:.2} %; tip vertical displacement bounded in [{:.4}, {:.4}] m over {} s from rest{}.\n\n",
         pass(checks.passed()),
         runs.samples.len(),
         if checks.passed() { "0 points outside".to_string() } else { format!("{} points outside", checks.quantities.iter().map(|q| q.outside).sum::<usize>()) },
@@ -499,6 +507,10 @@ pub fn report_md(
         tip.bound_range.0,
         tip.bound_range.1,
         runs.bounds.times.last().copied().unwrap_or(0.0) - runs.bounds.times.first().copied().unwrap_or(0.0),
+        match &findings.steady {
+            Some(st) => format!("; in steady pumping ±{:.4} m", st.tip_bound),
+            None => String::new(),
+        }
     ));
     s.push_str("## The boom at the working pose\n\n");
     s.push_str(&boom_md(findings));
@@ -515,6 +527,18 @@ pub fn report_md(
     s.push_str(&worst_case_md(findings));
     s.push_str("\n## Linear validity\n\n");
     s.push_str(&validity_md(findings));
+    if let Some(st) = &findings.steady {
+        s.push_str(&format!(
+            "\n## Steady pumping at this pose\n\nThe run above starts from rest and covers {} s; the lightly damped boom is still building up at its end. Pumping goes on for minutes: the periodic steady state of the same model and load (the envelope's computation, `boomsim envelope`) gives at this pose a tip half-width of ±{:.4} m, a midpoint amplitude of {:.4} m and a tip bound of ±{:.4} m, rod half-widths {} deg, and a largest rotation bound of {:.3}° ({}).\n",
+            runs.bounds.times.last().copied().unwrap_or(0.0) - runs.bounds.times.first().copied().unwrap_or(0.0),
+            st.tip_half_width,
+            st.tip_mid_amplitude,
+            st.tip_bound,
+            st.rod_half_width.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(", "),
+            st.max_rotation,
+            if st.valid { "within the validity limit" } else { "OUTSIDE the validity limit" }
+        ));
+    }
     if findings.sweep.is_some() {
         s.push_str("\n## Resonance chart\n\n");
         s.push_str(&sweep_md(findings));

@@ -247,7 +247,13 @@ fn parameters_of(
 pub fn read_ssv(path: &Path, prefix: Option<&str>) -> Result<Vec<ParameterValue>> {
     let text =
         std::fs::read_to_string(path).map_err(|e| file_error(path, format!("cannot read: {e}")))?;
-    let set: RawParameterSet = parse_xml(&text, path)?;
+    parse_ssv(&text, prefix, path)
+}
+
+/// Parses `.ssv` text (errors name `path`); only parameters starting with `prefix` are
+/// kept, without it.
+pub fn parse_ssv(text: &str, prefix: Option<&str>, path: &Path) -> Result<Vec<ParameterValue>> {
+    let set: RawParameterSet = parse_xml(text, path)?;
     parameters_of(set, prefix, path)
 }
 
@@ -255,7 +261,13 @@ pub fn read_ssv(path: &Path, prefix: Option<&str>) -> Result<Vec<ParameterValue>
 pub fn read_ssd(path: &Path, base: &Path) -> Result<SystemSpec> {
     let text =
         std::fs::read_to_string(path).map_err(|e| file_error(path, format!("cannot read: {e}")))?;
-    let raw: RawSsd = parse_xml(&text, path)?;
+    parse_ssd(&text, path, base)
+}
+
+/// Parses SSD text (errors name `path`); component sources and `.ssv` files are resolved
+/// against `base`.
+pub fn parse_ssd(text: &str, path: &Path, base: &Path) -> Result<SystemSpec> {
+    let raw: RawSsd = parse_xml(text, path)?;
     let elements = raw.system.elements.unwrap_or(RawElements {
         components: vec![],
         systems: vec![],

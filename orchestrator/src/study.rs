@@ -126,12 +126,14 @@ pub fn run_once(
     let mut sim = Simulation::from_loaded(spec, cache, overrides)?;
     let probes = sim.probes(names)?;
     let mut series = Series::new(names.to_vec());
-    master::run(
+    if let Some(end) = master::run(
         &mut sim,
         run,
         |t, sim| series.record(t, sim, &probes),
         |_, _| {},
-    )?;
+    )? {
+        return Err(end.into_error("the study"));
+    }
     Ok(series)
 }
 
@@ -391,7 +393,9 @@ fn warm_up(
     master::check_times(run.start, run.stop, run.step)?;
     sim.initialize(run.start, Some(run.stop))?;
     record(run.start, &mut sim)?;
-    master::advance(&mut sim, run, 0..kb, &mut record, |_, _| {})?;
+    if let Some(end) = master::advance(&mut sim, run, 0..kb, &mut record, |_, _| {})? {
+        return Err(end.into_error("the study's warm-up"));
+    }
     let states = sim.save_states()?;
     Ok((sim, states, prefix))
 }
@@ -410,13 +414,15 @@ fn branch(
     sim.set_now("pf", "sample_seed", &seed.to_string())?;
     let probes = sim.probes(&prefix.headers)?;
     let mut out = prefix.clone();
-    master::advance(
+    if let Some(end) = master::advance(
         sim,
         run,
         kb..master::step_count(run),
         |t, sim| out.record(t, sim, &probes),
         |_, _| {},
-    )?;
+    )? {
+        return Err(end.into_error("the study"));
+    }
     Ok(out)
 }
 
@@ -654,81 +660,6 @@ impl ParamInterval {
             upper,
         })
     }
-}
-
-/// The `component.variable=value` settings that scale every interval parameter by the
-/// corresponding factor (base values: the overrides, else the start values).
-pub fn scaled_overrides(
-    spec: &SystemSpec,
-    cache: &FmuCache,
-    base: &[(String, String, String)],
-    intervals: &[ParamInterval],
-    factors: &[f64],
-) -> Result<Vec<(String, String, String)>> {
-    let mut out = base.to_vec();
-    for (iv, f) in intervals.iter().zip(factors) {
-        let comp = spec
-            .components
-            .iter()
-            .find(|c| c.name == iv.component)
-            .ok_or_else(|| {
-                Error::System(format!(
-                    "--param-interval {}.{}: unknown component {:?}",
-                    iv.component, iv.name, iv.component
-                ))
-            })?;
-        let fmu = cache.loaded(&comp.source)?;
-        let targets: Vec<_> = fmu
-            .md
-            .variables
-            .iter()
-            .filter(|v| {
-                v.name == iv.name
-                    || v.name
-                        .strip_prefix(iv.name.as_str())
-                        .is_some_and(|r| r.starts_with('['))
-            })
-            .collect();
-        if targets.is_empty() {
-            return Err(Error::System(format!(
-                "--param-interval {}.{}: no such parameter",
-                iv.component, iv.name
-            )));
-        }
-        for v in targets {
-            if v.causality != "parameter" || v.var_type != crate::model_description::VarType::Real {
-                return Err(Error::System(format!(
-                    "--param-interval {}.{}: {} is not a Real parameter",
-                    iv.component, iv.name, v.name
-                )));
-            }
-            let given = base
-                .iter()
-                .rev()
-                .find(|(c, n, _)| c == &iv.component && n == &v.name)
-                .map(|(_, _, x)| x.clone());
-            let text = given
-                .or_else(|| {
-                    comp.parameters
-                        .iter()
-                        .rev()
-                        .find(|p| p.name == v.name)
-                        .map(|p| p.value.clone())
-                })
-                .or_else(|| v.start.clone());
-            let x: f64 = text
-                .as_deref()
-                .and_then(|t| t.trim().parse().ok())
-                .ok_or_else(|| {
-                    Error::System(format!(
-                        "--param-interval: {}.{} has no numeric value to scale",
-                        iv.component, v.name
-                    ))
-                })?;
-            out.push((iv.component.clone(), v.name.clone(), format!("{:?}", x * f)));
-        }
-    }
-    Ok(out)
 }
 
 /// The scale-factor points of the box: every vertex, then `lhs` Latin-hypercube points.

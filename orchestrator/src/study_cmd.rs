@@ -4,14 +4,12 @@
 
 use crate::error::{file_error, Error, Result};
 use crate::master::FmuCache;
+use crate::outdir::ResultDir;
 use crate::plot::{figure5, figure6, Figure};
 use crate::report::{
     envelope_csv, report_md, table8, table8_csv, table8_md, Findings, StudyConfig,
 };
-use crate::study::{
-    box_points, check, column, default_run, run_once, run_study, scaled_overrides, ParamInterval,
-    StudyOptions,
-};
+use crate::study::{check, default_run, run_once, run_study, ParamInterval, StudyOptions};
 use crate::system::open_system;
 use std::path::{Path, PathBuf};
 
@@ -38,49 +36,12 @@ pub fn default_system() -> PathBuf {
     let beside = std::env::current_exe().ok().and_then(|e| {
         e.parent()
             .and_then(|d| d.parent())
-            .map(|t| t.join("systems/boom-pumping.ssp"))
+            .map(|t| t.join("systems").join("boom-pumping.ssp"))
     });
     match beside {
         Some(p) if p.exists() => p,
         _ => PathBuf::from("target/systems/boom-pumping.ssp"),
     }
-}
-
-/// The directory `out` is written beside.
-fn parent_of(out: &Path) -> PathBuf {
-    match out.parent() {
-        Some(p) if !p.as_os_str().is_empty() => p.to_path_buf(),
-        _ => PathBuf::from("."),
-    }
-}
-
-/// Moves the finished `tmp` directory to `out`, replacing a previous `out` through a backup
-/// sibling that is restored if the move fails.
-fn swap_into_place(tmp: tempfile::TempDir, out: &Path) -> Result<()> {
-    let kept = tmp.keep();
-    let backup = if out.exists() {
-        let b = parent_of(out).join(format!(".boomsim-study-old-{}", std::process::id()));
-        std::fs::rename(out, &b)
-            .map_err(|e| file_error(out, format!("cannot move the previous study aside: {e}")))?;
-        Some(b)
-    } else {
-        None
-    };
-    if let Err(e) = std::fs::rename(&kept, out) {
-        if let Some(b) = &backup {
-            let _ = std::fs::rename(b, out);
-        }
-        let _ = std::fs::remove_dir_all(&kept);
-        return Err(file_error(
-            out,
-            format!("cannot move the results into place: {e}"),
-        ));
-    }
-    if let Some(b) = backup {
-        std::fs::remove_dir_all(&b)
-            .map_err(|e| file_error(&b, format!("cannot remove the previous study: {e}")))?;
-    }
-    Ok(())
 }
 
 /// The parameters both components read and that must agree: the force process
@@ -106,42 +67,6 @@ fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
                 )));
             }
         }
-    }
-    Ok(())
-}
-
-/// Refuses an existing DIR that is not a previous study unless `force`.
-fn check_out_dir(out: &Path, force: bool) -> Result<()> {
-    let parent = parent_of(out);
-    if !parent.is_dir() {
-        return Err(file_error(
-            out,
-            format!("the parent directory {} does not exist", parent.display()),
-        ));
-    }
-    if out.exists() {
-        // never replace the working directory or one of its ancestors
-        let (o, cwd) = (
-            std::fs::canonicalize(out),
-            std::env::current_dir().and_then(std::fs::canonicalize),
-        );
-        if let (Ok(o), Ok(cwd)) = (o, cwd) {
-            if cwd.starts_with(&o) {
-                return Err(file_error(
-                    out,
-                    "is the working directory or contains it: choose another --out",
-                ));
-            }
-        }
-    }
-    if out.exists() && !out.join(MARKER).exists() && !force {
-        return Err(file_error(
-            out,
-            "exists and is not a previous study (use --force to replace it)",
-        ));
-    }
-    if out.exists() && !out.is_dir() {
-        return Err(file_error(out, "exists and is not a directory"));
     }
     Ok(())
 }
@@ -236,7 +161,7 @@ pub fn execute(
     command: &str,
     progress: impl Fn(usize, usize) + Sync,
 ) -> Result<StudyOutcome> {
-    check_out_dir(out, force)?;
+    let dir = ResultDir::open(out, MARKER, "study", force)?;
     let samples = cfg.samples.unwrap_or(200);
     if samples == 0 || samples > 100_000 {
         return Err(Error::System(format!(
@@ -336,7 +261,7 @@ pub fn execute(
         Some(text) => Some(crate::sweep::SweepSpec::parse(text)?),
         None => None,
     };
-    let findings = findings(spec, &cache, &overrides, &runs, &run, jobs, sweep)?;
+    let findings = findings(spec, &cache, &overrides, &runs, jobs, sweep)?;
     let interval_text = if intervals.is_empty() {
         None
     } else {
@@ -344,27 +269,14 @@ pub fn execute(
             spec,
             &cache,
             &overrides,
-            &intervals,
+            &cfg.param_intervals,
             cfg.lhs.unwrap_or(4),
             seed,
-            &run,
+            jobs,
         )?)
     };
-    let parent = parent_of(out);
-    let tmp = tempfile::Builder::new()
-        .prefix(".boomsim-study-partial-")
-        .tempdir_in(&parent)
-        .map_err(|e| file_error(&parent, format!("cannot create a temporary directory: {e}")))?;
-    let write_bytes = |name: &str, bytes: &[u8]| {
-        std::fs::write(tmp.path().join(name), bytes)
-            .map_err(|e| file_error(tmp.path().join(name), e.to_string()))
-    };
-    let write = |name: &str, text: &str| write_bytes(name, text.as_bytes());
-    // each figure as SVG and the same picture as PNG
-    let write_figure = |stem: &str, figure: &Figure| {
-        write(&format!("{stem}.svg"), &figure.svg)?;
-        write_bytes(&format!("{stem}.png"), &figure.png)
-    };
+    let write = |name: &str, text: &str| dir.write(name, text);
+    let write_figure = |stem: &str, figure: &Figure| dir.write_figure(stem, figure);
     write("bounds.csv", &runs.bounds.to_csv())?;
     write("mc_envelope.csv", &envelope_csv(&runs))?;
     write("table8.csv", &table8_csv(&table, &checks))?;
@@ -387,8 +299,7 @@ pub fn execute(
         interval_text.as_deref(),
     );
     write("report.md", &report)?;
-    std::fs::create_dir(tmp.path().join("worst_case"))
-        .map_err(|e| file_error(tmp.path(), e.to_string()))?;
+    dir.create_dir("worst_case")?;
     for a in &findings.worst.attained {
         write(&format!("worst_case/{}.csv", a.file), &a.table)?;
     }
@@ -400,21 +311,19 @@ pub fn execute(
         )?;
     }
     if cfg.keep_samples {
-        std::fs::create_dir(tmp.path().join("samples"))
-            .map_err(|e| file_error(tmp.path(), e.to_string()))?;
+        dir.create_dir("samples")?;
         for (k, s) in runs.samples.iter().enumerate() {
             write(&format!("samples/sample_{k:05}.csv"), &s.to_csv())?;
         }
     }
-    write(MARKER, "written by boomsim study\n")?;
     if crate::study::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
         return Err(Error::System("interrupted: no results were written".into()));
     }
-    swap_into_place(tmp, out)?;
+    dir.finish()?;
     let tip = checks.quantities.last().expect("tip");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let summary = format!(
-        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m; validity {} (largest rotation bound {:.2}° of ±{}°); containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e}); bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
+        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest{}; validity {} (largest rotation bound {:.2}° of ±{}°); containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e}); bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
         system.display(),
         run.stop - run.start,
         run.step,
@@ -423,6 +332,10 @@ pub fn execute(
         findings.modes[0].frequency,
         tip.bound_range.0,
         tip.bound_range.1,
+        match &findings.steady {
+            Some(st) => format!(", ±{:.4} m in steady pumping", st.tip_bound),
+            None => String::new(),
+        },
         pass(findings.validity.passed()),
         findings.validity.largest.0,
         findings.validity.limit,
@@ -460,7 +373,6 @@ fn findings(
     cache: &FmuCache,
     overrides: &[(String, String, String)],
     runs: &crate::study::StudyRuns,
-    run: &crate::master::RunOptions,
     jobs: usize,
     sweep: Option<crate::sweep::SweepSpec>,
 ) -> Result<Findings> {
@@ -474,17 +386,50 @@ fn findings(
     let worst_seconds = t.elapsed().as_secs_f64();
     let sweep = match sweep {
         Some(sw) => {
-            let pool = rayon::ThreadPoolBuilder::new()
-                .num_threads(jobs)
-                .build()
-                .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
             let t = std::time::Instant::now();
-            let points = crate::sweep::run_sweep(spec, cache, overrides, run, &sw, &pool)?;
+            // the resonance chart in steady pumping: the envelope's sweep (the same points
+            // `boomsim envelope --sweep` shards), with the study's system and settings
+            let text = format!(
+                "{}.{}={:?}..{:?}:{}",
+                sw.component, sw.variable, sw.from, sw.to, sw.count
+            );
+            let env = crate::envelope::build_from(
+                spec,
+                cache,
+                overrides,
+                &crate::envelope::RunArgs::for_sweep(&text),
+                "the study's system",
+            )?;
+            let rows = env.compute((0..env.total()).collect(), jobs)?;
+            let points = crate::envelope::sweep_points(&crate::envelope::results::parse(&rows)?);
             Some((sw, points, t.elapsed().as_secs_f64()))
         }
         None => None,
     };
+    // steady pumping at the pose: the envelope's point, for a periodic load
+    let pf_settings = crate::master::component_settings(spec, cache, "pf", overrides)?;
+    let pf = pipeline_force_model::params::PipelineParams::from_parameters(&model_params::Named(
+        pf_settings.clone(),
+    ))
+    .map_err(|e| Error::System(format!("pf: {e}")))?;
+    let steady = if pf.force_table.is_empty() {
+        let case = crate::envelope::evaluate::Case {
+            boom: crate::master::component_settings(spec, cache, "boom", overrides)?,
+            pf: pf_settings,
+            step: 0.01,
+            base_height: pf.pipe.inlet_rise,
+            startup: 0.0,
+        };
+        let point = crate::envelope::evaluate::Point {
+            pose: std::array::from_fn(|d| params.pose[d + 1].to_degrees()),
+            settings: vec![],
+        };
+        Some(crate::envelope::evaluate::evaluate(&case, &point, false)?)
+    } else {
+        None
+    };
     Ok(Findings {
+        steady,
         modes: structure.modes(),
         stiffness_min: structure.stiffness_min_eigenvalue(),
         self_weight: structure.self_weight(&chain, &params.section_masses()),
@@ -553,43 +498,75 @@ fn parameter_table(
     Ok(rows)
 }
 
-/// Bounds runs at the vertices and Latin-hypercube points of the parameter box; the union
-/// envelope as Markdown.
+/// The parameter box in steady pumping at the default pose: its vertices and Latin-hypercube
+/// points, each the envelope's periodic steady state (the points `boomsim envelope
+/// --param-interval` shards over processes); the union over them as Markdown.
 fn interval_study(
     spec: &crate::ssp::SystemSpec,
     cache: &FmuCache,
     base: &[(String, String, String)],
-    intervals: &[ParamInterval],
+    texts: &[String],
     lhs: usize,
     seed: u64,
-    run: &crate::master::RunOptions,
+    jobs: usize,
 ) -> Result<String> {
-    let names: Vec<String> = crate::study::quantities()
+    let args = crate::envelope::RunArgs {
+        sweep: None,
+        param_intervals: texts.to_vec(),
+        lhs,
+        seed,
+        ..crate::envelope::RunArgs::for_sweep("")
+    };
+    let env = crate::envelope::build_from(spec, cache, base, &args, "the study's system")?;
+    let rows = env.compute((0..env.total()).collect(), jobs)?;
+    let parsed = crate::envelope::results::parse(&rows)?;
+    let intervals: Vec<ParamInterval> = texts
         .iter()
-        .flat_map(|(q, _)| ["lower", "upper"].map(|k| column(q, k)))
-        .collect();
-    let mut lo = vec![f64::INFINITY; names.len() / 2];
-    let mut hi = vec![f64::NEG_INFINITY; names.len() / 2];
-    let points = box_points(intervals, lhs, seed);
-    for p in &points {
-        let mut o = scaled_overrides(spec, cache, base, intervals, p)?;
-        o.push(("boom".into(), "bounds_enabled".into(), "true".into()));
-        let s = run_once(spec, cache, &o, run, &names)?;
-        for row in &s.rows {
-            for q in 0..lo.len() {
-                lo[q] = lo[q].min(row[2 * q]);
-                hi[q] = hi[q].max(row[2 * q + 1]);
-            }
-        }
-    }
+        .map(|t| ParamInterval::parse(t))
+        .collect::<Result<_>>()?;
+    let ok: Vec<_> = parsed.iter().filter(|p| p.status == "ok").collect();
+    let union = |name: &str| {
+        ok.iter()
+            .map(|p| p.get(name))
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let least = |name: &str| ok.iter().map(|p| p.get(name)).fold(f64::INFINITY, f64::min);
     let mut text = format!(
-        "Scale intervals: {}. {} bounds runs: the {} vertices of the box and {lhs} Latin-hypercube points. The union of their bounds is an estimate of the bound over the box, not a guarantee: it is exact only if every output is monotone in each interval parameter, which is not shown here.\n\n| quantity | union lower | union upper |\n|---|---|---|\n",
+        "Scale intervals: {}. {} points in steady pumping at the default pose (the periodic steady state, as `boomsim envelope --param-interval` computes and shards them): the {} vertices of the box and {lhs} Latin-hypercube points; {} computed. The union of their bounds is an estimate of the bound over the box, not a guarantee: it is exact only if every output is monotone in each interval parameter, which is not shown here.\n\n| quantity | smallest over the points | union (largest) |\n|---|---|---|\n",
         intervals.iter().map(|i| format!("{}.{} ∈ [{}, {}]", i.component, i.name, i.lower, i.upper)).collect::<Vec<_>>().join(", "),
-        points.len(),
-        1usize << intervals.len()
+        parsed.len(),
+        1usize << intervals.len(),
+        ok.len()
     );
-    for (q, (l, h)) in crate::study::quantities().iter().zip(lo.iter().zip(&hi)) {
-        text.push_str(&format!("| {} ({}) | {l:.6} | {h:.6} |\n", q.0, q.1));
+    let mut names: Vec<(String, String)> = (2..=7)
+        .map(|j| {
+            (
+                format!("half_width_theta{j}_deg"),
+                format!("rod {j} half-width (deg)"),
+            )
+        })
+        .collect();
+    names.extend([
+        (
+            "tip_half_width_m".to_string(),
+            "tip half-width (m)".to_string(),
+        ),
+        (
+            "tip_mid_amplitude_m".to_string(),
+            "tip midpoint amplitude (m)".to_string(),
+        ),
+        ("tip_bound_m".to_string(), "tip bound (m)".to_string()),
+        (
+            "max_rotation_deg".to_string(),
+            "largest rotation bound (deg)".to_string(),
+        ),
+    ]);
+    for (n, label) in names {
+        text.push_str(&format!(
+            "| {label} | {:.6} | {:.6} |\n",
+            least(&n),
+            union(&n)
+        ));
     }
     Ok(text)
 }

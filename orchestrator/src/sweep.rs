@@ -1,18 +1,11 @@
-//! A one-parameter sweep of bounds runs (`boomsim study --sweep comp.var=A..B:N`): one
-//! bounds run of the study's case per value, and per value the tip's largest half-width,
-//! the midpoint's largest excursion and the largest rotation half-width — for the pump's
-//! stroke period, the stroke-rate resonance chart: where an operator should not pump.
-//!
-//! Every value is its own co-simulation on the study's pool (one import of each FMU),
-//! collected by index, so the result does not depend on the number of jobs. The quantities
-//! are maxima over the study's horizon from rest, not the periodic steady state (a lightly
-//! damped boom near resonance is still growing at the end of a short run).
+//! A one-parameter sweep (`--sweep comp.var=A..B:N`): its values, and per value the tip's
+//! largest half-width, the midpoint's largest excursion and the largest rotation half-width
+//! in steady pumping at the default pose — for the pump's stroke period, the stroke-rate
+//! resonance chart: where an operator should not pump. The points are computed by the
+//! envelope (`crate::envelope`, the periodic steady state with the models' libraries),
+//! the same points `boomsim envelope --sweep` shards over processes.
 
 use crate::error::{Error, Result};
-use crate::master::{FmuCache, RunOptions};
-use crate::ssp::SystemSpec;
-use crate::study::{column, run_once};
-use rayon::prelude::*;
 
 /// `component.variable` swept over `count` equally spaced values from `from` to `to`.
 #[derive(Debug, Clone, PartialEq)]
@@ -84,73 +77,16 @@ impl SweepSpec {
 pub struct SweepPoint {
     /// The parameter value.
     pub value: f64,
-    /// The tip's largest half-width over the run (m).
+    /// The tip's largest half-width over a stroke (m).
     pub tip_half_width: f64,
-    /// The tip midpoint's largest |excursion| over the run (m).
+    /// The tip midpoint's largest |excursion| over a stroke (m).
     pub tip_mid_amplitude: f64,
-    /// The largest |bound| of the tip over the run, max(|lower|, |upper|) (m).
+    /// The largest |bound| of the tip over a stroke, max(|lower|, |upper|) (m).
     pub tip_bound: f64,
-    /// The largest rotation half-width of rods 2..7 over the run (deg).
+    /// The largest rotation half-width of rods 2..7 over a stroke (deg).
     pub rod_half_width: f64,
-    /// Whether the Boom's `valid` output stayed true.
+    /// Whether every rotation bound is within the Boom's validity_limit.
     pub valid: bool,
-}
-
-/// One bounds run per swept value of the study's case (`overrides`), on `pool`.
-pub fn run_sweep(
-    spec: &SystemSpec,
-    cache: &FmuCache,
-    overrides: &[(String, String, String)],
-    run: &RunOptions,
-    sweep: &SweepSpec,
-    pool: &rayon::ThreadPool,
-) -> Result<Vec<SweepPoint>> {
-    let mut names = vec![
-        column("tip", "lower"),
-        column("tip", "mid"),
-        column("tip", "upper"),
-        "boom.valid".to_string(),
-    ];
-    for i in 2..=7 {
-        names.push(column(&format!("theta[{i}]"), "lower"));
-        names.push(column(&format!("theta[{i}]"), "upper"));
-    }
-    let values = sweep.values();
-    pool.install(|| {
-        values
-            .par_iter()
-            .map(|&x| {
-                crate::study::check_interrupt()?;
-                let mut o = overrides.to_vec();
-                o.push(("boom".into(), "bounds_enabled".into(), "true".into()));
-                o.push(("pf".into(), "sample_enabled".into(), "false".into()));
-                o.push((
-                    sweep.component.clone(),
-                    sweep.variable.clone(),
-                    format!("{x:?}"),
-                ));
-                let s = run_once(spec, cache, &o, run, &names).map_err(|e| {
-                    Error::System(format!(
-                        "--sweep {}.{} = {x}: {e}",
-                        sweep.component, sweep.variable
-                    ))
-                })?;
-                let fold = |f: &dyn Fn(&Vec<f64>) -> f64| s.rows.iter().map(f).fold(0.0, f64::max);
-                Ok(SweepPoint {
-                    value: x,
-                    tip_half_width: fold(&|r| 0.5 * (r[2] - r[0])),
-                    tip_mid_amplitude: fold(&|r| r[1].abs()),
-                    tip_bound: fold(&|r| r[0].abs().max(r[2].abs())),
-                    rod_half_width: fold(&|r| {
-                        (0..6)
-                            .map(|i| 0.5 * (r[5 + 2 * i] - r[4 + 2 * i]))
-                            .fold(0.0, f64::max)
-                    }),
-                    valid: s.rows.iter().all(|r| r[3] > 0.5),
-                })
-            })
-            .collect()
-    })
 }
 
 /// `sweep.csv`: one row per value (strokes per minute added for the stroke period).

@@ -1,5 +1,5 @@
 //! Opening what `boomsim run` is given: a `.ssp` archive, a bare `.ssd` beside its FMUs, or
-//! a single `.fmu` (a system of one component named after its model); and the named
+//! a single `.fmu` (a system of one component named after its modelIdentifier); and the named
 //! parameter sets a system ships (`resources/NAME.ssv`, [`parameter_set`]).
 
 use crate::error::{file_error, Error, Result};
@@ -132,10 +132,14 @@ pub fn open_system(path: &Path) -> Result<OpenedSystem> {
                 .map_err(|_| file_error(path, "the archive has no modelDescription.xml"))?;
             let md = ModelDescription::parse(&text)
                 .map_err(|e| file_error(path, format!("modelDescription.xml: {e}")))?;
+            // the component is named after the modelIdentifier: a C identifier (the
+            // binary's name), so `component.variable` columns and --output names stay
+            // unambiguous, where a model name may hold spaces and dots
+            // ("Van der Pol oscillator") and a file stem dots and version suffixes
             let spec = SystemSpec {
                 name: md.model_name.clone(),
                 components: vec![ComponentSpec {
-                    name: md.model_name.clone(),
+                    name: md.model_identifier.clone(),
                     source: path.to_path_buf(),
                     parameters: vec![],
                 }],

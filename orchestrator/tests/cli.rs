@@ -514,3 +514,136 @@ fn a_run_outside_the_linear_range_prints_the_fmus_warning_once() {
         "valid is false at the end: {last}"
     );
 }
+
+// ---- issue 14: FMUs that end early, broken binaries, a closed stdout ----
+
+/// The test FMU `stair` (tests/fixtures/stair: C, compiled here with the system's cc):
+/// modelName "Stair (ends at 9 s)", modelIdentifier "stair".
+fn stair_fmu(dir: &Path) -> PathBuf {
+    let src = root().join("orchestrator/tests/fixtures/stair");
+    let so = dir.join("stair.so");
+    let status = Command::new("cc")
+        .args(["-shared", "-fPIC", "-o"])
+        .arg(&so)
+        .arg(src.join("stair.c"))
+        .status()
+        .expect("a C compiler (cc)");
+    assert!(status.success(), "cc failed on stair.c");
+    let fmu = dir.join("Stair.fmu");
+    let mut out = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+    let opts = zip::write::SimpleFileOptions::default();
+    out.start_file("modelDescription.xml", opts).unwrap();
+    out.write_all(&std::fs::read(src.join("modelDescription.xml")).unwrap())
+        .unwrap();
+    out.start_file("binaries/linux64/stair.so", opts).unwrap();
+    out.write_all(&std::fs::read(&so).unwrap()).unwrap();
+    out.finish().unwrap();
+    fmu
+}
+
+#[test]
+fn an_fmu_that_asks_to_terminate_ends_the_run_with_its_results() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = stair_fmu(dir.path());
+    let out = dir.path().join("stair.csv");
+    let (ok, _, err) = boomsim(&["run", fmu.to_str().unwrap(), "--out", out.to_str().unwrap()]);
+    assert!(ok, "a terminating FMU is a normal end: {err}");
+    assert!(
+        err.contains("boomsim: note: stair asked to terminate in the step from t = 8.8 s")
+            && err.contains("last successful time 9 s")
+            && err.contains("results up to t = 8.8 s"),
+        "{err}"
+    );
+    let text = std::fs::read_to_string(&out).unwrap();
+    let mut lines = text.lines();
+    // the instance is named after the modelIdentifier, not the model name
+    assert_eq!(lines.next(), Some("time,stair.y"));
+    let rows: Vec<(f64, f64)> = lines
+        .map(|l| {
+            let (t, y) = l.split_once(',').unwrap();
+            (t.parse().unwrap(), y.parse().unwrap())
+        })
+        .collect();
+    // 0, 0.4, ..., 8.8: every complete communication point, none of the discarded step
+    assert_eq!(rows.len(), 23, "{text}");
+    assert!(
+        (rows[22].0 - 8.8).abs() < 1e-9 && rows[22].1 == 8.0,
+        "{text}"
+    );
+    for (t, y) in &rows {
+        assert_eq!(*y, (t + 1e-9).floor(), "{text}");
+    }
+}
+
+#[test]
+fn a_discard_without_termination_is_an_error_naming_fmu_and_time() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = stair_fmu(dir.path());
+    let out = dir.path().join("stair.csv");
+    fails_with(
+        &[
+            "run",
+            fmu.to_str().unwrap(),
+            "--param",
+            "stair.terminate=false",
+            "--out",
+            out.to_str().unwrap(),
+        ],
+        "stair: fmi2DoStep returned fmi2Discard at t = 8.8 s without asking to terminate (fmi2Terminated false): the fixed-step master cannot retry the step with a smaller one",
+    );
+    assert!(!out.exists(), "a failed run leaves no result file");
+}
+
+#[test]
+fn a_truncated_library_is_refused_before_loading() {
+    let dir = tempfile::tempdir().unwrap();
+    let lib = {
+        let mut z = zip::ZipArchive::new(std::fs::File::open(fmu("Boom")).unwrap()).unwrap();
+        let mut e = z.by_name("binaries/linux64/Boom.so").unwrap();
+        let mut b = Vec::new();
+        e.read_to_end(&mut b).unwrap();
+        b
+    };
+    let o = dir.path().join("o.csv");
+    for (name, cut) in [("half.fmu", lib.len() / 2), ("head.fmu", 4096)] {
+        let p = dir.path().join(name);
+        rewrite_zip(
+            &fmu("Boom"),
+            &p,
+            &[("binaries/linux64/Boom.so", Some(lib[..cut].to_vec()))],
+        );
+        for cmd in ["run", "info", "check"] {
+            let mut args = vec![cmd, p.to_str().unwrap()];
+            if cmd == "run" {
+                args.extend(["--stop-time", "1", "--out", o.to_str().unwrap()]);
+            }
+            fails_with(
+                &args,
+                "binaries/linux64/Boom.so is truncated or corrupt, not loaded: ",
+            );
+        }
+    }
+}
+
+#[test]
+fn a_closed_stdout_ends_every_printing_command_quietly() {
+    use std::os::unix::process::ExitStatusExt;
+    for cmd in ["info", "check"] {
+        let mut child = Command::new(env!("CARGO_BIN_EXE_boomsim"))
+            .args([cmd, fmu("Boom").to_str().unwrap()])
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        // close the reading end before boomsim has opened the FMU (| head -0)
+        drop(child.stdout.take());
+        let out = child.wait_with_output().unwrap();
+        let err = String::from_utf8_lossy(&out.stderr);
+        assert!(err.is_empty(), "{cmd}: quiet, yet stderr says: {err}");
+        assert!(
+            out.status.success() || out.status.signal() == Some(13),
+            "{cmd}: ended by {:?}",
+            out.status
+        );
+    }
+}

@@ -23,7 +23,8 @@ fn many_instances_of_one_import_in_parallel() {
             .unwrap();
         let mut out = Vec::new();
         for n in 0..100 {
-            inst.do_step(n as f64 * 0.01, 0.01).unwrap();
+            let end = inst.do_step(n as f64 * 0.01, 0.01).unwrap();
+            assert_eq!(end, orchestrator::instance::StepEnd::Completed);
             let mut y = [0.0];
             inst.get_real(&[tip_upper], &mut y).unwrap();
             out.push(y[0]);

@@ -81,7 +81,8 @@ fn cosimulated_bounds_equal_the_boom_driven_alone_with_the_same_forces() {
         let values: Vec<f64> = cosim.rows[k][..inputs.len()].to_vec();
         inst.set_real(&in_vrs, &values).unwrap();
         let (t, t1) = (cosim.times[k], cosim.times[k + 1]);
-        inst.do_step(t, t1 - t).unwrap();
+        let end = inst.do_step(t, t1 - t).unwrap();
+        assert_eq!(end, orchestrator::instance::StepEnd::Completed);
         let mut y = vec![0.0; out_vrs.len()];
         inst.get_real(&out_vrs, &mut y).unwrap();
         assert_eq!(

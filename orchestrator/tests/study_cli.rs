@@ -1,19 +1,9 @@
 //! `boomsim study` end to end: results, figures, determinism, bad input, interruption.
 
-use std::path::{Path, PathBuf};
+mod common;
+use common::{boomsim, fails, root};
+use std::path::Path;
 use std::process::Command;
-
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
-fn boomsim(args: &[&str]) -> std::process::Output {
-    Command::new(env!("CARGO_BIN_EXE_boomsim"))
-        .current_dir(root())
-        .args(args)
-        .output()
-        .unwrap()
-}
 
 /// Parses the SVG fully (valid XML) and returns the number of panels (x-axis labels) and
 /// of curves (polylines) drawn in each of `colours`.
@@ -268,20 +258,10 @@ fn parameter_intervals_add_a_union_envelope() {
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
-        report.contains("4 bounds runs: the 2 vertices of the box and 2 Latin-hypercube points"),
+        report.contains("4 points in steady pumping at the default pose (the periodic steady state, as `boomsim envelope --param-interval` computes and shards them): the 2 vertices of the box and 2 Latin-hypercube points; 4 computed"),
         "{report}"
     );
     assert!(report.contains("is an estimate of the bound over the box, not a guarantee"));
-}
-
-fn fails(args: &[&str], want: &str) {
-    let o = boomsim(args);
-    let err = String::from_utf8_lossy(&o.stderr);
-    assert!(!o.status.success(), "expected failure: {args:?}");
-    assert!(
-        err.contains(want),
-        "{args:?}: stderr lacks {want:?}:\n{err}"
-    );
 }
 
 #[test]

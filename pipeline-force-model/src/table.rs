@@ -59,8 +59,15 @@ pub fn resolve(name: &str, resource_location: Option<&str>) -> PathBuf {
     }
 }
 
-/// `file:///a/b%20c` → `/a/b c` (also `file:/a/b`); None for other schemes.
+/// `file:///a/b%20c` → `/a/b c` (also `file:/a/b`); None for other schemes. On Windows
+/// `file:///C:/a` → `C:/a`.
 pub fn file_uri_to_path(uri: &str) -> Option<PathBuf> {
+    uri_to_path(uri, cfg!(windows))
+}
+
+/// As [`file_uri_to_path`], for Windows paths (a drive letter after the URI's slash) when
+/// `windows` is true.
+pub fn uri_to_path(uri: &str, windows: bool) -> Option<PathBuf> {
     let rest = uri
         .strip_prefix("file://")
         .or_else(|| uri.strip_prefix("file:"))?;
@@ -80,6 +87,11 @@ pub fn file_uri_to_path(uri: &str) -> Option<PathBuf> {
         }
         out.push(bytes[i]);
         i += 1;
+    }
+    // "/C:/a" names the drive path "C:/a"
+    if windows && out.len() >= 3 && out[0] == b'/' && out[1].is_ascii_alphabetic() && out[2] == b':'
+    {
+        out.remove(0);
     }
     Some(PathBuf::from(String::from_utf8_lossy(&out).into_owned()))
 }
@@ -317,6 +329,21 @@ mod tests {
         assert_eq!(
             resolve("/abs/t.csv", Some("file:///fmu/resources")),
             PathBuf::from("/abs/t.csv")
+        );
+    }
+
+    #[test]
+    fn windows_resource_uris_name_the_drive_path() {
+        // as fmpy (pathlib's as_uri) and boomsim.exe give them on Windows
+        assert_eq!(
+            uri_to_path("file:///C:/Users/a%20b/resources", true),
+            Some(PathBuf::from("C:/Users/a b/resources"))
+        );
+        assert_eq!(uri_to_path("file:/D:/r", true), Some(PathBuf::from("D:/r")));
+        // on Linux "/C:/x" is a path like any other
+        assert_eq!(
+            uri_to_path("file:///C:/x", false),
+            Some(PathBuf::from("/C:/x"))
         );
     }
 }

@@ -82,7 +82,19 @@ pub struct Engine {
 }
 
 impl Engine {
+    /// On Windows there is no engine to find: LIGGGHTS is a Linux program.
+    #[cfg(windows)]
+    pub fn locate(_processes: usize) -> Result<Engine> {
+        Err(Error::System(
+            "LIGGGHTS is a Linux program, so `dem` does not run on Windows: run `boomsim dem` \
+             on Linux (Debian/Ubuntu: `apt-get install -y --no-install-recommends liggghts`) \
+             and give its force table to the PipelineForce FMU here (parameter force_table)"
+                .into(),
+        ))
+    }
+
     /// Finds `liggghts`: `$BOOMSIM_LIGGGHTS` if set, else on `PATH`.
+    #[cfg(not(windows))]
     pub fn locate(processes: usize) -> Result<Engine> {
         let program = match std::env::var_os("BOOMSIM_LIGGGHTS") {
             Some(p) => {

@@ -1,0 +1,357 @@
+//! Steady pumping, computed directly: the periodic steady state of the bound recursion and
+//! of the midpoint under a periodic held input (one pump stroke), and the largest bound
+//! over one period of it.
+//!
+//! Pumping goes on for minutes, so the bound that matters is that of the periodic steady
+//! state, not of a transient from rest. With the force directions fixed (the linear model
+//! about the pose) and the radius and midpoint periodic with n communication steps of Δ,
+//! the augmented state x_k = (z_k, u_{k−1}) (z = (d, v, a), `bounds.md` §4) moves by
+//! x_{k+1} = Φ_k x_k + Γ_k ε_k, Φ_k = [[A, a W_k], [0, a I]], Γ_k = [[W_k], [I]],
+//! Cov ε = (1 − a²) R_c, with the lifted Newmark map A = A^m, W_k = L_m G D_k and
+//! a = exp(−Δ/ℓ). Over one stroke the second moment maps Σ ↦ 𝒜 Σ 𝒜ᵀ + Q (𝒜 = Π Φ_k); its
+//! periodic fixed point solves the discrete Lyapunov equation Σ* = 𝒜 Σ* 𝒜ᵀ + Q, here by
+//! the doubling iteration (Smith): X ← X + B X Bᵀ, B ← B², quadratic in the number of
+//! strokes it covers. Runs of steps with the same radius share one Φ and are composed by
+//! squaring. One stroke of the ordinary recursion from Σ* gives the half-width at every
+//! phase; the midpoint's periodic state is z* = (I − A^n)⁻¹ b (b one stroke from rest) and
+//! one stroke from it gives the midpoint at every phase.
+//!
+//! The result is the same as a time-marched run long enough for the start-up to die out
+//! (tested to 1e-6), at the cost of a few strokes.
+
+use crate::bounds::{uniform_correlation, Covariance, Lift};
+use crate::kinematics::Chain;
+use crate::newmark::Newmark;
+use crate::params::BoomParams;
+use crate::simulation::substeps;
+use crate::structure::Structure;
+use crate::{Mat, Vector, BENDS, DOF};
+
+/// Size of the augmented state (z, u).
+const AUG: usize = 3 * DOF + BENDS;
+/// The augmented matrices.
+type Aug = Mat<AUG, AUG>;
+
+/// One period of the inputs the Boom holds: at t_k = k Δ (k = 0..n−1) the midpoint and the
+/// radius of the six forces (N), held until t_{k+1}; the directions are fixed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PeriodicInputs {
+    /// Communication step Δ (s).
+    pub step: f64,
+    /// Midpoints per step of the period (N).
+    pub mid: Vec<[f64; BENDS]>,
+    /// Radii per step of the period (N).
+    pub radius: Vec<[f64; BENDS]>,
+    /// Unit directions (x, z) of the forces.
+    pub directions: [[f64; 2]; BENDS],
+}
+
+/// The steady pumping bounds: per output — rods 2..7 (index 0..5, rad) and the tip's
+/// vertical displacement (index 6, m) — over one period of the periodic steady state.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SteadyState {
+    /// Largest half-width.
+    pub half_width: [f64; DOF + 1],
+    /// Largest |midpoint|.
+    pub mid_amplitude: [f64; DOF + 1],
+    /// Largest |bound|, max(|mid − hw|, |mid + hw|).
+    pub bound: [f64; DOF + 1],
+    /// The largest |rotation bound| of rods 2..7 (rad).
+    pub max_rotation: f64,
+}
+
+/// The composition monoid of the stroke map: (Φ, Q) acting as Σ ↦ Φ Σ Φᵀ + Q.
+#[derive(Clone)]
+struct Affine {
+    phi: Box<Aug>,
+    q: Box<Aug>,
+}
+
+impl Affine {
+    fn identity() -> Affine {
+        Affine {
+            phi: Box::new(Aug::identity()),
+            q: Box::new(Aug::zeros()),
+        }
+    }
+
+    /// `self` then `next`.
+    fn then(&self, next: &Affine) -> Affine {
+        Affine {
+            phi: Box::new(*next.phi * *self.phi),
+            q: Box::new(*next.phi * *self.q * next.phi.transpose() + *next.q),
+        }
+    }
+
+    /// `self` applied `count` times (squaring).
+    fn power(&self, mut count: usize) -> Affine {
+        let mut result = Affine::identity();
+        let mut base = self.clone();
+        while count > 0 {
+            if count & 1 == 1 {
+                result = result.then(&base);
+            }
+            count >>= 1;
+            if count > 0 {
+                base = base.then(&base);
+            }
+        }
+        result
+    }
+}
+
+/// The outputs: rods 2..7 then the tip's vertical displacement, as gradients on d.
+fn output_gradients(chain: &Chain) -> [Vector<DOF>; DOF + 1] {
+    std::array::from_fn(|o| {
+        if o < DOF {
+            Vector::<DOF>::from_fn(|j, _| (j == o) as u8 as f64)
+        } else {
+            chain.tip_vertical_gradient()
+        }
+    })
+}
+
+/// The periodic steady state of the Boom of `params` under `inputs`.
+pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<SteadyState, String> {
+    let n = inputs.mid.len();
+    if n == 0 || inputs.radius.len() != n {
+        return Err("a period needs as many radius rows as midpoint rows, at least one".into());
+    }
+    if !(inputs.step > 0.0) {
+        return Err(format!("step = {} s must be positive", inputs.step));
+    }
+    let chain = Chain::new(&params.length, &params.pose);
+    let s = Structure::new(params, &chain)?;
+    let m = substeps(inputs.step, params.h_internal)?;
+    let nm = Newmark::new(
+        &s.mass,
+        &s.damping,
+        &s.stiffness,
+        inputs.step / m as f64,
+        params.beta,
+        params.gamma,
+    )?;
+    let lift = Lift::new(&nm, m);
+    let g = chain.force_map(&inputs.directions);
+    let r = uniform_correlation::<BENDS>(params.corr_cross);
+    let a = (-inputs.step / params.corr_time).exp();
+    // A^m as one 18 × 18 matrix, L_m G as 18 × 6
+    let big_a = Mat::<{ 3 * DOF }, { 3 * DOF }>::from_fn(|i, j| {
+        lift.am[i / DOF][j / DOF][(i % DOF, j % DOF)]
+    });
+    let lg: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lift.lm[b] * g);
+    let w_of = |radius: &[f64; BENDS]| {
+        let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
+        Mat::<{ 3 * DOF }, BENDS>::from_fn(|i, j| (lg[i / DOF] * d)[(i % DOF, j)])
+    };
+    let step_map = |radius: &[f64; BENDS]| {
+        let w = w_of(radius);
+        let mut phi = Aug::zeros();
+        let mut gamma = Mat::<AUG, BENDS>::zeros();
+        phi.view_mut((0, 0), (3 * DOF, 3 * DOF)).copy_from(&big_a);
+        phi.view_mut((0, 3 * DOF), (3 * DOF, BENDS))
+            .copy_from(&(w * a));
+        phi.view_mut((3 * DOF, 3 * DOF), (BENDS, BENDS))
+            .copy_from(&(Mat::<BENDS, BENDS>::identity() * a));
+        gamma.view_mut((0, 0), (3 * DOF, BENDS)).copy_from(&w);
+        gamma
+            .view_mut((3 * DOF, 0), (BENDS, BENDS))
+            .copy_from(&Mat::<BENDS, BENDS>::identity());
+        Affine {
+            phi: Box::new(phi),
+            q: Box::new(gamma * r * gamma.transpose() * (1.0 - a * a)),
+        }
+    };
+    // the stroke map, runs of equal radius composed by squaring
+    let mut stroke = Affine::identity();
+    let mut k = 0;
+    while k < n {
+        let mut run = 1;
+        while k + run < n && inputs.radius[k + run] == inputs.radius[k] {
+            run += 1;
+        }
+        stroke = stroke.then(&step_map(&inputs.radius[k]).power(run));
+        k += run;
+    }
+    // Σ* = Σ_j 𝒜^j Q 𝒜^jᵀ by doubling
+    let mut x = *stroke.q;
+    let mut b = *stroke.phi;
+    let mut converged = false;
+    for _ in 0..64 {
+        let bx = b * x * b.transpose();
+        x += bx;
+        if bx.norm() <= 1e-16 * x.norm() {
+            converged = true;
+            break;
+        }
+        b = b * b;
+        if !b.iter().all(|v| v.is_finite()) {
+            break;
+        }
+    }
+    if !converged {
+        return Err(
+            "the stroke map does not contract: no periodic steady state (is the boom damped?)"
+                .into(),
+        );
+    }
+    // one stroke of the recursion from Σ*: the half-width at every phase
+    let block = |i: usize, j: usize| Mat::<DOF, DOF>::from_fn(|p, q| x[(i * DOF + p, j * DOF + q)]);
+    let cross = |i: usize| Mat::<DOF, BENDS>::from_fn(|p, q| x[(i * DOF + p, 3 * DOF + q)]);
+    let mut cov = Covariance::<DOF, BENDS>::from_blocks(
+        std::array::from_fn(|i| std::array::from_fn(|j| block(i, j))),
+        std::array::from_fn(cross),
+        r,
+    );
+    let outputs = output_gradients(&chain);
+    let mut variance = vec![[0.0; DOF + 1]; n];
+    for (k, radius) in inputs.radius.iter().enumerate() {
+        cov.advance_process(a);
+        let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
+        let wm: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lg[b] * d);
+        let wm_r = wm.map(|w| w * r);
+        cov.lifted_step(&lift, &wm, &wm_r);
+        for (o, gr) in outputs.iter().enumerate() {
+            variance[k][o] = cov.displacement_variance(gr);
+        }
+    }
+    // the midpoint's periodic state z* = (I − A^n)⁻¹ b, b one stroke from rest
+    let mid_step = |z: &Vector<{ 3 * DOF }>, f: &[f64; BENDS]| {
+        let tau = Vector::<BENDS>::from(*f);
+        let load = Vector::<{ 3 * DOF }>::from_fn(|i, _| (lg[i / DOF] * tau)[i % DOF]);
+        big_a * z + load
+    };
+    let mut z = Vector::<{ 3 * DOF }>::zeros();
+    for f in &inputs.mid {
+        z = mid_step(&z, f);
+    }
+    let an = stroke.phi.view((0, 0), (3 * DOF, 3 * DOF)).into_owned();
+    let z_star = (Mat::<{ 3 * DOF }, { 3 * DOF }>::identity() - an)
+        .lu()
+        .solve(&z)
+        .ok_or("I − A^n is singular: the midpoint has no periodic state")?;
+    let mut result = SteadyState {
+        half_width: [0.0; DOF + 1],
+        mid_amplitude: [0.0; DOF + 1],
+        bound: [0.0; DOF + 1],
+        max_rotation: 0.0,
+    };
+    let mut z = z_star;
+    for (k, f) in inputs.mid.iter().enumerate() {
+        z = mid_step(&z, f);
+        let d = Vector::<DOF>::from_fn(|i, _| z[i]);
+        for (o, gr) in outputs.iter().enumerate() {
+            let (mid, hw) = (gr.dot(&d), variance[k][o].max(0.0).sqrt());
+            result.half_width[o] = result.half_width[o].max(hw);
+            result.mid_amplitude[o] = result.mid_amplitude[o].max(mid.abs());
+            let bound = (mid - hw).abs().max((mid + hw).abs());
+            result.bound[o] = result.bound[o].max(bound);
+            if o < DOF {
+                result.max_rotation = result.max_rotation.max(bound);
+            }
+        }
+    }
+    Ok(result)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::simulation::{BendInputs, BoomSimulation};
+
+    /// A stroke-like period: a midpoint pulse and a radius that varies in part of it.
+    fn period(n: usize) -> PeriodicInputs {
+        let mid = (0..n)
+            .map(|k| {
+                let x = k as f64 / n as f64;
+                std::array::from_fn(|b| {
+                    if x > 0.8 {
+                        3000.0 * ((x - 0.8) * 31.4).sin() * (1.0 + 0.1 * b as f64)
+                    } else {
+                        0.0
+                    }
+                })
+            })
+            .collect();
+        let radius = (0..n)
+            .map(|k| {
+                let x = k as f64 / n as f64;
+                std::array::from_fn(|b| {
+                    if x > 0.85 && x < 0.95 {
+                        1500.0 + 100.0 * b as f64
+                    } else {
+                        800.0
+                    }
+                })
+            })
+            .collect();
+        let dirs = std::array::from_fn(|b| {
+            let psi = (50.0 - 15.0 * b as f64).to_radians();
+            [psi.cos(), psi.sin()]
+        });
+        PeriodicInputs {
+            step: 0.02,
+            mid,
+            radius,
+            directions: dirs,
+        }
+    }
+
+    #[test]
+    fn steady_state_is_the_limit_of_a_long_run_from_rest() {
+        // the default, lightly damped boom (first mode 0.25 Hz, ζ = 0.37 %: the start-up
+        // decays as exp(−0.0058 t)): 2730 periods (3000 s) reach the steady state to 3e-8
+        let p = BoomParams::defaults();
+        let inputs = period(55);
+        let steady = steady_state(&p, &inputs).unwrap();
+        let mut sim = BoomSimulation::new(p.clone()).unwrap();
+        let n = inputs.mid.len();
+        let mut last = SteadyState {
+            half_width: [0.0; DOF + 1],
+            mid_amplitude: [0.0; DOF + 1],
+            bound: [0.0; DOF + 1],
+            max_rotation: 0.0,
+        };
+        let periods = 2730;
+        for k in 0..periods * n {
+            let phase = k % n;
+            let input = BendInputs {
+                mid: inputs.mid[phase],
+                radius: inputs.radius[phase],
+                sample: [0.0; BENDS],
+                directions: inputs.directions,
+            };
+            sim.step(k as f64 * inputs.step, inputs.step, &input)
+                .unwrap();
+            if k >= (periods - 1) * n {
+                let o = sim.outputs();
+                for i in 0..=DOF {
+                    let (lo, mid, hi) = if i < DOF {
+                        (
+                            o.theta_lower[i + 1].to_radians(),
+                            o.theta_mid[i + 1].to_radians(),
+                            o.theta_upper[i + 1].to_radians(),
+                        )
+                    } else {
+                        (o.tip_lower, o.tip_mid, o.tip_upper)
+                    };
+                    last.half_width[i] = last.half_width[i].max(hi - mid);
+                    last.mid_amplitude[i] = last.mid_amplitude[i].max(mid.abs());
+                    last.bound[i] = last.bound[i].max(lo.abs().max(hi.abs()));
+                }
+            }
+        }
+        for i in 0..=DOF {
+            for (what, a, b) in [
+                ("half-width", steady.half_width[i], last.half_width[i]),
+                ("midpoint", steady.mid_amplitude[i], last.mid_amplitude[i]),
+                ("bound", steady.bound[i], last.bound[i]),
+            ] {
+                assert!(
+                    (a - b).abs() <= 1e-6 * a.abs(),
+                    "output {i} {what}: steady {a:e}, marched {b:e}"
+                );
+            }
+        }
+    }
+}

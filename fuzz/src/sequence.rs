@@ -1,0 +1,919 @@
+//! Arbitrary sequences of `fmi2*` calls on one FMU, through its C entry points, with
+//! arbitrary value references, values (NaN, ±inf, huge), step sizes and orders.
+//!
+//! Every status is checked against the independent state machine of [`crate::oracle`]
+//! and against the model description (read with boomsim's own parser): a call the standard
+//! forbids in every state the instance may be in, a set of a variable the standard does not
+//! let the environment set in that state, an unknown value reference or an unsupported
+//! capability must never return success; a wrong GUID or FMU type must give no instance;
+//! fmi2FreeFMUstate must clear the pointer; the last successful time must be the time the
+//! harness advanced to. A crash or a panic (libfuzzer-sys aborts on any panic, also one the
+//! FMU would catch) is a finding as well.
+//!
+//! What the harness keeps out, as the standard puts it on the caller: pointers that are not
+//! the FMU's own (an FMU state is passed only as the FMU returned it) and work without end:
+//! a step that needs more than [`MAX_SUBSTEPS`] internal steps of the FMU's largest internal
+//! step is not made (longer ones, refused by the FMU beyond 10⁹, are), and strings naming
+//! device files are replaced (a force table on `/dev/zero` would read forever).
+
+use crate::oracle::{Call, Possible, State};
+use arbitrary::Arbitrary;
+use fmi_sys::fmi2 as ffi;
+use orchestrator::instance::LogBuffer;
+use orchestrator::model_description::{ModelDescription, VarType, Variable};
+use std::ffi::{c_char, CStr, CString};
+
+/// Most internal steps one fmi2DoStep may cost (the FMU's `h_internal` sub-steps).
+pub const MAX_SUBSTEPS: f64 = 20_000.0;
+
+type C = ffi::fmi2Component;
+type Vr = ffi::fmi2ValueReference;
+type St = ffi::fmi2Status;
+
+/// The entry points of one FMU (see [`crate::fmi2_api`]).
+#[allow(missing_docs)]
+pub struct Api {
+    pub instantiate: unsafe extern "C" fn(
+        ffi::fmi2String,
+        ffi::fmi2Type,
+        ffi::fmi2String,
+        ffi::fmi2String,
+        *const ffi::fmi2CallbackFunctions,
+        ffi::fmi2Boolean,
+        ffi::fmi2Boolean,
+    ) -> C,
+    pub free_instance: unsafe extern "C" fn(C),
+    pub set_debug_logging:
+        unsafe extern "C" fn(C, ffi::fmi2Boolean, usize, *const ffi::fmi2String) -> St,
+    pub setup_experiment:
+        unsafe extern "C" fn(C, ffi::fmi2Boolean, f64, f64, ffi::fmi2Boolean, f64) -> St,
+    pub enter_initialization_mode: unsafe extern "C" fn(C) -> St,
+    pub exit_initialization_mode: unsafe extern "C" fn(C) -> St,
+    pub terminate: unsafe extern "C" fn(C) -> St,
+    pub reset: unsafe extern "C" fn(C) -> St,
+    pub get_real: unsafe extern "C" fn(C, *const Vr, usize, *mut f64) -> St,
+    pub get_integer: unsafe extern "C" fn(C, *const Vr, usize, *mut ffi::fmi2Integer) -> St,
+    pub get_boolean: unsafe extern "C" fn(C, *const Vr, usize, *mut ffi::fmi2Boolean) -> St,
+    pub get_string: unsafe extern "C" fn(C, *const Vr, usize, *mut ffi::fmi2String) -> St,
+    pub set_real: unsafe extern "C" fn(C, *const Vr, usize, *const f64) -> St,
+    pub set_integer: unsafe extern "C" fn(C, *const Vr, usize, *const ffi::fmi2Integer) -> St,
+    pub set_boolean: unsafe extern "C" fn(C, *const Vr, usize, *const ffi::fmi2Boolean) -> St,
+    pub set_string: unsafe extern "C" fn(C, *const Vr, usize, *const ffi::fmi2String) -> St,
+    pub get_fmu_state: unsafe extern "C" fn(C, *mut ffi::fmi2FMUstate) -> St,
+    pub set_fmu_state: unsafe extern "C" fn(C, ffi::fmi2FMUstate) -> St,
+    pub free_fmu_state: unsafe extern "C" fn(C, *mut ffi::fmi2FMUstate) -> St,
+    pub serialized_size: unsafe extern "C" fn(C, ffi::fmi2FMUstate, *mut usize) -> St,
+    pub directional_derivative:
+        unsafe extern "C" fn(C, *const Vr, usize, *const Vr, usize, *const f64, *mut f64) -> St,
+    pub set_input_derivatives:
+        unsafe extern "C" fn(C, *const Vr, usize, *const ffi::fmi2Integer, *const f64) -> St,
+    pub get_output_derivatives:
+        unsafe extern "C" fn(C, *const Vr, usize, *const ffi::fmi2Integer, *mut f64) -> St,
+    pub do_step: unsafe extern "C" fn(C, f64, f64, ffi::fmi2Boolean) -> St,
+    pub cancel_step: unsafe extern "C" fn(C) -> St,
+    pub get_status: unsafe extern "C" fn(C, ffi::fmi2StatusKind, *mut St) -> St,
+    pub get_real_status: unsafe extern "C" fn(C, ffi::fmi2StatusKind, *mut f64) -> St,
+    pub get_integer_status:
+        unsafe extern "C" fn(C, ffi::fmi2StatusKind, *mut ffi::fmi2Integer) -> St,
+    pub get_boolean_status:
+        unsafe extern "C" fn(C, ffi::fmi2StatusKind, *mut ffi::fmi2Boolean) -> St,
+    pub get_string_status: unsafe extern "C" fn(C, ffi::fmi2StatusKind, *mut ffi::fmi2String) -> St,
+}
+
+/// One FMU under test.
+pub struct Target {
+    /// Its entry points.
+    pub api: Api,
+    /// Its modelDescription.xml.
+    pub model_description: &'static str,
+    /// The parameter that bounds its internal step (with its start value), if any.
+    pub internal_step: Option<&'static str>,
+}
+
+/// A real value: any bit pattern, or one of the values that break code.
+#[derive(Debug, Clone, Copy, Arbitrary)]
+pub enum Real {
+    /// Any f64.
+    Raw(f64),
+    /// One of [`SPECIAL_REALS`].
+    Special(u8),
+}
+
+/// The values a real takes most often in trouble.
+pub const SPECIAL_REALS: [f64; 22] = [
+    0.0,
+    -0.0,
+    1.0,
+    -1.0,
+    0.5,
+    1e-3,
+    0.01,
+    0.1,
+    2.2,
+    60.0,
+    1e-9,
+    1e9,
+    1e300,
+    -1e300,
+    f64::MAX,
+    f64::MIN_POSITIVE,
+    5e-324,
+    f64::NAN,
+    f64::INFINITY,
+    f64::NEG_INFINITY,
+    90.0,
+    -30.0,
+];
+
+impl Real {
+    fn value(self) -> f64 {
+        match self {
+            Real::Raw(x) => x,
+            Real::Special(i) => SPECIAL_REALS[i as usize % SPECIAL_REALS.len()],
+        }
+    }
+}
+
+/// An integer: any, or one of the edges.
+#[derive(Debug, Clone, Copy, Arbitrary)]
+pub enum Int {
+    /// Any i32.
+    Raw(i32),
+    /// One of 0, 1, -1, 2, 200, 201, i32::MIN, i32::MAX.
+    Special(u8),
+}
+
+impl Int {
+    fn value(self) -> i32 {
+        const S: [i32; 8] = [0, 1, -1, 2, 200, 201, i32::MIN, i32::MAX];
+        match self {
+            Int::Raw(x) => x,
+            Int::Special(i) => S[i as usize % S.len()],
+        }
+    }
+}
+
+/// A value reference: one the model description declares for the type, or any.
+#[derive(Debug, Clone, Copy, Arbitrary)]
+pub enum VrPick {
+    /// The n-th declared one of the type (modulo their number).
+    Known(u16),
+    /// Any number.
+    Raw(u32),
+}
+
+/// The time a step starts at.
+#[derive(Debug, Clone, Copy, Arbitrary)]
+pub enum StepStart {
+    /// The time the harness advanced the FMU to.
+    Current,
+    /// Any value.
+    Other(Real),
+}
+
+/// A status kind for the fmi2Get*Status functions.
+#[derive(Debug, Clone, Copy, Arbitrary)]
+pub enum Kind {
+    /// fmi2DoStepStatus, fmi2PendingStatus, fmi2LastSuccessfulTime, fmi2Terminated.
+    Listed(u8),
+    /// Any number.
+    Raw(u32),
+}
+
+impl Kind {
+    fn value(self) -> ffi::fmi2StatusKind {
+        match self {
+            Kind::Listed(k) => (k % 4) as ffi::fmi2StatusKind,
+            Kind::Raw(k) => k as ffi::fmi2StatusKind,
+        }
+    }
+}
+
+/// One call.
+#[derive(Debug, Clone, Arbitrary)]
+pub enum Op {
+    /// Frees the instance (and its states) and instantiates anew.
+    Reinstantiate {
+        /// Pass the model's GUID (else a wrong one).
+        right_guid: bool,
+        /// Ask for co-simulation (else model exchange).
+        co_simulation: bool,
+        /// Pass an empty instance name.
+        empty_name: bool,
+        /// Pass a logger.
+        logger: bool,
+        /// loggingOn.
+        logging_on: bool,
+    },
+    /// fmi2SetDebugLogging.
+    SetDebugLogging(bool, Vec<Vec<u8>>),
+    /// fmi2SetupExperiment.
+    SetupExperiment(Real, Option<Real>),
+    /// fmi2EnterInitializationMode.
+    EnterInitializationMode,
+    /// fmi2ExitInitializationMode.
+    ExitInitializationMode,
+    /// fmi2Terminate.
+    Terminate,
+    /// fmi2Reset.
+    Reset,
+    /// fmi2GetReal.
+    GetReal(Vec<VrPick>),
+    /// fmi2GetInteger.
+    GetInteger(Vec<VrPick>),
+    /// fmi2GetBoolean.
+    GetBoolean(Vec<VrPick>),
+    /// fmi2GetString.
+    GetString(Vec<VrPick>),
+    /// fmi2SetReal.
+    SetReal(Vec<(VrPick, Real)>),
+    /// fmi2SetInteger.
+    SetInteger(Vec<(VrPick, Int)>),
+    /// fmi2SetBoolean (any fmi2Boolean, not only 0 and 1).
+    SetBoolean(Vec<(VrPick, Int)>),
+    /// fmi2SetString.
+    SetString(Vec<(VrPick, Vec<u8>)>),
+    /// A get or set with null arrays and n > 0 (which kind: the byte modulo 8).
+    NullArrays(u8, u8),
+    /// fmi2DoStep.
+    DoStep(StepStart, Real, bool),
+    /// fmi2GetFMUstate into slot n (updating the state there, if any).
+    GetFmuState(u8),
+    /// fmi2SetFMUstate from slot n (null if empty).
+    SetFmuState(u8),
+    /// fmi2FreeFMUstate of slot n.
+    FreeFmuState(u8),
+    /// The functions of capabilities the FMU does not declare (which: the byte).
+    Unsupported(u8),
+    /// fmi2CancelStep.
+    CancelStep,
+    /// fmi2Get*Status (which function: the byte modulo 5).
+    GetStatus(u8, Kind),
+}
+
+/// The variables of the model description, by type.
+struct Model {
+    guid: CString,
+    by_type: [Vec<Variable>; 4],
+    serialize: bool,
+    derivatives: bool,
+    input_derivatives: bool,
+    output_derivatives: bool,
+    internal_step: Option<(Vr, f64)>,
+}
+
+fn type_index(t: VarType) -> usize {
+    match t {
+        VarType::Real => 0,
+        VarType::Integer => 1,
+        VarType::Boolean => 2,
+        VarType::String => 3,
+    }
+}
+
+impl Model {
+    fn new(target: &Target) -> Model {
+        let xml = target.model_description;
+        let md = ModelDescription::parse(xml).expect("the shipped model description parses");
+        let mut by_type: [Vec<Variable>; 4] = Default::default();
+        for v in &md.variables {
+            by_type[type_index(v.var_type)].push(v.clone());
+        }
+        let declares = |attr: &str| xml.contains(&format!("{attr}=\"true\""));
+        let internal_step = target.internal_step.map(|name| {
+            let v = md.variable(name).expect("internal step parameter declared");
+            let start = v
+                .start
+                .as_deref()
+                .and_then(|s| s.parse().ok())
+                .expect("start");
+            (v.vr, start)
+        });
+        Model {
+            guid: CString::new(md.guid.clone()).expect("guid"),
+            serialize: declares("canSerializeFMUstate"),
+            derivatives: declares("providesDirectionalDerivative"),
+            input_derivatives: declares("canInterpolateInputs"),
+            output_derivatives: !xml.contains("maxOutputDerivativeOrder=\"0\""),
+            by_type,
+            internal_step,
+        }
+    }
+
+    fn vr(&self, t: VarType, pick: VrPick) -> Vr {
+        let list = &self.by_type[type_index(t)];
+        match pick {
+            VrPick::Known(i) if !list.is_empty() => list[i as usize % list.len()].vr,
+            VrPick::Known(i) => i as Vr,
+            VrPick::Raw(r) => r,
+        }
+    }
+
+    fn variable(&self, t: VarType, vr: Vr) -> Option<&Variable> {
+        self.by_type[type_index(t)].iter().find(|v| v.vr == vr)
+    }
+
+    /// May the environment set `v` in `state` (standard section 4.2.4, notes to the table)?
+    fn settable(v: &Variable, state: State) -> bool {
+        match state {
+            State::Instantiated | State::InitializationMode => {
+                v.variability != "constant"
+                    && v.causality != "independent"
+                    && (v.start.is_some() || v.causality == "input")
+            }
+            State::StepComplete => {
+                v.causality == "input" || (v.causality == "parameter" && v.variability == "tunable")
+            }
+            _ => false,
+        }
+    }
+}
+
+/// A saved FMU state and what the harness knew when it was saved.
+struct Slot {
+    state: ffi::fmi2FMUstate,
+    possible: Possible,
+    time: Option<f64>,
+    internal_step: Option<f64>,
+}
+
+/// The running harness: the instance, the oracle's view of it, the saved states.
+struct Harness<'a> {
+    api: &'a Api,
+    model: &'a Model,
+    component: C,
+    possible: Possible,
+    time: Option<f64>,
+    internal_step: Option<f64>,
+    slots: [Option<Slot>; 4],
+    log: Box<LogBuffer>,
+    callbacks: Box<ffi::fmi2CallbackFunctions>,
+    resources: CString,
+}
+
+/// The callbacks of boomsim's instances (logging into `log`), without the logger if asked.
+fn callbacks(log: &LogBuffer, with_logger: bool) -> ffi::fmi2CallbackFunctions {
+    let mut c = LogBuffer::callbacks(log);
+    if !with_logger {
+        c.logger = None;
+    }
+    c
+}
+
+/// A C string of arbitrary bytes: NULs dropped, at most 200 bytes, device paths replaced.
+fn c_string(bytes: &[u8]) -> CString {
+    let mut b: Vec<u8> = bytes
+        .iter()
+        .copied()
+        .filter(|&c| c != 0)
+        .take(200)
+        .collect();
+    let text = String::from_utf8_lossy(&b);
+    let t = text.trim_start();
+    if ["/dev", "/proc", "/sys"].iter().any(|p| t.starts_with(p)) {
+        b = b"device-path-replaced".to_vec();
+    }
+    CString::new(b).expect("no NUL")
+}
+
+/// The last messages the FMU logged, for a finding's report.
+fn log_text(log: &LogBuffer) -> String {
+    let m = log.messages();
+    let from = m.len().saturating_sub(6);
+    m[from..]
+        .iter()
+        .map(|(s, _, t)| format!("[{s}] {t}"))
+        .collect::<Vec<_>>()
+        .join(" | ")
+}
+
+fn success(s: St) -> bool {
+    s == ffi::fmi2Status_fmi2OK || s == ffi::fmi2Status_fmi2Warning
+}
+
+impl Harness<'_> {
+    /// Checks `status` of `call` and moves the oracle; `restored` for fmi2SetFMUstate.
+    fn check(&mut self, call: Call, status: St, restored: Option<Possible>) {
+        if self.component.is_null() {
+            assert!(!success(status), "{call:?} succeeded without an instance");
+            return;
+        }
+        match self.possible.after(call, status, restored) {
+            Ok(p) => self.possible = p,
+            Err(why) => panic!("{why}; log: {:?}", log_text(&self.log)),
+        }
+    }
+
+    fn refuse(&self, call: &str, status: St, why: &str) {
+        assert!(
+            !success(status),
+            "{call} returned success although {why}; log: {:?}",
+            log_text(&self.log)
+        );
+    }
+
+    fn instantiate(&mut self, right_guid: bool, co_sim: bool, empty: bool, logger: bool, on: bool) {
+        self.release();
+        let name = if empty { c"" } else { c"fuzzed" };
+        let wrong = c"{00000000-0000-0000-0000-000000000000}";
+        let guid = if right_guid {
+            self.model.guid.as_c_str()
+        } else {
+            wrong
+        };
+        *self.callbacks = callbacks(&self.log, logger);
+        let ty = if co_sim {
+            ffi::fmi2Type_fmi2CoSimulation
+        } else {
+            ffi::fmi2Type_fmi2ModelExchange
+        };
+        // SAFETY: valid strings and callbacks that outlive the instance.
+        self.component = unsafe {
+            (self.api.instantiate)(
+                name.as_ptr(),
+                ty,
+                guid.as_ptr(),
+                self.resources.as_ptr(),
+                &*self.callbacks,
+                0,
+                on as ffi::fmi2Boolean,
+            )
+        };
+        if !(right_guid && co_sim && !empty) {
+            assert!(
+                self.component.is_null(),
+                "instantiated with a wrong GUID, type or name"
+            );
+        }
+        self.possible = Possible::only(State::Instantiated);
+        self.time = Some(0.0);
+        self.internal_step = self.model.internal_step.map(|(_, h)| h);
+    }
+
+    /// Frees every saved state and the instance.
+    fn release(&mut self) {
+        for i in 0..self.slots.len() {
+            self.free_state(i);
+            // a state the FMU refused to free (a Fatal instance) is left to the process
+            self.slots[i] = None;
+        }
+        if !self.component.is_null() {
+            // SAFETY: the component came from this API's fmi2Instantiate.
+            unsafe { (self.api.free_instance)(self.component) };
+            self.component = std::ptr::null_mut();
+        }
+    }
+
+    fn free_state(&mut self, i: usize) {
+        let Some(slot) = self.slots[i].as_mut() else {
+            return;
+        };
+        let mut p = slot.state;
+        // SAFETY: p is a state this instance returned.
+        let s = unsafe { (self.api.free_fmu_state)(self.component, &mut p) };
+        if success(s) {
+            assert!(
+                p.is_null(),
+                "fmi2FreeFMUstate succeeded and left the pointer set"
+            );
+            self.slots[i] = None;
+        }
+        self.check(Call::FmuState, s, None);
+    }
+
+    fn get_values(&mut self, t: VarType, picks: &[VrPick]) {
+        let vrs: Vec<Vr> = picks
+            .iter()
+            .take(64)
+            .map(|&p| self.model.vr(t, p))
+            .collect();
+        let n = vrs.len();
+        let c = self.component;
+        // SAFETY: arrays of n elements.
+        let s = unsafe {
+            match t {
+                VarType::Real => (self.api.get_real)(c, vrs.as_ptr(), n, vec![0.0; n].as_mut_ptr()),
+                VarType::Integer => {
+                    (self.api.get_integer)(c, vrs.as_ptr(), n, vec![0; n].as_mut_ptr())
+                }
+                VarType::Boolean => {
+                    (self.api.get_boolean)(c, vrs.as_ptr(), n, vec![0; n].as_mut_ptr())
+                }
+                VarType::String => {
+                    let mut out = vec![std::ptr::null(); n];
+                    let s = (self.api.get_string)(c, vrs.as_ptr(), n, out.as_mut_ptr());
+                    if success(s) {
+                        for p in out {
+                            assert!(!p.is_null(), "fmi2GetString returned a null string");
+                            let _ = CStr::from_ptr(p).to_bytes().len();
+                        }
+                    }
+                    s
+                }
+            }
+        };
+        if let Some(vr) = vrs.iter().find(|&&vr| self.model.variable(t, vr).is_none()) {
+            self.refuse(
+                "fmi2Get",
+                s,
+                &format!("value reference {vr} is not a {t:?}"),
+            );
+        }
+        self.check(Call::Get, s, None);
+    }
+
+    /// Checks a set's status against the variables' rules, then the state machine.
+    fn after_set(&mut self, t: VarType, vrs: &[Vr], s: St) {
+        for &vr in vrs {
+            let Some(v) = self.model.variable(t, vr) else {
+                self.refuse(
+                    "fmi2Set",
+                    s,
+                    &format!("value reference {vr} is not a {t:?}"),
+                );
+                continue;
+            };
+            if !self.possible.states().any(|st| Model::settable(v, st)) {
+                self.refuse(
+                    "fmi2Set",
+                    s,
+                    &format!("{} cannot be set in {:?}", v.name, self.possible),
+                );
+            }
+        }
+        self.check(Call::Set, s, None);
+    }
+
+    fn set_reals(&mut self, items: &[(VrPick, Real)]) {
+        let vrs: Vec<Vr> = items
+            .iter()
+            .take(64)
+            .map(|(p, _)| self.model.vr(VarType::Real, *p))
+            .collect();
+        let values: Vec<f64> = items.iter().take(64).map(|(_, x)| x.value()).collect();
+        // SAFETY: arrays of n elements.
+        let s = unsafe {
+            (self.api.set_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr())
+        };
+        if let (true, Some((h_vr, _))) = (success(s), self.model.internal_step) {
+            if let Some(i) = vrs.iter().rposition(|&vr| vr == h_vr) {
+                self.internal_step = Some(values[i]);
+            }
+        }
+        self.after_set(VarType::Real, &vrs, s);
+    }
+
+    fn set_ints(&mut self, t: VarType, items: &[(VrPick, Int)]) {
+        let vrs: Vec<Vr> = items
+            .iter()
+            .take(64)
+            .map(|(p, _)| self.model.vr(t, *p))
+            .collect();
+        let values: Vec<i32> = items.iter().take(64).map(|(_, x)| x.value()).collect();
+        let (c, n) = (self.component, vrs.len());
+        // SAFETY: arrays of n elements.
+        let s = unsafe {
+            match t {
+                VarType::Integer => (self.api.set_integer)(c, vrs.as_ptr(), n, values.as_ptr()),
+                _ => (self.api.set_boolean)(c, vrs.as_ptr(), n, values.as_ptr()),
+            }
+        };
+        self.after_set(t, &vrs, s);
+    }
+
+    fn set_strings(&mut self, items: &[(VrPick, Vec<u8>)]) {
+        let vrs: Vec<Vr> = items
+            .iter()
+            .take(16)
+            .map(|(p, _)| self.model.vr(VarType::String, *p))
+            .collect();
+        let strings: Vec<CString> = items.iter().take(16).map(|(_, b)| c_string(b)).collect();
+        let ptrs: Vec<*const c_char> = strings.iter().map(|s| s.as_ptr()).collect();
+        // SAFETY: arrays of n elements of valid C strings.
+        let s = unsafe {
+            (self.api.set_string)(self.component, vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
+        };
+        self.after_set(VarType::String, &vrs, s);
+    }
+
+    fn null_arrays(&mut self, which: u8, n: u8) {
+        let n = n as usize % 8 + 1;
+        let c = self.component;
+        let null_vr = std::ptr::null();
+        // SAFETY: null arrays are the case under test; the FMU must check them.
+        let s = unsafe {
+            match which % 8 {
+                0 => (self.api.get_real)(c, null_vr, n, std::ptr::null_mut()),
+                1 => (self.api.get_integer)(c, null_vr, n, std::ptr::null_mut()),
+                2 => (self.api.get_boolean)(c, null_vr, n, std::ptr::null_mut()),
+                3 => (self.api.get_string)(c, null_vr, n, std::ptr::null_mut()),
+                4 => (self.api.set_real)(c, null_vr, n, std::ptr::null()),
+                5 => (self.api.set_integer)(c, null_vr, n, std::ptr::null()),
+                6 => (self.api.set_boolean)(c, null_vr, n, std::ptr::null()),
+                _ => (self.api.set_string)(c, null_vr, n, std::ptr::null()),
+            }
+        };
+        self.refuse("fmi2Get/Set", s, "its arrays are null");
+        let call = if which % 8 < 4 { Call::Get } else { Call::Set };
+        self.check(call, s, None);
+    }
+
+    fn do_step(&mut self, start: StepStart, h: Real, no_prior: bool) {
+        let h = h.value();
+        if let Some(hi) = self.internal_step {
+            let m = h / hi;
+            if m.is_finite() && m > MAX_SUBSTEPS && m <= 2e9 {
+                return;
+            }
+        }
+        let t = match start {
+            StepStart::Current => self.time.unwrap_or(0.0),
+            StepStart::Other(x) => x.value(),
+        };
+        // SAFETY: a component of this API (or null).
+        let s = unsafe { (self.api.do_step)(self.component, t, h, no_prior as ffi::fmi2Boolean) };
+        if success(s) {
+            self.time = Some(t + h);
+        }
+        self.check(Call::DoStep, s, None);
+    }
+
+    fn get_state(&mut self, i: usize) {
+        let mut p = self.slots[i]
+            .as_ref()
+            .map_or(std::ptr::null_mut(), |s| s.state);
+        // SAFETY: p is null or a state of this instance.
+        let s = unsafe { (self.api.get_fmu_state)(self.component, &mut p) };
+        if success(s) {
+            assert!(!p.is_null(), "fmi2GetFMUstate succeeded without a state");
+            self.slots[i] = Some(Slot {
+                state: p,
+                possible: self.possible,
+                time: self.time,
+                internal_step: self.internal_step,
+            });
+        }
+        self.check(Call::FmuState, s, None);
+    }
+
+    fn set_state(&mut self, i: usize) {
+        let (p, restored) = match &self.slots[i] {
+            Some(s) => (s.state, Some(s.possible)),
+            None => (std::ptr::null_mut(), None),
+        };
+        // SAFETY: p is null or a state of this instance.
+        let s = unsafe { (self.api.set_fmu_state)(self.component, p) };
+        if p.is_null() {
+            self.refuse("fmi2SetFMUstate", s, "the state is null");
+        }
+        if let (true, Some(slot)) = (success(s), &self.slots[i]) {
+            self.time = slot.time;
+            self.internal_step = slot.internal_step;
+        }
+        self.check(Call::FmuState, s, restored.or(Some(self.possible)));
+    }
+
+    fn unsupported(&mut self, which: u8) {
+        let c = self.component;
+        let vr: [Vr; 1] = [0];
+        let order: [ffi::fmi2Integer; 1] = [1];
+        let mut out = [0.0f64; 1];
+        // SAFETY: one-element arrays; a null state for the serialisation size.
+        let (call, s, declared) = unsafe {
+            match which % 4 {
+                0 => {
+                    let mut n = 0usize;
+                    let s = (self.api.serialized_size)(c, std::ptr::null_mut(), &mut n);
+                    (Call::FmuState, s, self.model.serialize)
+                }
+                1 => {
+                    let s = (self.api.directional_derivative)(
+                        c,
+                        vr.as_ptr(),
+                        1,
+                        vr.as_ptr(),
+                        1,
+                        out.as_ptr(),
+                        out.as_mut_ptr(),
+                    );
+                    (Call::DirectionalDerivative, s, self.model.derivatives)
+                }
+                2 => {
+                    let s = (self.api.set_input_derivatives)(
+                        c,
+                        vr.as_ptr(),
+                        1,
+                        order.as_ptr(),
+                        out.as_ptr(),
+                    );
+                    (
+                        Call::SetRealInputDerivatives,
+                        s,
+                        self.model.input_derivatives,
+                    )
+                }
+                _ => {
+                    let s = (self.api.get_output_derivatives)(
+                        c,
+                        vr.as_ptr(),
+                        1,
+                        order.as_ptr(),
+                        out.as_mut_ptr(),
+                    );
+                    (
+                        Call::GetRealOutputDerivatives,
+                        s,
+                        self.model.output_derivatives,
+                    )
+                }
+            }
+        };
+        if !declared {
+            self.refuse(
+                &format!("{call:?}"),
+                s,
+                "the model description does not declare it",
+            );
+        }
+        self.check(call, s, None);
+    }
+
+    fn get_status(&mut self, which: u8, kind: Kind) {
+        let (c, k) = (self.component, kind.value());
+        let mut real = f64::NAN;
+        let mut boolean: ffi::fmi2Boolean = -7;
+        // SAFETY: one output value each.
+        let s = unsafe {
+            match which % 5 {
+                0 => (self.api.get_status)(c, k, &mut 0),
+                1 => (self.api.get_real_status)(c, k, &mut real),
+                2 => (self.api.get_integer_status)(c, k, &mut 0),
+                3 => (self.api.get_boolean_status)(c, k, &mut boolean),
+                _ => (self.api.get_string_status)(c, k, &mut std::ptr::null()),
+            }
+        };
+        if success(s) && which % 5 == 1 && k == ffi::fmi2StatusKind_fmi2LastSuccessfulTime {
+            if let Some(t) = self.time {
+                assert!(
+                    (real - t).abs() <= 1e-9 * t.abs().max(1.0),
+                    "last successful time {real}, advanced to {t}"
+                );
+            }
+        }
+        if success(s) && which % 5 == 3 {
+            assert!(boolean == 0 || boolean == 1, "fmi2Terminated = {boolean}");
+        }
+        self.check(Call::GetStatus, s, None);
+    }
+
+    fn apply(&mut self, op: &Op) {
+        let c = self.component;
+        match op {
+            Op::Reinstantiate {
+                right_guid,
+                co_simulation,
+                empty_name,
+                logger,
+                logging_on,
+            } => self.instantiate(
+                *right_guid,
+                *co_simulation,
+                *empty_name,
+                *logger,
+                *logging_on,
+            ),
+            Op::SetDebugLogging(on, cats) => {
+                let cats: Vec<CString> = cats.iter().take(8).map(|b| c_string(b)).collect();
+                let ptrs: Vec<*const c_char> = cats.iter().map(|s| s.as_ptr()).collect();
+                // SAFETY: n valid C strings.
+                let s = unsafe {
+                    (self.api.set_debug_logging)(c, *on as i32, ptrs.len(), ptrs.as_ptr())
+                };
+                self.check(Call::SetDebugLogging, s, None);
+            }
+            Op::SetupExperiment(start, stop) => {
+                let (t0, t1) = (start.value(), stop.map(Real::value));
+                // SAFETY: a component of this API (or null).
+                let s = unsafe {
+                    (self.api.setup_experiment)(
+                        c,
+                        0,
+                        0.0,
+                        t0,
+                        t1.is_some() as i32,
+                        t1.unwrap_or(0.0),
+                    )
+                };
+                if success(s) {
+                    self.time = Some(t0);
+                }
+                self.check(Call::SetupExperiment, s, None);
+            }
+            Op::EnterInitializationMode => {
+                // SAFETY: as above.
+                let s = unsafe { (self.api.enter_initialization_mode)(c) };
+                self.check(Call::EnterInitializationMode, s, None);
+            }
+            Op::ExitInitializationMode => {
+                // SAFETY: as above.
+                let s = unsafe { (self.api.exit_initialization_mode)(c) };
+                self.check(Call::ExitInitializationMode, s, None);
+            }
+            Op::Terminate => {
+                // SAFETY: as above.
+                let s = unsafe { (self.api.terminate)(c) };
+                self.check(Call::Terminate, s, None);
+            }
+            Op::Reset => {
+                // SAFETY: as above.
+                let s = unsafe { (self.api.reset)(c) };
+                if success(s) {
+                    self.time = Some(0.0);
+                    self.internal_step = self.model.internal_step.map(|(_, h)| h);
+                }
+                self.check(Call::Reset, s, None);
+            }
+            Op::GetReal(p) => self.get_values(VarType::Real, p),
+            Op::GetInteger(p) => self.get_values(VarType::Integer, p),
+            Op::GetBoolean(p) => self.get_values(VarType::Boolean, p),
+            Op::GetString(p) => self.get_values(VarType::String, p),
+            Op::SetReal(items) => self.set_reals(items),
+            Op::SetInteger(items) => self.set_ints(VarType::Integer, items),
+            Op::SetBoolean(items) => self.set_ints(VarType::Boolean, items),
+            Op::SetString(items) => self.set_strings(items),
+            Op::NullArrays(which, n) => self.null_arrays(*which, *n),
+            Op::DoStep(start, h, no_prior) => self.do_step(*start, *h, *no_prior),
+            Op::GetFmuState(i) => self.get_state(*i as usize % 4),
+            Op::SetFmuState(i) => self.set_state(*i as usize % 4),
+            Op::FreeFmuState(i) => {
+                let i = *i as usize % 4;
+                if self.slots[i].is_some() {
+                    self.free_state(i);
+                } else {
+                    let mut p: ffi::fmi2FMUstate = std::ptr::null_mut();
+                    // SAFETY: freeing a null state is a no-op by the standard.
+                    let s = unsafe { (self.api.free_fmu_state)(c, &mut p) };
+                    self.check(Call::FmuState, s, None);
+                }
+            }
+            Op::Unsupported(which) => self.unsupported(*which),
+            Op::CancelStep => {
+                // SAFETY: as above.
+                let s = unsafe { (self.api.cancel_step)(c) };
+                self.check(Call::CancelStep, s, None);
+            }
+            Op::GetStatus(which, kind) => self.get_status(*which, *kind),
+        }
+    }
+}
+
+/// Runs `ops` on a fresh instance of `target` (resources in a temporary folder holding a
+/// small force table `table.csv`), then frees everything.
+pub fn run(target: &Target, ops: &[Op]) {
+    thread_local! {
+        static RESOURCES: (tempfile::TempDir, CString) = {
+            let dir = tempfile::tempdir().expect("temporary directory");
+            std::fs::write(
+                dir.path().join("table.csv"),
+                "time,F2,F3,F4,F5,F6,F7\n0,1,2,3,4,5,6\n0.5,2,3,4,5,6,7\n1,1,2,3,4,5,6\n",
+            )
+            .expect("table");
+            let uri = CString::new(format!("file://{}", dir.path().display())).expect("uri");
+            (dir, uri)
+        };
+    }
+    static MODEL: std::sync::OnceLock<Model> = std::sync::OnceLock::new();
+    let model = MODEL.get_or_init(|| Model::new(target));
+    let resources = RESOURCES.with(|r| r.1.clone());
+    let log = Box::<LogBuffer>::default();
+    let mut h = Harness {
+        api: &target.api,
+        model,
+        component: std::ptr::null_mut(),
+        possible: Possible::only(State::Instantiated),
+        time: Some(0.0),
+        internal_step: None,
+        slots: Default::default(),
+        callbacks: Box::new(callbacks(&log, true)),
+        log,
+        resources,
+    };
+    h.instantiate(true, true, false, true, false);
+    assert!(
+        !h.component.is_null(),
+        "fmi2Instantiate failed: {:?}",
+        log_text(&h.log)
+    );
+    // BOOMSIM_FUZZ_TRACE=1: print each call and its outcome (to read a finding)
+    let trace = std::env::var_os("BOOMSIM_FUZZ_TRACE").is_some();
+    for op in ops.iter().take(256) {
+        if trace {
+            eprintln!("{op:?}");
+        }
+        h.apply(op);
+        if trace {
+            eprintln!("  -> {:?}, time {:?}", h.possible, h.time);
+        }
+    }
+    h.release();
+}

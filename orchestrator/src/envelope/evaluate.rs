@@ -1,0 +1,227 @@
+//! One point of an envelope, computed with the two models' libraries directly (no FFI, no
+//! archive per point): the Boom and PipelineForce parameters the system gives the FMUs,
+//! the point's pose and settings on top; the PipelineForce load over one pump stroke at the
+//! pose (directions fixed: the linear model about the pose); the Boom's periodic steady
+//! state ([`boom_model::steady`]); the first mode; the validity; and, when asked, the
+//! start-up from rest by time-marching the same Boom run the FMU does.
+
+use super::poses::{points, JOINTS};
+use crate::error::{Error, Result};
+use boom_model::kinematics::Chain;
+use boom_model::params::BoomParams;
+use boom_model::simulation::{BendInputs, BoomSimulation};
+use boom_model::steady::{steady_state, PeriodicInputs};
+use boom_model::structure::Structure;
+use boom_model::{BENDS, DOF};
+use model_params::Named;
+use pipeline_force_model::forces::bend_forces;
+use pipeline_force_model::params::PipelineParams;
+
+/// What every point of a run shares.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// The Boom's parameter settings (start values, system bindings, overrides), in order.
+    pub boom: Vec<(String, String)>,
+    /// The PipelineForce's parameter settings, in order.
+    pub pf: Vec<(String, String)>,
+    /// Largest communication step (s): a stroke is split into ⌈T/step⌉ equal steps.
+    pub step: f64,
+    /// Height of joint 2 above the ground plane of the turret base (m).
+    pub base_height: f64,
+    /// Start-up horizon (s) of [`startup`].
+    pub startup: f64,
+}
+
+/// One point: a pose (deg, joints 2..7) and extra `component.variable = value` settings.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Point {
+    /// D-H joint angles q2..q7 (deg).
+    pub pose: [f64; JOINTS],
+    /// Settings for `boom` or `pf`: (component, variable, value).
+    pub settings: Vec<(String, String, String)>,
+}
+
+/// Why a point has no bounds.
+#[derive(Debug, Clone, PartialEq)]
+pub enum Status {
+    /// Computed.
+    Ok,
+    /// A pin or the tip is below the ground plane of the turret base.
+    BelowGround,
+    /// The boom cannot hold the pose (K + K_g not positive definite) or the case is refused.
+    Refused(String),
+}
+
+/// The steady pumping at one point.
+#[derive(Debug, Clone, PartialEq)]
+pub struct PointResult {
+    /// Computed or why not.
+    pub status: Status,
+    /// Tip reach from the slewing axis and height above the ground plane (m).
+    pub tip: [f64; 2],
+    /// First mode: frequency (Hz) and damping ratio.
+    pub first_mode: (f64, f64),
+    /// Largest half-width of rods 2..7 over a stroke of the steady state (deg).
+    pub rod_half_width: [f64; DOF],
+    /// The tip's largest half-width (m).
+    pub tip_half_width: f64,
+    /// The tip midpoint's largest |excursion| (m).
+    pub tip_mid_amplitude: f64,
+    /// The tip's largest |bound| (m).
+    pub tip_bound: f64,
+    /// The largest |rotation bound| of rods 2..7 (deg).
+    pub max_rotation: f64,
+    /// True if every rotation bound is within the Boom's validity_limit.
+    pub valid: bool,
+    /// The tip's largest |bound| over the start-up from rest, if computed (m).
+    pub startup_tip_bound: Option<f64>,
+}
+
+impl PointResult {
+    fn empty(status: Status, tip: [f64; 2]) -> PointResult {
+        PointResult {
+            status,
+            tip,
+            first_mode: (f64::NAN, f64::NAN),
+            rod_half_width: [f64::NAN; DOF],
+            tip_half_width: f64::NAN,
+            tip_mid_amplitude: f64::NAN,
+            tip_bound: f64::NAN,
+            max_rotation: f64::NAN,
+            valid: false,
+            startup_tip_bound: None,
+        }
+    }
+}
+
+/// The parameters of one point and one stroke of its load.
+pub struct Prepared {
+    /// The Boom's parameters at the point.
+    pub boom: BoomParams,
+    /// One stroke of held inputs at the pose.
+    pub stroke: PeriodicInputs,
+}
+
+/// The settings of `component` for `point`: the case's, the point's, then its pose.
+fn settings(case: &Case, point: &Point, component: &str) -> Vec<(String, String)> {
+    let base = if component == "boom" {
+        &case.boom
+    } else {
+        &case.pf
+    };
+    let mut s = base.clone();
+    s.extend(
+        point
+            .settings
+            .iter()
+            .filter(|(c, _, _)| c == component)
+            .map(|(_, n, v)| (n.clone(), v.clone())),
+    );
+    if component == "boom" {
+        s.extend((0..JOINTS).map(|d| (format!("pose[{}]", d + 2), format!("{:?}", point.pose[d]))));
+    }
+    s
+}
+
+/// The Boom parameters and one stroke of the PipelineForce load at `point`.
+pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
+    let boom = BoomParams::from_parameters(&Named(settings(case, point, "boom")))
+        .map_err(|e| Error::System(format!("boom: {e}")))?;
+    let pf = PipelineParams::from_parameters(&Named(settings(case, point, "pf")))
+        .map_err(|e| Error::System(format!("pf: {e}")))?;
+    if !pf.force_table.is_empty() {
+        return Err(Error::System(
+            "pf.force_table is set: the envelope needs the PipelineForce model's periodic load (a stroke), not a table".into(),
+        ));
+    }
+    let chain = Chain::new(&boom.length, &boom.pose);
+    let elevation: [f64; 7] = std::array::from_fn(|i| {
+        if i == 0 {
+            std::f64::consts::FRAC_PI_2
+        } else {
+            chain.elevation[i - 1]
+        }
+    });
+    let period = pf.pump.stroke_period;
+    let n = (period / case.step - 1e-9).ceil().max(1.0) as usize;
+    let step = period / n as f64;
+    let forces: Vec<_> = (0..n)
+        .map(|k| bend_forces(&pf, None, &elevation, k as f64 * step))
+        .collect();
+    Ok(Prepared {
+        stroke: PeriodicInputs {
+            step,
+            mid: forces.iter().map(|f| f.mid).collect(),
+            radius: forces.iter().map(|f| f.radius).collect(),
+            directions: forces[0].direction,
+        },
+        boom,
+    })
+}
+
+/// The steady pumping at `point` (the start-up only with `with_startup`).
+pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointResult> {
+    let prepared = prepare(case, point)?;
+    let boom = &prepared.boom;
+    let chain = Chain::new(&boom.length, &boom.pose);
+    let p = points(&chain.length, &chain.elevation);
+    let tip = [p[JOINTS][0], case.base_height + p[JOINTS][1]];
+    if p.iter().any(|q| q[1] < -case.base_height) {
+        return Ok(PointResult::empty(Status::BelowGround, tip));
+    }
+    let structure = match Structure::new(boom, &chain) {
+        Ok(s) => s,
+        Err(e) => return Ok(PointResult::empty(Status::Refused(e), tip)),
+    };
+    let mode = structure.modes()[0];
+    let steady = steady_state(boom, &prepared.stroke).map_err(Error::System)?;
+    let deg = f64::to_degrees;
+    let max_rotation = deg(steady.max_rotation);
+    Ok(PointResult {
+        status: Status::Ok,
+        tip,
+        first_mode: (mode.frequency, mode.damping),
+        rod_half_width: std::array::from_fn(|i| deg(steady.half_width[i])),
+        tip_half_width: steady.half_width[DOF],
+        tip_mid_amplitude: steady.mid_amplitude[DOF],
+        tip_bound: steady.bound[DOF],
+        max_rotation,
+        valid: max_rotation <= deg(boom.validity_limit),
+        startup_tip_bound: if with_startup {
+            Some(
+                march(&prepared, case.startup)?
+                    .iter()
+                    .map(|o| o.tip_lower.abs().max(o.tip_upper.abs()))
+                    .fold(0.0, f64::max),
+            )
+        } else {
+            None
+        },
+    })
+}
+
+/// The Boom run from rest over `horizon` seconds with the stroke repeated, as the FMU runs
+/// it: its outputs at every communication point.
+pub fn march(
+    prepared: &Prepared,
+    horizon: f64,
+) -> Result<Vec<boom_model::simulation::BoomOutputs>> {
+    let s = &prepared.stroke;
+    let mut sim = BoomSimulation::new(prepared.boom.clone()).map_err(Error::System)?;
+    let steps = (horizon / s.step).round() as usize;
+    let mut out = Vec::with_capacity(steps + 1);
+    out.push(sim.outputs());
+    for k in 0..steps {
+        let phase = k % s.mid.len();
+        let inputs = BendInputs {
+            mid: s.mid[phase],
+            radius: s.radius[phase],
+            sample: [0.0; BENDS],
+            directions: s.directions,
+        };
+        sim.step(k as f64 * s.step, s.step, &inputs)
+            .map_err(Error::System)?;
+        out.push(sim.outputs());
+    }
+    Ok(out)
+}

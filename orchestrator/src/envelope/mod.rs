@@ -1,0 +1,809 @@
+//! `boomsim envelope`: the steady pumping bound over the whole working range — a vibration
+//! reach diagram — computed with the two models' libraries directly, pose by pose, and
+//! sharded by index over processes (Slurm job arrays, Kubernetes indexed jobs).
+//!
+//! Points: working poses (a Latin hypercube or a grid over the joints' working ranges, or a
+//! CSV list), a one-parameter sweep at the default pose (`--sweep`: the stroke-rate
+//! resonance chart in steady pumping), or the vertices and Latin-hypercube points of a box
+//! of parameter scale factors (`--param-interval`). Point i is a pure function of the case
+//! and i, so `--shard K/N` computes its share and writes a part file, and `boomsim envelope
+//! merge` puts the parts back together into the same results as one process.
+//!
+//! Modules: [`poses`] (ranges, Latin hypercube, grid, pose files, geometry), [`evaluate`]
+//! (one point with the libraries), [`results`] (rows, CSV, worst points), this module (the
+//! command: points, computing, part files, merging, the results directory).
+
+pub mod evaluate;
+pub mod poses;
+pub mod results;
+
+use crate::error::{file_error, Error, Result};
+use crate::master::{component_settings, parse_setting, FmuCache};
+use crate::outdir::ResultDir;
+use crate::shard::{self, Rows, Shard};
+use crate::study::{box_points, ParamInterval};
+use crate::sweep::SweepSpec;
+use crate::system::{open_system, parameter_set};
+use evaluate::{evaluate, Case, Point};
+use poses::{Ranges, JOINTS};
+use rayon::prelude::*;
+use std::path::{Path, PathBuf};
+
+/// Marker of an envelope results directory.
+pub const MARKER: &str = ".boomsim-envelope";
+/// Marker of a directory of part files.
+pub const PARTS_MARKER: &str = ".boomsim-envelope-parts";
+/// Most points a run may have.
+pub const MAX_POINTS: usize = 100_000_000;
+
+/// `boomsim envelope`: a run, or `merge`.
+#[derive(Debug, Clone, clap::Args)]
+#[command(args_conflicts_with_subcommands = true)]
+pub struct EnvelopeArgs {
+    /// Merge the part files of a sharded run.
+    #[command(subcommand)]
+    pub merge: Option<MergeCommand>,
+    /// The run.
+    #[command(flatten)]
+    pub run: RunArgs,
+}
+
+/// `boomsim envelope merge PARTS... --out DIR`.
+#[derive(Debug, Clone, clap::Subcommand)]
+pub enum MergeCommand {
+    /// Checks that the parts belong to one run (same case, every index once) and writes the
+    /// results, the same as one process would.
+    Merge {
+        /// Directories of part files (or part files).
+        #[arg(required = true)]
+        parts: Vec<PathBuf>,
+        /// Results directory (written atomically).
+        #[arg(long)]
+        out: PathBuf,
+        /// Replace DIR even if it is not a previous envelope.
+        #[arg(long)]
+        force: bool,
+    },
+}
+
+/// The arguments of a run.
+#[derive(Debug, Clone, clap::Args)]
+pub struct RunArgs {
+    /// The system whose `boom` and `pf` parameters apply (default: the shipped one).
+    pub system: Option<PathBuf>,
+    /// Number of poses of the Latin hypercube (the default mode).
+    #[arg(long)]
+    pub poses: Option<usize>,
+    /// A grid of K values per joint (K^6 poses) instead of the Latin hypercube.
+    #[arg(long)]
+    pub grid: Option<usize>,
+    /// Poses from a CSV file with columns q2..q7 (deg).
+    #[arg(long)]
+    pub pose_file: Option<PathBuf>,
+    /// A one-parameter sweep at the default pose, component.variable=A..B:N.
+    #[arg(long)]
+    pub sweep: Option<String>,
+    /// Scale intervals component.variable=lo..hi (repeatable): the box's vertices and
+    /// --lhs Latin-hypercube points at the default pose.
+    #[arg(long = "param-interval")]
+    pub param_intervals: Vec<String>,
+    /// Latin-hypercube points beside the box's vertices.
+    #[arg(long, default_value_t = 4)]
+    pub lhs: usize,
+    /// Working ranges j=lo..hi (deg, joints 2..7), comma-separated, over the defaults.
+    #[arg(long)]
+    pub ranges: Option<String>,
+    /// Seed of the Latin hypercubes.
+    #[arg(long, default_value_t = 1)]
+    pub seed: u64,
+    /// Threads (default: all cores; given twice, the last one counts).
+    #[arg(long, overrides_with = "jobs")]
+    pub jobs: Option<usize>,
+    /// This process's shard K/N (else SLURM_ARRAY_TASK_ID or JOB_COMPLETION_INDEX).
+    #[arg(long)]
+    pub shard: Option<String>,
+    /// Number of shards for a scheduler index without a count (JOB_COMPLETION_INDEX).
+    #[arg(long)]
+    pub shards: Option<usize>,
+    /// Parameter setting component.variable=value (repeatable).
+    #[arg(long = "param")]
+    pub params: Vec<String>,
+    /// A parameter set of the system or a .ssv file (repeatable).
+    #[arg(long = "param-set")]
+    pub param_sets: Vec<String>,
+    /// Height of joint 2 above the ground plane of the turret base (m; default: the
+    /// PipelineForce's inlet_rise, the height of joint 2 above the pump outlet).
+    #[arg(long)]
+    pub base_height: Option<f64>,
+    /// Largest communication step (s): a stroke is split into equal steps no longer.
+    #[arg(long, default_value_t = 0.01)]
+    pub step: f64,
+    /// Also the start-up from rest for every point over this many seconds (0: only for the
+    /// default pose, over 60 s).
+    #[arg(long, default_value_t = 0.0)]
+    pub startup: f64,
+    /// Points in worst.md.
+    #[arg(long, default_value_t = 10)]
+    pub worst: usize,
+    /// Replace DIR even if it is not a previous envelope.
+    #[arg(long)]
+    pub force: bool,
+    /// Results directory; with a shard, the directory of part files.
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+}
+
+impl RunArgs {
+    /// The arguments of a steady-state sweep `sweep` (component.variable=A..B:N) at the
+    /// default pose, otherwise the defaults (the study's resonance chart).
+    pub fn for_sweep(sweep: &str) -> RunArgs {
+        RunArgs {
+            system: None,
+            poses: None,
+            grid: None,
+            pose_file: None,
+            sweep: Some(sweep.to_string()),
+            param_intervals: vec![],
+            lhs: 4,
+            ranges: None,
+            seed: 1,
+            jobs: None,
+            shard: None,
+            shards: None,
+            params: vec![],
+            param_sets: vec![],
+            base_height: None,
+            step: 0.01,
+            startup: 0.0,
+            worst: 10,
+            force: false,
+            out: None,
+        }
+    }
+}
+
+/// The points of a sweep's rows, for its chart: (value, tip half-width, midpoint, bound,
+/// largest rod half-width, validity) of every computed point.
+pub fn sweep_points(parsed: &[results::Parsed]) -> Vec<crate::sweep::SweepPoint> {
+    parsed
+        .iter()
+        .filter(|p| p.status == "ok")
+        .map(|p| crate::sweep::SweepPoint {
+            value: p.labels[0],
+            tip_half_width: p.get("tip_half_width_m"),
+            tip_mid_amplitude: p.get("tip_mid_amplitude_m"),
+            tip_bound: p.get("tip_bound_m"),
+            rod_half_width: (2..=7)
+                .map(|j| p.get(&format!("half_width_theta{j}_deg")))
+                .fold(0.0, f64::max),
+            valid: p.valid,
+        })
+        .collect()
+}
+
+/// How the points are made.
+#[derive(Debug, Clone)]
+enum Points {
+    Hypercube {
+        count: usize,
+        ranges: Ranges,
+    },
+    Grid {
+        per_joint: usize,
+        ranges: Ranges,
+    },
+    File(Vec<[f64; JOINTS]>),
+    Sweep(SweepSpec),
+    Box {
+        intervals: Vec<ParamInterval>,
+        factors: Vec<Vec<f64>>,
+    },
+}
+
+/// A run: the case, the points, and what describes them.
+pub struct Run {
+    case: Case,
+    points: Points,
+    seed: u64,
+    default_pose: [f64; JOINTS],
+    stroke_period: f64,
+    worst: usize,
+    description: String,
+    fingerprint_text: String,
+}
+
+impl Run {
+    /// Number of points.
+    pub fn total(&self) -> usize {
+        match &self.points {
+            Points::Hypercube { count, .. } => *count,
+            Points::Grid { per_joint, .. } => per_joint.pow(JOINTS as u32),
+            Points::File(p) => p.len(),
+            Points::Sweep(s) => s.count,
+            Points::Box { factors, .. } => factors.len(),
+        }
+    }
+
+    /// The label columns of the rows.
+    fn labels(&self) -> Vec<String> {
+        match &self.points {
+            Points::Sweep(s) => vec![format!("{}.{}", s.component, s.variable)],
+            Points::Box { intervals, .. } => intervals
+                .iter()
+                .map(|i| format!("{}.{}_factor", i.component, i.name))
+                .collect(),
+            _ => vec![],
+        }
+    }
+
+    /// The case every point shares.
+    pub fn case(&self) -> &Case {
+        &self.case
+    }
+
+    /// Point i and its label values.
+    pub fn point(&self, i: usize) -> (Point, Vec<f64>) {
+        let pose = |q: [f64; JOINTS]| Point {
+            pose: q,
+            settings: vec![],
+        };
+        match &self.points {
+            Points::Hypercube { count, ranges } => (
+                pose(poses::latin_hypercube(self.seed, *count, i, ranges)),
+                vec![],
+            ),
+            Points::Grid { per_joint, ranges } => {
+                (pose(poses::grid(*per_joint, i, ranges)), vec![])
+            }
+            Points::File(list) => (pose(list[i]), vec![]),
+            Points::Sweep(s) => {
+                let x = s.values()[i];
+                (
+                    Point {
+                        pose: self.default_pose,
+                        settings: vec![(s.component.clone(), s.variable.clone(), format!("{x:?}"))],
+                    },
+                    vec![x],
+                )
+            }
+            Points::Box { intervals, factors } => (
+                Point {
+                    pose: self.default_pose,
+                    settings: scaled(&self.case, intervals, &factors[i]),
+                },
+                factors[i].clone(),
+            ),
+        }
+    }
+
+    /// The rows of the indices `owned` (in index order), computed on `jobs` threads.
+    pub fn compute(&self, owned: Vec<usize>, jobs: usize) -> Result<Rows> {
+        let pool = rayon::ThreadPoolBuilder::new()
+            .num_threads(jobs)
+            .build()
+            .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
+        let started = std::time::Instant::now();
+        let with_startup = self.case.startup > 0.0;
+        let rows: Vec<(usize, String)> = pool.install(|| {
+            owned
+                .par_iter()
+                .map(|&i| {
+                    crate::study::check_interrupt()?;
+                    let (point, labels) = self.point(i);
+                    let r = evaluate(&self.case, &point, with_startup)
+                        .map_err(|e| Error::System(format!("point {i}: {e}")))?;
+                    Ok((i, results::row(i, &labels, &point.pose, &r)))
+                })
+                .collect::<Result<_>>()
+        })?;
+        // the default pose's start-up (every shard computes the same), for the report
+        let default = Point {
+            pose: self.default_pose,
+            settings: vec![],
+        };
+        let startup_case = Case {
+            startup: 60.0,
+            ..self.case.clone()
+        };
+        let d = evaluate(&startup_case, &default, true)?;
+        Ok(Rows {
+            case: shard::fingerprint(&self.fingerprint_text),
+            total: self.total(),
+            header: results::header(&self.labels()),
+            meta: vec![
+                ("description".into(), self.description.clone()),
+                (
+                    "default_pose".into(),
+                    self.default_pose
+                        .iter()
+                        .map(|q| format!("{q:?}"))
+                        .collect::<Vec<_>>()
+                        .join(";"),
+                ),
+                ("base_height".into(), format!("{:?}", self.case.base_height)),
+                ("stroke_period".into(), format!("{:?}", self.stroke_period)),
+                (
+                    "default_point".into(),
+                    results::row(0, &[], &self.default_pose, &d),
+                ),
+                ("worst".into(), self.worst.to_string()),
+                (
+                    "sweep".into(),
+                    match &self.points {
+                        Points::Sweep(sw) => format!(
+                            "{}.{}={:?}..{:?}:{}",
+                            sw.component, sw.variable, sw.from, sw.to, sw.count
+                        ),
+                        _ => String::new(),
+                    },
+                ),
+            ],
+            rows: rows.into_iter().collect(),
+            seconds: started.elapsed().as_secs_f64(),
+        })
+    }
+}
+
+/// `component.variable` settings scaling every interval parameter by its factor (the base
+/// value: the case's last setting of it).
+fn scaled(
+    case: &Case,
+    intervals: &[ParamInterval],
+    factors: &[f64],
+) -> Vec<(String, String, String)> {
+    let mut out = Vec::new();
+    for (iv, f) in intervals.iter().zip(factors) {
+        let base = if iv.component == "boom" {
+            &case.boom
+        } else {
+            &case.pf
+        };
+        let mut names: Vec<&String> = base
+            .iter()
+            .map(|(n, _)| n)
+            .filter(|n| {
+                *n == &iv.name
+                    || n.strip_prefix(iv.name.as_str())
+                        .is_some_and(|r| r.starts_with('['))
+            })
+            .collect();
+        names.sort();
+        names.dedup();
+        for n in names {
+            let x: f64 = base
+                .iter()
+                .rev()
+                .find(|(m, _)| m == n)
+                .and_then(|(_, v)| v.trim().parse().ok())
+                .unwrap_or(f64::NAN);
+            out.push((iv.component.clone(), n.clone(), format!("{:?}", x * f)));
+        }
+    }
+    out
+}
+
+/// Builds the run from the arguments.
+pub fn build(args: &RunArgs) -> Result<Run> {
+    let system = args
+        .system
+        .clone()
+        .unwrap_or_else(crate::study_cmd::default_system);
+    let opened = open_system(&system)?;
+    let mut overrides = Vec::new();
+    for set in &args.param_sets {
+        overrides.extend(parameter_set(&opened, set)?);
+    }
+    for p in &args.params {
+        overrides.push(parse_setting(p)?);
+    }
+    let mut cache = FmuCache::default();
+    cache.preload(&opened.spec)?;
+    let name = system.file_name().and_then(|n| n.to_str()).unwrap_or("?");
+    build_from(&opened.spec, &cache, &overrides, args, name)
+}
+
+/// Builds the run for an opened system whose FMUs `cache` holds, with the settings
+/// `overrides` (those of `args.params` and `args.param_sets` already resolved).
+pub fn build_from(
+    spec: &crate::ssp::SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+    args: &RunArgs,
+    system_name: &str,
+) -> Result<Run> {
+    let boom = component_settings(spec, cache, "boom", overrides)?;
+    let pf = component_settings(spec, cache, "pf", overrides)?;
+    let named = |s: &Vec<(String, String)>| model_params::Named(s.clone());
+    let boom_params = boom_model::params::BoomParams::from_parameters(&named(&boom))
+        .map_err(|e| Error::System(format!("boom: {e}")))?;
+    let pf_params = pipeline_force_model::params::PipelineParams::from_parameters(&named(&pf))
+        .map_err(|e| Error::System(format!("pf: {e}")))?;
+    if !(args.step > 0.0 && args.step.is_finite()) {
+        return Err(Error::System(format!(
+            "--step {}: must be positive",
+            args.step
+        )));
+    }
+    let base_height = args.base_height.unwrap_or(pf_params.pipe.inlet_rise);
+    if !(base_height >= 0.0 && base_height.is_finite()) {
+        return Err(Error::System(format!(
+            "--base-height {base_height}: must not be negative"
+        )));
+    }
+    if !(args.startup >= 0.0 && args.startup.is_finite()) {
+        return Err(Error::System(format!(
+            "--startup {}: must not be negative",
+            args.startup
+        )));
+    }
+    let ranges = Ranges::parse(args.ranges.as_deref())?;
+    let modes = [
+        args.poses.is_some(),
+        args.grid.is_some(),
+        args.pose_file.is_some(),
+        args.sweep.is_some(),
+        !args.param_intervals.is_empty(),
+    ];
+    if modes.iter().filter(|m| **m).count() > 1 {
+        return Err(Error::System(
+            "choose one of --poses, --grid, --pose-file, --sweep, --param-interval".into(),
+        ));
+    }
+    let points = if let Some(k) = args.grid {
+        if k == 0 || (k as f64).powi(JOINTS as i32) > MAX_POINTS as f64 {
+            return Err(Error::System(format!(
+                "--grid {k}: choose 1 to 21 values per joint (K^6 poses, at most {MAX_POINTS})"
+            )));
+        }
+        Points::Grid {
+            per_joint: k,
+            ranges: ranges.clone(),
+        }
+    } else if let Some(f) = &args.pose_file {
+        Points::File(poses::read_pose_file(f)?)
+    } else if let Some(s) = &args.sweep {
+        Points::Sweep(SweepSpec::parse(s)?)
+    } else if !args.param_intervals.is_empty() {
+        let intervals: Vec<ParamInterval> = args
+            .param_intervals
+            .iter()
+            .map(|p| ParamInterval::parse(p))
+            .collect::<Result<_>>()?;
+        if intervals.len() > 10 {
+            return Err(Error::System(format!(
+                "{} parameter intervals: at most 10 (2^10 vertices)",
+                intervals.len()
+            )));
+        }
+        for iv in &intervals {
+            let base = match iv.component.as_str() {
+                "boom" => &boom,
+                "pf" => &pf,
+                c => {
+                    return Err(Error::System(format!(
+                        "--param-interval {c}.{}: unknown component {c:?} (boom or pf)",
+                        iv.name
+                    )))
+                }
+            };
+            if !base.iter().any(|(n, _)| {
+                n == &iv.name
+                    || n.strip_prefix(iv.name.as_str())
+                        .is_some_and(|r| r.starts_with('['))
+            }) {
+                return Err(Error::System(format!(
+                    "--param-interval {}.{}: no such parameter",
+                    iv.component, iv.name
+                )));
+            }
+        }
+        let factors = box_points(&intervals, args.lhs, args.seed);
+        Points::Box { intervals, factors }
+    } else {
+        let count = args.poses.unwrap_or(2000);
+        if count == 0 || count > MAX_POINTS {
+            return Err(Error::System(format!(
+                "--poses {count}: choose between 1 and {MAX_POINTS}"
+            )));
+        }
+        Points::Hypercube {
+            count,
+            ranges: ranges.clone(),
+        }
+    };
+    let default_pose: [f64; JOINTS] = std::array::from_fn(|d| boom_params.pose[d + 1].to_degrees());
+    let case = Case {
+        boom,
+        pf,
+        step: args.step,
+        base_height,
+        startup: args.startup,
+    };
+    let mode = match &points {
+        Points::Hypercube { count, ranges } => format!("latin hypercube of {count} poses, seed {}, ranges {}", args.seed, ranges.describe()),
+        Points::Grid { per_joint, ranges } => format!("grid of {per_joint} values per joint, ranges {}", ranges.describe()),
+        Points::File(p) => format!("{} poses from {}: {}", p.len(), args.pose_file.as_ref().map(|f| f.display().to_string()).unwrap_or_default(), shard::fingerprint(&format!("{p:?}"))),
+        Points::Sweep(s) => format!("sweep of {}.{} from {:?} to {:?} in {} values at the default pose", s.component, s.variable, s.from, s.to, s.count),
+        Points::Box { intervals, factors } => format!(
+            "{} points of the box {} (vertices and {} Latin-hypercube points, seed {}) at the default pose",
+            factors.len(),
+            intervals.iter().map(|i| format!("{}.{} in [{}, {}]", i.component, i.name, i.lower, i.upper)).collect::<Vec<_>>().join(", "),
+            args.lhs,
+            args.seed
+        ),
+    };
+    let given: Vec<String> = args
+        .param_sets
+        .iter()
+        .map(|s| format!("--param-set {s}"))
+        .chain(args.params.iter().map(|p| format!("--param {p}")))
+        .collect();
+    let description = format!(
+        "{mode}; communication step at most {:?} s; base height {:?} m; start-up {:?} s; system {}{}",
+        case.step,
+        case.base_height,
+        case.startup,
+        system_name,
+        if given.is_empty() { String::new() } else { format!(", {}", given.join(" ")) }
+    );
+    // what the shards must agree on: the description and every setting of both components
+    let fingerprint_text = format!("{description}; boom {:?}; pf {:?}", case.boom, case.pf);
+    Ok(Run {
+        case,
+        points,
+        seed: args.seed,
+        default_pose,
+        stroke_period: pf_params.pump.stroke_period,
+        worst: args.worst,
+        description,
+        fingerprint_text,
+    })
+}
+
+/// What a run or a merge reports back.
+#[derive(Debug)]
+pub struct Outcome {
+    /// One line for the terminal.
+    pub summary: String,
+}
+
+/// Runs `boomsim envelope` (a run or a merge).
+pub fn execute(args: &EnvelopeArgs) -> Result<Outcome> {
+    if let Some(MergeCommand::Merge { parts, out, force }) = &args.merge {
+        let dir = ResultDir::open(out, MARKER, "envelope", *force)?;
+        let rows = shard::merge(&shard::part_files(parts)?)?;
+        return write_results(dir, &rows, out, "merged");
+    }
+    let a = &args.run;
+    let out = a
+        .out
+        .clone()
+        .ok_or_else(|| Error::System("--out DIR is required".into()))?;
+    let explicit = a.shard.as_deref().map(Shard::parse).transpose()?;
+    let shard = Shard::resolve(explicit, a.shards)?;
+    // check the output before the work
+    let dir = match shard {
+        Some(_) => None,
+        None => Some(ResultDir::open(&out, MARKER, "envelope", a.force)?),
+    };
+    if let Some(s) = shard {
+        prepare_parts_dir(&out, s)?;
+    }
+    let run = build(a)?;
+    let jobs = a.jobs.unwrap_or_else(|| {
+        std::thread::available_parallelism()
+            .map(|n| n.get())
+            .unwrap_or(1)
+    });
+    if jobs == 0 {
+        return Err(Error::System("--jobs 0: at least one job is needed".into()));
+    }
+    let total = run.total();
+    let owned: Vec<usize> = (0..total)
+        .filter(|i| shard.is_none_or(|s| s.owns(*i)))
+        .collect();
+    let rows = run.compute(owned, jobs)?;
+    match (shard, dir) {
+        (Some(s), _) => {
+            let path = out.join(s.file_name());
+            crate::output::write_atomically(&path, shard::part_text(&rows, s).as_bytes())?;
+            Ok(Outcome {
+                summary: format!(
+                    "Envelope shard {}/{}: {} of {} points in {:.2} s, written to {}. Merge the parts with `boomsim envelope merge {} --out DIR`.",
+                    s.index,
+                    s.count,
+                    rows.rows.len(),
+                    total,
+                    rows.seconds,
+                    path.display(),
+                    out.display()
+                ),
+            })
+        }
+        (None, Some(dir)) => write_results(dir, &rows, &out, "one process"),
+        (None, None) => unreachable!("a results directory is opened without a shard"),
+    }
+}
+
+/// The parts directory of a shard: created if missing; an existing one must be a parts
+/// directory (its marker) or empty.
+fn prepare_parts_dir(dir: &Path, shard: Shard) -> Result<()> {
+    if dir.exists() {
+        if !dir.is_dir() {
+            return Err(file_error(dir, "exists and is not a directory"));
+        }
+        let empty = std::fs::read_dir(dir)
+            .map(|mut d| d.next().is_none())
+            .unwrap_or(false);
+        if !empty && !dir.join(PARTS_MARKER).exists() {
+            return Err(file_error(
+                dir,
+                "exists and is not a directory of envelope parts: choose another --out for the shards",
+            ));
+        }
+    } else {
+        std::fs::create_dir_all(dir).map_err(|e| file_error(dir, format!("cannot create: {e}")))?;
+    }
+    let marker = dir.join(PARTS_MARKER);
+    if !marker.exists() {
+        crate::output::write_atomically(&marker, b"part files of boomsim envelope\n")?;
+    }
+    let stale = dir.join(shard.file_name());
+    if stale.exists() {
+        std::fs::remove_file(&stale)
+            .map_err(|e| file_error(&stale, format!("cannot replace: {e}")))?;
+    }
+    Ok(())
+}
+
+/// Writes `envelope.csv`, `worst.md`, the reach diagram and the report from the rows.
+fn write_results(dir: ResultDir, rows: &Rows, out: &Path, how: &str) -> Result<Outcome> {
+    let parsed = results::parse(rows)?;
+    let labels: Vec<String> = rows
+        .header
+        .split(',')
+        .skip(2)
+        .take_while(|h| *h != "q2_deg")
+        .map(String::from)
+        .collect();
+    let stroke_period: f64 = rows
+        .meta("stroke_period")
+        .and_then(|x| x.parse().ok())
+        .unwrap_or(f64::NAN);
+    let base_height: f64 = rows
+        .meta("base_height")
+        .and_then(|x| x.parse().ok())
+        .unwrap_or(0.0);
+    let default_pose: Vec<f64> = rows
+        .meta("default_pose")
+        .unwrap_or("")
+        .split(';')
+        .filter_map(|x| x.parse().ok())
+        .collect();
+    let count: usize = rows
+        .meta("worst")
+        .and_then(|x| x.parse().ok())
+        .unwrap_or(10);
+    let worst = results::worst_md(&parsed, &labels, count, 1.0 / stroke_period);
+    dir.write("envelope.csv", &results::csv(rows))?;
+    dir.write("worst.md", &worst)?;
+    let default_row = rows
+        .meta("default_point")
+        .map(|line| Rows {
+            rows: [(0, line.to_string())].into_iter().collect(),
+            header: results::header(&[]),
+            ..rows.clone()
+        })
+        .map(|r| results::parse(&r))
+        .transpose()?
+        .and_then(|mut v| v.pop());
+    match rows.meta("sweep").filter(|s| !s.is_empty()) {
+        // a sweep at the default pose: the resonance chart in steady pumping
+        Some(text) => {
+            let sweep = SweepSpec::parse(text)?;
+            let points = sweep_points(&parsed);
+            let f1 = default_row
+                .as_ref()
+                .map(|d| d.get("f1_Hz"))
+                .unwrap_or(f64::NAN);
+            dir.write_figure("sweep", &crate::plot::sweep_figure(&sweep, &points, f1)?)?;
+        }
+        None => dir.write_figure(
+            "reach_diagram",
+            &crate::plot::reach_diagram(&parsed, base_height, &default_pose, default_row.as_ref())?,
+        )?,
+    }
+    let (tried, ok, below, refused, invalid) = results::counts(&parsed);
+    let report = report_md(rows, &parsed, how, default_row.as_ref());
+    dir.write("report.md", &report)?;
+    dir.finish()?;
+    Ok(Outcome {
+        summary: format!(
+            "Envelope ({how}): {tried} points, {ok} computed, {below} below the ground plane, {refused} refused, {invalid} outside the linear range; largest steady tip bound {:.4} m; {:.2} s of computation. Results in {}.",
+            parsed.iter().filter(|p| p.status == "ok").map(|p| p.get("tip_bound_m")).fold(0.0, f64::max),
+            rows.seconds,
+            out.display()
+        ),
+    })
+}
+
+/// The report text.
+fn report_md(
+    rows: &Rows,
+    parsed: &[results::Parsed],
+    how: &str,
+    default: Option<&results::Parsed>,
+) -> String {
+    let (tried, ok, below, refused, invalid) = results::counts(parsed);
+    let computed: Vec<&results::Parsed> = parsed.iter().filter(|p| p.status == "ok").collect();
+    let largest = |name: &str| {
+        computed
+            .iter()
+            .map(|p| p.get(name))
+            .fold(f64::NEG_INFINITY, f64::max)
+    };
+    let smallest = |name: &str| {
+        computed
+            .iter()
+            .map(|p| p.get(name))
+            .fold(f64::INFINITY, f64::min)
+    };
+    let mut s = format!(
+        "# Envelope — steady pumping bounds over the working range\n\nCase: {}.\n\nComputed as: {how}; case fingerprint {}.\n\n## Counts\n\n| points tried | computed | below the ground plane (skipped) | refused (the boom cannot hold the pose) | outside the linear range (invalid) |\n|---|---|---|---|---|\n| {tried} | {ok} | {below} | {refused} | {invalid} |\n\n",
+        rows.meta("description").unwrap_or("?"),
+        rows.case
+    );
+    if !computed.is_empty() {
+        s.push_str(&format!(
+            "## Over the computed points\n\n| quantity | smallest | largest |\n|---|---|---|\n| tip bound, steady pumping (m) | {:.4} | {:.4} |\n| tip half-width (m) | {:.4} | {:.4} |\n| tip midpoint amplitude (m) | {:.4} | {:.4} |\n| largest rotation bound (deg) | {:.4} | {:.4} |\n| first mode (Hz) | {:.4} | {:.4} |\n\n",
+            smallest("tip_bound_m"), largest("tip_bound_m"),
+            smallest("tip_half_width_m"), largest("tip_half_width_m"),
+            smallest("tip_mid_amplitude_m"), largest("tip_mid_amplitude_m"),
+            smallest("max_rotation_deg"), largest("max_rotation_deg"),
+            smallest("f1_Hz"), largest("f1_Hz"),
+        ));
+    }
+    let with_startup: Vec<&&results::Parsed> = computed
+        .iter()
+        .filter(|p| p.get("startup_tip_bound_m").is_finite())
+        .collect();
+    if !with_startup.is_empty() {
+        let larger = with_startup
+            .iter()
+            .filter(|p| p.get("startup_tip_bound_m") > p.get("tip_bound_m"))
+            .count();
+        s.push_str(&format!(
+            "## The start-up from rest
+
+Computed for {} points: at {larger} of them the start-up's tip bound exceeds the steady-pumping one (largest start-up bound {:.4} m){}.
+
+",
+            with_startup.len(),
+            with_startup.iter().map(|p| p.get("startup_tip_bound_m")).fold(0.0, f64::max),
+            if larger == 0 { "; steady pumping covers the start from rest there" } else { "; worst.md marks them" }
+        ));
+    }
+    if let Some(d) = default {
+        s.push_str(&format!(
+            "## The default pose\n\nq = {} deg: tip at {:.2} m reach, {:.2} m height; first mode {:.4} Hz; steady pumping: tip half-width {:.4} m, midpoint amplitude {:.4} m, tip bound {:.4} m, largest rotation bound {:.4}°; start-up from rest over the first 60 s: tip bound {:.4} m ({}).\n\n",
+            d.pose.iter().map(|q| format!("{q:.1}")).collect::<Vec<_>>().join(", "),
+            d.get("reach_m"),
+            d.get("height_m"),
+            d.get("f1_Hz"),
+            d.get("tip_half_width_m"),
+            d.get("tip_mid_amplitude_m"),
+            d.get("tip_bound_m"),
+            d.get("max_rotation_deg"),
+            d.get("startup_tip_bound_m"),
+            if d.get("startup_tip_bound_m") > d.get("tip_bound_m") { "larger than the steady state" } else { "below the steady state: steady pumping covers the start from rest" }
+        ));
+    }
+    s.push_str("## Method\n\nEvery point is computed with the Boom and PipelineForce libraries directly, the same code the two FMUs run (a test holds a handful of points equal to a co-simulation of the FMUs): the PipelineForce load over one pump stroke at the pose (directions fixed at the pose, the linear model about it), held over communication steps of the stroke split into equal steps; the periodic steady state of the bound recursion from the one-stroke map and its discrete Lyapunov equation (doubling), and of the midpoint; one stroke from it for the largest half-width and bound over the period (a test holds it equal to a long time-marched run to 1e-6). Poses where a pin or the tip is below the ground plane of the turret base are skipped; poses the boom cannot hold (K + K_g not positive definite) are refused. The start-up from rest is computed for every point only with `--startup T` (a time-marched run of T seconds, the column `startup_tip_bound_m`), and always for the default pose.\n\n");
+    s.push_str(&format!(
+        "## Timings (this machine)\n\n{:.3} s of computation for {} points ({:.3} ms per point, summed over the shards and threads' wall time).\n",
+        rows.seconds,
+        rows.rows.len(),
+        1e3 * rows.seconds / rows.rows.len().max(1) as f64
+    ));
+    s
+}
