@@ -12,12 +12,18 @@ echo "== cargo clippy" >&2
 cargo clippy --workspace --all-targets --quiet -- -D warnings
 echo "== package FMUs and the system (the orchestrator's tests load them)" >&2
 bash scripts/package.sh
+# The instrumented fuzz build (about 3 minutes of both cores) runs beside the tests, which
+# leave a core idle much of the time; its log is fuzz/target/build.log, the smoke runs last.
+mkdir -p fuzz/target
+bash scripts/fuzz.sh --build-only >fuzz/target/build.log 2>&1 &
+FUZZ_BUILD=$!
 echo "== cargo test" >&2
 cargo test --workspace --quiet
 echo "== pytest (fmpy)" >&2
 .venv/bin/python -m pytest -q tests
 echo "== soak: 10^5 steps, FMU states saved and restored every 25, RSS flat (issue 14)" >&2
 bash scripts/soak.sh --ci
-echo "== fuzz smoke: every target from its corpus, 10 s each (issue 14)" >&2
+echo "== fuzz smoke: every target from its corpus, 10 s each, one per core at a time (issue 14)" >&2
 cargo fmt --manifest-path fuzz/Cargo.toml -- --check
+wait "$FUZZ_BUILD" || { tail -40 fuzz/target/build.log >&2; echo "the fuzz build failed (fuzz/target/build.log)" >&2; exit 1; }
 bash scripts/fuzz.sh 10
