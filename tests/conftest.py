@@ -1,10 +1,14 @@
-"""Shared helpers: where the packed FMUs and boomsim are, CSV results, the boom's chain
-matrix, and FMU instances with a capturing logger."""
+"""Shared helpers: where the packed FMUs and boomsim are, running boomsim, a short study
+shared by the tests that read one, CSV results, the boom's chain matrix, the paper's
+literal stiffness, a PipelineForce FMU with a force table in its resources, and FMU
+instances with a capturing logger."""
 import csv
 import os
 import pathlib
 import shutil
+import subprocess
 import tempfile
+import zipfile
 
 import numpy as np
 import pytest
@@ -18,6 +22,56 @@ FMU_DIR = pathlib.Path(os.environ.get("BOOMSIM_FMU_DIR", ROOT / "target" / "fmu"
 
 
 BOOMSIM = ROOT / "target" / "release" / "boomsim"
+# Table 4 as printed, k[1..7] in N·m/rad: the paper-literal reading (cannot hold the weight)
+PAPER_K = [0.55125, 15735.5, 29246.8, 46476.7, 51541.595, 8147.526, 1248.642]
+# the literal k[2..7] as FMU start values
+PAPER_K_STARTS = {f"k[{i}]": k for i, k in zip(range(2, 8), PAPER_K[1:])}
+# a PipelineForce force table: two runs, 0 to 3 s, run r at t: 1000 (b+1) + 100 r + 100 t
+DEM = "# two DEM runs\nrun,time,F2,F3,F4,F5,F6,F7\n" + "".join(
+    f"{r},{k * 0.1:.1f}," + ",".join(f"{1000 * (b + 1) + 100 * r + 10 * k:.1f}" for b in range(6)) + "\n"
+    for r in (0, 1) for k in range(31))
+
+
+def require_boomsim():
+    if not BOOMSIM.exists():
+        pytest.fail(f"{BOOMSIM} is missing: run scripts/package.sh first")
+
+
+def boomsim(*args, env=None):
+    """Runs the Linux boomsim with `args` (any type, as text); its CompletedProcess."""
+    require_boomsim()
+    return subprocess.run([str(BOOMSIM), *map(str, args)], capture_output=True, text=True, env=env)
+
+
+@pytest.fixture()
+def tmp():
+    """A temporary folder (a str), removed after the test."""
+    d = tempfile.mkdtemp(prefix="boomsim-test-")
+    yield d
+    shutil.rmtree(d)
+
+
+SHORT_STUDY = ["study", "--samples", 8, "--stop-time", 12]
+
+
+@pytest.fixture(scope="session")
+def short_study():
+    """One short default study (`boomsim SHORT_STUDY --out DIR`) for every test that reads
+    one; its folder (a pathlib.Path). Read it, never write into it."""
+    d = pathlib.Path(tempfile.mkdtemp(prefix="boomsim-study-"))
+    p = boomsim(*SHORT_STUDY, "--out", d / "study")
+    assert p.returncode == 0, p.stderr
+    yield d / "study"
+    shutil.rmtree(d)
+
+
+def fmu_with_resource(fmu, name, text, folder):
+    """A copy of `fmu` in `folder` with `text` added as resources/`name`; its path."""
+    path = os.path.join(folder, os.path.basename(fmu))
+    shutil.copy(fmu, path)
+    with zipfile.ZipFile(path, "a") as z:
+        z.writestr(f"resources/{name}", text)
+    return path
 
 
 def read_csv(path):
@@ -46,6 +100,14 @@ def fmu_path(name):
     if not path.exists():
         pytest.fail(f"{path} is missing: run scripts/package.sh first (scripts/test.sh does)")
     return str(path)
+
+
+def start_values(fmu):
+    """The start values of `fmu`'s Real, Integer and Boolean variables, {name: value}."""
+    md = read_model_description(fmu)
+    parse = {"Real": float, "Integer": int, "Boolean": lambda x: x in ("true", "1", True)}
+    return {v.name: parse[v.type](v.start) for v in md.modelVariables
+            if v.start is not None and v.type in parse}
 
 
 class Instance:

@@ -3,10 +3,10 @@ import math
 
 import numpy as np
 import pytest
-from fmpy import read_model_description, simulate_fmu
+from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from conftest import Instance, assert_initialisation_fails, chain_matrix, fmu_path
+from conftest import PAPER_K_STARTS, Instance, assert_initialisation_fails, chain_matrix, fmu_path, start_values
 
 JOINTS = range(2, 8)
 
@@ -18,10 +18,7 @@ def boom():
 
 @pytest.fixture(scope="module")
 def starts(boom):
-    md = read_model_description(boom)
-    parse = {"Real": float, "Integer": int, "Boolean": lambda x: x in ("true", "1", True)}
-    return {v.name: parse[v.type](v.start) for v in md.modelVariables
-            if v.start is not None and v.type in parse}
+    return start_values(boom)
 
 
 def test_validate_fmu_reports_no_problems(boom):
@@ -171,7 +168,7 @@ BAD_PARAMETERS = [
     ({"validity_limit": 0.0}, "validity_limit = 0 deg must be positive"),
     ({"validity_limit": -2.0}, "validity_limit = -2 deg must be positive"),
     # Table 4 as printed (N.m/rad): gravity makes the pose unstable
-    ({f"k[{i}]": k for i, k in zip(range(2, 8), [15735.5, 29246.8, 46476.7, 51541.595, 8147.526, 1248.642])},
+    (PAPER_K_STARTS,
      "the boom cannot hold the pose pose[2..7] = [50.0000, -30.0000, -30.0000, -10.0000, -25.0000, -35.0000] deg"),
     ({"h_internal": 0.0}, "h_internal = 0 s must be positive"),
     ({"corr_time": -1.0}, "corr_time = -1 s must be positive"),

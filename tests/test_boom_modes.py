@@ -9,7 +9,7 @@ from fmpy import simulate_fmu
 from scipy.optimize import least_squares
 from scipy.signal import butter, filtfilt
 
-from conftest import Instance, fmu_path
+from conftest import PAPER_K_STARTS, Instance, fmu_path
 
 
 @pytest.fixture(scope="module")
@@ -76,8 +76,7 @@ def test_validity_guard_warns_once_and_clears_valid(boom):
 
 
 def test_literal_reading_is_refused_with_gravity_stiffness_and_runs_without(boom):
-    literal = {f"k[{i}]": k for i, k in zip(range(2, 8), [15735.5, 29246.8, 46476.7, 51541.595, 8147.526, 1248.642])}
-    literal.update({"mass_model": 0, "line_mass": 0.0})
+    literal = {**PAPER_K_STARTS, "mass_model": 0, "line_mass": 0.0}
     inst = Instance(boom)
     try:
         with pytest.raises(Exception):

@@ -3,10 +3,9 @@ PipelineForce FMU produces stays inside the bounds the Boom FMU computes."""
 import numpy as np
 import pytest
 
-from conftest import Instance, fmu_path
+from conftest import PAPER_K, Instance, fmu_path
 
 BENDS = range(2, 8)
-PAPER_K = [0.55125, 15735.5, 29246.8, 46476.7, 51541.595, 8147.526, 1248.642]
 PAPER_C = [0.0, 0.88e5, 3e4, 2e4, 2.9e4, 3e3, 1.5e3]
 
 

@@ -6,7 +6,6 @@ applied along the section axes. The table comes from the Rust smoke test
 (target/dem-smoke/pipe, written by `cargo test`); if it is missing it is made here."""
 
 import csv
-import pathlib
 import subprocess
 
 import numpy as np

@@ -12,22 +12,16 @@ turning with section j. Energies instead of the Rust code's matrices: T = ½ Σ 
 """
 import math
 import os
-import shutil
-import subprocess
-import tempfile
 
 import numpy as np
-import pytest
-from fmpy import read_model_description
 from scipy.integrate import solve_ivp
 
-from conftest import BOOMSIM, chain_matrix, fmu_path, read_csv
+from conftest import boomsim, chain_matrix, fmu_path, read_csv, start_values
 G = 9.80665
 
 
 def boom_parameters():
-    md = read_model_description(fmu_path("Boom"))
-    sv = {v.name: v.start for v in md.modelVariables if v.start is not None}
+    sv = start_values(fmu_path("Boom"))
     r = lambda n: float(sv[n])
     J = range(2, 8)
     l = np.array([r(f"l[{i}]") for i in J])
@@ -99,21 +93,11 @@ def force_table(path):
     return times, forces
 
 
-@pytest.fixture()
-def tmp():
-    d = tempfile.mkdtemp(prefix="boomsim-nl-")
-    yield d
-    shutil.rmtree(d)
-
-
 def test_nonlinear_chain_equals_an_independent_scipy_model(tmp):
-    if not BOOMSIM.exists():
-        pytest.fail(f"{BOOMSIM} is missing: run scripts/package.sh first")
     table = os.path.join(tmp, "forces.csv")
     out = os.path.join(tmp, "nl.csv")
     times, forces = force_table(table)
-    p = subprocess.run([str(BOOMSIM), "nonlinear", "--force-table", table, "--max-step", "2.5e-4",
-                        "--out", out], capture_output=True, text=True)
+    p = boomsim("nonlinear", "--force-table", table, "--max-step", "2.5e-4", "--out", out)
     assert p.returncode == 0, p.stderr
     data = read_csv(out)
     rust = np.radians(np.stack([data[f"theta_nonlinear[{i}]"] for i in range(2, 8)], axis=1))

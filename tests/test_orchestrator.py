@@ -10,14 +10,8 @@ import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import BOOMSIM, ROOT, fmu_path, read_csv
+from conftest import ROOT, boomsim, fmu_path, read_csv
 SYSTEM = ROOT / "target" / "systems" / "boom-pumping.ssp"
-
-
-def boomsim(*args, env=None):
-    if not BOOMSIM.exists():
-        pytest.fail(f"{BOOMSIM} is missing: run scripts/package.sh first")
-    return subprocess.run([str(BOOMSIM), *map(str, args)], capture_output=True, text=True, env=env)
 
 
 def python_host_env():
@@ -32,13 +26,6 @@ def python_host_env():
     env["LD_PRELOAD"] = lib
     env["PYTHONPATH"] = os.pathsep.join(p for p in sys.path if p)
     return env
-
-
-@pytest.fixture()
-def tmp():
-    d = tempfile.mkdtemp(prefix="boomsim-orch-")
-    yield d
-    shutil.rmtree(d)
 
 
 def test_single_fmu_equals_fmpy(tmp):

@@ -1,16 +1,12 @@
 """The PipelineForce FMU in fmpy: validation, pulsation, table mode, bad parameters."""
 import math
-import os
-import shutil
-import tempfile
-import zipfile
 
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 from fmpy.validation import validate_fmu
 
-from conftest import Instance, assert_initialisation_fails, fmu_path
+from conftest import DEM, Instance, assert_initialisation_fails, fmu_path, fmu_with_resource
 
 BENDS = range(2, 8)
 
@@ -80,46 +76,27 @@ def test_interval_contains_the_sample_and_directions_are_unit(pf):
     assert 0.05 < worst < 3.0, worst
 
 
-def fmu_with_resource(pf, name, text):
-    tmp = tempfile.mkdtemp(prefix="boomsim-pf-")
-    path = os.path.join(tmp, "PipelineForce.fmu")
-    shutil.copy(pf, path)
-    with zipfile.ZipFile(path, "a") as z:
-        z.writestr(f"resources/{name}", text)
-    return path, tmp
+def test_table_mode_reads_resources_and_gives_the_envelope(pf, tmp):
+    path = fmu_with_resource(pf, "dem.csv", DEM, tmp)
+    res = simulate_fmu(path, fmi_type="CoSimulation", stop_time=2.0, output_interval=0.05,
+                       start_values={"force_table": "dem.csv"},
+                       output=["F_mid[3]", "F_rad[3]", "F_mid[7]", "dir_z[3]"])
+    # run r at t: 1000 (b+1) + 100 r + 100 t → envelope mid +50, radius 50
+    t = res["time"]
+    assert np.allclose(res["F_mid[3]"], 2000 + 50 + 100 * t, atol=1e-9)
+    assert np.allclose(res["F_rad[3]"], 50.0, atol=1e-9)
+    assert np.allclose(res["F_mid[7]"], 6000 + 50 + 100 * t, atol=1e-9)
 
 
-DEM = "# two DEM runs\nrun,time,F2,F3,F4,F5,F6,F7\n" + "".join(
-    f"{r},{k * 0.1:.1f}," + ",".join(f"{1000 * (b + 1) + 100 * r + 10 * k:.1f}" for b in range(6)) + "\n"
-    for r in (0, 1) for k in range(31))
-
-
-def test_table_mode_reads_resources_and_gives_the_envelope(pf):
-    path, tmp = fmu_with_resource(pf, "dem.csv", DEM)
-    try:
-        res = simulate_fmu(path, fmi_type="CoSimulation", stop_time=2.0, output_interval=0.05,
-                           start_values={"force_table": "dem.csv"},
-                           output=["F_mid[3]", "F_rad[3]", "F_mid[7]", "dir_z[3]"])
-        # run r at t: 1000 (b+1) + 100 r + 100 t → envelope mid +50, radius 50
-        t = res["time"]
-        assert np.allclose(res["F_mid[3]"], 2000 + 50 + 100 * t, atol=1e-9)
-        assert np.allclose(res["F_rad[3]"], 50.0, atol=1e-9)
-        assert np.allclose(res["F_mid[7]"], 6000 + 50 + 100 * t, atol=1e-9)
-    finally:
-        shutil.rmtree(tmp)
-
-
-def test_malformed_table_names_file_and_line(pf):
+def test_malformed_table_names_file_and_line(pf, tmp):
     bad = "time,F2,F3,F4,F5,F6,F7\n0,1,2,3,4,5,6\n0.1,1,2,oops,4,5,6\n"
-    path, tmp = fmu_with_resource(pf, "bad.csv", bad)
-    inst = Instance(path)
+    inst = Instance(fmu_with_resource(pf, "bad.csv", bad, tmp))
     try:
         with pytest.raises(Exception):
             inst.initialize({"force_table": "bad.csv"})
         assert any("bad.csv:3: column \"F4\": \"oops\" is not a number" in m for m in inst.errors()), inst.messages
     finally:
         inst.close()
-        shutil.rmtree(tmp)
 
 
 BAD = [

@@ -6,14 +6,12 @@ import shutil
 import subprocess
 import tempfile
 
-import pytest
 
-from conftest import BOOMSIM, ROOT
+from conftest import ROOT, require_boomsim
 
 
 def test_sharded_envelope_on_a_slurm_cluster_equals_one_process():
-    if not BOOMSIM.exists():
-        pytest.fail(f"{BOOMSIM} is missing: run scripts/package.sh first")
+    require_boomsim()
     for tool in ("sbatch", "slurmctld", "slurmd", "munged"):
         assert shutil.which(tool), f"{tool} is missing: scripts/setup.sh installs slurm-wlm and munge"
     work = tempfile.mkdtemp(prefix="boomsim-slurm-")

@@ -23,10 +23,9 @@ import zipfile
 import numpy as np
 import pytest
 from fmpy import extract, read_model_description
-from fmpy.fmi2 import FMU2Slave
 from fmpy.validation import validate_fmu
 
-from conftest import BOOMSIM, ROOT, fmu_path
+from conftest import DEM, ROOT, SHORT_STUDY, Instance, boomsim, fmu_path, fmu_with_resource
 
 WIN64 = ROOT / "target" / "win64"
 SYSTEM = ROOT / "target" / "systems" / "boom-pumping.ssp"
@@ -38,11 +37,6 @@ FMUS = ["Boom", "PipelineForce"]
 SYSTEM_DLLS = {"kernel32.dll", "msvcrt.dll", "ntdll.dll", "userenv.dll", "ws2_32.dll",
                "bcryptprimitives.dll"}
 TOLERANCE = 1e-12
-# a PipelineForce force table (as in test_pipeline_force_fmu.py): two runs, 0 to 3 s
-DEM = "# two DEM runs\nrun,time,F2,F3,F4,F5,F6,F7\n" + "".join(
-    f"{r},{k * 0.1:.1f}," + ",".join(f"{1000 * (b + 1) + 100 * r + 10 * k:.1f}" for b in range(6)) + "\n"
-    for r in (0, 1) for k in range(31))
-
 
 def wine64():
     for p in (shutil.which("wine64"), "/usr/lib/wine/wine64"):
@@ -138,10 +132,6 @@ def boomsim_exe(wine, app, *args):
     return wine.run(app / "bin" / "boomsim.exe", *args)
 
 
-def boomsim_linux(*args):
-    return subprocess.run([str(BOOMSIM), *map(str, args)], capture_output=True, text=True)
-
-
 def dll_names(path):
     out = subprocess.run([OBJDUMP, "-p", str(path)], capture_output=True, text=True, check=True).stdout
     return [m.lower() for m in re.findall(r"DLL Name: (\S+)", out)], out
@@ -221,7 +211,7 @@ def test_the_windows_binaries_import_only_system_dlls(work):
 
 def test_boomsim_exe_runs_the_shipped_system_like_linux(wine, app, work):
     linux, windows = work / "system-linux.csv", work / "system-windows.csv"
-    r = boomsim_linux("run", SYSTEM, "--out", linux)
+    r = boomsim("run", SYSTEM, "--out", linux)
     assert r.returncode == 0, r.stderr
     r = boomsim_exe(wine, app, "run", windows_path(app / "systems" / "boom-pumping.ssp"),
                     "--out", windows_path(windows))
@@ -232,14 +222,11 @@ def test_boomsim_exe_runs_the_shipped_system_like_linux(wine, app, work):
 
 def test_boomsim_exe_reads_a_force_table_from_the_fmu_resources(wine, app, work):
     """The resource location boomsim.exe gives (file:///Z:/...) reaches the DLL's file reader."""
-    fmu = work / "PipelineForce-table.fmu"
-    shutil.copy(fmu_path("PipelineForce"), fmu)
-    with zipfile.ZipFile(fmu, "a") as z:
-        z.writestr("resources/dem.csv", DEM)
+    fmu = pathlib.Path(fmu_with_resource(fmu_path("PipelineForce"), "dem.csv", DEM, work))
     args = ["--stop-time", 2.0, "--step", 0.05, "--param", "PipelineForce.force_table=dem.csv",
             "--output", "PipelineForce.F_mid[3],PipelineForce.F_rad[3],PipelineForce.F_mid[7]"]
     linux, windows = work / "table-linux.csv", work / "table-windows.csv"
-    r = boomsim_linux("run", fmu, *args, "--out", linux)
+    r = boomsim("run", fmu, *args, "--out", linux)
     assert r.returncode == 0, r.stderr
     r = boomsim_exe(wine, app, "run", windows_path(fmu), *args, "--out", windows_path(windows))
     assert r.returncode == 0, r.stderr
@@ -249,13 +236,10 @@ def test_boomsim_exe_reads_a_force_table_from_the_fmu_resources(wine, app, work)
     assert abs(float(rows[-1][1]) - 2250.0) < 1e-9, rows[-1]
 
 
-def test_boomsim_exe_study_gives_the_linux_results(wine, app, work):
-    linux, windows = work / "study-linux", work / "study-windows"
-    args = ["study", "--samples", 8, "--stop-time", 12]
-    r = boomsim_linux(*args, "--out", linux)
-    assert r.returncode == 0, r.stderr
+def test_boomsim_exe_study_gives_the_linux_results(wine, app, work, short_study):
+    linux, windows = short_study, work / "study-windows"
     # the default system: ../systems/boom-pumping.ssp beside boomsim.exe in the release folder
-    r = boomsim_exe(wine, app, *args, "--out", windows_path(windows))
+    r = boomsim_exe(wine, app, *SHORT_STUDY, "--out", windows_path(windows))
     assert r.returncode == 0, r.stderr
     assert "validity PASS" in r.stdout and "containment PASS" in r.stdout, r.stdout
     files = sorted(p.relative_to(linux) for p in linux.rglob("*") if p.is_file())
@@ -272,7 +256,7 @@ def test_boomsim_exe_info_and_check(wine, app, name):
     fmu = app / "fmu" / f"{name}.fmu"
     r = boomsim_exe(wine, app, "info", windows_path(fmu))
     assert r.returncode == 0, r.stderr
-    linux = boomsim_linux("info", fmu_path(name))
+    linux = boomsim("info", fmu_path(name))
     assert r.stdout.replace("\r\n", "\n") == linux.stdout
     r = boomsim_exe(wine, app, "check", windows_path(fmu))
     assert r.returncode == 0, r.stderr
@@ -340,28 +324,20 @@ def host_set(kind, vr, value):
     return f"s:{vr}={value}"
 
 
-def fmpy_run(unzipdir, md, sets, dt, outputs):
+def fmpy_run(fmu, unzipdir, sets, dt, outputs):
     """The same sequence in fmpy on the linux64 library."""
-    vars_ = {v.name: v for v in md.modelVariables}
-    slave = FMU2Slave(guid=md.guid, unzipDirectory=unzipdir,
-                      modelIdentifier=md.coSimulation.modelIdentifier, instanceName="host")
-    slave.instantiate()
+    inst = Instance(fmu, "host", unzipdir=unzipdir)
     try:
-        slave.setupExperiment(startTime=0.0)
-        slave.enterInitializationMode()
+        inst.slave.setupExperiment(startTime=0.0)
+        inst.slave.enterInitializationMode()
         for name, value in sets.items():
-            v = vars_[name]
-            setter = {"Real": slave.setReal, "Integer": slave.setInteger,
-                      "Boolean": slave.setBoolean, "String": slave.setString}[v.type]
-            setter([v.valueReference], [value])
-        slave.exitInitializationMode()
+            inst.set(name, value)
+        inst.slave.exitInitializationMode()
         for k in range(STEPS):
-            slave.doStep(k * dt, dt, noSetFMUStatePriorToCurrentPoint=False)
-        values = slave.getReal(outputs)
-        slave.terminate()
+            inst.slave.doStep(k * dt, dt, noSetFMUStatePriorToCurrentPoint=False)
+        return inst.slave.getReal(outputs)
     finally:
-        slave.freeInstance()
-    return values
+        inst.close()
 
 
 @pytest.mark.parametrize("case", HOST_CASES)
@@ -387,7 +363,7 @@ def test_a_c_host_under_wine_gives_the_outputs_of_fmpy_on_linux(case, wine, app,
     assert unknown and "unknown Real value reference 999999" in unknown[0], lines
     got = {int(vr): float(x) for _, vr, x in (line.split() for line in lines if line.startswith("out "))}
     assert sorted(got) == sorted(refs)
-    ref = dict(zip(refs, fmpy_run(unzipdir, md, sets, dt, refs)))
+    ref = dict(zip(refs, fmpy_run(fmu_path(name), unzipdir, sets, dt, refs)))
     # each value relative to the largest |value| of its array (theta_mid[1..7], tip_lower, ...)
     family, name_of = {}, {v.valueReference: v.name for v in reals}
     for v in reals:

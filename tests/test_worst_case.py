@@ -4,32 +4,18 @@ response reaches the bounds run's upper bound at the table's time; the table's u
 history has norm u*ᵀ P⁻¹ u* = 1, computed here independently (P⁻¹ is tridiagonal in time)."""
 import math
 import os
-import shutil
-import subprocess
-import tempfile
 
 import numpy as np
 import pytest
 from fmpy import simulate_fmu
 
-from conftest import BOOMSIM, fmu_path, read_csv
-
-
-@pytest.fixture(scope="module")
-def study():
-    d = tempfile.mkdtemp(prefix="boomsim-wc-")
-    out = os.path.join(d, "study")
-    p = subprocess.run([str(BOOMSIM), "study", "--samples", "8", "--stop-time", "12", "--out", out],
-                       capture_output=True, text=True)
-    assert p.returncode == 0, p.stderr
-    yield out
-    shutil.rmtree(d)
+from conftest import fmu_path, read_csv
 
 
 @pytest.mark.parametrize("quantity,column", [("tip", "tip"), ("theta_4", "theta_{}[4]")])
-def test_worst_case_table_attains_the_bound_through_fmpy(study, quantity, column):
-    bounds = read_csv(os.path.join(study, "bounds.csv"))
-    table_path = os.path.join(study, "worst_case", f"{quantity}.csv")
+def test_worst_case_table_attains_the_bound_through_fmpy(short_study, quantity, column):
+    bounds = read_csv(os.path.join(short_study, "bounds.csv"))
+    table_path = os.path.join(short_study, "worst_case", f"{quantity}.csv")
     with open(table_path) as f:
         comment = f.readline()
     t_star = float(comment.split("at t = ")[1].split(" s")[0])
