@@ -8,9 +8,8 @@ use orchestrator::master::{Algorithm, FmuCache, RunOptions};
 use orchestrator::study::{column, run_once};
 use orchestrator::system::open_system;
 mod common;
-use common::{boomsim, fails, root, ssp};
+use common::{boomsim_env, fails, ssp, succeeds};
 use std::path::Path;
-use std::process::Command;
 
 /// The run arguments as the command line would give them.
 #[derive(Parser)]
@@ -126,27 +125,24 @@ fn shards_merge_to_the_results_of_one_process_byte_for_byte() {
         dir.path().join("merged"),
     );
     let base = ["envelope", "--poses", "120", "--seed", "3", "--worst", "5"];
-    let o = boomsim(&[&base[..], &["--out", one.to_str().unwrap()]].concat());
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    succeeds(&[&base[..], &["--out", one.to_str().unwrap()]].concat());
     for k in 0..3 {
         let shard = format!("{k}/3");
-        let o = boomsim(
+        succeeds(
             &[
                 &base[..],
                 &["--shard", &shard, "--out", parts.to_str().unwrap()],
             ]
             .concat(),
         );
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
-    let o = boomsim(&[
+    succeeds(&[
         "envelope",
         "merge",
         parts.to_str().unwrap(),
         "--out",
         merged.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     for f in [
         "envelope.csv",
         "worst.md",
@@ -166,25 +162,25 @@ fn shards_merge_to_the_results_of_one_process_byte_for_byte() {
     // the environment gives the shard as a scheduler would
     let env_parts = dir.path().join("env-parts");
     for id in 10..12 {
-        let o = Command::new(env!("CARGO_BIN_EXE_boomsim"))
-            .current_dir(root())
-            .args([&base[..], &["--out", env_parts.to_str().unwrap()]].concat())
-            .env("SLURM_ARRAY_TASK_ID", id.to_string())
-            .env("SLURM_ARRAY_TASK_MIN", "10")
-            .env("SLURM_ARRAY_TASK_COUNT", "2")
-            .output()
-            .unwrap();
+        let id = id.to_string();
+        let o = boomsim_env(
+            &[&base[..], &["--out", env_parts.to_str().unwrap()]].concat(),
+            &[
+                ("SLURM_ARRAY_TASK_ID", &id),
+                ("SLURM_ARRAY_TASK_MIN", "10"),
+                ("SLURM_ARRAY_TASK_COUNT", "2"),
+            ],
+        );
         assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     let merged2 = dir.path().join("merged2");
-    let o = boomsim(&[
+    succeeds(&[
         "envelope",
         "merge",
         env_parts.to_str().unwrap(),
         "--out",
         merged2.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     assert_eq!(
         std::fs::read(one.join("envelope.csv")).unwrap(),
         std::fs::read(merged2.join("envelope.csv")).unwrap()
@@ -195,14 +191,13 @@ fn shards_merge_to_the_results_of_one_process_byte_for_byte() {
 fn sweeps_and_parameter_boxes_are_points_too() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("s");
-    let o = boomsim(&[
+    succeeds(&[
         "envelope",
         "--sweep",
         "pf.stroke_period=2..6:9",
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(out.join("envelope.csv")).unwrap();
     let header: Vec<&str> = csv.lines().next().unwrap().split(',').collect();
     assert_eq!(header[2], "pf.stroke_period");
@@ -231,7 +226,7 @@ fn sweeps_and_parameter_boxes_are_points_too() {
         assert!(out.join(f).exists(), "{f}");
     }
     let out = dir.path().join("b");
-    let o = boomsim(&[
+    succeeds(&[
         "envelope",
         "--param-interval",
         "boom.k=0.9..1.1",
@@ -242,7 +237,6 @@ fn sweeps_and_parameter_boxes_are_points_too() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(out.join("envelope.csv")).unwrap();
     assert!(
         csv.starts_with("index,status,boom.k_factor,pf.density_upper_factor,q2_deg"),
@@ -326,7 +320,7 @@ fn bad_input_is_refused_by_name() {
     let parts = dir.path().join("parts");
     for (k, seed) in [(0, "1"), (1, "1")] {
         let s = format!("{k}/3");
-        let r = boomsim(&[
+        succeeds(&[
             "envelope",
             "--poses",
             "9",
@@ -337,7 +331,6 @@ fn bad_input_is_refused_by_name() {
             "--out",
             parts.to_str().unwrap(),
         ]);
-        assert!(r.status.success(), "{}", String::from_utf8_lossy(&r.stderr));
     }
     let m = dir.path().join("m").to_str().unwrap().to_string();
     fails(
@@ -355,7 +348,7 @@ fn bad_input_is_refused_by_name() {
     );
     std::fs::remove_file(parts.join("part-again.csv")).unwrap();
     let other = dir.path().join("other");
-    let r = boomsim(&[
+    succeeds(&[
         "envelope",
         "--poses",
         "9",
@@ -366,7 +359,6 @@ fn bad_input_is_refused_by_name() {
         "--out",
         other.to_str().unwrap(),
     ]);
-    assert!(r.status.success());
     fails(
         &[
             "envelope",

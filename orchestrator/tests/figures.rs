@@ -4,8 +4,10 @@
 use orchestrator::plot::{figure5, figure6, svg_to_png, Figure};
 use orchestrator::study::{bounds_columns, sample_columns, Series, StudyRuns};
 use orchestrator::worst_case::{Attained, WorstCases};
-use std::path::{Path, PathBuf};
-use std::process::Command;
+
+mod common;
+use common::{ssp, succeeds};
+use std::path::Path;
 
 /// The figures' size (px): three panels of 420 across, two of 300 down and the title.
 /// Pixel size of Figure 5 (2 × 3 panels) and of Figure 6 (2 × 4: joints 2–7 and the tip).
@@ -215,27 +217,13 @@ fn figure_from_svg_renders_the_svg_it_is_given() {
     assert!(e.contains("boom.theta_upper[2]"), "{e}");
 }
 
-fn root() -> PathBuf {
-    Path::new(env!("CARGO_MANIFEST_DIR")).join("..")
-}
-
 #[test]
 fn the_default_study_writes_a_small_figure6_and_both_pngs() {
-    let ssp = root().join("target/systems/boom-pumping.ssp");
-    assert!(
-        ssp.exists(),
-        "{} is missing: run scripts/package.sh first",
-        ssp.display()
-    );
+    ssp(); // the study's default system, built by scripts/package.sh
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("s");
     // the defaults: 30 s at 0.01 s, 200 samples
-    let o = Command::new(env!("CARGO_BIN_EXE_boomsim"))
-        .current_dir(root())
-        .args(["study", "--out", out.to_str().unwrap()])
-        .output()
-        .unwrap();
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let o = succeeds(&["study", "--out", out.to_str().unwrap()]);
     let stdout = String::from_utf8_lossy(&o.stdout);
     assert!(stdout.contains("(30 s at 0.01 s, 200 samples"), "{stdout}");
     let svg6 = std::fs::read_to_string(out.join("figure6.svg")).unwrap();

@@ -1,7 +1,7 @@
 //! `boomsim study` end to end: results, figures, determinism, bad input, interruption.
 
 mod common;
-use common::{boomsim, fails, root};
+use common::{boomsim, fails, root, succeeds};
 use std::path::Path;
 use std::process::Command;
 
@@ -35,7 +35,7 @@ fn short_study_writes_everything_and_is_deterministic_across_jobs() {
     let dir = tempfile::tempdir().unwrap();
     let (a, b) = (dir.path().join("a"), dir.path().join("b"));
     for (out, jobs) in [(&a, "1"), (&b, "2")] {
-        let o = boomsim(&[
+        let o = succeeds(&[
             "study",
             "--samples",
             "20",
@@ -46,7 +46,6 @@ fn short_study_writes_everything_and_is_deterministic_across_jobs() {
             "--out",
             out.to_str().unwrap(),
         ]);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
         assert!(String::from_utf8_lossy(&o.stdout).contains("containment PASS (0 points outside"));
     }
     for f in ["bounds.csv", "mc_envelope.csv", "table8.csv"] {
@@ -133,7 +132,7 @@ fn short_study_writes_everything_and_is_deterministic_across_jobs() {
 fn sweep_writes_the_resonance_chart() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("s");
-    let o = boomsim(&[
+    succeeds(&[
         "study",
         "--samples",
         "2",
@@ -144,7 +143,6 @@ fn sweep_writes_the_resonance_chart() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let csv = std::fs::read_to_string(out.join("sweep.csv")).unwrap();
     let mut lines = csv.lines();
     assert_eq!(
@@ -242,7 +240,7 @@ fn the_paper_literal_set_reproduces_the_first_version_and_fails_validity() {
 fn parameter_intervals_add_a_union_envelope() {
     let dir = tempfile::tempdir().unwrap();
     let out = dir.path().join("s");
-    let o = boomsim(&[
+    succeeds(&[
         "study",
         "--samples",
         "2",
@@ -255,7 +253,6 @@ fn parameter_intervals_add_a_union_envelope() {
         "--out",
         out.to_str().unwrap(),
     ]);
-    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(
         report.contains("4 points in steady pumping at the default pose (the periodic steady state, as `boomsim envelope --param-interval` computes and shards them): the 2 vertices of the box and 2 Latin-hypercube points; 4 computed"),
@@ -376,14 +373,13 @@ fn a_previous_study_is_replaced_and_a_toml_fixes_the_case() {
     )
     .unwrap();
     for _ in 0..2 {
-        let o = boomsim(&[
+        succeeds(&[
             "study",
             "--config",
             toml.to_str().unwrap(),
             "--out",
             out.to_str().unwrap(),
         ]);
-        assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(

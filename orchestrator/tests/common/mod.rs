@@ -2,7 +2,7 @@
 #![allow(dead_code)] // each test file uses its own share
 
 use std::path::{Path, PathBuf};
-use std::process::Command;
+use std::process::{Command, Output};
 
 /// The repository's root.
 pub fn root() -> PathBuf {
@@ -21,12 +21,25 @@ pub fn ssp() -> PathBuf {
 }
 
 /// Runs `boomsim` with `args` in the repository's root.
-pub fn boomsim(args: &[&str]) -> std::process::Output {
+pub fn boomsim(args: &[&str]) -> Output {
+    boomsim_env(args, &[])
+}
+
+/// Runs `boomsim` with `args` in the repository's root, `env` added to its environment.
+pub fn boomsim_env(args: &[&str], env: &[(&str, &str)]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_boomsim"))
         .current_dir(root())
         .args(args)
+        .envs(env.iter().copied())
         .output()
         .unwrap()
+}
+
+/// `boomsim args` succeeds (else the test fails with its stderr); its output.
+pub fn succeeds(args: &[&str]) -> Output {
+    let o = boomsim(args);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    o
 }
 
 /// `boomsim args` fails with `want` on one line of stderr.
