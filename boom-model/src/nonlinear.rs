@@ -31,8 +31,10 @@
 
 use crate::kinematics::{Chain, GRAVITY};
 use crate::params::{BoomParams, MassModel};
+use crate::simulation::substeps;
 use crate::structure::chain_matrix;
 use crate::{Mat, Vector, BENDS, DOF};
+use nalgebra::{Cholesky, Const};
 
 /// Which equations [`NonlinearChain::simulate`] integrates.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
@@ -59,8 +61,8 @@ pub struct ForceHistory {
 /// The planar chain with its constants, ready to integrate.
 #[derive(Debug, Clone)]
 pub struct NonlinearChain {
-    length: [f64; DOF],
-    pose: [f64; DOF],
+    /// The geometry at the pose: section lengths and elevations φ⁰.
+    chain: Chain,
     mu: Mat<DOF, DOF>,
     lever: [f64; DOF],
     inertia: [f64; DOF],
@@ -68,7 +70,8 @@ pub struct NonlinearChain {
     damping: Mat<DOF, DOF>,
     preload: Vector<DOF>,
     linear: crate::structure::Structure,
-    linear_chain: Chain,
+    /// Cholesky factor of the linear model's mass matrix (constant).
+    linear_mass: Cholesky<f64, Const<DOF>>,
 }
 
 /// The state (θ, θ') of the chain.
@@ -90,75 +93,67 @@ impl NonlinearChain {
             std::cmp::Ordering::Greater => 0.0,
         };
         let mu = Mat::<DOF, DOF>::from_fn(|j, k| (0..DOF).map(|r| m[r] * a(r, j) * a(r, k)).sum());
-        let lever = Chain::weight_levers(&m);
-        let preload = Vector::<DOF>::from_fn(|j, _| {
-            GRAVITY * lever[j] * chain.length[j] * chain.elevation[j].cos()
-        });
+        let linear_mass = linear
+            .mass
+            .cholesky()
+            .ok_or("the linear model's mass matrix is not positive definite")?;
         Ok(NonlinearChain {
-            length: chain.length,
-            pose: chain.elevation,
             mu,
-            lever,
+            lever: Chain::weight_levers(&m),
             inertia: std::array::from_fn(|i| m[i] * chain.length[i].powi(2) / 12.0),
             stiffness: chain_matrix(&p.stiffness),
             damping: chain_matrix(&p.damping),
-            preload,
+            // the spring preload holds the weight at the pose: τ⁰ = −τ_g
+            preload: -chain.gravity_load(&m),
             linear,
-            linear_chain: chain,
+            linear_mass,
+            chain,
         })
     }
 
-    /// θ'' at state (θ, θ') under the magnitudes `f` (N) along `dirs` (at the pose).
-    fn acceleration(
+    /// θ'' of the linearised model at state (θ, θ') under the generalised force `load`
+    /// (N·m, J(φ⁰)ᵀ F at the pose).
+    fn linear_acceleration(&self, (theta, omega): &State, load: &Vector<DOF>) -> Vector<DOF> {
+        let rhs = load - self.linear.stiffness * theta - self.linear.damping * omega;
+        self.linear_mass.solve(&rhs)
+    }
+
+    /// θ'' of the nonlinear chain at state (θ, θ') under the magnitudes `f` (N) along
+    /// `dirs` (at the pose, turning with their sections).
+    fn nonlinear_acceleration(
         &self,
-        dynamics: Dynamics,
         (theta, omega): &State,
         f: &[f64; BENDS],
         dirs: &[[f64; 2]; BENDS],
     ) -> Vector<DOF> {
-        match dynamics {
-            Dynamics::Linearised => {
-                let g = self.linear_chain.force_map(dirs);
-                let rhs = g * Vector::from(*f)
-                    - self.linear.stiffness * theta
-                    - self.linear.damping * omega;
-                self.linear
-                    .mass
-                    .cholesky()
-                    .expect("M is positive definite")
-                    .solve(&rhs)
+        let phi = Vector::<DOF>::from_fn(|i, _| self.chain.elevation[i] + theta[i]);
+        let l = &self.chain.length;
+        let mut mass = Mat::<DOF, DOF>::zeros();
+        let mut rhs = self.preload - self.stiffness * theta - self.damping * omega;
+        for j in 0..DOF {
+            rhs[j] -= GRAVITY * self.lever[j] * l[j] * phi[j].cos();
+            for k in 0..DOF {
+                let (s, c) = (phi[j] - phi[k]).sin_cos();
+                let m = self.mu[(j, k)] * l[j] * l[k];
+                mass[(j, k)] = m * c;
+                rhs[j] -= m * s * omega[k] * omega[k];
             }
-            Dynamics::Nonlinear => {
-                let phi = Vector::<DOF>::from_fn(|i, _| self.pose[i] + theta[i]);
-                let l = &self.length;
-                let mut mass = Mat::<DOF, DOF>::zeros();
-                let mut rhs = self.preload - self.stiffness * theta - self.damping * omega;
-                for j in 0..DOF {
-                    rhs[j] -= GRAVITY * self.lever[j] * l[j] * phi[j].cos();
-                    for k in 0..DOF {
-                        let (s, c) = (phi[j] - phi[k]).sin_cos();
-                        let m = self.mu[(j, k)] * l[j] * l[k];
-                        mass[(j, k)] = m * c;
-                        rhs[j] -= m * s * omega[k] * omega[k];
-                    }
-                    mass[(j, j)] += self.inertia[j];
-                }
-                for b in 0..BENDS {
-                    // the pin of joint b+2 is the far end of sections 2..b+1 (indices < b);
-                    // the force turns with section b+2 (index b)
-                    let (s, c) = theta[b].sin_cos();
-                    let [dx, dz] = dirs[b];
-                    let (fx, fz) = (f[b] * (c * dx - s * dz), f[b] * (s * dx + c * dz));
-                    for k in 0..b {
-                        let (sk, ck) = phi[k].sin_cos();
-                        rhs[k] += l[k] * (-fx * sk + fz * ck);
-                    }
-                }
-                mass.cholesky()
-                    .expect("the chain's mass matrix is positive definite")
-                    .solve(&rhs)
+            mass[(j, j)] += self.inertia[j];
+        }
+        for b in 0..BENDS {
+            // the pin of joint b+2 is the far end of sections 2..b+1 (indices < b);
+            // the force turns with section b+2 (index b)
+            let (s, c) = theta[b].sin_cos();
+            let [dx, dz] = dirs[b];
+            let (fx, fz) = (f[b] * (c * dx - s * dz), f[b] * (s * dx + c * dz));
+            for k in 0..b {
+                let (sk, ck) = phi[k].sin_cos();
+                rhs[k] += l[k] * (-fx * sk + fz * ck);
             }
         }
+        mass.cholesky()
+            .expect("the chain's mass matrix is positive definite")
+            .solve(&rhs)
     }
 
     /// θ (rad) at every grid time of `history`, from rest at the pose (θ = θ' = 0), with
@@ -179,6 +174,8 @@ impl NonlinearChain {
                 history.times.len()
             ));
         }
+        // the linearised model's force map, at the pose for the whole run
+        let force_map = self.chain.force_map(&history.directions);
         let mut state: State = (Vector::zeros(), Vector::zeros());
         let mut out = Vec::with_capacity(history.times.len());
         out.push(state.0);
@@ -191,10 +188,17 @@ impl NonlinearChain {
                     history.times[n - 1]
                 ));
             }
-            let steps = (dt / max_step * (1.0 - 1e-12)).ceil().max(1.0) as usize;
+            let steps = substeps(dt, max_step)?;
             let h = dt / steps as f64;
             let f = &history.magnitudes[n - 1];
-            let deriv = |s: &State| (s.1, self.acceleration(dynamics, s, f, &history.directions));
+            let load = force_map * Vector::from(*f);
+            let deriv = |s: &State| {
+                let a = match dynamics {
+                    Dynamics::Linearised => self.linear_acceleration(s, &load),
+                    Dynamics::Nonlinear => self.nonlinear_acceleration(s, f, &history.directions),
+                };
+                (s.1, a)
+            };
             for _ in 0..steps {
                 let (d1, a1) = deriv(&state);
                 let s2 = (state.0 + d1 * (h / 2.0), state.1 + a1 * (h / 2.0));
@@ -217,7 +221,10 @@ impl NonlinearChain {
     /// (exact); its linearisation is Σ l_i cos φ⁰_i θ_i.
     pub fn tip_vertical(&self, theta: &Vector<DOF>) -> f64 {
         (0..DOF)
-            .map(|i| self.length[i] * ((self.pose[i] + theta[i]).sin() - self.pose[i].sin()))
+            .map(|i| {
+                let (l, pose) = (self.chain.length[i], self.chain.elevation[i]);
+                l * ((pose + theta[i]).sin() - pose.sin())
+            })
             .sum()
     }
 }

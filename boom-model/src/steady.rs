@@ -56,8 +56,13 @@ pub struct SteadyState {
     pub mid_amplitude: [f64; DOF + 1],
     /// Largest |bound|, max(|mid − hw|, |mid + hw|).
     pub bound: [f64; DOF + 1],
+}
+
+impl SteadyState {
     /// The largest |rotation bound| of rods 2..7 (rad).
-    pub max_rotation: f64,
+    pub fn max_rotation(&self) -> f64 {
+        self.bound[..DOF].iter().fold(0.0, |m, &b| m.max(b))
+    }
 }
 
 /// The composition monoid of the stroke map: (Φ, Q) acting as Σ ↦ Φ Σ Φᵀ + Q.
@@ -140,9 +145,14 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
         lift.am[i / DOF][j / DOF][(i % DOF, j % DOF)]
     });
     let lg: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lift.lm[b] * g);
-    let w_of = |radius: &[f64; BENDS]| {
+    // the radius-weighted blocks L_m G diag(radius), and stacked as one 18 × 6 matrix
+    let blocks_of = |radius: &[f64; BENDS]| -> [Mat<DOF, BENDS>; 3] {
         let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
-        Mat::<{ 3 * DOF }, BENDS>::from_fn(|i, j| (lg[i / DOF] * d)[(i % DOF, j)])
+        std::array::from_fn(|b| lg[b] * d)
+    };
+    let w_of = |radius: &[f64; BENDS]| {
+        let blocks = blocks_of(radius);
+        Mat::<{ 3 * DOF }, BENDS>::from_fn(|i, j| blocks[i / DOF][(i % DOF, j)])
     };
     let step_map = |radius: &[f64; BENDS]| {
         let w = w_of(radius);
@@ -207,8 +217,7 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
     let mut variance = vec![[0.0; DOF + 1]; n];
     for (k, radius) in inputs.radius.iter().enumerate() {
         cov.advance_process(a);
-        let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
-        let wm: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lg[b] * d);
+        let wm = blocks_of(radius);
         let wm_r = wm.map(|w| w * r);
         cov.lifted_step(&lift, &wm, &wm_r);
         for (o, gr) in outputs.iter().enumerate() {
@@ -218,7 +227,8 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
     // the midpoint's periodic state z* = (I − A^n)⁻¹ b, b one stroke from rest
     let mid_step = |z: &Vector<{ 3 * DOF }>, f: &[f64; BENDS]| {
         let tau = Vector::<BENDS>::from(*f);
-        let load = Vector::<{ 3 * DOF }>::from_fn(|i, _| (lg[i / DOF] * tau)[i % DOF]);
+        let blocks: [Vector<DOF>; 3] = std::array::from_fn(|b| lg[b] * tau);
+        let load = Vector::<{ 3 * DOF }>::from_fn(|i, _| blocks[i / DOF][i % DOF]);
         big_a * z + load
     };
     let mut z = Vector::<{ 3 * DOF }>::zeros();
@@ -234,7 +244,6 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
         half_width: [0.0; DOF + 1],
         mid_amplitude: [0.0; DOF + 1],
         bound: [0.0; DOF + 1],
-        max_rotation: 0.0,
     };
     let mut z = z_star;
     for (k, f) in inputs.mid.iter().enumerate() {
@@ -246,9 +255,6 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
             result.mid_amplitude[o] = result.mid_amplitude[o].max(mid.abs());
             let bound = (mid - hw).abs().max((mid + hw).abs());
             result.bound[o] = result.bound[o].max(bound);
-            if o < DOF {
-                result.max_rotation = result.max_rotation.max(bound);
-            }
         }
     }
     Ok(result)
@@ -310,7 +316,6 @@ mod tests {
             half_width: [0.0; DOF + 1],
             mid_amplitude: [0.0; DOF + 1],
             bound: [0.0; DOF + 1],
-            max_rotation: 0.0,
         };
         let periods = 2730;
         for k in 0..periods * n {

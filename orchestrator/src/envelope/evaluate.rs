@@ -176,7 +176,7 @@ pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointR
     let mode = structure.modes()[0];
     let steady = steady_state(boom, &prepared.stroke).map_err(Error::System)?;
     let deg = f64::to_degrees;
-    let max_rotation = deg(steady.max_rotation);
+    let max_rotation = deg(steady.max_rotation());
     Ok(PointResult {
         status: Status::Ok,
         tip,
