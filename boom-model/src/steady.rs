@@ -23,7 +23,7 @@ use crate::bounds::{uniform_correlation, Covariance, Lift};
 use crate::kinematics::Chain;
 use crate::newmark::Newmark;
 use crate::params::BoomParams;
-use crate::simulation::substeps;
+use crate::simulation::{substeps, BendInputs};
 use crate::structure::Structure;
 use crate::{Mat, Vector, BENDS, DOF};
 
@@ -44,6 +44,20 @@ pub struct PeriodicInputs {
     pub radius: Vec<[f64; BENDS]>,
     /// Unit directions (x, z) of the forces.
     pub directions: [[f64; 2]; BENDS],
+}
+
+impl PeriodicInputs {
+    /// The Boom's inputs at communication step `k` from the start, the period repeated
+    /// (the midpoint sample: no sample force).
+    pub fn at_step(&self, k: usize) -> BendInputs {
+        let phase = k % self.mid.len();
+        BendInputs {
+            mid: self.mid[phase],
+            radius: self.radius[phase],
+            sample: [0.0; BENDS],
+            directions: self.directions,
+        }
+    }
 }
 
 /// The steady pumping bounds: per output — rods 2..7 (index 0..5, rad) and the tip's
@@ -263,7 +277,7 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::simulation::{BendInputs, BoomSimulation};
+    use crate::simulation::BoomSimulation;
 
     /// A stroke-like period: a midpoint pulse and a radius that varies in part of it.
     fn period(n: usize) -> PeriodicInputs {
@@ -319,14 +333,7 @@ mod tests {
         };
         let periods = 2730;
         for k in 0..periods * n {
-            let phase = k % n;
-            let input = BendInputs {
-                mid: inputs.mid[phase],
-                radius: inputs.radius[phase],
-                sample: [0.0; BENDS],
-                directions: inputs.directions,
-            };
-            sim.step(k as f64 * inputs.step, inputs.step, &input)
+            sim.step(k as f64 * inputs.step, inputs.step, &inputs.at_step(k))
                 .unwrap();
             if k >= (periods - 1) * n {
                 let o = sim.outputs();

@@ -1,9 +1,10 @@
 //! Named parameter values: how the model crates (`boom-model`, `pipeline-force-model`) read
 //! their parameters, wherever the values come from — an FMU instance's value store (the FMU
 //! adapters), the model description's start values ([`Starts`], generated at build time from
-//! `modelDescription/*.xml`) or a study's `name=value` settings on top of them
-//! ([`WithSettings`], the orchestrator's sweeps). One reader per model, so the FMU and a
-//! sweep that calls the library directly cannot read the same settings differently.
+//! `modelDescription/*.xml`) or `name=value` settings in order ([`Named`]: a component's
+//! start values, its system bindings and the command line's settings, as the orchestrator's
+//! worst case, nonlinear check and envelope collect them). One reader per model, so the FMU
+//! and a sweep that calls the library directly cannot read the same settings differently.
 
 /// One parameter value: typed (from an FMU value store) or as written (start values and
 /// settings are text, parsed when read).
@@ -92,24 +93,6 @@ impl Parameters for Starts {
     }
 }
 
-/// `name = value` settings (text, the last one of a name wins) on top of a base source.
-#[derive(Debug, Clone)]
-pub struct WithSettings<'a, P: Parameters> {
-    /// Values not set here.
-    pub base: &'a P,
-    /// The settings, in order.
-    pub settings: &'a [(String, String)],
-}
-
-impl<P: Parameters> Parameters for WithSettings<'_, P> {
-    fn value(&self, name: &str) -> Option<Value> {
-        match self.settings.iter().rev().find(|(n, _)| n == name) {
-            Some((_, v)) => Some(Value::Text(v.clone())),
-            None => self.base.value(name),
-        }
-    }
-}
-
 /// `name = value` settings alone (text; the last one of a name wins): e.g. a component's
 /// start values, then its system bindings, then command-line settings, in that order.
 #[derive(Debug, Clone, Default, PartialEq)]
@@ -143,16 +126,16 @@ mod tests {
     }
 
     #[test]
-    fn settings_override_the_base_and_the_last_wins() {
-        let settings = vec![
-            ("k[2]".to_string(), "1".to_string()),
-            ("k[2]".to_string(), "2".to_string()),
-        ];
-        let w = WithSettings {
-            base: &Starts(STARTS),
-            settings: &settings,
-        };
-        assert_eq!(w.real("k[2]").unwrap(), 2.0);
-        assert_eq!(w.integer("n").unwrap(), 3);
+    fn settings_are_read_in_order_and_the_last_wins() {
+        let text = |(n, v): (&str, &str)| (n.to_string(), v.to_string());
+        let named = Named(
+            [("k[2]", "1"), ("n", "3"), ("k[2]", "2")]
+                .into_iter()
+                .map(text)
+                .collect(),
+        );
+        assert_eq!(named.real("k[2]").unwrap(), 2.0);
+        assert_eq!(named.integer("n").unwrap(), 3);
+        assert_eq!(named.real("missing").unwrap_err(), "no parameter missing");
     }
 }

@@ -57,7 +57,8 @@ pub fn bend_forces(
         }),
         ForceModel::Elbow => geometry.direction,
     };
-    let (mid, mut radius) = match table {
+    // a table carries its own envelope; the model's radius has the floor
+    let (mid, radius) = match table {
         Some(tab) => tab.interval(t),
         None => {
             let mut mid = [0.0; BENDS];
@@ -76,16 +77,11 @@ pub fn bend_forces(
                     ),
                 };
                 mid[b] = 0.5 * (lo + hi);
-                radius[b] = 0.5 * (hi - lo);
+                radius[b] = (0.5 * (hi - lo)).max(params.radius_floor);
             }
             (mid, radius)
         }
     };
-    if table.is_none() {
-        for r in &mut radius {
-            *r = r.max(params.radius_floor);
-        }
-    }
     BendForces {
         geometry,
         direction,

@@ -35,44 +35,49 @@ pub struct Pulsation {
 }
 
 impl Pump {
-    /// The changeover window w(t) in [0, 1].
-    pub fn window(&self, t: f64) -> f64 {
+    /// The phase 2π (τ − (T − t_c)) / t_c of the changeover at time t (s), τ = t mod T;
+    /// None outside the changeover (or without one).
+    fn changeover_phase(&self, t: f64) -> Option<f64> {
         let tau = t.rem_euclid(self.stroke_period);
         let start = self.stroke_period - self.changeover;
         if self.changeover <= 0.0 || tau < start {
-            0.0
+            None
         } else {
-            0.5 * (1.0 - (2.0 * std::f64::consts::PI * (tau - start) / self.changeover).cos())
+            Some(2.0 * std::f64::consts::PI * (tau - start) / self.changeover)
         }
+    }
+
+    /// The stroke mean of the window, w̄ = t_c / (2T).
+    fn mean_window(&self) -> f64 {
+        self.changeover / (2.0 * self.stroke_period)
+    }
+
+    /// The changeover window w(t) in [0, 1].
+    pub fn window(&self, t: f64) -> f64 {
+        self.changeover_phase(t)
+            .map_or(0.0, |phase| 0.5 * (1.0 - phase.cos()))
     }
 
     /// dw/dt (1/s): (π/t_c) sin(2π (τ − (T − t_c))/t_c) in the changeover, else 0.
     pub fn window_rate(&self, t: f64) -> f64 {
-        let tau = t.rem_euclid(self.stroke_period);
-        let start = self.stroke_period - self.changeover;
-        if self.changeover <= 0.0 || tau < start {
-            0.0
-        } else {
-            let c = self.changeover;
-            std::f64::consts::PI / c * (2.0 * std::f64::consts::PI * (tau - start) / c).sin()
-        }
+        self.changeover_phase(t).map_or(0.0, |phase| {
+            std::f64::consts::PI / self.changeover * phase.sin()
+        })
     }
 
     /// d/dt of the flow factor q(t)/q̄ (1/s): −flow_stall · dw/dt / (1 − flow_stall · w̄).
     /// The concrete's acceleration along the pipe is q̄/A times this; it has zero mean
     /// over a stroke (the derivative of a periodic function).
     pub fn flow_rate_derivative(&self, t: f64) -> f64 {
-        let mean_w = self.changeover / (2.0 * self.stroke_period);
-        -self.flow_stall * self.window_rate(t) / (1.0 - self.flow_stall * mean_w)
+        -self.flow_stall * self.window_rate(t) / (1.0 - self.flow_stall * self.mean_window())
     }
 
     /// Pressure and flow factors at time t (s).
     pub fn at(&self, t: f64) -> Pulsation {
         let w = self.window(t);
-        let mean_w = self.changeover / (2.0 * self.stroke_period);
         Pulsation {
             pressure: 1.0 - self.pressure_drop * w,
-            flow: (1.0 - self.flow_stall * w) / (1.0 - self.flow_stall * mean_w),
+            flow: (1.0 - self.flow_stall * w) / (1.0 - self.flow_stall * self.mean_window()),
         }
     }
 }

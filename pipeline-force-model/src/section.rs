@@ -23,41 +23,10 @@
 //! it acts on that axis, so it is applied at the pin of joint i (the base of section i): the
 //! Boom FMU's force "at the bend of joint i" with the section's direction.
 //!
+//! (The tests write the two free bodies out and check [`plug_force`] against them.)
+//!
 //! With the pump's flow q(t) = q̄ s_q(t) ([`crate::pump`]) the concrete accelerates at
 //! a(t) = q̄ s_q'(t) / A, so the load along t is F_i(t) = −ρ l_i q̄ s_q'(t) (N).
-
-/// One section's pipe at one instant (SI units).
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct SectionFlow {
-    /// Concrete density ρ (kg/m³).
-    pub density: f64,
-    /// Pipe cross-section A (m²).
-    pub area: f64,
-    /// Pipe length between the swivels l (m).
-    pub length: f64,
-    /// Unit flow direction t along the section (x horizontal, z up).
-    pub direction: [f64; 2],
-    /// Pressure at the inlet swivel (Pa).
-    pub inlet_pressure: f64,
-    /// Pressure at the outlet swivel (Pa).
-    pub outlet_pressure: f64,
-    /// Acceleration of the concrete along t (m/s²).
-    pub acceleration: f64,
-}
-
-/// The in-plane load (x, z) of the concrete in the section's pipe on the boom section (N),
-/// weight aside, from the two free bodies of the module documentation.
-pub fn section_load(s: &SectionFlow) -> [f64; 2] {
-    let a = s.area;
-    let plug_mass = s.density * a * s.length;
-    // friction of the wall on the concrete (backwards), from the plug's momentum balance
-    let friction = (s.inlet_pressure - s.outlet_pressure) * a - plug_mass * s.acceleration;
-    // the wall: the concrete's friction forwards, the wall tension p A at each cut
-    let (n_in, n_out) = (s.inlet_pressure * a, s.outlet_pressure * a);
-    let on_wall = friction + n_out - n_in;
-    // the clamps hold the wall: F_c = −on_wall t; the boom feels −F_c
-    [on_wall * s.direction[0], on_wall * s.direction[1]]
-}
 
 /// The plug-inertia load along the section's flow direction (N): −ρ l q̄ s_q'(t), for
 /// density ρ (kg/m³), mean flow q̄ (m³/s), section length l (m) and the flow factor's rate
@@ -70,6 +39,41 @@ pub fn plug_force(density: f64, mean_flow: f64, length: f64, flow_rate_derivativ
 mod tests {
     use super::*;
     use crate::pump::Pump;
+
+    // The two free bodies of the module documentation, written out as a direct form: the
+    // reference that `plug_force` is checked against.
+    /// One section's pipe at one instant (SI units).
+    #[derive(Debug, Clone, Copy, PartialEq)]
+    struct SectionFlow {
+        /// Concrete density ρ (kg/m³).
+        density: f64,
+        /// Pipe cross-section A (m²).
+        area: f64,
+        /// Pipe length between the swivels l (m).
+        length: f64,
+        /// Unit flow direction t along the section (x horizontal, z up).
+        direction: [f64; 2],
+        /// Pressure at the inlet swivel (Pa).
+        inlet_pressure: f64,
+        /// Pressure at the outlet swivel (Pa).
+        outlet_pressure: f64,
+        /// Acceleration of the concrete along t (m/s²).
+        acceleration: f64,
+    }
+
+    /// The in-plane load (x, z) of the concrete in the section's pipe on the boom section (N),
+    /// weight aside, from the two free bodies of the module documentation.
+    fn section_load(s: &SectionFlow) -> [f64; 2] {
+        let a = s.area;
+        let plug_mass = s.density * a * s.length;
+        // friction of the wall on the concrete (backwards), from the plug's momentum balance
+        let friction = (s.inlet_pressure - s.outlet_pressure) * a - plug_mass * s.acceleration;
+        // the wall: the concrete's friction forwards, the wall tension p A at each cut
+        let (n_in, n_out) = (s.inlet_pressure * a, s.outlet_pressure * a);
+        let on_wall = friction + n_out - n_in;
+        // the clamps hold the wall: F_c = −on_wall t; the boom feels −F_c
+        [on_wall * s.direction[0], on_wall * s.direction[1]]
+    }
 
     fn section(acceleration: f64) -> SectionFlow {
         let s = 30f64.to_radians();

@@ -9,10 +9,10 @@ use super::poses::{points, JOINTS};
 use crate::error::{Error, Result};
 use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
-use boom_model::simulation::{BendInputs, BoomSimulation};
+use boom_model::simulation::BoomSimulation;
 use boom_model::steady::{steady_state, PeriodicInputs};
 use boom_model::structure::Structure;
-use boom_model::{BENDS, DOF};
+use boom_model::DOF;
 use model_params::Named;
 use pipeline_force_model::forces::bend_forces;
 use pipeline_force_model::params::PipelineParams;
@@ -212,14 +212,7 @@ pub fn march(
     let mut out = Vec::with_capacity(steps + 1);
     out.push(sim.outputs());
     for k in 0..steps {
-        let phase = k % s.mid.len();
-        let inputs = BendInputs {
-            mid: s.mid[phase],
-            radius: s.radius[phase],
-            sample: [0.0; BENDS],
-            directions: s.directions,
-        };
-        sim.step(k as f64 * s.step, s.step, &inputs)
+        sim.step(k as f64 * s.step, s.step, &s.at_step(k))
             .map_err(Error::System)?;
         out.push(sim.outputs());
     }
