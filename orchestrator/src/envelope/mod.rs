@@ -276,6 +276,21 @@ impl Run {
         }
     }
 
+    /// The default pose with a 60 s start-up from rest, as a row (index 0): what the
+    /// envelope's report compares the steady state with (every shard computes the same).
+    pub fn default_point_row(&self) -> Result<String> {
+        let default = Point {
+            pose: self.default_pose,
+            settings: vec![],
+        };
+        let startup_case = Case {
+            startup: 60.0,
+            ..self.case.clone()
+        };
+        let d = evaluate(&startup_case, &default, true)?;
+        Ok(results::row(0, &[], &self.default_pose, &d))
+    }
+
     /// The rows of the indices `owned` (in index order), computed on `jobs` threads.
     pub fn compute(&self, owned: Vec<usize>, jobs: usize) -> Result<Rows> {
         let pool = rayon::ThreadPoolBuilder::new()
@@ -296,16 +311,6 @@ impl Run {
                 })
                 .collect::<Result<_>>()
         })?;
-        // the default pose's start-up (every shard computes the same), for the report
-        let default = Point {
-            pose: self.default_pose,
-            settings: vec![],
-        };
-        let startup_case = Case {
-            startup: 60.0,
-            ..self.case.clone()
-        };
-        let d = evaluate(&startup_case, &default, true)?;
         Ok(Rows {
             case: shard::fingerprint(&self.fingerprint_text),
             total: self.total(),
@@ -322,10 +327,6 @@ impl Run {
                 ),
                 ("base_height".into(), format!("{:?}", self.case.base_height)),
                 ("stroke_period".into(), format!("{:?}", self.stroke_period)),
-                (
-                    "default_point".into(),
-                    results::row(0, &[], &self.default_pose, &d),
-                ),
                 ("worst".into(), self.worst.to_string()),
                 (
                     "sweep".into(),
@@ -602,7 +603,9 @@ pub fn execute(args: &EnvelopeArgs) -> Result<Outcome> {
     let owned: Vec<usize> = (0..total)
         .filter(|i| shard.is_none_or(|s| s.owns(*i)))
         .collect();
-    let rows = run.compute(owned, jobs)?;
+    let mut rows = run.compute(owned, jobs)?;
+    rows.meta
+        .push(("default_point".into(), run.default_point_row()?));
     match (shard, dir) {
         (Some(s), _) => {
             let path = out.join(s.file_name());
