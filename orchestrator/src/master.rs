@@ -108,10 +108,21 @@ pub struct Probe {
 #[derive(Debug, Clone)]
 pub struct SamplePlan {
     width: usize,
-    /// (component, value references, columns) of the Real probes.
-    reals: Vec<(usize, Vec<u32>, Vec<usize>)>,
+    /// One fmi2GetReal per component with Real probes.
+    reals: Vec<RealRead>,
     /// (column, component, variable) of the others.
     others: Vec<(usize, usize, Variable)>,
+}
+
+/// The Real probes of one component: read in one call.
+#[derive(Debug, Clone)]
+struct RealRead {
+    component: usize,
+    vrs: Vec<u32>,
+    /// The row columns of `vrs`, in order.
+    columns: Vec<usize>,
+    /// `Some(first)` when the columns are first, first + 1, …: read straight into the row.
+    contiguous_from: Option<usize>,
 }
 
 /// Records probes into a result CSV while a run goes (what `boomsim run` writes): one
@@ -485,24 +496,29 @@ impl Simulation {
         }
     }
 
-    /// Reads the probes' current values into `row` (Reals batched per component).
-    pub fn sample(&mut self, probes: &[Probe], row: &mut Vec<f64>) -> Result<()> {
-        let plan = self.sample_plan(probes);
-        self.sample_with(&plan, row)
+    /// The sampling plan of the variables `names` (`component.variable`).
+    pub fn plan_for(&self, names: &[String]) -> Result<SamplePlan> {
+        Ok(self.sample_plan(&self.probes(names)?))
     }
 
     /// The calls that read `probes`: one fmi2GetReal per component, other types one by one.
     pub fn sample_plan(&self, probes: &[Probe]) -> SamplePlan {
         let mut reals = Vec::new();
         for ci in 0..self.components.len() {
-            let (vrs, cols): (Vec<u32>, Vec<usize>) = probes
+            let (vrs, columns): (Vec<u32>, Vec<usize>) = probes
                 .iter()
                 .enumerate()
                 .filter(|(_, p)| p.component == ci && p.variable.var_type == VarType::Real)
                 .map(|(k, p)| (p.variable.vr, k))
                 .unzip();
-            if !vrs.is_empty() {
-                reals.push((ci, vrs, cols));
+            if let Some(&first) = columns.first() {
+                let contiguous = columns.iter().enumerate().all(|(i, &c)| c == first + i);
+                reals.push(RealRead {
+                    component: ci,
+                    vrs,
+                    columns,
+                    contiguous_from: contiguous.then_some(first),
+                });
             }
         }
         let others = probes
@@ -522,19 +538,19 @@ impl Simulation {
     pub fn sample_with(&mut self, plan: &SamplePlan, row: &mut Vec<f64>) -> Result<()> {
         let start = row.len();
         row.resize(start + plan.width, f64::NAN);
-        for (ci, vrs, cols) in &plan.reals {
+        for read in &plan.reals {
             let values = &mut row[start..];
-            // read straight into the row when the component's columns are contiguous
-            let first = cols[0];
-            if cols.iter().enumerate().all(|(i, &c)| c == first + i) {
-                self.components[*ci]
-                    .instance
-                    .get_real(vrs, &mut values[first..first + cols.len()])?;
-            } else {
-                let mut buf = vec![0.0; vrs.len()];
-                self.components[*ci].instance.get_real(vrs, &mut buf)?;
-                for (&c, v) in cols.iter().zip(buf) {
-                    values[c] = v;
+            let instance = &mut self.components[read.component].instance;
+            match read.contiguous_from {
+                Some(first) => {
+                    instance.get_real(&read.vrs, &mut values[first..first + read.vrs.len()])?
+                }
+                None => {
+                    let mut buf = vec![0.0; read.vrs.len()];
+                    instance.get_real(&read.vrs, &mut buf)?;
+                    for (&c, v) in read.columns.iter().zip(buf) {
+                        values[c] = v;
+                    }
                 }
             }
         }

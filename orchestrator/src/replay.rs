@@ -49,13 +49,13 @@ pub fn replay(
         })
         .collect::<Result<Vec<u32>>>()?;
     let names: Vec<String> = outputs.iter().map(|o| format!("{component}.{o}")).collect();
-    let probes = sim.probes(&names)?;
+    let plan = sim.plan_for(&names)?;
     let (Some(&start), Some(&stop)) = (inputs.times.first(), inputs.times.last()) else {
         return Err(Error::System("replay: no input rows".into()));
     };
     let mut out = Series::new(outputs.to_vec());
     sim.initialize(start, Some(stop))?;
-    out.record(start, &mut sim, &probes)?;
+    out.record(start, &mut sim, &plan)?;
     for k in 0..inputs.times.len() - 1 {
         let (t, h) = (inputs.times[k], inputs.times[k + 1] - inputs.times[k]);
         sim.components[0]
@@ -68,7 +68,7 @@ pub fn replay(
                 "replay: {component} asked to terminate at t = {t} s: the replay needs the whole run"
             )));
         }
-        out.record(t + h, &mut sim, &probes)?;
+        out.record(t + h, &mut sim, &plan)?;
     }
     sim.terminate()?;
     Ok(out)

@@ -68,10 +68,15 @@ impl Series {
         }
     }
 
-    /// Appends the probes' values at time `t` (the probes are this series' columns).
-    pub fn record(&mut self, t: f64, sim: &mut Simulation, probes: &[master::Probe]) -> Result<()> {
-        let mut row = Vec::with_capacity(probes.len());
-        sim.sample(probes, &mut row)?;
+    /// Appends the values at time `t` that `plan` reads (made for this series' columns).
+    pub fn record(
+        &mut self,
+        t: f64,
+        sim: &mut Simulation,
+        plan: &master::SamplePlan,
+    ) -> Result<()> {
+        let mut row = Vec::with_capacity(self.headers.len());
+        sim.sample_with(plan, &mut row)?;
         self.times.push(t);
         self.rows.push(row);
         Ok(())
@@ -124,12 +129,12 @@ pub fn run_once(
     names: &[String],
 ) -> Result<Series> {
     let mut sim = Simulation::from_loaded(spec, cache, overrides)?;
-    let probes = sim.probes(names)?;
+    let plan = sim.plan_for(names)?;
     let mut series = Series::new(names.to_vec());
     if let Some(end) = master::run(
         &mut sim,
         run,
-        |t, sim| series.record(t, sim, &probes),
+        |t, sim| series.record(t, sim, &plan),
         |_, _| {},
     )? {
         return Err(end.into_error("the study"));
@@ -387,9 +392,9 @@ fn warm_up(
 ) -> Result<WarmUp> {
     let mut sim = Simulation::from_loaded(spec, cache, overrides)?;
     let names = sample_columns();
-    let probes = sim.probes(&names)?;
+    let plan = sim.plan_for(&names)?;
     let mut prefix = Series::new(names);
-    let mut record = |t: f64, sim: &mut Simulation| prefix.record(t, sim, &probes);
+    let mut record = |t: f64, sim: &mut Simulation| prefix.record(t, sim, &plan);
     master::check_times(run.start, run.stop, run.step)?;
     sim.initialize(run.start, Some(run.stop))?;
     record(run.start, &mut sim)?;
@@ -412,13 +417,13 @@ fn branch(
     let tb = *prefix.times.last().expect("warm-up recorded");
     sim.restore_states(states, tb)?;
     sim.set_now("pf", "sample_seed", &seed.to_string())?;
-    let probes = sim.probes(&prefix.headers)?;
+    let plan = sim.plan_for(&prefix.headers)?;
     let mut out = prefix.clone();
     if let Some(end) = master::advance(
         sim,
         run,
         kb..master::step_count(run),
-        |t, sim| out.record(t, sim, &probes),
+        |t, sim| out.record(t, sim, &plan),
         |_, _| {},
     )? {
         return Err(end.into_error("the study"));
