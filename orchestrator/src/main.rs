@@ -9,7 +9,7 @@ use orchestrator::master::{self, Algorithm, CsvRecorder, RunOptions, Simulation}
 use orchestrator::model_description::ModelDescription;
 use orchestrator::report::StudyConfig;
 use orchestrator::study_cmd;
-use orchestrator::system::{open_system, parameter_set};
+use orchestrator::system::{open_system, overrides as system_overrides};
 use std::io::IsTerminal;
 use std::path::PathBuf;
 use std::time::{Duration, Instant};
@@ -171,13 +171,7 @@ fn run(
 ) -> Result<()> {
     let opened = open_system(&system)?;
     let spec = &opened.spec;
-    let mut overrides: Vec<(String, String, String)> = Vec::new();
-    for set in &param_sets {
-        overrides.extend(parameter_set(&opened, set)?);
-    }
-    for p in &params {
-        overrides.push(master::parse_setting(p)?);
-    }
+    let overrides = system_overrides(&opened, &param_sets, &params)?;
     let mut cache = master::FmuCache::default();
     let mut sim = Simulation::new(spec, &mut cache, &overrides)?;
     let Some(step) = step.or(spec.step) else {

@@ -12,11 +12,12 @@
 
 use crate::error::{Error, Result};
 use crate::master::{component_settings, FmuCache};
-use crate::system::{open_system, parameter_set};
+use crate::system::open_system;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::BENDS;
 use model_params::Named;
 use pipeline_force_model::params::PipelineParams;
+use pipeline_force_model::table::ForceTable;
 use std::path::{Path, PathBuf};
 
 /// The command's arguments.
@@ -41,48 +42,25 @@ pub struct NonlinearArgs {
     pub out: PathBuf,
 }
 
-/// Reads a one-run force table: times and magnitudes F2..F7 (N).
+/// Reads a one-run force table (the PipelineForce format, read by its own parser): times
+/// (s) and magnitudes F2..F7 (N).
 pub fn read_table(path: &Path) -> Result<(Vec<f64>, Vec<[f64; BENDS]>)> {
-    let csv = crate::csvtext::CsvText::read(path)?;
-    let hint = "the PipelineForce table format: time,F2..F7";
-    let time = csv.column("time", hint)?;
-    let forces: Vec<usize> = (2..=7)
-        .map(|j| csv.column(&format!("F{j}"), hint))
-        .collect::<Result<_>>()?;
-    let run = csv.optional_column("run");
-    let (mut times, mut rows) = (Vec::new(), Vec::new());
-    let mut first_run: Option<&str> = None;
-    for (line, cells) in csv.rows() {
-        if let Some(r) = run {
-            let id = cells.get(r).map(String::as_str).unwrap_or("");
-            match first_run {
-                None => first_run = Some(id),
-                Some(f) if f != id => {
-                    return Err(csv.error(
-                        *line,
-                        &format!(
-                            "a second run ({id}): the nonlinear chain takes one force history"
-                        ),
-                    ))
-                }
-                _ => {}
-            }
-        }
-        let t = csv.number(*line, cells, time)?;
-        if times.last().is_some_and(|&p| !(t > p)) {
-            return Err(csv.error(*line, &format!("time {t} does not increase")));
-        }
-        times.push(t);
-        let mut f = [0.0; BENDS];
-        for (b, &c) in forces.iter().enumerate() {
-            f[b] = csv.number(*line, cells, c)?;
-        }
-        rows.push(f);
+    let table = ForceTable::load(path, 0.0, false).map_err(Error::System)?;
+    if table.runs() != 1 {
+        return Err(Error::System(format!(
+            "{}: {} runs: the nonlinear chain takes one force history",
+            path.display(),
+            table.runs()
+        )));
     }
+    let (times, forces) = table.run(0);
     if times.len() < 2 {
-        return Err(csv.file_error("at least two rows are needed"));
+        return Err(Error::System(format!(
+            "{}: at least two rows are needed",
+            path.display()
+        )));
     }
-    Ok((times, rows))
+    Ok((times.to_vec(), forces.to_vec()))
 }
 
 /// Runs the command.
@@ -93,13 +71,7 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
         .unwrap_or_else(crate::study_cmd::default_system);
     let opened = open_system(&system)?;
     let spec = &opened.spec;
-    let mut overrides = Vec::new();
-    for set in &args.param_sets {
-        overrides.extend(parameter_set(&opened, set)?);
-    }
-    for p in &args.params {
-        overrides.push(crate::master::parse_setting(p)?);
-    }
+    let overrides = crate::system::overrides(&opened, &args.param_sets, &args.params)?;
     let mut cache = FmuCache::default();
     cache.preload(spec)?;
     let boom = crate::worst_case::boom_params(spec, &cache, &overrides)?;

@@ -18,6 +18,24 @@ pub struct OpenedSystem {
     _unpacked: Option<tempfile::TempDir>,
 }
 
+/// The settings that `--param-set SET` (each set in order) and then `--param
+/// component.variable=value` (each, winning over the sets) give, as (component, variable,
+/// value).
+pub fn overrides(
+    system: &OpenedSystem,
+    sets: &[String],
+    params: &[String],
+) -> Result<Vec<(String, String, String)>> {
+    let mut out = Vec::new();
+    for set in sets {
+        out.extend(parameter_set(system, set)?);
+    }
+    for p in params {
+        out.push(crate::master::parse_setting(p)?);
+    }
+    Ok(out)
+}
+
 /// The settings of a named parameter set, as (component, variable, value).
 ///
 /// `set` is a path to a `.ssv` file, or the name of one the system ships in its

@@ -221,6 +221,11 @@ impl ForceTable {
         self.runs.len()
     }
 
+    /// Run `k` (in the order of the run ids): its times (s, increasing) and forces F2..F7 (N).
+    pub fn run(&self, k: usize) -> (&[f64], &[[f64; BENDS]]) {
+        (&self.runs[k].time, &self.runs[k].force)
+    }
+
     /// Midpoint and radius (N) of the six bend forces at time t (s).
     pub fn interval(&self, t: f64) -> ([f64; BENDS], [f64; BENDS]) {
         let t = if self.periodic {

@@ -18,12 +18,12 @@ pub mod poses;
 pub mod results;
 
 use crate::error::{file_error, Error, Result};
-use crate::master::{component_settings, parse_setting, FmuCache};
+use crate::master::{component_settings, FmuCache};
 use crate::outdir::ResultDir;
 use crate::shard::{self, Rows, Shard};
 use crate::study::{box_points, ParamInterval};
 use crate::sweep::SweepSpec;
-use crate::system::{open_system, parameter_set};
+use crate::system::open_system;
 use evaluate::{evaluate, Case, Point};
 use poses::{Ranges, JOINTS};
 use rayon::prelude::*;
@@ -390,13 +390,7 @@ pub fn build(args: &RunArgs) -> Result<Run> {
         .clone()
         .unwrap_or_else(crate::study_cmd::default_system);
     let opened = open_system(&system)?;
-    let mut overrides = Vec::new();
-    for set in &args.param_sets {
-        overrides.extend(parameter_set(&opened, set)?);
-    }
-    for p in &args.params {
-        overrides.push(parse_setting(p)?);
-    }
+    let overrides = crate::system::overrides(&opened, &args.param_sets, &args.params)?;
     let mut cache = FmuCache::default();
     cache.preload(&opened.spec)?;
     let name = system.file_name().and_then(|n| n.to_str()).unwrap_or("?");
