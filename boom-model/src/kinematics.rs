@@ -137,6 +137,19 @@ impl Chain {
         Vector::from_fn(|i, _| self.lever(i)[1])
     }
 
+    /// The elevations (rad) of the turret (vertical, π/2) and of sections 2..7 at the pose:
+    /// the PipelineForce model's `section_angle[1..7]` for the Boom at rest (the Boom FMU
+    /// outputs them in degrees, rotations added).
+    pub fn section_angles(&self) -> [f64; 7] {
+        std::array::from_fn(|i| {
+            if i == 0 {
+                std::f64::consts::FRAC_PI_2
+            } else {
+                self.elevation[i - 1]
+            }
+        })
+    }
+
     /// Mass beyond the start of each section that its weight lever sees (kg):
     /// μ'_i = ½ m_i + Σ_{r>i} m_r (the centre of section i, and every distal section whole).
     pub fn weight_levers(mass: &[f64; DOF]) -> [f64; DOF] {

@@ -81,15 +81,7 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     .map_err(|e| Error::System(format!("pf: {e}")))?;
     let chain = NonlinearChain::new(&boom).map_err(Error::System)?;
     let (times, magnitudes) = read_table(&args.force_table)?;
-    // section elevations: ψ_1 = 90° (the turret), then those of sections 2..7
-    let sections = boom_model::kinematics::Chain::new(&boom.length, &boom.pose).elevation;
-    let elevation: [f64; 7] = std::array::from_fn(|i| {
-        if i == 0 {
-            std::f64::consts::FRAC_PI_2
-        } else {
-            sections[i - 1]
-        }
-    });
+    let elevation = boom_model::kinematics::Chain::new(&boom.length, &boom.pose).section_angles();
     let directions =
         pipeline_force_model::forces::bend_forces(&pf, None, &elevation, times[0]).direction;
     let history = ForceHistory {

@@ -100,6 +100,8 @@ pub struct Prepared {
     pub boom: BoomParams,
     /// One stroke of held inputs at the pose.
     pub stroke: PeriodicInputs,
+    /// The Boom's geometry at the pose.
+    pub chain: Chain,
 }
 
 /// The settings of `component` for `point`: the case's, the point's, then its pose.
@@ -135,13 +137,7 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
         ));
     }
     let chain = Chain::new(&boom.length, &boom.pose);
-    let elevation: [f64; 7] = std::array::from_fn(|i| {
-        if i == 0 {
-            std::f64::consts::FRAC_PI_2
-        } else {
-            chain.elevation[i - 1]
-        }
-    });
+    let elevation = chain.section_angles();
     let period = pf.pump.stroke_period;
     let n = (period / case.step - 1e-9).ceil().max(1.0) as usize;
     let step = period / n as f64;
@@ -156,20 +152,20 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
             directions: forces[0].direction,
         },
         boom,
+        chain,
     })
 }
 
 /// The steady pumping at `point` (the start-up only with `with_startup`).
 pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointResult> {
     let prepared = prepare(case, point)?;
-    let boom = &prepared.boom;
-    let chain = Chain::new(&boom.length, &boom.pose);
+    let (boom, chain) = (&prepared.boom, &prepared.chain);
     let p = points(&chain.length, &chain.elevation);
     let tip = [p[JOINTS][0], case.base_height + p[JOINTS][1]];
     if p.iter().any(|q| q[1] < -case.base_height) {
         return Ok(PointResult::empty(Status::BelowGround, tip));
     }
-    let structure = match Structure::new(boom, &chain) {
+    let structure = match Structure::new(boom, chain) {
         Ok(s) => s,
         Err(e) => return Ok(PointResult::empty(Status::Refused(e), tip)),
     };
