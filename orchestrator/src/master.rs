@@ -256,11 +256,7 @@ pub fn component_settings(
     component: &str,
     overrides: &[(String, String, String)],
 ) -> Result<Vec<(String, String)>> {
-    let c = spec
-        .components
-        .iter()
-        .find(|c| c.name == component)
-        .ok_or_else(|| Error::System(format!("the system has no component {component:?}")))?;
+    let c = spec.component(component)?;
     let fmu = cache.loaded(&c.source)?;
     let mut out: Vec<(String, String)> = fmu
         .md

@@ -4,7 +4,7 @@
 //! constructed input history (e.g. a worst case) exactly as it was driven in a system run.
 
 use crate::error::{Error, Result};
-use crate::master::{FmuCache, Simulation};
+use crate::master::{Algorithm, FmuCache, Simulation};
 use crate::ssp::SystemSpec;
 use crate::study::Series;
 
@@ -21,11 +21,7 @@ pub fn replay(
     inputs: &Series,
     outputs: &[String],
 ) -> Result<Series> {
-    let c = spec
-        .components
-        .iter()
-        .find(|c| c.name == component)
-        .ok_or_else(|| Error::System(format!("the system has no component {component:?}")))?;
+    let c = spec.component(component)?;
     let alone = SystemSpec {
         components: vec![c.clone()],
         connections: vec![],
@@ -61,12 +57,9 @@ pub fn replay(
         sim.components[0]
             .instance
             .set_real(&input_vrs, &inputs.rows[k])?;
-        if let crate::instance::StepEnd::Terminated { .. } =
-            sim.components[0].instance.do_step(t, h)?
-        {
-            return Err(Error::System(format!(
-                "replay: {component} asked to terminate at t = {t} s: the replay needs the whole run"
-            )));
+        // one component and no connections: the master's step is its fmi2DoStep
+        if let Some(end) = sim.step(t, h, Algorithm::Jacobi)? {
+            return Err(end.into_error("the replay"));
         }
         out.record(t + h, &mut sim, &plan)?;
     }

@@ -211,6 +211,16 @@ pub struct SystemSpec {
     pub bound_sets: Vec<String>,
 }
 
+impl SystemSpec {
+    /// The component named `name`.
+    pub fn component(&self, name: &str) -> Result<&ComponentSpec> {
+        self.components
+            .iter()
+            .find(|c| c.name == name)
+            .ok_or_else(|| Error::System(format!("the system has no component {name:?}")))
+    }
+}
+
 fn parse_xml<T: for<'de> Deserialize<'de>>(text: &str, path: &Path) -> Result<T> {
     let plain =
         strip_prefixes(text).map_err(|e| file_error(path, format!("malformed XML: {e}")))?;
