@@ -11,46 +11,34 @@ struct Bytes<'a> {
 }
 
 impl Bytes<'_> {
+    /// The `N` bytes at `at`.
     fn get<const N: usize>(&self, at: u64, what: &str) -> Result<[u8; N], String> {
-        let start = usize::try_from(at).map_err(|_| format!("{what} lies beyond the end"))?;
-        start
-            .checked_add(N)
-            .and_then(|end| self.data.get(start..end))
-            .and_then(|b| b.try_into().ok())
-            .ok_or_else(|| {
-                format!(
-                    "{what} (bytes {at}..{}) lies beyond the end of the file ({} bytes)",
-                    at.saturating_add(N as u64),
-                    self.data.len()
-                )
-            })
+        self.inside(at, N as u64, what)?;
+        let start = at as usize; // inside the file, so it fits
+        Ok(self.data[start..start + N]
+            .try_into()
+            .expect("a slice of N bytes"))
+    }
+
+    /// The `N`-byte unsigned integer at `at`, in the file's byte order.
+    fn uint<const N: usize>(&self, at: u64, what: &str) -> Result<u64, String> {
+        let mut b = self.get::<N>(at, what)?;
+        if !self.big_endian {
+            b.reverse();
+        }
+        Ok(b.iter().fold(0, |v, &x| v << 8 | x as u64))
     }
 
     fn u16(&self, at: u64, what: &str) -> Result<u64, String> {
-        let b = self.get::<2>(at, what)?;
-        Ok(if self.big_endian {
-            u16::from_be_bytes(b)
-        } else {
-            u16::from_le_bytes(b)
-        } as u64)
+        self.uint::<2>(at, what)
     }
 
     fn u32(&self, at: u64, what: &str) -> Result<u64, String> {
-        let b = self.get::<4>(at, what)?;
-        Ok(if self.big_endian {
-            u32::from_be_bytes(b)
-        } else {
-            u32::from_le_bytes(b)
-        } as u64)
+        self.uint::<4>(at, what)
     }
 
     fn u64(&self, at: u64, what: &str) -> Result<u64, String> {
-        let b = self.get::<8>(at, what)?;
-        Ok(if self.big_endian {
-            u64::from_be_bytes(b)
-        } else {
-            u64::from_le_bytes(b)
-        })
+        self.uint::<8>(at, what)
     }
 
     /// A 32- or 64-bit word (ELF's Elf32_Off/Elf64_Off and sizes).
