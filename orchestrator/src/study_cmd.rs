@@ -257,11 +257,7 @@ pub fn execute(
     let one_run = t.elapsed().as_secs_f64();
     let checks = check(&runs)?;
     let table = table8(&checks, &runs.bounds);
-    let sweep = match &cfg.sweep {
-        Some(text) => Some(crate::sweep::SweepSpec::parse(text)?),
-        None => None,
-    };
-    let findings = findings(spec, &cache, &overrides, &runs, jobs, sweep)?;
+    let findings = findings(spec, &cache, &overrides, &runs, jobs, cfg.sweep.as_deref())?;
     let interval_text = if intervals.is_empty() {
         None
     } else {
@@ -374,7 +370,7 @@ fn findings(
     overrides: &[(String, String, String)],
     runs: &crate::study::StudyRuns,
     jobs: usize,
-    sweep: Option<crate::sweep::SweepSpec>,
+    sweep: Option<&str>,
 ) -> Result<Findings> {
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
@@ -384,47 +380,38 @@ fn findings(
     let t = std::time::Instant::now();
     let worst = crate::worst_case::worst_cases(spec, cache, overrides, &runs.bounds)?;
     let worst_seconds = t.elapsed().as_secs_f64();
-    let sweep = match sweep {
+    // the envelope's points with the study's system and settings: the resonance chart in
+    // steady pumping (the points `boomsim envelope --sweep` shards) and the default pose
+    let env = crate::envelope::build_from(
+        spec,
+        cache,
+        overrides,
+        &sweep.map_or_else(
+            crate::envelope::RunArgs::defaults,
+            crate::envelope::RunArgs::for_sweep,
+        ),
+        "the study's system",
+    )?;
+    let sweep = match env.sweep() {
         Some(sw) => {
             let t = std::time::Instant::now();
-            // the resonance chart in steady pumping: the envelope's sweep (the same points
-            // `boomsim envelope --sweep` shards), with the study's system and settings
-            let text = format!(
-                "{}.{}={:?}..{:?}:{}",
-                sw.component, sw.variable, sw.from, sw.to, sw.count
-            );
-            let env = crate::envelope::build_from(
-                spec,
-                cache,
-                overrides,
-                &crate::envelope::RunArgs::for_sweep(&text),
-                "the study's system",
-            )?;
             let rows = env.compute((0..env.total()).collect(), jobs)?;
             let points = crate::envelope::sweep_points(&crate::envelope::results::parse(&rows)?);
-            Some((sw, points, t.elapsed().as_secs_f64()))
+            Some((sw.clone(), points, t.elapsed().as_secs_f64()))
         }
         None => None,
     };
     // steady pumping at the pose: the envelope's point, for a periodic load
-    let pf_settings = crate::master::component_settings(spec, cache, "pf", overrides)?;
     let pf = pipeline_force_model::params::PipelineParams::from_parameters(&model_params::Named(
-        pf_settings.clone(),
+        env.case().pf.clone(),
     ))
     .map_err(|e| Error::System(format!("pf: {e}")))?;
     let steady = if pf.force_table.is_empty() {
-        let case = crate::envelope::evaluate::Case {
-            boom: crate::master::component_settings(spec, cache, "boom", overrides)?,
-            pf: pf_settings,
-            step: 0.01,
-            base_height: pf.pipe.inlet_rise,
-            startup: 0.0,
-        };
-        let point = crate::envelope::evaluate::Point {
-            pose: std::array::from_fn(|d| params.pose[d + 1].to_degrees()),
-            settings: vec![],
-        };
-        Some(crate::envelope::evaluate::evaluate(&case, &point, false)?)
+        Some(crate::envelope::evaluate::evaluate(
+            env.case(),
+            &env.default_point(),
+            false,
+        )?)
     } else {
         None
     };
@@ -515,15 +502,12 @@ fn interval_study(
         param_intervals: texts.to_vec(),
         lhs,
         seed,
-        ..crate::envelope::RunArgs::for_sweep("")
+        ..crate::envelope::RunArgs::defaults()
     };
     let env = crate::envelope::build_from(spec, cache, base, &args, "the study's system")?;
     let rows = env.compute((0..env.total()).collect(), jobs)?;
     let parsed = crate::envelope::results::parse(&rows)?;
-    let intervals: Vec<ParamInterval> = texts
-        .iter()
-        .map(|t| ParamInterval::parse(t))
-        .collect::<Result<_>>()?;
+    let intervals = env.intervals();
     let ok: Vec<_> = parsed.iter().filter(|p| p.status == "ok").collect();
     let union = |name: &str| {
         ok.iter()

@@ -138,11 +138,20 @@ impl RunArgs {
     /// default pose, otherwise the defaults (the study's resonance chart).
     pub fn for_sweep(sweep: &str) -> RunArgs {
         RunArgs {
+            sweep: Some(sweep.to_string()),
+            ..RunArgs::defaults()
+        }
+    }
+
+    /// The command line's defaults (no points chosen: a Latin hypercube of poses), for a
+    /// caller that builds a run from a system it has opened (the study).
+    pub fn defaults() -> RunArgs {
+        RunArgs {
             system: None,
             poses: None,
             grid: None,
             pose_file: None,
-            sweep: Some(sweep.to_string()),
+            sweep: None,
             param_intervals: vec![],
             lhs: 4,
             ranges: None,
@@ -213,6 +222,30 @@ pub struct Run {
 }
 
 impl Run {
+    /// The default pose (the system's), no other settings.
+    pub fn default_point(&self) -> Point {
+        Point {
+            pose: self.default_pose,
+            settings: vec![],
+        }
+    }
+
+    /// The swept parameter, for a sweep.
+    pub fn sweep(&self) -> Option<&SweepSpec> {
+        match &self.points {
+            Points::Sweep(s) => Some(s),
+            _ => None,
+        }
+    }
+
+    /// The parameter intervals, for a parameter box.
+    pub fn intervals(&self) -> &[ParamInterval] {
+        match &self.points {
+            Points::Box { intervals, .. } => intervals,
+            _ => &[],
+        }
+    }
+
     /// Number of points.
     pub fn total(&self) -> usize {
         match &self.points {
@@ -279,10 +312,7 @@ impl Run {
     /// The default pose with a 60 s start-up from rest, as a row (index 0): what the
     /// envelope's report compares the steady state with (every shard computes the same).
     pub fn default_point_row(&self) -> Result<String> {
-        let default = Point {
-            pose: self.default_pose,
-            settings: vec![],
-        };
+        let default = self.default_point();
         let startup_case = Case {
             startup: 60.0,
             ..self.case.clone()
