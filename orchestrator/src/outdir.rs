@@ -82,11 +82,6 @@ impl ResultDir {
         })
     }
 
-    /// Where the files go until [`ResultDir::finish`].
-    pub fn path(&self) -> &Path {
-        self.tmp.path()
-    }
-
     /// Writes `name` (a path relative to the directory; its folder must exist).
     pub fn write_bytes(&self, name: &str, bytes: &[u8]) -> Result<()> {
         std::fs::write(self.tmp.path().join(name), bytes)

@@ -17,6 +17,13 @@ use std::sync::atomic::{AtomicBool, Ordering};
 /// Set (e.g. by a Ctrl-C handler) to stop a running study between samples.
 pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
 
+/// The default number of worker threads (`--jobs`): the machine's cores, 1 if unknown.
+pub fn default_jobs() -> usize {
+    std::thread::available_parallelism()
+        .map(|n| n.get())
+        .unwrap_or(1)
+}
+
 /// An error if the study was interrupted (Ctrl-C).
 pub fn check_interrupt() -> Result<()> {
     if INTERRUPTED.load(Ordering::Relaxed) {

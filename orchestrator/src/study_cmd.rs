@@ -195,11 +195,7 @@ pub fn execute(
         .iter()
         .map(|p| ParamInterval::parse(p))
         .collect::<Result<_>>()?;
-    let jobs = cfg.jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-    });
+    let jobs = cfg.jobs.unwrap_or_else(crate::study::default_jobs);
     let run = default_run(spec, cfg.stop_time, cfg.step);
     crate::master::check_times(run.start, run.stop, run.step)?;
     let mut cache = FmuCache::default();

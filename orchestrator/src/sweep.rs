@@ -59,11 +59,14 @@ impl SweepSpec {
         })
     }
 
+    /// Swept value i (0 ≤ i < count), from `from` to `to` in equal steps.
+    pub fn value(&self, i: usize) -> f64 {
+        self.from + (self.to - self.from) * i as f64 / (self.count - 1) as f64
+    }
+
     /// The swept values.
     pub fn values(&self) -> Vec<f64> {
-        (0..self.count)
-            .map(|i| self.from + (self.to - self.from) * i as f64 / (self.count - 1) as f64)
-            .collect()
+        (0..self.count).map(|i| self.value(i)).collect()
     }
 
     /// True for the pump's stroke period (the chart is then drawn over strokes per minute).

@@ -290,7 +290,7 @@ impl Run {
             }
             Points::File(list) => (pose(list[i]), vec![]),
             Points::Sweep(s) => {
-                let x = s.values()[i];
+                let x = s.value(i);
                 (
                     Point {
                         pose: self.default_pose,
@@ -615,11 +615,7 @@ pub fn execute(args: &EnvelopeArgs) -> Result<Outcome> {
         prepare_parts_dir(&out, s)?;
     }
     let run = build(a)?;
-    let jobs = a.jobs.unwrap_or_else(|| {
-        std::thread::available_parallelism()
-            .map(|n| n.get())
-            .unwrap_or(1)
-    });
+    let jobs = a.jobs.unwrap_or_else(crate::study::default_jobs);
     if jobs == 0 {
         return Err(Error::System("--jobs 0: at least one job is needed".into()));
     }
