@@ -648,6 +648,15 @@ pub struct ParamInterval {
 }
 
 impl ParamInterval {
+    /// True when the interval scales the parameter `name`: the variable itself or an
+    /// element of the array (`k` covers `k[2]`).
+    pub fn covers(&self, name: &str) -> bool {
+        name == self.name
+            || name
+                .strip_prefix(self.name.as_str())
+                .is_some_and(|r| r.starts_with('['))
+    }
+
     /// Parses `comp.var=lo..hi`.
     pub fn parse(text: &str) -> Result<ParamInterval> {
         let bad = || {

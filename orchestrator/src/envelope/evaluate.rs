@@ -32,6 +32,17 @@ pub struct Case {
     pub startup: f64,
 }
 
+impl Case {
+    /// The settings of `component`: the Boom's for "boom", else the PipelineForce's.
+    pub fn settings_of(&self, component: &str) -> &[(String, String)] {
+        if component == "boom" {
+            &self.boom
+        } else {
+            &self.pf
+        }
+    }
+}
+
 /// One point: a pose (deg, joints 2..7) and extra `component.variable = value` settings.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Point {
@@ -106,12 +117,7 @@ pub struct Prepared {
 
 /// The settings of `component` for `point`: the case's, the point's, then its pose.
 fn settings(case: &Case, point: &Point, component: &str) -> Vec<(String, String)> {
-    let base = if component == "boom" {
-        &case.boom
-    } else {
-        &case.pf
-    };
-    let mut s = base.clone();
+    let mut s = case.settings_of(component).to_vec();
     s.extend(
         point
             .settings

@@ -384,19 +384,11 @@ fn scaled(
 ) -> Vec<(String, String, String)> {
     let mut out = Vec::new();
     for (iv, f) in intervals.iter().zip(factors) {
-        let base = if iv.component == "boom" {
-            &case.boom
-        } else {
-            &case.pf
-        };
+        let base = case.settings_of(&iv.component);
         let mut names: Vec<&String> = base
             .iter()
             .map(|(n, _)| n)
-            .filter(|n| {
-                *n == &iv.name
-                    || n.strip_prefix(iv.name.as_str())
-                        .is_some_and(|r| r.starts_with('['))
-            })
+            .filter(|n| iv.covers(n))
             .collect();
         names.sort();
         names.dedup();
@@ -511,11 +503,7 @@ pub fn build_from(
                     )))
                 }
             };
-            if !base.iter().any(|(n, _)| {
-                n == &iv.name
-                    || n.strip_prefix(iv.name.as_str())
-                        .is_some_and(|r| r.starts_with('['))
-            }) {
+            if !base.iter().any(|(n, _)| iv.covers(n)) {
                 return Err(Error::System(format!(
                     "--param-interval {}.{}: no such parameter",
                     iv.component, iv.name
