@@ -283,6 +283,16 @@ fn bad_input_is_refused_by_name() {
     );
     fails(&["envelope", "--grid", "0", "--out", o], "--grid 0");
     fails(
+        &[
+            "envelope",
+            "--param-interval",
+            "boom.gravity_stiffness=0.9..1.1",
+            "--out",
+            o,
+        ],
+        "--param-interval boom.gravity_stiffness: gravity_stiffness = \"true\" is not a real number to scale",
+    );
+    fails(
         &["envelope", "--shard", "3/3", "--out", o],
         "--shard \"3/3\": shard 3 >= N = 3",
     );

@@ -509,6 +509,16 @@ pub fn build_from(
                     iv.component, iv.name
                 )));
             }
+            // a scale factor applies to real numbers only
+            let not_real = base
+                .iter()
+                .find(|(n, v)| iv.covers(n) && !v.trim().parse::<f64>().is_ok_and(f64::is_finite));
+            if let Some((n, v)) = not_real {
+                return Err(Error::System(format!(
+                    "--param-interval {}.{}: {n} = {v:?} is not a real number to scale",
+                    iv.component, iv.name
+                )));
+            }
         }
         let factors = box_points(&intervals, args.lhs, args.seed);
         Points::Box { intervals, factors }
