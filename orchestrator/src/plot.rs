@@ -489,25 +489,25 @@ fn heat(x: f64) -> RGBColor {
 pub fn reach_diagram(
     points: &[crate::envelope::results::Parsed],
     base_height: f64,
-    default_pose: &[f64],
+    default_pose: &[f64; crate::envelope::poses::JOINTS],
+    section_lengths: &[f64; crate::envelope::poses::JOINTS],
     default: Option<&crate::envelope::results::Parsed>,
 ) -> Result<Figure> {
     let ok: Vec<&crate::envelope::results::Parsed> = points
         .iter()
         .filter(|p| p.status == "ok" && p.get("tip_half_width_m").is_finite())
         .collect();
-    let lengths = boom_model::params::BoomParams::defaults().length;
-    // the default pose's boom, from joint 2 at (0, base height)
-    let mut boom = vec![(0.0, base_height)];
+    // the default pose's boom (the run's section lengths), from joint 2 at (0, base height)
+    let mut elevation = [0.0; crate::envelope::poses::JOINTS];
     let mut phi = 0.0_f64;
-    for (d, q) in default_pose.iter().enumerate() {
+    for (e, q) in elevation.iter_mut().zip(default_pose) {
         phi += q.to_radians();
-        let last = *boom.last().expect("starts at joint 2");
-        boom.push((
-            last.0 + lengths[d + 1] * phi.cos(),
-            last.1 + lengths[d + 1] * phi.sin(),
-        ));
+        *e = phi;
     }
+    let boom: Vec<(f64, f64)> = crate::envelope::poses::points(section_lengths, &elevation)
+        .iter()
+        .map(|p| (p[0], base_height + p[1]))
+        .collect();
     let xs = ok
         .iter()
         .map(|p| p.get("reach_m"))
@@ -592,7 +592,10 @@ pub fn reach_diagram(
             if let Some(d) = default {
                 chart
                     .draw_series([Text::new(
-                        format!("default pose: ±{:.2} m", d.get("tip_half_width_m")),
+                        match d.status.as_str() {
+                            "ok" => format!("default pose: ±{:.2} m", d.get("tip_half_width_m")),
+                            status => format!("default pose: {}", status.replace('_', " ")),
+                        },
                         (tip.0 + 0.5, tip.1 + 0.5),
                         ("sans-serif", 14),
                     )])

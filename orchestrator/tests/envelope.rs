@@ -382,3 +382,25 @@ fn bad_input_is_refused_by_name() {
     );
     assert!(!Path::new(&m).exists());
 }
+
+#[test]
+fn a_default_pose_below_the_ground_is_reported_as_such() {
+    // a 9 m tip section takes the default pose's tip below the ground plane
+    let dir = tempfile::tempdir().unwrap();
+    let out = dir.path().join("e");
+    succeeds(&[
+        "envelope",
+        "--poses",
+        "20",
+        "--param",
+        "boom.l[7]=9",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(
+        report.contains("height; not computed: below ground."),
+        "{report}"
+    );
+    assert!(!report.contains("NaN"), "{report}");
+}

@@ -215,6 +215,8 @@ pub struct Run {
     points: Points,
     seed: u64,
     default_pose: [f64; JOINTS],
+    /// Lengths of sections 2..7 (m), for the reach diagram's boom.
+    section_lengths: [f64; JOINTS],
     stroke_period: f64,
     worst: usize,
     description: String,
@@ -347,14 +349,8 @@ impl Run {
             header: results::header(&self.labels()),
             meta: vec![
                 ("description".into(), self.description.clone()),
-                (
-                    "default_pose".into(),
-                    self.default_pose
-                        .iter()
-                        .map(|q| format!("{q:?}"))
-                        .collect::<Vec<_>>()
-                        .join(";"),
-                ),
+                ("default_pose".into(), join(&self.default_pose)),
+                ("section_lengths".into(), join(&self.section_lengths)),
                 ("base_height".into(), format!("{:?}", self.case.base_height)),
                 ("stroke_period".into(), format!("{:?}", self.stroke_period)),
                 ("worst".into(), self.worst.to_string()),
@@ -403,6 +399,15 @@ fn scaled(
         }
     }
     out
+}
+
+/// `values` as `a;b;…` (shortest round-trip form), as the run's meta lines hold them.
+fn join(values: &[f64]) -> String {
+    values
+        .iter()
+        .map(|x| format!("{x:?}"))
+        .collect::<Vec<_>>()
+        .join(";")
 }
 
 /// Builds the run from the arguments.
@@ -576,6 +581,7 @@ pub fn build_from(
         points,
         seed: args.seed,
         default_pose,
+        section_lengths: std::array::from_fn(|d| boom_params.length[d + 1]),
         stroke_period: pf_params.pump.stroke_period,
         worst: args.worst,
         description,
@@ -695,12 +701,17 @@ fn write_results(dir: ResultDir, rows: &Rows, out: &Path, how: &str) -> Result<O
         .meta("base_height")
         .and_then(|x| x.parse().ok())
         .unwrap_or(0.0);
-    let default_pose: Vec<f64> = rows
-        .meta("default_pose")
-        .unwrap_or("")
-        .split(';')
-        .filter_map(|x| x.parse().ok())
-        .collect();
+    let numbers = |key: &str| -> Result<[f64; JOINTS]> {
+        let text = rows.meta(key).unwrap_or("");
+        let values: Vec<f64> = text.split(';').filter_map(|x| x.parse().ok()).collect();
+        values.try_into().map_err(|_| {
+            Error::System(format!(
+                "the run's {key} {text:?} is not {JOINTS} numbers (parts of an older boomsim?)"
+            ))
+        })
+    };
+    let default_pose = numbers("default_pose")?;
+    let section_lengths = numbers("section_lengths")?;
     let count: usize = rows
         .meta("worst")
         .and_then(|x| x.parse().ok())
@@ -731,7 +742,13 @@ fn write_results(dir: ResultDir, rows: &Rows, out: &Path, how: &str) -> Result<O
         }
         None => dir.write_figure(
             "reach_diagram",
-            &crate::plot::reach_diagram(&parsed, base_height, &default_pose, default_row.as_ref())?,
+            &crate::plot::reach_diagram(
+                &parsed,
+                base_height,
+                &default_pose,
+                &section_lengths,
+                default_row.as_ref(),
+            )?,
         )?,
     }
     let (tried, ok, below, refused, invalid) = results::counts(&parsed);
@@ -804,7 +821,16 @@ Computed for {} points: at {larger} of them the start-up's tip bound exceeds the
             if larger == 0 { "; steady pumping covers the start from rest there" } else { "; worst.md marks them" }
         ));
     }
-    if let Some(d) = default {
+    if let Some(d) = default.filter(|d| d.status != "ok") {
+        s.push_str(&format!(
+            "## The default pose\n\nq = {} deg: tip at {:.2} m reach, {:.2} m height; not computed: {}.\n\n",
+            d.pose.iter().map(|q| format!("{q:.1}")).collect::<Vec<_>>().join(", "),
+            d.get("reach_m"),
+            d.get("height_m"),
+            d.status.replace('_', " "),
+        ));
+    }
+    if let Some(d) = default.filter(|d| d.status == "ok") {
         s.push_str(&format!(
             "## The default pose\n\nq = {} deg: tip at {:.2} m reach, {:.2} m height; first mode {:.4} Hz; steady pumping: tip half-width {:.4} m, midpoint amplitude {:.4} m, tip bound {:.4} m, largest rotation bound {:.4}°; start-up from rest over the first 60 s: tip bound {:.4} m ({}).\n\n",
             d.pose.iter().map(|q| format!("{q:.1}")).collect::<Vec<_>>().join(", "),
