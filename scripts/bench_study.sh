@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Timings of the default study on this machine: the bounds run, one deterministic run,
-# the Monte Carlo per sample and in total, with 1 and 2 jobs (speed-up), and the ratio of
-# the Monte Carlo to the bounds run. Usage: scripts/bench_study.sh (after scripts/package.sh)
+# the Monte Carlo per sample and in total, with 1 and 2 jobs (speed-up), the ratio of
+# the Monte Carlo to the bounds run, and the uncertainty budget's cost (the study's wall
+# time with the budget against without it: the whole study less the budget's own time,
+# which the report prints). Usage: scripts/bench_study.sh (after scripts/package.sh)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -11,8 +13,11 @@ for jobs in 1 2; do
   start=$(date +%s.%N)
   target/release/boomsim study --jobs "$jobs" --out "$tmp/j$jobs" > /dev/null
   end=$(date +%s.%N)
-  echo "== --jobs $jobs: whole study $(echo "$end - $start" | bc) s"
+  whole=$(echo "$end - $start" | bc)
+  echo "== --jobs $jobs: whole study $whole s"
   sed -n '/^## Timings/,/^## The case/p' "$tmp/j$jobs/report.md" | grep '^|'
+  budget=$(grep -o 'Uncertainty budget ([0-9]* cases beside the study, each a bounds run and a steady state): [0-9.]* s' "$tmp/j$jobs/report.md" | grep -o '[0-9.]* s$' | cut -d' ' -f1)
+  echo "uncertainty budget: $budget s of $whole s; with the budget / without it: $(echo "scale=3; $whole / ($whole - $budget)" | bc)"
 done
 mc1=$(grep "Monte Carlo, .* total" "$tmp/j1/report.md" | cut -d'|' -f3)
 mc2=$(grep "Monte Carlo, .* total" "$tmp/j2/report.md" | cut -d'|' -f3)

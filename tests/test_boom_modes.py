@@ -9,7 +9,7 @@ from fmpy import simulate_fmu
 from scipy.optimize import least_squares
 from scipy.signal import butter, filtfilt
 
-from conftest import PAPER_K_STARTS, Instance, fmu_path
+from conftest import PAPER_K_STARTS, Instance, assert_initialisation_fails, fmu_path
 
 
 @pytest.fixture(scope="module")
@@ -22,22 +22,22 @@ def pulse(times, values, name="F_mid[5]"):
     return signal
 
 
-def test_free_vibration_after_a_pulse_gives_the_first_mode(boom):
-    # 20 kN up at the pin of joint 5 for 0.2 s, then free vibration for 200 s
+def free_decay(boom, start_values, window):
+    """A 20 kN pulse up at the pin of joint 5 for 0.2 s, then free vibration for 200 s; the
+    first mode read off the tip's motion (zero-phase low-pass between the first and the
+    second mode, one damped sinusoid fitted over `window`): (measured frequency, measured
+    damping ratio, relative rms of the fit, the FMU's calculated parameters)."""
     dt = 0.02
     res = simulate_fmu(boom, fmi_type="CoSimulation", stop_time=200.0, output_interval=dt,
+                       start_values=start_values,
                        input=pulse([0.0, 0.2, 0.2, 200.0], [2e4, 2e4, 0.0, 0.0]),
-                       output=["tip_mid", "mode_frequency[1]", "mode_damping[1]", "mode_frequency[2]"])
-    f1, z1 = res["mode_frequency[1]"][0], res["mode_damping[1]"][0]
-    # the FMU's own figures are credible: first mode 0.2–0.35 Hz, 0.2–3 % damping
-    assert 0.2 < f1 < 0.35 and 0.002 < z1 < 0.03, (f1, z1)
-    assert res["mode_frequency[2]"][0] > 2.5 * f1
+                       output=["tip_mid", "mode_frequency[1]", "mode_damping[1]", "mode_frequency[2]",
+                               "damping_alpha_used"])
     t, y = res["time"], res["tip_mid"]
-    # keep the first mode: zero-phase low-pass between the first and the second mode
     b, a = butter(4, 0.6 / (0.5 / dt))
     yf = filtfilt(b, a, y)
-    window = (t > 20.0) & (t < 180.0)
-    tw, yw = t[window], yf[window]
+    inside = (t > window[0]) & (t < window[1])
+    tw, yw = t[inside], yf[inside]
     # start values from zero crossings and the envelope
     crossings = tw[1:][np.sign(yw[1:]) != np.sign(yw[:-1])]
     wd0 = math.pi / np.mean(np.diff(crossings))
@@ -49,11 +49,51 @@ def test_free_vibration_after_a_pulse_gives_the_first_mode(boom):
     fit = least_squares(residual, [np.max(np.abs(yw)), 0.005, wd0, 0.0], x_scale="jac")
     amp, sigma, wd, _ = fit.x
     omega = math.hypot(wd, sigma)
-    f_measured, zeta_measured = omega / (2 * math.pi), sigma / omega
-    assert np.sqrt(np.mean(fit.fun ** 2)) < 0.01 * abs(amp), "one damped mode should describe it"
+    calculated = {n: res[n][0] for n in ["mode_frequency[1]", "mode_damping[1]", "mode_frequency[2]",
+                                         "damping_alpha_used"]}
+    return omega / (2 * math.pi), sigma / omega, np.sqrt(np.mean(fit.fun ** 2)) / abs(amp), calculated
+
+
+def test_free_vibration_after_a_pulse_gives_the_first_mode(boom):
+    f_measured, zeta_measured, rms, c = free_decay(boom, {}, (20.0, 180.0))
+    f1, z1 = c["mode_frequency[1]"], c["mode_damping[1]"]
+    # the FMU's own figures are credible: first mode 0.2–0.35 Hz, 0.2–3 % damping
+    assert 0.2 < f1 < 0.35 and 0.002 < z1 < 0.03, (f1, z1)
+    assert c["mode_frequency[2]"] > 2.5 * f1
+    assert c["damping_alpha_used"] == 0.0, "joint dampers by default"
+    assert rms < 0.01, "one damped mode should describe it"
     assert 0.2 < f_measured < 0.35 and 0.002 < zeta_measured < 0.03, (f_measured, zeta_measured)
     assert abs(f_measured - f1) <= 0.02 * f1, (f_measured, f1)
     assert abs(zeta_measured - z1) <= 0.02 * z1, (zeta_measured, z1)
+
+
+@pytest.mark.parametrize("target", [0.01, 0.02])
+def test_mass_proportional_damping_gives_the_target_ratio_seen_from_outside(boom, target):
+    """C = alpha M with alpha from a target first-mode damping ratio: the free decay fitted
+    here from the FMU's output has that ratio to 2 %."""
+    start = {"damping_model": 1, "damping_ratio_target": target}
+    # fit while the first mode is well above the filter's noise: about 3 decay times
+    horizon = min(180.0, 20.0 + 3.0 / (target * 2 * math.pi * 0.2475))
+    f_measured, zeta_measured, rms, c = free_decay(boom, start, (20.0, horizon))
+    assert rms < 0.01, rms
+    assert abs(zeta_measured - target) <= 0.02 * target, (zeta_measured, target)
+    assert abs(c["mode_damping[1]"] - target) < 1e-9, c
+    # alpha = 2 zeta omega_1 (omega_1 undamped; |lambda| of a classically damped mode)
+    assert abs(c["damping_alpha_used"] - 2 * target * 2 * math.pi * c["mode_frequency[1]"]) \
+        < 1e-9 * c["damping_alpha_used"]
+    assert abs(f_measured - c["mode_frequency[1]"]) <= 0.02 * c["mode_frequency[1]"]
+
+
+BAD_DAMPING = [
+    ({"damping_model": 1, "damping_alpha": -0.1}, "damping_alpha = -0.1 is outside its declared range"),
+    ({"damping_model": 1, "damping_ratio_target": 1.0}, "damping_ratio_target = 1 must lie in [0, 1)"),
+    ({"damping_model": 1, "damping_alpha": 0.5, "damping_ratio_target": 0.02}, "are both set: give one"),
+]
+
+
+@pytest.mark.parametrize("values,message", BAD_DAMPING)
+def test_bad_damping_parameters_give_clean_errors(boom, values, message):
+    assert_initialisation_fails(boom, values, message)
 
 
 def test_validity_guard_warns_once_and_clears_valid(boom):

@@ -23,7 +23,10 @@ def test_validate_fmu_reports_no_problems(pf):
 def test_elbow_thrust_dips_once_per_stroke(pf):
     period = 2.2
     res = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=2 * period, output_interval=0.005,
-                       start_values={"stroke_period": period, "force_model": 1},
+                       start_values={"stroke_period": period, "force_model": 1,
+                                     # the elbow thrust takes a known changeover
+                                     "changeover_time_lower": 0.25, "changeover_time_upper": 0.25,
+                                     "flow_stall_lower": 0.9, "flow_stall_upper": 0.9},
                        output=["F_mid[4]", "p_outlet_mid", "sample_norm"])
     t, f = res["time"], res["F_mid[4]"]
     # the force dips once per stroke, at the middle of the changeover
@@ -36,17 +39,29 @@ def test_elbow_thrust_dips_once_per_stroke(pf):
     assert np.all(res["sample_norm"] <= 1.0 + 1e-9)
 
 
-def test_section_load_is_the_plug_inertia_with_zero_mean(pf):
-    """Default model: F_j = −ρ l_j q̄ s_q'(t) along section j, written independently here."""
-    period, tc, stall = 2.2, 0.25, 0.9
-    dt = 0.001
-    res = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=period, output_interval=dt,
-                       output=["F_mid[3]", "F_rad[3]", "accel_mid", "dir_x[3]", "dir_z[3]"])
-    t = res["time"]
+def flow_rate(t, period, tc, stall):
+    """s_q'(t) of the pump with changeover time tc and flow stall `stall`, written here
+    independently of the FMU (numpy broadcasting over t, tc and stall)."""
     tau = np.mod(t, period) - (period - tc)
     inside = (tau >= 0) & (tau < tc)
     wdot = np.where(inside, math.pi / tc * np.sin(2 * math.pi * np.clip(tau, 0, tc) / tc), 0.0)
-    sdot = -stall * wdot / (1 - stall * tc / (2 * period))
+    return -stall * wdot / (1 - stall * tc / (2 * period))
+
+
+KNOWN_CHANGEOVER = {"changeover_time_lower": 0.25, "changeover_time_upper": 0.25,
+                    "flow_stall_lower": 0.9, "flow_stall_upper": 0.9}
+
+
+def test_section_load_is_the_plug_inertia_with_zero_mean(pf):
+    """Default model with a known changeover: F_j = −ρ l_j q̄ s_q'(t) along section j,
+    written independently here."""
+    period, tc, stall = 2.2, 0.25, 0.9
+    dt = 0.001
+    res = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=period, output_interval=dt,
+                       start_values=KNOWN_CHANGEOVER,
+                       output=["F_mid[3]", "F_rad[3]", "accel_mid", "dir_x[3]", "dir_z[3]"])
+    t = res["time"]
+    sdot = flow_rate(t, period, tc, stall)
     area = math.pi * 0.125 ** 2 / 4
     q_lo, q_hi = 55 / 3600, 65 / 3600
     mid = -9.25 * sdot * (2350 * q_lo + 2450 * q_hi) / 2
@@ -62,6 +77,32 @@ def test_section_load_is_the_plug_inertia_with_zero_mean(pf):
     # along section 3 (elevation 20° at the default pose)
     assert np.allclose(res["dir_x[3]"], math.cos(math.radians(20)), atol=1e-12)
     assert np.allclose(res["dir_z[3]"], math.sin(math.radians(20)), atol=1e-12)
+
+
+def test_default_interval_is_the_exact_range_over_the_box(pf):
+    """The default box — density, mean flow, changeover time 0.2–0.3 s, flow stall 0.8–1 —
+    without the allowance: a dense numpy grid of the box (the plug force of every point)
+    never leaves [F_mid − F_rad, F_mid + F_rad] and comes to both ends within its own
+    resolution, over the changeovers of a stroke."""
+    period = 2.2
+    res = simulate_fmu(pf, fmi_type="CoSimulation", stop_time=period, output_interval=0.001,
+                       start_values={"radius_floor": 0.0}, output=["F_mid[3]", "F_rad[3]"])
+    t = res["time"]
+    keep = np.mod(t, period) > period - 0.32
+    t, mid, rad = t[keep], res["F_mid[3]"][keep], res["F_rad[3]"][keep]
+    tc = np.linspace(0.2, 0.3, 801)[None, :, None]
+    stall = np.linspace(0.8, 1.0, 11)[None, None, :]
+    rate = flow_rate(t[:, None, None], period, tc, stall)
+    corners = [rho * q / 3600 for rho in (2350, 2450) for q in (55, 65)]
+    forces = np.stack([-9.25 * c * rate for c in corners])      # (corner, t, tc, stall)
+    lo, hi = forces.min(axis=(0, 2, 3)), forces.max(axis=(0, 2, 3))
+    resolution = np.abs(np.diff(forces, axis=2)).max(axis=(0, 2, 3))
+    tol = 1e-9 * np.maximum(np.abs(mid) + rad, 1.0)
+    assert np.all(lo >= mid - rad - tol) and np.all(hi <= mid + rad + tol)
+    assert np.all(lo - (mid - rad) <= resolution + tol)
+    assert np.all((mid + rad) - hi <= resolution + tol)
+    # the changeover's uncertainty is felt: up to about the 4.4 kN peak itself
+    assert 3e3 < rad.max() < 6e3, rad.max()
 
 
 def test_interval_contains_the_sample_and_directions_are_unit(pf):
@@ -106,7 +147,10 @@ BAD = [
     ({"pipe_diameter": 0.0}, "pipe_diameter = 0 m must be positive"),
     ({"density_lower": -1.0}, "density_lower = -1 kg/m3 must be positive"),
     ({"stroke_period": 0.0}, "stroke_period = 0 s must be positive"),
-    ({"changeover_time": 3.0}, "changeover_time = 3 s must be shorter than stroke_period = 2.2 s"),
+    ({"changeover_time_upper": 3.0}, "changeover_time_upper = 3 s must be shorter than stroke_period = 2.2 s"),
+    ({"changeover_time_lower": 0.35}, "changeover_time_lower = 0.35 s must not exceed changeover_time_upper = 0.3 s"),
+    ({"flow_stall_lower": 0.95, "flow_stall_upper": 0.85}, "flow_stall_lower = 0.95 must not exceed flow_stall_upper = 0.85"),
+    ({"force_model": 1}, "force_model = 1 (elbow thrust) takes the changeover as known"),
     ({"corr_time": 0.0}, "corr_time = 0 s must be positive"),
     ({"corr_cross": -0.2}, "corr_cross = -0.2 must lie in (-0.2, 1]"),
     ({"force_table": "missing.csv"}, "missing.csv: cannot read"),

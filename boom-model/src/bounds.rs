@@ -310,9 +310,12 @@ mod tests {
 
     impl Case {
         fn new(steps: usize, sub: usize, rho: f64, vary: bool) -> Case {
-            let p = BoomParams::defaults();
+            Case::of(&BoomParams::defaults(), steps, sub, rho, vary)
+        }
+
+        fn of(p: &BoomParams, steps: usize, sub: usize, rho: f64, vary: bool) -> Case {
             let chain = Chain::new(&p.length, &p.pose);
-            let st = Structure::new(&p, &chain).unwrap();
+            let st = Structure::new(p, &chain).unwrap();
             let dt0 = 0.3;
             let h = dt0 / sub as f64;
             let nm = Newmark::new(&st.mass, &st.damping, &st.stiffness, h, 0.25, 0.5).unwrap();
@@ -543,6 +546,18 @@ mod tests {
     fn recursion_equals_direct_form_cross_correlated_time_varying() {
         check_joint(&Case::new(12, 4, 0.6, true));
         check_joint(&Case::new(10, 2, -0.15, true));
+    }
+
+    #[test]
+    fn recursion_equals_direct_form_with_mass_proportional_damping() {
+        use crate::params::{Alpha, DampingModel};
+        for alpha in [Alpha::FirstModeRatio(0.02), Alpha::Given(2.0)] {
+            let p = BoomParams {
+                damping_model: DampingModel::MassProportional(alpha),
+                ..BoomParams::defaults()
+            };
+            check_joint(&Case::of(&p, 12, 3, 0.3, true));
+        }
     }
 
     #[test]

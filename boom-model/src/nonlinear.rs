@@ -16,7 +16,9 @@
 //! a_rj = 1 (j < r), ½ (j = r), 0 (j > r),   μ'_j = ½ m_j + Σ_{r>j} m_r,
 //! ```
 //!
-//! with K, C the joint-spring and damper chains, τ⁰_j = g μ'_j l_j cos φ⁰_j the spring
+//! with K the joint-spring chain, C the linear model's damping (the damper chain, or α M(φ⁰)
+//! with mass-proportional damping: a viscous law whose linearisation is the linear
+//! model's), τ⁰_j = g μ'_j l_j cos φ⁰_j the spring
 //! preload that holds the weight at the pose (so θ = 0 is an equilibrium), and the bend
 //! force F_b = |F_b| d_b(φ) at the pin of joint b+2, whose direction turns with section b+2:
 //! d_b(φ) = R(θ_{b+2}) d⁰_b. Its generalised force is Q_k = F_b · l_k e⊥(φ_k) for every
@@ -102,7 +104,8 @@ impl NonlinearChain {
             lever: Chain::weight_levers(&m),
             inertia: std::array::from_fn(|i| m[i] * chain.length[i].powi(2) / 12.0),
             stiffness: chain_matrix(&p.stiffness),
-            damping: chain_matrix(&p.damping),
+            // the linear model's C: joint dampers (the chain in c) or C = α M at the pose
+            damping: linear.damping,
             // the spring preload holds the weight at the pose: τ⁰ = −τ_g
             preload: -chain.gravity_load(&m),
             linear,
@@ -232,6 +235,7 @@ impl NonlinearChain {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use crate::params::{Alpha, DampingModel};
     use crate::simulation::{BendInputs, BoomSimulation};
 
     /// A pulse train at bends 3..7 along fixed directions on a 0.01 s grid over `stop` s.
@@ -277,10 +281,11 @@ mod tests {
 
     /// Largest |θ_Newmark − θ_RK4| over the run (rad) with Newmark sub-step `h`, and the
     /// largest |θ|.
-    fn newmark_against_rk4(h_internal: f64) -> (f64, f64) {
+    fn newmark_against_rk4(h_internal: f64, damping_model: DampingModel) -> (f64, f64) {
         let p = BoomParams {
             h_internal,
             bounds_enabled: false,
+            damping_model,
             ..BoomParams::defaults()
         };
         let h = history(1.0, 6.0);
@@ -312,16 +317,20 @@ mod tests {
         // equations with RK4 (independent integrations): they agree, and converge to each
         // other at first order in the Newmark step — a jump of a held input enters Newmark's
         // trapezoidal load as a ramp over one sub-step (a shift of half a sub-step)
-        let (d1, scale) = newmark_against_rk4(2e-4);
-        let (d2, _) = newmark_against_rk4(1e-4);
-        assert!(scale > 1e-3, "the load should move the boom: {scale}");
-        // measured: 1e-3 s → 4.0e-3, 2e-4 s → 7.3e-4, 1e-4 s → 3.6e-4 of the largest θ
-        assert!(d1 < 1e-3 * scale, "{d1:e} of {scale:e}");
-        let order = (d1 / d2).log2();
-        assert!(
-            (0.8..1.3).contains(&order),
-            "observed order {order} ({d1:e} → {d2:e})"
-        );
+        // (with either damping model: mass-proportional C = α M with ζ₁ = 2 % as well)
+        let mass_proportional = DampingModel::MassProportional(Alpha::FirstModeRatio(0.02));
+        for damping in [DampingModel::Joints, mass_proportional] {
+            let (d1, scale) = newmark_against_rk4(2e-4, damping);
+            let (d2, _) = newmark_against_rk4(1e-4, damping);
+            assert!(scale > 1e-3, "the load should move the boom: {scale}");
+            // measured: 1e-3 s → 4.0e-3, 2e-4 s → 7.3e-4, 1e-4 s → 3.6e-4 of the largest θ
+            assert!(d1 < 1e-3 * scale, "{damping:?}: {d1:e} of {scale:e}");
+            let order = (d1 / d2).log2();
+            assert!(
+                (0.8..1.3).contains(&order),
+                "{damping:?}: observed order {order} ({d1:e} → {d2:e})"
+            );
+        }
     }
 
     #[test]

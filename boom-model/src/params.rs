@@ -17,6 +17,25 @@ pub enum MassModel {
     Consistent,
 }
 
+/// Which damping builds C.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum DampingModel {
+    /// Joint dampers c_2..c_7 (N·m·s/rad) on the joint rotations: the chain of Table 3.
+    Joints,
+    /// Mass-proportional damping C = α M (paper section 2).
+    MassProportional(Alpha),
+}
+
+/// Where α of C = α M comes from.
+#[derive(Debug, Clone, Copy, PartialEq)]
+pub enum Alpha {
+    /// α itself (1/s).
+    Given(f64),
+    /// The first mode's damping ratio ζ₁: α = 2 ζ₁ ω₁, ω₁ the first undamped natural
+    /// frequency (rad/s) at the pose.
+    FirstModeRatio(f64),
+}
+
 /// How the six force channels share one ellipsoid.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Coupling {
@@ -35,8 +54,10 @@ pub struct BoomParams {
     pub length: [f64; 7],
     /// Joint stiffnesses k_1..k_7 (N·m/rad); k_1 unused (joint 1 disregarded).
     pub stiffness: [f64; 7],
-    /// Joint damping c_1..c_7 (N·m·s/rad); c_1 unused.
+    /// Joint damping c_1..c_7 (N·m·s/rad); c_1 unused; used with [`DampingModel::Joints`].
     pub damping: [f64; 7],
+    /// Which damping builds C.
+    pub damping_model: DampingModel,
     /// Turntable radius d_1 (m), for I_1 = ½ m_1 d_1² only.
     pub turntable_radius: f64,
     /// Working pose: D-H joint angles (rad), index 0 = slew (unused in plane).
@@ -76,6 +97,34 @@ fn array(p: &impl Parameters, name: &str) -> Result<[f64; 7], String> {
     Ok(out)
 }
 
+/// The damping model from `damping_model`, `damping_alpha` and `damping_ratio_target`;
+/// errors name the parameter.
+fn damping_model(store: &impl Parameters) -> Result<DampingModel, String> {
+    let alpha = store.real("damping_alpha")?;
+    let target = store.real("damping_ratio_target")?;
+    if !(alpha >= 0.0) || !alpha.is_finite() {
+        return Err(format!(
+            "damping_alpha = {alpha} 1/s must not be negative (C = alpha M)"
+        ));
+    }
+    if !(0.0..1.0).contains(&target) {
+        return Err(format!(
+            "damping_ratio_target = {target} must lie in [0, 1): a damping ratio of 1 or more is no vibration (0: use damping_alpha)"
+        ));
+    }
+    match store.integer("damping_model")? {
+        0 => Ok(DampingModel::Joints),
+        1 if target > 0.0 && alpha > 0.0 => Err(format!(
+            "damping_alpha = {alpha} 1/s and damping_ratio_target = {target} are both set: give one (damping_ratio_target = 0 uses damping_alpha)"
+        )),
+        1 if target > 0.0 => Ok(DampingModel::MassProportional(Alpha::FirstModeRatio(target))),
+        1 => Ok(DampingModel::MassProportional(Alpha::Given(alpha))),
+        x => Err(format!(
+            "damping_model = {x} must be 0 (joint dampers c) or 1 (mass-proportional, C = alpha M)"
+        )),
+    }
+}
+
 impl BoomParams {
     /// Reads the parameters by name, checking each; the error names the variable.
     pub fn from_parameters(store: &impl Parameters) -> Result<BoomParams, String> {
@@ -97,11 +146,13 @@ impl BoomParams {
                 ))
             }
         };
+        let damping_model = damping_model(store)?;
         let p = BoomParams {
             mass: array(store, "m")?,
             length: array(store, "l")?,
             stiffness: array(store, "k")?,
             damping: array(store, "c")?,
+            damping_model,
             turntable_radius: store.real("d1")?,
             pose: array(store, "pose")?.map(f64::to_radians),
             mass_model,

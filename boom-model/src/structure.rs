@@ -12,10 +12,13 @@
 //!   equilibrium: the cylinders hold the static load (the weight's generalised force
 //!   [`Chain::gravity_load`]), so θ is the vibration about it and the weight's first-order
 //!   term does not appear; its second-order term is K_g.
-//! - C: the same chain in c (N·m·s/rad).
+//! - C (N·m·s/rad): the same chain in c (joint dampers, the default), or mass-proportional
+//!   damping C = α M (paper section 2; α in 1/s, given or set so that the first mode has a
+//!   target damping ratio: α = 2 ζ₁ ω₁ with ω₁ the first undamped natural frequency, since
+//!   C = α M is diagonal in the undamped modes with ζ_n = α / (2 ω_n)).
 
 use crate::kinematics::Chain;
-use crate::params::{BoomParams, MassModel};
+use crate::params::{Alpha, BoomParams, DampingModel, MassModel};
 use crate::{Mat, Vector, DOF};
 
 /// One mode of the damped structure at the pose.
@@ -40,6 +43,8 @@ pub struct Structure {
     pub joint_stiffness: Mat<DOF, DOF>,
     /// Diagonal of the gravity stiffness K_g (N·m/rad; zero when it is switched off).
     pub gravity_stiffness: Vector<DOF>,
+    /// α of C = α M in use (1/s); 0 with joint dampers.
+    pub mass_damping_alpha: f64,
 }
 
 /// The tridiagonal chain matrix of joint coefficients x_2..x_7 (x_1 unused).
@@ -69,6 +74,24 @@ pub fn smallest_eigen(a: &Mat<DOF, DOF>) -> (f64, Vector<DOF>) {
     (e.eigenvalues[i], e.eigenvectors.column(i).into_owned())
 }
 
+/// Undamped natural frequencies (Hz, ascending) of K φ = ω² M φ, M positive definite.
+fn undamped(mass: &Mat<DOF, DOF>, stiffness: &Mat<DOF, DOF>) -> [f64; DOF] {
+    let l = nalgebra::Cholesky::new(*mass)
+        .expect("M checked positive definite")
+        .l();
+    let li = l.try_inverse().expect("triangular factor is invertible");
+    let a = li * stiffness * li.transpose();
+    let mut w: Vec<f64> = nalgebra::SymmetricEigen::new(a)
+        .eigenvalues
+        .iter()
+        .map(|x| x.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
+        .collect();
+    w.sort_by(f64::total_cmp);
+    let mut out = [0.0; DOF];
+    out.copy_from_slice(&w);
+    out
+}
+
 fn degrees(x: &[f64]) -> String {
     let parts: Vec<String> = x.iter().map(|v| format!("{:.4}", v.to_degrees())).collect();
     parts.join(", ")
@@ -88,7 +111,6 @@ impl Structure {
             MassModel::Consistent => chain.consistent_mass(&rods),
         };
         let joint_stiffness = chain_matrix(&p.stiffness);
-        let damping = chain_matrix(&p.damping);
         if nalgebra::Cholesky::new(joint_stiffness).is_none() {
             return Err(format!(
                 "stiffness matrix is not positive definite (k[2..7] = {:?} N.m/rad; every k[2..7] must be > 0)",
@@ -119,31 +141,31 @@ impl Structure {
         if nalgebra::Cholesky::new(mass).is_none() {
             return Err("mass matrix is not positive definite".into());
         }
+        let (damping, mass_damping_alpha) = match p.damping_model {
+            DampingModel::Joints => (chain_matrix(&p.damping), 0.0),
+            DampingModel::MassProportional(alpha) => {
+                let alpha = match alpha {
+                    Alpha::Given(a) => a,
+                    Alpha::FirstModeRatio(zeta) => {
+                        2.0 * zeta * 2.0 * std::f64::consts::PI * undamped(&mass, &stiffness)[0]
+                    }
+                };
+                (mass * alpha, alpha)
+            }
+        };
         Ok(Structure {
             mass,
             damping,
             stiffness,
             joint_stiffness,
             gravity_stiffness,
+            mass_damping_alpha,
         })
     }
 
     /// Undamped natural frequencies (Hz, ascending) from K φ = ω² M φ.
     pub fn natural_frequencies(&self) -> [f64; DOF] {
-        let l = nalgebra::Cholesky::new(self.mass)
-            .expect("M checked positive definite")
-            .l();
-        let li = l.try_inverse().expect("triangular factor is invertible");
-        let a = li * self.stiffness * li.transpose();
-        let mut w: Vec<f64> = nalgebra::SymmetricEigen::new(a)
-            .eigenvalues
-            .iter()
-            .map(|x| x.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
-            .collect();
-        w.sort_by(f64::total_cmp);
-        let mut out = [0.0; DOF];
-        out.copy_from_slice(&w);
-        out
+        undamped(&self.mass, &self.stiffness)
     }
 
     /// The six modes of the damped structure, ascending in frequency: the eigenvalues λ of
@@ -312,6 +334,94 @@ mod tests {
         assert!(s.stiffness_min_eigenvalue() > 0.0);
     }
 
+    /// C = α M: every mode has ζ_n = α/(2 ω_n) exactly (the damped eigenvalues of the
+    /// first-order system against the undamped frequencies); a target first-mode ratio
+    /// gives that ratio and α = 2 ζ₁ ω₁; an α of the paper's range (0.01–10 1/s) as given.
+    #[test]
+    fn mass_proportional_damping_gives_alpha_over_two_omega() {
+        let chain = |p: &BoomParams| Chain::new(&p.length, &p.pose);
+        for damping_model in [
+            DampingModel::MassProportional(Alpha::FirstModeRatio(0.02)),
+            DampingModel::MassProportional(Alpha::FirstModeRatio(0.5)),
+            DampingModel::MassProportional(Alpha::Given(0.01)),
+            DampingModel::MassProportional(Alpha::Given(0.5)),
+        ] {
+            let p = BoomParams {
+                damping_model,
+                ..BoomParams::defaults()
+            };
+            let s = Structure::new(&p, &chain(&p)).unwrap();
+            let alpha = s.mass_damping_alpha;
+            let w1 = 2.0 * std::f64::consts::PI * s.natural_frequencies()[0];
+            match damping_model {
+                DampingModel::MassProportional(Alpha::FirstModeRatio(z)) => {
+                    assert!((alpha - 2.0 * z * w1).abs() < 1e-12 * alpha)
+                }
+                DampingModel::MassProportional(Alpha::Given(a)) => assert_eq!(alpha, a),
+                DampingModel::Joints => unreachable!(),
+            }
+            assert_eq!(s.damping, s.mass * alpha);
+            for (m, f) in s.modes().iter().zip(s.natural_frequencies()) {
+                let w = 2.0 * std::f64::consts::PI * f;
+                assert!((m.frequency - f).abs() < 1e-9 * f, "{} vs {f}", m.frequency);
+                assert!(
+                    (m.damping - alpha / (2.0 * w)).abs() < 1e-9,
+                    "{damping_model:?}: {} vs {}",
+                    m.damping,
+                    alpha / (2.0 * w)
+                );
+            }
+        }
+        // the joint dampers of Table 3 stay the default
+        let d = BoomParams::defaults();
+        assert_eq!(d.damping_model, DampingModel::Joints);
+        assert_eq!(
+            Structure::new(&d, &chain(&d)).unwrap().mass_damping_alpha,
+            0.0
+        );
+    }
+
+    #[test]
+    fn bad_damping_parameters_name_the_parameter() {
+        let mut all: Vec<(String, String)> = crate::starts::STARTS
+            .iter()
+            .map(|(n, v)| (n.to_string(), v.to_string()))
+            .collect();
+        let with = |extra: &[(&str, &str)], all: &mut Vec<(String, String)>| {
+            let mut a = all.clone();
+            a.extend(extra.iter().map(|(n, v)| (n.to_string(), v.to_string())));
+            BoomParams::from_parameters(&model_params::Named(a))
+        };
+        let cases: &[(&[(&str, &str)], &str)] = &[
+            (
+                &[("damping_model", "1"), ("damping_alpha", "-0.5")],
+                "damping_alpha = -0.5 1/s must not be negative",
+            ),
+            (
+                &[("damping_model", "1"), ("damping_ratio_target", "1")],
+                "damping_ratio_target = 1 must lie in [0, 1)",
+            ),
+            (
+                &[("damping_model", "1"), ("damping_ratio_target", "1.5")],
+                "damping_ratio_target = 1.5 must lie in [0, 1)",
+            ),
+            (
+                &[
+                    ("damping_model", "1"),
+                    ("damping_ratio_target", "0.02"),
+                    ("damping_alpha", "0.1"),
+                ],
+                "are both set: give one",
+            ),
+            (&[("damping_model", "2")], "damping_model = 2 must be 0"),
+        ];
+        for (extra, want) in cases {
+            let e = with(extra, &mut all).unwrap_err();
+            assert!(e.contains(want), "{extra:?}: {e}");
+        }
+        assert!(with(&[("damping_model", "1"), ("damping_alpha", "10")], &mut all).is_ok());
+    }
+
     #[test]
     fn modes_of_a_single_oscillator_are_exact() {
         // an uncoupled diagonal system: each mode is ω = sqrt(k/m), ζ = c/(2 sqrt(km)),
@@ -332,6 +442,7 @@ mod tests {
             stiffness: k,
             joint_stiffness: k,
             gravity_stiffness: Vector::zeros(),
+            mass_damping_alpha: 0.0,
         };
         for (i, mode) in s.modes().iter().enumerate() {
             let w = (k[(i, i)] / m[(i, i)]).sqrt();

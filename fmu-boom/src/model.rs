@@ -57,8 +57,9 @@ fn write_outputs(store: &mut Store, out: &BoomOutputs) {
     store.set_boolean(vr::VALID, out.valid);
 }
 
-/// The calculated parameters: the damped modes at the pose and the smallest eigenvalue of
-/// K + K_g, computed once when the run is built.
+/// The calculated parameters: the damped modes at the pose, the smallest eigenvalue of
+/// K + K_g and the α of mass-proportional damping in use, computed once when the run is
+/// built.
 fn write_calculated(store: &mut Store, sim: &BoomSimulation) {
     for (i, mode) in sim.modes().iter().enumerate() {
         store.set_real(vr::MODE_FREQUENCY[i], mode.frequency);
@@ -68,6 +69,7 @@ fn write_calculated(store: &mut Store, sim: &BoomSimulation) {
         vr::STIFFNESS_MIN_EIGENVALUE,
         sim.structure().stiffness_min_eigenvalue(),
     );
+    store.set_real(vr::DAMPING_ALPHA_USED, sim.structure().mass_damping_alpha);
 }
 
 impl Model for BoomModel {

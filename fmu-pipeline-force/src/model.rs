@@ -56,7 +56,7 @@ impl Running {
             store.set_real(vr::BEND_ANGLE[b], f.geometry.angle[b].to_degrees());
             store.set_real(vr::PRESSURE_MID[b], f.pressure[b] / 1e6);
         }
-        let s = self.params.pump.at(t);
+        let s = self.params.pump.nominal().at(t);
         let ub = &self.params.uncertain;
         store.set_real(
             vr::P_OUTLET_MID,

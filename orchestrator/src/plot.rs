@@ -413,9 +413,19 @@ pub fn sweep_figure(
             .y_desc("tip (m)")
             .draw()
             .map_err(plot_error)?;
-        let curves: [SweepCurve; 3] = [
+        let curves: [SweepCurve; 5] = [
             ("largest |bound|", BLUE, |p| p.tip_bound),
             ("largest half-width", RED, |p| p.tip_half_width),
+            (
+                "largest |bound|, physical sources alone (no radius_floor)",
+                RGBColor(0, 170, 220),
+                |p| p.physical_tip_bound,
+            ),
+            (
+                "largest half-width, physical sources alone",
+                RGBColor(230, 140, 0),
+                |p| p.physical_tip_half_width,
+            ),
             ("midpoint amplitude", BLACK, |p| p.tip_mid_amplitude),
         ];
         for (label, colour, f) in curves {

@@ -340,6 +340,8 @@ pub struct Findings {
     /// Steady pumping at the pose (the envelope's periodic steady state), if the load is
     /// periodic (not with a force table).
     pub steady: Option<crate::envelope::evaluate::PointResult>,
+    /// What the bound rests on: each source alone, and the damping halved and doubled.
+    pub budget: crate::budget::Budget,
 }
 
 impl Findings {
@@ -443,7 +445,7 @@ pub fn sweep_md(f: &Findings) -> String {
     );
     let f1 = f.modes[0].frequency;
     let mut s = format!(
-        "{}.{} swept over {} values from {} to {} in steady pumping at the default pose (the periodic steady state of each value, computed as `boomsim envelope --sweep` does; {:.2} s in all, {:.4} s per value). Largest tip bound {:.4} m at {}.{} = {} ({}); tip half-width there {:.4} m, midpoint amplitude {:.4} m. `sweep.csv`, `sweep.svg`, `sweep.png`.\n",
+        "{}.{} swept over {} values from {} to {} in steady pumping at the default pose (the periodic steady state of each value, computed as `boomsim envelope --sweep` does; {:.2} s in all, {:.4} s per value). Largest tip bound {:.4} m at {}.{} = {} ({}); tip half-width there {:.4} m (the physical sources alone, without radius_floor: {:.4} m, tip bound {:.4} m), midpoint amplitude {:.4} m. The chart draws the physical-only bound beside the total. `sweep.csv`, `sweep.svg`, `sweep.png`.\n",
         sweep.component,
         sweep.variable,
         sweep.count,
@@ -457,6 +459,8 @@ pub fn sweep_md(f: &Findings) -> String {
         peak.value,
         if sweep.is_stroke_period() { format!("{:.1} strokes per minute", 60.0 / peak.value) } else { "—".to_string() },
         peak.tip_half_width,
+        peak.physical_tip_half_width,
+        peak.physical_tip_bound,
         peak.tip_mid_amplitude
     );
     if sweep.is_stroke_period() {
@@ -472,6 +476,53 @@ pub fn sweep_md(f: &Findings) -> String {
 
 /// Why the paper's Table 8 rows 2 and 7 cannot be matched (physics.md §4).
 pub const TABLE8_ROWS_2_AND_7: &str = "Rows 2 and 7 of the paper's Table 8 (0.07° and 0.12°, beside 2.07° on rod 3) do not follow from any reading tried — units, the swapped table captions, both mass models, absolute or relative rotations, several force mappings: with the chain stiffness, θ₂ is the whole moment about joint 2 over k₂, so a tiny rod-2 rotation beside a large rod-3 one needs loads that cancel at the base (a static equivalent of −282, +172, −22, +13, +13, −26 kN). The two rows also break the paper's own eq. 28: 11.85 m · sin 0.07° = 0.0145 m, not 0.002 m; 4.25 m · sin 0.12° = 0.0089 m, not 0.001 m. Table 8 is therefore a magnitude to hold the results against (about 1–2°, ±1.05 m summed), not a case to reproduce; the ratio column says how far each row is.";
+
+/// ", text", or nothing for an empty text.
+fn with_comma(text: String) -> String {
+    if text.is_empty() {
+        text
+    } else {
+        format!(", {text}")
+    }
+}
+
+/// The run's length (s).
+fn stop_time(runs: &StudyRuns) -> f64 {
+    runs.bounds.times.last().copied().unwrap_or(0.0)
+        - runs.bounds.times.first().copied().unwrap_or(0.0)
+}
+
+/// The damping line of the Result section: the tip bound with the boom's damping halved
+/// and doubled.
+pub fn damping_md(b: &crate::budget::Budget) -> String {
+    let case = |id: &str| b.row(id);
+    let (Some(all), Some(half), Some(double)) =
+        (case("everything"), case("damping:0.5"), case("damping:2"))
+    else {
+        return String::new();
+    };
+    let steady = |r: &crate::budget::Row| {
+        r.steady
+            .as_ref()
+            .map(|st| format!("±{:.4} m in steady pumping, ", st.tip_bound))
+            .unwrap_or_default()
+    };
+    let line = |r: &crate::budget::Row| {
+        format!(
+            "ζ₁ = {:.3} %: {}[{:.4}, {:.4}] m from rest",
+            100.0 * r.zeta1,
+            steady(r),
+            r.from_rest.tip.0,
+            r.from_rest.tip.1
+        )
+    };
+    format!(
+        "- Damping: the first mode's damping ratio {:.3} % follows from the Boom's damping (`damping_model`; by default Table 3's joint dampers as printed, not measured on a boom) and sets the bound near resonance. Tip bound with the boom's damping halved ({}) and doubled ({}).\n",
+        100.0 * all.zeta1,
+        line(half),
+        line(double)
+    )
+}
 
 /// The report text.
 #[allow(clippy::too_many_arguments)]
@@ -493,7 +544,7 @@ pub fn report_md(
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let tip = checks.quantities.last().expect("tip");
     s.push_str(&format!(
-        "- Containment: **{}** — {} Monte Carlo samples, every joint angle, end offset and the tip at every communication point inside the bounds ({}).\n- Bound attained: **{}** — for the tip and every rod an admissible force history reaches the upper bound (largest relative error {:.1e}).\n- Linear validity: **{}** — largest rotation bound {:.3}° against ±{}°.\n- First mode {:.4} Hz, damping ratio {:.2} %; tip vertical displacement bounded in [{:.4}, {:.4}] m over {} s from rest{}.\n\n",
+        "- Containment: **{}** — {} Monte Carlo samples, every joint angle, end offset and the tip at every communication point inside the bounds ({}).\n- Bound attained: **{}** — for the tip and every rod an admissible force history reaches the upper bound (largest relative error {:.1e}).\n- Linear validity: **{}** — largest rotation bound {:.3}° against ±{}°.\n- First mode {:.4} Hz, damping ratio {:.2} %; tip vertical displacement bounded in [{:.4}, {:.4}] m over {} s from rest (half-width ±{:.4} m{}){}.\n{}\n",
         pass(checks.passed()),
         runs.samples.len(),
         if checks.passed() { "0 points outside".to_string() } else { format!("{} points outside", checks.quantities.iter().map(|q| q.outside).sum::<usize>()) },
@@ -507,11 +558,21 @@ pub fn report_md(
         tip.bound_range.0,
         tip.bound_range.1,
         runs.bounds.times.last().copied().unwrap_or(0.0) - runs.bounds.times.first().copied().unwrap_or(0.0),
+        findings.budget.rows[0].from_rest.tip_half_width,
+        with_comma(crate::budget::of_which(&findings.budget, false)),
         match &findings.steady {
-            Some(st) => format!("; in steady pumping ±{:.4} m", st.tip_bound),
+            Some(st) => format!(
+                "; in steady pumping ±{:.4} m (half-width ±{:.4} m{})",
+                st.tip_bound,
+                st.tip_half_width,
+                with_comma(crate::budget::of_which(&findings.budget, true))
+            ),
             None => String::new(),
-        }
+        },
+        damping_md(&findings.budget),
     ));
+    s.push_str("### What the bound rests on: the uncertainty budget\n\n");
+    s.push_str(&crate::budget::tip_md(&findings.budget, stop_time(runs)));
     s.push_str("## The boom at the working pose\n\n");
     s.push_str(&boom_md(findings));
     s.push_str("\n## Table 8 beside the paper\n\n");
@@ -520,7 +581,7 @@ pub fn report_md(
         "\nWhere the forces come from: {}. The paper's own excitation is an unpublished EDEM run (its Figure 5 exists only as a caption), so its force magnitudes are unknown; the bounds here are the exact bounds of the linear model for the force process it receives (see the checks), valid while the rotations stay small (see the validity).\n\n{TABLE8_ROWS_2_AND_7}\n\n",
         match &config.force_table {
             Some(t) => format!("the force table {} (midpoint and radius its envelope over the runs)", t.display()),
-            None => "the PipelineForce FMU (see its force_model and radius_floor in the parameter table: by default the section momentum balance — the plug inertia of the concrete in each section's pipe as the pump's flow pulses, zero mean over a stroke — with a radius of at least radius_floor)".to_string(),
+            None => "the PipelineForce FMU (see its force_model, its ranges and radius_floor in the parameter table: by default the section momentum balance — the plug inertia of the concrete in each section's pipe as the pump's flow pulses, zero mean over a stroke — with the exact range over density, mean flow, changeover time and flow stall as its radius, at least the allowance radius_floor; the uncertainty budget above says what each carries)".to_string(),
         },
     ));
     s.push_str("## Attained worst case\n\n");
@@ -529,9 +590,13 @@ pub fn report_md(
     s.push_str(&validity_md(findings));
     if let Some(st) = &findings.steady {
         s.push_str(&format!(
-            "\n## Steady pumping at this pose\n\nThe run above starts from rest and covers {} s; the lightly damped boom is still building up at its end. Pumping goes on for minutes: the periodic steady state of the same model and load (the envelope's computation, `boomsim envelope`) gives at this pose a tip half-width of ±{:.4} m, a midpoint amplitude of {:.4} m and a tip bound of ±{:.4} m, rod half-widths {} deg, and a largest rotation bound of {:.3}° ({}).\n",
+            "\n## Steady pumping at this pose\n\nThe run above starts from rest and covers {} s; the lightly damped boom is still building up at its end. Pumping goes on for minutes: the periodic steady state of the same model and load (the envelope's computation, `boomsim envelope`) gives at this pose a tip half-width of ±{:.4} m{}, a midpoint amplitude of {:.4} m and a tip bound of ±{:.4} m, rod half-widths {} deg, and a largest rotation bound of {:.3}° ({}).\n",
             runs.bounds.times.last().copied().unwrap_or(0.0) - runs.bounds.times.first().copied().unwrap_or(0.0),
             st.tip_half_width,
+            match crate::budget::of_which(&findings.budget, true) {
+                w if w.is_empty() => w,
+                w => format!(" ({w}; the budget above)"),
+            },
             st.tip_mid_amplitude,
             st.tip_bound,
             st.rod_half_width.iter().map(|x| format!("{x:.3}")).collect::<Vec<_>>().join(", "),
@@ -543,6 +608,8 @@ pub fn report_md(
         s.push_str("\n## Resonance chart\n\n");
         s.push_str(&sweep_md(findings));
     }
+    s.push_str("\n## Uncertainty budget of the rods\n\n");
+    s.push_str(&crate::budget::rods_md(&findings.budget));
     s.push('\n');
     s.push_str("## Checks\n\n");
     s.push_str(&checks_md(checks));
@@ -562,9 +629,11 @@ pub fn report_md(
         runs.monte_carlo_seconds / runs.bounds_seconds.max(1e-12)
     ));
     s.push_str(&format!(
-        "Bounds run in Monte Carlo samples (bounds run / one deterministic run): {:.2}. Worst cases (7 adjoint passes and replays) and the nonlinear check: {:.3} s.{}\n\n",
+        "Bounds run in Monte Carlo samples (bounds run / one deterministic run): {:.2}. Worst cases (7 adjoint passes and replays) and the nonlinear check: {:.3} s. Uncertainty budget ({} cases beside the study, each a bounds run and a steady state): {:.3} s.{}\n\n",
         runs.bounds_seconds / one_run_seconds.max(1e-12),
         findings.worst_seconds,
+        findings.budget.rows.len() - 1,
+        findings.budget.seconds,
         match &findings.sweep {
             Some((sw, _, t)) => format!(" Sweep: {t:.3} s for {} values ({:.4} s per value).", sw.count, t / sw.count as f64),
             None => String::new(),

@@ -253,7 +253,15 @@ pub fn execute(
     let one_run = t.elapsed().as_secs_f64();
     let checks = check(&runs)?;
     let table = table8(&checks, &runs.bounds);
-    let findings = findings(spec, &cache, &overrides, &runs, jobs, cfg.sweep.as_deref())?;
+    let findings = findings(
+        spec,
+        &cache,
+        &overrides,
+        &runs,
+        &run,
+        jobs,
+        cfg.sweep.as_deref(),
+    )?;
     let interval_text = if intervals.is_empty() {
         None
     } else {
@@ -270,6 +278,7 @@ pub fn execute(
     let write = |name: &str, text: &str| dir.write(name, text);
     let write_figure = |stem: &str, figure: &Figure| dir.write_figure(stem, figure);
     write("bounds.csv", &runs.bounds.to_csv())?;
+    write("budget.csv", &crate::budget::csv(&findings.budget))?;
     write("mc_envelope.csv", &envelope_csv(&runs))?;
     write("table8.csv", &table8_csv(&table, &checks))?;
     write("table8.md", &table8_md(&table, &checks))?;
@@ -315,7 +324,7 @@ pub fn execute(
     let tip = checks.quantities.last().expect("tip");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let summary = format!(
-        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest{}; validity {} (largest rotation bound {:.2}° of ±{}°); containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e}); bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
+        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest (half-width ±{:.4} m{}){}; validity {} (largest rotation bound {:.2}° of ±{}°); containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e}); bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
         system.display(),
         run.stop - run.start,
         run.step,
@@ -324,8 +333,15 @@ pub fn execute(
         findings.modes[0].frequency,
         tip.bound_range.0,
         tip.bound_range.1,
+        findings.budget.rows[0].from_rest.tip_half_width,
+        comma(crate::budget::of_which(&findings.budget, false)),
         match &findings.steady {
-            Some(st) => format!(", ±{:.4} m in steady pumping", st.tip_bound),
+            Some(st) => format!(
+                ", ±{:.4} m in steady pumping (half-width ±{:.4} m{})",
+                st.tip_bound,
+                st.tip_half_width,
+                comma(crate::budget::of_which(&findings.budget, true))
+            ),
             None => String::new(),
         },
         pass(findings.validity.passed()),
@@ -358,13 +374,23 @@ pub fn execute(
     })
 }
 
-/// The boom at the pose, the validity, the worst cases with the nonlinear check and the
-/// optional sweep, for the study's case.
+/// ", text", or nothing for an empty text.
+fn comma(text: String) -> String {
+    if text.is_empty() {
+        text
+    } else {
+        format!(", {text}")
+    }
+}
+
+/// The boom at the pose, the validity, the worst cases with the nonlinear check, the
+/// optional sweep and the uncertainty budget, for the study's case.
 fn findings(
     spec: &crate::ssp::SystemSpec,
     cache: &FmuCache,
     overrides: &[(String, String, String)],
     runs: &crate::study::StudyRuns,
+    run: &crate::master::RunOptions,
     jobs: usize,
     sweep: Option<&str>,
 ) -> Result<Findings> {
@@ -398,20 +424,17 @@ fn findings(
         None => None,
     };
     // steady pumping at the pose: the envelope's point, for a periodic load
-    let pf = pipeline_force_model::params::PipelineParams::from_parameters(&model_params::Named(
-        env.case().pf.clone(),
-    ))
-    .map_err(|e| Error::System(format!("pf: {e}")))?;
-    let steady = if pf.force_table.is_empty() {
-        Some(crate::envelope::evaluate::evaluate(
-            env.case(),
-            &env.default_point(),
-            false,
-        )?)
-    } else {
-        None
-    };
+    let steady = crate::budget::steady_of(&env)?;
+    let budget = crate::budget::compute(
+        spec,
+        cache,
+        overrides,
+        run,
+        (&runs.bounds, steady.as_ref()),
+        jobs,
+    )?;
     Ok(Findings {
+        budget,
         steady,
         modes: structure.modes(),
         stiffness_min: structure.stiffness_min_eigenvalue(),

@@ -1,6 +1,7 @@
 //! A one-parameter sweep (`--sweep comp.var=A..B:N`): its values, and per value the tip's
-//! largest half-width, the midpoint's largest excursion and the largest rotation half-width
-//! in steady pumping at the default pose — for the pump's stroke period, the stroke-rate
+//! largest half-width (with and without the allowance `radius_floor`), the midpoint's
+//! largest excursion and the largest rotation half-width in steady pumping at the default
+//! pose — for the pump's stroke period, the stroke-rate
 //! resonance chart: where an operator should not pump. The points are computed by the
 //! envelope (`crate::envelope`, the periodic steady state with the models' libraries),
 //! the same points `boomsim envelope --sweep` shards over processes.
@@ -86,6 +87,11 @@ pub struct SweepPoint {
     pub tip_mid_amplitude: f64,
     /// The largest |bound| of the tip over a stroke, max(|lower|, |upper|) (m).
     pub tip_bound: f64,
+    /// The tip's largest half-width from the physical sources alone, without the
+    /// allowance `radius_floor` (m).
+    pub physical_tip_half_width: f64,
+    /// The tip's largest |bound| from the physical sources alone (m).
+    pub physical_tip_bound: f64,
     /// The largest rotation half-width of rods 2..7 over a stroke (deg).
     pub rod_half_width: f64,
     /// Whether every rotation bound is within the Boom's validity_limit.
@@ -98,15 +104,21 @@ pub fn sweep_csv(sweep: &SweepSpec, points: &[SweepPoint]) -> String {
     if sweep.is_stroke_period() {
         s.push_str(",strokes_per_minute");
     }
-    s.push_str(",tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid\n");
+    s.push_str(",tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m\n");
     for p in points {
         s.push_str(&format!("{:?}", p.value));
         if sweep.is_stroke_period() {
             s.push_str(&format!(",{:?}", 60.0 / p.value));
         }
         s.push_str(&format!(
-            ",{:?},{:?},{:?},{:?},{}\n",
-            p.tip_half_width, p.tip_mid_amplitude, p.tip_bound, p.rod_half_width, p.valid
+            ",{:?},{:?},{:?},{:?},{},{:?},{:?}\n",
+            p.tip_half_width,
+            p.tip_mid_amplitude,
+            p.tip_bound,
+            p.rod_half_width,
+            p.valid,
+            p.physical_tip_half_width,
+            p.physical_tip_bound
         ));
     }
     s

@@ -404,3 +404,38 @@ fn a_default_pose_below_the_ground_is_reported_as_such() {
     );
     assert!(!report.contains("NaN"), "{report}");
 }
+
+#[test]
+fn the_physical_only_half_width_is_the_run_without_the_allowance() {
+    // every row's physical-only columns equal the same point computed with radius_floor = 0
+    let ssp = ssp();
+    let args = |extra: &[&str]| {
+        let mut a = vec![
+            "envelope",
+            ssp.to_str().unwrap(),
+            "--sweep",
+            "pf.stroke_period=2..4.5:4",
+        ];
+        a.extend_from_slice(extra);
+        a.extend(["--out", "/nonexistent"]);
+        build(&Cli::parse_from(a).run).unwrap()
+    };
+    let (with, without) = (args(&[]), args(&["--param", "pf.radius_floor=0"]));
+    let parse = |run: &orchestrator::envelope::Run| {
+        orchestrator::envelope::results::parse(&run.compute((0..4).collect(), 2).unwrap()).unwrap()
+    };
+    let (a, b) = (parse(&with), parse(&without));
+    for (p, q) in a.iter().zip(&b) {
+        assert_eq!(
+            p.get("physical_tip_half_width_m"),
+            q.get("tip_half_width_m")
+        );
+        assert_eq!(p.get("physical_tip_bound_m"), q.get("tip_bound_m"));
+        assert_eq!(
+            q.get("physical_tip_half_width_m"),
+            q.get("tip_half_width_m")
+        );
+        assert!(p.get("physical_tip_half_width_m") < p.get("tip_half_width_m"));
+        assert!(p.get("physical_tip_half_width_m") > 0.0);
+    }
+}

@@ -147,7 +147,7 @@ fn sweep_writes_the_resonance_chart() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "pf.stroke_period,strokes_per_minute,tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid"
+        "pf.stroke_period,strokes_per_minute,tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| {
@@ -169,6 +169,8 @@ fn sweep_writes_the_resonance_chart() {
             "{r:?}"
         );
         assert_eq!(r[6], 1.0, "valid");
+        // the physical sources alone: below the total, and their bound covers their half-width
+        assert!(r[7] > 0.0 && r[7] < r[2] && r[8] >= r[7], "{r:?}");
     }
     // the midpoint resonates where the stroke rate meets the first mode (4.04 s)
     let peak = rows

@@ -4,9 +4,12 @@
 //!
 //! - Section model (default): force j is the plug-inertia load on section j along its axis
 //!   t_j = (cos ψ_j, sin ψ_j), applied at the pin of joint j ([`crate::section`]); its
-//!   midpoint has zero mean over a stroke.
+//!   range is exact over density, mean flow, changeover time and flow stall
+//!   ([`crate::changeover`], [`crate::interval`]). Every admissible force has zero mean
+//!   over a stroke; the interval's midpoint, (lower + upper)/2, need not.
 //! - Elbow model: force j is the thrust on the elbow at joint j along its bisector
-//!   ([`crate::bends`]).
+//!   ([`crate::bends`]); the changeover is known there (a single changeover time and flow
+//!   stall, checked when the parameters are read).
 //!
 //! The radius is max(exact radius, `radius_floor`): the floor is the allowance for what
 //! the model leaves out (partly empty end sections, slug impacts), stated as a parameter.
@@ -31,7 +34,7 @@ pub struct BendForces {
     pub radius: [f64; BENDS],
     /// Midpoint pressure at each bend (Pa).
     pub pressure: [f64; BENDS],
-    /// Midpoint acceleration of the concrete along the pipe (m/s²).
+    /// Acceleration of the concrete along the pipe at the box's midpoint (m/s²).
     pub acceleration: f64,
 }
 
@@ -43,13 +46,14 @@ pub fn bend_forces(
     t: f64,
 ) -> BendForces {
     let geometry = params.pipe.geometry(elevation);
-    let s = params.pump.at(t);
+    let nominal = params.pump.nominal();
+    let s = nominal.at(t);
     let area = params.pipe.area();
     let mid_state = params.uncertain.midpoint(s);
     let pressure = std::array::from_fn(|b| {
         pressure(&mid_state, geometry.friction_length[b], geometry.height[b])
     });
-    let rate = params.pump.flow_rate_derivative(t);
+    let rate = nominal.flow_rate_derivative(t);
     let direction = match params.force_model {
         ForceModel::Section => std::array::from_fn(|b| {
             let psi = elevation[b + 1];
@@ -63,10 +67,14 @@ pub fn bend_forces(
         None => {
             let mut mid = [0.0; BENDS];
             let mut radius = [0.0; BENDS];
+            let rates = match params.force_model {
+                ForceModel::Section => params.pump.rate_range(t).map(|e| e.rate),
+                ForceModel::Elbow => [rate; 2],
+            };
             for b in 0..BENDS {
                 let (lo, hi) = match params.force_model {
                     ForceModel::Section => {
-                        params.uncertain.section_range(params.pipe.length[b], rate)
+                        params.uncertain.section_range(params.pipe.length[b], rates)
                     }
                     ForceModel::Elbow => params.uncertain.force_range(
                         s,
@@ -89,5 +97,197 @@ pub fn bend_forces(
         radius,
         pressure,
         acceleration: params.uncertain.flow.mid() * rate / area,
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::interval::Interval;
+    use crate::section::plug_force;
+
+    const ELEVATION: [f64; 7] = [90.0, 50.0, 20.0, -10.0, -20.0, -45.0, -80.0];
+
+    fn elevation() -> [f64; 7] {
+        ELEVATION.map(f64::to_radians)
+    }
+
+    /// Point k of n equally spaced over the interval, its ends exactly.
+    fn lin(i: Interval, k: usize, n: usize) -> f64 {
+        if k + 1 == n {
+            i.upper
+        } else {
+            i.lower + (i.upper - i.lower) * k as f64 / (n - 1).max(1) as f64
+        }
+    }
+
+    /// The plug force of every point of a grid of the four-parameter box (ρ, q̄, t_c, s),
+    /// computed directly (the pump at the point, its flow rate, the plug force): per bend
+    /// the smallest and largest value, and the grid's resolution there (the largest change
+    /// between neighbours in t_c, the steepest direction: how far the grid's extremes may
+    /// lie inside the exact ones).
+    fn grid_range(p: &PipelineParams, t: f64, n: [usize; 4]) -> [(f64, f64, f64); BENDS] {
+        let u = &p.uncertain;
+        let mut out = [(f64::INFINITY, f64::NEG_INFINITY, 0.0_f64); BENDS];
+        for a in 0..n[0] {
+            for b in 0..n[1] {
+                for d in 0..n[3] {
+                    let mut previous = [f64::NAN; BENDS];
+                    for c in 0..n[2] {
+                        let pump = p.pump.at(
+                            lin(p.pump.changeover, c, n[2]),
+                            lin(p.pump.flow_stall, d, n[3]),
+                        );
+                        let rate = pump.flow_rate_derivative(t);
+                        for (j, o) in out.iter_mut().enumerate() {
+                            let f = plug_force(
+                                lin(u.density, a, n[0]),
+                                lin(u.flow, b, n[1]),
+                                p.pipe.length[j],
+                                rate,
+                            );
+                            let step = if c > 0 { (f - previous[j]).abs() } else { 0.0 };
+                            *o = (o.0.min(f), o.1.max(f), o.2.max(step));
+                            previous[j] = f;
+                        }
+                    }
+                }
+            }
+        }
+        out
+    }
+
+    /// Each end of the interval is the plug force of a point of the box: one of the eight
+    /// (ρ, q̄, attaining changeover) vertices, evaluated directly.
+    fn attained(p: &PipelineParams, t: f64, j: usize) -> (f64, f64) {
+        let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
+        for e in p.pump.rate_range(t) {
+            let rate = p
+                .pump
+                .at(e.changeover, e.flow_stall)
+                .flow_rate_derivative(t);
+            for rho in p.uncertain.density.ends() {
+                for q in p.uncertain.flow.ends() {
+                    let f = plug_force(rho, q, p.pipe.length[j], rate);
+                    lo = lo.min(f);
+                    hi = hi.max(f);
+                }
+            }
+        }
+        (lo, hi)
+    }
+
+    /// The default box (density, mean flow, changeover time, flow stall) without the
+    /// allowance: a dense grid of the box never leaves [F_mid − F_rad, F_mid + F_rad] and
+    /// comes to both ends (within the grid's O(step²) at an interior extreme in t_c), at
+    /// times over a whole stroke, the changeovers of every duration included.
+    #[test]
+    fn a_dense_grid_of_the_box_stays_inside_the_interval_and_touches_both_ends() {
+        let mut p = PipelineParams::defaults();
+        p.radius_floor = 0.0;
+        let period = p.pump.stroke_period;
+        let mut touched = 0;
+        for k in 0..=220 {
+            // a finer spacing over the changeovers (the last 0.3 s of the stroke)
+            let t = 3.0 * period
+                + if k < 60 {
+                    k as f64 * (period - 0.35) / 60.0
+                } else {
+                    period - 0.35 + (k - 60) as f64 * 0.35 / 160.0
+                };
+            let f = bend_forces(&p, None, &elevation(), t);
+            let grid = grid_range(&p, t, [5, 5, 201, 9]);
+            for j in 0..BENDS {
+                let (lo, hi) = (f.mid[j] - f.radius[j], f.mid[j] + f.radius[j]);
+                let tol = 1e-9 * hi.abs().max(lo.abs()).max(1.0);
+                let (g_lo, g_hi, resolution) = grid[j];
+                assert!(
+                    g_lo >= lo - tol && g_hi <= hi + tol,
+                    "t = {t}, bend {}: grid [{g_lo}, {g_hi}] outside [{lo}, {hi}]",
+                    j + 2
+                );
+                // touching: the grid comes to within its own resolution of both ends
+                assert!(g_lo - lo <= resolution + tol && hi - g_hi <= resolution + tol, "t = {t}, bend {}: grid [{g_lo}, {g_hi}] vs [{lo}, {hi}], resolution {resolution}", j + 2);
+                // and each end is attained by a point of the box
+                let (a_lo, a_hi) = attained(&p, t, j);
+                assert!(
+                    (a_lo - lo).abs() <= tol && (a_hi - hi).abs() <= tol,
+                    "t = {t}"
+                );
+                if f.radius[j] > 100.0 {
+                    touched += 1;
+                }
+            }
+        }
+        assert!(
+            touched > 300,
+            "{touched} bend-times with a radius above 100 N"
+        );
+    }
+
+    #[test]
+    fn collapsed_ranges_without_the_allowance_leave_the_midpoint_only() {
+        let mut p = PipelineParams::defaults();
+        p.radius_floor = 0.0;
+        let point = |i: Interval| Interval {
+            lower: i.mid(),
+            upper: i.mid(),
+        };
+        for i in [
+            &mut p.uncertain.density,
+            &mut p.uncertain.flow,
+            &mut p.uncertain.outlet_pressure,
+            &mut p.uncertain.friction,
+            &mut p.pump.changeover,
+            &mut p.pump.flow_stall,
+        ] {
+            *i = point(*i);
+        }
+        let nominal = p.pump.nominal();
+        for k in 0..2200 {
+            let t = 0.001 * k as f64;
+            let f = bend_forces(&p, None, &elevation(), t);
+            for j in 0..BENDS {
+                assert_eq!(f.radius[j], 0.0, "t = {t}");
+                let direct = plug_force(
+                    2400.0,
+                    60.0 / 3600.0,
+                    p.pipe.length[j],
+                    nominal.flow_rate_derivative(t),
+                );
+                assert!(
+                    (f.mid[j] - direct).abs() <= 1e-9 * direct.abs().max(1.0),
+                    "t = {t}"
+                );
+            }
+        }
+    }
+
+    /// A wider changeover-time range gives a radius at least as large at every time, and
+    /// larger somewhere.
+    #[test]
+    fn widening_the_changeover_range_widens_the_interval() {
+        let mut narrow = PipelineParams::defaults();
+        narrow.radius_floor = 0.0;
+        narrow.pump.changeover = Interval::new("changeover_time", "s", 0.24, 0.26).unwrap();
+        let mut wide = narrow.clone();
+        wide.pump.changeover = Interval::new("changeover_time", "s", 0.2, 0.3).unwrap();
+        let mut larger = 0;
+        for k in 0..2200 {
+            let t = 0.001 * k as f64;
+            let (a, b) = (
+                bend_forces(&narrow, None, &elevation(), t),
+                bend_forces(&wide, None, &elevation(), t),
+            );
+            for j in 0..BENDS {
+                let (lo_a, hi_a) = (a.mid[j] - a.radius[j], a.mid[j] + a.radius[j]);
+                let (lo_b, hi_b) = (b.mid[j] - b.radius[j], b.mid[j] + b.radius[j]);
+                assert!(lo_b <= lo_a + 1e-9 && hi_b >= hi_a - 1e-9, "t = {t}");
+                if b.radius[j] > a.radius[j] + 1.0 {
+                    larger += 1;
+                }
+            }
+        }
+        assert!(larger > 100, "{larger}");
     }
 }

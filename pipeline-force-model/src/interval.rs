@@ -1,12 +1,14 @@
-//! The exact range of the bend force over the box of uncertain concrete parameters.
+//! The exact range of the bend force over the box of uncertain parameters.
 //!
 //! Section model (the default, [`ParameterBox::section_range`]): the load on section i is
-//! the plug inertia F = −ρ l_i q̄ s_q'(t) ([`crate::section`]). Of the uncertain inputs only
-//! the density ρ and the mean flow q̄ enter (outlet pressure and friction do not: they load
-//! no section, see the momentum balance); the changeover time and the flow stall shape
-//! s_q'(t) and are fixed parameters. For fixed t, F is the product ρ q̄ (both positive) times
-//! a constant −l_i s_q'(t): monotone in each of ρ and q̄, so its extremes over the box are at
-//! vertices (the argument below); the four vertices are evaluated.
+//! the plug inertia F = −ρ l_i q̄ s_q'(t) ([`crate::section`]). The uncertain inputs that
+//! enter it are the density ρ, the mean flow q̄ and, through s_q'(t), the changeover time
+//! and the flow stall (outlet pressure and friction do not: they load no section, see the
+//! momentum balance). The exact range of s_q'(t) over the changeover's box is
+//! [r_lo, r_hi] ([`crate::changeover::PumpBox::rate_range`], attained); (ρ, q̄) and
+//! (t_c, s) are independent, so the set of (ρ, q̄, s_q') is the box
+//! [ρ] × [q̄] × [r_lo, r_hi], and F is multilinear (affine in each coordinate) on it: its
+//! extremes are at the eight vertices, which are evaluated.
 //!
 //! Elbow model ([`ParameterBox::force_range`], the load on one elbow): uncertain inputs,
 //! each an interval: density ρ, outlet pressure p, mean flow q̄, friction gradient G_f. At time t the pump scales p and q̄ by the positive, parameter-free
@@ -44,8 +46,17 @@ impl Interval {
     /// Checks lower ≤ upper (both finite); the error names the parameter pair.
     pub fn new(name: &str, unit: &str, lower: f64, upper: f64) -> Result<Interval, String> {
         if !(lower <= upper) || !lower.is_finite() || !upper.is_finite() {
+            let with_unit = |x: f64| {
+                if unit.is_empty() {
+                    format!("{x}")
+                } else {
+                    format!("{x} {unit}")
+                }
+            };
             return Err(format!(
-                "{name}_lower = {lower} {unit} must not exceed {name}_upper = {upper} {unit}"
+                "{name}_lower = {} must not exceed {name}_upper = {}",
+                with_unit(lower),
+                with_unit(upper)
             ));
         }
         Ok(Interval { lower, upper })
@@ -105,15 +116,17 @@ impl ParameterBox {
     }
 
     /// Exact (min, max) over the box of the plug-inertia load (N) on a section of length
-    /// `length` (m) when the flow factor changes at `flow_rate_derivative` (1/s): the four
-    /// (ρ, q̄) vertices.
-    pub fn section_range(&self, length: f64, flow_rate_derivative: f64) -> (f64, f64) {
+    /// `length` (m) when the flow factor's rate ranges over `rate` = [r_lo, r_hi] (1/s, the
+    /// changeover's exact range): the eight (ρ, q̄, s_q') vertices.
+    pub fn section_range(&self, length: f64, rate: [f64; 2]) -> (f64, f64) {
         let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
         for rho in self.density.ends() {
             for q in self.flow.ends() {
-                let x = crate::section::plug_force(rho, q, length, flow_rate_derivative);
-                lo = lo.min(x);
-                hi = hi.max(x);
+                for r in rate {
+                    let x = crate::section::plug_force(rho, q, length, r);
+                    lo = lo.min(x);
+                    hi = hi.max(x);
+                }
             }
         }
         (lo, hi)
@@ -213,7 +226,7 @@ mod tests {
     fn section_range_is_exact_on_a_dense_grid() {
         let bx = boxed();
         for rate in [-11.3, 0.0, 4.2] {
-            let (lo, hi) = bx.section_range(9.25, rate);
+            let (lo, hi) = bx.section_range(9.25, [rate, rate]);
             let n = 21;
             let (mut seen_lo, mut seen_hi) = (f64::INFINITY, f64::NEG_INFINITY);
             for a in 0..n {

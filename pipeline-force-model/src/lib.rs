@@ -3,9 +3,10 @@
 //! as an interval process with one admissible sample. The FMU adapter
 //! (`fmu-pipeline-force`) and the orchestrator's sweeps call the same code.
 //!
-//! Modules, one concern each: [`pump`] (stroke and changeover pulsation), [`bends`] (pipe
+//! Modules, one concern each: [`pump`] (stroke and changeover pulsation), [`changeover`]
+//! (the pump with an uncertain changeover and the exact range of its flow rate), [`bends`] (pipe
 //! geometry, pressure along the pipe, bend force and direction), [`interval`] (exact range
-//! over the box of uncertain concrete parameters), [`sample`] (admissible realisation in a
+//! over the box of uncertain parameters), [`sample`] (admissible realisation in a
 //! Karhunen–Loève basis and its norm), [`table`] (CSV force histories, e.g. from DEM),
 //! [`params`] (parameters and checks), [`forces`] (the force interval at one time).
 //!
@@ -18,6 +19,7 @@
 #![allow(clippy::needless_range_loop)]
 
 pub mod bends;
+pub mod changeover;
 pub mod forces;
 pub mod interval;
 pub mod params;

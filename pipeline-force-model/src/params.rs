@@ -2,8 +2,8 @@
 //! SI units (the model description states pressures in MPa, flows in m³/h).
 
 use crate::bends::{Pipe, BENDS};
+use crate::changeover::PumpBox;
 use crate::interval::{Interval, ParameterBox};
-use crate::pump::Pump;
 use model_params::{Parameters, Starts};
 
 /// What load the FMU applies at joints 2..7.
@@ -22,9 +22,9 @@ pub enum ForceModel {
 pub struct PipelineParams {
     /// Pipe layout.
     pub pipe: Pipe,
-    /// Pump timing and pulsation.
-    pub pump: Pump,
-    /// Box of uncertain concrete parameters.
+    /// Pump timing and pulsation, with the uncertain changeover.
+    pub pump: PumpBox,
+    /// Box of uncertain concrete parameters (the changeover's are in `pump`).
     pub uncertain: ParameterBox,
     /// Correlation time ℓ (s).
     pub corr_time: f64,
@@ -50,6 +50,20 @@ pub struct PipelineParams {
     pub radius_floor: f64,
 }
 
+/// Every uncertain quantity of the model, by the base name of its `_lower`/`_upper`
+/// parameter pair, with its unit in the model description.
+pub const RANGES: [(&str, &str); 6] = [
+    ("density", "kg/m3"),
+    ("flow", "m3/h"),
+    ("changeover_time", "s"),
+    ("flow_stall", "1"),
+    ("p_outlet", "MPa"),
+    ("friction", "MPa/m"),
+];
+
+/// The allowance: the smallest force radius, a parameter of its own (N).
+pub const ALLOWANCE: &str = "radius_floor";
+
 fn positive(name: &str, x: f64, unit: &str) -> Result<f64, String> {
     if x > 0.0 && x.is_finite() {
         Ok(x)
@@ -67,6 +81,20 @@ fn non_negative(name: &str, x: f64, unit: &str) -> Result<f64, String> {
 }
 
 impl PipelineParams {
+    /// The base names of the ranges of [`RANGES`] that enter the chosen load model: density,
+    /// mean flow, changeover time and flow stall for the section balance (outlet pressure
+    /// and friction load no section); density, outlet pressure, mean flow and friction for
+    /// the elbow thrust (whose changeover is known). A force table replaces them all.
+    pub fn entering_ranges(&self) -> &'static [&'static str] {
+        if !self.force_table.is_empty() {
+            return &[];
+        }
+        match self.force_model {
+            ForceModel::Section => &["density", "flow", "changeover_time", "flow_stall"],
+            ForceModel::Elbow => &["density", "flow", "p_outlet", "friction"],
+        }
+    }
+
     /// The defaults: the start values of the model description.
     pub fn defaults() -> PipelineParams {
         PipelineParams::from_parameters(&Starts(crate::starts::STARTS))
@@ -92,18 +120,12 @@ impl PipelineParams {
             )?,
         };
         let stroke = positive("stroke_period", r("stroke_period")?, "s")?;
-        let changeover = non_negative("changeover_time", r("changeover_time")?, "s")?;
-        if !(changeover < stroke) {
+        let pressure_drop = r("pressure_drop")?;
+        if !(0.0..=1.0).contains(&pressure_drop) {
             return Err(format!(
-                "changeover_time = {changeover} s must be shorter than stroke_period = {stroke} s"
+                "pressure_drop = {pressure_drop} must lie in [0, 1] (a fraction of the outlet pressure)"
             ));
         }
-        let pump = Pump {
-            stroke_period: stroke,
-            changeover,
-            pressure_drop: r("pressure_drop")?,
-            flow_stall: r("flow_stall")?,
-        };
         let interval = |name: &str, unit: &str, lo: &str, hi: &str, scale: f64| {
             Interval::new(name, unit, r(lo)?, r(hi)?).map(|i| Interval {
                 lower: i.lower * scale,
@@ -118,6 +140,45 @@ impl PipelineParams {
         non_negative("flow_lower", flow.lower * 3600.0, "m3/h")?;
         let friction = interval("friction", "MPa/m", "friction_lower", "friction_upper", 1e6)?;
         non_negative("friction_lower", friction.lower / 1e6, "MPa/m")?;
+        let changeover = interval(
+            "changeover_time",
+            "s",
+            "changeover_time_lower",
+            "changeover_time_upper",
+            1.0,
+        )?;
+        non_negative("changeover_time_lower", changeover.lower, "s")?;
+        if changeover.lower == 0.0 && changeover.upper > 0.0 {
+            return Err(format!(
+                "changeover_time_lower = 0 s with changeover_time_upper = {} s: an instantaneous changeover stops the flow at once, an unbounded plug force; give a positive lower end (or 0 for both: no changeover)",
+                changeover.upper
+            ));
+        }
+        if !(changeover.upper < stroke) {
+            return Err(format!(
+                "changeover_time_upper = {} s must be shorter than stroke_period = {stroke} s",
+                changeover.upper
+            ));
+        }
+        let flow_stall = interval(
+            "flow_stall",
+            "",
+            "flow_stall_lower",
+            "flow_stall_upper",
+            1.0,
+        )?;
+        if !(flow_stall.lower >= 0.0 && flow_stall.upper <= 1.0) {
+            return Err(format!(
+                "flow_stall_lower = {}, flow_stall_upper = {}: the flow stall is a fraction of the flow and must lie in [0, 1]",
+                flow_stall.lower, flow_stall.upper
+            ));
+        }
+        let pump = PumpBox {
+            stroke_period: stroke,
+            pressure_drop,
+            changeover,
+            flow_stall,
+        };
         let corr_time = positive("corr_time", r("corr_time")?, "s")?;
         let corr_cross = r("corr_cross")?;
         let lowest = -1.0 / (BENDS as f64 - 1.0);
@@ -130,6 +191,21 @@ impl PipelineParams {
         let modes = store.integer("sample_modes")?;
         if !(1..=200).contains(&modes) {
             return Err(format!("sample_modes = {modes} must lie in 1..200"));
+        }
+        let force_model = match store.integer("force_model")? {
+            0 => ForceModel::Section,
+            1 => ForceModel::Elbow,
+            x => {
+                return Err(format!(
+                    "force_model = {x} must be 0 (section momentum balance) or 1 (elbow thrust)"
+                ))
+            }
+        };
+        if force_model == ForceModel::Elbow && !pump.is_point() {
+            return Err(format!(
+                "force_model = 1 (elbow thrust) takes the changeover as known: set changeover_time_lower = changeover_time_upper and flow_stall_lower = flow_stall_upper (now [{}, {}] s and [{}, {}]); the exact range over an uncertain changeover is derived for the section balance (force_model = 0) only",
+                pump.changeover.lower, pump.changeover.upper, pump.flow_stall.lower, pump.flow_stall.upper
+            ));
         }
         Ok(PipelineParams {
             pipe,
@@ -149,16 +225,107 @@ impl PipelineParams {
             force_table: store.string("force_table")?,
             table_rel_radius: non_negative("table_rel_radius", r("table_rel_radius")?, "")?,
             table_periodic: store.boolean("table_periodic")?,
-            force_model: match store.integer("force_model")? {
-                0 => ForceModel::Section,
-                1 => ForceModel::Elbow,
-                x => {
-                    return Err(format!(
-                        "force_model = {x} must be 0 (section momentum balance) or 1 (elbow thrust)"
-                    ))
-                }
-            },
+            force_model,
             radius_floor: non_negative("radius_floor", r("radius_floor")?, "N")?,
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use model_params::Named;
+
+    /// The parameters from the start values with `settings` on top.
+    fn with(settings: &[(&str, &str)]) -> Result<PipelineParams, String> {
+        let mut all: Vec<(String, String)> = crate::starts::STARTS
+            .iter()
+            .map(|(n, v)| (n.to_string(), v.to_string()))
+            .collect();
+        all.extend(settings.iter().map(|(n, v)| (n.to_string(), v.to_string())));
+        PipelineParams::from_parameters(&Named(all))
+    }
+
+    #[test]
+    fn the_defaults_make_the_changeover_uncertain() {
+        let p = PipelineParams::defaults();
+        assert_eq!(
+            (p.pump.changeover.lower, p.pump.changeover.upper),
+            (0.2, 0.3)
+        );
+        assert_eq!(
+            (p.pump.flow_stall.lower, p.pump.flow_stall.upper),
+            (0.8, 1.0)
+        );
+        assert_eq!(p.pump.nominal().changeover, 0.25);
+        assert!((p.pump.nominal().flow_stall - 0.9).abs() < 1e-15);
+    }
+
+    /// Bad ranges are refused with a message naming the parameter.
+    #[test]
+    fn bad_ranges_name_the_parameter() {
+        let cases: &[(&[(&str, &str)], &str)] = &[
+            (
+                &[("changeover_time_lower", "0.35")],
+                "changeover_time_lower = 0.35 s must not exceed changeover_time_upper = 0.3 s",
+            ),
+            (
+                &[("flow_stall_lower", "1"), ("flow_stall_upper", "0.9")],
+                "flow_stall_lower = 1 must not exceed flow_stall_upper = 0.9",
+            ),
+            (
+                &[("density_lower", "2500")],
+                "density_lower = 2500 kg/m3 must not exceed density_upper = 2450 kg/m3",
+            ),
+            (
+                &[("changeover_time_lower", "-0.1")],
+                "changeover_time_lower = -0.1 s must not be negative",
+            ),
+            (
+                &[("flow_stall_lower", "-0.2")],
+                "flow_stall_lower = -0.2, flow_stall_upper = 1: the flow stall is a fraction of the flow and must lie in [0, 1]",
+            ),
+            (
+                &[("flow_stall_upper", "1.5")],
+                "flow_stall_upper = 1.5: the flow stall",
+            ),
+            (&[("density_lower", "-5")], "density_lower = -5 kg/m3 must be positive"),
+            (&[("flow_lower", "-5")], "flow_lower = -5 m3/h must not be negative"),
+            (
+                &[("changeover_time_upper", "2.5")],
+                "changeover_time_upper = 2.5 s must be shorter than stroke_period = 2.2 s",
+            ),
+            (
+                &[("changeover_time_lower", "0")],
+                "changeover_time_lower = 0 s with changeover_time_upper = 0.3 s",
+            ),
+            (
+                &[("force_model", "1")],
+                "force_model = 1 (elbow thrust) takes the changeover as known",
+            ),
+            (&[("pressure_drop", "1.5")], "pressure_drop = 1.5 must lie in [0, 1]"),
+        ];
+        for (settings, want) in cases {
+            let e = with(settings).unwrap_err();
+            assert!(e.contains(want), "{settings:?}: {e}");
+        }
+        // the elbow thrust with a known changeover, and no changeover at all, are accepted
+        let known = [
+            ("force_model", "1"),
+            ("changeover_time_lower", "0.25"),
+            ("changeover_time_upper", "0.25"),
+            ("flow_stall_lower", "0.9"),
+            ("flow_stall_upper", "0.9"),
+        ];
+        assert!(with(&known).is_ok());
+        let none = [
+            ("changeover_time_lower", "0"),
+            ("changeover_time_upper", "0"),
+        ];
+        let no_changeover = with(&none).unwrap();
+        assert_eq!(
+            no_changeover.pump.rate_range(2.1).map(|e| e.rate),
+            [0.0, 0.0]
+        );
     }
 }

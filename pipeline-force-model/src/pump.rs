@@ -9,8 +9,10 @@
 //! - the flow is q(t) = q̄ · (1 − flow_stall · w) / (1 − flow_stall · w̄), w̄ = t_c / (2T)
 //!   the mean of w, so q̄ is exactly the mean flow rate.
 //!
-//! Both factors are positive and independent of the uncertain parameters, which keeps the
-//! bend force monotone in each of them (see [`crate::interval`]).
+//! This is the pump at one point of the uncertain changeover (changeover time t_c and flow
+//! stall s): [`crate::changeover::PumpBox`] holds their intervals and the exact range of
+//! the flow's rate over them. At a fixed point both factors are positive and do not depend
+//! on the concrete's parameters (density, pressure, mean flow, friction).
 
 /// Pump timing and pulsation depth.
 #[derive(Debug, Clone, PartialEq)]

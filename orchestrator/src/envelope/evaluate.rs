@@ -2,8 +2,9 @@
 //! archive per point): the Boom and PipelineForce parameters the system gives the FMUs,
 //! the point's pose and settings on top; the PipelineForce load over one pump stroke at the
 //! pose (directions fixed: the linear model about the pose); the Boom's periodic steady
-//! state ([`boom_model::steady`]); the first mode; the validity; and, when asked, the
-//! start-up from rest by time-marching the same Boom run the FMU does.
+//! state ([`boom_model::steady`]), with the PipelineForce's allowance `radius_floor` and
+//! without it (the physical sources alone); the first mode; the validity; and, when asked,
+//! the start-up from rest by time-marching the same Boom run the FMU does.
 
 use super::poses::{points, JOINTS};
 use crate::error::{Error, Result};
@@ -80,6 +81,11 @@ pub struct PointResult {
     pub tip_mid_amplitude: f64,
     /// The tip's largest |bound| (m).
     pub tip_bound: f64,
+    /// The tip's largest half-width from the physical sources alone: the same load
+    /// without the allowance `radius_floor` (m).
+    pub physical_tip_half_width: f64,
+    /// The tip's largest |bound| from the physical sources alone (m).
+    pub physical_tip_bound: f64,
     /// The largest |rotation bound| of rods 2..7 (deg).
     pub max_rotation: f64,
     /// True if every rotation bound is within the Boom's validity_limit.
@@ -98,6 +104,8 @@ impl PointResult {
             tip_half_width: f64::NAN,
             tip_mid_amplitude: f64::NAN,
             tip_bound: f64::NAN,
+            physical_tip_half_width: f64::NAN,
+            physical_tip_bound: f64::NAN,
             max_rotation: f64::NAN,
             valid: false,
             startup_tip_bound: None,
@@ -111,6 +119,9 @@ pub struct Prepared {
     pub boom: BoomParams,
     /// One stroke of held inputs at the pose.
     pub stroke: PeriodicInputs,
+    /// The same stroke without the allowance `radius_floor` (the physical sources alone);
+    /// None when the allowance is 0 (then it is `stroke`).
+    pub physical: Option<PeriodicInputs>,
     /// The Boom's geometry at the pose.
     pub chain: Chain,
 }
@@ -147,16 +158,26 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
     let period = pf.pump.stroke_period;
     let n = (period / case.step - 1e-9).ceil().max(1.0) as usize;
     let step = period / n as f64;
-    let forces: Vec<_> = (0..n)
-        .map(|k| bend_forces(&pf, None, &elevation, k as f64 * step))
-        .collect();
-    Ok(Prepared {
-        stroke: PeriodicInputs {
+    let stroke = |pf: &PipelineParams| {
+        let forces: Vec<_> = (0..n)
+            .map(|k| bend_forces(pf, None, &elevation, k as f64 * step))
+            .collect();
+        PeriodicInputs {
             step,
             mid: forces.iter().map(|f| f.mid).collect(),
             radius: forces.iter().map(|f| f.radius).collect(),
             directions: forces[0].direction,
-        },
+        }
+    };
+    let physical = (pf.radius_floor > 0.0).then(|| {
+        stroke(&PipelineParams {
+            radius_floor: 0.0,
+            ..pf.clone()
+        })
+    });
+    Ok(Prepared {
+        stroke: stroke(&pf),
+        physical,
         boom,
         chain,
     })
@@ -177,6 +198,10 @@ pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointR
     };
     let mode = structure.modes()[0];
     let steady = steady_state(boom, &prepared.stroke).map_err(Error::System)?;
+    let physical = match &prepared.physical {
+        Some(stroke) => steady_state(boom, stroke).map_err(Error::System)?,
+        None => steady.clone(),
+    };
     let deg = f64::to_degrees;
     let max_rotation = deg(steady.max_rotation());
     Ok(PointResult {
@@ -187,6 +212,8 @@ pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointR
         tip_half_width: steady.half_width[DOF],
         tip_mid_amplitude: steady.mid_amplitude[DOF],
         tip_bound: steady.bound[DOF],
+        physical_tip_half_width: physical.half_width[DOF],
+        physical_tip_bound: physical.bound[DOF],
         max_rotation,
         valid: max_rotation <= deg(boom.validity_limit),
         startup_tip_bound: if with_startup {

@@ -182,6 +182,8 @@ pub fn sweep_points(parsed: &[results::Parsed]) -> Vec<crate::sweep::SweepPoint>
             tip_half_width: p.get("tip_half_width_m"),
             tip_mid_amplitude: p.get("tip_mid_amplitude_m"),
             tip_bound: p.get("tip_bound_m"),
+            physical_tip_half_width: p.get("physical_tip_half_width_m"),
+            physical_tip_bound: p.get("physical_tip_bound_m"),
             rod_half_width: (2..=7)
                 .map(|j| p.get(&format!("half_width_theta{j}_deg")))
                 .fold(0.0, f64::max),
@@ -793,9 +795,10 @@ fn report_md(
     );
     if !computed.is_empty() {
         s.push_str(&format!(
-            "## Over the computed points\n\n| quantity | smallest | largest |\n|---|---|---|\n| tip bound, steady pumping (m) | {:.4} | {:.4} |\n| tip half-width (m) | {:.4} | {:.4} |\n| tip midpoint amplitude (m) | {:.4} | {:.4} |\n| largest rotation bound (deg) | {:.4} | {:.4} |\n| first mode (Hz) | {:.4} | {:.4} |\n\n",
+            "## Over the computed points\n\n| quantity | smallest | largest |\n|---|---|---|\n| tip bound, steady pumping (m) | {:.4} | {:.4} |\n| tip half-width (m) | {:.4} | {:.4} |\n| tip half-width, physical sources alone (no radius_floor) (m) | {:.4} | {:.4} |\n| tip midpoint amplitude (m) | {:.4} | {:.4} |\n| largest rotation bound (deg) | {:.4} | {:.4} |\n| first mode (Hz) | {:.4} | {:.4} |\n\n",
             smallest("tip_bound_m"), largest("tip_bound_m"),
             smallest("tip_half_width_m"), largest("tip_half_width_m"),
+            smallest("physical_tip_half_width_m"), largest("physical_tip_half_width_m"),
             smallest("tip_mid_amplitude_m"), largest("tip_mid_amplitude_m"),
             smallest("max_rotation_deg"), largest("max_rotation_deg"),
             smallest("f1_Hz"), largest("f1_Hz"),
@@ -832,12 +835,13 @@ Computed for {} points: at {larger} of them the start-up's tip bound exceeds the
     }
     if let Some(d) = default.filter(|d| d.status == "ok") {
         s.push_str(&format!(
-            "## The default pose\n\nq = {} deg: tip at {:.2} m reach, {:.2} m height; first mode {:.4} Hz; steady pumping: tip half-width {:.4} m, midpoint amplitude {:.4} m, tip bound {:.4} m, largest rotation bound {:.4}°; start-up from rest over the first 60 s: tip bound {:.4} m ({}).\n\n",
+            "## The default pose\n\nq = {} deg: tip at {:.2} m reach, {:.2} m height; first mode {:.4} Hz; steady pumping: tip half-width {:.4} m (the physical sources alone, without radius_floor: {:.4} m), midpoint amplitude {:.4} m, tip bound {:.4} m, largest rotation bound {:.4}°; start-up from rest over the first 60 s: tip bound {:.4} m ({}).\n\n",
             d.pose.iter().map(|q| format!("{q:.1}")).collect::<Vec<_>>().join(", "),
             d.get("reach_m"),
             d.get("height_m"),
             d.get("f1_Hz"),
             d.get("tip_half_width_m"),
+            d.get("physical_tip_half_width_m"),
             d.get("tip_mid_amplitude_m"),
             d.get("tip_bound_m"),
             d.get("max_rotation_deg"),
@@ -845,7 +849,7 @@ Computed for {} points: at {larger} of them the start-up's tip bound exceeds the
             if d.get("startup_tip_bound_m") > d.get("tip_bound_m") { "larger than the steady state" } else { "below the steady state: steady pumping covers the start from rest" }
         ));
     }
-    s.push_str("## Method\n\nEvery point is computed with the Boom and PipelineForce libraries directly, the same code the two FMUs run (a test holds a handful of points equal to a co-simulation of the FMUs): the PipelineForce load over one pump stroke at the pose (directions fixed at the pose, the linear model about it), held over communication steps of the stroke split into equal steps; the periodic steady state of the bound recursion from the one-stroke map and its discrete Lyapunov equation (doubling), and of the midpoint; one stroke from it for the largest half-width and bound over the period (a test holds it equal to a long time-marched run to 1e-6). Poses where a pin or the tip is below the ground plane of the turret base are skipped; poses the boom cannot hold (K + K_g not positive definite) are refused. The start-up from rest is computed for every point only with `--startup T` (a time-marched run of T seconds, the column `startup_tip_bound_m`), and always for the default pose.\n\n");
+    s.push_str("## Method\n\nEvery point is computed with the Boom and PipelineForce libraries directly, the same code the two FMUs run (a test holds a handful of points equal to a co-simulation of the FMUs): the PipelineForce load over one pump stroke at the pose (directions fixed at the pose, the linear model about it), held over communication steps of the stroke split into equal steps; the periodic steady state of the bound recursion from the one-stroke map and its discrete Lyapunov equation (doubling), with the PipelineForce's allowance radius_floor and without it (the physical sources alone: its exact ranges), and of the midpoint; one stroke from it for the largest half-width and bound over the period (a test holds it equal to a long time-marched run to 1e-6). Poses where a pin or the tip is below the ground plane of the turret base are skipped; poses the boom cannot hold (K + K_g not positive definite) are refused. The start-up from rest is computed for every point only with `--startup T` (a time-marched run of T seconds, the column `startup_tip_bound_m`), and always for the default pose.\n\n");
     s.push_str(&format!(
         "## Timings (this machine)\n\n{:.3} s of computation for {} points ({:.3} ms per point, summed over the shards and threads' wall time).\n",
         rows.seconds,

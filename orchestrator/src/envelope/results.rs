@@ -24,6 +24,8 @@ pub fn header(labels: &[String]) -> String {
             "max_rotation_deg",
             "valid",
             "startup_tip_bound_m",
+            "physical_tip_half_width_m",
+            "physical_tip_bound_m",
         ]
         .map(String::from),
     );
@@ -55,6 +57,7 @@ pub fn row(index: usize, labels: &[f64], pose: &[f64; JOINTS], r: &PointResult) 
     );
     cells.push(r.valid.to_string());
     cells.push(r.startup_tip_bound.map(num).unwrap_or_default());
+    cells.extend([r.physical_tip_half_width, r.physical_tip_bound].map(num));
     cells.join(",")
 }
 
@@ -171,7 +174,7 @@ pub fn worst_md(
             .then(a.index.cmp(&b.index))
     });
     let mut s = format!(
-        "# The worst points of the envelope\n\nThe {} points with the largest steady-pumping tip bound (of {} computed). \"Dominated by\": the interval process (the force radius) when the tip's half-width exceeds its midpoint's excursion, else the periodic midpoint — then the ratio of the first mode to the stroke frequency ({stroke_frequency:.4} Hz) says how near the stroke or one of its harmonics is to resonance.\n\n| index |{} pose q2..q7 (deg) | reach (m) | height (m) | f1 (Hz) | f1 / stroke | tip bound (m) | half-width (m) | midpoint (m) | start-up bound (m) | largest rod | dominated by | valid |\n|---|{}---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "# The worst points of the envelope\n\nThe {} points with the largest steady-pumping tip bound (of {} computed). \"Of which physical\": the tip's half-width from the physical sources alone (the PipelineForce's ranges, without the allowance radius_floor). \"Dominated by\": the interval process (the force radius) when the tip's half-width exceeds its midpoint's excursion, else the periodic midpoint — then the ratio of the first mode to the stroke frequency ({stroke_frequency:.4} Hz) says how near the stroke or one of its harmonics is to resonance.\n\n| index |{} pose q2..q7 (deg) | reach (m) | height (m) | f1 (Hz) | f1 / stroke | tip bound (m) | half-width (m) | of which physical (m) | midpoint (m) | start-up bound (m) | largest rod | dominated by | valid |\n|---|{}---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         count.min(ok.len()),
         ok.len(),
         labels.iter().map(|l| format!(" {l} |")).collect::<String>(),
@@ -192,7 +195,7 @@ pub fn worst_md(
         let (h, m) = (p.get("tip_half_width_m"), p.get("tip_mid_amplitude_m"));
         let startup = p.get("startup_tip_bound_m");
         s.push_str(&format!(
-            "| {} |{} {} | {:.2} | {:.2} | {:.4} | {:.3} | {:.4} | {:.4} | {:.4} | {} | {} ({:.3}°) | {} | {} |\n",
+            "| {} |{} {} | {:.2} | {:.2} | {:.4} | {:.3} | {:.4} | {:.4} | {:.4} | {:.4} | {} | {} ({:.3}°) | {} | {} |\n",
             p.index,
             p.labels.iter().map(|l| format!(" {l} |")).collect::<String>(),
             p.pose.iter().map(|q| format!("{q:.1}")).collect::<Vec<_>>().join(", "),
@@ -202,6 +205,7 @@ pub fn worst_md(
             f1 / stroke_frequency,
             p.get("tip_bound_m"),
             h,
+            p.get("physical_tip_half_width_m"),
             m,
             if startup.is_finite() { format!("{startup:.4}{}", if startup > p.get("tip_bound_m") { " (larger)" } else { "" }) } else { "—".to_string() },
             rod + 2,

@@ -1,0 +1,661 @@
+//! The uncertainty budget of a study: what each source of the force interval carries of the
+//! bound.
+//!
+//! The PipelineForce's radius at each time is the exact range of each section's force over
+//! the box of its uncertain physical quantities (`entering_ranges`: density, mean flow,
+//! changeover time and flow stall for the section balance), at least the allowance
+//! `radius_floor`. Each case of the budget is the study's own settings with some sources
+//! switched off — a range collapsed to its midpoint (`X_lower = X_upper = (X_lower +
+//! X_upper)/2`), the allowance set to 0 — and is computed exactly as a separate study with
+//! those settings computes its figures: the bounds co-simulation from rest through the FMUs
+//! and the steady pumping at the default pose (the envelope's periodic steady state). The
+//! cases: everything (the study itself), the allowance alone, all physical ranges without
+//! the allowance, each physical range alone, no source at all (the midpoint alone: the
+//! response to the nominal load, half-width 0), and the study with the boom's damping
+//! halved and doubled (the first mode's damping ratio sets the bound near resonance).
+//!
+//! The half-widths of the sources do not add: the radius is the larger of the exact range
+//! and the allowance, and half-widths of independent parts combine like the root of a sum
+//! of squares at most. The budget says which source sets the bound, not a decomposition.
+
+use crate::envelope::evaluate::PointResult;
+use crate::error::{Error, Result};
+use crate::master::{component_settings, FmuCache, RunOptions};
+use crate::ssp::SystemSpec;
+use crate::study::{column, run_once, Series};
+use model_params::{Named, Parameters};
+use pipeline_force_model::params::{PipelineParams, ALLOWANCE, RANGES};
+use rayon::prelude::*;
+
+/// Which kind of budget case.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Kind {
+    /// The study itself.
+    Everything,
+    /// Some sources switched off.
+    Sources,
+    /// The study with the boom's damping scaled.
+    Damping,
+}
+
+/// One case: the study's settings with `settings` on top.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Case {
+    /// What the case keeps, for a table ("allowance alone (radius_floor = 1000 N)", …).
+    pub label: String,
+    /// Short identifier (`everything`, `allowance`, `physical`, `range:density`, `midpoint`,
+    /// `damping:0.5`).
+    pub id: String,
+    /// Which kind.
+    pub kind: Kind,
+    /// Settings on top of the study's: (component, variable, value).
+    pub settings: Vec<(String, String, String)>,
+}
+
+/// The figures of one bounds run from rest.
+#[derive(Debug, Clone, PartialEq)]
+pub struct FromRest {
+    /// The tip's bound over the run: (smallest lower, largest upper) (m).
+    pub tip: (f64, f64),
+    /// The tip's largest half-width over the run (m).
+    pub tip_half_width: f64,
+    /// The tip midpoint's largest |excursion| (m).
+    pub tip_mid_amplitude: f64,
+    /// The largest half-width of rods 2..7 over the run (deg).
+    pub rod_half_width: [f64; 6],
+}
+
+impl FromRest {
+    /// The figures of a bounds run (the study's bounds columns, or a subset with the tip's
+    /// and rods 2..7's lower, mid and upper).
+    pub fn of(bounds: &Series) -> Result<FromRest> {
+        let cols = |q: &str| -> Result<[usize; 3]> {
+            Ok([
+                bounds.col(&column(q, "lower"))?,
+                bounds.col(&column(q, "mid"))?,
+                bounds.col(&column(q, "upper"))?,
+            ])
+        };
+        let half = |[lo, _, hi]: [usize; 3]| {
+            bounds
+                .rows
+                .iter()
+                .map(|r| 0.5 * (r[hi] - r[lo]))
+                .fold(0.0, f64::max)
+        };
+        let tip = cols("tip")?;
+        let rods: Vec<[usize; 3]> = (2..=7)
+            .map(|i| cols(&format!("theta[{i}]")))
+            .collect::<Result<_>>()?;
+        Ok(FromRest {
+            tip: (
+                bounds
+                    .rows
+                    .iter()
+                    .map(|r| r[tip[0]])
+                    .fold(f64::INFINITY, f64::min),
+                bounds
+                    .rows
+                    .iter()
+                    .map(|r| r[tip[2]])
+                    .fold(f64::NEG_INFINITY, f64::max),
+            ),
+            tip_half_width: half(tip),
+            tip_mid_amplitude: bounds
+                .rows
+                .iter()
+                .map(|r| r[tip[1]].abs())
+                .fold(0.0, f64::max),
+            rod_half_width: std::array::from_fn(|i| half(rods[i])),
+        })
+    }
+}
+
+/// One case computed.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Row {
+    /// The case.
+    pub case: Case,
+    /// The first mode's damping ratio of the case's boom.
+    pub zeta1: f64,
+    /// From rest over the study's run.
+    pub from_rest: FromRest,
+    /// Steady pumping at the default pose (None with a force table: no periodic load).
+    pub steady: Option<PointResult>,
+}
+
+/// The sources of the study's force interval.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Sources {
+    /// The ranges that enter the load model: (base name, lower, upper, unit).
+    pub ranges: Vec<(String, f64, f64, String)>,
+    /// The ranges of the model that do not enter the chosen load model (base names).
+    pub not_entering: Vec<String>,
+    /// The allowance (N).
+    pub allowance: f64,
+    /// True when the PipelineForce reads a force table (its envelope is the uncertainty:
+    /// no box, no allowance).
+    pub force_table: bool,
+}
+
+/// The budget of a study.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Budget {
+    /// Everything first, then the sources, then the damping cases.
+    pub rows: Vec<Row>,
+    /// What the cases switch off.
+    pub sources: Sources,
+    /// Wall time of the extra cases (s).
+    pub seconds: f64,
+}
+
+impl Budget {
+    /// The row of case `id`.
+    pub fn row(&self, id: &str) -> Option<&Row> {
+        self.rows.iter().find(|r| r.case.id == id)
+    }
+}
+
+/// The last setting of `name` in `settings` as a real, the error naming it.
+fn real(settings: &[(String, String)], component: &str, name: &str) -> Result<f64> {
+    Named(settings.to_vec())
+        .real(name)
+        .map_err(|e| Error::System(format!("{component}: {e}")))
+}
+
+/// " unit", or nothing for a dimensionless quantity.
+fn spaced(unit: &str) -> String {
+    if unit.is_empty() {
+        String::new()
+    } else {
+        format!(" {unit}")
+    }
+}
+
+/// A shortest round-trip number as a setting's text.
+fn text(x: f64) -> String {
+    format!("{x:?}")
+}
+
+/// The cases of the budget for the study's settings of the two components.
+pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<Case>, Sources)> {
+    let params = PipelineParams::from_parameters(&Named(pf.to_vec()))
+        .map_err(|e| Error::System(format!("pf: {e}")))?;
+    let entering = params.entering_ranges();
+    let allowance = real(pf, "pf", ALLOWANCE)?;
+    let setting = |n: String, x: f64| ("pf".to_string(), n, text(x));
+    let mut ranges = Vec::new();
+    let mut not_entering = Vec::new();
+    let mut collapse = Vec::new();
+    for (name, unit) in RANGES {
+        let (lo, hi) = (
+            real(pf, "pf", &format!("{name}_lower"))?,
+            real(pf, "pf", &format!("{name}_upper"))?,
+        );
+        let mid = 0.5 * (lo + hi);
+        collapse.push((
+            name,
+            [
+                setting(format!("{name}_lower"), mid),
+                setting(format!("{name}_upper"), mid),
+            ],
+        ));
+        if entering.contains(&name) {
+            let unit = if unit == "1" { "" } else { unit };
+            ranges.push((name.to_string(), lo, hi, unit.to_string()));
+        } else if lo != hi && params.force_table.is_empty() {
+            not_entering.push(name.to_string());
+        }
+    }
+    // every range collapsed but `keep`
+    let all_but = |keep: Option<&str>| -> Vec<(String, String, String)> {
+        collapse
+            .iter()
+            .filter(|(n, _)| Some(*n) != keep)
+            .flat_map(|(_, s)| s.iter().cloned())
+            .collect()
+    };
+    let no_allowance = setting(ALLOWANCE.to_string(), 0.0);
+    let mut out = vec![Case {
+        label: "everything (the study)".into(),
+        id: "everything".into(),
+        kind: Kind::Everything,
+        settings: vec![],
+    }];
+    let table = !params.force_table.is_empty();
+    if !table {
+        out.push(Case {
+            label: format!("the allowance alone ({ALLOWANCE} = {allowance} N)"),
+            id: "allowance".into(),
+            kind: Kind::Sources,
+            settings: all_but(None),
+        });
+        out.push(Case {
+            label: format!(
+                "the physical ranges alone ({}), no allowance",
+                ranges
+                    .iter()
+                    .map(|r| r.0.as_str())
+                    .collect::<Vec<_>>()
+                    .join(", ")
+            ),
+            id: "physical".into(),
+            kind: Kind::Sources,
+            settings: vec![no_allowance.clone()],
+        });
+        for (name, lo, hi, unit) in &ranges {
+            let mut settings = all_but(Some(name));
+            settings.push(no_allowance.clone());
+            out.push(Case {
+                label: format!("{name} alone [{lo}, {hi}]{}", spaced(unit)),
+                id: format!("range:{name}"),
+                kind: Kind::Sources,
+                settings,
+            });
+        }
+        let mut settings = all_but(None);
+        settings.push(no_allowance);
+        out.push(Case {
+            label: "no uncertainty: the midpoint alone (every range at its midpoint, no allowance)"
+                .into(),
+            id: "midpoint".into(),
+            kind: Kind::Sources,
+            settings,
+        });
+    }
+    for factor in [0.5, 2.0] {
+        out.push(Case {
+            label: format!(
+                "everything, the boom's damping {}",
+                if factor < 1.0 { "halved" } else { "doubled" }
+            ),
+            id: format!("damping:{factor}"),
+            kind: Kind::Damping,
+            settings: damping_scaled(boom, factor)?,
+        });
+    }
+    Ok((
+        out,
+        Sources {
+            ranges,
+            not_entering,
+            allowance,
+            force_table: table,
+        },
+    ))
+}
+
+/// The Boom settings that scale its damping by `factor`: the joint dampers c[2..7]
+/// (damping_model = 0), or α of C = α M (damping_model = 1: damping_alpha, or
+/// damping_ratio_target when it sets α).
+fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<(String, String, String)>> {
+    let named = Named(boom.to_vec());
+    let model = named
+        .integer("damping_model")
+        .map_err(|e| Error::System(format!("boom: {e}")))?;
+    let scaled = |name: String| -> Result<(String, String, String)> {
+        Ok((
+            "boom".into(),
+            name.clone(),
+            text(factor * real(boom, "boom", &name)?),
+        ))
+    };
+    if model == 0 {
+        return (2..=7).map(|i| scaled(format!("c[{i}]"))).collect();
+    }
+    if real(boom, "boom", "damping_ratio_target")? > 0.0 {
+        Ok(vec![scaled("damping_ratio_target".into())?])
+    } else {
+        Ok(vec![scaled("damping_alpha".into())?])
+    }
+}
+
+/// The columns a budget case records from its bounds run.
+fn columns() -> Vec<String> {
+    let mut q: Vec<String> = (2..=7).map(|i| format!("theta[{i}]")).collect();
+    q.push("tip".into());
+    q.iter()
+        .flat_map(|q| ["lower", "mid", "upper"].map(|k| column(q, k)))
+        .collect()
+}
+
+/// The steady pumping at the default pose for the study's settings `overrides` (None with a
+/// force table): the envelope's point, as the study's steady-pumping section computes it.
+pub fn steady(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+) -> Result<Option<PointResult>> {
+    let env = crate::envelope::build_from(
+        spec,
+        cache,
+        overrides,
+        &crate::envelope::RunArgs::defaults(),
+        "the study's system",
+    )?;
+    steady_of(&env)
+}
+
+/// The steady pumping at the default pose of an envelope run (None with a force table).
+pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
+    let pf = PipelineParams::from_parameters(&Named(env.case().pf.clone()))
+        .map_err(|e| Error::System(format!("pf: {e}")))?;
+    if !pf.force_table.is_empty() {
+        return Ok(None);
+    }
+    Ok(Some(crate::envelope::evaluate::evaluate(
+        env.case(),
+        &env.default_point(),
+        false,
+    )?))
+}
+
+/// The first mode's damping ratio of the Boom with `overrides`.
+fn first_mode_damping(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+) -> Result<f64> {
+    let params = crate::worst_case::boom_params(spec, cache, overrides)?;
+    let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
+    let structure =
+        boom_model::structure::Structure::new(&params, &chain).map_err(Error::System)?;
+    Ok(structure.modes()[0].damping)
+}
+
+/// The study's figures (`everything`: its bounds run and steady state) and every other case
+/// computed on `jobs` threads, each as a separate study with its settings would compute it.
+pub fn compute(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+    run: &RunOptions,
+    everything: (&Series, Option<&PointResult>),
+    jobs: usize,
+) -> Result<Budget> {
+    let started = std::time::Instant::now();
+    let boom = component_settings(spec, cache, "boom", overrides)?;
+    let pf = component_settings(spec, cache, "pf", overrides)?;
+    let (cases, sources) = cases(&boom, &pf)?;
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
+    let rows: Vec<Row> = pool.install(|| {
+        cases
+            .into_par_iter()
+            .map(|case| {
+                crate::study::check_interrupt()?;
+                let mut settings = overrides.to_vec();
+                settings.extend(case.settings.iter().cloned());
+                let zeta1 = first_mode_damping(spec, cache, &settings)?;
+                let (from_rest, steady) = if case.kind == Kind::Everything {
+                    (FromRest::of(everything.0)?, everything.1.cloned())
+                } else {
+                    let mut bounds = settings.clone();
+                    bounds.push(("boom".into(), "bounds_enabled".into(), "true".into()));
+                    bounds.push(("pf".into(), "sample_enabled".into(), "false".into()));
+                    let series = run_once(spec, cache, &bounds, run, &columns())
+                        .map_err(|e| Error::System(format!("budget, {}: {e}", case.label)))?;
+                    (FromRest::of(&series)?, steady(spec, cache, &settings)?)
+                };
+                Ok(Row {
+                    case,
+                    zeta1,
+                    from_rest,
+                    steady,
+                })
+            })
+            .collect::<Result<_>>()
+    })?;
+    Ok(Budget {
+        rows,
+        sources,
+        seconds: started.elapsed().as_secs_f64(),
+    })
+}
+
+/// `budget.csv`: one row per case; `settings` holds the case's settings on top of the
+/// study's as `component.variable=value` joined by `;` (pass each as `--param` to reproduce
+/// the row as a study of its own); `share_*` is the case's tip half-width over the study's;
+/// the quoted `label` (which may hold commas) comes last.
+pub fn csv(b: &Budget) -> String {
+    let mut s = String::from("case,settings,zeta1,rest_tip_lower_m,rest_tip_upper_m,rest_tip_half_width_m,rest_tip_mid_amplitude_m");
+    for j in 2..=7 {
+        s.push_str(&format!(",rest_half_width_theta{j}_deg"));
+    }
+    s.push_str(",steady_tip_half_width_m,steady_tip_mid_amplitude_m,steady_tip_bound_m");
+    for j in 2..=7 {
+        s.push_str(&format!(",steady_half_width_theta{j}_deg"));
+    }
+    s.push_str(",share_rest,share_steady,label\n");
+    let all = b.row("everything");
+    let num = |x: f64| format!("{x:?}");
+    for r in &b.rows {
+        let f = &r.from_rest;
+        let mut cells = vec![
+            r.case.id.clone(),
+            r.case
+                .settings
+                .iter()
+                .map(|(c, n, v)| format!("{c}.{n}={v}"))
+                .collect::<Vec<_>>()
+                .join(";"),
+            num(r.zeta1),
+            num(f.tip.0),
+            num(f.tip.1),
+            num(f.tip_half_width),
+            num(f.tip_mid_amplitude),
+        ];
+        cells.extend(f.rod_half_width.iter().map(|x| num(*x)));
+        match &r.steady {
+            Some(st) => {
+                cells.extend([st.tip_half_width, st.tip_mid_amplitude, st.tip_bound].map(num));
+                cells.extend(st.rod_half_width.iter().map(|x| num(*x)));
+            }
+            None => cells.extend((0..9).map(|_| String::new())),
+        }
+        let share = |x: f64, y: Option<f64>| y.map(|y| num(x / y)).unwrap_or_default();
+        cells.push(share(
+            f.tip_half_width,
+            all.map(|a| a.from_rest.tip_half_width),
+        ));
+        cells.push(match (&r.steady, all.and_then(|a| a.steady.as_ref())) {
+            (Some(st), Some(a)) => num(st.tip_half_width / a.tip_half_width),
+            _ => String::new(),
+        });
+        cells.push(format!("\"{}\"", r.case.label.replace('"', "'")));
+        s.push_str(&cells.join(","));
+        s.push('\n');
+    }
+    s
+}
+
+/// A percentage of the study's half-width, or "—".
+fn percent(x: f64, of: f64) -> String {
+    if of > 0.0 && x.is_finite() {
+        format!("{:.0} %", 100.0 * x / of)
+    } else {
+        "—".into()
+    }
+}
+
+/// The budget as a Markdown table of the tip (from rest and in steady pumping), with what
+/// the sources are.
+pub fn tip_md(b: &Budget, stop: f64) -> String {
+    let Some(all) = b.row("everything") else {
+        return String::new();
+    };
+    let mut s = String::new();
+    if b.sources.force_table {
+        s.push_str("The force table's envelope is the uncertainty (no parameter box, no allowance): no source budget; the damping cases follow.\n\n");
+    } else {
+        s.push_str(&format!(
+            "What the bound rests on: the force radius at every time is the exact range of each section's force over the box of {} (each `_lower`/`_upper` pair of the PipelineForce; typical ranges, not measured on this pump — see its model description), and at least the allowance `{ALLOWANCE}` = {} N, an engineering allowance for what the model leaves out, not derived from anything. The force process has the correlation time `corr_time` (exp(−|τ|/ℓ)); the bound is exact for every force history of that ellipsoid.{}\n\n",
+            b.sources.ranges
+                .iter()
+                .map(|(n, lo, hi, u)| format!("{n} [{lo}, {hi}]{}", spaced(u)))
+                .collect::<Vec<_>>()
+                .join(", "),
+            b.sources.allowance,
+            if b.sources.not_entering.is_empty() {
+                String::new()
+            } else {
+                format!(
+                    " The ranges of {} do not enter the load model chosen (force_model) and carry nothing.",
+                    b.sources.not_entering.join(", ")
+                )
+            }
+        ));
+    }
+    s.push_str(&format!(
+        "| case | ζ₁ | tip bound from rest, {stop} s (m) | tip half-width from rest (m) | share | tip half-width, steady pumping (m) | share | tip bound, steady pumping (m) |\n|---|---|---|---|---|---|---|---|\n"
+    ));
+    let all_steady = all.steady.as_ref().map(|s| s.tip_half_width);
+    for r in &b.rows {
+        let f = &r.from_rest;
+        let (hw, bound) = match &r.steady {
+            Some(st) => (
+                format!("±{:.4}", st.tip_half_width),
+                format!("±{:.4}", st.tip_bound),
+            ),
+            None => ("—".into(), "—".into()),
+        };
+        s.push_str(&format!(
+            "| {} | {:.2} % | [{:.4}, {:.4}] | ±{:.4} | {} | {hw} | {} | {bound} |\n",
+            r.case.label,
+            100.0 * r.zeta1,
+            f.tip.0,
+            f.tip.1,
+            f.tip_half_width,
+            percent(f.tip_half_width, all.from_rest.tip_half_width),
+            match (&r.steady, all_steady) {
+                (Some(st), Some(a)) => percent(st.tip_half_width, a),
+                _ => "—".into(),
+            },
+        ));
+    }
+    s.push_str("\nThe half-widths of the sources do not add (the radius is the larger of the exact range and the allowance; independent parts combine at most like a root sum of squares): the table says which source sets the bound. Each row is a study of its own: `budget.csv` gives its settings (`--param` each).\n\n");
+    s
+}
+
+/// The rods' half-widths of every case as a Markdown table.
+pub fn rods_md(b: &Budget) -> String {
+    let mut s = String::from("| case | from rest: rods 2–7 half-width (deg) | steady pumping: rods 2–7 half-width (deg) |\n|---|---|---|\n");
+    let list = |x: &[f64]| {
+        x.iter()
+            .map(|v| format!("{v:.3}"))
+            .collect::<Vec<_>>()
+            .join(", ")
+    };
+    for r in &b.rows {
+        s.push_str(&format!(
+            "| {} | {} | {} |\n",
+            r.case.label,
+            list(&r.from_rest.rod_half_width),
+            r.steady
+                .as_ref()
+                .map(|st| list(&st.rod_half_width))
+                .unwrap_or_else(|| "—".into())
+        ));
+    }
+    s
+}
+
+/// "of which the physical sources alone ±P m, the allowance alone ±A m" for the tip from
+/// rest (`steady` false) or in steady pumping; empty with a force table.
+pub fn of_which(b: &Budget, steady: bool) -> String {
+    let hw = |id: &str| {
+        b.row(id).and_then(|r| {
+            if steady {
+                r.steady.as_ref().map(|s| s.tip_half_width)
+            } else {
+                Some(r.from_rest.tip_half_width)
+            }
+        })
+    };
+    match (hw("physical"), hw("allowance")) {
+        (Some(p), Some(a)) => format!(
+            "of which the physical sources alone ±{p:.4} m, the allowance {ALLOWANCE} = {} N alone ±{a:.4} m",
+            b.sources.allowance
+        ),
+        _ => String::new(),
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn starts(md: &str) -> Vec<(String, String)> {
+        let text = std::fs::read_to_string(
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../modelDescription")
+                .join(md),
+        )
+        .unwrap();
+        crate::model_description::ModelDescription::parse(&text)
+            .unwrap()
+            .variables
+            .into_iter()
+            .filter_map(|v| Some((v.name, v.start?)))
+            .collect()
+    }
+
+    /// The default case's budget: the allowance alone collapses every range, a range alone
+    /// collapses the others and drops the allowance; the damping cases scale c[2..7].
+    #[test]
+    fn the_cases_switch_the_sources_off_by_their_settings() {
+        let (boom, pf) = (starts("Boom.xml"), starts("PipelineForce.xml"));
+        let (cases, sources) = cases(&boom, &pf).unwrap();
+        assert!(!sources.force_table);
+        assert_eq!(sources.allowance, 1000.0);
+        let names: Vec<&str> = sources.ranges.iter().map(|r| r.0.as_str()).collect();
+        assert_eq!(names, ["density", "flow", "changeover_time", "flow_stall"]);
+        assert_eq!(sources.not_entering, ["p_outlet", "friction"]);
+        let ids: Vec<&str> = cases.iter().map(|c| c.id.as_str()).collect();
+        assert_eq!(
+            ids,
+            [
+                "everything",
+                "allowance",
+                "physical",
+                "range:density",
+                "range:flow",
+                "range:changeover_time",
+                "range:flow_stall",
+                "midpoint",
+                "damping:0.5",
+                "damping:2"
+            ]
+        );
+        let get = |id: &str, name: &str| {
+            cases
+                .iter()
+                .find(|c| c.id == id)
+                .unwrap()
+                .settings
+                .iter()
+                .find(|(_, n, _)| n == name)
+                .map(|(c, _, v)| (c.clone(), v.clone()))
+        };
+        let pf_value = |v: &str| Some(("pf".to_string(), v.to_string()));
+        assert_eq!(get("allowance", "changeover_time_lower"), pf_value("0.25"));
+        assert_eq!(get("allowance", "changeover_time_upper"), pf_value("0.25"));
+        assert_eq!(get("allowance", "radius_floor"), None);
+        assert_eq!(get("physical", "radius_floor"), pf_value("0.0"));
+        assert_eq!(get("physical", "density_lower"), None);
+        assert_eq!(get("range:density", "density_lower"), None);
+        assert_eq!(get("range:density", "flow_lower"), pf_value("60.0"));
+        assert_eq!(get("range:density", "radius_floor"), pf_value("0.0"));
+        assert_eq!(get("midpoint", "flow_stall_upper"), pf_value("0.9"));
+        assert_eq!(
+            get("damping:0.5", "c[2]"),
+            Some(("boom".into(), "44000.0".into()))
+        );
+        assert_eq!(
+            get("damping:2", "c[7]"),
+            Some(("boom".into(), "3000.0".into()))
+        );
+    }
+}
