@@ -275,7 +275,7 @@ impl BoomSimulation {
                 }
             }
             Some(t_prev) => {
-                let a = (-(time - t_prev) / self.params.corr_time).exp();
+                let a = (-on_nanoseconds(time - t_prev) / self.params.corr_time).exp();
                 match &mut self.bounds {
                     Some(Bounds::Joint(c)) => c.advance_process(a),
                     Some(Bounds::Independent(cs)) => {
@@ -295,7 +295,7 @@ impl BoomSimulation {
             return Err(format!("communication step {step} s must be positive"));
         }
         let substeps = substeps(step, self.params.h_internal)? as f64;
-        self.newmark_for(step / substeps)?;
+        self.newmark_for(on_nanoseconds(step) / substeps)?;
         let g = self.chain.force_map(&inputs.directions);
         self.begin_step(time, &g, inputs);
         let nm = self.newmark.as_ref().expect("built above");
@@ -412,13 +412,31 @@ impl BoomSimulation {
 /// The number of equal internal sub-steps of a communication step `step` (s):
 /// ⌈step / h_internal⌉ (so a sub-step never exceeds `h_internal`); refused beyond 10⁹.
 pub fn substeps(step: f64, h_internal: f64) -> Result<usize, String> {
-    let m = (step / h_internal * (1.0 - 1e-12)).ceil().max(1.0);
+    let m = (on_nanoseconds(step) / h_internal * (1.0 - 1e-12))
+        .ceil()
+        .max(1.0);
     if !(m <= 1e9) {
         return Err(format!(
             "communication step {step} s needs {m} internal steps of h_internal = {h_internal} s"
         ));
     }
     Ok(m as usize)
+}
+
+/// A duration (s) taken to the whole nanosecond when it lies within 1e-9 of its own size of
+/// one: a communication step or the time since the previous point, which masters compute a
+/// few ulps apart (t₀ + k·h in floating point, or differences of times counted in integer
+/// nanoseconds as libcosim does; beyond 64 s one ulp of the time exceeds 1e-12 of a 10 ms
+/// step). The same duration then gives the same number of sub-steps, the same integrator
+/// and the same process decay, so two masters' runs stay equal to the last bit. Durations
+/// off the nanosecond grid are left as they are.
+pub fn on_nanoseconds(duration: f64) -> f64 {
+    let snapped = (duration * 1e9).round() / 1e9;
+    if (snapped - duration).abs() <= 1e-9 * duration.abs() {
+        snapped
+    } else {
+        duration
+    }
 }
 
 /// Column b of a DOF × BENDS matrix as a DOF × 1 matrix.
@@ -441,5 +459,48 @@ mod extreme_scale {
             Err(e) => assert!(e.contains("modes"), "{e}"),
             Ok(sim) => assert!(sim.modes().iter().all(|m| m.frequency.is_finite())),
         }
+    }
+}
+
+#[cfg(test)]
+mod master_time {
+    use super::*;
+
+    /// Two masters' ways to the same communication points — t₀ + k·h with a constant step
+    /// (boomsim) and times counted in integer nanoseconds with steps as their differences
+    /// (libcosim) — give the same run to the last bit past 64 s, where one ulp of the time
+    /// exceeds 1e-12 of the step.
+    #[test]
+    fn steps_a_few_ulps_apart_give_the_same_run() {
+        let p = BoomParams::defaults();
+        let (mut a, mut b) = (
+            BoomSimulation::new(p.clone()).unwrap(),
+            BoomSimulation::new(p).unwrap(),
+        );
+        let ns = |k: u64| (k * 10_000_000) as f64 / 1e9;
+        let mut differing_steps = 0;
+        for k in 0..14_000u64 {
+            let inputs = BendInputs {
+                mid: std::array::from_fn(|j| 1e3 * ((k as f64 * 0.013 + j as f64).sin())),
+                radius: [500.0; BENDS],
+                sample: [0.0; BENDS],
+                directions: [[0.0, 1.0]; BENDS],
+            };
+            let (t, h) = (ns(k), ns(k + 1) - ns(k));
+            if (h - 0.01).abs() > 1e-12 * 0.01 {
+                differing_steps += 1;
+            }
+            a.step(k as f64 * 0.01, 0.01, &inputs).unwrap();
+            b.step(t, h, &inputs).unwrap();
+        }
+        // beyond 64 s steps differ from 10 ms by more than 1e-12 of it
+        assert!(differing_steps > 100, "{differing_steps}");
+        let (oa, ob) = (a.outputs(), b.outputs());
+        assert_eq!(oa.tip_mid, ob.tip_mid);
+        assert_eq!(oa.tip_upper, ob.tip_upper);
+        assert_eq!(oa.theta_mid, ob.theta_mid);
+        assert_eq!(substeps(0.010000000000000028, 1e-3).unwrap(), 10);
+        assert_eq!(substeps(0.0100001, 1e-3).unwrap(), 11);
+        assert_eq!(on_nanoseconds(1.5e-10), 1.5e-10);
     }
 }

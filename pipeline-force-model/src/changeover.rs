@@ -129,7 +129,7 @@ impl PumpBox {
         let (a, b) = (self.changeover.lower, self.changeover.upper);
         let mut out = vec![a, b];
         let period = self.stroke_period;
-        let d = period - t.rem_euclid(period);
+        let d = period - self.at(a, s).time_in_stroke(t);
         if !(a > 0.0) || !(s > 0.0) || d >= period {
             return out;
         }

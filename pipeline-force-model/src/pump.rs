@@ -36,11 +36,28 @@ pub struct Pulsation {
     pub flow: f64,
 }
 
+/// The resolution of the pump's clock (s): a time is rounded to whole nanoseconds before its
+/// place in the stroke is taken ([`Pump::time_in_stroke`]). Two co-simulation masters that
+/// reach the same communication point a few ulps apart (t₀ + k·h in floating point against
+/// k·h counted in integer nanoseconds, as libcosim does) then give the same pump phase and
+/// the same force: the boom's response feeds back into the force directions, so a one-ulp
+/// difference in a force would otherwise grow over a long run. Half a nanosecond is far
+/// below any step a boom model takes, and communication points lie on whole nanoseconds.
+pub const CLOCK_RESOLUTION: f64 = 1e-9;
+
 impl Pump {
-    /// The phase 2π (τ − (T − t_c)) / t_c of the changeover at time t (s), τ = t mod T;
-    /// None outside the changeover (or without one).
+    /// τ = t mod T (s), 0 ≤ τ < T, from t and the stroke period T each rounded to whole
+    /// nanoseconds ([`CLOCK_RESOLUTION`]; exact integer arithmetic in f64 up to 2⁵³ ns,
+    /// 104 days).
+    pub fn time_in_stroke(&self, t: f64) -> f64 {
+        let ns = |x: f64| (x / CLOCK_RESOLUTION).round();
+        ns(t).rem_euclid(ns(self.stroke_period)) * CLOCK_RESOLUTION
+    }
+
+    /// The phase 2π (τ − (T − t_c)) / t_c of the changeover at time t (s), τ the time in
+    /// the stroke ([`Pump::time_in_stroke`]); None outside the changeover (or without one).
     fn changeover_phase(&self, t: f64) -> Option<f64> {
-        let tau = t.rem_euclid(self.stroke_period);
+        let tau = self.time_in_stroke(t);
         let start = self.stroke_period - self.changeover;
         if self.changeover <= 0.0 || tau < start {
             None
@@ -130,6 +147,28 @@ mod tests {
         let peak = p.flow_rate_derivative(2.2 - 0.25 + 0.0625);
         let want = -0.9 * std::f64::consts::PI / 0.25 / (1.0 - 0.9 * 0.25 / 4.4);
         assert!((peak - want).abs() < 1e-9, "{peak} vs {want}");
+    }
+
+    /// Times a few ulps apart, as two masters reach a communication point, give the same
+    /// phase and the same pulsation, across a window's start and end included.
+    #[test]
+    fn times_a_few_ulps_apart_give_the_same_phase() {
+        let p = pump();
+        for k in 1..300_000u64 {
+            // every 10 ms communication point of 3000 s, reached two ways
+            let exact = k as f64 * 0.01;
+            let summed = (k - 1) as f64 * 0.01 + 0.01;
+            let nudged = f64::from_bits(exact.to_bits() + 2);
+            for t in [summed, nudged] {
+                assert_eq!(p.time_in_stroke(t), p.time_in_stroke(exact), "t = {exact}");
+                assert_eq!(p.flow_rate_derivative(t), p.flow_rate_derivative(exact));
+                assert_eq!(p.at(t), p.at(exact));
+            }
+        }
+        // τ is the time in the stroke to the nanosecond
+        assert!((p.time_in_stroke(22.0 + 1.95) - 1.95).abs() < 1e-12);
+        assert_eq!(p.time_in_stroke(22.0), 0.0);
+        assert!((p.time_in_stroke(-0.25) - 1.95).abs() < 1e-12);
     }
 
     #[test]
