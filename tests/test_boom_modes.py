@@ -88,6 +88,8 @@ BAD_DAMPING = [
     ({"damping_model": 1, "damping_alpha": -0.1}, "damping_alpha = -0.1 is outside its declared range"),
     ({"damping_model": 1, "damping_ratio_target": 1.0}, "damping_ratio_target = 1 must lie in [0, 1)"),
     ({"damping_model": 1, "damping_alpha": 0.5, "damping_ratio_target": 0.02}, "are both set: give one"),
+    ({"damping_model": 1}, "is an undamped boom: give damping_alpha > 0"),
+    ({"damping_ratio_target": 0.05}, "which damping_model = 0 (joint dampers c) does not use"),
 ]
 
 

@@ -113,12 +113,19 @@ fn damping_model(store: &impl Parameters) -> Result<DampingModel, String> {
         ));
     }
     match store.integer("damping_model")? {
+        0 if alpha > 0.0 || target > 0.0 => Err(format!(
+            "damping_alpha = {alpha} 1/s, damping_ratio_target = {target}: they set mass-proportional damping, which damping_model = 0 (joint dampers c) does not use; set damping_model = 1, or leave both 0"
+        )),
         0 => Ok(DampingModel::Joints),
         1 if target > 0.0 && alpha > 0.0 => Err(format!(
             "damping_alpha = {alpha} 1/s and damping_ratio_target = {target} are both set: give one (damping_ratio_target = 0 uses damping_alpha)"
         )),
         1 if target > 0.0 => Ok(DampingModel::MassProportional(Alpha::FirstModeRatio(target))),
-        1 => Ok(DampingModel::MassProportional(Alpha::Given(alpha))),
+        1 if alpha > 0.0 => Ok(DampingModel::MassProportional(Alpha::Given(alpha))),
+        1 => Err(
+            "damping_model = 1 (C = alpha M) with damping_alpha = 0 and damping_ratio_target = 0 is an undamped boom: give damping_alpha > 0 (1/s) or damping_ratio_target in (0, 1)"
+                .into(),
+        ),
         x => Err(format!(
             "damping_model = {x} must be 0 (joint dampers c) or 1 (mass-proportional, C = alpha M)"
         )),

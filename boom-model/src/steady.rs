@@ -27,6 +27,10 @@ use crate::simulation::{substeps, BendInputs};
 use crate::structure::Structure;
 use crate::{Mat, Vector, BENDS, DOF};
 
+/// Most doublings of the Lyapunov sum: a steady state that needs more than 2^40 strokes to
+/// settle (a damping ratio of about 1e-12) is refused as undamped.
+const MAX_DOUBLINGS: usize = 40;
+
 /// Size of the augmented state (z, u).
 const AUG: usize = 3 * DOF + BENDS;
 /// The augmented matrices.
@@ -70,6 +74,9 @@ pub struct SteadyState {
     pub mid_amplitude: [f64; DOF + 1],
     /// Largest |bound|, max(|mid − hw|, |mid + hw|).
     pub bound: [f64; DOF + 1],
+    /// (midpoint, half-width) of every output at the end of each step of the period
+    /// (phase k: t = (k + 1) Δ into the stroke).
+    pub phases: Vec<[(f64, f64); DOF + 1]>,
 }
 
 impl SteadyState {
@@ -130,35 +137,109 @@ fn output_gradients(chain: &Chain) -> [Vector<DOF>; DOF + 1] {
     })
 }
 
+/// What a stroke of the Boom's held-input map needs: the lifted Newmark map over one
+/// communication step, the force map at the pose and the outputs.
+struct StrokeMap {
+    /// The lifted map of one communication step (m sub-steps).
+    lift: Lift<DOF>,
+    /// A^m as one 18 × 18 matrix.
+    big_a: Mat<{ 3 * DOF }, { 3 * DOF }>,
+    /// L_m G: the held force's effect on the three blocks of z.
+    lg: [Mat<DOF, BENDS>; 3],
+    /// Output gradients on d.
+    outputs: [Vector<DOF>; DOF + 1],
+}
+
+impl StrokeMap {
+    fn new(params: &BoomParams, inputs: &PeriodicInputs) -> Result<StrokeMap, String> {
+        let n = inputs.mid.len();
+        if n == 0 || inputs.radius.len() != n {
+            return Err("a period needs as many radius rows as midpoint rows, at least one".into());
+        }
+        if !(inputs.step > 0.0) {
+            return Err(format!("step = {} s must be positive", inputs.step));
+        }
+        let chain = Chain::new(&params.length, &params.pose);
+        let s = Structure::new(params, &chain)?;
+        let m = substeps(inputs.step, params.h_internal)?;
+        let nm = Newmark::new(
+            &s.mass,
+            &s.damping,
+            &s.stiffness,
+            inputs.step / m as f64,
+            params.beta,
+            params.gamma,
+        )?;
+        let lift = Lift::new(&nm, m);
+        let g = chain.force_map(&inputs.directions);
+        let big_a = Mat::<{ 3 * DOF }, { 3 * DOF }>::from_fn(|i, j| {
+            lift.am[i / DOF][j / DOF][(i % DOF, j % DOF)]
+        });
+        let lg: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lift.lm[b] * g);
+        Ok(StrokeMap {
+            lift,
+            big_a,
+            lg,
+            outputs: output_gradients(&chain),
+        })
+    }
+
+    /// z after one held step from z under the force magnitudes f.
+    fn mid_step(&self, z: &Vector<{ 3 * DOF }>, f: &[f64; BENDS]) -> Vector<{ 3 * DOF }> {
+        let tau = Vector::<BENDS>::from(*f);
+        let blocks: [Vector<DOF>; 3] = std::array::from_fn(|b| self.lg[b] * tau);
+        let load = Vector::<{ 3 * DOF }>::from_fn(|i, _| blocks[i / DOF][i % DOF]);
+        self.big_a * z + load
+    }
+
+    /// The midpoint's outputs at the end of every step of the period in its periodic
+    /// state z* = (I − A^n)⁻¹ b (b one stroke from rest).
+    fn midpoint(&self, mid: &[[f64; BENDS]]) -> Result<Vec<[f64; DOF + 1]>, String> {
+        let mut z = Vector::<{ 3 * DOF }>::zeros();
+        for f in mid {
+            z = self.mid_step(&z, f);
+        }
+        let mut an = Mat::<{ 3 * DOF }, { 3 * DOF }>::identity();
+        let (mut base, mut count) = (self.big_a, mid.len());
+        while count > 0 {
+            if count & 1 == 1 {
+                an = base * an;
+            }
+            count >>= 1;
+            base = base * base;
+        }
+        let mut z = (Mat::<{ 3 * DOF }, { 3 * DOF }>::identity() - an)
+            .lu()
+            .solve(&z)
+            .ok_or("I − A^n is singular: the midpoint has no periodic state")?;
+        Ok(mid
+            .iter()
+            .map(|f| {
+                z = self.mid_step(&z, f);
+                let d = Vector::<DOF>::from_fn(|i, _| z[i]);
+                std::array::from_fn(|o| self.outputs[o].dot(&d))
+            })
+            .collect())
+    }
+}
+
+/// The periodic steady state of the Boom's midpoint alone under the held load `inputs.mid`
+/// (the radius is not used): rods 2..7 (rad) and the tip's vertical displacement (m) at the
+/// end of every step of the period. The response to a known periodic load.
+pub fn steady_midpoint(
+    params: &BoomParams,
+    inputs: &PeriodicInputs,
+) -> Result<Vec<[f64; DOF + 1]>, String> {
+    StrokeMap::new(params, inputs)?.midpoint(&inputs.mid)
+}
+
 /// The periodic steady state of the Boom of `params` under `inputs`.
 pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<SteadyState, String> {
+    let map = StrokeMap::new(params, inputs)?;
     let n = inputs.mid.len();
-    if n == 0 || inputs.radius.len() != n {
-        return Err("a period needs as many radius rows as midpoint rows, at least one".into());
-    }
-    if !(inputs.step > 0.0) {
-        return Err(format!("step = {} s must be positive", inputs.step));
-    }
-    let chain = Chain::new(&params.length, &params.pose);
-    let s = Structure::new(params, &chain)?;
-    let m = substeps(inputs.step, params.h_internal)?;
-    let nm = Newmark::new(
-        &s.mass,
-        &s.damping,
-        &s.stiffness,
-        inputs.step / m as f64,
-        params.beta,
-        params.gamma,
-    )?;
-    let lift = Lift::new(&nm, m);
-    let g = chain.force_map(&inputs.directions);
+    let (lift, big_a, lg) = (&map.lift, &map.big_a, &map.lg);
     let r = uniform_correlation::<BENDS>(params.corr_cross);
     let a = (-inputs.step / params.corr_time).exp();
-    // A^m as one 18 × 18 matrix, L_m G as 18 × 6
-    let big_a = Mat::<{ 3 * DOF }, { 3 * DOF }>::from_fn(|i, j| {
-        lift.am[i / DOF][j / DOF][(i % DOF, j % DOF)]
-    });
-    let lg: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lift.lm[b] * g);
     // the radius-weighted blocks L_m G diag(radius), and stacked as one 18 × 6 matrix
     let blocks_of = |radius: &[f64; BENDS]| -> [Mat<DOF, BENDS>; 3] {
         let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
@@ -172,7 +253,7 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
         let w = w_of(radius);
         let mut phi = Aug::zeros();
         let mut gamma = Mat::<AUG, BENDS>::zeros();
-        phi.view_mut((0, 0), (3 * DOF, 3 * DOF)).copy_from(&big_a);
+        phi.view_mut((0, 0), (3 * DOF, 3 * DOF)).copy_from(big_a);
         phi.view_mut((0, 3 * DOF), (3 * DOF, BENDS))
             .copy_from(&(w * a));
         phi.view_mut((3 * DOF, 3 * DOF), (BENDS, BENDS))
@@ -186,7 +267,7 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
             q: Box::new(gamma * r * gamma.transpose() * (1.0 - a * a)),
         }
     };
-    // the stroke map, runs of equal radius composed by squaring
+    // the stroke: runs of equal radius composed by squaring
     let mut stroke = Affine::identity();
     let mut k = 0;
     while k < n {
@@ -201,11 +282,13 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
     let mut x = *stroke.q;
     let mut b = *stroke.phi;
     let mut converged = false;
-    for _ in 0..64 {
+    for doublings in 0..64 {
         let bx = b * x * b.transpose();
         x += bx;
         if bx.norm() <= 1e-16 * x.norm() {
-            converged = true;
+            // 2^40 strokes to settle is a damping ratio of about 1e-12: an undamped boom
+            // whose rounding, not its damping, ends the sum
+            converged = doublings <= MAX_DOUBLINGS;
             break;
         }
         b = b * b;
@@ -214,10 +297,9 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
         }
     }
     if !converged {
-        return Err(
-            "the stroke map does not contract: no periodic steady state (is the boom damped?)"
-                .into(),
-        );
+        return Err(format!(
+            "the stroke map does not contract within 2^{MAX_DOUBLINGS} strokes: no periodic steady state (the boom is undamped or nearly so: every mode needs damping)"
+        ));
     }
     // one stroke of the recursion from Σ*: the half-width at every phase
     let block = |i: usize, j: usize| Mat::<DOF, DOF>::from_fn(|p, q| x[(i * DOF + p, j * DOF + q)]);
@@ -227,49 +309,33 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
         std::array::from_fn(cross),
         r,
     );
-    let outputs = output_gradients(&chain);
     let mut variance = vec![[0.0; DOF + 1]; n];
     for (k, radius) in inputs.radius.iter().enumerate() {
         cov.advance_process(a);
         let wm = blocks_of(radius);
         let wm_r = wm.map(|w| w * r);
-        cov.lifted_step(&lift, &wm, &wm_r);
-        for (o, gr) in outputs.iter().enumerate() {
+        cov.lifted_step(lift, &wm, &wm_r);
+        for (o, gr) in map.outputs.iter().enumerate() {
             variance[k][o] = cov.displacement_variance(gr);
         }
     }
-    // the midpoint's periodic state z* = (I − A^n)⁻¹ b, b one stroke from rest
-    let mid_step = |z: &Vector<{ 3 * DOF }>, f: &[f64; BENDS]| {
-        let tau = Vector::<BENDS>::from(*f);
-        let blocks: [Vector<DOF>; 3] = std::array::from_fn(|b| lg[b] * tau);
-        let load = Vector::<{ 3 * DOF }>::from_fn(|i, _| blocks[i / DOF][i % DOF]);
-        big_a * z + load
-    };
-    let mut z = Vector::<{ 3 * DOF }>::zeros();
-    for f in &inputs.mid {
-        z = mid_step(&z, f);
-    }
-    let an = stroke.phi.view((0, 0), (3 * DOF, 3 * DOF)).into_owned();
-    let z_star = (Mat::<{ 3 * DOF }, { 3 * DOF }>::identity() - an)
-        .lu()
-        .solve(&z)
-        .ok_or("I − A^n is singular: the midpoint has no periodic state")?;
+    let mid = map.midpoint(&inputs.mid)?;
     let mut result = SteadyState {
         half_width: [0.0; DOF + 1],
         mid_amplitude: [0.0; DOF + 1],
         bound: [0.0; DOF + 1],
+        phases: Vec::with_capacity(n),
     };
-    let mut z = z_star;
-    for (k, f) in inputs.mid.iter().enumerate() {
-        z = mid_step(&z, f);
-        let d = Vector::<DOF>::from_fn(|i, _| z[i]);
-        for (o, gr) in outputs.iter().enumerate() {
-            let (mid, hw) = (gr.dot(&d), variance[k][o].max(0.0).sqrt());
-            result.half_width[o] = result.half_width[o].max(hw);
+    for (k, y) in mid.iter().enumerate() {
+        let phase: [(f64, f64); DOF + 1] =
+            std::array::from_fn(|o| (y[o], variance[k][o].max(0.0).sqrt()));
+        for (o, (mid, hw)) in phase.iter().enumerate() {
+            result.half_width[o] = result.half_width[o].max(*hw);
             result.mid_amplitude[o] = result.mid_amplitude[o].max(mid.abs());
             let bound = (mid - hw).abs().max((mid + hw).abs());
             result.bound[o] = result.bound[o].max(bound);
         }
+        result.phases.push(phase);
     }
     Ok(result)
 }
@@ -330,13 +396,25 @@ mod tests {
             half_width: [0.0; DOF + 1],
             mid_amplitude: [0.0; DOF + 1],
             bound: [0.0; DOF + 1],
+            phases: vec![],
         };
         let periods = 2730;
+        let midpoint = steady_midpoint(&p, &inputs).unwrap();
         for k in 0..periods * n {
             sim.step(k as f64 * inputs.step, inputs.step, &inputs.at_step(k))
                 .unwrap();
             if k >= (periods - 1) * n {
                 let o = sim.outputs();
+                // phase by phase: the tip's midpoint and half-width, and the midpoint alone
+                let phase = k % n;
+                let (mid, hw) = steady.phases[phase][DOF];
+                let scale = steady.bound[DOF];
+                assert!((mid - o.tip_mid).abs() <= 1e-6 * scale, "phase {phase}");
+                assert!(
+                    (hw - (o.tip_upper - o.tip_mid)).abs() <= 1e-6 * scale,
+                    "phase {phase}"
+                );
+                assert_eq!(midpoint[phase][DOF], mid);
                 for i in 0..=DOF {
                     let (lo, mid, hi) = if i < DOF {
                         (
@@ -365,5 +443,17 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// An undamped boom (every joint damper 0) has no periodic steady state: refused with
+    /// a message, not a sum ended by rounding.
+    #[test]
+    fn an_undamped_boom_is_refused() {
+        let p = BoomParams {
+            damping: [0.0; 7],
+            ..BoomParams::defaults()
+        };
+        let e = steady_state(&p, &period(55)).unwrap_err();
+        assert!(e.contains("the boom is undamped or nearly so"), "{e}");
     }
 }

@@ -414,6 +414,14 @@ mod tests {
                 "are both set: give one",
             ),
             (&[("damping_model", "2")], "damping_model = 2 must be 0"),
+            (
+                &[("damping_model", "1")],
+                "is an undamped boom: give damping_alpha > 0",
+            ),
+            (
+                &[("damping_ratio_target", "0.05")],
+                "which damping_model = 0 (joint dampers c) does not use",
+            ),
         ];
         for (extra, want) in cases {
             let e = with(extra, &mut all).unwrap_err();

@@ -232,6 +232,10 @@ pub fn worst_case(
 /// tridiagonal in time for the exponential kernel): u_0ᵀ R⁻¹ u_0 + Σ_n e_nᵀ R⁻¹ e_n/(1 − a_n²),
 /// e_n = u_n − a_n u_{n−1}, a_n = exp(−(t_n − t_{n−1})/ℓ). Joint coupling: R = R_c; for the
 /// independent coupling the largest of the per-channel norms (each must be ≤ 1).
+///
+/// A singular R_c (corr_cross = 1: the six channels one process, or −1/5) makes the
+/// ellipsoid flat: R⁻¹ is then the pseudo-inverse, and a history with a part outside R_c's
+/// range (channels that should move together but do not) has an infinite norm.
 pub fn process_norm(
     times: &[f64],
     u: &[[f64; BENDS]],
@@ -243,13 +247,16 @@ pub fn process_norm(
         Coupling::Joint => vec![(0..BENDS).collect()],
         Coupling::Independent => (0..BENDS).map(|b| vec![b]).collect(),
     };
-    let rinv = match coupling {
-        Coupling::Joint => uniform_correlation::<BENDS>(corr_cross)
-            .try_inverse()
-            .unwrap_or_else(Mat::<BENDS, BENDS>::identity),
-        Coupling::Independent => Mat::<BENDS, BENDS>::identity(),
+    let (rinv, null) = match coupling {
+        Coupling::Joint => pseudo_inverse(&uniform_correlation::<BENDS>(corr_cross)),
+        Coupling::Independent => (Mat::<BENDS, BENDS>::identity(), Mat::zeros()),
     };
     let quad = |e: &[f64; BENDS], set: &[usize]| -> f64 {
+        let v = Vector::<BENDS>::from(*e);
+        let outside = (null * v).norm();
+        if outside > 1e-9 * v.norm().max(1e-300) {
+            return f64::INFINITY;
+        }
         let mut q = 0.0;
         for &i in set {
             for &j in set {
@@ -270,6 +277,23 @@ pub fn process_norm(
             q
         })
         .fold(0.0, f64::max)
+}
+
+/// The pseudo-inverse of a symmetric positive semi-definite matrix and the projector onto
+/// its null space (eigenvalues below 1e-12 of the largest count as zero).
+fn pseudo_inverse(r: &Mat<BENDS, BENDS>) -> (Mat<BENDS, BENDS>, Mat<BENDS, BENDS>) {
+    let e = nalgebra::SymmetricEigen::new(*r);
+    let largest = e.eigenvalues.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
+    let (mut inverse, mut null) = (Mat::<BENDS, BENDS>::zeros(), Mat::<BENDS, BENDS>::zeros());
+    for (k, lambda) in e.eigenvalues.iter().enumerate() {
+        let v = e.eigenvectors.column(k);
+        if *lambda > 1e-12 * largest {
+            inverse += v * v.transpose() / *lambda;
+        } else {
+            null += v * v.transpose();
+        }
+    }
+    (inverse, null)
 }
 
 #[cfg(test)]
@@ -344,9 +368,15 @@ mod tests {
 
     #[test]
     fn worst_case_attains_the_bound_of_the_run_and_has_norm_one() {
-        for coupling in [Coupling::Joint, Coupling::Independent] {
+        // corr_cross = 1: the six channels one process (a singular R_c, the flat ellipsoid)
+        for (coupling, rho) in [
+            (Coupling::Joint, 0.3),
+            (Coupling::Independent, 0.3),
+            (Coupling::Joint, 1.0),
+        ] {
             let (mut p, h, mid) = case();
             p.coupling = coupling;
+            p.corr_cross = rho;
             for (quantity, k) in [
                 (Quantity::Tip, 150),
                 (Quantity::Rotation(2), 390),
@@ -376,6 +406,27 @@ mod tests {
                 assert!((norm - 1.0).abs() < 1e-9, "{coupling:?}: norm {norm}");
             }
         }
+    }
+
+    /// With a singular R_c a history whose channels do not move together lies outside the
+    /// flat ellipsoid; one that does has the norm of its common process.
+    #[test]
+    fn the_norm_of_a_flat_ellipsoid_uses_its_range_only() {
+        let times = [0.0, 0.1, 0.2];
+        let together = [[0.5; BENDS], [0.4; BENDS], [-0.2; BENDS]];
+        let one = process_norm(&times, &together, 1.0, 1.0, Coupling::Joint);
+        let single: Vec<[f64; BENDS]> = together.to_vec();
+        let a: f64 = (-0.1f64).exp();
+        let want = 0.25
+            + (0.4 - a * 0.5).powi(2) / (1.0 - a * a)
+            + (-0.2 - a * 0.4).powi(2) / (1.0 - a * a);
+        assert!((one - want).abs() < 1e-12, "{one} vs {want}");
+        let mut apart = single.clone();
+        apart[1][3] = 0.41;
+        assert_eq!(
+            process_norm(&times, &apart, 1.0, 1.0, Coupling::Joint),
+            f64::INFINITY
+        );
     }
 
     #[test]

@@ -10,13 +10,16 @@
 //! those settings computes its figures: the bounds co-simulation from rest through the FMUs
 //! and the steady pumping at the default pose (the envelope's periodic steady state). The
 //! cases: everything (the study itself), the allowance alone, all physical ranges without
-//! the allowance, each physical range alone, no source at all (the midpoint alone: the
-//! response to the nominal load, half-width 0), and the study with the boom's damping
+//! the allowance, each physical range alone, no source at all (the nominal load alone: the
+//! response to the load at the middle of every range, half-width 0), and the study with the boom's damping
 //! halved and doubled (the first mode's damping ratio sets the bound near resonance).
 //!
-//! The half-widths of the sources do not add: the radius is the larger of the exact range
-//! and the allowance, and half-widths of independent parts combine like the root of a sum
-//! of squares at most. The budget says which source sets the bound, not a decomposition.
+//! The half-widths of the sources do not add and are not a decomposition: each is the bound
+//! the study would give with that source alone. The radius is the larger of the exact range
+//! and the allowance, so the sources overlap in time, and a half-width is a norm of the
+//! radius history, so the half-width with two sources is at most the sum of theirs (and may
+//! exceed the root of the sum of their squares). The budget says which source sets the
+//! bound.
 
 use crate::envelope::evaluate::PointResult;
 use crate::error::{Error, Result};
@@ -34,6 +37,8 @@ pub enum Kind {
     Everything,
     /// Some sources switched off.
     Sources,
+    /// The study with an assumption of the force process changed (its correlations).
+    Process,
     /// The study with the boom's damping scaled.
     Damping,
 }
@@ -215,7 +220,8 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
             .flat_map(|(_, s)| s.iter().cloned())
             .collect()
     };
-    let no_allowance = setting(ALLOWANCE.to_string(), 0.0);
+    let no_allowance_setting = || setting(ALLOWANCE.to_string(), 0.0);
+    let no_allowance = no_allowance_setting();
     let mut out = vec![Case {
         label: "everything (the study)".into(),
         id: "everything".into(),
@@ -256,11 +262,44 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
         let mut settings = all_but(None);
         settings.push(no_allowance);
         out.push(Case {
-            label: "no uncertainty: the midpoint alone (every range at its midpoint, no allowance)"
-                .into(),
+            label:
+                "no uncertainty: the nominal load alone (every range at its midpoint, no allowance)"
+                    .into(),
             id: "midpoint".into(),
             kind: Kind::Sources,
             settings,
+        });
+    }
+    // the force process's own assumptions, set for both components (they must agree)
+    let both =
+        |name: &str, x: f64| ["boom", "pf"].map(|c| (c.to_string(), name.to_string(), text(x)));
+    if !table {
+        let mut settings = vec![no_allowance_setting()];
+        settings.extend(both("corr_cross", 1.0));
+        out.push(Case {
+            label: "the physical ranges alone, no allowance, the six loads one process (corr_cross = 1, as the section balance makes them)".into(),
+            id: "physical:corr_cross=1".into(),
+            kind: Kind::Process,
+            settings,
+        });
+    }
+    out.push(Case {
+        label: "everything, the six loads one process (corr_cross = 1)".into(),
+        id: "corr_cross=1".into(),
+        kind: Kind::Process,
+        settings: both("corr_cross", 1.0).to_vec(),
+    });
+    let corr_time = real(pf, "pf", "corr_time")?;
+    for factor in [0.5, 2.0] {
+        out.push(Case {
+            label: format!(
+                "everything, the correlation time {} ({} s)",
+                if factor < 1.0 { "halved" } else { "doubled" },
+                factor * corr_time
+            ),
+            id: format!("corr_time:{factor}"),
+            kind: Kind::Process,
+            settings: both("corr_time", factor * corr_time).to_vec(),
         });
     }
     for factor in [0.5, 2.0] {
@@ -286,28 +325,25 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
 }
 
 /// The Boom settings that scale its damping by `factor`: the joint dampers c[2..7]
-/// (damping_model = 0), or α of C = α M (damping_model = 1: damping_alpha, or
-/// damping_ratio_target when it sets α).
+/// (damping_model = 0), or the α in use of C = α M (damping_model = 1: damping_alpha set to
+/// factor × α, the target ratio cleared, so that α may exceed what a ratio below 1 gives).
 fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<(String, String, String)>> {
-    let named = Named(boom.to_vec());
-    let model = named
-        .integer("damping_model")
+    let params = boom_model::params::BoomParams::from_parameters(&Named(boom.to_vec()))
         .map_err(|e| Error::System(format!("boom: {e}")))?;
-    let scaled = |name: String| -> Result<(String, String, String)> {
-        Ok((
-            "boom".into(),
-            name.clone(),
-            text(factor * real(boom, "boom", &name)?),
-        ))
-    };
-    if model == 0 {
-        return (2..=7).map(|i| scaled(format!("c[{i}]"))).collect();
+    let set = |name: String, x: f64| ("boom".to_string(), name, text(x));
+    if params.damping_model == boom_model::params::DampingModel::Joints {
+        return Ok((2..=7)
+            .map(|i| set(format!("c[{i}]"), factor * params.damping[i - 1]))
+            .collect());
     }
-    if real(boom, "boom", "damping_ratio_target")? > 0.0 {
-        Ok(vec![scaled("damping_ratio_target".into())?])
-    } else {
-        Ok(vec![scaled("damping_alpha".into())?])
-    }
+    let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
+    let alpha = boom_model::structure::Structure::new(&params, &chain)
+        .map_err(|e| Error::System(format!("boom: {e}")))?
+        .mass_damping_alpha;
+    Ok(vec![
+        set("damping_alpha".into(), factor * alpha),
+        set("damping_ratio_target".into(), 0.0),
+    ])
 }
 
 /// The columns a budget case records from its bounds run.
@@ -491,7 +527,7 @@ pub fn tip_md(b: &Budget, stop: f64) -> String {
         s.push_str("The force table's envelope is the uncertainty (no parameter box, no allowance): no source budget; the damping cases follow.\n\n");
     } else {
         s.push_str(&format!(
-            "What the bound rests on: the force radius at every time is the exact range of each section's force over the box of {} (each `_lower`/`_upper` pair of the PipelineForce; typical ranges, not measured on this pump — see its model description), and at least the allowance `{ALLOWANCE}` = {} N, an engineering allowance for what the model leaves out, not derived from anything. The force process has the correlation time `corr_time` (exp(−|τ|/ℓ)); the bound is exact for every force history of that ellipsoid.{}\n\n",
+            "What the bound rests on: the force radius at every time is the exact range of each section's force over the box of {} (each `_lower`/`_upper` pair of the PipelineForce; typical ranges, not measured on this pump — see its model description), and at least the allowance `{ALLOWANCE}` = {} N, an engineering allowance for what the model leaves out, not derived from anything. The bound is exact for the interval process: every force history F_mid + F_rad·u whose normalised deviation u lies in the ellipsoid of the correlation exp(−|τ|/ℓ) in time (`corr_time` ℓ) and `corr_cross` between the six loads — the force at each time anywhere in its exact range, changing from time to time as fast as ℓ allows. Both correlations are assumptions, not derived (rows below). It is not a bound on the box's fixed-parameter histories: a constant-parameter load swings through its whole range within each changeover, which the ellipsoid counts as a large deviation (the box check below runs them).{}\n\n",
             b.sources.ranges
                 .iter()
                 .map(|(n, lo, hi, u)| format!("{n} [{lo}, {hi}]{}", spaced(u)))
@@ -535,7 +571,7 @@ pub fn tip_md(b: &Budget, stop: f64) -> String {
             },
         ));
     }
-    s.push_str("\nThe half-widths of the sources do not add (the radius is the larger of the exact range and the allowance; independent parts combine at most like a root sum of squares): the table says which source sets the bound. Each row is a study of its own: `budget.csv` gives its settings (`--param` each).\n\n");
+    s.push_str("\nThe half-widths of the sources do not add and are not a decomposition: each row is the bound the study would give with that source alone (the radius is the larger of the exact range and the allowance, so the sources overlap; together they give at most the sum of their half-widths). The table says which source sets the bound. Each row is a study of its own: `budget.csv` gives its settings (`--param` each).\n\n");
     s
 }
 
@@ -562,7 +598,7 @@ pub fn rods_md(b: &Budget) -> String {
     s
 }
 
-/// "of which the physical sources alone ±P m, the allowance alone ±A m" for the tip from
+/// "the physical sources alone would give ±P m, the allowance alone ±A m" for the tip from
 /// rest (`steady` false) or in steady pumping; empty with a force table.
 pub fn of_which(b: &Budget, steady: bool) -> String {
     let hw = |id: &str| {
@@ -576,7 +612,7 @@ pub fn of_which(b: &Budget, steady: bool) -> String {
     };
     match (hw("physical"), hw("allowance")) {
         (Some(p), Some(a)) => format!(
-            "of which the physical sources alone ±{p:.4} m, the allowance {ALLOWANCE} = {} N alone ±{a:.4} m",
+            "the physical sources alone would give ±{p:.4} m, the allowance {ALLOWANCE} = {} N alone ±{a:.4} m",
             b.sources.allowance
         ),
         _ => String::new(),
@@ -625,6 +661,10 @@ mod tests {
                 "range:changeover_time",
                 "range:flow_stall",
                 "midpoint",
+                "physical:corr_cross=1",
+                "corr_cross=1",
+                "corr_time:0.5",
+                "corr_time:2",
                 "damping:0.5",
                 "damping:2"
             ]
@@ -657,5 +697,22 @@ mod tests {
             get("damping:2", "c[7]"),
             Some(("boom".into(), "3000.0".into()))
         );
+        let corr = |id: &str, name: &str| {
+            cases
+                .iter()
+                .find(|c| c.id == id)
+                .unwrap()
+                .settings
+                .iter()
+                .filter(|(_, n, _)| n == name)
+                .map(|(c, _, v)| format!("{c}={v}"))
+                .collect::<Vec<_>>()
+        };
+        assert_eq!(corr("corr_time:2", "corr_time"), ["boom=4.0", "pf=4.0"]);
+        assert_eq!(
+            corr("physical:corr_cross=1", "corr_cross"),
+            ["boom=1.0", "pf=1.0"]
+        );
+        assert_eq!(corr("physical:corr_cross=1", "radius_floor"), ["pf=0.0"]);
     }
 }

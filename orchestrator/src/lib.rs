@@ -11,6 +11,7 @@
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
 pub mod binary_check;
+pub mod box_check;
 pub mod budget;
 pub mod csvtext;
 pub mod dem;

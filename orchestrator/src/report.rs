@@ -342,6 +342,8 @@ pub struct Findings {
     pub steady: Option<crate::envelope::evaluate::PointResult>,
     /// What the bound rests on: each source alone, and the damping halved and doubled.
     pub budget: crate::budget::Budget,
+    /// The box's own fixed-parameter loads against the bound (None with a force table).
+    pub box_check: Option<crate::box_check::BoxCheck>,
 }
 
 impl Findings {
@@ -445,14 +447,18 @@ pub fn sweep_md(f: &Findings) -> String {
     );
     let f1 = f.modes[0].frequency;
     let mut s = format!(
-        "{}.{} swept over {} values from {} to {} in steady pumping at the default pose (the periodic steady state of each value, computed as `boomsim envelope --sweep` does; {:.2} s in all, {:.4} s per value). Largest tip bound {:.4} m at {}.{} = {} ({}); tip half-width there {:.4} m (the physical sources alone, without radius_floor: {:.4} m, tip bound {:.4} m), midpoint amplitude {:.4} m. The chart draws the physical-only bound beside the total. `sweep.csv`, `sweep.svg`, `sweep.png`.\n",
+        "{}.{} swept over {} values from {} to {}{} in steady pumping at the default pose (the periodic steady state of each value, computed as `boomsim envelope --sweep` does; {:.2} s in all, {:.4} s per value). Largest tip bound {:.4} m at {}.{} = {:.4} ({}); tip half-width there {:.4} m (the physical sources alone, without radius_floor: {:.4} m, tip bound {:.4} m), midpoint amplitude {:.4} m. The chart draws the physical-only bound beside the total.{} `sweep.csv`, `sweep.svg`, `sweep.png`.\n",
         sweep.component,
         sweep.variable,
         sweep.count,
         sweep.from,
         sweep.to,
+        match points.len() - sweep.count {
+            0 => String::new(),
+            extra => format!(" and {extra} values near the resonances"),
+        },
         seconds,
-        seconds / sweep.count as f64,
+        seconds / points.len() as f64,
         peak.tip_bound,
         sweep.component,
         sweep.variable,
@@ -461,8 +467,21 @@ pub fn sweep_md(f: &Findings) -> String {
         peak.tip_half_width,
         peak.physical_tip_half_width,
         peak.physical_tip_bound,
-        peak.tip_mid_amplitude
+        peak.tip_mid_amplitude,
+        crate::sweep::spacing_note(sweep, f.modes[0].frequency, f.modes[0].damping)
     );
+    let invalid: Vec<&crate::sweep::SweepPoint> = points.iter().filter(|p| !p.valid).collect();
+    if let (Some(first), Some(last)) = (
+        invalid.iter().map(|p| p.value).reduce(f64::min),
+        invalid.iter().map(|p| p.value).reduce(f64::max),
+    ) {
+        s.push_str(&format!(
+            "\nAt {} of the values the rotation bound leaves the validity limit ({}.{} from {first:.4} to {last:.4}): the linear model is outside its range there, and its figures are not the boom's.\n",
+            invalid.len(),
+            sweep.component,
+            sweep.variable,
+        ));
+    }
     if sweep.is_stroke_period() {
         s.push_str(&format!(
             "\nThe boom's first mode, {f1:.4} Hz, is excited when the stroke rate matches it: {:.1} strokes per minute (stroke period {:.2} s), and at {:.1} strokes per minute, where the stroke's second harmonic meets it. An operator should not pump near these rates at this pose.\n",
@@ -490,6 +509,29 @@ fn with_comma(text: String) -> String {
 fn stop_time(runs: &StudyRuns) -> f64 {
     runs.bounds.times.last().copied().unwrap_or(0.0)
         - runs.bounds.times.first().copied().unwrap_or(0.0)
+}
+
+/// The force process's assumptions in the Result section: the tip's half-width with the
+/// six loads one process (corr_cross = 1) and with the correlation time halved and doubled.
+pub fn process_md(b: &crate::budget::Budget) -> String {
+    let hw = |id: &str| {
+        b.row(id).map(|r| {
+            let steady = r
+                .steady
+                .as_ref()
+                .map(|st| format!(", ±{:.4} m in steady pumping", st.tip_half_width))
+                .unwrap_or_default();
+            format!("±{:.4} m from rest{steady}", r.from_rest.tip_half_width)
+        })
+    };
+    let (Some(cross), Some(short), Some(long)) =
+        (hw("corr_cross=1"), hw("corr_time:0.5"), hw("corr_time:2"))
+    else {
+        return String::new();
+    };
+    format!(
+        "- The force process's correlations are assumptions, not derived: `corr_time` ℓ (how fast the force may change within its range) and `corr_cross` (between the six loads). The tip's half-width with the six loads one process (corr_cross = 1, as the section balance makes the physical loads: each is l_j ρ q̄ s_q'(t)) is {cross}; with ℓ halved {short}, doubled {long}.\n"
+    )
 }
 
 /// The damping line of the Result section: the tip bound with the boom's damping halved
@@ -544,7 +586,7 @@ pub fn report_md(
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let tip = checks.quantities.last().expect("tip");
     s.push_str(&format!(
-        "- Containment: **{}** — {} Monte Carlo samples, every joint angle, end offset and the tip at every communication point inside the bounds ({}).\n- Bound attained: **{}** — for the tip and every rod an admissible force history reaches the upper bound (largest relative error {:.1e}).\n- Linear validity: **{}** — largest rotation bound {:.3}° against ±{}°.\n- First mode {:.4} Hz, damping ratio {:.2} %; tip vertical displacement bounded in [{:.4}, {:.4}] m over {} s from rest (half-width ±{:.4} m{}){}.\n{}\n",
+        "- Containment: **{}** — {} Monte Carlo samples, every joint angle, end offset and the tip at every communication point inside the bounds ({}).\n- Bound attained: **{}** — for the tip and every rod an admissible force history reaches the upper bound (largest relative error {:.1e}).\n- Linear validity: **{}** — largest rotation bound {:.3}° against ±{}°.\n- First mode {:.4} Hz, damping ratio {:.2} %; tip vertical displacement bounded in [{:.4}, {:.4}] m over {} s from rest (half-width ±{:.4} m{}){}.\n{}",
         pass(checks.passed()),
         runs.samples.len(),
         if checks.passed() { "0 points outside".to_string() } else { format!("{} points outside", checks.quantities.iter().map(|q| q.outside).sum::<usize>()) },
@@ -571,7 +613,19 @@ pub fn report_md(
         },
         damping_md(&findings.budget),
     ));
-    s.push_str("### What the bound rests on: the uncertainty budget\n\n");
+    s.push_str(&process_md(&findings.budget));
+    if let Some(b) = &findings.box_check {
+        s.push_str(&format!(
+            "- Box check: **{}** — {} of the PipelineForce's own {} fixed-parameter loads leave the bound from rest, {} in steady pumping; they reach at most {:.3} of the half-width from rest and {:.3} in steady pumping (the section below: the bound is exact for the interval process, not for these loads).\n",
+            if b.passed() { "PASS" } else { "FAIL" },
+            b.rest.outside,
+            b.points.len(),
+            b.steady.outside,
+            b.rest.worst.coverage,
+            b.steady.worst.coverage,
+        ));
+    }
+    s.push_str("\n### What the bound rests on: the uncertainty budget\n\n");
     s.push_str(&crate::budget::tip_md(&findings.budget, stop_time(runs)));
     s.push_str("## The boom at the working pose\n\n");
     s.push_str(&boom_md(findings));
@@ -608,6 +662,8 @@ pub fn report_md(
         s.push_str("\n## Resonance chart\n\n");
         s.push_str(&sweep_md(findings));
     }
+    s.push_str("\n## Box check: the box's own fixed-parameter loads\n\n");
+    s.push_str(&crate::box_check::md(findings.box_check.as_ref()));
     s.push_str("\n## Uncertainty budget of the rods\n\n");
     s.push_str(&crate::budget::rods_md(&findings.budget));
     s.push('\n');
@@ -629,11 +685,13 @@ pub fn report_md(
         runs.monte_carlo_seconds / runs.bounds_seconds.max(1e-12)
     ));
     s.push_str(&format!(
-        "Bounds run in Monte Carlo samples (bounds run / one deterministic run): {:.2}. Worst cases (7 adjoint passes and replays) and the nonlinear check: {:.3} s. Uncertainty budget ({} cases beside the study, each a bounds run and a steady state): {:.3} s.{}\n\n",
+        "Bounds run in Monte Carlo samples (bounds run / one deterministic run): {:.2}. Worst cases (7 adjoint passes and replays) and the nonlinear check: {:.3} s. Uncertainty budget ({} cases beside the study, each a bounds run and a steady state): {:.3} s. Box check ({} fixed-parameter loads, each a co-simulation and a steady state): {:.3} s.{}\n\n",
         runs.bounds_seconds / one_run_seconds.max(1e-12),
         findings.worst_seconds,
         findings.budget.rows.len() - 1,
         findings.budget.seconds,
+        findings.box_check.as_ref().map_or(0, |b| b.points.len()),
+        findings.box_check.as_ref().map_or(0.0, |b| b.seconds),
         match &findings.sweep {
             Some((sw, _, t)) => format!(" Sweep: {t:.3} s for {} values ({:.4} s per value).", sw.count, t / sw.count as f64),
             None => String::new(),

@@ -324,7 +324,7 @@ pub fn execute(
     let tip = checks.quantities.last().expect("tip");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let summary = format!(
-        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest (half-width ±{:.4} m{}){}; validity {} (largest rotation bound {:.2}° of ±{}°); containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e}); bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
+        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest (half-width ±{:.4} m{}){}; validity {} (largest rotation bound {:.2}° of ±{}°);{} containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e}); bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
         system.display(),
         run.stop - run.start,
         run.step,
@@ -347,6 +347,16 @@ pub fn execute(
         pass(findings.validity.passed()),
         findings.validity.largest.0,
         findings.validity.limit,
+        match &findings.box_check {
+            Some(b) => format!(
+                " box check {} ({} and {} of the box's {} fixed-parameter loads outside the bound from rest and steady);",
+                pass(b.passed()),
+                b.rest.outside,
+                b.steady.outside,
+                b.points.len()
+            ),
+            None => String::new(),
+        },
         pass(checks.passed()),
         checks.quantities.iter().map(|q| q.outside).sum::<usize>(),
         checks.max_sample_norm,
@@ -417,8 +427,36 @@ fn findings(
     let sweep = match env.sweep() {
         Some(sw) => {
             let t = std::time::Instant::now();
-            let rows = env.compute((0..env.total()).collect(), jobs)?;
-            let points = crate::envelope::sweep_points(&crate::envelope::results::parse(&rows)?);
+            let points_of = |run: &crate::envelope::Run| -> Result<Vec<crate::sweep::SweepPoint>> {
+                let rows = run.compute((0..run.total()).collect(), jobs)?;
+                Ok(crate::envelope::sweep_points(
+                    &crate::envelope::results::parse(&rows)?,
+                ))
+            };
+            let mut points = points_of(&env)?;
+            let first = structure.modes()[0];
+            for (k, fine) in crate::sweep::resonance_refinements(sw, first.frequency, first.damping)
+            {
+                let args = crate::envelope::RunArgs::for_sweep(&format!(
+                    "{}.{}={:?}..{:?}:{}",
+                    fine.component, fine.variable, fine.from, fine.to, fine.count
+                ));
+                let run = crate::envelope::build_from(
+                    spec,
+                    cache,
+                    overrides,
+                    &args,
+                    "the study's system",
+                )?;
+                points.extend(
+                    points_of(&run)?
+                        .into_iter()
+                        .map(|p| crate::sweep::SweepPoint {
+                            near_harmonic: k,
+                            ..p
+                        }),
+                );
+            }
             Some((sw.clone(), points, t.elapsed().as_secs_f64()))
         }
         None => None,
@@ -433,8 +471,10 @@ fn findings(
         (&runs.bounds, steady.as_ref()),
         jobs,
     )?;
+    let box_check = crate::box_check::compute(spec, cache, overrides, run, &runs.bounds, jobs)?;
     Ok(Findings {
         budget,
+        box_check,
         steady,
         modes: structure.modes(),
         stiffness_min: structure.stiffness_min_eigenvalue(),

@@ -96,29 +96,80 @@ pub struct SweepPoint {
     pub rod_half_width: f64,
     /// Whether every rotation bound is within the Boom's validity_limit.
     pub valid: bool,
+    /// 0 for a value of the sweep's own grid; k for a value added near the stroke period
+    /// at which the stroke's k-th harmonic meets the first mode ([`resonance_refinements`]).
+    pub near_harmonic: u8,
 }
 
-/// `sweep.csv`: one row per value (strokes per minute added for the stroke period).
+/// The extra sweeps that resolve the resonances of a stroke-period sweep: for the stroke's
+/// first and second harmonic, the stroke period T_k = k/f₁ at which it meets the first mode
+/// (f₁ in Hz, damping ratio ζ₁), if the sweep covers it, 17 values over T_k ± 4 w_k with
+/// w_k = 2 ζ₁ k / f₁ the resonance's half-power width in stroke period. A lightly damped
+/// boom's peak (w₁ = 0.03 s at ζ₁ = 0.37 %) is far narrower than a chart's grid: without
+/// these the chart would miss its height. None for other sweeps.
+pub fn resonance_refinements(sweep: &SweepSpec, f1: f64, zeta1: f64) -> Vec<(u8, SweepSpec)> {
+    if !(sweep.is_stroke_period() && f1 > 0.0 && zeta1 > 0.0) {
+        return vec![];
+    }
+    let (lo, hi) = (sweep.from.min(sweep.to), sweep.from.max(sweep.to));
+    (1..=2u8)
+        .filter_map(|k| {
+            let period = f64::from(k) / f1;
+            let width = 2.0 * zeta1 * f64::from(k) / f1;
+            (period >= lo && period <= hi).then(|| {
+                (
+                    k,
+                    SweepSpec {
+                        from: (period - 4.0 * width).max(lo),
+                        to: (period + 4.0 * width).min(hi),
+                        count: 17,
+                        ..sweep.clone()
+                    },
+                )
+            })
+        })
+        .collect()
+}
+
+/// The sweep's spacing against the narrowest resonance it covers: a note for the report
+/// when the grid alone would be coarser than the resonance's half-power width.
+pub fn spacing_note(sweep: &SweepSpec, f1: f64, zeta1: f64) -> String {
+    let spacing = (sweep.to - sweep.from).abs() / (sweep.count - 1) as f64;
+    let width = 2.0 * zeta1 / f1;
+    if sweep.is_stroke_period() && spacing > width {
+        format!(
+            " The grid's spacing ({spacing:.3} s) is wider than the first resonance's half-power width (2 ζ₁ / f₁ = {width:.3} s): near the stroke periods where the stroke's first and second harmonic meet the first mode, 17 values over ±4 half-power widths are added (sweep.csv marks them in `near_harmonic`), so that the chart's peak is the resonance's."
+        )
+    } else {
+        String::new()
+    }
+}
+
+/// `sweep.csv`: one row per value, in order of the value (strokes per minute added for the
+/// stroke period).
 pub fn sweep_csv(sweep: &SweepSpec, points: &[SweepPoint]) -> String {
     let mut s = format!("{}.{}", sweep.component, sweep.variable);
     if sweep.is_stroke_period() {
         s.push_str(",strokes_per_minute");
     }
-    s.push_str(",tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m\n");
-    for p in points {
+    s.push_str(",tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m,near_harmonic\n");
+    let mut sorted: Vec<&SweepPoint> = points.iter().collect();
+    sorted.sort_by(|a, b| a.value.total_cmp(&b.value));
+    for p in sorted {
         s.push_str(&format!("{:?}", p.value));
         if sweep.is_stroke_period() {
             s.push_str(&format!(",{:?}", 60.0 / p.value));
         }
         s.push_str(&format!(
-            ",{:?},{:?},{:?},{:?},{},{:?},{:?}\n",
+            ",{:?},{:?},{:?},{:?},{},{:?},{:?},{}\n",
             p.tip_half_width,
             p.tip_mid_amplitude,
             p.tip_bound,
             p.rod_half_width,
             p.valid,
             p.physical_tip_half_width,
-            p.physical_tip_bound
+            p.physical_tip_bound,
+            p.near_harmonic
         ));
     }
     s

@@ -60,7 +60,7 @@ fn number(cells: &[String], i: usize) -> f64 {
 fn every_budget_entry_equals_a_separate_study_with_its_settings() {
     let dir = tempfile::tempdir().unwrap();
     let main = study(&dir.path().join("main"), &[]);
-    assert_eq!(main.len(), 10, "{:?}", main.keys());
+    assert_eq!(main.len(), 14, "{:?}", main.keys());
     for (id, (settings, cells)) in &main {
         if id == "everything" {
             continue;

@@ -147,7 +147,7 @@ fn sweep_writes_the_resonance_chart() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "pf.stroke_period,strokes_per_minute,tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m"
+        "pf.stroke_period,strokes_per_minute,tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m,near_harmonic"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| {
@@ -160,28 +160,53 @@ fn sweep_writes_the_resonance_chart() {
                 .collect()
         })
         .collect();
-    assert_eq!(rows.len(), 9);
-    for (k, r) in rows.iter().enumerate() {
+    // the grid's 9 values, and 17 near the stroke period 1/f1 = 4.04 s where the stroke
+    // meets the first mode (its second harmonic, at 8.08 s, is beyond the sweep)
+    let grid: Vec<&Vec<f64>> = rows.iter().filter(|r| r[9] == 0.0).collect();
+    let fine: Vec<&Vec<f64>> = rows.iter().filter(|r| r[9] == 1.0).collect();
+    assert_eq!((rows.len(), grid.len(), fine.len()), (26, 9, 17));
+    assert!(
+        rows.windows(2).all(|w| w[0][0] <= w[1][0]),
+        "in order of the value"
+    );
+    assert!(fine.iter().all(|r| (r[0] - 4.04).abs() < 0.13), "{fine:?}");
+    for (k, r) in grid.iter().enumerate() {
         assert!((r[0] - (2.0 + 0.5 * k as f64)).abs() < 1e-12, "{r:?}");
+    }
+    for r in &rows {
         assert!((r[1] - 60.0 / r[0]).abs() < 1e-12, "{r:?}");
         assert!(
             r[2] > 0.0 && r[3] >= 0.0 && r[4] >= r[2].max(r[3]) - 1e-12,
             "{r:?}"
         );
-        assert_eq!(r[6], 1.0, "valid");
+        // the linear model is valid on the grid; only at the resonance itself may a
+        // rotation bound leave the validity limit
+        assert!(r[6] == 1.0 || r[9] == 1.0, "valid: {r:?}");
         // the physical sources alone: below the total, and their bound covers their half-width
         assert!(r[7] > 0.0 && r[7] < r[2] && r[8] >= r[7], "{r:?}");
     }
-    // the midpoint resonates where the stroke rate meets the first mode (4.04 s)
+    // the midpoint resonates where the stroke rate meets the first mode (4.04 s), and the
+    // added values resolve the peak the grid misses
     let peak = rows
         .iter()
         .fold(&rows[0], |a, r| if r[3] > a[3] { r } else { a });
-    assert!((peak[0] - 4.0).abs() < 0.01, "peak at {peak:?}");
+    assert!((peak[0] - 4.04).abs() < 0.01, "peak at {peak:?}");
+    let grid_peak = grid.iter().map(|r| r[4]).fold(0.0, f64::max);
+    assert!(peak[4] > 1.5 * grid_peak, "{} vs {grid_peak}", peak[4]);
     for f in ["sweep.svg", "sweep.png"] {
         assert!(out.join(f).exists(), "{f}");
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     assert!(report.contains("## Resonance chart"), "{report}");
+    let invalid = rows.iter().filter(|r| r[6] == 0.0).count();
+    if invalid > 0 {
+        assert!(
+            report.contains(&format!(
+                "At {invalid} of the values the rotation bound leaves the validity limit"
+            )),
+            "{report}"
+        );
+    }
     assert!(report.contains("14.8 strokes per minute"), "{report}");
 }
 

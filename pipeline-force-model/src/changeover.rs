@@ -93,8 +93,16 @@ impl PumpBox {
     }
 
     /// The exact (smallest, largest) flow factor rate s_q'(t) over the box at time t (s),
-    /// with the points that attain them (see the module documentation).
+    /// with the points that attain them (see the module documentation). The proof needs
+    /// 0 < t_lo ≤ t_hi < T (or [0, 0]) and 0 ≤ s_lo ≤ s_hi ≤ 1, which
+    /// [`crate::params::PipelineParams`] checks when it reads the parameters.
     pub fn rate_range(&self, t: f64) -> [Extreme; 2] {
+        debug_assert!(
+            self.changeover.upper < self.stroke_period
+                && self.flow_stall.lower >= 0.0
+                && self.flow_stall.upper <= 1.0,
+            "rate_range outside its proof's domain: {self:?}"
+        );
         let mut lo = Extreme {
             rate: f64::INFINITY,
             changeover: f64::NAN,
@@ -140,6 +148,10 @@ impl PumpBox {
         }
         let kappa = s * PI * d / period;
         let q = |u: f64| (u - 2.0 * kappa) * u.sin() + u * (u - kappa) * u.cos();
+        // where 2κ > π/2 (d > T/4 and s near 1) the bracket (π/2, π) reaches below the
+        // domain u > 2κ; Q is negative on the domain's part of it (no stationary point),
+        // and whatever point the bisection returns there is only one more candidate,
+        // evaluated directly: the range stays exact
         for (from, to) in [(0.5 * PI, PI), (1.5 * PI, 2.0 * PI)] {
             let u = bisect(q, from, to);
             if u > u_lo && u < u_hi {
@@ -233,6 +245,75 @@ mod tests {
                 hi.rate
             );
         }
+    }
+
+    /// Random boxes — stroke periods 1–8 s, changeover ranges from a point to most of the
+    /// stroke, flow stalls touching 0 and 1 — at random times: a dense grid never leaves
+    /// the range and comes within its own resolution of both ends.
+    #[test]
+    fn random_boxes_against_a_dense_grid() {
+        use rand::{Rng, SeedableRng};
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(22);
+        let mut worst: f64 = 0.0;
+        for case in 0..400 {
+            let period = rng.gen_range(1.0..8.0);
+            let a = rng.gen_range(0.02..0.6 * period);
+            let b = if case % 10 == 0 {
+                a
+            } else {
+                rng.gen_range(a..0.95 * period)
+            };
+            let (s0, s1) = match case % 4 {
+                0 => (0.0, rng.gen_range(0.0..1.0)),
+                1 => (rng.gen_range(0.0..1.0), 1.0),
+                _ => {
+                    let x: f64 = rng.gen_range(0.0..1.0);
+                    (x, rng.gen_range(x..1.0))
+                }
+            };
+            let bx = PumpBox {
+                stroke_period: period,
+                pressure_drop: 0.5,
+                changeover: Interval::new("changeover_time", "s", a, b).unwrap(),
+                flow_stall: Interval::new("flow_stall", "", s0, s1).unwrap(),
+            };
+            let peak = PI / a;
+            for _ in 0..5 {
+                // a time in the last b of a stroke, where the changeovers run
+                let t = rng.gen_range(0.0..40.0_f64).floor() * period + period
+                    - rng.gen_range(0.0..1.05 * b);
+                let [lo, hi] = bx.rate_range(t);
+                let n = 801;
+                let (mut g_lo, mut g_hi, mut step) = (f64::INFINITY, f64::NEG_INFINITY, 0.0_f64);
+                for j in 0..11 {
+                    let mut previous = f64::NAN;
+                    for i in 0..n {
+                        let r = bx
+                            .at(lin(bx.changeover, i, n), lin(bx.flow_stall, j, 11))
+                            .flow_rate_derivative(t);
+                        g_lo = g_lo.min(r);
+                        g_hi = g_hi.max(r);
+                        if i > 0 {
+                            step = step.max((r - previous).abs());
+                        }
+                        previous = r;
+                    }
+                }
+                let tol = 1e-12 * peak;
+                assert!(
+                    g_lo >= lo.rate - tol && g_hi <= hi.rate + tol,
+                    "case {case}, t = {t}: grid [{g_lo}, {g_hi}] outside [{}, {}]",
+                    lo.rate,
+                    hi.rate
+                );
+                assert!(
+                    g_lo - lo.rate <= step + tol && hi.rate - g_hi <= step + tol,
+                    "case {case}, t = {t}"
+                );
+                worst = worst.max((g_lo - lo.rate).max(hi.rate - g_hi) / peak);
+            }
+        }
+        assert!(worst < 1e-2, "{worst}");
     }
 
     /// The stationary points are interior extremes: at a time where the fastest changeover

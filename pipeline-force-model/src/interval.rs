@@ -45,7 +45,12 @@ pub struct Interval {
 impl Interval {
     /// Checks lower ≤ upper (both finite); the error names the parameter pair.
     pub fn new(name: &str, unit: &str, lower: f64, upper: f64) -> Result<Interval, String> {
-        if !(lower <= upper) || !lower.is_finite() || !upper.is_finite() {
+        if !lower.is_finite() || !upper.is_finite() {
+            return Err(format!(
+                "{name}_lower = {lower}, {name}_upper = {upper}: both ends must be finite numbers"
+            ));
+        }
+        if !(lower <= upper) {
             let with_unit = |x: f64| {
                 if unit.is_empty() {
                     format!("{x}")

@@ -188,6 +188,7 @@ pub fn sweep_points(parsed: &[results::Parsed]) -> Vec<crate::sweep::SweepPoint>
                 .map(|j| p.get(&format!("half_width_theta{j}_deg")))
                 .fold(0.0, f64::max),
             valid: p.valid,
+            near_harmonic: 0,
         })
         .collect()
 }
