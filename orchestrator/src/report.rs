@@ -693,7 +693,7 @@ pub fn report_md(
         findings.box_check.as_ref().map_or(0, |b| b.points.len()),
         findings.box_check.as_ref().map_or(0.0, |b| b.seconds),
         match &findings.sweep {
-            Some((sw, _, t)) => format!(" Sweep: {t:.3} s for {} values ({:.4} s per value).", sw.count, t / sw.count as f64),
+            Some((_, points, t)) => format!(" Sweep: {t:.3} s for {} values ({:.4} s per value).", points.len(), t / points.len().max(1) as f64),
             None => String::new(),
         }
     ));
