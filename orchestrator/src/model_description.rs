@@ -3,8 +3,7 @@
 //! causality/variability combinations of FMI 2.0 Table 2.2.7, unique names, start values
 //! where they are required).
 
-use crate::xmltext::strip_prefixes;
-use serde::Deserialize;
+use crate::xmltext::{attribute, children, number, parse_tree, required};
 use std::collections::HashMap;
 
 /// Base type of a variable (Enumeration is transferred as fmi2Integer).
@@ -32,84 +31,102 @@ impl VarType {
     }
 }
 
-#[derive(Debug, Deserialize)]
+/// The parts of the XML that are read, before the checks.
+#[derive(Debug)]
 struct RawMd {
-    #[serde(rename = "@fmiVersion")]
     fmi_version: String,
-    #[serde(rename = "@modelName")]
     model_name: String,
-    #[serde(rename = "@guid")]
     guid: String,
-    #[serde(rename = "@description", default)]
     description: Option<String>,
-    #[serde(rename = "CoSimulation", default)]
     co_simulation: Option<RawCs>,
-    #[serde(rename = "DefaultExperiment", default)]
     default_experiment: Option<RawExperiment>,
-    #[serde(rename = "ModelVariables", default)]
-    model_variables: Option<RawVariables>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawCs {
-    #[serde(rename = "@modelIdentifier")]
-    model_identifier: String,
-    #[serde(rename = "@canGetAndSetFMUstate", default)]
-    can_get_and_set_fmu_state: Option<String>,
-    #[serde(rename = "@canHandleVariableCommunicationStepSize", default)]
-    variable_step: Option<String>,
-    #[serde(rename = "@canBeInstantiatedOnlyOncePerProcess", default)]
-    only_once: Option<String>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawExperiment {
-    #[serde(rename = "@startTime", default)]
-    start_time: Option<f64>,
-    #[serde(rename = "@stopTime", default)]
-    stop_time: Option<f64>,
-    #[serde(rename = "@stepSize", default)]
-    step_size: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawVariables {
-    #[serde(rename = "ScalarVariable", default)]
     variables: Vec<RawVariable>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug)]
+struct RawCs {
+    model_identifier: String,
+    can_get_and_set_fmu_state: Option<String>,
+    variable_step: Option<String>,
+    only_once: Option<String>,
+}
+
+#[derive(Debug)]
+struct RawExperiment {
+    start_time: Option<f64>,
+    stop_time: Option<f64>,
+    step_size: Option<f64>,
+}
+
+#[derive(Debug)]
 struct RawType {
-    #[serde(rename = "@start", default)]
     start: Option<String>,
-    #[serde(rename = "@unit", default)]
     unit: Option<String>,
 }
 
-#[derive(Debug, Deserialize)]
+#[derive(Debug)]
 struct RawVariable {
-    #[serde(rename = "@name")]
     name: String,
-    #[serde(rename = "@valueReference")]
     value_reference: u32,
-    #[serde(rename = "@description", default)]
     description: Option<String>,
-    #[serde(rename = "@causality", default)]
     causality: Option<String>,
-    #[serde(rename = "@variability", default)]
     variability: Option<String>,
-    #[serde(rename = "@initial", default)]
     initial: Option<String>,
-    #[serde(rename = "Real", default)]
-    real: Option<RawType>,
-    #[serde(rename = "Integer", default)]
-    integer: Option<RawType>,
-    #[serde(rename = "Boolean", default)]
-    boolean: Option<RawType>,
-    #[serde(rename = "String", default)]
-    string: Option<RawType>,
-    #[serde(rename = "Enumeration", default)]
-    enumeration: Option<RawType>,
+    /// The type elements (Real, Integer, Boolean, String, Enumeration as Integer).
+    types: Vec<(VarType, RawType)>,
+}
+
+/// An optional attribute of `node`.
+fn optional(node: roxmltree::Node, name: &str) -> Option<String> {
+    attribute(node, name).map(str::to_string)
+}
+
+/// The first child element called `name`, read by `read`.
+fn first<T>(
+    node: roxmltree::Node,
+    name: &str,
+    read: impl Fn(roxmltree::Node) -> Result<T, String>,
+) -> Result<Option<T>, String> {
+    children(node, name).next().map(read).transpose()
+}
+
+impl RawVariable {
+    fn read(v: roxmltree::Node) -> Result<RawVariable, String> {
+        let name = required(v, "name")?;
+        let value_reference = number(v, "valueReference", "an unsigned 32-bit integer")?
+            .ok_or_else(|| {
+                format!("variable {name}: <ScalarVariable> has no valueReference attribute")
+            })?;
+        let types = v
+            .children()
+            .filter(|c| c.is_element())
+            .filter_map(|c| {
+                let ty = match c.tag_name().name() {
+                    "Real" => VarType::Real,
+                    "Integer" | "Enumeration" => VarType::Integer,
+                    "Boolean" => VarType::Boolean,
+                    "String" => VarType::String,
+                    _ => return None,
+                };
+                Some((
+                    ty,
+                    RawType {
+                        start: optional(c, "start"),
+                        unit: optional(c, "unit"),
+                    },
+                ))
+            })
+            .collect();
+        Ok(RawVariable {
+            value_reference,
+            description: optional(v, "description"),
+            causality: optional(v, "causality"),
+            variability: optional(v, "variability"),
+            initial: optional(v, "initial"),
+            types,
+            name,
+        })
+    }
 }
 
 /// One scalar variable.
@@ -185,9 +202,42 @@ impl ModelDescription {
         }
     }
 
+    /// The parts read from the XML: unknown elements and attributes (vendor annotations,
+    /// the model structure, units) are skipped; names are matched by their local part.
     fn raw(text: &str) -> Result<RawMd, String> {
-        let plain = strip_prefixes(text).map_err(|e| format!("malformed XML: {e}"))?;
-        serde_xml_rs::from_str(&plain).map_err(|e| format!("unexpected structure: {e}"))
+        let doc = parse_tree(text).map_err(|e| format!("malformed XML: {e}"))?;
+        let root = doc.root_element();
+        let read = || -> Result<RawMd, String> {
+            let variables = match children(root, "ModelVariables").next() {
+                Some(m) => children(m, "ScalarVariable")
+                    .map(RawVariable::read)
+                    .collect::<Result<_, _>>()?,
+                None => vec![],
+            };
+            Ok(RawMd {
+                fmi_version: required(root, "fmiVersion")?,
+                model_name: required(root, "modelName")?,
+                guid: required(root, "guid")?,
+                description: optional(root, "description"),
+                co_simulation: first(root, "CoSimulation", |cs| {
+                    Ok(RawCs {
+                        model_identifier: required(cs, "modelIdentifier")?,
+                        can_get_and_set_fmu_state: optional(cs, "canGetAndSetFMUstate"),
+                        variable_step: optional(cs, "canHandleVariableCommunicationStepSize"),
+                        only_once: optional(cs, "canBeInstantiatedOnlyOncePerProcess"),
+                    })
+                })?,
+                default_experiment: first(root, "DefaultExperiment", |d| {
+                    Ok(RawExperiment {
+                        start_time: number(d, "startTime", "a number")?,
+                        stop_time: number(d, "stopTime", "a number")?,
+                        step_size: number(d, "stepSize", "a number")?,
+                    })
+                })?,
+                variables,
+            })
+        };
+        read().map_err(|e| format!("unexpected structure: {e}"))
     }
 
     /// Parses and checks a model description; all problems are reported in one message.
@@ -199,7 +249,7 @@ impl ModelDescription {
         }
         let cs = raw.co_simulation.expect("checked");
         let mut variables = Vec::new();
-        for v in raw.model_variables.map(|m| m.variables).unwrap_or_default() {
+        for v in raw.variables {
             let (var_type, t) = Self::type_of(&v).expect("checked");
             variables.push(Variable {
                 start: t.start.clone(),
@@ -235,17 +285,10 @@ impl ModelDescription {
     }
 
     fn type_of(v: &RawVariable) -> Option<(VarType, &RawType)> {
-        let found: Vec<(VarType, &RawType)> = [
-            (VarType::Real, v.real.as_ref()),
-            (VarType::Integer, v.integer.as_ref()),
-            (VarType::Boolean, v.boolean.as_ref()),
-            (VarType::String, v.string.as_ref()),
-            (VarType::Integer, v.enumeration.as_ref()),
-        ]
-        .into_iter()
-        .filter_map(|(k, t)| t.map(|t| (k, t)))
-        .collect();
-        (found.len() == 1).then(|| found[0])
+        match v.types.as_slice() {
+            [(ty, t)] => Some((*ty, t)),
+            _ => None,
+        }
     }
 
     /// Every structural problem, one line each (empty when the description is sound).
@@ -257,11 +300,7 @@ impl ModelDescription {
         if raw.co_simulation.is_none() {
             p.push("no <CoSimulation> element: not a co-simulation FMU".into());
         }
-        let vars = raw
-            .model_variables
-            .as_ref()
-            .map(|m| m.variables.as_slice())
-            .unwrap_or(&[]);
+        let vars = &raw.variables;
         let mut names = HashMap::new();
         let mut by_vr: HashMap<(VarType, u32), &str> = HashMap::new();
         for v in vars {

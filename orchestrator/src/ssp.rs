@@ -8,158 +8,9 @@
 //! system-level connectors, nested systems, parameter mappings.
 
 use crate::error::{file_error, Error, Result};
-use crate::xmltext::strip_prefixes;
-use serde::Deserialize;
+use crate::xmltext::{attribute, children, number, parse_tree, required};
+use roxmltree::{Document, Node};
 use std::path::{Path, PathBuf};
-
-#[derive(Debug, Deserialize)]
-struct RawSsd {
-    #[serde(rename = "@name", default)]
-    name: Option<String>,
-    #[serde(rename = "System")]
-    system: RawSystem,
-    #[serde(rename = "DefaultExperiment", default)]
-    default_experiment: Option<RawExperiment>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawExperiment {
-    #[serde(rename = "@startTime", default)]
-    start_time: Option<f64>,
-    #[serde(rename = "@stopTime", default)]
-    stop_time: Option<f64>,
-    #[serde(rename = "Annotations", default)]
-    annotations: Option<RawAnnotations>,
-}
-
-/// `DefaultExperiment/Annotations/Annotation` (the OSP one carries the base step).
-#[derive(Debug, Deserialize)]
-struct RawAnnotations {
-    #[serde(rename = "Annotation", default)]
-    annotations: Vec<RawAnnotation>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawAnnotation {
-    #[serde(rename = "@type", default)]
-    kind: Option<String>,
-    #[serde(rename = "Algorithm", default)]
-    algorithm: Option<RawAlgorithm>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawAlgorithm {
-    #[serde(rename = "FixedStepAlgorithm", default)]
-    fixed_step: Option<RawFixedStep>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawFixedStep {
-    #[serde(rename = "@baseStepSize", default)]
-    base_step: Option<f64>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawSystem {
-    #[serde(rename = "@name", default)]
-    name: Option<String>,
-    #[serde(rename = "Elements", default)]
-    elements: Option<RawElements>,
-    #[serde(rename = "Connections", default)]
-    connections: Option<RawConnections>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawElements {
-    #[serde(rename = "Component", default)]
-    components: Vec<RawComponent>,
-    #[serde(rename = "System", default)]
-    systems: Vec<serde::de::IgnoredAny>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawComponent {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "@source")]
-    source: String,
-    #[serde(rename = "ParameterBindings", default)]
-    bindings: Option<RawBindings>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawBindings {
-    #[serde(rename = "ParameterBinding", default)]
-    bindings: Vec<RawBinding>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawBinding {
-    #[serde(rename = "@source", default)]
-    source: Option<String>,
-    #[serde(rename = "@prefix", default)]
-    prefix: Option<String>,
-    #[serde(rename = "ParameterValues", default)]
-    values: Option<RawValues>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawValues {
-    #[serde(rename = "ParameterSet")]
-    set: RawParameterSet,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawParameterSet {
-    #[serde(rename = "Parameters", default)]
-    parameters: Option<RawParameters>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawParameters {
-    #[serde(rename = "Parameter", default)]
-    parameters: Vec<RawParameter>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawTyped {
-    #[serde(rename = "@value")]
-    value: String,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawParameter {
-    #[serde(rename = "@name")]
-    name: String,
-    #[serde(rename = "Real", default)]
-    real: Option<RawTyped>,
-    #[serde(rename = "Integer", default)]
-    integer: Option<RawTyped>,
-    #[serde(rename = "Boolean", default)]
-    boolean: Option<RawTyped>,
-    #[serde(rename = "String", default)]
-    string: Option<RawTyped>,
-    #[serde(rename = "Enumeration", default)]
-    enumeration: Option<RawTyped>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawConnections {
-    #[serde(rename = "Connection", default)]
-    connections: Vec<RawConnection>,
-}
-
-#[derive(Debug, Deserialize)]
-struct RawConnection {
-    #[serde(rename = "@startElement", default)]
-    start_element: Option<String>,
-    #[serde(rename = "@startConnector")]
-    start_connector: String,
-    #[serde(rename = "@endElement", default)]
-    end_element: Option<String>,
-    #[serde(rename = "@endConnector")]
-    end_connector: String,
-}
 
 /// A parameter value as written (converted to the variable's type when applied).
 #[derive(Debug, Clone, PartialEq)]
@@ -221,32 +72,32 @@ impl SystemSpec {
     }
 }
 
-fn parse_xml<T: for<'de> Deserialize<'de>>(text: &str, path: &Path) -> Result<T> {
-    let plain =
-        strip_prefixes(text).map_err(|e| file_error(path, format!("malformed XML: {e}")))?;
-    serde_xml_rs::from_str(&plain)
-        .map_err(|e| file_error(path, format!("unexpected structure: {e}")))
+/// The XML tree of `text`; errors name `path`.
+fn tree<'a>(text: &'a str, path: &Path) -> Result<Document<'a>> {
+    parse_tree(text).map_err(|e| file_error(path, format!("malformed XML: {e}")))
 }
 
-fn parameters_of(
-    set: RawParameterSet,
-    prefix: Option<&str>,
-    path: &Path,
-) -> Result<Vec<ParameterValue>> {
+/// An error in the structure of the document at `path`.
+fn structure(path: &Path, message: String) -> Error {
+    file_error(path, format!("unexpected structure: {message}"))
+}
+
+/// The values of an `ssv:ParameterSet` element, those named with `prefix` only (without it).
+fn parameters_of(set: Node, prefix: Option<&str>, path: &Path) -> Result<Vec<ParameterValue>> {
     let mut out = Vec::new();
-    for p in set.parameters.map(|p| p.parameters).unwrap_or_default() {
-        let value = [p.real, p.integer, p.boolean, p.string, p.enumeration]
+    for p in children(set, "Parameters").flat_map(|p| children(p, "Parameter")) {
+        let name = required(p, "name").map_err(|e| structure(path, e))?;
+        let typed = ["Real", "Integer", "Boolean", "String", "Enumeration"]
             .into_iter()
-            .flatten()
-            .next()
-            .ok_or_else(|| file_error(path, format!("parameter {}: no typed value", p.name)))?
-            .value;
+            .find_map(|t| children(p, t).next())
+            .ok_or_else(|| file_error(path, format!("parameter {name}: no typed value")))?;
+        let value = required(typed, "value").map_err(|e| structure(path, e))?;
         let name = match prefix {
-            Some(pre) => match p.name.strip_prefix(pre) {
+            Some(pre) => match name.strip_prefix(pre) {
                 Some(rest) => rest.to_string(),
                 None => continue,
             },
-            None => p.name,
+            None => name,
         };
         out.push(ParameterValue { name, value });
     }
@@ -263,8 +114,7 @@ pub fn read_ssv(path: &Path, prefix: Option<&str>) -> Result<Vec<ParameterValue>
 /// Parses `.ssv` text (errors name `path`); only parameters starting with `prefix` are
 /// kept, without it.
 pub fn parse_ssv(text: &str, prefix: Option<&str>, path: &Path) -> Result<Vec<ParameterValue>> {
-    let set: RawParameterSet = parse_xml(text, path)?;
-    parameters_of(set, prefix, path)
+    parameters_of(tree(text, path)?.root_element(), prefix, path)
 }
 
 /// Parses the SSD at `path`; component sources and `.ssv` files are resolved against `base`.
@@ -277,56 +127,69 @@ pub fn read_ssd(path: &Path, base: &Path) -> Result<SystemSpec> {
 /// Parses SSD text (errors name `path`); component sources and `.ssv` files are resolved
 /// against `base`.
 pub fn parse_ssd(text: &str, path: &Path, base: &Path) -> Result<SystemSpec> {
-    let raw: RawSsd = parse_xml(text, path)?;
-    let elements = raw.system.elements.unwrap_or(RawElements {
-        components: vec![],
-        systems: vec![],
-    });
-    if !elements.systems.is_empty() {
+    let doc = tree(text, path)?;
+    let root = doc.root_element();
+    let system = children(root, "System").next().ok_or_else(|| {
+        structure(
+            path,
+            format!("<{}> has no <System>", root.tag_name().name()),
+        )
+    })?;
+    let elements = children(system, "Elements").next();
+    if elements.is_some_and(|e| children(e, "System").next().is_some()) {
         return Err(file_error(path, "nested systems are not supported"));
     }
     let mut components = Vec::new();
     let mut bound_sets = Vec::new();
-    for c in elements.components {
+    for c in elements.into_iter().flat_map(|e| children(e, "Component")) {
+        let name = required(c, "name").map_err(|e| structure(path, e))?;
+        let source = required(c, "source").map_err(|e| structure(path, e))?;
         let mut parameters = Vec::new();
-        for b in c.bindings.map(|b| b.bindings).unwrap_or_default() {
-            let prefix = b.prefix.as_deref();
-            match (b.source, b.values) {
+        let bindings =
+            children(c, "ParameterBindings").flat_map(|b| children(b, "ParameterBinding"));
+        for b in bindings {
+            let prefix = attribute(b, "prefix");
+            match (
+                attribute(b, "source"),
+                children(b, "ParameterValues").next(),
+            ) {
                 (Some(src), _) => {
-                    if let Some(stem) = Path::new(&src).file_stem().and_then(|s| s.to_str()) {
+                    if let Some(stem) = Path::new(src).file_stem().and_then(|s| s.to_str()) {
                         bound_sets.push(stem.to_string());
                     }
                     parameters.extend(read_ssv(&base.join(src), prefix)?)
                 }
-                (None, Some(v)) => parameters.extend(parameters_of(v.set, prefix, path)?),
+                (None, Some(v)) => {
+                    let set = children(v, "ParameterSet").next().ok_or_else(|| {
+                        structure(path, "<ParameterValues> has no <ParameterSet>".into())
+                    })?;
+                    parameters.extend(parameters_of(set, prefix, path)?)
+                }
                 (None, None) => {}
             }
         }
         components.push(ComponentSpec {
-            source: base.join(&c.source),
-            name: c.name,
+            source: base.join(&source),
+            name,
             parameters,
         });
     }
     let mut connections = Vec::new();
-    for c in raw
-        .system
-        .connections
-        .map(|c| c.connections)
-        .unwrap_or_default()
-    {
-        let (Some(s), Some(e)) = (c.start_element, c.end_element) else {
+    for c in children(system, "Connections").flat_map(|c| children(c, "Connection")) {
+        let connector = |name| required(c, name).map_err(|e| structure(path, e));
+        let (start_connector, end_connector) =
+            (connector("startConnector")?, connector("endConnector")?);
+        let (Some(s), Some(e)) = (attribute(c, "startElement"), attribute(c, "endElement")) else {
             return Err(file_error(
                 path,
                 format!(
-                    "connection {} -> {}: system-level connectors are not supported",
-                    c.start_connector, c.end_connector
+                    "connection {start_connector} -> {end_connector}: system-level connectors are not supported"
                 ),
             ));
         };
         connections.push(ConnectionSpec {
-            from: (s, c.start_connector),
-            to: (e, c.end_connector),
+            from: (s.to_string(), start_connector),
+            to: (e.to_string(), end_connector),
         });
     }
     let names: Vec<&str> = components.iter().map(|c| c.name.as_str()).collect();
@@ -340,26 +203,32 @@ pub fn parse_ssd(text: &str, path: &Path, base: &Path) -> Result<SystemSpec> {
             }
         }
     }
-    let de = raw.default_experiment;
+    let de = children(root, "DefaultExperiment").next();
+    let time = |name| -> Result<Option<f64>> {
+        de.map(|d| number(d, name, "a number").map_err(|e| structure(path, e)))
+            .transpose()
+            .map(Option::flatten)
+    };
+    // the OSP annotation's base step, as libcosim reads it
     let step = de
-        .as_ref()
-        .and_then(|d| d.annotations.as_ref())
-        .and_then(|a| {
-            a.annotations
-                .iter()
-                .filter(|x| x.kind.as_deref() == Some("com.opensimulationplatform"))
-                .find_map(|x| x.algorithm.as_ref()?.fixed_step.as_ref()?.base_step)
-        });
+        .into_iter()
+        .flat_map(|d| children(d, "Annotations"))
+        .flat_map(|a| children(a, "Annotation"))
+        .filter(|a| attribute(*a, "type") == Some("com.opensimulationplatform"))
+        .flat_map(|a| children(a, "Algorithm"))
+        .flat_map(|a| children(a, "FixedStepAlgorithm"))
+        .map(|f| number(f, "baseStepSize", "a number").map_err(|e| structure(path, e)))
+        .find_map(Result::transpose)
+        .transpose()?;
     Ok(SystemSpec {
-        name: raw
-            .system
-            .name
-            .or(raw.name)
-            .unwrap_or_else(|| "system".into()),
+        name: attribute(system, "name")
+            .or(attribute(root, "name"))
+            .unwrap_or("system")
+            .to_string(),
         components,
         connections,
-        start_time: de.as_ref().and_then(|d| d.start_time),
-        stop_time: de.as_ref().and_then(|d| d.stop_time),
+        start_time: time("startTime")?,
+        stop_time: time("stopTime")?,
         step,
         bound_sets,
     })

@@ -1,64 +1,61 @@
-//! XML helpers shared by the model-description and SSP readers: a well-formedness pass that
-//! reports line and column, and prefix stripping so that readers are namespace-agnostic
-//! (serde-xml-rs matches element names with their prefix: `ssd:System` and `System`
-//! would otherwise be different elements).
+//! XML helpers shared by the model-description and SSP readers: a parsed tree (`roxmltree`)
+//! with errors that give line and column, and lookups of elements and attributes by their
+//! local name, so that the readers are namespace-agnostic (`ssd:System`, `x:System` and
+//! `System` in a default namespace are the same element).
 
-use xml::common::Position;
-use xml::reader::{EventReader, XmlEvent as ReadEvent};
-use xml::writer::{EmitterConfig, XmlEvent as WriteEvent};
+use roxmltree::{Document, Node};
 
-/// Re-emits `text` with every element and attribute name reduced to its local part and the
-/// namespace declarations dropped. Errors carry `line:column` of the original text.
-pub fn strip_prefixes(text: &str) -> Result<String, String> {
-    let reader = EventReader::new(text.as_bytes());
-    let mut out = Vec::with_capacity(text.len());
-    let mut writer = EmitterConfig::new()
-        .perform_indent(false)
-        .write_document_declaration(false)
-        .keep_element_names_stack(false)
-        .create_writer(&mut out);
-    for event in reader {
-        let event = event.map_err(|e| {
-            let p = e.position();
-            let full = e.msg().to_string();
-            let msg = full.as_str();
-            // the message may start with its own "row:col " position
-            let msg = match msg.split_once(' ') {
-                Some((pos, rest))
-                    if pos.contains(':') && pos.chars().all(|c| c.is_ascii_digit() || c == ':') =>
-                {
-                    rest
-                }
-                _ => msg,
-            };
-            format!("line {}, column {}: {msg}", p.row + 1, p.column + 1)
-        })?;
-        let written = match event {
-            ReadEvent::StartElement {
-                name, attributes, ..
-            } => {
-                let attrs: Vec<(String, String)> = attributes
-                    .into_iter()
-                    .map(|a| (a.name.local_name, a.value))
-                    .collect();
-                let mut start = WriteEvent::start_element(name.local_name.as_str());
-                for (k, v) in &attrs {
-                    start = start.attr(k.as_str(), v);
-                }
-                writer.write(start)
-            }
-            ReadEvent::EndElement { name } => {
-                writer.write(WriteEvent::end_element().name(name.local_name.as_str()))
-            }
-            ReadEvent::Characters(s) | ReadEvent::CData(s) => {
-                writer.write(WriteEvent::characters(&s))
-            }
-            _ => Ok(()),
-        };
-        written.map_err(|e| format!("cannot re-emit XML: {e}"))?;
-    }
-    drop(writer);
-    String::from_utf8(out).map_err(|e| format!("XML is not UTF-8: {e}"))
+/// The XML tree of `text` (a DTD allowed), or the error as `line L, column C: message`.
+pub fn parse_tree(text: &str) -> Result<Document<'_>, String> {
+    let options = roxmltree::ParsingOptions {
+        allow_dtd: true,
+        ..Default::default()
+    };
+    Document::parse_with_options(text, options).map_err(|e| {
+        let pos = e.pos();
+        let full = e.to_string();
+        let msg = full.strip_suffix(&format!(" at {pos}")).unwrap_or(&full);
+        format!("line {}, column {}: {msg}", pos.row, pos.col)
+    })
+}
+
+/// The value of the attribute of `node` whose local name is `name`.
+pub fn attribute<'a>(node: Node<'a, '_>, name: &str) -> Option<&'a str> {
+    node.attributes()
+        .find(|a| a.name() == name)
+        .map(|a| a.value())
+}
+
+/// The attribute of `node` called `name`, which must be there.
+pub fn required(node: Node, name: &str) -> Result<String, String> {
+    attribute(node, name)
+        .map(str::to_string)
+        .ok_or_else(|| format!("<{}> has no {name} attribute", node.tag_name().name()))
+}
+
+/// The attribute of `node` called `name`, if there, as a `T` (`what` names the type in the
+/// error).
+pub fn number<T: std::str::FromStr>(
+    node: Node,
+    name: &str,
+    what: &str,
+) -> Result<Option<T>, String> {
+    attribute(node, name)
+        .map(|v| {
+            v.trim()
+                .parse()
+                .map_err(|_| format!("<{}> {name}={v:?} is not {what}", node.tag_name().name()))
+        })
+        .transpose()
+}
+
+/// The child elements of `node` whose local name is `name`, in document order.
+pub fn children<'a, 'i>(
+    node: Node<'a, 'i>,
+    name: &'a str,
+) -> impl Iterator<Item = Node<'a, 'i>> + 'a {
+    node.children()
+        .filter(move |c| c.is_element() && c.tag_name().name() == name)
 }
 
 #[cfg(test)]
@@ -66,17 +63,28 @@ mod tests {
     use super::*;
 
     #[test]
-    fn prefixes_and_namespaces_are_removed() {
-        let s = r#"<?xml version="1.0"?><ssd:System xmlns:ssd="http://x" ssd:name="a"><ssd:Elements/></ssd:System>"#;
-        let out = strip_prefixes(s).unwrap();
-        assert!(out.contains(r#"<System name="a">"#), "{out}");
-        assert!(out.contains("<Elements"), "{out}");
-        assert!(!out.contains("xmlns"), "{out}");
+    fn elements_and_attributes_are_found_by_local_name() {
+        let s = r#"<?xml version="1.0"?><ssd:System xmlns:ssd="http://x" ssd:name="a" n="1.5"><ssd:Elements/><Elements/></ssd:System>"#;
+        let doc = parse_tree(s).unwrap();
+        let root = doc.root_element();
+        assert_eq!(attribute(root, "name"), Some("a"));
+        assert_eq!(number::<f64>(root, "n", "a number"), Ok(Some(1.5)));
+        assert_eq!(number::<f64>(root, "m", "a number"), Ok(None));
+        assert_eq!(
+            number::<u32>(root, "name", "an integer"),
+            Err("<System> name=\"a\" is not an integer".into())
+        );
+        assert_eq!(
+            required(root, "guid"),
+            Err("<System> has no guid attribute".into())
+        );
+        assert_eq!(children(root, "Elements").count(), 2);
     }
 
     #[test]
-    fn malformed_xml_reports_line_and_column() {
-        let e = strip_prefixes("<a>\n  <b>\n</a>").unwrap_err();
+    fn malformed_xml_reports_line_and_column_once() {
+        let e = parse_tree("<a>\n  <b>\n</a>").unwrap_err();
         assert!(e.starts_with("line 3, column"), "{e}");
+        assert!(!e.contains(" at 3:"), "{e}");
     }
 }
