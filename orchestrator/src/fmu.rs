@@ -1,18 +1,20 @@
-//! Opening an FMU: the archive (zip, checked entry names), its model description, and the
-//! shared library — checked first ([`crate::binary_check`]: headers, segments and sections
-//! inside the file) — with every required `fmi2*` symbol resolved at load time.
+//! Opening an FMU: the archive (zip, checked entry names; only what this host needs is
+//! unpacked, into the cache of [`crate::archive`] when it can be), its model description, and
+//! the shared library — checked first ([`crate::binary_check`]: headers, segments and
+//! sections inside the file) — with every required `fmi2*` symbol resolved at load time.
 //!
 //! The library is loaded through the `fmi-sys` crate's libloading binding rather than the
 //! `fmi` crate: `fmi` 0.8 resolves symbols lazily and panics at the first call of a missing
 //! one, while here a missing symbol must be a load error. One [`Fmu`] serves any number of
 //! instances (`Arc<Fmu>` is shared across threads).
 
+use crate::archive::{Archive, Cache, Selection, Unpacked};
 use crate::error::{file_error, Error, Result};
 use crate::instance::Instance;
 use crate::model_description::ModelDescription;
 use fmi_sys::fmi2::Fmi2Binding;
-use std::path::{Component, Path, PathBuf};
-use std::sync::Arc;
+use std::path::{Path, PathBuf};
+use std::sync::{Arc, Mutex};
 
 /// An unpacked, loaded FMU.
 pub struct Fmu {
@@ -24,7 +26,9 @@ pub struct Fmu {
     pub(crate) binding: Fmi2Binding,
     /// Live instances (enforces canBeInstantiatedOnlyOncePerProcess).
     pub(crate) instances: std::sync::atomic::AtomicUsize,
-    dir: tempfile::TempDir,
+    // after `binding`: the library is unloaded before the folder is released
+    _claim: Option<Claim>,
+    dir: Unpacked,
 }
 
 impl std::fmt::Debug for Fmu {
@@ -125,90 +129,83 @@ fn file_uri(text: &str, windows: bool) -> String {
     uri
 }
 
-#[cfg(test)]
-mod platform_tests {
-    use super::*;
-
-    #[test]
-    fn resource_uris_of_windows_paths_have_a_drive_and_forward_slashes() {
-        let uri = file_uri("C:\\Users\\a b\\Temp\\resources", true);
-        assert_eq!(uri, "file:///C:/Users/a%20b/Temp/resources");
-        // the FMU side reads it back as the same folder
-        assert_eq!(
-            pipeline_force_model::table::uri_to_path(&uri, true),
-            Some(PathBuf::from("C:/Users/a b/Temp/resources"))
-        );
-        assert_eq!(
-            file_uri("/tmp/a b/resources", false),
-            "file:///tmp/a%20b/resources"
-        );
-    }
-
-    #[test]
-    fn the_host_library_is_named_by_platform_folder_and_extension() {
-        let expected = if cfg!(windows) {
-            "binaries/win64/Boom.dll"
-        } else {
-            "binaries/linux64/Boom.so"
-        };
-        assert_eq!(HOST.library("Boom"), expected);
-    }
-}
-
 // ---- end of the host's platform ----
 
-/// Extracts the archive into `dir`, refusing absolute paths and `..` in entry names.
-pub fn extract(path: &Path, dir: &Path) -> Result<()> {
-    let file =
-        std::fs::File::open(path).map_err(|e| file_error(path, format!("cannot open: {e}")))?;
-    extract_from(file, path, dir)
+/// What an FMU's host needs of its archive: the model description, this platform's
+/// binaries folder (the library and any library it depends on) and the resources; neither
+/// the other platforms' binaries nor the documentation or sources.
+pub const HOST_ENTRIES: Selection = Selection {
+    tag: HOST.folder,
+    wanted: |name| {
+        name == "modelDescription.xml"
+            || name == "resources"
+            || name.starts_with("resources/")
+            || name
+                .strip_prefix("binaries/")
+                .and_then(|r| r.strip_prefix(HOST.folder))
+                .is_some_and(|r| r.is_empty() || r.starts_with('/'))
+    },
+};
+
+/// The cache folders that a live [`Fmu`] of this process has loaded its library from. A
+/// second [`Fmu`] of the same content (another path, or one path opened twice) unpacks
+/// privately instead: the same library path would give it the first one's library, globals
+/// included, where two FMU files always had a library each (canBeInstantiatedOnlyOncePerProcess
+/// counts per [`Fmu`]).
+static LOADED: Mutex<Vec<PathBuf>> = Mutex::new(Vec::new());
+
+/// A folder of [`LOADED`], released on drop.
+struct Claim(PathBuf);
+
+impl Claim {
+    fn loaded() -> std::sync::MutexGuard<'static, Vec<PathBuf>> {
+        // the list stays valid if a holder panicked
+        LOADED.lock().unwrap_or_else(|e| e.into_inner())
+    }
+
+    /// The claim of `dir`, or None if a live [`Fmu`] holds it.
+    fn take(dir: &Path) -> Option<Claim> {
+        let mut loaded = Claim::loaded();
+        if loaded.iter().any(|d| d == dir) {
+            return None;
+        }
+        loaded.push(dir.to_path_buf());
+        Some(Claim(dir.to_path_buf()))
+    }
 }
 
-/// As [`extract`], reading the archive from `reader`; errors name `path`.
-pub fn extract_from<R: std::io::Read + std::io::Seek>(
-    reader: R,
-    path: &Path,
-    dir: &Path,
-) -> Result<()> {
-    let mut zip = zip::ZipArchive::new(reader)
-        .map_err(|e| file_error(path, format!("not a zip archive: {e}")))?;
-    for i in 0..zip.len() {
-        let mut entry = zip
-            .by_index(i)
-            .map_err(|e| file_error(path, format!("corrupt zip entry {i}: {e}")))?;
-        let name = entry.name().to_string();
-        let rel = Path::new(&name);
-        let safe = rel
-            .components()
-            .all(|c| matches!(c, Component::Normal(_) | Component::CurDir));
-        if !safe || name.starts_with('/') || name.starts_with('\\') {
-            return Err(file_error(
-                path,
-                format!("refusing unsafe entry name {name:?} (absolute or containing ..)"),
-            ));
-        }
-        if name.chars().any(char::is_control) {
-            return Err(file_error(
-                path,
-                format!("refusing entry name {name:?} (it contains control characters)"),
-            ));
-        }
-        // errors name the archive and the entry, not the temporary directory
-        let cannot =
-            |e: std::io::Error| file_error(path, format!("cannot extract entry {name:?}: {e}"));
-        let target = dir.join(rel);
-        if entry.is_dir() {
-            std::fs::create_dir_all(&target).map_err(cannot)?;
-            continue;
-        }
-        if let Some(parent) = target.parent() {
-            std::fs::create_dir_all(parent).map_err(cannot)?;
-        }
-        let mut file = std::fs::File::create(&target).map_err(cannot)?;
-        std::io::copy(&mut entry, &mut file)
-            .map_err(|e| file_error(path, format!("cannot read entry {name}: {e}")))?;
+impl Drop for Claim {
+    fn drop(&mut self) {
+        Claim::loaded().retain(|d| d != &self.0);
     }
-    Ok(())
+}
+
+/// The host's check of the library at `lib` ([`crate::binary_check`]), on a mapping of the
+/// file: the check reads its headers and tables, a few pages, where a copy of the file would
+/// cost more than the check.
+fn check_library(lib: &Path) -> std::result::Result<(), String> {
+    let file = std::fs::File::open(lib).map_err(|e| e.to_string())?;
+    if file.metadata().map_err(|e| e.to_string())?.len() == 0 {
+        return (HOST.check)(&[]);
+    }
+    // SAFETY: the library is in its unpack folder, which nothing writes while it is mapped
+    // (a cache folder is never written once published, a private one is this process's);
+    // the mapping is dropped before the library is loaded.
+    let map = unsafe { memmap2::Mmap::map(&file) }.map_err(|e| e.to_string())?;
+    (HOST.check)(&map)
+}
+
+/// The model description of the FMU at `path`, read from the archive without unpacking it.
+pub fn read_model_description(path: &Path) -> Result<ModelDescription> {
+    parse_model_description(
+        path,
+        &crate::archive::entry_text(path, "modelDescription.xml")?,
+    )
+}
+
+fn parse_model_description(path: &Path, text: &str) -> Result<ModelDescription> {
+    ModelDescription::parse(text)
+        .map_err(|e| file_error(path, format!("modelDescription.xml: {e}")))
 }
 
 /// Checks that every required symbol resolved; the error lists the missing ones.
@@ -260,21 +257,26 @@ fn check_symbols(binding: &Fmi2Binding, md: &ModelDescription) -> std::result::R
 }
 
 impl Fmu {
-    /// Opens, unpacks and loads an FMU for this host's platform ([`HOST`]).
+    /// Opens, unpacks and loads an FMU for this host's platform ([`HOST`]), through the cache
+    /// of unpacked archives that the environment names ([`Cache::from_env`]).
     pub fn open(path: &Path) -> Result<Arc<Fmu>> {
-        if !path.exists() {
-            return Err(file_error(path, "no such file"));
+        Fmu::open_in(path, &Cache::from_env())
+    }
+
+    /// As [`Fmu::open`], unpacking into `cache`.
+    pub fn open_in(path: &Path, cache: &Cache) -> Result<Arc<Fmu>> {
+        let archive = Archive::read(path)?;
+        let mut dir = archive.unpack(&HOST_ENTRIES, cache)?;
+        let mut claim = None;
+        if dir.is_cached() {
+            claim = Claim::take(dir.path());
+            if claim.is_none() {
+                dir = archive.unpack(&HOST_ENTRIES, &Cache::Off)?;
+            }
         }
-        let dir = tempfile::Builder::new()
-            .prefix("boomsim-fmu-")
-            .tempdir()
-            .map_err(|e| file_error(path, format!("cannot create a temporary directory: {e}")))?;
-        extract(path, dir.path())?;
-        let md_path = dir.path().join("modelDescription.xml");
-        let text = std::fs::read_to_string(&md_path)
+        let text = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
             .map_err(|_| file_error(path, "the archive has no modelDescription.xml"))?;
-        let md = ModelDescription::parse(&text)
-            .map_err(|e| file_error(path, format!("modelDescription.xml: {e}")))?;
+        let md = parse_model_description(path, &text)?;
         let rel = HOST.library(&md.model_identifier);
         let lib = dir
             .path()
@@ -287,14 +289,12 @@ impl Fmu {
                 format!("no binary for this platform ({rel})"),
             ));
         }
-        let bytes = std::fs::read(&lib).map_err(|e| file_error(path, e.to_string()))?;
-        (HOST.check)(&bytes).map_err(|e| {
+        check_library(&lib).map_err(|e| {
             file_error(
                 path,
                 format!("{rel} is truncated or corrupt, not loaded: {e}"),
             )
         })?;
-        drop(bytes);
         // SAFETY: loading a shared library runs its initialisers; an FMU is trusted code.
         let binding = unsafe { Fmi2Binding::new(&lib) }
             .map_err(|e| file_error(path, format!("cannot load {rel}: {e}")))?;
@@ -304,11 +304,13 @@ impl Fmu {
             md,
             binding,
             instances: std::sync::atomic::AtomicUsize::new(0),
+            _claim: claim,
             dir,
         }))
     }
 
-    /// The unpack directory.
+    /// The unpack directory (a folder of the cache, shared with other runs, or a private
+    /// temporary one).
     pub fn directory(&self) -> &Path {
         self.dir.path()
     }
@@ -336,50 +338,31 @@ impl Fmu {
 }
 
 #[cfg(test)]
-mod tests {
+mod platform_tests {
     use super::*;
-    use std::io::Write;
-
-    fn archive(entries: &[(&str, &[u8])]) -> Vec<u8> {
-        let mut z = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-        for (name, data) in entries {
-            z.start_file(*name, zip::write::SimpleFileOptions::default())
-                .unwrap();
-            z.write_all(data).unwrap();
-        }
-        z.finish().unwrap().into_inner()
-    }
-
-    /// Fuzz finding (fmu_archive): an entry name with NUL bytes failed with an error that
-    /// named a temporary path and printed the NULs raw.
-    #[test]
-    fn entry_names_with_control_characters_are_refused_naming_the_archive() {
-        let dir = tempfile::tempdir().unwrap();
-        for name in ["modelDe\0\0n.xml", "a\nb.txt", "dir/\x07bell"] {
-            let bytes = archive(&[(name, b"x")]);
-            let e = extract_from(std::io::Cursor::new(bytes), Path::new("x.fmu"), dir.path())
-                .unwrap_err()
-                .to_string();
-            assert!(
-                e.starts_with("x.fmu: refusing entry name") && e.contains("control characters"),
-                "{e}"
-            );
-            assert!(!e.contains('\0'), "{e:?}");
-        }
-        assert_eq!(std::fs::read_dir(dir.path()).unwrap().count(), 0);
-    }
 
     #[test]
-    fn an_entry_that_cannot_be_written_names_the_archive_and_the_entry() {
-        let dir = tempfile::tempdir().unwrap();
-        // a file "a" and then "a/b": the second cannot be created under a file
-        let bytes = archive(&[("a", b"x"), ("a/b", b"y")]);
-        let e = extract_from(std::io::Cursor::new(bytes), Path::new("x.fmu"), dir.path())
-            .unwrap_err()
-            .to_string();
-        assert!(
-            e.starts_with("x.fmu: cannot extract entry \"a/b\": "),
-            "{e}"
+    fn resource_uris_of_windows_paths_have_a_drive_and_forward_slashes() {
+        let uri = file_uri("C:\\Users\\a b\\Temp\\resources", true);
+        assert_eq!(uri, "file:///C:/Users/a%20b/Temp/resources");
+        // the FMU side reads it back as the same folder
+        assert_eq!(
+            pipeline_force_model::table::uri_to_path(&uri, true),
+            Some(PathBuf::from("C:/Users/a b/Temp/resources"))
         );
+        assert_eq!(
+            file_uri("/tmp/a b/resources", false),
+            "file:///tmp/a%20b/resources"
+        );
+    }
+
+    #[test]
+    fn the_host_library_is_named_by_platform_folder_and_extension() {
+        let expected = if cfg!(windows) {
+            "binaries/win64/Boom.dll"
+        } else {
+            "binaries/linux64/Boom.so"
+        };
+        assert_eq!(HOST.library("Boom"), expected);
     }
 }

@@ -1,8 +1,8 @@
 //! boomsim's library: importing any FMI 2.0 co-simulation FMU, SSP systems, a fixed-step
 //! master and result output. The `boomsim` binary (`main.rs`) holds only the command line.
 //!
-//! Modules: [`fmu`] (archive, loading, symbol checks), [`model_description`] (lenient
-//! reading, strict checks), [`instance`] (safe calls, logging), [`ssp`] (SSD/SSV reading),
+//! Modules: [`archive`] (extraction, the cache of unpacked archives), [`fmu`] (loading,
+//! symbol checks), [`model_description`] (lenient reading, strict checks), [`instance`] (safe calls, logging), [`ssp`] (SSD/SSV reading),
 //! [`system`] (what a run is given), [`master`] (initialisation and stepping), [`output`]
 //! (atomic CSV), [`binary_check`] (ELF/PE bounds before loading), [`xmltext`] (namespace-agnostic XML), [`error`]; [`dem`] the LIGGGHTS
 //! excitation (`boomsim dem`).
@@ -10,6 +10,7 @@
 // `!(x > 0.0)` is deliberate: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod archive;
 pub mod binary_check;
 pub mod csvtext;
 pub mod dem;

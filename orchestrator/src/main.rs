@@ -3,8 +3,9 @@
 
 use anyhow::{bail, Context, Result};
 use clap::{Parser, Subcommand, ValueEnum};
+use orchestrator::archive::entry_text;
 use orchestrator::dem;
-use orchestrator::fmu::{extract, Fmu};
+use orchestrator::fmu::Fmu;
 use orchestrator::master::{self, Algorithm, CsvRecorder, RunOptions, Simulation};
 use orchestrator::model_description::ModelDescription;
 use orchestrator::report::StudyConfig;
@@ -361,15 +362,7 @@ fn check(path: PathBuf) -> Result<()> {
     if !path.exists() {
         bail!("{}: no such file", path.display());
     }
-    let dir = tempfile::tempdir()?;
-    extract(&path, dir.path())?;
-    let text =
-        std::fs::read_to_string(dir.path().join("modelDescription.xml")).with_context(|| {
-            format!(
-                "{}: the archive has no modelDescription.xml",
-                path.display()
-            )
-        })?;
+    let text = entry_text(&path, "modelDescription.xml")?;
     let problems = ModelDescription::problems_in(&text);
     if !problems.is_empty() {
         for p in &problems {

@@ -2,9 +2,8 @@
 //! a single `.fmu` (a system of one component named after its modelIdentifier); and the named
 //! parameter sets a system ships (`resources/NAME.ssv`, [`parameter_set`]).
 
+use crate::archive::{Archive, Cache, Unpacked, ALL};
 use crate::error::{file_error, Error, Result};
-use crate::fmu::extract;
-use crate::model_description::ModelDescription;
 use crate::ssp::{read_ssd, ComponentSpec, SystemSpec};
 use std::path::Path;
 
@@ -15,7 +14,7 @@ pub struct OpenedSystem {
     pub spec: SystemSpec,
     /// The directory its `resources/` are resolved against (None for a single FMU).
     pub base: Option<std::path::PathBuf>,
-    _unpacked: Option<tempfile::TempDir>,
+    _unpacked: Option<Unpacked>,
 }
 
 /// The settings that `--param-set SET` (each set in order) and then `--param
@@ -116,13 +115,8 @@ pub fn open_system(path: &Path) -> Result<OpenedSystem> {
         .to_ascii_lowercase();
     match ext.as_str() {
         "ssp" => {
-            let dir = tempfile::Builder::new()
-                .prefix("boomsim-ssp-")
-                .tempdir()
-                .map_err(|e| {
-                    file_error(path, format!("cannot create a temporary directory: {e}"))
-                })?;
-            extract(path, dir.path())?;
+            // the whole archive (the FMUs are in it), through the cache of unpacked archives
+            let dir = Archive::read(path)?.unpack(&ALL, &Cache::from_env())?;
             let ssd = dir.path().join("SystemStructure.ssd");
             if !ssd.exists() {
                 return Err(file_error(path, "the archive has no SystemStructure.ssd"));
@@ -144,12 +138,7 @@ pub fn open_system(path: &Path) -> Result<OpenedSystem> {
         }
         "fmu" => {
             // read the model name without loading the library twice: peek at the archive
-            let dir = tempfile::tempdir().map_err(|e| file_error(path, e.to_string()))?;
-            extract(path, dir.path())?;
-            let text = std::fs::read_to_string(dir.path().join("modelDescription.xml"))
-                .map_err(|_| file_error(path, "the archive has no modelDescription.xml"))?;
-            let md = ModelDescription::parse(&text)
-                .map_err(|e| file_error(path, format!("modelDescription.xml: {e}")))?;
+            let md = crate::fmu::read_model_description(path)?;
             // the component is named after the modelIdentifier: a C identifier (the
             // binary's name), so `component.variable` columns and --output names stay
             // unambiguous, where a model name may hold spaces and dots
