@@ -4,13 +4,14 @@
 # export layer's tests built for Windows, and tests/test_windows.py. Prints wall and CPU
 # seconds of each step and the load average before it (a loaded machine stretches the wall
 # time; on a quiet 2-core machine wall is about (user + sys) / 2 for the build). The apt
-# installs are timed by scripts/setup.sh's first run. Needs target/win64 (scripts/package.sh).
+# installs are timed by the first `scripts/setup.sh windows`. Needs target/win64
+# (scripts/package.sh --windows).
 # usage: scripts/bench_windows.sh
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 bash scripts/build_windows.sh --check
-[ -x target/win64/bin/boomsim.exe ] || { echo "run scripts/package.sh first" >&2; exit 1; }
+[ -x target/win64/bin/boomsim.exe ] || { echo "run scripts/package.sh --windows first" >&2; exit 1; }
 EMPTY="$(mktemp -d /tmp/boomsim-win64-bench-XXXXXX)"
 trap 'rm -rf "$EMPTY"' EXIT
 

@@ -1,21 +1,37 @@
 #!/usr/bin/env bash
 # Builds the release cdylibs and boomsim, writes the FMUs to target/fmu/ (Boom.fmu and
-# PipelineForce.fmu) and the system to target/systems/boom-pumping.ssp. Usage: scripts/package.sh
-# With the Windows toolchain (scripts/setup.sh installs it; scripts/build_windows.sh) the FMUs
-# carry binaries/win64/<id>.dll beside binaries/linux64/<id>.so, and target/win64/ is the
-# Windows release folder: bin/boomsim.exe, systems/boom-pumping.ssp, fmu/*.fmu. Without it
-# the FMUs are linux64 only (and target/win64/ is removed, as it would be stale).
+# PipelineForce.fmu, binaries/linux64/<id>.so) and the system to
+# target/systems/boom-pumping.ssp.
+#
+# usage: scripts/package.sh [--windows]
+#   --windows  also cross-builds the Windows binaries (scripts/build_windows.sh; its toolchain:
+#              bash scripts/setup.sh windows): the FMUs carry binaries/win64/<id>.dll beside
+#              the .so, and target/win64/ is the Windows release folder: bin/boomsim.exe,
+#              systems/boom-pumping.ssp, fmu/*.fmu. Without the toolchain it fails.
+# Without --windows the FMUs are linux64 only, and target/win64/ is removed (it would be
+# stale).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+WINDOWS=""
+case "${1:-}" in
+  "") ;;
+  --windows) WINDOWS=1 ;;
+  *)
+    echo "usage: scripts/package.sh [--windows]" >&2
+    exit 2
+    ;;
+esac
+if [ -n "$WINDOWS" ] && ! why="$(bash scripts/build_windows.sh --check 2>&1)"; then
+  echo "package: --windows needs the Windows toolchain: $why (bash scripts/setup.sh windows installs it)" >&2
+  exit 1
+fi
 cargo build --release --quiet -p fmu-boom -p fmu-pipeline-force -p orchestrator
 BOOM_DLL=() PF_DLL=()
-if bash scripts/build_windows.sh --check; then
+if [ -n "$WINDOWS" ]; then
   bash scripts/build_windows.sh
   WIN="$(bash scripts/build_windows.sh --dir)"
   BOOM_DLL=("$WIN/fmu_boom.dll") PF_DLL=("$WIN/fmu_pipeline_force.dll")
-else
-  echo "package: no Windows toolchain (bash scripts/setup.sh installs it): built linux64 only" >&2
 fi
 python3 scripts/pack_fmu.py modelDescription/Boom.xml target/release/libfmu_boom.so \
   fmu-boom/documentation target/fmu/Boom.fmu "${BOOM_DLL[@]}"
@@ -23,7 +39,7 @@ python3 scripts/pack_fmu.py modelDescription/PipelineForce.xml target/release/li
   fmu-pipeline-force/documentation target/fmu/PipelineForce.fmu "${PF_DLL[@]}"
 python3 scripts/pack_ssp.py systems/boom-pumping target/systems/boom-pumping.ssp \
   target/fmu/PipelineForce.fmu target/fmu/Boom.fmu
-if [ ${#BOOM_DLL[@]} -eq 0 ]; then
+if [ -z "$WINDOWS" ]; then
   rm -rf target/win64
   exit 0
 fi

@@ -1,13 +1,15 @@
 #!/usr/bin/env bash
-# The main job: the study on the paper's default case. Installs what is missing, builds the
-# FMUs, the system and boomsim, then runs `boomsim study` into results/default-study
-# (replaced if it is a previous study), with the stroke-rate resonance chart (a sweep of the
-# pump's stroke period from 1.5 to 8 s, 14.8 strokes per minute meets the first mode).
+# The main job: the study on the paper's default case. Installs what the study needs and is
+# missing (bash scripts/setup.sh study: no test-only tools), builds the Linux FMUs, the
+# system and boomsim (scripts/package.sh, no Windows build), then runs `boomsim study` into
+# results/default-study (replaced if it is a previous study), with the stroke-rate resonance
+# chart (a sweep of the pump's stroke period from 1.5 to 8 s, 14.8 strokes per minute meets
+# the first mode).
 # Extra arguments go to `boomsim study` (a second --sweep replaces this one).
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-bash scripts/setup.sh
+bash scripts/setup.sh study
 bash scripts/package.sh
 mkdir -p results
 target/release/boomsim study --sweep pf.stroke_period=1.5..8:53 --out results/default-study "$@"

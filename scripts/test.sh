@@ -1,17 +1,20 @@
 #!/usr/bin/env bash
-# Runs every test: installs what is missing (scripts/setup.sh), checks formatting and
-# lints, packs the FMUs and the SSP, runs the Rust tests and the Python tests in standard
-# tools (fmpy, libcosimpy, pythonfmu).
+# Runs every test: installs what is missing (scripts/setup.sh, every job), checks formatting
+# and lints, packs the two-platform FMUs, the SSP and the Windows release folder
+# (scripts/package.sh --windows: the Windows tests run them under Wine), runs the Rust tests
+# and the Python tests in standard tools (fmpy, libcosimpy, pythonfmu). The tests' unpacked
+# FMUs are cached in target/fmu-cache (BOOMSIM_FMU_CACHE), not in the user's cache.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-bash scripts/setup.sh
+bash scripts/setup.sh test
+export BOOMSIM_FMU_CACHE="$ROOT/target/fmu-cache"
 echo "== cargo fmt --check" >&2
 cargo fmt --all -- --check
 echo "== cargo clippy" >&2
 cargo clippy --workspace --all-targets --quiet -- -D warnings
-echo "== package FMUs and the system (the orchestrator's tests load them)" >&2
-bash scripts/package.sh
+echo "== package FMUs, the system and the Windows release folder (the tests load them)" >&2
+bash scripts/package.sh --windows
 # The instrumented fuzz build (about 3 minutes of both cores) runs beside the tests, which
 # leave a core idle much of the time; its log is fuzz/target/build.log, the smoke runs last.
 mkdir -p fuzz/target

@@ -1,5 +1,5 @@
 """The sharded envelope on a real one-node Slurm cluster (Debian's slurm-wlm and munge,
-installed by scripts/setup.sh): an sbatch array of 4 shards and a dependent merge job,
+installed by scripts/setup.sh cluster): an sbatch array of 4 shards and a dependent merge job,
 compared byte for byte with a one-process run (scripts/slurm/test_cluster.sh)."""
 import os
 import shutil
@@ -13,7 +13,7 @@ from conftest import ROOT, require_boomsim
 def test_sharded_envelope_on_a_slurm_cluster_equals_one_process():
     require_boomsim()
     for tool in ("sbatch", "slurmctld", "slurmd", "munged"):
-        assert shutil.which(tool), f"{tool} is missing: scripts/setup.sh installs slurm-wlm and munge"
+        assert shutil.which(tool), f"{tool} is missing: scripts/setup.sh cluster installs slurm-wlm and munge"
     work = tempfile.mkdtemp(prefix="boomsim-slurm-")
     os.chmod(work, 0o755)  # munged (as the munge user) must reach its socket inside
     try:

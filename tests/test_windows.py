@@ -8,7 +8,8 @@ shipped files are run unchanged; the shim is never packed. The FMI 2.0 host of
 tests/windows/fmi2host.c is independent of boomsim.
 
 Without the Windows toolchain these tests are skipped, except in CI (CI set), where
-scripts/setup.sh has installed it and a missing build is a failure.
+scripts/setup.sh has installed it, scripts/test.sh has built it (package.sh --windows) and a
+missing build is a failure.
 """
 import csv
 import json
@@ -49,11 +50,11 @@ def unavailable():
     """Why the Windows checks cannot run here (None: they can)."""
     if subprocess.run(["bash", str(ROOT / "scripts" / "build_windows.sh"), "--check"],
                       capture_output=True).returncode != 0:
-        return "no Windows toolchain (bash scripts/setup.sh installs it)"
+        return "no Windows toolchain (bash scripts/setup.sh windows installs it)"
     if not wine64() or not shutil.which(GCC) or not shutil.which(OBJDUMP):
-        return "no wine64 or mingw-w64 (bash scripts/setup.sh installs them)"
+        return "no wine64 or mingw-w64 (bash scripts/setup.sh windows installs them)"
     if not (WIN64 / "bin" / "boomsim.exe").exists():
-        return f"{WIN64} is missing: run scripts/package.sh with the Windows toolchain"
+        return f"{WIN64} is missing: run scripts/package.sh --windows"
     return None
 
 

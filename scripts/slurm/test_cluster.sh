@@ -9,7 +9,7 @@
 # scripts/slurm/merge.sbatch depending on it (sbatch --wait under a timeout), checks every
 # job's state and that the merged envelope.csv, worst.md and reach diagram equal a one-process
 # run's byte for byte, and prints the shards' and the one process's computation times.
-# Needs root, Debian's slurm-wlm and munge (scripts/setup.sh installs them) and a built boomsim.
+# Needs root, Debian's slurm-wlm and munge (scripts/setup.sh cluster installs them) and a built boomsim.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/../.." && pwd)"
 W="$(realpath -m "$1")"
