@@ -1,4 +1,4 @@
-//! `boomsim dem` with the real engine (LIGGGHTS, installed by scripts/setup.sh): smoke
+//! `boomsim dem` with the real engine (LIGGGHTS, installed by scripts/setup.sh dem): smoke
 //! runs of a few hundred particles, the bad inputs of the issue, and the study with the
 //! DEM force table. The pipe smoke run's output is kept in target/dem-smoke/pipe for the
 //! Python test that loads its force table in the PipelineForce FMU through fmpy.
@@ -27,7 +27,10 @@ fn boomsim_env(args: &[&str], env: &[(&str, &str)]) -> (bool, String, String) {
 fn boomsim(args: &[&str]) -> (bool, String, String) {
     let on_path = std::env::var_os("PATH")
         .is_some_and(|paths| std::env::split_paths(&paths).any(|d| d.join("liggghts").is_file()));
-    assert!(on_path, "liggghts is not installed: run scripts/setup.sh");
+    assert!(
+        on_path,
+        "liggghts is not installed: run scripts/setup.sh dem"
+    );
     boomsim_env(args, &[])
 }
 
@@ -253,7 +256,9 @@ fn bad_inputs_are_named_before_anything_runs() {
     );
     let (ok, _, stderr) = boomsim_env(&["dem", "slump", "--out", o], &[("PATH", "/nonexistent")]);
     assert!(
-        !ok && stderr.contains("not installed") && stderr.contains("apt-get install"),
+        !ok && stderr.contains("not installed")
+            && stderr.contains("apt-get install")
+            && stderr.contains("bash scripts/setup.sh dem"),
         "{stderr}"
     );
 }

@@ -13,8 +13,9 @@ use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
 
-/// The command that installs the engine on Debian/Ubuntu.
-pub const INSTALL_HINT: &str = "apt-get install -y --no-install-recommends liggghts";
+/// How to install the engine: the repository's setup job, or the Debian/Ubuntu package.
+pub const INSTALL_HINT: &str = "`bash scripts/setup.sh dem` (in the boomsim repository) or \
+     `apt-get install -y --no-install-recommends liggghts` (Debian/Ubuntu)";
 
 /// A LIGGGHTS input deck: a header of variable definitions, then a static body.
 #[derive(Debug, Clone, Default)]
@@ -85,12 +86,11 @@ impl Engine {
     /// On Windows there is no engine to find: LIGGGHTS is a Linux program.
     #[cfg(windows)]
     pub fn locate(_processes: usize) -> Result<Engine> {
-        Err(Error::System(
+        Err(Error::System(format!(
             "LIGGGHTS is a Linux program, so `dem` does not run on Windows: run `boomsim dem` \
-             on Linux (Debian/Ubuntu: `apt-get install -y --no-install-recommends liggghts`) \
-             and give its force table to the PipelineForce FMU here (parameter force_table)"
-                .into(),
-        ))
+             on Linux (install LIGGGHTS there with {INSTALL_HINT}) and give its force table \
+             to the PipelineForce FMU here (parameter force_table)"
+        )))
     }
 
     /// Finds `liggghts`: `$BOOMSIM_LIGGGHTS` if set, else on `PATH`.
@@ -101,7 +101,7 @@ impl Engine {
                 let p = PathBuf::from(p);
                 if !p.is_file() {
                     return Err(Error::System(format!(
-                        "BOOMSIM_LIGGGHTS={}: no such file (install LIGGGHTS with `{INSTALL_HINT}`)",
+                        "BOOMSIM_LIGGGHTS={}: no such file (install LIGGGHTS with {INSTALL_HINT})",
                         p.display()
                     )));
                 }
@@ -109,7 +109,7 @@ impl Engine {
             }
             None => find_on_path("liggghts").ok_or_else(|| {
                 Error::System(format!(
-                    "LIGGGHTS is not installed (no `liggghts` on PATH): install it with `{INSTALL_HINT}` (Debian/Ubuntu), or set BOOMSIM_LIGGGHTS to the binary"
+                    "LIGGGHTS is not installed (no `liggghts` on PATH): install it with {INSTALL_HINT}, or set BOOMSIM_LIGGGHTS to the binary"
                 ))
             })?,
         };
@@ -312,7 +312,7 @@ fn execute(
         .spawn()
         .map_err(|e| {
             Error::System(format!(
-                "cannot start {}: {e} (install LIGGGHTS with `{INSTALL_HINT}`)",
+                "cannot start {}: {e} (install LIGGGHTS with {INSTALL_HINT})",
                 engine.program.display()
             ))
         })?;
@@ -501,5 +501,6 @@ mod tests {
             None => std::env::remove_var("BOOMSIM_LIGGGHTS"),
         }
         assert!(e.contains(INSTALL_HINT), "{e}");
+        assert!(e.contains("`bash scripts/setup.sh dem`"), "{e}");
     }
 }
