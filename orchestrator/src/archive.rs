@@ -18,7 +18,8 @@
 //!   hash) last, and renames the folder into place, which is atomic. A process that loses
 //!   that race to a concurrent one uses the winner's folder (the same content) and removes
 //!   only its own temporary folder. boomsim never changes or deletes a cache folder, so one
-//!   in use by another run stays as it is.
+//!   in use by another run stays as it is. A run killed while it fills one leaves its
+//!   `.partial-*` folder behind, never used.
 //! - Checking: a folder is used only if its listing names the archive's hash and everything
 //!   listed is there, each file with its size (a few `stat` calls: the files are not read
 //!   again). A folder that fails (a file deleted or truncated, an unpack that never
