@@ -4,7 +4,7 @@
 # writing the CSV) against a 30 s run, and the share of the 30 s run that start-up is.
 # The two alternate, REPEAT times each (default 15); the median is reported, and the
 # fastest run in parentheses (the steadier figure when another process shares the cores).
-# The cache of unpacked archives (BOOMSIM_FMU_CACHE) is measured warm (a folder filled by a
+# The cache of unpacked archives (COSIM_FMU_CACHE) is measured warm (a folder filled by a
 # run before), off and cold (an empty cache folder for every run, removed after it), in this
 # order and after a sync: the unpacks of the last two slow the fsync of the CSVs that follow.
 # The two runs write CSVs of their own: a short run that replaced the long run's 1 MB CSV
@@ -26,7 +26,7 @@ trap 'rm -rf "$tmp"' EXIT
 # two forks of `date` would add about 2 ms to every figure)
 run_us() {
   local t0=${EPOCHREALTIME/[.,]/}
-  BOOMSIM_FMU_CACHE="$1" "$BOOMSIM" run "$SYSTEM" --stop-time "$2" --out "$tmp/out-$2.csv"
+  COSIM_FMU_CACHE="$1" "$BOOMSIM" run "$SYSTEM" --stop-time "$2" --out "$tmp/out-$2.csv"
   local t1=${EPOCHREALTIME/[.,]/}
   echo $((t1 - t0))
 }

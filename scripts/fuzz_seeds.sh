@@ -13,7 +13,7 @@ mkdir -p $C/{model_description,ssd,ssv,force_table,study_toml,dem_parse,fmu_arch
 
 cp modelDescription/Boom.xml $C/model_description/seed-Boom.xml
 cp modelDescription/PipelineForce.xml $C/model_description/seed-PipelineForce.xml
-cp orchestrator/tests/fixtures/stair/modelDescription.xml $C/model_description/seed-stair.xml
+cp cosim/tests/fixtures/stair/modelDescription.xml $C/model_description/seed-stair.xml
 
 SSD=systems/boom-pumping/SystemStructure.ssd
 cp $SSD $C/ssd/seed-prefixed.ssd
@@ -49,7 +49,7 @@ sweep = "pf.stroke_period=1.5..8:40"
 force_table = "results/dem/pipe-default/force_table.csv"
 TOML
 
-F=orchestrator/tests/fixtures/dem
+F=dem/tests/fixtures/dem
 for f in pipe_stdout slump_stdout error_stdout bigdt_stdout; do
   { printf '\0'; cat $F/$f.txt; } > $C/dem_parse/seed-$f
 done
@@ -57,7 +57,7 @@ for f in slump_initial slump_final; do { printf '\1'; cat $F/$f.dump; } > $C/dem
 { printf '\2'; head -c 8000 $F/pipe_forces.txt | sed '$d'; } > $C/dem_parse/seed-pipe_forces
 
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
-cc -shared -fPIC -O2 -s -o "$tmp/stair.so" orchestrator/tests/fixtures/stair/stair.c
+cc -shared -fPIC -O2 -s -o "$tmp/stair.so" cosim/tests/fixtures/stair/stair.c
 cp "$tmp/stair.so" $C/binary_check/seed-stair.so
 python3 - "$tmp" "$C" <<'PY'
 import os, struct, sys, zipfile
@@ -66,7 +66,7 @@ def pack(dst, entries):
     with zipfile.ZipFile(dst, "w", zipfile.ZIP_DEFLATED) as z:
         for name, data in entries:
             z.writestr(name, data)
-stair_md = open("orchestrator/tests/fixtures/stair/modelDescription.xml", "rb").read()
+stair_md = open("cosim/tests/fixtures/stair/modelDescription.xml", "rb").read()
 pack(f"{corpus}/fmu_archive/seed-stair.fmu",
      [("modelDescription.xml", stair_md), ("binaries/linux64/stair.so", open(f"{tmp}/stair.so", "rb").read())])
 for fmu in ("Boom", "PipelineForce"):

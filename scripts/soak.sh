@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Soak test of issue 14 (orchestrator/examples/soak.rs): the shipped system for STEPS
+# Soak test of issue 14 (cosim/examples/soak.rs): the shipped system for STEPS
 # communication steps, every FMU state saved and restored every 100 steps, resident memory
 # (RSS, peak) at each checkpoint. After scripts/package.sh.
 #   scripts/soak.sh                 the measurement: 10^6 steps, checkpoints 10^5 and 10^6
@@ -10,7 +10,7 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
-cargo build --release --quiet -p orchestrator --example soak
+cargo build --release --quiet -p cosim --example soak
 if [ "${1:-}" = "--ci" ]; then
   exec target/release/examples/soak --steps 100000 --every 25 --at 20000,100000 --max-growth 16
 fi

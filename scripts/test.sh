@@ -3,12 +3,12 @@
 # and lints, packs the two-platform FMUs, the SSP and the Windows release folder
 # (scripts/package.sh --windows: the Windows tests run them under Wine), runs the Rust tests
 # and the Python tests in standard tools (fmpy, libcosimpy, pythonfmu). The tests' unpacked
-# FMUs are cached in target/fmu-cache (BOOMSIM_FMU_CACHE), not in the user's cache.
+# FMUs are cached in target/fmu-cache (COSIM_FMU_CACHE), not in the user's cache.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 bash scripts/setup.sh test
-export BOOMSIM_FMU_CACHE="$ROOT/target/fmu-cache"
+export COSIM_FMU_CACHE="$ROOT/target/fmu-cache"
 echo "== cargo fmt --check" >&2
 cargo fmt --all -- --check
 echo "== cargo clippy" >&2

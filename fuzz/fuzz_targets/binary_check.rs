@@ -2,8 +2,8 @@
 //! accepted or refused with a message, never a panic; an accepted ELF's header fields
 //! lie inside the input.
 #![no_main]
+use cosim::binary_check::{check_elf, check_pe};
 use libfuzzer_sys::fuzz_target;
-use orchestrator::binary_check::{check_elf, check_pe};
 
 fuzz_target!(|data: &[u8]| {
     if check_elf(data).is_ok() {

@@ -2,8 +2,8 @@
 //! line by line, custom dumps and the pipe deck's force table. The first byte picks the
 //! reader; errors carry a line number inside the text.
 #![no_main]
+use dem_excitation::parse::{parse_dump, EngineReader, EngineText, Table};
 use libfuzzer_sys::fuzz_target;
-use orchestrator::dem::parse::{parse_dump, EngineReader, EngineText, Table};
 
 fuzz_target!(|data: &[u8]| {
     let Some((&which, rest)) = data.split_first() else {

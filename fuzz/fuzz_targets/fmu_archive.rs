@@ -9,10 +9,10 @@ fuzz_target!(|data: &[u8]| {
     let dir = root.path().join("unpacked");
     std::fs::create_dir(&dir).expect("unpack directory");
     let origin = Path::new("fuzz.fmu");
-    match orchestrator::archive::extract_from(std::io::Cursor::new(data), origin, &dir) {
+    match cosim::archive::extract_from(std::io::Cursor::new(data), origin, &dir) {
         Ok(()) => {
             if let Ok(text) = std::fs::read_to_string(dir.join("modelDescription.xml")) {
-                let _ = orchestrator::model_description::ModelDescription::parse(&text);
+                let _ = cosim::model_description::ModelDescription::parse(&text);
             }
         }
         Err(e) => assert!(e.to_string().starts_with("fuzz.fmu: "), "{e}"),

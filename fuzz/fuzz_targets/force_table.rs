@@ -9,7 +9,7 @@ fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {
         return;
     };
-    let _ = orchestrator::dem::pipe::table_parameters(text);
+    let _ = pipeline_force_model::table::table_parameters(text);
     for periodic in [false, true] {
         match ForceTable::parse(text, "fuzz.csv", 0.1, periodic) {
             Ok(table) => {

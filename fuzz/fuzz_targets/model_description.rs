@@ -1,8 +1,8 @@
 //! modelDescription.xml: the lenient reader with its strict checks. A text either parses
 //! or has problems; never both, never a panic.
 #![no_main]
+use cosim::model_description::ModelDescription;
 use libfuzzer_sys::fuzz_target;
-use orchestrator::model_description::ModelDescription;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else {

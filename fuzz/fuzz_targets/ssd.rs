@@ -9,7 +9,7 @@ fuzz_target!(|data: &[u8]| {
         return;
     };
     let base = Path::new("/nonexistent-boomsim-fuzz");
-    match orchestrator::ssp::parse_ssd(text, Path::new("fuzz.ssd"), base) {
+    match cosim::ssp::parse_ssd(text, Path::new("fuzz.ssd"), base) {
         Ok(spec) => {
             for c in &spec.components {
                 assert!(c.source.starts_with(base) || c.source.is_absolute());

@@ -16,8 +16,8 @@ fuzz_target!(|data: &[u8]| {
         None => (None, text),
     };
     let path = Path::new("fuzz.ssv");
-    let all = orchestrator::ssp::parse_ssv(body, None, path);
-    match orchestrator::ssp::parse_ssv(body, prefix, path) {
+    let all = cosim::ssp::parse_ssv(body, None, path);
+    match cosim::ssp::parse_ssv(body, prefix, path) {
         Ok(kept) => {
             let all = all.expect("parses with a prefix, so without one");
             let expected: Vec<_> = all

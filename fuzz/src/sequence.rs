@@ -18,9 +18,9 @@
 
 use crate::oracle::{Call, Possible, State};
 use arbitrary::Arbitrary;
+use cosim::instance::LogBuffer;
+use cosim::model_description::{ModelDescription, VarType, Variable};
 use fmi_sys::fmi2 as ffi;
-use orchestrator::instance::LogBuffer;
-use orchestrator::model_description::{ModelDescription, VarType, Variable};
 use std::ffi::{c_char, CStr, CString};
 
 /// Most internal steps one fmi2DoStep may cost (the FMU's `h_internal` sub-steps).

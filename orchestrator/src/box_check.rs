@@ -18,12 +18,13 @@
 //! phase. A sampled check, not a proof: the grid in the changeover time is finite.
 
 use crate::envelope::evaluate::prepare;
-use crate::error::{Error, Result};
-use crate::master::{component_settings, FmuCache, RunOptions};
-use crate::ssp::SystemSpec;
-use crate::study::{column, run_once, Series};
+use crate::study::{column, run_once};
 use boom_model::steady::{steady_midpoint, steady_state};
 use boom_model::DOF;
+use cosim::error::{Error, Result};
+use cosim::master::{component_settings, FmuCache, RunOptions};
+use cosim::series::Series;
+use cosim::ssp::SystemSpec;
 use model_params::{Named, Parameters};
 use pipeline_force_model::params::{PipelineParams, ALLOWANCE, RANGES};
 use rayon::prelude::*;
@@ -289,7 +290,7 @@ pub fn compute(
         points
             .par_iter()
             .map(|(text, settings)| {
-                crate::study::check_interrupt()?;
+                cosim::interrupt::check()?;
                 let mut s = overrides.to_vec();
                 s.extend(settings.iter().cloned());
                 let mut cosim = s.clone();

@@ -22,10 +22,11 @@
 //! bound.
 
 use crate::envelope::evaluate::PointResult;
-use crate::error::{Error, Result};
-use crate::master::{component_settings, FmuCache, RunOptions};
-use crate::ssp::SystemSpec;
-use crate::study::{column, run_once, Series};
+use crate::study::{column, run_once};
+use cosim::error::{Error, Result};
+use cosim::master::{component_settings, FmuCache, RunOptions};
+use cosim::series::Series;
+use cosim::ssp::SystemSpec;
 use model_params::{Named, Parameters};
 use pipeline_force_model::params::{PipelineParams, ALLOWANCE, RANGES};
 use rayon::prelude::*;
@@ -421,7 +422,7 @@ pub fn compute(
         cases
             .into_par_iter()
             .map(|case| {
-                crate::study::check_interrupt()?;
+                cosim::interrupt::check()?;
                 let mut settings = overrides.to_vec();
                 settings.extend(case.settings.iter().cloned());
                 let zeta1 = first_mode_damping(spec, cache, &settings)?;
@@ -630,7 +631,7 @@ mod tests {
                 .join(md),
         )
         .unwrap();
-        crate::model_description::ModelDescription::parse(&text)
+        cosim::model_description::ModelDescription::parse(&text)
             .unwrap()
             .variables
             .into_iter()

@@ -1,38 +1,33 @@
-//! boomsim's library: importing any FMI 2.0 co-simulation FMU, SSP systems, a fixed-step
-//! master and result output. The `boomsim` binary (`main.rs`) holds only the command line.
+//! boomsim's library: the concrete pump boom's swing study on the [`cosim`] co-simulation
+//! engine and the two model libraries. The `boomsim` binary (`main.rs`) holds only the
+//! command line.
 //!
-//! Modules: [`archive`] (extraction, the cache of unpacked archives), [`fmu`] (loading,
-//! symbol checks), [`model_description`] (lenient reading, strict checks), [`instance`] (safe calls, logging), [`ssp`] (SSD/SSV reading),
-//! [`system`] (what a run is given), [`master`] (initialisation and stepping), [`output`]
-//! (atomic CSV), [`binary_check`] (ELF/PE bounds before loading), [`xmltext`] (namespace-agnostic XML), [`error`]; [`dem`] the LIGGGHTS
-//! excitation (`boomsim dem`).
+//! Modules: [`study`] (the bounds run, the Monte Carlo and their checks), [`study_cmd`]
+//! (`boomsim study`: the study's findings and its results directory), [`budget`] (what the
+//! bound rests on: each source alone), [`box_check`] (the box's own fixed-parameter loads
+//! against the bound), [`worst_case`] (the attained worst case and the nonlinear check),
+//! [`report`] (the report text and tables), [`plot`] (the figures), [`sweep`] (one-parameter
+//! sweeps), [`envelope`] (`boomsim envelope`: steady pumping over the working range),
+//! [`shard`] (indexed runs split over processes), [`nonlinear_cmd`] (`boomsim nonlinear`),
+//! [`dem_cmd`] (`boomsim dem`: the LIGGGHTS excitation of the `dem-excitation` crate),
+//! [`shipped`] (where the shipped system is), [`run_cmd`] (`boomsim run`, `info`, `check`),
+//! [`terminal`] (progress bars, Ctrl-C).
 
 // `!(x > 0.0)` is deliberate: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
-pub mod archive;
-pub mod binary_check;
 pub mod box_check;
 pub mod budget;
-pub mod csvtext;
-pub mod dem;
+pub mod dem_cmd;
 pub mod envelope;
-pub mod error;
-pub mod fmu;
-pub mod instance;
-pub mod master;
-pub mod model_description;
 pub mod nonlinear_cmd;
-pub mod outdir;
-pub mod output;
 pub mod plot;
-pub mod replay;
 pub mod report;
+pub mod run_cmd;
 pub mod shard;
-pub mod ssp;
+pub mod shipped;
 pub mod study;
 pub mod study_cmd;
 pub mod sweep;
-pub mod system;
+pub mod terminal;
 pub mod worst_case;
-pub mod xmltext;

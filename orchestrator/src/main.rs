@@ -1,19 +1,9 @@
 //! `boomsim`: the command line. Every failure prints one line `boomsim: <cause>` on stderr
-//! and exits with status 1; success exits with 0.
+//! and exits with status 1; success exits with 0. Each command's work is in its module.
 
-use anyhow::{bail, Context, Result};
-use clap::{Parser, Subcommand, ValueEnum};
-use orchestrator::archive::entry_text;
-use orchestrator::dem;
-use orchestrator::fmu::Fmu;
-use orchestrator::master::{self, Algorithm, CsvRecorder, RunOptions, Simulation};
-use orchestrator::model_description::ModelDescription;
+use clap::{Parser, Subcommand};
 use orchestrator::report::StudyConfig;
-use orchestrator::study_cmd;
-use orchestrator::system::{open_system, overrides as system_overrides};
-use std::io::IsTerminal;
 use std::path::PathBuf;
-use std::time::{Duration, Instant};
 
 #[derive(Parser)]
 #[command(
@@ -26,46 +16,10 @@ struct Cli {
     command: Command,
 }
 
-#[derive(Clone, Copy, ValueEnum)]
-enum AlgorithmArg {
-    /// All components step from the values exchanged at the same point.
-    Jacobi,
-    /// Components step in the order of the connection graph.
-    GaussSeidel,
-}
-
 #[derive(Subcommand)]
 enum Command {
     /// Run a system (.ssp, .ssd beside its FMUs, or a single .fmu) and write a CSV.
-    Run {
-        /// The system.
-        system: PathBuf,
-        /// Stop time (s); default: the DefaultExperiment.
-        #[arg(long, allow_negative_numbers = true)]
-        stop_time: Option<f64>,
-        /// Start time (s); default: the DefaultExperiment or 0.
-        #[arg(long, allow_negative_numbers = true)]
-        start_time: Option<f64>,
-        /// Communication step (s); default: the SSD's OSP base step or a single FMU's stepSize.
-        #[arg(long, allow_negative_numbers = true)]
-        step: Option<f64>,
-        /// Master algorithm.
-        #[arg(long, value_enum, default_value = "jacobi")]
-        algorithm: AlgorithmArg,
-        /// Parameter setting component.variable=value (repeatable; wins over --param-set).
-        #[arg(long = "param")]
-        params: Vec<String>,
-        /// A parameter set: the name of one the system ships (e.g. paper-literal) or a .ssv
-        /// file with component.variable names (repeatable, applied in order).
-        #[arg(long = "param-set")]
-        param_sets: Vec<String>,
-        /// Comma-separated component.variable list to record (default: every output).
-        #[arg(long, value_delimiter = ',')]
-        output: Vec<String>,
-        /// Result CSV (written atomically).
-        #[arg(long)]
-        out: PathBuf,
-    },
+    Run(orchestrator::run_cmd::RunArgs),
     /// The bounds study: bounds run, Monte Carlo, checks, Table 8, figures, report.
     Study {
         /// What to run.
@@ -84,7 +38,7 @@ enum Command {
     /// The DEM excitation with LIGGGHTS: virtual slump test and Z-bend pipe forces.
     Dem {
         #[command(subcommand)]
-        command: DemCommand,
+        command: orchestrator::dem_cmd::DemCommand,
     },
     /// The steady pumping bound over the working range (a vibration reach diagram), a
     /// steady-state sweep or parameter box; sharded by index (`--shard`, Slurm arrays,
@@ -103,281 +57,6 @@ enum Command {
         /// The FMU.
         fmu: PathBuf,
     },
-}
-
-#[derive(Subcommand)]
-enum DemCommand {
-    /// Virtual slump test (Abrams cone) over several seeds; --calibrate adjusts kappa to
-    /// the target slump and writes a Table 7.
-    Slump(dem::command::SlumpArgs),
-    /// Concrete pumped through a Z-bend pipe: bend force histories over several seeds, the
-    /// PipelineForce force table and the identified interval process.
-    Pipe(dem::command::PipeArgs),
-}
-
-/// A progress bar on stderr for runs over a second, only on a terminal.
-struct Progress {
-    started: Instant,
-    bar: Option<indicatif::ProgressBar>,
-    enabled: bool,
-}
-
-impl Progress {
-    fn new() -> Progress {
-        Progress {
-            started: Instant::now(),
-            bar: None,
-            enabled: std::io::stderr().is_terminal(),
-        }
-    }
-
-    fn update(&mut self, k: usize, n: usize) {
-        if !self.enabled {
-            return;
-        }
-        if self.bar.is_none() && self.started.elapsed() > Duration::from_secs(1) {
-            let bar = indicatif::ProgressBar::new(n as u64);
-            bar.set_style(
-                indicatif::ProgressStyle::with_template(
-                    "{elapsed_precise} [{bar:40}] {pos}/{len} steps, eta {eta}",
-                )
-                .expect("valid template")
-                .progress_chars("=> "),
-            );
-            self.bar = Some(bar);
-        }
-        if let Some(b) = &self.bar {
-            b.set_position(k as u64);
-        }
-    }
-
-    fn finish(&self) {
-        if let Some(b) = &self.bar {
-            b.finish_and_clear();
-        }
-    }
-}
-
-#[allow(clippy::too_many_arguments)]
-fn run(
-    system: PathBuf,
-    stop_time: Option<f64>,
-    start_time: Option<f64>,
-    step: Option<f64>,
-    algorithm: AlgorithmArg,
-    params: Vec<String>,
-    param_sets: Vec<String>,
-    output: Vec<String>,
-    out: PathBuf,
-) -> Result<()> {
-    let opened = open_system(&system)?;
-    let spec = &opened.spec;
-    let overrides = system_overrides(&opened, &param_sets, &params)?;
-    let mut cache = master::FmuCache::default();
-    let mut sim = Simulation::new(spec, &mut cache, &overrides)?;
-    let Some(step) = step.or(spec.step) else {
-        bail!("--step is required: the system defines no communication step");
-    };
-    let start = start_time.or(spec.start_time).unwrap_or(0.0);
-    let Some(stop) = stop_time.or(spec.stop_time) else {
-        bail!("--stop-time is required: the system defines no stop time");
-    };
-    master::check_times(start, stop, step)?;
-    let probes = if output.is_empty() {
-        sim.all_outputs()
-    } else {
-        sim.probes(&output)?
-    };
-    let opts = RunOptions {
-        start,
-        stop,
-        step,
-        algorithm: match algorithm {
-            AlgorithmArg::Jacobi => Algorithm::Jacobi,
-            AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
-        },
-    };
-    let mut csv = CsvRecorder::create(&sim, &probes, &out)?;
-    let mut progress = Progress::new();
-    let result = master::run(
-        &mut sim,
-        &opts,
-        |t, sim| csv.record(t, sim),
-        |k, n| progress.update(k, n),
-    );
-    progress.finish();
-    for w in sim.warnings() {
-        eprintln!("boomsim: warning: {w}");
-    }
-    if let Some(end) = result? {
-        eprintln!("boomsim: note: {}", end.note());
-    }
-    csv.finish()?;
-    Ok(())
-}
-
-/// Ctrl-C sets the study's interrupt flag (runs stop cleanly) instead of killing boomsim.
-fn catch_ctrl_c() -> Result<()> {
-    ctrlc::set_handler(|| {
-        orchestrator::study::INTERRUPTED.store(true, std::sync::atomic::Ordering::Relaxed)
-    })
-    .context("cannot install the Ctrl-C handler")
-}
-
-/// A progress bar with `template` on stderr, only on a terminal.
-fn progress_bar(template: &str) -> Option<indicatif::ProgressBar> {
-    std::io::stderr().is_terminal().then(|| {
-        let b = indicatif::ProgressBar::new(0);
-        b.set_style(
-            indicatif::ProgressStyle::with_template(template)
-                .expect("valid template")
-                .progress_chars("=> "),
-        );
-        b
-    })
-}
-
-fn study(cli: StudyConfig, config: Option<PathBuf>, force: bool, out: PathBuf) -> Result<()> {
-    let cfg = match &config {
-        Some(p) => cli.over(StudyConfig::load(p)?),
-        None => cli,
-    };
-    catch_ctrl_c()?;
-    let command = std::env::args().collect::<Vec<_>>().join(" ");
-    let bar = progress_bar("{elapsed_precise} [{bar:40}] {pos}/{len} samples, eta {eta}");
-    let outcome = study_cmd::execute(cfg, &out, force, &command, |k, n| {
-        if let Some(b) = &bar {
-            b.set_length(n as u64);
-            b.set_position(k as u64);
-        }
-    });
-    if let Some(b) = &bar {
-        b.finish_and_clear();
-    }
-    let outcome = outcome?;
-    println!("{}\n{}", outcome.checks, outcome.summary);
-    if !outcome.passed {
-        bail!(
-            "study check failed ({}): see {}/report.md",
-            outcome.failed,
-            out.display()
-        );
-    }
-    Ok(())
-}
-
-/// Runs `boomsim envelope` (Ctrl-C stops between points and writes nothing).
-fn envelope(args: orchestrator::envelope::EnvelopeArgs) -> Result<()> {
-    catch_ctrl_c()?;
-    let outcome = orchestrator::envelope::execute(&args)?;
-    println!("{}", outcome.summary);
-    Ok(())
-}
-
-/// Runs a `dem` command with a progress bar (steps of the engine runs, from the thermo
-/// output); Ctrl-C stops the engine and marks its run folder failed.
-fn dem_command(command: DemCommand) -> Result<()> {
-    catch_ctrl_c()?;
-    let bar = progress_bar("{elapsed_precise} [{bar:30}] {pos}/{len} steps, eta {eta} {msg}");
-    let progress = |label: &str, done: u64, total: u64| {
-        if let Some(b) = &bar {
-            b.set_message(label.to_string());
-            b.set_length(total);
-            b.set_position(done);
-        }
-    };
-    let finish = || {
-        if let Some(b) = &bar {
-            b.finish_and_clear();
-        }
-    };
-    match command {
-        DemCommand::Slump(args) => {
-            let outcome = dem::command::slump(&args, &progress);
-            finish();
-            let outcome = outcome?;
-            println!("{}", outcome.summary);
-            if !outcome.reached {
-                bail!(
-                    "the calibration did not reach {} mm within {} % in {} iterations: see {}/table7.md",
-                    args.target_mm,
-                    100.0 * args.tolerance,
-                    args.max_iterations,
-                    args.common.out.display()
-                );
-            }
-        }
-        DemCommand::Pipe(args) => {
-            let outcome = dem::command::pipe(&args, &progress);
-            finish();
-            println!("{}", outcome?.summary);
-        }
-    }
-    Ok(())
-}
-
-fn info(path: PathBuf) -> Result<()> {
-    let fmu = Fmu::open(&path)?;
-    let md = &fmu.md;
-    println!("model:       {}", md.model_name);
-    println!("description: {}", md.description);
-    println!(
-        "identifier:  {} (FMI 2.0 co-simulation)",
-        md.model_identifier
-    );
-    println!("guid:        {}", md.guid);
-    println!(
-        "capabilities: canGetAndSetFMUstate={} canHandleVariableCommunicationStepSize={} canBeInstantiatedOnlyOncePerProcess={}",
-        md.can_get_and_set_state, md.variable_step, md.only_once_per_process
-    );
-    let (s, e, h) = md.default_experiment;
-    let show = |x: Option<f64>| x.map(|v| v.to_string()).unwrap_or_else(|| "-".into());
-    println!(
-        "default experiment: start {} stop {} step {}",
-        show(s),
-        show(e),
-        show(h)
-    );
-    println!(
-        "{:<28} {:>6} {:<11} {:<11} {:<8} {:<10} {:<12} description",
-        "name", "vr", "causality", "variability", "type", "unit", "start"
-    );
-    for v in &md.variables {
-        println!(
-            "{:<28} {:>6} {:<11} {:<11} {:<8} {:<10} {:<12} {}",
-            v.name,
-            v.vr,
-            v.causality,
-            v.variability,
-            v.var_type.name(),
-            v.unit.as_deref().unwrap_or(""),
-            v.start.as_deref().unwrap_or(""),
-            v.description
-        );
-    }
-    Ok(())
-}
-
-fn check(path: PathBuf) -> Result<()> {
-    if !path.exists() {
-        bail!("{}: no such file", path.display());
-    }
-    let text = entry_text(&path, "modelDescription.xml")?;
-    let problems = ModelDescription::problems_in(&text);
-    if !problems.is_empty() {
-        for p in &problems {
-            eprintln!("{}: {p}", path.display());
-        }
-        bail!("{}: {} problem(s)", path.display(), problems.len());
-    }
-    let fmu = Fmu::open(&path)?;
-    drop(fmu.instantiate("check")?);
-    println!(
-        "{}: ok ({} variables)",
-        path.display(),
-        fmu.md.variables.len()
-    );
-    Ok(())
 }
 
 /// A closed stdout (`boomsim info X | head -1`) ends boomsim quietly, as it ends `cat` or
@@ -414,32 +93,20 @@ fn main() {
     quiet_on_closed_stdout();
     let cli = Cli::parse();
     let result = match cli.command {
-        Command::Run {
-            system,
-            stop_time,
-            start_time,
-            step,
-            algorithm,
-            params,
-            param_sets,
-            output,
-            out,
-        } => run(
-            system, stop_time, start_time, step, algorithm, params, param_sets, output, out,
-        ),
+        Command::Run(args) => orchestrator::run_cmd::run(args),
         Command::Study {
             case,
             config,
             force,
             out,
-        } => study(case, config, force, out),
-        Command::Dem { command } => dem_command(command),
-        Command::Envelope(args) => envelope(args),
+        } => orchestrator::study_cmd::from_command_line(case, config, force, out),
+        Command::Dem { command } => orchestrator::dem_cmd::execute(command),
+        Command::Envelope(args) => orchestrator::envelope::from_command_line(&args),
         Command::Nonlinear(args) => {
             orchestrator::nonlinear_cmd::execute(&args).map_err(anyhow::Error::from)
         }
-        Command::Info { fmu } => info(fmu),
-        Command::Check { fmu } => check(fmu),
+        Command::Info { fmu } => orchestrator::run_cmd::info(fmu),
+        Command::Check { fmu } => orchestrator::run_cmd::check(fmu),
     };
     if let Err(e) = result {
         eprintln!("boomsim: {e:#}");

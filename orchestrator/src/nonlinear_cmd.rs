@@ -10,11 +10,11 @@
 //! nonlinear chain and of its linearisation (the same Runge–Kutta integrator), written
 //! atomically.
 
-use crate::error::{Error, Result};
-use crate::master::{component_settings, FmuCache};
-use crate::system::open_system;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::BENDS;
+use cosim::error::{Error, Result};
+use cosim::master::{component_settings, FmuCache};
+use cosim::system::open_system;
 use model_params::Named;
 use pipeline_force_model::params::PipelineParams;
 use pipeline_force_model::table::ForceTable;
@@ -68,10 +68,10 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     let system = args
         .system
         .clone()
-        .unwrap_or_else(crate::study_cmd::default_system);
+        .unwrap_or_else(crate::shipped::default_system);
     let opened = open_system(&system)?;
     let spec = &opened.spec;
-    let overrides = crate::system::overrides(&opened, &args.param_sets, &args.params)?;
+    let overrides = cosim::system::overrides(&opened, &args.param_sets, &args.params)?;
     let mut cache = FmuCache::default();
     cache.preload(spec)?;
     let boom = crate::worst_case::boom_params(spec, &cache, &overrides)?;
@@ -110,5 +110,5 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
             (*t, r)
         })
         .collect();
-    crate::output::write_atomically(&args.out, crate::output::csv(&headers, &rows).as_bytes())
+    cosim::output::write_atomically(&args.out, cosim::output::csv(&headers, &rows).as_bytes())
 }

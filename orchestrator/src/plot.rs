@@ -6,8 +6,9 @@
 //! ([`decimate`], then [`drop_hidden_points`]), so a figure's size does not grow with the
 //! number of time steps while every excursion stays visible.
 
-use crate::error::{Error, Result};
-use crate::study::{column, Series, StudyRuns};
+use crate::study::{column, StudyRuns};
+use cosim::error::{Error, Result};
+use cosim::series::Series;
 use plotters::prelude::*;
 use resvg::{tiny_skia, usvg};
 use std::sync::{Arc, OnceLock};
@@ -208,6 +209,12 @@ pub struct Figure {
 }
 
 impl Figure {
+    /// Writes the figure into `dir` as `stem.svg` and the same picture as `stem.png`.
+    pub fn write_to(&self, dir: &cosim::outdir::ResultDir, stem: &str) -> Result<()> {
+        dir.write(&format!("{stem}.svg"), &self.svg)?;
+        dir.write_bytes(&format!("{stem}.png"), &self.png)
+    }
+
     /// The figure of this SVG text, its PNG rendered by [`svg_to_png`].
     pub fn from_svg(svg: String) -> Result<Figure> {
         let png = svg_to_png(&svg)?;

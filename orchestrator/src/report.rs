@@ -1,10 +1,11 @@
 //! The study's written results: CSV tables, the Table 8 comparison and the report text.
 
-use crate::output::csv;
-use crate::study::{column, quantities, Checks, Series, StudyRuns, Validity};
+use crate::study::{column, quantities, Checks, StudyRuns, Validity};
 use crate::sweep::{SweepPoint, SweepSpec};
 use crate::worst_case::WorstCases;
 use boom_model::structure::Mode;
+use cosim::output::csv;
+use cosim::series::Series;
 
 /// The paper's Table 8: (angular offset ±deg, boom end offset ±m) for rods 1..7.
 pub const PAPER_TABLE8: [(f64, f64); 7] = [
@@ -266,16 +267,16 @@ pub struct StudyConfig {
 
 impl StudyConfig {
     /// Reads a `study.toml`; unknown keys are errors naming them.
-    pub fn load(path: &std::path::Path) -> crate::error::Result<StudyConfig> {
+    pub fn load(path: &std::path::Path) -> cosim::error::Result<StudyConfig> {
         let text = std::fs::read_to_string(path)
-            .map_err(|e| crate::error::file_error(path, format!("cannot read: {e}")))?;
+            .map_err(|e| cosim::error::file_error(path, format!("cannot read: {e}")))?;
         StudyConfig::parse(&text, path)
     }
 
     /// Parses `study.toml` text; errors name `path`.
-    pub fn parse(text: &str, path: &std::path::Path) -> crate::error::Result<StudyConfig> {
+    pub fn parse(text: &str, path: &std::path::Path) -> cosim::error::Result<StudyConfig> {
         toml::from_str(text)
-            .map_err(|e| crate::error::file_error(path, e.to_string().replace('\n', " ")))
+            .map_err(|e| cosim::error::file_error(path, e.to_string().replace('\n', " ")))
     }
 
     /// Fills unset fields from `other` (the file), keeping this one's (the command line).

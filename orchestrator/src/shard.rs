@@ -12,7 +12,7 @@
 //! Part file: `# boomsim part`, `# case = <fingerprint>`, `# shard = K/N`, `# total = T`, then
 //! a CSV header whose first column is `index`, then the shard's rows in index order.
 
-use crate::error::{file_error, Error, Result};
+use cosim::error::{file_error, Error, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 

@@ -8,29 +8,18 @@
 //!
 //! Component names expected in the system: `boom` (the Boom FMU) and `pf` (PipelineForce).
 
-use crate::error::{Error, Result};
-use crate::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
-use crate::ssp::SystemSpec;
+use cosim::error::{Error, Result};
+use cosim::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
+use cosim::series::Series;
+use cosim::ssp::SystemSpec;
 use rayon::prelude::*;
-use std::sync::atomic::{AtomicBool, Ordering};
-
-/// Set (e.g. by a Ctrl-C handler) to stop a running study between samples.
-pub static INTERRUPTED: AtomicBool = AtomicBool::new(false);
+use std::sync::atomic::Ordering;
 
 /// The default number of worker threads (`--jobs`): the machine's cores, 1 if unknown.
 pub fn default_jobs() -> usize {
     std::thread::available_parallelism()
         .map(|n| n.get())
         .unwrap_or(1)
-}
-
-/// An error if the study was interrupted (Ctrl-C).
-pub fn check_interrupt() -> Result<()> {
-    if INTERRUPTED.load(Ordering::Relaxed) {
-        Err(Error::System("interrupted: no results were written".into()))
-    } else {
-        Ok(())
-    }
 }
 
 /// The outputs a study compares: (bounded quantity, unit), one per rod and the tip.
@@ -51,62 +40,6 @@ pub fn column(quantity: &str, kind: &str) -> String {
     match quantity.split_once('[') {
         Some((base, rest)) => format!("boom.{base}_{kind}[{rest}"),
         None => format!("boom.{quantity}_{kind}"),
-    }
-}
-
-/// Time series of named columns on the communication grid.
-#[derive(Debug, Clone, PartialEq)]
-pub struct Series {
-    /// Column names (`component.variable`).
-    pub headers: Vec<String>,
-    /// Communication points (s).
-    pub times: Vec<f64>,
-    /// rows[k][c]: column c at times[k].
-    pub rows: Vec<Vec<f64>>,
-}
-
-impl Series {
-    /// An empty series of these columns.
-    pub fn new(headers: Vec<String>) -> Series {
-        Series {
-            headers,
-            times: vec![],
-            rows: vec![],
-        }
-    }
-
-    /// Appends the values at time `t` that `plan` reads (made for this series' columns).
-    pub fn record(
-        &mut self,
-        t: f64,
-        sim: &mut Simulation,
-        plan: &master::SamplePlan,
-    ) -> Result<()> {
-        let mut row = Vec::with_capacity(self.headers.len());
-        sim.sample_with(plan, &mut row)?;
-        self.times.push(t);
-        self.rows.push(row);
-        Ok(())
-    }
-
-    /// CSV text with a `time` column.
-    pub fn to_csv(&self) -> String {
-        let rows: Vec<(f64, Vec<f64>)> = self
-            .times
-            .iter()
-            .copied()
-            .zip(self.rows.iter().cloned())
-            .collect();
-        crate::output::csv(&self.headers, &rows)
-    }
-
-    /// Column index by name.
-    pub fn col(&self, name: &str) -> Result<usize> {
-        self.headers.iter().position(|h| h == name).ok_or_else(|| {
-            Error::System(format!(
-                "the system has no output {name} (is it the boom-pumping system?)"
-            ))
-        })
     }
 }
 
@@ -270,7 +203,7 @@ pub fn run_study(
     let t = std::time::Instant::now();
     let bounds = run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())?;
     let bounds_seconds = t.elapsed().as_secs_f64();
-    check_interrupt()?;
+    cosim::interrupt::check()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.jobs)
         .build()
@@ -308,7 +241,7 @@ pub fn run_study(
             (0..opts.samples)
                 .into_par_iter()
                 .map(|s| {
-                    check_interrupt()?;
+                    cosim::interrupt::check()?;
                     let r = run_once(
                         spec,
                         cache,
@@ -333,12 +266,12 @@ pub fn run_study(
                 chunks
                     .into_par_iter()
                     .map(|range| {
-                        check_interrupt()?;
+                        cosim::interrupt::check()?;
                         let (mut sim, states, prefix) =
                             warm_up(spec, cache, &sample_overrides(0), &opts.run, kb)?;
                         let mut out = Vec::with_capacity(range.len());
                         for s in range {
-                            check_interrupt()?;
+                            cosim::interrupt::check()?;
                             out.push(branch(
                                 &mut sim,
                                 &states,
@@ -388,7 +321,7 @@ fn branch_step(run: &RunOptions, tb: f64) -> Result<usize> {
 
 /// A warm-up shared by the samples: the run with the zero realisation up to step `kb`, its
 /// FMU states and its recorded rows.
-type WarmUp = (Simulation, Vec<crate::instance::SavedState>, Series);
+type WarmUp = (Simulation, Vec<cosim::instance::SavedState>, Series);
 
 fn warm_up(
     spec: &SystemSpec,
@@ -415,7 +348,7 @@ fn warm_up(
 /// One sample from the shared warm-up: restore, start the sample (`pf.sample_seed`), run on.
 fn branch(
     sim: &mut Simulation,
-    states: &[crate::instance::SavedState],
+    states: &[cosim::instance::SavedState],
     prefix: &Series,
     run: &RunOptions,
     kb: usize,

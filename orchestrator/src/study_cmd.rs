@@ -2,15 +2,15 @@
 //! written into a temporary sibling directory that is renamed at the end, so DIR is
 //! complete or absent; an interrupted or failed study leaves no DIR).
 
-use crate::error::{file_error, Error, Result};
-use crate::master::FmuCache;
-use crate::outdir::ResultDir;
 use crate::plot::{figure5, figure6, Figure};
 use crate::report::{
     envelope_csv, report_md, table8, table8_csv, table8_md, Findings, StudyConfig,
 };
 use crate::study::{check, default_run, run_once, run_study, ParamInterval, StudyOptions};
-use crate::system::open_system;
+use cosim::error::{file_error, Error, Result};
+use cosim::master::FmuCache;
+use cosim::outdir::ResultDir;
+use cosim::system::open_system;
 use std::path::{Path, PathBuf};
 
 /// Marker file that identifies a directory written by `boomsim study`.
@@ -27,21 +27,6 @@ pub struct StudyOutcome {
     pub summary: String,
     /// The checks as a table (printed as well as written).
     pub checks: String,
-}
-
-/// The shipped system: `../systems/boom-pumping.ssp` beside the `boomsim` executable
-/// (`target/release/boomsim` → `target/systems/`), else `target/systems/` of the current
-/// directory.
-pub fn default_system() -> PathBuf {
-    let beside = std::env::current_exe().ok().and_then(|e| {
-        e.parent()
-            .and_then(|d| d.parent())
-            .map(|t| t.join("systems").join("boom-pumping.ssp"))
-    });
-    match beside {
-        Some(p) if p.exists() => p,
-        _ => PathBuf::from("target/systems/boom-pumping.ssp"),
-    }
 }
 
 /// The parameters both components read and that must agree: the force process
@@ -95,7 +80,7 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
         path.display().to_string(),
     )];
     let mut pose = None;
-    for (key, value) in crate::dem::pipe::table_parameters(&text) {
+    for (key, value) in pipeline_force_model::table::table_parameters(&text) {
         if key == "pose" {
             let q: std::result::Result<Vec<f64>, _> =
                 value.split(',').map(|q| q.trim().parse::<f64>()).collect();
@@ -168,7 +153,10 @@ pub fn execute(
             "--samples {samples}: choose between 1 and 100000"
         )));
     }
-    let system: PathBuf = cfg.system.clone().unwrap_or_else(default_system);
+    let system: PathBuf = cfg
+        .system
+        .clone()
+        .unwrap_or_else(crate::shipped::default_system);
     let opened = open_system(&system)?;
     let spec = &opened.spec;
     let binding = match &cfg.force_table {
@@ -181,14 +169,14 @@ pub fn execute(
         .unwrap_or_default();
     let mut from_sets = Vec::new();
     for set in &cfg.param_sets {
-        for (c, v, x) in crate::system::parameter_set(&opened, set)? {
+        for (c, v, x) in cosim::system::parameter_set(&opened, set)? {
             from_sets.push((set.clone(), c.clone(), v.clone(), x.clone()));
             overrides.push((c, v, x));
         }
     }
     let explicit_from = overrides.len();
     for p in &cfg.params {
-        overrides.push(crate::master::parse_setting(p)?);
+        overrides.push(cosim::master::parse_setting(p)?);
     }
     let intervals: Vec<ParamInterval> = cfg
         .param_intervals
@@ -197,7 +185,7 @@ pub fn execute(
         .collect::<Result<_>>()?;
     let jobs = cfg.jobs.unwrap_or_else(crate::study::default_jobs);
     let run = default_run(spec, cfg.stop_time, cfg.step);
-    crate::master::check_times(run.start, run.stop, run.step)?;
+    cosim::master::check_times(run.start, run.stop, run.step)?;
     let mut cache = FmuCache::default();
     cache.preload(spec)?;
     for c in ["boom", "pf"] {
@@ -276,7 +264,7 @@ pub fn execute(
         )?)
     };
     let write = |name: &str, text: &str| dir.write(name, text);
-    let write_figure = |stem: &str, figure: &Figure| dir.write_figure(stem, figure);
+    let write_figure = |stem: &str, figure: &Figure| figure.write_to(&dir, stem);
     write("bounds.csv", &runs.bounds.to_csv())?;
     write("budget.csv", &crate::budget::csv(&findings.budget))?;
     write("mc_envelope.csv", &envelope_csv(&runs))?;
@@ -317,7 +305,7 @@ pub fn execute(
             write(&format!("samples/sample_{k:05}.csv"), &s.to_csv())?;
         }
     }
-    if crate::study::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
+    if cosim::interrupt::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
         return Err(Error::System("interrupted: no results were written".into()));
     }
     dir.finish()?;
@@ -396,11 +384,11 @@ fn comma(text: String) -> String {
 /// The boom at the pose, the validity, the worst cases with the nonlinear check, the
 /// optional sweep and the uncertainty budget, for the study's case.
 fn findings(
-    spec: &crate::ssp::SystemSpec,
+    spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
     overrides: &[(String, String, String)],
     runs: &crate::study::StudyRuns,
-    run: &crate::master::RunOptions,
+    run: &cosim::master::RunOptions,
     jobs: usize,
     sweep: Option<&str>,
 ) -> Result<Findings> {
@@ -492,7 +480,7 @@ fn findings(
 /// variable, value) of those that came from a parameter set, and the settings from index
 /// `explicit_from` on came from the command line or study.toml.
 fn parameter_table(
-    spec: &crate::ssp::SystemSpec,
+    spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
     overrides: &[(String, String, String)],
     from_sets: &[(String, String, String, String)],
@@ -548,7 +536,7 @@ fn parameter_table(
 /// points, each the envelope's periodic steady state (the points `boomsim envelope
 /// --param-interval` shards over processes); the union over them as Markdown.
 fn interval_study(
-    spec: &crate::ssp::SystemSpec,
+    spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
     base: &[(String, String, String)],
     texts: &[String],
@@ -612,4 +600,43 @@ fn interval_study(
         ));
     }
     Ok(text)
+}
+
+/// `boomsim study` on the command line: the case from the options over a `study.toml`,
+/// Ctrl-C caught, a progress bar over the samples; prints the checks and the summary and
+/// fails naming the checks that failed.
+pub fn from_command_line(
+    cli: StudyConfig,
+    config: Option<PathBuf>,
+    force: bool,
+    out: PathBuf,
+) -> anyhow::Result<()> {
+    let cfg = match &config {
+        Some(p) => cli.over(StudyConfig::load(p)?),
+        None => cli,
+    };
+    crate::terminal::catch_ctrl_c()?;
+    let command = std::env::args().collect::<Vec<_>>().join(" ");
+    let bar = crate::terminal::progress_bar(
+        "{elapsed_precise} [{bar:40}] {pos}/{len} samples, eta {eta}",
+    );
+    let outcome = execute(cfg, &out, force, &command, |k, n| {
+        if let Some(b) = &bar {
+            b.set_length(n as u64);
+            b.set_position(k as u64);
+        }
+    });
+    if let Some(b) = &bar {
+        b.finish_and_clear();
+    }
+    let outcome = outcome?;
+    println!("{}\n{}", outcome.checks, outcome.summary);
+    if !outcome.passed {
+        anyhow::bail!(
+            "study check failed ({}): see {}/report.md",
+            outcome.failed,
+            out.display()
+        );
+    }
+    Ok(())
 }

@@ -6,7 +6,7 @@
 //! envelope (`crate::envelope`, the periodic steady state with the models' libraries),
 //! the same points `boomsim envelope --sweep` shards over processes.
 
-use crate::error::{Error, Result};
+use cosim::error::{Error, Result};
 
 /// `component.variable` swept over `count` equally spaced values from `from` to `to`.
 #[derive(Debug, Clone, PartialEq)]

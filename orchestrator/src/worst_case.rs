@@ -6,7 +6,7 @@
 //! recorded inputs (radius and directions at every point), and written as a force table in
 //! the PipelineForce format (`worst_case/<quantity>.csv`: `time,F2..F7`, N). It is then run
 //! through the same Boom FMU — alone, its inputs replayed from the bounds run with
-//! `F_sample` = the worst case ([`crate::replay`]) — and the response at that point is held
+//! `F_sample` = the worst case ([`cosim::replay`]) — and the response at that point is held
 //! against the bound, and the history's norm u*ᵀP⁻¹u* (computed independently from the
 //! table) against 1.
 //!
@@ -15,15 +15,16 @@
 //! directions at the pose; its difference from the FMU's (linear) response is reported, and
 //! the part that is the nonlinearity alone (the same integrator on the linearised equations).
 
-use crate::error::{Error, Result};
-use crate::master::{component_settings, FmuCache};
-use crate::replay::replay;
-use crate::ssp::SystemSpec;
-use crate::study::{column, Series};
+use crate::study::column;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::params::BoomParams;
 use boom_model::worst_case::{process_norm, worst_case, HeldHistory, Quantity};
 use boom_model::{BENDS, DOF};
+use cosim::error::{Error, Result};
+use cosim::master::{component_settings, FmuCache};
+use cosim::replay::replay;
+use cosim::series::Series;
+use cosim::ssp::SystemSpec;
 use model_params::Named;
 
 /// The largest Runge–Kutta sub-step of the nonlinear check (s).

@@ -529,7 +529,7 @@ fn a_run_outside_the_linear_range_prints_the_fmus_warning_once() {
 /// The test FMU `stair` (tests/fixtures/stair: C, compiled here with the system's cc):
 /// modelName "Stair (ends at 9 s)", modelIdentifier "stair".
 fn stair_fmu(dir: &Path) -> PathBuf {
-    let src = root().join("orchestrator/tests/fixtures/stair");
+    let src = root().join("cosim/tests/fixtures/stair");
     let so = dir.join("stair.so");
     let status = Command::new("cc")
         .args(["-shared", "-fPIC", "-o"])

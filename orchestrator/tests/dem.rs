@@ -109,7 +109,7 @@ fn slump_with_deck(deck: &Path, out: &Path) -> (bool, String) {
 #[test]
 fn engine_errors_and_particle_loss_fail_the_run_folder() {
     let dir = tempfile::tempdir().unwrap();
-    let body = std::fs::read_to_string(root().join("orchestrator/dem/slump.lmp")).unwrap();
+    let body = std::fs::read_to_string(root().join("dem/decks/slump.lmp")).unwrap();
     // an unknown command where the final dump is written
     let broken = dir.path().join("broken.lmp");
     std::fs::write(
@@ -308,8 +308,8 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
     for seed in [1, 2] {
         let forces = out.join(format!("runs/seed{seed}/forces.txt"));
         let text = std::fs::read_to_string(&forces).unwrap();
-        let t = orchestrator::dem::parse::Table::parse(&text).unwrap();
-        let run = orchestrator::dem::pipe::PipeRun::from_table(&t).unwrap();
+        let t = dem_excitation::parse::Table::parse(&text).unwrap();
+        let run = dem_excitation::pipe::PipeRun::from_table(&t).unwrap();
         // non-zero bend forces
         let mean_abs = |k: usize| {
             run.bend[k].iter().map(|f| f[0].hypot(f[1])).sum::<f64>() / run.time.len() as f64
@@ -323,7 +323,7 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
         // the time-mean wall force balances the weight, the drive and the momentum
         // change (in- and outflow included) to the stated tolerance
         let [((wx, ex), sx), ((wz, ez), weight)] = run.balance(0.8);
-        let tol = orchestrator::dem::command::BALANCE_TOLERANCE;
+        let tol = dem_excitation::command::BALANCE_TOLERANCE;
         assert!(
             (wx - ex).abs() <= tol * sx,
             "x: walls {wx} N, predicted {ex} N"
@@ -336,7 +336,7 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
         assert!(run.lost() <= 0.01 * run.counts[0], "lost {}", run.lost());
         assert!(run.counts[1] > 0.0, "concrete left through the outlet");
         // the DEM section (bend 1 + middle + bend 2): concrete in it, part of the drive on it
-        let pipe = orchestrator::dem::mesh::ZBend {
+        let pipe = dem_excitation::mesh::ZBend {
             radius: 0.035,
             bend_radius: 0.12,
             angle: std::f64::consts::FRAC_PI_2,
@@ -345,8 +345,8 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
             outlet: 0.2,
         };
         let s = run.section(&pipe);
-        let m = orchestrator::dem::pipe::mean(&s.mass);
-        let total = orchestrator::dem::pipe::mean(&run.mass);
+        let m = dem_excitation::pipe::mean(&s.mass);
+        let total = dem_excitation::pipe::mean(&run.mass);
         assert!(m > 0.3 * total && m < total, "section {m} kg of {total} kg");
         let rho = s.density(&pipe);
         assert!(rho > 500.0 && rho < 2600.0, "bulk density {rho} kg/m3");
@@ -358,7 +358,7 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
     // the force table: PipelineForce columns, both runs, identified parameters
     let table = std::fs::read_to_string(out.join("force_table.csv")).unwrap();
     assert!(table.contains("\nrun,time,F2,F3,F4,F5,F6,F7\n"), "{table}");
-    let params = orchestrator::dem::pipe::table_parameters(&table);
+    let params = pipeline_force_model::table::table_parameters(&table);
     let param = |k: &str| params.iter().find(|(n, _)| n == k).map(|(_, v)| v.as_str());
     // the section quantity: force_model 0, valid at any pose
     assert_eq!(param("force_model"), Some("0"), "{table}");
@@ -375,7 +375,7 @@ fn pipe_smoke_run_balances_and_feeds_the_study() {
     assert_eq!(process["corr_time"].as_float().unwrap(), corr);
     assert!(process["radius_ratio"].as_float().unwrap() > 0.0);
     // F_j = the section fluctuation × l_j / l_DEM: proportional channels, zero mean per run
-    let lengths = orchestrator::dem::pipe::boom_section_lengths();
+    let lengths = dem_excitation::pipe::boom_section_lengths();
     let rows: Vec<Vec<f64>> = table
         .lines()
         .filter(|l| !l.starts_with('#') && !l.starts_with("run,"))

@@ -2,11 +2,11 @@
 //! the one-process results byte for byte, sweeps and parameter boxes, bad input.
 
 use clap::Parser;
+use cosim::master::{Algorithm, FmuCache, RunOptions};
+use cosim::system::open_system;
 use orchestrator::envelope::evaluate::{march, prepare};
 use orchestrator::envelope::{build, RunArgs};
-use orchestrator::master::{Algorithm, FmuCache, RunOptions};
 use orchestrator::study::{column, run_once};
-use orchestrator::system::open_system;
 mod common;
 use common::{boomsim_env, fails, ssp, succeeds};
 use std::path::Path;

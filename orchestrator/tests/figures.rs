@@ -1,8 +1,9 @@
 //! The study's figures: every SVG also as a valid, non-blank PNG of the same pixel size, and
 //! the default study's Figure 6 small enough to open (every sample curve still drawn).
 
+use cosim::series::Series;
 use orchestrator::plot::{figure5, figure6, svg_to_png, Figure};
-use orchestrator::study::{bounds_columns, sample_columns, Series, StudyRuns};
+use orchestrator::study::{bounds_columns, sample_columns, StudyRuns};
 use orchestrator::worst_case::{Attained, WorstCases};
 
 mod common;

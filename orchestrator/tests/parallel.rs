@@ -1,6 +1,6 @@
 //! One import, many instances in parallel threads: identical results, no interference.
 
-use orchestrator::fmu::Fmu;
+use cosim::fmu::Fmu;
 use std::path::Path;
 
 #[test]
@@ -15,7 +15,7 @@ fn many_instances_of_one_import_in_parallel() {
     let vr = |n: &str| fmu.variable(n).unwrap().vr;
     let (f_mid, f_rad, tip_upper) = (vr("F_mid[5]"), vr("F_rad[5]"), vr("tip_upper"));
     let run = |k: usize| {
-        let mut inst = fmu.instantiate(&format!("i{k}")).unwrap();
+        let mut inst = cosim::instance::Instance::new(&fmu, &format!("i{k}")).unwrap();
         inst.setup_experiment(0.0, Some(1.0)).unwrap();
         inst.enter_initialization_mode().unwrap();
         inst.exit_initialization_mode().unwrap();
@@ -24,7 +24,7 @@ fn many_instances_of_one_import_in_parallel() {
         let mut out = Vec::new();
         for n in 0..100 {
             let end = inst.do_step(n as f64 * 0.01, 0.01).unwrap();
-            assert_eq!(end, orchestrator::instance::StepEnd::Completed);
+            assert_eq!(end, cosim::instance::StepEnd::Completed);
             let mut y = [0.0];
             inst.get_real(&[tip_upper], &mut y).unwrap();
             out.push(y[0]);

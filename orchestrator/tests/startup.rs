@@ -5,8 +5,8 @@
 
 mod common;
 use common::{boomsim_env, root, ssp};
-use orchestrator::archive::Cache;
-use orchestrator::fmu::{Fmu, HOST};
+use cosim::archive::Cache;
+use cosim::fmu::{Fmu, HOST};
 use std::path::{Path, PathBuf};
 use std::process::Command;
 
@@ -37,14 +37,14 @@ fn steps(fmu: &std::sync::Arc<Fmu>, name: &str) -> Vec<f64> {
         .or_else(|_| fmu.variable("F_mid[4]"))
         .unwrap()
         .vr;
-    let mut inst = fmu.instantiate(name).unwrap();
+    let mut inst = cosim::instance::Instance::new(fmu, name).unwrap();
     inst.setup_experiment(0.0, Some(1.0)).unwrap();
     inst.enter_initialization_mode().unwrap();
     inst.exit_initialization_mode().unwrap();
     (0..10)
         .map(|n| {
             let end = inst.do_step(n as f64 * 0.01, 0.01).unwrap();
-            assert_eq!(end, orchestrator::instance::StepEnd::Completed);
+            assert_eq!(end, cosim::instance::StepEnd::Completed);
             let mut y = [0.0];
             inst.get_real(&[out], &mut y).unwrap();
             y[0]
@@ -62,7 +62,7 @@ fn four_concurrent_runs_with_an_empty_cache_agree_and_so_do_warm_and_uncached_ru
         Command::new(env!("CARGO_BIN_EXE_boomsim"))
             .args(["run", system.to_str().unwrap(), "--stop-time", "2", "--out"])
             .arg(out)
-            .env("BOOMSIM_FMU_CACHE", cache)
+            .env("COSIM_FMU_CACHE", cache)
             .spawn()
             .unwrap()
     };
@@ -159,7 +159,7 @@ fn a_damaged_cache_folder_is_not_used() {
             f.set_len(4096).unwrap();
         }),
         ("listing missing", &|d| {
-            std::fs::remove_file(d.join(".boomsim-unpacked")).unwrap()
+            std::fs::remove_file(d.join(".cosim-unpacked")).unwrap()
         }),
     ];
     let mut seen = vec![];
@@ -251,7 +251,7 @@ fn two_components_of_one_fmu_run_side_by_side() {
             "--out",
             out.to_str().unwrap(),
         ],
-        &[("BOOMSIM_FMU_CACHE", cache.to_str().unwrap())],
+        &[("COSIM_FMU_CACHE", cache.to_str().unwrap())],
     );
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     let text = std::fs::read_to_string(&out).unwrap();

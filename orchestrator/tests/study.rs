@@ -1,9 +1,9 @@
 //! The study core on the shipped system: every admissible sample inside the bounds, and
 //! the Monte Carlo identical for 1 and 2 jobs.
 
-use orchestrator::master::FmuCache;
+use cosim::master::FmuCache;
+use cosim::system::open_system;
 use orchestrator::study::{check, default_run, run_study, StudyOptions};
-use orchestrator::system::open_system;
 use std::path::Path;
 
 #[test]
@@ -44,7 +44,7 @@ fn short_study_contains_every_sample_and_is_deterministic() {
 
 #[test]
 fn cosimulated_bounds_equal_the_boom_driven_alone_with_the_same_forces() {
-    use orchestrator::fmu::Fmu;
+    use cosim::fmu::Fmu;
     use orchestrator::study::run_once;
     let root = Path::new(env!("CARGO_MANIFEST_DIR")).join("..");
     let opened = open_system(&root.join("target/systems/boom-pumping.ssp")).unwrap();
@@ -70,7 +70,7 @@ fn cosimulated_bounds_equal_the_boom_driven_alone_with_the_same_forces() {
     let in_vrs: Vec<u32> = inputs.iter().map(|n| vr(n)).collect();
     let out_vrs: Vec<u32> = outputs.iter().map(|n| vr(n)).collect();
     let ssv = [("corr_time", 2.0), ("corr_cross", 0.0)];
-    let mut inst = boom.instantiate("alone").unwrap();
+    let mut inst = cosim::instance::Instance::new(&boom, "alone").unwrap();
     inst.setup_experiment(0.0, Some(2.0)).unwrap();
     for (n, v) in ssv {
         inst.set_real(&[vr(n)], &[v]).unwrap();
@@ -82,7 +82,7 @@ fn cosimulated_bounds_equal_the_boom_driven_alone_with_the_same_forces() {
         inst.set_real(&in_vrs, &values).unwrap();
         let (t, t1) = (cosim.times[k], cosim.times[k + 1]);
         let end = inst.do_step(t, t1 - t).unwrap();
-        assert_eq!(end, orchestrator::instance::StepEnd::Completed);
+        assert_eq!(end, cosim::instance::StepEnd::Completed);
         let mut y = vec![0.0; out_vrs.len()];
         inst.get_real(&out_vrs, &mut y).unwrap();
         assert_eq!(

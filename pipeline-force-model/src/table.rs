@@ -37,6 +37,19 @@ impl Run {
     }
 }
 
+/// The `# key = value` parameters of a force table's comment lines (what a table binds
+/// beside its forces: `corr_time`, `table_periodic`, `force_model`, … as `boomsim dem pipe`
+/// writes them); other comment lines are passed over. The table reader itself skips every
+/// comment line.
+pub fn table_parameters(text: &str) -> Vec<(String, String)> {
+    text.lines()
+        .filter_map(|l| l.trim().strip_prefix('#'))
+        .filter_map(|l| l.split_once('='))
+        .map(|(k, v)| (k.trim().to_string(), v.trim().to_string()))
+        .filter(|(k, _)| !k.is_empty() && !k.contains(' '))
+        .collect()
+}
+
 /// A loaded force table.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ForceTable {

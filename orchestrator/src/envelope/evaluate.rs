@@ -7,13 +7,13 @@
 //! the start-up from rest by time-marching the same Boom run the FMU does.
 
 use super::poses::{points, JOINTS};
-use crate::error::{Error, Result};
 use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
 use boom_model::simulation::BoomSimulation;
 use boom_model::steady::{steady_state, PeriodicInputs};
 use boom_model::structure::Structure;
 use boom_model::DOF;
+use cosim::error::{Error, Result};
 use model_params::Named;
 use pipeline_force_model::forces::bend_forces;
 use pipeline_force_model::params::PipelineParams;

@@ -17,13 +17,13 @@ pub mod evaluate;
 pub mod poses;
 pub mod results;
 
-use crate::error::{file_error, Error, Result};
-use crate::master::{component_settings, FmuCache};
-use crate::outdir::ResultDir;
 use crate::shard::{self, Rows, Shard};
 use crate::study::{box_points, ParamInterval};
 use crate::sweep::SweepSpec;
-use crate::system::open_system;
+use cosim::error::{file_error, Error, Result};
+use cosim::master::{component_settings, FmuCache};
+use cosim::outdir::ResultDir;
+use cosim::system::open_system;
 use evaluate::{evaluate, Case, Point};
 use poses::{Ranges, JOINTS};
 use rayon::prelude::*;
@@ -338,7 +338,7 @@ impl Run {
             owned
                 .par_iter()
                 .map(|&i| {
-                    crate::study::check_interrupt()?;
+                    cosim::interrupt::check()?;
                     let (point, labels) = self.point(i);
                     let r = evaluate(&self.case, &point, with_startup)
                         .map_err(|e| Error::System(format!("point {i}: {e}")))?;
@@ -418,9 +418,9 @@ pub fn build(args: &RunArgs) -> Result<Run> {
     let system = args
         .system
         .clone()
-        .unwrap_or_else(crate::study_cmd::default_system);
+        .unwrap_or_else(crate::shipped::default_system);
     let opened = open_system(&system)?;
-    let overrides = crate::system::overrides(&opened, &args.param_sets, &args.params)?;
+    let overrides = cosim::system::overrides(&opened, &args.param_sets, &args.params)?;
     let mut cache = FmuCache::default();
     cache.preload(&opened.spec)?;
     let name = system.file_name().and_then(|n| n.to_str()).unwrap_or("?");
@@ -430,7 +430,7 @@ pub fn build(args: &RunArgs) -> Result<Run> {
 /// Builds the run for an opened system whose FMUs `cache` holds, with the settings
 /// `overrides` (those of `args.params` and `args.param_sets` already resolved).
 pub fn build_from(
-    spec: &crate::ssp::SystemSpec,
+    spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
     overrides: &[(String, String, String)],
     args: &RunArgs,
@@ -599,6 +599,14 @@ pub struct Outcome {
     pub summary: String,
 }
 
+/// `boomsim envelope` on the command line: Ctrl-C stops between points and writes nothing;
+/// prints the summary.
+pub fn from_command_line(args: &EnvelopeArgs) -> anyhow::Result<()> {
+    crate::terminal::catch_ctrl_c()?;
+    println!("{}", execute(args)?.summary);
+    Ok(())
+}
+
 /// Runs `boomsim envelope` (a run or a merge).
 pub fn execute(args: &EnvelopeArgs) -> Result<Outcome> {
     if let Some(MergeCommand::Merge { parts, out, force }) = &args.merge {
@@ -636,7 +644,7 @@ pub fn execute(args: &EnvelopeArgs) -> Result<Outcome> {
     match (shard, dir) {
         (Some(s), _) => {
             let path = out.join(s.file_name());
-            crate::output::write_atomically(&path, shard::part_text(&rows, s).as_bytes())?;
+            cosim::output::write_atomically(&path, shard::part_text(&rows, s).as_bytes())?;
             Ok(Outcome {
                 summary: format!(
                     "Envelope shard {}/{}: {} of {} points in {:.2} s, written to {}. Merge the parts with `boomsim envelope merge {} --out DIR`.",
@@ -676,7 +684,7 @@ fn prepare_parts_dir(dir: &Path, shard: Shard) -> Result<()> {
     }
     let marker = dir.join(PARTS_MARKER);
     if !marker.exists() {
-        crate::output::write_atomically(&marker, b"part files of boomsim envelope\n")?;
+        cosim::output::write_atomically(&marker, b"part files of boomsim envelope\n")?;
     }
     let stale = dir.join(shard.file_name());
     if stale.exists() {
@@ -741,18 +749,16 @@ fn write_results(dir: ResultDir, rows: &Rows, out: &Path, how: &str) -> Result<O
                 .as_ref()
                 .map(|d| d.get("f1_Hz"))
                 .unwrap_or(f64::NAN);
-            dir.write_figure("sweep", &crate::plot::sweep_figure(&sweep, &points, f1)?)?;
+            crate::plot::sweep_figure(&sweep, &points, f1)?.write_to(&dir, "sweep")?;
         }
-        None => dir.write_figure(
-            "reach_diagram",
-            &crate::plot::reach_diagram(
-                &parsed,
-                base_height,
-                &default_pose,
-                &section_lengths,
-                default_row.as_ref(),
-            )?,
-        )?,
+        None => crate::plot::reach_diagram(
+            &parsed,
+            base_height,
+            &default_pose,
+            &section_lengths,
+            default_row.as_ref(),
+        )?
+        .write_to(&dir, "reach_diagram")?,
     }
     let (tried, ok, below, refused, invalid) = results::counts(&parsed);
     let report = report_md(rows, &parsed, how, default_row.as_ref());

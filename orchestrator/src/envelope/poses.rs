@@ -8,7 +8,7 @@
 //! stratum a uniform draw keyed by (seed, d, i). So any shard computes its poses without the
 //! others, and every joint's N strata are each hit once.
 
-use crate::error::{Error, Result};
+use cosim::error::{Error, Result};
 use rand::{Rng, SeedableRng};
 use std::path::Path;
 
@@ -161,7 +161,7 @@ pub fn grid(k: usize, i: usize, ranges: &Ranges) -> [f64; JOINTS] {
 /// The poses of a CSV file with columns q2..q7 (deg; other columns ignored, `#` lines are
 /// comments); errors name the file and line, and a pose outside the joints' limits.
 pub fn read_pose_file(path: &Path) -> Result<Vec<[f64; JOINTS]>> {
-    let csv = crate::csvtext::CsvText::read(path)?;
+    let csv = cosim::csvtext::CsvText::read(path)?;
     let cols: Vec<usize> = (2..=7)
         .map(|j| csv.column(&format!("q{j}"), "expected q2..q7 in deg"))
         .collect::<Result<_>>()?;

@@ -5,8 +5,8 @@
 
 use super::evaluate::{PointResult, Status};
 use super::poses::JOINTS;
-use crate::error::{Error, Result};
 use crate::shard::Rows;
+use cosim::error::{Error, Result};
 
 /// The CSV header: the point's label columns (e.g. a swept parameter) between the index
 /// and the pose.

@@ -1,0 +1,88 @@
+//! The engine on an FMU it did not write: `stair` (tests/fixtures/stair, C in the manner of
+//! the Modelica Reference FMU Stair, compiled here with the system's cc): the run on the
+//! grid t_k = t₀ + k·h, its values, and a component's request to terminate ending the run
+//! with the results up to its last complete step.
+
+use cosim::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
+use cosim::series::Series;
+use cosim::system::open_system;
+use std::io::Write;
+use std::path::{Path, PathBuf};
+
+/// Builds the stair FMU into `dir`.
+fn stair_fmu(dir: &Path) -> PathBuf {
+    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/stair");
+    let so = dir.join("stair.so");
+    let status = std::process::Command::new("cc")
+        .args(["-shared", "-fPIC", "-o"])
+        .arg(&so)
+        .arg(src.join("stair.c"))
+        .status()
+        .expect("a C compiler (cc)");
+    assert!(status.success(), "cc failed on stair.c");
+    let fmu = dir.join("Stair.fmu");
+    let mut out = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
+    let opts = zip::write::SimpleFileOptions::default();
+    out.start_file("modelDescription.xml", opts).unwrap();
+    out.write_all(&std::fs::read(src.join("modelDescription.xml")).unwrap())
+        .unwrap();
+    out.start_file("binaries/linux64/stair.so", opts).unwrap();
+    out.write_all(&std::fs::read(&so).unwrap()).unwrap();
+    out.finish().unwrap();
+    fmu
+}
+
+/// The run of `settings` over [0, stop] at `step`: its series of stair.y and how it ended.
+fn run(fmu: &Path, settings: &[&str], stop: f64, step: f64) -> (Series, Option<master::EarlyEnd>) {
+    let opened = open_system(fmu).unwrap();
+    let mut cache = FmuCache::default();
+    cache.preload(&opened.spec).unwrap();
+    let settings: Vec<_> = settings
+        .iter()
+        .map(|s| master::parse_setting(s).unwrap())
+        .collect();
+    let mut sim = Simulation::from_loaded(&opened.spec, &cache, &settings).unwrap();
+    let names = vec!["stair.y".to_string()];
+    let plan = sim.plan_for(&names).unwrap();
+    let mut series = Series::new(names);
+    let opts = RunOptions {
+        start: 0.0,
+        stop,
+        step,
+        algorithm: Algorithm::Jacobi,
+    };
+    let end = master::run(
+        &mut sim,
+        &opts,
+        |t, sim| series.record(t, sim, &plan),
+        |_, _| {},
+    )
+    .unwrap();
+    (series, end)
+}
+
+#[cfg(unix)]
+#[test]
+fn a_run_is_on_the_grid_and_ends_where_the_fmu_asks() {
+    let dir = tempfile::tempdir().unwrap();
+    let fmu = stair_fmu(dir.path());
+    // y = floor(t) while t < 9 s; the run to 7 s at 0.01 s stays on the grid k·h
+    let (series, end) = run(&fmu, &["stair.terminate_at=100"], 7.0, 0.01);
+    assert!(end.is_none());
+    assert_eq!(series.times.len(), 701);
+    for (k, (t, row)) in series.times.iter().zip(&series.rows).enumerate() {
+        assert_eq!(*t, k as f64 * 0.01, "t_k = k h, not a sum of steps");
+        // the FMU's own clock is t_k + h: floor(t) from it, to within the step's rounding
+        assert_eq!(row[0], (t + 1e-9).floor(), "t = {t}");
+    }
+    // asked to terminate at 9 s: the results up to the last complete step, 8.8 s
+    let (series, end) = run(&fmu, &[], 20.0, 0.4);
+    let end = end.expect("stair asks to terminate");
+    assert_eq!(end.component, "stair");
+    assert!(
+        (end.time - 8.8).abs() < 1e-9 && end.last_successful_time == Some(9.0),
+        "{end:?}"
+    );
+    assert_eq!(series.times.len(), 23);
+    assert!((series.times[22] - 8.8).abs() < 1e-12);
+}

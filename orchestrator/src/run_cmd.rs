@@ -1,0 +1,177 @@
+//! `boomsim run`, `info` and `check`: any system or FMU through the cosim engine.
+
+use anyhow::{bail, Result};
+use clap::ValueEnum;
+use cosim::archive::entry_text;
+use cosim::fmu::Fmu;
+use cosim::master::{self, Algorithm, CsvRecorder, RunOptions, Simulation};
+use cosim::model_description::ModelDescription;
+use cosim::system::{open_system, overrides as system_overrides};
+use std::path::PathBuf;
+
+/// The master's stepping scheme on the command line.
+#[derive(Clone, Copy, ValueEnum)]
+pub enum AlgorithmArg {
+    /// All components step from the values exchanged at the same point.
+    Jacobi,
+    /// Components step in the order of the connection graph.
+    GaussSeidel,
+}
+
+/// `boomsim run`'s arguments.
+#[derive(clap::Args)]
+pub struct RunArgs {
+    /// The system.
+    pub system: PathBuf,
+    /// Stop time (s); default: the DefaultExperiment.
+    #[arg(long, allow_negative_numbers = true)]
+    pub stop_time: Option<f64>,
+    /// Start time (s); default: the DefaultExperiment or 0.
+    #[arg(long, allow_negative_numbers = true)]
+    pub start_time: Option<f64>,
+    /// Communication step (s); default: the SSD's OSP base step or a single FMU's stepSize.
+    #[arg(long, allow_negative_numbers = true)]
+    pub step: Option<f64>,
+    /// Master algorithm.
+    #[arg(long, value_enum, default_value = "jacobi")]
+    pub algorithm: AlgorithmArg,
+    /// Parameter setting component.variable=value (repeatable; wins over --param-set).
+    #[arg(long = "param")]
+    pub params: Vec<String>,
+    /// A parameter set: the name of one the system ships (e.g. paper-literal) or a .ssv
+    /// file with component.variable names (repeatable, applied in order).
+    #[arg(long = "param-set")]
+    pub param_sets: Vec<String>,
+    /// Comma-separated component.variable list to record (default: every output).
+    #[arg(long, value_delimiter = ',')]
+    pub output: Vec<String>,
+    /// Result CSV (written atomically).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+/// `boomsim run`: the system run on its grid, the outputs written as CSV (atomically).
+pub fn run(args: RunArgs) -> Result<()> {
+    let RunArgs {
+        system,
+        stop_time,
+        start_time,
+        step,
+        algorithm,
+        params,
+        param_sets,
+        output,
+        out,
+    } = args;
+    let opened = open_system(&system)?;
+    let spec = &opened.spec;
+    let overrides = system_overrides(&opened, &param_sets, &params)?;
+    let mut cache = master::FmuCache::default();
+    let mut sim = Simulation::new(spec, &mut cache, &overrides)?;
+    let Some(step) = step.or(spec.step) else {
+        bail!("--step is required: the system defines no communication step");
+    };
+    let start = start_time.or(spec.start_time).unwrap_or(0.0);
+    let Some(stop) = stop_time.or(spec.stop_time) else {
+        bail!("--stop-time is required: the system defines no stop time");
+    };
+    master::check_times(start, stop, step)?;
+    let probes = if output.is_empty() {
+        sim.all_outputs()
+    } else {
+        sim.probes(&output)?
+    };
+    let opts = RunOptions {
+        start,
+        stop,
+        step,
+        algorithm: match algorithm {
+            AlgorithmArg::Jacobi => Algorithm::Jacobi,
+            AlgorithmArg::GaussSeidel => Algorithm::GaussSeidel,
+        },
+    };
+    let mut csv = CsvRecorder::create(&sim, &probes, &out)?;
+    let mut progress = crate::terminal::StepProgress::default();
+    let result = master::run(
+        &mut sim,
+        &opts,
+        |t, sim| csv.record(t, sim),
+        |k, n| progress.update(k, n),
+    );
+    progress.finish();
+    for w in sim.warnings() {
+        eprintln!("boomsim: warning: {w}");
+    }
+    if let Some(end) = result? {
+        eprintln!("boomsim: note: {}", end.note());
+    }
+    csv.finish()?;
+    Ok(())
+}
+
+/// `boomsim info`: an FMU's model, capabilities and variables.
+pub fn info(path: PathBuf) -> Result<()> {
+    let fmu = Fmu::open(&path)?;
+    let md = &fmu.md;
+    println!("model:       {}", md.model_name);
+    println!("description: {}", md.description);
+    println!(
+        "identifier:  {} (FMI 2.0 co-simulation)",
+        md.model_identifier
+    );
+    println!("guid:        {}", md.guid);
+    println!(
+        "capabilities: canGetAndSetFMUstate={} canHandleVariableCommunicationStepSize={} canBeInstantiatedOnlyOncePerProcess={}",
+        md.can_get_and_set_state, md.variable_step, md.only_once_per_process
+    );
+    let (s, e, h) = md.default_experiment;
+    let show = |x: Option<f64>| x.map(|v| v.to_string()).unwrap_or_else(|| "-".into());
+    println!(
+        "default experiment: start {} stop {} step {}",
+        show(s),
+        show(e),
+        show(h)
+    );
+    println!(
+        "{:<28} {:>6} {:<11} {:<11} {:<8} {:<10} {:<12} description",
+        "name", "vr", "causality", "variability", "type", "unit", "start"
+    );
+    for v in &md.variables {
+        println!(
+            "{:<28} {:>6} {:<11} {:<11} {:<8} {:<10} {:<12} {}",
+            v.name,
+            v.vr,
+            v.causality,
+            v.variability,
+            v.var_type.name(),
+            v.unit.as_deref().unwrap_or(""),
+            v.start.as_deref().unwrap_or(""),
+            v.description
+        );
+    }
+    Ok(())
+}
+
+/// `boomsim check`: the model description's problems, one line each, and a test
+/// instantiation; an error if there is any problem.
+pub fn check(path: PathBuf) -> Result<()> {
+    if !path.exists() {
+        bail!("{}: no such file", path.display());
+    }
+    let text = entry_text(&path, "modelDescription.xml")?;
+    let problems = ModelDescription::problems_in(&text);
+    if !problems.is_empty() {
+        for p in &problems {
+            eprintln!("{}: {p}", path.display());
+        }
+        bail!("{}: {} problem(s)", path.display(), problems.len());
+    }
+    let fmu = Fmu::open(&path)?;
+    drop(cosim::instance::Instance::new(&fmu, "check")?);
+    println!(
+        "{}: ok ({} variables)",
+        path.display(),
+        fmu.md.variables.len()
+    );
+    Ok(())
+}
