@@ -2,12 +2,14 @@
 """Wall time and overhead per communication step of `boomsim run` on boom-pumping.ssp,
 beside libcosim (libcosimpy) on the same system, same step, same machine.
 
-usage: .venv/bin/python scripts/bench_run.py [--stop-time 30] [--step 0.01] [--repeat 5]
+usage: .venv/bin/python scripts/bench_run.py [--stop-time 300] [--step 0.01] [--repeat 5]
+                                            [--watch boom.tip_mid,boom.tip_upper]
 
-Both record the same six variables every step and step the same FMU binaries, so the
-difference per step is the masters' overhead. Cases: bounds on (the default), and the
-Boom FMU in midpoint-only mode (boom.bounds_enabled = false), where the master's own
-overhead dominates.
+Both record the same variables every step (default: two, the tip's midpoint and upper
+bound) and step the same FMU binaries, so the difference per step is the masters' overhead.
+Cases: bounds on (the default), and the Boom FMU in midpoint-only mode
+(boom.bounds_enabled = false), where the master's own overhead dominates. Issue 18's figure:
+the shipped system over 300 s, two outputs recorded, bounds on.
 """
 import argparse
 import os
@@ -22,8 +24,7 @@ import zipfile
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 BOOMSIM = os.path.join(ROOT, "target", "release", "boomsim")
 SYSTEM = os.path.join(ROOT, "target", "systems", "boom-pumping.ssp")
-WATCH = [("boom", "theta_mid[3]"), ("boom", "theta_upper[3]"), ("boom", "tip_lower"),
-         ("boom", "tip_upper"), ("pf", "F_mid[4]"), ("pf", "sample_norm")]
+WATCH = [("boom", "tip_mid"), ("boom", "tip_upper")]
 
 
 def unpack(bounds):
@@ -65,7 +66,7 @@ from libcosimpy.CosimEnums import CosimVariableType
 from libcosimpy.CosimLogging import log_output_level, CosimLogLevel
 log_output_level(CosimLogLevel.ERROR)
 ex = CosimExecution.from_ssp_file(ssp_path={os.path.join(d, 'SystemStructure.ssd')!r}, step_size={int(round(step * 1e9))})
-obs = CosimObserver.create_time_series()
+obs = CosimObserver.create_time_series(buffer_size={int(round(stop / step)) + 10})
 ex.add_observer(observer=obs)
 for comp, var in {WATCH!r}:
     idx = ex.slave_index_from_instance_name(comp)
@@ -84,10 +85,14 @@ print(time.perf_counter() - t)
 
 def main():
     ap = argparse.ArgumentParser()
-    ap.add_argument("--stop-time", type=float, default=30.0)
+    ap.add_argument("--stop-time", type=float, default=300.0)
     ap.add_argument("--step", type=float, default=0.01)
     ap.add_argument("--repeat", type=int, default=5)
+    ap.add_argument("--watch", default=None, help="comma-separated component.variable list")
     a = ap.parse_args()
+    global WATCH
+    if a.watch:
+        WATCH = [tuple(w.split(".", 1)) for w in a.watch.split(",")]
     steps = int(round(a.stop_time / a.step))
     print(f"boom-pumping.ssp, {a.stop_time} s at {a.step} s = {steps} communication steps, "
           f"h_internal 1 ms, median of {a.repeat} runs; boomsim: wall time of the whole process; "

@@ -592,16 +592,19 @@ impl Simulation {
                 .instance
                 .get_real(&g.from_vrs, &mut g.buffer)?;
         }
-        let mut others = Vec::with_capacity(self.other_links.len());
-        for l in self
-            .other_links
-            .iter()
-            .filter(|l| targets.is_none_or(|t| t == l.to))
-        {
-            others.push((l.clone(), Value::Real(0.0)));
-        }
-        for (l, v) in &mut others {
-            *v = self.get(l.from, &l.from_var)?;
+        // links of other types are rare: nothing is allocated per step without them
+        let mut others = Vec::new();
+        if !self.other_links.is_empty() {
+            for l in self
+                .other_links
+                .iter()
+                .filter(|l| targets.is_none_or(|t| t == l.to))
+            {
+                others.push((l.clone(), Value::Real(0.0)));
+            }
+            for (l, v) in &mut others {
+                *v = self.get(l.from, &l.from_var)?;
+            }
         }
         let comps = &mut self.components;
         for g in self
