@@ -8,6 +8,7 @@
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="kg/m"><BaseUnit kg="1" m="-1"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
+    <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
     <Unit name="N.m.s/rad"><BaseUnit kg="1" m="2" s="-1" rad="-1"/></Unit>
     <Unit name="deg"><BaseUnit rad="1" factor="0.017453292519943295"/></Unit>
@@ -166,346 +167,354 @@
     <!-- 48 --><ScalarVariable name="validity_limit" valueReference="66" causality="parameter" variability="fixed" description="Largest rotation (absolute value of any rotation bound of rods 2..7) for which the linear model is taken as valid; beyond it the FMU warns once and the output valid becomes false">
       <Real unit="deg" start="5.0"/>
     </ScalarVariable>
-    <!-- 49 --><ScalarVariable name="mode_frequency[1]" valueReference="71" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 1 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 49 --><ScalarVariable name="damping_model" valueReference="67" causality="parameter" variability="fixed" description="0 (default): joint dampers c[2..7], the chain of Table 3 read with the text (first mode 0.37 %); 1: mass-proportional damping C = alpha M (paper section 2, alpha typically 0.01 to 10 1/s), alpha from damping_alpha or from damping_ratio_target">
+      <Integer min="0" max="1" start="0"/>
+    </ScalarVariable>
+    <!-- 50 --><ScalarVariable name="damping_alpha" valueReference="68" causality="parameter" variability="fixed" description="alpha of C = alpha M (damping_model = 1), used when damping_ratio_target is 0; every mode n then has the damping ratio alpha / (2 omega_n)">
+      <Real unit="1/s" min="0" start="0.0"/>
+    </ScalarVariable>
+    <!-- 51 --><ScalarVariable name="damping_ratio_target" valueReference="69" causality="parameter" variability="fixed" description="The first mode's damping ratio that sets alpha of C = alpha M (damping_model = 1): alpha = 2 zeta omega_1 with omega_1 the first undamped natural frequency at the pose (rad/s); 0: use damping_alpha. Must be below 1">
+      <Real unit="1" min="0" max="1" start="0.0"/>
+    </ScalarVariable>
+    <!-- 52 --><ScalarVariable name="mode_frequency[1]" valueReference="71" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 1 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 50 --><ScalarVariable name="mode_frequency[2]" valueReference="72" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 2 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 53 --><ScalarVariable name="mode_frequency[2]" valueReference="72" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 2 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 51 --><ScalarVariable name="mode_frequency[3]" valueReference="73" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 3 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 54 --><ScalarVariable name="mode_frequency[3]" valueReference="73" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 3 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="mode_frequency[4]" valueReference="74" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 4 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 55 --><ScalarVariable name="mode_frequency[4]" valueReference="74" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 4 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="mode_frequency[5]" valueReference="75" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 5 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 56 --><ScalarVariable name="mode_frequency[5]" valueReference="75" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 5 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="mode_frequency[6]" valueReference="76" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 6 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 57 --><ScalarVariable name="mode_frequency[6]" valueReference="76" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 6 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="mode_damping[1]" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 1 at the pose: -Re(lambda)/|lambda|">
+    <!-- 58 --><ScalarVariable name="mode_damping[1]" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 1 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="mode_damping[2]" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 2 at the pose: -Re(lambda)/|lambda|">
+    <!-- 59 --><ScalarVariable name="mode_damping[2]" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 2 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="mode_damping[3]" valueReference="83" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 3 at the pose: -Re(lambda)/|lambda|">
+    <!-- 60 --><ScalarVariable name="mode_damping[3]" valueReference="83" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 3 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 58 --><ScalarVariable name="mode_damping[4]" valueReference="84" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 4 at the pose: -Re(lambda)/|lambda|">
+    <!-- 61 --><ScalarVariable name="mode_damping[4]" valueReference="84" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 4 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="mode_damping[5]" valueReference="85" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 5 at the pose: -Re(lambda)/|lambda|">
+    <!-- 62 --><ScalarVariable name="mode_damping[5]" valueReference="85" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 5 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 60 --><ScalarVariable name="mode_damping[6]" valueReference="86" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 6 at the pose: -Re(lambda)/|lambda|">
+    <!-- 63 --><ScalarVariable name="mode_damping[6]" valueReference="86" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 6 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 61 --><ScalarVariable name="stiffness_min_eigenvalue" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="Smallest eigenvalue of the stiffness matrix K + K_g about the pose (must be positive: the boom holds the pose)">
+    <!-- 64 --><ScalarVariable name="stiffness_min_eigenvalue" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="Smallest eigenvalue of the stiffness matrix K + K_g about the pose (must be positive: the boom holds the pose)">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <!-- 62 --><ScalarVariable name="F_mid[2]" valueReference="102" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 2">
+    <!-- 65 --><ScalarVariable name="damping_alpha_used" valueReference="91" causality="calculatedParameter" variability="fixed" initial="calculated" description="alpha of C = alpha M in use (1/s): damping_alpha, or the value damping_ratio_target gives; 0 with joint dampers (damping_model = 0)">
+      <Real unit="1/s"/>
+    </ScalarVariable>
+    <!-- 66 --><ScalarVariable name="F_mid[2]" valueReference="102" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 2">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 63 --><ScalarVariable name="F_mid[3]" valueReference="103" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 3">
+    <!-- 67 --><ScalarVariable name="F_mid[3]" valueReference="103" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 3">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 64 --><ScalarVariable name="F_mid[4]" valueReference="104" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 4">
+    <!-- 68 --><ScalarVariable name="F_mid[4]" valueReference="104" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 4">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 65 --><ScalarVariable name="F_mid[5]" valueReference="105" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 5">
+    <!-- 69 --><ScalarVariable name="F_mid[5]" valueReference="105" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 5">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 66 --><ScalarVariable name="F_mid[6]" valueReference="106" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 6">
+    <!-- 70 --><ScalarVariable name="F_mid[6]" valueReference="106" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 6">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 67 --><ScalarVariable name="F_mid[7]" valueReference="107" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 7">
+    <!-- 71 --><ScalarVariable name="F_mid[7]" valueReference="107" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 7">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 68 --><ScalarVariable name="F_rad[2]" valueReference="112" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 2">
+    <!-- 72 --><ScalarVariable name="F_rad[2]" valueReference="112" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 2">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 69 --><ScalarVariable name="F_rad[3]" valueReference="113" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 3">
+    <!-- 73 --><ScalarVariable name="F_rad[3]" valueReference="113" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 3">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="F_rad[4]" valueReference="114" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 4">
+    <!-- 74 --><ScalarVariable name="F_rad[4]" valueReference="114" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 4">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 71 --><ScalarVariable name="F_rad[5]" valueReference="115" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 5">
+    <!-- 75 --><ScalarVariable name="F_rad[5]" valueReference="115" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 5">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 72 --><ScalarVariable name="F_rad[6]" valueReference="116" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 6">
+    <!-- 76 --><ScalarVariable name="F_rad[6]" valueReference="116" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 6">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 73 --><ScalarVariable name="F_rad[7]" valueReference="117" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 7">
+    <!-- 77 --><ScalarVariable name="F_rad[7]" valueReference="117" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 7">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 74 --><ScalarVariable name="dir_x[2]" valueReference="122" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 2">
+    <!-- 78 --><ScalarVariable name="dir_x[2]" valueReference="122" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 2">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 75 --><ScalarVariable name="dir_x[3]" valueReference="123" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 3">
+    <!-- 79 --><ScalarVariable name="dir_x[3]" valueReference="123" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 3">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 76 --><ScalarVariable name="dir_x[4]" valueReference="124" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 4">
+    <!-- 80 --><ScalarVariable name="dir_x[4]" valueReference="124" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 4">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 77 --><ScalarVariable name="dir_x[5]" valueReference="125" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 5">
+    <!-- 81 --><ScalarVariable name="dir_x[5]" valueReference="125" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 5">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 78 --><ScalarVariable name="dir_x[6]" valueReference="126" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 6">
+    <!-- 82 --><ScalarVariable name="dir_x[6]" valueReference="126" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 6">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 79 --><ScalarVariable name="dir_x[7]" valueReference="127" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 7">
+    <!-- 83 --><ScalarVariable name="dir_x[7]" valueReference="127" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 7">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 80 --><ScalarVariable name="dir_z[2]" valueReference="132" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 2">
+    <!-- 84 --><ScalarVariable name="dir_z[2]" valueReference="132" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 2">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 81 --><ScalarVariable name="dir_z[3]" valueReference="133" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 3">
+    <!-- 85 --><ScalarVariable name="dir_z[3]" valueReference="133" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 3">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 82 --><ScalarVariable name="dir_z[4]" valueReference="134" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 4">
+    <!-- 86 --><ScalarVariable name="dir_z[4]" valueReference="134" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 4">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="dir_z[5]" valueReference="135" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 5">
+    <!-- 87 --><ScalarVariable name="dir_z[5]" valueReference="135" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 5">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 84 --><ScalarVariable name="dir_z[6]" valueReference="136" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 6">
+    <!-- 88 --><ScalarVariable name="dir_z[6]" valueReference="136" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 6">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 85 --><ScalarVariable name="dir_z[7]" valueReference="137" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 7">
+    <!-- 89 --><ScalarVariable name="dir_z[7]" valueReference="137" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 7">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="F_sample[2]" valueReference="142" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 2 (Monte Carlo)">
+    <!-- 90 --><ScalarVariable name="F_sample[2]" valueReference="142" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 2 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 87 --><ScalarVariable name="F_sample[3]" valueReference="143" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 3 (Monte Carlo)">
+    <!-- 91 --><ScalarVariable name="F_sample[3]" valueReference="143" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 3 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 88 --><ScalarVariable name="F_sample[4]" valueReference="144" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 4 (Monte Carlo)">
+    <!-- 92 --><ScalarVariable name="F_sample[4]" valueReference="144" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 4 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 89 --><ScalarVariable name="F_sample[5]" valueReference="145" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 5 (Monte Carlo)">
+    <!-- 93 --><ScalarVariable name="F_sample[5]" valueReference="145" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 5 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 90 --><ScalarVariable name="F_sample[6]" valueReference="146" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 6 (Monte Carlo)">
+    <!-- 94 --><ScalarVariable name="F_sample[6]" valueReference="146" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 6 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 91 --><ScalarVariable name="F_sample[7]" valueReference="147" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 7 (Monte Carlo)">
+    <!-- 95 --><ScalarVariable name="F_sample[7]" valueReference="147" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 7 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 92 --><ScalarVariable name="theta_mid[1]" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 (absolute rotation about the pose) under the midpoint force">
+    <!-- 96 --><ScalarVariable name="theta_mid[1]" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 93 --><ScalarVariable name="theta_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 (absolute rotation about the pose) under the midpoint force">
+    <!-- 97 --><ScalarVariable name="theta_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 94 --><ScalarVariable name="theta_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 (absolute rotation about the pose) under the midpoint force">
+    <!-- 98 --><ScalarVariable name="theta_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 95 --><ScalarVariable name="theta_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 (absolute rotation about the pose) under the midpoint force">
+    <!-- 99 --><ScalarVariable name="theta_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 96 --><ScalarVariable name="theta_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 (absolute rotation about the pose) under the midpoint force">
+    <!-- 100 --><ScalarVariable name="theta_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 97 --><ScalarVariable name="theta_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 (absolute rotation about the pose) under the midpoint force">
+    <!-- 101 --><ScalarVariable name="theta_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 98 --><ScalarVariable name="theta_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 (absolute rotation about the pose) under the midpoint force">
+    <!-- 102 --><ScalarVariable name="theta_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 99 --><ScalarVariable name="theta_lower[1]" valueReference="211" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 1">
+    <!-- 103 --><ScalarVariable name="theta_lower[1]" valueReference="211" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 1">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 100 --><ScalarVariable name="theta_lower[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 2">
+    <!-- 104 --><ScalarVariable name="theta_lower[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 2">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 101 --><ScalarVariable name="theta_lower[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 3">
+    <!-- 105 --><ScalarVariable name="theta_lower[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 3">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 102 --><ScalarVariable name="theta_lower[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 4">
+    <!-- 106 --><ScalarVariable name="theta_lower[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 4">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 103 --><ScalarVariable name="theta_lower[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 5">
+    <!-- 107 --><ScalarVariable name="theta_lower[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 5">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 104 --><ScalarVariable name="theta_lower[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 6">
+    <!-- 108 --><ScalarVariable name="theta_lower[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 6">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 105 --><ScalarVariable name="theta_lower[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 7">
+    <!-- 109 --><ScalarVariable name="theta_lower[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 7">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 106 --><ScalarVariable name="theta_upper[1]" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 1">
+    <!-- 110 --><ScalarVariable name="theta_upper[1]" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 1">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 107 --><ScalarVariable name="theta_upper[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 2">
+    <!-- 111 --><ScalarVariable name="theta_upper[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 2">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 108 --><ScalarVariable name="theta_upper[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 3">
+    <!-- 112 --><ScalarVariable name="theta_upper[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 3">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 109 --><ScalarVariable name="theta_upper[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 4">
+    <!-- 113 --><ScalarVariable name="theta_upper[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 4">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 110 --><ScalarVariable name="theta_upper[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 5">
+    <!-- 114 --><ScalarVariable name="theta_upper[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 5">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 111 --><ScalarVariable name="theta_upper[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 6">
+    <!-- 115 --><ScalarVariable name="theta_upper[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 6">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 112 --><ScalarVariable name="theta_upper[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 7">
+    <!-- 116 --><ScalarVariable name="theta_upper[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 7">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 113 --><ScalarVariable name="theta_sample[1]" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 under the sample force">
+    <!-- 117 --><ScalarVariable name="theta_sample[1]" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 114 --><ScalarVariable name="theta_sample[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 under the sample force">
+    <!-- 118 --><ScalarVariable name="theta_sample[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 115 --><ScalarVariable name="theta_sample[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 under the sample force">
+    <!-- 119 --><ScalarVariable name="theta_sample[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 116 --><ScalarVariable name="theta_sample[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 under the sample force">
+    <!-- 120 --><ScalarVariable name="theta_sample[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 117 --><ScalarVariable name="theta_sample[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 under the sample force">
+    <!-- 121 --><ScalarVariable name="theta_sample[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 118 --><ScalarVariable name="theta_sample[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 under the sample force">
+    <!-- 122 --><ScalarVariable name="theta_sample[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 119 --><ScalarVariable name="theta_sample[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 under the sample force">
+    <!-- 123 --><ScalarVariable name="theta_sample[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 120 --><ScalarVariable name="offset_mid[1]" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 124 --><ScalarVariable name="offset_mid[1]" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 121 --><ScalarVariable name="offset_mid[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 125 --><ScalarVariable name="offset_mid[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 122 --><ScalarVariable name="offset_mid[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 126 --><ScalarVariable name="offset_mid[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 123 --><ScalarVariable name="offset_mid[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 127 --><ScalarVariable name="offset_mid[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 124 --><ScalarVariable name="offset_mid[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 128 --><ScalarVariable name="offset_mid[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 125 --><ScalarVariable name="offset_mid[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 129 --><ScalarVariable name="offset_mid[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 126 --><ScalarVariable name="offset_mid[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 130 --><ScalarVariable name="offset_mid[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 127 --><ScalarVariable name="offset_lower[1]" valueReference="251" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 1, l_i sin(theta_lower_i)">
+    <!-- 131 --><ScalarVariable name="offset_lower[1]" valueReference="251" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 1, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 128 --><ScalarVariable name="offset_lower[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 2, l_i sin(theta_lower_i)">
+    <!-- 132 --><ScalarVariable name="offset_lower[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 2, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 129 --><ScalarVariable name="offset_lower[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 3, l_i sin(theta_lower_i)">
+    <!-- 133 --><ScalarVariable name="offset_lower[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 3, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 130 --><ScalarVariable name="offset_lower[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 4, l_i sin(theta_lower_i)">
+    <!-- 134 --><ScalarVariable name="offset_lower[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 4, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 131 --><ScalarVariable name="offset_lower[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 5, l_i sin(theta_lower_i)">
+    <!-- 135 --><ScalarVariable name="offset_lower[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 5, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 132 --><ScalarVariable name="offset_lower[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 6, l_i sin(theta_lower_i)">
+    <!-- 136 --><ScalarVariable name="offset_lower[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 6, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 133 --><ScalarVariable name="offset_lower[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 7, l_i sin(theta_lower_i)">
+    <!-- 137 --><ScalarVariable name="offset_lower[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 7, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 134 --><ScalarVariable name="offset_upper[1]" valueReference="261" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 1, l_i sin(theta_upper_i)">
+    <!-- 138 --><ScalarVariable name="offset_upper[1]" valueReference="261" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 1, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 135 --><ScalarVariable name="offset_upper[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 2, l_i sin(theta_upper_i)">
+    <!-- 139 --><ScalarVariable name="offset_upper[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 2, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 136 --><ScalarVariable name="offset_upper[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 3, l_i sin(theta_upper_i)">
+    <!-- 140 --><ScalarVariable name="offset_upper[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 3, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 137 --><ScalarVariable name="offset_upper[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 4, l_i sin(theta_upper_i)">
+    <!-- 141 --><ScalarVariable name="offset_upper[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 4, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 138 --><ScalarVariable name="offset_upper[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 5, l_i sin(theta_upper_i)">
+    <!-- 142 --><ScalarVariable name="offset_upper[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 5, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 139 --><ScalarVariable name="offset_upper[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 6, l_i sin(theta_upper_i)">
+    <!-- 143 --><ScalarVariable name="offset_upper[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 6, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 140 --><ScalarVariable name="offset_upper[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 7, l_i sin(theta_upper_i)">
+    <!-- 144 --><ScalarVariable name="offset_upper[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 7, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 141 --><ScalarVariable name="offset_sample[1]" valueReference="271" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1 under the sample force">
+    <!-- 145 --><ScalarVariable name="offset_sample[1]" valueReference="271" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 142 --><ScalarVariable name="offset_sample[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2 under the sample force">
+    <!-- 146 --><ScalarVariable name="offset_sample[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 143 --><ScalarVariable name="offset_sample[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3 under the sample force">
+    <!-- 147 --><ScalarVariable name="offset_sample[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 144 --><ScalarVariable name="offset_sample[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4 under the sample force">
+    <!-- 148 --><ScalarVariable name="offset_sample[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 145 --><ScalarVariable name="offset_sample[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5 under the sample force">
+    <!-- 149 --><ScalarVariable name="offset_sample[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 146 --><ScalarVariable name="offset_sample[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6 under the sample force">
+    <!-- 150 --><ScalarVariable name="offset_sample[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 147 --><ScalarVariable name="offset_sample[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7 under the sample force">
+    <!-- 151 --><ScalarVariable name="offset_sample[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 148 --><ScalarVariable name="tip_mid" valueReference="280" causality="output" variability="continuous" initial="calculated" description="Vertical displacement of the boom tip (linearised kinematics) under the midpoint force">
+    <!-- 152 --><ScalarVariable name="tip_mid" valueReference="280" causality="output" variability="continuous" initial="calculated" description="Vertical displacement of the boom tip (linearised kinematics) under the midpoint force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 149 --><ScalarVariable name="tip_lower" valueReference="281" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the vertical tip displacement">
+    <!-- 153 --><ScalarVariable name="tip_lower" valueReference="281" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the vertical tip displacement">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 150 --><ScalarVariable name="tip_upper" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the vertical tip displacement">
+    <!-- 154 --><ScalarVariable name="tip_upper" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the vertical tip displacement">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 151 --><ScalarVariable name="tip_sample" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Vertical tip displacement under the sample force">
+    <!-- 155 --><ScalarVariable name="tip_sample" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Vertical tip displacement under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 152 --><ScalarVariable name="section_angle[1]" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 1 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 156 --><ScalarVariable name="section_angle[1]" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 1 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 153 --><ScalarVariable name="section_angle[2]" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 2 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 157 --><ScalarVariable name="section_angle[2]" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 2 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 154 --><ScalarVariable name="section_angle[3]" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 3 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 158 --><ScalarVariable name="section_angle[3]" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 3 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 155 --><ScalarVariable name="section_angle[4]" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 4 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 159 --><ScalarVariable name="section_angle[4]" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 4 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 156 --><ScalarVariable name="section_angle[5]" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 5 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 160 --><ScalarVariable name="section_angle[5]" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 5 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 157 --><ScalarVariable name="section_angle[6]" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 6 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 161 --><ScalarVariable name="section_angle[6]" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 6 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 158 --><ScalarVariable name="section_angle[7]" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 7 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 162 --><ScalarVariable name="section_angle[7]" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 7 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 159 --><ScalarVariable name="valid" valueReference="300" causality="output" variability="discrete" initial="calculated" description="True while every rotation bound of rods 2..7 has stayed within +-validity_limit since the start (the linear model is in its range); false from the first step that left it">
+    <!-- 163 --><ScalarVariable name="valid" valueReference="300" causality="output" variability="discrete" initial="calculated" description="True while every rotation bound of rods 2..7 has stayed within +-validity_limit since the start (the linear model is in its range); false from the first step that left it">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="92" dependencies=""/>
-      <Unknown index="93" dependencies=""/>
-      <Unknown index="94" dependencies=""/>
-      <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
@@ -570,11 +579,12 @@
       <Unknown index="157" dependencies=""/>
       <Unknown index="158" dependencies=""/>
       <Unknown index="159" dependencies=""/>
+      <Unknown index="160" dependencies=""/>
+      <Unknown index="161" dependencies=""/>
+      <Unknown index="162" dependencies=""/>
+      <Unknown index="163" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
@@ -585,10 +595,10 @@
       <Unknown index="59"/>
       <Unknown index="60"/>
       <Unknown index="61"/>
-      <Unknown index="92"/>
-      <Unknown index="93"/>
-      <Unknown index="94"/>
-      <Unknown index="95"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
@@ -653,6 +663,10 @@
       <Unknown index="157"/>
       <Unknown index="158"/>
       <Unknown index="159"/>
+      <Unknown index="160"/>
+      <Unknown index="161"/>
+      <Unknown index="162"/>
+      <Unknown index="163"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

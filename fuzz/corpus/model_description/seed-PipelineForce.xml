@@ -55,272 +55,276 @@
     <!-- 11 --><ScalarVariable name="stroke_period" valueReference="14" causality="parameter" variability="fixed" description="Duration of one piston stroke (one S-valve changeover per stroke); 2.2 s = 27 strokes per minute">
       <Real unit="s" start="2.2"/>
     </ScalarVariable>
-    <!-- 12 --><ScalarVariable name="changeover_time" valueReference="15" causality="parameter" variability="fixed" description="Duration of the S-valve changeover at the end of each stroke">
-      <Real unit="s" start="0.25"/>
+    <!-- 12 --><ScalarVariable name="changeover_time_lower" valueReference="15" causality="parameter" variability="fixed" description="Duration of the S-valve changeover at the end of each stroke, lower end of its interval (typical S-valve swing 0.2-0.3 s on truck-mounted pumps; a typical range, not measured on this pump). The changeover ends with the stroke; its duration sets how hard the plug decelerates">
+      <Real unit="s" min="0" start="0.2"/>
     </ScalarVariable>
-    <!-- 13 --><ScalarVariable name="pressure_drop" valueReference="16" causality="parameter" variability="fixed" description="Fraction of the outlet pressure lost at the deepest point of the changeover">
+    <!-- 13 --><ScalarVariable name="changeover_time_upper" valueReference="18" causality="parameter" variability="fixed" description="Duration of the S-valve changeover at the end of each stroke, upper end of its interval (must be shorter than stroke_period)">
+      <Real unit="s" min="0" start="0.3"/>
+    </ScalarVariable>
+    <!-- 14 --><ScalarVariable name="pressure_drop" valueReference="16" causality="parameter" variability="fixed" description="Fraction of the outlet pressure lost at the deepest point of the changeover">
       <Real unit="1" min="0" max="1" start="0.5"/>
     </ScalarVariable>
-    <!-- 14 --><ScalarVariable name="flow_stall" valueReference="17" causality="parameter" variability="fixed" description="Fraction of the flow lost at the deepest point of the changeover">
-      <Real unit="1" min="0" max="1" start="0.9"/>
+    <!-- 15 --><ScalarVariable name="flow_stall_lower" valueReference="17" causality="parameter" variability="fixed" description="Fraction of the flow lost at the deepest point of the changeover, lower end of its interval (the delivery hesitates between strokes and nearly stops while the S-valve swings: 0.8-1.0, a typical range, not measured on this pump)">
+      <Real unit="1" min="0" max="1" start="0.8"/>
     </ScalarVariable>
-    <!-- 15 --><ScalarVariable name="density_lower" valueReference="20" causality="parameter" variability="fixed" description="Fresh concrete density, lower end of its interval">
+    <!-- 16 --><ScalarVariable name="flow_stall_upper" valueReference="19" causality="parameter" variability="fixed" description="Fraction of the flow lost at the deepest point of the changeover, upper end of its interval (1: the flow stops)">
+      <Real unit="1" min="0" max="1" start="1.0"/>
+    </ScalarVariable>
+    <!-- 17 --><ScalarVariable name="density_lower" valueReference="20" causality="parameter" variability="fixed" description="Fresh concrete density, lower end of its interval (fresh C30 concrete, 2400 +- 50 kg/m3: between the paper&#x27;s mortar, 2200 kg/m3, and aggregate, 2600 kg/m3, Table 6; a typical range, not measured for this mix)">
       <Real unit="kg/m3" start="2350.0"/>
     </ScalarVariable>
-    <!-- 16 --><ScalarVariable name="density_upper" valueReference="21" causality="parameter" variability="fixed" description="Fresh concrete density, upper end of its interval">
+    <!-- 18 --><ScalarVariable name="density_upper" valueReference="21" causality="parameter" variability="fixed" description="Fresh concrete density, upper end of its interval">
       <Real unit="kg/m3" start="2450.0"/>
     </ScalarVariable>
-    <!-- 17 --><ScalarVariable name="p_outlet_lower" valueReference="22" causality="parameter" variability="fixed" description="Pump outlet pressure during delivery, lower end">
+    <!-- 19 --><ScalarVariable name="p_outlet_lower" valueReference="22" causality="parameter" variability="fixed" description="Pump outlet pressure during delivery, lower end">
       <Real unit="MPa" start="5.0"/>
     </ScalarVariable>
-    <!-- 18 --><ScalarVariable name="p_outlet_upper" valueReference="23" causality="parameter" variability="fixed" description="Pump outlet pressure during delivery, upper end">
+    <!-- 20 --><ScalarVariable name="p_outlet_upper" valueReference="23" causality="parameter" variability="fixed" description="Pump outlet pressure during delivery, upper end">
       <Real unit="MPa" start="6.0"/>
     </ScalarVariable>
-    <!-- 19 --><ScalarVariable name="flow_lower" valueReference="24" causality="parameter" variability="fixed" description="Mean concrete flow rate, lower end">
+    <!-- 21 --><ScalarVariable name="flow_lower" valueReference="24" causality="parameter" variability="fixed" description="Mean concrete flow rate, lower end (a usual working rate for a 50 m boom pump, 60 +- 5 m3/h; the operator&#x27;s setting, known to about that)">
       <Real unit="m3/h" start="55.0"/>
     </ScalarVariable>
-    <!-- 20 --><ScalarVariable name="flow_upper" valueReference="25" causality="parameter" variability="fixed" description="Mean concrete flow rate, upper end">
+    <!-- 22 --><ScalarVariable name="flow_upper" valueReference="25" causality="parameter" variability="fixed" description="Mean concrete flow rate, upper end">
       <Real unit="m3/h" start="65.0"/>
     </ScalarVariable>
-    <!-- 21 --><ScalarVariable name="friction_lower" valueReference="26" causality="parameter" variability="fixed" description="Friction pressure gradient along the pipe at the mean flow, lower end">
+    <!-- 23 --><ScalarVariable name="friction_lower" valueReference="26" causality="parameter" variability="fixed" description="Friction pressure gradient along the pipe at the mean flow, lower end">
       <Real unit="MPa/m" start="0.05"/>
     </ScalarVariable>
-    <!-- 22 --><ScalarVariable name="friction_upper" valueReference="27" causality="parameter" variability="fixed" description="Friction pressure gradient along the pipe at the mean flow, upper end">
+    <!-- 24 --><ScalarVariable name="friction_upper" valueReference="27" causality="parameter" variability="fixed" description="Friction pressure gradient along the pipe at the mean flow, upper end">
       <Real unit="MPa/m" start="0.07"/>
     </ScalarVariable>
-    <!-- 23 --><ScalarVariable name="corr_time" valueReference="30" causality="parameter" variability="fixed" description="Correlation time l of the force interval process, rho(t) = exp(-|t|/l) (bind to the Boom FMU&#x27;s)">
+    <!-- 25 --><ScalarVariable name="corr_time" valueReference="30" causality="parameter" variability="fixed" description="Correlation time l of the force interval process, rho(t) = exp(-|t|/l) (bind to the Boom FMU&#x27;s)">
       <Real unit="s" start="2.0"/>
     </ScalarVariable>
-    <!-- 24 --><ScalarVariable name="corr_cross" valueReference="31" causality="parameter" variability="fixed" description="Uniform correlation between the six bend forces, in (-0.2, 1] (bind to the Boom FMU&#x27;s)">
+    <!-- 26 --><ScalarVariable name="corr_cross" valueReference="31" causality="parameter" variability="fixed" description="Uniform correlation between the six bend forces, in (-0.2, 1] (bind to the Boom FMU&#x27;s)">
       <Real unit="1" min="-0.2" max="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 25 --><ScalarVariable name="sample_seed" valueReference="40" causality="parameter" variability="tunable" description="Seed of the admissible sample (a function of seed and time only); 0: the zero realisation. Tunable for branching: changing it from 0 after initialisation starts a sample from that time, zero there, admissible with the zero history before">
+    <!-- 27 --><ScalarVariable name="sample_seed" valueReference="40" causality="parameter" variability="tunable" description="Seed of the admissible sample (a function of seed and time only); 0: the zero realisation. Tunable for branching: changing it from 0 after initialisation starts a sample from that time, zero there, admissible with the zero history before">
       <Integer start="1"/>
     </ScalarVariable>
-    <!-- 26 --><ScalarVariable name="sample_enabled" valueReference="41" causality="parameter" variability="fixed" description="Produce the admissible sample F_sample (off: F_sample = F_mid)">
+    <!-- 28 --><ScalarVariable name="sample_enabled" valueReference="41" causality="parameter" variability="fixed" description="Produce the admissible sample F_sample (off: F_sample = F_mid)">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 27 --><ScalarVariable name="sample_modes" valueReference="42" causality="parameter" variability="fixed" description="Karhunen-Loeve modes per channel in the sample">
+    <!-- 29 --><ScalarVariable name="sample_modes" valueReference="42" causality="parameter" variability="fixed" description="Karhunen-Loeve modes per channel in the sample">
       <Integer min="1" max="200" start="10"/>
     </ScalarVariable>
-    <!-- 28 --><ScalarVariable name="sample_horizon" valueReference="43" causality="parameter" variability="fixed" description="Length of the interval carrying the Karhunen-Loeve basis; 0: the experiment&#x27;s stop time (60 s if none). Beyond it the sample decays as exp(-t/l), which keeps it admissible">
+    <!-- 30 --><ScalarVariable name="sample_horizon" valueReference="43" causality="parameter" variability="fixed" description="Length of the interval carrying the Karhunen-Loeve basis; 0: the experiment&#x27;s stop time (60 s if none). Beyond it the sample decays as exp(-t/l), which keeps it admissible">
       <Real unit="s" min="0" start="0.0"/>
     </ScalarVariable>
-    <!-- 29 --><ScalarVariable name="force_table" valueReference="50" causality="parameter" variability="fixed" description="CSV force history (columns time, F2..F7, optional run), absolute or relative to the FMU&#x27;s resources folder; empty: the physics model">
+    <!-- 31 --><ScalarVariable name="force_table" valueReference="50" causality="parameter" variability="fixed" description="CSV force history (columns time, F2..F7, optional run), absolute or relative to the FMU&#x27;s resources folder; empty: the physics model">
       <String start=""/>
     </ScalarVariable>
-    <!-- 30 --><ScalarVariable name="table_rel_radius" valueReference="51" causality="parameter" variability="fixed" description="Relative radius of a single-run force table (F_rad = table_rel_radius |F|)">
+    <!-- 32 --><ScalarVariable name="table_rel_radius" valueReference="51" causality="parameter" variability="fixed" description="Relative radius of a single-run force table (F_rad = table_rel_radius |F|)">
       <Real unit="1" min="0" start="0.1"/>
     </ScalarVariable>
-    <!-- 31 --><ScalarVariable name="table_periodic" valueReference="52" causality="parameter" variability="fixed" description="Repeat the force table with its own length as period">
+    <!-- 33 --><ScalarVariable name="table_periodic" valueReference="52" causality="parameter" variability="fixed" description="Repeat the force table with its own length as period">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 32 --><ScalarVariable name="force_model" valueReference="53" causality="parameter" variability="fixed" description="0 (default): section momentum balance, the net load on each section (plug inertia -rho A l a(t) along its axis; pressure and steady flow give none); 1: thrust on one elbow, 2 sin(phi/2)(pA + rho A v^2) along its bisector (the load a clamp at the bend takes, not the net load on a section)">
+    <!-- 34 --><ScalarVariable name="force_model" valueReference="53" causality="parameter" variability="fixed" description="0 (default): section momentum balance, the net load on each section (plug inertia -rho A l a(t) along its axis; pressure and steady flow give none); 1: thrust on one elbow, 2 sin(phi/2)(pA + rho A v^2) along its bisector (the load a clamp at the bend takes, not the net load on a section)">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 33 --><ScalarVariable name="radius_floor" valueReference="54" causality="parameter" variability="fixed" description="Smallest force radius at every joint: an allowance for what the model leaves out (partly empty end sections, slug impacts; about the weight of the concrete in the 4.25 m tip section, 1.2 kN); 0 = the model's exact range alone">
+    <!-- 35 --><ScalarVariable name="radius_floor" valueReference="54" causality="parameter" variability="fixed" description="Smallest force radius at every joint: an allowance for what the model leaves out (partly empty end sections, slug impacts; about the weight of the concrete in the 4.25 m tip section, 1.2 kN); 0 = the model's exact range alone">
       <Real unit="N" min="0" start="1000.0"/>
     </ScalarVariable>
-    <!-- 34 --><ScalarVariable name="section_angle[1]" valueReference="101" causality="input" variability="continuous" description="Absolute elevation of boom section 1 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 36 --><ScalarVariable name="section_angle[1]" valueReference="101" causality="input" variability="continuous" description="Absolute elevation of boom section 1 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="90.0"/>
     </ScalarVariable>
-    <!-- 35 --><ScalarVariable name="section_angle[2]" valueReference="102" causality="input" variability="continuous" description="Absolute elevation of boom section 2 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 37 --><ScalarVariable name="section_angle[2]" valueReference="102" causality="input" variability="continuous" description="Absolute elevation of boom section 2 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="50.0"/>
     </ScalarVariable>
-    <!-- 36 --><ScalarVariable name="section_angle[3]" valueReference="103" causality="input" variability="continuous" description="Absolute elevation of boom section 3 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 38 --><ScalarVariable name="section_angle[3]" valueReference="103" causality="input" variability="continuous" description="Absolute elevation of boom section 3 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="20.0"/>
     </ScalarVariable>
-    <!-- 37 --><ScalarVariable name="section_angle[4]" valueReference="104" causality="input" variability="continuous" description="Absolute elevation of boom section 4 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 39 --><ScalarVariable name="section_angle[4]" valueReference="104" causality="input" variability="continuous" description="Absolute elevation of boom section 4 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="-10.0"/>
     </ScalarVariable>
-    <!-- 38 --><ScalarVariable name="section_angle[5]" valueReference="105" causality="input" variability="continuous" description="Absolute elevation of boom section 5 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 40 --><ScalarVariable name="section_angle[5]" valueReference="105" causality="input" variability="continuous" description="Absolute elevation of boom section 5 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="-20.0"/>
     </ScalarVariable>
-    <!-- 39 --><ScalarVariable name="section_angle[6]" valueReference="106" causality="input" variability="continuous" description="Absolute elevation of boom section 6 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 41 --><ScalarVariable name="section_angle[6]" valueReference="106" causality="input" variability="continuous" description="Absolute elevation of boom section 6 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="-45.0"/>
     </ScalarVariable>
-    <!-- 40 --><ScalarVariable name="section_angle[7]" valueReference="107" causality="input" variability="continuous" description="Absolute elevation of boom section 7 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
+    <!-- 42 --><ScalarVariable name="section_angle[7]" valueReference="107" causality="input" variability="continuous" description="Absolute elevation of boom section 7 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
       <Real unit="deg" start="-80.0"/>
     </ScalarVariable>
-    <!-- 41 --><ScalarVariable name="F_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 2 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 2's pipe along its axis, at the pin of joint 2 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 2">
+    <!-- 43 --><ScalarVariable name="F_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 2 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 2's pipe along its axis, at the pin of joint 2 ((lower + upper)/2 of its exact range: every load of the box has zero mean over a stroke, the midpoint nearly so); force_model 1, the thrust on the elbow of joint 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 42 --><ScalarVariable name="F_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 3 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 3's pipe along its axis, at the pin of joint 3 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 3">
+    <!-- 44 --><ScalarVariable name="F_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 3 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 3's pipe along its axis, at the pin of joint 3 ((lower + upper)/2 of its exact range: every load of the box has zero mean over a stroke, the midpoint nearly so); force_model 1, the thrust on the elbow of joint 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 43 --><ScalarVariable name="F_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 4 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 4's pipe along its axis, at the pin of joint 4 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 4">
+    <!-- 45 --><ScalarVariable name="F_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 4 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 4's pipe along its axis, at the pin of joint 4 ((lower + upper)/2 of its exact range: every load of the box has zero mean over a stroke, the midpoint nearly so); force_model 1, the thrust on the elbow of joint 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 44 --><ScalarVariable name="F_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 5 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 5's pipe along its axis, at the pin of joint 5 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 5">
+    <!-- 46 --><ScalarVariable name="F_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 5 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 5's pipe along its axis, at the pin of joint 5 ((lower + upper)/2 of its exact range: every load of the box has zero mean over a stroke, the midpoint nearly so); force_model 1, the thrust on the elbow of joint 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 45 --><ScalarVariable name="F_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 6 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 6's pipe along its axis, at the pin of joint 6 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 6">
+    <!-- 47 --><ScalarVariable name="F_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 6 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 6's pipe along its axis, at the pin of joint 6 ((lower + upper)/2 of its exact range: every load of the box has zero mean over a stroke, the midpoint nearly so); force_model 1, the thrust on the elbow of joint 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 46 --><ScalarVariable name="F_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 7 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 7's pipe along its axis, at the pin of joint 7 (zero mean over a stroke); force_model 1, the thrust on the elbow of joint 7">
+    <!-- 48 --><ScalarVariable name="F_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 7 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 7's pipe along its axis, at the pin of joint 7 ((lower + upper)/2 of its exact range: every load of the box has zero mean over a stroke, the midpoint nearly so); force_model 1, the thrust on the elbow of joint 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 47 --><ScalarVariable name="F_rad[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 2: the exact range over the parameter box, at least radius_floor">
+    <!-- 49 --><ScalarVariable name="F_rad[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 2: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 48 --><ScalarVariable name="F_rad[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 3: the exact range over the parameter box, at least radius_floor">
+    <!-- 50 --><ScalarVariable name="F_rad[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 3: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 49 --><ScalarVariable name="F_rad[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 4: the exact range over the parameter box, at least radius_floor">
+    <!-- 51 --><ScalarVariable name="F_rad[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 4: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 50 --><ScalarVariable name="F_rad[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 5: the exact range over the parameter box, at least radius_floor">
+    <!-- 52 --><ScalarVariable name="F_rad[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 5: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 51 --><ScalarVariable name="F_rad[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 6: the exact range over the parameter box, at least radius_floor">
+    <!-- 53 --><ScalarVariable name="F_rad[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 6: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="F_rad[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 7: the exact range over the parameter box, at least radius_floor">
+    <!-- 54 --><ScalarVariable name="F_rad[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Radius of the force interval at joint 7: the exact range over the parameter box, at least radius_floor">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="dir_x[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 2 (force_model 0: the axis of section 2, along the flow; 1: the elbow's bisector, out of the bend)">
+    <!-- 55 --><ScalarVariable name="dir_x[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 2 (force_model 0: the axis of section 2, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="dir_x[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 3 (force_model 0: the axis of section 3, along the flow; 1: the elbow's bisector, out of the bend)">
+    <!-- 56 --><ScalarVariable name="dir_x[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 3 (force_model 0: the axis of section 3, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="dir_x[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 4 (force_model 0: the axis of section 4, along the flow; 1: the elbow's bisector, out of the bend)">
+    <!-- 57 --><ScalarVariable name="dir_x[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 4 (force_model 0: the axis of section 4, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="dir_x[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 5 (force_model 0: the axis of section 5, along the flow; 1: the elbow's bisector, out of the bend)">
+    <!-- 58 --><ScalarVariable name="dir_x[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 5 (force_model 0: the axis of section 5, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="dir_x[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 6 (force_model 0: the axis of section 6, along the flow; 1: the elbow's bisector, out of the bend)">
+    <!-- 59 --><ScalarVariable name="dir_x[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 6 (force_model 0: the axis of section 6, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 58 --><ScalarVariable name="dir_x[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 7 (force_model 0: the axis of section 7, along the flow; 1: the elbow's bisector, out of the bend)">
+    <!-- 60 --><ScalarVariable name="dir_x[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the unit force direction at joint 7 (force_model 0: the axis of section 7, along the flow; 1: the elbow's bisector, out of the bend)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="dir_z[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 2">
+    <!-- 61 --><ScalarVariable name="dir_z[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 2">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 60 --><ScalarVariable name="dir_z[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 3">
+    <!-- 62 --><ScalarVariable name="dir_z[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 3">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 61 --><ScalarVariable name="dir_z[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 4">
+    <!-- 63 --><ScalarVariable name="dir_z[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 4">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 62 --><ScalarVariable name="dir_z[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 5">
+    <!-- 64 --><ScalarVariable name="dir_z[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 5">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 63 --><ScalarVariable name="dir_z[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 6">
+    <!-- 65 --><ScalarVariable name="dir_z[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 6">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 64 --><ScalarVariable name="dir_z[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 7">
+    <!-- 66 --><ScalarVariable name="dir_z[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Vertical (up) component of the unit force direction at joint 7">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 65 --><ScalarVariable name="F_sample[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 2">
+    <!-- 67 --><ScalarVariable name="F_sample[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 66 --><ScalarVariable name="F_sample[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 3">
+    <!-- 68 --><ScalarVariable name="F_sample[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 67 --><ScalarVariable name="F_sample[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 4">
+    <!-- 69 --><ScalarVariable name="F_sample[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 68 --><ScalarVariable name="F_sample[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 5">
+    <!-- 70 --><ScalarVariable name="F_sample[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 69 --><ScalarVariable name="F_sample[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 6">
+    <!-- 71 --><ScalarVariable name="F_sample[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="F_sample[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 7">
+    <!-- 72 --><ScalarVariable name="F_sample[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="One admissible realisation of the force at joint 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 71 --><ScalarVariable name="Fx_mid[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 2">
+    <!-- 73 --><ScalarVariable name="Fx_mid[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 72 --><ScalarVariable name="Fx_mid[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 3">
+    <!-- 74 --><ScalarVariable name="Fx_mid[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 73 --><ScalarVariable name="Fx_mid[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 4">
+    <!-- 75 --><ScalarVariable name="Fx_mid[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 74 --><ScalarVariable name="Fx_mid[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 5">
+    <!-- 76 --><ScalarVariable name="Fx_mid[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 75 --><ScalarVariable name="Fx_mid[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 6">
+    <!-- 77 --><ScalarVariable name="Fx_mid[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 76 --><ScalarVariable name="Fx_mid[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 7">
+    <!-- 78 --><ScalarVariable name="Fx_mid[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Horizontal component of the midpoint force at joint 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 77 --><ScalarVariable name="Fz_mid[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 2">
+    <!-- 79 --><ScalarVariable name="Fz_mid[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 2">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 78 --><ScalarVariable name="Fz_mid[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 3">
+    <!-- 80 --><ScalarVariable name="Fz_mid[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 3">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 79 --><ScalarVariable name="Fz_mid[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 4">
+    <!-- 81 --><ScalarVariable name="Fz_mid[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 4">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 80 --><ScalarVariable name="Fz_mid[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 5">
+    <!-- 82 --><ScalarVariable name="Fz_mid[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 5">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 81 --><ScalarVariable name="Fz_mid[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 6">
+    <!-- 83 --><ScalarVariable name="Fz_mid[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 6">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 82 --><ScalarVariable name="Fz_mid[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 7">
+    <!-- 84 --><ScalarVariable name="Fz_mid[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Vertical component of the midpoint force at joint 7">
       <Real unit="N"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="bend_angle[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 2">
+    <!-- 85 --><ScalarVariable name="bend_angle[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 2">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 84 --><ScalarVariable name="bend_angle[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 3">
+    <!-- 86 --><ScalarVariable name="bend_angle[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 3">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 85 --><ScalarVariable name="bend_angle[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 4">
+    <!-- 87 --><ScalarVariable name="bend_angle[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 4">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="bend_angle[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 5">
+    <!-- 88 --><ScalarVariable name="bend_angle[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 5">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 87 --><ScalarVariable name="bend_angle[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 6">
+    <!-- 89 --><ScalarVariable name="bend_angle[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 6">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 88 --><ScalarVariable name="bend_angle[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 7">
+    <!-- 90 --><ScalarVariable name="bend_angle[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Change of pipe direction at the bend of joint 7">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 89 --><ScalarVariable name="pressure_mid[2]" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 2">
+    <!-- 91 --><ScalarVariable name="pressure_mid[2]" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 2">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 90 --><ScalarVariable name="pressure_mid[3]" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 3">
+    <!-- 92 --><ScalarVariable name="pressure_mid[3]" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 3">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 91 --><ScalarVariable name="pressure_mid[4]" valueReference="284" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 4">
+    <!-- 93 --><ScalarVariable name="pressure_mid[4]" valueReference="284" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 4">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 92 --><ScalarVariable name="pressure_mid[5]" valueReference="285" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 5">
+    <!-- 94 --><ScalarVariable name="pressure_mid[5]" valueReference="285" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 5">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 93 --><ScalarVariable name="pressure_mid[6]" valueReference="286" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 6">
+    <!-- 95 --><ScalarVariable name="pressure_mid[6]" valueReference="286" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 6">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 94 --><ScalarVariable name="pressure_mid[7]" valueReference="287" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 7">
+    <!-- 96 --><ScalarVariable name="pressure_mid[7]" valueReference="287" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete pressure at the bend of joint 7">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 95 --><ScalarVariable name="p_outlet_mid" valueReference="290" causality="output" variability="continuous" initial="calculated" description="Midpoint of the pump outlet pressure, with the changeover pulsation">
+    <!-- 97 --><ScalarVariable name="p_outlet_mid" valueReference="290" causality="output" variability="continuous" initial="calculated" description="Midpoint of the pump outlet pressure, with the changeover pulsation">
       <Real unit="MPa"/>
     </ScalarVariable>
-    <!-- 96 --><ScalarVariable name="flow_mid" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Midpoint of the instantaneous flow rate, with the changeover stall">
+    <!-- 98 --><ScalarVariable name="flow_mid" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Midpoint of the instantaneous flow rate, with the changeover stall">
       <Real unit="m3/h"/>
     </ScalarVariable>
-    <!-- 97 --><ScalarVariable name="sample_norm" valueReference="292" causality="output" variability="continuous" initial="calculated" description="u^T P^-1 u of the sample history so far on the communication grid (admissible: &lt;= 1)">
+    <!-- 99 --><ScalarVariable name="sample_norm" valueReference="292" causality="output" variability="continuous" initial="calculated" description="u^T P^-1 u of the sample history so far on the communication grid (admissible: &lt;= 1)">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 98 --><ScalarVariable name="accel_mid" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete's acceleration along the pipe from the flow pulsation (mean flow / pipe area x d(flow factor)/dt)">
+    <!-- 100 --><ScalarVariable name="accel_mid" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Midpoint of the concrete's acceleration along the pipe from the flow pulsation (mean flow / pipe area x d(flow factor)/dt)">
       <Real unit="m/s2"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
       <Unknown index="43" dependencies=""/>
       <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
@@ -377,10 +381,10 @@
       <Unknown index="96" dependencies=""/>
       <Unknown index="97" dependencies=""/>
       <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
       <Unknown index="43"/>
       <Unknown index="44"/>
       <Unknown index="45"/>
@@ -437,6 +441,8 @@
       <Unknown index="96"/>
       <Unknown index="97"/>
       <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
