@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Figures of `boomsim envelope` on this machine (nothing fails on time; the numbers are for
-# the README and the closing note):
+# docs/envelope.md and the closing note):
 #  1. 10^5 poses with all cores: wall time and poses per second;
 #  2. one thread: the cost per computed pose against one 60 s time-marched bounds run of the
 #     study (co-simulation of the two FMUs);

@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
-"""Prints the variable table of a model description as Markdown (for the README).
+"""Prints the variable table of a model description as Markdown (for docs/fmus.md).
 
 usage: variables_table.py modelDescription/Boom.xml
 
 Array variables x[i] with equal attributes are grouped into one row `x[a..b]`.
-tests/test_readme.py checks that the README holds exactly this output.
+tests/test_readme.py checks that docs/fmus.md holds exactly this output.
 """
 import re
 import sys

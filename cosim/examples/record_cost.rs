@@ -1,7 +1,7 @@
 //! What recording costs: STEPS communication steps of the shipped system (default 10^4)
-//! without recording, then recording every output (125 columns) into a result CSV as
+//! without recording, then recording every output (126 columns) into a result CSV as
 //! `boomsim run` does (sampled with one fmi2GetReal per component, streamed through a
-//! buffer, numbers by ryu). Best of REPEATS runs each; prints µs per step and the share of
+//! buffer, numbers by zmij). Best of REPEATS runs each; prints µs per step and the share of
 //! the run recording takes. Usage: record_cost [STEPS] [REPEATS] (see scripts/bench_output.sh)
 
 use cosim::master::{self, Algorithm, CsvRecorder, FmuCache, RunOptions, Simulation};

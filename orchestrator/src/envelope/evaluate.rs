@@ -158,25 +158,25 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
     let period = pf.pump.stroke_period;
     let n = (period / case.step - 1e-9).ceil().max(1.0) as usize;
     let step = period / n as f64;
-    let stroke = |pf: &PipelineParams| {
-        let forces: Vec<_> = (0..n)
-            .map(|k| bend_forces(pf, None, &elevation, k as f64 * step))
-            .collect();
-        PeriodicInputs {
-            step,
-            mid: forces.iter().map(|f| f.mid).collect(),
-            radius: forces.iter().map(|f| f.radius).collect(),
-            directions: forces[0].direction,
-        }
+    // one pass of the load without the allowance: the physical sources alone; the allowance
+    // only raises the radius to at least radius_floor (as the PipelineForce applies it)
+    let floor = pf.radius_floor;
+    let exact = PipelineParams {
+        radius_floor: 0.0,
+        ..pf.clone()
     };
-    let physical = (pf.radius_floor > 0.0).then(|| {
-        stroke(&PipelineParams {
-            radius_floor: 0.0,
-            ..pf.clone()
-        })
-    });
+    let forces: Vec<_> = (0..n)
+        .map(|k| bend_forces(&exact, None, &elevation, k as f64 * step))
+        .collect();
+    let stroke = |radius: &dyn Fn(f64) -> f64| PeriodicInputs {
+        step,
+        mid: forces.iter().map(|f| f.mid).collect(),
+        radius: forces.iter().map(|f| f.radius.map(radius)).collect(),
+        directions: forces[0].direction,
+    };
+    let physical = (floor > 0.0).then(|| stroke(&|r| r));
     Ok(Prepared {
-        stroke: stroke(&pf),
+        stroke: stroke(&|r| r.max(floor)),
         physical,
         boom,
         chain,
