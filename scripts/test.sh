@@ -7,26 +7,35 @@
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
+# each phase's wall time, printed as it ends (bash's SECONDS)
+PHASE=""; PHASE_START=$SECONDS
+phase() {
+  [ -z "$PHASE" ] || echo "== $PHASE: $((SECONDS - PHASE_START)) s (at $SECONDS s)" >&2
+  PHASE="$1"; PHASE_START=$SECONDS
+  [ -z "$1" ] || echo "== $1" >&2
+}
+phase "setup"
 bash scripts/setup.sh test
 export COSIM_FMU_CACHE="$ROOT/target/fmu-cache"
-echo "== cargo fmt --check" >&2
+phase "cargo fmt --check"
 cargo fmt --all -- --check
-echo "== cargo clippy" >&2
+phase "cargo clippy"
 cargo clippy --workspace --all-targets --quiet -- -D warnings
-echo "== package FMUs, the system and the Windows release folder (the tests load them)" >&2
+phase "package FMUs, the system and the Windows release folder (the tests load them)"
 bash scripts/package.sh --windows
 # The instrumented fuzz build (about 3 minutes of both cores) runs beside the tests, which
 # leave a core idle much of the time; its log is fuzz/target/build.log, the smoke runs last.
 mkdir -p fuzz/target
 bash scripts/fuzz.sh --build-only >fuzz/target/build.log 2>&1 &
 FUZZ_BUILD=$!
-echo "== cargo test" >&2
+phase "cargo test"
 cargo test --workspace --quiet
-echo "== pytest (fmpy)" >&2
+phase "pytest (fmpy)"
 .venv/bin/python -m pytest -q tests
-echo "== soak: 10^5 steps, FMU states saved and restored every 25, RSS flat (issue 14)" >&2
+phase "soak: 10^5 steps, FMU states saved and restored every 25, RSS flat (issue 14)"
 bash scripts/soak.sh --ci
-echo "== fuzz smoke: every target from its corpus, 10 s each, one per core at a time (issue 14)" >&2
+phase "fuzz smoke: every target from its corpus, 10 s each, one per core at a time (issue 14)"
 cargo fmt --manifest-path fuzz/Cargo.toml -- --check
 wait "$FUZZ_BUILD" || { tail -40 fuzz/target/build.log >&2; echo "the fuzz build failed (fuzz/target/build.log)" >&2; exit 1; }
 bash scripts/fuzz.sh 10
+phase ""
