@@ -2,8 +2,11 @@
 # Runs every test: installs what is missing (scripts/setup.sh, every job), checks formatting
 # and lints, packs the two-platform FMUs, the SSP and the Windows release folder
 # (scripts/package.sh --windows: the Windows tests run them under Wine), runs the Rust tests
-# and the Python tests in standard tools (fmpy, libcosimpy, pythonfmu). The tests' unpacked
-# FMUs are cached in target/fmu-cache (COSIM_FMU_CACHE), not in the user's cache.
+# and the Python tests in standard tools (fmpy, libcosimpy, pythonfmu). The Rust tests run
+# on the release build (cargo test --release): the code that ships, with the workspace's
+# overflow checks on (Cargo.toml), and no second build of every dependency in the debug
+# profile. The tests' unpacked FMUs are cached in target/fmu-cache (COSIM_FMU_CACHE), not in
+# the user's cache.
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
@@ -28,8 +31,8 @@ bash scripts/package.sh --windows
 mkdir -p fuzz/target
 bash scripts/fuzz.sh --build-only >fuzz/target/build.log 2>&1 &
 FUZZ_BUILD=$!
-phase "cargo test"
-cargo test --workspace --quiet
+phase "cargo test --release"
+cargo test --release --workspace --quiet
 phase "pytest (fmpy)"
 .venv/bin/python -m pytest -q tests
 phase "soak: 10^5 steps, FMU states saved and restored every 25, RSS flat (issue 14)"

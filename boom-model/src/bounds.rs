@@ -89,7 +89,7 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
 
         let e = nm.e;
         let [_, [_, al, be], [_, ga, et]] = nm.f;
-        debug_assert!(nm.f[0] == [1.0, 0.0, 0.0] && nm.f[1][0] == 0.0 && nm.f[2][0] == 0.0);
+        assert!(nm.f[0] == [1.0, 0.0, 0.0] && nm.f[1][0] == 0.0 && nm.f[2][0] == 0.0);
         let mut next = [[Mat::<N, N>::zeros(); 3]; 3];
         for i in 0..N {
             for j in 0..N {

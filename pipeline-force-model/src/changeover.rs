@@ -97,7 +97,7 @@ impl PumpBox {
     /// 0 < t_lo ≤ t_hi < T (or [0, 0]) and 0 ≤ s_lo ≤ s_hi ≤ 1, which
     /// [`crate::params::PipelineParams`] checks when it reads the parameters.
     pub fn rate_range(&self, t: f64) -> [Extreme; 2] {
-        debug_assert!(
+        assert!(
             self.changeover.upper < self.stroke_period
                 && self.flow_stall.lower >= 0.0
                 && self.flow_stall.upper <= 1.0,
