@@ -6,9 +6,9 @@
 //! (`boomsim study`: the study's findings and its results directory), [`budget`] (what the
 //! bound rests on: each source alone), [`box_check`] (the box's own fixed-parameter loads
 //! against the bound), [`worst_case`] (the attained worst case and the nonlinear check),
-//! [`report`] (the report text and tables), [`plot`] (the figures), [`sweep`] (one-parameter
-//! sweeps), [`envelope`] (`boomsim envelope`: steady pumping over the working range),
-//! [`shard`] (indexed runs split over processes), [`nonlinear_cmd`] (`boomsim nonlinear`),
+//! [`report`] (the report text and tables), [`plot`] (the figures; [`png`] their pictures),
+//! [`sweep`] (one-parameter sweeps), [`envelope`] (`boomsim envelope`: steady pumping over
+//! the working range), [`shard`] (indexed runs split over processes), [`nonlinear_cmd`] (`boomsim nonlinear`),
 //! [`dem_cmd`] (`boomsim dem`: the LIGGGHTS excitation of the `dem-excitation` crate),
 //! [`shipped`] (where the shipped system is), [`run_cmd`] (`boomsim run`, `info`, `check`),
 //! [`terminal`] (progress bars, Ctrl-C).
@@ -22,6 +22,7 @@ pub mod dem_cmd;
 pub mod envelope;
 pub mod nonlinear_cmd;
 pub mod plot;
+pub mod png;
 pub mod report;
 pub mod run_cmd;
 pub mod shard;

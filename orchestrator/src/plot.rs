@@ -1,4 +1,4 @@
-//! The study's figures (plotters, SVG; the same picture as PNG through resvg): the paper's
+//! The study's figures (plotters, SVG; the same picture as PNG, [`crate::png`]): the paper's
 //! Figure 5 (bend forces, midpoint and interval band) and Figure 6 (per joint: Monte Carlo
 //! curves grey, upper bound red, lower bound blue).
 //!
@@ -6,12 +6,11 @@
 //! ([`decimate`], then [`drop_hidden_points`]), so a figure's size does not grow with the
 //! number of time steps while every excursion stays visible.
 
+pub use crate::png::svg_to_png;
 use crate::study::{column, StudyRuns};
 use cosim::error::{Error, Result};
 use cosim::series::Series;
 use plotters::prelude::*;
-use resvg::{tiny_skia, usvg};
-use std::sync::{Arc, OnceLock};
 
 fn plot_error<E: std::fmt::Debug>(e: E) -> Error {
     Error::System(format!("cannot draw the figure: {e:?}"))
@@ -220,77 +219,6 @@ impl Figure {
         let png = svg_to_png(&svg)?;
         Ok(Figure { svg, png })
     }
-}
-
-/// Where Debian's fonts-dejavu-core puts DejaVu Sans, the face the figures' text uses.
-const DEJAVU_DIR: &str = "/usr/share/fonts/truetype/dejavu";
-
-/// The font database of the PNG rendering, loaded once per process: the system's fonts, with
-/// the generic family `sans-serif` (the figures' text) resolved to DejaVu Sans, else to the
-/// first family found; `serif` (resvg's fallback) too if its default face is missing.
-/// Without any font it is empty and the PNG has no text.
-fn fonts() -> Arc<usvg::fontdb::Database> {
-    static FONTS: OnceLock<Arc<usvg::fontdb::Database>> = OnceLock::new();
-    FONTS
-        .get_or_init(|| {
-            use usvg::fontdb::{Database, Family, Query};
-            let mut db = Database::new();
-            db.load_system_fonts();
-            let has = |db: &Database, family: Family| {
-                let families = [family];
-                db.query(&Query {
-                    families: &families,
-                    ..Query::default()
-                })
-                .is_some()
-            };
-            if !has(&db, Family::Name("DejaVu Sans")) {
-                db.load_fonts_dir(DEJAVU_DIR);
-            }
-            let sans = if has(&db, Family::Name("DejaVu Sans")) {
-                Some("DejaVu Sans".to_string())
-            } else {
-                db.faces()
-                    .find_map(|f| f.families.first().map(|(name, _)| name.clone()))
-            };
-            if let Some(sans) = sans {
-                if !has(&db, Family::Serif) {
-                    db.set_serif_family(sans.clone());
-                }
-                db.set_sans_serif_family(sans);
-            }
-            Arc::new(db)
-        })
-        .clone()
-}
-
-/// Renders SVG text to PNG bytes at the SVG's own pixel size (scale 1, 96 dpi) on a white
-/// background. Text needs system fonts (DejaVu Sans for `sans-serif`); without them the
-/// PNG is still written, without text.
-pub fn svg_to_png(svg: &str) -> Result<Vec<u8>> {
-    let png_error =
-        |e: &dyn std::fmt::Display| Error::System(format!("cannot render the figure as PNG: {e}"));
-    let options = usvg::Options {
-        font_family: "DejaVu Sans".into(),
-        fontdb: fonts(),
-        ..usvg::Options::default()
-    };
-    let tree = usvg::Tree::from_str(svg, &options).map_err(|e| png_error(&e))?;
-    let size = tree.size().to_int_size();
-    let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height()).ok_or_else(|| {
-        png_error(&format!(
-            "{} x {} pixels is not a drawable size",
-            size.width(),
-            size.height()
-        ))
-    })?;
-    pixmap.fill(tiny_skia::Color::WHITE);
-    resvg::render(
-        &tree,
-        tiny_skia::Transform::identity(),
-        &mut pixmap.as_mut(),
-    );
-    pixmap.encode_png().map_err(|e| png_error(&e))
 }
 
 /// Figure 5: the six bend forces (kN), midpoint near-black (#141414), interval band blue
@@ -805,23 +733,5 @@ mod tests {
                 .fold(f64::INFINITY, f64::min);
             assert!(d <= PIXEL_TOLERANCE, "{p:?} is {d} px from the line");
         }
-    }
-
-    #[test]
-    fn an_svg_renders_to_a_png_and_bad_svg_is_an_error() {
-        let svg = r##"<svg width="30" height="20" xmlns="http://www.w3.org/2000/svg"><rect x="5" y="5" width="10" height="10" fill="#FF0000"/></svg>"##;
-        let png = svg_to_png(svg).unwrap();
-        assert_eq!(&png[..8], b"\x89PNG\r\n\x1a\n");
-        assert_eq!(
-            &png[16..24],
-            &[0, 0, 0, 30, 0, 0, 0, 20],
-            "IHDR width, height"
-        );
-        let e = svg_to_png("not an svg").unwrap_err().to_string();
-        assert!(e.starts_with("cannot render the figure as PNG: "), "{e}");
-        let e = svg_to_png(r#"<svg width="0" height="0" xmlns="http://www.w3.org/2000/svg"/>"#)
-            .unwrap_err()
-            .to_string();
-        assert!(e.starts_with("cannot render the figure as PNG: "), "{e}");
     }
 }
