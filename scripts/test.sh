@@ -33,8 +33,10 @@ bash scripts/fuzz.sh --build-only >fuzz/target/build.log 2>&1 &
 FUZZ_BUILD=$!
 phase "cargo test --release"
 cargo test --release --workspace --quiet
-phase "pytest (fmpy)"
-.venv/bin/python -m pytest -q tests
+# two workers, each running whole files (--dist loadfile: a file's module fixtures, the Wine
+# prefix or a pythonfmu FMU, are built once); the tests mostly wait on one FMU or subprocess
+phase "pytest (fmpy), two files at a time"
+.venv/bin/python -m pytest -q -n 2 --dist loadfile tests
 phase "soak: 10^5 steps, FMU states saved and restored every 25, RSS flat (issue 14)"
 bash scripts/soak.sh --ci
 phase "fuzz smoke: every target from its corpus, 10 s each, one per core at a time (issue 14)"
