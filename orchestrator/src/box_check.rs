@@ -258,13 +258,7 @@ pub fn compute(
         })
         .collect();
     // the study's bound in steady pumping, phase by phase (rad for the rods)
-    let env = crate::envelope::build_from(
-        spec,
-        cache,
-        overrides,
-        &crate::envelope::RunArgs::defaults(),
-        "the study's system",
-    )?;
+    let env = crate::envelope::study_default_run(spec, cache, overrides)?;
     let default = env.default_point();
     let own = prepare(env.case(), &default)?;
     let steady = steady_state(&own.boom, &own.stroke).map_err(Error::System)?;

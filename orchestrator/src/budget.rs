@@ -363,13 +363,7 @@ pub fn steady(
     cache: &FmuCache,
     overrides: &[(String, String, String)],
 ) -> Result<Option<PointResult>> {
-    let env = crate::envelope::build_from(
-        spec,
-        cache,
-        overrides,
-        &crate::envelope::RunArgs::defaults(),
-        "the study's system",
-    )?;
+    let env = crate::envelope::study_default_run(spec, cache, overrides)?;
     steady_of(&env)
 }
 
@@ -670,12 +664,9 @@ mod tests {
                 "damping:2"
             ]
         );
+        let settings = |id: &str| &cases.iter().find(|c| c.id == id).unwrap().settings;
         let get = |id: &str, name: &str| {
-            cases
-                .iter()
-                .find(|c| c.id == id)
-                .unwrap()
-                .settings
+            settings(id)
                 .iter()
                 .find(|(_, n, _)| n == name)
                 .map(|(c, _, v)| (c.clone(), v.clone()))
@@ -699,11 +690,7 @@ mod tests {
             Some(("boom".into(), "3000.0".into()))
         );
         let corr = |id: &str, name: &str| {
-            cases
-                .iter()
-                .find(|c| c.id == id)
-                .unwrap()
-                .settings
+            settings(id)
                 .iter()
                 .filter(|(_, n, _)| n == name)
                 .map(|(c, _, v)| format!("{c}={v}"))

@@ -410,7 +410,7 @@ fn findings(
             crate::envelope::RunArgs::defaults,
             crate::envelope::RunArgs::for_sweep,
         ),
-        "the study's system",
+        crate::envelope::STUDY_SYSTEM,
     )?;
     let sweep = match env.sweep() {
         Some(sw) => {
@@ -434,7 +434,7 @@ fn findings(
                     cache,
                     overrides,
                     &args,
-                    "the study's system",
+                    crate::envelope::STUDY_SYSTEM,
                 )?;
                 points.extend(
                     points_of(&run)?
@@ -551,7 +551,7 @@ fn interval_study(
         seed,
         ..crate::envelope::RunArgs::defaults()
     };
-    let env = crate::envelope::build_from(spec, cache, base, &args, "the study's system")?;
+    let env = crate::envelope::build_from(spec, cache, base, &args, crate::envelope::STUDY_SYSTEM)?;
     let rows = env.compute((0..env.total()).collect(), jobs)?;
     let parsed = crate::envelope::results::parse(&rows)?;
     let intervals = env.intervals();

@@ -427,6 +427,19 @@ pub fn build(args: &RunArgs) -> Result<Run> {
     build_from(&opened.spec, &cache, &overrides, args, name)
 }
 
+/// How the study's messages name its system.
+pub const STUDY_SYSTEM: &str = "the study's system";
+
+/// The study's steady-pumping run: its system at the default pose with the default
+/// arguments ([`build_from`], named [`STUDY_SYSTEM`]).
+pub fn study_default_run(
+    spec: &cosim::ssp::SystemSpec,
+    cache: &FmuCache,
+    overrides: &[(String, String, String)],
+) -> Result<Run> {
+    build_from(spec, cache, overrides, &RunArgs::defaults(), STUDY_SYSTEM)
+}
+
 /// Builds the run for an opened system whose FMUs `cache` holds, with the settings
 /// `overrides` (those of `args.params` and `args.param_sets` already resolved).
 pub fn build_from(
