@@ -6,31 +6,11 @@
 use cosim::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
 use cosim::series::Series;
 use cosim::system::open_system;
-use std::io::Write;
-use std::path::{Path, PathBuf};
+use std::path::Path;
 
-/// Builds the stair FMU into `dir`.
-fn stair_fmu(dir: &Path) -> PathBuf {
-    let src = Path::new(env!("CARGO_MANIFEST_DIR")).join("tests/fixtures/stair");
-    let so = dir.join("stair.so");
-    let status = std::process::Command::new("cc")
-        .args(["-shared", "-fPIC", "-o"])
-        .arg(&so)
-        .arg(src.join("stair.c"))
-        .status()
-        .expect("a C compiler (cc)");
-    assert!(status.success(), "cc failed on stair.c");
-    let fmu = dir.join("Stair.fmu");
-    let mut out = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-    let opts = zip::write::SimpleFileOptions::default();
-    out.start_file("modelDescription.xml", opts).unwrap();
-    out.write_all(&std::fs::read(src.join("modelDescription.xml")).unwrap())
-        .unwrap();
-    out.start_file("binaries/linux64/stair.so", opts).unwrap();
-    out.write_all(&std::fs::read(&so).unwrap()).unwrap();
-    out.finish().unwrap();
-    fmu
-}
+#[path = "fixtures/stair/stair_fmu.rs"]
+mod stair;
+use stair::stair_fmu;
 
 /// The run of `settings` over [0, stop] at `step`: its series of stair.y and how it ended.
 fn run(fmu: &Path, settings: &[&str], stop: f64, step: f64) -> (Series, Option<master::EarlyEnd>) {

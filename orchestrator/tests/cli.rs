@@ -526,29 +526,11 @@ fn a_run_outside_the_linear_range_prints_the_fmus_warning_once() {
 
 // ---- issue 14: FMUs that end early, broken binaries, a closed stdout ----
 
-/// The test FMU `stair` (tests/fixtures/stair: C, compiled here with the system's cc):
-/// modelName "Stair (ends at 9 s)", modelIdentifier "stair".
-fn stair_fmu(dir: &Path) -> PathBuf {
-    let src = root().join("cosim/tests/fixtures/stair");
-    let so = dir.join("stair.so");
-    let status = Command::new("cc")
-        .args(["-shared", "-fPIC", "-o"])
-        .arg(&so)
-        .arg(src.join("stair.c"))
-        .status()
-        .expect("a C compiler (cc)");
-    assert!(status.success(), "cc failed on stair.c");
-    let fmu = dir.join("Stair.fmu");
-    let mut out = zip::ZipWriter::new(std::fs::File::create(&fmu).unwrap());
-    let opts = zip::write::SimpleFileOptions::default();
-    out.start_file("modelDescription.xml", opts).unwrap();
-    out.write_all(&std::fs::read(src.join("modelDescription.xml")).unwrap())
-        .unwrap();
-    out.start_file("binaries/linux64/stair.so", opts).unwrap();
-    out.write_all(&std::fs::read(&so).unwrap()).unwrap();
-    out.finish().unwrap();
-    fmu
-}
+// The test FMU `stair` (cosim/tests/fixtures/stair: C, compiled here with the system's cc):
+// modelName "Stair (ends at 9 s)", modelIdentifier "stair".
+#[path = "../../cosim/tests/fixtures/stair/stair_fmu.rs"]
+mod stair;
+use stair::stair_fmu;
 
 #[test]
 fn an_fmu_that_asks_to_terminate_ends_the_run_with_its_results() {
