@@ -1,10 +1,12 @@
-//! Cost per internal Newmark step of the paper's 6-DOF boom, release build:
-//! midpoint and sample trajectories only, plus the bound recursion (joint and independent,
-//! one update per sub-step, and lifted over the ten sub-steps of a 10 ms communication
-//! step, which is what the FMU does for m ≥ 2).
+//! Cost of the paper's 6-DOF boom's steps, release build: the midpoint and sample
+//! trajectories per internal Newmark step; the bound recursion in its sub-step reference
+//! form (joint and independent ellipsoids); and the lifted step the runs take, per
+//! communication step of ten 1 ms sub-steps (a 10 ms step, the FMU's) and of one, with the
+//! operation count of its arithmetic and the floating-point rate it reaches.
 //!
-//! Run: `cargo bench -p boom-model --bench step_cost`. Prints ns per internal step (median of
-//! several repetitions). A figure to record, not a test: nothing fails on wall time.
+//! Run: `cargo bench -p boom-model --bench step_cost`. Prints the fastest of several
+//! repetitions (the figure of a quiet machine). A figure to record, not a test: nothing
+//! fails on wall time.
 
 use boom_model::bounds::{uniform_correlation, Covariance, Lift};
 use boom_model::kinematics::Chain;
@@ -18,16 +20,23 @@ use std::time::Instant;
 const STEPS: usize = 200_000;
 const REPEATS: usize = 7;
 
-fn median_ns_per_step(mut run: impl FnMut() -> f64) -> f64 {
-    let mut samples: Vec<f64> = (0..REPEATS)
+/// The fastest of [`REPEATS`] runs, in ns per one of `per` steps.
+fn best_ns_per_step(per: usize, mut run: impl FnMut() -> f64) -> f64 {
+    (0..REPEATS)
         .map(|_| {
             let t = Instant::now();
             black_box(run());
-            t.elapsed().as_secs_f64() * 1e9 / STEPS as f64
+            t.elapsed().as_secs_f64() * 1e9 / per as f64
         })
-        .collect();
-    samples.sort_by(f64::total_cmp);
-    samples[REPEATS / 2]
+        .fold(f64::INFINITY, f64::min)
+}
+
+/// Multiply-adds of the lifted step's arithmetic for z of `z` entries, `n` = z/3 degrees
+/// of freedom and `c` channels: W = L_m F and W R (z·n·c each), A^m P (z³), A^m S (z²c),
+/// and the upper triangle of P' = [A^m P | X | W] [A^mᵀ; Wᵀ; Xᵀ] (z(z+1)/2 entries of
+/// z + 2c terms each).
+fn lifted_multiply_adds(z: usize, n: usize, c: usize) -> usize {
+    2 * z * n * c + z * z * z + z * z * c + z * (z + 1) / 2 * (z + 2 * c)
 }
 
 fn main() {
@@ -53,7 +62,7 @@ fn main() {
     let wr = w * r;
     let per_u = s.mass.try_inverse().unwrap() * g * radius;
 
-    let mid_only = median_ns_per_step(|| {
+    let mid_only = best_ns_per_step(STEPS, || {
         let (mut a, mut b) = (Motion::<DOF>::rest(), Motion::<DOF>::rest());
         for _ in 0..STEPS {
             a = nm.step_preloaded(&a, &load_mid);
@@ -61,7 +70,7 @@ fn main() {
         }
         a.d[0] + b.d[0]
     });
-    let joint = median_ns_per_step(|| {
+    let joint = best_ns_per_step(STEPS, || {
         let mut c = Covariance::<DOF, BENDS>::start(r, &per_u);
         for _ in 0..STEPS {
             c.substep(&nm, &w, &wr);
@@ -71,7 +80,7 @@ fn main() {
     let cols: Vec<Mat<DOF, 1>> = (0..BENDS)
         .map(|b| Mat::<DOF, 1>::from_column_slice(w.column(b).as_slice()))
         .collect();
-    let independent = median_ns_per_step(|| {
+    let independent = best_ns_per_step(STEPS, || {
         let mut cs: Vec<Covariance<DOF, 1>> = (0..BENDS)
             .map(|b| {
                 Covariance::start(
@@ -87,30 +96,37 @@ fn main() {
         }
         cs[0].component_variance(2)
     });
-    // the FMU's path for a 10 ms communication step with 1 ms sub-steps: one lifted update
-    // per communication step (ten internal steps)
-    let m = 10;
-    let lift = Lift::new(&nm, m);
-    let wm: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lift.lm[b] * g * radius);
-    let wm_r = wm.map(|x| x * r);
-    let lifted = median_ns_per_step(|| {
-        let mut c = Covariance::<DOF, BENDS>::start(r, &per_u);
-        for _ in 0..STEPS / m {
-            c.lifted_step(&lift, &wm, &wm_r);
-        }
-        c.component_variance(2)
-    });
-    println!("internal steps per run: {STEPS}, median of {REPEATS} runs");
-    println!("midpoint + sample trajectories:            {mid_only:8.1} ns/step");
-    println!("bound recursion, joint ellipsoid:          {joint:8.1} ns/step");
-    println!("bound recursion, 6 independent ellipsoids: {independent:8.1} ns/step");
+    // the runs' path: one lifted update per communication step, of ten sub-steps (a 10 ms
+    // step with 1 ms sub-steps, the FMU's) and of one
+    let gd = g * radius;
+    let lifted = |m: usize| {
+        let lift = Lift::new(&nm, m);
+        best_ns_per_step(STEPS / 10, || {
+            let mut c = Covariance::<DOF, BENDS>::start(r, &per_u);
+            for _ in 0..STEPS / 10 {
+                c.advance_process(0.99);
+                c.lifted_step(&lift, &gd);
+            }
+            c.component_variance(2)
+        })
+    };
+    let (lifted10, lifted1) = (lifted(10), lifted(1));
+    let ops = lifted_multiply_adds(3 * DOF, DOF, BENDS);
+    println!("best of {REPEATS} runs of {STEPS} internal steps");
+    println!("midpoint + sample trajectories:            {mid_only:8.1} ns per internal step");
+    println!("bound recursion, sub-step form, joint:     {joint:8.1} ns per internal step");
     println!(
-        "total with bounds, one update per sub-step: {:8.1} ns/step",
-        mid_only + joint
+        "bound recursion, sub-step form, 6 ellipsoids: {independent:8.1} ns per internal step"
     );
-    println!("bound recursion, lifted over m = {m}:        {lifted:8.1} ns/internal step");
+    println!("lifted step of the bound, m = 10:          {lifted10:8.1} ns per communication step");
+    println!("lifted step of the bound, m = 1:           {lifted1:8.1} ns per communication step");
     println!(
-        "total with bounds as the FMU runs (m = {m}): {:8.1} ns/internal step",
-        mid_only + lifted
+        "its arithmetic: {ops} multiply-adds ({} flops): {:.1} GFlop/s",
+        2 * ops,
+        2.0 * ops as f64 / lifted10
+    );
+    println!(
+        "the two trajectories' ten sub-steps and the bound's lifted step: {:.2} µs",
+        (10.0 * mid_only + lifted10) / 1e3
     );
 }

@@ -13,26 +13,71 @@
 //! - over the sub-steps of a communication step u is held, and each Newmark sub-step
 //!   z' = A z + B τ', τ' = G D u propagates Σ exactly.
 //!
-//! Block structure (what makes it cheap): z = (d, v, a) in three N-blocks, and the Newmark
-//! step is δ = d' − d = Σ_c Ad_c z_c + W u (W = K̂⁻¹ G D), z'_b = e_b δ + Σ_c f_bc z_c with
-//! scalar e, f. The u-block of Σ stays R_c and is never propagated; a sub-step costs about a dozen
-//! N×N products instead of dense (3N + C)² products.
+//! What the runs use: a whole communication step at once, z_m = A^m z + L_m G D u over the
+//! m held sub-steps ([`Lift`], [`Covariance::lifted_step`], for m = 1 too), whose arithmetic
+//! is `crate::kernel`'s: about 19 000 multiply-adds for the boom (z of 18 entries, six
+//! channels), vectorised. The u-block of Σ stays R_c and is never propagated. The sub-step
+//! form ([`Covariance::substep`]: z = (d, v, a) in three N-blocks, the Newmark step
+//! δ = d' − d = Σ_c Ad_c z_c + W u, z'_b = e_b δ + Σ_c f_bc z_c with scalar e, f) is the
+//! independent reference the tests hold the lifted step against.
 
+use crate::kernel;
 use crate::newmark::Newmark;
 use crate::{Mat, Vector};
 
-/// Second moments of the augmented state (z, u) for one ellipsoid.
+/// Writes block `a` (N rows) of a 3N-row column-major matrix with C columns, stored with
+/// `kernel::padded``(3N)` rows per column.
+fn flatten_into<const N: usize, const C: usize>(block: &Mat<N, C>, a: usize, out: &mut [f64]) {
+    let stride = kernel::padded(3 * N);
+    for k in 0..C {
+        for i in 0..N {
+            out[k * stride + a * N + i] = block[(i, k)];
+        }
+    }
+}
+
+/// Second moments of the augmented state (z, u) for one ellipsoid, z = (d, v, a) of 3N
+/// entries.
 #[derive(Debug, Clone)]
 pub struct Covariance<const N: usize, const C: usize> {
-    /// P[a][b] = E[z_a z_bᵀ], a, b ∈ {d, v, a}.
-    p: [[Mat<N, N>; 3]; 3],
-    /// S[a] = E[z_a uᵀ].
-    s: [Mat<N, C>; 3],
+    /// P = E[z zᵀ]: 3N × 3N, column-major with [`Self::STRIDE`] rows per column (the rows
+    /// beyond 3N zero), exactly symmetric.
+    p: Vec<f64>,
+    /// S = E[z uᵀ]: 3N × C, stored like P.
+    s: Vec<f64>,
     /// R_c = E[u uᵀ] (constant).
     r: Mat<C, C>,
+    /// The lifted step's scratch, 3N × (3N + C), and its W, W R (3N × C each).
+    scratch: Vec<f64>,
+    w: Vec<f64>,
+    w_r: Vec<f64>,
 }
 
 impl<const N: usize, const C: usize> Covariance<N, C> {
+    /// Rows of z.
+    const Z: usize = 3 * N;
+    /// Stored rows per column.
+    const STRIDE: usize = kernel::padded(3 * N);
+
+    /// Zero moments with the correlation `r`.
+    fn zero(r: Mat<C, C>) -> Self {
+        const {
+            assert!(
+                N >= 1 && N <= 7,
+                "the kernel serves 1 to 7 degrees of freedom"
+            )
+        };
+        let (z, stride) = (Self::Z, Self::STRIDE);
+        Covariance {
+            p: vec![0.0; stride * z],
+            s: vec![0.0; stride * C],
+            r,
+            scratch: vec![0.0; stride * (z + C)],
+            w: vec![0.0; stride * C],
+            w_r: vec![0.0; stride * C],
+        }
+    }
+
     /// The moments at the start: d = v = 0 exactly, the initial acceleration
     /// a_0 = M⁻¹ G (Fm + D u_0) depends on u_0 through `accel_per_u` = M⁻¹ G D.
     pub fn start(r: Mat<C, C>, accel_per_u: &Mat<N, C>) -> Self {
@@ -40,17 +85,42 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
         let mut p = [[zero; 3]; 3];
         p[2][2] = accel_per_u * r * accel_per_u.transpose();
         let zc = Mat::<N, C>::zeros();
-        Covariance {
-            p,
-            s: [zc, zc, accel_per_u * r],
-            r,
-        }
+        Covariance::from_blocks(p, [zc, zc, accel_per_u * r], r)
     }
 
     /// The moments from their blocks: P[a][b] = E[z_a z_bᵀ] (symmetric as a whole),
     /// S[a] = E[z_a uᵀ], R = E[u uᵀ] (e.g. a periodic steady state).
     pub fn from_blocks(p: [[Mat<N, N>; 3]; 3], s: [Mat<N, C>; 3], r: Mat<C, C>) -> Self {
-        Covariance { p, s, r }
+        let mut cov = Covariance::zero(r);
+        cov.set_blocks(&p, &s);
+        cov
+    }
+
+    /// P and S in 3 × 3 and 3 blocks of N rows.
+    fn blocks(&self) -> ([[Mat<N, N>; 3]; 3], [Mat<N, C>; 3]) {
+        let z = Self::STRIDE;
+        let p = std::array::from_fn(|a| {
+            std::array::from_fn(|b| {
+                Mat::<N, N>::from_fn(|i, j| self.p[(b * N + j) * z + a * N + i])
+            })
+        });
+        let s = std::array::from_fn(|a| Mat::<N, C>::from_fn(|i, k| self.s[k * z + a * N + i]));
+        (p, s)
+    }
+
+    /// Sets P and S from their blocks.
+    fn set_blocks(&mut self, p: &[[Mat<N, N>; 3]; 3], s: &[Mat<N, C>; 3]) {
+        let z = Self::STRIDE;
+        for a in 0..3 {
+            for b in 0..3 {
+                for j in 0..N {
+                    for i in 0..N {
+                        self.p[(b * N + j) * z + a * N + i] = p[a][b][(i, j)];
+                    }
+                }
+            }
+            flatten_into(&s[a], a, &mut self.s);
+        }
     }
 
     /// Advances the process to the next communication point: u_new = a u_old + noise.
@@ -60,14 +130,15 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
         }
     }
 
-    /// One Newmark sub-step with u held; `w` = K̂⁻¹ G D and `w_r` = w R_c for this step.
+    /// One Newmark sub-step with u held; `w` = K̂⁻¹ G D and `w_r` = w R_c for this step: the
+    /// reference form of the recursion (the runs take [`Covariance::lifted_step`]).
     ///
     /// With δ = Σ_c Ad_c z_c + W u: X_b = Cov(δ, z_b), Y = Cov(δ, u), Rr = Cov(δ, δ) take
     /// 19 N×N products; the new blocks are then scalar combinations (f has the pattern
     /// [[1,0,0],[0,·,·],[0,·,·]] of the δ form), done in one pass over the entries.
     #[allow(clippy::needless_range_loop)] // block indices a, b read as in the formulas
     pub fn substep(&mut self, nm: &Newmark<N>, w: &Mat<N, C>, w_r: &Mat<N, C>) {
-        let (p, s) = (&self.p, &self.s);
+        let (p, s) = self.blocks();
         let (ad, ad_t) = (&nm.ad, &nm.ad_t);
         let mut x = [Mat::<N, N>::zeros(); 3];
         for (b, xb) in x.iter_mut().enumerate() {
@@ -142,63 +213,112 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
                 s_next[2][(i, k)] = e[2] * yy + ga * s1 + et * s2;
             }
         }
-        self.p = next;
-        self.s = s_next;
+        self.set_blocks(&next, &s_next);
     }
 
     /// A whole communication step of `m` sub-steps at once with u held (see [`Lift`]):
-    /// z_m = A^m z + W_m u with W_m = L_m G D, so that
+    /// z_m = A^m z + W_m u with W_m = L_m F, F = G D the generalised force per unit
+    /// process (N × C: the force map times the radii), so that
     /// P' = A^m P A^mᵀ + A^m S W_mᵀ + W_m Sᵀ A^mᵀ + W_m R W_mᵀ and S' = A^m S + W_m R.
-    /// Equal to `m` calls of [`Covariance::substep`] up to rounding; about 70 N×N products
-    /// instead of 19 per sub-step.
-    #[allow(clippy::needless_range_loop)] // block indices a, b, c read as in the formulas
-    pub fn lifted_step(&mut self, lift: &Lift<N>, wm: &[Mat<N, C>; 3], wm_r: &[Mat<N, C>; 3]) {
-        let (p, s) = (&self.p, &self.s);
-        let mut ap = [[Mat::<N, N>::zeros(); 3]; 3];
-        for a in 0..3 {
-            for d in 0..3 {
-                for c in 0..3 {
-                    ap[a][d].gemm(1.0, &lift.am[a][c], &p[c][d], 1.0);
+    /// Equal to `m` calls of [`Covariance::substep`] up to rounding; the arithmetic is
+    /// `crate::kernel`'s (about 19 000 multiply-adds for the boom).
+    pub fn lifted_step(&mut self, lift: &Lift<N>, force_per_u: &Mat<N, C>) {
+        let f_r = force_per_u * self.r;
+        let load = kernel::Load {
+            l: &lift.l,
+            f: force_per_u.as_slice(),
+            f_r: f_r.as_slice(),
+        };
+        self.kernel_step(&lift.a, Some(load));
+    }
+
+    /// Σ ↦ T Σ Tᵀ for the augmented map T = [[A, W], [0, α I]]: P' = A P Aᵀ + A S Wᵀ +
+    /// W Sᵀ Aᵀ + W R Wᵀ, S' = α (A S + W R), R' = α² R (R here any symmetric second moment
+    /// of u, not only a correlation). `w(i, k)` is entry (i, k) of W (3N × C).
+    pub fn transform(&mut self, a: &KernelMatrix, w: impl Fn(usize, usize) -> f64, alpha: f64) {
+        let r = self.r;
+        for k in 0..C {
+            for i in 0..Self::Z {
+                let at = k * Self::STRIDE + i;
+                self.w[at] = w(i, k);
+                self.w_r[at] = 0.0;
+            }
+        }
+        // W R, column by column, in the kernel's storage
+        for k in 0..C {
+            for c in 0..C {
+                for i in 0..Self::Z {
+                    self.w_r[k * Self::STRIDE + i] += self.w[c * Self::STRIDE + i] * r[(c, k)];
                 }
             }
         }
-        let mut as_ = [Mat::<N, C>::zeros(); 3];
-        for a in 0..3 {
-            for c in 0..3 {
-                as_[a].gemm(1.0, &lift.am[a][c], &s[c], 1.0);
-            }
+        self.kernel_step(a, None);
+        self.advance_process(alpha);
+        self.r *= alpha * alpha;
+    }
+
+    /// The kernel's step with A (`a`) and W from `load` or already in the work space.
+    fn kernel_step(&mut self, a: &KernelMatrix, load: Option<kernel::Load>) {
+        let op = kernel::LiftedOperands {
+            a: &a.a,
+            a_t: &a.a_t,
+            load,
+        };
+        let m = kernel::Moments {
+            p: &mut self.p,
+            s: &mut self.s,
+            w: &mut self.w,
+            w_r: &mut self.w_r,
+            scratch: &mut self.scratch,
+        };
+        match Self::Z {
+            3 => kernel::lifted_step::<3, 4>(&op, m),
+            6 => kernel::lifted_step::<6, 8>(&op, m),
+            9 => kernel::lifted_step::<9, 12>(&op, m),
+            12 => kernel::lifted_step::<12, 12>(&op, m),
+            15 => kernel::lifted_step::<15, 16>(&op, m),
+            18 => kernel::lifted_step::<18, 20>(&op, m),
+            21 => kernel::lifted_step::<21, 24>(&op, m),
+            _ => unreachable!("N is checked when the moments are built"),
         }
-        let s_next: [Mat<N, C>; 3] = std::array::from_fn(|a| as_[a] + wm_r[a]);
-        let mut next = [[Mat::<N, N>::zeros(); 3]; 3];
-        for a in 0..3 {
-            for b in a..3 {
-                let blk = &mut next[a][b];
-                for d in 0..3 {
-                    blk.gemm(1.0, &ap[a][d], &lift.am_t[b][d], 1.0);
-                }
-                blk.gemm(1.0, &s_next[a], &wm[b].transpose(), 1.0);
-                blk.gemm(1.0, &wm[a], &as_[b].transpose(), 1.0);
-            }
+    }
+
+    /// Adds another set of moments (P, S and R each).
+    pub fn add(&mut self, other: &Self) {
+        for (x, y) in self.p.iter_mut().zip(&other.p) {
+            *x += y;
         }
-        for a in 0..3 {
-            let d = next[a][a];
-            next[a][a] = (d + d.transpose()) * 0.5;
-            for b in 0..a {
-                next[a][b] = next[b][a].transpose();
-            }
+        for (x, y) in self.s.iter_mut().zip(&other.s) {
+            *x += y;
         }
-        self.p = next;
-        self.s = s_next;
+        self.r += other.r;
+    }
+
+    /// The Frobenius norm of the whole second moment [[P, S], [Sᵀ, R]].
+    pub fn norm(&self) -> f64 {
+        let squares = |x: &[f64]| x.iter().map(|v| v * v).sum::<f64>();
+        (squares(&self.p) + 2.0 * squares(&self.s) + self.r.norm_squared()).sqrt()
+    }
+
+    /// P and S in 3 × 3 and 3 blocks of N rows.
+    pub fn to_blocks(&self) -> ([[Mat<N, N>; 3]; 3], [Mat<N, C>; 3]) {
+        self.blocks()
     }
 
     /// gᵀ E[d dᵀ] g: the squared half-width of the output gᵀ d.
     pub fn displacement_variance(&self, g: &Vector<N>) -> f64 {
-        (g.transpose() * self.p[0][0] * g)[(0, 0)].max(0.0)
+        let z = Self::STRIDE;
+        let mut q = 0.0;
+        for j in 0..N {
+            let column: f64 = (0..N).map(|i| g[i] * self.p[j * z + i]).sum();
+            q += column * g[j];
+        }
+        q.max(0.0)
     }
 
     /// Squared half-width of displacement component i.
     pub fn component_variance(&self, i: usize) -> f64 {
-        self.p[0][0][(i, i)].max(0.0)
+        self.p[i * Self::STRIDE + i].max(0.0)
     }
 
     /// The channel correlation R_c this ellipsoid was built with.
@@ -223,6 +343,34 @@ pub struct Lift<const N: usize> {
     pub am_t: [[Mat<N, N>; 3]; 3],
     /// L_m (block rows).
     pub lm: [Mat<N, N>; 3],
+    /// A^m in the kernel's storage.
+    pub(crate) a: KernelMatrix,
+    /// L_m (3N × N) stored like A^m's columns.
+    pub(crate) l: Vec<f64>,
+}
+
+/// A 3N × 3N matrix as the bound kernel reads it: column-major with
+/// `kernel::padded``(3N)` rows per column (the rows beyond 3N zero), and its transpose.
+#[derive(Debug, Clone)]
+pub struct KernelMatrix {
+    a: Vec<f64>,
+    a_t: Vec<f64>,
+}
+
+impl KernelMatrix {
+    /// The matrix of `z` rows and columns with entries `entry(i, j)`.
+    pub fn new(z: usize, entry: impl Fn(usize, usize) -> f64) -> KernelMatrix {
+        let stride = kernel::padded(z);
+        let (mut a, mut a_t) = (vec![0.0; stride * z], vec![0.0; stride * z]);
+        for j in 0..z {
+            for i in 0..z {
+                let x = entry(i, j);
+                a[j * stride + i] = x;
+                a_t[i * stride + j] = x;
+            }
+        }
+        KernelMatrix { a, a_t }
+    }
 }
 
 #[allow(clippy::needless_range_loop)] // block indices read as in the formulas
@@ -263,12 +411,26 @@ impl<const N: usize> Lift<N> {
             am = block_mul(&a, &am);
         }
         let am_t = std::array::from_fn(|b| std::array::from_fn(|d| am[b][d].transpose()));
+        let (z, stride) = (3 * N, kernel::padded(3 * N));
+        let a = KernelMatrix::new(z, |i, j| am[i / N][j / N][(i % N, j % N)]);
+        let l = (0..stride * N)
+            .map(|k| {
+                let (i, j) = (k % stride, k / stride);
+                if i < z {
+                    lm[i / N][(i % N, j)]
+                } else {
+                    0.0
+                }
+            })
+            .collect();
         Lift {
             m,
             h: nm.h,
             am,
             am_t,
             lm,
+            a,
+            l,
         }
     }
 }
@@ -504,6 +666,110 @@ mod tests {
         }
     }
 
+    /// The lifted step and the general transform against the congruence written out with
+    /// dense dynamic matrices, for every size the kernel serves (1 to 7 degrees of freedom)
+    /// and one or six channels.
+    fn kernel_matches_dense<const N: usize, const C: usize>(seed: u64) {
+        use nalgebra::DMatrix;
+        let z = 3 * N;
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
+        let mut random =
+            |r: usize, c: usize| DMatrix::<f64>::from_fn(r, c, |_, _| rng.gen_range(-1.0..1.0));
+        let spd = |x: DMatrix<f64>, shift: f64| {
+            &x * x.transpose() + DMatrix::<f64>::identity(N, N) * shift
+        };
+        let fixed = |x: &DMatrix<f64>| Mat::<N, N>::from_fn(|i, j| x[(i, j)]);
+        let (m, k, c) = (
+            spd(random(N, N), 1.0),
+            spd(random(N, N), 50.0),
+            spd(random(N, N), 0.1),
+        );
+        let nm = Newmark::new(&fixed(&m), &fixed(&c), &fixed(&k), 0.01, 0.25, 0.5).unwrap();
+        let lift = Lift::new(&nm, 3);
+        let root = random(z + C, z + C);
+        let sigma = &root * root.transpose();
+        let p = DMatrix::from_fn(z, z, |i, j| sigma[(i, j)]);
+        let s = DMatrix::from_fn(z, C, |i, j| sigma[(i, z + j)]);
+        let r = Mat::<C, C>::from_fn(|i, j| sigma[(z + i, z + j)]);
+        let rd = DMatrix::from_fn(C, C, |i, j| r[(i, j)]);
+        let start = Covariance::<N, C>::from_blocks(
+            std::array::from_fn(|a| {
+                std::array::from_fn(|b| Mat::from_fn(|i, j| p[(a * N + i, b * N + j)]))
+            }),
+            std::array::from_fn(|a| Mat::from_fn(|i, j| s[(a * N + i, j)])),
+            r,
+        );
+        let assert_near =
+            |cov: &Covariance<N, C>, p2: &DMatrix<f64>, s2: &DMatrix<f64>, what: &str| {
+                let (pb, sb) = cov.to_blocks();
+                let scale = p2.amax().max(s2.amax());
+                for i in 0..z {
+                    for j in 0..z {
+                        let got = pb[i / N][j / N][(i % N, j % N)];
+                        assert!(
+                            (got - p2[(i, j)]).abs() <= 1e-13 * scale,
+                            "{what} N {N} C {C}: P[{i},{j}] {got} vs {}",
+                            p2[(i, j)]
+                        );
+                    }
+                    for j in 0..C {
+                        let got = sb[i / N][(i % N, j)];
+                        assert!(
+                            (got - s2[(i, j)]).abs() <= 1e-13 * scale,
+                            "{what} N {N} C {C}: S[{i},{j}]"
+                        );
+                    }
+                }
+            };
+        // the lifted step: A = A^m, W = L_m F
+        let a = DMatrix::from_fn(z, z, |i, j| lift.am[i / N][j / N][(i % N, j % N)]);
+        let l = DMatrix::from_fn(z, N, |i, j| lift.lm[i / N][(i % N, j)]);
+        let f = random(N, C);
+        let w = &l * &f;
+        let dense_p = |a: &DMatrix<f64>, w: &DMatrix<f64>| {
+            a * &p * a.transpose()
+                + a * &s * w.transpose()
+                + w * s.transpose() * a.transpose()
+                + w * &rd * w.transpose()
+        };
+        let mut cov = start.clone();
+        cov.lifted_step(&lift, &Mat::<N, C>::from_fn(|i, j| f[(i, j)]));
+        assert_near(&cov, &dense_p(&a, &w), &(&a * &s + &w * &rd), "lifted step");
+        // the general transform: any A, W and α
+        let (a, w, alpha) = (random(z, z), random(z, C), 0.7);
+        let mut cov = start;
+        cov.transform(
+            &KernelMatrix::new(z, |i, j| a[(i, j)]),
+            |i, j| w[(i, j)],
+            alpha,
+        );
+        assert_near(
+            &cov,
+            &dense_p(&a, &w),
+            &((&a * &s + &w * &rd) * alpha),
+            "transform",
+        );
+        assert!((cov.correlation() - r * (alpha * alpha)).amax() <= 1e-15 * r.amax());
+    }
+
+    #[test]
+    fn kernel_matches_dense_for_every_size() {
+        kernel_matches_dense::<1, 1>(1);
+        kernel_matches_dense::<1, 6>(2);
+        kernel_matches_dense::<2, 1>(3);
+        kernel_matches_dense::<2, 6>(4);
+        kernel_matches_dense::<3, 1>(5);
+        kernel_matches_dense::<3, 6>(6);
+        kernel_matches_dense::<4, 1>(7);
+        kernel_matches_dense::<4, 6>(8);
+        kernel_matches_dense::<5, 1>(9);
+        kernel_matches_dense::<5, 6>(10);
+        kernel_matches_dense::<6, 1>(11);
+        kernel_matches_dense::<6, 6>(12);
+        kernel_matches_dense::<7, 1>(13);
+        kernel_matches_dense::<7, 6>(14);
+    }
+
     #[test]
     fn lifted_step_equals_its_substeps() {
         let case = Case::new(10, 7, 0.4, true);
@@ -524,9 +790,7 @@ mod tests {
                 sub.substep(&case.nm, &w, &wr);
             }
             let gd = case.g[n] * Mat::<B, B>::from_diagonal(&Vector::<B>::from(case.rad[n]));
-            let wm: [Mat<DOF, B>; 3] = std::array::from_fn(|b| lift.lm[b] * gd);
-            let wm_r = wm.map(|x| x * r);
-            lifted.lifted_step(&lift, &wm, &wm_r);
+            lifted.lifted_step(&lift, &gd);
             for g in outputs(&case) {
                 assert_rel(
                     lifted.displacement_variance(&g).sqrt(),

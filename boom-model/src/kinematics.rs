@@ -83,6 +83,8 @@ pub struct Chain {
     pub length: [f64; DOF],
     /// Absolute elevations φ_2..φ_7 (rad).
     pub elevation: [f64; DOF],
+    /// l_i (−sin φ_i, cos φ_i) of sections 2..7 (m), computed once: see [`Chain::lever`].
+    levers: [[f64; 2]; DOF],
 }
 
 impl Chain {
@@ -96,16 +98,20 @@ impl Chain {
         }
         let mut l = [0.0; DOF];
         l.copy_from_slice(&length[1..]);
+        let levers = std::array::from_fn(|i| {
+            let (s, c) = elevation[i].sin_cos();
+            [-l[i] * s, l[i] * c]
+        });
         Chain {
             length: l,
             elevation,
+            levers,
         }
     }
 
     /// ∂p/∂θ_i = l_i (−sin φ_i, cos φ_i): velocity of a point beyond section i per unit θ_i'.
     fn lever(&self, i: usize) -> [f64; 2] {
-        let (s, c) = self.elevation[i].sin_cos();
-        [-self.length[i] * s, self.length[i] * c]
+        self.levers[i]
     }
 
     /// Jacobian (2 × DOF, rows x and z) of the bend at joint `j` (2..=7) with respect to θ.
@@ -123,12 +129,15 @@ impl Chain {
     /// Generalised force matrix G (DOF × 6): column b is τ per unit force magnitude at the
     /// bend of joint b+2 along the direction (dir_x, dir_z): τ = Σ_b G[:, b] F_b.
     pub fn force_map(&self, directions: &[[f64; 2]; 6]) -> Mat<DOF, 6> {
-        let mut g = Mat::<DOF, 6>::zeros();
-        for (b, dir) in directions.iter().enumerate() {
-            let col = self.bend_jacobian(b + 2).transpose() * Vector::<2>::new(dir[0], dir[1]);
-            g.set_column(b, &col);
-        }
-        g
+        // the bend of joint b + 2 moves with sections 2..b + 1: G[i, b] = lever(i) · dir_b, i < b
+        Mat::<DOF, 6>::from_fn(|i, b| {
+            let ([x, z], [dx, dz]) = (self.lever(i), directions[b]);
+            if i < b {
+                x * dx + z * dz
+            } else {
+                0.0
+            }
+        })
     }
 
     /// Gradient of the tip's vertical position with respect to θ (m/rad):

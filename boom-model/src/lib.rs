@@ -11,7 +11,7 @@
 //! Modules, one concern each: [`params`] (parameters and their checks), [`kinematics`]
 //! (planar D-H chain, Jacobians, consistent mass), [`structure`] (M, C, K),
 //! [`newmark`] (the integrator), [`bounds`] (the covariance recursion), [`simulation`]
-//! (one run with held inputs), [`steady`] (the periodic steady state), [`impulse`] (the
+//! (one run with held inputs), [`steady`] (the periodic steady state), [`sine`] (the offsets' sine), [`impulse`] (the
 //! response to one held load), [`worst_case`], [`nonlinear`].
 
 // `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
@@ -22,11 +22,13 @@
 
 pub mod bounds;
 pub mod impulse;
+mod kernel;
 pub mod kinematics;
 pub mod newmark;
 pub mod nonlinear;
 pub mod params;
 pub mod simulation;
+pub mod sine;
 pub mod steady;
 pub mod structure;
 pub mod worst_case;

@@ -6,7 +6,7 @@
 //! `h_internal`); the Newmark matrices are rebuilt only when Δ/m changes. The midpoint and
 //! the sample take the m sub-steps; the bound, needed only at communication points, takes
 //! them at once through the lifted map A^m, L_m ([`crate::bounds::Lift`], equal to the
-//! sub-steps up to rounding, tested). Inputs are held
+//! sub-steps up to rounding, tested), for m = 1 too. Inputs are held
 //! over the step (FMI 2.0 without input derivatives). The boom starts at rest, undeformed,
 //! at the working pose (gravity is balanced by the hydraulics at the pose; θ are
 //! deviations), with the initial acceleration M⁻¹ τ(t₀) from the inputs of the first step.
@@ -26,6 +26,7 @@ use crate::bounds::{uniform_correlation, Covariance, Lift};
 use crate::kinematics::Chain;
 use crate::newmark::{Motion, Newmark};
 use crate::params::{BoomParams, Coupling};
+use crate::sine;
 use crate::structure::{Mode, Structure};
 use crate::{Mat, Vector, BENDS, DOF};
 
@@ -133,6 +134,10 @@ pub struct BoomSimulation {
     lift: Option<Lift<DOF>>,
     mid: Motion<DOF>,
     sample: Motion<DOF>,
+    /// True while every sample input so far has been the midpoint's to the bit (F_sample =
+    /// F_mid: the PipelineForce with its sample off): the sample's motion is then the
+    /// midpoint's to the bit, and is copied instead of stepped.
+    sample_is_mid: bool,
     bounds: Option<Bounds>,
     /// Time of the previous communication point (the process advances from it).
     previous_point: Option<f64>,
@@ -164,6 +169,7 @@ impl BoomSimulation {
             lift: None,
             mid: Motion::rest(),
             sample: Motion::rest(),
+            sample_is_mid: true,
             bounds: None,
             previous_point: None,
             modes,
@@ -304,45 +310,35 @@ impl BoomSimulation {
             kg * Vector::from(inputs.mid),
             kg * Vector::from(inputs.sample),
         );
-        let radius = Mat::from_diagonal(&Vector::from(inputs.radius));
-        for _ in 0..substeps as u64 {
-            self.mid = nm.step_preloaded(&self.mid, &load_mid);
-            self.sample = nm.step_preloaded(&self.sample, &load_sample);
-        }
-        // the bound: one sub-step update, or for m ≥ 2 the m sub-steps at once (cheaper; the
-        // u-block stays R_c and the inputs are held)
-        let m = substeps as usize;
-        if m == 1 {
-            let w = kg * radius;
-            match &mut self.bounds {
-                Some(Bounds::Joint(c)) => {
-                    let w_r = w * c.correlation();
-                    c.substep(nm, &w, &w_r);
-                }
-                Some(Bounds::Independent(cs)) => {
-                    for (b, c) in cs.iter_mut().enumerate() {
-                        let wb = column(&w, b);
-                        c.substep(nm, &wb, &wb);
-                    }
-                }
-                None => {}
+        // on locals: the motions stay in registers instead of being copied back each sub-step
+        let (mut mid, mut sample) = (self.mid, self.sample);
+        self.sample_is_mid &=
+            (0..BENDS).all(|b| inputs.sample[b].to_bits() == inputs.mid[b].to_bits());
+        if self.sample_is_mid {
+            for _ in 0..substeps as u64 {
+                mid = nm.step_preloaded(&mid, &load_mid);
             }
-        } else if self.bounds.is_some() {
+            sample = mid;
+        } else {
+            for _ in 0..substeps as u64 {
+                mid = nm.step_preloaded(&mid, &load_mid);
+                sample = nm.step_preloaded(&sample, &load_sample);
+            }
+        }
+        (self.mid, self.sample) = (mid, sample);
+        // the bound: the m sub-steps at once (the u-block stays R_c and the inputs are held)
+        if self.bounds.is_some() {
+            let m = substeps as usize;
             if self.lift.as_ref().is_none_or(|l| l.m != m || l.h != nm.h) {
                 self.lift = Some(Lift::new(nm, m));
             }
             let lift = self.lift.as_ref().expect("built above");
-            let gd = g * radius;
-            let wm: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lift.lm[b] * gd);
+            let gd = Mat::<DOF, BENDS>::from_fn(|i, b| g[(i, b)] * inputs.radius[b]);
             match &mut self.bounds {
-                Some(Bounds::Joint(c)) => {
-                    let wm_r = wm.map(|x| x * c.correlation());
-                    c.lifted_step(lift, &wm, &wm_r);
-                }
+                Some(Bounds::Joint(c)) => c.lifted_step(lift, &gd),
                 Some(Bounds::Independent(cs)) => {
                     for (b, c) in cs.iter_mut().enumerate() {
-                        let wb = wm.map(|x| column(&x, b));
-                        c.lifted_step(lift, &wb, &wb);
+                        c.lifted_step(lift, &column(&gd, b));
                     }
                 }
                 None => {}
@@ -380,7 +376,7 @@ impl BoomSimulation {
         let l = &self.params.length;
         // l sin θ is monotone on [−90°, 90°]; a bound beyond that is clamped to ±l
         let quarter = std::f64::consts::FRAC_PI_2;
-        let offset = |i: usize, theta: f64| l[i + 1] * theta.clamp(-quarter, quarter).sin();
+        let offset = |i: usize, theta: f64| l[i + 1] * sine::sin(theta.clamp(-quarter, quarter));
         let mut out = BoomOutputs::default();
         out.section_angle[0] = 90.0;
         for i in 0..DOF {
@@ -462,6 +458,16 @@ mod extreme_scale {
     }
 }
 
+/// Two runs of the default boom (for tests that compare runs).
+#[cfg(test)]
+fn two_default_runs() -> (BoomSimulation, BoomSimulation) {
+    let p = BoomParams::defaults();
+    (
+        BoomSimulation::new(p.clone()).unwrap(),
+        BoomSimulation::new(p).unwrap(),
+    )
+}
+
 #[cfg(test)]
 mod master_time {
     use super::*;
@@ -472,11 +478,7 @@ mod master_time {
     /// exceeds 1e-12 of the step.
     #[test]
     fn steps_a_few_ulps_apart_give_the_same_run() {
-        let p = BoomParams::defaults();
-        let (mut a, mut b) = (
-            BoomSimulation::new(p.clone()).unwrap(),
-            BoomSimulation::new(p).unwrap(),
-        );
+        let (mut a, mut b) = two_default_runs();
         let ns = |k: u64| (k * 10_000_000) as f64 / 1e9;
         let mut differing_steps = 0;
         for k in 0..14_000u64 {
@@ -502,5 +504,40 @@ mod master_time {
         assert_eq!(substeps(0.010000000000000028, 1e-3).unwrap(), 10);
         assert_eq!(substeps(0.0100001, 1e-3).unwrap(), 11);
         assert_eq!(on_nanoseconds(1.5e-10), 1.5e-10);
+    }
+}
+
+#[cfg(test)]
+mod sample_motion {
+    use super::*;
+
+    /// While the sample input is the midpoint's the sample's motion is copied, not stepped;
+    /// when it departs the sample is stepped from there on. Either way it is to the bit the
+    /// midpoint motion of a run whose midpoint input is that sample history.
+    #[test]
+    fn a_sample_equal_to_the_midpoint_is_the_midpoint_motion_to_the_bit() {
+        let (mut run, mut reference) = two_default_runs();
+        for k in 0..400 {
+            let mid: [f64; BENDS] =
+                std::array::from_fn(|b| 2e3 * (1.0 + (0.05 * k as f64 + b as f64).sin()));
+            let sample = if k < 150 { mid } else { mid.map(|f| 1.1 * f) };
+            let inputs = BendInputs {
+                mid,
+                radius: [300.0; BENDS],
+                sample,
+                directions: [[0.6, -0.8]; BENDS],
+            };
+            run.step(k as f64 * 0.01, 0.01, &inputs).unwrap();
+            let as_mid = BendInputs {
+                mid: sample,
+                sample,
+                ..inputs
+            };
+            reference.step(k as f64 * 0.01, 0.01, &as_mid).unwrap();
+            let (o, r) = (run.outputs(), reference.outputs());
+            assert_eq!(o.theta_sample, r.theta_mid, "step {k}");
+            assert_eq!(o.tip_sample, r.tip_mid, "step {k}");
+            assert_eq!(k < 150, o.theta_sample == o.theta_mid, "step {k}");
+        }
     }
 }

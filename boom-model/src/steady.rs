@@ -12,14 +12,16 @@
 //! periodic fixed point solves the discrete Lyapunov equation Σ* = 𝒜 Σ* 𝒜ᵀ + Q, here by
 //! the doubling iteration (Smith): X ← X + B X Bᵀ, B ← B², quadratic in the number of
 //! strokes it covers. Runs of steps with the same radius share one Φ and are composed by
-//! squaring. One stroke of the ordinary recursion from Σ* gives the half-width at every
+//! squaring. Every Φ and every composition keeps the block form [[A, X], [0, α I]], so a
+//! composition is 18 × 18 products and one congruence of the second moment by the bound's
+//! kernel ([`Covariance::transform`]), not 24 × 24 products. One stroke of the ordinary recursion from Σ* gives the half-width at every
 //! phase; the midpoint's periodic state is z* = (I − A^n)⁻¹ b (b one stroke from rest) and
 //! one stroke from it gives the midpoint at every phase.
 //!
 //! The result is the same as a time-marched run long enough for the start-up to die out
 //! (tested to 1e-6), at the cost of a few strokes.
 
-use crate::bounds::{uniform_correlation, Covariance, Lift};
+use crate::bounds::{uniform_correlation, Covariance, KernelMatrix, Lift};
 use crate::kinematics::Chain;
 use crate::newmark::Newmark;
 use crate::params::BoomParams;
@@ -30,11 +32,6 @@ use crate::{Mat, Vector, BENDS, DOF};
 /// Most doublings of the Lyapunov sum: a steady state that needs more than 2^40 strokes to
 /// settle (a damping ratio of about 1e-12) is refused as undamped.
 const MAX_DOUBLINGS: usize = 40;
-
-/// Size of the augmented state (z, u).
-const AUG: usize = 3 * DOF + BENDS;
-/// The augmented matrices.
-type Aug = Mat<AUG, AUG>;
 
 /// One period of the inputs the Boom holds: at t_k = k Δ (k = 0..n−1) the midpoint and the
 /// radius of the six forces (N), held until t_{k+1}; the directions are fixed.
@@ -86,43 +83,79 @@ impl SteadyState {
     }
 }
 
-/// The composition monoid of the stroke map: (Φ, Q) acting as Σ ↦ Φ Σ Φᵀ + Q.
+/// The augmented state's map over one or more held steps, Σ ↦ Φ Σ Φᵀ + Q, in the block
+/// form that every step's map has and every composition keeps: Φ = [[A, X], [0, α I]]
+/// (A 3N × 3N, X 3N × C, α the process's decay over the steps) and Q held as moments
+/// (its blocks P, S and R).
 #[derive(Clone)]
 struct Affine {
-    phi: Box<Aug>,
-    q: Box<Aug>,
+    phi: Phi,
+    q: Covariance<DOF, BENDS>,
+}
+
+/// Φ = [[A, X], [0, α I]] of an [`Affine`], A also in the bound kernel's storage.
+#[derive(Clone)]
+struct Phi {
+    a: Box<Mat<{ 3 * DOF }, { 3 * DOF }>>,
+    kernel_a: KernelMatrix,
+    x: Mat<{ 3 * DOF }, BENDS>,
+    alpha: f64,
+}
+
+impl Phi {
+    fn new(a: Mat<{ 3 * DOF }, { 3 * DOF }>, x: Mat<{ 3 * DOF }, BENDS>, alpha: f64) -> Phi {
+        Phi {
+            kernel_a: KernelMatrix::new(3 * DOF, |i, j| a[(i, j)]),
+            a: Box::new(a),
+            x,
+            alpha,
+        }
+    }
+
+    /// Σ ↦ Φ Σ Φᵀ applied to the moments `sigma`.
+    fn transform(&self, sigma: &mut Covariance<DOF, BENDS>) {
+        sigma.transform(&self.kernel_a, |i, k| self.x[(i, k)], self.alpha);
+    }
+
+    /// `self` then `next`: [[A₂A₁, A₂X₁ + α₁X₂], [0, α₁α₂ I]].
+    fn then(&self, next: &Phi) -> Phi {
+        Phi::new(
+            *next.a * *self.a,
+            *next.a * self.x + next.x * self.alpha,
+            self.alpha * next.alpha,
+        )
+    }
 }
 
 impl Affine {
-    fn identity() -> Affine {
-        Affine {
-            phi: Box::new(Aug::identity()),
-            q: Box::new(Aug::zeros()),
-        }
-    }
-
     /// `self` then `next`.
     fn then(&self, next: &Affine) -> Affine {
+        let mut q = self.q.clone();
+        next.phi.transform(&mut q);
+        q.add(&next.q);
         Affine {
-            phi: Box::new(*next.phi * *self.phi),
-            q: Box::new(*next.phi * *self.q * next.phi.transpose() + *next.q),
+            phi: self.phi.then(&next.phi),
+            q,
         }
     }
 
-    /// `self` applied `count` times (squaring).
+    /// `self` applied `count` ≥ 1 times (squaring).
     fn power(&self, mut count: usize) -> Affine {
-        let mut result = Affine::identity();
+        let mut result: Option<Affine> = None;
         let mut base = self.clone();
         while count > 0 {
             if count & 1 == 1 {
-                result = result.then(&base);
+                result = Some(match result {
+                    None => base.clone(),
+                    Some(r) => r.then(&base),
+                });
             }
             count >>= 1;
             if count > 0 {
                 base = base.then(&base);
             }
         }
-        result
+        result.expect("count ≥ 1")
     }
 }
 
@@ -146,17 +179,25 @@ pub(crate) struct StrokeMap {
     big_a: Mat<{ 3 * DOF }, { 3 * DOF }>,
     /// L_m G: the held force's effect on the three blocks of z.
     lg: [Mat<DOF, BENDS>; 3],
+    /// G: the force map at the pose.
+    g: Mat<DOF, BENDS>,
     /// Output gradients on d.
     pub(crate) outputs: [Vector<DOF>; DOF + 1],
 }
 
 impl StrokeMap {
     fn new(params: &BoomParams, inputs: &PeriodicInputs) -> Result<StrokeMap, String> {
+        StrokeMap::check(inputs)?;
+        StrokeMap::held(params, inputs.step, &inputs.directions)
+    }
+
+    /// A period has as many radius rows as midpoint rows, at least one.
+    fn check(inputs: &PeriodicInputs) -> Result<(), String> {
         let n = inputs.mid.len();
         if n == 0 || inputs.radius.len() != n {
             return Err("a period needs as many radius rows as midpoint rows, at least one".into());
         }
-        StrokeMap::held(params, inputs.step, &inputs.directions)
+        Ok(())
     }
 
     /// The held-input map of communication step `step` (s) with the forces along
@@ -190,6 +231,7 @@ impl StrokeMap {
             lift,
             big_a,
             lg,
+            g,
             outputs: output_gradients(&chain),
         })
     }
@@ -259,64 +301,102 @@ pub fn steady_midpoint(
 
 /// The periodic steady state of the Boom of `params` under `inputs`.
 pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<SteadyState, String> {
-    let map = StrokeMap::new(params, inputs)?;
+    steady_on(&StrokeMap::new(params, inputs)?, params, inputs)
+}
+
+/// The periodic steady states of the Boom of `params` under each of `periods`, which share
+/// their step and directions (e.g. one load with and without an allowance): the held-step
+/// map is built once. Each is [`steady_state`]'s to the bit.
+pub fn steady_states(
+    params: &BoomParams,
+    periods: &[&PeriodicInputs],
+) -> Result<Vec<SteadyState>, String> {
+    let Some(first) = periods.first() else {
+        return Ok(vec![]);
+    };
+    if let Some(other) = periods
+        .iter()
+        .find(|p| p.step != first.step || p.directions != first.directions)
+    {
+        return Err(format!(
+            "periods with different steps ({} s, {} s) or directions share no stroke map",
+            first.step, other.step
+        ));
+    }
+    let map = StrokeMap::new(params, first)?;
+    periods
+        .iter()
+        .map(|inputs| {
+            StrokeMap::check(inputs)?;
+            steady_on(&map, params, inputs)
+        })
+        .collect()
+}
+
+/// The periodic steady state under `inputs` with the held-step map `map` of their step and
+/// directions.
+fn steady_on(
+    map: &StrokeMap,
+    params: &BoomParams,
+    inputs: &PeriodicInputs,
+) -> Result<SteadyState, String> {
     let n = inputs.mid.len();
     let (lift, big_a, lg) = (&map.lift, &map.big_a, &map.lg);
     let r = uniform_correlation::<BENDS>(params.corr_cross);
     let a = (-inputs.step / params.corr_time).exp();
-    // the radius-weighted blocks L_m G diag(radius), and stacked as one 18 × 6 matrix
-    let blocks_of = |radius: &[f64; BENDS]| -> [Mat<DOF, BENDS>; 3] {
-        let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
-        std::array::from_fn(|b| lg[b] * d)
-    };
-    let w_of = |radius: &[f64; BENDS]| {
-        let blocks = blocks_of(radius);
-        Mat::<{ 3 * DOF }, BENDS>::from_fn(|i, j| blocks[i / DOF][(i % DOF, j)])
-    };
+    // one held step's map: Φ = [[A, a W], [0, a I]] and Q = (1 − a²) Γ R Γᵀ with
+    // Γ = [[W], [I]], W = L_m G diag(radius) as one 18 × 6 matrix
     let step_map = |radius: &[f64; BENDS]| {
-        let w = w_of(radius);
-        let mut phi = Aug::zeros();
-        let mut gamma = Mat::<AUG, BENDS>::zeros();
-        phi.view_mut((0, 0), (3 * DOF, 3 * DOF)).copy_from(big_a);
-        phi.view_mut((0, 3 * DOF), (3 * DOF, BENDS))
-            .copy_from(&(w * a));
-        phi.view_mut((3 * DOF, 3 * DOF), (BENDS, BENDS))
-            .copy_from(&(Mat::<BENDS, BENDS>::identity() * a));
-        gamma.view_mut((0, 0), (3 * DOF, BENDS)).copy_from(&w);
-        gamma
-            .view_mut((3 * DOF, 0), (BENDS, BENDS))
-            .copy_from(&Mat::<BENDS, BENDS>::identity());
+        let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
+        let blocks: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lg[b] * d);
+        let w = Mat::<{ 3 * DOF }, BENDS>::from_fn(|i, j| blocks[i / DOF][(i % DOF, j)]);
+        let innovation = 1.0 - a * a;
+        let wr = w * r * innovation;
+        let wrw = wr * w.transpose();
+        let block =
+            |i: usize, j: usize| Mat::<DOF, DOF>::from_fn(|p, q| wrw[(i * DOF + p, j * DOF + q)]);
+        let cross = |i: usize| Mat::<DOF, BENDS>::from_fn(|p, q| wr[(i * DOF + p, q)]);
         Affine {
-            phi: Box::new(phi),
-            q: Box::new(gamma * r * gamma.transpose() * (1.0 - a * a)),
+            phi: Phi::new(*big_a, w * a, a),
+            q: Covariance::from_blocks(
+                std::array::from_fn(|i| std::array::from_fn(|j| block(i, j))),
+                std::array::from_fn(cross),
+                r * innovation,
+            ),
         }
     };
     // the stroke: runs of equal radius composed by squaring
-    let mut stroke = Affine::identity();
+    let mut stroke: Option<Affine> = None;
     let mut k = 0;
     while k < n {
         let mut run = 1;
         while k + run < n && inputs.radius[k + run] == inputs.radius[k] {
             run += 1;
         }
-        stroke = stroke.then(&step_map(&inputs.radius[k]).power(run));
+        let part = step_map(&inputs.radius[k]).power(run);
+        stroke = Some(match stroke {
+            None => part,
+            Some(s) => s.then(&part),
+        });
         k += run;
     }
+    let stroke = stroke.expect("a period has at least one step");
     // Σ* = Σ_j 𝒜^j Q 𝒜^jᵀ by doubling
-    let mut x = *stroke.q;
-    let mut b = *stroke.phi;
+    let mut x = stroke.q;
+    let mut b = stroke.phi;
     let mut converged = false;
     for doublings in 0..64 {
-        let bx = b * x * b.transpose();
-        x += bx;
+        let mut bx = x.clone();
+        b.transform(&mut bx);
+        x.add(&bx);
         if bx.norm() <= 1e-16 * x.norm() {
             // 2^40 strokes to settle is a damping ratio of about 1e-12: an undamped boom
             // whose rounding, not its damping, ends the sum
             converged = doublings <= MAX_DOUBLINGS;
             break;
         }
-        b = b * b;
-        if !b.iter().all(|v| v.is_finite()) {
+        b = b.then(&b);
+        if !b.a.iter().chain(b.x.iter()).all(|v| v.is_finite()) {
             break;
         }
     }
@@ -325,20 +405,13 @@ pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<Stea
             "the stroke map does not contract within 2^{MAX_DOUBLINGS} strokes: no periodic steady state (the boom is undamped or nearly so: every mode needs damping)"
         ));
     }
-    // one stroke of the recursion from Σ*: the half-width at every phase
-    let block = |i: usize, j: usize| Mat::<DOF, DOF>::from_fn(|p, q| x[(i * DOF + p, j * DOF + q)]);
-    let cross = |i: usize| Mat::<DOF, BENDS>::from_fn(|p, q| x[(i * DOF + p, 3 * DOF + q)]);
-    let mut cov = Covariance::<DOF, BENDS>::from_blocks(
-        std::array::from_fn(|i| std::array::from_fn(|j| block(i, j))),
-        std::array::from_fn(cross),
-        r,
-    );
+    // one stroke of the recursion from Σ* (its u-block is R_c): the half-width at every phase
+    let (p_star, s_star) = x.to_blocks();
+    let mut cov = Covariance::<DOF, BENDS>::from_blocks(p_star, s_star, r);
     let mut variance = vec![[0.0; DOF + 1]; n];
     for (k, radius) in inputs.radius.iter().enumerate() {
         cov.advance_process(a);
-        let wm = blocks_of(radius);
-        let wm_r = wm.map(|w| w * r);
-        cov.lifted_step(lift, &wm, &wm_r);
+        cov.lifted_step(lift, &Mat::from_fn(|i, b| map.g[(i, b)] * radius[b]));
         for (o, gr) in map.outputs.iter().enumerate() {
             variance[k][o] = cov.displacement_variance(gr);
         }
@@ -467,6 +540,24 @@ mod tests {
                 );
             }
         }
+    }
+
+    /// Two periods on one map are each period's own steady state to the bit.
+    #[test]
+    fn steady_states_share_the_map_and_change_nothing() {
+        let p = BoomParams::defaults();
+        let one = period(55);
+        let mut two = one.clone();
+        for r in &mut two.radius {
+            r.iter_mut().for_each(|x| *x *= 0.5);
+        }
+        let both = steady_states(&p, &[&one, &two]).unwrap();
+        assert_eq!(both[0], steady_state(&p, &one).unwrap());
+        assert_eq!(both[1], steady_state(&p, &two).unwrap());
+        assert_ne!(both[0], both[1]);
+        let mut turned = one.clone();
+        turned.directions[0] = [0.0, 1.0];
+        assert!(steady_states(&p, &[&one, &turned]).is_err());
     }
 
     /// An undamped boom (every joint damper 0) has no periodic steady state: refused with

@@ -338,6 +338,24 @@ impl Store {
         self.values[p] = Value::Real(x);
     }
 
+    /// Real value at a position from [`Store::position`] (a model resolves the positions of
+    /// what it reads every step once, instead of looking each reference up again).
+    pub fn real_at(&self, pos: usize) -> f64 {
+        match self.values[pos] {
+            Value::Real(x) => x,
+            _ => panic!("model code reads position {pos} as Real: it is not"),
+        }
+    }
+
+    /// Writes a real output at a position from [`Store::position`] (does not mark the store
+    /// changed).
+    pub fn set_real_at(&mut self, pos: usize, x: f64) {
+        match &mut self.values[pos] {
+            Value::Real(v) => *v = x,
+            _ => panic!("model code writes position {pos} as Real: it is not"),
+        }
+    }
+
     /// Writes a boolean output (does not mark the store changed).
     pub fn set_boolean(&mut self, vr: u32, x: bool) {
         let p = self.pos(Kind::Boolean, vr);

@@ -5,56 +5,106 @@ use crate::variables::{vr, GUID, MODEL_IDENTIFIER, VARIABLES};
 use boom_model::params::BoomParams;
 use boom_model::simulation::{BendInputs, BoomOutputs, BoomSimulation};
 use boom_model::BENDS;
-use fmi2_export::{Context, Experiment, Model, Store, VariableInfo};
+use fmi2_export::{Context, Experiment, Kind, Model, Store, VariableInfo};
 
 /// The Boom model behind the FMU (see the module documentation).
 #[derive(Debug, Clone, Default)]
 pub struct BoomModel {
-    simulation: Option<BoomSimulation>,
+    running: Option<Running>,
 }
 
-impl BoomModel {
-    fn running(&mut self) -> Result<&mut BoomSimulation, String> {
-        self.simulation
-            .as_mut()
-            .ok_or_else(|| "model is not initialised".to_string())
-    }
+/// An initialised instance: the run and where its inputs and outputs are in the store.
+#[derive(Debug, Clone)]
+struct Running {
+    simulation: BoomSimulation,
+    slots: Slots,
 }
 
-fn read_inputs(store: &Store) -> Result<BendInputs, String> {
-    let real = |refs: &[u32; BENDS]| refs.map(|r| store.real(r));
-    let (x, z) = (real(&vr::DIR_X), real(&vr::DIR_Z));
-    BendInputs {
-        mid: real(&vr::F_MID),
-        radius: real(&vr::F_RAD),
-        sample: real(&vr::F_SAMPLE),
-        directions: std::array::from_fn(|b| [x[b], z[b]]),
-    }
-    .checked()
+/// The store positions of the inputs read and the outputs written at every step, resolved
+/// once per instance (the value references are the generated `vr` constants).
+#[derive(Debug, Clone)]
+struct Slots {
+    /// F_mid, F_rad, F_sample, dir_x, dir_z by bend.
+    inputs: [[usize; BENDS]; 5],
+    /// The nine per-rod output arrays in [`write_outputs`]' order.
+    rods: [[usize; 7]; 9],
+    /// tip_mid, tip_lower, tip_upper, tip_sample.
+    tip: [usize; 4],
 }
 
-fn write_outputs(store: &mut Store, out: &BoomOutputs) {
-    let arrays: [(&[u32; 7], &[f64; 7]); 9] = [
-        (&vr::THETA_MID, &out.theta_mid),
-        (&vr::THETA_LOWER, &out.theta_lower),
-        (&vr::THETA_UPPER, &out.theta_upper),
-        (&vr::THETA_SAMPLE, &out.theta_sample),
-        (&vr::OFFSET_MID, &out.offset_mid),
-        (&vr::OFFSET_LOWER, &out.offset_lower),
-        (&vr::OFFSET_UPPER, &out.offset_upper),
-        (&vr::OFFSET_SAMPLE, &out.offset_sample),
-        (&vr::SECTION_ANGLE, &out.section_angle),
-    ];
-    for (refs, values) in arrays {
-        for (r, x) in refs.iter().zip(values) {
-            store.set_real(*r, *x);
+impl Slots {
+    fn new(store: &Store) -> Result<Slots, String> {
+        fn resolve<const K: usize>(store: &Store, refs: &[u32; K]) -> Result<[usize; K], String> {
+            let mut out = [0; K];
+            for (p, r) in out.iter_mut().zip(refs) {
+                *p = store.position(Kind::Real, *r).ok_or_else(|| {
+                    format!("the model description has no Real value reference {r}")
+                })?;
+            }
+            Ok(out)
         }
+        let inputs = [vr::F_MID, vr::F_RAD, vr::F_SAMPLE, vr::DIR_X, vr::DIR_Z];
+        let rods = [
+            vr::THETA_MID,
+            vr::THETA_LOWER,
+            vr::THETA_UPPER,
+            vr::THETA_SAMPLE,
+            vr::OFFSET_MID,
+            vr::OFFSET_LOWER,
+            vr::OFFSET_UPPER,
+            vr::OFFSET_SAMPLE,
+            vr::SECTION_ANGLE,
+        ];
+        let tip = [vr::TIP_MID, vr::TIP_LOWER, vr::TIP_UPPER, vr::TIP_SAMPLE];
+        let mut slots = Slots {
+            inputs: [[0; BENDS]; 5],
+            rods: [[0; 7]; 9],
+            tip: resolve(store, &tip)?,
+        };
+        for (p, refs) in slots.inputs.iter_mut().zip(&inputs) {
+            *p = resolve(store, refs)?;
+        }
+        for (p, refs) in slots.rods.iter_mut().zip(&rods) {
+            *p = resolve(store, refs)?;
+        }
+        Ok(slots)
     }
-    store.set_real(vr::TIP_MID, out.tip_mid);
-    store.set_real(vr::TIP_LOWER, out.tip_lower);
-    store.set_real(vr::TIP_UPPER, out.tip_upper);
-    store.set_real(vr::TIP_SAMPLE, out.tip_sample);
-    store.set_boolean(vr::VALID, out.valid);
+
+    fn read_inputs(&self, store: &Store) -> Result<BendInputs, String> {
+        let real = |slots: &[usize; BENDS]| slots.map(|p| store.real_at(p));
+        let [mid, radius, sample, x, z] = self.inputs.each_ref().map(real);
+        BendInputs {
+            mid,
+            radius,
+            sample,
+            directions: std::array::from_fn(|b| [x[b], z[b]]),
+        }
+        .checked()
+    }
+
+    fn write_outputs(&self, store: &mut Store, out: &BoomOutputs) {
+        let arrays: [&[f64; 7]; 9] = [
+            &out.theta_mid,
+            &out.theta_lower,
+            &out.theta_upper,
+            &out.theta_sample,
+            &out.offset_mid,
+            &out.offset_lower,
+            &out.offset_upper,
+            &out.offset_sample,
+            &out.section_angle,
+        ];
+        for (slots, values) in self.rods.iter().zip(arrays) {
+            for (p, x) in slots.iter().zip(values) {
+                store.set_real_at(*p, *x);
+            }
+        }
+        let tip = [out.tip_mid, out.tip_lower, out.tip_upper, out.tip_sample];
+        for (p, x) in self.tip.iter().zip(tip) {
+            store.set_real_at(*p, x);
+        }
+        store.set_boolean(vr::VALID, out.valid);
+    }
 }
 
 /// The calculated parameters: the damped modes at the pose, the smallest eigenvalue of
@@ -87,25 +137,29 @@ impl Model for BoomModel {
     fn initialize(&mut self, store: &mut Store, _experiment: &Experiment) -> Result<(), String> {
         // inputs are checked when they are used, at the first step: during initialisation a
         // master may set them one at a time, so they can be inconsistent in between
-        let sim = BoomSimulation::new(BoomParams::from_parameters(store)?)?;
-        write_calculated(store, &sim);
-        write_outputs(store, &sim.outputs());
-        self.simulation = Some(sim);
+        let simulation = BoomSimulation::new(BoomParams::from_parameters(store)?)?;
+        let slots = Slots::new(store)?;
+        write_calculated(store, &simulation);
+        slots.write_outputs(store, &simulation.outputs());
+        self.running = Some(Running { simulation, slots });
         Ok(())
     }
 
     fn do_step(&mut self, store: &mut Store, time: f64, step: f64) -> Result<(), String> {
-        let inputs = read_inputs(store)?;
-        let sim = self.running()?;
-        sim.step(time, step, &inputs)?;
-        write_outputs(store, &sim.outputs());
+        let Running { simulation, slots } = self
+            .running
+            .as_mut()
+            .ok_or_else(|| "model is not initialised".to_string())?;
+        let inputs = slots.read_inputs(store)?;
+        simulation.step(time, step, &inputs)?;
+        slots.write_outputs(store, &simulation.outputs());
         Ok(())
     }
 
     fn take_warnings(&mut self) -> Vec<String> {
-        self.simulation
+        self.running
             .as_mut()
-            .map(BoomSimulation::take_warnings)
+            .map(|r| r.simulation.take_warnings())
             .unwrap_or_default()
     }
 }

@@ -38,6 +38,23 @@ pub struct BendForces {
     pub acceleration: f64,
 }
 
+/// The directions (x, z) of the section model's loads: along each section's axis, at
+/// elevations ψ_2..ψ_7 (rad, `elevation` ψ_1..ψ_7).
+pub fn section_directions(elevation: &[f64; 7]) -> [[f64; 2]; BENDS] {
+    std::array::from_fn(|b| {
+        let psi = elevation[b + 1];
+        [psi.cos(), psi.sin()]
+    })
+}
+
+/// True when the load's midpoints and radii do not depend on the pose: the section model
+/// without a force table (its loads are the plug's inertia along each section, whose size
+/// depends on the pipe's lengths and the pump, not on the sections' elevations; only their
+/// directions turn with the pose: [`section_directions`]).
+pub fn pose_independent(params: &PipelineParams) -> bool {
+    params.force_model == ForceModel::Section && params.force_table.is_empty()
+}
+
 /// The force interval at time t for section elevations ψ_1..ψ_7 (rad).
 pub fn bend_forces(
     params: &PipelineParams,
@@ -55,10 +72,7 @@ pub fn bend_forces(
     });
     let rate = nominal.flow_rate_derivative(t);
     let direction = match params.force_model {
-        ForceModel::Section => std::array::from_fn(|b| {
-            let psi = elevation[b + 1];
-            [psi.cos(), psi.sin()]
-        }),
+        ForceModel::Section => section_directions(elevation),
         ForceModel::Elbow => geometry.direction,
     };
     // a table carries its own envelope; the model's radius has the floor
@@ -289,5 +303,28 @@ mod tests {
             }
         }
         assert!(larger > 100, "{larger}");
+    }
+
+    /// Where [`pose_independent`] says so, two poses give the same midpoints and radii at
+    /// every time, and the directions of [`section_directions`].
+    #[test]
+    fn section_loads_do_not_depend_on_the_pose() {
+        let p = PipelineParams::defaults();
+        assert!(pose_independent(&p));
+        let other = [90.0, 70.0, 5.0, -30.0, 10.0, -60.0, -85.0].map(f64::to_radians);
+        for k in 0..400 {
+            let t = k as f64 * 0.01;
+            let (a, b) = (
+                bend_forces(&p, None, &elevation(), t),
+                bend_forces(&p, None, &other, t),
+            );
+            assert_eq!((a.mid, a.radius), (b.mid, b.radius), "t = {t}");
+            assert_eq!(b.direction, section_directions(&other));
+        }
+        let elbow = PipelineParams {
+            force_model: ForceModel::Elbow,
+            ..p
+        };
+        assert!(!pose_independent(&elbow));
     }
 }

@@ -10,12 +10,13 @@ use super::poses::{points, JOINTS};
 use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
 use boom_model::simulation::BoomSimulation;
-use boom_model::steady::{steady_state, PeriodicInputs};
+use boom_model::steady::{steady_state, steady_states, PeriodicInputs, SteadyState};
 use boom_model::structure::Structure;
 use boom_model::DOF;
 use cosim::error::{Error, Result};
 use model_params::Named;
-use pipeline_force_model::forces::bend_forces;
+use pipeline_force_model::bends::BENDS;
+use pipeline_force_model::forces::{bend_forces, pose_independent, section_directions};
 use pipeline_force_model::params::PipelineParams;
 
 /// What every point of a run shares.
@@ -173,14 +174,12 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
         radius_floor: 0.0,
         ..pf.clone()
     };
-    let forces: Vec<_> = (0..n)
-        .map(|k| bend_forces(&exact, None, &elevation, k as f64 * step))
-        .collect();
+    let (load, directions) = stroke_load(&exact, &elevation, n, step);
     let stroke = |radius: &dyn Fn(f64) -> f64| PeriodicInputs {
         step,
-        mid: forces.iter().map(|f| f.mid).collect(),
-        radius: forces.iter().map(|f| f.radius.map(radius)).collect(),
-        directions: forces[0].direction,
+        mid: load.iter().map(|(mid, _)| *mid).collect(),
+        radius: load.iter().map(|(_, r)| r.map(radius)).collect(),
+        directions,
     };
     let physical = (floor > 0.0).then(|| stroke(&|r| r));
     Ok(Prepared {
@@ -190,6 +189,53 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
         chain,
         pf,
     })
+}
+
+/// One stroke's force midpoints and radii (N) at the `n` steps of `step` (s).
+type StrokeLoad = std::sync::Arc<Vec<([f64; BENDS], [f64; BENDS])>>;
+
+thread_local! {
+    /// The last pose-independent stroke load this thread computed, with its parameters,
+    /// step count and step: the points of an envelope share one.
+    static LAST_LOAD: std::cell::RefCell<Option<(PipelineParams, usize, u64, StrokeLoad)>> =
+        const { std::cell::RefCell::new(None) };
+}
+
+/// One stroke of the PipelineForce load at the pose of `elevation` (rad), and the loads'
+/// directions. Where the load's size does not depend on the pose
+/// ([`pose_independent`]: the section model) it is computed once per thread for the
+/// parameters and reused at every pose (the same numbers: the rate extremes of the pump's
+/// box at each time are most of a point's load); otherwise per pose.
+fn stroke_load(
+    pf: &PipelineParams,
+    elevation: &[f64; 7],
+    n: usize,
+    step: f64,
+) -> (StrokeLoad, [[f64; 2]; BENDS]) {
+    let compute = || -> StrokeLoad {
+        std::sync::Arc::new(
+            (0..n)
+                .map(|k| {
+                    let f = bend_forces(pf, None, elevation, k as f64 * step);
+                    (f.mid, f.radius)
+                })
+                .collect(),
+        )
+    };
+    if !pose_independent(pf) {
+        return (compute(), bend_forces(pf, None, elevation, 0.0).direction);
+    }
+    let load = LAST_LOAD.with_borrow_mut(|last| match last {
+        Some((p, count, bits, load)) if p == pf && *count == n && *bits == step.to_bits() => {
+            load.clone()
+        }
+        _ => {
+            let load = compute();
+            *last = Some((pf.clone(), n, step.to_bits(), load.clone()));
+            load
+        }
+    });
+    (load, section_directions(elevation))
 }
 
 /// The steady pumping at `point` (the start-up only with `with_startup`).
@@ -206,10 +252,19 @@ pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointR
         Err(e) => return Ok(PointResult::empty(Status::Refused(e), tip)),
     };
     let mode = structure.modes()[0];
-    let steady = steady_state(boom, &prepared.stroke).map_err(Error::System)?;
-    let physical = match &prepared.physical {
-        Some(stroke) => steady_state(boom, stroke).map_err(Error::System)?,
-        None => steady.clone(),
+    let (steady, physical) = match &prepared.physical {
+        Some(stroke) => {
+            let [steady, physical]: [SteadyState; 2] =
+                steady_states(boom, &[&prepared.stroke, stroke])
+                    .map_err(Error::System)?
+                    .try_into()
+                    .expect("two periods, two steady states");
+            (steady, physical)
+        }
+        None => {
+            let steady = steady_state(boom, &prepared.stroke).map_err(Error::System)?;
+            (steady.clone(), steady)
+        }
     };
     let deg = f64::to_degrees;
     let max_rotation = deg(steady.max_rotation());
