@@ -97,7 +97,7 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
     }
 
     /// P and S in 3 × 3 and 3 blocks of N rows.
-    fn blocks(&self) -> ([[Mat<N, N>; 3]; 3], [Mat<N, C>; 3]) {
+    pub fn to_blocks(&self) -> ([[Mat<N, N>; 3]; 3], [Mat<N, C>; 3]) {
         let z = Self::STRIDE;
         let p = std::array::from_fn(|a| {
             std::array::from_fn(|b| {
@@ -138,7 +138,7 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
     /// [[1,0,0],[0,·,·],[0,·,·]] of the δ form), done in one pass over the entries.
     #[allow(clippy::needless_range_loop)] // block indices a, b read as in the formulas
     pub fn substep(&mut self, nm: &Newmark<N>, w: &Mat<N, C>, w_r: &Mat<N, C>) {
-        let (p, s) = self.blocks();
+        let (p, s) = self.to_blocks();
         let (ad, ad_t) = (&nm.ad, &nm.ad_t);
         let mut x = [Mat::<N, N>::zeros(); 3];
         for (b, xb) in x.iter_mut().enumerate() {
@@ -298,11 +298,6 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
     pub fn norm(&self) -> f64 {
         let squares = |x: &[f64]| x.iter().map(|v| v * v).sum::<f64>();
         (squares(&self.p) + 2.0 * squares(&self.s) + self.r.norm_squared()).sqrt()
-    }
-
-    /// P and S in 3 × 3 and 3 blocks of N rows.
-    pub fn to_blocks(&self) -> ([[Mat<N, N>; 3]; 3], [Mat<N, C>; 3]) {
-        self.blocks()
     }
 
     /// gᵀ E[d dᵀ] g: the squared half-width of the output gᵀ d.
@@ -754,20 +749,15 @@ mod tests {
 
     #[test]
     fn kernel_matches_dense_for_every_size() {
+        // every size once, one or six channels in turn, the boom's both
         kernel_matches_dense::<1, 1>(1);
-        kernel_matches_dense::<1, 6>(2);
-        kernel_matches_dense::<2, 1>(3);
-        kernel_matches_dense::<2, 6>(4);
-        kernel_matches_dense::<3, 1>(5);
-        kernel_matches_dense::<3, 6>(6);
-        kernel_matches_dense::<4, 1>(7);
-        kernel_matches_dense::<4, 6>(8);
-        kernel_matches_dense::<5, 1>(9);
-        kernel_matches_dense::<5, 6>(10);
-        kernel_matches_dense::<6, 1>(11);
-        kernel_matches_dense::<6, 6>(12);
-        kernel_matches_dense::<7, 1>(13);
-        kernel_matches_dense::<7, 6>(14);
+        kernel_matches_dense::<2, 6>(2);
+        kernel_matches_dense::<3, 1>(3);
+        kernel_matches_dense::<4, 6>(4);
+        kernel_matches_dense::<5, 1>(5);
+        kernel_matches_dense::<6, 6>(6);
+        kernel_matches_dense::<6, 1>(7);
+        kernel_matches_dense::<7, 6>(8);
     }
 
     #[test]

@@ -248,9 +248,17 @@ mod tests {
                 p[i * ZP + j] = p[j * ZP + i];
             }
         }
-        let mut f = vec![0.0; Z / 3 * c];
-        f.iter_mut().for_each(|x| *x = 0.3);
-        [a, a_t, l, w, w_r, p, s, f, vec![0.0; ZP * (Z + c)]]
+        [
+            a,
+            a_t,
+            l,
+            w,
+            w_r,
+            p,
+            s,
+            vec![0.3; Z / 3 * c],
+            vec![0.0; ZP * (Z + c)],
+        ]
     }
 
     /// P and S after one step of `kernel` on the random case (`load`: W from L and F).
