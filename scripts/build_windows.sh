@@ -31,8 +31,8 @@ missing() {
   fi
   local minor
   minor="$("$RUSTC" --version | sed -n 's/^rustc 1\.\([0-9]*\).*/\1/p')"
-  if [ -z "$minor" ] || [ "$minor" -lt 88 ]; then
-    echo "$RUSTC is $("$RUSTC" --version), older than the workspace's 1.88 (apt-get install rustc-web cargo-web)"
+  if [ -z "$minor" ] || [ "$minor" -lt 89 ]; then
+    echo "$RUSTC is $("$RUSTC" --version), older than the workspace's 1.89 (apt-get install rustc-web cargo-web)"
     return
   fi
   if [ ! -f "$("$RUSTC" --print sysroot)/lib/rustlib/src/rust/library/Cargo.lock" ]; then

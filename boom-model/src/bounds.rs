@@ -15,7 +15,7 @@
 //!
 //! What the runs use: a whole communication step at once, z_m = A^m z + L_m G D u over the
 //! m held sub-steps ([`Lift`], [`Covariance::lifted_step`], for m = 1 too), whose arithmetic
-//! is `crate::kernel`'s: about 19 000 multiply-adds for the boom (z of 18 entries, six
+//! is `crate::kernel`'s: 14 202 multiply-adds for the boom (z of 18 entries, six
 //! channels), vectorised. The u-block of Σ stays R_c and is never propagated. The sub-step
 //! form ([`Covariance::substep`]: z = (d, v, a) in three N-blocks, the Newmark step
 //! δ = d' − d = Σ_c Ad_c z_c + W u, z'_b = e_b δ + Σ_c f_bc z_c with scalar e, f) is the
@@ -221,7 +221,7 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
     /// process (N × C: the force map times the radii), so that
     /// P' = A^m P A^mᵀ + A^m S W_mᵀ + W_m Sᵀ A^mᵀ + W_m R W_mᵀ and S' = A^m S + W_m R.
     /// Equal to `m` calls of [`Covariance::substep`] up to rounding; the arithmetic is
-    /// `crate::kernel`'s (about 19 000 multiply-adds for the boom).
+    /// `crate::kernel`'s (14 202 multiply-adds for the boom).
     pub fn lifted_step(&mut self, lift: &Lift<N>, force_per_u: &Mat<N, C>) {
         let f_r = force_per_u * self.r;
         let load = kernel::Load {
@@ -236,6 +236,7 @@ impl<const N: usize, const C: usize> Covariance<N, C> {
     /// W Sᵀ Aᵀ + W R Wᵀ, S' = α (A S + W R), R' = α² R (R here any symmetric second moment
     /// of u, not only a correlation). `w(i, k)` is entry (i, k) of W (3N × C).
     pub fn transform(&mut self, a: &KernelMatrix, w: impl Fn(usize, usize) -> f64, alpha: f64) {
+        assert_eq!(a.rows, Self::Z, "the map's size is the moments' (3N)");
         let r = self.r;
         for k in 0..C {
             for i in 0..Self::Z {
@@ -348,6 +349,7 @@ pub struct Lift<const N: usize> {
 /// `kernel::padded``(3N)` rows per column (the rows beyond 3N zero), and its transpose.
 #[derive(Debug, Clone)]
 pub struct KernelMatrix {
+    rows: usize,
     a: Vec<f64>,
     a_t: Vec<f64>,
 }
@@ -355,16 +357,11 @@ pub struct KernelMatrix {
 impl KernelMatrix {
     /// The matrix of `z` rows and columns with entries `entry(i, j)`.
     pub fn new(z: usize, entry: impl Fn(usize, usize) -> f64) -> KernelMatrix {
-        let stride = kernel::padded(z);
-        let (mut a, mut a_t) = (vec![0.0; stride * z], vec![0.0; stride * z]);
-        for j in 0..z {
-            for i in 0..z {
-                let x = entry(i, j);
-                a[j * stride + i] = x;
-                a_t[i * stride + j] = x;
-            }
+        KernelMatrix {
+            rows: z,
+            a: kernel::stored(z, z, &entry),
+            a_t: kernel::stored(z, z, |i, j| entry(j, i)),
         }
-        KernelMatrix { a, a_t }
     }
 }
 
@@ -406,18 +403,9 @@ impl<const N: usize> Lift<N> {
             am = block_mul(&a, &am);
         }
         let am_t = std::array::from_fn(|b| std::array::from_fn(|d| am[b][d].transpose()));
-        let (z, stride) = (3 * N, kernel::padded(3 * N));
+        let z = 3 * N;
         let a = KernelMatrix::new(z, |i, j| am[i / N][j / N][(i % N, j % N)]);
-        let l = (0..stride * N)
-            .map(|k| {
-                let (i, j) = (k % stride, k / stride);
-                if i < z {
-                    lm[i / N][(i % N, j)]
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let l = kernel::stored(z, N, |i, j| lm[i / N][(i % N, j)]);
         Lift {
             m,
             h: nm.h,
@@ -698,6 +686,23 @@ mod tests {
             |cov: &Covariance<N, C>, p2: &DMatrix<f64>, s2: &DMatrix<f64>, what: &str| {
                 let (pb, sb) = cov.to_blocks();
                 let scale = p2.amax().max(s2.amax());
+                // the storage: P exactly symmetric, the padding rows of P and S zero
+                let stride = Covariance::<N, C>::STRIDE;
+                for j in 0..z {
+                    for i in 0..stride {
+                        let got = cov.p[j * stride + i];
+                        if i < z {
+                            assert_eq!(got, cov.p[i * stride + j], "{what}: P[{i},{j}] asymmetric");
+                        } else {
+                            assert_eq!(got, 0.0, "{what}: P's padding row {i}, column {j}");
+                        }
+                    }
+                }
+                for j in 0..C {
+                    for i in z..stride {
+                        assert_eq!(cov.s[j * stride + i], 0.0, "{what}: S's padding row {i}");
+                    }
+                }
                 for i in 0..z {
                     for j in 0..z {
                         let got = pb[i / N][j / N][(i % N, j % N)];

@@ -3,9 +3,10 @@
 //!
 //! P' = A P Aᵀ + X Wᵀ + W Xᵀ and S' = A S + W R with X = A S + ½ W R: the same second
 //! moments as A P Aᵀ + A S Wᵀ + W Sᵀ Aᵀ + W R Wᵀ (R symmetric), in two products —
-//! Y = A [P | S], then P' = [Y_P | X | W] [Aᵀ; Wᵀ; Xᵀ] — of about 17 500 multiply-adds
-//! for the boom (Z = 18, six channels). Each product builds two result columns at a time,
-//! so that a column of the left factor is read once for both.
+//! Y = A [P | S], then the upper triangle of P' = [Y_P | X | W] [Aᵀ; Wᵀ; Xᵀ], mirrored — of
+//! 14 202 multiply-adds for the boom (Z = 18, six channels; `cargo bench -p boom-model
+//! --bench step_cost` counts them). Each product builds two result columns at a time, so
+//! that a column of the left factor is read once for both.
 //!
 //! On x86-64 processors with AVX-512 or AVX2 the same code is compiled for them (eight or
 //! four lanes instead of SSE2's two) and chosen at run time. Fused multiply-adds are not
@@ -17,6 +18,19 @@
 /// vector width of AVX2), the rows beyond `z` zero.
 pub(crate) const fn padded(z: usize) -> usize {
     z.div_ceil(4) * 4
+}
+
+/// A `rows` × `cols` matrix with entries `entry(i, j)` in the kernel's storage: column-major,
+/// [`padded`]`(rows)` rows per column, the rows beyond `rows` zero.
+pub(crate) fn stored(rows: usize, cols: usize, entry: impl Fn(usize, usize) -> f64) -> Vec<f64> {
+    let stride = padded(rows);
+    let mut out = vec![0.0; stride * cols];
+    for j in 0..cols {
+        for i in 0..rows {
+            out[j * stride + i] = entry(i, j);
+        }
+    }
+    out
 }
 
 /// The columns of a column-major matrix stored with ZP rows per column.
@@ -36,7 +50,9 @@ pub(crate) fn columns_mut<const ZP: usize>(x: &mut [f64]) -> &mut [[f64; ZP]] {
 /// The operands of one lifted step: A^m and its transpose (Z × Z), stored with [`padded`]
 /// rows per column, and where W comes from.
 pub(crate) struct LiftedOperands<'a> {
+    /// A^m.
     pub a: &'a [f64],
+    /// Its transpose.
     pub a_t: &'a [f64],
     /// W = L_m F and W R = L_m (F R) from these; `None`: W and W R are already in the
     /// moments' work space.
@@ -45,18 +61,26 @@ pub(crate) struct LiftedOperands<'a> {
 
 /// L_m (Z × N, stored like A^m), F = G D and F R (N × C, column-major).
 pub(crate) struct Load<'a> {
+    /// L_m.
     pub l: &'a [f64],
+    /// F = G D.
     pub f: &'a [f64],
+    /// F R.
     pub f_r: &'a [f64],
 }
 
 /// The moments the step updates in place, stored like A^m: P (Z × Z, symmetric), S
 /// (Z × C); and its work space: W = L_m F, W R (Z × C each) and a scratch of Z × (Z + C).
 pub(crate) struct Moments<'a> {
+    /// P, updated in place.
     pub p: &'a mut [f64],
+    /// S, updated in place.
     pub s: &'a mut [f64],
+    /// W (written here from a [`Load`], or given).
     pub w: &'a mut [f64],
+    /// W R (likewise).
     pub w_r: &'a mut [f64],
+    /// The products' work space.
     pub scratch: &'a mut [f64],
 }
 
@@ -174,12 +198,14 @@ fn lifted_step_body<const Z: usize, const ZP: usize>(op: &LiftedOperands, m: Mom
     }
 }
 
+/// [`lifted_step_body`] compiled for AVX-512 (only called where the processor has it).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx512f")]
 fn lifted_step_avx512<const Z: usize, const ZP: usize>(op: &LiftedOperands, m: Moments) {
     lifted_step_body::<Z, ZP>(op, m)
 }
 
+/// [`lifted_step_body`] compiled for AVX2 (only called where the processor has it).
 #[cfg(target_arch = "x86_64")]
 #[target_feature(enable = "avx2")]
 fn lifted_step_avx2<const Z: usize, const ZP: usize>(op: &LiftedOperands, m: Moments) {
@@ -215,15 +241,8 @@ mod tests {
     fn case<const Z: usize, const ZP: usize>(c: usize, seed: u64) -> [Vec<f64>; 9] {
         let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
         let mut stored = |cols: usize| -> Vec<f64> {
-            (0..cols * ZP)
-                .map(|k| {
-                    if k % ZP < Z {
-                        rng.gen_range(-1.0..1.0)
-                    } else {
-                        0.0
-                    }
-                })
-                .collect()
+            let values: Vec<f64> = (0..Z * cols).map(|_| rng.gen_range(-1.0..1.0)).collect();
+            super::stored(Z, cols, |i, j| values[j * Z + i])
         };
         let (a, l, w, w_r, mut p, s) = (
             stored(Z),
@@ -233,16 +252,7 @@ mod tests {
             stored(Z),
             stored(c),
         );
-        let a_t = (0..Z * ZP)
-            .map(|k| {
-                let (i, j) = (k % ZP, k / ZP);
-                if i < Z {
-                    a[i * ZP + j]
-                } else {
-                    0.0
-                }
-            })
-            .collect();
+        let a_t = super::stored(Z, Z, |i, j| a[i * ZP + j]);
         for j in 0..Z {
             for i in 0..j {
                 p[i * ZP + j] = p[j * ZP + i];
@@ -290,12 +300,12 @@ mod tests {
     #[cfg(target_arch = "x86_64")]
     #[test]
     fn vector_and_baseline_builds_agree_to_the_bit() {
-        assert!(
-            std::arch::is_x86_feature_detected!("avx2"),
-            "the test machines have AVX2"
-        );
+        if !std::arch::is_x86_feature_detected!("avx2") {
+            eprintln!("no AVX2 on this processor: only the baseline build runs here");
+            return;
+        }
         let bits = |x: Vec<f64>| x.into_iter().map(f64::to_bits).collect::<Vec<_>>();
-        for (c, load) in [(6, false), (6, true), (1, false)] {
+        for (c, load) in [(6, false), (6, true), (1, false), (1, true)] {
             let baseline = after(lifted_step_body::<18, 20>, c, load);
             assert!(baseline.iter().any(|x| *x != 0.0));
             // SAFETY (both): each build runs only where the processor has its instructions

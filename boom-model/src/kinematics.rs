@@ -80,10 +80,11 @@ pub fn frame_origins(
 #[derive(Debug, Clone)]
 pub struct Chain {
     /// Section lengths l_2..l_7 (m).
-    pub length: [f64; DOF],
+    length: [f64; DOF],
     /// Absolute elevations φ_2..φ_7 (rad).
-    pub elevation: [f64; DOF],
-    /// l_i (−sin φ_i, cos φ_i) of sections 2..7 (m), computed once: see [`Chain::lever`].
+    elevation: [f64; DOF],
+    /// l_i (−sin φ_i, cos φ_i) of sections 2..7 (m), computed once from the two above (which
+    /// are therefore read-only): see [`Chain::lever`].
     levers: [[f64; 2]; DOF],
 }
 
@@ -107,6 +108,16 @@ impl Chain {
             elevation,
             levers,
         }
+    }
+
+    /// Section lengths l_2..l_7 (m).
+    pub fn length(&self) -> &[f64; DOF] {
+        &self.length
+    }
+
+    /// Absolute elevations φ_2..φ_7 (rad), positive above the horizontal.
+    pub fn elevation(&self) -> &[f64; DOF] {
+        &self.elevation
     }
 
     /// ∂p/∂θ_i = l_i (−sin φ_i, cos φ_i): velocity of a point beyond section i per unit θ_i'.

@@ -10,9 +10,10 @@
 //!
 //! Modules, one concern each: [`params`] (parameters and their checks), [`kinematics`]
 //! (planar D-H chain, Jacobians, consistent mass), [`structure`] (M, C, K),
-//! [`newmark`] (the integrator), [`bounds`] (the covariance recursion), [`simulation`]
-//! (one run with held inputs), [`steady`] (the periodic steady state), [`sine`] (the offsets' sine), [`impulse`] (the
-//! response to one held load), [`worst_case`], [`nonlinear`].
+//! [`newmark`] (the integrator), [`bounds`] (the covariance recursion; its dense kernel in
+//! `kernel`), [`simulation`] (one run with held inputs), [`steady`] (the periodic steady
+//! state), [`sine`] (the offsets' sine), [`impulse`] (the response to one held load),
+//! [`worst_case`], [`nonlinear`].
 
 // `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]

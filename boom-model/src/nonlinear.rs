@@ -102,7 +102,7 @@ impl NonlinearChain {
         Ok(NonlinearChain {
             mu,
             lever: Chain::weight_levers(&m),
-            inertia: std::array::from_fn(|i| m[i] * chain.length[i].powi(2) / 12.0),
+            inertia: std::array::from_fn(|i| m[i] * chain.length()[i].powi(2) / 12.0),
             stiffness: chain_matrix(&p.stiffness),
             // the linear model's C: joint dampers (the chain in c) or C = α M at the pose
             damping: linear.damping,
@@ -129,8 +129,8 @@ impl NonlinearChain {
         f: &[f64; BENDS],
         dirs: &[[f64; 2]; BENDS],
     ) -> Vector<DOF> {
-        let phi = Vector::<DOF>::from_fn(|i, _| self.chain.elevation[i] + theta[i]);
-        let l = &self.chain.length;
+        let phi = Vector::<DOF>::from_fn(|i, _| self.chain.elevation()[i] + theta[i]);
+        let l = self.chain.length();
         let mut mass = Mat::<DOF, DOF>::zeros();
         let mut rhs = self.preload - self.stiffness * theta - self.damping * omega;
         for j in 0..DOF {
@@ -225,7 +225,7 @@ impl NonlinearChain {
     pub fn tip_vertical(&self, theta: &Vector<DOF>) -> f64 {
         (0..DOF)
             .map(|i| {
-                let (l, pose) = (self.chain.length[i], self.chain.elevation[i]);
+                let (l, pose) = (self.chain.length()[i], self.chain.elevation()[i]);
                 l * ((pose + theta[i]).sin() - pose.sin())
             })
             .sum()

@@ -392,7 +392,7 @@ impl BoomSimulation {
             out.offset_lower[k] = offset(i, lo);
             out.offset_upper[k] = offset(i, hi);
             out.offset_sample[k] = offset(i, sample);
-            out.section_angle[k] = deg(self.chain.elevation[i] + mid);
+            out.section_angle[k] = deg(self.chain.elevation()[i] + mid);
         }
         let g = &self.tip_gradient;
         out.tip_mid = g.dot(&self.mid.d);

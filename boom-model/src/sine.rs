@@ -18,7 +18,8 @@ const S: [f64; 6] = [
     f64::from_bits(0x3de5_d93a_5acf_d57c),
 ];
 
-/// sin x (x in rad), within one unit in the last place of the correctly rounded value.
+/// sin x (x in rad). fdlibm states its kernel's error below one unit in the last place;
+/// tested within one unit of the C library's `sin`.
 pub fn sin(x: f64) -> f64 {
     if !(x.abs() <= std::f64::consts::FRAC_PI_4) {
         return x.sin();

@@ -14,9 +14,10 @@
 //! strokes it covers. Runs of steps with the same radius share one Φ and are composed by
 //! squaring. Every Φ and every composition keeps the block form [[A, X], [0, α I]], so a
 //! composition is 18 × 18 products and one congruence of the second moment by the bound's
-//! kernel ([`Covariance::transform`]), not 24 × 24 products. One stroke of the ordinary recursion from Σ* gives the half-width at every
-//! phase; the midpoint's periodic state is z* = (I − A^n)⁻¹ b (b one stroke from rest) and
-//! one stroke from it gives the midpoint at every phase.
+//! kernel ([`Covariance::transform`]), not 24 × 24 products. One stroke of the ordinary
+//! recursion from Σ* gives the half-width at every phase; the midpoint's periodic state is
+//! z* = (I − A^n)⁻¹ b (b one stroke from rest) and one stroke from it gives the midpoint at
+//! every phase.
 //!
 //! The result is the same as a time-marched run long enough for the start-up to die out
 //! (tested to 1e-6), at the cost of a few strokes.
@@ -103,6 +104,7 @@ struct Phi {
 }
 
 impl Phi {
+    /// Φ from its blocks A (3N × 3N), X (3N × C) and the decay α.
     fn new(a: Mat<{ 3 * DOF }, { 3 * DOF }>, x: Mat<{ 3 * DOF }, BENDS>, alpha: f64) -> Phi {
         Phi {
             kernel_a: KernelMatrix::new(3 * DOF, |i, j| a[(i, j)]),
@@ -139,23 +141,25 @@ impl Affine {
         }
     }
 
+    /// The maps one after the other (None if there are none).
+    fn compose(maps: impl IntoIterator<Item = Affine>) -> Option<Affine> {
+        maps.into_iter().reduce(|done, next| done.then(&next))
+    }
+
     /// `self` applied `count` ≥ 1 times (squaring).
     fn power(&self, mut count: usize) -> Affine {
-        let mut result: Option<Affine> = None;
+        let mut factors = vec![];
         let mut base = self.clone();
         while count > 0 {
             if count & 1 == 1 {
-                result = Some(match result {
-                    None => base.clone(),
-                    Some(r) => r.then(&base),
-                });
+                factors.push(base.clone());
             }
             count >>= 1;
             if count > 0 {
                 base = base.then(&base);
             }
         }
-        result.expect("count ≥ 1")
+        Affine::compose(factors).expect("count ≥ 1")
     }
 }
 
@@ -314,14 +318,18 @@ pub fn steady_states(
     let Some(first) = periods.first() else {
         return Ok(vec![]);
     };
-    if let Some(other) = periods
-        .iter()
-        .find(|p| p.step != first.step || p.directions != first.directions)
-    {
-        return Err(format!(
-            "periods with different steps ({} s, {} s) or directions share no stroke map",
-            first.step, other.step
-        ));
+    for (k, p) in periods.iter().enumerate() {
+        if p.step != first.step {
+            return Err(format!(
+                "period {k}'s step {} s is not period 0's {} s: they share no stroke map",
+                p.step, first.step
+            ));
+        }
+        if p.directions != first.directions {
+            return Err(format!(
+                "period {k}'s force directions are not period 0's: they share no stroke map"
+            ));
+        }
     }
     let map = StrokeMap::new(params, first)?;
     periods
@@ -366,21 +374,17 @@ fn steady_on(
         }
     };
     // the stroke: runs of equal radius composed by squaring
-    let mut stroke: Option<Affine> = None;
+    let mut runs = vec![];
     let mut k = 0;
     while k < n {
         let mut run = 1;
         while k + run < n && inputs.radius[k + run] == inputs.radius[k] {
             run += 1;
         }
-        let part = step_map(&inputs.radius[k]).power(run);
-        stroke = Some(match stroke {
-            None => part,
-            Some(s) => s.then(&part),
-        });
+        runs.push(step_map(&inputs.radius[k]).power(run));
         k += run;
     }
-    let stroke = stroke.expect("a period has at least one step");
+    let stroke = Affine::compose(runs).expect("a period has at least one step");
     // Σ* = Σ_j 𝒜^j Q 𝒜^jᵀ by doubling
     let mut x = stroke.q;
     let mut b = stroke.phi;

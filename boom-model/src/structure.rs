@@ -105,7 +105,7 @@ impl Structure {
         let mass = match p.mass_model {
             MassModel::PaperDiagonal => {
                 Mat::<DOF, DOF>::from_diagonal(&Vector::<DOF>::from_fn(|i, _| {
-                    rods[i] * chain.length[i].powi(2) / 3.0
+                    rods[i] * chain.length()[i].powi(2) / 3.0
                 }))
             }
             MassModel::Consistent => chain.consistent_mass(&rods),
@@ -131,7 +131,7 @@ impl Structure {
             return Err(format!(
                 "the boom cannot hold the pose pose[2..7] = [{}] deg (section elevations [{}] deg): K + K_g is not positive definite; softest mode: eigenvalue {lowest:.4e} N.m/rad, shape theta[2..7] = ({}), mostly section {}, whose gravity stiffness {:.4e} N.m/rad the joint springs k[2..7] = {:?} N.m/rad cannot carry (gravity_stiffness = false drops K_g)",
                 degrees(&p.pose[1..]),
-                degrees(&chain.elevation),
+                degrees(chain.elevation()),
                 parts.join(", "),
                 dominant + 2,
                 gravity_stiffness[dominant],

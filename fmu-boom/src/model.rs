@@ -20,88 +20,105 @@ struct Running {
     slots: Slots,
 }
 
+/// A per-rod output array: its value references and where the run's outputs hold it.
+type RodOutput = ([u32; 7], fn(&BoomOutputs) -> &[f64; 7]);
+
+/// A tip output: its value reference and where the run's outputs hold it.
+type TipOutput = (u32, fn(&BoomOutputs) -> f64);
+
+/// The per-rod output arrays (one table, so that a reference cannot be paired with another
+/// array's values).
+const ROD_OUTPUTS: [RodOutput; 9] = [
+    (vr::THETA_MID, |o| &o.theta_mid),
+    (vr::THETA_LOWER, |o| &o.theta_lower),
+    (vr::THETA_UPPER, |o| &o.theta_upper),
+    (vr::THETA_SAMPLE, |o| &o.theta_sample),
+    (vr::OFFSET_MID, |o| &o.offset_mid),
+    (vr::OFFSET_LOWER, |o| &o.offset_lower),
+    (vr::OFFSET_UPPER, |o| &o.offset_upper),
+    (vr::OFFSET_SAMPLE, |o| &o.offset_sample),
+    (vr::SECTION_ANGLE, |o| &o.section_angle),
+];
+
+/// The tip's outputs likewise.
+const TIP_OUTPUTS: [TipOutput; 4] = [
+    (vr::TIP_MID, |o| o.tip_mid),
+    (vr::TIP_LOWER, |o| o.tip_lower),
+    (vr::TIP_UPPER, |o| o.tip_upper),
+    (vr::TIP_SAMPLE, |o| o.tip_sample),
+];
+
 /// The store positions of the inputs read and the outputs written at every step, resolved
 /// once per instance (the value references are the generated `vr` constants).
 #[derive(Debug, Clone)]
 struct Slots {
-    /// F_mid, F_rad, F_sample, dir_x, dir_z by bend.
-    inputs: [[usize; BENDS]; 5],
-    /// The nine per-rod output arrays in [`write_outputs`]' order.
+    /// F_mid by bend.
+    mid: [usize; BENDS],
+    /// F_rad by bend.
+    radius: [usize; BENDS],
+    /// F_sample by bend.
+    sample: [usize; BENDS],
+    /// dir_x by bend.
+    dir_x: [usize; BENDS],
+    /// dir_z by bend.
+    dir_z: [usize; BENDS],
+    /// [`ROD_OUTPUTS`]' arrays, in its order.
     rods: [[usize; 7]; 9],
-    /// tip_mid, tip_lower, tip_upper, tip_sample.
+    /// [`TIP_OUTPUTS`]', in its order.
     tip: [usize; 4],
 }
 
+/// The store positions of the Real value references `refs`.
+fn positions<const K: usize>(store: &Store, refs: &[u32; K]) -> Result<[usize; K], String> {
+    let mut out = [0; K];
+    for (p, r) in out.iter_mut().zip(refs) {
+        *p = store
+            .position(Kind::Real, *r)
+            .ok_or_else(|| format!("the model description has no Real value reference {r}"))?;
+    }
+    Ok(out)
+}
+
 impl Slots {
+    /// The positions in `store` (an error names a reference the store does not hold).
     fn new(store: &Store) -> Result<Slots, String> {
-        fn resolve<const K: usize>(store: &Store, refs: &[u32; K]) -> Result<[usize; K], String> {
-            let mut out = [0; K];
-            for (p, r) in out.iter_mut().zip(refs) {
-                *p = store.position(Kind::Real, *r).ok_or_else(|| {
-                    format!("the model description has no Real value reference {r}")
-                })?;
-            }
-            Ok(out)
+        let mut rods = [[0; 7]; 9];
+        for (p, (refs, _)) in rods.iter_mut().zip(&ROD_OUTPUTS) {
+            *p = positions(store, refs)?;
         }
-        let inputs = [vr::F_MID, vr::F_RAD, vr::F_SAMPLE, vr::DIR_X, vr::DIR_Z];
-        let rods = [
-            vr::THETA_MID,
-            vr::THETA_LOWER,
-            vr::THETA_UPPER,
-            vr::THETA_SAMPLE,
-            vr::OFFSET_MID,
-            vr::OFFSET_LOWER,
-            vr::OFFSET_UPPER,
-            vr::OFFSET_SAMPLE,
-            vr::SECTION_ANGLE,
-        ];
-        let tip = [vr::TIP_MID, vr::TIP_LOWER, vr::TIP_UPPER, vr::TIP_SAMPLE];
-        let mut slots = Slots {
-            inputs: [[0; BENDS]; 5],
-            rods: [[0; 7]; 9],
-            tip: resolve(store, &tip)?,
-        };
-        for (p, refs) in slots.inputs.iter_mut().zip(&inputs) {
-            *p = resolve(store, refs)?;
-        }
-        for (p, refs) in slots.rods.iter_mut().zip(&rods) {
-            *p = resolve(store, refs)?;
-        }
-        Ok(slots)
+        Ok(Slots {
+            mid: positions(store, &vr::F_MID)?,
+            radius: positions(store, &vr::F_RAD)?,
+            sample: positions(store, &vr::F_SAMPLE)?,
+            dir_x: positions(store, &vr::DIR_X)?,
+            dir_z: positions(store, &vr::DIR_Z)?,
+            rods,
+            tip: positions(store, &TIP_OUTPUTS.map(|(r, _)| r))?,
+        })
     }
 
+    /// The bend inputs from the store, checked.
     fn read_inputs(&self, store: &Store) -> Result<BendInputs, String> {
         let real = |slots: &[usize; BENDS]| slots.map(|p| store.real_at(p));
-        let [mid, radius, sample, x, z] = self.inputs.each_ref().map(real);
+        let (x, z) = (real(&self.dir_x), real(&self.dir_z));
         BendInputs {
-            mid,
-            radius,
-            sample,
+            mid: real(&self.mid),
+            radius: real(&self.radius),
+            sample: real(&self.sample),
             directions: std::array::from_fn(|b| [x[b], z[b]]),
         }
         .checked()
     }
 
+    /// Every output into the store.
     fn write_outputs(&self, store: &mut Store, out: &BoomOutputs) {
-        let arrays: [&[f64; 7]; 9] = [
-            &out.theta_mid,
-            &out.theta_lower,
-            &out.theta_upper,
-            &out.theta_sample,
-            &out.offset_mid,
-            &out.offset_lower,
-            &out.offset_upper,
-            &out.offset_sample,
-            &out.section_angle,
-        ];
-        for (slots, values) in self.rods.iter().zip(arrays) {
-            for (p, x) in slots.iter().zip(values) {
+        for (slots, (_, values)) in self.rods.iter().zip(&ROD_OUTPUTS) {
+            for (p, x) in slots.iter().zip(values(out)) {
                 store.set_real_at(*p, *x);
             }
         }
-        let tip = [out.tip_mid, out.tip_lower, out.tip_upper, out.tip_sample];
-        for (p, x) in self.tip.iter().zip(tip) {
-            store.set_real_at(*p, x);
+        for (p, (_, value)) in self.tip.iter().zip(&TIP_OUTPUTS) {
+            store.set_real_at(*p, value(out));
         }
         store.set_boolean(vr::VALID, out.valid);
     }

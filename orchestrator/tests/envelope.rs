@@ -67,7 +67,7 @@ fn the_library_path_equals_a_cosimulation_of_the_fmus() {
             overrides.push((
                 "pf".into(),
                 format!("section_angle[{}]", d + 2),
-                format!("{:?}", chain.elevation[d].to_degrees()),
+                format!("{:?}", chain.elevation()[d].to_degrees()),
             ));
         }
         overrides.push(("pf".into(), "section_angle[1]".into(), "90.0".into()));

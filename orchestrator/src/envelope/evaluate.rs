@@ -242,7 +242,7 @@ fn stroke_load(
 pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointResult> {
     let prepared = prepare(case, point)?;
     let (boom, chain) = (&prepared.boom, &prepared.chain);
-    let p = points(&chain.length, &chain.elevation);
+    let p = points(chain.length(), chain.elevation());
     let tip = [p[JOINTS][0], case.base_height + p[JOINTS][1]];
     if p.iter().any(|q| q[1] < -case.base_height) {
         return Ok(PointResult::empty(Status::BelowGround, tip));
@@ -318,4 +318,70 @@ pub fn march(
         out.push(sim.outputs());
     }
     Ok(out)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn elevation(pose_deg: [f64; 6]) -> [f64; 7] {
+        let mut e = [0.0; 7];
+        let mut sum = 0.0;
+        for (j, q) in pose_deg.iter().enumerate() {
+            sum += q.to_radians();
+            e[j + 1] = sum;
+        }
+        e
+    }
+
+    /// The stroke load as computed fresh at one pose, with no cache.
+    fn fresh(
+        pf: &PipelineParams,
+        e: &[f64; 7],
+        n: usize,
+        step: f64,
+    ) -> Vec<([f64; BENDS], [f64; BENDS])> {
+        (0..n)
+            .map(|k| {
+                let f = bend_forces(pf, None, e, k as f64 * step);
+                (f.mid, f.radius)
+            })
+            .collect()
+    }
+
+    #[test]
+    fn the_cached_stroke_load_is_the_fresh_one_at_each_pose() {
+        let pf = PipelineParams::defaults();
+        assert!(
+            pose_independent(&pf),
+            "the shipped load is the section model's"
+        );
+        let (a, b) = (
+            elevation([50.0, -20.0, -30.0, -40.0, -50.0, -60.0]),
+            elevation([70.0, 10.0, -80.0, 20.0, -10.0, 5.0]),
+        );
+        let (n, step) = (40, 0.2);
+        let _ = stroke_load(&pf, &a, n, step);
+        let (load, dirs) = stroke_load(&pf, &b, n, step);
+        assert_eq!(
+            *load,
+            fresh(&pf, &b, n, step),
+            "cached load at the second pose"
+        );
+        assert_eq!(dirs, bend_forces(&pf, None, &b, 0.0).direction);
+        // a changed parameter, step count or step computes anew
+        let mut floored = pf.clone();
+        floored.radius_floor *= 2.0;
+        let (load, _) = stroke_load(&floored, &b, n, step);
+        assert_eq!(*load, fresh(&floored, &b, n, step));
+        assert_ne!(
+            *load,
+            fresh(&pf, &b, n, step),
+            "the allowance changes the load"
+        );
+        let (load, _) = stroke_load(&floored, &b, n + 3, step);
+        assert_eq!(*load, fresh(&floored, &b, n + 3, step));
+        let (load, _) = stroke_load(&floored, &b, n + 3, 0.15);
+        assert_eq!(*load, fresh(&floored, &b, n + 3, 0.15));
+    }
 }
