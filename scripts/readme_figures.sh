@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
-# The README's two pictures, generated from the default study: copies figure6.png (Monte
-# Carlo samples inside the bounds, the attained worst case) and sweep.png (the stroke-rate
-# resonance chart) from results/default-study/ to docs/images/.
+# The README's pictures, generated from the default study: copies figure6.png (Monte Carlo
+# samples inside the bounds, the attained worst case) and sweep.png (the stroke-rate
+# resonance chart) from results/default-study/ to docs/images/, and adds the report's
+# first PDF page (report-page1.png) and a screenshot of report.html in headless Chromium
+# (report-screenshot.png; needs bash scripts/setup.sh report and the test venv).
 #
 # usage: scripts/readme_figures.sh [--rerun]
 #   Reuses results/default-study when it is a complete default study: the marker
@@ -39,4 +41,12 @@ for f in figure6.png sweep.png; do
   cp "$STUDY/$f" "docs/images/$f.partial"
   mv "docs/images/$f.partial" "docs/images/$f"
 done
-echo "readme_figures: wrote docs/images/figure6.png and docs/images/sweep.png from $STUDY" >&2
+# the report as a reader sees it: report.pdf's first page and report.html in the browser
+bash scripts/setup.sh report
+target/release/boomsim report "$STUDY" --pdf >&2
+pdftoppm -r 80 -png -f 1 -l 1 -singlefile "$STUDY/report.pdf" docs/images/report-page1.partial
+mv docs/images/report-page1.partial.png docs/images/report-page1.png
+.venv/bin/python scripts/browser_check.py "$STUDY/report.html" \
+  --screenshot docs/images/report-screenshot.partial.png >/dev/null
+mv docs/images/report-screenshot.partial.png docs/images/report-screenshot.png
+echo "readme_figures: wrote docs/images/figure6.png, sweep.png, report-page1.png and report-screenshot.png from $STUDY" >&2

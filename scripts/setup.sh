@@ -11,6 +11,8 @@
 #   windows  the Windows build (scripts/build_windows.sh, scripts/package.sh --windows) and
 #            its Wine tests: rustc-web, cargo-web, rust-web-src, gcc-mingw-w64-x86-64, wine64
 #   fuzz     the fuzz smoke (scripts/fuzz.sh): g++, cargo-fuzz
+#   report   report.pdf (boomsim study --pdf, boomsim report --pdf) and the report's browser
+#            test: chromium (headless), poppler-utils (pdftoppm, pdftotext, pdffonts)
 #   test     every job above and the Python venv .venv (tests/requirements.txt)
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -70,6 +72,14 @@ job_fuzz() {
     "cargo fuzz --version" cargo install --quiet --locked --version ^0.13 cargo-fuzz
 }
 
+job_report() {
+  group report chromium "headless Chromium prints report.html as report.pdf and opens it in the report's browser test" \
+    "command -v chromium" apt_install chromium
+  group report poppler-utils "pdftoppm, pdftotext, pdffonts, pdfimages: the report's PDF test" \
+    "command -v pdftoppm && command -v pdftotext && command -v pdffonts && command -v pdfimages" \
+    apt_install poppler-utils
+}
+
 venv_install() {
   [ -x "$ROOT/.venv/bin/python" ] || python3 -m venv "$ROOT/.venv"
   "$ROOT/.venv/bin/pip" install -q --disable-pip-version-check -r "$ROOT/tests/requirements.txt"
@@ -81,20 +91,21 @@ job_test() {
   job_cluster
   job_windows
   job_fuzz
+  job_report
   group test "python3-venv" "the venv of the Python tests" \
     "python3 -c 'import ensurepip, venv'" apt_install python3-venv
-  group test "a venv at .venv with tests/requirements.txt (fmpy 0.3.32, pytest, pytest-xdist, scipy, pythonfmu, pythonfmu3, libcosimpy)" \
+  group test "a venv at .venv with tests/requirements.txt (fmpy 0.3.32, pytest, pytest-xdist, scipy, pythonfmu, pythonfmu3, libcosimpy, websocket-client)" \
     "the FMU tests in standard tools, two files at a time" \
-    "'$ROOT/.venv/bin/python' -c 'import fmpy, pytest, xdist, scipy, pythonfmu, pythonfmu3, libcosimpy; assert fmpy.__version__ == \"0.3.32\"'" \
+    "'$ROOT/.venv/bin/python' -c 'import fmpy, pytest, xdist, scipy, pythonfmu, pythonfmu3, libcosimpy, websocket; assert fmpy.__version__ == \"0.3.32\"'" \
     venv_install
 }
 
 [ $# -gt 0 ] || set -- test
 for job in "$@"; do
   case "$job" in
-    study | dem | cluster | windows | fuzz | test) ;;
+    study | dem | cluster | windows | fuzz | report | test) ;;
     *)
-      echo "setup: unknown job $job (study, dem, cluster, windows, fuzz or test)" >&2
+      echo "setup: unknown job $job (study, dem, cluster, windows, fuzz, report or test)" >&2
       exit 2
       ;;
   esac

@@ -108,7 +108,7 @@ def test_the_study_on_the_fmi3_system_gives_the_same_figures(studies):
     files3 = sorted(p.relative_to(studies / "3") for p in (studies / "3").rglob("*") if p.is_file())
     assert files2 == files3 and len(files2) > 8
     for f in files2:
-        if f.name == "report.md":
+        if f.name in ("report.md", "report.html"):  # the system's path, the time written
             continue
         assert (studies / "2" / f).read_bytes() == (studies / "3" / f).read_bytes(), f
     r2 = (studies / "2" / "report.md").read_text()

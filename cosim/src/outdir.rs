@@ -81,6 +81,11 @@ impl ResultDir {
         })
     }
 
+    /// The partial directory being written (for a tool that writes a file there itself).
+    pub fn path(&self) -> &Path {
+        self.tmp.path()
+    }
+
     /// Writes `name` (a path relative to the directory; its folder must exist).
     pub fn write_bytes(&self, name: &str, bytes: &[u8]) -> Result<()> {
         std::fs::write(self.tmp.path().join(name), bytes)

@@ -7,7 +7,10 @@
 //! bound rests on: each source alone), [`box_check`] (the box's own fixed-parameter loads
 //! against the bound), [`per_stroke`] (the exact bound when every stroke has its own
 //! changeover), [`worst_case`] (the attained worst case and the nonlinear check),
-//! [`report`] (the report text and tables), [`plot`] (the figures; [`png`] their pictures),
+//! [`report`] (the report text and tables), [`html`] (the report as one HTML document;
+//! [`pdf`] printed by Chromium; [`provenance`] the line saying when and by what;
+//! [`report_cmd`] `boomsim report`),
+//! [`plot`] (the figures; [`png`] their pictures),
 //! [`sweep`] (one-parameter sweeps), [`envelope`] (`boomsim envelope`: steady pumping over
 //! the working range), [`shard`] (indexed runs split over processes), [`nonlinear_cmd`] (`boomsim nonlinear`),
 //! [`dem_cmd`] (`boomsim dem`: the LIGGGHTS excitation of the `dem-excitation` crate),
@@ -21,12 +24,16 @@ pub mod box_check;
 pub mod budget;
 pub mod dem_cmd;
 pub mod envelope;
+pub mod html;
 pub mod naming;
 pub mod nonlinear_cmd;
+pub mod pdf;
 pub mod per_stroke;
 pub mod plot;
 pub mod png;
+pub mod provenance;
 pub mod report;
+pub mod report_cmd;
 pub mod run_cmd;
 pub mod shard;
 pub mod shipped;

@@ -20,7 +20,8 @@ struct Cli {
 enum Command {
     /// Run a system (.ssp, .ssd beside its FMUs, or a single .fmu) and write a CSV.
     Run(orchestrator::run_cmd::RunArgs),
-    /// The bounds study: bounds run, Monte Carlo, checks, Table 8, figures, report.
+    /// The bounds study: bounds run, Monte Carlo, checks, Table 8, figures, the report
+    /// (report.md, report.html, with --pdf report.pdf).
     Study {
         /// What to run.
         #[command(flatten)]
@@ -47,6 +48,9 @@ enum Command {
     /// The nonlinear reference chain (large rotations, gravity, preloaded springs, forces
     /// turning with the sections) and its linearisation, driven by a force table.
     Nonlinear(orchestrator::nonlinear_cmd::NonlinearArgs),
+    /// A results folder's report.html written again from its report.md and figures, and
+    /// with --pdf its report.pdf (headless Chromium).
+    Report(orchestrator::report_cmd::ReportArgs),
     /// Show an FMU's variables, causality, units and capabilities.
     Info {
         /// The FMU.
@@ -105,6 +109,7 @@ fn main() {
         Command::Nonlinear(args) => {
             orchestrator::nonlinear_cmd::execute(&args).map_err(anyhow::Error::from)
         }
+        Command::Report(args) => orchestrator::report_cmd::from_command_line(&args),
         Command::Info { fmu } => orchestrator::run_cmd::info(fmu),
         Command::Check { fmu } => orchestrator::run_cmd::check(fmu),
     };

@@ -132,6 +132,51 @@ pub fn drop_hidden_points(
     kept
 }
 
+/// The width (CSS px, 96 per inch) a figure is printed at in `report.html` and
+/// `report.pdf`: the text width of an A4 page with 15 mm margins (180 mm).
+pub const PRINT_WIDTH_PX: f64 = 180.0 / 25.4 * 96.0;
+
+/// The smallest text size (pt) of a figure printed at [`PRINT_WIDTH_PX`]: the tick labels.
+pub const SMALLEST_PRINTED_PT: f64 = 7.0;
+
+/// Font size (px, as plotters takes it: the SVG's size is 0.806 of it) of tick labels, axis
+/// descriptions, legends and the notes inside a chart; with figures at most 900 px wide the
+/// smallest text prints at 7.3 pt ([`SMALLEST_PRINTED_PT`]).
+const TEXT: u32 = 16;
+
+/// Font size of a panel's caption.
+const PANEL_TITLE: u32 = 18;
+
+/// Font size of a figure's title.
+const TITLE: u32 = 22;
+
+/// What keeps a figure's SVG from printing well, one line each: a text that leaves the view
+/// box (cut at its edge) and text smaller than [`SMALLEST_PRINTED_PT`] when the figure is
+/// printed [`PRINT_WIDTH_PX`] wide. Empty: every text inside and legible.
+pub fn layout_problems(svg: &str) -> Result<Vec<String>> {
+    let ((width, height), texts) = crate::png::text_boxes(svg)?;
+    let printed_pt = |px: f32| f64::from(px) * PRINT_WIDTH_PX / f64::from(width) * 0.75;
+    let mut problems = Vec::new();
+    for t in texts.iter().filter(|t| !t.text.trim().is_empty()) {
+        let [x0, y0, x1, y1] = t.extent;
+        if x0 < 0.0 || y0 < 0.0 || x1 > width || y1 > height {
+            problems.push(format!(
+                "{:?} at [{x0:.1}, {y0:.1}, {x1:.1}, {y1:.1}] leaves the view box {width} x {height}",
+                t.text.trim()
+            ));
+        }
+        if printed_pt(t.font_size) < SMALLEST_PRINTED_PT {
+            problems.push(format!(
+                "{:?} prints at {:.1} pt (font {} px in {width} px), below {SMALLEST_PRINTED_PT} pt",
+                t.text.trim(),
+                printed_pt(t.font_size),
+                t.font_size
+            ));
+        }
+    }
+    Ok(problems)
+}
+
 /// One panel: several (points, colour) curves.
 struct Panel {
     title: String,
@@ -139,25 +184,36 @@ struct Panel {
     curves: Vec<(Vec<(f64, f64)>, RGBColor)>,
 }
 
-fn draw(panels: &[Panel], rows: usize, cols: usize, title: &str) -> Result<String> {
+/// Panels of `size` (px) in `rows` × `cols` under the figure's `title`.
+fn draw(
+    panels: &[Panel],
+    (rows, cols): (usize, usize),
+    size: (u32, u32),
+    title: &str,
+) -> Result<String> {
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (420 * cols as u32, 300 * rows as u32 + 40))
-            .into_drawing_area();
+        let root =
+            SVGBackend::with_string(&mut svg, (size.0 * cols as u32, size.1 * rows as u32 + 40))
+                .into_drawing_area();
         root.fill(&WHITE).map_err(plot_error)?;
-        let root = root.titled(title, ("sans-serif", 22)).map_err(plot_error)?;
+        let root = root
+            .titled(title, ("sans-serif", TITLE))
+            .map_err(plot_error)?;
         for (area, p) in root.split_evenly((rows, cols)).iter().zip(panels) {
             let t = range(p.curves.iter().flat_map(|(c, _)| c.iter().map(|x| x.0)));
             let y = range(p.curves.iter().flat_map(|(c, _)| c.iter().map(|x| x.1)));
             let mut chart = ChartBuilder::on(area)
-                .caption(&p.title, ("sans-serif", 16))
+                .caption(&p.title, ("sans-serif", PANEL_TITLE))
                 .margin(8)
-                .x_label_area_size(32)
-                .y_label_area_size(64)
+                .x_label_area_size(40)
+                .y_label_area_size(72)
                 .build_cartesian_2d(t.0..t.1, y.0..y.1)
                 .map_err(plot_error)?;
             chart
                 .configure_mesh()
+                .label_style(("sans-serif", TEXT))
+                .axis_desc_style(("sans-serif", TEXT))
                 .x_desc("t (s)")
                 .y_desc(p.y_label.as_str())
                 .draw()
@@ -247,8 +303,8 @@ pub fn figure5(bounds: &Series) -> Result<Figure> {
     }
     Figure::from_svg(draw(
         &panels,
-        2,
-        3,
+        (3, 2),
+        (450, 300),
         "Figure 5: pipe-bend forces, midpoint and interval",
     )?)
 }
@@ -294,8 +350,8 @@ pub fn figure6(runs: &StudyRuns, worst: &crate::worst_case::WorstCases) -> Resul
     panels.push(panel("tip", "tip (vertical)".into(), "displacement (m)")?);
     Figure::from_svg(draw(
         &panels,
-        2,
-        4,
+        (4, 2),
+        (450, 260),
         "Figure 6: Monte Carlo samples inside the bounds; the worst case (green) reaches them",
     )?)
 }
@@ -346,15 +402,17 @@ pub fn sweep_figure(
         let mut chart = ChartBuilder::on(&root)
             .caption(
                 "Resonance chart: the tip's swing against the swept parameter",
-                ("sans-serif", 20),
+                ("sans-serif", TITLE),
             )
             .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(70)
+            .x_label_area_size(48)
+            .y_label_area_size(72)
             .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
             .map_err(plot_error)?;
         chart
             .configure_mesh()
+            .label_style(("sans-serif", TEXT))
+            .axis_desc_style(("sans-serif", TEXT))
             .x_desc(x_label.as_str())
             .y_desc("tip (m)")
             .draw()
@@ -419,6 +477,7 @@ pub fn sweep_figure(
         }
         chart
             .configure_series_labels()
+            .label_font(("sans-serif", TEXT))
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .draw()
@@ -508,21 +567,23 @@ pub fn reach_diagram(
     let scale = |v: f64| if hi > lo { (v - lo) / (hi - lo) } else { 0.5 };
     let mut svg = String::new();
     {
-        let root = SVGBackend::with_string(&mut svg, (1000, 760)).into_drawing_area();
+        let root = SVGBackend::with_string(&mut svg, (900, 700)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_error)?;
-        let (main, bar) = root.split_horizontally(860);
+        let (main, bar) = root.split_horizontally(770);
         let mut chart = ChartBuilder::on(&main)
             .caption(
                 "Vibration reach diagram: worst steady-pumping tip half-width",
-                ("sans-serif", 20),
+                ("sans-serif", TITLE),
             )
             .margin(12)
-            .x_label_area_size(40)
-            .y_label_area_size(60)
+            .x_label_area_size(48)
+            .y_label_area_size(64)
             .build_cartesian_2d(xr.0..xr.1, yr.0..yr.1)
             .map_err(plot_error)?;
         chart
             .configure_mesh()
+            .label_style(("sans-serif", TEXT))
+            .axis_desc_style(("sans-serif", TEXT))
             .x_desc("reach from the slewing axis (m)")
             .y_desc("height above the turret base (m)")
             .draw()
@@ -567,7 +628,7 @@ pub fn reach_diagram(
                             status => format!("default pose: {}", status.replace('_', " ")),
                         },
                         (tip.0 + 0.5, tip.1 + 0.5),
-                        ("sans-serif", 14),
+                        ("sans-serif", TEXT),
                     )])
                     .map_err(plot_error)?;
             }
@@ -575,17 +636,19 @@ pub fn reach_diagram(
         chart
             .configure_series_labels()
             .position(SeriesLabelPosition::UpperLeft)
+            .label_font(("sans-serif", TEXT))
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
             .draw()
             .map_err(plot_error)?;
-        // the colour scale
+        // the colour scale: the bar, its labels on its right inside the figure
         let mut scale_chart = ChartBuilder::on(&bar)
-            .margin_top(40)
-            .margin_bottom(52)
-            .margin_right(20)
-            .y_label_area_size(80)
-            .caption("half-width (m)", ("sans-serif", 13))
+            .margin_top(16)
+            .margin_bottom(60)
+            .margin_left(8)
+            .margin_right(8)
+            .set_label_area_size(LabelAreaPosition::Right, 56)
+            .caption("half-width (m)", ("sans-serif", TEXT))
             .build_cartesian_2d(0.0..1.0, lo.min(hi)..hi.max(lo + 1e-9))
             .map_err(plot_error)?;
         scale_chart
@@ -593,7 +656,8 @@ pub fn reach_diagram(
             .disable_x_mesh()
             .disable_x_axis()
             .y_labels(8)
-            .y_label_style(("sans-serif", 13))
+            .y_label_formatter(&|v| format!("{v:.2}"))
+            .y_label_style(("sans-serif", TEXT))
             .draw()
             .map_err(plot_error)?;
         let n = 64;

@@ -83,6 +83,63 @@ pub fn svg_to_png(svg: &str) -> Result<Vec<u8>> {
     pixmap.encode_png().map_err(|e| png_error(&e))
 }
 
+/// One text of an SVG as laid out with the PNG's fonts.
+#[derive(Debug, Clone, PartialEq)]
+pub struct TextBox {
+    /// The characters.
+    pub text: String,
+    /// Its box [x0, y0, x1, y1] in the SVG's user units (px), y downwards.
+    pub extent: [f32; 4],
+    /// Its smallest font size (px).
+    pub font_size: f32,
+}
+
+/// The SVG's size (px) and every text in it, laid out with the PNG's fonts: what the
+/// figures' checks measure ([`crate::plot::layout_problems`]).
+#[cfg(feature = "png")]
+pub fn text_boxes(svg: &str) -> Result<((f32, f32), Vec<TextBox>)> {
+    fn collect(group: &usvg::Group, out: &mut Vec<TextBox>) {
+        for node in group.children() {
+            match node {
+                usvg::Node::Group(g) => collect(g, out),
+                usvg::Node::Text(t) => {
+                    let b = t.abs_bounding_box();
+                    out.push(TextBox {
+                        text: t.chunks().iter().map(|c| c.text()).collect(),
+                        extent: [b.left(), b.top(), b.right(), b.bottom()],
+                        font_size: t
+                            .chunks()
+                            .iter()
+                            .flat_map(|c| c.spans())
+                            .map(|s| s.font_size().get())
+                            .fold(f32::INFINITY, f32::min),
+                    });
+                }
+                _ => {}
+            }
+        }
+    }
+    let options = usvg::Options {
+        font_family: "DejaVu Sans".into(),
+        fontdb: fonts(),
+        ..usvg::Options::default()
+    };
+    let tree = usvg::Tree::from_str(svg, &options)
+        .map_err(|e| Error::System(format!("cannot read the figure's SVG: {e}")))?;
+    let mut out = Vec::new();
+    collect(tree.root(), &mut out);
+    Ok(((tree.size().width(), tree.size().height()), out))
+}
+
+/// Without the feature `png`: no fonts to lay the text out with (see the module
+/// documentation).
+#[cfg(not(feature = "png"))]
+pub fn text_boxes(_svg: &str) -> Result<((f32, f32), Vec<TextBox>)> {
+    Err(Error::System(
+        "cannot lay out the figure's text: this build has no fonts (the orchestrator crate's feature `png`, on by default)".into(),
+    ))
+}
+
 /// Without the feature `png`: an error that says so (see the module documentation).
 #[cfg(not(feature = "png"))]
 pub fn svg_to_png(_svg: &str) -> Result<Vec<u8>> {

@@ -250,6 +250,11 @@ pub struct StudyConfig {
     #[arg(long)]
     #[serde(default)]
     pub keep_samples: bool,
+    /// Also write report.pdf (report.html printed by headless Chromium; without it the
+    /// rest is written and the study fails saying what to install).
+    #[arg(long)]
+    #[serde(default)]
+    pub pdf: bool,
     /// Share the warm-up up to this time (s) between the samples (FMU states).
     #[arg(long)]
     pub branch_at: Option<f64>,
@@ -310,6 +315,7 @@ impl StudyConfig {
             },
             lhs: self.lhs.or(other.lhs),
             keep_samples: self.keep_samples || other.keep_samples,
+            pdf: self.pdf || other.pdf,
             branch_at: self.branch_at.or(other.branch_at),
             force_table: self.force_table.or(other.force_table),
             sweep: self.sweep.or(other.sweep),
@@ -627,6 +633,50 @@ fn with_comma(text: String) -> String {
 }
 
 /// The run's length (s).
+/// The checks of a study that failed, in the order the report gives them (empty: all
+/// passed); a failed one fails the study.
+pub fn failed_checks(checks: &Checks, findings: &Findings) -> Vec<&'static str> {
+    let mut failed = Vec::new();
+    if !checks.passed() {
+        failed.push("containment");
+    }
+    if !findings.validity.passed() {
+        failed.push("linear validity");
+    }
+    if !findings.attained() {
+        failed.push("bound attained");
+    }
+    if !findings.per_stroke_attained() {
+        failed.push("per-stroke bound attained");
+    }
+    failed
+}
+
+/// The report's first line after its title: PASS, or FAIL and the checks that failed.
+fn verdict_md(failed: &[&str]) -> String {
+    if failed.is_empty() {
+        "Verdict: **PASS** — every check passed (containment, bound attained, linear validity, per-stroke bound attained).\n\n".into()
+    } else {
+        format!(
+            "Verdict: **FAIL** — failed: {}. Where a check fails, the numbers it checks are not to be relied on (the sections below).\n\n",
+            failed.join(", ")
+        )
+    }
+}
+
+/// The Boom's section lengths l[2], l[3], … (m) among a study's parameters.
+fn section_lengths(parameters: &[(String, String, String, String)]) -> Vec<f64> {
+    (2..)
+        .map_while(|j| {
+            let name = format!("l[{j}]");
+            parameters
+                .iter()
+                .find(|(c, n, _, _)| c == "boom" && *n == name)
+                .and_then(|(_, _, v, _)| v.trim().parse::<f64>().ok())
+        })
+        .collect()
+}
+
 fn stop_time(runs: &StudyRuns) -> f64 {
     runs.bounds.times.last().copied().unwrap_or(0.0)
         - runs.bounds.times.first().copied().unwrap_or(0.0)
@@ -702,6 +752,11 @@ pub fn report_md(
 ) -> String {
     let mut s = String::new();
     s.push_str("# Boom swing bounds — study report\n\n");
+    s.push_str(&crate::provenance::written_line(
+        &crate::provenance::boom_subject(&section_lengths(parameters)),
+    ));
+    s.push_str("\n\n");
+    s.push_str(&verdict_md(&failed_checks(checks, findings)));
     s.push_str(&format!("Reproduce: `{command}`\n\n"));
     s.push_str("## Result\n\n");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
@@ -766,8 +821,17 @@ pub fn report_md(
             None => "the PipelineForce FMU (see its force_model, its ranges and radius_floor in the parameter table: by default the section momentum balance — the plug inertia of the concrete in each section's pipe as the pump's flow pulses, zero mean over a stroke — with the exact range over density, mean flow, changeover time and flow stall as its radius, at least the allowance radius_floor; the uncertainty budget above says what each carries)".to_string(),
         },
     ));
+    s.push_str(&format!(
+        "![Figure 5: the forces on the six pipe bends (kN) over the {} s run, the PipelineForce FMU's output: midpoint (black) and interval F_mid ± F_rad (blue).](figure5.svg)\n\n",
+        stop_time(runs)
+    ));
     s.push_str("## Attained worst case\n\n");
     s.push_str(&worst_case_md(findings));
+    s.push_str(&format!(
+        "\n![Figure 6: joints 2–7 (angular offset, deg) and the tip (vertical displacement, m) over {} s from rest: the {} Monte Carlo samples (grey) inside the bounds (upper red, lower blue); the attained worst case (green) reaches the upper bound.](figure6.svg)\n",
+        stop_time(runs),
+        runs.samples.len()
+    ));
     s.push_str("\n## Linear validity\n\n");
     s.push_str(&validity_md(findings));
     if let Some(st) = &findings.steady {
@@ -800,6 +864,7 @@ pub fn report_md(
     if findings.sweep.is_some() {
         s.push_str("\n## Resonance chart\n\n");
         s.push_str(&sweep_md(findings));
+        s.push_str("\n![Resonance chart: the tip's steady-pumping swing against the swept parameter — largest bound and half-width, with and without the allowance, the midpoint's amplitude and the per-stroke bound — with the first mode marked.](sweep.svg)\n");
     }
     s.push_str("\n## Box check: the box's own fixed-parameter loads\n\n");
     s.push_str(&crate::box_check::md(findings.box_check.as_ref()));

@@ -27,6 +27,8 @@ pub struct StudyOutcome {
     pub summary: String,
     /// The checks as a table (printed as well as written).
     pub checks: String,
+    /// Why report.pdf was asked for and not written (the rest is).
+    pub pdf_error: Option<String>,
 }
 
 /// The parameters both components read and that must agree: the force process
@@ -282,8 +284,19 @@ pub fn execute(
     write("mc_envelope.csv", &envelope_csv(&runs))?;
     write("table8.csv", &table8_csv(&table, &checks))?;
     write("table8.md", &table8_md(&table, &checks))?;
-    write_figure("figure5", &figure5(&runs.bounds)?)?;
-    write_figure("figure6", &figure6(&runs, &findings.worst)?)?;
+    let mut figures = vec![
+        ("figure5", figure5(&runs.bounds)?),
+        ("figure6", figure6(&runs, &findings.worst)?),
+    ];
+    if let Some((sw, points, _)) = &findings.sweep {
+        figures.push((
+            "sweep",
+            crate::plot::sweep_figure(sw, points, findings.modes[0].frequency)?,
+        ));
+    }
+    for (stem, figure) in &figures {
+        write_figure(stem, figure)?;
+    }
     let report = report_md(
         command,
         &StudyConfig {
@@ -300,6 +313,18 @@ pub fn execute(
         interval_text.as_deref(),
     );
     write("report.md", &report)?;
+    let html_start = std::time::Instant::now();
+    write(
+        "report.html",
+        &crate::html::report_html(&report, |name| {
+            figures
+                .iter()
+                .find(|(stem, _)| name.strip_suffix(".svg") == Some(*stem))
+                .map(|(_, f)| f.svg.clone())
+                .ok_or_else(|| Error::System("not among the study's figures".into()))
+        })?,
+    )?;
+    let html_seconds = html_start.elapsed().as_secs_f64();
     dir.create_dir("worst_case")?;
     for a in &findings.worst.attained {
         write(&format!("worst_case/{}.csv", a.file), &a.table)?;
@@ -313,10 +338,6 @@ pub fn execute(
     }
     if let Some((sw, points, _)) = &findings.sweep {
         write("sweep.csv", &crate::sweep::sweep_csv(sw, points))?;
-        write_figure(
-            "sweep",
-            &crate::plot::sweep_figure(sw, points, findings.modes[0].frequency)?,
-        )?;
     }
     if cfg.keep_samples {
         dir.create_dir("samples")?;
@@ -327,11 +348,21 @@ pub fn execute(
     if cosim::interrupt::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
         return Err(Error::System("interrupted: no results were written".into()));
     }
+    // the PDF from the written HTML, in the partial directory: an error leaves it out and
+    // is reported after the rest is in place
+    let pdf = cfg.pdf.then(|| {
+        let start = std::time::Instant::now();
+        crate::pdf::print_to_pdf(
+            &dir.path().join("report.html"),
+            &dir.path().join("report.pdf"),
+        )
+        .map(|()| start.elapsed().as_secs_f64())
+    });
     dir.finish()?;
     let tip = checks.quantities.last().expect("tip");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let summary = format!(
-        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest (half-width ±{:.4} m{}){}; validity {} (largest rotation bound {:.2}° of ±{}°);{} containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e});{} bounds run {:.2} s, Monte Carlo {:.2} s. Results in {}.",
+        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest (half-width ±{:.4} m{}){}; validity {} (largest rotation bound {:.2}° of ±{}°);{} containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e});{} bounds run {:.2} s, Monte Carlo {:.2} s, report.html {:.2} s{}. Results in {}.",
         system.display(),
         run.stop - run.start,
         run.step,
@@ -372,26 +403,23 @@ pub fn execute(
         per_stroke_summary(&findings),
         runs.bounds_seconds,
         runs.monte_carlo_seconds,
+        html_seconds,
+        match &pdf {
+            Some(Ok(s)) => format!(", report.pdf {s:.2} s"),
+            _ => String::new(),
+        },
         out.display()
     );
-    let mut failed = Vec::new();
-    if !checks.passed() {
-        failed.push("containment");
-    }
-    if !findings.validity.passed() {
-        failed.push("linear validity");
-    }
-    if !findings.attained() {
-        failed.push("bound attained");
-    }
-    if !findings.per_stroke_attained() {
-        failed.push("per-stroke bound attained");
-    }
+    let failed = crate::report::failed_checks(&checks, &findings);
     Ok(StudyOutcome {
         passed: failed.is_empty(),
         failed: failed.join(", "),
         summary,
         checks: crate::report::checks_md(&checks),
+        pdf_error: match pdf {
+            Some(Err(e)) => Some(e.to_string()),
+            _ => None,
+        },
     })
 }
 
@@ -753,6 +781,12 @@ pub fn from_command_line(
     }
     let outcome = outcome?;
     println!("{}\n{}", outcome.checks, outcome.summary);
+    if let Some(e) = &outcome.pdf_error {
+        anyhow::bail!(
+            "report.pdf not written ({e}); every other result is in {}",
+            out.display()
+        );
+    }
     if !outcome.passed {
         anyhow::bail!(
             "study check failed ({}): see {}/report.md",

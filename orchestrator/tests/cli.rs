@@ -638,3 +638,32 @@ fn a_closed_stdout_ends_every_printing_command_quietly() {
         );
     }
 }
+
+/// Every help text says what is true now: the tool and its engine speak FMI 2.0 and 3.0,
+/// and no line names FMI 2.0 alone.
+#[test]
+fn help_names_both_fmi_versions() {
+    let (ok, top, _) = boomsim(&["--help"]);
+    assert!(ok);
+    assert!(top.contains("FMI 2.0 and 3.0"), "{top}");
+    let commands = [
+        &["run"][..],
+        &["study"],
+        &["dem"],
+        &["dem", "slump"],
+        &["dem", "pipe"],
+        &["envelope"],
+        &["envelope", "merge"],
+        &["nonlinear"],
+        &["report"],
+        &["info"],
+        &["check"],
+    ];
+    for c in commands {
+        let (ok, help, err) = boomsim(&[c, &["--help"]].concat());
+        assert!(ok, "{c:?}: {err}");
+        for line in help.lines().filter(|l| l.contains("FMI 2.0")) {
+            assert!(line.contains("3.0"), "{c:?}: {line}");
+        }
+    }
+}

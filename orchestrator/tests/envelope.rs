@@ -155,6 +155,13 @@ fn shards_merge_to_the_results_of_one_process_byte_for_byte() {
             "{f} differs"
         );
     }
+    // the reach diagram prints legibly, no label cut at its edges, and sits in report.html
+    let svg = std::fs::read_to_string(one.join("reach_diagram.svg")).unwrap();
+    let problems = orchestrator::plot::layout_problems(&svg).unwrap();
+    assert!(problems.is_empty(), "{problems:#?}");
+    let html = std::fs::read_to_string(merged.join("report.html")).unwrap();
+    assert_eq!(html.matches("<figure id=\"reach_diagram\">").count(), 1);
+    assert!(html.contains(svg.trim_end()));
     let csv = std::fs::read_to_string(one.join("envelope.csv")).unwrap();
     assert_eq!(csv.lines().count(), 121);
     let report = std::fs::read_to_string(merged.join("report.md")).unwrap();

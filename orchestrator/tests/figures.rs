@@ -10,10 +10,11 @@ mod common;
 use common::{ssp, succeeds};
 use std::path::Path;
 
-/// The figures' size (px): three panels of 420 across, two of 300 down and the title.
-/// Pixel size of Figure 5 (2 × 3 panels) and of Figure 6 (2 × 4: joints 2–7 and the tip).
-const SIZE5: (u32, u32) = (1260, 640);
-const SIZE6: (u32, u32) = (1680, 640);
+/// The figures' size (px), two panels of 450 across (the print width's legibility, see
+/// `orchestrator::plot::PRINT_WIDTH_PX`) and the title's 40 above: Figure 5 three panels
+/// of 300 down, Figure 6 four of 260 (joints 2–7 and the tip).
+const SIZE5: (u32, u32) = (900, 940);
+const SIZE6: (u32, u32) = (900, 1080);
 
 /// PNG CRC-32 (ISO-HDLC, reflected 0xEDB88320) of `bytes`.
 fn crc32(bytes: &[u8]) -> u32 {

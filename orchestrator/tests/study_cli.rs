@@ -1,7 +1,7 @@
 //! `boomsim study` end to end: results, figures, determinism, bad input, interruption.
 
 mod common;
-use common::{boomsim, fails, root, succeeds};
+use common::{boomsim, boomsim_env, fails, root, succeeds};
 use std::path::Path;
 use std::process::Command;
 
@@ -175,6 +175,113 @@ fn short_study_writes_everything_and_is_deterministic_across_jobs() {
             "{f}"
         );
     }
+    // every figure prints legibly with no text cut at its edge
+    for f in ["figure5.svg", "figure6.svg"] {
+        let svg = std::fs::read_to_string(a.join(f)).unwrap();
+        let problems = orchestrator::plot::layout_problems(&svg).unwrap();
+        assert!(problems.is_empty(), "{f}: {problems:#?}");
+    }
+    the_report_html_holds_the_report(&a, &report, &["figure5", "figure6"]);
+}
+
+/// `report.html` beside `report.md`: the same title, verdict and sections, each figure
+/// inline once with its caption, nothing linked; `boomsim report DIR` writes it again to
+/// the byte from the folder's files.
+fn the_report_html_holds_the_report(dir: &Path, report: &str, figures: &[&str]) {
+    let html = std::fs::read_to_string(dir.join("report.html")).unwrap();
+    assert!(html.starts_with("<!DOCTYPE html>"));
+    assert!(
+        report.contains("\nVerdict: **PASS** — every check passed"),
+        "{report}"
+    );
+    assert!(html.contains("<p>Verdict: <strong>PASS</strong> — every check passed"));
+    for line in report.lines().filter(|l| l.starts_with("## ")) {
+        let heading = format!("<h2>{}</h2>", orchestrator::html::escape(&line[3..]));
+        assert!(html.contains(&heading), "report.html lacks {heading}");
+    }
+    for f in figures {
+        assert_eq!(
+            html.matches(&format!("<figure id=\"{f}\">")).count(),
+            1,
+            "{f}"
+        );
+        let caption = report
+            .lines()
+            .find_map(|l| l.strip_suffix(&format!("]({f}.svg)")))
+            .and_then(|l| l.strip_prefix("!["))
+            .unwrap_or_else(|| panic!("report.md names no {f}.svg"));
+        assert!(
+            html.contains(&format!(
+                "<figcaption>{}</figcaption>",
+                orchestrator::html::escape(caption)
+            )),
+            "{f}: {caption}"
+        );
+        let svg = std::fs::read_to_string(dir.join(format!("{f}.svg"))).unwrap();
+        assert!(html.contains(svg.trim_end()), "{f} inline as written");
+    }
+    for linked in ["<img", "<script", "<link", "src=\"", "href=\"http"] {
+        assert!(!html.contains(linked), "report.html holds {linked}");
+    }
+    let first = std::fs::read(dir.join("report.html")).unwrap();
+    std::fs::remove_file(dir.join("report.html")).unwrap();
+    let o = succeeds(&["report", dir.to_str().unwrap()]);
+    assert!(String::from_utf8_lossy(&o.stdout).starts_with("wrote "));
+    assert_eq!(std::fs::read(dir.join("report.html")).unwrap(), first);
+}
+
+/// `boomsim report`: a folder that is no results folder is refused by name; `--pdf` without
+/// a browser says what to install and leaves report.html written.
+#[test]
+fn report_refuses_what_it_cannot_write() {
+    let dir = tempfile::tempdir().unwrap();
+    let o = boomsim(&["report", dir.path().to_str().unwrap()]);
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("is not a results folder of boomsim study or boomsim envelope"),
+        "{e}"
+    );
+    let out = dir.path().join("s");
+    succeeds(&[
+        "study",
+        "--samples",
+        "4",
+        "--stop-time",
+        "1",
+        "--per-stroke",
+        "none",
+        "--out",
+        out.to_str().unwrap(),
+    ]);
+    std::fs::remove_file(out.join("report.html")).unwrap();
+    let o = boomsim_env(
+        &["report", out.to_str().unwrap(), "--pdf"],
+        &[("BOOMSIM_CHROMIUM", "/nonexistent/chromium")],
+    );
+    assert!(!o.status.success());
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains(
+            "report.pdf not written (BOOMSIM_CHROMIUM = /nonexistent/chromium: no such program)"
+        ),
+        "{e}"
+    );
+    assert!(
+        out.join("report.html").is_file(),
+        "the HTML is written first"
+    );
+    assert!(!out.join("report.pdf").exists());
+    // no browser on the PATH: what to install
+    let o = boomsim_env(
+        &["report", out.to_str().unwrap(), "--pdf"],
+        &[("PATH", "/nonexistent"), ("BOOMSIM_CHROMIUM", "")],
+    );
+    let e = String::from_utf8_lossy(&o.stderr);
+    assert!(
+        e.contains("install Chromium (Debian: apt-get install chromium"),
+        "{e}"
+    );
 }
 
 /// `--per-stroke`: `none` computes no per-stroke bound and says so; the density per stroke

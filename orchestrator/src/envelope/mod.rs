@@ -769,7 +769,7 @@ fn write_results(dir: ResultDir, rows: &Rows, out: &Path, how: &str) -> Result<O
         .map(|r| results::parse(&r))
         .transpose()?
         .and_then(|mut v| v.pop());
-    match rows.meta("sweep").filter(|s| !s.is_empty()) {
+    let (stem, figure, caption) = match rows.meta("sweep").filter(|s| !s.is_empty()) {
         // a sweep at the default pose: the resonance chart in steady pumping
         Some(text) => {
             let sweep = SweepSpec::parse(text)?;
@@ -778,20 +778,39 @@ fn write_results(dir: ResultDir, rows: &Rows, out: &Path, how: &str) -> Result<O
                 .as_ref()
                 .map(|d| d.get("f1_Hz"))
                 .unwrap_or(f64::NAN);
-            crate::plot::sweep_figure(&sweep, &points, f1)?.write_to(&dir, "sweep")?;
+            (
+                "sweep",
+                crate::plot::sweep_figure(&sweep, &points, f1)?,
+                "Resonance chart: the tip's steady-pumping swing at the default pose against the swept parameter, with the first mode marked.",
+            )
         }
-        None => crate::plot::reach_diagram(
-            &parsed,
-            base_height,
-            &default_pose,
-            &section_lengths,
-            default_row.as_ref(),
-        )?
-        .write_to(&dir, "reach_diagram")?,
-    }
+        None => (
+            "reach_diagram",
+            crate::plot::reach_diagram(
+                &parsed,
+                base_height,
+                &default_pose,
+                &section_lengths,
+                default_row.as_ref(),
+            )?,
+            "Vibration reach diagram: the tip positions of the computed poses over reach and height, each cell coloured by the worst steady-pumping tip half-width there; the default pose's boom drawn, its tip marked.",
+        ),
+    };
+    figure.write_to(&dir, stem)?;
     let (tried, ok, below, refused, invalid) = results::counts(&parsed);
-    let report = report_md(rows, &parsed, how, default_row.as_ref());
+    let report = report_md(
+        rows,
+        &parsed,
+        how,
+        default_row.as_ref(),
+        &crate::provenance::boom_subject(&section_lengths),
+        &format!("![{caption}]({stem}.svg)"),
+    );
     dir.write("report.md", &report)?;
+    dir.write(
+        "report.html",
+        &crate::html::report_html(&report, |_| Ok(figure.svg.clone()))?,
+    )?;
     dir.finish()?;
     Ok(Outcome {
         summary: format!(
@@ -809,6 +828,8 @@ fn report_md(
     parsed: &[results::Parsed],
     how: &str,
     default: Option<&results::Parsed>,
+    subject: &str,
+    figure_line: &str,
 ) -> String {
     let (tried, ok, below, refused, invalid) = results::counts(parsed);
     let computed: Vec<&results::Parsed> = parsed.iter().filter(|p| p.status == "ok").collect();
@@ -825,7 +846,8 @@ fn report_md(
             .fold(f64::INFINITY, f64::min)
     };
     let mut s = format!(
-        "# Envelope — steady pumping bounds over the working range\n\nCase: {}.\n\nComputed as: {how}; case fingerprint {}.\n\n## Counts\n\n| points tried | computed | below the ground plane (skipped) | refused (the boom cannot hold the pose) | outside the linear range (invalid) |\n|---|---|---|---|---|\n| {tried} | {ok} | {below} | {refused} | {invalid} |\n\n",
+        "# Envelope — steady pumping bounds over the working range\n\n{}\n\nCase: {}.\n\nComputed as: {how}; case fingerprint {}.\n\n## Counts\n\n| points tried | computed | below the ground plane (skipped) | refused (the boom cannot hold the pose) | outside the linear range (invalid) |\n|---|---|---|---|---|\n| {tried} | {ok} | {below} | {refused} | {invalid} |\n\n",
+        crate::provenance::written_line(subject),
         rows.meta("description").unwrap_or("?"),
         rows.case
     );
@@ -840,6 +862,8 @@ fn report_md(
             smallest("f1_Hz"), largest("f1_Hz"),
         ));
     }
+    s.push_str(figure_line);
+    s.push_str("\n\n");
     let with_startup: Vec<&&results::Parsed> = computed
         .iter()
         .filter(|p| p.get("startup_tip_bound_m").is_finite())
