@@ -35,7 +35,7 @@ def studies(tmp_path_factory):
     for p in ("chromium", "pdftoppm", "pdftotext", "pdfinfo", "pdffonts", "pdfimages"):
         need(p)
     base = tmp_path_factory.mktemp("report")
-    default = base / "default"
+    default = base / "default study #1"  # a folder name a URL must encode
     r = boomsim("study", "--sweep", "pf.stroke_period=1.5..8:53", "--pdf", "--out", default)
     assert r.returncode == 0, r.stderr
     # the same system with the Boom's force radius inputs unconnected: bounds of zero width
@@ -87,6 +87,8 @@ def test_the_html_opens_in_a_browser_with_nothing_fetched(studies, which):
     assert all(f["width"] > 300 and f["height"] > 100 for f in findings["figures"])
     assert findings["tables"] >= 8
     assert shot.read_bytes().startswith(b"\x89PNG\r\n\x1a\n") and shot.stat().st_size > 10_000
+    html = (studies[which] / "report.html").read_text()
+    assert "<p>|" not in html, "every Markdown table became a table"
 
 
 @pytest.mark.parametrize("which", ["default", "failing"])

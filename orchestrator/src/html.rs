@@ -8,7 +8,7 @@
 
 use crate::provenance::WRITTEN_BY;
 use cosim::error::{Error, Result};
-use pulldown_cmark::{html, Event, Options, Parser};
+use pulldown_cmark::{html, Event, Options, Parser, Tag, TagEnd};
 
 /// What the running header shows, read off the report's Markdown.
 #[derive(Debug, Clone, PartialEq)]
@@ -17,6 +17,8 @@ pub struct Header {
     pub title: String,
     /// The `Written by boomsim …` line (empty if the report has none).
     pub written: String,
+    /// The command of the `Reproduce: `…`` line (empty if the report has none).
+    pub command: String,
 }
 
 impl Header {
@@ -47,7 +49,16 @@ impl Header {
             .unwrap_or("")
             .trim()
             .to_string();
-        Header { title, written }
+        let command = markdown
+            .lines()
+            .find_map(|l| l.strip_prefix("Reproduce: `")?.strip_suffix('`'))
+            .unwrap_or("")
+            .to_string();
+        Header {
+            title,
+            written,
+            command,
+        }
     }
 }
 
@@ -114,15 +125,16 @@ h1 {{ font-size: 17pt; margin: 2mm 0 3mm; }}
 h2 {{ font-size: 13.5pt; margin: 6mm 0 2mm; border-bottom: 1px solid #ccc;
   break-after: avoid; }}
 h3 {{ font-size: 11.5pt; margin: 4mm 0 2mm; break-after: avoid; }}
-p, li {{ overflow-wrap: anywhere; }}
+p, li {{ overflow-wrap: break-word; }}
 code {{ font-family: "DejaVu Sans Mono", monospace; font-size: 0.9em;
-  overflow-wrap: anywhere; }}
-table {{ border-collapse: collapse; width: 100%; font-size: 8pt; margin: 2mm 0 4mm;
-  break-inside: avoid; }}
+  overflow-wrap: break-word; }}
+p > code {{ overflow-wrap: anywhere; }}
+table {{ border-collapse: collapse; width: 100%; font-size: 8pt; margin: 2mm 0 4mm; }}
+table.short {{ break-inside: avoid; }}
 thead {{ display: table-header-group; }}
 tr {{ break-inside: avoid; }}
 th, td {{ border: 1px solid #bbb; padding: 1px 4px; text-align: left; vertical-align: top;
-  overflow-wrap: anywhere; }}
+  overflow-wrap: break-word; }}
 th {{ background: #eee; }}
 figure {{ margin: 3mm 0 5mm; break-inside: avoid; }}
 figure svg {{ display: block; width: 100%; height: auto; max-height: 240mm; }}
@@ -130,18 +142,55 @@ figcaption {{ font-size: 9pt; color: #222; margin-top: 1.5mm; }}
 @page {{ size: A4; margin: 16mm 15mm 15mm 15mm;
   @top-left {{ content: {title}; font-size: 8pt; color: #444; }}
   @top-right {{ content: {by}; font-size: 8pt; color: #444; }}
-  @bottom-left {{ content: {subject}; font-size: 8pt; color: #444; }}
+  @bottom-left {{ content: {command}; font-size: 6.5pt; color: #444; }}
   @bottom-right {{ content: "page " counter(page) " of " counter(pages); font-size: 8pt;
     color: #444; }} }}
 @media print {{
   body {{ max-width: none; margin: 0; padding: 0; font-size: 9.5pt; }}
+  table {{ font-size: 7.5pt; }}
+  th, td {{ padding: 1px 3px; }}
   a {{ color: inherit; text-decoration: none; }}
 }}
 "#,
-        title = css_string(&header.title),
+        title = css_string(&match header.parts().1.as_str() {
+            "" => header.title.clone(),
+            boom => format!("{} — {boom}", header.title),
+        }),
         by = css_string(&header.parts().0),
-        subject = css_string(&header.parts().1),
+        command = css_string(&match header.command.as_str() {
+            "" => String::new(),
+            c => format!("reproduce: {c}"),
+        }),
     )
+}
+
+/// The longest text (characters) of a table cell kept on one line.
+const SHORT_CELL: usize = 12;
+
+/// Rows a table may have and still be kept on one page when printed.
+const SHORT_TABLE_ROWS: usize = 30;
+
+/// `html` with the tables of at most [`SHORT_TABLE_ROWS`] rows marked `class="short"`:
+/// those are kept on one page; a longer one breaks between rows (kept whole, it would be
+/// pushed to the next page and leave the page before it empty).
+fn mark_short_tables(html: &str) -> String {
+    let mut out = String::with_capacity(html.len() + 256);
+    let mut rest = html;
+    while let Some(start) = rest.find("<table>") {
+        let end = rest[start..]
+            .find("</table>")
+            .map_or(rest.len(), |e| start + e);
+        let rows = rest[start..end].matches("<tr>").count();
+        out.push_str(&rest[..start]);
+        out.push_str(if rows <= SHORT_TABLE_ROWS {
+            "<table class=\"short\">"
+        } else {
+            "<table>"
+        });
+        rest = &rest[start + "<table>".len()..];
+    }
+    out.push_str(rest);
+    out
 }
 
 /// The report's Markdown as the self-contained HTML document; `figure(name)` gives the SVG
@@ -174,15 +223,44 @@ pub fn report_html(markdown: &str, figure: impl Fn(&str) -> Result<String>) -> R
             }
         }
     }
-    let events = Parser::new_ext(&body_md, Options::ENABLE_TABLES).map(|e| match e {
-        Event::Html(s) | Event::InlineHtml(s) => Event::Text(s),
-        e => e,
+    // HTML in the Markdown shown as text; an image that is not a figure line left as its
+    // text (nothing of the document may be fetched)
+    // a short text in a table cell (`0.37 %`, `±0.8308`) kept on one line: a narrow
+    // column must not split a number from its unit
+    let mut in_cell = false;
+    let events = Parser::new_ext(&body_md, Options::ENABLE_TABLES).filter_map(|e| match e {
+        Event::Html(s) | Event::InlineHtml(s) => Some(Event::Text(s)),
+        Event::Start(Tag::Image { .. }) | Event::End(TagEnd::Image) => None,
+        Event::Start(Tag::TableCell) => {
+            in_cell = true;
+            Some(e)
+        }
+        Event::End(TagEnd::TableCell) => {
+            in_cell = false;
+            Some(e)
+        }
+        Event::Text(s) if in_cell && s.chars().count() <= SHORT_CELL => {
+            Some(Event::Text(s.replace(' ', "\u{a0}").into()))
+        }
+        // a path in a cell may break after its slashes, nowhere else
+        Event::Code(s) if in_cell && s.contains('/') => Some(Event::InlineHtml(
+            format!("<code>{}</code>", escape(&s).replace('/', "/<wbr>")).into(),
+        )),
+        e => Some(e),
     });
     let mut body = String::with_capacity(2 * body_md.len());
     html::push_html(&mut body, events);
     for (k, f) in figures.iter().enumerate() {
-        body = body.replacen(&format!("<p>{}</p>\n", marker(k)), f, 1);
+        let paragraph = format!("<p>{}</p>\n", marker(k));
+        if !body.contains(&paragraph) {
+            return Err(Error::System(format!(
+                "report.md: figure {} is not on a line of its own outside code or a quote",
+                k + 1
+            )));
+        }
+        body = body.replacen(&paragraph, f, 1);
     }
+    let body = mark_short_tables(&body);
     Ok(format!(
         "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n<meta name=\"generator\" content=\"boomsim {}\">\n<title>{}</title>\n<style>{}</style>\n</head>\n<body>\n<main>\n{body}</main>\n</body>\n</html>\n",
         env!("CARGO_PKG_VERSION"),
@@ -210,7 +288,7 @@ mod tests {
 
     fn doc() -> String {
         format!(
-            "# Title & more\n\n{WRITTEN_BY}9.9 on 2026-12-24 at 00:00 UTC; boom \"x\".\n\n## Result\n\n- Containment: **FAIL**\n\n| a | b |\n|---|---|\n| 1 | <2> |\n\n![Figure 6: the \"bounds\" & samples](figure6.svg)\n\nAfter.\n\n<script>x</script>\n"
+            "# Title & more\n\n{WRITTEN_BY}9.9 on 2026-12-24 at 00:00 UTC; boom \"x\".\n\nReproduce: `boomsim study --out d`\n\n## Result\n\n- Containment: **FAIL**\n\n| a | b |\n|---|---|\n| 1 | <2> |\n| 0.37 % | `a/b` |\n\n![Figure 6: the \"bounds\" & samples](figure6.svg)\n\nAfter ![a picture](http://example.com/x.png).\n\n<script>x</script>\n"
         )
     }
 
@@ -226,6 +304,14 @@ mod tests {
         assert!(html.contains("<h2>Result</h2>"));
         assert!(html.contains("<strong>FAIL</strong>"));
         assert!(html.contains("<td>1</td>"), "{html}");
+        assert!(
+            html.contains("<td>0.37\u{a0}%</td>"),
+            "a number kept with its unit"
+        );
+        assert!(
+            html.contains("<table class=\"short\">"),
+            "a two-row table kept whole"
+        );
         assert!(!html.contains("<2>"), "raw text escaped or dropped");
         // the figure inline, its caption escaped, no declaration, no blank line in it
         let fig = &html[html.find("<figure id=\"figure6\">").unwrap()..];
@@ -237,15 +323,24 @@ mod tests {
             fig.contains("<figcaption>Figure 6: the &quot;bounds&quot; &amp; samples</figcaption>")
         );
         assert!(!html.contains("<img"), "no figure left as a link");
-        assert!(html.contains("<p>After.</p>"));
+        assert!(
+            html.contains("<p>After a picture.</p>"),
+            "an image left as its text"
+        );
         assert!(
             html.contains("&lt;script&gt;x&lt;/script&gt;"),
             "raw HTML shown as text"
         );
         // the running header: the title and the written line, as CSS strings
-        assert!(html.contains("content: \"Title & more\""));
         assert!(html.contains("content: \"boomsim 9.9, 2026-12-24 at 00:00 UTC\""));
-        assert!(html.contains("content: \"boom \\\"x\\\"\""), "{html}");
+        assert!(
+            html.contains("content: \"Title & more — boom \\\"x\\\"\""),
+            "{html}"
+        );
+        assert!(
+            html.contains("content: \"reproduce: boomsim study --out d\""),
+            "{html}"
+        );
         // self-contained: nothing fetched, no script
         for needle in ["<script", "http://", "https://", "src=", "@import", "url("] {
             let outside_svg_namespace = html.replace("xmlns=\"http://www.w3.org/2000/svg\"", "");
@@ -259,8 +354,34 @@ mod tests {
             .unwrap_err()
             .to_string();
         assert!(
-            e.contains("report.md line 13: figure figure6.svg: no such file"),
+            e.contains("report.md line 16: figure figure6.svg: no such file"),
             "{e}"
+        );
+    }
+
+    #[test]
+    fn a_figure_inside_code_is_an_error_not_a_lost_figure() {
+        let e = report_html("# T\n\n```\n![a](f.svg)\n```\n", |_| Ok(SVG.to_string()))
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("figure 1 is not on a line of its own"), "{e}");
+    }
+
+    #[test]
+    fn long_tables_may_break_short_ones_not() {
+        let rows = |n: usize| "<tr><td>x</td></tr>".repeat(n);
+        let html = format!(
+            "<table>{}</table><p>a</p><table>{}</table>",
+            rows(3),
+            rows(31)
+        );
+        assert_eq!(
+            mark_short_tables(&html),
+            format!(
+                "<table class=\"short\">{}</table><p>a</p><table>{}</table>",
+                rows(3),
+                rows(31)
+            )
         );
     }
 

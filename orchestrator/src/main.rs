@@ -18,10 +18,12 @@ struct Cli {
 
 #[derive(Subcommand)]
 enum Command {
-    /// Run a system (.ssp, .ssd beside its FMUs, or a single .fmu) and write a CSV.
+    /// Run a system (.ssp, .ssd beside its FMUs, or a single .fmu; FMI 2.0 and 3.0 FMUs)
+    /// and write a CSV.
     Run(orchestrator::run_cmd::RunArgs),
-    /// The bounds study: bounds run, Monte Carlo, checks, Table 8, figures, the report
-    /// (report.md, report.html, with --pdf report.pdf).
+    /// The bounds study of a boom-pumping system (its FMUs FMI 2.0 or 3.0): bounds run,
+    /// Monte Carlo, checks, Table 8, figures, the report (report.md, report.html, with --pdf
+    /// report.pdf).
     Study {
         /// What to run.
         #[command(flatten)]
@@ -51,12 +53,13 @@ enum Command {
     /// A results folder's report.html written again from its report.md and figures, and
     /// with --pdf its report.pdf (headless Chromium).
     Report(orchestrator::report_cmd::ReportArgs),
-    /// Show an FMU's variables, causality, units and capabilities.
+    /// Show an FMU's (FMI 2.0 or 3.0) variables, causality, units and capabilities.
     Info {
         /// The FMU.
         fmu: PathBuf,
     },
-    /// Structural checks of an FMU; one line per problem, non-zero exit if any.
+    /// Structural checks of an FMU (FMI 2.0 or 3.0); one line per problem, non-zero exit
+    /// if any.
     Check {
         /// The FMU.
         fmu: PathBuf,

@@ -32,7 +32,11 @@ pub fn chromium() -> Result<PathBuf> {
         };
     }
     let path = std::env::var_os("PATH").unwrap_or_default();
-    for name in ["chromium", "chromium-browser", "google-chrome"] {
+    #[cfg(not(windows))]
+    let names = ["chromium", "chromium-browser", "google-chrome"];
+    #[cfg(windows)]
+    let names = ["chrome.exe", "msedge.exe", "chromium.exe"];
+    for name in names {
         for dir in std::env::split_paths(&path) {
             let p = dir.join(name);
             if p.is_file() {
@@ -43,6 +47,31 @@ pub fn chromium() -> Result<PathBuf> {
     Err(Error::System(format!(
         "report.pdf needs a browser to print report.html and none was found: {INSTALL_HINT}"
     )))
+}
+
+/// The `file:` URL of an absolute path: every byte but the unreserved ones, `/` and `:`
+/// percent-encoded (a folder named `a b#1` stays one path); a Windows path without its
+/// `\\?\` prefix and with `/` for `\` (`file:///C:/…`).
+pub fn file_url(path: &Path) -> String {
+    let text = path.to_string_lossy();
+    let text = text
+        .strip_prefix(r"\\?\")
+        .unwrap_or(&text)
+        .replace('\\', "/");
+    let mut url = String::from(if text.starts_with('/') {
+        "file://"
+    } else {
+        "file:///"
+    });
+    for b in text.bytes() {
+        match b {
+            b'A'..=b'Z' | b'a'..=b'z' | b'0'..=b'9' | b'-' | b'.' | b'_' | b'~' | b'/' | b':' => {
+                url.push(char::from(b))
+            }
+            _ => url.push_str(&format!("%{b:02X}")),
+        }
+    }
+    url
 }
 
 /// Prints the HTML file `html` as the PDF `pdf` (A4, the document's own header and page
@@ -65,6 +94,8 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
         .args([
             "--headless",
             "--disable-gpu",
+            // the sandbox guards against web content; this is our own file, the network
+            // off, and Chromium refuses to start as root with it
             "--no-sandbox",
             "--no-first-run",
             "--no-default-browser-check",
@@ -76,7 +107,7 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
         ])
         .arg(format!("--user-data-dir={}", profile.path().display()))
         .arg(format!("--print-to-pdf={}", partial.path().display()))
-        .arg(format!("file://{}", html.display()))
+        .arg(file_url(&html))
         .stdin(Stdio::null())
         .stdout(Stdio::null())
         .stderr(log)
@@ -132,4 +163,21 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
         .persist(pdf)
         .map_err(|e| Error::System(format!("{}: {e}", pdf.display())))?;
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn a_file_url_keeps_a_path_with_any_characters_one_path() {
+        assert_eq!(
+            file_url(Path::new("/tmp/a b#1/100%/ü.html")),
+            "file:///tmp/a%20b%231/100%25/%C3%BC.html"
+        );
+        assert_eq!(
+            file_url(Path::new(r"\\?\C:\Users\x y\report.html")),
+            "file:///C:/Users/x%20y/report.html"
+        );
+    }
 }

@@ -11,6 +11,7 @@ use crate::study::{column, StudyRuns};
 use cosim::error::{Error, Result};
 use cosim::series::Series;
 use plotters::prelude::*;
+use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 fn plot_error<E: std::fmt::Debug>(e: E) -> Error {
     Error::System(format!("cannot draw the figure: {e:?}"))
@@ -381,9 +382,10 @@ pub fn sweep_figure(
     let per_stroke =
         |p: &crate::sweep::SweepPoint| p.per_stroke_tip[0].abs().max(p.per_stroke_tip[1].abs());
     let with_per_stroke = pts.iter().any(|p| per_stroke(p).is_finite());
+    // the upper 40 % left free for the legend (upper left): it covers no curve
     let yr = (
         0.0,
-        range(
+        1.6 * range(
             pts.iter()
                 .map(|p| p.tip_bound)
                 .chain(pts.iter().map(|p| per_stroke(p)).filter(|y| y.is_finite())),
@@ -477,6 +479,7 @@ pub fn sweep_figure(
         }
         chart
             .configure_series_labels()
+            .position(SeriesLabelPosition::UpperLeft)
             .label_font(("sans-serif", TEXT))
             .background_style(WHITE.mix(0.8))
             .border_style(BLACK)
@@ -510,6 +513,9 @@ fn heat(x: f64) -> RGBColor {
         mix(a.1 .2, b.1 .2),
     )
 }
+
+/// Width (px) of the reach diagram's plot; its colour scale is to the right of it.
+pub const REACH_PLOT_WIDTH: u32 = 770;
 
 /// The vibration reach diagram of an envelope: the tip positions of the computed poses over
 /// reach (from the slewing axis) and height (above the ground plane of the turret base),
@@ -569,7 +575,7 @@ pub fn reach_diagram(
     {
         let root = SVGBackend::with_string(&mut svg, (900, 700)).into_drawing_area();
         root.fill(&WHITE).map_err(plot_error)?;
-        let (main, bar) = root.split_horizontally(770);
+        let (main, bar) = root.split_horizontally(REACH_PLOT_WIDTH);
         let mut chart = ChartBuilder::on(&main)
             .caption(
                 "Vibration reach diagram: worst steady-pumping tip half-width",
@@ -621,14 +627,24 @@ pub fn reach_diagram(
                 .draw_series([Cross::new(*tip, 8, BLACK.stroke_width(3))])
                 .map_err(plot_error)?;
             if let Some(d) = default {
+                // beside the tip, on the side towards the middle: inside the plot
+                let towards_left = tip.0 > 0.5 * (xr.0 + xr.1);
+                let style = TextStyle::from(("sans-serif", TEXT).into_font()).pos(Pos::new(
+                    if towards_left {
+                        HPos::Right
+                    } else {
+                        HPos::Left
+                    },
+                    VPos::Bottom,
+                ));
                 chart
                     .draw_series([Text::new(
                         match d.status.as_str() {
                             "ok" => format!("default pose: ±{:.2} m", d.get("tip_half_width_m")),
                             status => format!("default pose: {}", status.replace('_', " ")),
                         },
-                        (tip.0 + 0.5, tip.1 + 0.5),
-                        ("sans-serif", TEXT),
+                        (tip.0 + if towards_left { -0.5 } else { 0.5 }, tip.1 + 0.5),
+                        style,
                     )])
                     .map_err(plot_error)?;
             }

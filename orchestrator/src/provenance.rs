@@ -1,6 +1,7 @@
 //! When and by what a report was written, and about which boom: the line under a report's
 //! title that `report.html`'s running header repeats ([`written_line`], [`boom_subject`]).
 
+use cosim::error::{Error, Result};
 use std::time::{SystemTime, UNIX_EPOCH};
 
 /// The start of the line [`written_line`] writes; [`crate::html`] finds the line by it.
@@ -10,14 +11,11 @@ pub const WRITTEN_BY: &str = "Written by boomsim ";
 /// environment's `SOURCE_DATE_EPOCH` (seconds since 1970, UTC) where set, so that a rerun
 /// can write the same bytes.
 pub fn written_line(subject: &str) -> String {
-    let seconds = std::env::var("SOURCE_DATE_EPOCH")
-        .ok()
-        .and_then(|s| s.trim().parse::<i64>().ok())
-        .unwrap_or_else(|| {
-            SystemTime::now()
-                .duration_since(UNIX_EPOCH)
-                .map_or(0, |d| d.as_secs() as i64)
-        });
+    let seconds = source_date().ok().flatten().unwrap_or_else(|| {
+        SystemTime::now()
+            .duration_since(UNIX_EPOCH)
+            .map_or(0, |d| d.as_secs() as i64)
+    });
     format!(
         "{WRITTEN_BY}{} on {}; {subject}.",
         env!("CARGO_PKG_VERSION"),
@@ -33,6 +31,21 @@ pub fn boom_subject(lengths: &[f64]) -> String {
         lengths.iter().sum::<f64>(),
         lengths.len() + 1
     )
+}
+
+/// The environment's `SOURCE_DATE_EPOCH` (seconds since 1970, UTC): None if unset or empty,
+/// an error naming it if it is not a whole number (the commands that write a report check
+/// it before their work).
+pub fn source_date() -> Result<Option<i64>> {
+    match std::env::var("SOURCE_DATE_EPOCH") {
+        Err(_) => Ok(None),
+        Ok(s) if s.trim().is_empty() => Ok(None),
+        Ok(s) => s.trim().parse::<i64>().map(Some).map_err(|_| {
+            Error::System(format!(
+                "SOURCE_DATE_EPOCH = {s:?}: not a whole number of seconds since 1970-01-01 UTC"
+            ))
+        }),
+    }
 }
 
 /// `YYYY-MM-DD at HH:MM UTC` of `seconds` since 1970-01-01 00:00 UTC (the proleptic

@@ -540,7 +540,7 @@ pub fn validity_md(f: &Findings) -> String {
         Ok(n) => {
             let ratio = n.tip_difference / n.tip_half_width;
             s.push_str(&format!(
-                "Nonlinear check: the nonlinear chain (large rotations, gravity, joint springs preloaded to hold the pose, forces turning with the sections; Runge–Kutta 4) driven by the tip's worst-case history differs from the Boom FMU's linear response by at most {:.4} m at the tip over the run, {:.2} % of the tip's half-width {:.4} m ({}; target < {:.0} %). The nonlinearity alone (the same integrator on the linearised equations) is {:.4} m; the rest is the difference of the two integrators (Newmark-β with held inputs against Runge–Kutta).\n\n| rod | largest |θ_nonlinear − θ_FMU| (deg) | rod half-width (deg) | ratio |\n|---|---|---|---|\n",
+                "Nonlinear check: the nonlinear chain (large rotations, gravity, joint springs preloaded to hold the pose, forces turning with the sections; Runge–Kutta 4) driven by the tip's worst-case history differs from the Boom FMU's linear response by at most {:.4} m at the tip over the run, {:.2} % of the tip's half-width {:.4} m ({}; target < {:.0} %). The nonlinearity alone (the same integrator on the linearised equations) is {:.4} m; the rest is the difference of the two integrators (Newmark-β with held inputs against Runge–Kutta).\n\n| rod | largest \\|θ_nonlinear − θ_FMU\\| (deg) | rod half-width (deg) | ratio |\n|---|---|---|---|\n",
                 n.tip_difference,
                 100.0 * ratio,
                 n.tip_half_width,
@@ -632,19 +632,19 @@ fn with_comma(text: String) -> String {
     }
 }
 
-/// The run's length (s).
-/// The checks of a study that failed, in the order the report gives them (empty: all
-/// passed); a failed one fails the study.
+/// The checks of a study that failed, in the order the Result section gives them (empty:
+/// all passed); a failed one fails the study. The box check, a sampled check, is not one
+/// of them.
 pub fn failed_checks(checks: &Checks, findings: &Findings) -> Vec<&'static str> {
     let mut failed = Vec::new();
     if !checks.passed() {
         failed.push("containment");
     }
-    if !findings.validity.passed() {
-        failed.push("linear validity");
-    }
     if !findings.attained() {
         failed.push("bound attained");
+    }
+    if !findings.validity.passed() {
+        failed.push("linear validity");
     }
     if !findings.per_stroke_attained() {
         failed.push("per-stroke bound attained");
@@ -652,13 +652,28 @@ pub fn failed_checks(checks: &Checks, findings: &Findings) -> Vec<&'static str> 
     failed
 }
 
-/// The report's first line after its title: PASS, or FAIL and the checks that failed.
-fn verdict_md(failed: &[&str]) -> String {
+/// The report's first line after its title and the written-by line: PASS and the checks
+/// made, or FAIL and the checks that failed; the box check's FAIL beside it, said not to
+/// decide the verdict.
+fn verdict_md(failed: &[&str], findings: &Findings) -> String {
+    let box_failed = findings.box_check.as_ref().is_some_and(|b| !b.passed());
+    let box_note = if box_failed {
+        " The box check, a sampled check that does not decide the verdict, fails too (its section below)."
+    } else {
+        ""
+    };
     if failed.is_empty() {
-        "Verdict: **PASS** — every check passed (containment, bound attained, linear validity, per-stroke bound attained).\n\n".into()
+        let mut made = vec!["containment", "bound attained", "linear validity"];
+        if findings.per_stroke.is_ok() {
+            made.push("per-stroke bound attained");
+        }
+        format!(
+            "Verdict: **PASS** — every check passed ({}).{box_note}\n\n",
+            made.join(", ")
+        )
     } else {
         format!(
-            "Verdict: **FAIL** — failed: {}. Where a check fails, the numbers it checks are not to be relied on (the sections below).\n\n",
+            "Verdict: **FAIL** — failed: {}. Where a check fails, the numbers it checks are not to be relied on (the sections below).{box_note}\n\n",
             failed.join(", ")
         )
     }
@@ -677,6 +692,7 @@ fn section_lengths(parameters: &[(String, String, String, String)]) -> Vec<f64> 
         .collect()
 }
 
+/// The run's length (s).
 fn stop_time(runs: &StudyRuns) -> f64 {
     runs.bounds.times.last().copied().unwrap_or(0.0)
         - runs.bounds.times.first().copied().unwrap_or(0.0)
@@ -756,7 +772,7 @@ pub fn report_md(
         &crate::provenance::boom_subject(&section_lengths(parameters)),
     ));
     s.push_str("\n\n");
-    s.push_str(&verdict_md(&failed_checks(checks, findings)));
+    s.push_str(&verdict_md(&failed_checks(checks, findings), findings));
     s.push_str(&format!("Reproduce: `{command}`\n\n"));
     s.push_str("## Result\n\n");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };

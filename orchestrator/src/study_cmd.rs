@@ -149,6 +149,13 @@ pub fn execute(
     progress: impl Fn(usize, usize) + Sync,
 ) -> Result<StudyOutcome> {
     let dir = ResultDir::open(out, MARKER, "study", force)?;
+    crate::provenance::source_date()?;
+    if cfg.pdf {
+        // said now, not after the study; the study runs and writes the rest
+        if let Err(e) = crate::pdf::chromium() {
+            eprintln!("boomsim: {e}; the study runs and writes everything but report.pdf");
+        }
+    }
     let samples = cfg.samples.unwrap_or(200);
     if samples == 0 || samples > 100_000 {
         return Err(Error::System(format!(
@@ -345,7 +352,8 @@ pub fn execute(
             write(&format!("samples/sample_{k:05}.csv"), &s.to_csv())?;
         }
     }
-    if cosim::interrupt::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed) {
+    let interrupted = || cosim::interrupt::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed);
+    if interrupted() {
         return Err(Error::System("interrupted: no results were written".into()));
     }
     // the PDF from the written HTML, in the partial directory: an error leaves it out and
@@ -358,6 +366,9 @@ pub fn execute(
         )
         .map(|()| start.elapsed().as_secs_f64())
     });
+    if interrupted() {
+        return Err(Error::System("interrupted: no results were written".into()));
+    }
     dir.finish()?;
     let tip = checks.quantities.last().expect("tip");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
@@ -781,18 +792,22 @@ pub fn from_command_line(
     }
     let outcome = outcome?;
     println!("{}\n{}", outcome.checks, outcome.summary);
-    if let Some(e) = &outcome.pdf_error {
-        anyhow::bail!(
-            "report.pdf not written ({e}); every other result is in {}",
-            out.display()
-        );
-    }
+    let mut failures = Vec::new();
     if !outcome.passed {
-        anyhow::bail!(
+        failures.push(format!(
             "study check failed ({}): see {}/report.md",
             outcome.failed,
             out.display()
-        );
+        ));
+    }
+    if let Some(e) = &outcome.pdf_error {
+        failures.push(format!(
+            "report.pdf not written ({e}); every other result is in {}",
+            out.display()
+        ));
+    }
+    if !failures.is_empty() {
+        anyhow::bail!("{}", failures.join("; "));
     }
     Ok(())
 }

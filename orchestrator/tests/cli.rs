@@ -665,5 +665,13 @@ fn help_names_both_fmi_versions() {
         for line in help.lines().filter(|l| l.contains("FMI 2.0")) {
             assert!(line.contains("3.0"), "{c:?}: {line}");
         }
+        // the commands that take FMUs or a system of them say which versions
+        if ["run", "study", "info", "check"].contains(&c[0]) {
+            let first = help.lines().next().unwrap_or("");
+            assert!(
+                first.contains("FMI 2.0") && first.contains("3.0"),
+                "{c:?}: {first}"
+            );
+        }
     }
 }

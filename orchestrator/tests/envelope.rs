@@ -159,6 +159,13 @@ fn shards_merge_to_the_results_of_one_process_byte_for_byte() {
     let svg = std::fs::read_to_string(one.join("reach_diagram.svg")).unwrap();
     let problems = orchestrator::plot::layout_problems(&svg).unwrap();
     assert!(problems.is_empty(), "{problems:#?}");
+    // no text of the plot runs into the colour scale to its right
+    let (_, texts) = orchestrator::png::text_boxes(&svg).unwrap();
+    assert!(texts.iter().any(|t| t.text.contains("default pose: ±")));
+    let edge = orchestrator::plot::REACH_PLOT_WIDTH as f32;
+    for t in texts.iter().filter(|t| t.extent[0] < edge) {
+        assert!(t.extent[2] <= edge, "{:?} at {:?}", t.text, t.extent);
+    }
     let html = std::fs::read_to_string(merged.join("report.html")).unwrap();
     assert_eq!(html.matches("<figure id=\"reach_diagram\">").count(), 1);
     assert!(html.contains(svg.trim_end()));

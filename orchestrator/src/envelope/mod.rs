@@ -638,6 +638,7 @@ pub fn from_command_line(args: &EnvelopeArgs) -> anyhow::Result<()> {
 
 /// Runs `boomsim envelope` (a run or a merge).
 pub fn execute(args: &EnvelopeArgs) -> Result<Outcome> {
+    crate::provenance::source_date()?;
     if let Some(MergeCommand::Merge { parts, out, force }) = &args.merge {
         let dir = ResultDir::open(out, MARKER, "envelope", *force)?;
         let rows = shard::merge(&shard::part_files(parts)?)?;
