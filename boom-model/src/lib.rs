@@ -13,7 +13,8 @@
 //! [`newmark`] (the integrator), [`bounds`] (the covariance recursion; its dense kernel in
 //! `kernel`), [`simulation`] (one run with held inputs), [`steady`] (the periodic steady
 //! state), [`sine`] (the offsets' sine), [`impulse`] (the response to one held load),
-//! [`worst_case`], [`nonlinear`].
+//! [`worst_case`], [`nonlinear`], [`uncertain`] (a box of structures and the search of a
+//! bound over it).
 
 // `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -32,6 +33,7 @@ pub mod simulation;
 pub mod sine;
 pub mod steady;
 pub mod structure;
+pub mod uncertain;
 pub mod worst_case;
 
 /// Start values of `modelDescription/Boom.xml`: the model's defaults.

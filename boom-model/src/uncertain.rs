@@ -1,0 +1,640 @@
+//! The boom's own uncertainty, the paper's m^I, k^I, c^I beside its f^I
+//! (`../shared/design/structure.md`): a box of structures — a common scale of the joint
+//! stiffnesses, a scale per joint, a scale of the damping and the density of the concrete in
+//! the filled line — and a global search of a quantity's largest value over it.
+//!
+//! Over the load the bound of each structure is exact ([`crate::bounds`],
+//! [`crate::steady`]); over the structure [`search`] finds the largest value by a stated
+//! method: every vertex of the box, given candidates (the structures that put a mode on a
+//! stroke harmonic, [`resonant_points`]: a vertex misses a peak inside the box), Latin-
+//! hypercube points, then a pattern search from the best points down to a step of
+//! [`SearchOptions::resolution`] of each range. Every value it returns is reached by an
+//! actual structure: an inner bound of the maximum, not a proof.
+//!
+//! Known exactly: with K(s) = Σ s_j K_j + K_g, every natural frequency is non-decreasing in
+//! each stiffness scale (Rayleigh quotient), so over the stiffness scales alone each
+//! frequency's range is attained at two vertices ([`frequency_ranges`]). The density moves
+//! the mass and gravity's stiffness together: no monotonicity there.
+
+use crate::kinematics::Chain;
+use crate::params::{Alpha, BoomParams, DampingModel};
+use crate::structure::Structure;
+use crate::DOF;
+
+/// A closed interval [lower, upper]; equal ends: a known value.
+pub type Range = (f64, f64);
+
+/// The dimensions of a structure: the common stiffness scale, the scales of joints 2..7, the
+/// damping scale, the line's concrete density.
+pub const DIMENSIONS: usize = DOF + 3;
+
+/// Index of the common stiffness scale in a [`StructurePoint`].
+pub const STIFFNESS: usize = 0;
+/// Index of the damping scale.
+pub const DAMPING: usize = DOF + 1;
+/// Index of the line's concrete density.
+pub const DENSITY: usize = DOF + 2;
+
+/// One structure: the values of the [`DIMENSIONS`] in their order (scales dimensionless,
+/// the density kg/m³).
+pub type StructurePoint = [f64; DIMENSIONS];
+
+/// The box of admissible structures.
+#[derive(Debug, Clone, PartialEq)]
+pub struct StructureBox {
+    /// Common scale of the joint stiffnesses k_2..k_7.
+    pub stiffness_scale: Range,
+    /// Scale of each joint's stiffness, joints 2..7 (index 0..5), on top of the common one.
+    pub k_scale: [Range; DOF],
+    /// Scale of the damping: the joint dampers c_2..c_7, or α of C = α M.
+    pub damping_scale: Range,
+    /// Density of the concrete in the filled line (kg/m³); the line's mass per metre scales
+    /// with it.
+    pub line_density: Range,
+}
+
+impl StructureBox {
+    /// The box of one structure: every scale 1, the density `density` (kg/m³).
+    pub fn known(density: f64) -> StructureBox {
+        StructureBox {
+            stiffness_scale: (1.0, 1.0),
+            k_scale: [(1.0, 1.0); DOF],
+            damping_scale: (1.0, 1.0),
+            line_density: (density, density),
+        }
+    }
+
+    /// The ranges in the order of a [`StructurePoint`].
+    pub fn ranges(&self) -> [Range; DIMENSIONS] {
+        let mut r = [(0.0, 0.0); DIMENSIONS];
+        r[STIFFNESS] = self.stiffness_scale;
+        r[1..=DOF].copy_from_slice(&self.k_scale);
+        r[DAMPING] = self.damping_scale;
+        r[DENSITY] = self.line_density;
+        r
+    }
+
+    /// The parameter names of the dimensions (their `_lower`/`_upper` pairs).
+    pub fn names() -> [String; DIMENSIONS] {
+        std::array::from_fn(|i| match i {
+            STIFFNESS => "stiffness_scale".to_string(),
+            DAMPING => "damping_scale".to_string(),
+            DENSITY => "line_density".to_string(),
+            j => format!("k_scale[{}]", j + 1),
+        })
+    }
+
+    /// The box, or an error naming the parameter: a lower end above its upper end, an end
+    /// not finite or not above zero.
+    pub fn validate(&self) -> Result<(), String> {
+        for ((lo, hi), name) in self.ranges().iter().zip(Self::names()) {
+            if !(lo.is_finite() && hi.is_finite()) {
+                return Err(format!(
+                    "{name}_lower = {lo}, {name}_upper = {hi}: both must be finite"
+                ));
+            }
+            if !(*lo > 0.0) {
+                return Err(format!("{name}_lower = {lo} must be above 0"));
+            }
+            if lo > hi {
+                return Err(format!("{name}_lower = {lo} is above {name}_upper = {hi}"));
+            }
+        }
+        Ok(())
+    }
+
+    /// The dimensions whose range is not a point.
+    pub fn free(&self) -> Vec<usize> {
+        let r = self.ranges();
+        (0..DIMENSIONS).filter(|&i| r[i].0 < r[i].1).collect()
+    }
+
+    /// The box's midpoint.
+    pub fn midpoint(&self) -> StructurePoint {
+        self.ranges().map(|(lo, hi)| 0.5 * (lo + hi))
+    }
+
+    /// Every vertex of the box (2^free of them; a fixed dimension at its value).
+    pub fn vertices(&self) -> Vec<StructurePoint> {
+        let (r, free) = (self.ranges(), self.free());
+        (0..1usize << free.len())
+            .map(|bits| {
+                let mut p = r.map(|(lo, _)| lo);
+                for (k, &i) in free.iter().enumerate() {
+                    if bits >> k & 1 == 1 {
+                        p[i] = r[i].1;
+                    }
+                }
+                p
+            })
+            .collect()
+    }
+
+    /// `p` moved into the box, dimension by dimension.
+    pub fn clamp(&self, p: &StructurePoint) -> StructurePoint {
+        let r = self.ranges();
+        std::array::from_fn(|i| p[i].clamp(r[i].0, r[i].1))
+    }
+}
+
+/// The Boom of `base` (its line filled with concrete of `base_density`, kg/m³) with the
+/// structure `p`: k_j scaled by p's common and joint scales, the damping by its damping
+/// scale (the joint dampers; or α of C = α M, resolved for `base` first — a first-mode ratio
+/// becomes the α it gives there), the line's mass per metre by p's density over
+/// `base_density` (an empty line stays empty). `p` equal to every scale 1 and `base_density`
+/// gives `base` itself.
+pub fn apply(
+    base: &BoomParams,
+    base_density: f64,
+    p: &StructurePoint,
+) -> Result<BoomParams, String> {
+    let mut out = base.clone();
+    for j in 1..7 {
+        out.stiffness[j] = base.stiffness[j] * (p[STIFFNESS] * p[j]);
+    }
+    match base.damping_model {
+        DampingModel::Joints => {
+            for j in 1..7 {
+                out.damping[j] = base.damping[j] * p[DAMPING];
+            }
+        }
+        DampingModel::MassProportional(alpha) => {
+            let alpha = match alpha {
+                Alpha::Given(a) => a,
+                Alpha::FirstModeRatio(_) => {
+                    Structure::new(base, &Chain::new(&base.length, &base.pose))?.mass_damping_alpha
+                }
+            };
+            // α unchanged keeps the variant (and its bits) of the nominal structure
+            if p[DAMPING] != 1.0 {
+                out.damping_model =
+                    DampingModel::MassProportional(Alpha::Given(alpha * p[DAMPING]));
+            }
+        }
+    }
+    if p[DENSITY] != base_density {
+        out.line_mass = base.line_mass * (p[DENSITY] / base_density);
+    }
+    Ok(out)
+}
+
+/// The undamped natural frequencies (Hz, ascending) of the Boom of `params`.
+pub fn natural_frequencies(params: &BoomParams) -> Result<[f64; DOF], String> {
+    Ok(Structure::new(params, &Chain::new(&params.length, &params.pose))?.natural_frequencies())
+}
+
+/// Each natural frequency's smallest and largest value (Hz) over the box's vertices: exact
+/// over the stiffness scales (monotone), an estimate where the density varies.
+pub fn frequency_ranges(
+    base: &BoomParams,
+    base_density: f64,
+    b: &StructureBox,
+) -> Result<[Range; DOF], String> {
+    let mut out = [(f64::INFINITY, f64::NEG_INFINITY); DOF];
+    for v in b.vertices() {
+        let f = natural_frequencies(&apply(base, base_density, &v)?)?;
+        for (o, f) in out.iter_mut().zip(f) {
+            *o = (o.0.min(f), o.1.max(f));
+        }
+    }
+    Ok(out)
+}
+
+/// The structures along the common stiffness scale (every other dimension at the box's
+/// midpoint) where one of the first `modes` natural frequencies meets one of the first
+/// `harmonics` harmonics k / `stroke_period` (s) of the stroke: the interior peaks a vertex
+/// misses. Each is found by bisection (the frequency is monotone in the scale) to 1e-12 of
+/// the scale's range.
+pub fn resonant_points(
+    base: &BoomParams,
+    base_density: f64,
+    b: &StructureBox,
+    stroke_period: f64,
+    modes: usize,
+    harmonics: usize,
+) -> Result<Vec<StructurePoint>, String> {
+    let (lo, hi) = b.stiffness_scale;
+    let mid = b.midpoint();
+    let at = |s: f64| {
+        let mut p = mid;
+        p[STIFFNESS] = s;
+        p
+    };
+    let frequencies = |s: f64| natural_frequencies(&apply(base, base_density, &at(s))?);
+    let mut out = Vec::new();
+    if !(hi > lo) {
+        return Ok(out);
+    }
+    let (f_lo, f_hi) = (frequencies(lo)?, frequencies(hi)?);
+    for n in 0..modes.min(DOF) {
+        for k in 1..=harmonics {
+            let target = k as f64 / stroke_period;
+            if !(f_lo[n] <= target && target <= f_hi[n]) {
+                continue;
+            }
+            let (mut a, mut c) = (lo, hi);
+            while c - a > 1e-12 * (hi - lo) {
+                let m = 0.5 * (a + c);
+                if frequencies(m)?[n] < target {
+                    a = m;
+                } else {
+                    c = m;
+                }
+            }
+            out.push(at(0.5 * (a + c)));
+        }
+    }
+    Ok(out)
+}
+
+/// How [`search`] searches.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchOptions {
+    /// Latin-hypercube points beside the vertices and the candidates.
+    pub lhs: usize,
+    /// Seed of the Latin hypercube.
+    pub seed: u64,
+    /// The pattern search starts from this many of the best points found before it.
+    pub starts: usize,
+    /// The pattern search's first step, as a fraction of each range.
+    pub first_step: f64,
+    /// Its last step, as a fraction of each range: finer than a resonance's half-power
+    /// width in a stiffness scale (4 ζ₁: 1.5 % at ζ₁ = 0.37 %).
+    pub resolution: f64,
+}
+
+impl Default for SearchOptions {
+    fn default() -> Self {
+        SearchOptions {
+            lhs: 16,
+            seed: 1,
+            starts: 3,
+            first_step: 0.1,
+            resolution: 1e-3,
+        }
+    }
+}
+
+/// The stages of [`search`], in order.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Stage {
+    /// The box's vertices.
+    Vertices,
+    /// The given candidates (e.g. [`resonant_points`]).
+    Candidates,
+    /// The Latin-hypercube points.
+    LatinHypercube,
+    /// The pattern search from the best points.
+    Refinement,
+}
+
+/// What [`search`] found.
+#[derive(Debug, Clone, PartialEq)]
+pub struct SearchOutcome {
+    /// The structure with the largest value.
+    pub best: StructurePoint,
+    /// Its value.
+    pub value: f64,
+    /// Per stage: its evaluations and the largest value known after it.
+    pub stages: Vec<(Stage, usize, f64)>,
+}
+
+impl SearchOutcome {
+    /// Evaluations in all.
+    pub fn evaluations(&self) -> usize {
+        self.stages.iter().map(|s| s.1).sum()
+    }
+}
+
+/// A deterministic generator of uniform numbers in [0, 1) (splitmix64).
+struct Uniform(u64);
+
+impl Uniform {
+    fn next(&mut self) -> f64 {
+        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
+        let mut z = self.0;
+        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
+        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
+        ((z ^ (z >> 31)) >> 11) as f64 / (1u64 << 53) as f64
+    }
+}
+
+/// `n` Latin-hypercube points of the box: in every free dimension one point in each of `n`
+/// equal strata, at a random place in it, the strata paired at random.
+pub fn latin_hypercube(b: &StructureBox, n: usize, seed: u64) -> Vec<StructurePoint> {
+    let (r, free) = (b.ranges(), b.free());
+    let mut rng = Uniform(seed);
+    let mut points = vec![b.midpoint(); n];
+    for &i in &free {
+        let mut strata: Vec<usize> = (0..n).collect();
+        for k in (1..n).rev() {
+            strata.swap(k, (rng.next() * (k + 1) as f64) as usize);
+        }
+        for (p, s) in points.iter_mut().zip(strata) {
+            p[i] = r[i].0 + (s as f64 + rng.next()) / n as f64 * (r[i].1 - r[i].0);
+        }
+    }
+    points
+}
+
+/// The largest value of `f` over the box (see the module documentation for the method):
+/// the vertices, `candidates` (moved into the box), `options.lhs` Latin-hypercube points,
+/// then from each of the `options.starts` best points a pattern search — each free
+/// dimension stepped up and down, a step that finds nothing halved — from
+/// `options.first_step` down to `options.resolution` of each range. An error of `f` ends the
+/// search with it.
+pub fn search(
+    b: &StructureBox,
+    candidates: &[StructurePoint],
+    options: &SearchOptions,
+    f: impl Fn(&StructurePoint) -> Result<f64, String>,
+) -> Result<SearchOutcome, String> {
+    b.validate()?;
+    let mut known: Vec<(StructurePoint, f64)> = Vec::new();
+    let mut stages = Vec::new();
+    let mut evaluate = |points: Vec<StructurePoint>,
+                        stage: Stage,
+                        known: &mut Vec<(StructurePoint, f64)>|
+     -> Result<(), String> {
+        let count = points.len();
+        for p in points {
+            let v = f(&p)?;
+            known.push((p, v));
+        }
+        let best = known.iter().map(|k| k.1).fold(f64::NEG_INFINITY, f64::max);
+        stages.push((stage, count, best));
+        Ok(())
+    };
+    evaluate(b.vertices(), Stage::Vertices, &mut known)?;
+    evaluate(
+        candidates.iter().map(|c| b.clamp(c)).collect(),
+        Stage::Candidates,
+        &mut known,
+    )?;
+    evaluate(
+        latin_hypercube(b, options.lhs, options.seed),
+        Stage::LatinHypercube,
+        &mut known,
+    )?;
+    // the pattern search from the best points
+    let mut order: Vec<usize> = (0..known.len()).collect();
+    order.sort_by(|&x, &y| known[y].1.total_cmp(&known[x].1));
+    let (r, free) = (b.ranges(), b.free());
+    let mut refined = 0;
+    let mut best = known[order[0]];
+    for &start in order.iter().take(options.starts) {
+        let (mut x, mut value) = known[start];
+        let mut step = options.first_step;
+        while step >= options.resolution && !free.is_empty() {
+            let mut moved = false;
+            for &i in &free {
+                for sign in [1.0, -1.0] {
+                    let mut y = x;
+                    y[i] = (x[i] + sign * step * (r[i].1 - r[i].0)).clamp(r[i].0, r[i].1);
+                    if y[i] == x[i] {
+                        continue;
+                    }
+                    let v = f(&y)?;
+                    refined += 1;
+                    if v > value {
+                        (x, value, moved) = (y, v, true);
+                    }
+                }
+            }
+            if !moved {
+                step *= 0.5;
+            }
+        }
+        if value > best.1 {
+            best = (x, value);
+        }
+    }
+    stages.push((Stage::Refinement, refined, best.1));
+    Ok(SearchOutcome {
+        best: best.0,
+        value: best.1,
+        stages,
+    })
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::steady::{steady_state, PeriodicInputs};
+    use crate::BENDS;
+
+    const DENSITY_KG_M3: f64 = 2400.0;
+
+    fn typical() -> StructureBox {
+        StructureBox {
+            stiffness_scale: (0.9, 1.1),
+            damping_scale: (0.5, 2.0),
+            ..StructureBox::known(DENSITY_KG_M3)
+        }
+    }
+
+    #[test]
+    fn a_bad_range_is_refused_by_name() {
+        let mut b = typical();
+        assert_eq!(b.validate(), Ok(()));
+        b.k_scale[2] = (1.2, 1.1);
+        assert_eq!(
+            b.validate(),
+            Err("k_scale[4]_lower = 1.2 is above k_scale[4]_upper = 1.1".into())
+        );
+        let mut b = typical();
+        b.damping_scale = (0.0, 2.0);
+        assert_eq!(
+            b.validate(),
+            Err("damping_scale_lower = 0 must be above 0".into())
+        );
+        let mut b = typical();
+        b.line_density = (f64::NAN, 2450.0);
+        assert!(b
+            .validate()
+            .unwrap_err()
+            .starts_with("line_density_lower = NaN"));
+    }
+
+    #[test]
+    fn the_known_structure_is_the_boom_itself_and_each_scale_acts_on_its_own() {
+        let base = BoomParams::defaults();
+        let known = StructureBox::known(DENSITY_KG_M3);
+        assert_eq!(known.vertices().len(), 1);
+        assert_eq!(
+            apply(&base, DENSITY_KG_M3, &known.midpoint()).unwrap(),
+            base
+        );
+        let mut p = known.midpoint();
+        (p[STIFFNESS], p[3], p[DAMPING], p[DENSITY]) = (1.1, 0.8, 0.5, 2450.0);
+        let q = apply(&base, DENSITY_KG_M3, &p).unwrap();
+        for j in 1..7 {
+            let scale = if j == 3 { 1.1 * 0.8 } else { 1.1 };
+            assert_eq!(q.stiffness[j], base.stiffness[j] * scale, "k[{}]", j + 1);
+            assert_eq!(q.damping[j], base.damping[j] * 0.5, "c[{}]", j + 1);
+        }
+        assert!((q.line_mass - base.line_mass * 2450.0 / 2400.0).abs() < 1e-12);
+        // mass-proportional damping: the α of the nominal first-mode ratio, scaled
+        let alpha_base = BoomParams {
+            damping_model: DampingModel::MassProportional(Alpha::FirstModeRatio(0.02)),
+            ..base
+        };
+        let nominal = Structure::new(
+            &alpha_base,
+            &Chain::new(&alpha_base.length, &alpha_base.pose),
+        )
+        .unwrap()
+        .mass_damping_alpha;
+        let q = apply(&alpha_base, DENSITY_KG_M3, &p).unwrap();
+        assert_eq!(
+            q.damping_model,
+            DampingModel::MassProportional(Alpha::Given(0.5 * nominal))
+        );
+    }
+
+    #[test]
+    fn every_natural_frequency_rises_with_the_stiffness_scale() {
+        let base = BoomParams::defaults();
+        let b = typical();
+        let mut last = [0.0; DOF];
+        for k in 0..=8 {
+            let mut p = b.midpoint();
+            p[STIFFNESS] = 0.9 + 0.025 * k as f64;
+            let f = natural_frequencies(&apply(&base, DENSITY_KG_M3, &p).unwrap()).unwrap();
+            for n in 0..DOF {
+                assert!(f[n] > last[n], "mode {} at scale {}", n + 1, p[STIFFNESS]);
+            }
+            last = f;
+        }
+        // the range over the box is at the stiffness scale's two ends (the damping, which
+        // moves no undamped frequency, anywhere); not √s: gravity's K_g is not scaled
+        let ranges = frequency_ranges(&base, DENSITY_KG_M3, &b).unwrap();
+        let at = |s: f64| {
+            let mut p = b.midpoint();
+            p[STIFFNESS] = s;
+            natural_frequencies(&apply(&base, DENSITY_KG_M3, &p).unwrap()).unwrap()
+        };
+        let (low, high) = (at(0.9), at(1.1));
+        for n in 0..DOF {
+            assert_eq!(ranges[n], (low[n], high[n]), "mode {}", n + 1);
+            assert!(high[n] / low[n] != (1.1f64 / 0.9).sqrt());
+        }
+    }
+
+    #[test]
+    fn a_resonant_point_puts_the_mode_on_the_harmonic() {
+        let base = BoomParams::defaults();
+        let b = typical();
+        let f1 = natural_frequencies(&base).unwrap()[0];
+        let period = 1.0 / (1.03 * f1); // the first harmonic 3 % above the nominal mode
+        let points = resonant_points(&base, DENSITY_KG_M3, &b, period, 1, 1).unwrap();
+        assert_eq!(points.len(), 1);
+        let f = natural_frequencies(&apply(&base, DENSITY_KG_M3, &points[0]).unwrap()).unwrap();
+        assert!((f[0] * period - 1.0).abs() < 1e-9, "{}", f[0] * period);
+        assert!(points[0][STIFFNESS] > 1.0 && points[0][STIFFNESS] < 1.1);
+        // a harmonic outside the box's frequency range gives none
+        assert!(
+            resonant_points(&base, DENSITY_KG_M3, &b, 1.0 / (1.2 * f1), 1, 1)
+                .unwrap()
+                .is_empty()
+        );
+    }
+
+    /// The largest value of `f` over a grid of `n` × `m` points of the (stiffness, damping)
+    /// plane of `b`.
+    fn grid_max(b: &StructureBox, n: usize, m: usize, f: &dyn Fn(&StructurePoint) -> f64) -> f64 {
+        let mut best = f64::NEG_INFINITY;
+        for i in 0..n {
+            for j in 0..m {
+                let mut p = b.midpoint();
+                p[STIFFNESS] = b.stiffness_scale.0
+                    + (b.stiffness_scale.1 - b.stiffness_scale.0) * i as f64 / (n - 1) as f64;
+                p[DAMPING] = b.damping_scale.0
+                    + (b.damping_scale.1 - b.damping_scale.0) * j as f64 / (m - 1) as f64;
+                best = best.max(f(&p));
+            }
+        }
+        best
+    }
+
+    #[test]
+    fn the_search_finds_a_narrow_interior_peak_the_vertices_miss() {
+        let b = typical();
+        // a resonance-like ridge at stiffness 1.0312, 1.5 % wide, larger at less damping
+        let f = |p: &StructurePoint| {
+            let x = (p[STIFFNESS] - 1.0312) / 0.0075;
+            Ok(1.0 / (1.0 + x * x) / p[DAMPING])
+        };
+        let outcome = search(&b, &[], &SearchOptions::default(), f).unwrap();
+        let truth = 1.0 / 0.5;
+        assert!(outcome.stages[0].2 < 0.05 * truth, "the vertices miss it");
+        assert!(outcome.value > truth * (1.0 - 1e-3), "{outcome:?}");
+        let grid = grid_max(&b, 41, 21, &|p| f(p).unwrap());
+        assert!(outcome.value >= grid * (1.0 - 1e-3));
+        assert!(outcome.evaluations() < 41 * 21, "{}", outcome.evaluations());
+    }
+
+    /// One stroke of a load like the pump's: a pulse at each changeover on the six bends,
+    /// radius 1 kN, along the sections of the default pose.
+    fn stroke(period: f64, step: f64) -> PeriodicInputs {
+        let n = (period / step).round() as usize;
+        let base = BoomParams::defaults();
+        let mut phi = 0.0;
+        let directions: [[f64; 2]; BENDS] = std::array::from_fn(|b| {
+            phi += base.pose[b + 1];
+            [phi.cos(), phi.sin()]
+        });
+        let pulse = |t: f64| {
+            if t < 0.25 {
+                (std::f64::consts::PI * t / 0.25).sin()
+            } else {
+                0.0
+            }
+        };
+        PeriodicInputs {
+            step,
+            mid: (0..n)
+                .map(|k| {
+                    std::array::from_fn(|b| {
+                        2000.0 * pulse(k as f64 * step) * (1.0 - 0.1 * b as f64)
+                    })
+                })
+                .collect(),
+            radius: vec![[1000.0; BENDS]; n],
+            directions,
+        }
+    }
+
+    #[test]
+    fn over_stiffness_and_damping_the_search_reaches_the_dense_grids_steady_maximum() {
+        let base = BoomParams::defaults();
+        let b = typical();
+        let f1 = natural_frequencies(&base).unwrap()[0];
+        let period = 1.0 / (1.04 * f1); // resonance inside the box, not at a vertex
+        let load = stroke(period, 0.01);
+        let tip = |p: &StructurePoint| -> Result<f64, String> {
+            Ok(steady_state(&apply(&base, DENSITY_KG_M3, p)?, &load)?.bound[DOF])
+        };
+        let candidates = resonant_points(&base, DENSITY_KG_M3, &b, period, 2, 3).unwrap();
+        assert!(!candidates.is_empty());
+        let outcome = search(&b, &candidates, &SearchOptions::default(), tip).unwrap();
+        let grid = grid_max(&b, 41, 21, &|p| tip(p).unwrap());
+        assert!(
+            outcome.value >= grid * (1.0 - 1e-3),
+            "search {} against the grid's {grid}",
+            outcome.value
+        );
+        assert!(outcome.evaluations() < 41 * 21, "{}", outcome.evaluations());
+        eprintln!(
+            "steady tip bound over the box: {} m at {:?} in {} evaluations ({:?}); grid {grid} m",
+            outcome.value,
+            (outcome.best[STIFFNESS], outcome.best[DAMPING]),
+            outcome.evaluations(),
+            outcome.stages
+        );
+        // at the resonance, less damping is worse: the damping range's lower end
+        assert_eq!(outcome.best[DAMPING], b.damping_scale.0);
+        // the bound of the nominal structure is below the box's
+        assert!(tip(&StructureBox::known(DENSITY_KG_M3).midpoint()).unwrap() < outcome.value);
+    }
+}
