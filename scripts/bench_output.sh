@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Benchmark of issue 14: per-step cost of the shipped system with and without recording
+# Benchmark: per-step cost of the shipped system with and without recording
 # every output (cosim/examples/record_cost.rs). After scripts/package.sh.
 # Usage: scripts/bench_output.sh [STEPS] [REPEATS]   (default 10^4 steps, best of 5)
 set -euo pipefail

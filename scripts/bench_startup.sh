@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Start-up of `boomsim run` on the shipped system (issue 21): the wall time of a run with
+# Start-up of `boomsim run` on the shipped system: the wall time of a run with
 # --stop-time 0.01 (one step: opening the SSP and the FMUs, instantiating, initialising,
 # writing the CSV) against a 30 s run, and the share of the 30 s run that start-up is.
 # The two alternate, REPEAT times each (default 15); the median is reported, and the

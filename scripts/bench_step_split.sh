@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Where a communication step of the shipped system goes (issue 18): `boomsim run` over
+# Where a communication step of the shipped system goes: `boomsim run` over
 # STOP seconds (default 300) with two outputs recorded, sampled by `perf record` at 20 kHz
 # on a build with symbols (its own target folder, /tmp/boomsim-prof by default), and the
 # samples' self time summed by kind:

@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# What the Windows build and its Wine tests add to CI (issue 13): the cross build from an
+# What the Windows build and its Wine tests add to CI: the cross build from an
 # empty cargo folder (std from source, both FMU DLLs and boomsim.exe in one invocation), the
 # export layer's tests built for Windows, and tests/test_windows.py. Prints wall and CPU
 # seconds of each step and the load average before it (a loaded machine stretches the wall

@@ -1,7 +1,7 @@
 #!/usr/bin/env python3
 """How far two result tables of the same run are apart, column by column: a before/after check
-of a change that must keep every number (issue 31's: the shipped system's 3000 s run and an
-envelope, before and after the faster bound step).
+of a change that must keep every number (e.g. the shipped system's 3000 s run and an
+envelope, before and after a faster bound step).
 
 usage: python3 scripts/compare_csv.py BEFORE.csv AFTER.csv [--per range|value] [--worst 8]
 

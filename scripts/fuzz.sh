@@ -16,7 +16,7 @@
 #   it was)
 #   --unpack DIR / --pack DIR: every target's archive unpacked into DIR/<target>, or packed
 #   again from there (for `cargo fuzz cmin` by hand: unpack, minimise DIR/<target>, pack)
-#   CI smoke: scripts/fuzz.sh 10; the long runs of issue 14: scripts/fuzz.sh --keep 600 TARGET
+#   CI smoke: scripts/fuzz.sh 10; the long runs (docs/development.md): scripts/fuzz.sh --keep 600 TARGET
 set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 CALLER="$PWD"

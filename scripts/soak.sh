@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Soak test of issue 14 (cosim/examples/soak.rs): the shipped system for STEPS
+# Soak test (cosim/examples/soak.rs): the shipped system for STEPS
 # communication steps, every FMU state saved and restored every 100 steps, resident memory
 # (RSS, peak) at each checkpoint. After scripts/package.sh.
 #   scripts/soak.sh                 the measurement: 10^6 steps, checkpoints 10^5 and 10^6

@@ -37,9 +37,9 @@ cargo test --release --workspace --quiet
 # prefix or a pythonfmu FMU, are built once); the tests mostly wait on one FMU or subprocess
 phase "pytest (fmpy), two files at a time"
 .venv/bin/python -m pytest -q -n 2 --dist loadfile tests
-phase "soak: 10^5 steps, FMU states saved and restored every 25, RSS flat (issue 14)"
+phase "soak: 10^5 steps, FMU states saved and restored every 25, RSS flat"
 bash scripts/soak.sh --ci
-phase "fuzz smoke: every target from its corpus, 10 s each, one per core at a time (issue 14)"
+phase "fuzz smoke: every target from its corpus, 10 s each, one per core at a time"
 cargo fmt --manifest-path fuzz/Cargo.toml -- --check
 wait "$FUZZ_BUILD" || { tail -40 fuzz/target/build.log >&2; echo "the fuzz build failed (fuzz/target/build.log)" >&2; exit 1; }
 bash scripts/fuzz.sh 10

@@ -1,4 +1,4 @@
-"""Alias names of other tools' FMUs (issue 30): FMI 3.0 <Alias> elements and FMI 2.0
+"""Alias names of other tools' FMUs: FMI 3.0 <Alias> elements and FMI 2.0
 variables that share a value reference stand for their variable in --output, --param, SSP
 connections and parameter bindings, and in `boomsim info`; a run's default recording has
 fmpy 0.3.32's column names, aliases included, with fmpy's values; bad aliases are refused

@@ -1,4 +1,4 @@
-"""FMI 3.0 acceptance of the project's FMUs (issue 20): target/fmu3/Boom.fmu and
+"""FMI 3.0 acceptance of the project's FMUs: target/fmu3/Boom.fmu and
 PipelineForce.fmu in fmpy 0.3.32, each held against its FMI 2.0 twin in target/fmu (the
 same shared library, through its fmi2* functions). Asserted, and why:
 

@@ -1,4 +1,4 @@
-"""FMI 3.0 import (issue 19): boomsim runs FMI 3.0 co-simulation FMUs nobody here wrote
+"""FMI 3.0 import: boomsim runs FMI 3.0 co-simulation FMUs nobody here wrote
 (pythonfmu3) and the project's own (cosim/tests/fixtures/fmi3), equal to fmpy 0.3.32 on
 every output at every communication point to 1e-12, and a system mixing FMI 2.0 and 3.0
 equal to a hand-written fmpy master loop of the same Jacobi scheme."""

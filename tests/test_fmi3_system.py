@@ -1,5 +1,5 @@
 """The system of the two FMI 3.0 FMUs (target/systems/boom-pumping-fmi3.ssp, arrays connected
-whole) against the shipped FMI 2.0 system, through boomsim (issue 20).
+whole) against the shipped FMI 2.0 system, through boomsim.
 
 - `boomsim run` of both systems, every output recorded: each 2.0 column (`pf.F_mid[2]`, the
   joint) equals its 3.0 column (`pf.F_mid[1]`, the array's first element) bitwise at every

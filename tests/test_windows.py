@@ -1,4 +1,4 @@
-"""Windows (issue 13): the win64 DLLs of the two-platform FMUs and boomsim.exe, run under
+"""Windows: the win64 DLLs of the two-platform FMUs and boomsim.exe, run under
 Wine 8 and held against the Linux build.
 
 Wine 8 has no bcryptprimitives.dll (Windows 10 and later have it; Rust's standard library

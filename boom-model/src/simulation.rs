@@ -444,7 +444,7 @@ fn column(m: &Mat<DOF, BENDS>, b: usize) -> Mat<DOF, 1> {
 mod extreme_scale {
     use super::*;
 
-    /// Fuzz finding (fmi_boom, issue 14): a section length of 1.6e-83 m made the modes'
+    /// Fuzz finding (fmi_boom): a section length of 1.6e-83 m made the modes'
     /// Schur iteration run forever inside fmi2GetInteger during initialisation. It must end
     /// (an error, or modes) at once.
     #[test]

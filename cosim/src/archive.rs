@@ -1,5 +1,5 @@
 //! FMU and SSP archives: extraction with checked entry names, unpacking only the entries a
-//! caller needs, and a cache of unpacked archives shared by runs and processes (issue 21).
+//! caller needs, and a cache of unpacked archives shared by runs and processes.
 //!
 //! # The cache of unpacked archives
 //!

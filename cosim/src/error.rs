@@ -1,6 +1,6 @@
-//! The orchestrator's errors: each names the file, component, variable or call it is about.
+//! The engine's errors: each names the file, component, variable or call it is about.
 
-/// An orchestrator error (one line, suitable for the command line).
+/// An error of the co-simulation engine (one line, suitable for the command line).
 #[derive(Debug, thiserror::Error)]
 pub enum Error {
     /// A problem with a file (missing, not a zip, malformed XML, ...).

@@ -49,7 +49,7 @@ pub(crate) enum Library {
     V3(Box<Fmi3Binding>),
 }
 
-// ---- the host's FMI 2.0 platform (issue 13) ----
+// ---- the host's FMI 2.0 platform ----
 
 /// A platform: the folders under `binaries/` (FMI 2.0's, FMI 3.0's), the shared library's
 /// file extension and the check of the library's file format before it is loaded.

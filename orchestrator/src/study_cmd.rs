@@ -383,13 +383,13 @@ pub fn execute(
         tip.bound_range.0,
         tip.bound_range.1,
         findings.budget.rows[0].from_rest.tip_half_width,
-        comma(crate::budget::of_which(&findings.budget, false)),
+        crate::report::with_comma(crate::budget::of_which(&findings.budget, false)),
         match &findings.steady {
             Some(st) => format!(
                 ", ±{:.4} m in steady pumping (half-width ±{:.4} m{})",
                 st.tip_bound,
                 st.tip_half_width,
-                comma(crate::budget::of_which(&findings.budget, true))
+                crate::report::with_comma(crate::budget::of_which(&findings.budget, true))
             ),
             None => String::new(),
         },
@@ -451,15 +451,6 @@ fn per_stroke_summary(findings: &Findings) -> String {
         p.verdict(),
         p.largest_error()
     )
-}
-
-/// ", text", or nothing for an empty text.
-fn comma(text: String) -> String {
-    if text.is_empty() {
-        text
-    } else {
-        format!(", {text}")
-    }
 }
 
 /// What a study computes beyond its fixed parts: the sweep and the per-stroke bound.

@@ -524,7 +524,7 @@ fn a_run_outside_the_linear_range_prints_the_fmus_warning_once() {
     );
 }
 
-// ---- issue 14: FMUs that end early, broken binaries, a closed stdout ----
+// ---- FMUs that end early, broken binaries, a closed stdout ----
 
 // The test FMU `stair` (cosim/tests/fixtures/stair: C, compiled here with the system's cc):
 // modelName "Stair (ends at 9 s)", modelIdentifier "stair".

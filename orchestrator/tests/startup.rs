@@ -1,4 +1,4 @@
-//! The cache of unpacked FMUs and SSPs (issue 21): concurrent runs of the shipped system
+//! The cache of unpacked FMUs and SSPs: concurrent runs of the shipped system
 //! with an empty cache, the cache off, a changed archive at the same path, a damaged cache
 //! folder, and one FMU's content loaded twice in one process.
 //! Needs the packed FMUs (`scripts/package.sh`).
