@@ -7,8 +7,9 @@
 //! `drive_length` of the inlet (aggregate at its share of the demand, mortar at twice
 //! its share, so the zone stays full) and every particle is relaxed towards the pump
 //! velocity along the local centre-line tangent t: f = m (v(t) − v·t)/τ t, a distributed
-//! pressure gradient (a drive at the inlet only jammed the plug in bend 1 against the wall
-//! friction). v(t) is the PipelineForce pump law v̄ (1 − s w(t)) / (1 − s t_c/2T), w the
+//! pressure gradient (the plug is driven along its whole length, as the pressure gradient
+//! of a pumped line drives it, not pushed from the inlet against the wall friction of
+//! bend 1). v(t) is the PipelineForce pump law v̄ (1 − s w(t)) / (1 − s t_c/2T), w the
 //! raised-cosine changeover window of period T and length t_c, s the flow stall.
 //! Particles leave through a disk at the outlet end (counted and deleted). After
 //! `fill_time` the deck writes `forces.txt` every `force_every` steps for `measure_time`,

@@ -620,8 +620,10 @@ pub fn sweep_md(f: &Findings) -> String {
     s
 }
 
-/// Why the paper's Table 8 rows 2 and 7 cannot be matched (physics.md §4).
-pub const TABLE8_ROWS_2_AND_7: &str = "Rows 2 and 7 of the paper's Table 8 (0.07° and 0.12°, beside 2.07° on rod 3) do not follow from any reading tried — units, the swapped table captions, both mass models, absolute or relative rotations, several force mappings: with the chain stiffness, θ₂ is the whole moment about joint 2 over k₂, so a tiny rod-2 rotation beside a large rod-3 one needs loads that cancel at the base (a static equivalent of −282, +172, −22, +13, +13, −26 kN). The two rows also break the paper's own eq. 28: 11.85 m · sin 0.07° = 0.0145 m, not 0.002 m; 4.25 m · sin 0.12° = 0.0089 m, not 0.001 m. Table 8 is therefore a magnitude to hold the results against (about 1–2°, ±1.05 m summed), not a case to reproduce; the ratio column says how far each row is.";
+/// Why the paper's Table 8 rows 2 and 7 cannot be matched (physics.md §4): the report's
+/// paragraph, kept as text in `orchestrator/text/`.
+pub const TABLE8_ROWS_2_AND_7: &str =
+    include_str!("../text/table8_rows_2_and_7.md").trim_ascii_end();
 
 /// ", text", or nothing for an empty text.
 pub fn with_comma(text: String) -> String {
