@@ -6,7 +6,8 @@
 //! step of each and the ratio. Builds the FMUs with rustc into a temporary folder.
 //! Usage: cargo run --release -p cosim --example fmi3_step_cost -- [STEPS] [REPEATS]
 
-use cosim::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
+use cosim::fmu_cache::FmuCache;
+use cosim::master::{self, Algorithm, RunOptions, Simulation};
 use cosim::ssp::{ComponentSpec, ConnectionSpec, SystemSpec};
 use std::path::Path;
 use std::time::Instant;

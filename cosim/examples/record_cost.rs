@@ -4,7 +4,9 @@
 //! buffer, numbers by zmij). Best of REPEATS runs each; prints µs per step and the share of
 //! the run recording takes. Usage: record_cost [STEPS] [REPEATS] (see scripts/bench_output.sh)
 
-use cosim::master::{self, Algorithm, CsvRecorder, FmuCache, RunOptions, Simulation};
+use cosim::fmu_cache::FmuCache;
+use cosim::master::{self, Algorithm, RunOptions, Simulation};
+use cosim::recording::CsvRecorder;
 use std::time::Instant;
 
 #[repr(C)]

@@ -7,7 +7,8 @@
 //!
 //! `cargo run --release -p cosim --example run -- target/systems/boom-pumping.ssp 10 0.01 boom.tip_mid boom.tip_upper`
 
-use cosim::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
+use cosim::fmu_cache::FmuCache;
+use cosim::master::{self, Algorithm, RunOptions, Simulation};
 use cosim::series::Series;
 use cosim::system::open_system;
 

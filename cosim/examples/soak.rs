@@ -11,7 +11,8 @@
 //! Usage: soak [--system SSP] [--steps 1000000] [--every 100] [--at 100000,1000000]
 //!             [--max-growth MB]        (see scripts/soak.sh)
 
-use cosim::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
+use cosim::fmu_cache::FmuCache;
+use cosim::master::{self, Algorithm, RunOptions, Simulation};
 use std::time::Instant;
 
 /// (VmRSS, VmHWM) in MB.

@@ -22,9 +22,13 @@
 //! - [`ssp`]: SSD and SSV files (prefix-agnostic), [`system`]: what a run is given (a
 //!   `.ssp`, a bare `.ssd` beside its FMUs, or a single `.fmu`) and the parameter sets a
 //!   system ships.
+//! - [`fmu_cache`]: one import per FMU file for many instances, a component's settings;
+//!   [`port`]: a variable or an array's element as the master addresses it, and the rules a
+//!   connection keeps; [`settings`]: `component.variable=value` settings, names and times.
 //! - [`master`]: instantiation of a system, initialisation with output-to-input propagation,
-//!   Jacobi or Gauss–Seidel stepping on the grid t_k = t₀ + k·h, parameter settings;
-//!   [`series`]: recorded columns; [`replay`]: one component driven by recorded inputs.
+//!   Jacobi or Gauss–Seidel stepping on the grid t_k = t₀ + k·h; [`recording`]: probes,
+//!   the plan that reads them, a CSV recorder; [`series`]: recorded columns; [`replay`]: one
+//!   component driven by recorded inputs.
 //! - [`output`]: CSV written atomically (write, then rename), streamed while a run goes on;
 //!   [`outdir`]: a results directory written atomically as a whole; [`csvtext`]: small CSV
 //!   inputs a user writes.
@@ -34,7 +38,8 @@
 //! # A run
 //!
 //! ```no_run
-//! use cosim::master::{self, Algorithm, FmuCache, RunOptions, Simulation};
+//! use cosim::fmu_cache::FmuCache;
+//! use cosim::master::{self, Algorithm, RunOptions, Simulation};
 //! use cosim::series::Series;
 //! use cosim::system::open_system;
 //!
@@ -44,7 +49,7 @@
 //! let mut cache = FmuCache::default();
 //! cache.preload(&opened.spec)?;
 //! // parameter settings on top of the system's: (component, variable, value)
-//! let settings = [master::parse_setting("spring.k=400")?];
+//! let settings = [cosim::settings::parse_setting("spring.k=400")?];
 //! let mut sim = Simulation::from_loaded(&opened.spec, &cache, &settings)?;
 //! let names = vec!["mass.x".to_string()];
 //! let plan = sim.plan_for(&names)?;
@@ -78,14 +83,18 @@ pub mod binary_check;
 pub mod csvtext;
 pub mod error;
 pub mod fmu;
+pub mod fmu_cache;
 pub mod instance;
 pub mod interrupt;
 pub mod master;
 pub mod model_description;
 pub mod outdir;
 pub mod output;
+pub mod port;
+pub mod recording;
 pub mod replay;
 pub mod series;
+pub mod settings;
 pub mod ssp;
 pub mod system;
 pub mod values;

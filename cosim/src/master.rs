@@ -1,5 +1,6 @@
 //! The fixed-step co-simulation master: instantiation of a system, initialisation with
-//! output-to-input propagation, Jacobi or Gauss–Seidel stepping, recording.
+//! output-to-input propagation, Jacobi or Gauss–Seidel stepping (what a run records:
+//! [`crate::recording`]; the ports it connects: [`crate::port`]).
 //!
 //! - Jacobi (default): at each communication point every input receives the outputs of the
 //!   same point, then every component steps.
@@ -15,14 +16,14 @@
 //!   a discard without termination is an error (a fixed step cannot be retried smaller).
 
 use crate::error::{Error, Result};
-use crate::fmu::Fmu;
+use crate::fmu_cache::FmuCache;
 use crate::instance::{Instance, StepEnd};
-use crate::model_description::{Dimension, ModelDescription, VarType, Variable};
+use crate::model_description::{Dimension, VarType, Variable};
+use crate::port::{alias_member, can_drive, connectable, overlap, port, port_name, settable, Port};
+use crate::settings::check_times;
 use crate::ssp::SystemSpec;
 use crate::values::Values;
 use std::collections::HashMap;
-use std::path::PathBuf;
-use std::sync::Arc;
 
 /// The status Warning (fmi2Warning and fmi3Warning are both 1).
 const WARNING: u32 = 1;
@@ -37,113 +38,6 @@ pub enum Algorithm {
     Jacobi,
     /// Components step in dependency order with the freshest values.
     GaussSeidel,
-}
-
-/// A variable of a component as the master addresses it: the whole variable (a scalar or
-/// an FMI 3.0 array) or one element of an array (`name[i]`, `name[i,j]`: 1-based, row-major).
-#[derive(Debug, Clone, PartialEq)]
-pub struct Port {
-    /// The variable.
-    pub variable: Variable,
-    /// Its shape (empty for a scalar), structural parameters resolved.
-    pub shape: Vec<usize>,
-    /// The element picked (its row-major index), or None for the whole variable.
-    pub element: Option<usize>,
-}
-
-impl Port {
-    /// The values of the whole variable.
-    pub fn count(&self) -> usize {
-        self.shape.iter().product()
-    }
-
-    /// The values the port carries (1 for an element).
-    pub fn width(&self) -> usize {
-        if self.element.is_some() {
-            1
-        } else {
-            self.count()
-        }
-    }
-
-    /// The column names of its values: `prefix`, or for a whole array `prefix[i]` /
-    /// `prefix[i,j]` (1-based, row-major).
-    pub fn headers(&self, prefix: &str) -> Vec<String> {
-        if self.element.is_some() || self.shape.is_empty() {
-            return vec![prefix.to_string()];
-        }
-        (0..self.count())
-            .map(|flat| {
-                let mut rest = flat;
-                let mut idx = vec![0; self.shape.len()];
-                for (d, &n) in self.shape.iter().enumerate().rev() {
-                    idx[d] = rest % n + 1;
-                    rest /= n;
-                }
-                let idx: Vec<String> = idx.iter().map(usize::to_string).collect();
-                format!("{prefix}[{}]", idx.join(","))
-            })
-            .collect()
-    }
-
-    /// The ports of each element of a whole array (the port itself otherwise).
-    fn elements(&self) -> Vec<Port> {
-        if self.element.is_some() || self.shape.is_empty() {
-            return vec![self.clone()];
-        }
-        (0..self.count())
-            .map(|i| Port {
-                element: Some(i),
-                ..self.clone()
-            })
-            .collect()
-    }
-}
-
-/// The port `name` of a variable of `md`: a variable of that name, or an element
-/// `base[i]`/`base[i,j]` of an array variable `base`; `structural(vr)` gives the structural
-/// parameters' settings (their start values otherwise).
-pub fn port(
-    md: &ModelDescription,
-    name: &str,
-    structural: impl Fn(u32) -> Option<u64> + Copy,
-) -> std::result::Result<Port, String> {
-    if let Some(v) = md.variable(name) {
-        return Ok(Port {
-            shape: md.shape(v, structural)?,
-            variable: v.clone(),
-            element: None,
-        });
-    }
-    let no = || format!("no variable named {name:?}");
-    let (base, rest) = name.rsplit_once('[').ok_or_else(no)?;
-    let inside = rest.strip_suffix(']').ok_or_else(no)?;
-    let v = md.variable(base).ok_or_else(no)?;
-    if !v.is_array() {
-        return Err(format!("{base} is not an array, so {name} names nothing"));
-    }
-    let shape = md.shape(v, structural)?;
-    let idx: Vec<usize> = inside
-        .split(',')
-        .map(|i| i.trim().parse::<usize>())
-        .collect::<std::result::Result<_, _>>()
-        .map_err(|_| format!("{name}: the indices must be whole numbers from 1"))?;
-    if idx.len() != shape.len() || idx.iter().zip(&shape).any(|(&i, &n)| i == 0 || i > n) {
-        let dims: Vec<String> = shape.iter().map(usize::to_string).collect();
-        return Err(format!(
-            "{name}: no such element of {base}, an array of shape [{}] (indices from 1)",
-            dims.join(",")
-        ));
-    }
-    let flat = idx
-        .iter()
-        .zip(&shape)
-        .fold(0, |acc, (&i, &n)| acc * n + (i - 1));
-    Ok(Port {
-        shape,
-        variable: v.clone(),
-        element: Some(flat),
-    })
 }
 
 /// A component of a running system.
@@ -175,83 +69,6 @@ struct Link {
     from_port: Port,
     to: usize,
     to_port: Port,
-}
-
-/// A (component, port) to record: one column.
-#[derive(Debug, Clone)]
-pub struct Probe {
-    /// Component index.
-    pub component: usize,
-    /// The variable, or the element of an array, recorded.
-    pub port: Port,
-    /// Column header `component.variable` (`component.variable[i]` for an element).
-    pub header: String,
-}
-
-/// How to read a list of probes ([`Simulation::sample_plan`]), computed once per run.
-#[derive(Debug, Clone)]
-pub struct SamplePlan {
-    width: usize,
-    /// One Float64 read per component with Float64 probes.
-    reals: Vec<RealRead>,
-    /// The probes of other types, one read per variable.
-    others: Vec<OtherRead>,
-}
-
-/// The probes of one variable of a type other than Float64: read whole once per sample.
-#[derive(Debug, Clone)]
-struct OtherRead {
-    component: usize,
-    /// The whole variable.
-    port: Port,
-    /// (element, column) of each probe.
-    picks: Vec<(usize, usize)>,
-}
-
-/// The Float64 probes of one component: their variables read whole in one call.
-#[derive(Debug, Clone)]
-struct RealRead {
-    component: usize,
-    vrs: Vec<u32>,
-    /// The values the read returns.
-    count: usize,
-    /// (offset in the read's values, column) of each probe.
-    picks: Vec<(usize, usize)>,
-    /// `Some(first)` when the read's values are the columns first, first + 1, …: read
-    /// straight into the row.
-    contiguous_from: Option<usize>,
-}
-
-/// Records probes into a result CSV while a run goes (what a command-line run writes): one
-/// sampling plan, one row buffer, a streaming [`crate::output::CsvWriter`].
-pub struct CsvRecorder {
-    plan: SamplePlan,
-    row: Vec<f64>,
-    csv: crate::output::CsvWriter,
-}
-
-impl CsvRecorder {
-    /// Starts the CSV at `path` with the probes' headers.
-    pub fn create(sim: &Simulation, probes: &[Probe], path: &std::path::Path) -> Result<Self> {
-        let headers: Vec<String> = probes.iter().map(|p| p.header.clone()).collect();
-        Ok(CsvRecorder {
-            plan: sim.sample_plan(probes),
-            row: Vec::with_capacity(probes.len()),
-            csv: crate::output::CsvWriter::create(path, &headers)?,
-        })
-    }
-
-    /// Appends the probes' values at time `t`.
-    pub fn record(&mut self, t: f64, sim: &mut Simulation) -> Result<()> {
-        self.row.clear();
-        sim.sample_with(&self.plan, &mut self.row)?;
-        self.csv.row(t, &self.row)
-    }
-
-    /// Completes the file (renamed into place).
-    pub fn finish(self) -> Result<()> {
-        self.csv.finish()
-    }
 }
 
 /// A system ready to run: instances, connections, parameter settings.
@@ -315,164 +132,6 @@ fn group_links(links: &[Link]) -> (Vec<RealGroup>, Vec<Link>) {
             .extend(std::iter::repeat_n(0.0, l.from_port.count()));
     }
     (groups, others)
-}
-
-/// Cache of opened FMUs: one import per file, many instances.
-#[derive(Debug, Default)]
-pub struct FmuCache {
-    fmus: HashMap<PathBuf, Arc<Fmu>>,
-}
-
-impl FmuCache {
-    /// Opens every FMU of `spec` (so that instances can later be made from `&self`).
-    pub fn preload(&mut self, spec: &SystemSpec) -> Result<()> {
-        for c in &spec.components {
-            self.get(&c.source)?;
-        }
-        Ok(())
-    }
-
-    /// An FMU opened before (see [`FmuCache::preload`]).
-    pub fn loaded(&self, path: &std::path::Path) -> Result<Arc<Fmu>> {
-        self.fmus
-            .get(path)
-            .cloned()
-            .ok_or_else(|| Error::System(format!("{}: FMU was not loaded", path.display())))
-    }
-
-    /// The FMU at `path`, opened once.
-    pub fn get(&mut self, path: &std::path::Path) -> Result<Arc<Fmu>> {
-        if let Some(f) = self.fmus.get(path) {
-            return Ok(f.clone());
-        }
-        let f = Fmu::open(path)?;
-        self.fmus.insert(path.to_path_buf(), f.clone());
-        Ok(f)
-    }
-}
-
-/// Every parameter value of `component` as text, in the order they apply (later ones
-/// win): the model description's start values, the system's parameter bindings, then the
-/// `component.variable=value` overrides for it. This is what the component's instance
-/// receives in a co-simulation, for code that calls a model's library directly.
-pub fn component_settings(
-    spec: &SystemSpec,
-    cache: &FmuCache,
-    component: &str,
-    overrides: &[(String, String, String)],
-) -> Result<Vec<(String, String)>> {
-    let c = spec.component(component)?;
-    let fmu = cache.loaded(&c.source)?;
-    let mut out: Vec<(String, String)> = fmu
-        .md
-        .variables
-        .iter()
-        .filter_map(|v| Some((v.name.clone(), v.start.clone()?)))
-        .collect();
-    out.extend(
-        c.parameters
-            .iter()
-            .map(|p| (p.name.clone(), p.value.clone())),
-    );
-    out.extend(
-        overrides
-            .iter()
-            .filter(|(cc, _, _)| cc == component)
-            .map(|(_, n, v)| (n.clone(), v.clone())),
-    );
-    Ok(out)
-}
-
-/// The name of a port for messages (`variable` or `variable[i]`).
-fn port_name(p: &Port) -> String {
-    match p.element {
-        None => p.variable.name.clone(),
-        Some(e) => {
-            let whole = Port {
-                element: None,
-                ..p.clone()
-            };
-            whole.headers(&p.variable.name).swap_remove(e)
-        }
-    }
-}
-
-fn shape_text(p: &Port) -> String {
-    if p.element.is_some() || p.shape.is_empty() {
-        "a scalar".into()
-    } else {
-        let d: Vec<String> = p.shape.iter().map(usize::to_string).collect();
-        format!("an array of shape [{}]", d.join(","))
-    }
-}
-
-/// Whether `v` may drive a connection: an output or a parameter of some kind.
-fn can_drive(v: &Variable) -> bool {
-    matches!(
-        v.causality.as_str(),
-        "output" | "parameter" | "calculatedParameter" | "structuralParameter"
-    )
-}
-
-/// Whether `v` may be set before initialisation: a parameter, an input, or a local with a
-/// start value that is not a constant.
-fn settable(v: &Variable) -> bool {
-    (matches!(
-        v.causality.as_str(),
-        "parameter" | "input" | "structuralParameter"
-    ) || (v.causality == "local" && v.start.is_some()))
-        && v.variability != "constant"
-}
-
-/// `p`, or in FMI 2.0 the same port on the first variable of its alias set (the variables
-/// of one value reference and type) that `can`: an alias name stands for its set.
-fn alias_member(md: &ModelDescription, p: Port, can: fn(&Variable) -> bool) -> Port {
-    let member = md.alias_set(&p.variable).find(|v| can(v)).cloned();
-    match member {
-        Some(variable) => Port { variable, ..p },
-        None => p,
-    }
-}
-
-fn connectable(from: &Port, to: &Port) -> std::result::Result<(), String> {
-    let (fv, tv) = (&from.variable, &to.variable);
-    if !can_drive(fv) {
-        return Err(format!(
-            "{} has causality {} and cannot drive a connection",
-            fv.name, fv.causality
-        ));
-    }
-    if tv.causality != "input" {
-        return Err(format!(
-            "{} has causality {} and cannot receive a connection (inputs only)",
-            tv.name, tv.causality
-        ));
-    }
-    if fv.var_type != tv.var_type {
-        return Err(format!(
-            "types differ: {} is {}, {} is {}",
-            fv.name, fv.type_name, tv.name, tv.type_name
-        ));
-    }
-    let scalar = |p: &Port| p.element.is_some() || p.shape.is_empty();
-    if !(scalar(from) && scalar(to)) && (scalar(from) || scalar(to) || from.shape != to.shape) {
-        return Err(format!(
-            "shapes differ: {} is {}, {} is {} (an array connects whole to an array of the same shape, or element by element)",
-            port_name(from),
-            shape_text(from),
-            port_name(to),
-            shape_text(to)
-        ));
-    }
-    Ok(())
-}
-
-/// Two ports of one variable that overlap (the same element, or a whole variable and any
-/// part of it).
-fn overlap(a: &Port, b: &Port) -> bool {
-    a.variable.vr == b.variable.vr
-        && a.variable.var_type == b.variable.var_type
-        && (a.element.is_none() || b.element.is_none() || a.element == b.element)
 }
 
 impl Simulation {
@@ -677,72 +336,6 @@ impl Simulation {
         Ok(out)
     }
 
-    /// Every output of every component, as probes (an array's elements one each), each
-    /// component's outputs in file order and then their FMI 3.0 aliases: what fmpy's
-    /// `simulate_fmu` records by default.
-    pub fn all_outputs(&self) -> Vec<Probe> {
-        let mut out = Vec::new();
-        for (ci, c) in self.components.iter().enumerate() {
-            let md = &c.instance.fmu().md;
-            // the outputs in file order, then their FMI 3.0 aliases (fmpy's order)
-            let names = md
-                .outputs()
-                .map(|v| &v.name)
-                .chain(md.outputs().flat_map(|v| v.aliases.iter().map(|a| &a.name)));
-            for name in names {
-                if let Ok(p) = c.port(name) {
-                    out.extend(Self::element_probes(ci, &format!("{}.{name}", c.name), p));
-                }
-            }
-        }
-        out
-    }
-
-    /// The probes of `port` (its elements, for a whole array), headed `prefix[...]`.
-    fn element_probes(ci: usize, prefix: &str, port: Port) -> Vec<Probe> {
-        let headers = port.headers(prefix);
-        port.elements()
-            .into_iter()
-            .zip(headers)
-            .map(|(port, header)| Probe {
-                component: ci,
-                port,
-                header,
-            })
-            .collect()
-    }
-
-    /// Probes for `component.variable` names (a whole array gives a column per element,
-    /// `component.variable[i]`); the error names an unknown one.
-    pub fn probes(&self, names: &[String]) -> Result<Vec<Probe>> {
-        let mut out = Vec::new();
-        for n in names {
-            let (comp, var) = n.split_once('.').ok_or_else(|| {
-                Error::System(format!("--output {n:?}: expected component.variable"))
-            })?;
-            let ci = self
-                .components
-                .iter()
-                .position(|c| c.name == comp)
-                .ok_or_else(|| {
-                    Error::System(format!("--output {n}: unknown component {comp:?}"))
-                })?;
-            let p = self.components[ci]
-                .port(var)
-                .map_err(|e| Error::System(format!("--output {n}: {e}")))?;
-            if p.element.is_some() {
-                out.push(Probe {
-                    component: ci,
-                    port: p,
-                    header: n.clone(),
-                });
-            } else {
-                out.extend(Self::element_probes(ci, n, p));
-            }
-        }
-        Ok(out)
-    }
-
     /// Reads the values of `port` (an element: the whole variable read, the element kept).
     pub fn get(&mut self, ci: usize, port: &Port) -> Result<Values> {
         read_port(&mut self.components, ci, port)
@@ -759,113 +352,6 @@ impl Simulation {
             port,
             values,
         )
-    }
-
-    /// The sampling plan of the variables `names` (`component.variable`).
-    pub fn plan_for(&self, names: &[String]) -> Result<SamplePlan> {
-        Ok(self.sample_plan(&self.probes(names)?))
-    }
-
-    /// The calls that read `probes`: one Float64 read per component (a scalar once per
-    /// probe, so that the values land in the row in order; an array once, whole), the other
-    /// types one read per variable.
-    pub fn sample_plan(&self, probes: &[Probe]) -> SamplePlan {
-        let mut reals = Vec::new();
-        for ci in 0..self.components.len() {
-            let mut vrs: Vec<u32> = Vec::new();
-            // (vr, offset) of the arrays read so far
-            let mut arrays: Vec<(u32, usize)> = Vec::new();
-            let mut count = 0;
-            let mut picks = Vec::new();
-            for (k, p) in probes.iter().enumerate() {
-                if p.component != ci || p.port.variable.var_type != VarType::Float64 {
-                    continue;
-                }
-                let vr = p.port.variable.vr;
-                let at = match arrays.iter().find(|(r, _)| *r == vr) {
-                    Some(&(_, at)) => at,
-                    None => {
-                        vrs.push(vr);
-                        if p.port.variable.is_array() {
-                            arrays.push((vr, count));
-                        }
-                        count += p.port.count();
-                        count - p.port.count()
-                    }
-                };
-                picks.push((at + p.port.element.unwrap_or(0), k));
-            }
-            if let Some(&(_, first)) = picks.first() {
-                let contiguous = picks.len() == count
-                    && picks
-                        .iter()
-                        .enumerate()
-                        .all(|(i, &(o, c))| o == i && c == first + i);
-                reals.push(RealRead {
-                    component: ci,
-                    vrs,
-                    count,
-                    picks,
-                    contiguous_from: contiguous.then_some(first),
-                });
-            }
-        }
-        let mut others: Vec<OtherRead> = Vec::new();
-        for (k, p) in probes.iter().enumerate() {
-            if p.port.variable.var_type == VarType::Float64 {
-                continue;
-            }
-            let (ci, vr) = (p.component, p.port.variable.vr);
-            let element = p.port.element.unwrap_or(0);
-            match others
-                .iter_mut()
-                .find(|o| o.component == ci && o.port.variable.vr == vr)
-            {
-                Some(o) => o.picks.push((element, k)),
-                None => others.push(OtherRead {
-                    component: ci,
-                    port: Port {
-                        element: None,
-                        ..p.port.clone()
-                    },
-                    picks: vec![(element, k)],
-                }),
-            }
-        }
-        SamplePlan {
-            width: probes.len(),
-            reals,
-            others,
-        }
-    }
-
-    /// Appends the planned probes' current values to `row`.
-    pub fn sample_with(&mut self, plan: &SamplePlan, row: &mut Vec<f64>) -> Result<()> {
-        let start = row.len();
-        row.resize(start + plan.width, f64::NAN);
-        for read in &plan.reals {
-            let values = &mut row[start..];
-            let instance = &mut self.components[read.component].instance;
-            match read.contiguous_from {
-                Some(first) => {
-                    instance.get_real(&read.vrs, &mut values[first..first + read.count])?
-                }
-                None => {
-                    let mut buf = vec![0.0; read.count];
-                    instance.get_real(&read.vrs, &mut buf)?;
-                    for &(o, c) in &read.picks {
-                        values[c] = buf[o];
-                    }
-                }
-            }
-        }
-        for o in &plan.others {
-            let values = self.get(o.component, &o.port)?;
-            for &(e, k) in &o.picks {
-                row[start + k] = values.number(e);
-            }
-        }
-        Ok(())
     }
 
     /// The initialisation exchange: every connected value propagated (every source read
@@ -1280,63 +766,6 @@ pub struct RunOptions {
     pub algorithm: Algorithm,
 }
 
-/// Parses a `component.variable=value` setting (`--param`); the error quotes it.
-///
-/// ```
-/// let (component, variable, value) = cosim::master::parse_setting("spring.k[2]=1.5e7").unwrap();
-/// assert_eq!((component.as_str(), variable.as_str(), value.as_str()), ("spring", "k[2]", "1.5e7"));
-/// assert!(cosim::master::parse_setting("no-component=1").is_err());
-/// ```
-pub fn parse_setting(s: &str) -> Result<(String, String, String)> {
-    let bad = || Error::System(format!("--param {s:?}: expected component.variable=value"));
-    let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
-    let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
-    Ok((comp.into(), var.into(), value.into()))
-}
-
-/// The names of a comma-separated list (`--output`), split at the commas outside brackets
-/// (`a.y_mat[1,2]` is one name); blanks trimmed, empty names dropped.
-///
-/// ```
-/// assert_eq!(cosim::master::split_names("a.x, a.m[1,2],b.y[3]"), ["a.x", "a.m[1,2]", "b.y[3]"]);
-/// ```
-pub fn split_names(list: &str) -> Vec<String> {
-    let mut out = Vec::new();
-    let (mut depth, mut current) = (0usize, String::new());
-    for ch in list.chars() {
-        match ch {
-            '[' => depth += 1,
-            ']' => depth = depth.saturating_sub(1),
-            ',' if depth == 0 => {
-                out.push(std::mem::take(&mut current));
-                continue;
-            }
-            _ => {}
-        }
-        current.push(ch);
-    }
-    out.push(current);
-    out.into_iter()
-        .map(|s| s.trim().to_string())
-        .filter(|s| !s.is_empty())
-        .collect()
-}
-
-/// Checks step and times; the error names the offending option.
-pub fn check_times(start: f64, stop: f64, step: f64) -> Result<()> {
-    if !(step > 0.0) || !step.is_finite() {
-        return Err(Error::System(format!(
-            "--step {step}: the communication step must be positive"
-        )));
-    }
-    if !(stop > start) || !stop.is_finite() {
-        return Err(Error::System(format!(
-            "--stop-time {stop}: the stop time must be after the start time {start}"
-        )));
-    }
-    Ok(())
-}
-
 /// Number of communication steps of a run (the last one ends at `stop` to 1e-9 of a step).
 ///
 /// ```
@@ -1445,28 +874,6 @@ mod tests {
         );
         assert_eq!(dependency_order(2, &[link(0, 1), link(1, 0)]), vec![0, 1]);
         assert_eq!(dependency_order(3, &[]), vec![0, 1, 2]);
-    }
-
-    #[test]
-    fn an_element_of_an_array_whose_name_holds_a_bracket() {
-        // found by the fuzz target model_description_3: the index is after the last `[`
-        let md = ModelDescription::parse(
-            r#"<fmiModelDescription fmiVersion="3.0" modelName="m" instantiationToken="t">
-  <CoSimulation modelIdentifier="m"/>
-  <ModelVariables>
-    <Int32 name="u[_ivec" valueReference="1" causality="input" start="5 6"><Dimension start="2"/></Int32>
-  </ModelVariables>
-</fmiModelDescription>"#,
-        )
-        .unwrap();
-        let p = port(&md, "u[_ivec[2]", |_| None).unwrap();
-        assert_eq!((p.variable.name.as_str(), p.element), ("u[_ivec", Some(1)));
-        assert!(port(&md, "u[_ivec[3]", |_| None)
-            .unwrap_err()
-            .contains("no such element"));
-        assert_eq!(p.headers("c")[0], "c");
-        let whole = port(&md, "u[_ivec", |_| None).unwrap();
-        assert_eq!(whole.headers("c.u[_ivec"), ["c.u[_ivec[1]", "c.u[_ivec[2]"]);
     }
 
     #[test]

@@ -4,7 +4,9 @@
 //! constructed input history (e.g. a worst case) exactly as it was driven in a system run.
 
 use crate::error::{Error, Result};
-use crate::master::{Algorithm, Component, FmuCache, Port, Simulation};
+use crate::fmu_cache::FmuCache;
+use crate::master::{Algorithm, Component, Simulation};
+use crate::port::Port;
 use crate::series::Series;
 use crate::ssp::SystemSpec;
 use crate::values::Values;

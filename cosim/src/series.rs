@@ -2,7 +2,8 @@
 //! [`Simulation`] at each communication point and written as CSV.
 
 use crate::error::{Error, Result};
-use crate::master::{SamplePlan, Simulation};
+use crate::master::Simulation;
+use crate::recording::SamplePlan;
 
 /// Time series of named columns on the communication grid.
 #[derive(Debug, Clone, PartialEq)]

@@ -30,7 +30,7 @@ pub fn overrides(
         out.extend(parameter_set(system, set)?);
     }
     for p in params {
-        out.push(crate::master::parse_setting(p)?);
+        out.push(crate::settings::parse_setting(p)?);
     }
     Ok(out)
 }

@@ -4,7 +4,8 @@
 //! a logged error; a system mixing FMI 2.0 and 3.0, arrays connected whole and element by
 //! element; and the bad inputs, each a clear error naming what is wrong.
 
-use cosim::master::{self, Algorithm, FmuCache, Simulation};
+use cosim::fmu_cache::FmuCache;
+use cosim::master::{Algorithm, Simulation};
 use cosim::series::Series;
 use cosim::ssp::{ComponentSpec, ConnectionSpec, SystemSpec};
 use cosim::system::open_system;
@@ -134,8 +135,8 @@ fn strings_and_binaries_are_set_and_read() {
     let spec = alone(&b.everything);
     let mut cache = FmuCache::default();
     let settings = [
-        master::parse_setting("e.u_str= world").unwrap(),
-        master::parse_setting("e.u_bin=ff00").unwrap(),
+        cosim::settings::parse_setting("e.u_str= world").unwrap(),
+        cosim::settings::parse_setting("e.u_bin=ff00").unwrap(),
     ];
     let mut sim = Simulation::new(&spec, &mut cache, &settings).unwrap();
     sim.initialize(0.0, Some(1.0)).unwrap();
@@ -249,7 +250,7 @@ fn a_request_to_terminate_ends_the_run_after_or_before_its_step() {
 /// records (rows of `plan`).
 fn around_a_restore(
     sim: &mut Simulation,
-    plan: &master::SamplePlan,
+    plan: &cosim::recording::SamplePlan,
     before: usize,
     after: usize,
     algorithm: Algorithm,
@@ -281,7 +282,7 @@ fn a_saved_state_restored_repeats_the_run() {
     let b = built();
     let spec = alone(&b.everything);
     let mut cache = FmuCache::default();
-    let settings = [master::parse_setting("e.u_vec=1 2 3").unwrap()];
+    let settings = [cosim::settings::parse_setting("e.u_vec=1 2 3").unwrap()];
     let mut sim = Simulation::new(&spec, &mut cache, &settings).unwrap();
     let plan = sim.plan_for(&["e.y_vec".to_string()]).unwrap();
     sim.initialize(0.0, Some(2.0)).unwrap();
@@ -578,7 +579,7 @@ fn element_inputs_keep_the_step_mode_calling_sequence_through_a_restore() {
         ],
     );
     let mut cache = FmuCache::default();
-    let settings = [master::parse_setting("g.u2=1").unwrap()];
+    let settings = [cosim::settings::parse_setting("g.u2=1").unwrap()];
     let mut sim = Simulation::new(&spec, &mut cache, &settings).unwrap();
     let plan = sim
         .plan_for(&["a.y_vec".into(), "c.y_vec".into(), "g.y1".into()])
@@ -735,7 +736,7 @@ fn aliases_that_cannot_do_what_they_are_asked_are_refused_by_name() {
     let b = built();
     let settings_error = |fmu: &Path, setting: &str| {
         let spec = alone(fmu);
-        let s = master::parse_setting(setting).unwrap();
+        let s = cosim::settings::parse_setting(setting).unwrap();
         Simulation::new(&spec, &mut FmuCache::default(), &[s])
             .unwrap_err()
             .to_string()

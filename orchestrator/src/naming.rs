@@ -12,7 +12,7 @@
 //! Components of FMI 2.0 FMUs, and FMUs other than Boom and PipelineForce, keep their names.
 
 use cosim::error::{Error, Result};
-use cosim::master::FmuCache;
+use cosim::fmu_cache::FmuCache;
 use cosim::model_description::FmiVersion;
 use cosim::ssp::SystemSpec;
 use std::collections::HashMap;
@@ -130,7 +130,7 @@ fn split(name: &str) -> Option<(&str, u32)> {
     Some((base, rest.strip_suffix(']')?.parse().ok()?))
 }
 
-/// [`cosim::master::component_settings`] in study names: `overrides` are given in study
+/// [`cosim::fmu_cache::component_settings`] in study names: `overrides` are given in study
 /// names, and every setting comes back in them (see [`Naming::study_settings`]).
 pub fn component_settings(
     spec: &SystemSpec,
@@ -141,7 +141,7 @@ pub fn component_settings(
     let naming = Naming::of(spec, cache)?;
     let system = naming.settings(overrides)?;
     Ok(
-        cosim::master::component_settings(spec, cache, component, &system)?
+        cosim::fmu_cache::component_settings(spec, cache, component, &system)?
             .into_iter()
             .flat_map(|(n, v)| naming.study_settings(component, &n, &v))
             .collect(),

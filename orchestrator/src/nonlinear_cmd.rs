@@ -14,7 +14,7 @@ use crate::naming::component_settings;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::BENDS;
 use cosim::error::{Error, Result};
-use cosim::master::FmuCache;
+use cosim::fmu_cache::FmuCache;
 use cosim::system::open_system;
 use model_params::Named;
 use pipeline_force_model::params::PipelineParams;

@@ -4,8 +4,9 @@ use anyhow::{bail, Result};
 use clap::ValueEnum;
 use cosim::archive::entry_text;
 use cosim::fmu::Fmu;
-use cosim::master::{self, Algorithm, CsvRecorder, RunOptions, Simulation};
+use cosim::master::{self, Algorithm, RunOptions, Simulation};
 use cosim::model_description::{FmiVersion, ModelDescription};
+use cosim::recording::CsvRecorder;
 use cosim::system::{open_system, overrides as system_overrides};
 use std::path::PathBuf;
 
@@ -65,11 +66,14 @@ pub fn run(args: RunArgs) -> Result<()> {
         output,
         out,
     } = args;
-    let output: Vec<String> = output.iter().flat_map(|o| master::split_names(o)).collect();
+    let output: Vec<String> = output
+        .iter()
+        .flat_map(|o| cosim::settings::split_names(o))
+        .collect();
     let opened = open_system(&system)?;
     let spec = &opened.spec;
     let overrides = system_overrides(&opened, &param_sets, &params)?;
-    let mut cache = master::FmuCache::default();
+    let mut cache = cosim::fmu_cache::FmuCache::default();
     let mut sim = Simulation::new(spec, &mut cache, &overrides)?;
     let Some(step) = step.or(spec.step) else {
         bail!("--step is required: the system defines no communication step");
@@ -78,7 +82,7 @@ pub fn run(args: RunArgs) -> Result<()> {
     let Some(stop) = stop_time.or(spec.stop_time) else {
         bail!("--stop-time is required: the system defines no stop time");
     };
-    master::check_times(start, stop, step)?;
+    cosim::settings::check_times(start, stop, step)?;
     let probes = if output.is_empty() {
         sim.all_outputs()
     } else {

@@ -10,7 +10,9 @@
 
 use crate::naming::Naming;
 use cosim::error::{Error, Result};
-use cosim::master::{self, Algorithm, FmuCache, RunOptions, SamplePlan, Simulation};
+use cosim::fmu_cache::FmuCache;
+use cosim::master::{self, Algorithm, RunOptions, Simulation};
+use cosim::recording::SamplePlan;
 use cosim::series::Series;
 use cosim::ssp::SystemSpec;
 use rayon::prelude::*;
@@ -353,7 +355,7 @@ fn warm_up(
     let (mut sim, plan) = simulation(spec, cache, overrides, &names)?;
     let mut prefix = Series::new(names);
     let mut record = |t: f64, sim: &mut Simulation| prefix.record(t, sim, &plan);
-    master::check_times(run.start, run.stop, run.step)?;
+    cosim::settings::check_times(run.start, run.stop, run.step)?;
     sim.initialize(run.start, Some(run.stop))?;
     record(run.start, &mut sim)?;
     if let Some(end) = master::advance(&mut sim, run, 0..kb, &mut record, |_, _| {})? {

@@ -8,7 +8,7 @@ use crate::report::{
 };
 use crate::study::{check, default_run, run_once, run_study, ParamInterval, StudyOptions};
 use cosim::error::{file_error, Error, Result};
-use cosim::master::FmuCache;
+use cosim::fmu_cache::FmuCache;
 use cosim::outdir::ResultDir;
 use cosim::system::open_system;
 use std::path::{Path, PathBuf};
@@ -191,7 +191,7 @@ pub fn execute(
     }
     let explicit_from = overrides.len();
     for p in &cfg.params {
-        overrides.push(cosim::master::parse_setting(p)?);
+        overrides.push(cosim::settings::parse_setting(p)?);
     }
     let intervals: Vec<ParamInterval> = cfg
         .param_intervals
@@ -200,7 +200,7 @@ pub fn execute(
         .collect::<Result<_>>()?;
     let jobs = cfg.jobs.unwrap_or_else(crate::study::default_jobs);
     let run = default_run(spec, cfg.stop_time, cfg.step);
-    cosim::master::check_times(run.start, run.stop, run.step)?;
+    cosim::settings::check_times(run.start, run.stop, run.step)?;
     for c in ["boom", "pf"] {
         if !spec.components.iter().any(|x| x.name == c) {
             return Err(Error::System(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));

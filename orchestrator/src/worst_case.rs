@@ -22,7 +22,7 @@ use boom_model::params::BoomParams;
 use boom_model::worst_case::{process_norm, worst_case, HeldHistory, Quantity};
 use boom_model::{BENDS, DOF};
 use cosim::error::{Error, Result};
-use cosim::master::FmuCache;
+use cosim::fmu_cache::FmuCache;
 use cosim::series::Series;
 use cosim::ssp::SystemSpec;
 use model_params::Named;

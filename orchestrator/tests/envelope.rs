@@ -2,7 +2,8 @@
 //! the one-process results byte for byte, sweeps and parameter boxes, bad input.
 
 use clap::Parser;
-use cosim::master::{Algorithm, FmuCache, RunOptions};
+use cosim::fmu_cache::FmuCache;
+use cosim::master::{Algorithm, RunOptions};
 use cosim::system::open_system;
 use orchestrator::envelope::evaluate::{march, prepare};
 use orchestrator::envelope::{build, RunArgs};

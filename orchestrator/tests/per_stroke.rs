@@ -515,7 +515,7 @@ fn a_stroke_off_the_grid_is_bounded_and_attained() {
 fn every_steady_history_attains_its_bound_through_the_boom_fmu() {
     use orchestrator::per_stroke::attained::replay_steady;
     let opened = cosim::system::open_system(&common::ssp()).unwrap();
-    let mut cache = cosim::master::FmuCache::default();
+    let mut cache = cosim::fmu_cache::FmuCache::default();
     cache.preload(&opened.spec).unwrap();
     let s = Setup::of_study(&opened.spec, &cache, &[], Varying { density: false }).unwrap();
     let b = compute(&s, &run(6.0), 0.01, 2).unwrap();

@@ -1,7 +1,7 @@
 //! The study core on the shipped system: every admissible sample inside the bounds, and
 //! the Monte Carlo identical for 1 and 2 jobs.
 
-use cosim::master::FmuCache;
+use cosim::fmu_cache::FmuCache;
 use cosim::system::open_system;
 use orchestrator::study::{check, default_run, run_study, StudyOptions};
 use std::path::Path;

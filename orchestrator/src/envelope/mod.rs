@@ -22,7 +22,7 @@ use crate::shard::{self, Rows, Shard};
 use crate::study::{box_points, ParamInterval};
 use crate::sweep::SweepSpec;
 use cosim::error::{file_error, Error, Result};
-use cosim::master::FmuCache;
+use cosim::fmu_cache::FmuCache;
 use cosim::outdir::ResultDir;
 use cosim::system::open_system;
 use evaluate::{evaluate, Case, Point};

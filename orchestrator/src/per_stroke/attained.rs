@@ -17,7 +17,8 @@ use super::{Attained, PerStroke, QuantityBound};
 use crate::worst_case::{replay_alone, Grid};
 use boom_model::BENDS;
 use cosim::error::{Error, Result};
-use cosim::master::{FmuCache, RunOptions};
+use cosim::fmu_cache::FmuCache;
+use cosim::master::RunOptions;
 use cosim::ssp::SystemSpec;
 use pipeline_force_model::section::plug_force;
 

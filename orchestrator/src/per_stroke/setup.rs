@@ -9,7 +9,7 @@ use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
 use boom_model::{BENDS, DOF};
 use cosim::error::{Error, Result};
-use cosim::master::FmuCache;
+use cosim::fmu_cache::FmuCache;
 use cosim::ssp::SystemSpec;
 use model_params::Named;
 use pipeline_force_model::params::{ForceModel, PipelineParams};
