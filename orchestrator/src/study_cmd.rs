@@ -140,22 +140,42 @@ fn check_table_pose(
     Ok(())
 }
 
-/// Runs the study described by `cfg` into `out`; `command` is the line that reproduces it.
-pub fn execute(
-    cfg: StudyConfig,
-    out: &Path,
-    force: bool,
-    command: &str,
-    progress: impl Fn(usize, usize) + Sync,
-) -> Result<StudyOutcome> {
-    let dir = ResultDir::open(out, MARKER, "study", force)?;
-    crate::provenance::source_date()?;
-    if cfg.pdf {
-        // said now, not after the study; the study runs and writes the rest
-        if let Err(e) = crate::pdf::chromium() {
-            eprintln!("boomsim: {e}; the study runs and writes everything but report.pdf");
-        }
-    }
+/// The study's case, checked, with its defaults filled in: what [`compute`] runs.
+struct Case {
+    /// The system file.
+    system: PathBuf,
+    /// The system opened.
+    opened: cosim::system::OpenedSystem,
+    /// Its FMUs, loaded.
+    cache: FmuCache,
+    /// The parameter settings over the system's, in order: a force table's, the parameter
+    /// sets', the command line's.
+    overrides: Vec<(String, String, String)>,
+    /// Every parameter (component, name, value, source) for the report.
+    parameters: Vec<(String, String, String, String)>,
+    samples: usize,
+    seed: u64,
+    jobs: usize,
+    run: cosim::master::RunOptions,
+    /// What varies per stroke for the per-stroke bound (None: no per-stroke bound).
+    varying: Option<crate::per_stroke::Varying>,
+}
+
+/// What [`compute`] found.
+struct Computed {
+    runs: crate::study::StudyRuns,
+    /// The wall time of one deterministic run (s).
+    one_run: f64,
+    checks: crate::study::Checks,
+    table: Vec<crate::report::Table8Row>,
+    findings: Findings,
+    /// The parameter intervals' section of the report, if asked.
+    intervals: Option<String>,
+}
+
+/// The case of `cfg`: the system opened, the settings gathered and checked (each error
+/// names the option or file), the defaults filled in.
+fn prepare(cfg: &StudyConfig) -> Result<Case> {
     let samples = cfg.samples.unwrap_or(200);
     if samples == 0 || samples > 100_000 {
         return Err(Error::System(format!(
@@ -234,7 +254,30 @@ pub fn execute(
             .as_deref()
             .unwrap_or(crate::per_stroke::DEFAULT_VARYING),
     )?;
-    let seed = cfg.seed.unwrap_or(1);
+    Ok(Case {
+        system,
+        opened,
+        cache,
+        overrides,
+        parameters,
+        samples,
+        seed: cfg.seed.unwrap_or(1),
+        jobs,
+        run,
+        varying,
+    })
+}
+
+/// The study's runs and findings: the bounds run and the Monte Carlo, one deterministic
+/// run for the timings, the checks, Table 8, the findings (worst cases, budget, box check,
+/// per-stroke bound, sweep) and the parameter intervals if asked.
+fn compute(
+    cfg: &StudyConfig,
+    case: &mut Case,
+    progress: impl Fn(usize, usize) + Sync,
+) -> Result<Computed> {
+    let (samples, seed, jobs) = (case.samples, case.seed, case.jobs);
+    let (spec, run, overrides) = (&case.opened.spec, &case.run, &case.overrides);
     let opts = StudyOptions {
         samples,
         seed,
@@ -243,57 +286,71 @@ pub fn execute(
         overrides: overrides.clone(),
         branch_at: cfg.branch_at,
     };
-    let runs = run_study(spec, &mut cache, &opts, |k| progress(k, samples))?;
+    let runs = run_study(spec, &mut case.cache, &opts, |k| progress(k, samples))?;
+    let cache = &case.cache;
     // one deterministic run for the timings: bounds off, no sample
     let mut plain = overrides.clone();
     plain.push(("boom".into(), "bounds_enabled".into(), "false".into()));
     plain.push(("pf".into(), "sample_enabled".into(), "false".into()));
     let t = std::time::Instant::now();
-    run_once(
-        spec,
-        &cache,
-        &plain,
-        &run,
-        &["boom.theta_mid[3]".to_string()],
-    )?;
+    run_once(spec, cache, &plain, run, &["boom.theta_mid[3]".to_string()])?;
     let one_run = t.elapsed().as_secs_f64();
     let checks = check(&runs)?;
     let table = table8(&checks, &runs.bounds);
     let findings = findings(
         spec,
-        &cache,
-        &overrides,
+        cache,
+        overrides,
         &runs,
-        &run,
+        run,
         jobs,
         Asked {
             sweep: cfg.sweep.as_deref(),
-            per_stroke: varying,
+            per_stroke: case.varying,
         },
     )?;
-    let interval_text = if intervals.is_empty() {
+    let interval_text = if cfg.param_intervals.is_empty() {
         None
     } else {
         Some(interval_study(
             spec,
-            &cache,
-            &overrides,
+            cache,
+            overrides,
             &cfg.param_intervals,
             cfg.lhs.unwrap_or(4),
             seed,
             jobs,
         )?)
     };
+    Ok(Computed {
+        runs,
+        one_run,
+        checks,
+        table,
+        findings,
+        intervals: interval_text,
+    })
+}
+
+/// Writes every result but the PDF into `dir`; returns the time report.html took (s).
+fn write_results(
+    dir: &ResultDir,
+    cfg: &StudyConfig,
+    command: &str,
+    case: &Case,
+    c: &Computed,
+) -> Result<f64> {
+    let (runs, checks, table, findings) = (&c.runs, &c.checks, &c.table, &c.findings);
     let write = |name: &str, text: &str| dir.write(name, text);
-    let write_figure = |stem: &str, figure: &Figure| figure.write_to(&dir, stem);
+    let write_figure = |stem: &str, figure: &Figure| figure.write_to(dir, stem);
     write("bounds.csv", &runs.bounds.to_csv())?;
     write("budget.csv", &crate::budget::csv(&findings.budget))?;
-    write("mc_envelope.csv", &envelope_csv(&runs))?;
-    write("table8.csv", &table8_csv(&table, &checks))?;
-    write("table8.md", &table8_md(&table, &checks))?;
+    write("mc_envelope.csv", &envelope_csv(runs))?;
+    write("table8.csv", &table8_csv(table, checks))?;
+    write("table8.md", &table8_md(table, checks))?;
     let mut figures = vec![
         ("figure5", figure5(&runs.bounds)?),
-        ("figure6", figure6(&runs, &findings.worst)?),
+        ("figure6", figure6(runs, &findings.worst)?),
     ];
     if let Some((sw, points, _)) = &findings.sweep {
         figures.push((
@@ -307,17 +364,17 @@ pub fn execute(
     let report = report_md(
         command,
         &StudyConfig {
-            jobs: Some(jobs),
-            seed: Some(seed),
+            jobs: Some(case.jobs),
+            seed: Some(case.seed),
             ..cfg.clone()
         },
-        &parameters,
-        &runs,
-        &checks,
-        &table,
-        &findings,
-        one_run,
-        interval_text.as_deref(),
+        &case.parameters,
+        runs,
+        checks,
+        table,
+        findings,
+        c.one_run,
+        c.intervals.as_deref(),
     );
     write("report.md", &report)?;
     let html_start = std::time::Instant::now();
@@ -352,24 +409,20 @@ pub fn execute(
             write(&format!("samples/sample_{k:05}.csv"), &s.to_csv())?;
         }
     }
-    let interrupted = || cosim::interrupt::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed);
-    if interrupted() {
-        return Err(Error::System("interrupted: no results were written".into()));
-    }
-    // the PDF from the written HTML, in the partial directory: an error leaves it out and
-    // is reported after the rest is in place
-    let pdf = cfg.pdf.then(|| {
-        let start = std::time::Instant::now();
-        crate::pdf::print_to_pdf(
-            &dir.path().join("report.html"),
-            &dir.path().join("report.pdf"),
-        )
-        .map(|()| start.elapsed().as_secs_f64())
-    });
-    if interrupted() {
-        return Err(Error::System("interrupted: no results were written".into()));
-    }
-    dir.finish()?;
+    Ok(html_seconds)
+}
+
+/// The study's one-paragraph summary (printed): the case, the bounds, every check, the
+/// timings, where the results are.
+fn summary_line(
+    case: &Case,
+    c: &Computed,
+    html_seconds: f64,
+    pdf: &Option<Result<f64>>,
+    out: &Path,
+) -> String {
+    let (runs, checks, findings, run) = (&c.runs, &c.checks, &c.findings, &case.run);
+    let (system, samples, jobs) = (&case.system, case.samples, case.jobs);
     let tip = checks.quantities.last().expect("tip");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let summary = format!(
@@ -411,7 +464,7 @@ pub fn execute(
         checks.max_sample_norm,
         pass(findings.attained()),
         findings.worst.worst_error(),
-        per_stroke_summary(&findings),
+        per_stroke_summary(findings),
         runs.bounds_seconds,
         runs.monte_carlo_seconds,
         html_seconds,
@@ -421,12 +474,53 @@ pub fn execute(
         },
         out.display()
     );
-    let failed = crate::report::failed_checks(&checks, &findings);
+    summary
+}
+
+/// Runs the study described by `cfg` into `out`; `command` is the line that reproduces it.
+pub fn execute(
+    cfg: StudyConfig,
+    out: &Path,
+    force: bool,
+    command: &str,
+    progress: impl Fn(usize, usize) + Sync,
+) -> Result<StudyOutcome> {
+    let dir = ResultDir::open(out, MARKER, "study", force)?;
+    crate::provenance::source_date()?;
+    if cfg.pdf {
+        // said now, not after the study; the study runs and writes the rest
+        if let Err(e) = crate::pdf::chromium() {
+            eprintln!("boomsim: {e}; the study runs and writes everything but report.pdf");
+        }
+    }
+    let mut case = prepare(&cfg)?;
+    let computed = compute(&cfg, &mut case, progress)?;
+    let html_seconds = write_results(&dir, &cfg, command, &case, &computed)?;
+    let interrupted = || cosim::interrupt::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed);
+    if interrupted() {
+        return Err(Error::System("interrupted: no results were written".into()));
+    }
+    // the PDF from the written HTML, in the partial directory: an error leaves it out and
+    // is reported after the rest is in place
+    let pdf = cfg.pdf.then(|| {
+        let start = std::time::Instant::now();
+        crate::pdf::print_to_pdf(
+            &dir.path().join("report.html"),
+            &dir.path().join("report.pdf"),
+        )
+        .map(|()| start.elapsed().as_secs_f64())
+    });
+    if interrupted() {
+        return Err(Error::System("interrupted: no results were written".into()));
+    }
+    dir.finish()?;
+    let summary = summary_line(&case, &computed, html_seconds, &pdf, out);
+    let failed = crate::report::failed_checks(&computed.checks, &computed.findings);
     Ok(StudyOutcome {
         passed: failed.is_empty(),
         failed: failed.join(", "),
         summary,
-        checks: crate::report::checks_md(&checks),
+        checks: crate::report::checks_md(&computed.checks),
         pdf_error: match pdf {
             Some(Err(e)) => Some(e.to_string()),
             _ => None,
