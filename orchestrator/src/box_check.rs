@@ -19,6 +19,7 @@
 
 use crate::envelope::evaluate::prepare;
 use crate::naming::component_settings;
+use crate::naming::{BOOM, PF};
 use crate::study::{column, run_once};
 use boom_model::steady::{steady_midpoint, steady_state};
 use boom_model::DOF;
@@ -137,7 +138,7 @@ fn points(pf: &[(String, String)]) -> Result<Option<Vec<BoxPoint>>> {
             for x in values {
                 let mut s: Vec<(String, String, String)> = settings.clone();
                 for end in ["lower", "upper"] {
-                    s.push(("pf".into(), format!("{name}_{end}"), format!("{x:?}")));
+                    s.push((PF.into(), format!("{name}_{end}"), format!("{x:?}")));
                 }
                 let text = if values.len() > 1 || entering.contains(name) {
                     let sep = if text.is_empty() { "" } else { ", " };
@@ -151,7 +152,7 @@ fn points(pf: &[(String, String)]) -> Result<Option<Vec<BoxPoint>>> {
         out = next;
     }
     for (_, s) in &mut out {
-        s.push(("pf".into(), ALLOWANCE.into(), "0.0".into()));
+        s.push((PF.into(), ALLOWANCE.into(), "0.0".into()));
     }
     Ok(Some(out))
 }
@@ -231,7 +232,7 @@ pub fn compute(
     jobs: usize,
 ) -> Result<Option<BoxCheck>> {
     let started = std::time::Instant::now();
-    let pf = component_settings(spec, cache, "pf", overrides)?;
+    let pf = component_settings(spec, cache, PF, overrides)?;
     let Some(points) = points(&pf)? else {
         return Ok(None);
     };
@@ -290,8 +291,8 @@ pub fn compute(
                 let mut s = overrides.to_vec();
                 s.extend(settings.iter().cloned());
                 let mut cosim = s.clone();
-                cosim.push(("boom".into(), "bounds_enabled".into(), "false".into()));
-                cosim.push(("pf".into(), "sample_enabled".into(), "false".into()));
+                cosim.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
+                cosim.push((PF.into(), "sample_enabled".into(), "false".into()));
                 let series = run_once(spec, cache, &cosim, run, &names)
                     .map_err(|e| Error::System(format!("box check, {text}: {e}")))?;
                 let rest = contain(

@@ -23,6 +23,7 @@
 
 use crate::envelope::evaluate::PointResult;
 use crate::naming::component_settings;
+use crate::naming::{BOOM, PF};
 use crate::study::{column, run_once};
 use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
@@ -190,15 +191,15 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
     let params = PipelineParams::from_parameters(&Named(pf.to_vec()))
         .map_err(|e| Error::System(format!("pf: {e}")))?;
     let entering = params.entering_ranges();
-    let allowance = real(pf, "pf", ALLOWANCE)?;
-    let setting = |n: String, x: f64| ("pf".to_string(), n, text(x));
+    let allowance = real(pf, PF, ALLOWANCE)?;
+    let setting = |n: String, x: f64| (PF.to_string(), n, text(x));
     let mut ranges = Vec::new();
     let mut not_entering = Vec::new();
     let mut collapse = Vec::new();
     for (name, unit) in RANGES {
         let (lo, hi) = (
-            real(pf, "pf", &format!("{name}_lower"))?,
-            real(pf, "pf", &format!("{name}_upper"))?,
+            real(pf, PF, &format!("{name}_lower"))?,
+            real(pf, PF, &format!("{name}_upper"))?,
         );
         let mid = 0.5 * (lo + hi);
         collapse.push((
@@ -274,8 +275,7 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
         });
     }
     // the force process's own assumptions, set for both components (they must agree)
-    let both =
-        |name: &str, x: f64| ["boom", "pf"].map(|c| (c.to_string(), name.to_string(), text(x)));
+    let both = |name: &str, x: f64| [BOOM, PF].map(|c| (c.to_string(), name.to_string(), text(x)));
     if !table {
         let mut settings = vec![no_allowance_setting()];
         settings.extend(both("corr_cross", 1.0));
@@ -292,7 +292,7 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
         kind: Kind::Process,
         settings: both("corr_cross", 1.0).to_vec(),
     });
-    let corr_time = real(pf, "pf", "corr_time")?;
+    let corr_time = real(pf, PF, "corr_time")?;
     for factor in [0.5, 2.0] {
         out.push(Case {
             label: format!(
@@ -333,7 +333,7 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
 fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<(String, String, String)>> {
     let params = boom_model::params::BoomParams::from_parameters(&Named(boom.to_vec()))
         .map_err(|e| Error::System(format!("boom: {e}")))?;
-    let set = |name: String, x: f64| ("boom".to_string(), name, text(x));
+    let set = |name: String, x: f64| (BOOM.to_string(), name, text(x));
     if params.damping_model == boom_model::params::DampingModel::Joints {
         return Ok((2..=7)
             .map(|i| set(format!("c[{i}]"), factor * params.damping[i - 1]))
@@ -412,8 +412,8 @@ pub fn compute(
     jobs: usize,
 ) -> Result<Budget> {
     let started = std::time::Instant::now();
-    let boom = component_settings(spec, cache, "boom", overrides)?;
-    let pf = component_settings(spec, cache, "pf", overrides)?;
+    let boom = component_settings(spec, cache, BOOM, overrides)?;
+    let pf = component_settings(spec, cache, PF, overrides)?;
     let (cases, sources) = cases(&boom, &pf)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
@@ -431,8 +431,8 @@ pub fn compute(
                     (FromRest::of(everything.0)?, everything.1.cloned())
                 } else {
                     let mut bounds = settings.clone();
-                    bounds.push(("boom".into(), "bounds_enabled".into(), "true".into()));
-                    bounds.push(("pf".into(), "sample_enabled".into(), "false".into()));
+                    bounds.push((BOOM.into(), "bounds_enabled".into(), "true".into()));
+                    bounds.push((PF.into(), "sample_enabled".into(), "false".into()));
                     let series = run_once(spec, cache, &bounds, run, &columns())
                         .map_err(|e| Error::System(format!("budget, {}: {e}", case.label)))?;
                     (FromRest::of(&series)?, steady(spec, cache, &settings)?)

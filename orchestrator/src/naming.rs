@@ -17,6 +17,12 @@ use cosim::model_description::FmiVersion;
 use cosim::ssp::SystemSpec;
 use std::collections::HashMap;
 
+/// The Boom's component name in the boom-pumping system (its FMI 2.0 and 3.0 systems alike).
+pub const BOOM: &str = "boom";
+
+/// The PipelineForce's component name in the boom-pumping system.
+pub const PF: &str = "pf";
+
 /// `(base, first 2.0 index, count)` of every indexed run of an FMU's 2.0 description.
 type Arrays = &'static [(&'static str, u32, usize)];
 

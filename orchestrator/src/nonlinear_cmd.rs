@@ -11,6 +11,7 @@
 //! atomically.
 
 use crate::naming::component_settings;
+use crate::naming::PF;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::BENDS;
 use cosim::error::{Error, Result};
@@ -76,10 +77,9 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     let mut cache = FmuCache::default();
     cache.preload(spec)?;
     let boom = crate::worst_case::boom_params(spec, &cache, &overrides)?;
-    let pf = PipelineParams::from_parameters(&Named(component_settings(
-        spec, &cache, "pf", &overrides,
-    )?))
-    .map_err(|e| Error::System(format!("pf: {e}")))?;
+    let pf =
+        PipelineParams::from_parameters(&Named(component_settings(spec, &cache, PF, &overrides)?))
+            .map_err(|e| Error::System(format!("pf: {e}")))?;
     let chain = NonlinearChain::new(&boom).map_err(Error::System)?;
     let (times, magnitudes) = read_table(&args.force_table)?;
     let elevation = boom_model::kinematics::Chain::new(&boom.length, &boom.pose).section_angles();

@@ -1,5 +1,6 @@
 //! The study's written results: CSV tables, the Table 8 comparison and the report text.
 
+use crate::naming::BOOM;
 use crate::study::{column, quantities, Checks, StudyRuns, Validity};
 use crate::sweep::{SweepPoint, SweepSpec};
 use crate::worst_case::WorstCases;
@@ -688,7 +689,7 @@ fn section_lengths(parameters: &[(String, String, String, String)]) -> Vec<f64> 
             let name = format!("l[{j}]");
             parameters
                 .iter()
-                .find(|(c, n, _, _)| c == "boom" && *n == name)
+                .find(|(c, n, _, _)| c == BOOM && *n == name)
                 .and_then(|(_, _, v, _)| v.trim().parse::<f64>().ok())
         })
         .collect()

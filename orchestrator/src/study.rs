@@ -9,6 +9,7 @@
 //! Component names expected in the system: `boom` (the Boom FMU) and `pf` (PipelineForce).
 
 use crate::naming::Naming;
+use crate::naming::{BOOM, PF};
 use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::{self, Algorithm, RunOptions, Simulation};
@@ -213,9 +214,9 @@ pub fn run_study(
     }
     cache.preload(spec)?;
     let mut bound_overrides = opts.overrides.clone();
-    bound_overrides.push(("boom".into(), "bounds_enabled".into(), "true".into()));
+    bound_overrides.push((BOOM.into(), "bounds_enabled".into(), "true".into()));
     // the bounds do not depend on the sample; skip computing one
-    bound_overrides.push(("pf".into(), "sample_enabled".into(), "false".into()));
+    bound_overrides.push((PF.into(), "sample_enabled".into(), "false".into()));
     let t = std::time::Instant::now();
     let bounds = run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())?;
     let bounds_seconds = t.elapsed().as_secs_f64();
@@ -234,9 +235,9 @@ pub fn run_study(
     let done = std::sync::atomic::AtomicUsize::new(0);
     let sample_overrides = |seed: u64| {
         let mut o = opts.overrides.clone();
-        o.push(("boom".into(), "bounds_enabled".into(), "false".into()));
-        o.push(("pf".into(), "sample_enabled".into(), "true".into()));
-        o.push(("pf".into(), "sample_seed".into(), seed.to_string()));
+        o.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
+        o.push((PF.into(), "sample_enabled".into(), "true".into()));
+        o.push((PF.into(), "sample_seed".into(), seed.to_string()));
         o
     };
     // sample s uses seed + s (0 is the zero realisation; seeds are FMI Integers)
@@ -376,7 +377,7 @@ fn branch(
 ) -> Result<Series> {
     let tb = *prefix.times.last().expect("warm-up recorded");
     sim.restore_states(states, tb)?;
-    sim.set_now("pf", "sample_seed", &seed.to_string())?;
+    sim.set_now(PF, "sample_seed", &seed.to_string())?;
     let mut out = prefix.clone();
     if let Some(end) = master::advance(
         sim,

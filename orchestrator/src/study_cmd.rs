@@ -2,6 +2,7 @@
 //! written into a temporary sibling directory that is renamed at the end, so DIR is
 //! complete or absent; an interrupted or failed study leaves no DIR).
 
+use crate::naming::{BOOM, PF};
 use crate::plot::{figure5, figure6, Figure};
 use crate::report::{
     envelope_csv, report_md, table8, table8_csv, table8_md, Findings, StudyConfig,
@@ -43,7 +44,7 @@ fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
     let mut shared: Vec<String> = vec!["corr_time".into(), "corr_cross".into()];
     shared.extend((2..=7).map(|i| format!("l[{i}]")));
     for n in shared {
-        if let (Some(b), Some(p)) = (value("boom", &n), value("pf", &n)) {
+        if let (Some(b), Some(p)) = (value(BOOM, &n), value(PF, &n)) {
             let same = match (b.trim().parse::<f64>(), p.trim().parse::<f64>()) {
                 (Ok(x), Ok(y)) => x == y,
                 _ => b.trim() == p.trim(),
@@ -77,7 +78,7 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
         .map_err(|e| file_error(table, format!("cannot read the force table: {e}")))?;
     let path = std::fs::canonicalize(table).map_err(|e| file_error(table, e.to_string()))?;
     let mut out = vec![(
-        "pf".to_string(),
+        PF.to_string(),
         "force_table".to_string(),
         path.display().to_string(),
     )];
@@ -92,8 +93,8 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
             continue;
         }
         let components: &[&str] = match key.as_str() {
-            "corr_time" | "corr_cross" => &["boom", "pf"],
-            "table_periodic" | "table_rel_radius" | "force_model" => &["pf"],
+            "corr_time" | "corr_cross" => &[BOOM, PF],
+            "table_periodic" | "table_rel_radius" | "force_model" => &[PF],
             _ if !TABLE_NOTES.contains(&key.as_str()) => {
                 return Err(file_error(
                     table,
@@ -126,7 +127,7 @@ fn check_table_pose(
         let name = format!("pose[{}]", i + 1);
         let value = parameters
             .iter()
-            .find(|(c, n, _, _)| c == "boom" && *n == name)
+            .find(|(c, n, _, _)| c == BOOM && *n == name)
             .and_then(|(_, _, v, _)| v.parse::<f64>().ok());
         if let Some(v) = value {
             if (v - q).abs() > 1e-9 {
@@ -221,7 +222,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
     let jobs = cfg.jobs.unwrap_or_else(crate::study::default_jobs);
     let run = default_run(spec, cfg.stop_time, cfg.step);
     cosim::settings::check_times(run.start, run.stop, run.step)?;
-    for c in ["boom", "pf"] {
+    for c in [BOOM, PF] {
         if !spec.components.iter().any(|x| x.name == c) {
             return Err(Error::System(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));
         }
@@ -290,8 +291,8 @@ fn compute(
     let cache = &case.cache;
     // one deterministic run for the timings: bounds off, no sample
     let mut plain = overrides.clone();
-    plain.push(("boom".into(), "bounds_enabled".into(), "false".into()));
-    plain.push(("pf".into(), "sample_enabled".into(), "false".into()));
+    plain.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
+    plain.push((PF.into(), "sample_enabled".into(), "false".into()));
     let t = std::time::Instant::now();
     run_once(spec, cache, &plain, run, &["boom.theta_mid[3]".to_string()])?;
     let one_run = t.elapsed().as_secs_f64();
@@ -675,7 +676,7 @@ fn per_stroke(
         return Ok(Err("not computed (--per-stroke none)".into()));
     };
     let pf = pipeline_force_model::params::PipelineParams::from_parameters(&model_params::Named(
-        crate::naming::component_settings(spec, cache, "pf", overrides)?,
+        crate::naming::component_settings(spec, cache, PF, overrides)?,
     ))
     .map_err(|e| Error::System(format!("pf: {e}")))?;
     if let Some(why) = Setup::not_applicable(&pf) {

@@ -6,6 +6,7 @@
 //! envelope (`crate::envelope`, the periodic steady state with the models' libraries),
 //! the same points `boomsim envelope --sweep` shards over processes.
 
+use crate::naming::PF;
 use cosim::error::{Error, Result};
 
 /// `component.variable` swept over `count` equally spaced values from `from` to `to`.
@@ -72,7 +73,7 @@ impl SweepSpec {
 
     /// True for the pump's stroke period (the chart is then drawn over strokes per minute).
     pub fn is_stroke_period(&self) -> bool {
-        self.component == "pf" && self.variable == "stroke_period"
+        self.component == PF && self.variable == "stroke_period"
     }
 }
 

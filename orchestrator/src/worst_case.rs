@@ -15,6 +15,7 @@
 //! directions at the pose; its difference from the FMU's (linear) response is reported, and
 //! the part that is the nonlinearity alone (the same integrator on the linearised equations).
 
+use crate::naming::BOOM;
 use crate::naming::{component_settings, Naming};
 use crate::study::column;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
@@ -114,7 +115,7 @@ pub fn boom_params(
     cache: &FmuCache,
     overrides: &[(String, String, String)],
 ) -> Result<BoomParams> {
-    let settings = component_settings(spec, cache, "boom", overrides)?;
+    let settings = component_settings(spec, cache, BOOM, overrides)?;
     BoomParams::from_parameters(&Named(settings)).map_err(|e| Error::System(format!("boom: {e}")))
 }
 
@@ -300,12 +301,12 @@ pub fn replay_boom(
     columns: &[String],
 ) -> Result<Series> {
     let mut o = overrides.to_vec();
-    o.push(("boom".into(), "bounds_enabled".into(), "false".into()));
+    o.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
     let (times, rows) = (inputs.times, inputs.rows);
     replay_alone(
         spec,
         cache,
-        "boom",
+        BOOM,
         &o,
         &inputs.headers,
         Grid::Times(&times),

@@ -7,6 +7,7 @@
 //! the start-up from rest by time-marching the same Boom run the FMU does.
 
 use super::poses::{points, JOINTS};
+use crate::naming::{BOOM, PF};
 use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
 use boom_model::simulation::BoomSimulation;
@@ -38,9 +39,9 @@ pub struct Case {
 }
 
 impl Case {
-    /// The settings of `component`: the Boom's for "boom", else the PipelineForce's.
+    /// The settings of `component`: the Boom's for BOOM, else the PipelineForce's.
     pub fn settings_of(&self, component: &str) -> &[(String, String)] {
-        if component == "boom" {
+        if component == BOOM {
             &self.boom
         } else {
             &self.pf
@@ -145,7 +146,7 @@ fn settings(case: &Case, point: &Point, component: &str) -> Vec<(String, String)
             .filter(|(c, _, _)| c == component)
             .map(|(_, n, v)| (n.clone(), v.clone())),
     );
-    if component == "boom" {
+    if component == BOOM {
         s.extend((0..JOINTS).map(|d| (format!("pose[{}]", d + 2), format!("{:?}", point.pose[d]))));
     }
     s
@@ -153,9 +154,9 @@ fn settings(case: &Case, point: &Point, component: &str) -> Vec<(String, String)
 
 /// The Boom parameters and one stroke of the PipelineForce load at `point`.
 pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
-    let boom = BoomParams::from_parameters(&Named(settings(case, point, "boom")))
+    let boom = BoomParams::from_parameters(&Named(settings(case, point, BOOM)))
         .map_err(|e| Error::System(format!("boom: {e}")))?;
-    let pf = PipelineParams::from_parameters(&Named(settings(case, point, "pf")))
+    let pf = PipelineParams::from_parameters(&Named(settings(case, point, PF)))
         .map_err(|e| Error::System(format!("pf: {e}")))?;
     if !pf.force_table.is_empty() {
         return Err(Error::System(

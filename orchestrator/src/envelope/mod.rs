@@ -18,6 +18,7 @@ pub mod poses;
 pub mod results;
 
 use crate::naming::component_settings;
+use crate::naming::{BOOM, PF};
 use crate::shard::{self, Rows, Shard};
 use crate::study::{box_points, ParamInterval};
 use crate::sweep::SweepSpec;
@@ -461,8 +462,8 @@ pub fn build_from(
     args: &RunArgs,
     system_name: &str,
 ) -> Result<Run> {
-    let boom = component_settings(spec, cache, "boom", overrides)?;
-    let pf = component_settings(spec, cache, "pf", overrides)?;
+    let boom = component_settings(spec, cache, BOOM, overrides)?;
+    let pf = component_settings(spec, cache, PF, overrides)?;
     let named = |s: &Vec<(String, String)>| model_params::Named(s.clone());
     let boom_params = boom_model::params::BoomParams::from_parameters(&named(&boom))
         .map_err(|e| Error::System(format!("boom: {e}")))?;
@@ -527,8 +528,8 @@ pub fn build_from(
         }
         for iv in &intervals {
             let base = match iv.component.as_str() {
-                "boom" => &boom,
-                "pf" => &pf,
+                BOOM => &boom,
+                PF => &pf,
                 c => {
                     return Err(Error::System(format!(
                         "--param-interval {c}.{}: unknown component {c:?} (boom or pf)",

@@ -14,6 +14,7 @@
 
 use super::setup::Setup;
 use super::{Attained, PerStroke, QuantityBound};
+use crate::naming::{BOOM, PF};
 use crate::worst_case::{replay_alone, Grid};
 use boom_model::BENDS;
 use cosim::error::{Error, Result};
@@ -161,15 +162,15 @@ fn boom_response(
     force: &dyn Fn(usize) -> [f64; BENDS],
 ) -> Result<f64> {
     let mut o = overrides.to_vec();
-    o.push(("boom".into(), "bounds_enabled".into(), "false".into()));
+    o.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
     for (j, d) in (2..=7).zip(&setup.directions) {
-        o.push(("boom".into(), format!("dir_x[{j}]"), format!("{:?}", d[0])));
-        o.push(("boom".into(), format!("dir_z[{j}]"), format!("{:?}", d[1])));
+        o.push((BOOM.into(), format!("dir_x[{j}]"), format!("{:?}", d[0])));
+        o.push((BOOM.into(), format!("dir_z[{j}]"), format!("{:?}", d[1])));
     }
     let out = replay_alone(
         spec,
         cache,
-        "boom",
+        BOOM,
         &o,
         &boom_headers(),
         Grid::Even(start, step, points),
@@ -206,11 +207,11 @@ pub fn replay_rest(
     // the PipelineForce alone, reading the table (its directions follow the pose's angles)
     let mut o = overrides.to_vec();
     o.push((
-        "pf".into(),
+        PF.into(),
         "force_table".into(),
         file.path().display().to_string(),
     ));
-    o.push(("pf".into(), "sample_enabled".into(), "false".into()));
+    o.push((PF.into(), "sample_enabled".into(), "false".into()));
     let angles = {
         let chain = boom_model::kinematics::Chain::new(&setup.boom.length, &setup.boom.pose);
         chain.section_angles().map(f64::to_degrees)
@@ -221,7 +222,7 @@ pub fn replay_rest(
     let pf = replay_alone(
         spec,
         cache,
-        "pf",
+        PF,
         &o,
         &headers,
         Grid::Even(run.start, run.step, points),

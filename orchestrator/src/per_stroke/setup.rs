@@ -3,6 +3,7 @@
 //! sequence ([`StrokeChoice`]).
 
 use crate::naming::component_settings;
+use crate::naming::PF;
 use crate::worst_case::boom_params;
 use boom_model::impulse::held_response;
 use boom_model::kinematics::Chain;
@@ -168,7 +169,7 @@ impl Setup {
     ) -> Result<Setup> {
         let boom = boom_params(spec, cache, overrides)?;
         let pf = PipelineParams::from_parameters(&Named(component_settings(
-            spec, cache, "pf", overrides,
+            spec, cache, PF, overrides,
         )?))
         .map_err(|e| Error::System(format!("pf: {e}")))?;
         Setup::new(boom, pf, varying)
