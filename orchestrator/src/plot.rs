@@ -10,6 +10,7 @@ pub use crate::png::svg_to_png;
 use crate::study::{column, StudyRuns};
 use cosim::error::{Error, Result};
 use cosim::series::Series;
+use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
@@ -532,17 +533,7 @@ pub fn reach_diagram(
         .iter()
         .filter(|p| p.status == "ok" && p.get("tip_half_width_m").is_finite())
         .collect();
-    // the default pose's boom (the run's section lengths), from joint 2 at (0, base height)
-    let mut elevation = [0.0; crate::envelope::poses::JOINTS];
-    let mut phi = 0.0_f64;
-    for (e, q) in elevation.iter_mut().zip(default_pose) {
-        phi += q.to_radians();
-        *e = phi;
-    }
-    let boom: Vec<(f64, f64)> = crate::envelope::poses::points(section_lengths, &elevation)
-        .iter()
-        .map(|p| (p[0], base_height + p[1]))
-        .collect();
+    let boom = boom_line(base_height, default_pose, section_lengths);
     let xs = ok
         .iter()
         .map(|p| p.get("reach_m"))
@@ -555,16 +546,7 @@ pub fn reach_diagram(
         .chain([-2.0, base_height]);
     let (xr, yr) = (range(xs), range(ys));
     let cell = ((xr.1 - xr.0).max(yr.1 - yr.0) / 60.0).max(0.25);
-    let mut cells: std::collections::BTreeMap<(i64, i64), f64> = std::collections::BTreeMap::new();
-    for p in &ok {
-        let key = (
-            (p.get("reach_m") / cell).floor() as i64,
-            (p.get("height_m") / cell).floor() as i64,
-        );
-        let hw = p.get("tip_half_width_m");
-        let e = cells.entry(key).or_insert(hw);
-        *e = e.max(hw);
-    }
+    let cells = worst_cells(&ok, cell);
     let (lo, hi) = cells
         .values()
         .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), v| {
@@ -600,55 +582,7 @@ pub fn reach_diagram(
                 Rectangle::new([(x0, y0), (x0 + cell, y0 + cell)], heat(scale(*v)).filled())
             }))
             .map_err(plot_error)?;
-        // the truck: chassis, wheels, turret up to joint 2, the ground plane
-        let grey = RGBColor(110, 110, 110);
-        chart
-            .draw_series([
-                Rectangle::new([(-9.0, -1.4), (2.0, 0.0)], grey.filled()),
-                Rectangle::new([(-0.6, 0.0), (0.6, base_height)], grey.filled()),
-            ])
-            .map_err(plot_error)?;
-        chart
-            .draw_series([-7.5, -5.5, -1.0].map(|x| Circle::new((x, -1.4), 6, BLACK.filled())))
-            .map_err(plot_error)?;
-        chart
-            .draw_series(LineSeries::new(
-                [(xr.0, 0.0), (xr.1, 0.0)],
-                RGBColor(60, 60, 60),
-            ))
-            .map_err(plot_error)?;
-        chart
-            .draw_series(LineSeries::new(boom.iter().copied(), BLACK.stroke_width(3)))
-            .map_err(plot_error)?
-            .label("default pose")
-            .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
-        if let Some(tip) = boom.last() {
-            chart
-                .draw_series([Cross::new(*tip, 8, BLACK.stroke_width(3))])
-                .map_err(plot_error)?;
-            if let Some(d) = default {
-                // beside the tip, on the side towards the middle: inside the plot
-                let towards_left = tip.0 > 0.5 * (xr.0 + xr.1);
-                let style = TextStyle::from(("sans-serif", TEXT).into_font()).pos(Pos::new(
-                    if towards_left {
-                        HPos::Right
-                    } else {
-                        HPos::Left
-                    },
-                    VPos::Bottom,
-                ));
-                chart
-                    .draw_series([Text::new(
-                        match d.status.as_str() {
-                            "ok" => format!("default pose: ±{:.2} m", d.get("tip_half_width_m")),
-                            status => format!("default pose: {}", status.replace('_', " ")),
-                        },
-                        (tip.0 + if towards_left { -0.5 } else { 0.5 }, tip.1 + 0.5),
-                        style,
-                    )])
-                    .map_err(plot_error)?;
-            }
-        }
+        draw_truck_and_boom(&mut chart, base_height, xr, &boom, default)?;
         chart
             .configure_series_labels()
             .position(SeriesLabelPosition::UpperLeft)
@@ -657,36 +591,146 @@ pub fn reach_diagram(
             .border_style(BLACK)
             .draw()
             .map_err(plot_error)?;
-        // the colour scale: the bar, its labels on its right inside the figure
-        let mut scale_chart = ChartBuilder::on(&bar)
-            .margin_top(16)
-            .margin_bottom(60)
-            .margin_left(8)
-            .margin_right(8)
-            .set_label_area_size(LabelAreaPosition::Right, 56)
-            .caption("half-width (m)", ("sans-serif", TEXT))
-            .build_cartesian_2d(0.0..1.0, lo.min(hi)..hi.max(lo + 1e-9))
-            .map_err(plot_error)?;
-        scale_chart
-            .configure_mesh()
-            .disable_x_mesh()
-            .disable_x_axis()
-            .y_labels(8)
-            .y_label_formatter(&|v| format!("{v:.2}"))
-            .y_label_style(("sans-serif", TEXT))
-            .draw()
-            .map_err(plot_error)?;
-        let n = 64;
-        scale_chart
-            .draw_series((0..n).map(|k| {
-                let (a, b) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
-                let (ya, yb) = (lo + a * (hi - lo), lo + b * (hi - lo));
-                Rectangle::new([(0.0, ya), (1.0, yb)], heat(a).filled())
-            }))
-            .map_err(plot_error)?;
+        colour_scale(&bar, lo, hi)?;
         root.present().map_err(plot_error)?;
     }
     Figure::from_svg(svg)
+}
+
+/// The reach diagram's truck (chassis, wheels, turret up to joint 2), the ground plane, the
+/// default pose's `boom` with its tip marked and, with `default`, that point's half-width
+/// beside the tip on the side towards the plot's middle.
+fn draw_truck_and_boom<DB: DrawingBackend>(
+    chart: &mut ChartContext<'_, DB, Cartesian2d<RangedCoordf64, RangedCoordf64>>,
+    base_height: f64,
+    xr: (f64, f64),
+    boom: &[(f64, f64)],
+    default: Option<&crate::envelope::results::Parsed>,
+) -> Result<()> {
+    // the truck: chassis, wheels, turret up to joint 2, the ground plane
+    let grey = RGBColor(110, 110, 110);
+    chart
+        .draw_series([
+            Rectangle::new([(-9.0, -1.4), (2.0, 0.0)], grey.filled()),
+            Rectangle::new([(-0.6, 0.0), (0.6, base_height)], grey.filled()),
+        ])
+        .map_err(plot_error)?;
+    chart
+        .draw_series([-7.5, -5.5, -1.0].map(|x| Circle::new((x, -1.4), 6, BLACK.filled())))
+        .map_err(plot_error)?;
+    chart
+        .draw_series(LineSeries::new(
+            [(xr.0, 0.0), (xr.1, 0.0)],
+            RGBColor(60, 60, 60),
+        ))
+        .map_err(plot_error)?;
+    chart
+        .draw_series(LineSeries::new(boom.iter().copied(), BLACK.stroke_width(3)))
+        .map_err(plot_error)?
+        .label("default pose")
+        .legend(|(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], BLACK.stroke_width(3)));
+    if let Some(tip) = boom.last() {
+        chart
+            .draw_series([Cross::new(*tip, 8, BLACK.stroke_width(3))])
+            .map_err(plot_error)?;
+        if let Some(d) = default {
+            // beside the tip, on the side towards the middle: inside the plot
+            let towards_left = tip.0 > 0.5 * (xr.0 + xr.1);
+            let style = TextStyle::from(("sans-serif", TEXT).into_font()).pos(Pos::new(
+                if towards_left {
+                    HPos::Right
+                } else {
+                    HPos::Left
+                },
+                VPos::Bottom,
+            ));
+            chart
+                .draw_series([Text::new(
+                    match d.status.as_str() {
+                        "ok" => format!("default pose: ±{:.2} m", d.get("tip_half_width_m")),
+                        status => format!("default pose: {}", status.replace('_', " ")),
+                    },
+                    (tip.0 + if towards_left { -0.5 } else { 0.5 }, tip.1 + 0.5),
+                    style,
+                )])
+                .map_err(plot_error)?;
+        }
+    }
+    Ok(())
+}
+
+/// The default pose's boom (m; the run's section lengths), pin by pin from joint 2 at
+/// (0, `base_height`), `default_pose` in degrees.
+fn boom_line(
+    base_height: f64,
+    default_pose: &[f64; crate::envelope::poses::JOINTS],
+    section_lengths: &[f64; crate::envelope::poses::JOINTS],
+) -> Vec<(f64, f64)> {
+    let mut elevation = [0.0; crate::envelope::poses::JOINTS];
+    let mut phi = 0.0_f64;
+    for (e, q) in elevation.iter_mut().zip(default_pose) {
+        phi += q.to_radians();
+        *e = phi;
+    }
+    crate::envelope::poses::points(section_lengths, &elevation)
+        .iter()
+        .map(|p| (p[0], base_height + p[1]))
+        .collect()
+}
+
+/// The worst tip half-width (m) of the computed poses in each `cell` × `cell` square of
+/// reach and height, keyed by the square's indices.
+fn worst_cells(
+    points: &[&crate::envelope::results::Parsed],
+    cell: f64,
+) -> std::collections::BTreeMap<(i64, i64), f64> {
+    let mut cells = std::collections::BTreeMap::new();
+    for p in points {
+        let key = (
+            (p.get("reach_m") / cell).floor() as i64,
+            (p.get("height_m") / cell).floor() as i64,
+        );
+        let hw = p.get("tip_half_width_m");
+        let e = cells.entry(key).or_insert(hw);
+        *e = f64::max(*e, hw);
+    }
+    cells
+}
+
+/// The reach diagram's colour scale from `lo` to `hi` (m) in `bar`: the bar, its labels on
+/// its right inside the figure.
+fn colour_scale<DB: DrawingBackend>(
+    bar: &DrawingArea<DB, plotters::coord::Shift>,
+    lo: f64,
+    hi: f64,
+) -> Result<()> {
+    let mut scale_chart = ChartBuilder::on(bar)
+        .margin_top(16)
+        .margin_bottom(60)
+        .margin_left(8)
+        .margin_right(8)
+        .set_label_area_size(LabelAreaPosition::Right, 56)
+        .caption("half-width (m)", ("sans-serif", TEXT))
+        .build_cartesian_2d(0.0..1.0, lo.min(hi)..hi.max(lo + 1e-9))
+        .map_err(plot_error)?;
+    scale_chart
+        .configure_mesh()
+        .disable_x_mesh()
+        .disable_x_axis()
+        .y_labels(8)
+        .y_label_formatter(&|v| format!("{v:.2}"))
+        .y_label_style(("sans-serif", TEXT))
+        .draw()
+        .map_err(plot_error)?;
+    let n = 64;
+    scale_chart
+        .draw_series((0..n).map(|k| {
+            let (a, b) = (k as f64 / n as f64, (k + 1) as f64 / n as f64);
+            let (ya, yb) = (lo + a * (hi - lo), lo + b * (hi - lo));
+            Rectangle::new([(0.0, ya), (1.0, yb)], heat(a).filled())
+        }))
+        .map_err(plot_error)?;
+    Ok(())
 }
 
 #[cfg(test)]
