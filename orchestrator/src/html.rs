@@ -1,13 +1,13 @@
 //! A report's Markdown as one self-contained HTML document, `report.html`: the same text and
 //! tables, each figure that `report.md` names on a line of its own (`![caption](name.svg)`)
 //! inline as SVG beside the text that explains it, the styles inline, no script and nothing
-//! fetched. Printed (or as `report.pdf`, [`crate::pdf`]) it is an A4 document: tables and
-//! figures kept on one page where they fit, a running header with the report's title, the
-//! version and date of its `Written by boomsim …` line, and a footer with the line's subject
-//! (the boom) and the page numbers.
+//! fetched. Printed (or as `report.pdf`, [`crate::pdf`]) it is an A4 document: figures and
+//! short tables kept on one page, a running header with the report's title and boom and the
+//! version and date of its `Written by boomsim …` line, and a footer with the command that
+//! reproduces it and the page numbers.
 
 use crate::provenance::WRITTEN_BY;
-use cosim::error::{Error, Result};
+use cosim::error::{file_error, Error, Result};
 use pulldown_cmark::{html, Event, Options, Parser, Tag, TagEnd};
 
 /// What the running header shows, read off the report's Markdown.
@@ -115,6 +115,7 @@ fn inline_svg(svg: &str) -> String {
 /// The document's styles: on screen a readable column; printed, A4 with the running header
 /// and page numbers, figures at the text width, nothing split that fits on a page.
 fn styles(header: &Header) -> String {
+    let (by, subject) = header.parts();
     format!(
         r#"
 :root {{ color-scheme: light; }}
@@ -141,10 +142,10 @@ figure svg {{ display: block; width: 100%; height: auto; max-height: 240mm; }}
 figcaption {{ font-size: 9pt; color: #222; margin-top: 1.5mm; }}
 @page {{ size: A4; margin: 16mm 15mm 15mm 15mm;
   @top-left {{ content: {title}; font-size: 8pt; color: #444; }}
-  @top-right {{ content: {by}; font-size: 8pt; color: #444; }}
+  @top-right {{ content: {by}; font-size: 8pt; color: #444; white-space: nowrap; }}
   @bottom-left {{ content: {command}; font-size: 6.5pt; color: #444; }}
   @bottom-right {{ content: "page " counter(page) " of " counter(pages); font-size: 8pt;
-    color: #444; }} }}
+    color: #444; white-space: nowrap; }} }}
 @media print {{
   body {{ max-width: none; margin: 0; padding: 0; font-size: 9.5pt; }}
   table {{ font-size: 7.5pt; }}
@@ -152,11 +153,11 @@ figcaption {{ font-size: 9pt; color: #222; margin-top: 1.5mm; }}
   a {{ color: inherit; text-decoration: none; }}
 }}
 "#,
-        title = css_string(&match header.parts().1.as_str() {
+        title = css_string(&match subject.as_str() {
             "" => header.title.clone(),
             boom => format!("{} — {boom}", header.title),
         }),
-        by = css_string(&header.parts().0),
+        by = css_string(&by),
         command = css_string(&match header.command.as_str() {
             "" => String::new(),
             c => format!("reproduce: {c}"),
@@ -272,11 +273,11 @@ pub fn report_html(markdown: &str, figure: impl Fn(&str) -> Result<String>) -> R
 /// `report.html` of a results folder from its `report.md` and the SVG figures beside it.
 pub fn report_html_of(dir: &std::path::Path) -> Result<String> {
     let md_path = dir.join("report.md");
-    let markdown = std::fs::read_to_string(&md_path)
-        .map_err(|e| Error::System(format!("{}: {e}", md_path.display())))?;
+    let markdown =
+        std::fs::read_to_string(&md_path).map_err(|e| file_error(&md_path, e.to_string()))?;
     report_html(&markdown, |name| {
         std::fs::read_to_string(dir.join(name))
-            .map_err(|e| Error::System(format!("{}: {e}", dir.join(name).display())))
+            .map_err(|e| file_error(dir.join(name), e.to_string()))
     })
 }
 

@@ -6,7 +6,7 @@
 //! install. The browser runs with a fresh profile, no network (every host resolves to
 //! nothing) and a time limit; the PDF is written beside its final name, then renamed.
 
-use cosim::error::{Error, Result};
+use cosim::error::{file_error, Error, Result};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -80,12 +80,12 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
     let browser = chromium()?;
     let html = html
         .canonicalize()
-        .map_err(|e| Error::System(format!("{}: {e}", html.display())))?;
+        .map_err(|e| file_error(html, e.to_string()))?;
     let dir = pdf.parent().unwrap_or(Path::new("."));
     let partial = tempfile::Builder::new()
         .prefix(".report.pdf.")
         .tempfile_in(dir)
-        .map_err(|e| Error::System(format!("{}: {e}", dir.display())))?;
+        .map_err(|e| file_error(dir, e.to_string()))?;
     let profile = tempfile::tempdir().map_err(|e| Error::System(e.to_string()))?;
     // the browser's messages into a file (a pipe not read while it runs could fill)
     let log_path = profile.path().join("browser.log");
@@ -112,7 +112,7 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
         .stdout(Stdio::null())
         .stderr(log)
         .spawn()
-        .map_err(|e| Error::System(format!("{}: {e}", browser.display())))?;
+        .map_err(|e| file_error(&browser, e.to_string()))?;
     let start = Instant::now();
     let status = loop {
         if let Some(s) = child.try_wait().map_err(|e| Error::System(e.to_string()))? {
@@ -161,7 +161,7 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
     .map_err(|e| Error::System(e.to_string()))?;
     partial
         .persist(pdf)
-        .map_err(|e| Error::System(format!("{}: {e}", pdf.display())))?;
+        .map_err(|e| file_error(pdf, e.to_string()))?;
     Ok(())
 }
 

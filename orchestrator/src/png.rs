@@ -53,6 +53,17 @@ fn fonts() -> Arc<usvg::fontdb::Database> {
         .clone()
 }
 
+/// The SVG parsed with the PNG's fonts (its text laid out as it is drawn).
+#[cfg(feature = "png")]
+fn parse(svg: &str) -> std::result::Result<usvg::Tree, usvg::Error> {
+    let options = usvg::Options {
+        font_family: "DejaVu Sans".into(),
+        fontdb: fonts(),
+        ..usvg::Options::default()
+    };
+    usvg::Tree::from_str(svg, &options)
+}
+
 /// Renders SVG text to PNG bytes at the SVG's own pixel size (scale 1, 96 dpi) on a white
 /// background. Text needs system fonts (DejaVu Sans for `sans-serif`); without them the
 /// PNG is still written, without text.
@@ -60,12 +71,7 @@ fn fonts() -> Arc<usvg::fontdb::Database> {
 pub fn svg_to_png(svg: &str) -> Result<Vec<u8>> {
     let png_error =
         |e: &dyn std::fmt::Display| Error::System(format!("cannot render the figure as PNG: {e}"));
-    let options = usvg::Options {
-        font_family: "DejaVu Sans".into(),
-        fontdb: fonts(),
-        ..usvg::Options::default()
-    };
-    let tree = usvg::Tree::from_str(svg, &options).map_err(|e| png_error(&e))?;
+    let tree = parse(svg).map_err(|e| png_error(&e))?;
     let size = tree.size().to_int_size();
     let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height()).ok_or_else(|| {
         png_error(&format!(
@@ -119,13 +125,8 @@ pub fn text_boxes(svg: &str) -> Result<((f32, f32), Vec<TextBox>)> {
             }
         }
     }
-    let options = usvg::Options {
-        font_family: "DejaVu Sans".into(),
-        fontdb: fonts(),
-        ..usvg::Options::default()
-    };
-    let tree = usvg::Tree::from_str(svg, &options)
-        .map_err(|e| Error::System(format!("cannot read the figure's SVG: {e}")))?;
+    let tree =
+        parse(svg).map_err(|e| Error::System(format!("cannot read the figure's SVG: {e}")))?;
     let mut out = Vec::new();
     collect(tree.root(), &mut out);
     Ok(((tree.size().width(), tree.size().height()), out))
