@@ -3,5 +3,5 @@
 fn main() {
     let xml = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription/Boom.xml");
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap()).join("boom_starts.rs");
-    fmi2_codegen::generate_starts(&xml, &out);
+    fmu_codegen::generate_starts(&xml, &out);
 }

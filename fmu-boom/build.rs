@@ -3,8 +3,8 @@
 fn main() {
     let md = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription");
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
-    fmi2_codegen::generate(&md.join("Boom.xml"), &out.join("boom_variables.rs"));
-    fmi2_codegen::fmi3::generate_fmi3(
+    fmu_codegen::generate(&md.join("Boom.xml"), &out.join("boom_variables.rs"));
+    fmu_codegen::fmi3::generate_fmi3(
         &md.join("Boom.xml"),
         &md.join("fmi3/Boom.xml"),
         &out.join("boom_variables3.rs"),

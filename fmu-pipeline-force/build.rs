@@ -4,11 +4,11 @@
 fn main() {
     let md = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription");
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
-    fmi2_codegen::generate(
+    fmu_codegen::generate(
         &md.join("PipelineForce.xml"),
         &out.join("pipeline_force_variables.rs"),
     );
-    fmi2_codegen::fmi3::generate_fmi3(
+    fmu_codegen::fmi3::generate_fmi3(
         &md.join("PipelineForce.xml"),
         &md.join("fmi3/PipelineForce.xml"),
         &out.join("pipeline_force_variables3.rs"),

@@ -5,5 +5,5 @@ fn main() {
         .join("../modelDescription/PipelineForce.xml");
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap())
         .join("pipeline_force_starts.rs");
-    fmi2_codegen::generate_starts(&xml, &out);
+    fmu_codegen::generate_starts(&xml, &out);
 }

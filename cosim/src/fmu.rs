@@ -11,7 +11,7 @@
 
 use crate::archive::{Archive, Cache, Selection, Unpacked};
 use crate::error::{file_error, Error, Result};
-use crate::model_description::{FmiVersion, ModelDescription};
+use fmi_description::{FmiVersion, ModelDescription};
 use fmi_sys::fmi2::Fmi2Binding;
 use fmi_sys::fmi3::Fmi3Binding;
 use std::path::{Path, PathBuf};
@@ -409,7 +409,7 @@ impl Fmu {
     }
 
     /// The variable, or an error naming the FMU and the variable.
-    pub fn variable(&self, name: &str) -> Result<&crate::model_description::Variable> {
+    pub fn variable(&self, name: &str) -> Result<&fmi_description::Variable> {
         self.md.variable(name).ok_or_else(|| {
             Error::System(format!(
                 "{}: no variable named {name:?}",

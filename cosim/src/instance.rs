@@ -22,8 +22,8 @@
 
 use crate::error::{Error, Result};
 use crate::fmu::{Fmu, Library};
-use crate::model_description::{FmiVersion, VarType};
 use crate::values::Values;
+use fmi_description::{FmiVersion, VarType};
 use fmi_sys::fmi2 as ffi;
 use fmi_sys::fmi3 as ffi3;
 use std::ffi::{c_char, c_int, c_void, CStr, CString};

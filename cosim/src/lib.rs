@@ -12,9 +12,8 @@
 //!   with checked entry names.
 //! - [`binary_check`]: the shared library's ELF or PE headers, segments and sections lie
 //!   inside the file (a truncated library would crash the dynamic loader).
-//! - [`model_description`]: `modelDescription.xml`, lenient where tools are (unknown
-//!   attributes and vendor annotations), strict where FMI 2.0 and 3.0 are (the causality and
-//!   variability tables, unique names, start values, array dimensions).
+//! - `modelDescription.xml` is read by the `fmi-description` crate (lenient where tools
+//!   are, strict where FMI 2.0 and 3.0 are), the one reader the code generator uses too.
 //! - [`fmu`]: an unpacked, loaded FMU with every required `fmi2*` or `fmi3*` symbol resolved
 //!   at load time; [`instance`]: one instance of it (either version behind one interface),
 //!   every call checked, errors carrying the FMU's own log messages, FMU states saved and
@@ -87,7 +86,6 @@ pub mod fmu_cache;
 pub mod instance;
 pub mod interrupt;
 pub mod master;
-pub mod model_description;
 pub mod outdir;
 pub mod output;
 pub mod port;
@@ -98,4 +96,3 @@ pub mod settings;
 pub mod ssp;
 pub mod system;
 pub mod values;
-pub mod xmltext;

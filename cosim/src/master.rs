@@ -18,11 +18,11 @@
 use crate::error::{Error, Result};
 use crate::fmu_cache::FmuCache;
 use crate::instance::{Instance, StepEnd};
-use crate::model_description::{Dimension, VarType, Variable};
 use crate::port::{alias_member, can_drive, connectable, overlap, port, port_name, settable, Port};
 use crate::settings::check_times;
 use crate::ssp::SystemSpec;
 use crate::values::Values;
+use fmi_description::{Dimension, VarType, Variable};
 use std::collections::HashMap;
 
 /// The status Warning (fmi2Warning and fmi3Warning are both 1).

@@ -2,7 +2,7 @@
 //! FMI 3.0 array) or one element of an array — and the rules a connection between two such
 //! ports must keep (causality, type, shape).
 
-use crate::model_description::{ModelDescription, Variable};
+use fmi_description::{ModelDescription, Variable};
 
 /// A variable of a component as the master addresses it: the whole variable (a scalar or
 /// an FMI 3.0 array) or one element of an array (`name[i]`, `name[i,j]`: 1-based, row-major).

@@ -3,8 +3,8 @@
 
 use crate::error::{Error, Result};
 use crate::master::Simulation;
-use crate::model_description::VarType;
 use crate::port::Port;
+use fmi_description::VarType;
 
 /// A (component, port) to record: one column.
 #[derive(Debug, Clone)]

@@ -138,7 +138,7 @@ fn resolve_inputs(
             .ok()
             .filter(|p| {
                 p.variable.causality == "input"
-                    && p.variable.var_type == crate::model_description::VarType::Float64
+                    && p.variable.var_type == fmi_description::VarType::Float64
             })
             .ok_or_else(|| {
                 Error::System(format!(

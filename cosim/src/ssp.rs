@@ -9,7 +9,7 @@
 //! system-level connectors, nested systems, parameter mappings.
 
 use crate::error::{file_error, Error, Result};
-use crate::xmltext::{attribute, children, number, parse_tree, required};
+use fmi_description::xml::{attribute, children, number, parse_tree, required};
 use roxmltree::{Document, Node};
 use std::path::{Path, PathBuf};
 

@@ -3,7 +3,7 @@
 //! cases). A scalar is an array of one.
 
 use crate::error::{Error, Result};
-use crate::model_description::{VarType, Variable};
+use fmi_description::{VarType, Variable};
 
 /// Values of one type, in row-major order.
 #[derive(Debug, Clone, PartialEq)]
@@ -113,7 +113,7 @@ impl Values {
     /// error names `what`.
     ///
     /// ```
-    /// use cosim::model_description::VarType;
+    /// use fmi_description::VarType;
     /// use cosim::values::Values;
     /// assert_eq!(Values::parse(VarType::Float64, "1 2.5 3", 3, "x").unwrap(), Values::Float64(vec![1.0, 2.5, 3.0]));
     /// assert_eq!(Values::parse(VarType::UInt8, "7", 2, "x").unwrap(), Values::UInt8(vec![7, 7]));

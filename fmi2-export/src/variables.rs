@@ -1,4 +1,4 @@
-//! Variable descriptions (generated from modelDescription.xml by `fmi2-codegen`) and the
+//! Variable descriptions (generated from modelDescription.xml by `fmu-codegen`) and the
 //! value store that the FMI layer and a model share.
 
 use std::sync::Arc;

@@ -3,7 +3,7 @@
 //! The 3.0 model description (`modelDescription/fmi3/*.xml`, generated from the 2.0 one)
 //! turns each run of indexed 2.0 scalars `x[k]` … into one array variable `x` whose value
 //! reference is the first element's; every other variable keeps its name and reference, and
-//! `time` (value reference 0) is added. `fmi2-codegen` writes the table of
+//! `time` (value reference 0) is added. `fmu-codegen` writes the table of
 //! [`Variable3`] from that file, and checks it against the 2.0 table, at build time. The
 //! values themselves stay in the one [`Store`] the model reads, so a 3.0 instance runs the
 //! very model code a 2.0 instance does.

@@ -12,7 +12,7 @@ fuzz_target!(|data: &[u8]| {
     match cosim::archive::extract_from(std::io::Cursor::new(data), origin, &dir) {
         Ok(()) => {
             if let Ok(text) = std::fs::read_to_string(dir.join("modelDescription.xml")) {
-                let _ = cosim::model_description::ModelDescription::parse(&text);
+                let _ = fmi_description::ModelDescription::parse(&text);
             }
         }
         Err(e) => assert!(e.to_string().starts_with("fuzz.fmu: "), "{e}"),

@@ -2,7 +2,7 @@
 //! or has problems; never both, never a panic. FMI 2.0 alias sets (one value reference and
 //! type) name their first variable; FMI 3.0 `<Alias>` names resolve to their variable.
 #![no_main]
-use cosim::model_description::ModelDescription;
+use fmi_description::ModelDescription;
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {

@@ -5,7 +5,7 @@
 //! to its variable and names the same port. Never a panic; a text parses or has problems,
 //! never both.
 #![no_main]
-use cosim::model_description::{FmiVersion, ModelDescription};
+use fmi_description::{FmiVersion, ModelDescription};
 use cosim::port::port;
 use cosim::values::Values;
 use libfuzzer_sys::fuzz_target;

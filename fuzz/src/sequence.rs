@@ -19,7 +19,7 @@
 use crate::oracle::{Call, Possible, State};
 use arbitrary::Arbitrary;
 use cosim::instance::LogBuffer;
-use cosim::model_description::{ModelDescription, VarType, Variable};
+use fmi_description::{ModelDescription, VarType, Variable};
 use fmi_sys::fmi2 as ffi;
 use std::ffi::{c_char, CStr, CString};
 

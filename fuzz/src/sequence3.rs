@@ -38,7 +38,7 @@
 //! than [`MAX_SUBSTEPS`] internal steps; strings naming device files).
 
 use crate::oracle3::{Call, Capabilities, Possible, State};
-use cosim::model_description::{ModelDescription, VarType, Variable};
+use fmi_description::{ModelDescription, VarType, Variable};
 use fmi_sys::fmi3 as ffi;
 use std::cell::RefCell;
 use std::collections::HashMap;

@@ -632,7 +632,7 @@ mod tests {
                 .join(md),
         )
         .unwrap();
-        cosim::model_description::ModelDescription::parse(&text)
+        fmi_description::ModelDescription::parse(&text)
             .unwrap()
             .variables
             .into_iter()

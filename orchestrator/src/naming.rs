@@ -13,8 +13,8 @@
 
 use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
-use cosim::model_description::FmiVersion;
 use cosim::ssp::SystemSpec;
+use fmi_description::FmiVersion;
 use std::collections::HashMap;
 
 /// The Boom's component name in the boom-pumping system (its FMI 2.0 and 3.0 systems alike).

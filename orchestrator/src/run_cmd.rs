@@ -5,9 +5,9 @@ use clap::ValueEnum;
 use cosim::archive::entry_text;
 use cosim::fmu::Fmu;
 use cosim::master::{self, Algorithm, RunOptions, Simulation};
-use cosim::model_description::{FmiVersion, ModelDescription};
 use cosim::recording::CsvRecorder;
 use cosim::system::{open_system, overrides as system_overrides};
+use fmi_description::{FmiVersion, ModelDescription};
 use std::path::PathBuf;
 
 /// The master's stepping scheme on the command line.

@@ -9,8 +9,14 @@
 //! and `Enumeration` are [`VarType::Int32`]; FMI 3.0 `Enumeration` is [`VarType::Int64`]),
 //! and [`Variable::type_name`] keeps the element name as written. What this master does not
 //! support is refused by name: FMI 3.0 clocks (and the event mode they need).
+//!
+//! The project's one reader of model descriptions: the co-simulation engine imports FMUs
+//! through it and the build-time code generator reads the project's own files through it.
+//! [`xml`] holds the XML helpers it shares with the engine's SSP reader (`roxmltree`).
 
-use crate::xmltext::{attribute, children, number, parse_tree, required};
+pub mod xml;
+
+use crate::xml::{attribute, children, number, parse_tree, required};
 use std::collections::HashMap;
 
 /// The FMI version of a model description.
@@ -528,7 +534,7 @@ impl ModelDescription {
     /// Parses and checks a model description; all problems are reported in one message.
     ///
     /// ```
-    /// use cosim::model_description::{FmiVersion, ModelDescription, VarType};
+    /// use fmi_description::{FmiVersion, ModelDescription, VarType};
     /// let md = ModelDescription::parse(r#"<?xml version="1.0"?>
     /// <fmiModelDescription fmiVersion="2.0" modelName="Gain" guid="{1}">
     ///   <CoSimulation modelIdentifier="gain"/>

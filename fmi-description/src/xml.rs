@@ -1,4 +1,4 @@
-//! XML helpers shared by the model-description and SSP readers: a parsed tree (`roxmltree`)
+//! XML helpers shared by the model-description reader and the engine's SSP reader: a parsed tree (`roxmltree`)
 //! with errors that give line and column, and lookups of elements and attributes by their
 //! local name, so that the readers are namespace-agnostic (`ssd:System`, `x:System` and
 //! `System` in a default namespace are the same element).
