@@ -63,7 +63,7 @@ silently dropped):
 import os
 import re
 import sys
-import xml.etree.ElementTree as ET
+import mdtree
 from dataclasses import dataclass
 from xml.sax.saxutils import escape
 
@@ -401,7 +401,7 @@ def copied_lines(root):
 
 def generate(path, source):
     """The 3.0 description of the 2.0 file `path` (named `source` in the comment), as text."""
-    root = ET.parse(path).getroot()
+    root = mdtree.parse(path)
     for el in root:
         if el.tag not in TOP_LEVEL:
             raise Error(f"element {el.tag} is not handled")
@@ -450,7 +450,7 @@ def main():
     src, out = args
     try:
         text = generate(src, source_name(src))
-    except (Error, ET.ParseError) as e:
+    except (Error, mdtree.ParseError) as e:
         sys.exit(f"fmi3_description.py: {src}: {e}")
     if check:
         try:

@@ -14,7 +14,7 @@ OUT.fmu.tmp and renamed, so a crash never leaves a half-written FMU under the fi
 import html
 import os
 import sys
-import xml.etree.ElementTree as ET
+import mdtree
 import zipfile
 
 
@@ -40,7 +40,7 @@ def variable_row(v, version):
 
 
 def index_html(md_path, doc_dir, platforms):
-    root = ET.parse(md_path).getroot()
+    root = mdtree.parse(md_path)
     version = root.get("fmiVersion")
     cs = root.find("CoSimulation")
     rows = []
@@ -71,7 +71,7 @@ def main():
     if len(sys.argv) not in (5, 6):
         sys.exit(__doc__)
     md, lib, doc_dir, out = sys.argv[1:5]
-    root = ET.parse(md).getroot()
+    root = mdtree.parse(md)
     ident = root.find("CoSimulation").get("modelIdentifier")
     version = root.get("fmiVersion")
     if version not in PLATFORMS:

@@ -8,11 +8,11 @@ tests/test_readme.py checks that docs/fmus.md holds exactly this output.
 """
 import re
 import sys
-import xml.etree.ElementTree as ET
+import mdtree
 
 
 def rows(path):
-    root = ET.parse(path).getroot()
+    root = mdtree.parse(path)
     groups = []
     for v in root.find("ModelVariables"):
         t = next(iter(v))

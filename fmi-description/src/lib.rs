@@ -215,6 +215,9 @@ struct RawVariable {
     /// How many start values are given (a list in 3.0).
     start_count: usize,
     unit: Option<String>,
+    /// `min` and `max` as written (2.0: of the type element).
+    min: Option<String>,
+    max: Option<String>,
     dimensions: Vec<Result<Dimension, String>>,
     /// FMI 3.0 `<Alias>` children.
     aliases: Vec<Alias>,
@@ -273,6 +276,8 @@ impl RawVariable {
             start: None,
             start_count: 0,
             unit: None,
+            min: None,
+            max: None,
             dimensions: vec![],
             aliases: vec![],
             negated: false,
@@ -289,15 +294,19 @@ impl RawVariable {
             .filter(|c| c.is_element())
             .filter_map(|c| type_2(c.tag_name().name()).map(|t| (t, c)))
             .collect();
-        let (var_type, start, unit) = match types.as_slice() {
-            [(t, c)] => (Some(*t), optional(*c, "start"), optional(*c, "unit")),
-            _ => (None, None, None),
+        let (var_type, element) = match types.as_slice() {
+            [(t, c)] => (Some(*t), Some(*c)),
+            _ => (None, None),
         };
+        let type_attribute = |name| element.and_then(|c| optional(c, name));
+        let start = type_attribute("start");
         Ok(RawVariable {
             var_type,
             start_count: start.is_some() as usize,
             start,
-            unit,
+            unit: type_attribute("unit"),
+            min: type_attribute("min"),
+            max: type_attribute("max"),
             negated: attribute(v, "alias") == Some("negatedAlias"),
             ..base
         })
@@ -368,6 +377,8 @@ impl RawVariable {
             start,
             start_count,
             unit: optional(v, "unit"),
+            min: optional(v, "min"),
+            max: optional(v, "max"),
             dimensions,
             aliases,
             ..base
@@ -396,6 +407,13 @@ pub struct Variable {
     pub start: Option<String>,
     /// Unit, if given.
     pub unit: Option<String>,
+    /// `initial` as written (None: not given; the default depends on causality and
+    /// variability).
+    pub initial: Option<String>,
+    /// `min` as written, if given.
+    pub min: Option<String>,
+    /// `max` as written, if given.
+    pub max: Option<String>,
     /// Description.
     pub description: String,
     /// Array dimensions, outermost first (empty for a scalar).
@@ -578,6 +596,9 @@ impl ModelDescription {
             variables.push(Variable {
                 start: v.start,
                 unit: v.unit,
+                initial: v.initial,
+                min: v.min,
+                max: v.max,
                 name: v.name,
                 vr: v.value_reference,
                 var_type,

@@ -58,6 +58,56 @@ pub fn children<'a, 'i>(
         .filter(move |c| c.is_element() && c.tag_name().name() == name)
 }
 
+/// The element tree of `text` as JSON, for scripts that read an XML file through this
+/// reader: each element `{"tag": …, "attributes": [[name, value], …], "children": […]}`,
+/// tags and attribute names as local names, attributes in document order; text, comments
+/// and processing instructions are left out. Errors as [`parse_tree`]'s.
+pub fn tree_json(text: &str) -> Result<String, String> {
+    let doc = parse_tree(text)?;
+    let mut out = String::with_capacity(text.len());
+    element_json(doc.root_element(), &mut out);
+    out.push('\n');
+    Ok(out)
+}
+
+fn element_json(node: Node, out: &mut String) {
+    out.push_str("{\"tag\":");
+    json_string(node.tag_name().name(), out);
+    out.push_str(",\"attributes\":[");
+    for (i, a) in node.attributes().enumerate() {
+        out.push_str(if i == 0 { "[" } else { ",[" });
+        json_string(a.name(), out);
+        out.push(',');
+        json_string(a.value(), out);
+        out.push(']');
+    }
+    out.push_str("],\"children\":[");
+    for (i, c) in node.children().filter(|c| c.is_element()).enumerate() {
+        if i > 0 {
+            out.push(',');
+        }
+        element_json(c, out);
+    }
+    out.push_str("]}");
+}
+
+/// `s` as a JSON string literal (RFC 8259: `"`, `\` and control characters escaped).
+fn json_string(s: &str, out: &mut String) {
+    out.push('"');
+    for c in s.chars() {
+        match c {
+            '"' => out.push_str("\\\""),
+            '\\' => out.push_str("\\\\"),
+            '\n' => out.push_str("\\n"),
+            '\r' => out.push_str("\\r"),
+            '\t' => out.push_str("\\t"),
+            c if (c as u32) < 0x20 => out.push_str(&format!("\\u{:04x}", c as u32)),
+            c => out.push(c),
+        }
+    }
+    out.push('"');
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -79,6 +129,18 @@ mod tests {
             Err("<System> has no guid attribute".into())
         );
         assert_eq!(children(root, "Elements").count(), 2);
+    }
+
+    #[test]
+    fn the_tree_as_json_keeps_attribute_order_and_escapes() {
+        let s = "<?xml version=\"1.0\"?>\n<!-- c --><a z=\"1\" b=\"q&quot;\\&#10;\">text<b/><c x=\"&#9;\"><d/></c></a>";
+        assert_eq!(
+            tree_json(s).unwrap(),
+            r#"{"tag":"a","attributes":[["z","1"],["b","q\"\\\n"]],"children":[{"tag":"b","attributes":[],"children":[]},{"tag":"c","attributes":[["x","\t"]],"children":[{"tag":"d","attributes":[],"children":[]}]}]}"#
+                .to_string()
+                + "\n"
+        );
+        assert!(tree_json("<a><b></a>").unwrap_err().starts_with("line 1"));
     }
 
     #[test]

@@ -6,10 +6,10 @@
 //! every 2.0 variable appears exactly once. A mismatch is a build error naming the variable.
 
 use crate::{split_index, type_of, ModelDescription};
+use fmi_description::xml::{attribute, children, parse_tree};
 use std::collections::HashSet;
 use std::fmt::Write as _;
 use std::path::Path;
-use xml::reader::XmlEvent;
 
 /// One variable element of an FMI 3.0 `<ModelVariables>`.
 #[derive(Debug, Clone, PartialEq)]
@@ -37,82 +37,52 @@ pub struct Description3 {
     pub variables: Vec<Variable3>,
 }
 
-fn attribute(attrs: &[xml::attribute::OwnedAttribute], name: &str) -> Option<String> {
-    attrs
-        .iter()
-        .find(|a| a.name.local_name == name)
-        .map(|a| a.value.clone())
-}
-
-/// Reads an FMI 3.0 model description; a missing attribute or a dimension that is not a
-/// fixed size is an error naming the variable.
+/// Reads an FMI 3.0 model description (the tree through `fmi-description`'s XML reader,
+/// only the attributes the table needs: the full check of the file is the engine's and
+/// fmpy's; here what matters is that it agrees with the 2.0 file); a missing attribute or a
+/// dimension that is not a fixed size is an error naming the variable.
 pub fn parse3(xml_text: &str) -> Result<Description3, String> {
-    let mut d = Description3 {
-        token: String::new(),
-        model_identifier: String::new(),
-        variables: Vec::new(),
-    };
-    let mut path: Vec<String> = Vec::new();
-    for event in xml::EventReader::new(xml_text.as_bytes()) {
-        match event.map_err(|e| format!("malformed model description: {e}"))? {
-            XmlEvent::StartElement {
-                name, attributes, ..
-            } => {
-                let tag = name.local_name;
-                let parent = path.last().map(String::as_str);
-                match (parent, tag.as_str()) {
-                    (None, "fmiModelDescription") => {
-                        let version = attribute(&attributes, "fmiVersion").unwrap_or_default();
-                        if version != "3.0" {
-                            return Err(format!("fmiVersion {version:?} is not 3.0"));
-                        }
-                        d.token = attribute(&attributes, "instantiationToken")
-                            .ok_or("no instantiationToken")?;
-                    }
-                    (Some("fmiModelDescription"), "CoSimulation") => {
-                        d.model_identifier = attribute(&attributes, "modelIdentifier")
-                            .ok_or("CoSimulation has no modelIdentifier")?;
-                    }
-                    (Some("ModelVariables"), _) => {
-                        let name = attribute(&attributes, "name")
-                            .ok_or_else(|| format!("a {tag} variable has no name"))?;
-                        let vr = attribute(&attributes, "valueReference")
-                            .and_then(|v| v.parse().ok())
-                            .ok_or_else(|| format!("variable {name}: no valid valueReference"))?;
-                        d.variables.push(Variable3 {
-                            type_name: tag.clone(),
-                            causality: attribute(&attributes, "causality")
-                                .unwrap_or_else(|| "local".into()),
-                            name,
-                            vr,
-                            dims: Vec::new(),
-                        });
-                    }
-                    (Some(_), "Dimension")
-                        if path.len() >= 2 && path[path.len() - 2] == "ModelVariables" =>
-                    {
-                        let v = d
-                            .variables
-                            .last_mut()
-                            .expect("a Dimension is inside a variable");
-                        let size = attribute(&attributes, "start")
-                            .and_then(|s| s.parse().ok())
-                            .ok_or_else(|| {
-                                format!("variable {}: only fixed dimensions (start=\"N\") are supported", v.name)
-                            })?;
-                        v.dims.push(size);
-                    }
-                    _ => {}
-                }
-                path.push(tag);
-            }
-            XmlEvent::EndElement { .. } => {
-                path.pop();
-            }
-            _ => {}
+    let doc = parse_tree(xml_text).map_err(|e| format!("malformed model description: {e}"))?;
+    let root = doc.root_element();
+    let version = attribute(root, "fmiVersion").unwrap_or_default();
+    if root.tag_name().name() != "fmiModelDescription" || version != "3.0" {
+        return Err(format!("fmiVersion {version:?} is not 3.0"));
+    }
+    let token = attribute(root, "instantiationToken").ok_or("no instantiationToken")?;
+    let model_identifier = children(root, "CoSimulation")
+        .next()
+        .and_then(|cs| attribute(cs, "modelIdentifier"))
+        .ok_or("CoSimulation has no modelIdentifier")?;
+    let mut variables = Vec::new();
+    for list in children(root, "ModelVariables") {
+        for v in list.children().filter(|c| c.is_element()) {
+            let tag = v.tag_name().name();
+            let name =
+                attribute(v, "name").ok_or_else(|| format!("a {tag} variable has no name"))?;
+            let vr = attribute(v, "valueReference")
+                .and_then(|r| r.parse().ok())
+                .ok_or_else(|| format!("variable {name}: no valid valueReference"))?;
+            let dims = children(v, "Dimension")
+                .map(|d| {
+                    attribute(d, "start").and_then(|s| s.parse().ok()).ok_or_else(|| {
+                        format!("variable {name}: only fixed dimensions (start=\"N\") are supported")
+                    })
+                })
+                .collect::<Result<_, String>>()?;
+            variables.push(Variable3 {
+                type_name: tag.to_string(),
+                causality: attribute(v, "causality").unwrap_or("local").to_string(),
+                name: name.to_string(),
+                vr,
+                dims,
+            });
         }
     }
-    Ok(d)
+    Ok(Description3 {
+        token: token.to_string(),
+        model_identifier: model_identifier.to_string(),
+        variables,
+    })
 }
 
 /// The store kind of a 3.0 type, as the 2.0 type it stands for.
@@ -138,13 +108,13 @@ pub fn views(
             d3.token, md.guid
         ));
     }
-    if d3.model_identifier != md.co_simulation.model_identifier {
+    if d3.model_identifier != md.model_identifier {
         return Err(format!(
             "modelIdentifier {} is not the 2.0 one, {}",
-            d3.model_identifier, md.co_simulation.model_identifier
+            d3.model_identifier, md.model_identifier
         ));
     }
-    let vars2 = &md.model_variables.variables;
+    let vars2 = &md.variables;
     let independent = d3
         .variables
         .iter()
@@ -215,16 +185,16 @@ pub fn views(
                 ))
             }
         };
-        if vars2[elements[0]].value_reference != v.vr {
+        if vars2[elements[0]].vr != v.vr {
             return Err(format!(
                 "variable {}: valueReference {} is not {}'s {}",
-                v.name, v.vr, vars2[elements[0]].name, vars2[elements[0]].value_reference
+                v.name, v.vr, vars2[elements[0]].name, vars2[elements[0]].vr
             ));
         }
         for &e in &elements {
             let s = &vars2[e];
-            let (ty, _) = type_of(s)?;
-            let causality = s.causality.as_deref().unwrap_or("local");
+            let ty = type_of(s)?;
+            let causality = s.causality.as_str();
             if ty != kind || causality != v.causality {
                 return Err(format!(
                     "variable {}: {} {} in 3.0, but {} is {ty} {causality} in 2.0",
@@ -235,10 +205,7 @@ pub fn views(
                 return Err(format!("2.0 variable {} appears twice in 3.0", s.name));
             }
         }
-        out.push((
-            kind,
-            elements.iter().map(|&e| vars2[e].value_reference).collect(),
-        ));
+        out.push((kind, elements.iter().map(|&e| vars2[e].vr).collect()));
     }
     if let Some(missing) = (0..vars2.len()).find(|i| !used.contains(i)) {
         return Err(format!(

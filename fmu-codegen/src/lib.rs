@@ -1,9 +1,10 @@
-//! Build-time reader of the project's own `modelDescription/*.xml` files.
+//! Build-time code generator from the project's own `modelDescription/*.xml` files.
 //!
 //! The XML is the single source of truth for variable names, value references, causality,
-//! variability and start values. A model crate's `build.rs` calls [`generate`], which parses
-//! the file strictly (unknown causality, duplicate names or value references, a missing start
-//! value where FMI 2.0 requires one are build errors) and writes a Rust file with
+//! variability and start values. A model crate's `build.rs` calls [`generate`], which reads
+//! the file with the project's one reader (`fmi-description`: what FMI 2.0 requires) and
+//! checks the project's own rules (no aliases, the causality and variability pairs the
+//! export layer implements; a violation is a build error naming the variable) and writes a Rust file with
 //! `MODEL_IDENTIFIER`, `GUID`, the `VARIABLES` table (for `fmi2-export`) and a `vr` module of
 //! named value-reference constants. Array-like names `x[i]` become one `[u32; n]` constant
 //! `X` in index order (indices must be contiguous); scalars become `u32` constants.
@@ -12,113 +13,26 @@
 
 pub mod fmi3;
 
-use serde::Deserialize;
+pub use fmi_description::ModelDescription;
+use fmi_description::{FmiVersion, Variable};
 use std::collections::{BTreeMap, HashSet};
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// The subset of `fmiModelDescription` this project writes.
-#[derive(Debug, Deserialize)]
-pub struct ModelDescription {
-    /// FMI version, must be "2.0".
-    #[serde(rename = "@fmiVersion")]
-    pub fmi_version: String,
-    /// Model name.
-    #[serde(rename = "@modelName")]
-    pub model_name: String,
-    /// Instantiation token checked by `fmi2Instantiate`.
-    #[serde(rename = "@guid")]
-    pub guid: String,
-    /// Co-simulation capabilities (required: the project exports CS only).
-    #[serde(rename = "CoSimulation")]
-    pub co_simulation: CoSimulation,
-    /// The variables.
-    #[serde(rename = "ModelVariables")]
-    pub model_variables: ModelVariables,
-}
-
-/// `<CoSimulation>` element.
-#[derive(Debug, Deserialize)]
-pub struct CoSimulation {
-    /// Name of the shared library and prefix of nothing (FMI 2.0 CS symbols are unprefixed).
-    #[serde(rename = "@modelIdentifier")]
-    pub model_identifier: String,
-}
-
-/// `<ModelVariables>` element.
-#[derive(Debug, Deserialize)]
-pub struct ModelVariables {
-    /// The scalar variables in file order (their 1-based position is the ModelStructure index).
-    #[serde(rename = "ScalarVariable", default)]
-    pub variables: Vec<ScalarVariable>,
-}
-
-/// One `<ScalarVariable>`.
-#[derive(Debug, Deserialize)]
-pub struct ScalarVariable {
-    /// Variable name.
-    #[serde(rename = "@name")]
-    pub name: String,
-    /// Value reference.
-    #[serde(rename = "@valueReference")]
-    pub value_reference: u32,
-    /// Causality (FMI 2.0 default "local").
-    #[serde(rename = "@causality", default)]
-    pub causality: Option<String>,
-    /// Variability (FMI 2.0 default "continuous").
-    #[serde(rename = "@variability", default)]
-    pub variability: Option<String>,
-    /// Initial attribute, if given.
-    #[serde(rename = "@initial", default)]
-    pub initial: Option<String>,
-    /// Real type element.
-    #[serde(rename = "Real", default)]
-    pub real: Option<TypeAttributes>,
-    /// Integer type element.
-    #[serde(rename = "Integer", default)]
-    pub integer: Option<TypeAttributes>,
-    /// Boolean type element.
-    #[serde(rename = "Boolean", default)]
-    pub boolean: Option<TypeAttributes>,
-    /// String type element.
-    #[serde(rename = "String", default)]
-    pub string: Option<TypeAttributes>,
-}
-
-/// Attributes of the type element that the code uses.
-#[derive(Debug, Deserialize)]
-pub struct TypeAttributes {
-    /// Start value as written.
-    #[serde(rename = "@start", default)]
-    pub start: Option<String>,
-    /// Lower limit (Real, Integer).
-    #[serde(rename = "@min", default)]
-    pub min: Option<String>,
-    /// Upper limit (Real, Integer).
-    #[serde(rename = "@max", default)]
-    pub max: Option<String>,
-}
-
-/// Parses and checks a model description; the error names the offending variable.
+/// Reads a model description with the project's one reader (`fmi-description`, which
+/// checks what FMI 2.0 requires) and checks the project's own rules; the error names the
+/// offending variable.
 pub fn parse(xml: &str) -> Result<ModelDescription, String> {
-    let md: ModelDescription =
-        serde_xml_rs::from_str(xml).map_err(|e| format!("malformed modelDescription: {e}"))?;
+    let md = ModelDescription::parse(xml)?;
     check(&md)?;
     Ok(md)
 }
 
-fn type_of(v: &ScalarVariable) -> Result<(&'static str, &TypeAttributes), String> {
-    let found: Vec<(&'static str, &TypeAttributes)> = [
-        ("Real", v.real.as_ref()),
-        ("Integer", v.integer.as_ref()),
-        ("Boolean", v.boolean.as_ref()),
-        ("String", v.string.as_ref()),
-    ]
-    .into_iter()
-    .filter_map(|(n, t)| t.map(|t| (n, t)))
-    .collect();
-    match found.as_slice() {
-        [one] => Ok(*one),
+/// The 2.0 type element of `v`: Real, Integer, Boolean or String (the types the export
+/// layer stores).
+fn type_of(v: &Variable) -> Result<&'static str, String> {
+    match v.type_name {
+        t @ ("Real" | "Integer" | "Boolean" | "String") => Ok(t),
         _ => Err(format!(
             "variable {}: exactly one of Real, Integer, Boolean, String is required",
             v.name
@@ -126,25 +40,23 @@ fn type_of(v: &ScalarVariable) -> Result<(&'static str, &TypeAttributes), String
     }
 }
 
+/// The project's rules beyond the standard's: FMI 2.0, no aliases (every value reference
+/// once), the causality and variability pairs the export layer implements, only Real
+/// continuous, a start for every parameter and input, none for a calculated one.
 fn check(md: &ModelDescription) -> Result<(), String> {
-    if md.fmi_version != "2.0" {
-        return Err(format!("fmiVersion {} is not 2.0", md.fmi_version));
+    if md.fmi_version != FmiVersion::V2 {
+        return Err(format!("fmiVersion {} is not 2.0", md.fmi_version.name()));
     }
-    let mut names = HashSet::new();
     let mut vrs = HashSet::new();
-    for v in &md.model_variables.variables {
-        if !names.insert(v.name.as_str()) {
-            return Err(format!("duplicate variable name {}", v.name));
-        }
-        if !vrs.insert(v.value_reference) {
+    for v in &md.variables {
+        if !vrs.insert(v.vr) {
             return Err(format!(
                 "variable {}: duplicate valueReference {}",
-                v.name, v.value_reference
+                v.name, v.vr
             ));
         }
-        let (ty, attrs) = type_of(v)?;
-        let causality = v.causality.as_deref().unwrap_or("local");
-        let variability = v.variability.as_deref().unwrap_or("continuous");
+        let ty = type_of(v)?;
+        let (causality, variability) = (v.causality.as_str(), v.variability.as_str());
         match (causality, variability) {
             ("parameter" | "calculatedParameter", "fixed" | "tunable")
             | ("input", "continuous" | "discrete")
@@ -161,13 +73,13 @@ fn check(md: &ModelDescription) -> Result<(), String> {
             return Err(format!("variable {}: {ty} cannot be continuous", v.name));
         }
         let needs_start = matches!(causality, "parameter" | "input");
-        if needs_start && attrs.start.is_none() {
+        if needs_start && v.start.is_none() {
             return Err(format!(
                 "variable {}: a {causality} needs a start value",
                 v.name
             ));
         }
-        if v.initial.as_deref() == Some("calculated") && attrs.start.is_some() {
+        if v.initial.as_deref() == Some("calculated") && v.start.is_some() {
             return Err(format!(
                 "variable {}: initial=calculated must not have a start value",
                 v.name
@@ -259,7 +171,7 @@ pub fn rust_source(md: &ModelDescription) -> Result<String, String> {
     writeln!(
         w,
         "pub const MODEL_IDENTIFIER: &str = {:?};",
-        md.co_simulation.model_identifier
+        md.model_identifier
     )
     .unwrap();
     writeln!(w, "/// Model name.").unwrap();
@@ -277,30 +189,30 @@ pub fn rust_source(md: &ModelDescription) -> Result<String, String> {
     .unwrap();
     writeln!(w, "pub static VARIABLES: &[VariableInfo] = &[").unwrap();
     let mut groups: BTreeMap<String, Vec<(u32, u32)>> = BTreeMap::new();
-    for v in &md.model_variables.variables {
-        let (ty, attrs) = type_of(v)?;
-        let causality = pascal(v.causality.as_deref().unwrap_or("local"));
-        let variability = pascal(v.variability.as_deref().unwrap_or("continuous"));
+    for v in &md.variables {
+        let ty = type_of(v)?;
+        let causality = pascal(&v.causality);
+        let variability = pascal(&v.variability);
         let initial = match v.initial.as_deref() {
             Some(i) => pascal(i),
-            None if attrs.start.is_some() => "Exact".into(),
+            None if v.start.is_some() => "Exact".into(),
             None => "Calculated".into(),
         };
         writeln!(
             w,
             "    VariableInfo {{ name: {:?}, vr: {}, kind: Kind::{ty}, causality: Causality::{causality}, variability: Variability::{variability}, initial: Initial::{initial}, start: {}, min: {}, max: {} }},",
             v.name,
-            v.value_reference,
-            rust_literal(ty, attrs.start.as_deref(), &v.name)?,
-            limit(&attrs.min, &v.name)?,
-            limit(&attrs.max, &v.name)?,
+            v.vr,
+            rust_literal(ty, v.start.as_deref(), &v.name)?,
+            limit(&v.min, &v.name)?,
+            limit(&v.max, &v.name)?,
         )
         .unwrap();
         let (base, idx) = split_index(&v.name)?;
         groups
             .entry(base.to_string())
             .or_default()
-            .push((idx.unwrap_or(0), v.value_reference));
+            .push((idx.unwrap_or(0), v.vr));
         if idx.is_none() && groups[base].len() > 1 {
             return Err(format!(
                 "variable {}: scalar name clashes with an array",
@@ -319,7 +231,6 @@ pub fn rust_source(md: &ModelDescription) -> Result<String, String> {
         let ident = base.to_uppercase();
         entries.sort();
         let is_array = md
-            .model_variables
             .variables
             .iter()
             .any(|v| v.name.starts_with(&format!("{base}[")));
@@ -359,16 +270,16 @@ pub fn starts_source(md: &ModelDescription) -> Result<String, String> {
     let mut src = String::from(
         "// Generated by fmu-codegen from the model description. Do not edit.\n/// `(name, start value as written)` of every variable with a start value, in file order.\npub static STARTS: &[(&str, &str)] = &[\n",
     );
-    for v in &md.model_variables.variables {
-        let (_, attrs) = type_of(v)?;
-        if let Some(s) = &attrs.start {
+    for v in &md.variables {
+        type_of(v)?;
+        if let Some(s) = &v.start {
             writeln!(src, "    ({:?}, {:?}),", v.name, s).unwrap();
         }
     }
     src.push_str("];\n");
     src.push_str("/// `(base, first index, count)` of every indexed run `base[k]` … of the description, in\n/// file order: the FMI 3.0 description holds the same values as the array `base`, counted\n/// from 1.\npub static ARRAYS: &[(&str, u32, usize)] = &[\n");
     let mut runs: Vec<(String, u32, usize)> = Vec::new();
-    for v in &md.model_variables.variables {
+    for v in &md.variables {
         if let (base, Some(k)) = split_index(&v.name)? {
             match runs.last_mut() {
                 Some((b, k0, n)) if b == base && *k0 + *n as u32 == k => *n += 1,

@@ -55,8 +55,12 @@ enum Command {
     Report(orchestrator::report_cmd::ReportArgs),
     /// Show an FMU's (FMI 2.0 or 3.0) variables, causality, units and capabilities.
     Info {
-        /// The FMU.
+        /// The FMU (with --xml-tree also a modelDescription.xml).
         fmu: PathBuf,
+        /// Print the model description's element tree as JSON instead (for scripts: the
+        /// project's one reader of model descriptions parses it).
+        #[arg(long)]
+        xml_tree: bool,
     },
     /// Structural checks of an FMU (FMI 2.0 or 3.0); one line per problem, non-zero exit
     /// if any.
@@ -113,7 +117,14 @@ fn main() {
             orchestrator::nonlinear_cmd::execute(&args).map_err(anyhow::Error::from)
         }
         Command::Report(args) => orchestrator::report_cmd::from_command_line(&args),
-        Command::Info { fmu } => orchestrator::run_cmd::info(fmu),
+        Command::Info {
+            fmu,
+            xml_tree: false,
+        } => orchestrator::run_cmd::info(fmu),
+        Command::Info {
+            fmu,
+            xml_tree: true,
+        } => orchestrator::run_cmd::xml_tree(&fmu),
         Command::Check { fmu } => orchestrator::run_cmd::check(fmu),
     };
     let code = match result {

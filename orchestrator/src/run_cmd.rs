@@ -8,7 +8,7 @@ use cosim::master::{self, Algorithm, RunOptions, Simulation};
 use cosim::recording::CsvRecorder;
 use cosim::system::{open_system, overrides as system_overrides};
 use fmi_description::{FmiVersion, ModelDescription};
-use std::path::PathBuf;
+use std::path::{Path, PathBuf};
 
 /// The master's stepping scheme on the command line.
 #[derive(Clone, Copy, ValueEnum)]
@@ -113,6 +113,23 @@ pub fn run(args: RunArgs) -> Result<()> {
         eprintln!("boomsim: note: {}", end.note());
     }
     csv.finish()?;
+    Ok(())
+}
+
+/// `boomsim info --xml-tree`: the element tree of the model description of `path` (an FMU,
+/// or a `.xml` file itself) as JSON ([`fmi_description::xml::tree_json`]) on stdout.
+pub fn xml_tree(path: &Path) -> Result<()> {
+    let text = if path
+        .extension()
+        .is_some_and(|e| e.eq_ignore_ascii_case("xml"))
+    {
+        std::fs::read_to_string(path).map_err(|e| cosim::error::file_error(path, e.to_string()))?
+    } else {
+        entry_text(path, "modelDescription.xml")?
+    };
+    let tree =
+        fmi_description::xml::tree_json(&text).map_err(|e| cosim::error::file_error(path, e))?;
+    print!("{tree}");
     Ok(())
 }
 
