@@ -8,8 +8,8 @@ usage: .venv/bin/python scripts/bench_run.py [--stop-time 300] [--step 0.01] [--
 Both record the same variables every step (default: two, the tip's midpoint and upper
 bound) and step the same FMU binaries, so the difference per step is the masters' overhead.
 Cases: bounds on (the default), and the Boom FMU in midpoint-only mode
-(boom.bounds_enabled = false), where the master's own overhead dominates. Issue 18's figure:
-the shipped system over 300 s, two outputs recorded, bounds on.
+(boom.bounds_enabled = false), where the master's own overhead dominates. The recorded
+figure (docs/development.md): the shipped system over 300 s, two outputs recorded, bounds on.
 """
 import argparse
 import os

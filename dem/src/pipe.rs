@@ -55,7 +55,7 @@
 //!   carries `# force_model = 0`.
 //!
 //! The bends' forces on their bisectors ([`PipeRun::along_bisector`], `bend_forces.csv`)
-//! remain information (the elbow load a clamp takes), no longer the table.
+//! are information (the elbow load a clamp takes), not the table.
 
 use super::engine::{self, DeckCase, Launch, RunRequest};
 use super::material::Concrete;
