@@ -178,6 +178,58 @@ pub fn apply(
     Ok(out)
 }
 
+/// A damping ratio at or below this counts as undamped in [`check`] (the eigenvalues of an
+/// undamped boom give ratios of order 1e-16, not exactly 0).
+pub const UNDAMPED: f64 = 1e-9;
+
+/// The structure `p` named by its free dimensions (`stiffness_scale = 0.9, line_density =
+/// 2450 kg/m³`), for errors and reports.
+pub fn describe(b: &StructureBox, p: &StructurePoint) -> String {
+    let names = StructureBox::names();
+    let free = b.free();
+    if free.is_empty() {
+        return "the known structure".into();
+    }
+    free.iter()
+        .map(|&i| {
+            let unit = if i == DENSITY { " kg/m³" } else { "" };
+            format!("{} = {}{unit}", names[i], p[i])
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The box checked against the boom of `base` (its line filled with concrete of
+/// `base_density`, kg/m³): [`StructureBox::validate`]; at every vertex the boom holds its
+/// pose (K + K_g positive definite: a vertex where it does not is refused by name, with the
+/// reason [`Structure::new`] gives); and at the damping scale's lower end every mode of the
+/// box's midpoint structure is damped (ζ above [`UNDAMPED`]), else the error names
+/// `damping_scale_lower` and the mode.
+pub fn check(base: &BoomParams, base_density: f64, b: &StructureBox) -> Result<(), String> {
+    b.validate()?;
+    for v in b.vertices() {
+        let params = apply(base, base_density, &v)?;
+        Structure::new(&params, &Chain::new(&params.length, &params.pose))
+            .map_err(|e| format!("the structure box's vertex {}: {e}", describe(b, &v)))?;
+    }
+    let mut least = b.midpoint();
+    least[DAMPING] = b.damping_scale.0;
+    let params = apply(base, base_density, &least)?;
+    let modes = Structure::new(&params, &Chain::new(&params.length, &params.pose))?.try_modes()?;
+    for (n, m) in modes.iter().enumerate() {
+        if !(m.damping > UNDAMPED) {
+            return Err(format!(
+                "damping_scale_lower = {} leaves mode {} ({:.4} Hz) undamped (damping ratio {})",
+                b.damping_scale.0,
+                n + 1,
+                m.frequency,
+                m.damping
+            ));
+        }
+    }
+    Ok(())
+}
+
 /// The undamped natural frequencies (Hz, ascending) of the Boom of `params`.
 pub fn natural_frequencies(params: &BoomParams) -> Result<[f64; DOF], String> {
     Ok(Structure::new(params, &Chain::new(&params.length, &params.pose))?.natural_frequencies())
@@ -454,6 +506,31 @@ mod tests {
             .validate()
             .unwrap_err()
             .starts_with("line_density_lower = NaN"));
+    }
+
+    #[test]
+    fn a_box_the_boom_cannot_hold_or_that_leaves_a_mode_undamped_is_refused_by_name() {
+        let base = BoomParams::defaults();
+        assert_eq!(check(&base, DENSITY_KG_M3, &typical()), Ok(()));
+        // the softest vertex: every spring at a thousandth, the densest line
+        let mut b = typical();
+        b.stiffness_scale = (1e-3, 1.1);
+        let e = check(&base, DENSITY_KG_M3, &b).unwrap_err();
+        assert!(
+            e.starts_with("the structure box's vertex stiffness_scale = 0.001, damping_scale = 0.5: the boom cannot hold the pose"),
+            "{e}"
+        );
+        assert!(e.contains("K + K_g is not positive definite"), "{e}");
+        // no joint damper: no scale of the dampers damps a mode
+        let mut lame = base.clone();
+        lame.damping_model = DampingModel::Joints;
+        lame.damping = [0.0; 7];
+        let e = check(&lame, DENSITY_KG_M3, &typical()).unwrap_err();
+        assert!(
+            e.starts_with("damping_scale_lower = 0.5 leaves mode "),
+            "{e}"
+        );
+        assert!(e.contains("undamped"), "{e}");
     }
 
     #[test]
