@@ -16,7 +16,7 @@ pub enum Error {
     Fmu {
         /// Instance name.
         component: String,
-        /// The fmi2 function.
+        /// The fmi2 or fmi3 function.
         call: &'static str,
         /// Status name.
         status: &'static str,
@@ -25,7 +25,75 @@ pub enum Error {
         /// The FMU's last error messages, formatted as ": msg | msg".
         log: String,
     },
-    /// A problem with the system or the command (unknown component, bad connection, ...).
+    /// A communication step the fixed-step master cannot use (discarded without a request
+    /// to terminate, or returned early).
+    #[error("{component}: {message}")]
+    Step {
+        /// Instance name.
+        component: String,
+        /// What happened, the FMU's last error messages included.
+        message: String,
+    },
+    /// What the FMU or its FMI version does not offer (a function, a type, a mode, a second
+    /// instance, its state).
+    #[error("{component}: {message}")]
+    Unsupported {
+        /// Instance name, or the FMU's file.
+        component: String,
+        /// What is missing.
+        message: String,
+    },
+    /// A component asked to terminate before the end of a run that needs all of it.
+    #[error("{component} asked to terminate at t = {time} s: {what} needs the whole run")]
+    Terminated {
+        /// Instance name.
+        component: String,
+        /// When it asked.
+        time: f64,
+        /// What needed the whole run.
+        what: String,
+    },
+    /// A variable the FMU does not have.
+    #[error("{fmu}: no variable named {variable:?}")]
+    NoVariable {
+        /// The FMU's file.
+        fmu: String,
+        /// The name asked for.
+        variable: String,
+    },
+    /// A component the system does not have.
+    #[error("the system has no component {0:?}")]
+    NoComponent(String),
+    /// A variable, array element or recorded output addressed in a way its component or
+    /// the recording does not allow.
+    #[error("{0}")]
+    Variable(String),
+    /// A setting of the command (`--param`, `--param-set`, `--output`, `--step`,
+    /// `--stop-time`) or its value that cannot be used.
+    #[error("{0}")]
+    Setting(String),
+    /// A connection of the system that cannot be made.
+    #[error("{0}")]
+    Connection(String),
+    /// An algebraic loop of the initialisation that did not settle.
+    #[error("initialisation: an algebraic loop did not settle in {passes} passes (still changing: {still})")]
+    NotSettled {
+        /// The passes made.
+        passes: usize,
+        /// The inputs still changing, comma-separated.
+        still: String,
+    },
+    /// Recorded inputs of a replay that do not fit its component.
+    #[error("{0}")]
+    Replay(String),
+    /// The run was interrupted before its results were written.
+    #[error("interrupted: no results were written")]
+    Interrupted,
+    /// An argument a call cannot take (a text with NUL, a state of another instance, an
+    /// FMU the cache did not load).
+    #[error("{0}")]
+    InvalidArgument(String),
+    /// A message of the orchestrator's own (the engine does not use it).
     #[error("{0}")]
     System(String),
 }

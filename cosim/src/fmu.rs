@@ -2,7 +2,8 @@
 //! unpacked, into the cache of [`crate::archive`] when it can be), its model description, and
 //! the shared library — checked first ([`crate::binary_check`]: headers, segments and
 //! sections inside the file) — with every required `fmi2*` or `fmi3*` symbol resolved at
-//! load time. The model description's fmiVersion decides which ([`Library`]).
+//! load time. The model description's fmiVersion decides which ([`Library`]: FMI 2.0's or
+//! 3.0's import, `instance::version`).
 //!
 //! The library is loaded through the `fmi-sys` crate's libloading binding rather than the
 //! `fmi` crate: `fmi` 0.8 resolves symbols lazily and panics at the first call of a missing
@@ -11,9 +12,10 @@
 
 use crate::archive::{Archive, Cache, Selection, Unpacked};
 use crate::error::{file_error, Error, Result};
+use crate::instance::fmi2::Fmi2Import;
+use crate::instance::fmi3::Fmi3Import;
+use crate::instance::version::FmiImport;
 use fmi_description::{FmiVersion, ModelDescription};
-use fmi_sys::fmi2::Fmi2Binding;
-use fmi_sys::fmi3::Fmi3Binding;
 use std::path::{Path, PathBuf};
 use std::sync::{Arc, Mutex};
 
@@ -27,7 +29,7 @@ pub struct Fmu {
     pub(crate) library: Library,
     /// Live instances (enforces canBeInstantiatedOnlyOncePerProcess).
     pub(crate) instances: std::sync::atomic::AtomicUsize,
-    // after `binding`: the library is unloaded before the folder is released
+    // after `library`: the library is unloaded before the folder is released
     _claim: Option<Claim>,
     dir: Unpacked,
 }
@@ -41,13 +43,8 @@ impl std::fmt::Debug for Fmu {
     }
 }
 
-/// The loaded library of an FMU, by FMI version.
-pub(crate) enum Library {
-    /// An FMI 2.0 library.
-    V2(Box<Fmi2Binding>),
-    /// An FMI 3.0 library.
-    V3(Box<Fmi3Binding>),
-}
+/// The loaded library of an FMU, of its FMI version.
+pub(crate) type Library = Box<dyn FmiImport>;
 
 // ---- the host's FMI 2.0 platform ----
 
@@ -219,121 +216,27 @@ fn parse_model_description(path: &Path, text: &str) -> Result<ModelDescription> 
         .map_err(|e| file_error(path, format!("modelDescription.xml: {e}")))
 }
 
-/// Checks that `binding` resolved every function of the first list, and of the second (the
-/// FMU state's) when `$state` is true; the error lists the missing ones, in list order.
-macro_rules! require_symbols {
-    ($binding:expr, [$($f:ident),* $(,)?], [$($g:ident),* $(,)?], $state:expr) => {{
-        let mut missing: Vec<&'static str> = Vec::new();
-        $(if $binding.$f.is_err() {
-            missing.push(stringify!($f));
-        })*
-        if $state {
-            $(if $binding.$g.is_err() {
-                missing.push(stringify!($g));
-            })*
-        }
-        if missing.is_empty() {
-            Ok(())
-        } else {
-            Err(format!("missing required symbol(s): {}", missing.join(", ")))
-        }
-    }};
+/// Loads the library at `lib` for an FMU of `md`'s version, unpacked in `dir`, and checks
+/// that every required symbol resolved; the error lists the missing ones.
+fn load(lib: &Path, md: &ModelDescription, dir: &Path) -> std::result::Result<Library, String> {
+    let state = md.can_get_and_set_state;
+    Ok(match md.fmi_version {
+        FmiVersion::V2 => Box::new(Fmi2Import::load(lib, state, resource_uri(dir))?),
+        FmiVersion::V3 => Box::new(Fmi3Import::load(lib, state, resource_path(dir))?),
+    })
 }
 
-impl Library {
-    /// Loads the library at `lib` for an FMU of `md`'s version and checks that every required
-    /// symbol resolved; the error lists the missing ones.
-    fn load(lib: &Path, md: &ModelDescription) -> std::result::Result<Library, String> {
-        let state = md.can_get_and_set_state;
-        match md.fmi_version {
-            FmiVersion::V2 => {
-                // SAFETY: loading a shared library runs its initialisers; an FMU is trusted code.
-                let b =
-                    unsafe { Fmi2Binding::new(lib) }.map_err(|e| format!("cannot load: {e}"))?;
-                // every function this master calls on a 2.0 FMU; the state's three when
-                // the FMU declares canGetAndSetFMUstate
-                require_symbols!(
-                    b,
-                    [
-                        fmi2GetTypesPlatform,
-                        fmi2GetVersion,
-                        fmi2SetDebugLogging,
-                        fmi2Instantiate,
-                        fmi2FreeInstance,
-                        fmi2SetupExperiment,
-                        fmi2EnterInitializationMode,
-                        fmi2ExitInitializationMode,
-                        fmi2Terminate,
-                        fmi2Reset,
-                        fmi2GetReal,
-                        fmi2GetInteger,
-                        fmi2GetBoolean,
-                        fmi2GetString,
-                        fmi2SetReal,
-                        fmi2SetInteger,
-                        fmi2SetBoolean,
-                        fmi2SetString,
-                        fmi2DoStep,
-                    ],
-                    [fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate],
-                    state
-                )?;
-                Ok(Library::V2(Box::new(b)))
-            }
-            FmiVersion::V3 => {
-                // SAFETY: as above.
-                let b =
-                    unsafe { Fmi3Binding::new(lib) }.map_err(|e| format!("cannot load: {e}"))?;
-                // the functions of fmi3Functions.h this master calls (the standard requires
-                // an FMU to export every one; the configuration mode's pair is checked when
-                // a structural parameter is set); the state's three when the FMU declares
-                // canGetAndSetFMUState
-                require_symbols!(
-                    b,
-                    [
-                        fmi3GetVersion,
-                        fmi3SetDebugLogging,
-                        fmi3InstantiateCoSimulation,
-                        fmi3FreeInstance,
-                        fmi3EnterInitializationMode,
-                        fmi3ExitInitializationMode,
-                        fmi3Terminate,
-                        fmi3Reset,
-                        fmi3GetFloat32,
-                        fmi3GetFloat64,
-                        fmi3GetInt8,
-                        fmi3GetUInt8,
-                        fmi3GetInt16,
-                        fmi3GetUInt16,
-                        fmi3GetInt32,
-                        fmi3GetUInt32,
-                        fmi3GetInt64,
-                        fmi3GetUInt64,
-                        fmi3GetBoolean,
-                        fmi3GetString,
-                        fmi3GetBinary,
-                        fmi3SetFloat32,
-                        fmi3SetFloat64,
-                        fmi3SetInt8,
-                        fmi3SetUInt8,
-                        fmi3SetInt16,
-                        fmi3SetUInt16,
-                        fmi3SetInt32,
-                        fmi3SetUInt32,
-                        fmi3SetInt64,
-                        fmi3SetUInt64,
-                        fmi3SetBoolean,
-                        fmi3SetString,
-                        fmi3SetBinary,
-                        fmi3DoStep,
-                    ],
-                    [fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState],
-                    state
-                )?;
-                Ok(Library::V3(Box::new(b)))
-            }
-        }
-    }
+/// The `fmuResourceLocation` URI of the `resources/` folder in `dir` (FMI 2.0).
+fn resource_uri(dir: &Path) -> String {
+    file_uri(&dir.join("resources").to_string_lossy(), cfg!(windows))
+}
+
+/// The `resourcePath` of FMI 3.0: the absolute path of the `resources/` folder in `dir`
+/// with a trailing separator.
+fn resource_path(dir: &Path) -> String {
+    let mut p = dir.join("resources").to_string_lossy().into_owned();
+    p.push(std::path::MAIN_SEPARATOR);
+    p
 }
 
 impl Fmu {
@@ -372,7 +275,7 @@ impl Fmu {
             )
         })?;
         let library =
-            Library::load(&lib, &md).map_err(|e| file_error(path, format!("{rel}: {e}")))?;
+            load(&lib, &md, dir.path()).map_err(|e| file_error(path, format!("{rel}: {e}")))?;
         Ok(Arc::new(Fmu {
             path: path.to_path_buf(),
             md,
@@ -391,30 +294,20 @@ impl Fmu {
 
     /// The `fmuResourceLocation` URI of the unpacked `resources/` folder (FMI 2.0).
     pub fn resource_uri(&self) -> String {
-        let p = self.dir.path().join("resources");
-        file_uri(&p.to_string_lossy(), cfg!(windows))
+        resource_uri(self.dir.path())
     }
 
     /// The `resourcePath` of FMI 3.0: the absolute path of the unpacked `resources/` folder
     /// with a trailing separator.
     pub fn resource_path(&self) -> String {
-        let mut p = self
-            .dir
-            .path()
-            .join("resources")
-            .to_string_lossy()
-            .into_owned();
-        p.push(std::path::MAIN_SEPARATOR);
-        p
+        resource_path(self.dir.path())
     }
 
     /// The variable, or an error naming the FMU and the variable.
     pub fn variable(&self, name: &str) -> Result<&fmi_description::Variable> {
-        self.md.variable(name).ok_or_else(|| {
-            Error::System(format!(
-                "{}: no variable named {name:?}",
-                self.path.display()
-            ))
+        self.md.variable(name).ok_or_else(|| Error::NoVariable {
+            fmu: self.path.display().to_string(),
+            variable: name.to_string(),
         })
     }
 }
