@@ -68,8 +68,9 @@ pub enum Error {
     /// the recording does not allow.
     #[error("{0}")]
     Variable(String),
-    /// A setting of the command (`--param`, `--param-set`, `--output`, `--step`,
-    /// `--stop-time`) or its value that cannot be used.
+    /// A setting that cannot be used: of the command (`--param`, `--param-set`,
+    /// `--output`, `--step`, `--stop-time`), of a parameter set, or a value set between
+    /// steps (its component, variable or value text).
     #[error("{0}")]
     Setting(String),
     /// A connection of the system that cannot be made.
@@ -89,10 +90,12 @@ pub enum Error {
     /// The run was interrupted before its results were written.
     #[error("interrupted: no results were written")]
     Interrupted,
-    /// An argument a call cannot take (a text with NUL, a state of another instance, an
-    /// FMU the cache did not load).
+    /// An argument a call cannot take (a text with NUL, a state of another instance).
     #[error("{0}")]
     InvalidArgument(String),
+    /// An FMU asked of the cache that it did not load (its file).
+    #[error("{0}: FMU was not loaded")]
+    NotLoaded(String),
     /// A message of the orchestrator's own (the engine does not use it).
     #[error("{0}")]
     System(String),

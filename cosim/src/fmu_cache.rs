@@ -28,7 +28,7 @@ impl FmuCache {
         self.fmus
             .get(path)
             .cloned()
-            .ok_or_else(|| Error::System(format!("{}: FMU was not loaded", path.display())))
+            .ok_or_else(|| Error::NotLoaded(path.display().to_string()))
     }
 
     /// The FMU at `path`, opened once.

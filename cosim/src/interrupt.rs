@@ -20,7 +20,7 @@ pub fn interrupt() {
 /// An error if the work was interrupted.
 pub fn check() -> Result<()> {
     if interrupted() {
-        Err(Error::System("interrupted: no results were written".into()))
+        Err(Error::Interrupted)
     } else {
         Ok(())
     }

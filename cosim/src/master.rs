@@ -58,7 +58,7 @@ impl Component {
         port(&self.instance.fmu().md, name, |vr| {
             s.iter().find(|(r, _)| *r == vr).map(|(_, n)| *n)
         })
-        .map_err(|e| Error::System(format!("component {}: {e}", self.name)))
+        .map_err(|e| Error::Variable(format!("component {}: {e}", self.name)))
     }
 }
 
@@ -168,7 +168,7 @@ impl Simulation {
                 .iter()
                 .position(|c| &c.name == comp)
                 .ok_or_else(|| {
-                    Error::System(format!("--param {comp}.{name}: unknown component {comp:?}"))
+                    Error::Setting(format!("--param {comp}.{name}: unknown component {comp:?}"))
                 })?;
             settings.push((ci, name, value));
         }
@@ -193,7 +193,7 @@ impl Simulation {
                     v.causality == "structuralParameter" && !v.is_array() && sizes.contains(&v.vr)
                 }) {
                     let n = text.trim().parse::<u64>().map_err(|_| {
-                        Error::System(format!(
+                        Error::Setting(format!(
                             "{}.{name}: {text:?} is not a valid size (a structural parameter, a whole number)",
                             c.name
                         ))
@@ -216,12 +216,12 @@ impl Simulation {
                 c.from.0, c.from.1, c.to.0, c.to.1
             );
             let from = index(&c.from.0).ok_or_else(|| {
-                Error::System(format!("connection names unknown component {:?}", c.from.0))
+                Error::Connection(format!("connection names unknown component {:?}", c.from.0))
             })?;
             let to = index(&c.to.0).ok_or_else(|| {
-                Error::System(format!("connection names unknown component {:?}", c.to.0))
+                Error::Connection(format!("connection names unknown component {:?}", c.to.0))
             })?;
-            let in_what = |e: Error| Error::System(format!("{what}: {e}"));
+            let in_what = |e: Error| Error::Connection(format!("{what}: {e}"));
             // an FMI 2.0 alias name stands for its set: the member that can drive or receive
             let fp = components[from].port(&c.from.1).map_err(in_what)?;
             let fp = alias_member(&components[from].instance.fmu().md, fp, can_drive);
@@ -229,9 +229,9 @@ impl Simulation {
             let tp = alias_member(&components[to].instance.fmu().md, tp, |v| {
                 v.causality == "input"
             });
-            connectable(&fp, &tp).map_err(|e| Error::System(format!("{what}: {e}")))?;
+            connectable(&fp, &tp).map_err(|e| Error::Connection(format!("{what}: {e}")))?;
             if links.iter().any(|l| l.to == to && overlap(&l.to_port, &tp)) {
-                return Err(Error::System(format!(
+                return Err(Error::Connection(format!(
                     "{what}: the input already has a connection"
                 )));
             }
@@ -286,7 +286,7 @@ impl Simulation {
                 None => format!("{}.{name}", c.name),
             };
             if !settable(v) {
-                return Err(Error::System(format!(
+                return Err(Error::Setting(format!(
                     "{what} is not settable (causality {}, variability {})",
                     v.causality, v.variability
                 )));
@@ -307,7 +307,7 @@ impl Simulation {
                         Some(i) => out.remove(i).2,
                         None => {
                             let start = v.start.as_deref().ok_or_else(|| {
-                                Error::System(format!(
+                                Error::Setting(format!(
                                     "{what}: {} has no start values{} to keep in the elements not set; set the whole array",
                                     v.name,
                                     if matches!(v.var_type, VarType::String | VarType::Binary) {
@@ -473,10 +473,10 @@ impl Simulation {
                     ));
                 }
             }
-            return Err(Error::System(format!(
-                "initialisation: an algebraic loop did not settle in {MAX_INIT_PASSES} passes (still changing: {})",
-                still.join(", ")
-            )));
+            return Err(Error::NotSettled {
+                passes: MAX_INIT_PASSES,
+                still: still.join(", "),
+            });
         }
         self.cache_array_inputs()?;
         for c in &mut self.components {
@@ -601,7 +601,7 @@ impl Simulation {
             .components
             .iter()
             .position(|c| c.name == component)
-            .ok_or_else(|| Error::System(format!("unknown component {component:?}")))?;
+            .ok_or_else(|| Error::Setting(format!("unknown component {component:?}")))?;
         let p = self.components[ci].port(variable)?;
         let value = Values::parse_for(
             &p.variable,
@@ -648,7 +648,7 @@ fn read_port(components: &mut [Component], ci: usize, port: &Port) -> Result<Val
         Some(e) => {
             let mut one = Values::zeros(v.var_type, 1);
             one.copy_from(0, &all, e, 1)
-                .ok_or_else(|| Error::System(format!("{}: element {e} out of range", v.name)))?;
+                .ok_or_else(|| Error::Variable(format!("{}: element {e} out of range", v.name)))?;
             one
         }
     })
@@ -675,7 +675,7 @@ fn write_port(
     };
     whole
         .copy_from(e, values, 0, 1)
-        .ok_or_else(|| Error::System(format!("{}: a value of another type or shape", v.name)))?;
+        .ok_or_else(|| Error::Variable(format!("{}: a value of another type or shape", v.name)))?;
     let r = instance.set_values(&[v.vr], &whole);
     arrays.insert(key, whole);
     r
@@ -746,10 +746,11 @@ impl EarlyEnd {
 
     /// The early end as an error, for a caller that needs the whole run (`what`).
     pub fn into_error(self, what: &str) -> Error {
-        Error::System(format!(
-            "{} asked to terminate at t = {} s: {what} needs the whole run",
-            self.component, self.time
-        ))
+        Error::Terminated {
+            component: self.component,
+            time: self.time,
+            what: what.to_string(),
+        }
     }
 }
 

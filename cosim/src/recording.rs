@@ -125,18 +125,18 @@ impl Simulation {
         let mut out = Vec::new();
         for n in names {
             let (comp, var) = n.split_once('.').ok_or_else(|| {
-                Error::System(format!("--output {n:?}: expected component.variable"))
+                Error::Setting(format!("--output {n:?}: expected component.variable"))
             })?;
             let ci = self
                 .components
                 .iter()
                 .position(|c| c.name == comp)
                 .ok_or_else(|| {
-                    Error::System(format!("--output {n}: unknown component {comp:?}"))
+                    Error::Setting(format!("--output {n}: unknown component {comp:?}"))
                 })?;
             let p = self.components[ci]
                 .port(var)
-                .map_err(|e| Error::System(format!("--output {n}: {e}")))?;
+                .map_err(|e| Error::Setting(format!("--output {n}: {e}")))?;
             if p.element.is_some() {
                 out.push(Probe {
                     component: ci,

@@ -70,7 +70,7 @@ pub fn replay_streamed(
     keep: &dyn Fn(usize) -> bool,
 ) -> Result<Series> {
     if grid.points == 0 {
-        return Err(Error::System("replay: no input rows".into()));
+        return Err(Error::Replay("replay: no input rows".into()));
     }
     let c = spec.component(component)?;
     let alone = SystemSpec {
@@ -99,7 +99,7 @@ pub fn replay_streamed(
         row.clear();
         fill(k, &mut row);
         if row.len() != grid.headers.len() {
-            return Err(Error::System(format!(
+            return Err(Error::Replay(format!(
                 "replay: {} input values at point {k}, {} columns",
                 row.len(),
                 grid.headers.len()
@@ -141,7 +141,7 @@ fn resolve_inputs(
                     && p.variable.var_type == fmi_description::VarType::Float64
             })
             .ok_or_else(|| {
-                Error::System(format!(
+                Error::Replay(format!(
                     "replay: {component} has no Real input {:?}",
                     headers[k]
                 ))

@@ -51,6 +51,6 @@ impl Series {
         self.headers
             .iter()
             .position(|h| h == name)
-            .ok_or_else(|| Error::System(format!("no output {name} among the recorded columns")))
+            .ok_or_else(|| Error::Variable(format!("no output {name} among the recorded columns")))
     }
 }

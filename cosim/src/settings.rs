@@ -11,7 +11,7 @@ use crate::error::{Error, Result};
 /// assert!(cosim::settings::parse_setting("no-component=1").is_err());
 /// ```
 pub fn parse_setting(s: &str) -> Result<(String, String, String)> {
-    let bad = || Error::System(format!("--param {s:?}: expected component.variable=value"));
+    let bad = || Error::Setting(format!("--param {s:?}: expected component.variable=value"));
     let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
     let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
     Ok((comp.into(), var.into(), value.into()))
@@ -48,12 +48,12 @@ pub fn split_names(list: &str) -> Vec<String> {
 /// Checks step and times; the error names the offending option.
 pub fn check_times(start: f64, stop: f64, step: f64) -> Result<()> {
     if !(step > 0.0) || !step.is_finite() {
-        return Err(Error::System(format!(
+        return Err(Error::Setting(format!(
             "--step {step}: the communication step must be positive"
         )));
     }
     if !(stop > start) || !stop.is_finite() {
-        return Err(Error::System(format!(
+        return Err(Error::Setting(format!(
             "--stop-time {stop}: the stop time must be after the start time {start}"
         )));
     }

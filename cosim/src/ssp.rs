@@ -69,7 +69,7 @@ impl SystemSpec {
         self.components
             .iter()
             .find(|c| c.name == name)
-            .ok_or_else(|| Error::System(format!("the system has no component {name:?}")))
+            .ok_or_else(|| Error::NoComponent(name.to_string()))
     }
 }
 
@@ -215,7 +215,7 @@ pub fn parse_ssd(text: &str, path: &Path, base: &Path) -> Result<SystemSpec> {
     for c in &connections {
         for (comp, var) in [&c.from, &c.to] {
             if !names.contains(&comp.as_str()) {
-                return Err(Error::System(format!(
+                return Err(Error::Connection(format!(
                     "{}: connection names unknown component {comp:?} (connector {var:?})",
                     path.display()
                 )));

@@ -54,7 +54,7 @@ pub fn parameter_set(system: &OpenedSystem, set: &str) -> Result<Vec<(String, St
         match shipped {
             Some(p) if p.exists() => p,
             _ => {
-                return Err(Error::System(format!(
+                return Err(Error::Setting(format!(
                     "--param-set {set}: neither a .ssv file nor a parameter set of the system (it ships: {})",
                     shipped_sets(system).join(", ")
                 )))

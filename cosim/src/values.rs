@@ -138,7 +138,7 @@ impl Values {
         what: &str,
     ) -> Result<Values> {
         let bad = || {
-            Error::System(format!(
+            Error::Setting(format!(
                 "{what}: {text:?} is not {} {}",
                 if count == 1 {
                     "a valid".to_string()
@@ -152,7 +152,7 @@ impl Values {
             if count == 1 {
                 Ok(v)
             } else {
-                Err(Error::System(format!(
+                Err(Error::Setting(format!(
                     "{what}: a {type_name} array is not set from one text; set its elements one by one (name[i]=...)"
                 )))
             }
