@@ -9,7 +9,7 @@
 
 use super::log::LogBuffer;
 use super::version::{
-    require_symbols, strings, FmiImport, FmiInstance, Outcome, Refused, Status, Stepped,
+    c_call, load_checked, strings, FmiImport, FmiInstance, Outcome, Refused, Status, Stepped,
 };
 use crate::error::{Error, Result};
 use crate::values::Values;
@@ -35,10 +35,9 @@ impl Fmi2Import {
         state: bool,
         resources: String,
     ) -> std::result::Result<Fmi2Import, String> {
-        // SAFETY: loading a shared library runs its initialisers; an FMU is trusted code.
-        let b = unsafe { Fmi2Binding::new(lib) }.map_err(|e| format!("cannot load: {e}"))?;
-        require_symbols!(
-            b,
+        let b = load_checked!(
+            Fmi2Binding,
+            lib,
             [
                 fmi2GetTypesPlatform,
                 fmi2GetVersion,
@@ -135,27 +134,19 @@ fn names(ty: VarType) -> Option<(&'static str, &'static str)> {
     })
 }
 
-/// The name of the get (`get`) or set of `ty` (`fmi2` for a type FMI 2.0 has none of),
-/// refused unless there is one value per value reference.
-fn transfer(
+/// Refused unless there is one value per value reference: the error names the get (`get`)
+/// or set function of `ty` (`fmi2` for a type FMI 2.0 has none of).
+fn one_per_reference(
     ty: VarType,
     get: bool,
     nvr: usize,
     count: usize,
-) -> std::result::Result<&'static str, Refused> {
+) -> std::result::Result<(), Refused> {
+    if nvr == count {
+        return Ok(());
+    }
     let call = names(ty).map_or("fmi2", |(g, s)| if get { g } else { s });
-    if nvr != count {
-        return Err(Refused::Count { call, nvr, count });
-    }
-    Ok(call)
-}
-
-/// The status `code` of `call`.
-fn status(call: &'static str, code: ffi::fmi2Status) -> Status {
-    Status {
-        call,
-        code: code as u32,
-    }
+    Err(Refused::Count { call, nvr, count })
 }
 
 impl FmiInstance for Fmi2Instance {
@@ -171,18 +162,9 @@ impl FmiInstance for Fmi2Instance {
     }
 
     fn setup_experiment(&mut self, start: f64, stop: Option<f64>) -> Option<Status> {
+        let (has_stop, stop) = (stop.is_some() as i32, stop.unwrap_or(0.0));
         // SAFETY: a live component.
-        let s = unsafe {
-            self.binding.fmi2SetupExperiment(
-                self.component,
-                0,
-                0.0,
-                start,
-                stop.is_some() as i32,
-                stop.unwrap_or(0.0),
-            )
-        };
-        Some(status("fmi2SetupExperiment", s))
+        Some(unsafe { c_call!(self.fmi2SetupExperiment(0, 0.0, start, has_stop, stop)) })
     }
 
     fn enter_configuration_mode(&mut self) -> Outcome {
@@ -195,28 +177,26 @@ impl FmiInstance for Fmi2Instance {
 
     fn enter_initialization_mode(&mut self, _start: f64, _stop: Option<f64>) -> Status {
         // SAFETY: a live component.
-        let s = unsafe { self.binding.fmi2EnterInitializationMode(self.component) };
-        status("fmi2EnterInitializationMode", s)
+        unsafe { c_call!(self.fmi2EnterInitializationMode()) }
     }
 
     fn exit_initialization_mode(&mut self) -> Status {
         // SAFETY: a live component.
-        let s = unsafe { self.binding.fmi2ExitInitializationMode(self.component) };
-        status("fmi2ExitInitializationMode", s)
+        unsafe { c_call!(self.fmi2ExitInitializationMode()) }
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Stepped {
-        let c = self.component;
         // SAFETY: a live component.
-        let s = unsafe { self.binding.fmi2DoStep(c, t, h, 1) };
-        if s != ffi::fmi2Status_fmi2Discard {
+        let status = unsafe { c_call!(self.fmi2DoStep(t, h, 1)) };
+        if status.code != ffi::fmi2Status_fmi2Discard as u32 {
             return Stepped::Returned {
-                status: status("fmi2DoStep", s),
+                status,
                 terminate: false,
                 early_return: false,
                 last_successful_time: None,
             };
         }
+        let c = self.component;
         let mut terminated: ffi::fmi2Boolean = 0;
         let asked = match &self.binding.fmi2GetBooleanStatus {
             // SAFETY: one output value.
@@ -243,97 +223,82 @@ impl FmiInstance for Fmi2Instance {
 
     fn terminate(&mut self) -> Status {
         // SAFETY: a live component.
-        let s = unsafe { self.binding.fmi2Terminate(self.component) };
-        status("fmi2Terminate", s)
+        unsafe { c_call!(self.fmi2Terminate()) }
     }
 
     fn reset(&mut self) -> Status {
         // SAFETY: a live component.
-        let s = unsafe { self.binding.fmi2Reset(self.component) };
-        status("fmi2Reset", s)
+        unsafe { c_call!(self.fmi2Reset()) }
     }
 
     fn get_float64(&mut self, vr: &[u32], values: &mut [f64]) -> Outcome {
-        let (nvr, n) = (vr.len(), values.len());
-        let call = transfer(VarType::Float64, true, nvr, n)?;
+        let nvr = vr.len();
+        one_per_reference(VarType::Float64, true, nvr, values.len())?;
         // SAFETY: nvr value references, as many values.
-        let s = unsafe {
-            self.binding
-                .fmi2GetReal(self.component, vr.as_ptr(), nvr, values.as_mut_ptr())
-        };
-        Ok(status(call, s))
+        Ok(unsafe { c_call!(self.fmi2GetReal(vr.as_ptr(), nvr, values.as_mut_ptr())) })
     }
 
     fn set_float64(&mut self, vr: &[u32], values: &[f64]) -> Outcome {
-        let (nvr, n) = (vr.len(), values.len());
-        let call = transfer(VarType::Float64, false, nvr, n)?;
+        let nvr = vr.len();
+        one_per_reference(VarType::Float64, false, nvr, values.len())?;
         // SAFETY: nvr value references, as many values.
-        let s = unsafe {
-            self.binding
-                .fmi2SetReal(self.component, vr.as_ptr(), nvr, values.as_ptr())
-        };
-        Ok(status(call, s))
+        Ok(unsafe { c_call!(self.fmi2SetReal(vr.as_ptr(), nvr, values.as_ptr())) })
     }
 
     fn get(&mut self, vr: &[u32], out: &mut Values) -> Outcome {
-        let (b, c, nvr) = (&self.binding, self.component, vr.len());
-        let call = transfer(out.var_type(), true, nvr, out.len())?;
+        let (r, nvr) = (vr.as_ptr(), vr.len());
+        one_per_reference(out.var_type(), true, nvr, out.len())?;
         // SAFETY (each call): nvr value references, as many values.
-        let s = match out {
-            Values::Float64(v) => unsafe { b.fmi2GetReal(c, vr.as_ptr(), nvr, v.as_mut_ptr()) },
-            Values::Int32(v) => unsafe { b.fmi2GetInteger(c, vr.as_ptr(), nvr, v.as_mut_ptr()) },
+        Ok(match out {
+            Values::Float64(v) => unsafe { c_call!(self.fmi2GetReal(r, nvr, v.as_mut_ptr())) },
+            Values::Int32(v) => unsafe { c_call!(self.fmi2GetInteger(r, nvr, v.as_mut_ptr())) },
             Values::Boolean(v) => {
                 let mut i = vec![0i32; nvr];
-                let s = unsafe { b.fmi2GetBoolean(c, vr.as_ptr(), nvr, i.as_mut_ptr()) };
+                let s = unsafe { c_call!(self.fmi2GetBoolean(r, nvr, i.as_mut_ptr())) };
                 *v = i.iter().map(|&x| x != 0).collect();
                 s
             }
             Values::String(v) => {
                 let mut p: Vec<*const c_char> = vec![std::ptr::null(); nvr];
-                let s = unsafe { b.fmi2GetString(c, vr.as_ptr(), nvr, p.as_mut_ptr()) };
+                let s = unsafe { c_call!(self.fmi2GetString(r, nvr, p.as_mut_ptr())) };
                 *v = strings(&p);
                 s
             }
             other => return Err(Refused::Type(other.var_type())),
-        };
-        Ok(status(call, s))
+        })
     }
 
     fn set(&mut self, vr: &[u32], values: &Values, strings: &[CString]) -> Outcome {
-        let (b, c, nvr) = (&self.binding, self.component, vr.len());
-        let call = transfer(values.var_type(), false, nvr, values.len())?;
+        let (r, nvr) = (vr.as_ptr(), vr.len());
+        one_per_reference(values.var_type(), false, nvr, values.len())?;
         // SAFETY (each call): nvr value references, as many values.
-        let s = match values {
-            Values::Float64(v) => unsafe { b.fmi2SetReal(c, vr.as_ptr(), nvr, v.as_ptr()) },
-            Values::Int32(v) => unsafe { b.fmi2SetInteger(c, vr.as_ptr(), nvr, v.as_ptr()) },
+        Ok(match values {
+            Values::Float64(v) => unsafe { c_call!(self.fmi2SetReal(r, nvr, v.as_ptr())) },
+            Values::Int32(v) => unsafe { c_call!(self.fmi2SetInteger(r, nvr, v.as_ptr())) },
             Values::Boolean(v) => {
                 let i: Vec<i32> = v.iter().map(|&x| x as i32).collect();
-                unsafe { b.fmi2SetBoolean(c, vr.as_ptr(), nvr, i.as_ptr()) }
+                unsafe { c_call!(self.fmi2SetBoolean(r, nvr, i.as_ptr())) }
             }
             Values::String(_) => {
                 let p: Vec<*const c_char> = strings.iter().map(|s| s.as_ptr()).collect();
-                unsafe { b.fmi2SetString(c, vr.as_ptr(), nvr, p.as_ptr()) }
+                unsafe { c_call!(self.fmi2SetString(r, nvr, p.as_ptr())) }
             }
             other => return Err(Refused::Type(other.var_type())),
-        };
-        Ok(status(call, s))
+        })
     }
 
     fn get_state(&mut self, state: &mut *mut c_void) -> Status {
         // SAFETY: a live component, one out-pointer.
-        let s = unsafe { self.binding.fmi2GetFMUstate(self.component, state) };
-        status("fmi2GetFMUstate", s)
+        unsafe { c_call!(self.fmi2GetFMUstate(state)) }
     }
 
     unsafe fn set_state(&mut self, state: *mut c_void) -> Status {
         // SAFETY: a state of this component (the caller's promise).
-        let s = unsafe { self.binding.fmi2SetFMUstate(self.component, state) };
-        status("fmi2SetFMUstate", s)
+        unsafe { c_call!(self.fmi2SetFMUstate(state)) }
     }
 
     unsafe fn free_state(&mut self, state: &mut *mut c_void) -> Status {
         // SAFETY: as above.
-        let s = unsafe { self.binding.fmi2FreeFMUstate(self.component, state) };
-        status("fmi2FreeFMUstate", s)
+        unsafe { c_call!(self.fmi2FreeFMUstate(state)) }
     }
 }

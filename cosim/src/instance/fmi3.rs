@@ -8,7 +8,7 @@
 
 use super::log::{cosim_log_sink, LogBuffer};
 use super::version::{
-    require_symbols, strings, FmiImport, FmiInstance, Outcome, Refused, Status, Stepped,
+    c_call, load_checked, strings, FmiImport, FmiInstance, Outcome, Refused, Status, Stepped,
 };
 use crate::error::{Error, Result};
 use crate::values::Values;
@@ -35,10 +35,9 @@ impl Fmi3Import {
         state: bool,
         resources: String,
     ) -> std::result::Result<Fmi3Import, String> {
-        // SAFETY: loading a shared library runs its initialisers; an FMU is trusted code.
-        let b = unsafe { Fmi3Binding::new(lib) }.map_err(|e| format!("cannot load: {e}"))?;
-        require_symbols!(
-            b,
+        let b = load_checked!(
+            Fmi3Binding,
+            lib,
             [
                 fmi3GetVersion,
                 fmi3SetDebugLogging,
@@ -163,11 +162,6 @@ impl Drop for Fmi3Instance {
     }
 }
 
-/// The status `code` of `call`.
-fn status(call: &'static str, code: ffi3::fmi3Status) -> Status {
-    Status { call, code }
-}
-
 impl Fmi3Instance {
     /// The configuration-mode function `f` (named `call`), if the FMU exports it.
     fn configuration(
@@ -177,7 +171,8 @@ impl Fmi3Instance {
     ) -> Outcome {
         let f = f.ok_or(Refused::NotExported(call))?;
         // SAFETY: a live instance.
-        Ok(status(call, unsafe { f(self.component) }))
+        let code = unsafe { f(self.component) };
+        Ok(Status { call, code })
     }
 }
 
@@ -217,49 +212,32 @@ impl FmiInstance for Fmi3Instance {
     }
 
     fn enter_initialization_mode(&mut self, start: f64, stop: Option<f64>) -> Status {
+        let (has_stop, stop) = (stop.is_some(), stop.unwrap_or(0.0));
         // SAFETY: a live instance.
-        let s = unsafe {
-            self.binding.fmi3EnterInitializationMode(
-                self.component,
-                false,
-                0.0,
-                start,
-                stop.is_some(),
-                stop.unwrap_or(0.0),
-            )
-        };
-        status("fmi3EnterInitializationMode", s)
+        unsafe { c_call!(self.fmi3EnterInitializationMode(false, 0.0, start, has_stop, stop)) }
     }
 
     fn exit_initialization_mode(&mut self) -> Status {
         // SAFETY: a live instance.
-        let s = unsafe { self.binding.fmi3ExitInitializationMode(self.component) };
-        status("fmi3ExitInitializationMode", s)
+        unsafe { c_call!(self.fmi3ExitInitializationMode()) }
     }
 
     fn do_step(&mut self, t: f64, h: f64) -> Stepped {
         // the flags read as bytes: a byte other than 0 or 1 from the FMU is no Rust bool
         let (mut event, mut terminate, mut early, mut last) = (0u8, 0u8, 0u8, f64::NAN);
         let flag = |x: &mut u8| (x as *mut u8).cast::<bool>();
+        let (event_ptr, terminate_ptr, early_ptr) =
+            (flag(&mut event), flag(&mut terminate), flag(&mut early));
         // SAFETY: a live instance; the four out-arguments are valid (one byte each for
         // the fmi3Booleans).
-        let s = unsafe {
-            self.binding.fmi3DoStep(
-                self.component,
-                t,
-                h,
-                false,
-                flag(&mut event),
-                flag(&mut terminate),
-                flag(&mut early),
-                &mut last,
-            )
+        let status = unsafe {
+            c_call!(self.fmi3DoStep(t, h, false, event_ptr, terminate_ptr, early_ptr, &mut last))
         };
-        if s == ffi3::fmi3Status_fmi3Discard {
+        if status.code == ffi3::fmi3Status_fmi3Discard {
             return Stepped::NotComputed;
         }
         Stepped::Returned {
-            status: status("fmi3DoStep", s),
+            status,
             terminate: terminate != 0,
             early_return: early != 0,
             last_successful_time: last.is_finite().then_some(last),
@@ -268,95 +246,80 @@ impl FmiInstance for Fmi3Instance {
 
     fn terminate(&mut self) -> Status {
         // SAFETY: a live instance.
-        let s = unsafe { self.binding.fmi3Terminate(self.component) };
-        status("fmi3Terminate", s)
+        unsafe { c_call!(self.fmi3Terminate()) }
     }
 
     fn reset(&mut self) -> Status {
         // SAFETY: a live instance.
-        let s = unsafe { self.binding.fmi3Reset(self.component) };
-        status("fmi3Reset", s)
+        unsafe { c_call!(self.fmi3Reset()) }
     }
 
     fn get_float64(&mut self, vr: &[u32], values: &mut [f64]) -> Outcome {
-        let (nvr, n) = (vr.len(), values.len());
+        let (r, nvr, n) = (vr.as_ptr(), vr.len(), values.len());
         // SAFETY: nvr value references, n values.
-        let s = unsafe {
-            self.binding
-                .fmi3GetFloat64(self.component, vr.as_ptr(), nvr, values.as_mut_ptr(), n)
-        };
-        Ok(status("fmi3GetFloat64", s))
+        Ok(unsafe { c_call!(self.fmi3GetFloat64(r, nvr, values.as_mut_ptr(), n)) })
     }
 
     fn set_float64(&mut self, vr: &[u32], values: &[f64]) -> Outcome {
-        let (nvr, n) = (vr.len(), values.len());
+        let (r, nvr, n) = (vr.as_ptr(), vr.len(), values.len());
         // SAFETY: nvr value references, n values.
-        let s = unsafe {
-            self.binding
-                .fmi3SetFloat64(self.component, vr.as_ptr(), nvr, values.as_ptr(), n)
-        };
-        Ok(status("fmi3SetFloat64", s))
+        Ok(unsafe { c_call!(self.fmi3SetFloat64(r, nvr, values.as_ptr(), n)) })
     }
 
     fn get(&mut self, vr: &[u32], out: &mut Values) -> Outcome {
-        let (b, c, nvr, count) = (&self.binding, self.component, vr.len(), out.len());
-        macro_rules! get {
-            ($f:ident, $v:expr) => {
-                // SAFETY: nvr value references, count values.
-                (stringify!($f), unsafe {
-                    b.$f(c, vr.as_ptr(), nvr, $v.as_mut_ptr(), count)
-                })
-            };
-        }
-        let (call, s) = match out {
-            Values::Float64(v) => get!(fmi3GetFloat64, v),
-            Values::Float32(v) => get!(fmi3GetFloat32, v),
-            Values::Int8(v) => get!(fmi3GetInt8, v),
-            Values::UInt8(v) => get!(fmi3GetUInt8, v),
-            Values::Int16(v) => get!(fmi3GetInt16, v),
-            Values::UInt16(v) => get!(fmi3GetUInt16, v),
-            Values::Int32(v) => get!(fmi3GetInt32, v),
-            Values::UInt32(v) => get!(fmi3GetUInt32, v),
-            Values::Int64(v) => get!(fmi3GetInt64, v),
-            Values::UInt64(v) => get!(fmi3GetUInt64, v),
+        let (r, nvr, count) = (vr.as_ptr(), vr.len(), out.len());
+        // SAFETY (each call): nvr value references, count values (and sizes).
+        Ok(match out {
+            Values::Float64(v) => unsafe {
+                c_call!(self.fmi3GetFloat64(r, nvr, v.as_mut_ptr(), count))
+            },
+            Values::Float32(v) => unsafe {
+                c_call!(self.fmi3GetFloat32(r, nvr, v.as_mut_ptr(), count))
+            },
+            Values::Int8(v) => unsafe { c_call!(self.fmi3GetInt8(r, nvr, v.as_mut_ptr(), count)) },
+            Values::UInt8(v) => unsafe {
+                c_call!(self.fmi3GetUInt8(r, nvr, v.as_mut_ptr(), count))
+            },
+            Values::Int16(v) => unsafe {
+                c_call!(self.fmi3GetInt16(r, nvr, v.as_mut_ptr(), count))
+            },
+            Values::UInt16(v) => unsafe {
+                c_call!(self.fmi3GetUInt16(r, nvr, v.as_mut_ptr(), count))
+            },
+            Values::Int32(v) => unsafe {
+                c_call!(self.fmi3GetInt32(r, nvr, v.as_mut_ptr(), count))
+            },
+            Values::UInt32(v) => unsafe {
+                c_call!(self.fmi3GetUInt32(r, nvr, v.as_mut_ptr(), count))
+            },
+            Values::Int64(v) => unsafe {
+                c_call!(self.fmi3GetInt64(r, nvr, v.as_mut_ptr(), count))
+            },
+            Values::UInt64(v) => unsafe {
+                c_call!(self.fmi3GetUInt64(r, nvr, v.as_mut_ptr(), count))
+            },
             Values::Boolean(v) => {
                 // read as bytes: a byte other than 0 or 1 from the FMU is no Rust bool
+                // (fmi3Boolean is C bool, one byte)
                 let mut bytes = vec![0u8; count];
-                // SAFETY: count one-byte values (fmi3Boolean is C bool, one byte).
-                let s = unsafe {
-                    b.fmi3GetBoolean(
-                        c,
-                        vr.as_ptr(),
-                        nvr,
-                        bytes.as_mut_ptr().cast::<bool>(),
-                        count,
-                    )
-                };
+                let p = bytes.as_mut_ptr().cast::<bool>();
+                let s = unsafe { c_call!(self.fmi3GetBoolean(r, nvr, p, count)) };
                 *v = bytes.iter().map(|&x| x != 0).collect();
-                ("fmi3GetBoolean", s)
+                s
             }
             Values::String(v) => {
                 let mut p: Vec<*const c_char> = vec![std::ptr::null(); count];
-                let r = get!(fmi3GetString, p);
+                let s = unsafe { c_call!(self.fmi3GetString(r, nvr, p.as_mut_ptr(), count)) };
                 // copied at once: the strings are valid until the next call
                 *v = strings(&p);
-                r
+                s
             }
             Values::Binary(v) => {
                 let mut sizes = vec![0usize; count];
                 let mut p: Vec<*const u8> = vec![std::ptr::null(); count];
-                // SAFETY: nvr value references, count sizes and pointers.
-                let s = unsafe {
-                    b.fmi3GetBinary(
-                        c,
-                        vr.as_ptr(),
-                        nvr,
-                        sizes.as_mut_ptr(),
-                        p.as_mut_ptr(),
-                        count,
-                    )
-                };
-                if s <= 1 {
+                let (n, q) = (sizes.as_mut_ptr(), p.as_mut_ptr());
+                let s = unsafe { c_call!(self.fmi3GetBinary(r, nvr, n, q, count)) };
+                if s.code <= 1 {
                     *v = p
                         .iter()
                         .zip(&sizes)
@@ -370,66 +333,57 @@ impl FmiInstance for Fmi3Instance {
                         })
                         .collect();
                 }
-                ("fmi3GetBinary", s)
+                s
             }
-        };
-        Ok(status(call, s))
+        })
     }
 
     fn set(&mut self, vr: &[u32], values: &Values, strings: &[CString]) -> Outcome {
-        let (b, c, nvr, count) = (&self.binding, self.component, vr.len(), values.len());
-        macro_rules! set {
-            ($f:ident, $v:expr) => {
-                // SAFETY: nvr value references, count values.
-                (stringify!($f), unsafe {
-                    b.$f(c, vr.as_ptr(), nvr, $v.as_ptr(), count)
-                })
-            };
-        }
-        let (call, s) = match values {
-            Values::Float64(v) => set!(fmi3SetFloat64, v),
-            Values::Float32(v) => set!(fmi3SetFloat32, v),
-            Values::Int8(v) => set!(fmi3SetInt8, v),
-            Values::UInt8(v) => set!(fmi3SetUInt8, v),
-            Values::Int16(v) => set!(fmi3SetInt16, v),
-            Values::UInt16(v) => set!(fmi3SetUInt16, v),
-            Values::Int32(v) => set!(fmi3SetInt32, v),
-            Values::UInt32(v) => set!(fmi3SetUInt32, v),
-            Values::Int64(v) => set!(fmi3SetInt64, v),
-            Values::UInt64(v) => set!(fmi3SetUInt64, v),
-            Values::Boolean(v) => set!(fmi3SetBoolean, v),
+        let (r, nvr, count) = (vr.as_ptr(), vr.len(), values.len());
+        // SAFETY (each call): nvr value references, count values (and sizes).
+        Ok(match values {
+            Values::Float64(v) => unsafe {
+                c_call!(self.fmi3SetFloat64(r, nvr, v.as_ptr(), count))
+            },
+            Values::Float32(v) => unsafe {
+                c_call!(self.fmi3SetFloat32(r, nvr, v.as_ptr(), count))
+            },
+            Values::Int8(v) => unsafe { c_call!(self.fmi3SetInt8(r, nvr, v.as_ptr(), count)) },
+            Values::UInt8(v) => unsafe { c_call!(self.fmi3SetUInt8(r, nvr, v.as_ptr(), count)) },
+            Values::Int16(v) => unsafe { c_call!(self.fmi3SetInt16(r, nvr, v.as_ptr(), count)) },
+            Values::UInt16(v) => unsafe { c_call!(self.fmi3SetUInt16(r, nvr, v.as_ptr(), count)) },
+            Values::Int32(v) => unsafe { c_call!(self.fmi3SetInt32(r, nvr, v.as_ptr(), count)) },
+            Values::UInt32(v) => unsafe { c_call!(self.fmi3SetUInt32(r, nvr, v.as_ptr(), count)) },
+            Values::Int64(v) => unsafe { c_call!(self.fmi3SetInt64(r, nvr, v.as_ptr(), count)) },
+            Values::UInt64(v) => unsafe { c_call!(self.fmi3SetUInt64(r, nvr, v.as_ptr(), count)) },
+            Values::Boolean(v) => unsafe {
+                c_call!(self.fmi3SetBoolean(r, nvr, v.as_ptr(), count))
+            },
             Values::String(_) => {
                 let p: Vec<*const c_char> = strings.iter().map(|s| s.as_ptr()).collect();
-                set!(fmi3SetString, p)
+                unsafe { c_call!(self.fmi3SetString(r, nvr, p.as_ptr(), count)) }
             }
             Values::Binary(v) => {
                 let sizes: Vec<usize> = v.iter().map(Vec::len).collect();
                 let p: Vec<*const u8> = v.iter().map(|x| x.as_ptr()).collect();
-                // SAFETY: nvr value references, count sizes and pointers.
-                let s = unsafe {
-                    b.fmi3SetBinary(c, vr.as_ptr(), nvr, sizes.as_ptr(), p.as_ptr(), count)
-                };
-                ("fmi3SetBinary", s)
+                let (n, q) = (sizes.as_ptr(), p.as_ptr());
+                unsafe { c_call!(self.fmi3SetBinary(r, nvr, n, q, count)) }
             }
-        };
-        Ok(status(call, s))
+        })
     }
 
     fn get_state(&mut self, state: &mut *mut c_void) -> Status {
         // SAFETY: a live instance, one out-pointer.
-        let s = unsafe { self.binding.fmi3GetFMUState(self.component, state) };
-        status("fmi3GetFMUState", s)
+        unsafe { c_call!(self.fmi3GetFMUState(state)) }
     }
 
     unsafe fn set_state(&mut self, state: *mut c_void) -> Status {
         // SAFETY: a state of this instance (the caller's promise).
-        let s = unsafe { self.binding.fmi3SetFMUState(self.component, state) };
-        status("fmi3SetFMUState", s)
+        unsafe { c_call!(self.fmi3SetFMUState(state)) }
     }
 
     unsafe fn free_state(&mut self, state: &mut *mut c_void) -> Status {
         // SAFETY: as above.
-        let s = unsafe { self.binding.fmi3FreeFMUState(self.component, state) };
-        status("fmi3FreeFMUState", s)
+        unsafe { c_call!(self.fmi3FreeFMUState(state)) }
     }
 }

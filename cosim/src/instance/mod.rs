@@ -56,7 +56,8 @@ impl Drop for Handle {
     }
 }
 
-/// One live instance of `fmu` fewer, where they are counted (canBeInstantiatedOnlyOncePerProcess).
+/// One live instance of `fmu` fewer, where they are counted
+/// (canBeInstantiatedOnlyOncePerProcess).
 fn count_down(fmu: &Fmu) {
     if fmu.md.only_once_per_process {
         fmu.instances
@@ -231,6 +232,18 @@ impl Instance {
         self.handle.call(f)
     }
 
+    /// Makes the call `f` and checks its status.
+    fn checked_call(&self, f: impl FnOnce(&mut dyn FmiInstance) -> Status) -> Result<()> {
+        let s = self.call(f);
+        self.check(s)
+    }
+
+    /// Makes the call `f`, which may be refused, and checks it.
+    fn refusable_call(&self, f: impl FnOnce(&mut dyn FmiInstance) -> Outcome) -> Result<()> {
+        let s = self.call(f);
+        self.checked(s)
+    }
+
     /// Ok for OK and Warning (the same numbers in both versions), else the error of the
     /// call.
     fn check(&self, status: Status) -> Result<()> {
@@ -287,28 +300,24 @@ impl Instance {
     /// fmi3EnterConfigurationMode (FMI 3.0, from the instantiated state: structural
     /// parameters may then be set).
     pub fn enter_configuration_mode(&mut self) -> Result<()> {
-        let s = self.call(|i| i.enter_configuration_mode());
-        self.checked(s)
+        self.refusable_call(|i| i.enter_configuration_mode())
     }
 
     /// fmi3ExitConfigurationMode (back to the instantiated state).
     pub fn exit_configuration_mode(&mut self) -> Result<()> {
-        let s = self.call(|i| i.exit_configuration_mode());
-        self.checked(s)
+        self.refusable_call(|i| i.exit_configuration_mode())
     }
 
     /// fmi2EnterInitializationMode, or fmi3EnterInitializationMode with the experiment's
     /// start and stop time (no tolerance).
     pub fn enter_initialization_mode(&mut self) -> Result<()> {
         let (start, stop) = self.experiment;
-        let s = self.call(|i| i.enter_initialization_mode(start, stop));
-        self.check(s)
+        self.checked_call(|i| i.enter_initialization_mode(start, stop))
     }
 
     /// fmi2ExitInitializationMode, fmi3ExitInitializationMode (to step mode: no event mode).
     pub fn exit_initialization_mode(&mut self) -> Result<()> {
-        let s = self.call(|i| i.exit_initialization_mode());
-        self.check(s)
+        self.checked_call(|i| i.exit_initialization_mode())
     }
 
     /// One communication step from `t` by `h`. A request to terminate ends the step as
@@ -365,35 +374,30 @@ impl Instance {
 
     /// fmi2Terminate, fmi3Terminate.
     pub fn terminate(&mut self) -> Result<()> {
-        let s = self.call(|i| i.terminate());
-        self.check(s)
+        self.checked_call(|i| i.terminate())
     }
 
     /// fmi2Reset, fmi3Reset.
     pub fn reset(&mut self) -> Result<()> {
-        let s = self.call(|i| i.reset());
-        self.check(s)
+        self.checked_call(|i| i.reset())
     }
 
     /// Float64 values (fmi2GetReal, fmi3GetFloat64): `values` holds them all, an array's
     /// in row-major order (in 2.0 one per value reference).
     pub fn get_real(&mut self, vr: &[u32], values: &mut [f64]) -> Result<()> {
-        let s = self.call(|i| i.get_float64(vr, values));
-        self.checked(s)
+        self.refusable_call(|i| i.get_float64(vr, values))
     }
 
     /// Sets Float64 values (fmi2SetReal, fmi3SetFloat64), counted as in [`Instance::get_real`].
     pub fn set_real(&mut self, vr: &[u32], values: &[f64]) -> Result<()> {
-        let s = self.call(|i| i.set_float64(vr, values));
-        self.checked(s)
+        self.refusable_call(|i| i.set_float64(vr, values))
     }
 
     /// `count` values of type `ty` of the variables `vr` (their sizes summed), read in
     /// one call.
     pub fn get_values(&mut self, ty: VarType, vr: &[u32], count: usize) -> Result<Values> {
         let mut out = Values::zeros(ty, count);
-        let s = self.call(|i| i.get(vr, &mut out));
-        self.checked(s)?;
+        self.refusable_call(|i| i.get(vr, &mut out))?;
         Ok(out)
     }
 
@@ -403,8 +407,7 @@ impl Instance {
             Values::String(v) => c_strings(v)?,
             _ => vec![],
         };
-        let s = self.call(|i| i.set(vr, values, &strings));
-        self.checked(s)
+        self.refusable_call(|i| i.set(vr, values, &strings))
     }
 
     /// Saves the FMU state (needs canGetAndSetFMUstate/canGetAndSetFMUState): a state of
@@ -417,8 +420,7 @@ impl Instance {
             });
         }
         let mut state: *mut c_void = std::ptr::null_mut();
-        let s = self.call(|i| i.get_state(&mut state));
-        self.check(s)?;
+        self.checked_call(|i| i.get_state(&mut state))?;
         Ok(SavedState {
             handle: self.handle.clone(),
             state,
@@ -435,8 +437,7 @@ impl Instance {
         }
         let st = state.state;
         // SAFETY: a state of this instance, not freed.
-        let s = self.call(|i| unsafe { i.set_state(st) });
-        self.check(s)?;
+        self.checked_call(|i| unsafe { i.set_state(st) })?;
         self.time = time;
         Ok(())
     }

@@ -142,24 +142,47 @@ pub(crate) fn strings(p: &[*const c_char]) -> Vec<String> {
         .collect()
 }
 
-/// Checks that `binding` resolved every function of the first list, and of the second (the
-/// FMU state's) when `$state` is true; the error lists the missing ones, in list order.
-macro_rules! require_symbols {
-    ($binding:expr, [$($f:ident),* $(,)?], [$($g:ident),* $(,)?], $state:expr) => {{
-        let mut missing: Vec<&'static str> = Vec::new();
-        $(if $binding.$f.is_err() {
-            missing.push(stringify!($f));
-        })*
-        if $state {
-            $(if $binding.$g.is_err() {
-                missing.push(stringify!($g));
-            })*
-        }
-        if missing.is_empty() {
-            Ok(())
-        } else {
-            Err(format!("missing required symbol(s): {}", missing.join(", ")))
+/// Loads the library at `$lib` as a `$binding` and checks that it resolved every function
+/// of the first list, and of the second (the FMU state's) when `$state` is true; the error
+/// lists the missing ones, in list order.
+macro_rules! load_checked {
+    ($binding:ty, $lib:expr, [$($f:ident),* $(,)?], [$($g:ident),* $(,)?], $state:expr) => {{
+        // SAFETY: loading a shared library runs its initialisers; an FMU is trusted code.
+        match unsafe { <$binding>::new($lib) } {
+            Err(e) => Err(format!("cannot load: {e}")),
+            Ok(b) => {
+                let mut missing: Vec<&'static str> = Vec::new();
+                $(if b.$f.is_err() {
+                    missing.push(stringify!($f));
+                })*
+                if $state {
+                    $(if b.$g.is_err() {
+                        missing.push(stringify!($g));
+                    })*
+                }
+                if missing.is_empty() {
+                    Ok(b)
+                } else {
+                    Err(format!("missing required symbol(s): {}", missing.join(", ")))
+                }
+            }
         }
     }};
 }
-pub(crate) use require_symbols;
+pub(crate) use load_checked;
+
+/// The [`Status`] of the C function `$f` of `$self.binding`, called on `$self.component`
+/// and the further arguments: an unsafe call, made in the caller's unsafe block.
+macro_rules! c_call {
+    ($self:ident.$f:ident($($arg:expr),* $(,)?)) => {{
+        // fmi2Status is a C enum: u32 where the host's C compiler makes it unsigned, i32
+        // on Windows; the statuses are compared as u32 either way
+        #[allow(clippy::unnecessary_cast)]
+        let code = $self.binding.$f($self.component $(, $arg)*) as u32;
+        $crate::instance::version::Status {
+            call: stringify!($f),
+            code,
+        }
+    }};
+}
+pub(crate) use c_call;
