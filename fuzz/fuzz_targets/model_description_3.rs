@@ -5,9 +5,9 @@
 //! to its variable and names the same port. Never a panic; a text parses or has problems,
 //! never both.
 #![no_main]
-use fmi_description::{FmiVersion, ModelDescription};
 use cosim::port::port;
 use cosim::values::Values;
+use fmi_description::{FmiVersion, ModelDescription};
 use libfuzzer_sys::fuzz_target;
 
 fuzz_target!(|data: &[u8]| {
