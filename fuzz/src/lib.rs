@@ -1,8 +1,10 @@
 //! Shared code of boomsim's fuzz targets: the FMI call-sequence harnesses that drive one of
 //! the project's FMUs through its C entry points ([`sequence`] for FMI 2.0, [`sequence3`]
-//! for FMI 3.0) and the independent models of the standards' state machines they check
-//! every returned status against ([`oracle`], [`oracle3`]).
+//! for FMI 3.0, what they share in [`driver`]) and the independent models of the
+//! standards' state machines they check every returned status against ([`oracle`],
+//! [`oracle3`]).
 
+pub mod driver;
 pub mod oracle;
 pub mod oracle3;
 pub mod resources;
@@ -17,7 +19,6 @@ macro_rules! fmi2_api {
         use $entry as e;
         $crate::sequence::Api {
             instantiate: e::fmi2Instantiate,
-            free_instance: e::fmi2FreeInstance,
             set_debug_logging: e::fmi2SetDebugLogging,
             setup_experiment: e::fmi2SetupExperiment,
             enter_initialization_mode: e::fmi2EnterInitializationMode,
@@ -32,9 +33,18 @@ macro_rules! fmi2_api {
             set_integer: e::fmi2SetInteger,
             set_boolean: e::fmi2SetBoolean,
             set_string: e::fmi2SetString,
-            get_fmu_state: e::fmi2GetFMUstate,
-            set_fmu_state: e::fmi2SetFMUstate,
-            free_fmu_state: e::fmi2FreeFMUstate,
+            states: $crate::driver::StateFns {
+                get: e::fmi2GetFMUstate,
+                set: e::fmi2SetFMUstate,
+                free: e::fmi2FreeFMUstate,
+                free_instance: e::fmi2FreeInstance,
+                names: [
+                    "fmi2GetFMUstate",
+                    "fmi2SetFMUstate",
+                    "fmi2FreeFMUstate",
+                    "fmi2FreeInstance",
+                ],
+            },
             serialized_size: e::fmi2SerializedFMUstateSize,
             directional_derivative: e::fmi2GetDirectionalDerivative,
             set_input_derivatives: e::fmi2SetRealInputDerivatives,
@@ -55,17 +65,32 @@ macro_rules! fmi2_api {
 #[macro_export]
 macro_rules! fmi_target {
     ($entry:path, $xml:expr, $internal_step:expr) => {
-        fn target() -> &'static $crate::sequence::Target {
-            static T: std::sync::OnceLock<$crate::sequence::Target> = std::sync::OnceLock::new();
-            T.get_or_init(|| $crate::sequence::Target {
-                api: $crate::fmi2_api!($entry),
+        $crate::__target!(
+            $crate::sequence::Target,
+            $crate::fmi2_api!($entry),
+            $xml,
+            $internal_step
+        );
+        libfuzzer_sys::fuzz_target!(|ops: Vec<$crate::sequence::Op>| {
+            $crate::sequence::run(target(), &ops)
+        });
+    };
+}
+
+/// The fuzz targets' `target()`: the FMU under test of type `$ty`, with the entry points
+/// `$api`, made once.
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __target {
+    ($ty:ty, $api:expr, $xml:expr, $internal_step:expr) => {
+        fn target() -> &'static $ty {
+            static T: std::sync::OnceLock<$ty> = std::sync::OnceLock::new();
+            T.get_or_init(|| $crate::driver::Target {
+                api: $api,
                 model_description: $xml,
                 internal_step: $internal_step,
             })
         }
-        libfuzzer_sys::fuzz_target!(|ops: Vec<$crate::sequence::Op>| {
-            $crate::sequence::run(target(), &ops)
-        });
     };
 }
 
@@ -84,7 +109,6 @@ macro_rules! fmi3_api {
             instantiate: e::fmi3InstantiateCoSimulation,
             instantiate_me: e::fmi3InstantiateModelExchange,
             instantiate_se: e::fmi3InstantiateScheduledExecution,
-            free_instance: e::fmi3FreeInstance,
             set_debug_logging: e::fmi3SetDebugLogging,
             enter_initialization_mode: e::fmi3EnterInitializationMode,
             exit_initialization_mode: e::fmi3ExitInitializationMode,
@@ -99,9 +123,18 @@ macro_rules! fmi3_api {
             set_boolean: e::fmi3SetBoolean,
             set_string: e::fmi3SetString,
             do_step: e::fmi3DoStep,
-            get_fmu_state: e::fmi3GetFMUState,
-            set_fmu_state: e::fmi3SetFMUState,
-            free_fmu_state: e::fmi3FreeFMUState,
+            states: $crate::driver::StateFns {
+                get: e::fmi3GetFMUState,
+                set: e::fmi3SetFMUState,
+                free: e::fmi3FreeFMUState,
+                free_instance: e::fmi3FreeInstance,
+                names: [
+                    "fmi3GetFMUState",
+                    "fmi3SetFMUState",
+                    "fmi3FreeFMUState",
+                    "fmi3FreeInstance",
+                ],
+            },
             other: vec![
                 $crate::__fmi3_other!(e, "Float32", fmi3GetFloat32, fmi3SetFloat32, f32),
                 $crate::__fmi3_other!(e, "Int8", fmi3GetInt8, fmi3SetInt8, i8),
@@ -395,14 +428,12 @@ macro_rules! __fmi3_with {
 #[macro_export]
 macro_rules! fmi3_target {
     ($entry:path, $xml:expr, $internal_step:expr) => {
-        fn target() -> &'static $crate::sequence3::Target3 {
-            static T: std::sync::OnceLock<$crate::sequence3::Target3> = std::sync::OnceLock::new();
-            T.get_or_init(|| $crate::sequence3::Target3 {
-                api: $crate::fmi3_api!($entry),
-                model_description: $xml,
-                internal_step: $internal_step,
-            })
-        }
+        $crate::__target!(
+            $crate::sequence3::Target3,
+            $crate::fmi3_api!($entry),
+            $xml,
+            $internal_step
+        );
         libfuzzer_sys::fuzz_target!(|data: &[u8]| { $crate::sequence3::run(target(), data) });
     };
 }

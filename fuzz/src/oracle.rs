@@ -143,22 +143,14 @@ impl Possible {
         restored: Option<Possible>,
     ) -> Result<Possible, String> {
         match status {
-            ffi::fmi2Status_fmi2OK | ffi::fmi2Status_fmi2Warning => {
-                if !self.admits(call) {
-                    return Err(format!(
+            ffi::fmi2Status_fmi2OK | ffi::fmi2Status_fmi2Warning => self
+                .moved(|s| admits(call, s), |s| after_success(call, s), restored)
+                .ok_or_else(|| {
+                    format!(
                         "{call:?} returned success (status {status}) in state(s) {:?}, which the standard's table forbids",
                         self.states().collect::<Vec<_>>()
-                    ));
-                }
-                let mut next = Possible::empty();
-                for s in self.states().filter(|&s| admits(call, s)) {
-                    next = match restored {
-                        Some(r) => next.union(r),
-                        None => next.with(after_success(call, s)),
-                    };
-                }
-                Ok(next)
-            }
+                    )
+                }),
             ffi::fmi2Status_fmi2Discard => Ok(if call == Call::DoStep && self.admits(call) {
                 Possible::only(State::StepFailed)
             } else {

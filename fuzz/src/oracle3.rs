@@ -255,34 +255,22 @@ impl Possible {
             )
         };
         match status {
-            ffi::fmi3Status_fmi3OK | ffi::fmi3Status_fmi3Warning => {
-                if !self.admits(call, caps) {
-                    return Err(forbidden());
-                }
-                let mut next = Possible::empty();
-                for s in self.states().filter(|&s| admits(call, s, caps)) {
-                    next = match restored {
-                        Some(r) => next.union(r),
-                        None => next.with(after_success(call, s, caps)),
-                    };
-                }
-                Ok(next)
-            }
-            ffi::fmi3Status_fmi3Discard => {
-                if !self.admits(call, caps) {
-                    return Err(forbidden());
-                }
-                // "the FMU is in the same state as before the call"; fmi3DoStep: or Step
-                // Discarded (4.2)
-                let mut next = Possible::empty();
-                for s in self.states().filter(|&s| admits(call, s, caps)) {
-                    next = next.with(s);
-                    if call == Call::DoStep {
-                        next = next.with(State::StepDiscarded);
-                    }
-                }
-                Ok(next)
-            }
+            ffi::fmi3Status_fmi3OK | ffi::fmi3Status_fmi3Warning => self
+                .moved(
+                    |s| admits(call, s, caps),
+                    |s| after_success(call, s, caps),
+                    restored,
+                )
+                .ok_or_else(forbidden),
+            // "the FMU is in the same state as before the call"; fmi3DoStep: or Step
+            // Discarded (4.2)
+            ffi::fmi3Status_fmi3Discard => self
+                .moved(|s| admits(call, s, caps), |s| s, None)
+                .map(|next| match call {
+                    Call::DoStep => next.with(State::StepDiscarded),
+                    _ => next,
+                })
+                .ok_or_else(forbidden),
             ffi::fmi3Status_fmi3Error => {
                 // refused and unchanged, or Terminated; Fatal stays Fatal
                 Ok(if self.contains(State::Fatal) {

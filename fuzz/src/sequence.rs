@@ -12,23 +12,28 @@
 //!
 //! What the harness keeps out, as the standard puts it on the caller: pointers that are not
 //! the FMU's own (an FMU state is passed only as the FMU returned it) and work without end:
-//! a step that needs more than [`MAX_SUBSTEPS`] internal steps of the FMU's largest internal
-//! step is not made (longer ones, refused by the FMU beyond 10⁹, are), and strings naming
-//! device files are replaced (a force table on `/dev/zero` would read forever).
+//! a step that needs more than [`driver::MAX_SUBSTEPS`] internal steps of the FMU's largest
+//! internal step is not made (longer ones, refused by the FMU beyond 10⁹, are), and strings
+//! naming device files are replaced (a force table on `/dev/zero` would read forever).
+//!
+//! The instance, its saved FMU states and the loop over the calls are [`crate::driver`]'s.
 
+use crate::driver::{self, success, Core, Described, Harness as _, Int, Real, StateFns};
 use crate::oracle::{Call, Possible, State};
 use arbitrary::Arbitrary;
 use cosim::instance::LogBuffer;
-use fmi_description::{ModelDescription, VarType, Variable};
+use fmi_description::{VarType, Variable};
 use fmi_sys::fmi2 as ffi;
 use std::ffi::{c_char, CStr, CString};
-
-/// Most internal steps one fmi2DoStep may cost (the FMU's `h_internal` sub-steps).
-pub const MAX_SUBSTEPS: f64 = 20_000.0;
 
 type C = ffi::fmi2Component;
 type Vr = ffi::fmi2ValueReference;
 type St = ffi::fmi2Status;
+
+/// How many of [`driver::SPECIAL_REALS`] the inputs pick from.
+const REALS: usize = 22;
+/// How many of [`driver::SPECIAL_INTS`] the inputs pick from.
+const INTS: usize = 8;
 
 /// The entry points of one FMU (see [`crate::fmi2_api`]).
 #[allow(missing_docs)]
@@ -42,7 +47,6 @@ pub struct Api {
         ffi::fmi2Boolean,
         ffi::fmi2Boolean,
     ) -> C,
-    pub free_instance: unsafe extern "C" fn(C),
     pub set_debug_logging:
         unsafe extern "C" fn(C, ffi::fmi2Boolean, usize, *const ffi::fmi2String) -> St,
     pub setup_experiment:
@@ -59,9 +63,8 @@ pub struct Api {
     pub set_integer: unsafe extern "C" fn(C, *const Vr, usize, *const ffi::fmi2Integer) -> St,
     pub set_boolean: unsafe extern "C" fn(C, *const Vr, usize, *const ffi::fmi2Boolean) -> St,
     pub set_string: unsafe extern "C" fn(C, *const Vr, usize, *const ffi::fmi2String) -> St,
-    pub get_fmu_state: unsafe extern "C" fn(C, *mut ffi::fmi2FMUstate) -> St,
-    pub set_fmu_state: unsafe extern "C" fn(C, ffi::fmi2FMUstate) -> St,
-    pub free_fmu_state: unsafe extern "C" fn(C, *mut ffi::fmi2FMUstate) -> St,
+    /// fmi2GetFMUstate, fmi2SetFMUstate, fmi2FreeFMUstate, fmi2FreeInstance.
+    pub states: StateFns,
     pub serialized_size: unsafe extern "C" fn(C, ffi::fmi2FMUstate, *mut usize) -> St,
     pub directional_derivative:
         unsafe extern "C" fn(C, *const Vr, usize, *const Vr, usize, *const f64, *mut f64) -> St,
@@ -81,77 +84,7 @@ pub struct Api {
 }
 
 /// One FMU under test.
-pub struct Target {
-    /// Its entry points.
-    pub api: Api,
-    /// Its modelDescription.xml.
-    pub model_description: &'static str,
-    /// The parameter that bounds its internal step (with its start value), if any.
-    pub internal_step: Option<&'static str>,
-}
-
-/// A real value: any bit pattern, or one of the values that break code.
-#[derive(Debug, Clone, Copy, Arbitrary)]
-pub enum Real {
-    /// Any f64.
-    Raw(f64),
-    /// One of [`SPECIAL_REALS`].
-    Special(u8),
-}
-
-/// The values a real takes most often in trouble.
-pub const SPECIAL_REALS: [f64; 22] = [
-    0.0,
-    -0.0,
-    1.0,
-    -1.0,
-    0.5,
-    1e-3,
-    0.01,
-    0.1,
-    2.2,
-    60.0,
-    1e-9,
-    1e9,
-    1e300,
-    -1e300,
-    f64::MAX,
-    f64::MIN_POSITIVE,
-    5e-324,
-    f64::NAN,
-    f64::INFINITY,
-    f64::NEG_INFINITY,
-    90.0,
-    -30.0,
-];
-
-impl Real {
-    fn value(self) -> f64 {
-        match self {
-            Real::Raw(x) => x,
-            Real::Special(i) => SPECIAL_REALS[i as usize % SPECIAL_REALS.len()],
-        }
-    }
-}
-
-/// An integer: any, or one of the edges.
-#[derive(Debug, Clone, Copy, Arbitrary)]
-pub enum Int {
-    /// Any i32.
-    Raw(i32),
-    /// One of 0, 1, -1, 2, 200, 201, i32::MIN, i32::MAX.
-    Special(u8),
-}
-
-impl Int {
-    fn value(self) -> i32 {
-        const S: [i32; 8] = [0, 1, -1, 2, 200, 201, i32::MIN, i32::MAX];
-        match self {
-            Int::Raw(x) => x,
-            Int::Special(i) => S[i as usize % S.len()],
-        }
-    }
-}
+pub type Target = driver::Target<Api>;
 
 /// A value reference: one the model description declares for the type, or any.
 #[derive(Debug, Clone, Copy, Arbitrary)]
@@ -251,71 +184,44 @@ pub enum Op {
     GetStatus(u8, Kind),
 }
 
-/// The variables of the model description, by type.
+/// The variables of the model description and its capabilities.
 struct Model {
-    guid: CString,
-    by_type: [Vec<Variable>; 4],
+    described: Described,
     serialize: bool,
     derivatives: bool,
     input_derivatives: bool,
     output_derivatives: bool,
-    internal_step: Option<(Vr, f64)>,
-}
-
-fn type_index(t: VarType) -> usize {
-    match t {
-        VarType::Float64 => 0,
-        VarType::Int32 => 1,
-        VarType::Boolean => 2,
-        VarType::String => 3,
-        // the FMI 2.0 FMUs this fuzzer drives have no other types
-        other => unreachable!(
-            "an FMI 2.0 model description has no {} variables",
-            other.name()
-        ),
-    }
 }
 
 impl Model {
     fn new(target: &Target) -> Model {
         let xml = target.model_description;
-        let md = ModelDescription::parse(xml).expect("the shipped model description parses");
-        let mut by_type: [Vec<Variable>; 4] = Default::default();
-        for v in &md.variables {
-            by_type[type_index(v.var_type)].push(v.clone());
+        let (described, _) = Described::new(target, |_, _| 1);
+        for t in described.vars.iter().map(|v| v.v.var_type) {
+            // the FMI 2.0 FMUs this fuzzer drives have no other types
+            assert!(
+                matches!(
+                    t,
+                    VarType::Float64 | VarType::Int32 | VarType::Boolean | VarType::String
+                ),
+                "an FMI 2.0 model description has no {} variables",
+                t.name()
+            );
         }
-        let declares = |attr: &str| xml.contains(&format!("{attr}=\"true\""));
-        let internal_step = target.internal_step.map(|name| {
-            let v = md.variable(name).expect("internal step parameter declared");
-            let start = v
-                .start
-                .as_deref()
-                .and_then(|s| s.parse().ok())
-                .expect("start");
-            (v.vr, start)
-        });
         Model {
-            guid: CString::new(md.guid.clone()).expect("guid"),
-            serialize: declares("canSerializeFMUstate"),
-            derivatives: declares("providesDirectionalDerivative"),
-            input_derivatives: declares("canInterpolateInputs"),
+            described,
+            serialize: driver::declares(xml, "canSerializeFMUstate"),
+            derivatives: driver::declares(xml, "providesDirectionalDerivative"),
+            input_derivatives: driver::declares(xml, "canInterpolateInputs"),
             output_derivatives: !xml.contains("maxOutputDerivativeOrder=\"0\""),
-            by_type,
-            internal_step,
         }
     }
 
     fn vr(&self, t: VarType, pick: VrPick) -> Vr {
-        let list = &self.by_type[type_index(t)];
         match pick {
-            VrPick::Known(i) if !list.is_empty() => list[i as usize % list.len()].vr,
-            VrPick::Known(i) => i as Vr,
+            VrPick::Known(i) => self.described.known(t, i as usize),
             VrPick::Raw(r) => r,
         }
-    }
-
-    fn variable(&self, t: VarType, vr: Vr) -> Option<&Variable> {
-        self.by_type[type_index(t)].iter().find(|v| v.vr == vr)
     }
 
     /// May the environment set `v` in `state` (standard section 4.2.4, notes to the table)?
@@ -334,11 +240,12 @@ impl Model {
     }
 }
 
-/// A saved FMU state and what the harness knew when it was saved.
-struct Slot {
-    state: ffi::fmi2FMUstate,
-    possible: Possible,
+/// What the harness knows of the instance beside its state (saved with a state).
+#[derive(Debug, Clone)]
+struct Known {
+    /// The time reached (None: unknown).
     time: Option<f64>,
+    /// The FMU's largest internal step.
     internal_step: Option<f64>,
 }
 
@@ -346,11 +253,7 @@ struct Slot {
 struct Harness<'a> {
     api: &'a Api,
     model: &'a Model,
-    component: C,
-    possible: Possible,
-    time: Option<f64>,
-    internal_step: Option<f64>,
-    slots: [Option<Slot>; 4],
+    core: Core<Possible, Known>,
     log: Box<LogBuffer>,
     callbacks: Box<ffi::fmi2CallbackFunctions>,
     resources: CString,
@@ -365,20 +268,15 @@ fn callbacks(log: &LogBuffer, with_logger: bool) -> ffi::fmi2CallbackFunctions {
     c
 }
 
+/// Does a string value name a device file (its start, after blanks)?
+fn names_device(text: &str) -> bool {
+    let t = text.trim_start();
+    ["/dev", "/proc", "/sys"].iter().any(|p| t.starts_with(p))
+}
+
 /// A C string of arbitrary bytes: NULs dropped, at most 200 bytes, device paths replaced.
 fn c_string(bytes: &[u8]) -> CString {
-    let mut b: Vec<u8> = bytes
-        .iter()
-        .copied()
-        .filter(|&c| c != 0)
-        .take(200)
-        .collect();
-    let text = String::from_utf8_lossy(&b);
-    let t = text.trim_start();
-    if ["/dev", "/proc", "/sys"].iter().any(|p| t.starts_with(p)) {
-        b = b"device-path-replaced".to_vec();
-    }
-    CString::new(b).expect("no NUL")
+    driver::c_string(bytes, names_device)
 }
 
 /// The last messages the FMU logged, for a finding's report.
@@ -392,21 +290,32 @@ fn log_text(log: &LogBuffer) -> String {
         .join(" | ")
 }
 
-fn success(s: St) -> bool {
-    s == ffi::fmi2Status_fmi2OK || s == ffi::fmi2Status_fmi2Warning
-}
+impl driver::Harness for Harness<'_> {
+    type Possible = Possible;
+    type Known = Known;
+    type Logged = ();
+    type Op = Op;
 
-impl Harness<'_> {
-    /// Checks `status` of `call` and moves the oracle; `restored` for fmi2SetFMUstate.
-    fn check(&mut self, call: Call, status: St, restored: Option<Possible>) {
-        if self.component.is_null() {
-            assert!(!success(status), "{call:?} succeeded without an instance");
-            return;
-        }
-        match self.possible.after(call, status, restored) {
-            Ok(p) => self.possible = p,
-            Err(why) => panic!("{why}; log: {:?}", log_text(&self.log)),
-        }
+    fn core(&mut self) -> &mut Core<Possible, Known> {
+        &mut self.core
+    }
+
+    fn state_fns(&self) -> &StateFns {
+        &self.api.states
+    }
+
+    fn logged<R>(&self, f: impl FnOnce() -> R) -> (R, ()) {
+        (f(), ())
+    }
+
+    fn check_log(&self, _: &str, (): ()) {}
+
+    fn check_state_call(&mut self, _: &str, s: St, (): (), restored: Option<Possible>) {
+        self.check(Call::FmuState, s, restored);
+    }
+
+    fn fail(&self, what: &str) -> ! {
+        panic!("{what}; log: {:?}", log_text(&self.log))
     }
 
     fn refuse(&self, call: &str, status: St, why: &str) {
@@ -417,12 +326,39 @@ impl Harness<'_> {
         );
     }
 
+    fn state_set_failed(&mut self, _: St) {}
+
+    fn null_state_freed(&mut self, _: St) {}
+
+    fn apply(&mut self, op: &Op) -> bool {
+        self.apply_op(op);
+        true
+    }
+
+    fn trace(&self) -> String {
+        format!("{:?}, time {:?}", self.core.possible, self.core.known.time)
+    }
+}
+
+impl Harness<'_> {
+    /// Checks `status` of `call` and moves the oracle; `restored` for fmi2SetFMUstate.
+    fn check(&mut self, call: Call, status: St, restored: Option<Possible>) {
+        if self.core.instance.is_null() {
+            assert!(!success(status), "{call:?} succeeded without an instance");
+            return;
+        }
+        match self.core.possible.after(call, status, restored) {
+            Ok(p) => self.core.possible = p,
+            Err(why) => panic!("{why}; log: {:?}", log_text(&self.log)),
+        }
+    }
+
     fn instantiate(&mut self, right_guid: bool, co_sim: bool, empty: bool, logger: bool, on: bool) {
         self.release();
         let name = if empty { c"" } else { c"fuzzed" };
         let wrong = c"{00000000-0000-0000-0000-000000000000}";
         let guid = if right_guid {
-            self.model.guid.as_c_str()
+            self.model.described.token.as_c_str()
         } else {
             wrong
         };
@@ -433,7 +369,7 @@ impl Harness<'_> {
             ffi::fmi2Type_fmi2ModelExchange
         };
         // SAFETY: valid strings and callbacks that outlive the instance.
-        self.component = unsafe {
+        self.core.instance = unsafe {
             (self.api.instantiate)(
                 name.as_ptr(),
                 ty,
@@ -446,44 +382,15 @@ impl Harness<'_> {
         };
         if !(right_guid && co_sim && !empty) {
             assert!(
-                self.component.is_null(),
+                self.core.instance.is_null(),
                 "instantiated with a wrong GUID, type or name"
             );
         }
-        self.possible = Possible::only(State::Instantiated);
-        self.time = Some(0.0);
-        self.internal_step = self.model.internal_step.map(|(_, h)| h);
-    }
-
-    /// Frees every saved state and the instance.
-    fn release(&mut self) {
-        for i in 0..self.slots.len() {
-            self.free_state(i);
-            // a state the FMU refused to free (a Fatal instance) is left to the process
-            self.slots[i] = None;
-        }
-        if !self.component.is_null() {
-            // SAFETY: the component came from this API's fmi2Instantiate.
-            unsafe { (self.api.free_instance)(self.component) };
-            self.component = std::ptr::null_mut();
-        }
-    }
-
-    fn free_state(&mut self, i: usize) {
-        let Some(slot) = self.slots[i].as_mut() else {
-            return;
+        self.core.possible = Possible::only(State::Instantiated);
+        self.core.known = Known {
+            time: Some(0.0),
+            internal_step: self.model.described.internal_step.map(|(_, h)| h),
         };
-        let mut p = slot.state;
-        // SAFETY: p is a state this instance returned.
-        let s = unsafe { (self.api.free_fmu_state)(self.component, &mut p) };
-        if success(s) {
-            assert!(
-                p.is_null(),
-                "fmi2FreeFMUstate succeeded and left the pointer set"
-            );
-            self.slots[i] = None;
-        }
-        self.check(Call::FmuState, s, None);
     }
 
     fn get_values(&mut self, t: VarType, picks: &[VrPick]) {
@@ -493,7 +400,7 @@ impl Harness<'_> {
             .map(|&p| self.model.vr(t, p))
             .collect();
         let n = vrs.len();
-        let c = self.component;
+        let c = self.core.instance;
         // SAFETY: arrays of n elements.
         let s = unsafe {
             match t {
@@ -520,7 +427,7 @@ impl Harness<'_> {
                 other => unreachable!("an FMI 2.0 get of {} values", other.name()),
             }
         };
-        if let Some(vr) = vrs.iter().find(|&&vr| self.model.variable(t, vr).is_none()) {
+        if let Some(vr) = self.model.described.unknown(t, &vrs) {
             self.refuse(
                 "fmi2Get",
                 s,
@@ -532,22 +439,13 @@ impl Harness<'_> {
 
     /// Checks a set's status against the variables' rules, then the state machine.
     fn after_set(&mut self, t: VarType, vrs: &[Vr], s: St) {
-        for &vr in vrs {
-            let Some(v) = self.model.variable(t, vr) else {
-                self.refuse(
-                    "fmi2Set",
-                    s,
-                    &format!("value reference {vr} is not a {t:?}"),
-                );
-                continue;
-            };
-            if !self.possible.states().any(|st| Model::settable(v, st)) {
-                self.refuse(
-                    "fmi2Set",
-                    s,
-                    &format!("{} cannot be set in {:?}", v.name, self.possible),
-                );
-            }
+        let possible = self.core.possible;
+        for why in self
+            .model
+            .described
+            .unsettable(t, vrs, possible, Model::settable)
+        {
+            self.refuse("fmi2Set", s, &why);
         }
         self.check(Call::Set, s, None);
     }
@@ -558,14 +456,14 @@ impl Harness<'_> {
             .take(64)
             .map(|(p, _)| self.model.vr(VarType::Float64, *p))
             .collect();
-        let values: Vec<f64> = items.iter().take(64).map(|(_, x)| x.value()).collect();
+        let values: Vec<f64> = items.iter().take(64).map(|(_, x)| x.among(REALS)).collect();
         // SAFETY: arrays of n elements.
         let s = unsafe {
-            (self.api.set_real)(self.component, vrs.as_ptr(), vrs.len(), values.as_ptr())
+            (self.api.set_real)(self.core.instance, vrs.as_ptr(), vrs.len(), values.as_ptr())
         };
-        if let (true, Some((h_vr, _))) = (success(s), self.model.internal_step) {
+        if let (true, Some((h_vr, _))) = (success(s), self.model.described.internal_step) {
             if let Some(i) = vrs.iter().rposition(|&vr| vr == h_vr) {
-                self.internal_step = Some(values[i]);
+                self.core.known.internal_step = Some(values[i]);
             }
         }
         self.after_set(VarType::Float64, &vrs, s);
@@ -577,8 +475,8 @@ impl Harness<'_> {
             .take(64)
             .map(|(p, _)| self.model.vr(t, *p))
             .collect();
-        let values: Vec<i32> = items.iter().take(64).map(|(_, x)| x.value()).collect();
-        let (c, n) = (self.component, vrs.len());
+        let values: Vec<i32> = items.iter().take(64).map(|(_, x)| x.among(INTS)).collect();
+        let (c, n) = (self.core.instance, vrs.len());
         // SAFETY: arrays of n elements.
         let s = unsafe {
             match t {
@@ -599,14 +497,14 @@ impl Harness<'_> {
         let ptrs: Vec<*const c_char> = strings.iter().map(|s| s.as_ptr()).collect();
         // SAFETY: arrays of n elements of valid C strings.
         let s = unsafe {
-            (self.api.set_string)(self.component, vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
+            (self.api.set_string)(self.core.instance, vrs.as_ptr(), vrs.len(), ptrs.as_ptr())
         };
         self.after_set(VarType::String, &vrs, s);
     }
 
     fn null_arrays(&mut self, which: u8, n: u8) {
         let n = n as usize % 8 + 1;
-        let c = self.component;
+        let c = self.core.instance;
         let null_vr = std::ptr::null();
         // SAFETY: null arrays are the case under test; the FMU must check them.
         let s = unsafe {
@@ -627,62 +525,25 @@ impl Harness<'_> {
     }
 
     fn do_step(&mut self, start: StepStart, h: Real, no_prior: bool) {
-        let h = h.value();
-        if let Some(hi) = self.internal_step {
-            let m = h / hi;
-            if m.is_finite() && m > MAX_SUBSTEPS && m <= 2e9 {
-                return;
-            }
+        let h = h.among(REALS);
+        if driver::too_long(h, self.core.known.internal_step) {
+            return;
         }
         let t = match start {
-            StepStart::Current => self.time.unwrap_or(0.0),
-            StepStart::Other(x) => x.value(),
+            StepStart::Current => self.core.known.time.unwrap_or(0.0),
+            StepStart::Other(x) => x.among(REALS),
         };
         // SAFETY: a component of this API (or null).
-        let s = unsafe { (self.api.do_step)(self.component, t, h, no_prior as ffi::fmi2Boolean) };
+        let s =
+            unsafe { (self.api.do_step)(self.core.instance, t, h, no_prior as ffi::fmi2Boolean) };
         if success(s) {
-            self.time = Some(t + h);
+            self.core.known.time = Some(t + h);
         }
         self.check(Call::DoStep, s, None);
     }
 
-    fn get_state(&mut self, i: usize) {
-        let mut p = self.slots[i]
-            .as_ref()
-            .map_or(std::ptr::null_mut(), |s| s.state);
-        // SAFETY: p is null or a state of this instance.
-        let s = unsafe { (self.api.get_fmu_state)(self.component, &mut p) };
-        if success(s) {
-            assert!(!p.is_null(), "fmi2GetFMUstate succeeded without a state");
-            self.slots[i] = Some(Slot {
-                state: p,
-                possible: self.possible,
-                time: self.time,
-                internal_step: self.internal_step,
-            });
-        }
-        self.check(Call::FmuState, s, None);
-    }
-
-    fn set_state(&mut self, i: usize) {
-        let (p, restored) = match &self.slots[i] {
-            Some(s) => (s.state, Some(s.possible)),
-            None => (std::ptr::null_mut(), None),
-        };
-        // SAFETY: p is null or a state of this instance.
-        let s = unsafe { (self.api.set_fmu_state)(self.component, p) };
-        if p.is_null() {
-            self.refuse("fmi2SetFMUstate", s, "the state is null");
-        }
-        if let (true, Some(slot)) = (success(s), &self.slots[i]) {
-            self.time = slot.time;
-            self.internal_step = slot.internal_step;
-        }
-        self.check(Call::FmuState, s, restored.or(Some(self.possible)));
-    }
-
     fn unsupported(&mut self, which: u8) {
-        let c = self.component;
+        let c = self.core.instance;
         let vr: [Vr; 1] = [0];
         let order: [ffi::fmi2Integer; 1] = [1];
         let mut out = [0.0f64; 1];
@@ -747,7 +608,7 @@ impl Harness<'_> {
     }
 
     fn get_status(&mut self, which: u8, kind: Kind) {
-        let (c, k) = (self.component, kind.value());
+        let (c, k) = (self.core.instance, kind.value());
         let mut real = f64::NAN;
         let mut boolean: ffi::fmi2Boolean = -7;
         // SAFETY: one output value each.
@@ -761,7 +622,7 @@ impl Harness<'_> {
             }
         };
         if success(s) && which % 5 == 1 && k == ffi::fmi2StatusKind_fmi2LastSuccessfulTime {
-            if let Some(t) = self.time {
+            if let Some(t) = self.core.known.time {
                 assert!(
                     (real - t).abs() <= 1e-9 * t.abs().max(1.0),
                     "last successful time {real}, advanced to {t}"
@@ -774,8 +635,8 @@ impl Harness<'_> {
         self.check(Call::GetStatus, s, None);
     }
 
-    fn apply(&mut self, op: &Op) {
-        let c = self.component;
+    fn apply_op(&mut self, op: &Op) {
+        let c = self.core.instance;
         match op {
             Op::Reinstantiate {
                 right_guid,
@@ -800,7 +661,7 @@ impl Harness<'_> {
                 self.check(Call::SetDebugLogging, s, None);
             }
             Op::SetupExperiment(start, stop) => {
-                let (t0, t1) = (start.value(), stop.map(Real::value));
+                let (t0, t1) = (start.among(REALS), stop.map(|x| x.among(REALS)));
                 // SAFETY: a component of this API (or null).
                 let s = unsafe {
                     (self.api.setup_experiment)(
@@ -813,7 +674,7 @@ impl Harness<'_> {
                     )
                 };
                 if success(s) {
-                    self.time = Some(t0);
+                    self.core.known.time = Some(t0);
                 }
                 self.check(Call::SetupExperiment, s, None);
             }
@@ -836,8 +697,10 @@ impl Harness<'_> {
                 // SAFETY: as above.
                 let s = unsafe { (self.api.reset)(c) };
                 if success(s) {
-                    self.time = Some(0.0);
-                    self.internal_step = self.model.internal_step.map(|(_, h)| h);
+                    self.core.known = Known {
+                        time: Some(0.0),
+                        internal_step: self.model.described.internal_step.map(|(_, h)| h),
+                    };
                 }
                 self.check(Call::Reset, s, None);
             }
@@ -853,17 +716,7 @@ impl Harness<'_> {
             Op::DoStep(start, h, no_prior) => self.do_step(*start, *h, *no_prior),
             Op::GetFmuState(i) => self.get_state(*i as usize % 4),
             Op::SetFmuState(i) => self.set_state(*i as usize % 4),
-            Op::FreeFmuState(i) => {
-                let i = *i as usize % 4;
-                if self.slots[i].is_some() {
-                    self.free_state(i);
-                } else {
-                    let mut p: ffi::fmi2FMUstate = std::ptr::null_mut();
-                    // SAFETY: freeing a null state is a no-op by the standard.
-                    let s = unsafe { (self.api.free_fmu_state)(c, &mut p) };
-                    self.check(Call::FmuState, s, None);
-                }
-            }
+            Op::FreeFmuState(i) => self.free_slot(*i as usize % 4),
             Op::Unsupported(which) => self.unsupported(*which),
             Op::CancelStep => {
                 // SAFETY: as above.
@@ -878,39 +731,29 @@ impl Harness<'_> {
 /// Runs `ops` on a fresh instance of `target` (resources in a temporary folder holding a
 /// small force table `table.csv`), then frees everything.
 pub fn run(target: &Target, ops: &[Op]) {
-    static MODEL: std::sync::OnceLock<Model> = std::sync::OnceLock::new();
-    let model = MODEL.get_or_init(|| Model::new(target));
+    let model = driver::model(target.model_description, || Model::new(target));
     let resources =
         CString::new(format!("file://{}", crate::resources::dir().display())).expect("uri");
     let log = Box::<LogBuffer>::default();
     let mut h = Harness {
         api: &target.api,
         model,
-        component: std::ptr::null_mut(),
-        possible: Possible::only(State::Instantiated),
-        time: Some(0.0),
-        internal_step: None,
-        slots: Default::default(),
+        core: Core::new(
+            Possible::only(State::Instantiated),
+            Known {
+                time: Some(0.0),
+                internal_step: None,
+            },
+        ),
         callbacks: Box::new(callbacks(&log, true)),
         log,
         resources,
     };
     h.instantiate(true, true, false, true, false);
     assert!(
-        !h.component.is_null(),
+        !h.core.instance.is_null(),
         "fmi2Instantiate failed: {:?}",
         log_text(&h.log)
     );
-    // BOOMSIM_FUZZ_TRACE=1: print each call and its outcome (to read a finding)
-    let trace = std::env::var_os("BOOMSIM_FUZZ_TRACE").is_some();
-    for op in ops.iter().take(256) {
-        if trace {
-            eprintln!("{op:?}");
-        }
-        h.apply(op);
-        if trace {
-            eprintln!("  -> {:?}, time {:?}", h.possible, h.time);
-        }
-    }
-    h.release();
+    driver::drive(&mut h, ops.iter());
 }

@@ -35,20 +35,20 @@
 //! harness keeps out, as the standard puts it on the caller: pointers that are not the
 //! FMU's own (an FMU state is passed only as the FMU returned it), Boolean arguments passed
 //! by value other than 0 and 1 (the C ABI's own rule), and work without end (steps of more
-//! than [`MAX_SUBSTEPS`] internal steps; strings naming device files).
+//! than [`driver::MAX_SUBSTEPS`] internal steps; strings naming device files).
 
+use crate::driver::{self, success, Core, Described, Harness as _, Int, Real, StateFns};
 use crate::oracle3::{Call, Capabilities, Possible, State};
-use fmi_description::{ModelDescription, VarType, Variable};
+use fmi_description::{VarType, Variable};
 use fmi_sys::fmi3 as ffi;
 use std::cell::RefCell;
 use std::collections::HashMap;
 use std::ffi::{c_char, c_void, CStr, CString};
 
-/// Most internal steps one fmi3DoStep may cost (the FMU's `h_internal` sub-steps).
-pub const MAX_SUBSTEPS: f64 = 20_000.0;
-
-/// Most calls of one input.
-pub const MAX_OPS: usize = 256;
+/// How many of [`driver::SPECIAL_REALS`] the inputs pick from: all.
+const REALS: usize = driver::SPECIAL_REALS.len();
+/// How many of [`driver::SPECIAL_INTS`] the inputs pick from: all.
+const INTS: usize = driver::SPECIAL_INTS.len();
 
 type I = ffi::fmi3Instance;
 type Vr = ffi::fmi3ValueReference;
@@ -161,7 +161,6 @@ pub struct Api3 {
         ffi::fmi3LockPreemptionCallback,
         ffi::fmi3UnlockPreemptionCallback,
     ) -> I,
-    pub free_instance: unsafe extern "C" fn(I),
     pub set_debug_logging: unsafe extern "C" fn(I, bool, usize, *const S) -> St,
     pub enter_initialization_mode: unsafe extern "C" fn(I, bool, f64, f64, bool, f64) -> St,
     pub exit_initialization_mode: unsafe extern "C" fn(I) -> St,
@@ -178,22 +177,14 @@ pub struct Api3 {
     #[allow(clippy::type_complexity)]
     pub do_step:
         unsafe extern "C" fn(I, f64, f64, bool, *mut bool, *mut bool, *mut bool, *mut f64) -> St,
-    pub get_fmu_state: unsafe extern "C" fn(I, *mut ffi::fmi3FMUState) -> St,
-    pub set_fmu_state: unsafe extern "C" fn(I, ffi::fmi3FMUState) -> St,
-    pub free_fmu_state: unsafe extern "C" fn(I, *mut ffi::fmi3FMUState) -> St,
+    /// fmi3GetFMUState, fmi3SetFMUState, fmi3FreeFMUState, fmi3FreeInstance.
+    pub states: StateFns,
     pub other: Vec<OtherType>,
     pub unsupported: Vec<Unsupported>,
 }
 
 /// One FMU under test.
-pub struct Target3 {
-    /// Its entry points.
-    pub api: Api3,
-    /// Its FMI 3.0 modelDescription.xml.
-    pub model_description: &'static str,
-    /// The parameter that bounds its internal step (with its start value), if any.
-    pub internal_step: Option<&'static str>,
-}
+pub type Target3 = driver::Target<Api3>;
 
 // ---------------------------------------------------------------------------------------
 // The input format
@@ -229,6 +220,7 @@ impl<'a> Reader<'a> {
         (self.u32() as u64) | ((self.u32() as u64) << 32)
     }
 
+    /// A real: below 0xF0 the selector of a special value, else any 8 bytes.
     fn real(&mut self) -> Real {
         match self.u8() {
             b if b < 0xF0 => Real::Special(b),
@@ -236,6 +228,7 @@ impl<'a> Reader<'a> {
         }
     }
 
+    /// An integer: below 0xF0 the selector of a special value, else any 4 bytes.
     fn int(&mut self) -> Int {
         match self.u8() {
             b if b < 0xF0 => Int::Special(b),
@@ -272,71 +265,6 @@ impl<'a> Reader<'a> {
                 let n = self.u8() % 32;
                 StrPick::Bytes((0..n).map(|_| self.u8()).collect())
             }
-        }
-    }
-}
-
-/// A real value: one of [`SPECIAL_REALS`] (selector below 0xF0), or any bit pattern.
-#[derive(Debug, Clone, Copy)]
-pub enum Real {
-    /// [`SPECIAL_REALS`]`[i % len]`.
-    Special(u8),
-    /// Any f64.
-    Raw(f64),
-}
-
-/// The values a real takes most often in trouble (the seeds pick them by index).
-pub const SPECIAL_REALS: [f64; 24] = [
-    0.0,                // 0
-    -0.0,               // 1
-    1.0,                // 2
-    -1.0,               // 3
-    0.5,                // 4
-    1e-3,               // 5
-    0.01,               // 6
-    0.1,                // 7
-    2.2,                // 8
-    60.0,               // 9
-    1e-9,               // 10
-    1e9,                // 11
-    1e300,              // 12
-    -1e300,             // 13
-    f64::MAX,           // 14
-    f64::MIN_POSITIVE,  // 15
-    5e-324,             // 16
-    f64::NAN,           // 17
-    f64::INFINITY,      // 18
-    f64::NEG_INFINITY,  // 19
-    90.0,               // 20
-    -30.0,              // 21
-    1000.0,             // 22
-    -f64::MIN_POSITIVE, // 23
-];
-
-impl Real {
-    fn value(self) -> f64 {
-        match self {
-            Real::Raw(x) => x,
-            Real::Special(i) => SPECIAL_REALS[i as usize % SPECIAL_REALS.len()],
-        }
-    }
-}
-
-/// An integer: one of the edges (selector below 0xF0), or any.
-#[derive(Debug, Clone, Copy)]
-pub enum Int {
-    /// `[0, 1, -1, 2, 200, 201, i32::MIN, i32::MAX, 10][i % 9]`.
-    Special(u8),
-    /// Any i32.
-    Raw(i32),
-}
-
-impl Int {
-    fn value(self) -> i32 {
-        const S: [i32; 9] = [0, 1, -1, 2, 200, 201, i32::MIN, i32::MAX, 10];
-        match self {
-            Int::Raw(x) => x,
-            Int::Special(i) => S[i as usize % S.len()],
         }
     }
 }
@@ -536,12 +464,6 @@ impl Op3 {
 // ---------------------------------------------------------------------------------------
 // The model description
 
-/// One FMI 3.0 variable and its number of values.
-struct Var3 {
-    v: Variable,
-    count: usize,
-}
-
 /// The four types the FMUs have variables of.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 enum Main {
@@ -564,31 +486,22 @@ impl Main {
 
 /// The variables of the model description, by type, and its capabilities.
 struct Model3 {
-    token: CString,
-    vars: Vec<Var3>,
+    described: Described,
     caps: Capabilities,
     has_event_mode: bool,
     categories: Vec<String>,
-    internal_step: Option<(Vr, f64)>,
     independent: Option<Vr>,
 }
 
 impl Model3 {
     fn new(target: &Target3) -> Model3 {
         let xml = target.model_description;
-        let md = ModelDescription::parse(xml).expect("the shipped model description parses");
-        let vars: Vec<Var3> = md
-            .variables
-            .iter()
-            .map(|v| {
-                let shape = md.shape(v, |_| None).expect("a fixed shape");
-                Var3 {
-                    v: v.clone(),
-                    count: shape.iter().product(),
-                }
-            })
-            .collect();
-        let declares = |attr: &str| xml.contains(&format!("{attr}=\"true\""));
+        let (described, _) = Described::new(target, |md, v| {
+            let shape = md.shape(v, |_| None).expect("a fixed shape");
+            shape.iter().product()
+        });
+        let vars = &described.vars;
+        let declares = |attr: &str| driver::declares(xml, attr);
         let caps = Capabilities {
             event_mode_used: false,
             structural_parameters: xml.contains("causality=\"structuralParameter\""),
@@ -611,50 +524,29 @@ impl Model3 {
             .filter_map(|s| s.split('"').next())
             .map(str::to_string)
             .collect();
-        let internal_step = target.internal_step.map(|name| {
-            let v = md.variable(name).expect("internal step parameter declared");
-            let start = v
-                .start
-                .as_deref()
-                .and_then(|s| s.parse().ok())
-                .expect("start");
-            (v.vr, start)
-        });
         let independent = vars
             .iter()
             .find(|v| v.v.causality == "independent")
             .map(|v| v.v.vr);
         Model3 {
-            token: CString::new(md.guid.clone()).expect("token"),
             has_event_mode: declares("hasEventMode"),
-            vars,
+            described,
             caps,
             categories,
-            internal_step,
             independent,
         }
     }
 
-    fn of_type(&self, t: VarType) -> impl Iterator<Item = &Var3> {
-        self.vars.iter().filter(move |v| v.v.var_type == t)
-    }
-
     fn vr(&self, t: VarType, pick: VrPick) -> Vr {
         match pick {
-            VrPick::Known(i) => {
-                let n = self.of_type(t).count();
-                match self.of_type(t).nth(i as usize % n.max(1)) {
-                    Some(v) => v.v.vr,
-                    None => i as Vr,
-                }
-            }
+            VrPick::Known(i) => self.described.known(t, i as usize),
             VrPick::Special(i) => SPECIAL_VRS[i as usize % SPECIAL_VRS.len()],
             VrPick::Raw(r) => r,
         }
     }
 
-    fn find(&self, t: VarType, vr: Vr) -> Option<&Var3> {
-        self.of_type(t).find(|v| v.v.vr == vr)
+    fn find(&self, t: VarType, vr: Vr) -> Option<&driver::Var> {
+        self.described.find(t, vr)
     }
 
     /// The right nValues of `vrs` (an unknown reference counted as one value).
@@ -822,22 +714,12 @@ struct Known {
     stored: HashMap<(Vr, usize), Stored>,
 }
 
-/// A saved FMU state and what the harness knew when it was saved.
-struct Slot {
-    state: ffi::fmi3FMUState,
-    possible: Possible,
-    known: Known,
-}
-
 /// The running harness: the instance, the oracle's view of it, the saved states.
 struct Harness<'a> {
     api: &'a Api3,
     model: &'a Model3,
-    instance: I,
-    possible: Possible,
+    core: Core<Possible, Known>,
     caps: Capabilities,
-    known: Known,
-    slots: [Option<Slot>; 4],
     /// The logger may be called (loggingOn, or fmi3SetDebugLogging turned it on).
     may_log: bool,
     /// Error messages are expected (loggingOn with a logger, not changed since).
@@ -845,23 +727,14 @@ struct Harness<'a> {
     resources: &'a str,
 }
 
-fn success(s: St) -> bool {
-    s == ffi::fmi3Status_fmi3OK || s == ffi::fmi3Status_fmi3Warning
+/// Does a string value name a device file (anywhere in it)?
+fn names_device(text: &str) -> bool {
+    ["dev", "proc", "sys"].iter().any(|p| text.contains(p))
 }
 
 /// A C string of arbitrary bytes: NULs dropped, at most 200 bytes, device paths replaced.
 fn c_string(bytes: &[u8]) -> CString {
-    let mut b: Vec<u8> = bytes
-        .iter()
-        .copied()
-        .filter(|&c| c != 0)
-        .take(200)
-        .collect();
-    let text = String::from_utf8_lossy(&b);
-    if ["dev", "proc", "sys"].iter().any(|p| text.contains(p)) {
-        b = b"device-path-replaced".to_vec();
-    }
-    CString::new(b).expect("no NUL")
+    driver::c_string(bytes, names_device)
 }
 
 /// Equal as the FMU stores values: reals within rounding (angles are converted at the
@@ -880,19 +753,22 @@ const MAX_VALUES: usize = 512;
 
 static SENTINEL_STRING: u8 = 0;
 
-impl Harness<'_> {
-    fn fail(&self, what: &str) -> ! {
-        panic!(
-            "{what}; state(s) {:?}; log: {:?}",
-            self.possible.states().collect::<Vec<_>>(),
-            log_text()
-        )
+impl driver::Harness for Harness<'_> {
+    type Possible = Possible;
+    type Known = Known;
+    type Logged = Logged;
+    type Op = Op3;
+
+    fn core(&mut self) -> &mut Core<Possible, Known> {
+        &mut self.core
     }
 
-    fn refuse(&self, call: &str, s: St, why: &str) {
-        if success(s) || s == ffi::fmi3Status_fmi3Discard {
-            self.fail(&format!("{call} returned {s} although {why}"));
-        }
+    fn state_fns(&self) -> &StateFns {
+        &self.api.states
+    }
+
+    fn logged<R>(&self, f: impl FnOnce() -> R) -> (R, Logged) {
+        logged(f)
     }
 
     /// Checks the logger's conduct during one call.
@@ -909,6 +785,58 @@ impl Harness<'_> {
         }
     }
 
+    fn check_state_call(&mut self, name: &str, s: St, l: Logged, restored: Option<Possible>) {
+        self.check(Call::FmuState, name, s, l, restored);
+    }
+
+    fn fail(&self, what: &str) -> ! {
+        panic!(
+            "{what}; state(s) {:?}; log: {:?}",
+            self.core.possible.states().collect::<Vec<_>>(),
+            log_text()
+        )
+    }
+
+    fn refuse(&self, call: &str, s: St, why: &str) {
+        if success(s) || s == ffi::fmi3Status_fmi3Discard {
+            self.fail(&format!("{call} returned {s} although {why}"));
+        }
+    }
+
+    fn state_set_failed(&mut self, s: St) {
+        if s != ffi::fmi3Status_fmi3Discard {
+            // an error part-way: the values may be either's
+            self.core.known.stored.clear();
+            self.core.known.time = None;
+        }
+    }
+
+    fn null_state_freed(&mut self, s: St) {
+        if !self.core.instance.is_null()
+            && self.core.possible.all_admit(Call::FmuState, &self.caps)
+            && !success(s)
+        {
+            self.fail(&format!(
+                "fmi3FreeFMUState of a null state returned {s}, not ignored"
+            ));
+        }
+    }
+
+    fn apply(&mut self, op: &Op3) -> bool {
+        self.apply_op(op)
+    }
+
+    fn trace(&self) -> String {
+        format!(
+            "{:?}, time {:?}, log {:?}",
+            self.core.possible.states().collect::<Vec<_>>(),
+            self.core.known.time,
+            log_text()
+        )
+    }
+}
+
+impl Harness<'_> {
     /// Checks `status` of `call` and moves the oracle; `restored` for fmi3SetFMUState.
     fn check(
         &mut self,
@@ -919,14 +847,14 @@ impl Harness<'_> {
         restored: Option<Possible>,
     ) {
         self.check_log(name, logged);
-        if self.instance.is_null() {
+        if self.core.instance.is_null() {
             self.refuse(name, status, "there is no instance");
             return;
         }
-        let before = self.possible;
+        let before = self.core.possible;
         let forbidden = !before.admits(call, &self.caps);
         match before.after(call, status, restored, &self.caps) {
-            Ok(p) => self.possible = p,
+            Ok(p) => self.core.possible = p,
             Err(why) => self.fail(&format!("{name}: {why}")),
         }
         if before.contains(State::Fatal) {
@@ -963,14 +891,14 @@ impl Harness<'_> {
         ];
         let name = names[op.name as usize % names.len()];
         let changed = {
-            let mut t = self.model.token.as_bytes().to_vec();
+            let mut t = self.model.described.token.as_bytes().to_vec();
             if let Some(c) = t.get_mut(1) {
                 *c = if *c == b'0' { b'1' } else { b'0' };
             }
             CString::new(t).expect("no NUL")
         };
         let token: Option<&CStr> = if right_token {
-            Some(self.model.token.as_c_str())
+            Some(self.model.described.token.as_c_str())
         } else {
             match op.token % 3 {
                 0 => None,
@@ -1014,7 +942,7 @@ impl Harness<'_> {
                 None,
             )
         });
-        self.instance = instance;
+        self.core.instance = instance;
         self.check_log("fmi3InstantiateCoSimulation", l);
         let blank = name.is_none_or(|n| n.to_bytes().iter().all(u8::is_ascii_whitespace));
         let refused = !right_token || (event_mode && !self.model.has_event_mode) || blank;
@@ -1029,47 +957,16 @@ impl Harness<'_> {
         if instance.is_null() && logging_on && logger && l.non_ok == 0 {
             self.fail("fmi3InstantiateCoSimulation failed without logging why");
         }
-        self.possible = Possible::only(State::Instantiated);
+        self.core.possible = Possible::only(State::Instantiated);
         self.caps = Capabilities {
             event_mode_used: event_mode && !instance.is_null(),
             ..self.model.caps
         };
         self.errors_logged = logging_on && logger;
-        self.known = Known {
-            internal_step: self.model.internal_step.map(|(_, h)| h),
+        self.core.known = Known {
+            internal_step: self.model.described.internal_step.map(|(_, h)| h),
             ..Known::default()
         };
-    }
-
-    /// Frees every saved state and the instance.
-    fn release(&mut self) {
-        for i in 0..self.slots.len() {
-            self.free_state(i);
-            // a state the FMU refused to free (a Fatal instance) is left to the process
-            self.slots[i] = None;
-        }
-        if !self.instance.is_null() {
-            // SAFETY: the instance came from this API's instantiation.
-            let ((), l) = logged(|| unsafe { (self.api.free_instance)(self.instance) });
-            self.check_log("fmi3FreeInstance", l);
-            self.instance = std::ptr::null_mut();
-        }
-    }
-
-    fn free_state(&mut self, i: usize) {
-        let Some(slot) = self.slots[i].as_mut() else {
-            return;
-        };
-        let mut p = slot.state;
-        // SAFETY: p is a state this instance returned.
-        let (s, l) = logged(|| unsafe { (self.api.free_fmu_state)(self.instance, &mut p) });
-        if success(s) {
-            if !p.is_null() {
-                self.fail("fmi3FreeFMUState succeeded and left the pointer set");
-            }
-            self.slots[i] = None;
-        }
-        self.check(Call::FmuState, "fmi3FreeFMUState", s, l, None);
     }
 
     fn get_values(&mut self, t: Main, picks: &[VrPick], nv: NValues) {
@@ -1078,7 +975,7 @@ impl Harness<'_> {
         let right = self.model.right_n(ty, &vrs);
         let n = nv.apply(right).min(MAX_VALUES);
         let len = n.max(right) + GUARD;
-        let c = self.instance;
+        let c = self.core.instance;
         let name = format!("fmi3Get{t:?}");
         // what each element of the answer should be, where the harness knows it
         let mut expected: Vec<Option<Stored>> = vec![None; right];
@@ -1087,9 +984,9 @@ impl Harness<'_> {
             let count = self.model.find(ty, vr).map_or(1, |v| v.count);
             for e in 0..count {
                 expected[at + e] = if Some(vr) == self.model.independent && t == Main::Float64 {
-                    self.known.time.map(Stored::Real)
+                    self.core.known.time.map(Stored::Real)
                 } else {
-                    self.known.stored.get(&(vr, e)).cloned()
+                    self.core.known.stored.get(&(vr, e)).cloned()
                 };
             }
             at += count;
@@ -1098,54 +995,25 @@ impl Harness<'_> {
         let (s, l, answer): (St, Logged, Vec<Option<Stored>>) = unsafe {
             match t {
                 Main::Float64 => {
-                    let mut buf = vec![f64::from_bits(SENTINEL_REAL); len];
-                    let (s, l) = logged(|| {
-                        (self.api.get_float64)(c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr(), n)
+                    // the bits of the reals, to compare with the sentinel's
+                    let (s, l, buf) = self.get_guarded(&name, SENTINEL_REAL, len, n, |b| {
+                        (self.api.get_float64)(c, vrs.as_ptr(), vrs.len(), b as *mut f64, n)
                     });
-                    if buf[n..].iter().any(|x| x.to_bits() != SENTINEL_REAL) {
-                        self.fail(&format!("{name} wrote past nValues = {n}"));
-                    }
-                    (
-                        s,
-                        l,
-                        buf[..right.min(n)]
-                            .iter()
-                            .map(|&x| Some(Stored::Real(x)))
-                            .collect(),
-                    )
+                    let reals = buf[..right.min(n)].iter().map(|&x| f64::from_bits(x));
+                    (s, l, reals.map(|x| Some(Stored::Real(x))).collect())
                 }
                 Main::Int32 => {
-                    let mut buf = vec![SENTINEL_INT; len];
-                    let (s, l) = logged(|| {
-                        (self.api.get_int32)(c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr(), n)
+                    let (s, l, buf) = self.get_guarded(&name, SENTINEL_INT, len, n, |b| {
+                        (self.api.get_int32)(c, vrs.as_ptr(), vrs.len(), b, n)
                     });
-                    if buf[n..].iter().any(|&x| x != SENTINEL_INT) {
-                        self.fail(&format!("{name} wrote past nValues = {n}"));
-                    }
-                    (
-                        s,
-                        l,
-                        buf[..right.min(n)]
-                            .iter()
-                            .map(|&x| Some(Stored::Int(x)))
-                            .collect(),
-                    )
+                    let ints = buf[..right.min(n)].iter();
+                    (s, l, ints.map(|&x| Some(Stored::Int(x))).collect())
                 }
                 Main::Boolean => {
                     // read back as bytes: the FMU must write 0 or 1
-                    let mut buf = vec![SENTINEL_BYTE; len];
-                    let (s, l) = logged(|| {
-                        (self.api.get_boolean)(
-                            c,
-                            vrs.as_ptr(),
-                            vrs.len(),
-                            buf.as_mut_ptr() as *mut bool,
-                            n,
-                        )
+                    let (s, l, buf) = self.get_guarded(&name, SENTINEL_BYTE, len, n, |b| {
+                        (self.api.get_boolean)(c, vrs.as_ptr(), vrs.len(), b as *mut bool, n)
                     });
-                    if buf[n..].iter().any(|&x| x != SENTINEL_BYTE) {
-                        self.fail(&format!("{name} wrote past nValues = {n}"));
-                    }
                     if success(s) {
                         if let Some(b) = buf[..n].iter().find(|&&b| b > 1) {
                             self.fail(&format!("{name} returned the Boolean byte {b:#x}"));
@@ -1162,13 +1030,9 @@ impl Harness<'_> {
                 }
                 Main::String => {
                     let sentinel = &SENTINEL_STRING as *const u8 as S;
-                    let mut buf = vec![sentinel; len];
-                    let (s, l) = logged(|| {
-                        (self.api.get_string)(c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr(), n)
+                    let (s, l, buf) = self.get_guarded(&name, sentinel, len, n, |b| {
+                        (self.api.get_string)(c, vrs.as_ptr(), vrs.len(), b, n)
                     });
-                    if buf[n..].iter().any(|&x| x != sentinel) {
-                        self.fail(&format!("{name} wrote past nValues = {n}"));
-                    }
                     let mut answer = Vec::new();
                     if success(s) {
                         for &p in &buf[..right.min(n)] {
@@ -1186,7 +1050,7 @@ impl Harness<'_> {
                 }
             }
         };
-        if let Some(vr) = vrs.iter().find(|&&vr| self.model.find(ty, vr).is_none()) {
+        if let Some(vr) = self.model.described.unknown(ty, &vrs) {
             self.refuse(
                 &name,
                 s,
@@ -1219,6 +1083,24 @@ impl Harness<'_> {
         self.check(Call::Get, &name, s, l, None);
     }
 
+    /// Calls the get `name` into `len` values of `sentinel`; fails if it wrote past
+    /// the first `n`.
+    fn get_guarded<T: Copy + PartialEq>(
+        &self,
+        name: &str,
+        sentinel: T,
+        len: usize,
+        n: usize,
+        get: impl FnOnce(*mut T) -> St,
+    ) -> (St, Logged, Vec<T>) {
+        let mut buf = vec![sentinel; len];
+        let (s, l) = logged(|| get(buf.as_mut_ptr()));
+        if buf[n..].iter().any(|&x| x != sentinel) {
+            self.fail(&format!("{name} wrote past nValues = {n}"));
+        }
+        (s, l, buf)
+    }
+
     /// Checks a set's status against the variables' rules, records what it stored, then
     /// checks the state machine.
     fn after_set(&mut self, t: Main, vrs: &[Vr], n: usize, values: &[Stored], s: St, l: Logged) {
@@ -1232,25 +1114,13 @@ impl Harness<'_> {
                 &format!("nValues is {n}, the variables have {right}"),
             );
         }
-        for &vr in vrs {
-            let Some(v) = self.model.find(ty, vr) else {
-                self.refuse(
-                    &name,
-                    s,
-                    &format!("value reference {vr} is no {t:?} variable"),
-                );
-                continue;
-            };
-            if !self.possible.states().any(|st| Model3::settable(&v.v, st)) {
-                self.refuse(
-                    &name,
-                    s,
-                    &format!(
-                        "{} ({}, {}) cannot be set there",
-                        v.v.name, v.v.causality, v.v.variability
-                    ),
-                );
-            }
+        let possible = self.core.possible;
+        for why in self
+            .model
+            .described
+            .unsettable(ty, vrs, possible, Model3::settable)
+        {
+            self.refuse(&name, s, &why);
         }
         if n == right
             && values
@@ -1266,16 +1136,19 @@ impl Harness<'_> {
             let count = self.model.find(ty, vr).map_or(1, |v| v.count);
             for e in 0..count {
                 if stored {
-                    self.known.stored.insert((vr, e), values[at + e].clone());
+                    self.core
+                        .known
+                        .stored
+                        .insert((vr, e), values[at + e].clone());
                 } else {
-                    self.known.stored.remove(&(vr, e));
+                    self.core.known.stored.remove(&(vr, e));
                 }
             }
             if let (true, Some((h_vr, _)), Some(Stored::Real(h))) =
-                (stored, self.model.internal_step, values.get(at))
+                (stored, self.model.described.internal_step, values.get(at))
             {
                 if vr == h_vr && t == Main::Float64 {
-                    self.known.internal_step = Some(*h);
+                    self.core.known.internal_step = Some(*h);
                 }
             }
             at += count;
@@ -1298,7 +1171,7 @@ impl Harness<'_> {
         let stored: Vec<Stored> = (0..n.max(right))
             .map(|i| conv(&pattern[i % pattern.len()]))
             .collect();
-        let c = self.instance;
+        let c = self.core.instance;
         // SAFETY: arrays of nvr references and of at least nValues values.
         let (s, l) = unsafe {
             match t {
@@ -1352,7 +1225,7 @@ impl Harness<'_> {
         let right = self.model.right_n(VarType::Boolean, &vrs);
         let n = nv.apply(right).min(MAX_VALUES);
         let raw: Vec<u8> = (0..n.max(right)).map(|i| bytes[i % bytes.len()]).collect();
-        let c = self.instance;
+        let c = self.core.instance;
         // SAFETY: arrays of nvr references and of at least nValues bytes.
         let (s, l) = logged(|| unsafe {
             (self.api.set_boolean)(c, vrs.as_ptr(), vrs.len(), raw.as_ptr() as *const bool, n)
@@ -1373,7 +1246,7 @@ impl Harness<'_> {
         let mut buf = vec![u64::from_ne_bytes([fill; 8]); n.max(vrs.len()) + GUARD];
         let before = buf.clone();
         let f = if get { ty.get } else { ty.set };
-        let c = self.instance;
+        let c = self.core.instance;
         // SAFETY: a buffer of more than nValues 8-byte slots.
         let (s, l) = logged(|| unsafe { f(c, vrs.as_ptr(), vrs.len(), buf.as_mut_ptr(), n) });
         let name = format!("fmi3{}{}", if get { "Get" } else { "Set" }, ty.name);
@@ -1411,7 +1284,7 @@ impl Harness<'_> {
         let int = vec![0i32; right];
         let boolean = vec![0u8; right];
         let strings = vec![c"table.csv".as_ptr(); right];
-        let c = self.instance;
+        let c = self.core.instance;
         let values_null = !null_vrs;
         let p = |v: *const u8| if values_null { std::ptr::null() } else { v };
         // SAFETY: null arrays are the case under test; the FMU must check them. The other
@@ -1448,27 +1321,24 @@ impl Harness<'_> {
         self.refuse(&name, s, "an array is null");
         if !get && !success(s) {
             for &vr in &vrs {
-                self.known.stored.retain(|k, _| k.0 != vr);
+                self.core.known.stored.retain(|k, _| k.0 != vr);
             }
         }
         self.check(if get { Call::Get } else { Call::Set }, &name, s, l, None);
     }
 
     fn do_step(&mut self, start: Option<Real>, h: Real, flags: u8) {
-        let h = h.value();
-        if let Some(hi) = self.known.internal_step {
-            let m = h / hi;
-            if m.is_finite() && m > MAX_SUBSTEPS && m <= 2e9 {
-                return;
-            }
+        let h = h.among(REALS);
+        if driver::too_long(h, self.core.known.internal_step) {
+            return;
         }
         let t = match start {
-            None => self.known.time.unwrap_or(0.0),
-            Some(x) => x.value(),
+            None => self.core.known.time.unwrap_or(0.0),
+            Some(x) => x.among(REALS),
         };
         let mut news = [SENTINEL_BYTE; 3];
         let mut last = f64::from_bits(SENTINEL_REAL);
-        let c = self.instance;
+        let c = self.core.instance;
         let p = news.as_mut_ptr() as *mut bool;
         // SAFETY: four valid out-arguments, the Booleans read back as bytes.
         let (s, l) = logged(|| unsafe {
@@ -1495,7 +1365,7 @@ impl Harness<'_> {
                     t + h
                 ));
             }
-            if let Some(stop) = self.known.stop {
+            if let Some(stop) = self.core.known.stop {
                 if t + h > stop + 1e-9 * stop.abs().max(1.0) {
                     self.fail(&format!(
                         "{name} computed to {} past the stop time {stop}",
@@ -1503,76 +1373,11 @@ impl Harness<'_> {
                     ));
                 }
             }
-            self.known.time = Some(last);
+            self.core.known.time = Some(last);
         } else if s != ffi::fmi3Status_fmi3Discard {
-            self.known.time = None;
+            self.core.known.time = None;
         }
         self.check(Call::DoStep, name, s, l, None);
-    }
-
-    fn get_state(&mut self, i: usize) {
-        let mut p = self.slots[i]
-            .as_ref()
-            .map_or(std::ptr::null_mut(), |s| s.state);
-        // SAFETY: p is null or a state of this instance.
-        let (s, l) = logged(|| unsafe { (self.api.get_fmu_state)(self.instance, &mut p) });
-        if success(s) {
-            if p.is_null() {
-                self.fail("fmi3GetFMUState succeeded without a state");
-            }
-            self.slots[i] = Some(Slot {
-                state: p,
-                possible: self.possible,
-                known: self.known.clone(),
-            });
-        }
-        self.check(Call::FmuState, "fmi3GetFMUState", s, l, None);
-    }
-
-    fn set_state(&mut self, i: usize) {
-        let (p, restored) = match &self.slots[i] {
-            Some(s) => (s.state, Some(s.possible)),
-            None => (std::ptr::null_mut(), None),
-        };
-        // SAFETY: p is null or a state of this instance.
-        let (s, l) = logged(|| unsafe { (self.api.set_fmu_state)(self.instance, p) });
-        if p.is_null() {
-            self.refuse("fmi3SetFMUState", s, "the state is null");
-        }
-        match (&self.slots[i], success(s)) {
-            (Some(slot), true) => self.known = slot.known.clone(),
-            (_, false) if s != ffi::fmi3Status_fmi3Discard && !p.is_null() => {
-                // an error part-way: the values may be either's
-                self.known.stored.clear();
-                self.known.time = None;
-            }
-            _ => {}
-        }
-        self.check(
-            Call::FmuState,
-            "fmi3SetFMUState",
-            s,
-            l,
-            restored.or(Some(self.possible)),
-        );
-    }
-
-    fn free_slot(&mut self, i: usize) {
-        if self.slots[i].is_some() {
-            return self.free_state(i);
-        }
-        let mut p: ffi::fmi3FMUState = std::ptr::null_mut();
-        // SAFETY: freeing a null state is ignored by the standard.
-        let (s, l) = logged(|| unsafe { (self.api.free_fmu_state)(self.instance, &mut p) });
-        if !self.instance.is_null()
-            && self.possible.all_admit(Call::FmuState, &self.caps)
-            && !success(s)
-        {
-            self.fail(&format!(
-                "fmi3FreeFMUState of a null state returned {s}, not ignored"
-            ));
-        }
-        self.check(Call::FmuState, "fmi3FreeFMUState", s, l, None);
     }
 
     fn set_debug_logging(&mut self, flags: u8, cats: &[u8]) {
@@ -1603,7 +1408,7 @@ impl Harness<'_> {
         if on {
             self.may_log = true;
         }
-        let c = self.instance;
+        let c = self.core.instance;
         // SAFETY: n valid C strings (or a null array, the case under test).
         let (s, l) = logged(|| unsafe { (self.api.set_debug_logging)(c, on, ptrs.len(), p) });
         if null {
@@ -1633,7 +1438,7 @@ impl Harness<'_> {
             } else {
                 "fmi3InstantiateScheduledExecution"
             };
-            let token = self.model.token.as_ptr();
+            let token = self.model.described.token.as_ptr();
             let res = CString::new(self.resources).expect("no NUL");
             let saved = self.may_log;
             self.may_log = logging_on;
@@ -1695,55 +1500,55 @@ impl Harness<'_> {
         {
             panic!("harness: {} is in the list of unsupported functions, yet the model description declares it", u.name);
         }
-        let c = self.instance;
+        let c = self.core.instance;
         let mut scratch = Scratch::new(vr);
         // SAFETY: the wrapper passes small valid arrays.
         let (s, l) = logged(|| unsafe { (u.f)(c, &mut scratch) });
         self.check(u.call, u.name, s, l, None);
     }
 
-    fn apply(&mut self, op: &Op3) -> bool {
-        let c = self.instance;
+    fn apply_op(&mut self, op: &Op3) -> bool {
+        let c = self.core.instance;
         match op {
             Op3::Instantiate(i) => self.instantiate(*i),
             Op3::FreeInstance(mode) => {
                 if mode & 1 == 0 {
                     // SAFETY: a null instance is ignored by the standard.
                     let ((), l) =
-                        logged(|| unsafe { (self.api.free_instance)(std::ptr::null_mut()) });
+                        logged(|| unsafe { (self.api.states.free_instance)(std::ptr::null_mut()) });
                     self.check_log("fmi3FreeInstance(NULL)", l);
                 } else {
                     // the instance frees its states itself ("frees all the allocated memory")
-                    for slot in &mut self.slots {
+                    for slot in &mut self.core.slots {
                         *slot = None;
                     }
                     // SAFETY: the instance came from this API (or is null).
-                    let ((), l) = logged(|| unsafe { (self.api.free_instance)(c) });
+                    let ((), l) = logged(|| unsafe { (self.api.states.free_instance)(c) });
                     self.check_log("fmi3FreeInstance", l);
-                    self.instance = std::ptr::null_mut();
+                    self.core.instance = std::ptr::null_mut();
                     return false;
                 }
             }
             Op3::SetDebugLogging(flags, cats) => self.set_debug_logging(*flags, cats),
             Op3::EnterInitializationMode(flags, tol, start, stop) => {
-                let (t0, t1) = (start.value(), stop.value());
+                let (t0, t1) = (start.among(REALS), stop.among(REALS));
                 let stop_defined = flags & 2 != 0;
                 // SAFETY: an instance of this API (or null).
                 let (s, l) = logged(|| unsafe {
                     (self.api.enter_initialization_mode)(
                         c,
                         flags & 1 != 0,
-                        tol.value(),
+                        tol.among(REALS),
                         t0,
                         stop_defined,
                         t1,
                     )
                 });
                 if success(s) {
-                    self.known.time = Some(t0);
-                    self.known.stop = stop_defined.then_some(t1);
+                    self.core.known.time = Some(t0);
+                    self.core.known.stop = stop_defined.then_some(t1);
                 } else if s != ffi::fmi3Status_fmi3Discard {
-                    self.known.time = None;
+                    self.core.known.time = None;
                 }
                 self.check(
                     Call::EnterInitializationMode,
@@ -1774,8 +1579,8 @@ impl Harness<'_> {
                 let (s, l) = logged(|| unsafe { (self.api.reset)(c) });
                 if s != ffi::fmi3Status_fmi3Discard {
                     // the start values again, or (after an error) unknown
-                    self.known = Known {
-                        internal_step: self.model.internal_step.map(|(_, h)| h),
+                    self.core.known = Known {
+                        internal_step: self.model.described.internal_step.map(|(_, h)| h),
                         ..Known::default()
                     };
                 }
@@ -1786,10 +1591,10 @@ impl Harness<'_> {
             Op3::GetBoolean(p, n) => self.get_values(Main::Boolean, p, *n),
             Op3::GetString(p, n) => self.get_values(Main::String, p, *n),
             Op3::SetFloat64(p, n, v) => {
-                self.set_values(Main::Float64, p, *n, v, |x| Stored::Real(x.value()))
+                self.set_values(Main::Float64, p, *n, v, |x| Stored::Real(x.among(REALS)))
             }
             Op3::SetInt32(p, n, v) => {
-                self.set_values(Main::Int32, p, *n, v, |x| Stored::Int(x.value()))
+                self.set_values(Main::Int32, p, *n, v, |x| Stored::Int(x.among(INTS)))
             }
             Op3::SetBoolean(p, n, v) => self.set_booleans(p, *n, v),
             Op3::SetString(p, n, v) => self.set_values(Main::String, p, *n, v, |x| match x {
@@ -1827,26 +1632,14 @@ impl Harness<'_> {
 /// resources in a temporary folder holding a small force table `table.csv`), then frees
 /// everything.
 pub fn run(target: &Target3, data: &[u8]) {
-    thread_local! {
-        // by model description (one per fuzz target; the tests run both)
-        static MODELS: RefCell<HashMap<usize, &'static Model3>> = RefCell::new(HashMap::new());
-    }
-    let key = target.model_description.as_ptr() as usize;
-    let model: &'static Model3 = MODELS.with(|m| {
-        *m.borrow_mut()
-            .entry(key)
-            .or_insert_with(|| Box::leak(Box::new(Model3::new(target))))
-    });
+    let model = driver::model(target.model_description, || Model3::new(target));
     let resources = format!("{}/", crate::resources::dir().display());
     LOG.with(|l| *l.borrow_mut() = LogState::default());
     let mut h = Harness {
         api: &target.api,
         model,
-        instance: std::ptr::null_mut(),
-        possible: Possible::only(State::Instantiated),
+        core: Core::new(Possible::only(State::Instantiated), Known::default()),
         caps: model.caps,
-        known: Known::default(),
-        slots: Default::default(),
         may_log: false,
         errors_logged: false,
         resources: &resources,
@@ -1857,34 +1650,12 @@ pub fn run(target: &Target3, data: &[u8]) {
         token: 0,
         resource: 0,
     });
-    if h.instance.is_null() {
+    if h.core.instance.is_null() {
         panic!("fmi3InstantiateCoSimulation failed: {:?}", log_text());
     }
-    // BOOMSIM_FUZZ_TRACE=1: print each call and its outcome (to read a finding)
-    let trace = std::env::var_os("BOOMSIM_FUZZ_TRACE").is_some();
     let mut r = Reader::new(data);
-    for _ in 0..MAX_OPS {
-        if r.is_empty() {
-            break;
-        }
-        let op = Op3::read(&mut r);
-        if trace {
-            eprintln!("{op:?}");
-        }
-        let go_on = h.apply(&op);
-        if trace {
-            eprintln!(
-                "  -> {:?}, time {:?}, log {:?}",
-                h.possible.states().collect::<Vec<_>>(),
-                h.known.time,
-                log_text()
-            );
-        }
-        if !go_on {
-            return;
-        }
-    }
-    h.release();
+    let ops = std::iter::from_fn(|| (!r.is_empty()).then(|| Op3::read(&mut r)));
+    driver::drive(&mut h, ops);
 }
 
 /// Runs the seeds `scripts/fuzz_seeds.sh` wrote into `fuzz/corpus/<name>` (the tests in

@@ -76,4 +76,24 @@ impl<S: StateList> StateSet<S> {
     pub fn states(self) -> impl Iterator<Item = S> {
         S::ALL.iter().copied().filter(move |&s| self.contains(s))
     }
+
+    /// The set after a call: every state of the set that `admits` it, moved by `next`, or
+    /// the set `restored` in their stead (an FMU state set back); `None` when no state of
+    /// the set admits the call.
+    pub fn moved(
+        self,
+        admits: impl Fn(S) -> bool,
+        next: impl Fn(S) -> S,
+        restored: Option<Self>,
+    ) -> Option<Self> {
+        let mut moved = None;
+        for s in self.states().filter(|&s| admits(s)) {
+            let after = moved.unwrap_or_else(Self::empty);
+            moved = Some(match restored {
+                Some(r) => after.union(r),
+                None => after.with(next(s)),
+            });
+        }
+        moved
+    }
 }
