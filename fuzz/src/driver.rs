@@ -353,8 +353,8 @@ pub trait Harness {
     fn state_fns(&self) -> &StateFns;
     /// Runs one call of the FMU and notes what it logged meanwhile.
     fn logged<R>(&self, f: impl FnOnce() -> R) -> (R, Self::Logged);
-    /// Checks the logger's conduct during the call `name`.
-    fn check_log(&self, name: &str, logged: Self::Logged);
+    /// Checks the logger's conduct during the call `name` (by default nothing).
+    fn check_log(&self, _name: &str, _logged: Self::Logged) {}
     /// Checks the status of an FMU-state function against the oracle and moves it;
     /// `restored` for the set.
     fn check_state_call(
@@ -368,10 +368,10 @@ pub trait Harness {
     fn fail(&self, what: &str) -> !;
     /// `call` returned `s` although `why`: a finding unless the status refuses.
     fn refuse(&self, call: &str, s: Status, why: &str);
-    /// After the set of a saved state (not null) failed with `s`.
-    fn state_set_failed(&mut self, s: Status);
-    /// After the free of a null state returned `s`.
-    fn null_state_freed(&mut self, s: Status);
+    /// After the set of a saved state (not null) failed with `s` (by default nothing).
+    fn state_set_failed(&mut self, _s: Status) {}
+    /// After the free of a null state returned `s` (by default nothing).
+    fn null_state_freed(&mut self, _s: Status) {}
     /// Applies one call; false when the input ends there (the instance freed).
     fn apply(&mut self, op: &Self::Op) -> bool;
     /// What the trace prints after each call.

@@ -308,8 +308,6 @@ impl driver::Harness for Harness<'_> {
         (f(), ())
     }
 
-    fn check_log(&self, _: &str, (): ()) {}
-
     fn check_state_call(&mut self, _: &str, s: St, (): (), restored: Option<Possible>) {
         self.check(Call::FmuState, s, restored);
     }
@@ -325,10 +323,6 @@ impl driver::Harness for Harness<'_> {
             log_text(&self.log)
         );
     }
-
-    fn state_set_failed(&mut self, _: St) {}
-
-    fn null_state_freed(&mut self, _: St) {}
 
     fn apply(&mut self, op: &Op) -> bool {
         self.apply_op(op);
