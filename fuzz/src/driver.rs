@@ -503,3 +503,29 @@ pub fn drive<H: Harness>(h: &mut H, ops: impl Iterator<Item = impl std::borrow::
     }
     h.release();
 }
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn each_version_picks_among_its_own_special_values() {
+        // FMI 2.0 among 22 reals and 8 integers, FMI 3.0 among all: the corpora's inputs
+        // keep their meaning
+        assert_eq!(Real::Special(22).among(22), 0.0);
+        assert_eq!(Real::Special(22).among(SPECIAL_REALS.len()), 1000.0);
+        assert_eq!(Int::Special(8).among(8), 0);
+        assert_eq!(Int::Special(8).among(SPECIAL_INTS.len()), 10);
+        assert!(Real::Raw(f64::NAN).among(22).is_nan());
+    }
+
+    #[test]
+    fn a_step_of_more_than_the_bound_of_internal_steps_is_not_made() {
+        assert!(!too_long(1.0, None));
+        assert!(!too_long(MAX_SUBSTEPS * 1e-3, Some(1e-3)));
+        assert!(too_long(2.0 * MAX_SUBSTEPS * 1e-3, Some(1e-3)));
+        // beyond 2·10⁹ internal steps the FMU refuses the step itself
+        assert!(!too_long(3e9, Some(1.0)));
+        assert!(!too_long(f64::INFINITY, Some(1.0)));
+    }
+}
