@@ -1,115 +1,39 @@
-//! One FMU instance and the generic bodies of every exported `fmi2*` function.
+//! The bodies of the exported `fmi2*` functions that FMI 2.0 has in its own way, over the
+//! shared instance shell (`fmu_export::instance`).
 //!
-//! The [`crate::export_fmu`] macro defines the C symbols and forwards to these functions.
-//! Every body runs inside [`guard`], which checks the component pointer and the state
-//! machine and catches panics: a panic is logged and returned as `fmi2Fatal`, and the
-//! instance then only accepts `fmi2FreeInstance`.
+//! The [`crate::export_fmu`] macro defines the C symbols and forwards to these functions,
+//! or to the shell's for the calls alike in both versions. Every body runs inside the
+//! shell's guard, which checks the component pointer and the state machine and catches
+//! panics: a panic is logged and returned as `fmi2Fatal`, and the instance then only
+//! accepts `fmi2FreeInstance`.
 
-use crate::logger::{Level, Logger};
-use crate::session::{catch_panic, Failure, Phase, SavedStates, Session};
-use crate::state::{allowed, Func, State};
-use crate::variables::{c_str, Kind, Value};
-use crate::{Context, Model};
+use crate::state::{Func, State};
+use crate::version::Fmi2;
 use fmi_sys::fmi2 as ffi;
+use fmu_export::instance::{self as shell, Outcome};
+use fmu_export::logger::{Level, Logger};
+use fmu_export::session::{catch_panic, Session};
+use fmu_export::variables::{c_str, Kind, Value};
+use fmu_export::{Context, Model, Version};
 use std::ffi::CString;
 
-const OK: ffi::fmi2Status = ffi::fmi2Status_fmi2OK;
-const WARNING: ffi::fmi2Status = ffi::fmi2Status_fmi2Warning;
+const OK: ffi::fmi2Status = Fmi2::OK;
 const DISCARD: ffi::fmi2Status = ffi::fmi2Status_fmi2Discard;
-const ERROR: ffi::fmi2Status = ffi::fmi2Status_fmi2Error;
-const FATAL: ffi::fmi2Status = ffi::fmi2Status_fmi2Fatal;
 
-/// Everything an instance holds; `fmi2Component` points to one of these.
-pub struct Instance<M: Model> {
-    logger: Logger,
-    state: State,
-    session: Session<M>,
-    /// The FMU states handed out and not freed (freed with the instance).
-    states: SavedStates<M, State>,
-    /// Strings handed out by fmi2GetString (valid until the next call).
-    string_buffer: Vec<CString>,
-}
+/// An FMI 2.0 instance; `fmi2Component` points to one of these.
+pub type Instance<M> = shell::Instance<M, Fmi2>;
 
-/// Result of a function body: status on success, the failure otherwise.
-type Outcome = Result<ffi::fmi2Status, Failure>;
-
-impl<M: Model> Instance<M> {
-    /// Logs a refused or failed call. A refused call (bad arguments, wrong state) changes
-    /// nothing; a failure inside the model moves the instance to `Error`.
-    fn fail(&mut self, func: Func, failure: Failure) -> ffi::fmi2Status {
-        let message = match failure {
-            Failure::Refused(m) => m,
-            Failure::Model(m) => {
-                self.state = State::Error;
-                m
-            }
-        };
-        self.logger
-            .log(Level::Error, &format!("{}: {message}", func.c_name()));
-        ERROR
-    }
-
-    /// Logs the model's pending warnings; `fmi2Warning` if there were any, else `fmi2OK`.
-    fn report_warnings(&mut self) -> ffi::fmi2Status {
-        if self.session.log_warnings(&self.logger) {
-            WARNING
-        } else {
-            OK
-        }
-    }
-
-    /// Brings the outputs up to date when they are read during initialisation.
-    fn refresh_outputs(&mut self) -> Result<(), String> {
-        if self.state == State::InitializationMode {
-            self.session.refresh_outputs()?;
-        }
-        Ok(())
-    }
-
-    /// The state as far as setting values is concerned.
-    fn phase(&self) -> Phase {
-        match self.state {
-            State::Instantiated => Phase::Instantiated,
-            State::InitializationMode => Phase::Initialization,
-            State::StepComplete => Phase::Stepping,
-            _ => Phase::Closed,
-        }
-    }
-}
-
-/// Runs `body` for the instance behind `c` if `func` is allowed in its state.
+/// Runs `body` for the instance behind `c` if `func` is allowed in its state (the shell's
+/// guard, with the function's C name).
 ///
 /// # Safety
 /// `c` must be null or a pointer returned by [`instantiate`] for the same `M` and not freed.
 pub unsafe fn guard<M: Model>(
     c: ffi::fmi2Component,
     func: Func,
-    body: impl FnOnce(&mut Instance<M>) -> Outcome,
+    body: impl FnOnce(&mut Instance<M>) -> Outcome<Fmi2>,
 ) -> ffi::fmi2Status {
-    if c.is_null() {
-        return ERROR;
-    }
-    // SAFETY: the caller guarantees `c` came from `instantiate::<M>`.
-    let inst = unsafe { &mut *(c as *mut Instance<M>) };
-    if !allowed(func, inst.state) {
-        let message = format!("not allowed in state {:?}", inst.state);
-        return inst.fail(func, Failure::Refused(message));
-    }
-    if inst.logger.traces_calls() {
-        inst.logger.log(Level::Call, func.c_name());
-    }
-    match catch_panic(|| body(&mut *inst)) {
-        Ok(Ok(status)) => status,
-        Ok(Err(failure)) => inst.fail(func, failure),
-        Err(what) => {
-            inst.logger.log(
-                Level::Fatal,
-                &format!("{}: internal error (panic): {what}", func.c_name()),
-            );
-            inst.state = State::Fatal;
-            FATAL
-        }
-    }
+    unsafe { shell::guard::<M, Fmi2>(c, func.call(), body) }
 }
 
 /// fmi2Instantiate: checks type and GUID; returns null (after logging) on any problem.
@@ -135,7 +59,8 @@ pub unsafe fn instantiate<M: Model>(
             (f.logger, f.componentEnvironment)
         };
         let name = unsafe { c_str(instance_name) }.unwrap_or("").to_string();
-        let logger = Logger::new(callback, environment, &name, logging_on != 0);
+        // errors and warnings always go out; loggingOn turns call traces on
+        let logger = Logger::<Fmi2>::new(callback, environment, &name, true, logging_on != 0);
         let refuse = |message: String| {
             logger.log(Level::Error, &format!("fmi2Instantiate: {message}"));
             std::ptr::null_mut()
@@ -167,26 +92,9 @@ pub unsafe fn instantiate<M: Model>(
             Ok(s) => s,
             Err(e) => return refuse(e),
         };
-        let inst = Box::new(Instance {
-            logger,
-            state: State::Instantiated,
-            session,
-            states: SavedStates::default(),
-            string_buffer: Vec::new(),
-        });
-        Box::into_raw(inst) as ffi::fmi2Component
+        Instance::<M>::into_pointer(logger, session, ())
     });
     result.unwrap_or(std::ptr::null_mut())
-}
-
-/// fmi2FreeInstance.
-///
-/// # Safety
-/// `c` null or from [`instantiate`] for `M`, not used afterwards.
-pub unsafe fn free_instance<M: Model>(c: ffi::fmi2Component) {
-    if !c.is_null() {
-        let _ = catch_panic(|| drop(unsafe { Box::from_raw(c as *mut Instance<M>) }));
-    }
 }
 
 /// fmi2SetDebugLogging.
@@ -207,7 +115,7 @@ pub unsafe fn set_debug_logging<M: Model>(
             let list: Vec<String> = (0..n)
                 .map(|i| c_str(*categories.add(i)).unwrap_or("").to_string())
                 .collect();
-            inst.logger.set_debug(on != 0, &list)?;
+            inst.logger.switch_call_traces(on != 0, &list)?;
             Ok(OK)
         })
     }
@@ -246,47 +154,6 @@ pub unsafe fn enter_initialization_mode<M: Model>(c: ffi::fmi2Component) -> ffi:
     }
 }
 
-/// fmi2ExitInitializationMode: the model checks its parameters and computes the outputs.
-///
-/// # Safety
-/// As [`guard`].
-pub unsafe fn exit_initialization_mode<M: Model>(c: ffi::fmi2Component) -> ffi::fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::ExitInitializationMode, |inst| {
-            inst.session.initialize()?;
-            inst.state = State::StepComplete;
-            Ok(inst.report_warnings())
-        })
-    }
-}
-
-/// fmi2Terminate.
-///
-/// # Safety
-/// As [`guard`].
-pub unsafe fn terminate<M: Model>(c: ffi::fmi2Component) -> ffi::fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::Terminate, |inst| {
-            inst.state = State::Terminated;
-            Ok(OK)
-        })
-    }
-}
-
-/// fmi2Reset: back to the freshly instantiated state with start values.
-///
-/// # Safety
-/// As [`guard`].
-pub unsafe fn reset<M: Model>(c: ffi::fmi2Component) -> ffi::fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::Reset, |inst| {
-            inst.session.reset()?;
-            inst.state = State::Instantiated;
-            Ok(OK)
-        })
-    }
-}
-
 /// Reads `n` values of one kind.
 ///
 /// # Safety
@@ -304,15 +171,18 @@ pub unsafe fn get<M: Model, T>(
             if n > 0 && (vr.is_null() || out.is_null()) {
                 return Err("null array with nvr > 0".to_string().into());
             }
-            inst.refresh_outputs()?;
-            inst.string_buffer.clear();
+            // outputs read during initialisation are brought up to date first
+            if inst.state == State::InitializationMode {
+                inst.session.refresh_outputs()?;
+            }
+            inst.strings.clear();
             let store = &inst.session.store;
             for i in 0..n {
                 let r = *vr.add(i);
                 let pos = store
                     .position(kind, r)
                     .ok_or_else(|| format!("unknown {kind:?} value reference {r}"))?;
-                *out.add(i) = convert(store.value_at(pos), &mut inst.string_buffer);
+                *out.add(i) = convert(store.value_at(pos), &mut inst.strings);
             }
             Ok(OK)
         })
@@ -366,54 +236,6 @@ pub unsafe fn do_step<M: Model>(c: ffi::fmi2Component, t: f64, h: f64) -> ffi::f
         guard::<M>(c, Func::DoStep, |inst| {
             inst.session.step(t, h)?;
             Ok(inst.report_warnings())
-        })
-    }
-}
-
-/// fmi2GetFMUstate: a deep copy of the instance's evolving data.
-///
-/// # Safety
-/// As [`guard`]; `out` valid for one write.
-pub unsafe fn get_fmu_state<M: Model>(
-    c: ffi::fmi2Component,
-    out: *mut ffi::fmi2FMUstate,
-) -> ffi::fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::FmuState, |inst| {
-            inst.states.save(out, inst.state, &inst.session)?;
-            Ok(OK)
-        })
-    }
-}
-
-/// fmi2SetFMUstate: restores a copy made by fmi2GetFMUstate (also leaves the Error state).
-///
-/// # Safety
-/// As [`guard`]; `s` from [`get_fmu_state`] of the same FMU.
-pub unsafe fn set_fmu_state<M: Model>(
-    c: ffi::fmi2Component,
-    s: ffi::fmi2FMUstate,
-) -> ffi::fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::FmuState, |inst| {
-            (inst.state, inst.session) = inst.states.restore(s)?;
-            Ok(OK)
-        })
-    }
-}
-
-/// fmi2FreeFMUstate.
-///
-/// # Safety
-/// As [`guard`]; `s` null or pointing to a state from [`get_fmu_state`].
-pub unsafe fn free_fmu_state<M: Model>(
-    c: ffi::fmi2Component,
-    s: *mut ffi::fmi2FMUstate,
-) -> ffi::fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::FmuState, |inst| {
-            inst.states.free(s)?;
-            Ok(OK)
         })
     }
 }

@@ -1,76 +1,23 @@
-//! FMI 2.0 co-simulation export layer shared by the project's FMUs.
+//! FMI 2.0 co-simulation export layer of the project's FMUs, over the version-neutral core
+//! `fmu-export`: a translation between the C API and the core.
 //!
-//! A model implements [`Model`] (plain Rust: read parameters and inputs from a [`Store`],
-//! write outputs to it, advance in time) and calls [`export_fmu!`] once in its cdylib crate.
-//! This crate supplies every `fmi2*` entry point of FMI 2.0 co-simulation, the standard's
-//! instance state machine ([`state`]), value-reference dispatch with the causality and
-//! variability rules, logging through `fmi2CallbackLogger` ([`logger`]), FMU-state copies
-//! (`fmi2GetFMUstate`/`fmi2SetFMUstate`) and panic catching: no Rust panic crosses the C
-//! boundary; it is logged and returned as `fmi2Fatal`.
+//! A model implements `fmu_export::Model` and calls [`export_fmu!`] once in its cdylib
+//! crate. This crate supplies every `fmi2*` entry point of FMI 2.0 co-simulation, the
+//! standard's instance state machine ([`state`]), FMI 2.0 as the core's instance shell sees
+//! it ([`version`]: the status codes, `fmi2CallbackLogger`) and the bodies of the calls
+//! FMI 2.0 has in its own way ([`instance`]: instantiation, value-reference dispatch,
+//! `fmi2GetStatus`). The shell catches every panic: no Rust panic crosses the C boundary;
+//! it is logged and returned as `fmi2Fatal`.
 //!
 //! C types come from the `fmi-sys` crate (bindgen on the standard's headers).
 
-// `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
-
 pub mod instance;
-pub mod logger;
-pub mod session;
 pub mod state;
-pub mod variables;
+pub mod version;
 
 pub use fmi_sys::fmi2 as ffi;
-pub use variables::{Causality, Initial, Kind, Start, Store, Value, Variability, VariableInfo};
-
-/// What a model learns about its instance at instantiation.
-#[derive(Debug, Clone)]
-pub struct Context {
-    /// The instance name given by the environment.
-    pub instance_name: String,
-    /// The `fmuResourceLocation` URI (e.g. `file:///tmp/x/resources`), if given.
-    pub resource_location: Option<String>,
-}
-
-/// The experiment set up by fmi2SetupExperiment.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Experiment {
-    /// Start time (s).
-    pub start_time: f64,
-    /// Stop time (s), if the environment defined one.
-    pub stop_time: Option<f64>,
-}
-
-/// A co-simulation model. All methods are plain Rust; errors are messages that name the
-/// offending variable and value, and become `fmi2Error` with the message logged.
-pub trait Model: Clone + Send + 'static {
-    /// modelIdentifier (name of the shared library).
-    const MODEL_IDENTIFIER: &'static str;
-    /// The guid of the model description this binary was generated from.
-    const GUID: &'static str;
-
-    /// The variable table generated from the model description.
-    fn variables() -> &'static [VariableInfo];
-
-    /// A fresh model for an instance (fmi2Instantiate and fmi2Reset).
-    fn new(context: &Context) -> Result<Self, String>;
-
-    /// Checks the parameters and inputs in `store`, prepares the simulation from the
-    /// experiment's start time and writes the outputs at that time. Called at
-    /// fmi2ExitInitializationMode, and when outputs are read during initialisation after a
-    /// value changed.
-    fn initialize(&mut self, store: &mut Store, experiment: &Experiment) -> Result<(), String>;
-
-    /// Advances from `time` by `step` (s, > 0) with the inputs in `store` held over the
-    /// step, and writes the outputs at `time + step`.
-    fn do_step(&mut self, store: &mut Store, time: f64, step: f64) -> Result<(), String>;
-
-    /// Warnings raised by the last `initialize` or `do_step` (taken, so each is reported
-    /// once): the layer logs each through the environment's logger (category
-    /// `logStatusWarning`) and the call returns `fmi2Warning`.
-    fn take_warnings(&mut self) -> Vec<String> {
-        Vec::new()
-    }
-}
+pub use fmu_export;
+pub use version::Fmi2;
 
 /// Defines every FMI 2.0 co-simulation C entry point for the model type `$model`.
 /// Invoke once, in the FMU's cdylib crate.
@@ -83,10 +30,12 @@ macro_rules! export_fmu {
         pub mod fmi2_entry_points {
             use super::*;
             use $crate::ffi::*;
+            use $crate::fmu_export::instance as shell;
+            use $crate::fmu_export::variables::{Kind, Value};
             use $crate::instance as i;
             use $crate::state::Func;
-            use $crate::variables::{Kind, Value};
             type M = $model;
+            type V = $crate::Fmi2;
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
@@ -119,7 +68,7 @@ macro_rules! export_fmu {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { i::free_instance::<M>(c) }
+                unsafe { shell::free::<M, V>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetupExperiment(
@@ -138,15 +87,17 @@ macro_rules! export_fmu {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { i::exit_initialization_mode::<M>(c) }
+                unsafe {
+                    shell::exit_initialization_mode::<M, V>(c, Func::ExitInitializationMode.call())
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { i::terminate::<M>(c) }
+                unsafe { shell::terminate::<M, V>(c, Func::Terminate.call()) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { i::reset::<M>(c) }
+                unsafe { shell::reset::<M, V>(c, Func::Reset.call()) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetReal(
@@ -248,21 +199,21 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { i::get_fmu_state::<M>(c, s) }
+                unsafe { shell::get_fmu_state::<M, V>(c, Func::FmuState.call(), s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetFMUstate(
                 c: fmi2Component,
                 s: fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { i::set_fmu_state::<M>(c, s) }
+                unsafe { shell::set_fmu_state::<M, V>(c, Func::FmuState.call(), s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { i::free_fmu_state::<M>(c, s) }
+                unsafe { shell::free_fmu_state::<M, V>(c, Func::FmuState.call(), s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SerializedFMUstateSize(

@@ -4,6 +4,8 @@
 //! `fmi2Error` with a logged message and leaves the state unchanged. `fmi2DoStep` is
 //! synchronous here, so `stepInProgress` and `stepCanceled` are never entered.
 
+use fmu_export::instance::Call;
+
 /// Instance state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
@@ -77,6 +79,14 @@ impl Func {
             Func::DoStep => "fmi2DoStep",
             Func::CancelStep => "fmi2CancelStep",
             Func::GetStatus => "fmi2Get*Status",
+        }
+    }
+
+    /// The function as the shared guard sees it: its group and its C name.
+    pub fn call(self) -> Call<Func> {
+        Call {
+            func: self,
+            name: self.c_name(),
         }
     }
 }

@@ -1,8 +1,9 @@
 //! The FMI layer through its C entry points, with a toy model: calling sequence, setter
 //! rules, logging, FMU state copies and panic catching.
 
+use fmi2_export::export_fmu;
 use fmi2_export::ffi::*;
-use fmi2_export::*;
+use fmu_export::*;
 use std::ffi::{c_char, c_void, CStr};
 use std::sync::Mutex;
 

@@ -1,109 +1,41 @@
-//! One FMI 3.0 instance and the generic bodies of the exported `fmi3*` functions.
+//! The bodies of the exported `fmi3*` functions that FMI 3.0 has in its own way, over the
+//! shared instance shell (`fmu_export::instance`).
 //!
-//! The [`crate::export_fmu3`] macro defines the C symbols and forwards to these functions.
-//! Every body runs inside [`guard`], which checks the instance pointer and the state
-//! machine and catches panics: a panic is logged and returned as `fmi3Fatal`, and the
-//! instance then only accepts `fmi3FreeInstance`. The model, its values and the time are
-//! the [`Session`] the FMI 2.0 layer uses too.
+//! The [`crate::export_fmu3`] macro defines the C symbols and forwards to these functions,
+//! or to the shell's for the calls alike in both versions. Every body runs inside the
+//! shell's guard, which checks the instance pointer and the state machine and catches
+//! panics: a panic is logged and returned as `fmi3Fatal`, and the instance then only
+//! accepts `fmi3FreeInstance`. The model, its values and the time are the session the FMI
+//! 2.0 layer uses too.
 
-use crate::state::{allowed, Func, State};
+use crate::state::{Func, State};
 use crate::variables::{Entry, Index, Target, Variable3};
-use fmi2_export::logger::{Level, Logger};
-use fmi2_export::session::{catch_panic, Failure, Phase, SavedStates, Session};
-use fmi2_export::variables::c_str;
-use fmi2_export::{Context, Kind, Model, Value};
+use crate::version::Fmi3;
 use fmi_sys::fmi3 as ffi;
+use fmu_export::instance::{self as shell, Call, Outcome};
+use fmu_export::logger::{Level, Logger};
+use fmu_export::session::{catch_panic, Session};
+use fmu_export::variables::c_str;
+use fmu_export::{Context, Kind, Model, Value, Version};
 use std::ffi::{CStr, CString};
 
-const OK: ffi::fmi3Status = ffi::fmi3Status_fmi3OK;
-const WARNING: ffi::fmi3Status = ffi::fmi3Status_fmi3Warning;
-const ERROR: ffi::fmi3Status = ffi::fmi3Status_fmi3Error;
-const FATAL: ffi::fmi3Status = ffi::fmi3Status_fmi3Fatal;
+const OK: ffi::fmi3Status = Fmi3::OK;
 
-/// Everything an instance holds; `fmi3Instance` points to one of these.
-pub struct Instance<M: Model> {
-    logger: Logger,
-    state: State,
-    session: Session<M>,
-    index: Index,
-    /// Strings handed out by fmi3GetString (valid until the next call).
-    strings: Vec<CString>,
-    /// The FMU states handed out and not freed (freed with the instance).
-    states: SavedStates<M, State>,
-}
+/// An FMI 3.0 instance; `fmi3Instance` points to one of these.
+pub type Instance<M> = shell::Instance<M, Fmi3>;
 
-/// Result of a function body: status on success, the failure otherwise.
-type Outcome = Result<ffi::fmi3Status, Failure>;
-
-impl<M: Model> Instance<M> {
-    /// Logs a refused or failed call; a model failure moves the instance to `Error`.
-    fn fail(&mut self, name: &str, failure: Failure) -> ffi::fmi3Status {
-        let message = match failure {
-            Failure::Refused(m) => m,
-            Failure::Model(m) => {
-                self.state = State::Error;
-                m
-            }
-        };
-        self.logger.log(Level::Error, &format!("{name}: {message}"));
-        ERROR
-    }
-
-    /// Logs the model's pending warnings; `fmi3Warning` if there were any.
-    fn report_warnings(&mut self) -> ffi::fmi3Status {
-        if self.session.log_warnings(&self.logger) {
-            WARNING
-        } else {
-            OK
-        }
-    }
-
-    /// The state as far as setting values is concerned.
-    fn phase(&self) -> Phase {
-        match self.state {
-            State::Instantiated => Phase::Instantiated,
-            State::InitializationMode => Phase::Initialization,
-            State::StepMode => Phase::Stepping,
-            _ => Phase::Closed,
-        }
-    }
-}
-
-/// Runs `body` for the instance behind `c` if `func` is allowed in its state; `name` is
-/// the C function's name, for messages.
+/// Runs `body` for the instance behind `c` if `func` is allowed in its state (the shell's
+/// guard); `name` is the C function's name, for messages.
 ///
 /// # Safety
 /// `c` must be null or a pointer returned by [`instantiate`] for the same `M` and not freed.
 pub unsafe fn guard<M: Model>(
     c: ffi::fmi3Instance,
     func: Func,
-    name: &str,
-    body: impl FnOnce(&mut Instance<M>) -> Outcome,
+    name: &'static str,
+    body: impl FnOnce(&mut Instance<M>) -> Outcome<Fmi3>,
 ) -> ffi::fmi3Status {
-    if c.is_null() {
-        return ERROR;
-    }
-    // SAFETY: the caller guarantees `c` came from `instantiate::<M>`.
-    let inst = unsafe { &mut *(c as *mut Instance<M>) };
-    if !allowed(func, inst.state) {
-        let message = format!("not allowed in state {:?}", inst.state);
-        return inst.fail(name, Failure::Refused(message));
-    }
-    if inst.logger.traces_calls() {
-        inst.logger.log(Level::Call, name);
-    }
-    match catch_panic(|| body(&mut *inst)) {
-        Ok(Ok(status)) => status,
-        Ok(Err(failure)) => inst.fail(name, failure),
-        Err(what) => {
-            inst.logger.log(
-                Level::Fatal,
-                &format!("{name}: internal error (panic): {what}"),
-            );
-            inst.state = State::Fatal;
-            FATAL
-        }
-    }
+    unsafe { shell::guard::<M, Fmi3>(c, Call { func, name }, body) }
 }
 
 /// A slice from a C array of `n` elements (`None` for NULL with `n > 0`).
@@ -138,6 +70,16 @@ pub fn path_to_file_uri(path: &[u8]) -> String {
     uri
 }
 
+/// An instance's logger: with `logging_on` errors and warnings go out, without it nothing
+/// does; call traces only once fmi3SetDebugLogging asks for them.
+fn logger(
+    callback: ffi::fmi3LogMessageCallback,
+    environment: ffi::fmi3InstanceEnvironment,
+    logging_on: bool,
+) -> Logger<Fmi3> {
+    Logger::new(callback, environment, "", logging_on, false)
+}
+
 /// The arguments of fmi3InstantiateCoSimulation that this layer reads.
 pub struct Instantiation {
     /// instanceName.
@@ -168,7 +110,7 @@ pub unsafe fn instantiate<M: Model>(
     args: Instantiation,
 ) -> ffi::fmi3Instance {
     catch_panic(|| {
-        let logger = Logger::new3(args.log_message, args.environment, args.logging_on);
+        let logger = logger(args.log_message, args.environment, args.logging_on);
         let refuse = |message: String| {
             logger.log(Level::Error, &format!("fmi3InstantiateCoSimulation: {message}"));
             std::ptr::null_mut()
@@ -206,15 +148,7 @@ pub unsafe fn instantiate<M: Model>(
             Ok(b) => b,
             Err(e) => return refuse(e),
         };
-        let inst = Box::new(Instance {
-            logger,
-            state: State::Instantiated,
-            session,
-            index,
-            strings: Vec::new(),
-            states: SavedStates::default(),
-        });
-        Box::into_raw(inst) as ffi::fmi3Instance
+        Instance::<M>::into_pointer(logger, session, index)
     })
     .unwrap_or(std::ptr::null_mut())
 }
@@ -231,7 +165,7 @@ pub unsafe fn instantiate_unsupported(
     log_message: ffi::fmi3LogMessageCallback,
 ) -> ffi::fmi3Instance {
     let _ = catch_panic(|| {
-        Logger::new3(log_message, environment, logging_on).log(
+        logger(log_message, environment, logging_on).log(
             Level::Error,
             &format!("{name}: this FMU provides co-simulation only"),
         )
@@ -239,17 +173,7 @@ pub unsafe fn instantiate_unsupported(
     std::ptr::null_mut()
 }
 
-/// fmi3FreeInstance.
-///
-/// # Safety
-/// `c` null or from [`instantiate`] for `M`, not used afterwards.
-pub unsafe fn free_instance<M: Model>(c: ffi::fmi3Instance) {
-    if !c.is_null() {
-        let _ = catch_panic(|| drop(unsafe { Box::from_raw(c as *mut Instance<M>) }));
-    }
-}
-
-/// fmi3SetDebugLogging (see [`Logger::set_debug3`]).
+/// fmi3SetDebugLogging (see [`Logger::switch_categories`]).
 ///
 /// # Safety
 /// As [`guard`]; `categories` holds `n` C strings.
@@ -268,7 +192,7 @@ pub unsafe fn set_debug_logging<M: Model>(
                 .iter()
                 .map(|&p| c_str(p).unwrap_or("").to_string())
                 .collect();
-            inst.logger.set_debug3(on, &list)?;
+            inst.logger.switch_categories(on, &list)?;
             Ok(OK)
         })
     }
@@ -296,53 +220,6 @@ pub unsafe fn enter_initialization_mode<M: Model>(
                 Ok(OK)
             },
         )
-    }
-}
-
-/// fmi3ExitInitializationMode: the model checks its parameters and computes the outputs;
-/// then Step Mode (no event mode).
-///
-/// # Safety
-/// As [`guard`].
-pub unsafe fn exit_initialization_mode<M: Model>(c: ffi::fmi3Instance) -> ffi::fmi3Status {
-    unsafe {
-        guard::<M>(
-            c,
-            Func::ExitInitializationMode,
-            "fmi3ExitInitializationMode",
-            |inst| {
-                inst.session.initialize()?;
-                inst.state = State::StepMode;
-                Ok(inst.report_warnings())
-            },
-        )
-    }
-}
-
-/// fmi3Terminate.
-///
-/// # Safety
-/// As [`guard`].
-pub unsafe fn terminate<M: Model>(c: ffi::fmi3Instance) -> ffi::fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::Terminate, "fmi3Terminate", |inst| {
-            inst.state = State::Terminated;
-            Ok(OK)
-        })
-    }
-}
-
-/// fmi3Reset: back to Instantiated with the start values.
-///
-/// # Safety
-/// As [`guard`].
-pub unsafe fn reset<M: Model>(c: ffi::fmi3Instance) -> ffi::fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::Reset, "fmi3Reset", |inst| {
-            inst.session.reset()?;
-            inst.state = State::Instantiated;
-            Ok(OK)
-        })
     }
 }
 
@@ -397,7 +274,7 @@ pub unsafe fn no_variables<M: Model>(
 ) -> ffi::fmi3Status {
     unsafe {
         guard::<M>(c, func, a.name, |inst| {
-            targets(&inst.index, &a).map(drop)?;
+            targets(&inst.view, &a).map(drop)?;
             Ok(OK)
         })
     }
@@ -417,7 +294,7 @@ pub unsafe fn get<M: Model, T>(
     unsafe {
         guard::<M>(c, Func::Get, a.name, |inst| {
             let Instance {
-                index,
+                view: index,
                 session,
                 strings,
                 state,
@@ -468,7 +345,11 @@ pub unsafe fn set<M: Model, T: Copy>(
     unsafe {
         guard::<M>(c, Func::Set, a.name, |inst| {
             let (phase, state) = (inst.phase(), inst.state);
-            let Instance { index, session, .. } = inst;
+            let Instance {
+                view: index,
+                session,
+                ..
+            } = inst;
             let entries = targets(index, &a)?;
             let Some(values) = slice(values, a.n_values) else {
                 return Err("values is NULL with nValues > 0".to_string().into());
@@ -562,57 +443,6 @@ pub unsafe fn do_step<M: Model>(
     };
     write(reached);
     status
-}
-
-/// fmi3GetFMUState: a deep copy of the instance's evolving data (into a new state if
-/// `*out` is NULL, else into the one it points to, which must be this instance's).
-///
-/// # Safety
-/// As [`guard`]; `out` valid for one read and write.
-pub unsafe fn get_fmu_state<M: Model>(
-    c: ffi::fmi3Instance,
-    out: *mut ffi::fmi3FMUState,
-) -> ffi::fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::FmuState, "fmi3GetFMUState", |inst| {
-            inst.states.save(out, inst.state, &inst.session)?;
-            Ok(OK)
-        })
-    }
-}
-
-/// fmi3SetFMUState: restores a copy made by fmi3GetFMUState of this instance (also leaves
-/// `Error`); any other pointer is refused.
-///
-/// # Safety
-/// As [`guard`] (`s` is only compared with the instance's states).
-pub unsafe fn set_fmu_state<M: Model>(
-    c: ffi::fmi3Instance,
-    s: ffi::fmi3FMUState,
-) -> ffi::fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::FmuState, "fmi3SetFMUState", |inst| {
-            (inst.state, inst.session) = inst.states.restore(s)?;
-            Ok(OK)
-        })
-    }
-}
-
-/// fmi3FreeFMUState: frees a state of this instance and sets the pointer to NULL (a NULL
-/// state is ignored, any other pointer refused).
-///
-/// # Safety
-/// As [`guard`]; `s` null or valid for one read and write.
-pub unsafe fn free_fmu_state<M: Model>(
-    c: ffi::fmi3Instance,
-    s: *mut ffi::fmi3FMUState,
-) -> ffi::fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::FmuState, "fmi3FreeFMUState", |inst| {
-            inst.states.free(s)?;
-            Ok(OK)
-        })
-    }
 }
 
 /// A function of an interface or capability this FMU does not provide: `fmi3Error` after

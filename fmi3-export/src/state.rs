@@ -9,6 +9,8 @@
 //! moves the instance to `Error`, which admits what the standard's Terminated admits (get,
 //! FMU state, reset, free), a caught panic to `Fatal` (only free).
 
+use fmu_export::instance::Call;
+
 /// Instance state.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum State {
@@ -49,6 +51,13 @@ pub enum Func {
     DoStep,
     /// A function of an interface or capability this FMU does not provide.
     Unsupported,
+}
+
+impl Func {
+    /// The function as the shared guard sees it: its group and the C name `name`.
+    pub fn named(self, name: &'static str) -> Call<Func> {
+        Call { func: self, name }
+    }
 }
 
 /// True if the standard allows calling `func` in `state`.

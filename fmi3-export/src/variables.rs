@@ -8,7 +8,7 @@
 //! values themselves stay in the one [`Store`] the model reads, so a 3.0 instance runs the
 //! very model code a 2.0 instance does.
 
-use fmi2_export::{Kind, Store};
+use fmu_export::{Kind, Store};
 use std::collections::HashMap;
 
 /// One FMI 3.0 variable.

@@ -3,11 +3,11 @@
 //! `loggingOn = false`), FMU state copies (and their lifetime), the stop time, the
 //! out-arguments of fmi3DoStep and panic catching.
 
-use fmi2_export::{
-    Causality, Context, Experiment, Initial, Kind, Model, Start, Store, Variability, VariableInfo,
-};
 use fmi3_export::ffi::*;
 use fmi3_export::{export_fmu3, Variable3};
+use fmu_export::{
+    Causality, Context, Experiment, Initial, Kind, Model, Start, Store, Variability, VariableInfo,
+};
 use std::cell::Cell;
 use std::ffi::{c_char, c_void, CStr};
 use std::sync::Mutex;

@@ -5,7 +5,7 @@ use crate::variables::{vr, GUID, MODEL_IDENTIFIER, VARIABLES};
 use boom_model::params::BoomParams;
 use boom_model::simulation::{BendInputs, BoomOutputs, BoomSimulation};
 use boom_model::BENDS;
-use fmi2_export::{Context, Experiment, Kind, Model, Store, VariableInfo};
+use fmu_export::{Context, Experiment, Kind, Model, Store, VariableInfo};
 
 /// The Boom model behind the FMU (see the module documentation).
 #[derive(Debug, Clone, Default)]

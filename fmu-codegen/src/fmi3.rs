@@ -271,7 +271,7 @@ pub fn fmi3_source(md: &ModelDescription, d3: &Description3) -> Result<String, S
         let list: Vec<String> = refs.iter().map(u32::to_string).collect();
         writeln!(
             src,
-            "    fmi3_export::Variable3 {{ name: {:?}, vr: {}, kind: fmi3_export::fmi2_export::Kind::{kind}, elements: &[{}] }},",
+            "    fmi3_export::Variable3 {{ name: {:?}, vr: {}, kind: fmu_export::Kind::{kind}, elements: &[{}] }},",
             v.name,
             v.vr,
             list.join(", ")
@@ -322,9 +322,7 @@ mod tests {
     fn arrays_are_views_of_the_indexed_scalars() {
         let src = source(THREE).unwrap();
         assert!(
-            src.contains(
-                r#"name: "a", vr: 5, kind: fmi3_export::fmi2_export::Kind::Real, elements: &[5, 6]"#
-            ),
+            src.contains(r#"name: "a", vr: 5, kind: fmu_export::Kind::Real, elements: &[5, 6]"#),
             "{src}"
         );
         assert!(src.contains(r#"name: "time", vr: 0"#), "{src}");

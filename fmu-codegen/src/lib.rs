@@ -252,7 +252,7 @@ pub fn rust_source(md: &ModelDescription) -> Result<String, String> {
     .unwrap();
     writeln!(
         w,
-        "use fmi2_export::{{Causality, Initial, Kind, Start, VariableInfo, Variability}};"
+        "use fmu_export::{{Causality, Initial, Kind, Start, VariableInfo, Variability}};"
     )
     .unwrap();
     writeln!(w, "/// modelIdentifier of the FMU.").unwrap();

@@ -6,7 +6,7 @@
 //! t, the force interval (physics box or force table) and F_sample = F_mid + F_rad u(t).
 
 use crate::variables::{vr, GUID, MODEL_IDENTIFIER, VARIABLES};
-use fmi2_export::{Context, Experiment, Model, Store, VariableInfo};
+use fmu_export::{Context, Experiment, Model, Store, VariableInfo};
 use pipeline_force_model::bends::BENDS;
 use pipeline_force_model::forces::bend_forces;
 use pipeline_force_model::params::PipelineParams;

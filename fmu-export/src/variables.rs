@@ -1,14 +1,14 @@
 //! Variable descriptions (generated from modelDescription.xml by `fmu-codegen`) and the
-//! value store that the FMI layer and a model share.
+//! value store that the FMI layers and a model share.
 
 use std::sync::Arc;
 
 /// Base type of a scalar variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Kind {
-    /// fmi2Real (f64).
+    /// fmi2Real, fmi3Float64 (f64).
     Real,
-    /// fmi2Integer (i32).
+    /// fmi2Integer, fmi3Int32 (i32).
     Integer,
     /// fmi2Boolean.
     Boolean,
@@ -238,7 +238,7 @@ impl Index {
 /// The FMI layer writes parameters and inputs into it (after checking the standard's rules);
 /// the model reads them and writes its outputs. Accessors by value reference panic on a
 /// reference that the model description does not declare: that is a bug in the model code,
-/// and the FMI layer turns the panic into `fmi2Fatal`.
+/// and the instance shell turns the panic into the version's Fatal status.
 #[derive(Debug, Clone)]
 pub struct Store {
     vars: &'static [VariableInfo],

@@ -1,10 +1,11 @@
 //! What an FMU instance is apart from its FMI version: the model, its value store, the
-//! simulation time and the rules for setting a value. The FMI 2.0 layer ([`crate::instance`])
-//! and the FMI 3.0 layer (crate `fmi3-export`) each wrap a [`Session`] in their own state
-//! machine, logger and C signatures, so the model sees the same calls through either.
+//! simulation time and the rules for setting a value. The shared instance shell
+//! ([`crate::instance`]) holds a [`Session`] beside its version's state machine and logger,
+//! so the model sees the same calls through either version.
 
 use crate::logger::{Level, Logger};
 use crate::variables::{Causality, Initial, Store, Value, Variability, VariableInfo};
+use crate::version::Version;
 use crate::{Context, Experiment, Model};
 use std::any::Any;
 use std::ffi::c_void;
@@ -169,7 +170,7 @@ impl<M: Model> Session<M> {
 
     /// Logs the model's pending warnings (each once) through `logger`; true if there were
     /// any: the call then returns its version's Warning status.
-    pub fn log_warnings(&mut self, logger: &Logger) -> bool {
+    pub fn log_warnings<V: Version>(&mut self, logger: &Logger<V>) -> bool {
         let warnings = self.model.take_warnings();
         for w in &warnings {
             logger.log(Level::Warning, w);
