@@ -4,8 +4,8 @@
 # on a build with symbols (its own target folder, /tmp/boomsim-prof by default), and the
 # samples' self time summed by kind:
 #   - the FMUs' own work: model code of the two FMUs and the maths library (sin, cos, …);
-#   - the value transfers: the FMUs' FMI layer (fmi2_export: fmi2Get/SetReal, the value
-#     store) and the master's calls of them (get_real, set_real, transfer, sample_with);
+#   - the value transfers: the FMUs' FMI layer (fmi2_export: fmi2Get/SetReal; fmu_export: the
+#     value store) and the master's calls of them (get_real, set_real, transfer, sample_with);
 #   - the master's bookkeeping: the rest of boomsim (stepping, recording, CSV, start-up);
 #   - the C library (memory copies, allocation) and the kernel (I/O, page faults).
 # Needs linux-perf (apt-get install linux-perf). Usage: scripts/bench_step_split.sh [STOP]
@@ -27,7 +27,7 @@ COSIM_FMU_CACHE="$tmp/cache" perf record -q -F 20000 -o "$tmp/perf.data" "$PROF/
 perf report -i "$tmp/perf.data" --no-children --sort dso,symbol --stdio 2>/dev/null | python3 -c '
 import re, sys
 kinds = {"FMUs own work": 0.0, "value transfers": 0.0, "master bookkeeping": 0.0, "C library": 0.0, "kernel": 0.0, "other": 0.0}
-transfer = re.compile(r"fmi2_export::(variables|instance::(get|set)|state)|fmi2(Get|Set)(Real|Integer|Boolean|String)|Instance::(get|set)_real|Simulation::(transfer|sample_with)|Fmi2Binding::fmi2(Get|Set)")
+transfer = re.compile(r"fmi2_export::(instance::(get|set)|state)|fmu_export::variables|fmi2(Get|Set)(Real|Integer|Boolean|String)|Instance::(get|set)_real|Simulation::(transfer|sample_with)|Fmi2Binding::fmi2(Get|Set)")
 for line in sys.stdin:
     m = re.match(r"\s+([0-9.]+)%\s+(\S+)\s+\[.\]\s+(.*)", line)
     if not m:

@@ -10,7 +10,7 @@
 use crate::state::{Func, State};
 use crate::version::Fmi2;
 use fmi_sys::fmi2 as ffi;
-use fmu_export::instance::{self as shell, Outcome};
+use fmu_export::instance::{self as shell, check_token, Outcome};
 use fmu_export::logger::{Level, Logger};
 use fmu_export::session::{catch_panic, Session};
 use fmu_export::variables::{c_str, Kind, Value};
@@ -74,15 +74,8 @@ pub unsafe fn instantiate<M: Model>(
                 M::MODEL_IDENTIFIER
             ));
         }
-        match unsafe { c_str(guid) } {
-            Some(g) if g == M::GUID => {}
-            other => {
-                let given = other.map_or("NULL".to_string(), |g| format!("\"{g}\""));
-                return refuse(format!(
-                    "fmuGUID {given} does not match this binary's {} (modelDescription.xml and binary are from different builds)",
-                    M::GUID
-                ));
-            }
+        if let Err(e) = check_token::<M>("fmuGUID", unsafe { c_str(guid) }) {
+            return refuse(e);
         }
         let context = Context {
             instance_name: name,
@@ -95,30 +88,6 @@ pub unsafe fn instantiate<M: Model>(
         Instance::<M>::into_pointer(logger, session, ())
     });
     result.unwrap_or(std::ptr::null_mut())
-}
-
-/// fmi2SetDebugLogging.
-///
-/// # Safety
-/// As [`guard`]; `categories` holds `n` C strings.
-pub unsafe fn set_debug_logging<M: Model>(
-    c: ffi::fmi2Component,
-    on: ffi::fmi2Boolean,
-    n: usize,
-    categories: *const ffi::fmi2String,
-) -> ffi::fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::SetDebugLogging, |inst| {
-            if n > 0 && categories.is_null() {
-                return Err("categories is NULL with nCategories > 0".to_string().into());
-            }
-            let list: Vec<String> = (0..n)
-                .map(|i| c_str(*categories.add(i)).unwrap_or("").to_string())
-                .collect();
-            inst.logger.switch_call_traces(on != 0, &list)?;
-            Ok(OK)
-        })
-    }
 }
 
 /// fmi2SetupExperiment: records the start and stop time (the tolerance is not used).
@@ -135,20 +104,6 @@ pub unsafe fn setup_experiment<M: Model>(
         guard::<M>(c, Func::SetupExperiment, |inst| {
             let stop = (stop_time_defined != 0).then_some(stop_time);
             inst.session.set_experiment(start_time, stop)?;
-            Ok(OK)
-        })
-    }
-}
-
-/// fmi2EnterInitializationMode.
-///
-/// # Safety
-/// As [`guard`].
-pub unsafe fn enter_initialization_mode<M: Model>(c: ffi::fmi2Component) -> ffi::fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::EnterInitializationMode, |inst| {
-            inst.state = State::InitializationMode;
-            inst.session.outputs_current = false;
             Ok(OK)
         })
     }
@@ -223,19 +178,6 @@ pub unsafe fn set<M: Model, T: Copy>(
             let name = |i: usize| vars[accepted[i].0].name.to_string();
             inst.session.set(&accepted, phase, name, &state)?;
             Ok(OK)
-        })
-    }
-}
-
-/// fmi2DoStep: advances from `t` by `h` (> 0); `t` must be the instance's current time.
-///
-/// # Safety
-/// As [`guard`].
-pub unsafe fn do_step<M: Model>(c: ffi::fmi2Component, t: f64, h: f64) -> ffi::fmi2Status {
-    unsafe {
-        guard::<M>(c, Func::DoStep, |inst| {
-            inst.session.step(t, h)?;
-            Ok(inst.report_warnings())
         })
     }
 }

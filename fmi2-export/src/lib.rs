@@ -31,6 +31,7 @@ macro_rules! export_fmu {
             use super::*;
             use $crate::ffi::*;
             use $crate::fmu_export::instance as shell;
+            use $crate::fmu_export::logger::Logger;
             use $crate::fmu_export::variables::{Kind, Value};
             use $crate::instance as i;
             use $crate::state::Func;
@@ -52,7 +53,9 @@ macro_rules! export_fmu {
                 n: usize,
                 cats: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { i::set_debug_logging::<M>(c, on, n, cats) }
+                let call = Func::SetDebugLogging.call();
+                let switch = Logger::switch_call_traces;
+                unsafe { shell::set_debug_logging::<M, V>(c, call, on != 0, n, cats, switch) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Instantiate(
@@ -83,7 +86,8 @@ macro_rules! export_fmu {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { i::enter_initialization_mode::<M>(c) }
+                let call = Func::EnterInitializationMode.call();
+                unsafe { shell::enter_initialization_mode::<M, V>(c, call, None) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
@@ -316,7 +320,7 @@ macro_rules! export_fmu {
                 h: fmi2Real,
                 _no_prior: fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { i::do_step::<M>(c, t, h) }
+                unsafe { shell::do_step::<M, V>(c, Func::DoStep.call(), t, h).0 }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {

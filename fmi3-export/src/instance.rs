@@ -12,10 +12,10 @@ use crate::state::{Func, State};
 use crate::variables::{Entry, Index, Target, Variable3};
 use crate::version::Fmi3;
 use fmi_sys::fmi3 as ffi;
-use fmu_export::instance::{self as shell, Call, Outcome};
+use fmu_export::instance::{self as shell, check_token, Call, Outcome};
 use fmu_export::logger::{Level, Logger};
 use fmu_export::session::{catch_panic, Session};
-use fmu_export::variables::c_str;
+use fmu_export::variables::{c_str, slice};
 use fmu_export::{Context, Kind, Model, Value, Version};
 use std::ffi::{CStr, CString};
 
@@ -36,16 +36,6 @@ pub unsafe fn guard<M: Model>(
     body: impl FnOnce(&mut Instance<M>) -> Outcome<Fmi3>,
 ) -> ffi::fmi3Status {
     unsafe { shell::guard::<M, Fmi3>(c, Call { func, name }, body) }
-}
-
-/// A slice from a C array of `n` elements (`None` for NULL with `n > 0`).
-unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
-    match n {
-        0 => Some(&[]),
-        _ if p.is_null() => None,
-        // SAFETY: the caller passes `n` valid elements per the FMI standard.
-        _ => Some(unsafe { std::slice::from_raw_parts(p, n) }),
-    }
 }
 
 /// FMI 3.0 hands the resource folder over as a path; the model reads a `file:` URI (as
@@ -112,22 +102,18 @@ pub unsafe fn instantiate<M: Model>(
     catch_panic(|| {
         let logger = logger(args.log_message, args.environment, args.logging_on);
         let refuse = |message: String| {
-            logger.log(Level::Error, &format!("fmi3InstantiateCoSimulation: {message}"));
+            logger.log(
+                Level::Error,
+                &format!("fmi3InstantiateCoSimulation: {message}"),
+            );
             std::ptr::null_mut()
         };
         let name = unsafe { c_str(args.instance_name) }.unwrap_or("");
         if name.trim().is_empty() {
             return refuse("instanceName must be a non-empty string".into());
         }
-        match unsafe { c_str(args.token) } {
-            Some(t) if t == M::GUID => {}
-            other => {
-                let given = other.map_or("NULL".to_string(), |t| format!("\"{t}\""));
-                return refuse(format!(
-                    "instantiationToken {given} does not match this binary's {} (modelDescription.xml and binary are from different builds)",
-                    M::GUID
-                ))
-            }
+        if let Err(e) = check_token::<M>("instantiationToken", unsafe { c_str(args.token) }) {
+            return refuse(e);
         }
         if args.event_mode_used {
             return refuse(format!(
@@ -137,8 +123,9 @@ pub unsafe fn instantiate<M: Model>(
         }
         let context = Context {
             instance_name: name.to_string(),
-            resource_location: (!args.resource_path.is_null())
-                .then(|| path_to_file_uri(unsafe { CStr::from_ptr(args.resource_path) }.to_bytes())),
+            resource_location: (!args.resource_path.is_null()).then(|| {
+                path_to_file_uri(unsafe { CStr::from_ptr(args.resource_path) }.to_bytes())
+            }),
         };
         let built = Session::<M>::new(context).and_then(|session| {
             let index = Index::new(table, &session.store)?;
@@ -171,56 +158,6 @@ pub unsafe fn instantiate_unsupported(
         )
     });
     std::ptr::null_mut()
-}
-
-/// fmi3SetDebugLogging (see [`Logger::switch_categories`]).
-///
-/// # Safety
-/// As [`guard`]; `categories` holds `n` C strings.
-pub unsafe fn set_debug_logging<M: Model>(
-    c: ffi::fmi3Instance,
-    on: bool,
-    n: usize,
-    categories: *const ffi::fmi3String,
-) -> ffi::fmi3Status {
-    unsafe {
-        guard::<M>(c, Func::SetDebugLogging, "fmi3SetDebugLogging", |inst| {
-            let Some(list) = slice(categories, n) else {
-                return Err("categories is NULL with nCategories > 0".to_string().into());
-            };
-            let list: Vec<String> = list
-                .iter()
-                .map(|&p| c_str(p).unwrap_or("").to_string())
-                .collect();
-            inst.logger.switch_categories(on, &list)?;
-            Ok(OK)
-        })
-    }
-}
-
-/// fmi3EnterInitializationMode: records start and stop time (s); the tolerance is not
-/// used (the boom's Newmark step is fixed by its parameters).
-///
-/// # Safety
-/// As [`guard`].
-pub unsafe fn enter_initialization_mode<M: Model>(
-    c: ffi::fmi3Instance,
-    start_time: f64,
-    stop_time: Option<f64>,
-) -> ffi::fmi3Status {
-    unsafe {
-        guard::<M>(
-            c,
-            Func::EnterInitializationMode,
-            "fmi3EnterInitializationMode",
-            |inst| {
-                inst.session.set_experiment(start_time, stop_time)?;
-                inst.session.outputs_current = false;
-                inst.state = State::InitializationMode;
-                Ok(OK)
-            },
-        )
-    }
 }
 
 /// A get or set call's value references and its type: `kind` is `None` for a type of
@@ -418,7 +355,10 @@ pub unsafe fn do_step<M: Model>(
     h: f64,
     news: StepNews,
 ) -> ffi::fmi3Status {
-    let write = |time: f64| unsafe {
+    let call = Func::DoStep.named("fmi3DoStep");
+    let (status, reached) = unsafe { shell::do_step::<M, Fmi3>(c, call, t, h) };
+    // SAFETY: each out-argument null or valid for one write, per the caller.
+    unsafe {
         for p in [
             news.event_handling_needed,
             news.terminate_simulation,
@@ -429,19 +369,9 @@ pub unsafe fn do_step<M: Model>(
             }
         }
         if !news.last_successful_time.is_null() {
-            *news.last_successful_time = time;
+            *news.last_successful_time = reached;
         }
-    };
-    let mut reached = f64::NAN;
-    let status = unsafe {
-        guard::<M>(c, Func::DoStep, "fmi3DoStep", |inst| {
-            let result = inst.session.step(t, h);
-            reached = inst.session.time;
-            result?;
-            Ok(inst.report_warnings())
-        })
-    };
-    write(reached);
+    }
     status
 }
 

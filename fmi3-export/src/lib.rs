@@ -39,7 +39,8 @@ macro_rules! export_fmu3 {
             use super::*;
             use $crate::ffi::*;
             use $crate::fmu_export::instance as shell;
-            use $crate::fmu_export::{Kind, Value};
+            use $crate::fmu_export::logger::Logger;
+            use $crate::fmu_export::{Experiment, Kind, Value};
             use $crate::instance as i;
             use $crate::instance::Access;
             use $crate::state::Func;
@@ -68,7 +69,9 @@ macro_rules! export_fmu3 {
                 n: usize,
                 categories: *const fmi3String,
             ) -> fmi3Status {
-                unsafe { i::set_debug_logging::<M>(instance, on, n, categories) }
+                let call = Func::SetDebugLogging.named("fmi3SetDebugLogging");
+                let switch = Logger::switch_categories;
+                unsafe { shell::set_debug_logging::<M, V>(instance, call, on, n, categories, switch) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3InstantiateCoSimulation(
@@ -138,8 +141,10 @@ macro_rules! export_fmu3 {
                 stopTimeDefined: fmi3Boolean,
                 stopTime: fmi3Float64,
             ) -> fmi3Status {
-                let stop = stopTimeDefined.then_some(stopTime);
-                unsafe { i::enter_initialization_mode::<M>(instance, startTime, stop) }
+                // the tolerance is not used (the boom's Newmark step is fixed by its parameters)
+                let experiment = Experiment { start_time: startTime, stop_time: stopTimeDefined.then_some(stopTime) };
+                let call = Func::EnterInitializationMode.named("fmi3EnterInitializationMode");
+                unsafe { shell::enter_initialization_mode::<M, V>(instance, call, Some(experiment)) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi3ExitInitializationMode(instance: fmi3Instance) -> fmi3Status {

@@ -1,6 +1,7 @@
 //! Boom FMU: the six-section concrete pump truck boom of the paper as an FMI 2.0 and FMI 3.0
 //! co-simulation component (one library exports both). The physics is the plain library `boom-model`; this crate is
-//! the thin adapter ([`model`]) between it and the shared FMI layers (`fmi2-export`, `fmi3-export`).
+//! the thin adapter ([`model`]) between it and the shared FMI export (the core `fmu-export`, the
+//! layers `fmi2-export` and `fmi3-export`).
 //!
 //! The FMU's angle variables are in degrees and converted at the boundary; everything else
 //! is SI.

@@ -1,5 +1,6 @@
 //! One FMU instance of either FMI version, and the bodies of the calls that are alike in
-//! both: leaving initialisation, terminate, reset, the FMU-state copies and freeing.
+//! both: the token check of instantiation, debug logging, entering and leaving
+//! initialisation, the step, terminate, reset, the FMU-state copies and freeing.
 //!
 //! The C pointer (`fmi2Component`, `fmi3Instance`) points to an [`Instance`]. Every call
 //! runs inside [`guard`], which checks the pointer and the version's state machine and
@@ -9,9 +10,10 @@
 
 use crate::logger::{Level, Logger};
 use crate::session::{catch_panic, Failure, Phase, SavedStates, Session};
+use crate::variables::{c_str, slice};
 use crate::version::Version;
-use crate::Model;
-use std::ffi::{c_void, CString};
+use crate::{Experiment, Model};
+use std::ffi::{c_char, c_void, CString};
 
 /// Everything an instance holds; the version's C instance pointer points to one of these.
 pub struct Instance<M: Model, V: Version> {
@@ -126,6 +128,22 @@ pub unsafe fn guard<M: Model, V: Version>(
     }
 }
 
+/// Refuses an instantiation token (FMI 2.0's fmuGUID, FMI 3.0's instantiationToken: the
+/// argument's name is `argument`) that is not the GUID of the model description the binary
+/// was generated from.
+pub fn check_token<M: Model>(argument: &str, token: Option<&str>) -> Result<(), String> {
+    match token {
+        Some(t) if t == M::GUID => Ok(()),
+        other => {
+            let given = other.map_or("NULL".to_string(), |t| format!("\"{t}\""));
+            Err(format!(
+                "{argument} {given} does not match this binary's {} (modelDescription.xml and binary are from different builds)",
+                M::GUID
+            ))
+        }
+    }
+}
+
 /// Frees the instance (with the FMU states it handed out).
 ///
 /// # Safety
@@ -133,6 +151,60 @@ pub unsafe fn guard<M: Model, V: Version>(
 pub unsafe fn free<M: Model, V: Version>(c: *mut c_void) {
     if !c.is_null() {
         let _ = catch_panic(|| drop(unsafe { Box::from_raw(c as *mut Instance<M, V>) }));
+    }
+}
+
+/// How a version's set-debug-logging call switches the logger: `on`, for the named
+/// categories ([`Logger::switch_call_traces`], [`Logger::switch_categories`]).
+pub type Switch<V> = fn(&mut Logger<V>, bool, &[String]) -> Result<(), String>;
+
+/// Set debug logging: reads the `n` category names and hands them to `switch` (the
+/// version's way of switching the logger's categories).
+///
+/// # Safety
+/// As [`guard`]; `categories` holds `n` C strings.
+pub unsafe fn set_debug_logging<M: Model, V: Version>(
+    c: *mut c_void,
+    call: Call<V::Func>,
+    on: bool,
+    n: usize,
+    categories: *const *const c_char,
+    switch: Switch<V>,
+) -> V::Status {
+    unsafe {
+        guard::<M, V>(c, call, |inst| {
+            let Some(list) = slice(categories, n) else {
+                return Err("categories is NULL with nCategories > 0".to_string().into());
+            };
+            let list: Vec<String> = list
+                .iter()
+                .map(|&p| c_str(p).unwrap_or("").to_string())
+                .collect();
+            switch(&mut inst.logger, on, &list)?;
+            Ok(V::OK)
+        })
+    }
+}
+
+/// Enters initialisation mode, first recording the experiment where the version sets it up
+/// here (FMI 3.0; FMI 2.0 has fmi2SetupExperiment before).
+///
+/// # Safety
+/// As [`guard`].
+pub unsafe fn enter_initialization_mode<M: Model, V: Version>(
+    c: *mut c_void,
+    call: Call<V::Func>,
+    experiment: Option<Experiment>,
+) -> V::Status {
+    unsafe {
+        guard::<M, V>(c, call, |inst| {
+            if let Some(e) = experiment {
+                inst.session.set_experiment(e.start_time, e.stop_time)?;
+            }
+            inst.session.outputs_current = false;
+            inst.state = V::INITIALIZATION_MODE;
+            Ok(V::OK)
+        })
     }
 }
 
@@ -152,6 +224,30 @@ pub unsafe fn exit_initialization_mode<M: Model, V: Version>(
             Ok(inst.report_warnings())
         })
     }
+}
+
+/// A communication step from `t` by `h` (s, > 0); `t` must be the instance's current time.
+/// Returns the status and the time reached: `t + h`, the unchanged time if the step failed,
+/// NaN if the call was refused before the step.
+///
+/// # Safety
+/// As [`guard`].
+pub unsafe fn do_step<M: Model, V: Version>(
+    c: *mut c_void,
+    call: Call<V::Func>,
+    t: f64,
+    h: f64,
+) -> (V::Status, f64) {
+    let mut reached = f64::NAN;
+    let status = unsafe {
+        guard::<M, V>(c, call, |inst| {
+            let result = inst.session.step(t, h);
+            reached = inst.session.time;
+            result?;
+            Ok(inst.report_warnings())
+        })
+    };
+    (status, reached)
 }
 
 /// Terminate.

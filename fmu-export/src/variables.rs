@@ -171,6 +171,19 @@ pub unsafe fn c_str<'a>(p: *const std::ffi::c_char) -> Option<&'a str> {
     }
 }
 
+/// A slice from a C array of `n` elements (`None` for NULL with `n > 0`).
+///
+/// # Safety
+/// `p` null or holding `n` elements that outlive `'a`.
+pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    match n {
+        0 => Some(&[]),
+        _ if p.is_null() => None,
+        // SAFETY: per the caller.
+        _ => Some(unsafe { std::slice::from_raw_parts(p, n) }),
+    }
+}
+
 /// Largest value reference served by the direct tables of [`Index`] (larger ones are
 /// looked up by binary search).
 const DENSE_VR_LIMIT: u32 = 1 << 16;

@@ -1,8 +1,8 @@
 //! PipelineForce FMU: the uncertain force that pumped concrete exerts on boom sections 2–7
 //! (paper section 3), as an interval process with one admissible sample, as an FMI 2.0 and FMI 3.0
 //! co-simulation component (one library exports both). The physics is the plain library `pipeline-force-model`; this
-//! crate is the thin adapter ([`model`]) between it and the shared FMI layers
-//! (`fmi2-export`, `fmi3-export`).
+//! crate is the thin adapter ([`model`]) between it and the shared FMI export (the core
+//! `fmu-export`, the layers `fmi2-export` and `fmi3-export`).
 
 // Per-bend quantities live in parallel arrays indexed by bend; indexed loops read as the formulas.
 #![allow(clippy::needless_range_loop)]
