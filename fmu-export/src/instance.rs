@@ -228,7 +228,7 @@ pub unsafe fn exit_initialization_mode<M: Model, V: Version>(
 
 /// A communication step from `t` by `h` (s, > 0); `t` must be the instance's current time.
 /// Returns the status and the time reached: `t + h`, the unchanged time if the step failed,
-/// NaN if the call was refused before the step.
+/// NaN if the call was refused before the step or the step panicked.
 ///
 /// # Safety
 /// As [`guard`].
@@ -328,5 +328,115 @@ pub unsafe fn free_fmu_state<M: Model, V: Version>(
             inst.states.free(s)?;
             Ok(V::OK)
         })
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::{Context, Store, VariableInfo};
+    use std::cell::RefCell;
+    use std::ffi::CStr;
+
+    /// Steps by panicking.
+    #[derive(Clone)]
+    struct Toy;
+
+    impl Model for Toy {
+        const MODEL_IDENTIFIER: &'static str = "Toy";
+        const GUID: &'static str = "{toy}";
+        fn variables() -> &'static [VariableInfo] {
+            &[]
+        }
+        fn new(_: &Context) -> Result<Toy, String> {
+            Ok(Toy)
+        }
+        fn initialize(&mut self, _: &mut Store, _: &Experiment) -> Result<(), String> {
+            Ok(())
+        }
+        fn do_step(&mut self, _: &mut Store, _: f64, _: f64) -> Result<(), String> {
+            panic!("the toy broke")
+        }
+    }
+
+    thread_local! {
+        static LOG: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
+    }
+
+    /// A version whose states are letters and whose calls are allowed or not.
+    struct Letters;
+
+    impl Version for Letters {
+        type Status = u8;
+        const OK: u8 = 0;
+        const WARNING: u8 = 1;
+        const ERROR: u8 = 3;
+        const FATAL: u8 = 4;
+        type State = char;
+        const INSTANTIATED: char = 'i';
+        const INITIALIZATION_MODE: char = 'n';
+        const STEPPING: char = 's';
+        const TERMINATED: char = 't';
+        const ERROR_STATE: char = 'e';
+        const FATAL_STATE: char = 'f';
+        type Func = bool;
+        fn allowed(func: bool, state: char) -> bool {
+            func && state != 'f'
+        }
+        type View = ();
+        type Callback = ();
+        unsafe fn send(_: (), _: *mut c_void, _: &CStr, status: u8, category: &CStr, m: &str) {
+            LOG.with(|l| l.borrow_mut().push(format!("{status} {category:?} {m}")));
+        }
+    }
+
+    fn instance() -> *mut c_void {
+        let logger = Logger::<Letters>::new((), std::ptr::null_mut(), "t", true, false);
+        let context = Context {
+            instance_name: "t".into(),
+            resource_location: None,
+        };
+        Instance::into_pointer(logger, Session::<Toy>::new(context).unwrap(), ())
+    }
+
+    #[test]
+    fn a_refused_call_keeps_the_state_and_a_panic_is_fatal() {
+        let c = instance();
+        let refused = Call {
+            func: false,
+            name: "refused",
+        };
+        let step = Call {
+            func: true,
+            name: "step",
+        };
+        unsafe {
+            assert_eq!(reset::<Toy, Letters>(c, refused), 3);
+            assert_eq!(exit_initialization_mode::<Toy, Letters>(c, step), 0);
+            let (status, reached) = do_step::<Toy, Letters>(c, step, 0.0, 1.0);
+            assert_eq!(status, 4);
+            assert!(reached.is_nan());
+            assert_eq!(terminate::<Toy, Letters>(c, step), 3);
+            free::<Toy, Letters>(c);
+        }
+        let log = LOG.with(|l| l.take());
+        assert_eq!(
+            log,
+            [
+                "3 \"logStatusError\" refused: not allowed in state 'i'",
+                "4 \"logStatusError\" step: internal error (panic): the toy broke",
+                "3 \"logStatusError\" step: not allowed in state 'f'",
+            ]
+        );
+    }
+
+    #[test]
+    fn a_token_other_than_the_guid_is_refused_by_name() {
+        assert_eq!(check_token::<Toy>("fmuGUID", Some("{toy}")), Ok(()));
+        let e = check_token::<Toy>("instantiationToken", None).unwrap_err();
+        assert!(
+            e.starts_with("instantiationToken NULL does not match this binary's {toy}"),
+            "{e}"
+        );
     }
 }
