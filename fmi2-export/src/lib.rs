@@ -9,7 +9,8 @@
 //! `fmi2GetStatus`). The shell catches every panic: no Rust panic crosses the C boundary;
 //! it is logged and returned as `fmi2Fatal`.
 //!
-//! C types come from the `fmi-sys` crate (bindgen on the standard's headers).
+//! C types come from the `fmi-sys` crate (bindgen on the standard's headers); each exported
+//! function's signature is checked at compile time against the header's `fmi2…TYPE`.
 
 pub mod instance;
 pub mod state;
@@ -219,99 +220,20 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 unsafe { shell::free_fmu_state::<M, V>(c, Func::FmuState.call(), s) }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                _s: fmi2FMUstate,
-                _n: *mut usize,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::FmuState,
-                        "FMU state serialisation (canSerializeFMUstate=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                _s: fmi2FMUstate,
-                _b: *mut fmi2Byte,
-                _n: usize,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::FmuState,
-                        "FMU state serialisation (canSerializeFMUstate=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                _b: *const fmi2Byte,
-                _n: usize,
-                _s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::FmuState,
-                        "FMU state serialisation (canSerializeFMUstate=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                _u: *const fmi2ValueReference,
-                _nu: usize,
-                _z: *const fmi2ValueReference,
-                _nz: usize,
-                _dv: *const fmi2Real,
-                _dz: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::DirectionalDerivative,
-                        "directional derivatives (providesDirectionalDerivative=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _o: *const fmi2Integer,
-                _v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::SetInputDerivatives,
-                        "input derivatives (canInterpolateInputs=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _o: *const fmi2Integer,
-                _v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::GetOutputDerivatives,
-                        "output derivatives (maxOutputDerivativeOrder=0)",
-                    )
-                }
+            $crate::__fmi2_unsupported! {
+                fmi2SerializedFMUstateSize(s: fmi2FMUstate, n: *mut usize)
+                    => FmuState, "FMU state serialisation (canSerializeFMUstate=false)";
+                fmi2SerializeFMUstate(s: fmi2FMUstate, b: *mut fmi2Byte, n: usize)
+                    => FmuState, "FMU state serialisation (canSerializeFMUstate=false)";
+                fmi2DeSerializeFMUstate(b: *const fmi2Byte, n: usize, s: *mut fmi2FMUstate)
+                    => FmuState, "FMU state serialisation (canSerializeFMUstate=false)";
+                fmi2GetDirectionalDerivative(u: *const fmi2ValueReference, nu: usize, z: *const fmi2ValueReference, nz: usize, dv: *const fmi2Real, dz: *mut fmi2Real)
+                    => DirectionalDerivative, "directional derivatives (providesDirectionalDerivative=false)";
+                fmi2SetRealInputDerivatives(vr: *const fmi2ValueReference, n: usize, o: *const fmi2Integer, v: *const fmi2Real)
+                    => SetInputDerivatives, "input derivatives (canInterpolateInputs=false)";
+                fmi2GetRealOutputDerivatives(vr: *const fmi2ValueReference, n: usize, o: *const fmi2Integer, v: *mut fmi2Real)
+                    => GetOutputDerivatives, "output derivatives (maxOutputDerivativeOrder=0)";
+                fmi2CancelStep() => CancelStep, "fmi2CancelStep (steps are synchronous)";
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -321,16 +243,6 @@ macro_rules! export_fmu {
                 _no_prior: fmi2Boolean,
             ) -> fmi2Status {
                 unsafe { shell::do_step::<M, V>(c, Func::DoStep.call(), t, h).0 }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::CancelStep,
-                        "fmi2CancelStep (steps are synchronous)",
-                    )
-                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStatus(
@@ -380,6 +292,56 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 unsafe { i::get_status::<M, fmi2String>(c, k, v, |_, _| None) }
             }
+
+            // every signature as the standard's header declares it
+            const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+            const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
+            const _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+            const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+            const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+            const _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+            const _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+            const _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+            const _: fmi2TerminateTYPE = Some(fmi2Terminate);
+            const _: fmi2ResetTYPE = Some(fmi2Reset);
+            const _: fmi2GetRealTYPE = Some(fmi2GetReal);
+            const _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+            const _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+            const _: fmi2GetStringTYPE = Some(fmi2GetString);
+            const _: fmi2SetRealTYPE = Some(fmi2SetReal);
+            const _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+            const _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+            const _: fmi2SetStringTYPE = Some(fmi2SetString);
+            const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+            const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+            const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+            const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+            const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+            const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+            const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+            const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+            const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+            const _: fmi2DoStepTYPE = Some(fmi2DoStep);
+            const _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
+            const _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
+            const _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+            const _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+            const _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+            const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
         }
     };
+}
+
+/// The functions of capabilities the FMUs do not provide, for [`export_fmu!`]: each logs
+/// why and returns fmi2Error (in the states that admit its group `$func`).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_unsupported {
+    ($($name:ident($($arg:ident: $t:ty),*) => $func:ident, $why:literal;)*) => { $(
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component $(, $arg: $t)*) -> fmi2Status {
+            $(let _ = $arg;)*
+            unsafe { i::unsupported::<M>(c, Func::$func, $why) }
+        }
+    )* };
 }
