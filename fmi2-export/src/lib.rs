@@ -1,76 +1,24 @@
-//! FMI 2.0 co-simulation export layer shared by the project's FMUs.
+//! FMI 2.0 co-simulation export layer of the project's FMUs, over the version-neutral core
+//! `fmu-export`: a translation between the C API and the core.
 //!
-//! A model implements [`Model`] (plain Rust: read parameters and inputs from a [`Store`],
-//! write outputs to it, advance in time) and calls [`export_fmu!`] once in its cdylib crate.
-//! This crate supplies every `fmi2*` entry point of FMI 2.0 co-simulation, the standard's
-//! instance state machine ([`state`]), value-reference dispatch with the causality and
-//! variability rules, logging through `fmi2CallbackLogger` ([`logger`]), FMU-state copies
-//! (`fmi2GetFMUstate`/`fmi2SetFMUstate`) and panic catching: no Rust panic crosses the C
-//! boundary; it is logged and returned as `fmi2Fatal`.
+//! A model implements `fmu_export::Model` and calls [`export_fmu!`] once in its cdylib
+//! crate. This crate supplies every `fmi2*` entry point of FMI 2.0 co-simulation, the
+//! standard's instance state machine ([`state`]), FMI 2.0 as the core's instance shell sees
+//! it ([`version`]: the status codes, `fmi2CallbackLogger`) and the bodies of the calls
+//! FMI 2.0 has in its own way ([`instance`]: instantiation, value-reference dispatch,
+//! `fmi2GetStatus`). The shell catches every panic: no Rust panic crosses the C boundary;
+//! it is logged and returned as `fmi2Fatal`.
 //!
-//! C types come from the `fmi-sys` crate (bindgen on the standard's headers).
-
-// `!(x > 0.0)` is deliberate throughout: it rejects NaN together with the out-of-range values.
-#![allow(clippy::neg_cmp_op_on_partial_ord)]
+//! C types come from the `fmi-sys` crate (bindgen on the standard's headers); each exported
+//! function's signature is checked at compile time against the header's `fmi2…TYPE`.
 
 pub mod instance;
-pub mod logger;
-pub mod session;
 pub mod state;
-pub mod variables;
+pub mod version;
 
 pub use fmi_sys::fmi2 as ffi;
-pub use variables::{Causality, Initial, Kind, Start, Store, Value, Variability, VariableInfo};
-
-/// What a model learns about its instance at instantiation.
-#[derive(Debug, Clone)]
-pub struct Context {
-    /// The instance name given by the environment.
-    pub instance_name: String,
-    /// The `fmuResourceLocation` URI (e.g. `file:///tmp/x/resources`), if given.
-    pub resource_location: Option<String>,
-}
-
-/// The experiment set up by fmi2SetupExperiment.
-#[derive(Debug, Clone, Copy, PartialEq)]
-pub struct Experiment {
-    /// Start time (s).
-    pub start_time: f64,
-    /// Stop time (s), if the environment defined one.
-    pub stop_time: Option<f64>,
-}
-
-/// A co-simulation model. All methods are plain Rust; errors are messages that name the
-/// offending variable and value, and become `fmi2Error` with the message logged.
-pub trait Model: Clone + Send + 'static {
-    /// modelIdentifier (name of the shared library).
-    const MODEL_IDENTIFIER: &'static str;
-    /// The guid of the model description this binary was generated from.
-    const GUID: &'static str;
-
-    /// The variable table generated from the model description.
-    fn variables() -> &'static [VariableInfo];
-
-    /// A fresh model for an instance (fmi2Instantiate and fmi2Reset).
-    fn new(context: &Context) -> Result<Self, String>;
-
-    /// Checks the parameters and inputs in `store`, prepares the simulation from the
-    /// experiment's start time and writes the outputs at that time. Called at
-    /// fmi2ExitInitializationMode, and when outputs are read during initialisation after a
-    /// value changed.
-    fn initialize(&mut self, store: &mut Store, experiment: &Experiment) -> Result<(), String>;
-
-    /// Advances from `time` by `step` (s, > 0) with the inputs in `store` held over the
-    /// step, and writes the outputs at `time + step`.
-    fn do_step(&mut self, store: &mut Store, time: f64, step: f64) -> Result<(), String>;
-
-    /// Warnings raised by the last `initialize` or `do_step` (taken, so each is reported
-    /// once): the layer logs each through the environment's logger (category
-    /// `logStatusWarning`) and the call returns `fmi2Warning`.
-    fn take_warnings(&mut self) -> Vec<String> {
-        Vec::new()
-    }
-}
+pub use fmu_export;
+pub use version::Fmi2;
 
 /// Defines every FMI 2.0 co-simulation C entry point for the model type `$model`.
 /// Invoke once, in the FMU's cdylib crate.
@@ -83,10 +31,13 @@ macro_rules! export_fmu {
         pub mod fmi2_entry_points {
             use super::*;
             use $crate::ffi::*;
+            use $crate::fmu_export::instance as shell;
+            use $crate::fmu_export::logger::Logger;
+            use $crate::fmu_export::variables::{Kind, Value};
             use $crate::instance as i;
             use $crate::state::Func;
-            use $crate::variables::{Kind, Value};
             type M = $model;
+            type V = $crate::Fmi2;
 
             #[no_mangle]
             pub extern "C" fn fmi2GetTypesPlatform() -> *const ::std::ffi::c_char {
@@ -103,7 +54,9 @@ macro_rules! export_fmu {
                 n: usize,
                 cats: *const fmi2String,
             ) -> fmi2Status {
-                unsafe { i::set_debug_logging::<M>(c, on, n, cats) }
+                let call = Func::SetDebugLogging.call();
+                let switch = Logger::switch_call_traces;
+                unsafe { shell::set_debug_logging::<M, V>(c, call, on != 0, n, cats, switch) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Instantiate(
@@ -119,7 +72,7 @@ macro_rules! export_fmu {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeInstance(c: fmi2Component) {
-                unsafe { i::free_instance::<M>(c) }
+                unsafe { shell::free::<M, V>(c) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetupExperiment(
@@ -134,19 +87,22 @@ macro_rules! export_fmu {
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2EnterInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { i::enter_initialization_mode::<M>(c) }
+                let call = Func::EnterInitializationMode.call();
+                unsafe { shell::enter_initialization_mode::<M, V>(c, call, None) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2ExitInitializationMode(c: fmi2Component) -> fmi2Status {
-                unsafe { i::exit_initialization_mode::<M>(c) }
+                unsafe {
+                    shell::exit_initialization_mode::<M, V>(c, Func::ExitInitializationMode.call())
+                }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Terminate(c: fmi2Component) -> fmi2Status {
-                unsafe { i::terminate::<M>(c) }
+                unsafe { shell::terminate::<M, V>(c, Func::Terminate.call()) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2Reset(c: fmi2Component) -> fmi2Status {
-                unsafe { i::reset::<M>(c) }
+                unsafe { shell::reset::<M, V>(c, Func::Reset.call()) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetReal(
@@ -248,115 +204,36 @@ macro_rules! export_fmu {
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { i::get_fmu_state::<M>(c, s) }
+                unsafe { shell::get_fmu_state::<M, V>(c, Func::FmuState.call(), s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2SetFMUstate(
                 c: fmi2Component,
                 s: fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { i::set_fmu_state::<M>(c, s) }
+                unsafe { shell::set_fmu_state::<M, V>(c, Func::FmuState.call(), s) }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2FreeFMUstate(
                 c: fmi2Component,
                 s: *mut fmi2FMUstate,
             ) -> fmi2Status {
-                unsafe { i::free_fmu_state::<M>(c, s) }
+                unsafe { shell::free_fmu_state::<M, V>(c, Func::FmuState.call(), s) }
             }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializedFMUstateSize(
-                c: fmi2Component,
-                _s: fmi2FMUstate,
-                _n: *mut usize,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::FmuState,
-                        "FMU state serialisation (canSerializeFMUstate=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SerializeFMUstate(
-                c: fmi2Component,
-                _s: fmi2FMUstate,
-                _b: *mut fmi2Byte,
-                _n: usize,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::FmuState,
-                        "FMU state serialisation (canSerializeFMUstate=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2DeSerializeFMUstate(
-                c: fmi2Component,
-                _b: *const fmi2Byte,
-                _n: usize,
-                _s: *mut fmi2FMUstate,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::FmuState,
-                        "FMU state serialisation (canSerializeFMUstate=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetDirectionalDerivative(
-                c: fmi2Component,
-                _u: *const fmi2ValueReference,
-                _nu: usize,
-                _z: *const fmi2ValueReference,
-                _nz: usize,
-                _dv: *const fmi2Real,
-                _dz: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::DirectionalDerivative,
-                        "directional derivatives (providesDirectionalDerivative=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2SetRealInputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _o: *const fmi2Integer,
-                _v: *const fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::SetInputDerivatives,
-                        "input derivatives (canInterpolateInputs=false)",
-                    )
-                }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2GetRealOutputDerivatives(
-                c: fmi2Component,
-                _vr: *const fmi2ValueReference,
-                _n: usize,
-                _o: *const fmi2Integer,
-                _v: *mut fmi2Real,
-            ) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::GetOutputDerivatives,
-                        "output derivatives (maxOutputDerivativeOrder=0)",
-                    )
-                }
+            $crate::__fmi2_unsupported! {
+                fmi2SerializedFMUstateSize(s: fmi2FMUstate, n: *mut usize)
+                    => FmuState, "FMU state serialisation (canSerializeFMUstate=false)";
+                fmi2SerializeFMUstate(s: fmi2FMUstate, b: *mut fmi2Byte, n: usize)
+                    => FmuState, "FMU state serialisation (canSerializeFMUstate=false)";
+                fmi2DeSerializeFMUstate(b: *const fmi2Byte, n: usize, s: *mut fmi2FMUstate)
+                    => FmuState, "FMU state serialisation (canSerializeFMUstate=false)";
+                fmi2GetDirectionalDerivative(u: *const fmi2ValueReference, nu: usize, z: *const fmi2ValueReference, nz: usize, dv: *const fmi2Real, dz: *mut fmi2Real)
+                    => DirectionalDerivative, "directional derivatives (providesDirectionalDerivative=false)";
+                fmi2SetRealInputDerivatives(vr: *const fmi2ValueReference, n: usize, o: *const fmi2Integer, v: *const fmi2Real)
+                    => SetInputDerivatives, "input derivatives (canInterpolateInputs=false)";
+                fmi2GetRealOutputDerivatives(vr: *const fmi2ValueReference, n: usize, o: *const fmi2Integer, v: *mut fmi2Real)
+                    => GetOutputDerivatives, "output derivatives (maxOutputDerivativeOrder=0)";
+                fmi2CancelStep() => CancelStep, "fmi2CancelStep (steps are synchronous)";
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2DoStep(
@@ -365,17 +242,7 @@ macro_rules! export_fmu {
                 h: fmi2Real,
                 _no_prior: fmi2Boolean,
             ) -> fmi2Status {
-                unsafe { i::do_step::<M>(c, t, h) }
-            }
-            #[no_mangle]
-            pub unsafe extern "C" fn fmi2CancelStep(c: fmi2Component) -> fmi2Status {
-                unsafe {
-                    i::unsupported::<M>(
-                        c,
-                        Func::CancelStep,
-                        "fmi2CancelStep (steps are synchronous)",
-                    )
-                }
+                unsafe { shell::do_step::<M, V>(c, Func::DoStep.call(), t, h).0 }
             }
             #[no_mangle]
             pub unsafe extern "C" fn fmi2GetStatus(
@@ -425,6 +292,56 @@ macro_rules! export_fmu {
             ) -> fmi2Status {
                 unsafe { i::get_status::<M, fmi2String>(c, k, v, |_, _| None) }
             }
+
+            // every signature as the standard's header declares it
+            const _: fmi2GetTypesPlatformTYPE = Some(fmi2GetTypesPlatform);
+            const _: fmi2GetVersionTYPE = Some(fmi2GetVersion);
+            const _: fmi2SetDebugLoggingTYPE = Some(fmi2SetDebugLogging);
+            const _: fmi2InstantiateTYPE = Some(fmi2Instantiate);
+            const _: fmi2FreeInstanceTYPE = Some(fmi2FreeInstance);
+            const _: fmi2SetupExperimentTYPE = Some(fmi2SetupExperiment);
+            const _: fmi2EnterInitializationModeTYPE = Some(fmi2EnterInitializationMode);
+            const _: fmi2ExitInitializationModeTYPE = Some(fmi2ExitInitializationMode);
+            const _: fmi2TerminateTYPE = Some(fmi2Terminate);
+            const _: fmi2ResetTYPE = Some(fmi2Reset);
+            const _: fmi2GetRealTYPE = Some(fmi2GetReal);
+            const _: fmi2GetIntegerTYPE = Some(fmi2GetInteger);
+            const _: fmi2GetBooleanTYPE = Some(fmi2GetBoolean);
+            const _: fmi2GetStringTYPE = Some(fmi2GetString);
+            const _: fmi2SetRealTYPE = Some(fmi2SetReal);
+            const _: fmi2SetIntegerTYPE = Some(fmi2SetInteger);
+            const _: fmi2SetBooleanTYPE = Some(fmi2SetBoolean);
+            const _: fmi2SetStringTYPE = Some(fmi2SetString);
+            const _: fmi2GetFMUstateTYPE = Some(fmi2GetFMUstate);
+            const _: fmi2SetFMUstateTYPE = Some(fmi2SetFMUstate);
+            const _: fmi2FreeFMUstateTYPE = Some(fmi2FreeFMUstate);
+            const _: fmi2SerializedFMUstateSizeTYPE = Some(fmi2SerializedFMUstateSize);
+            const _: fmi2SerializeFMUstateTYPE = Some(fmi2SerializeFMUstate);
+            const _: fmi2DeSerializeFMUstateTYPE = Some(fmi2DeSerializeFMUstate);
+            const _: fmi2GetDirectionalDerivativeTYPE = Some(fmi2GetDirectionalDerivative);
+            const _: fmi2SetRealInputDerivativesTYPE = Some(fmi2SetRealInputDerivatives);
+            const _: fmi2GetRealOutputDerivativesTYPE = Some(fmi2GetRealOutputDerivatives);
+            const _: fmi2DoStepTYPE = Some(fmi2DoStep);
+            const _: fmi2CancelStepTYPE = Some(fmi2CancelStep);
+            const _: fmi2GetStatusTYPE = Some(fmi2GetStatus);
+            const _: fmi2GetRealStatusTYPE = Some(fmi2GetRealStatus);
+            const _: fmi2GetIntegerStatusTYPE = Some(fmi2GetIntegerStatus);
+            const _: fmi2GetBooleanStatusTYPE = Some(fmi2GetBooleanStatus);
+            const _: fmi2GetStringStatusTYPE = Some(fmi2GetStringStatus);
         }
     };
+}
+
+/// The functions of capabilities the FMUs do not provide, for [`export_fmu!`]: each logs
+/// why and returns fmi2Error (in the states that admit its group `$func`).
+#[doc(hidden)]
+#[macro_export]
+macro_rules! __fmi2_unsupported {
+    ($($name:ident($($arg:ident: $t:ty),*) => $func:ident, $why:literal;)*) => { $(
+        #[no_mangle]
+        pub unsafe extern "C" fn $name(c: fmi2Component $(, $arg: $t)*) -> fmi2Status {
+            $(let _ = $arg;)*
+            unsafe { i::unsupported::<M>(c, Func::$func, $why) }
+        }
+    )* };
 }

@@ -4,12 +4,14 @@
 //! variability and start values. A model crate's `build.rs` calls [`generate`], which reads
 //! the file with the project's one reader (`fmi-description`: what FMI 2.0 requires) and
 //! checks the project's own rules (no aliases, the causality and variability pairs the
-//! export layer implements; a violation is a build error naming the variable) and writes a Rust file with
-//! `MODEL_IDENTIFIER`, `GUID`, the `VARIABLES` table (for `fmi2-export`) and a `vr` module of
-//! named value-reference constants. Array-like names `x[i]` become one `[u32; n]` constant
+//! export layer implements; a violation is a build error naming the variable), then writes
+//! a Rust file with `MODEL_IDENTIFIER`, `GUID`, the `VARIABLES` table (`fmu-export`'s
+//! variable table, which both FMI layers serve) and a `vr` module of named value-reference
+//! constants. Array-like names `x[i]` become one `[u32; n]` constant
 //! `X` in index order (indices must be contiguous); scalars become `u32` constants.
 //! [`generate_starts`] writes the start values and the indexed runs for the model crates;
-//! [`fmi3::generate_fmi3`] the FMI 3.0 table (for `fmi3-export`), checked against the 2.0 file.
+//! [`fmi3::generate_fmi3`] the FMI 3.0 table (the array views `fmi3-export` serves), checked
+//! against the 2.0 file.
 
 pub mod fmi3;
 
@@ -164,7 +166,7 @@ pub fn rust_source(md: &ModelDescription) -> Result<String, String> {
     .unwrap();
     writeln!(
         w,
-        "use fmi2_export::{{Causality, Initial, Kind, Start, VariableInfo, Variability}};"
+        "use fmu_export::{{Causality, Initial, Kind, Start, VariableInfo, Variability}};"
     )
     .unwrap();
     writeln!(w, "/// modelIdentifier of the FMU.").unwrap();

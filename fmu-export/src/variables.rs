@@ -1,14 +1,14 @@
 //! Variable descriptions (generated from modelDescription.xml by `fmu-codegen`) and the
-//! value store that the FMI layer and a model share.
+//! value store that the FMI layers and a model share.
 
 use std::sync::Arc;
 
 /// Base type of a scalar variable.
 #[derive(Debug, Clone, Copy, PartialEq, Eq, PartialOrd, Ord)]
 pub enum Kind {
-    /// fmi2Real (f64).
+    /// fmi2Real, fmi3Float64 (f64).
     Real,
-    /// fmi2Integer (i32).
+    /// fmi2Integer, fmi3Int32 (i32).
     Integer,
     /// fmi2Boolean.
     Boolean,
@@ -171,6 +171,19 @@ pub unsafe fn c_str<'a>(p: *const std::ffi::c_char) -> Option<&'a str> {
     }
 }
 
+/// A slice from a C array of `n` elements (`None` for NULL with `n > 0`).
+///
+/// # Safety
+/// `p` null or holding `n` elements that outlive `'a`.
+pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
+    match n {
+        0 => Some(&[]),
+        _ if p.is_null() => None,
+        // SAFETY: per the caller.
+        _ => Some(unsafe { std::slice::from_raw_parts(p, n) }),
+    }
+}
+
 /// Largest value reference served by the direct tables of [`Index`] (larger ones are
 /// looked up by binary search).
 const DENSE_VR_LIMIT: u32 = 1 << 16;
@@ -238,7 +251,7 @@ impl Index {
 /// The FMI layer writes parameters and inputs into it (after checking the standard's rules);
 /// the model reads them and writes its outputs. Accessors by value reference panic on a
 /// reference that the model description does not declare: that is a bug in the model code,
-/// and the FMI layer turns the panic into `fmi2Fatal`.
+/// and the instance shell turns the panic into the version's Fatal status.
 #[derive(Debug, Clone)]
 pub struct Store {
     vars: &'static [VariableInfo],
