@@ -58,7 +58,7 @@ impl Entry {
 const DENSE_VR_LIMIT: u32 = 1 << 16;
 
 /// Lookup from a 3.0 value reference to its entry: a direct table for references up to
-/// [`DENSE_VR_LIMIT`] (one load per variable; the recording of every output reads 13 arrays
+/// `DENSE_VR_LIMIT` (one load per variable; the recording of every output reads 13 arrays
 /// per step), a hash map beyond.
 #[derive(Debug)]
 pub struct Index {
