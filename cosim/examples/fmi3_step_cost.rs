@@ -8,6 +8,7 @@
 
 use cosim::fmu_cache::FmuCache;
 use cosim::master::{self, Algorithm, RunOptions, Simulation};
+use cosim::settings::Setting;
 use cosim::ssp::{ComponentSpec, ConnectionSpec, SystemSpec};
 use std::path::Path;
 use std::time::Instant;
@@ -44,17 +45,8 @@ fn chain(fmu: &Path) -> SystemSpec {
 fn run_once(fmu: &Path, steps: usize) -> f64 {
     let mut cache = FmuCache::default();
     let settings: Vec<_> = (1..=8)
-        .map(|i| {
-            (
-                "a".to_string(),
-                format!("u{i}"),
-                format!("{}", i as f64 * 0.1),
-            )
-        })
-        .chain([
-            ("a".into(), "k".into(), "0.5".into()),
-            ("b".into(), "k".into(), "0.5".into()),
-        ])
+        .map(|i| Setting::new("a", format!("u{i}"), format!("{}", i as f64 * 0.1)))
+        .chain([Setting::new("a", "k", "0.5"), Setting::new("b", "k", "0.5")])
         .collect();
     let mut sim = Simulation::new(&chain(fmu), &mut cache, &settings).expect("the chain");
     let h = 1e-3;

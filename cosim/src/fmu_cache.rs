@@ -3,6 +3,7 @@
 
 use crate::error::{Error, Result};
 use crate::fmu::Fmu;
+use crate::settings::Setting;
 use crate::ssp::SystemSpec;
 use std::collections::HashMap;
 use std::path::PathBuf;
@@ -50,7 +51,7 @@ pub fn component_settings(
     spec: &SystemSpec,
     cache: &FmuCache,
     component: &str,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
 ) -> Result<Vec<(String, String)>> {
     let c = spec.component(component)?;
     let fmu = cache.loaded(&c.source)?;
@@ -68,8 +69,8 @@ pub fn component_settings(
     out.extend(
         overrides
             .iter()
-            .filter(|(cc, _, _)| cc == component)
-            .map(|(_, n, v)| (n.clone(), v.clone())),
+            .filter(|s| s.component == component)
+            .map(|s| (s.variable.clone(), s.value.clone())),
     );
     Ok(out)
 }

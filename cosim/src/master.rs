@@ -19,7 +19,7 @@ use crate::error::{Error, Result};
 use crate::fmu_cache::FmuCache;
 use crate::instance::{Instance, StepEnd};
 use crate::port::{alias_member, can_drive, connectable, overlap, port, port_name, settable, Port};
-use crate::settings::check_times;
+use crate::settings::{check_times, Setting};
 use crate::ssp::SystemSpec;
 use crate::values::Values;
 use fmi_description::{Dimension, VarType, Variable};
@@ -140,7 +140,7 @@ impl Simulation {
     pub fn new(
         spec: &SystemSpec,
         cache: &mut FmuCache,
-        overrides: &[(String, String, String)],
+        overrides: &[Setting],
     ) -> Result<Simulation> {
         cache.preload(spec)?;
         Simulation::from_loaded(spec, cache, overrides)
@@ -151,7 +151,7 @@ impl Simulation {
     pub fn from_loaded(
         spec: &SystemSpec,
         cache: &FmuCache,
-        overrides: &[(String, String, String)],
+        overrides: &[Setting],
     ) -> Result<Simulation> {
         // every setting, (component, variable, value), in the order it applies
         let mut settings: Vec<(usize, &str, &str)> = Vec::new();
@@ -162,7 +162,8 @@ impl Simulation {
                     .map(|p| (ci, p.name.as_str(), p.value.as_str())),
             );
         }
-        for (comp, name, value) in overrides {
+        for s in overrides {
+            let (comp, name) = (&s.component, &s.variable);
             let ci = spec
                 .components
                 .iter()
@@ -170,7 +171,7 @@ impl Simulation {
                 .ok_or_else(|| {
                     Error::System(format!("--param {comp}.{name}: unknown component {comp:?}"))
                 })?;
-            settings.push((ci, name, value));
+            settings.push((ci, name, &s.value));
         }
         let mut components = Vec::new();
         for (ci, c) in spec.components.iter().enumerate() {

@@ -8,6 +8,7 @@ use crate::fmu_cache::FmuCache;
 use crate::master::{Algorithm, Component, Simulation};
 use crate::port::Port;
 use crate::series::Series;
+use crate::settings::Setting;
 use crate::ssp::SystemSpec;
 use crate::values::Values;
 use std::ops::Range;
@@ -22,7 +23,7 @@ pub fn replay(
     spec: &SystemSpec,
     cache: &FmuCache,
     component: &str,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     inputs: &Series,
     outputs: &[String],
 ) -> Result<Series> {
@@ -63,7 +64,7 @@ pub fn replay_streamed(
     spec: &SystemSpec,
     cache: &FmuCache,
     component: &str,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     grid: &Grid,
     fill: &mut dyn FnMut(usize, &mut Vec<f64>),
     outputs: &[String],
@@ -78,9 +79,9 @@ pub fn replay_streamed(
         connections: vec![],
         ..spec.clone()
     };
-    let own: Vec<(String, String, String)> = overrides
+    let own: Vec<Setting> = overrides
         .iter()
-        .filter(|(c, _, _)| c == component)
+        .filter(|s| s.component == component)
         .cloned()
         .collect();
     let mut sim = Simulation::from_loaded(&alone, cache, &own)?;

@@ -3,18 +3,44 @@
 
 use crate::error::{Error, Result};
 
+/// A start value a run is given: the component, its variable and the value as text.
+#[derive(Debug, Clone, PartialEq, Eq)]
+pub struct Setting {
+    /// The component's name in the system.
+    pub component: String,
+    /// The variable's name (`k[2]` for one element of an array).
+    pub variable: String,
+    /// The value as written (parsed by the variable's type when it is set).
+    pub value: String,
+}
+
+impl Setting {
+    /// The setting of `component.variable` to `value`.
+    pub fn new(
+        component: impl Into<String>,
+        variable: impl Into<String>,
+        value: impl Into<String>,
+    ) -> Self {
+        Self {
+            component: component.into(),
+            variable: variable.into(),
+            value: value.into(),
+        }
+    }
+}
+
 /// Parses a `component.variable=value` setting (`--param`); the error quotes it.
 ///
 /// ```
-/// let (component, variable, value) = cosim::settings::parse_setting("spring.k[2]=1.5e7").unwrap();
-/// assert_eq!((component.as_str(), variable.as_str(), value.as_str()), ("spring", "k[2]", "1.5e7"));
+/// let s = cosim::settings::parse_setting("spring.k[2]=1.5e7").unwrap();
+/// assert_eq!(s, cosim::settings::Setting::new("spring", "k[2]", "1.5e7"));
 /// assert!(cosim::settings::parse_setting("no-component=1").is_err());
 /// ```
-pub fn parse_setting(s: &str) -> Result<(String, String, String)> {
+pub fn parse_setting(s: &str) -> Result<Setting> {
     let bad = || Error::System(format!("--param {s:?}: expected component.variable=value"));
     let (lhs, value) = s.split_once('=').ok_or_else(bad)?;
     let (comp, var) = lhs.split_once('.').ok_or_else(bad)?;
-    Ok((comp.into(), var.into(), value.into()))
+    Ok(Setting::new(comp, var, value))
 }
 
 /// The names of a comma-separated list (`--output`), split at the commas outside brackets

@@ -4,6 +4,7 @@
 
 use crate::archive::{Archive, Cache, Unpacked, ALL};
 use crate::error::{file_error, Error, Result};
+use crate::settings::Setting;
 use crate::ssp::{read_ssd, ComponentSpec, SystemSpec};
 use std::path::Path;
 
@@ -18,13 +19,12 @@ pub struct OpenedSystem {
 }
 
 /// The settings that `--param-set SET` (each set in order) and then `--param
-/// component.variable=value` (each, winning over the sets) give, as (component, variable,
-/// value).
+/// component.variable=value` (each, winning over the sets) give, in the order they apply.
 pub fn overrides(
     system: &OpenedSystem,
     sets: &[String],
     params: &[String],
-) -> Result<Vec<(String, String, String)>> {
+) -> Result<Vec<Setting>> {
     let mut out = Vec::new();
     for set in sets {
         out.extend(parameter_set(system, set)?);
@@ -35,14 +35,14 @@ pub fn overrides(
     Ok(out)
 }
 
-/// The settings of a named parameter set, as (component, variable, value).
+/// The settings of a named parameter set.
 ///
 /// `set` is a path to a `.ssv` file, or the name of one the system ships in its
 /// `resources/` folder (`paper-literal` → `resources/paper-literal.ssv`). The parameters of
 /// such a set are named `component.variable` (the SSP convention for a parameter set bound
 /// at system level), and every component must exist in the system. They are applied in
 /// file order after the system's own bindings; `--param` settings still win.
-pub fn parameter_set(system: &OpenedSystem, set: &str) -> Result<Vec<(String, String, String)>> {
+pub fn parameter_set(system: &OpenedSystem, set: &str) -> Result<Vec<Setting>> {
     let given = Path::new(set);
     let path = if given.extension().is_some_and(|e| e == "ssv") && given.exists() {
         given.to_path_buf()
@@ -78,7 +78,7 @@ pub fn parameter_set(system: &OpenedSystem, set: &str) -> Result<Vec<(String, St
                 ),
             ));
         }
-        out.push((component.to_string(), variable.to_string(), p.value));
+        out.push(Setting::new(component, variable, p.value));
     }
     Ok(out)
 }

@@ -14,7 +14,12 @@ fuzz_target!(|data: &[u8]| {
     };
     let cfg = StudyConfig::default().over(cfg);
     for p in &cfg.params {
-        if let Ok((c, v, _)) = cosim::settings::parse_setting(p) {
+        if let Ok(cosim::settings::Setting {
+            component: c,
+            variable: v,
+            ..
+        }) = cosim::settings::parse_setting(p)
+        {
             assert!(!c.contains('.') && !v.contains('='), "{p}");
         }
     }

@@ -27,6 +27,7 @@ use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::series::Series;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use model_params::{Named, Parameters};
 use pipeline_force_model::params::{PipelineParams, ALLOWANCE, RANGES};
@@ -92,7 +93,7 @@ fn quantities() -> Vec<(String, &'static str)> {
 }
 
 /// A point of the box: its description and its settings (component, variable, value).
-type BoxPoint = (String, Vec<(String, String, String)>);
+type BoxPoint = (String, Vec<Setting>);
 
 /// The points of the box for the study's PipelineForce settings: (description, settings).
 /// None with a force table (its envelope is the uncertainty: there is no box).
@@ -136,9 +137,9 @@ fn points(pf: &[(String, String)]) -> Result<Option<Vec<BoxPoint>>> {
         let mut next = Vec::with_capacity(out.len() * values.len());
         for (text, settings) in &out {
             for x in values {
-                let mut s: Vec<(String, String, String)> = settings.clone();
+                let mut s: Vec<Setting> = settings.clone();
                 for end in ["lower", "upper"] {
-                    s.push((PF.into(), format!("{name}_{end}"), format!("{x:?}")));
+                    s.push(Setting::new(PF, format!("{name}_{end}"), format!("{x:?}")));
                 }
                 let text = if values.len() > 1 || entering.contains(name) {
                     let sep = if text.is_empty() { "" } else { ", " };
@@ -152,7 +153,7 @@ fn points(pf: &[(String, String)]) -> Result<Option<Vec<BoxPoint>>> {
         out = next;
     }
     for (_, s) in &mut out {
-        s.push((PF.into(), ALLOWANCE.into(), "0.0".into()));
+        s.push(Setting::new(PF, ALLOWANCE, "0.0"));
     }
     Ok(Some(out))
 }
@@ -226,7 +227,7 @@ fn contain(
 pub fn compute(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     run: &RunOptions,
     bounds: &Series,
     jobs: usize,
@@ -291,8 +292,8 @@ pub fn compute(
                 let mut s = overrides.to_vec();
                 s.extend(settings.iter().cloned());
                 let mut cosim = s.clone();
-                cosim.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
-                cosim.push((PF.into(), "sample_enabled".into(), "false".into()));
+                cosim.push(Setting::new(BOOM, "bounds_enabled", "false"));
+                cosim.push(Setting::new(PF, "sample_enabled", "false"));
                 let series = run_once(spec, cache, &cosim, run, &names)
                     .map_err(|e| Error::System(format!("box check, {text}: {e}")))?;
                 let rest = contain(
@@ -306,7 +307,11 @@ pub fn compute(
                 let case = crate::envelope::evaluate::Case {
                     pf: {
                         let mut pf = env.case().pf.clone();
-                        pf.extend(settings.iter().map(|(_, n, v)| (n.clone(), v.clone())));
+                        pf.extend(
+                            settings
+                                .iter()
+                                .map(|s| (s.variable.clone(), s.value.clone())),
+                        );
                         pf
                     },
                     ..env.case().clone()

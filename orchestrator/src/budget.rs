@@ -29,6 +29,7 @@ use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::series::Series;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use model_params::{Named, Parameters};
 use pipeline_force_model::params::{PipelineParams, ALLOWANCE, RANGES};
@@ -58,7 +59,7 @@ pub struct Case {
     /// Which kind.
     pub kind: Kind,
     /// Settings on top of the study's: (component, variable, value).
-    pub settings: Vec<(String, String, String)>,
+    pub settings: Vec<Setting>,
 }
 
 /// The figures of one bounds run from rest.
@@ -192,7 +193,7 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
         .map_err(|e| Error::System(format!("pf: {e}")))?;
     let entering = params.entering_ranges();
     let allowance = real(pf, PF, ALLOWANCE)?;
-    let setting = |n: String, x: f64| (PF.to_string(), n, text(x));
+    let setting = |n: String, x: f64| Setting::new(PF, n, text(x));
     let mut ranges = Vec::new();
     let mut not_entering = Vec::new();
     let mut collapse = Vec::new();
@@ -217,7 +218,7 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
         }
     }
     // every range collapsed but `keep`
-    let all_but = |keep: Option<&str>| -> Vec<(String, String, String)> {
+    let all_but = |keep: Option<&str>| -> Vec<Setting> {
         collapse
             .iter()
             .filter(|(n, _)| Some(*n) != keep)
@@ -275,7 +276,7 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
         });
     }
     // the force process's own assumptions, set for both components (they must agree)
-    let both = |name: &str, x: f64| [BOOM, PF].map(|c| (c.to_string(), name.to_string(), text(x)));
+    let both = |name: &str, x: f64| [BOOM, PF].map(|c| Setting::new(c, name, text(x)));
     if !table {
         let mut settings = vec![no_allowance_setting()];
         settings.extend(both("corr_cross", 1.0));
@@ -330,10 +331,10 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
 /// The Boom settings that scale its damping by `factor`: the joint dampers c[2..7]
 /// (damping_model = 0), or the α in use of C = α M (damping_model = 1: damping_alpha set to
 /// factor × α, the target ratio cleared, so that α may exceed what a ratio below 1 gives).
-fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<(String, String, String)>> {
+fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<Setting>> {
     let params = boom_model::params::BoomParams::from_parameters(&Named(boom.to_vec()))
         .map_err(|e| Error::System(format!("boom: {e}")))?;
-    let set = |name: String, x: f64| (BOOM.to_string(), name, text(x));
+    let set = |name: String, x: f64| Setting::new(BOOM, name, text(x));
     if params.damping_model == boom_model::params::DampingModel::Joints {
         return Ok((2..=7)
             .map(|i| set(format!("c[{i}]"), factor * params.damping[i - 1]))
@@ -363,7 +364,7 @@ fn columns() -> Vec<String> {
 pub fn steady(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
 ) -> Result<Option<PointResult>> {
     let env = crate::envelope::study_default_run(spec, cache, overrides)?;
     steady_of(&env)
@@ -389,11 +390,7 @@ pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
 }
 
 /// The first mode's damping ratio of the Boom with `overrides`.
-fn first_mode_damping(
-    spec: &SystemSpec,
-    cache: &FmuCache,
-    overrides: &[(String, String, String)],
-) -> Result<f64> {
+fn first_mode_damping(spec: &SystemSpec, cache: &FmuCache, overrides: &[Setting]) -> Result<f64> {
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
     let structure =
@@ -406,7 +403,7 @@ fn first_mode_damping(
 pub fn compute(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     run: &RunOptions,
     everything: (&Series, Option<&PointResult>),
     jobs: usize,
@@ -431,8 +428,8 @@ pub fn compute(
                     (FromRest::of(everything.0)?, everything.1.cloned())
                 } else {
                     let mut bounds = settings.clone();
-                    bounds.push((BOOM.into(), "bounds_enabled".into(), "true".into()));
-                    bounds.push((PF.into(), "sample_enabled".into(), "false".into()));
+                    bounds.push(Setting::new(BOOM, "bounds_enabled", "true"));
+                    bounds.push(Setting::new(PF, "sample_enabled", "false"));
                     let series = run_once(spec, cache, &bounds, run, &columns())
                         .map_err(|e| Error::System(format!("budget, {}: {e}", case.label)))?;
                     (FromRest::of(&series)?, steady(spec, cache, &settings)?)
@@ -476,7 +473,7 @@ pub fn csv(b: &Budget) -> String {
             r.case
                 .settings
                 .iter()
-                .map(|(c, n, v)| format!("{c}.{n}={v}"))
+                .map(|s| format!("{}.{}={}", s.component, s.variable, s.value))
                 .collect::<Vec<_>>()
                 .join(";"),
             num(r.zeta1),
@@ -675,8 +672,8 @@ mod tests {
         let get = |id: &str, name: &str| {
             settings(id)
                 .iter()
-                .find(|(_, n, _)| n == name)
-                .map(|(c, _, v)| (c.clone(), v.clone()))
+                .find(|s| s.variable == name)
+                .map(|s| (s.component.clone(), s.value.clone()))
         };
         let pf_value = |v: &str| Some(("pf".to_string(), v.to_string()));
         assert_eq!(get("allowance", "changeover_time_lower"), pf_value("0.25"));
@@ -699,8 +696,8 @@ mod tests {
         let corr = |id: &str, name: &str| {
             settings(id)
                 .iter()
-                .filter(|(_, n, _)| n == name)
-                .map(|(c, _, v)| format!("{c}={v}"))
+                .filter(|s| s.variable == name)
+                .map(|s| format!("{}={}", s.component, s.value))
                 .collect::<Vec<_>>()
         };
         assert_eq!(corr("corr_time:2", "corr_time"), ["boom=4.0", "pf=4.0"]);

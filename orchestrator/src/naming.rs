@@ -13,6 +13,7 @@
 
 use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use fmi_description::FmiVersion;
 use std::collections::HashMap;
@@ -90,13 +91,16 @@ impl Naming {
     }
 
     /// `(component, variable, value)` settings as the system spells them.
-    pub fn settings(
-        &self,
-        settings: &[(String, String, String)],
-    ) -> Result<Vec<(String, String, String)>> {
+    pub fn settings(&self, settings: &[Setting]) -> Result<Vec<Setting>> {
         settings
             .iter()
-            .map(|(c, n, v)| Ok((c.clone(), self.variable(c, n)?, v.clone())))
+            .map(|s| {
+                Ok(Setting::new(
+                    s.component.clone(),
+                    self.variable(&s.component, &s.variable)?,
+                    s.value.clone(),
+                ))
+            })
             .collect()
     }
 
@@ -142,7 +146,7 @@ pub fn component_settings(
     spec: &SystemSpec,
     cache: &FmuCache,
     component: &str,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
 ) -> Result<Vec<(String, String)>> {
     let naming = Naming::of(spec, cache)?;
     let system = naming.settings(overrides)?;

@@ -15,6 +15,7 @@ use cosim::fmu_cache::FmuCache;
 use cosim::master::{self, Algorithm, RunOptions, Simulation};
 use cosim::recording::SamplePlan;
 use cosim::series::Series;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use rayon::prelude::*;
 use std::sync::atomic::Ordering;
@@ -59,7 +60,7 @@ pub struct StudyOptions {
     /// Threads for the Monte Carlo.
     pub jobs: usize,
     /// Extra `component.variable=value` settings for every run.
-    pub overrides: Vec<(String, String, String)>,
+    pub overrides: Vec<Setting>,
     /// Share the warm-up up to this time (s) between the samples (FMU states).
     pub branch_at: Option<f64>,
 }
@@ -69,7 +70,7 @@ pub struct StudyOptions {
 fn simulation(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     names: &[String],
 ) -> Result<(Simulation, SamplePlan)> {
     let naming = Naming::of(spec, cache)?;
@@ -82,7 +83,7 @@ fn simulation(
 pub fn run_once(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     run: &RunOptions,
     names: &[String],
 ) -> Result<Series> {
@@ -214,9 +215,9 @@ pub fn run_study(
     }
     cache.preload(spec)?;
     let mut bound_overrides = opts.overrides.clone();
-    bound_overrides.push((BOOM.into(), "bounds_enabled".into(), "true".into()));
+    bound_overrides.push(Setting::new(BOOM, "bounds_enabled", "true"));
     // the bounds do not depend on the sample; skip computing one
-    bound_overrides.push((PF.into(), "sample_enabled".into(), "false".into()));
+    bound_overrides.push(Setting::new(PF, "sample_enabled", "false"));
     let t = std::time::Instant::now();
     let bounds = run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())?;
     let bounds_seconds = t.elapsed().as_secs_f64();
@@ -235,9 +236,9 @@ pub fn run_study(
     let done = std::sync::atomic::AtomicUsize::new(0);
     let sample_overrides = |seed: u64| {
         let mut o = opts.overrides.clone();
-        o.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
-        o.push((PF.into(), "sample_enabled".into(), "true".into()));
-        o.push((PF.into(), "sample_seed".into(), seed.to_string()));
+        o.push(Setting::new(BOOM, "bounds_enabled", "false"));
+        o.push(Setting::new(PF, "sample_enabled", "true"));
+        o.push(Setting::new(PF, "sample_seed", seed.to_string()));
         o
     };
     // sample s uses seed + s (0 is the zero realisation; seeds are FMI Integers)
@@ -348,7 +349,7 @@ type WarmUp = (
 fn warm_up(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     run: &RunOptions,
     kb: usize,
 ) -> Result<WarmUp> {

@@ -11,6 +11,7 @@ use crate::study::{check, default_run, run_once, run_study, ParamInterval, Study
 use cosim::error::{file_error, Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::outdir::ResultDir;
+use cosim::settings::Setting;
 use cosim::system::open_system;
 use std::path::{Path, PathBuf};
 
@@ -62,8 +63,8 @@ fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
 /// What a force table binds: the settings and the Boom pose it was mapped for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TableBinding {
-    /// pf.force_table and the comment parameters, as (component, variable, value).
-    pub settings: Vec<(String, String, String)>,
+    /// pf.force_table and the comment parameters.
+    pub settings: Vec<Setting>,
     /// `# pose = q1,…,q7` (deg), if the table records one.
     pub pose: Option<Vec<f64>>,
 }
@@ -77,11 +78,7 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
     let text = std::fs::read_to_string(table)
         .map_err(|e| file_error(table, format!("cannot read the force table: {e}")))?;
     let path = std::fs::canonicalize(table).map_err(|e| file_error(table, e.to_string()))?;
-    let mut out = vec![(
-        PF.to_string(),
-        "force_table".to_string(),
-        path.display().to_string(),
-    )];
+    let mut out = vec![Setting::new(PF, "force_table", path.display().to_string())];
     let mut pose = None;
     for (key, value) in pipeline_force_model::table::table_parameters(&text) {
         if key == "pose" {
@@ -104,7 +101,7 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
             _ => &[],
         };
         for c in components {
-            out.push((c.to_string(), key.clone(), value.clone()));
+            out.push(Setting::new(*c, key.clone(), value.clone()));
         }
     }
     Ok(TableBinding {
@@ -151,7 +148,7 @@ struct Case {
     cache: FmuCache,
     /// The parameter settings over the system's, in order: a force table's, the parameter
     /// sets', the command line's.
-    overrides: Vec<(String, String, String)>,
+    overrides: Vec<Setting>,
     /// Every parameter (component, name, value, source) for the report.
     parameters: Vec<(String, String, String, String)>,
     samples: usize,
@@ -193,7 +190,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
         Some(table) => Some(force_table_settings(table)?),
         None => None,
     };
-    let mut overrides: Vec<(String, String, String)> = binding
+    let mut overrides: Vec<Setting> = binding
         .as_ref()
         .map(|b| b.settings.clone())
         .unwrap_or_default();
@@ -203,10 +200,10 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
     let naming = crate::naming::Naming::of(spec, &cache)?;
     let mut from_sets = Vec::new();
     for set in &cfg.param_sets {
-        for (c, v, x) in cosim::system::parameter_set(&opened, set)? {
-            for (v, x) in naming.study_settings(&c, &v, &x) {
-                from_sets.push((set.clone(), c.clone(), v.clone(), x.clone()));
-                overrides.push((c.clone(), v, x));
+        for s in cosim::system::parameter_set(&opened, set)? {
+            for (v, x) in naming.study_settings(&s.component, &s.variable, &s.value) {
+                from_sets.push((set.clone(), s.component.clone(), v.clone(), x.clone()));
+                overrides.push(Setting::new(s.component.clone(), v, x));
             }
         }
     }
@@ -291,8 +288,8 @@ fn compute(
     let cache = &case.cache;
     // one deterministic run for the timings: bounds off, no sample
     let mut plain = overrides.clone();
-    plain.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
-    plain.push((PF.into(), "sample_enabled".into(), "false".into()));
+    plain.push(Setting::new(BOOM, "bounds_enabled", "false"));
+    plain.push(Setting::new(PF, "sample_enabled", "false"));
     let t = std::time::Instant::now();
     run_once(spec, cache, &plain, run, &["boom.theta_mid[3]".to_string()])?;
     let one_run = t.elapsed().as_secs_f64();
@@ -561,7 +558,7 @@ struct Asked<'a> {
 fn findings(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     runs: &crate::study::StudyRuns,
     run: &cosim::master::RunOptions,
     jobs: usize,
@@ -665,7 +662,7 @@ fn findings(
 fn per_stroke(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     run: &cosim::master::RunOptions,
     steady_step: f64,
     jobs: usize,
@@ -714,6 +711,18 @@ fn per_stroke(
     }))
 }
 
+/// The last of `settings` that sets `component.variable` (the one that applies).
+fn last_setting<'s>(
+    settings: &'s [Setting],
+    component: &str,
+    variable: &str,
+) -> Option<&'s Setting> {
+    settings
+        .iter()
+        .rev()
+        .find(|s| s.component == component && s.variable == variable)
+}
+
 /// Every parameter of every component with its value and where it came from.
 ///
 /// `overrides` are the settings in the order they apply; `from_sets` holds (set, component,
@@ -722,7 +731,7 @@ fn per_stroke(
 fn parameter_table(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     from_sets: &[(String, String, String, String)],
     explicit_from: usize,
 ) -> Result<Vec<(String, String, String, String)>> {
@@ -744,24 +753,18 @@ fn parameter_table(
         {
             let start = v.start.clone().unwrap_or_default();
             for (name, start) in naming.study_settings(&c.name, &v.name, &start) {
-                let explicit = overrides[explicit_from..]
-                    .iter()
-                    .rev()
-                    .find(|(cc, n, _)| cc == &c.name && n == &name);
+                let explicit = last_setting(&overrides[explicit_from..], &c.name, &name);
                 let set = from_sets
                     .iter()
                     .rev()
                     .find(|(_, cc, n, _)| cc == &c.name && n == &name);
-                let earlier = overrides[..explicit_from]
-                    .iter()
-                    .rev()
-                    .find(|(cc, n, _)| cc == &c.name && n == &name);
-                let (value, origin) = if let Some((_, _, x)) = explicit {
-                    (x.clone(), "command line / study.toml".to_string())
+                let earlier = last_setting(&overrides[..explicit_from], &c.name, &name);
+                let (value, origin) = if let Some(s) = explicit {
+                    (s.value.clone(), "command line / study.toml".to_string())
                 } else if let Some((set_name, _, _, x)) = set {
                     (x.clone(), format!("parameter set {set_name}"))
-                } else if let Some((_, _, x)) = earlier {
-                    (x.clone(), "force table".to_string())
+                } else if let Some(s) = earlier {
+                    (s.value.clone(), "force table".to_string())
                 } else if let Some((_, x)) = bound.iter().rev().find(|(n, _)| n == &name) {
                     (x.clone(), "system parameter set".to_string())
                 } else {
@@ -785,7 +788,7 @@ fn parameter_table(
 fn interval_study(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    base: &[(String, String, String)],
+    base: &[Setting],
     texts: &[String],
     lhs: usize,
     seed: u64,

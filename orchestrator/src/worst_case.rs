@@ -25,6 +25,7 @@ use boom_model::{BENDS, DOF};
 use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::series::Series;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use model_params::Named;
 
@@ -113,7 +114,7 @@ impl WorstCases {
 pub fn boom_params(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
 ) -> Result<BoomParams> {
     let settings = component_settings(spec, cache, BOOM, overrides)?;
     BoomParams::from_parameters(&Named(settings)).map_err(|e| Error::System(format!("boom: {e}")))
@@ -141,7 +142,7 @@ fn joint_rows(s: &Series, base: &str) -> Result<Vec<[f64; BENDS]>> {
 pub fn worst_cases(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     bounds: &Series,
 ) -> Result<WorstCases> {
     let params = boom_params(spec, cache, overrides)?;
@@ -251,7 +252,7 @@ fn replayed_quantities() -> Vec<String> {
 fn replay_worst_case(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     bounds: &Series,
     forces: &[[f64; BENDS]],
 ) -> Result<Series> {
@@ -296,12 +297,12 @@ fn replay_worst_case(
 pub fn replay_boom(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     inputs: Series,
     columns: &[String],
 ) -> Result<Series> {
     let mut o = overrides.to_vec();
-    o.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
+    o.push(Setting::new(BOOM, "bounds_enabled", "false"));
     let (times, rows) = (inputs.times, inputs.rows);
     replay_alone(
         spec,
@@ -333,7 +334,7 @@ pub fn replay_alone(
     spec: &SystemSpec,
     cache: &FmuCache,
     component: &str,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     headers: &[String],
     grid: Grid,
     fill: &mut dyn FnMut(usize, &mut Vec<f64>),

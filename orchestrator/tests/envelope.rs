@@ -4,6 +4,7 @@
 use clap::Parser;
 use cosim::fmu_cache::FmuCache;
 use cosim::master::{Algorithm, RunOptions};
+use cosim::settings::Setting;
 use cosim::system::open_system;
 use orchestrator::envelope::evaluate::{march, prepare};
 use orchestrator::envelope::{build, RunArgs};
@@ -52,26 +53,22 @@ fn the_library_path_equals_a_cosimulation_of_the_fmus() {
         let prepared = prepare(run.case(), &point).unwrap();
         let chain = boom_model::kinematics::Chain::new(&prepared.boom.length, &prepared.boom.pose);
         let mut overrides = vec![
-            (
-                "boom".to_string(),
-                "bounds_enabled".to_string(),
-                "true".to_string(),
-            ),
-            (
-                "pf".to_string(),
-                "sample_enabled".to_string(),
-                "false".to_string(),
-            ),
+            Setting::new("boom", "bounds_enabled", "true"),
+            Setting::new("pf", "sample_enabled", "false"),
         ];
         for (d, q) in point.pose.iter().enumerate() {
-            overrides.push(("boom".into(), format!("pose[{}]", d + 2), format!("{q:?}")));
-            overrides.push((
-                "pf".into(),
+            overrides.push(Setting::new(
+                "boom",
+                format!("pose[{}]", d + 2),
+                format!("{q:?}"),
+            ));
+            overrides.push(Setting::new(
+                "pf",
                 format!("section_angle[{}]", d + 2),
                 format!("{:?}", chain.elevation()[d].to_degrees()),
             ));
         }
-        overrides.push(("pf".into(), "section_angle[1]".into(), "90.0".into()));
+        overrides.push(Setting::new("pf", "section_angle[1]", "90.0"));
         let step = prepared.stroke.step;
         let horizon = 5.0;
         let cosim = run_once(

@@ -15,6 +15,7 @@ use boom_model::steady::{steady_state, steady_states, PeriodicInputs, SteadyStat
 use boom_model::structure::Structure;
 use boom_model::DOF;
 use cosim::error::{Error, Result};
+use cosim::settings::Setting;
 use model_params::Named;
 use pipeline_force_model::bends::BENDS;
 use pipeline_force_model::forces::{bend_forces, pose_independent, section_directions};
@@ -55,7 +56,7 @@ pub struct Point {
     /// D-H joint angles q2..q7 (deg).
     pub pose: [f64; JOINTS],
     /// Settings for `boom` or `pf`: (component, variable, value).
-    pub settings: Vec<(String, String, String)>,
+    pub settings: Vec<Setting>,
 }
 
 /// Why a point has no bounds.
@@ -143,8 +144,8 @@ fn settings(case: &Case, point: &Point, component: &str) -> Vec<(String, String)
         point
             .settings
             .iter()
-            .filter(|(c, _, _)| c == component)
-            .map(|(_, n, v)| (n.clone(), v.clone())),
+            .filter(|s| s.component == component)
+            .map(|s| (s.variable.clone(), s.value.clone())),
     );
     if component == BOOM {
         s.extend((0..JOINTS).map(|d| (format!("pose[{}]", d + 2), format!("{:?}", point.pose[d]))));

@@ -25,6 +25,7 @@ use crate::sweep::SweepSpec;
 use cosim::error::{file_error, Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::outdir::ResultDir;
+use cosim::settings::Setting;
 use cosim::system::open_system;
 use evaluate::{evaluate, Case, Point};
 use poses::{Ranges, JOINTS};
@@ -312,7 +313,11 @@ impl Run {
                 (
                     Point {
                         pose: self.default_pose,
-                        settings: vec![(s.component.clone(), s.variable.clone(), format!("{x:?}"))],
+                        settings: vec![Setting::new(
+                            s.component.clone(),
+                            s.variable.clone(),
+                            format!("{x:?}"),
+                        )],
                     },
                     vec![x],
                 )
@@ -389,11 +394,7 @@ impl Run {
 
 /// `component.variable` settings scaling every interval parameter by its factor (the base
 /// value: the case's last setting of it).
-fn scaled(
-    case: &Case,
-    intervals: &[ParamInterval],
-    factors: &[f64],
-) -> Vec<(String, String, String)> {
+fn scaled(case: &Case, intervals: &[ParamInterval], factors: &[f64]) -> Vec<Setting> {
     let mut out = Vec::new();
     for (iv, f) in intervals.iter().zip(factors) {
         let base = case.settings_of(&iv.component);
@@ -411,7 +412,11 @@ fn scaled(
                 .find(|(m, _)| m == n)
                 .and_then(|(_, v)| v.trim().parse().ok())
                 .unwrap_or(f64::NAN);
-            out.push((iv.component.clone(), n.clone(), format!("{:?}", x * f)));
+            out.push(Setting::new(
+                iv.component.clone(),
+                n.clone(),
+                format!("{:?}", x * f),
+            ));
         }
     }
     out
@@ -448,7 +453,7 @@ pub const STUDY_SYSTEM: &str = "the study's system";
 pub fn study_default_run(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
 ) -> Result<Run> {
     build_from(spec, cache, overrides, &RunArgs::defaults(), STUDY_SYSTEM)
 }
@@ -458,7 +463,7 @@ pub fn study_default_run(
 pub fn build_from(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     args: &RunArgs,
     system_name: &str,
 ) -> Result<Run> {

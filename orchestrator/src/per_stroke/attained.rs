@@ -20,6 +20,7 @@ use boom_model::BENDS;
 use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use pipeline_force_model::section::plug_force;
 
@@ -155,17 +156,25 @@ fn mid_column(quantity: &str) -> String {
 fn boom_response(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     setup: &Setup,
     quantity: &str,
     (start, step, points): (f64, f64, usize),
     force: &dyn Fn(usize) -> [f64; BENDS],
 ) -> Result<f64> {
     let mut o = overrides.to_vec();
-    o.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
+    o.push(Setting::new(BOOM, "bounds_enabled", "false"));
     for (j, d) in (2..=7).zip(&setup.directions) {
-        o.push((BOOM.into(), format!("dir_x[{j}]"), format!("{:?}", d[0])));
-        o.push((BOOM.into(), format!("dir_z[{j}]"), format!("{:?}", d[1])));
+        o.push(Setting::new(
+            BOOM,
+            format!("dir_x[{j}]"),
+            format!("{:?}", d[0]),
+        ));
+        o.push(Setting::new(
+            BOOM,
+            format!("dir_z[{j}]"),
+            format!("{:?}", d[1]),
+        ));
     }
     let out = replay_alone(
         spec,
@@ -189,7 +198,7 @@ fn boom_response(
 pub fn replay_rest(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     setup: &Setup,
     run: &RunOptions,
     q: &QuantityBound,
@@ -206,12 +215,12 @@ pub fn replay_rest(
         .map_err(|err| Error::System(format!("{}: {err}", file.path().display())))?;
     // the PipelineForce alone, reading the table (its directions follow the pose's angles)
     let mut o = overrides.to_vec();
-    o.push((
-        PF.into(),
-        "force_table".into(),
+    o.push(Setting::new(
+        PF,
+        "force_table",
         file.path().display().to_string(),
     ));
-    o.push((PF.into(), "sample_enabled".into(), "false".into()));
+    o.push(Setting::new(PF, "sample_enabled", "false"));
     let angles = {
         let chain = boom_model::kinematics::Chain::new(&setup.boom.length, &setup.boom.pose);
         chain.section_angles().map(f64::to_degrees)
@@ -269,7 +278,7 @@ pub fn replay_rest(
 pub fn replay_steady(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     setup: &Setup,
     b: &PerStroke,
     q: &QuantityBound,

@@ -11,6 +11,7 @@ use boom_model::params::BoomParams;
 use boom_model::{BENDS, DOF};
 use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use model_params::Named;
 use pipeline_force_model::params::{ForceModel, PipelineParams};
@@ -164,7 +165,7 @@ impl Setup {
     pub fn of_study(
         spec: &SystemSpec,
         cache: &FmuCache,
-        overrides: &[(String, String, String)],
+        overrides: &[Setting],
         varying: Varying,
     ) -> Result<Setup> {
         let boom = boom_params(spec, cache, overrides)?;
