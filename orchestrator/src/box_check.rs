@@ -18,12 +18,12 @@
 //! phase. A sampled check, not a proof: the grid in the changeover time is finite.
 
 use crate::envelope::evaluate::prepare;
+use crate::error::{Error, Result};
 use crate::naming::component_settings;
 use crate::naming::{BOOM, PF};
 use crate::study::{column, run_once};
 use boom_model::steady::{steady_midpoint, steady_state};
 use boom_model::DOF;
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::series::Series;
@@ -99,7 +99,7 @@ type BoxPoint = (String, Vec<Setting>);
 /// None with a force table (its envelope is the uncertainty: there is no box).
 fn points(pf: &[(String, String)]) -> Result<Option<Vec<BoxPoint>>> {
     let params = PipelineParams::from_parameters(&Named(pf.to_vec()))
-        .map_err(|e| Error::System(format!("pf: {e}")))?;
+        .map_err(|e| Error::parameters(PF, e))?;
     if !params.force_table.is_empty() {
         return Ok(None);
     }
@@ -110,7 +110,7 @@ fn points(pf: &[(String, String)]) -> Result<Option<Vec<BoxPoint>>> {
         let value = |end: &str| {
             named
                 .real(&format!("{name}_{end}"))
-                .map_err(|e| Error::System(format!("pf: {e}")))
+                .map_err(|e| Error::parameters(PF, e))
         };
         let (lo, hi) = (value("lower")?, value("upper")?);
         let values = if !entering.contains(&name) {
@@ -265,7 +265,7 @@ pub fn compute(
     let env = crate::envelope::study_default_run(spec, cache, overrides)?;
     let default = env.default_point();
     let own = prepare(env.case(), &default)?;
-    let steady = steady_state(&own.boom, &own.stroke).map_err(Error::System)?;
+    let steady = steady_state(&own.boom, &own.stroke).map_err(Error::Model)?;
     let rod_deg = |q: usize, x: f64| if q < DOF { x.to_degrees() } else { x };
     let steady_bound = |k: usize, q: usize| {
         let (m, h) = steady.phases[k][q];
@@ -282,7 +282,7 @@ pub fn compute(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
+        .map_err(|source| Error::Threads { jobs, source })?;
     let step = own.stroke.step;
     let checked: Vec<(PointCheck, PointCheck)> = pool.install(|| {
         points
@@ -295,7 +295,7 @@ pub fn compute(
                 cosim.push(Setting::new(BOOM, "bounds_enabled", "false"));
                 cosim.push(Setting::new(PF, "sample_enabled", "false"));
                 let series = run_once(spec, cache, &cosim, run, &names)
-                    .map_err(|e| Error::System(format!("box check, {text}: {e}")))?;
+                    .map_err(|e| Error::run(format!("box check, {text}"), e))?;
                 let rest = contain(
                     text,
                     series.rows.len(),
@@ -317,8 +317,7 @@ pub fn compute(
                     ..env.case().clone()
                 };
                 let point = prepare(&case, &default)?;
-                let response =
-                    steady_midpoint(&point.boom, &point.stroke).map_err(Error::System)?;
+                let response = steady_midpoint(&point.boom, &point.stroke).map_err(Error::Model)?;
                 let steady = contain(
                     text,
                     response.len(),

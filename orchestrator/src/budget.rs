@@ -22,10 +22,10 @@
 //! bound.
 
 use crate::envelope::evaluate::PointResult;
+use crate::error::{Error, Result};
 use crate::naming::component_settings;
 use crate::naming::{BOOM, PF};
 use crate::study::{column, run_once};
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::series::Series;
@@ -170,7 +170,7 @@ impl Budget {
 fn real(settings: &[(String, String)], component: &str, name: &str) -> Result<f64> {
     Named(settings.to_vec())
         .real(name)
-        .map_err(|e| Error::System(format!("{component}: {e}")))
+        .map_err(|e| Error::parameters(component, e))
 }
 
 /// " unit", or nothing for a dimensionless quantity.
@@ -190,7 +190,7 @@ fn text(x: f64) -> String {
 /// The cases of the budget for the study's settings of the two components.
 pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<Case>, Sources)> {
     let params = PipelineParams::from_parameters(&Named(pf.to_vec()))
-        .map_err(|e| Error::System(format!("pf: {e}")))?;
+        .map_err(|e| Error::parameters(PF, e))?;
     let entering = params.entering_ranges();
     let allowance = real(pf, PF, ALLOWANCE)?;
     let setting = |n: String, x: f64| Setting::new(PF, n, text(x));
@@ -333,7 +333,7 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
 /// factor × α, the target ratio cleared, so that α may exceed what a ratio below 1 gives).
 fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<Setting>> {
     let params = boom_model::params::BoomParams::from_parameters(&Named(boom.to_vec()))
-        .map_err(|e| Error::System(format!("boom: {e}")))?;
+        .map_err(|e| Error::parameters(BOOM, e))?;
     let set = |name: String, x: f64| Setting::new(BOOM, name, text(x));
     if params.damping_model == boom_model::params::DampingModel::Joints {
         return Ok((2..=7)
@@ -342,7 +342,7 @@ fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<Setting>
     }
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
     let alpha = boom_model::structure::Structure::new(&params, &chain)
-        .map_err(|e| Error::System(format!("boom: {e}")))?
+        .map_err(|e| Error::parameters(BOOM, e))?
         .mass_damping_alpha;
     Ok(vec![
         set("damping_alpha".into(), factor * alpha),
@@ -373,7 +373,7 @@ pub fn steady(
 /// The steady pumping at the default pose of an envelope run (None with a force table).
 pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
     let pf = PipelineParams::from_parameters(&Named(env.case().pf.clone()))
-        .map_err(|e| Error::System(format!("pf: {e}")))?;
+        .map_err(|e| Error::parameters(PF, e))?;
     if !pf.force_table.is_empty() {
         return Ok(None);
     }
@@ -393,8 +393,7 @@ pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
 fn first_mode_damping(spec: &SystemSpec, cache: &FmuCache, overrides: &[Setting]) -> Result<f64> {
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
-    let structure =
-        boom_model::structure::Structure::new(&params, &chain).map_err(Error::System)?;
+    let structure = boom_model::structure::Structure::new(&params, &chain).map_err(Error::Model)?;
     Ok(structure.modes()[0].damping)
 }
 
@@ -415,7 +414,7 @@ pub fn compute(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
+        .map_err(|source| Error::Threads { jobs, source })?;
     let rows: Vec<Row> = pool.install(|| {
         cases
             .into_par_iter()
@@ -431,7 +430,7 @@ pub fn compute(
                     bounds.push(Setting::new(BOOM, "bounds_enabled", "true"));
                     bounds.push(Setting::new(PF, "sample_enabled", "false"));
                     let series = run_once(spec, cache, &bounds, run, &columns())
-                        .map_err(|e| Error::System(format!("budget, {}: {e}", case.label)))?;
+                        .map_err(|e| Error::run(format!("budget, {}", case.label), e))?;
                     (FromRest::of(&series)?, steady(spec, cache, &settings)?)
                 };
                 Ok(Row {

@@ -6,8 +6,8 @@
 //! version and date of its `Written by boomsim …` line, and a footer with the command that
 //! reproduces it and the page numbers.
 
+use crate::error::{file_error, Error, Result};
 use crate::provenance::WRITTEN_BY;
-use cosim::error::{file_error, Error, Result};
 use pulldown_cmark::{html, Event, Options, Parser, Tag, TagEnd};
 
 /// What the running header shows, read off the report's Markdown.
@@ -208,7 +208,7 @@ pub fn report_html(markdown: &str, figure: impl Fn(&str) -> Result<String>) -> R
         match figure_line(line) {
             Some((caption, name)) => {
                 let svg = figure(name).map_err(|e| {
-                    Error::System(format!("report.md line {}: figure {name}: {e}", n + 1))
+                    Error::Output(format!("report.md line {}: figure {name}: {e}", n + 1))
                 })?;
                 body_md.push_str(&format!("\n{}\n\n", marker(figures.len())));
                 figures.push(format!(
@@ -254,7 +254,7 @@ pub fn report_html(markdown: &str, figure: impl Fn(&str) -> Result<String>) -> R
     for (k, f) in figures.iter().enumerate() {
         let paragraph = format!("<p>{}</p>\n", marker(k));
         if !body.contains(&paragraph) {
-            return Err(Error::System(format!(
+            return Err(Error::Output(format!(
                 "report.md: figure {} is not on a line of its own outside code or a quote",
                 k + 1
             )));
@@ -351,7 +351,7 @@ mod tests {
 
     #[test]
     fn a_missing_figure_is_an_error_naming_it_and_its_line() {
-        let e = report_html(&doc(), |_| Err(Error::System("no such file".into())))
+        let e = report_html(&doc(), |_| Err(Error::Output("no such file".into())))
             .unwrap_err()
             .to_string();
         assert!(

@@ -15,7 +15,7 @@
 //! the working range), [`shard`] (indexed runs split over processes), [`nonlinear_cmd`] (`boomsim nonlinear`),
 //! [`dem_cmd`] (`boomsim dem`: the LIGGGHTS excitation of the `dem-excitation` crate),
 //! [`shipped`] (where the shipped system is), [`run_cmd`] (`boomsim run`, `info`, `check`),
-//! [`terminal`] (progress bars, Ctrl-C).
+//! [`terminal`] (progress bars, Ctrl-C), [`error`] (the cases the commands report).
 
 // `!(x > 0.0)` is deliberate: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
@@ -24,6 +24,7 @@ pub mod box_check;
 pub mod budget;
 pub mod dem_cmd;
 pub mod envelope;
+pub mod error;
 pub mod html;
 pub mod naming;
 pub mod nonlinear_cmd;

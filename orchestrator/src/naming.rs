@@ -11,7 +11,7 @@
 //!
 //! Components of FMI 2.0 FMUs, and FMUs other than Boom and PipelineForce, keep their names.
 
-use cosim::error::{Error, Result};
+use crate::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
@@ -71,7 +71,7 @@ impl Naming {
             Some(&(_, k0, n)) if index >= k0 && ((index - k0) as usize) < n => {
                 Ok(format!("{base}[{}]", index - k0 + 1))
             }
-            Some(&(_, k0, n)) => Err(Error::System(format!(
+            Some(&(_, k0, n)) => Err(Error::Input(format!(
                 "{component}.{name}: {base} runs from {base}[{k0}] to {base}[{}]",
                 k0 as usize + n - 1
             ))),

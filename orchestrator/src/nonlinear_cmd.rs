@@ -10,11 +10,11 @@
 //! nonlinear chain and of its linearisation (the same Runge–Kutta integrator), written
 //! atomically.
 
+use crate::error::{Error, Result};
 use crate::naming::component_settings;
 use crate::naming::PF;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::BENDS;
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::system::open_system;
 use model_params::Named;
@@ -47,9 +47,9 @@ pub struct NonlinearArgs {
 /// Reads a one-run force table (the PipelineForce format, read by its own parser): times
 /// (s) and magnitudes F2..F7 (N).
 pub fn read_table(path: &Path) -> Result<(Vec<f64>, Vec<[f64; BENDS]>)> {
-    let table = ForceTable::load(path, 0.0, false).map_err(Error::System)?;
+    let table = ForceTable::load(path, 0.0, false).map_err(Error::Input)?;
     if table.runs() != 1 {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "{}: {} runs: the nonlinear chain takes one force history",
             path.display(),
             table.runs()
@@ -57,7 +57,7 @@ pub fn read_table(path: &Path) -> Result<(Vec<f64>, Vec<[f64; BENDS]>)> {
     }
     let (times, forces) = table.run(0);
     if times.len() < 2 {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "{}: at least two rows are needed",
             path.display()
         )));
@@ -79,8 +79,8 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     let boom = crate::worst_case::boom_params(spec, &cache, &overrides)?;
     let pf =
         PipelineParams::from_parameters(&Named(component_settings(spec, &cache, PF, &overrides)?))
-            .map_err(|e| Error::System(format!("pf: {e}")))?;
-    let chain = NonlinearChain::new(&boom).map_err(Error::System)?;
+            .map_err(|e| Error::parameters(PF, e))?;
+    let chain = NonlinearChain::new(&boom).map_err(Error::Model)?;
     let (times, magnitudes) = read_table(&args.force_table)?;
     let elevation = boom_model::kinematics::Chain::new(&boom.length, &boom.pose).section_angles();
     let directions =
@@ -92,10 +92,10 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     };
     let nl = chain
         .simulate(&history, Dynamics::Nonlinear, args.max_step)
-        .map_err(Error::System)?;
+        .map_err(Error::Model)?;
     let lin = chain
         .simulate(&history, Dynamics::Linearised, args.max_step)
-        .map_err(Error::System)?;
+        .map_err(Error::Model)?;
     let mut headers: Vec<String> = (2..=7).map(|i| format!("theta_nonlinear[{i}]")).collect();
     headers.extend((2..=7).map(|i| format!("theta_linear[{i}]")));
     headers.push("tip_nonlinear".into());
@@ -111,5 +111,8 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
             (*t, r)
         })
         .collect();
-    cosim::output::write_atomically(&args.out, cosim::output::csv(&headers, &rows).as_bytes())
+    Ok(cosim::output::write_atomically(
+        &args.out,
+        cosim::output::csv(&headers, &rows).as_bytes(),
+    )?)
 }

@@ -6,7 +6,7 @@
 //! install. The browser runs with a fresh profile, no network (every host resolves to
 //! nothing) and a time limit; the PDF is written beside its final name, then renamed.
 
-use cosim::error::{file_error, Error, Result};
+use crate::error::{file_error, Error, Result};
 use std::io::Read;
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -25,7 +25,7 @@ pub fn chromium() -> Result<PathBuf> {
         return if p.is_file() {
             Ok(p)
         } else {
-            Err(Error::System(format!(
+            Err(Error::Output(format!(
                 "BOOMSIM_CHROMIUM = {}: no such program",
                 p.display()
             )))
@@ -44,7 +44,7 @@ pub fn chromium() -> Result<PathBuf> {
             }
         }
     }
-    Err(Error::System(format!(
+    Err(Error::Output(format!(
         "report.pdf needs a browser to print report.html and none was found: {INSTALL_HINT}"
     )))
 }
@@ -86,10 +86,10 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
         .prefix(".report.pdf.")
         .tempfile_in(dir)
         .map_err(|e| file_error(dir, e.to_string()))?;
-    let profile = tempfile::tempdir().map_err(|e| Error::System(e.to_string()))?;
+    let profile = tempfile::tempdir().map_err(|e| Error::Output(e.to_string()))?;
     // the browser's messages into a file (a pipe not read while it runs could fill)
     let log_path = profile.path().join("browser.log");
-    let log = std::fs::File::create(&log_path).map_err(|e| Error::System(e.to_string()))?;
+    let log = std::fs::File::create(&log_path).map_err(|e| Error::Output(e.to_string()))?;
     let mut child = Command::new(&browser)
         .args([
             "--headless",
@@ -115,13 +115,13 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
         .map_err(|e| file_error(&browser, e.to_string()))?;
     let start = Instant::now();
     let status = loop {
-        if let Some(s) = child.try_wait().map_err(|e| Error::System(e.to_string()))? {
+        if let Some(s) = child.try_wait().map_err(|e| Error::Output(e.to_string()))? {
             break s;
         }
         if start.elapsed() > TIME_LIMIT {
             let _ = child.kill();
             let _ = child.wait();
-            return Err(Error::System(format!(
+            return Err(Error::Output(format!(
                 "{} did not print {} within {} s",
                 browser.display(),
                 html.display(),
@@ -134,7 +134,7 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
     let written = std::fs::metadata(partial.path()).map_or(0, |m| m.len());
     if !status.success() || written < 5 {
         let last: Vec<&str> = stderr.lines().rev().take(5).collect();
-        return Err(Error::System(format!(
+        return Err(Error::Output(format!(
             "{} could not print {} ({status}, {written} bytes): {}",
             browser.display(),
             html.display(),
@@ -144,9 +144,9 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
     let mut head = [0u8; 5];
     std::fs::File::open(partial.path())
         .and_then(|mut f| f.read_exact(&mut head))
-        .map_err(|e| Error::System(e.to_string()))?;
+        .map_err(|e| Error::Output(e.to_string()))?;
     if &head != b"%PDF-" {
-        return Err(Error::System(format!(
+        return Err(Error::Output(format!(
             "{} wrote something that is not a PDF for {}",
             browser.display(),
             html.display()
@@ -158,7 +158,7 @@ pub fn print_to_pdf(html: &Path, pdf: &Path) -> Result<()> {
         partial.path(),
         std::os::unix::fs::PermissionsExt::from_mode(0o644),
     )
-    .map_err(|e| Error::System(e.to_string()))?;
+    .map_err(|e| Error::Output(e.to_string()))?;
     partial
         .persist(pdf)
         .map_err(|e| file_error(pdf, e.to_string()))?;

@@ -6,16 +6,16 @@
 //! ([`decimate`], then [`drop_hidden_points`]), so a figure's size does not grow with the
 //! number of time steps while every excursion stays visible.
 
+use crate::error::{Error, Result};
 pub use crate::png::svg_to_png;
 use crate::study::{column, StudyRuns};
-use cosim::error::{Error, Result};
 use cosim::series::Series;
 use plotters::coord::types::RangedCoordf64;
 use plotters::prelude::*;
 use plotters::style::text_anchor::{HPos, Pos, VPos};
 
 fn plot_error<E: std::fmt::Debug>(e: E) -> Error {
-    Error::System(format!("cannot draw the figure: {e:?}"))
+    Error::Output(format!("cannot draw the figure: {e:?}"))
 }
 
 fn range(values: impl Iterator<Item = f64>) -> (f64, f64) {
@@ -269,7 +269,7 @@ impl Figure {
     /// Writes the figure into `dir` as `stem.svg` and the same picture as `stem.png`.
     pub fn write_to(&self, dir: &cosim::outdir::ResultDir, stem: &str) -> Result<()> {
         dir.write(&format!("{stem}.svg"), &self.svg)?;
-        dir.write_bytes(&format!("{stem}.png"), &self.png)
+        Ok(dir.write_bytes(&format!("{stem}.png"), &self.png)?)
     }
 
     /// The figure of this SVG text, its PNG rendered by [`svg_to_png`].

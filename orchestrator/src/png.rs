@@ -3,7 +3,7 @@
 //! SVG stack; its [`svg_to_png`] refuses by name, so no study writes a figure without its
 //! picture unnoticed.
 
-use cosim::error::{Error, Result};
+use crate::error::{Error, Result};
 #[cfg(feature = "png")]
 use resvg::{tiny_skia, usvg};
 #[cfg(feature = "png")]
@@ -70,7 +70,7 @@ fn parse(svg: &str) -> std::result::Result<usvg::Tree, usvg::Error> {
 #[cfg(feature = "png")]
 pub fn svg_to_png(svg: &str) -> Result<Vec<u8>> {
     let png_error =
-        |e: &dyn std::fmt::Display| Error::System(format!("cannot render the figure as PNG: {e}"));
+        |e: &dyn std::fmt::Display| Error::Output(format!("cannot render the figure as PNG: {e}"));
     let tree = parse(svg).map_err(|e| png_error(&e))?;
     let size = tree.size().to_int_size();
     let mut pixmap = tiny_skia::Pixmap::new(size.width(), size.height()).ok_or_else(|| {
@@ -126,7 +126,7 @@ pub fn text_boxes(svg: &str) -> Result<((f32, f32), Vec<TextBox>)> {
         }
     }
     let tree =
-        parse(svg).map_err(|e| Error::System(format!("cannot read the figure's SVG: {e}")))?;
+        parse(svg).map_err(|e| Error::Output(format!("cannot read the figure's SVG: {e}")))?;
     let mut out = Vec::new();
     collect(tree.root(), &mut out);
     Ok(((tree.size().width(), tree.size().height()), out))
@@ -136,7 +136,7 @@ pub fn text_boxes(svg: &str) -> Result<((f32, f32), Vec<TextBox>)> {
 /// documentation).
 #[cfg(not(feature = "png"))]
 pub fn text_boxes(_svg: &str) -> Result<((f32, f32), Vec<TextBox>)> {
-    Err(Error::System(
+    Err(Error::Output(
         "cannot lay out the figure's text: this build has no fonts (the orchestrator crate's feature `png`, on by default)".into(),
     ))
 }
@@ -144,7 +144,7 @@ pub fn text_boxes(_svg: &str) -> Result<((f32, f32), Vec<TextBox>)> {
 /// Without the feature `png`: an error that says so (see the module documentation).
 #[cfg(not(feature = "png"))]
 pub fn svg_to_png(_svg: &str) -> Result<Vec<u8>> {
-    Err(Error::System(
+    Err(Error::Output(
         "cannot render the figure as PNG: this build has no PNG rendering (the orchestrator crate's feature `png`, on by default)".into(),
     ))
 }

@@ -1,7 +1,7 @@
 //! When and by what a report was written, and about which boom: the line under a report's
 //! title that `report.html`'s running header repeats ([`written_line`], [`boom_subject`]).
 
-use cosim::error::{Error, Result};
+use crate::error::{Error, Result};
 use std::time::{SystemTime, UNIX_EPOCH};
 
 /// The start of the line [`written_line`] writes; [`crate::html`] finds the line by it.
@@ -41,7 +41,7 @@ pub fn source_date() -> Result<Option<i64>> {
         Err(_) => Ok(None),
         Ok(s) if s.trim().is_empty() => Ok(None),
         Ok(s) => s.trim().parse::<i64>().map(Some).map_err(|_| {
-            Error::System(format!(
+            Error::Input(format!(
                 "SOURCE_DATE_EPOCH = {s:?}: not a whole number of seconds since 1970-01-01 UTC"
             ))
         }),

@@ -278,16 +278,16 @@ pub struct StudyConfig {
 
 impl StudyConfig {
     /// Reads a `study.toml`; unknown keys are errors naming them.
-    pub fn load(path: &std::path::Path) -> cosim::error::Result<StudyConfig> {
+    pub fn load(path: &std::path::Path) -> crate::error::Result<StudyConfig> {
         let text = std::fs::read_to_string(path)
-            .map_err(|e| cosim::error::file_error(path, format!("cannot read: {e}")))?;
+            .map_err(|e| crate::error::file_error(path, format!("cannot read: {e}")))?;
         StudyConfig::parse(&text, path)
     }
 
     /// Parses `study.toml` text; errors name `path`.
-    pub fn parse(text: &str, path: &std::path::Path) -> cosim::error::Result<StudyConfig> {
+    pub fn parse(text: &str, path: &std::path::Path) -> crate::error::Result<StudyConfig> {
         toml::from_str(text)
-            .map_err(|e| cosim::error::file_error(path, e.to_string().replace('\n', " ")))
+            .map_err(|e| crate::error::file_error(path, e.to_string().replace('\n', " ")))
     }
 
     /// Fills unset fields from `other` (the file), keeping this one's (the command line).

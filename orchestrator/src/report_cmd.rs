@@ -3,7 +3,7 @@
 //! one), and with `--pdf` its `report.pdf` ([`crate::pdf`]). Each file is written beside
 //! its name, then renamed.
 
-use cosim::error::{file_error, Error, Result};
+use crate::error::{file_error, Error, Result};
 use std::path::PathBuf;
 
 /// The arguments of `boomsim report`.
@@ -42,7 +42,7 @@ pub fn execute(args: &ReportArgs) -> Result<String> {
         let start = std::time::Instant::now();
         let pdf_path = dir.join("report.pdf");
         crate::pdf::print_to_pdf(&html_path, &pdf_path)
-            .map_err(|e| Error::System(format!("report.pdf not written ({e}); {done} is")))?;
+            .map_err(|e| Error::Output(format!("report.pdf not written ({e}); {done} is")))?;
         done.push_str(&format!(
             ", {} ({:.2} s)",
             pdf_path.display(),

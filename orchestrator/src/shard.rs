@@ -12,7 +12,7 @@
 //! Part file: `# boomsim part`, `# case = <fingerprint>`, `# shard = K/N`, `# total = T`, then
 //! a CSV header whose first column is `index`, then the shard's rows in index order.
 
-use cosim::error::{file_error, Error, Result};
+use crate::error::{file_error, Error, Result};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 
@@ -29,7 +29,7 @@ impl Shard {
     /// Parses `K/N`; the error quotes the option.
     pub fn parse(text: &str) -> Result<Shard> {
         let bad = |why: &str| {
-            Error::System(format!(
+            Error::Input(format!(
                 "--shard {text:?}: {why} (expected K/N with 0 <= K < N)"
             ))
         };
@@ -74,7 +74,7 @@ impl Shard {
             match env(name) {
                 None => Ok(None),
                 Some(v) => v.trim().parse().map(Some).map_err(|_| {
-                    Error::System(format!(
+                    Error::Input(format!(
                         "environment variable {name} = {v:?} is not a whole number"
                     ))
                 }),
@@ -84,29 +84,29 @@ impl Shard {
             let min = number("SLURM_ARRAY_TASK_MIN")?.unwrap_or(0);
             let count = match (shards, number("SLURM_ARRAY_TASK_COUNT")?) {
                 (Some(n), _) | (None, Some(n)) => n,
-                (None, None) => return Err(Error::System(
+                (None, None) => return Err(Error::Input(
                     "SLURM_ARRAY_TASK_ID is set but not SLURM_ARRAY_TASK_COUNT: give --shards N"
                         .into(),
                 )),
             };
             let index = id.checked_sub(min).ok_or_else(|| {
-                Error::System(format!(
+                Error::Input(format!(
                     "SLURM_ARRAY_TASK_ID {id} is below SLURM_ARRAY_TASK_MIN {min}"
                 ))
             })?;
             return Shard::new(index, count).map(Some).map_err(|e| {
-                Error::System(format!(
+                Error::Input(format!(
                     "Slurm array task: {e} (the array must be 0..N-1 or give --shards)"
                 ))
             });
         }
         if let Some(index) = number("JOB_COMPLETION_INDEX")? {
             let count = shards.ok_or_else(|| {
-                Error::System("JOB_COMPLETION_INDEX is set (a Kubernetes indexed job): give --shards N, the job's completions".into())
+                Error::Input("JOB_COMPLETION_INDEX is set (a Kubernetes indexed job): give --shards N, the job's completions".into())
             })?;
             return Shard::new(index, count)
                 .map(Some)
-                .map_err(|e| Error::System(format!("JOB_COMPLETION_INDEX: {e}")));
+                .map_err(|e| Error::Input(format!("JOB_COMPLETION_INDEX: {e}")));
         }
         Ok(None)
     }
@@ -198,7 +198,7 @@ pub fn part_files(dirs: &[PathBuf]) -> Result<Vec<PathBuf>> {
     }
     out.sort();
     if out.is_empty() {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "no part files (part-*.csv) in {}",
             dirs.iter()
                 .map(|d| d.display().to_string())
@@ -258,11 +258,11 @@ pub fn merge(files: &[PathBuf]) -> Result<Rows> {
             }
         }
     }
-    let m = merged.ok_or_else(|| Error::System("no part files to merge".into()))?;
+    let m = merged.ok_or_else(|| Error::Input("no part files to merge".into()))?;
     let missing: Vec<usize> = (0..m.total).filter(|i| !m.rows.contains_key(i)).collect();
     if !missing.is_empty() {
         let shown: Vec<String> = missing.iter().take(10).map(|i| i.to_string()).collect();
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "{} of {} indices are missing (a shard did not finish?): {}{}",
             missing.len(),
             m.total,

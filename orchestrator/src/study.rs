@@ -8,9 +8,9 @@
 //!
 //! Component names expected in the system: `boom` (the Boom FMU) and `pf` (PipelineForce).
 
+use crate::error::{Error, Result};
 use crate::naming::Naming;
 use crate::naming::{BOOM, PF};
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::{self, Algorithm, RunOptions, Simulation};
 use cosim::recording::SamplePlan;
@@ -95,7 +95,7 @@ pub fn run_once(
         |t, sim| series.record(t, sim, &plan),
         |_, _| {},
     )? {
-        return Err(end.into_error("the study"));
+        return Err(end.into_error("the study").into());
     }
     Ok(series)
 }
@@ -205,13 +205,13 @@ pub fn run_study(
     progress: impl Fn(usize) + Sync,
 ) -> Result<StudyRuns> {
     if opts.samples == 0 || opts.samples > 100_000 {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--samples {}: choose between 1 and 100000",
             opts.samples
         )));
     }
     if opts.jobs == 0 {
-        return Err(Error::System("--jobs 0: at least one job is needed".into()));
+        return Err(Error::Input("--jobs 0: at least one job is needed".into()));
     }
     cache.preload(spec)?;
     let mut bound_overrides = opts.overrides.clone();
@@ -225,10 +225,13 @@ pub fn run_study(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.jobs)
         .build()
-        .map_err(|e| Error::System(format!("cannot start {} threads: {e}", opts.jobs)))?;
+        .map_err(|source| Error::Threads {
+            jobs: opts.jobs,
+            source,
+        })?;
     let cache: &FmuCache = cache;
     if opts.seed == 0 {
-        return Err(Error::System(
+        return Err(Error::Input(
             "--seed 0: seed 0 is the zero realisation; sample seeds start at 1".into(),
         ));
     }
@@ -247,7 +250,7 @@ pub fn run_study(
         .checked_add(opts.samples as u64 - 1)
         .is_none_or(|last| last > i32::MAX as u64)
     {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--seed {}: seed + samples - 1 must not exceed {} (sample seeds are FMI Integers)",
             opts.seed,
             i32::MAX
@@ -322,13 +325,13 @@ fn branch_step(run: &RunOptions, tb: f64) -> Result<usize> {
     let exact = (tb - run.start) / run.step;
     let k = exact.round();
     if (exact - k).abs() > 1e-9 * k.abs().max(1.0) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--branch-at {tb}: not a communication point (multiples of {} s from {} s)",
             run.step, run.start
         )));
     }
     if !(k >= 1.0 && (k as usize) < n) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--branch-at {tb}: must lie on the run, after the first and before the last communication step ({} .. {} s)",
             run.start + run.step,
             run.stop - run.step
@@ -361,7 +364,7 @@ fn warm_up(
     sim.initialize(run.start, Some(run.stop))?;
     record(run.start, &mut sim)?;
     if let Some(end) = master::advance(&mut sim, run, 0..kb, &mut record, |_, _| {})? {
-        return Err(end.into_error("the study's warm-up"));
+        return Err(end.into_error("the study's warm-up").into());
     }
     let states = sim.save_states()?;
     Ok((sim, states, prefix, plan))
@@ -387,7 +390,7 @@ fn branch(
         |t, sim| out.record(t, sim, plan),
         |_, _| {},
     )? {
-        return Err(end.into_error("the study"));
+        return Err(end.into_error("the study").into());
     }
     Ok(out)
 }
@@ -488,7 +491,7 @@ pub fn check(runs: &StudyRuns) -> Result<Checks> {
         for s in &runs.samples {
             let c = s.col(&column(&q, "sample"))?;
             if s.times != b.times {
-                return Err(Error::System(
+                return Err(Error::Check(
                     "a sample run has a different time grid from the bounds run".into(),
                 ));
             }
@@ -614,7 +617,7 @@ impl ParamInterval {
     /// Parses `comp.var=lo..hi`.
     pub fn parse(text: &str) -> Result<ParamInterval> {
         let bad = || {
-            Error::System(format!("--param-interval {text:?}: expected component.variable=lower..upper (scale factors)"))
+            Error::Input(format!("--param-interval {text:?}: expected component.variable=lower..upper (scale factors)"))
         };
         let (lhs, rhs) = text.split_once('=').ok_or_else(bad)?;
         let (component, name) = lhs.split_once('.').ok_or_else(bad)?;
@@ -624,7 +627,7 @@ impl ParamInterval {
             hi.trim().parse().map_err(|_| bad())?,
         );
         if !(lower <= upper) || !lower.is_finite() || !upper.is_finite() {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "--param-interval {text}: lower {lower} exceeds upper {upper}"
             )));
         }

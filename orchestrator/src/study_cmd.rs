@@ -2,13 +2,13 @@
 //! written into a temporary sibling directory that is renamed at the end, so DIR is
 //! complete or absent; an interrupted or failed study leaves no DIR).
 
+use crate::error::{file_error, Error, Result};
 use crate::naming::{BOOM, PF};
 use crate::plot::{figure5, figure6, Figure};
 use crate::report::{
     envelope_csv, report_md, table8, table8_csv, table8_md, Findings, StudyConfig,
 };
 use crate::study::{check, default_run, run_once, run_study, ParamInterval, StudyOptions};
-use cosim::error::{file_error, Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::outdir::ResultDir;
 use cosim::settings::Setting;
@@ -51,7 +51,7 @@ fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
                 _ => b.trim() == p.trim(),
             };
             if !same {
-                return Err(Error::System(format!(
+                return Err(Error::Input(format!(
                     "boom.{n} = {b} but pf.{n} = {p}: the bounds (boom) and the samples (pf) must describe the same force process and geometry; set both"
                 )));
             }
@@ -176,7 +176,7 @@ struct Computed {
 fn prepare(cfg: &StudyConfig) -> Result<Case> {
     let samples = cfg.samples.unwrap_or(200);
     if samples == 0 || samples > 100_000 {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--samples {samples}: choose between 1 and 100000"
         )));
     }
@@ -221,7 +221,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
     cosim::settings::check_times(run.start, run.stop, run.step)?;
     for c in [BOOM, PF] {
         if !spec.components.iter().any(|x| x.name == c) {
-            return Err(Error::System(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));
+            return Err(Error::Input(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));
         }
     }
     let parameters = parameter_table(spec, &cache, &overrides, &from_sets, explicit_from)?;
@@ -235,14 +235,14 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
     for iv in &intervals {
         let shared = ["corr_time", "corr_cross", "l"];
         if shared.contains(&iv.name.as_str()) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "--param-interval {}.{}: {} is read by both components; intervals on shared parameters are not supported",
                 iv.component, iv.name, iv.name
             )));
         }
     }
     if intervals.len() > 10 {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "{} parameter intervals: at most 10 (2^10 vertex runs)",
             intervals.len()
         )));
@@ -383,7 +383,7 @@ fn write_results(
                 .iter()
                 .find(|(stem, _)| name.strip_suffix(".svg") == Some(*stem))
                 .map(|(_, f)| f.svg.clone())
-                .ok_or_else(|| Error::System("not among the study's figures".into()))
+                .ok_or_else(|| Error::Output("not among the study's figures".into()))
         })?,
     )?;
     let html_seconds = html_start.elapsed().as_secs_f64();
@@ -496,7 +496,7 @@ pub fn execute(
     let html_seconds = write_results(&dir, &cfg, command, &case, &computed)?;
     let interrupted = || cosim::interrupt::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed);
     if interrupted() {
-        return Err(Error::System("interrupted: no results were written".into()));
+        return Err(Error::Interrupted);
     }
     // the PDF from the written HTML, in the partial directory: an error leaves it out and
     // is reported after the rest is in place
@@ -509,7 +509,7 @@ pub fn execute(
         .map(|()| start.elapsed().as_secs_f64())
     });
     if interrupted() {
-        return Err(Error::System("interrupted: no results were written".into()));
+        return Err(Error::Interrupted);
     }
     dir.finish()?;
     let summary = summary_line(&case, &computed, html_seconds, &pdf, out);
@@ -570,8 +570,7 @@ fn findings(
     } = asked;
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
-    let structure =
-        boom_model::structure::Structure::new(&params, &chain).map_err(Error::System)?;
+    let structure = boom_model::structure::Structure::new(&params, &chain).map_err(Error::Model)?;
     let validity = crate::study::validity(&runs.bounds, params.validity_limit.to_degrees())?;
     let t = std::time::Instant::now();
     let worst = crate::worst_case::worst_cases(spec, cache, overrides, &runs.bounds)?;
@@ -675,7 +674,7 @@ fn per_stroke(
     let pf = pipeline_force_model::params::PipelineParams::from_parameters(&model_params::Named(
         crate::naming::component_settings(spec, cache, PF, overrides)?,
     ))
-    .map_err(|e| Error::System(format!("pf: {e}")))?;
+    .map_err(|e| Error::parameters(PF, e))?;
     if let Some(why) = Setup::not_applicable(&pf) {
         return Ok(Err(why));
     }

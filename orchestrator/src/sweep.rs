@@ -6,8 +6,8 @@
 //! envelope (`crate::envelope`, the periodic steady state with the models' libraries),
 //! the same points `boomsim envelope --sweep` shards over processes.
 
+use crate::error::{Error, Result};
 use crate::naming::PF;
-use cosim::error::{Error, Result};
 
 /// `component.variable` swept over `count` equally spaced values from `from` to `to`.
 #[derive(Debug, Clone, PartialEq)]
@@ -28,7 +28,7 @@ impl SweepSpec {
     /// Parses `comp.var=A..B:N`; the error quotes the option.
     pub fn parse(text: &str) -> Result<SweepSpec> {
         let bad = |why: &str| {
-            Error::System(format!(
+            Error::Input(format!(
                 "--sweep {text:?}: {why} (expected component.variable=A..B:N, e.g. pf.stroke_period=1.5..8:40)"
             ))
         };

@@ -15,6 +15,7 @@
 //! directions at the pose; its difference from the FMU's (linear) response is reported, and
 //! the part that is the nonlinearity alone (the same integrator on the linearised equations).
 
+use crate::error::{Error, Result};
 use crate::naming::BOOM;
 use crate::naming::{component_settings, Naming};
 use crate::study::column;
@@ -22,7 +23,6 @@ use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::params::BoomParams;
 use boom_model::worst_case::{process_norm, worst_case, HeldHistory, Quantity};
 use boom_model::{BENDS, DOF};
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::series::Series;
 use cosim::settings::Setting;
@@ -117,7 +117,7 @@ pub fn boom_params(
     overrides: &[Setting],
 ) -> Result<BoomParams> {
     let settings = component_settings(spec, cache, BOOM, overrides)?;
-    BoomParams::from_parameters(&Named(settings)).map_err(|e| Error::System(format!("boom: {e}")))
+    BoomParams::from_parameters(&Named(settings)).map_err(|e| Error::parameters(BOOM, e))
 }
 
 /// A bounds-run column by name.
@@ -130,7 +130,7 @@ fn values<'a>(s: &'a Series, name: &str) -> Result<impl Iterator<Item = f64> + '
 fn joint_rows(s: &Series, base: &str) -> Result<Vec<[f64; BENDS]>> {
     let cols: Vec<usize> = (2..=7)
         .map(|j| s.col(&format!("pf.{base}[{j}]")))
-        .collect::<Result<_>>()?;
+        .collect::<cosim::error::Result<_>>()?;
     Ok(s.rows
         .iter()
         .map(|r| std::array::from_fn(|b| r[cols[b]]))
@@ -173,7 +173,7 @@ pub fn worst_cases(
         let (k, hw) = (1..upper.len())
             .map(|k| (k, upper[k] - middle[k]))
             .fold((1, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
-        let wc = worst_case(&params, &history, quantity, k).map_err(Error::System)?;
+        let wc = worst_case(&params, &history, quantity, k).map_err(Error::Model)?;
         let scale = if unit == "deg" {
             1f64.to_degrees()
         } else {
@@ -348,7 +348,7 @@ pub fn replay_alone(
         .iter()
         .map(|c| {
             let name = c.strip_prefix(&prefix).ok_or_else(|| {
-                Error::System(format!("replay of {component}: column {c} is not its own"))
+                Error::Input(format!("replay of {component}: column {c} is not its own"))
             })?;
             naming.variable(component, name)
         })
@@ -400,10 +400,10 @@ fn nonlinear_check(
     };
     let nl = chain
         .simulate(&force, Dynamics::Nonlinear, NONLINEAR_STEP)
-        .map_err(Error::System)?;
+        .map_err(Error::Model)?;
     let lin = chain
         .simulate(&force, Dynamics::Linearised, NONLINEAR_STEP)
-        .map_err(Error::System)?;
+        .map_err(Error::Model)?;
     let tip_nl: Vec<f64> = nl.iter().map(|t| chain.tip_vertical(t)).collect();
     let tip_lin: Vec<f64> = lin.iter().map(|t| chain.tip_vertical(t)).collect();
     let max_diff =

@@ -7,6 +7,7 @@
 //! the start-up from rest by time-marching the same Boom run the FMU does.
 
 use super::poses::{points, JOINTS};
+use crate::error::{Error, Result};
 use crate::naming::{BOOM, PF};
 use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
@@ -14,7 +15,6 @@ use boom_model::simulation::BoomSimulation;
 use boom_model::steady::{steady_state, steady_states, PeriodicInputs, SteadyState};
 use boom_model::structure::Structure;
 use boom_model::DOF;
-use cosim::error::{Error, Result};
 use cosim::settings::Setting;
 use model_params::Named;
 use pipeline_force_model::bends::BENDS;
@@ -156,11 +156,11 @@ fn settings(case: &Case, point: &Point, component: &str) -> Vec<(String, String)
 /// The Boom parameters and one stroke of the PipelineForce load at `point`.
 pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
     let boom = BoomParams::from_parameters(&Named(settings(case, point, BOOM)))
-        .map_err(|e| Error::System(format!("boom: {e}")))?;
+        .map_err(|e| Error::parameters(BOOM, e))?;
     let pf = PipelineParams::from_parameters(&Named(settings(case, point, PF)))
-        .map_err(|e| Error::System(format!("pf: {e}")))?;
+        .map_err(|e| Error::parameters(PF, e))?;
     if !pf.force_table.is_empty() {
-        return Err(Error::System(
+        return Err(Error::Input(
             "pf.force_table is set: the envelope needs the PipelineForce model's periodic load (a stroke), not a table".into(),
         ));
     }
@@ -258,13 +258,13 @@ pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointR
         Some(stroke) => {
             let [steady, physical]: [SteadyState; 2] =
                 steady_states(boom, &[&prepared.stroke, stroke])
-                    .map_err(Error::System)?
+                    .map_err(Error::Model)?
                     .try_into()
                     .expect("two periods, two steady states");
             (steady, physical)
         }
         None => {
-            let steady = steady_state(boom, &prepared.stroke).map_err(Error::System)?;
+            let steady = steady_state(boom, &prepared.stroke).map_err(Error::Model)?;
             (steady.clone(), steady)
         }
     };
@@ -310,13 +310,13 @@ pub fn march(
     horizon: f64,
 ) -> Result<Vec<boom_model::simulation::BoomOutputs>> {
     let s = &prepared.stroke;
-    let mut sim = BoomSimulation::new(prepared.boom.clone()).map_err(Error::System)?;
+    let mut sim = BoomSimulation::new(prepared.boom.clone()).map_err(Error::Model)?;
     let steps = (horizon / s.step).round() as usize;
     let mut out = Vec::with_capacity(steps + 1);
     out.push(sim.outputs());
     for k in 0..steps {
         sim.step(k as f64 * s.step, s.step, &s.at_step(k))
-            .map_err(Error::System)?;
+            .map_err(Error::Model)?;
         out.push(sim.outputs());
     }
     Ok(out)

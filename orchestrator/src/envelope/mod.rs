@@ -17,12 +17,12 @@ pub mod evaluate;
 pub mod poses;
 pub mod results;
 
+use crate::error::{file_error, Error, Result};
 use crate::naming::component_settings;
 use crate::naming::{BOOM, PF};
 use crate::shard::{self, Rows, Shard};
 use crate::study::{box_points, ParamInterval};
 use crate::sweep::SweepSpec;
-use cosim::error::{file_error, Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::outdir::ResultDir;
 use cosim::settings::Setting;
@@ -349,7 +349,7 @@ impl Run {
         let pool = rayon::ThreadPoolBuilder::new()
             .num_threads(jobs)
             .build()
-            .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
+            .map_err(|source| Error::Threads { jobs, source })?;
         let started = std::time::Instant::now();
         let with_startup = self.case.startup > 0.0;
         let rows: Vec<(usize, String)> = pool.install(|| {
@@ -359,7 +359,7 @@ impl Run {
                     cosim::interrupt::check()?;
                     let (point, labels) = self.point(i);
                     let r = evaluate(&self.case, &point, with_startup)
-                        .map_err(|e| Error::System(format!("point {i}: {e}")))?;
+                        .map_err(|e| Error::run(format!("point {i}"), e))?;
                     Ok((i, results::row(i, &labels, &point.pose, &r)))
                 })
                 .collect::<Result<_>>()
@@ -471,23 +471,23 @@ pub fn build_from(
     let pf = component_settings(spec, cache, PF, overrides)?;
     let named = |s: &Vec<(String, String)>| model_params::Named(s.clone());
     let boom_params = boom_model::params::BoomParams::from_parameters(&named(&boom))
-        .map_err(|e| Error::System(format!("boom: {e}")))?;
+        .map_err(|e| Error::parameters(BOOM, e))?;
     let pf_params = pipeline_force_model::params::PipelineParams::from_parameters(&named(&pf))
-        .map_err(|e| Error::System(format!("pf: {e}")))?;
+        .map_err(|e| Error::parameters(PF, e))?;
     if !(args.step > 0.0 && args.step.is_finite()) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--step {}: must be positive",
             args.step
         )));
     }
     let base_height = args.base_height.unwrap_or(pf_params.pipe.inlet_rise);
     if !(base_height >= 0.0 && base_height.is_finite()) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--base-height {base_height}: must not be negative"
         )));
     }
     if !(args.startup >= 0.0 && args.startup.is_finite()) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--startup {}: must not be negative",
             args.startup
         )));
@@ -501,13 +501,13 @@ pub fn build_from(
         !args.param_intervals.is_empty(),
     ];
     if modes.iter().filter(|m| **m).count() > 1 {
-        return Err(Error::System(
+        return Err(Error::Input(
             "choose one of --poses, --grid, --pose-file, --sweep, --param-interval".into(),
         ));
     }
     let points = if let Some(k) = args.grid {
         if k == 0 || (k as f64).powi(JOINTS as i32) > MAX_POINTS as f64 {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "--grid {k}: choose 1 to 21 values per joint (K^6 poses, at most {MAX_POINTS})"
             )));
         }
@@ -526,7 +526,7 @@ pub fn build_from(
             .map(|p| ParamInterval::parse(p))
             .collect::<Result<_>>()?;
         if intervals.len() > 10 {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "{} parameter intervals: at most 10 (2^10 vertices)",
                 intervals.len()
             )));
@@ -536,14 +536,14 @@ pub fn build_from(
                 BOOM => &boom,
                 PF => &pf,
                 c => {
-                    return Err(Error::System(format!(
+                    return Err(Error::Input(format!(
                         "--param-interval {c}.{}: unknown component {c:?} (boom or pf)",
                         iv.name
                     )))
                 }
             };
             if !base.iter().any(|(n, _)| iv.covers(n)) {
-                return Err(Error::System(format!(
+                return Err(Error::Input(format!(
                     "--param-interval {}.{}: no such parameter",
                     iv.component, iv.name
                 )));
@@ -553,7 +553,7 @@ pub fn build_from(
                 .iter()
                 .find(|(n, v)| iv.covers(n) && !v.trim().parse::<f64>().is_ok_and(f64::is_finite));
             if let Some((n, v)) = not_real {
-                return Err(Error::System(format!(
+                return Err(Error::Input(format!(
                     "--param-interval {}.{}: {n} = {v:?} is not a real number to scale",
                     iv.component, iv.name
                 )));
@@ -564,7 +564,7 @@ pub fn build_from(
     } else {
         let count = args.poses.unwrap_or(2000);
         if count == 0 || count > MAX_POINTS {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "--poses {count}: choose between 1 and {MAX_POINTS}"
             )));
         }
@@ -654,7 +654,7 @@ pub fn execute(args: &EnvelopeArgs) -> Result<Outcome> {
     let out = a
         .out
         .clone()
-        .ok_or_else(|| Error::System("--out DIR is required".into()))?;
+        .ok_or_else(|| Error::Input("--out DIR is required".into()))?;
     let explicit = a.shard.as_deref().map(Shard::parse).transpose()?;
     let shard = Shard::resolve(explicit, a.shards)?;
     // check the output before the work
@@ -668,7 +668,7 @@ pub fn execute(args: &EnvelopeArgs) -> Result<Outcome> {
     let run = build(a)?;
     let jobs = a.jobs.unwrap_or_else(crate::study::default_jobs);
     if jobs == 0 {
-        return Err(Error::System("--jobs 0: at least one job is needed".into()));
+        return Err(Error::Input("--jobs 0: at least one job is needed".into()));
     }
     let total = run.total();
     let owned: Vec<usize> = (0..total)
@@ -752,7 +752,7 @@ fn write_results(dir: ResultDir, rows: &Rows, out: &Path, how: &str) -> Result<O
         let text = rows.meta(key).unwrap_or("");
         let values: Vec<f64> = text.split(';').filter_map(|x| x.parse().ok()).collect();
         values.try_into().map_err(|_| {
-            Error::System(format!(
+            Error::Input(format!(
                 "the run's {key} {text:?} is not {JOINTS} numbers (parts of an older boomsim?)"
             ))
         })

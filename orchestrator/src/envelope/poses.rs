@@ -8,7 +8,7 @@
 //! stratum a uniform draw keyed by (seed, d, i). So any shard computes its poses without the
 //! others, and every joint's N strata are each hit once.
 
-use cosim::error::{Error, Result};
+use crate::error::{Error, Result};
 use rand::{Rng, SeedableRng};
 use std::path::Path;
 
@@ -52,7 +52,7 @@ impl Ranges {
             .filter(|p| !p.trim().is_empty())
         {
             let bad = |why: &str| {
-                Error::System(format!(
+                Error::Input(format!(
                     "--ranges {part:?}: {why} (expected j=lo..hi with j in 2..7, deg)"
                 ))
             };
@@ -164,7 +164,7 @@ pub fn read_pose_file(path: &Path) -> Result<Vec<[f64; JOINTS]>> {
     let csv = cosim::csvtext::CsvText::read(path)?;
     let cols: Vec<usize> = (2..=7)
         .map(|j| csv.column(&format!("q{j}"), "expected q2..q7 in deg"))
-        .collect::<Result<_>>()?;
+        .collect::<cosim::error::Result<_>>()?;
     let mut poses = Vec::new();
     for (line, cells) in csv.rows() {
         let mut q = [0.0; JOINTS];
@@ -172,20 +172,22 @@ pub fn read_pose_file(path: &Path) -> Result<Vec<[f64; JOINTS]>> {
             let x = csv.number(*line, cells, c)?;
             let (a, b) = LIMITS[d];
             if x < a || x > b {
-                return Err(csv.error(
-                    *line,
-                    &format!(
-                        "q{} = {x} deg is outside the joint's limits [{a}, {b}]",
-                        d + 2
-                    ),
-                ));
+                return Err(csv
+                    .error(
+                        *line,
+                        &format!(
+                            "q{} = {x} deg is outside the joint's limits [{a}, {b}]",
+                            d + 2
+                        ),
+                    )
+                    .into());
             }
             q[d] = x;
         }
         poses.push(q);
     }
     if poses.is_empty() {
-        return Err(csv.file_error("no poses"));
+        return Err(csv.file_error("no poses").into());
     }
     Ok(poses)
 }

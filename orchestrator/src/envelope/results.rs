@@ -5,8 +5,8 @@
 
 use super::evaluate::{PointResult, Status};
 use super::poses::JOINTS;
+use crate::error::{Error, Result};
 use crate::shard::Rows;
-use cosim::error::{Error, Result};
 
 /// The CSV header: the point's label columns (e.g. a swept parameter) between the index
 /// and the pose.
@@ -101,8 +101,8 @@ pub fn parse(rows: &Rows) -> Result<Vec<Parsed>> {
     let q2 = names
         .iter()
         .position(|n| *n == "q2_deg")
-        .ok_or_else(|| Error::System("envelope rows without q2_deg".into()))?;
-    let bad = |i: usize, why: &str| Error::System(format!("envelope row {i}: {why}"));
+        .ok_or_else(|| Error::Input("envelope rows without q2_deg".into()))?;
+    let bad = |i: usize, why: &str| Error::Input(format!("envelope row {i}: {why}"));
     rows.rows
         .iter()
         .map(|(&index, line)| {

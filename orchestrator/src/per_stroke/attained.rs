@@ -14,10 +14,10 @@
 
 use super::setup::Setup;
 use super::{Attained, PerStroke, QuantityBound};
+use crate::error::{Error, Result};
 use crate::naming::{BOOM, PF};
 use crate::worst_case::{replay_alone, Grid};
 use boom_model::BENDS;
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::settings::Setting;
@@ -190,7 +190,7 @@ fn boom_response(
     out.rows
         .last()
         .map(|r| r[0])
-        .ok_or_else(|| Error::System("the replay recorded nothing".into()))
+        .ok_or_else(|| Error::Check("the replay recorded nothing".into()))
 }
 
 /// The from-rest upper bound of `q` attained: its history as a force table through the
@@ -210,9 +210,9 @@ pub fn replay_rest(
         .prefix("boomsim-per-stroke-")
         .suffix(".csv")
         .tempfile()
-        .map_err(|err| Error::System(format!("a temporary force table: {err}")))?;
+        .map_err(|err| Error::Output(format!("a temporary force table: {err}")))?;
     std::fs::write(file.path(), &table)
-        .map_err(|err| Error::System(format!("{}: {err}", file.path().display())))?;
+        .map_err(|err| Error::Output(format!("{}: {err}", file.path().display())))?;
     // the PipelineForce alone, reading the table (its directions follow the pose's angles)
     let mut o = overrides.to_vec();
     o.push(Setting::new(

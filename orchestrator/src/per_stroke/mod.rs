@@ -39,8 +39,8 @@ pub mod report;
 mod search;
 mod setup;
 
+use crate::error::{Error, Result};
 use boom_model::DOF;
-use cosim::error::{Error, Result};
 use cosim::master::RunOptions;
 use pipeline_force_model::stroke::{SearchCost, StrokeWindow};
 use rayon::prelude::*;
@@ -162,7 +162,7 @@ pub fn compute(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
+        .map_err(|source| Error::Threads { jobs, source })?;
     let per_output: Vec<(QuantityBound, [[Extreme; 2]; 2], SearchCost, f64)> =
         pool.install(|| {
             quantity_outputs()
@@ -198,7 +198,7 @@ pub fn compute(
         quantities.push(q.clone());
     }
     if tail > TAIL {
-        return Err(Error::System(format!(
+        return Err(Error::Check(format!(
             "the per-stroke bound in steady pumping: the tail after {strokes} strokes is {tail:.1e} of the bound, above {TAIL:e}"
         )));
     }
@@ -238,7 +238,7 @@ pub fn steady_tip(setup: &Setup, steady_step: f64) -> Result<[f64; 2]> {
     let (ends, last) = steady.extremes(setup, DOF, &mut cost);
     let tail = relative_tail(setup, &steady, &ends, last);
     if tail > TAIL {
-        return Err(Error::System(format!(
+        return Err(Error::Check(format!(
             "the per-stroke bound in steady pumping: the tail is {tail:.1e} of the bound, above {TAIL:e}"
         )));
     }

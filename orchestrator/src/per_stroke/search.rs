@@ -11,11 +11,11 @@
 //! [`StrokeWindow::range`] (exact in the stall, refined in the changeover time, attained).
 
 use super::setup::{Setup, StrokeChoice, TAIL};
+use crate::error::{Error, Result};
 use boom_model::impulse::{ModalResponse, MODAL_FROM};
 use boom_model::kinematics::Chain;
 use boom_model::structure::Structure;
 use boom_model::DOF;
-use cosim::error::{Error, Result};
 use cosim::master::RunOptions;
 use pipeline_force_model::stroke::{Basis, NodeSums, SearchCost, StrokeExtreme, StrokeWindow};
 
@@ -395,7 +395,7 @@ impl Grid {
         let mut numbers = Vec::new();
         for (k, points) in strokes {
             let times: Vec<f64> = points.iter().map(|&n| time(n)).collect();
-            let window = StrokeWindow::with_cell(pump, &times, cell).map_err(Error::System)?;
+            let window = StrokeWindow::with_cell(pump, &times, cell).map_err(Error::Model)?;
             let Some(&t0) = window.times().first() else {
                 continue;
             };
@@ -437,7 +437,7 @@ impl Grid {
         let (strokes, r) = strokes_to_sum(setup, n)?;
         let responses = Responses::new(setup, step, n * (strokes + 1), stepped)?;
         let window =
-            StrokeWindow::with_cell(&setup.pf.pump, &period_times, cell).map_err(Error::System)?;
+            StrokeWindow::with_cell(&setup.pf.pump, &period_times, cell).map_err(Error::Model)?;
         let first = window.times().first().map_or(0, |&t0| {
             period_times
                 .iter()
@@ -623,7 +623,7 @@ impl Grid {
 /// most r^(J+1)/(1 − r) of the first stroke's size; J with that below TAIL/10.
 fn strokes_to_sum(setup: &Setup, steps_per_stroke: usize) -> Result<(usize, f64)> {
     let chain = Chain::new(&setup.boom.length, &setup.boom.pose);
-    let structure = Structure::new(&setup.boom, &chain).map_err(Error::System)?;
+    let structure = Structure::new(&setup.boom, &chain).map_err(Error::Model)?;
     let sigma = structure
         .modes()
         .iter()
@@ -637,7 +637,7 @@ fn strokes_to_sum(setup: &Setup, steps_per_stroke: usize) -> Result<(usize, f64)
         f64::INFINITY
     };
     if !(strokes * steps_per_stroke as f64 <= MAX_LAGS as f64) {
-        return Err(Error::System(format!(
+        return Err(Error::Check(format!(
             "the per-stroke bound in steady pumping: the slowest mode decays by a factor {r:.6} per stroke; summing past strokes to a tail of {tail:e} takes {strokes:.0} strokes (the boom is undamped or nearly so)"
         )));
     }

@@ -2,6 +2,7 @@
 //! the two models' parameters at the pose ([`Setup`]), and one stroke of an attaining
 //! sequence ([`StrokeChoice`]).
 
+use crate::error::{Error, Result};
 use crate::naming::component_settings;
 use crate::naming::PF;
 use crate::worst_case::boom_params;
@@ -9,7 +10,6 @@ use boom_model::impulse::held_response;
 use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
 use boom_model::{BENDS, DOF};
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
@@ -51,23 +51,23 @@ impl Varying {
                 "changeover_time" => changeover = true,
                 "flow_stall" => stall = true,
                 "density" => density = true,
-                "flow" => return Err(Error::System(
+                "flow" => return Err(Error::Input(
                     "--per-stroke flow: the mean flow cannot vary from stroke to stroke here: a flow that changes between strokes accelerates the whole line between them, a load that depends on two neighbouring strokes, which the separable bound does not cover; it is fixed for the run, anywhere in its range".into(),
                 )),
                 "p_outlet" | "friction" => {
-                    return Err(Error::System(format!(
+                    return Err(Error::Input(format!(
                         "--per-stroke {n}: {n} does not enter the section load (force_model = 0): varying it per stroke changes nothing"
                     )))
                 }
                 other => {
-                    return Err(Error::System(format!(
+                    return Err(Error::Input(format!(
                         "--per-stroke {other}: not a range of the PipelineForce's load (known: changeover_time, flow_stall, density; flow is refused; `none` for no per-stroke bound)"
                     )))
                 }
             }
         }
         if !(changeover && stall) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "--per-stroke {text}: changeover_time and flow_stall vary per stroke together: the stall's factor s/(1 − s t_c/(2T)) joins them in every stroke, so one fixed for the run while the other varies would make the strokes' maxima depend on each other (not separable)"
             )));
         }
@@ -134,7 +134,7 @@ impl Setup {
     /// (a force table, or the elbow load model).
     pub fn new(boom: BoomParams, pf: PipelineParams, varying: Varying) -> Result<Setup> {
         if let Some(why) = Setup::not_applicable(&pf) {
-            return Err(Error::System(why));
+            return Err(Error::Input(why));
         }
         let elevation = Chain::new(&boom.length, &boom.pose).section_angles();
         let directions = std::array::from_fn(|b| {
@@ -172,7 +172,7 @@ impl Setup {
         let pf = PipelineParams::from_parameters(&Named(component_settings(
             spec, cache, PF, overrides,
         )?))
-        .map_err(|e| Error::System(format!("pf: {e}")))?;
+        .map_err(|e| Error::parameters(PF, e))?;
         Setup::new(boom, pf, varying)
     }
 
@@ -186,7 +186,7 @@ impl Setup {
             &self.pf.pipe.length,
             count,
         )
-        .map_err(Error::System)
+        .map_err(Error::Model)
     }
 
     /// The run's range of ρ q̄ (kg/s), or of q̄ alone (m³/s) when the density varies per
