@@ -54,6 +54,16 @@ fn main() {
         gravity_stiffness: false,
         ..defaults.clone()
     };
+    print_modes(&defaults, &literal);
+    let chain = Chain::new(&defaults.length, &defaults.pose);
+    print_default_pose(&defaults, &chain);
+    print_self_weight(&defaults, &chain);
+    print_reference_bounds(&defaults, &literal);
+    print_step_dependence(&defaults);
+}
+
+/// The modes of the readings of the paper's data, from the literal one to the default.
+fn print_modes(defaults: &BoomParams, literal: &BoomParams) {
     println!("## Modes (|λ|/2π, damping ratio −Re λ/|λ|)\n");
     for (name, p) in [
         (
@@ -91,8 +101,11 @@ fn main() {
     ] {
         println!("- {name}: {}", modes_line(&p));
     }
-    let chain = Chain::new(&defaults.length, &defaults.pose);
-    let s = Structure::new(&defaults, &chain).expect("defaults");
+}
+
+/// The modes at the default pose, the smallest stiffness eigenvalue and K_g's diagonal.
+fn print_default_pose(defaults: &BoomParams, chain: &Chain) {
+    let s = Structure::new(defaults, chain).expect("defaults");
     println!("\n## Default pose\n");
     println!("| mode | f (Hz) | ζ (%) |\n|---|---|---|");
     for (i, m) in s.modes().iter().enumerate() {
@@ -116,6 +129,10 @@ fn main() {
             .collect::<Vec<_>>()
             .join(", ")
     );
+}
+
+/// The self-weight with the full line and of the sections only (for information).
+fn print_self_weight(defaults: &BoomParams, chain: &Chain) {
     for (name, p) in [
         ("full line", defaults.clone()),
         (
@@ -126,8 +143,8 @@ fn main() {
             },
         ),
     ] {
-        let st = Structure::new(&p, &chain).expect("defaults");
-        let [theta, joint, moment] = st.self_weight(&chain, &p.section_masses());
+        let st = Structure::new(&p, chain).expect("defaults");
+        let [theta, joint, moment] = st.self_weight(chain, &p.section_masses());
         println!("\nSelf-weight, {name} (for information):\n");
         println!("| joint | 2 | 3 | 4 | 5 | 6 | 7 |\n|---|---|---|---|---|---|---|");
         let row = |v: &[f64; DOF], f: &dyn Fn(f64) -> String| {
@@ -146,6 +163,10 @@ fn main() {
             row(&theta, &|x| format!("{:.3}", x.to_degrees()))
         );
     }
+}
+
+/// The largest half-widths under the reference load for each coupling.
+fn print_reference_bounds(defaults: &BoomParams, literal: &BoomParams) {
     println!("\n## Max half-width over 60 s, Fr = 1 kN at every bend (straight down), Fm = 0, corr_time 2 s, comm step 0.01 s\n");
     println!("| case | θ2 | θ3 | θ4 | θ5 | θ6 | θ7 (deg) | tip (m) |");
     println!("|---|---|---|---|---|---|---|---|");
@@ -171,14 +192,18 @@ fn main() {
         let cells: Vec<String> = t[1..].iter().map(|x| format!("{x:.4}")).collect();
         println!("| {name} | {} | {tip:.4} |", cells.join(" | "));
     }
+}
+
+/// The held-input bound of the tip against the communication step.
+fn print_step_dependence(defaults: &BoomParams) {
     println!(
         "\n## Held-input bound against the communication step (tip, max over 60 s, default)\n"
     );
     println!("| comm step (s) | tip half-width (m) | relative to 0.001 s |");
     println!("|---|---|---|");
-    let reference = max_half_widths(&defaults, 0.001, 60.0).1;
+    let reference = max_half_widths(defaults, 0.001, 60.0).1;
     for comm in [0.1, 0.05, 0.02, 0.01, 0.005, 0.002, 0.001] {
-        let tip = max_half_widths(&defaults, comm, 60.0).1;
+        let tip = max_half_widths(defaults, comm, 60.0).1;
         println!(
             "| {comm} | {tip:.5} | {:+.2} % |",
             100.0 * (tip / reference - 1.0)

@@ -80,6 +80,8 @@ impl ModalResponse {
     /// The modal form of the map of `params` at `step` and `directions`, fitted (least
     /// squares over the first lags) to `direct` = [`held_response`] of the same map and
     /// checked against all of it; an error if the map's eigenvalues cannot be computed.
+    ///
+    /// The map's modes, their coefficients fitted, the fit checked.
     pub fn fit(
         params: &BoomParams,
         step: f64,
@@ -88,103 +90,15 @@ impl ModalResponse {
     ) -> Result<ModalResponse, String> {
         let map = StrokeMap::held(params, step, directions)?;
         let a: Mat<{ 3 * DOF }, { 3 * DOF }> = map.matrix();
-        let eig = nalgebra::Schur::try_new(a, f64::EPSILON, SCHUR_ITERATIONS)
-            .ok_or("the held-input map's eigenvalues did not converge")?
-            .complex_eigenvalues();
-        let scale = eig.iter().map(|z| z.norm()).fold(0.0, f64::max);
-        let mut z: Vec<Complex<f64>> = eig
-            .iter()
-            .filter(|z| z.norm() > 1e-9 * scale && z.im >= -1e-14 * scale)
-            .filter(|z| z.im > 1e-14 * scale || z.im.abs() <= 1e-14 * scale)
-            .map(|z| {
-                if z.im.abs() <= 1e-14 * scale {
-                    Complex::new(z.re, 0.0)
-                } else {
-                    *z
-                }
-            })
-            .collect();
-        for zr in &mut z {
-            *zr = refine_eigenvalue(&a, *zr);
-            if zr.im.abs() <= 1e-14 * scale {
-                zr.im = 0.0;
-            }
-        }
-        z.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
-        // unknowns: (Re β, Im β) per complex mode, Re β per real mode
-        let columns: Vec<(usize, bool)> = z
-            .iter()
-            .enumerate()
-            .flat_map(|(r, zr)| {
-                if zr.im == 0.0 {
-                    vec![(r, false)]
-                } else {
-                    vec![(r, false), (r, true)]
-                }
-            })
-            .collect();
-        let fit_rows = direct.len().saturating_sub(MODAL_FROM - 1).min(4000);
-        if fit_rows < 2 * columns.len() {
-            return Err(format!(
-                "{} lags are too few to fit {} modal coefficients",
-                direct.len(),
-                columns.len()
-            ));
-        }
-        let basis = |j: usize, (r, imaginary): (usize, bool)| {
-            let p = z[r].powi(j as i32);
-            if imaginary {
-                -p.im
-            } else {
-                p.re
-            }
-        };
-        let design = DMatrix::from_fn(fit_rows, columns.len(), |row, c| {
-            basis(row + MODAL_FROM, columns[c])
-        });
-        let svd = design.svd(true, true);
-        let mut beta = vec![[Complex::new(0.0, 0.0); DOF + 1]; z.len()];
-        for o in 0..=DOF {
-            let rhs = DVector::from_fn(fit_rows, |row, _| direct[row + MODAL_FROM - 1][o]);
-            let x = svd.solve(&rhs, 1e-15).map_err(|e| e.to_string())?;
-            for (c, &(r, imaginary)) in columns.iter().enumerate() {
-                if imaginary {
-                    beta[r][o].im = x[c];
-                } else {
-                    beta[r][o].re = x[c];
-                }
-            }
-        }
+        let z = modal_eigenvalues(&a)?;
+        let beta = fit_coefficients(&z, direct)?;
         let mut modal = ModalResponse {
             z,
             beta,
             fit_error: 0.0,
             checked: direct.len(),
         };
-        let mut largest = [0.0_f64; DOF + 1];
-        let mut worst = [0.0_f64; DOF + 1];
-        let mut mu: Vec<[Complex<f64>; DOF + 1]> = modal
-            .beta
-            .iter()
-            .zip(&modal.z)
-            .map(|(b, zr)| b.map(|x| x * zr.powi(MODAL_FROM as i32)))
-            .collect();
-        for j in MODAL_FROM..=direct.len() {
-            for o in 0..=DOF {
-                let v: f64 = mu.iter().map(|m| m[o].re).sum();
-                let d = direct[j - 1][o];
-                largest[o] = largest[o].max(d.abs());
-                worst[o] = worst[o].max((v - d).abs());
-            }
-            for (m, zr) in mu.iter_mut().zip(&modal.z) {
-                for x in m.iter_mut() {
-                    *x *= zr;
-                }
-            }
-        }
-        modal.fit_error = (0..=DOF)
-            .map(|o| worst[o] / largest[o].max(f64::MIN_POSITIVE))
-            .fold(0.0, f64::max);
+        modal.fit_error = fit_error(&modal, direct);
         Ok(modal)
     }
 
@@ -200,6 +114,117 @@ impl ModalResponse {
     pub fn value(&self, o: usize, j: usize) -> f64 {
         self.coefficients(o, j).map(|m| m.re).sum()
     }
+}
+
+/// The modes of the held-input map `a`: its eigenvalues (one of each conjugate pair, the
+/// upper one), refined, largest first; real ones exactly real.
+fn modal_eigenvalues(a: &Mat<{ 3 * DOF }, { 3 * DOF }>) -> Result<Vec<Complex<f64>>, String> {
+    let eig = nalgebra::Schur::try_new(*a, f64::EPSILON, SCHUR_ITERATIONS)
+        .ok_or("the held-input map's eigenvalues did not converge")?
+        .complex_eigenvalues();
+    let scale = eig.iter().map(|z| z.norm()).fold(0.0, f64::max);
+    let mut z: Vec<Complex<f64>> = eig
+        .iter()
+        .filter(|z| z.norm() > 1e-9 * scale && z.im >= -1e-14 * scale)
+        .filter(|z| z.im > 1e-14 * scale || z.im.abs() <= 1e-14 * scale)
+        .map(|z| {
+            if z.im.abs() <= 1e-14 * scale {
+                Complex::new(z.re, 0.0)
+            } else {
+                *z
+            }
+        })
+        .collect();
+    for zr in &mut z {
+        *zr = refine_eigenvalue(a, *zr);
+        if zr.im.abs() <= 1e-14 * scale {
+            zr.im = 0.0;
+        }
+    }
+    z.sort_by(|a, b| b.norm().total_cmp(&a.norm()));
+    Ok(z)
+}
+
+/// The modes' coefficients β fitted by least squares to the lags of `direct` from
+/// MODAL_FROM on (at most 4000); an error with too few lags.
+fn fit_coefficients(
+    z: &[Complex<f64>],
+    direct: &[[f64; DOF + 1]],
+) -> Result<Vec<[Complex<f64>; DOF + 1]>, String> {
+    // unknowns: (Re β, Im β) per complex mode, Re β per real mode
+    let columns: Vec<(usize, bool)> = z
+        .iter()
+        .enumerate()
+        .flat_map(|(r, zr)| {
+            if zr.im == 0.0 {
+                vec![(r, false)]
+            } else {
+                vec![(r, false), (r, true)]
+            }
+        })
+        .collect();
+    let fit_rows = direct.len().saturating_sub(MODAL_FROM - 1).min(4000);
+    if fit_rows < 2 * columns.len() {
+        return Err(format!(
+            "{} lags are too few to fit {} modal coefficients",
+            direct.len(),
+            columns.len()
+        ));
+    }
+    let basis = |j: usize, (r, imaginary): (usize, bool)| {
+        let p = z[r].powi(j as i32);
+        if imaginary {
+            -p.im
+        } else {
+            p.re
+        }
+    };
+    let design = DMatrix::from_fn(fit_rows, columns.len(), |row, c| {
+        basis(row + MODAL_FROM, columns[c])
+    });
+    let svd = design.svd(true, true);
+    let mut beta = vec![[Complex::new(0.0, 0.0); DOF + 1]; z.len()];
+    for o in 0..=DOF {
+        let rhs = DVector::from_fn(fit_rows, |row, _| direct[row + MODAL_FROM - 1][o]);
+        let x = svd.solve(&rhs, 1e-15).map_err(|e| e.to_string())?;
+        for (c, &(r, imaginary)) in columns.iter().enumerate() {
+            if imaginary {
+                beta[r][o].im = x[c];
+            } else {
+                beta[r][o].re = x[c];
+            }
+        }
+    }
+    Ok(beta)
+}
+
+/// The modal form's largest error against all of `direct`, relative to each output's
+/// largest value.
+fn fit_error(modal: &ModalResponse, direct: &[[f64; DOF + 1]]) -> f64 {
+    let mut largest = [0.0_f64; DOF + 1];
+    let mut worst = [0.0_f64; DOF + 1];
+    let mut mu: Vec<[Complex<f64>; DOF + 1]> = modal
+        .beta
+        .iter()
+        .zip(&modal.z)
+        .map(|(b, zr)| b.map(|x| x * zr.powi(MODAL_FROM as i32)))
+        .collect();
+    for j in MODAL_FROM..=direct.len() {
+        for o in 0..=DOF {
+            let v: f64 = mu.iter().map(|m| m[o].re).sum();
+            let d = direct[j - 1][o];
+            largest[o] = largest[o].max(d.abs());
+            worst[o] = worst[o].max((v - d).abs());
+        }
+        for (m, zr) in mu.iter_mut().zip(&modal.z) {
+            for x in m.iter_mut() {
+                *x *= zr;
+            }
+        }
+    }
+    (0..=DOF)
+        .map(|o| worst[o] / largest[o].max(f64::MIN_POSITIVE))
+        .fold(0.0, f64::max)
 }
 
 /// The outputs — rods 2..7 (rad), then the tip's vertical displacement (m) — at

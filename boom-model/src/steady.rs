@@ -342,38 +342,67 @@ pub fn steady_states(
 }
 
 /// The periodic steady state under `inputs` with the held-step map `map` of their step and
-/// directions.
+/// directions: the stroke's map, its stationary covariance, the variance at every phase, the
+/// half-widths and bounds with the midpoint.
 fn steady_on(
     map: &StrokeMap,
     params: &BoomParams,
     inputs: &PeriodicInputs,
 ) -> Result<SteadyState, String> {
     let n = inputs.mid.len();
-    let (lift, big_a, lg) = (&map.lift, &map.big_a, &map.lg);
     let r = uniform_correlation::<BENDS>(params.corr_cross);
     let a = (-inputs.step / params.corr_time).exp();
-    // one held step's map: Φ = [[A, a W], [0, a I]] and Q = (1 − a²) Γ R Γᵀ with
-    // Γ = [[W], [I]], W = L_m G diag(radius) as one 18 × 6 matrix
-    let step_map = |radius: &[f64; BENDS]| {
-        let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
-        let blocks: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lg[b] * d);
-        let w = Mat::<{ 3 * DOF }, BENDS>::from_fn(|i, j| blocks[i / DOF][(i % DOF, j)]);
-        let innovation = 1.0 - a * a;
-        let wr = w * r * innovation;
-        let wrw = wr * w.transpose();
-        let block =
-            |i: usize, j: usize| Mat::<DOF, DOF>::from_fn(|p, q| wrw[(i * DOF + p, j * DOF + q)]);
-        let cross = |i: usize| Mat::<DOF, BENDS>::from_fn(|p, q| wr[(i * DOF + p, q)]);
-        Affine {
-            phi: Phi::new(*big_a, w * a, a),
-            q: Covariance::from_blocks(
-                std::array::from_fn(|i| std::array::from_fn(|j| block(i, j))),
-                std::array::from_fn(cross),
-                r * innovation,
-            ),
-        }
+    let stroke = stroke_map(map, &r, a, inputs);
+    let stationary = stationary_covariance(stroke)?;
+    let variance = phase_variances(map, &r, a, inputs, stationary);
+    let mid = map.midpoint(&inputs.mid)?;
+    let mut result = SteadyState {
+        half_width: [0.0; DOF + 1],
+        mid_amplitude: [0.0; DOF + 1],
+        bound: [0.0; DOF + 1],
+        phases: Vec::with_capacity(n),
     };
-    // the stroke: runs of equal radius composed by squaring
+    for (k, y) in mid.iter().enumerate() {
+        let phase: [(f64, f64); DOF + 1] =
+            std::array::from_fn(|o| (y[o], variance[k][o].max(0.0).sqrt()));
+        for (o, (mid, hw)) in phase.iter().enumerate() {
+            result.half_width[o] = result.half_width[o].max(*hw);
+            result.mid_amplitude[o] = result.mid_amplitude[o].max(mid.abs());
+            let bound = (mid - hw).abs().max((mid + hw).abs());
+            result.bound[o] = result.bound[o].max(bound);
+        }
+        result.phases.push(phase);
+    }
+    Ok(result)
+}
+
+/// One held step's map at the bends' `radius`: Φ = [[A, a W], [0, a I]] and
+/// Q = (1 − a²) Γ R Γᵀ with Γ = [[W], [I]], W = L_m G diag(radius) as one 18 × 6 matrix
+/// (`r`: the loads' correlation, `a`: the process's decay over the step).
+fn held_step(map: &StrokeMap, r: &Mat<BENDS, BENDS>, a: f64, radius: &[f64; BENDS]) -> Affine {
+    let (big_a, lg, r) = (&map.big_a, &map.lg, *r);
+    let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
+    let blocks: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lg[b] * d);
+    let w = Mat::<{ 3 * DOF }, BENDS>::from_fn(|i, j| blocks[i / DOF][(i % DOF, j)]);
+    let innovation = 1.0 - a * a;
+    let wr = w * r * innovation;
+    let wrw = wr * w.transpose();
+    let block =
+        |i: usize, j: usize| Mat::<DOF, DOF>::from_fn(|p, q| wrw[(i * DOF + p, j * DOF + q)]);
+    let cross = |i: usize| Mat::<DOF, BENDS>::from_fn(|p, q| wr[(i * DOF + p, q)]);
+    Affine {
+        phi: Phi::new(*big_a, w * a, a),
+        q: Covariance::from_blocks(
+            std::array::from_fn(|i| std::array::from_fn(|j| block(i, j))),
+            std::array::from_fn(cross),
+            r * innovation,
+        ),
+    }
+}
+
+/// The map of one stroke of `inputs`: runs of equal radius composed by squaring.
+fn stroke_map(map: &StrokeMap, r: &Mat<BENDS, BENDS>, a: f64, inputs: &PeriodicInputs) -> Affine {
+    let n = inputs.mid.len();
     let mut runs = vec![];
     let mut k = 0;
     while k < n {
@@ -381,11 +410,15 @@ fn steady_on(
         while k + run < n && inputs.radius[k + run] == inputs.radius[k] {
             run += 1;
         }
-        runs.push(step_map(&inputs.radius[k]).power(run));
+        runs.push(held_step(map, r, a, &inputs.radius[k]).power(run));
         k += run;
     }
-    let stroke = Affine::compose(runs).expect("a period has at least one step");
-    // Σ* = Σ_j 𝒜^j Q 𝒜^jᵀ by doubling
+    Affine::compose(runs).expect("a period has at least one step")
+}
+
+/// The stationary covariance Σ* = Σ_j 𝒜^j Q 𝒜^jᵀ of the `stroke` map, by doubling; an error
+/// if it does not contract.
+fn stationary_covariance(stroke: Affine) -> Result<Covariance<DOF, BENDS>, String> {
     let mut x = stroke.q;
     let mut b = stroke.phi;
     let mut converged = false;
@@ -409,8 +442,21 @@ fn steady_on(
             "the stroke map does not contract within 2^{MAX_DOUBLINGS} strokes: no periodic steady state (the boom is undamped or nearly so: every mode needs damping)"
         ));
     }
+    Ok(x)
+}
+
+/// The variance of every output at every phase of the stroke: one stroke of the recursion
+/// from the `stationary` covariance (its u-block is R_c).
+fn phase_variances(
+    map: &StrokeMap,
+    r: &Mat<BENDS, BENDS>,
+    a: f64,
+    inputs: &PeriodicInputs,
+    stationary: Covariance<DOF, BENDS>,
+) -> Vec<[f64; DOF + 1]> {
+    let (lift, r, n) = (&map.lift, *r, inputs.mid.len());
     // one stroke of the recursion from Σ* (its u-block is R_c): the half-width at every phase
-    let (p_star, s_star) = x.to_blocks();
+    let (p_star, s_star) = stationary.to_blocks();
     let mut cov = Covariance::<DOF, BENDS>::from_blocks(p_star, s_star, r);
     let mut variance = vec![[0.0; DOF + 1]; n];
     for (k, radius) in inputs.radius.iter().enumerate() {
@@ -420,25 +466,7 @@ fn steady_on(
             variance[k][o] = cov.displacement_variance(gr);
         }
     }
-    let mid = map.midpoint(&inputs.mid)?;
-    let mut result = SteadyState {
-        half_width: [0.0; DOF + 1],
-        mid_amplitude: [0.0; DOF + 1],
-        bound: [0.0; DOF + 1],
-        phases: Vec::with_capacity(n),
-    };
-    for (k, y) in mid.iter().enumerate() {
-        let phase: [(f64, f64); DOF + 1] =
-            std::array::from_fn(|o| (y[o], variance[k][o].max(0.0).sqrt()));
-        for (o, (mid, hw)) in phase.iter().enumerate() {
-            result.half_width[o] = result.half_width[o].max(*hw);
-            result.mid_amplitude[o] = result.mid_amplitude[o].max(mid.abs());
-            let bound = (mid - hw).abs().max((mid + hw).abs());
-            result.bound[o] = result.bound[o].max(bound);
-        }
-        result.phases.push(phase);
-    }
-    Ok(result)
+    variance
 }
 
 #[cfg(test)]

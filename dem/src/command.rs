@@ -236,41 +236,14 @@ pub struct SlumpOutcome {
     pub reached: bool,
 }
 
-/// Runs `dem slump`.
+/// Runs `dem slump`: the arguments checked, the runs at one κ or a calibration's, the results
+/// of the chosen κ written, the summary.
 pub fn slump(args: &SlumpArgs, progress: Progress) -> Result<SlumpOutcome> {
     let c = &args.common;
     let kappa0 = c.kappa.unwrap_or(Concrete::paper().cohesion_scale);
     let concrete = c.concrete(kappa0, 1.0)?;
-    let case_for = |kappa: f64| {
-        let concrete = Concrete {
-            cohesion_scale: kappa,
-            ..concrete.clone()
-        };
-        let mut case = SlumpCase::abrams(concrete, args.scale);
-        case.lift_speed = args.lift_speed;
-        case.fill_time = args.fill_time;
-        case.flow_time = args.flow_time;
-        case.dt_fraction = c.dt_fraction;
-        case
-    };
-    case_for(kappa0).validate()?;
-    if !(args.target_mm > 0.0 && args.target_mm < 300.0) {
-        return Err(Error::System(format!(
-            "--target-mm {}: must be in (0, 300 mm), the full-size cone height",
-            args.target_mm
-        )));
-    }
-    if args.calibrate && !(kappa0 > 0.0) {
-        return Err(Error::System(format!(
-            "--kappa {kappa0}: a calibration starts from kappa > 0 (it searches on log kappa)"
-        )));
-    }
-    if !(args.tolerance > 0.0 && args.tolerance < 1.0) {
-        return Err(Error::System(format!(
-            "--tolerance {}: must be in (0, 1)",
-            args.tolerance
-        )));
-    }
+    slump_case(args, &concrete, kappa0).validate()?;
+    check_slump_args(args, kappa0)?;
     let body = c.body(slump::DECK)?;
     let (engine, runs_dir) = c.prepare()?;
     let jobs = c.jobs(&engine);
@@ -281,7 +254,7 @@ pub fn slump(args: &SlumpArgs, progress: Progress) -> Result<SlumpOutcome> {
     };
     let evaluations = Mutex::new(Vec::<Evaluation>::new());
     let evaluate = |kappa: f64| -> Result<f64> {
-        let case = case_for(kappa);
+        let case = slump_case(args, &concrete, kappa);
         let iteration = evaluations.lock().expect("lock").len() + 1;
         let label = if args.calibrate {
             format!("calibration {iteration}, kappa {kappa:.4e} 1/m")
@@ -305,7 +278,65 @@ pub fn slump(args: &SlumpArgs, progress: Progress) -> Result<SlumpOutcome> {
         Ok(mean)
     };
     let target = args.target_mm * 1e-3 * args.scale;
-    let (reached, kappa, mean) = if args.calibrate {
+    let (reached, kappa, mean) = find_kappa(args, &concrete, kappa0, target, evaluate)?;
+    let evaluations = evaluations.into_inner().expect("lock");
+    let chosen = &evaluations
+        .iter()
+        .find(|e| e.kappa == kappa)
+        .expect("the chosen kappa was evaluated")
+        .results;
+    let case = slump_case(args, &concrete, kappa);
+    write_slump_results(args, &case, &evaluations, chosen, kappa, mean, reached)?;
+    let summary = slump_summary(args, &evaluations, chosen, (kappa, mean, target), reached);
+    Ok(SlumpOutcome { summary, reached })
+}
+
+/// The slump case of the arguments with the cohesion scale `kappa` (1/m) on `concrete`.
+fn slump_case(args: &SlumpArgs, concrete: &Concrete, kappa: f64) -> SlumpCase {
+    let concrete = Concrete {
+        cohesion_scale: kappa,
+        ..concrete.clone()
+    };
+    let mut case = SlumpCase::abrams(concrete, args.scale);
+    case.lift_speed = args.lift_speed;
+    case.fill_time = args.fill_time;
+    case.flow_time = args.flow_time;
+    case.dt_fraction = args.common.dt_fraction;
+    case
+}
+
+/// Checks the target, the calibration's start and its tolerance; the error names the option.
+fn check_slump_args(args: &SlumpArgs, kappa0: f64) -> Result<()> {
+    if !(args.target_mm > 0.0 && args.target_mm < 300.0) {
+        return Err(Error::System(format!(
+            "--target-mm {}: must be in (0, 300 mm), the full-size cone height",
+            args.target_mm
+        )));
+    }
+    if args.calibrate && !(kappa0 > 0.0) {
+        return Err(Error::System(format!(
+            "--kappa {kappa0}: a calibration starts from kappa > 0 (it searches on log kappa)"
+        )));
+    }
+    if !(args.tolerance > 0.0 && args.tolerance < 1.0) {
+        return Err(Error::System(format!(
+            "--tolerance {}: must be in (0, 1)",
+            args.tolerance
+        )));
+    }
+    Ok(())
+}
+
+/// (reached, κ, mean slump): the calibration's closest κ to `target` (m) from `kappa0`, or
+/// `kappa0` itself without a calibration; `evaluate` runs the seeds at a κ.
+fn find_kappa(
+    args: &SlumpArgs,
+    concrete: &Concrete,
+    kappa0: f64,
+    target: f64,
+    mut evaluate: impl FnMut(f64) -> Result<f64>,
+) -> Result<(bool, f64, f64)> {
+    Ok(if args.calibrate {
         let kappa_max = concrete.max_cohesion_scale();
         let cal = slump::calibrate(
             evaluate,
@@ -320,17 +351,20 @@ pub fn slump(args: &SlumpArgs, progress: Progress) -> Result<SlumpOutcome> {
     } else {
         let mean = evaluate(kappa0)?;
         (true, kappa0, mean)
-    };
-    let evaluations = evaluations.into_inner().expect("lock");
-    let chosen = &evaluations
-        .iter()
-        .find(|e| e.kappa == kappa)
-        .expect("the chosen kappa was evaluated")
-        .results;
-    let case = case_for(kappa);
-    write_slump_results(args, &case, &evaluations, chosen, kappa, mean, reached)?;
+    })
+}
+
+/// The summary line of a slump run (`(kappa, mean, target)`: the chosen κ in 1/m, its mean
+/// slump and the target in m).
+fn slump_summary(
+    args: &SlumpArgs,
+    evaluations: &[Evaluation],
+    chosen: &[(u64, SlumpResult)],
+    (kappa, mean, target): (f64, f64, f64),
+    reached: bool,
+) -> String {
     let error = (mean - target) / target;
-    let summary = format!(
+    format!(
         "slump: mean {:.1} mm over {} seeds at kappa {:.4e} 1/m (target {:.1} mm, error {:+.1} %){}; {} particles per run; results in {}",
         mean * 1e3,
         chosen.len(),
@@ -351,8 +385,7 @@ pub fn slump(args: &SlumpArgs, progress: Progress) -> Result<SlumpOutcome> {
         },
         chosen.first().map(|(_, r)| r.particles).unwrap_or(0),
         args.common.out.display()
-    );
-    Ok(SlumpOutcome { summary, reached })
+    )
 }
 
 fn write_slump_results(
@@ -665,6 +698,10 @@ fn mean_ratio(r: impl Iterator<Item = Option<f64>>) -> Option<f64> {
     (!v.is_empty()).then(|| pipe::mean(&v))
 }
 
+/// Writes the results of the pipe runs into the output folder: the runs analysed, the
+/// force table, the runs' series, the report (the case, the momentum balance, the section
+/// against the physics, the identified process, its use), the process and the parameter
+/// sets; the summary line.
 fn write_pipe_results(
     args: &PipeArgs,
     case: &PipeCase,
@@ -672,45 +709,126 @@ fn write_pipe_results(
     runs: &[(u64, PipeRun)],
 ) -> Result<PipeOutcome> {
     let out = &args.common.out;
-    let turns = &pipe::boom_turns(pose);
-    let bisectors: Vec<[Vec<f64>; 2]> = runs
-        .iter()
-        .map(|(_, r)| {
-            [
-                r.along_bisector(&case.pipe, 0),
-                r.along_bisector(&case.pipe, 1),
-            ]
-        })
-        .collect();
-    let sections: Vec<pipe::SectionSeries> =
-        runs.iter().map(|(_, r)| r.section(&case.pipe)).collect();
-    let physics: Vec<Vec<f64>> = runs
-        .iter()
-        .zip(&sections)
-        .map(|((_, r), s)| case.plug_inertia(s.density(&case.pipe), &r.time))
-        .collect();
-    let stats: Vec<SectionStats> = sections
-        .iter()
-        .zip(&physics)
-        .map(|(s, p)| SectionStats::new(s, p, case))
-        .collect();
-    let (ratio_pp, ratio_rms) = (
-        mean_ratio(stats.iter().map(|s| s.ratios().0)),
-        mean_ratio(stats.iter().map(|s| s.ratios().1)),
-    );
-    let l_dem = pipe::section_length(&case.pipe);
-    let lengths = pipe::boom_section_lengths();
-    let axis = pipe::section_axis(&case.pipe);
-    let dt = case.output_interval();
-    let identified = if runs.len() >= 2 {
-        let channels: Vec<Vec<Vec<f64>>> = sections
+    let a = PipeAnalysis::of(case, runs)?;
+    let table = write_force_table(args, case, runs, &a)?;
+    write_series(out, case, runs, &a)?;
+    let mut report = pipe_case_md(args, case, &a);
+    let (balance, worst) = balance_md(out, case, runs, &a)?;
+    report.push_str(&balance);
+    report.push_str(&section_md(case, runs, &a));
+    let (process_md, process) = identified_process(out, args, runs, &a)?;
+    report.push_str(&process_md);
+    report.push_str(&use_md(out, case, &pipe::boom_turns(pose), &table, &a)?);
+    write_atomically(&out.join("process.toml"), process.as_bytes())?;
+    write_atomically(&out.join("report.md"), report.as_bytes())?;
+    let summary = pipe_summary(runs, &a, worst, &table);
+    Ok(PipeOutcome { summary, table })
+}
+
+/// The pipe runs analysed: each run's bend forces on the bisectors, its DEM section, the
+/// physics plug inertia and their statistics; the section's geometry, the output interval,
+/// the process identified over the runs (two or more), whether the table is periodic.
+struct PipeAnalysis {
+    bisectors: Vec<[Vec<f64>; 2]>,
+    sections: Vec<pipe::SectionSeries>,
+    physics: Vec<Vec<f64>>,
+    stats: Vec<SectionStats>,
+    /// DEM over physics, peak-to-peak and RMS, mean over the runs.
+    ratio_pp: Option<f64>,
+    ratio_rms: Option<f64>,
+    /// The DEM section's extent along its axis (m).
+    l_dem: f64,
+    /// The boom's section lengths l_2..7 (m).
+    lengths: [f64; 6],
+    axis: [f64; 2],
+    /// The output interval (s).
+    dt: f64,
+    identified: Option<pipe::Identified>,
+    /// The measurement's span (s).
+    span: f64,
+    /// Whether the measurement spans whole strokes (the pulsation repeats).
+    periodic: bool,
+}
+
+impl PipeAnalysis {
+    /// The analysis of `runs` of `case`.
+    fn of(case: &PipeCase, runs: &[(u64, PipeRun)]) -> Result<PipeAnalysis> {
+        let bisectors: Vec<[Vec<f64>; 2]> = runs
             .iter()
-            .map(|s| vec![s.fluctuation.clone()])
+            .map(|(_, r)| {
+                [
+                    r.along_bisector(&case.pipe, 0),
+                    r.along_bisector(&case.pipe, 1),
+                ]
+            })
             .collect();
-        Some(pipe::identify(&channels, dt)?)
-    } else {
-        None
-    };
+        let sections: Vec<pipe::SectionSeries> =
+            runs.iter().map(|(_, r)| r.section(&case.pipe)).collect();
+        let physics: Vec<Vec<f64>> = runs
+            .iter()
+            .zip(&sections)
+            .map(|((_, r), s)| case.plug_inertia(s.density(&case.pipe), &r.time))
+            .collect();
+        let stats: Vec<SectionStats> = sections
+            .iter()
+            .zip(&physics)
+            .map(|(s, p)| SectionStats::new(s, p, case))
+            .collect();
+        let (ratio_pp, ratio_rms) = (
+            mean_ratio(stats.iter().map(|s| s.ratios().0)),
+            mean_ratio(stats.iter().map(|s| s.ratios().1)),
+        );
+        let l_dem = pipe::section_length(&case.pipe);
+        let lengths = pipe::boom_section_lengths();
+        let axis = pipe::section_axis(&case.pipe);
+        let dt = case.output_interval();
+        let identified = if runs.len() >= 2 {
+            let channels: Vec<Vec<Vec<f64>>> = sections
+                .iter()
+                .map(|s| vec![s.fluctuation.clone()])
+                .collect();
+            Some(pipe::identify(&channels, dt)?)
+        } else {
+            None
+        };
+        // periodic when the measurement spans whole strokes (the pulsation repeats)
+        let span = case.phase_steps()[1] as f64 * case.dt();
+        let periodic = case.measures_whole_strokes();
+        Ok(PipeAnalysis {
+            bisectors,
+            sections,
+            physics,
+            stats,
+            ratio_pp,
+            ratio_rms,
+            l_dem,
+            lengths,
+            axis,
+            dt,
+            identified,
+            span,
+            periodic,
+        })
+    }
+}
+
+/// Writes `force_table.csv`: the section fluctuations mapped to the boom's sections, with the
+/// comment lines that say where they come from and bind the PipelineForce; its path.
+fn write_force_table(
+    args: &PipeArgs,
+    case: &PipeCase,
+    runs: &[(u64, PipeRun)],
+    a: &PipeAnalysis,
+) -> Result<PathBuf> {
+    let out = &args.common.out;
+    let sections = &a.sections;
+    let l_dem = a.l_dem;
+    let lengths = a.lengths;
+    let axis = a.axis;
+    let dt = a.dt;
+    let identified = &a.identified;
+    let span = a.span;
+    let periodic = a.periodic;
     let mut comments = vec![
         format!(
             "source = boomsim-dem-pipe  (LIGGGHTS, {} runs, Z-bend {}° R{} mm, DN{:.0}, v_mean {:.3} m/s)",
@@ -727,25 +845,17 @@ fn write_pipe_results(
         "meaning: the net load of the concrete in section j's pipe along its axis at the pin of joint j (PipelineForce force_model 0, directions from the section angles: any pose)".into(),
         "force_model = 0".into(),
     ];
-    // periodic when the measurement spans whole strokes (the pulsation repeats)
-    let span = case.phase_steps()[1] as f64 * case.dt();
-    let periodic = case.measures_whole_strokes();
     comments.push(format!("table_periodic = {periodic}"));
-    if let Some(id) = &identified {
+    if let Some(id) = identified {
         comments.push(format!("corr_time = {}", id.corr_time));
         comments.push(format!("radius_ratio = {}", id.radius_ratio));
     }
     comments.push(format!("runs = {}", runs.len()));
-    // each row averages the interval before it: tabulated at the interval midpoints, on
-    // the pump clock modulo whole strokes (so the changeovers fall where the FMU's pump
-    // has them)
-    let phase = case.measurement_phase();
-    let clock = |r: &PipeRun| -> Vec<f64> { r.time.iter().map(|t| phase + t - dt / 2.0).collect() };
     let mut table_rows = Vec::new();
-    for ((seed, r), s) in runs.iter().zip(&sections) {
+    for ((seed, r), s) in runs.iter().zip(sections) {
         table_rows.push(pipe::TableRun {
             id: *seed,
-            time: clock(r),
+            time: pump_clock(case, dt, r),
             force: pipe::map_section_to_boom(&s.fluctuation, l_dem, &lengths)?,
         });
     }
@@ -754,10 +864,33 @@ fn write_pipe_results(
         &table,
         pipe::force_table_csv(&comments, &table_rows, periodic.then_some(span)).as_bytes(),
     )?;
+    Ok(table)
+}
+
+/// The times of run `r`'s rows on the pump clock: each row averages the interval `dt` before
+/// it, so it is tabulated at the interval's midpoint, on the pump clock modulo whole strokes
+/// (so the changeovers fall where the FMU's pump has them).
+fn pump_clock(case: &PipeCase, dt: f64, r: &PipeRun) -> Vec<f64> {
+    let phase = case.measurement_phase();
+    r.time.iter().map(|t| phase + t - dt / 2.0).collect()
+}
+
+/// Writes the runs' series: `bend_forces.csv` (the bends' forces) and `section_force.csv`
+/// (the section's resultant, its fluctuation and the physics).
+fn write_series(
+    out: &Path,
+    case: &PipeCase,
+    runs: &[(u64, PipeRun)],
+    a: &PipeAnalysis,
+) -> Result<()> {
+    let bisectors = &a.bisectors;
+    let sections = &a.sections;
+    let physics = &a.physics;
+    let dt = a.dt;
     let mut raw = String::from(
         "run,time,bend1_bisector_N,bend2_bisector_N,bend1_fx_N,bend1_fz_N,bend2_fx_N,bend2_fz_N\n",
     );
-    for ((seed, r), b) in runs.iter().zip(&bisectors) {
+    for ((seed, r), b) in runs.iter().zip(bisectors) {
         for (i, t) in r.time.iter().enumerate() {
             let (f1, f2) = (r.bend[0][i], r.bend[1][i]);
             raw.push_str(&format!(
@@ -770,8 +903,8 @@ fn write_pipe_results(
     let mut section_csv = String::from(
         "run,time_s,pump_clock_s,resultant_N,fluctuation_N,physics_N,walls_N,drive_N,across_N,mass_kg\n",
     );
-    for (((seed, r), s), p) in runs.iter().zip(&sections).zip(&physics) {
-        for (i, (t, c)) in r.time.iter().zip(clock(r)).enumerate() {
+    for (((seed, r), s), p) in runs.iter().zip(sections).zip(physics) {
+        for (i, (t, c)) in r.time.iter().zip(pump_clock(case, dt, r)).enumerate() {
             section_csv.push_str(&format!(
                 "{seed},{t:?},{c:?},{:?},{:?},{:?},{:?},{:?},{:?},{:?}\n",
                 s.resultant[i],
@@ -785,7 +918,14 @@ fn write_pipe_results(
         }
     }
     write_atomically(&out.join("section_force.csv"), section_csv.as_bytes())?;
-    let mut report = format!(
+    Ok(())
+}
+
+/// The report's title and case: the Z-bend, the flow, the particles and the times.
+fn pipe_case_md(args: &PipeArgs, case: &PipeCase, a: &PipeAnalysis) -> String {
+    let dt = a.dt;
+    let span = a.span;
+    format!(
         "# DEM pipe run (boomsim dem pipe)\n\nZ-bend: two bends of {}° with centre-line radius {} m, pipe diameter {} m, straights {} / {} / {} m; mean velocity {:.3} m/s pulsating with the PipelineForce pump law (stroke {} s, changeover {} s, stall {}). Particles: ~{:.0} expected in the full pipe, radius scale {}, softening {}, kappa {:.4e} 1/m, dt {:.3e} s ({} of the Rayleigh time); fill {} s, measurement {:.3} s, output every {:.4} s (forces averaged over each interval).\n\n",
         args.bend_angle,
         case.pipe.bend_radius,
@@ -806,13 +946,25 @@ fn write_pipe_results(
         case.fill_time,
         span,
         dt
-    );
+    )
+}
+
+/// The momentum balance of the walls per run, as a report section, also written to
+/// `balance.csv`; the section and the worst relative error.
+fn balance_md(
+    out: &Path,
+    case: &PipeCase,
+    runs: &[(u64, PipeRun)],
+    a: &PipeAnalysis,
+) -> Result<(String, f64)> {
+    let bisectors = &a.bisectors;
+    let mut report = String::new();
     report.push_str("## Runs and the momentum balance of the walls\n\nTime means over the measurement of the force by the particles on all five meshes against the other terms of the particles' momentum balance, ΣF_walls = F_drive − m g ẑ + J_in − J_out − ΔP/T (J from the inserted and outflow masses at the mean velocity). Errors relative to |ΣF_x| (x) and to the weight in the pipe (z).\n\n| seed | atoms | inserted | through the outlet | lost | bend 1 mean (N, bisector) | bend 2 mean (N, bisector) | walls x (N) | predicted x (N) | x error | walls z (N) | predicted z (N) | z error |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n");
     let mut worst = 0.0f64;
     let mut balance_csv = String::from(
         "seed,walls_x_N,predicted_x_N,scale_x_N,walls_z_N,predicted_z_N,weight_N,lost\n",
     );
-    for ((seed, r), b) in runs.iter().zip(&bisectors) {
+    for ((seed, r), b) in runs.iter().zip(bisectors) {
         let [((wx, ex), sx), ((wz, ez), sz)] = r.balance(case.v_mean);
         let (rx, rz) = (
             (wx - ex).abs() / sx.max(1e-300),
@@ -846,6 +998,17 @@ fn write_pipe_results(
             "FAIL — the runs are not steady; lengthen the fill or the measurement"
         }
     ));
+    Ok((report, worst))
+}
+
+/// The report's section on the section load against the physics plug inertia.
+fn section_md(case: &PipeCase, runs: &[(u64, PipeRun)], a: &PipeAnalysis) -> String {
+    let stats = &a.stats;
+    let ratio_pp = a.ratio_pp;
+    let ratio_rms = a.ratio_rms;
+    let l_dem = a.l_dem;
+    let axis = a.axis;
+    let mut report = String::new();
     // the section against the physics plug inertia
     let area = std::f64::consts::PI * case.pipe.radius * case.pipe.radius;
     report.push_str(&format!(
@@ -856,7 +1019,7 @@ fn write_pipe_results(
         pipe::section_volume(&case.pipe),
         case.v_mean
     ));
-    for ((seed, _), st) in runs.iter().zip(&stats) {
+    for ((seed, _), st) in runs.iter().zip(stats) {
         let (pp, rms) = st.ratios();
         report.push_str(&format!(
             "| {seed} | {:.3} | {:.0} | {:.2} | {:.2} | {:.2} | {:.2} | {:.2} | {} | {} | {} | {:.2} / {:.2} | {:.2} / {:.2} | {:.2} |\n",
@@ -894,6 +1057,24 @@ fn write_pipe_results(
         100.0 * flux_range / dem_pp.max(f64::MIN_POSITIVE),
         cos * flux_range
     ));
+    report
+}
+
+/// The identified interval process: its report section and `process.toml`'s text (and
+/// `process.ssv` written, with two runs or more).
+fn identified_process(
+    out: &Path,
+    args: &PipeArgs,
+    runs: &[(u64, PipeRun)],
+    a: &PipeAnalysis,
+) -> Result<(String, String)> {
+    let ratio_pp = a.ratio_pp;
+    let ratio_rms = a.ratio_rms;
+    let l_dem = a.l_dem;
+    let dt = a.dt;
+    let identified = &a.identified;
+    let periodic = a.periodic;
+    let mut report = String::new();
     let mut process = format!(
         "# interval process identified by boomsim dem pipe (SI units)\n# quantity: the DEM section's resultant along its axis less its run mean (N), before the l_j / l_DEM scaling\nruns = {}\nbend_angle_deg = {}\noutput_interval_s = {dt}\nperiodic = {periodic}\nsection_length_m = {l_dem}\n",
         runs.len(),
@@ -905,7 +1086,7 @@ fn write_pipe_results(
     if let Some(r) = ratio_rms {
         process.push_str(&format!("dem_physics_ratio_rms = {r}\n"));
     }
-    match &identified {
+    match identified {
         Some(id) => {
             report.push_str(&format!(
                 "## Identified interval process\n\nEnvelope over the {} runs of the section fluctuation (N, along the axis, before the l_j / l_DEM scaling): mean |midpoint| {:.2} N, mean radius {:.2} N; radius ratio {:.3}. Correlation time from the pooled autocorrelation of the runs' deviations from their mean: l = {:.4} s (fit of exp(−τ/l) down to ρ = 0.1; ρ at the first lags: {}).\n\n",
@@ -927,7 +1108,24 @@ fn write_pipe_results(
         }
         None => report.push_str("## Identified interval process\n\nOne run only: no envelope or correlation time (run at least 2 seeds); the PipelineForce FMU uses its table_rel_radius for a single run.\n\n"),
     }
-    let table_abs = std::fs::canonicalize(&table).map_err(|e| file_error(&table, e.to_string()))?;
+    Ok((report, process))
+}
+
+/// Writes `pf_table.ssv` (the table bound to the PipelineForce); the report's Use section, with
+/// the bend forces mapped to the boom's bends at the pose (`turns`, deg).
+fn use_md(
+    out: &Path,
+    case: &PipeCase,
+    turns: &[f64; 6],
+    table: &Path,
+    a: &PipeAnalysis,
+) -> Result<String> {
+    let bisectors = &a.bisectors;
+    let l_dem = a.l_dem;
+    let lengths = a.lengths;
+    let periodic = a.periodic;
+    let mut report = String::new();
+    let table_abs = std::fs::canonicalize(table).map_err(|e| file_error(table, e.to_string()))?;
     write_atomically(
         &out.join("pf_table.ssv"),
         ssv(
@@ -953,9 +1151,15 @@ fn write_pipe_results(
         turns,
         elbow_mean.iter().map(|f| format!("{f:.2}")).collect::<Vec<_>>().join(", ")
     ));
-    write_atomically(&out.join("process.toml"), process.as_bytes())?;
-    write_atomically(&out.join("report.md"), report.as_bytes())?;
-    let summary = format!(
+    Ok(report)
+}
+
+/// The summary line of the pipe runs (`worst`: the momentum balance's worst error).
+fn pipe_summary(runs: &[(u64, PipeRun)], a: &PipeAnalysis, worst: f64, table: &Path) -> String {
+    let ratio_pp = a.ratio_pp;
+    let ratio_rms = a.ratio_rms;
+    let identified = &a.identified;
+    format!(
         "pipe: {} runs; {}DEM/physics section fluctuation ratio {} (RMS), {} (peak-to-peak); momentum balance worst {:.2} %; force table {}",
         runs.len(),
         identified
@@ -969,8 +1173,7 @@ fn write_pipe_results(
         ratio_text(ratio_pp),
         100.0 * worst,
         table.display()
-    );
-    Ok(PipeOutcome { summary, table })
+    )
 }
 
 /// An SSV parameter set.

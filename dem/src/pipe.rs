@@ -719,6 +719,38 @@ pub struct Identified {
 /// pooled over the channels, give the autocorrelation ρ(τ), and l is the least-squares fit
 /// of ln ρ(τ) = −τ/l over the lags before ρ first drops below 0.1.
 pub fn identify(runs: &[Vec<Vec<f64>>], dt: f64) -> Result<Identified> {
+    let (channels, n) = checked_runs(runs)?;
+    let envelope = Envelope::of(runs, channels, n);
+    let energy: f64 = envelope.deviations.iter().flatten().map(|x| x * x).sum();
+    if !(energy > 0.0) {
+        return Err(Error::System(
+            "the runs are identical: no spread to identify (different seeds expected)".into(),
+        ));
+    }
+    let autocorrelation = autocorrelation(&envelope.deviations, n, energy);
+    let corr_time = correlation_time(&autocorrelation, dt);
+    let Envelope {
+        mean_mid,
+        mean_abs_mid,
+        mean_rad,
+        ..
+    } = envelope;
+    let radius_ratio =
+        mean_rad.iter().sum::<f64>() / mean_abs_mid.iter().sum::<f64>().max(f64::MIN_POSITIVE);
+    Ok(Identified {
+        runs: runs.len(),
+        corr_time,
+        radius_ratio,
+        mean_mid,
+        mean_abs_mid,
+        mean_rad,
+        autocorrelation,
+    })
+}
+
+/// (channels, samples per run) of `runs`: at least 2 runs of the same channels (at least 1),
+/// at least 4 samples.
+fn checked_runs(runs: &[Vec<Vec<f64>>]) -> Result<(usize, usize)> {
     if runs.len() < 2 {
         return Err(Error::System(format!(
             "{} run(s): identifying an interval process needs at least 2 seeds",
@@ -745,35 +777,57 @@ pub fn identify(runs: &[Vec<Vec<f64>>], dt: f64) -> Result<Identified> {
             "{n} force samples per run: too few to identify a correlation time"
         )));
     }
-    let mut mean_mid = vec![0.0; channels];
-    let mut mean_abs_mid = vec![0.0; channels];
-    let mut mean_rad = vec![0.0; channels];
-    let mut deviations: Vec<Vec<f64>> = Vec::new();
-    for k in 0..channels {
-        let mut dev = vec![vec![0.0; n]; runs.len()];
-        for i in 0..n {
-            let values: Vec<f64> = runs.iter().map(|r| r[k][i]).collect();
-            let (lo, hi) = values
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
-                    (a.min(v), b.max(v))
-                });
-            mean_mid[k] += (hi + lo) / 2.0 / n as f64;
-            mean_abs_mid[k] += ((hi + lo) / 2.0).abs() / n as f64;
-            mean_rad[k] += (hi - lo) / 2.0 / n as f64;
-            let mean = values.iter().sum::<f64>() / values.len() as f64;
-            for (r, v) in values.iter().enumerate() {
-                dev[r][i] = v - mean;
+    Ok((channels, n))
+}
+
+/// The envelope over the runs, channel by channel: the time means of its midpoint, of the
+/// midpoint's magnitude and of its radius; and every run's deviation from the runs' mean
+/// (channel by channel, run by run).
+struct Envelope {
+    mean_mid: Vec<f64>,
+    mean_abs_mid: Vec<f64>,
+    mean_rad: Vec<f64>,
+    deviations: Vec<Vec<f64>>,
+}
+
+impl Envelope {
+    /// The envelope of the first `n` samples of the `channels` channels of `runs`.
+    fn of(runs: &[Vec<Vec<f64>>], channels: usize, n: usize) -> Envelope {
+        let mut mean_mid = vec![0.0; channels];
+        let mut mean_abs_mid = vec![0.0; channels];
+        let mut mean_rad = vec![0.0; channels];
+        let mut deviations: Vec<Vec<f64>> = Vec::new();
+        for k in 0..channels {
+            let mut dev = vec![vec![0.0; n]; runs.len()];
+            for i in 0..n {
+                let values: Vec<f64> = runs.iter().map(|r| r[k][i]).collect();
+                let (lo, hi) = values
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(a, b), &v| {
+                        (a.min(v), b.max(v))
+                    });
+                mean_mid[k] += (hi + lo) / 2.0 / n as f64;
+                mean_abs_mid[k] += ((hi + lo) / 2.0).abs() / n as f64;
+                mean_rad[k] += (hi - lo) / 2.0 / n as f64;
+                let mean = values.iter().sum::<f64>() / values.len() as f64;
+                for (r, v) in values.iter().enumerate() {
+                    dev[r][i] = v - mean;
+                }
             }
+            deviations.extend(dev);
         }
-        deviations.extend(dev);
+        Envelope {
+            mean_mid,
+            mean_abs_mid,
+            mean_rad,
+            deviations,
+        }
     }
-    let energy: f64 = deviations.iter().flatten().map(|x| x * x).sum();
-    if !(energy > 0.0) {
-        return Err(Error::System(
-            "the runs are identical: no spread to identify (different seeds expected)".into(),
-        ));
-    }
+}
+
+/// The normalised autocorrelation of the pooled `deviations` (`n` samples each, `energy`
+/// their sum of squares) at lags up to half the record, stopping at the first zero crossing.
+fn autocorrelation(deviations: &[Vec<f64>], n: usize, energy: f64) -> Vec<f64> {
     // lags up to half the record, stopping at the first zero crossing
     let mut autocorrelation = Vec::new();
     for lag in 0..n / 2 {
@@ -788,6 +842,12 @@ pub fn identify(runs: &[Vec<Vec<f64>>], dt: f64) -> Result<Identified> {
             break;
         }
     }
+    autocorrelation
+}
+
+/// The correlation time l (s): the least-squares fit of ln ρ(τ) = −τ/l over the lags (of
+/// `dt` s) before ρ first drops below 0.1.
+fn correlation_time(autocorrelation: &[f64], dt: f64) -> f64 {
     let (mut stt, mut stl) = (0.0, 0.0);
     for (lag, &rho) in autocorrelation.iter().enumerate().skip(1) {
         if rho < 0.1 {
@@ -797,23 +857,12 @@ pub fn identify(runs: &[Vec<Vec<f64>>], dt: f64) -> Result<Identified> {
         stt += tau * tau;
         stl += tau * rho.ln();
     }
-    let corr_time = if stl < 0.0 {
+    if stl < 0.0 {
         -stt / stl
     } else {
         // ρ fell below 0.1 within one lag: shorter than the output interval
         dt / (0.1f64.ln().abs())
-    };
-    let radius_ratio =
-        mean_rad.iter().sum::<f64>() / mean_abs_mid.iter().sum::<f64>().max(f64::MIN_POSITIVE);
-    Ok(Identified {
-        runs: runs.len(),
-        corr_time,
-        radius_ratio,
-        mean_mid,
-        mean_abs_mid,
-        mean_rad,
-        autocorrelation,
-    })
+    }
 }
 
 /// One run of a force table: its id, times (s) and the six boom bend forces (N).

@@ -17,7 +17,7 @@
 //! stroke ([`boom_model::steady::steady_midpoint`]) against the study's own bound phase by
 //! phase. A sampled check, not a proof: the grid in the changeover time is finite.
 
-use crate::envelope::evaluate::prepare;
+use crate::envelope::evaluate::{prepare, Point, Prepared};
 use crate::error::{Error, Result};
 use crate::naming::component_settings;
 use crate::naming::{BOOM, PF};
@@ -223,7 +223,8 @@ fn contain(
 }
 
 /// The study's settings `overrides`, its run and its bounds run: the box check, its points
-/// on `jobs` threads (None with a force table).
+/// on `jobs` threads (None with a force table): the box's points, the study's bound from rest
+/// and in steady pumping, every point held against both, and their summaries.
 pub fn compute(
     spec: &SystemSpec,
     cache: &FmuCache,
@@ -238,7 +239,63 @@ pub fn compute(
         return Ok(None);
     };
     let quantities = quantities();
-    // the study's bound from rest, column by column
+    let rest = rest_bound(bounds, &quantities)?;
+    // the study's bound in steady pumping, phase by phase (rad for the rods)
+    let env = crate::envelope::study_default_run(spec, cache, overrides)?;
+    let default = env.default_point();
+    let own = prepare(env.case(), &default)?;
+    let steady = steady_bound(&own, quantities.len())?;
+    let study = Study {
+        spec,
+        cache,
+        overrides,
+        run,
+        names: quantities.iter().map(|(q, _)| column(q, "mid")).collect(),
+        env: &env,
+        default: &default,
+        step: own.stroke.step,
+        rest,
+        steady,
+    };
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|source| Error::Threads { jobs, source })?;
+    let checked: Vec<(PointCheck, PointCheck)> = pool.install(|| {
+        points
+            .par_iter()
+            .map(|(text, settings)| check_point(&study, text, settings))
+            .collect::<Result<_>>()
+    })?;
+    Ok(Some(BoxCheck {
+        points: points.into_iter().map(|(t, _)| t).collect(),
+        rest: summary(&checked, |c| &c.0),
+        steady: summary(&checked, |c| &c.1),
+        seconds: started.elapsed().as_secs_f64(),
+    }))
+}
+
+/// A bound over time: (mid, half-width) at step k of quantity q, and each quantity's
+/// largest half-width.
+struct Bound {
+    /// (mid, half-width) by step, then quantity.
+    at: Vec<Vec<(f64, f64)>>,
+    /// The largest half-width of each quantity.
+    largest: Vec<f64>,
+}
+
+impl Bound {
+    /// The bound of `at` (by step, then quantity) over `quantities` quantities.
+    fn new(at: Vec<Vec<(f64, f64)>>, quantities: usize) -> Bound {
+        let largest = (0..quantities)
+            .map(|q| at.iter().map(|r| r[q].1).fold(0.0, f64::max))
+            .collect();
+        Bound { at, largest }
+    }
+}
+
+/// The study's bound from rest, column by column of its bounds run.
+fn rest_bound(bounds: &Series, quantities: &[(String, &str)]) -> Result<Bound> {
     let cols: Vec<[usize; 3]> = quantities
         .iter()
         .map(|(q, _)| {
@@ -249,108 +306,128 @@ pub fn compute(
             ])
         })
         .collect::<Result<_>>()?;
-    let rest_bound = |k: usize, q: usize| {
-        let r = &bounds.rows[k];
-        let [lo, hi, _] = cols[q];
-        (0.5 * (r[lo] + r[hi]), 0.5 * (r[hi] - r[lo]))
-    };
-    let rest_largest: Vec<f64> = (0..quantities.len())
-        .map(|q| {
-            (0..bounds.rows.len())
-                .map(|k| rest_bound(k, q).1)
-                .fold(0.0, f64::max)
+    let at = bounds
+        .rows
+        .iter()
+        .map(|r| {
+            cols.iter()
+                .map(|&[lo, hi, _]| (0.5 * (r[lo] + r[hi]), 0.5 * (r[hi] - r[lo])))
+                .collect()
         })
         .collect();
-    // the study's bound in steady pumping, phase by phase (rad for the rods)
-    let env = crate::envelope::study_default_run(spec, cache, overrides)?;
-    let default = env.default_point();
-    let own = prepare(env.case(), &default)?;
+    Ok(Bound::new(at, quantities.len()))
+}
+
+/// A rod's value `x` in degrees (quantity `q` below [`DOF`]); the tip's as it is.
+fn rod_deg(q: usize, x: f64) -> f64 {
+    if q < DOF {
+        x.to_degrees()
+    } else {
+        x
+    }
+}
+
+/// The study's bound in steady pumping at its own point, phase by phase (deg for the rods).
+fn steady_bound(own: &Prepared, quantities: usize) -> Result<Bound> {
     let steady = steady_state(&own.boom, &own.stroke).map_err(Error::Model)?;
-    let rod_deg = |q: usize, x: f64| if q < DOF { x.to_degrees() } else { x };
-    let steady_bound = |k: usize, q: usize| {
-        let (m, h) = steady.phases[k][q];
-        (rod_deg(q, m), rod_deg(q, h))
-    };
-    let steady_largest: Vec<f64> = (0..quantities.len())
-        .map(|q| {
-            (0..steady.phases.len())
-                .map(|k| steady_bound(k, q).1)
-                .fold(0.0, f64::max)
+    let at = steady
+        .phases
+        .iter()
+        .map(|phase| {
+            (0..quantities)
+                .map(|q| {
+                    let (m, h) = phase[q];
+                    (rod_deg(q, m), rod_deg(q, h))
+                })
+                .collect()
         })
         .collect();
-    let names: Vec<String> = quantities.iter().map(|(q, _)| column(q, "mid")).collect();
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .map_err(|source| Error::Threads { jobs, source })?;
-    let step = own.stroke.step;
-    let checked: Vec<(PointCheck, PointCheck)> = pool.install(|| {
-        points
-            .par_iter()
-            .map(|(text, settings)| {
-                cosim::interrupt::check()?;
-                let mut s = overrides.to_vec();
-                s.extend(settings.iter().cloned());
-                let mut cosim = s.clone();
-                cosim.push(Setting::new(BOOM, "bounds_enabled", "false"));
-                cosim.push(Setting::new(PF, "sample_enabled", "false"));
-                let series = run_once(spec, cache, &cosim, run, &names)
-                    .map_err(|e| Error::run(format!("box check, {text}"), e))?;
-                let rest = contain(
-                    text,
-                    series.rows.len(),
-                    |k| series.times[k],
-                    |k, q| series.rows[k][q],
-                    rest_bound,
-                    &rest_largest,
-                );
-                let case = crate::envelope::evaluate::Case {
-                    pf: {
-                        let mut pf = env.case().pf.clone();
-                        pf.extend(
-                            settings
-                                .iter()
-                                .map(|s| (s.variable.clone(), s.value.clone())),
-                        );
-                        pf
-                    },
-                    ..env.case().clone()
-                };
-                let point = prepare(&case, &default)?;
-                let response = steady_midpoint(&point.boom, &point.stroke).map_err(Error::Model)?;
-                let steady = contain(
-                    text,
-                    response.len(),
-                    |k| (k + 1) as f64 * step,
-                    |k, q| rod_deg(q, response[k][q]),
-                    steady_bound,
-                    &steady_largest,
-                );
-                Ok((rest, steady))
-            })
-            .collect::<Result<_>>()
-    })?;
-    let summary = |part: &dyn Fn(&(PointCheck, PointCheck)) -> &PointCheck| {
-        let mut it = checked.iter().map(part);
-        let first = it.next().expect("a box has a point").clone();
-        let (mut outside, mut worst, mut tip) = (first.0 as usize, first.1, first.2);
-        for (o, w, t) in it.cloned() {
-            outside += o as usize;
-            worst = worse(worst, w);
-            tip = (tip.0.min(t.0), tip.1.max(t.1));
-        }
-        Containment {
-            outside,
-            worst,
-            tip,
-        }
+    Ok(Bound::new(at, quantities))
+}
+
+/// What every point of the box is checked against: the study's system, settings and run,
+/// its envelope run at the default point, and its bounds from rest and in steady pumping.
+struct Study<'a> {
+    spec: &'a SystemSpec,
+    cache: &'a FmuCache,
+    overrides: &'a [Setting],
+    run: &'a RunOptions,
+    /// The recorded columns: every quantity's midpoint.
+    names: Vec<String>,
+    env: &'a crate::envelope::Run,
+    default: &'a Point,
+    /// The steady state's step (s).
+    step: f64,
+    rest: Bound,
+    steady: Bound,
+}
+
+/// One point of the box (`text`, its `settings`) against the study's bound from rest (a
+/// co-simulation) and in steady pumping (its steady state).
+fn check_point(
+    study: &Study,
+    text: &str,
+    settings: &[Setting],
+) -> Result<(PointCheck, PointCheck)> {
+    cosim::interrupt::check()?;
+    let mut s = study.overrides.to_vec();
+    s.extend(settings.iter().cloned());
+    let mut cosim = s.clone();
+    cosim.push(Setting::new(BOOM, "bounds_enabled", "false"));
+    cosim.push(Setting::new(PF, "sample_enabled", "false"));
+    let series = run_once(study.spec, study.cache, &cosim, study.run, &study.names)
+        .map_err(|e| Error::run(format!("box check, {text}"), e))?;
+    let rest = contain(
+        text,
+        series.rows.len(),
+        |k| series.times[k],
+        |k, q| series.rows[k][q],
+        |k, q| study.rest.at[k][q],
+        &study.rest.largest,
+    );
+    let case = crate::envelope::evaluate::Case {
+        pf: {
+            let mut pf = study.env.case().pf.clone();
+            pf.extend(
+                settings
+                    .iter()
+                    .map(|s| (s.variable.clone(), s.value.clone())),
+            );
+            pf
+        },
+        ..study.env.case().clone()
     };
-    Ok(Some(BoxCheck {
-        points: points.into_iter().map(|(t, _)| t).collect(),
-        rest: summary(&|c| &c.0),
-        steady: summary(&|c| &c.1),
-        seconds: started.elapsed().as_secs_f64(),
-    }))
+    let point = prepare(&case, study.default)?;
+    let response = steady_midpoint(&point.boom, &point.stroke).map_err(Error::Model)?;
+    let steady = contain(
+        text,
+        response.len(),
+        |k| (k + 1) as f64 * study.step,
+        |k, q| rod_deg(q, response[k][q]),
+        |k, q| study.steady.at[k][q],
+        &study.steady.largest,
+    );
+    Ok((rest, steady))
+}
+
+/// The points' checks from rest or in steady pumping (`part` picks which), summed up.
+fn summary(
+    checked: &[(PointCheck, PointCheck)],
+    part: impl Fn(&(PointCheck, PointCheck)) -> &PointCheck,
+) -> Containment {
+    let mut it = checked.iter().map(part);
+    let first = it.next().expect("a box has a point").clone();
+    let (mut outside, mut worst, mut tip) = (first.0 as usize, first.1, first.2);
+    for (o, w, t) in it.cloned() {
+        outside += o as usize;
+        worst = worse(worst, w);
+        tip = (tip.0.min(t.0), tip.1.max(t.1));
+    }
+    Containment {
+        outside,
+        worst,
+        tip,
+    }
 }
 
 /// The check as Markdown.

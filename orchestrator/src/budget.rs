@@ -187,64 +187,121 @@ fn text(x: f64) -> String {
     format!("{x:?}")
 }
 
-/// The cases of the budget for the study's settings of the two components.
+/// The cases of the budget for the study's settings of the two components: everything,
+/// then each source alone (not for a force table), the force process's assumptions and the
+/// boom's damping.
 pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<Case>, Sources)> {
     let params = PipelineParams::from_parameters(&Named(pf.to_vec()))
         .map_err(|e| Error::parameters(PF, e))?;
-    let entering = params.entering_ranges();
     let allowance = real(pf, PF, ALLOWANCE)?;
-    let setting = |n: String, x: f64| Setting::new(PF, n, text(x));
-    let mut ranges = Vec::new();
-    let mut not_entering = Vec::new();
-    let mut collapse = Vec::new();
-    for (name, unit) in RANGES {
-        let (lo, hi) = (
-            real(pf, PF, &format!("{name}_lower"))?,
-            real(pf, PF, &format!("{name}_upper"))?,
-        );
-        let mid = 0.5 * (lo + hi);
-        collapse.push((
-            name,
-            [
-                setting(format!("{name}_lower"), mid),
-                setting(format!("{name}_upper"), mid),
-            ],
-        ));
-        if entering.contains(&name) {
-            let unit = if unit == "1" { "" } else { unit };
-            ranges.push((name.to_string(), lo, hi, unit.to_string()));
-        } else if lo != hi && params.force_table.is_empty() {
-            not_entering.push(name.to_string());
-        }
-    }
-    // every range collapsed but `keep`
-    let all_but = |keep: Option<&str>| -> Vec<Setting> {
-        collapse
-            .iter()
-            .filter(|(n, _)| Some(*n) != keep)
-            .flat_map(|(_, s)| s.iter().cloned())
-            .collect()
-    };
-    let no_allowance_setting = || setting(ALLOWANCE.to_string(), 0.0);
-    let no_allowance = no_allowance_setting();
+    let read = read_ranges(pf, &params)?;
+    let table = !params.force_table.is_empty();
     let mut out = vec![Case {
         label: "everything (the study)".into(),
         id: "everything".into(),
         kind: Kind::Everything,
         settings: vec![],
     }];
-    let table = !params.force_table.is_empty();
     if !table {
-        out.push(Case {
+        out.extend(source_cases(&read, allowance));
+    }
+    out.extend(process_cases(pf, table)?);
+    out.extend(damping_cases(boom)?);
+    Ok((
+        out,
+        Sources {
+            ranges: read.ranges,
+            not_entering: read.not_entering,
+            allowance,
+            force_table: table,
+        },
+    ))
+}
+
+/// The PipelineForce's ranges as the budget reads them.
+struct ReadRanges {
+    /// The ranges that enter the load model: (base name, lower, upper, unit).
+    ranges: Vec<(String, f64, f64, String)>,
+    /// The ranges that do not enter it although they are wide (base names).
+    not_entering: Vec<String>,
+    /// Each range's settings that collapse it to its midpoint, by base name.
+    collapse: Vec<(&'static str, [Setting; 2])>,
+}
+
+/// A PipelineForce setting of `name` to `x`.
+fn pf_setting(name: String, x: f64) -> Setting {
+    Setting::new(PF, name, text(x))
+}
+
+/// The setting that removes the allowance.
+fn no_allowance() -> Setting {
+    pf_setting(ALLOWANCE.to_string(), 0.0)
+}
+
+/// "halved" or "doubled", as `factor` is below 1 or not.
+fn halved_or_doubled(factor: f64) -> &'static str {
+    if factor < 1.0 {
+        "halved"
+    } else {
+        "doubled"
+    }
+}
+
+/// Reads every range of the PipelineForce's settings `pf` (`params`: them read): which enter
+/// the load model, which do not, and the settings collapsing each.
+fn read_ranges(pf: &[(String, String)], params: &PipelineParams) -> Result<ReadRanges> {
+    let entering = params.entering_ranges();
+    let mut read = ReadRanges {
+        ranges: Vec::new(),
+        not_entering: Vec::new(),
+        collapse: Vec::new(),
+    };
+    for (name, unit) in RANGES {
+        let (lo, hi) = (
+            real(pf, PF, &format!("{name}_lower"))?,
+            real(pf, PF, &format!("{name}_upper"))?,
+        );
+        let mid = 0.5 * (lo + hi);
+        read.collapse.push((
+            name,
+            [
+                pf_setting(format!("{name}_lower"), mid),
+                pf_setting(format!("{name}_upper"), mid),
+            ],
+        ));
+        if entering.contains(&name) {
+            let unit = if unit == "1" { "" } else { unit };
+            read.ranges
+                .push((name.to_string(), lo, hi, unit.to_string()));
+        } else if lo != hi && params.force_table.is_empty() {
+            read.not_entering.push(name.to_string());
+        }
+    }
+    Ok(read)
+}
+
+/// The sources alone: the allowance alone, the physical ranges alone, each range alone and
+/// no uncertainty (`allowance`: its value, N).
+fn source_cases(read: &ReadRanges, allowance: f64) -> Vec<Case> {
+    // every range collapsed but `keep`
+    let all_but = |keep: Option<&str>| -> Vec<Setting> {
+        read.collapse
+            .iter()
+            .filter(|(n, _)| Some(*n) != keep)
+            .flat_map(|(_, s)| s.iter().cloned())
+            .collect()
+    };
+    let mut out = vec![
+        Case {
             label: format!("the allowance alone ({ALLOWANCE} = {allowance} N)"),
             id: "allowance".into(),
             kind: Kind::Sources,
             settings: all_but(None),
-        });
-        out.push(Case {
+        },
+        Case {
             label: format!(
                 "the physical ranges alone ({}), no allowance",
-                ranges
+                read.ranges
                     .iter()
                     .map(|r| r.0.as_str())
                     .collect::<Vec<_>>()
@@ -252,33 +309,39 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
             ),
             id: "physical".into(),
             kind: Kind::Sources,
-            settings: vec![no_allowance.clone()],
-        });
-        for (name, lo, hi, unit) in &ranges {
-            let mut settings = all_but(Some(name));
-            settings.push(no_allowance.clone());
-            out.push(Case {
-                label: format!("{name} alone [{lo}, {hi}]{}", spaced(unit)),
-                id: format!("range:{name}"),
-                kind: Kind::Sources,
-                settings,
-            });
-        }
-        let mut settings = all_but(None);
-        settings.push(no_allowance);
+            settings: vec![no_allowance()],
+        },
+    ];
+    for (name, lo, hi, unit) in &read.ranges {
+        let mut settings = all_but(Some(name));
+        settings.push(no_allowance());
         out.push(Case {
-            label:
-                "no uncertainty: the nominal load alone (every range at its midpoint, no allowance)"
-                    .into(),
-            id: "midpoint".into(),
+            label: format!("{name} alone [{lo}, {hi}]{}", spaced(unit)),
+            id: format!("range:{name}"),
             kind: Kind::Sources,
             settings,
         });
     }
-    // the force process's own assumptions, set for both components (they must agree)
+    let mut settings = all_but(None);
+    settings.push(no_allowance());
+    out.push(Case {
+        label: "no uncertainty: the nominal load alone (every range at its midpoint, no allowance)"
+            .into(),
+        id: "midpoint".into(),
+        kind: Kind::Sources,
+        settings,
+    });
+    out
+}
+
+/// The force process's own assumptions, set for both components (they must agree): the six
+/// loads one process (also with the physical ranges alone, not for a force `table`), the
+/// correlation time halved and doubled.
+fn process_cases(pf: &[(String, String)], table: bool) -> Result<Vec<Case>> {
     let both = |name: &str, x: f64| [BOOM, PF].map(|c| Setting::new(c, name, text(x)));
+    let mut out = Vec::new();
     if !table {
-        let mut settings = vec![no_allowance_setting()];
+        let mut settings = vec![no_allowance()];
         settings.extend(both("corr_cross", 1.0));
         out.push(Case {
             label: "the physical ranges alone, no allowance, the six loads one process (corr_cross = 1, as the section balance makes them)".into(),
@@ -298,7 +361,7 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
         out.push(Case {
             label: format!(
                 "everything, the correlation time {} ({} s)",
-                if factor < 1.0 { "halved" } else { "doubled" },
+                halved_or_doubled(factor),
                 factor * corr_time
             ),
             id: format!("corr_time:{factor}"),
@@ -306,26 +369,25 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
             settings: both("corr_time", factor * corr_time).to_vec(),
         });
     }
-    for factor in [0.5, 2.0] {
-        out.push(Case {
-            label: format!(
-                "everything, the boom's damping {}",
-                if factor < 1.0 { "halved" } else { "doubled" }
-            ),
-            id: format!("damping:{factor}"),
-            kind: Kind::Damping,
-            settings: damping_scaled(boom, factor)?,
-        });
-    }
-    Ok((
-        out,
-        Sources {
-            ranges,
-            not_entering,
-            allowance,
-            force_table: table,
-        },
-    ))
+    Ok(out)
+}
+
+/// The boom's damping halved and doubled (`boom`: its settings).
+fn damping_cases(boom: &[(String, String)]) -> Result<Vec<Case>> {
+    [0.5, 2.0]
+        .into_iter()
+        .map(|factor| {
+            Ok(Case {
+                label: format!(
+                    "everything, the boom's damping {}",
+                    halved_or_doubled(factor)
+                ),
+                id: format!("damping:{factor}"),
+                kind: Kind::Damping,
+                settings: damping_scaled(boom, factor)?,
+            })
+        })
+        .collect()
 }
 
 /// The Boom settings that scale its damping by `factor`: the joint dampers c[2..7]

@@ -361,35 +361,49 @@ pub fn figure6(runs: &StudyRuns, worst: &crate::worst_case::WorstCases) -> Resul
 /// One curve of the resonance chart: its label, colour and value per swept point.
 type SweepCurve = (&'static str, RGBColor, fn(&crate::sweep::SweepPoint) -> f64);
 
+/// The chart the resonance chart draws on.
+type SweepChart<'a, 'b> =
+    ChartContext<'a, SVGBackend<'b>, Cartesian2d<RangedCoordf64, RangedCoordf64>>;
+
+/// A swept point's abscissa: strokes per minute for the pump's stroke period, else the
+/// swept value.
+fn sweep_x(sweep: &crate::sweep::SweepSpec, p: &crate::sweep::SweepPoint) -> f64 {
+    if sweep.is_stroke_period() {
+        60.0 / p.value
+    } else {
+        p.value
+    }
+}
+
+/// The largest |tip| of a swept point's per-stroke bound (not finite without one).
+fn per_stroke_tip(p: &crate::sweep::SweepPoint) -> f64 {
+    p.per_stroke_tip[0].abs().max(p.per_stroke_tip[1].abs())
+}
+
 /// The resonance chart of a sweep: the tip's largest half-width (red), its midpoint's
 /// largest excursion (black) and its largest |bound| (blue) against the swept value —
 /// strokes per minute for the pump's stroke period — with the boom's first mode `f1` (Hz)
 /// marked where the stroke rate matches it (and where the stroke's second harmonic meets it, grey).
+///
+/// The axes, the curves, the per-stroke bound's curve, the first mode's marks, the legend.
 pub fn sweep_figure(
     sweep: &crate::sweep::SweepSpec,
     points: &[crate::sweep::SweepPoint],
     f1: f64,
 ) -> Result<Figure> {
-    let x = |p: &crate::sweep::SweepPoint| {
-        if sweep.is_stroke_period() {
-            60.0 / p.value
-        } else {
-            p.value
-        }
-    };
     let mut pts: Vec<&crate::sweep::SweepPoint> = points.iter().collect();
-    pts.sort_by(|a, b| x(a).total_cmp(&x(b)));
-    let xr = range(pts.iter().map(|p| x(p)));
-    let per_stroke =
-        |p: &crate::sweep::SweepPoint| p.per_stroke_tip[0].abs().max(p.per_stroke_tip[1].abs());
-    let with_per_stroke = pts.iter().any(|p| per_stroke(p).is_finite());
+    pts.sort_by(|a, b| sweep_x(sweep, a).total_cmp(&sweep_x(sweep, b)));
+    let xr = range(pts.iter().map(|p| sweep_x(sweep, p)));
+    let with_per_stroke = pts.iter().any(|p| per_stroke_tip(p).is_finite());
     // the upper 40 % left free for the legend (upper left): it covers no curve
     let yr = (
         0.0,
         1.6 * range(
-            pts.iter()
-                .map(|p| p.tip_bound)
-                .chain(pts.iter().map(|p| per_stroke(p)).filter(|y| y.is_finite())),
+            pts.iter().map(|p| p.tip_bound).chain(
+                pts.iter()
+                    .map(|p| per_stroke_tip(p))
+                    .filter(|y| y.is_finite()),
+            ),
         )
         .1,
     );
@@ -420,63 +434,12 @@ pub fn sweep_figure(
             .y_desc("tip (m)")
             .draw()
             .map_err(plot_error)?;
-        let curves: [SweepCurve; 5] = [
-            ("largest |bound|", BLUE, |p| p.tip_bound),
-            ("largest half-width", RED, |p| p.tip_half_width),
-            (
-                "largest |bound|, physical sources alone (no radius_floor)",
-                RGBColor(0, 170, 220),
-                |p| p.physical_tip_bound,
-            ),
-            (
-                "largest half-width, physical sources alone",
-                RGBColor(230, 140, 0),
-                |p| p.physical_tip_half_width,
-            ),
-            ("midpoint amplitude", BLACK, |p| p.tip_mid_amplitude),
-        ];
-        for (label, colour, f) in curves {
-            chart
-                .draw_series(LineSeries::new(pts.iter().map(|p| (x(p), f(p))), colour))
-                .map_err(plot_error)?
-                .label(label)
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
-        }
+        draw_sweep_curves(&mut chart, sweep, &pts)?;
         if with_per_stroke {
-            // another set of histories: every stroke's changeover anywhere in its range
-            let colour = RGBColor(160, 0, 160);
-            chart
-                .draw_series(LineSeries::new(
-                    pts.iter()
-                        .filter(|p| per_stroke(p).is_finite())
-                        .map(|p| (x(p), per_stroke(p))),
-                    colour.stroke_width(2),
-                ))
-                .map_err(plot_error)?
-                .label("largest |tip|, per stroke (each stroke's changeover in its range)")
-                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+            draw_per_stroke_curve(&mut chart, sweep, &pts)?;
         }
         if sweep.is_stroke_period() {
-            for (spm, colour, label) in [
-                (
-                    60.0 * f1,
-                    RGBColor(0, 150, 0),
-                    format!("first mode {f1:.3} Hz"),
-                ),
-                (
-                    30.0 * f1,
-                    RGBColor(150, 150, 150),
-                    "the stroke's 2nd harmonic meets it".to_string(),
-                ),
-            ] {
-                if spm >= xr.0 && spm <= xr.1 {
-                    chart
-                        .draw_series(LineSeries::new([(spm, yr.0), (spm, yr.1)], colour))
-                        .map_err(plot_error)?
-                        .label(label)
-                        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
-                }
-            }
+            mark_first_mode(&mut chart, f1, xr, yr)?;
         }
         chart
             .configure_series_labels()
@@ -489,6 +452,89 @@ pub fn sweep_figure(
         root.present().map_err(plot_error)?;
     }
     Figure::from_svg(svg)
+}
+
+/// The resonance chart's curves: the largest |bound| and half-width, with every source and
+/// with the physical sources alone, and the midpoint's amplitude.
+fn draw_sweep_curves(
+    chart: &mut SweepChart,
+    sweep: &crate::sweep::SweepSpec,
+    pts: &[&crate::sweep::SweepPoint],
+) -> Result<()> {
+    let curves: [SweepCurve; 5] = [
+        ("largest |bound|", BLUE, |p| p.tip_bound),
+        ("largest half-width", RED, |p| p.tip_half_width),
+        (
+            "largest |bound|, physical sources alone (no radius_floor)",
+            RGBColor(0, 170, 220),
+            |p| p.physical_tip_bound,
+        ),
+        (
+            "largest half-width, physical sources alone",
+            RGBColor(230, 140, 0),
+            |p| p.physical_tip_half_width,
+        ),
+        ("midpoint amplitude", BLACK, |p| p.tip_mid_amplitude),
+    ];
+    for (label, colour, f) in curves {
+        chart
+            .draw_series(LineSeries::new(
+                pts.iter().map(|p| (sweep_x(sweep, p), f(p))),
+                colour,
+            ))
+            .map_err(plot_error)?
+            .label(label)
+            .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+    }
+    Ok(())
+}
+
+/// The per-stroke bound's curve: another set of histories, every stroke's changeover
+/// anywhere in its range.
+fn draw_per_stroke_curve(
+    chart: &mut SweepChart,
+    sweep: &crate::sweep::SweepSpec,
+    pts: &[&crate::sweep::SweepPoint],
+) -> Result<()> {
+    // another set of histories: every stroke's changeover anywhere in its range
+    let colour = RGBColor(160, 0, 160);
+    chart
+        .draw_series(LineSeries::new(
+            pts.iter()
+                .filter(|p| per_stroke_tip(p).is_finite())
+                .map(|p| (sweep_x(sweep, p), per_stroke_tip(p))),
+            colour.stroke_width(2),
+        ))
+        .map_err(plot_error)?
+        .label("largest |tip|, per stroke (each stroke's changeover in its range)")
+        .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+    Ok(())
+}
+
+/// The first mode `f1` (Hz) marked as a stroke rate, and where the stroke's second harmonic
+/// meets it, when they lie on the chart's `xr` (its height `yr`).
+fn mark_first_mode(chart: &mut SweepChart, f1: f64, xr: (f64, f64), yr: (f64, f64)) -> Result<()> {
+    for (spm, colour, label) in [
+        (
+            60.0 * f1,
+            RGBColor(0, 150, 0),
+            format!("first mode {f1:.3} Hz"),
+        ),
+        (
+            30.0 * f1,
+            RGBColor(150, 150, 150),
+            "the stroke's 2nd harmonic meets it".to_string(),
+        ),
+    ] {
+        if spm >= xr.0 && spm <= xr.1 {
+            chart
+                .draw_series(LineSeries::new([(spm, yr.0), (spm, yr.1)], colour))
+                .map_err(plot_error)?
+                .label(label)
+                .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
+        }
+    }
+    Ok(())
 }
 
 /// A colour on the scale from low (blue) through cyan and yellow to high (red), x in [0, 1].

@@ -756,7 +756,8 @@ pub fn damping_md(b: &crate::budget::Budget) -> String {
     )
 }
 
-/// The report text.
+/// The report text: its header, the result, the sections on the boom, the worst case, the
+/// steady state and the further bounds and checks, the timings and the case.
 #[allow(clippy::too_many_arguments)]
 pub fn report_md(
     command: &str,
@@ -769,6 +770,26 @@ pub fn report_md(
     one_run_seconds: f64,
     intervals: Option<&str>,
 ) -> String {
+    [
+        header_md(command, parameters, checks, findings),
+        result_md(runs, checks, findings),
+        boom_and_table8_md(config, runs, checks, table, findings),
+        worst_case_section_md(runs, findings),
+        steady_section_md(runs, findings),
+        further_sections_md(runs, checks, findings, intervals),
+        timings_md(runs, findings, one_run_seconds),
+        case_md(config, parameters, runs),
+    ]
+    .concat()
+}
+
+/// The title, the written-by line, the verdict and the command that reproduces the study.
+fn header_md(
+    command: &str,
+    parameters: &[(String, String, String, String)],
+    checks: &Checks,
+    findings: &Findings,
+) -> String {
     let mut s = String::new();
     s.push_str("# Boom swing bounds — study report\n\n");
     s.push_str(&crate::provenance::written_line(
@@ -777,6 +798,12 @@ pub fn report_md(
     s.push_str("\n\n");
     s.push_str(&verdict_md(&failed_checks(checks, findings), findings));
     s.push_str(&format!("Reproduce: `{command}`\n\n"));
+    s
+}
+
+/// The Result section: the checks' verdicts, the bound and the uncertainty budget of the tip.
+fn result_md(runs: &StudyRuns, checks: &Checks, findings: &Findings) -> String {
+    let mut s = String::new();
     s.push_str("## Result\n\n");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let tip = checks.quantities.last().expect("tip");
@@ -794,7 +821,7 @@ pub fn report_md(
         100.0 * findings.modes[0].damping,
         tip.bound_range.0,
         tip.bound_range.1,
-        runs.bounds.times.last().copied().unwrap_or(0.0) - runs.bounds.times.first().copied().unwrap_or(0.0),
+        stop_time(runs),
         findings.budget.rows[0].from_rest.tip_half_width,
         with_comma(crate::budget::of_which(&findings.budget, false)),
         match &findings.steady {
@@ -829,6 +856,18 @@ pub fn report_md(
             per_stroke_comparison(findings, p)
         ));
     }
+    s
+}
+
+/// The boom at the working pose, Table 8 beside the paper, where the forces come from and Figure 5.
+fn boom_and_table8_md(
+    config: &StudyConfig,
+    runs: &StudyRuns,
+    checks: &Checks,
+    table: &[Table8Row],
+    findings: &Findings,
+) -> String {
+    let mut s = String::new();
     s.push_str("## The boom at the working pose\n\n");
     s.push_str(&boom_md(findings));
     s.push_str("\n## Table 8 beside the paper\n\n");
@@ -844,6 +883,12 @@ pub fn report_md(
         "![Figure 5: the forces on the six pipe bends (kN) over the {} s run, the PipelineForce FMU's output: midpoint (black) and interval F_mid ± F_rad (blue).](figure5.svg)\n\n",
         stop_time(runs)
     ));
+    s
+}
+
+/// The attained worst case with Figure 6, and the linear validity.
+fn worst_case_section_md(runs: &StudyRuns, findings: &Findings) -> String {
+    let mut s = String::new();
     s.push_str("## Attained worst case\n\n");
     s.push_str(&worst_case_md(findings));
     s.push_str(&format!(
@@ -853,10 +898,16 @@ pub fn report_md(
     ));
     s.push_str("\n## Linear validity\n\n");
     s.push_str(&validity_md(findings));
+    s
+}
+
+/// Steady pumping at the pose (nothing without a steady state).
+fn steady_section_md(runs: &StudyRuns, findings: &Findings) -> String {
+    let mut s = String::new();
     if let Some(st) = &findings.steady {
         s.push_str(&format!(
             "\n## Steady pumping at this pose\n\nThe run above starts from rest and covers {} s; the lightly damped boom is still building up at its end. Pumping goes on for minutes: the periodic steady state of the same model and load (the envelope's computation, `boomsim envelope`) gives at this pose a tip half-width of ±{:.4} m{}, a midpoint amplitude of {:.4} m and a tip bound of ±{:.4} m, rod half-widths {} deg, and a largest rotation bound of {:.3}° ({}).\n",
-            runs.bounds.times.last().copied().unwrap_or(0.0) - runs.bounds.times.first().copied().unwrap_or(0.0),
+            stop_time(runs),
             st.tip_half_width,
             match crate::budget::of_which(&findings.budget, true) {
                 w if w.is_empty() => w,
@@ -869,6 +920,17 @@ pub fn report_md(
             if st.valid { "within the validity limit" } else { "OUTSIDE the validity limit" }
         ));
     }
+    s
+}
+
+/// The per-stroke bound, the resonance chart, the box check, the rods' budget, the checks and the parameter intervals.
+fn further_sections_md(
+    runs: &StudyRuns,
+    checks: &Checks,
+    findings: &Findings,
+    intervals: Option<&str>,
+) -> String {
+    let mut s = String::new();
     s.push_str("\n## The per-stroke bound: every stroke its own changeover\n\n");
     match &findings.per_stroke {
         Ok(p) => s.push_str(&crate::per_stroke::report::md(
@@ -896,6 +958,12 @@ pub fn report_md(
         s.push_str("\n## Parameter intervals\n\n");
         s.push_str(iv);
     }
+    s
+}
+
+/// The Timings section: the runs' wall times.
+fn timings_md(runs: &StudyRuns, findings: &Findings, one_run_seconds: f64) -> String {
+    let mut s = String::new();
     s.push_str("\n## Timings (this machine)\n\n");
     let n = runs.samples.len().max(1) as f64;
     s.push_str(&format!(
@@ -924,6 +992,16 @@ pub fn report_md(
             None => String::new(),
         }
     ));
+    s
+}
+
+/// The case: the run's settings and every parameter with its source.
+fn case_md(
+    config: &StudyConfig,
+    parameters: &[(String, String, String, String)],
+    runs: &StudyRuns,
+) -> String {
+    let mut s = String::new();
     s.push_str("## The case\n\n");
     s.push_str(&format!(
         "Samples {}, seed {}, stop time {} s, communication step {} s, Jacobi master, jobs {}{}.\n\n",

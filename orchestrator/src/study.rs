@@ -197,29 +197,19 @@ pub struct StudyRuns {
     pub monte_carlo_seconds: f64,
 }
 
-/// Runs the bounds co-simulation and the Monte Carlo.
+/// Runs the bounds co-simulation and the Monte Carlo: the counts checked, the bounds run,
+/// the seeds checked, then the samples, each run on its own or branched from a shared
+/// warm-up.
 pub fn run_study(
     spec: &SystemSpec,
     cache: &mut FmuCache,
     opts: &StudyOptions,
     progress: impl Fn(usize) + Sync,
 ) -> Result<StudyRuns> {
-    if opts.samples == 0 || opts.samples > 100_000 {
-        return Err(Error::Input(format!(
-            "--samples {}: choose between 1 and 100000",
-            opts.samples
-        )));
-    }
-    if opts.jobs == 0 {
-        return Err(Error::Input("--jobs 0: at least one job is needed".into()));
-    }
+    check_counts(opts)?;
     cache.preload(spec)?;
-    let mut bound_overrides = opts.overrides.clone();
-    bound_overrides.push(Setting::new(BOOM, "bounds_enabled", "true"));
-    // the bounds do not depend on the sample; skip computing one
-    bound_overrides.push(Setting::new(PF, "sample_enabled", "false"));
     let t = std::time::Instant::now();
-    let bounds = run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())?;
+    let bounds = bounds_run(spec, cache, opts)?;
     let bounds_seconds = t.elapsed().as_secs_f64();
     cosim::interrupt::check()?;
     let pool = rayon::ThreadPoolBuilder::new()
@@ -230,20 +220,58 @@ pub fn run_study(
             source,
         })?;
     let cache: &FmuCache = cache;
+    check_seeds(opts)?;
+    let t = std::time::Instant::now();
+    let monte_carlo = MonteCarlo {
+        spec,
+        cache,
+        opts,
+        pool: &pool,
+        progress: &progress,
+        done: std::sync::atomic::AtomicUsize::new(0),
+    };
+    let samples = match opts.branch_at {
+        None => independent_samples(&monte_carlo)?,
+        Some(tb) => branched_samples(&monte_carlo, tb)?,
+    };
+    Ok(StudyRuns {
+        bounds,
+        samples,
+        bounds_seconds,
+        monte_carlo_seconds: t.elapsed().as_secs_f64(),
+    })
+}
+
+/// Checks the number of samples and of jobs; the error names the option.
+fn check_counts(opts: &StudyOptions) -> Result<()> {
+    if opts.samples == 0 || opts.samples > 100_000 {
+        return Err(Error::Input(format!(
+            "--samples {}: choose between 1 and 100000",
+            opts.samples
+        )));
+    }
+    if opts.jobs == 0 {
+        return Err(Error::Input("--jobs 0: at least one job is needed".into()));
+    }
+    Ok(())
+}
+
+/// The bounds run: the study's settings with the bounds on and no sample.
+fn bounds_run(spec: &SystemSpec, cache: &FmuCache, opts: &StudyOptions) -> Result<Series> {
+    let mut bound_overrides = opts.overrides.clone();
+    bound_overrides.push(Setting::new(BOOM, "bounds_enabled", "true"));
+    // the bounds do not depend on the sample; skip computing one
+    bound_overrides.push(Setting::new(PF, "sample_enabled", "false"));
+    run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())
+}
+
+/// Checks the seeds of the samples; the error names the option.
+fn check_seeds(opts: &StudyOptions) -> Result<()> {
     if opts.seed == 0 {
         return Err(Error::Input(
             "--seed 0: seed 0 is the zero realisation; sample seeds start at 1".into(),
         ));
     }
-    let t = std::time::Instant::now();
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let sample_overrides = |seed: u64| {
-        let mut o = opts.overrides.clone();
-        o.push(Setting::new(BOOM, "bounds_enabled", "false"));
-        o.push(Setting::new(PF, "sample_enabled", "true"));
-        o.push(Setting::new(PF, "sample_seed", seed.to_string()));
-        o
-    };
     // sample s uses seed + s (0 is the zero realisation; seeds are FMI Integers)
     if opts
         .seed
@@ -256,67 +284,107 @@ pub fn run_study(
             i32::MAX
         )));
     }
-    let seed_of = |s: usize| opts.seed + s as u64;
-    let samples: Vec<Series> = match opts.branch_at {
-        None => pool.install(|| {
-            (0..opts.samples)
-                .into_par_iter()
-                .map(|s| {
-                    cosim::interrupt::check()?;
-                    let r = run_once(
-                        spec,
-                        cache,
-                        &sample_overrides(seed_of(s)),
-                        &opts.run,
-                        &sample_columns(),
-                    );
-                    progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-                    r
-                })
-                .collect::<Result<Vec<Series>>>()
-        })?,
-        Some(tb) => {
-            let kb = branch_step(&opts.run, tb)?;
-            // one warm-up per job, each serving a contiguous chunk of samples
-            let chunk = opts.samples.div_ceil(opts.jobs);
-            let chunks: Vec<std::ops::Range<usize>> = (0..opts.samples)
-                .step_by(chunk)
-                .map(|a| a..(a + chunk).min(opts.samples))
-                .collect();
-            let per_chunk: Vec<Vec<Series>> = pool.install(|| {
-                chunks
-                    .into_par_iter()
-                    .map(|range| {
-                        cosim::interrupt::check()?;
-                        let (mut sim, states, prefix, plan) =
-                            warm_up(spec, cache, &sample_overrides(0), &opts.run, kb)?;
-                        let mut out = Vec::with_capacity(range.len());
-                        for s in range {
-                            cosim::interrupt::check()?;
-                            out.push(branch(
-                                &mut sim,
-                                &states,
-                                (&prefix, &plan),
-                                &opts.run,
-                                kb,
-                                seed_of(s),
-                            )?);
-                            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-                        }
-                        sim.free_states(states)?;
-                        Ok(out)
-                    })
-                    .collect::<Result<Vec<Vec<Series>>>>()
-            })?;
-            per_chunk.into_iter().flatten().collect()
-        }
-    };
-    Ok(StudyRuns {
-        bounds,
-        samples,
-        bounds_seconds,
-        monte_carlo_seconds: t.elapsed().as_secs_f64(),
+    Ok(())
+}
+
+/// The seed of sample `s`: the study's seed + s.
+fn seed_of(opts: &StudyOptions, s: usize) -> u64 {
+    opts.seed + s as u64
+}
+
+/// The settings of the sample of `seed`: the study's, the bounds off, sampling on.
+fn sample_overrides(opts: &StudyOptions, seed: u64) -> Vec<Setting> {
+    let mut o = opts.overrides.clone();
+    o.push(Setting::new(BOOM, "bounds_enabled", "false"));
+    o.push(Setting::new(PF, "sample_enabled", "true"));
+    o.push(Setting::new(PF, "sample_seed", seed.to_string()));
+    o
+}
+
+/// What the Monte Carlo's samples run with: the system, its FMUs, the study's options,
+/// the threads, and the progress (`done`: the samples finished).
+struct MonteCarlo<'a, P: Fn(usize) + Sync> {
+    spec: &'a SystemSpec,
+    cache: &'a FmuCache,
+    opts: &'a StudyOptions,
+    pool: &'a rayon::ThreadPool,
+    progress: &'a P,
+    done: std::sync::atomic::AtomicUsize,
+}
+
+/// Every sample run on its own from the start, in sample order.
+fn independent_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>) -> Result<Vec<Series>> {
+    let MonteCarlo {
+        spec,
+        cache,
+        opts,
+        pool,
+        progress,
+        done,
+    } = mc;
+    pool.install(|| {
+        (0..opts.samples)
+            .into_par_iter()
+            .map(|s| {
+                cosim::interrupt::check()?;
+                let r = run_once(
+                    spec,
+                    cache,
+                    &sample_overrides(opts, seed_of(opts, s)),
+                    &opts.run,
+                    &sample_columns(),
+                );
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                r
+            })
+            .collect::<Result<Vec<Series>>>()
     })
+}
+
+/// The samples branched at `tb` (s): one warm-up per job, each serving a contiguous chunk
+/// of samples; in sample order.
+fn branched_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>, tb: f64) -> Result<Vec<Series>> {
+    let MonteCarlo {
+        spec,
+        cache,
+        opts,
+        pool,
+        progress,
+        done,
+    } = mc;
+    let kb = branch_step(&opts.run, tb)?;
+    // one warm-up per job, each serving a contiguous chunk of samples
+    let chunk = opts.samples.div_ceil(opts.jobs);
+    let chunks: Vec<std::ops::Range<usize>> = (0..opts.samples)
+        .step_by(chunk)
+        .map(|a| a..(a + chunk).min(opts.samples))
+        .collect();
+    let per_chunk: Vec<Vec<Series>> = pool.install(|| {
+        chunks
+            .into_par_iter()
+            .map(|range| {
+                cosim::interrupt::check()?;
+                let (mut sim, states, prefix, plan) =
+                    warm_up(spec, cache, &sample_overrides(opts, 0), &opts.run, kb)?;
+                let mut out = Vec::with_capacity(range.len());
+                for s in range {
+                    cosim::interrupt::check()?;
+                    out.push(branch(
+                        &mut sim,
+                        &states,
+                        (&prefix, &plan),
+                        &opts.run,
+                        kb,
+                        seed_of(opts, s),
+                    )?);
+                    progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                }
+                sim.free_states(states)?;
+                Ok(out)
+            })
+            .collect::<Result<Vec<Vec<Series>>>>()
+    })?;
+    Ok(per_chunk.into_iter().flatten().collect())
 }
 
 /// The grid index of the branch time; the error names the option.

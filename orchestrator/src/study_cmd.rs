@@ -579,56 +579,23 @@ fn findings(
     // steady pumping (the points `boomsim envelope --sweep` shards) and the default pose
     // the resonance chart's points carry the tip's per-stroke bound (the default pose's own
     // steady state does not: the study computes its per-stroke bound itself)
-    let with_per_stroke = |args: crate::envelope::RunArgs| crate::envelope::RunArgs {
-        per_stroke: varying.map(|v| v.argument().to_string()),
-        ..args
-    };
     let env = crate::envelope::build_from(
         spec,
         cache,
         overrides,
         &sweep.map_or_else(crate::envelope::RunArgs::defaults, |s| {
-            with_per_stroke(crate::envelope::RunArgs::for_sweep(s))
+            with_per_stroke(crate::envelope::RunArgs::for_sweep(s), varying)
         }),
         crate::envelope::STUDY_SYSTEM,
     )?;
-    let sweep = match env.sweep() {
-        Some(sw) => {
-            let t = std::time::Instant::now();
-            let points_of = |run: &crate::envelope::Run| -> Result<Vec<crate::sweep::SweepPoint>> {
-                let rows = run.compute((0..run.total()).collect(), jobs)?;
-                Ok(crate::envelope::sweep_points(
-                    &crate::envelope::results::parse(&rows)?,
-                ))
-            };
-            let mut points = points_of(&env)?;
-            let first = structure.modes()[0];
-            for (k, fine) in crate::sweep::resonance_refinements(sw, first.frequency, first.damping)
-            {
-                let args = with_per_stroke(crate::envelope::RunArgs::for_sweep(&format!(
-                    "{}.{}={:?}..{:?}:{}",
-                    fine.component, fine.variable, fine.from, fine.to, fine.count
-                )));
-                let run = crate::envelope::build_from(
-                    spec,
-                    cache,
-                    overrides,
-                    &args,
-                    crate::envelope::STUDY_SYSTEM,
-                )?;
-                points.extend(
-                    points_of(&run)?
-                        .into_iter()
-                        .map(|p| crate::sweep::SweepPoint {
-                            near_harmonic: k,
-                            ..p
-                        }),
-                );
-            }
-            Some((sw.clone(), points, t.elapsed().as_secs_f64()))
-        }
-        None => None,
-    };
+    let first = structure.modes()[0];
+    let sweep = resonance_points(
+        (spec, cache, overrides),
+        &env,
+        (first.frequency, first.damping),
+        varying,
+        jobs,
+    )?;
     // steady pumping at the pose: the envelope's point, for a periodic load
     let steady = crate::budget::steady_of(&env)?;
     let budget = crate::budget::compute(
@@ -654,6 +621,66 @@ fn findings(
         sweep,
         per_stroke,
     })
+}
+
+/// The envelope's arguments `args` with the per-stroke bound of `varying` asked for.
+fn with_per_stroke(
+    args: crate::envelope::RunArgs,
+    varying: Option<crate::per_stroke::Varying>,
+) -> crate::envelope::RunArgs {
+    crate::envelope::RunArgs {
+        per_stroke: varying.map(|v| v.argument().to_string()),
+        ..args
+    }
+}
+
+/// The resonance chart of the envelope run `env` of the study's system, FMUs and settings
+/// (None without a sweep): its points, refined near the first mode's resonances (`first`:
+/// its frequency in Hz and damping ratio), each with the tip's per-stroke bound of `varying`
+/// (on `jobs` threads); its wall time (s).
+fn resonance_points(
+    (spec, cache, overrides): (&cosim::ssp::SystemSpec, &FmuCache, &[Setting]),
+    env: &crate::envelope::Run,
+    first: (f64, f64),
+    varying: Option<crate::per_stroke::Varying>,
+    jobs: usize,
+) -> Result<Option<(crate::sweep::SweepSpec, Vec<crate::sweep::SweepPoint>, f64)>> {
+    let Some(sw) = env.sweep() else {
+        return Ok(None);
+    };
+    let t = std::time::Instant::now();
+    let points_of = |run: &crate::envelope::Run| -> Result<Vec<crate::sweep::SweepPoint>> {
+        let rows = run.compute((0..run.total()).collect(), jobs)?;
+        Ok(crate::envelope::sweep_points(
+            &crate::envelope::results::parse(&rows)?,
+        ))
+    };
+    let mut points = points_of(env)?;
+    for (k, fine) in crate::sweep::resonance_refinements(sw, first.0, first.1) {
+        let args = with_per_stroke(
+            crate::envelope::RunArgs::for_sweep(&format!(
+                "{}.{}={:?}..{:?}:{}",
+                fine.component, fine.variable, fine.from, fine.to, fine.count
+            )),
+            varying,
+        );
+        let run = crate::envelope::build_from(
+            spec,
+            cache,
+            overrides,
+            &args,
+            crate::envelope::STUDY_SYSTEM,
+        )?;
+        points.extend(
+            points_of(&run)?
+                .into_iter()
+                .map(|p| crate::sweep::SweepPoint {
+                    near_harmonic: k,
+                    ..p
+                }),
+        );
+    }
+    Ok(Some((sw.clone(), points, t.elapsed().as_secs_f64())))
 }
 
 /// The per-stroke bound of the study's case and its replays through the FMUs (from rest

@@ -102,125 +102,26 @@ impl PipelineParams {
     }
 
     /// Reads the parameters by name and checks them; errors name the variable and value.
+    /// In turn: the pipe, the stroke and the pressure drop, the uncertain box, the pump's
+    /// changeover and stall, the force process, the force model, the rest.
     pub fn from_parameters(store: &impl Parameters) -> Result<PipelineParams, String> {
         let r = |v: &str| store.real(v);
-        let mut length = [0.0; BENDS];
-        for (b, l) in length.iter_mut().enumerate() {
-            *l = positive(&format!("l[{}]", b + 2), r(&format!("l[{}]", b + 2))?, "m")?;
-        }
-        let pipe = Pipe {
-            length,
-            diameter: positive("pipe_diameter", r("pipe_diameter")?, "m")?,
-            inlet_length: non_negative("inlet_length", r("inlet_length")?, "m")?,
-            inlet_rise: r("inlet_rise")?,
-            bend_equivalent_length: non_negative(
-                "bend_equivalent_length",
-                r("bend_equivalent_length")?,
-                "m",
-            )?,
-        };
+        let pipe = read_pipe(store)?;
         let stroke = positive("stroke_period", r("stroke_period")?, "s")?;
-        let pressure_drop = r("pressure_drop")?;
-        if !(0.0..=1.0).contains(&pressure_drop) {
-            return Err(format!(
-                "pressure_drop = {pressure_drop} must lie in [0, 1] (a fraction of the outlet pressure)"
-            ));
-        }
-        let interval = |name: &str, unit: &str, lo: &str, hi: &str, scale: f64| {
-            Interval::new(name, unit, r(lo)?, r(hi)?).map(|i| Interval {
-                lower: i.lower * scale,
-                upper: i.upper * scale,
-            })
-        };
-        let density = interval("density", "kg/m3", "density_lower", "density_upper", 1.0)?;
-        positive("density_lower", density.lower, "kg/m3")?;
-        let outlet_pressure = interval("p_outlet", "MPa", "p_outlet_lower", "p_outlet_upper", 1e6)?;
-        non_negative("p_outlet_lower", outlet_pressure.lower / 1e6, "MPa")?;
-        let flow = interval("flow", "m3/h", "flow_lower", "flow_upper", 1.0 / 3600.0)?;
-        non_negative("flow_lower", flow.lower * 3600.0, "m3/h")?;
-        let friction = interval("friction", "MPa/m", "friction_lower", "friction_upper", 1e6)?;
-        non_negative("friction_lower", friction.lower / 1e6, "MPa/m")?;
-        let changeover = interval(
-            "changeover_time",
-            "s",
-            "changeover_time_lower",
-            "changeover_time_upper",
-            1.0,
-        )?;
-        non_negative("changeover_time_lower", changeover.lower, "s")?;
-        if changeover.lower == 0.0 && changeover.upper > 0.0 {
-            return Err(format!(
-                "changeover_time_lower = 0 s with changeover_time_upper = {} s: an instantaneous changeover stops the flow at once, an unbounded plug force; give a positive lower end (or 0 for both: no changeover)",
-                changeover.upper
-            ));
-        }
-        if !(changeover.upper < stroke) {
-            return Err(format!(
-                "changeover_time_upper = {} s must be shorter than stroke_period = {stroke} s",
-                changeover.upper
-            ));
-        }
-        let flow_stall = interval(
-            "flow_stall",
-            "",
-            "flow_stall_lower",
-            "flow_stall_upper",
-            1.0,
-        )?;
-        if !(flow_stall.lower >= 0.0 && flow_stall.upper <= 1.0) {
-            return Err(format!(
-                "flow_stall_lower = {}, flow_stall_upper = {}: the flow stall is a fraction of the flow and must lie in [0, 1]",
-                flow_stall.lower, flow_stall.upper
-            ));
-        }
-        let pump = PumpBox {
-            stroke_period: stroke,
-            pressure_drop,
-            changeover,
-            flow_stall,
-        };
-        let corr_time = positive("corr_time", r("corr_time")?, "s")?;
-        let corr_cross = r("corr_cross")?;
-        let lowest = -1.0 / (BENDS as f64 - 1.0);
-        if !(corr_cross > lowest && corr_cross <= 1.0) {
-            return Err(format!(
-                "corr_cross = {corr_cross} must lie in ({lowest}, 1]"
-            ));
-        }
-        let seed = store.integer("sample_seed")?;
-        let modes = store.integer("sample_modes")?;
-        if !(1..=200).contains(&modes) {
-            return Err(format!("sample_modes = {modes} must lie in 1..200"));
-        }
-        let force_model = match store.integer("force_model")? {
-            0 => ForceModel::Section,
-            1 => ForceModel::Elbow,
-            x => {
-                return Err(format!(
-                    "force_model = {x} must be 0 (section momentum balance) or 1 (elbow thrust)"
-                ))
-            }
-        };
-        if force_model == ForceModel::Elbow && !pump.is_point() {
-            return Err(format!(
-                "force_model = 1 (elbow thrust) takes the changeover as known: set changeover_time_lower = changeover_time_upper and flow_stall_lower = flow_stall_upper (now [{}, {}] s and [{}, {}]); the exact range over an uncertain changeover is derived for the section balance (force_model = 0) only",
-                pump.changeover.lower, pump.changeover.upper, pump.flow_stall.lower, pump.flow_stall.upper
-            ));
-        }
+        let pressure_drop = read_pressure_drop(store)?;
+        let uncertain = read_uncertain(store)?;
+        let pump = read_pump(store, stroke, pressure_drop)?;
+        let process = read_process(store)?;
+        let force_model = read_force_model(store, &pump)?;
         Ok(PipelineParams {
             pipe,
             pump,
-            uncertain: ParameterBox {
-                density,
-                outlet_pressure,
-                flow,
-                friction,
-            },
-            corr_time,
-            corr_cross,
-            sample_seed: seed as u32 as u64,
+            uncertain,
+            corr_time: process.corr_time,
+            corr_cross: process.corr_cross,
+            sample_seed: process.sample_seed,
             sample_enabled: store.boolean("sample_enabled")?,
-            sample_modes: modes as usize,
+            sample_modes: process.sample_modes,
             sample_horizon: non_negative("sample_horizon", r("sample_horizon")?, "s")?,
             force_table: store.string("force_table")?,
             table_rel_radius: non_negative("table_rel_radius", r("table_rel_radius")?, "")?,
@@ -229,6 +130,198 @@ impl PipelineParams {
             radius_floor: non_negative("radius_floor", r("radius_floor")?, "N")?,
         })
     }
+}
+
+/// The pipe: the section lengths, the diameter, the inlet and the bends' equivalent length.
+fn read_pipe(store: &impl Parameters) -> Result<Pipe, String> {
+    let r = |v: &str| store.real(v);
+    let mut length = [0.0; BENDS];
+    for (b, l) in length.iter_mut().enumerate() {
+        *l = positive(&format!("l[{}]", b + 2), r(&format!("l[{}]", b + 2))?, "m")?;
+    }
+    Ok(Pipe {
+        length,
+        diameter: positive("pipe_diameter", r("pipe_diameter")?, "m")?,
+        inlet_length: non_negative("inlet_length", r("inlet_length")?, "m")?,
+        inlet_rise: r("inlet_rise")?,
+        bend_equivalent_length: non_negative(
+            "bend_equivalent_length",
+            r("bend_equivalent_length")?,
+            "m",
+        )?,
+    })
+}
+
+/// The pressure drop, a fraction of the outlet pressure in [0, 1].
+fn read_pressure_drop(store: &impl Parameters) -> Result<f64, String> {
+    let r = |v: &str| store.real(v);
+    let pressure_drop = r("pressure_drop")?;
+    if !(0.0..=1.0).contains(&pressure_drop) {
+        return Err(format!(
+            "pressure_drop = {pressure_drop} must lie in [0, 1] (a fraction of the outlet pressure)"
+        ));
+    }
+    Ok(pressure_drop)
+}
+
+/// The interval of the quantity `name` (`unit`) between the parameters `lo` and `hi`, its ends
+/// times `scale` (to SI).
+fn interval(
+    store: &impl Parameters,
+    name: &str,
+    unit: &str,
+    lo: &str,
+    hi: &str,
+    scale: f64,
+) -> Result<Interval, String> {
+    Interval::new(name, unit, store.real(lo)?, store.real(hi)?).map(|i| Interval {
+        lower: i.lower * scale,
+        upper: i.upper * scale,
+    })
+}
+
+/// The uncertain box: density, outlet pressure, flow and friction (SI).
+fn read_uncertain(store: &impl Parameters) -> Result<ParameterBox, String> {
+    let density = interval(
+        store,
+        "density",
+        "kg/m3",
+        "density_lower",
+        "density_upper",
+        1.0,
+    )?;
+    positive("density_lower", density.lower, "kg/m3")?;
+    let outlet_pressure = interval(
+        store,
+        "p_outlet",
+        "MPa",
+        "p_outlet_lower",
+        "p_outlet_upper",
+        1e6,
+    )?;
+    non_negative("p_outlet_lower", outlet_pressure.lower / 1e6, "MPa")?;
+    let flow = interval(
+        store,
+        "flow",
+        "m3/h",
+        "flow_lower",
+        "flow_upper",
+        1.0 / 3600.0,
+    )?;
+    non_negative("flow_lower", flow.lower * 3600.0, "m3/h")?;
+    let friction = interval(
+        store,
+        "friction",
+        "MPa/m",
+        "friction_lower",
+        "friction_upper",
+        1e6,
+    )?;
+    non_negative("friction_lower", friction.lower / 1e6, "MPa/m")?;
+    Ok(ParameterBox {
+        density,
+        outlet_pressure,
+        flow,
+        friction,
+    })
+}
+
+/// The pump's box: the stroke (`stroke`, s), the pressure drop, the changeover time and the
+/// flow stall, checked against each other.
+fn read_pump(store: &impl Parameters, stroke: f64, pressure_drop: f64) -> Result<PumpBox, String> {
+    let changeover = interval(
+        store,
+        "changeover_time",
+        "s",
+        "changeover_time_lower",
+        "changeover_time_upper",
+        1.0,
+    )?;
+    non_negative("changeover_time_lower", changeover.lower, "s")?;
+    if changeover.lower == 0.0 && changeover.upper > 0.0 {
+        return Err(format!(
+            "changeover_time_lower = 0 s with changeover_time_upper = {} s: an instantaneous changeover stops the flow at once, an unbounded plug force; give a positive lower end (or 0 for both: no changeover)",
+            changeover.upper
+        ));
+    }
+    if !(changeover.upper < stroke) {
+        return Err(format!(
+            "changeover_time_upper = {} s must be shorter than stroke_period = {stroke} s",
+            changeover.upper
+        ));
+    }
+    let flow_stall = interval(
+        store,
+        "flow_stall",
+        "",
+        "flow_stall_lower",
+        "flow_stall_upper",
+        1.0,
+    )?;
+    if !(flow_stall.lower >= 0.0 && flow_stall.upper <= 1.0) {
+        return Err(format!(
+            "flow_stall_lower = {}, flow_stall_upper = {}: the flow stall is a fraction of the flow and must lie in [0, 1]",
+            flow_stall.lower, flow_stall.upper
+        ));
+    }
+    Ok(PumpBox {
+        stroke_period: stroke,
+        pressure_drop,
+        changeover,
+        flow_stall,
+    })
+}
+
+/// The force process's parameters.
+struct Process {
+    corr_time: f64,
+    corr_cross: f64,
+    sample_seed: u64,
+    sample_modes: usize,
+}
+
+/// The force process: correlation time and across the loads, the sample's seed and modes.
+fn read_process(store: &impl Parameters) -> Result<Process, String> {
+    let r = |v: &str| store.real(v);
+    let corr_time = positive("corr_time", r("corr_time")?, "s")?;
+    let corr_cross = r("corr_cross")?;
+    let lowest = -1.0 / (BENDS as f64 - 1.0);
+    if !(corr_cross > lowest && corr_cross <= 1.0) {
+        return Err(format!(
+            "corr_cross = {corr_cross} must lie in ({lowest}, 1]"
+        ));
+    }
+    let seed = store.integer("sample_seed")?;
+    let modes = store.integer("sample_modes")?;
+    if !(1..=200).contains(&modes) {
+        return Err(format!("sample_modes = {modes} must lie in 1..200"));
+    }
+    Ok(Process {
+        corr_time,
+        corr_cross,
+        sample_seed: seed as u32 as u64,
+        sample_modes: modes as usize,
+    })
+}
+
+/// The force model; the elbow thrust takes a known changeover (`pump` a point).
+fn read_force_model(store: &impl Parameters, pump: &PumpBox) -> Result<ForceModel, String> {
+    let force_model = match store.integer("force_model")? {
+        0 => ForceModel::Section,
+        1 => ForceModel::Elbow,
+        x => {
+            return Err(format!(
+                "force_model = {x} must be 0 (section momentum balance) or 1 (elbow thrust)"
+            ))
+        }
+    };
+    if force_model == ForceModel::Elbow && !pump.is_point() {
+        return Err(format!(
+            "force_model = 1 (elbow thrust) takes the changeover as known: set changeover_time_lower = changeover_time_upper and flow_stall_lower = flow_stall_upper (now [{}, {}] s and [{}, {}]); the exact range over an uncertain changeover is derived for the section balance (force_model = 0) only",
+            pump.changeover.lower, pump.changeover.upper, pump.flow_stall.lower, pump.flow_stall.upper
+        ));
+    }
+    Ok(force_model)
 }
 
 #[cfg(test)]

@@ -168,71 +168,17 @@ impl StrokeWindow {
         }
     }
 
-    /// [`StrokeWindow::new`] with cells of at most `cell` s (the resolution check).
+    /// [`StrokeWindow::new`] with cells of at most `cell` s (the resolution check): the box
+    /// checked, the points some changeover reaches, the cells' nodes, the terms at them, the
+    /// stalls' factors.
     pub fn with_cell(pump: &PumpBox, times: &[f64], cell: f64) -> Result<StrokeWindow, String> {
         let (lo, hi) = (pump.changeover.lower, pump.changeover.upper);
-        if !(hi < pump.stroke_period && (lo > 0.0 || hi == 0.0)) {
-            return Err(format!(
-                "changeover_time [{lo}, {hi}] s: the per-stroke search needs 0 < lower ≤ upper < stroke_period = {} s (or no changeover)",
-                pump.stroke_period
-            ));
-        }
-        if !(cell > 0.0) {
-            return Err(format!("cell = {cell} s must be positive"));
-        }
-        // a point is kept when the longest changeover reaches it, by the pump's own test
-        // (τ ≥ T − t_c); its kink T − τ is held inside the box (it may differ from the
-        // pump's threshold by rounding, where the point's rate is 0 to rounding either way)
-        let nominal = pump.nominal();
+        check_window(pump, cell)?;
+        let (times, into) = reached_points(pump, times)?;
         let period = pump.stroke_period;
-        let mut points: Vec<(f64, f64)> = times
-            .iter()
-            .map(|&t| (t, nominal.time_in_stroke(t)))
-            .filter(|&(_, tau)| hi > 0.0 && tau >= period - hi)
-            .collect();
-        points.sort_by(|a, b| a.0.total_cmp(&b.0));
-        if let (Some(first), Some(last)) = (points.first(), points.last()) {
-            if last.0 - first.0 >= pump.stroke_period {
-                return Err("the times of a stroke window span more than one stroke".into());
-            }
-        }
-        let (times, into): (Vec<f64>, Vec<f64>) = points.into_iter().unzip();
         let mut left: Vec<f64> = into.iter().map(|tau| (period - tau).min(hi)).collect();
-        // the cells: every piece between the box's ends and the kinks inside, cut evenly;
-        // breaks closer than 1e-12 s are one, and each kink sits exactly on its break
-        let mut breaks: Vec<f64> = left.iter().copied().filter(|&d| d > lo && d < hi).collect();
-        breaks.extend([lo, hi]);
-        breaks.sort_by(f64::total_cmp);
-        breaks.dedup_by(|b, a| *b - *a <= 1e-12);
-        for d in &mut left {
-            if let Some(&b) = breaks.iter().find(|&&b| (b - *d).abs() <= 1e-12) {
-                *d = b;
-            }
-        }
-        let mut nodes = vec![breaks[0]];
-        for w in breaks.windows(2) {
-            let cells = ((w[1] - w[0]) / cell * (1.0 - 1e-9)).ceil().max(1.0) as usize;
-            for c in 1..cells {
-                nodes.push(w[0] + (w[1] - w[0]) * c as f64 / cells as f64);
-            }
-            nodes.push(w[1]);
-        }
-        let (n, nn) = (left.len(), nodes.len());
-        let mut value = vec![0.0; n * nn];
-        let mut slope = vec![0.0; n * nn];
-        let mut entering = Vec::new();
-        for (i, &d) in left.iter().enumerate() {
-            for (k, &t) in nodes.iter().enumerate() {
-                if d <= t && t > 0.0 {
-                    let (g, dg) = term(d, t);
-                    value[i * nn + k] = g;
-                    slope[i * nn + k] = dg;
-                    if d == t {
-                        entering.push((k, i));
-                    }
-                }
-            }
-        }
+        let nodes = cell_nodes(&mut left, (lo, hi), cell);
+        let (value, slope, entering) = node_terms(&left, &nodes);
         let (s_lo, s_hi) = (pump.flow_stall.lower, pump.flow_stall.upper);
         let stalls = if s_lo == s_hi {
             vec![s_lo]
@@ -631,6 +577,92 @@ impl StrokeWindow {
         }
         t
     }
+}
+
+/// Checks the changeover box of `pump` (0 < lower ≤ upper < stroke_period, or none) and
+/// the `cell` (s).
+fn check_window(pump: &PumpBox, cell: f64) -> Result<(), String> {
+    let (lo, hi) = (pump.changeover.lower, pump.changeover.upper);
+    if !(hi < pump.stroke_period && (lo > 0.0 || hi == 0.0)) {
+        return Err(format!(
+            "changeover_time [{lo}, {hi}] s: the per-stroke search needs 0 < lower ≤ upper < stroke_period = {} s (or no changeover)",
+            pump.stroke_period
+        ));
+    }
+    if !(cell > 0.0) {
+        return Err(format!("cell = {cell} s must be positive"));
+    }
+    Ok(())
+}
+
+/// The points of `times` (s) that the longest changeover of `pump` reaches, increasing, and
+/// their times into the stroke (s); an error if they span more than one stroke.
+fn reached_points(pump: &PumpBox, times: &[f64]) -> Result<(Vec<f64>, Vec<f64>), String> {
+    let hi = pump.changeover.upper;
+    // a point is kept when the longest changeover reaches it, by the pump's own test
+    // (τ ≥ T − t_c); its kink T − τ is held inside the box (it may differ from the
+    // pump's threshold by rounding, where the point's rate is 0 to rounding either way)
+    let nominal = pump.nominal();
+    let period = pump.stroke_period;
+    let mut points: Vec<(f64, f64)> = times
+        .iter()
+        .map(|&t| (t, nominal.time_in_stroke(t)))
+        .filter(|&(_, tau)| hi > 0.0 && tau >= period - hi)
+        .collect();
+    points.sort_by(|a, b| a.0.total_cmp(&b.0));
+    if let (Some(first), Some(last)) = (points.first(), points.last()) {
+        if last.0 - first.0 >= pump.stroke_period {
+            return Err("the times of a stroke window span more than one stroke".into());
+        }
+    }
+    Ok(points.into_iter().unzip())
+}
+
+/// The nodes of the cells (at most `cell` s) between the box's ends `(lo, hi)` and the kinks
+/// `left` inside; each kink moved exactly onto its break.
+fn cell_nodes(left: &mut [f64], (lo, hi): (f64, f64), cell: f64) -> Vec<f64> {
+    // the cells: every piece between the box's ends and the kinks inside, cut evenly;
+    // breaks closer than 1e-12 s are one, and each kink sits exactly on its break
+    let mut breaks: Vec<f64> = left.iter().copied().filter(|&d| d > lo && d < hi).collect();
+    breaks.extend([lo, hi]);
+    breaks.sort_by(f64::total_cmp);
+    breaks.dedup_by(|b, a| *b - *a <= 1e-12);
+    for d in left.iter_mut() {
+        if let Some(&b) = breaks.iter().find(|&&b| (b - *d).abs() <= 1e-12) {
+            *d = b;
+        }
+    }
+    let mut nodes = vec![breaks[0]];
+    for w in breaks.windows(2) {
+        let cells = ((w[1] - w[0]) / cell * (1.0 - 1e-9)).ceil().max(1.0) as usize;
+        for c in 1..cells {
+            nodes.push(w[0] + (w[1] - w[0]) * c as f64 / cells as f64);
+        }
+        nodes.push(w[1]);
+    }
+    nodes
+}
+
+/// The terms g and their slopes dg of every kink `left` at every node (kink by kink), and
+/// the (node, kink) pairs where a kink sits on its node.
+fn node_terms(left: &[f64], nodes: &[f64]) -> (Vec<f64>, Vec<f64>, Vec<(usize, usize)>) {
+    let (n, nn) = (left.len(), nodes.len());
+    let mut value = vec![0.0; n * nn];
+    let mut slope = vec![0.0; n * nn];
+    let mut entering = Vec::new();
+    for (i, &d) in left.iter().enumerate() {
+        for (k, &t) in nodes.iter().enumerate() {
+            if d <= t && t > 0.0 {
+                let (g, dg) = term(d, t);
+                value[i * nn + k] = g;
+                slope[i * nn + k] = dg;
+                if d == t {
+                    entering.push((k, i));
+                }
+            }
+        }
+    }
+    (value, slope, entering)
 }
 
 /// A cell's interpolated extremes: (cell, stall index, [(minimum, at), (maximum, at)]).

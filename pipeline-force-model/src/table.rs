@@ -122,7 +122,8 @@ impl ForceTable {
         )
     }
 
-    /// Parses table text; `origin` names the file in messages.
+    /// Parses table text; `origin` names the file in messages: the header, every row into its
+    /// run (times increasing), the table's span.
     pub fn parse(
         text: &str,
         origin: &str,
@@ -134,64 +135,10 @@ impl ForceTable {
             .enumerate()
             .map(|(i, l)| (i + 1, l.trim()))
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
-        let (header_line, header) = lines
-            .next()
-            .ok_or_else(|| format!("{origin}: the table is empty (no header line)"))?;
-        let names: Vec<&str> = header.split(',').map(str::trim).collect();
-        let column = |name: &str| names.iter().position(|n| n.eq_ignore_ascii_case(name));
-        let time_col = column("time").ok_or_else(|| {
-            format!("{origin}:{header_line}: missing column \"time\" (header: {header})")
-        })?;
-        let mut force_cols = [0usize; BENDS];
-        for (b, col) in force_cols.iter_mut().enumerate() {
-            let name = format!("F{}", b + 2);
-            *col = column(&name).ok_or_else(|| {
-                format!("{origin}:{header_line}: missing column \"{name}\" (header: {header})")
-            })?;
-        }
-        let run_col = column("run");
+        let header = Header::parse(&mut lines, origin)?;
         let mut runs: BTreeMap<i64, Run> = BTreeMap::new();
         for (line, row) in lines {
-            let cells: Vec<&str> = row.split(',').map(str::trim).collect();
-            if cells.len() != names.len() {
-                return Err(format!(
-                    "{origin}:{line}: {} cells, the header has {}",
-                    cells.len(),
-                    names.len()
-                ));
-            }
-            let number = |col: usize| -> Result<f64, String> {
-                let x: f64 = cells[col].parse().map_err(|_| {
-                    format!(
-                        "{origin}:{line}: column \"{}\": {:?} is not a number",
-                        names[col], cells[col]
-                    )
-                })?;
-                if !x.is_finite() {
-                    return Err(format!(
-                        "{origin}:{line}: column \"{}\": {x} is not finite",
-                        names[col]
-                    ));
-                }
-                Ok(x)
-            };
-            let id = match run_col {
-                Some(c) => {
-                    let x = number(c)?;
-                    if x.fract() != 0.0 {
-                        return Err(format!(
-                            "{origin}:{line}: column \"run\": {x} is not an integer"
-                        ));
-                    }
-                    x as i64
-                }
-                None => 0,
-            };
-            let t = number(time_col)?;
-            let mut f = [0.0; BENDS];
-            for (b, &c) in force_cols.iter().enumerate() {
-                f[b] = number(c)?;
-            }
+            let (id, t, f) = header.row(origin, line, row)?;
             let run = runs.entry(id).or_insert(Run {
                 time: vec![],
                 force: vec![],
@@ -263,6 +210,98 @@ impl ForceTable {
             std::array::from_fn(|b| 0.5 * (lo[b] + hi[b])),
             std::array::from_fn(|b| 0.5 * (hi[b] - lo[b])),
         )
+    }
+}
+
+/// A table's header: its column names and where the time, the forces and the run id are.
+struct Header<'a> {
+    names: Vec<&'a str>,
+    time_col: usize,
+    force_cols: [usize; BENDS],
+    run_col: Option<usize>,
+}
+
+impl<'a> Header<'a> {
+    /// The first of `lines` (line number, text) as the header; an error without one or
+    /// without the time and F2..F7 columns.
+    fn parse(
+        lines: &mut impl Iterator<Item = (usize, &'a str)>,
+        origin: &str,
+    ) -> Result<Header<'a>, String> {
+        let (header_line, header) = lines
+            .next()
+            .ok_or_else(|| format!("{origin}: the table is empty (no header line)"))?;
+        let names: Vec<&str> = header.split(',').map(str::trim).collect();
+        let column = |name: &str| names.iter().position(|n| n.eq_ignore_ascii_case(name));
+        let time_col = column("time").ok_or_else(|| {
+            format!("{origin}:{header_line}: missing column \"time\" (header: {header})")
+        })?;
+        let mut force_cols = [0usize; BENDS];
+        for (b, col) in force_cols.iter_mut().enumerate() {
+            let name = format!("F{}", b + 2);
+            *col = column(&name).ok_or_else(|| {
+                format!("{origin}:{header_line}: missing column \"{name}\" (header: {header})")
+            })?;
+        }
+        let run_col = column("run");
+        Ok(Header {
+            names,
+            time_col,
+            force_cols,
+            run_col,
+        })
+    }
+
+    /// The run id (0 without a run column), the time and the forces F2..F7 of the `row` on
+    /// `line`; errors name the line and the column.
+    fn row(
+        &self,
+        origin: &str,
+        line: usize,
+        row: &str,
+    ) -> Result<(i64, f64, [f64; BENDS]), String> {
+        let names = &self.names;
+        let cells: Vec<&str> = row.split(',').map(str::trim).collect();
+        if cells.len() != names.len() {
+            return Err(format!(
+                "{origin}:{line}: {} cells, the header has {}",
+                cells.len(),
+                names.len()
+            ));
+        }
+        let number = |col: usize| -> Result<f64, String> {
+            let x: f64 = cells[col].parse().map_err(|_| {
+                format!(
+                    "{origin}:{line}: column \"{}\": {:?} is not a number",
+                    names[col], cells[col]
+                )
+            })?;
+            if !x.is_finite() {
+                return Err(format!(
+                    "{origin}:{line}: column \"{}\": {x} is not finite",
+                    names[col]
+                ));
+            }
+            Ok(x)
+        };
+        let id = match self.run_col {
+            Some(c) => {
+                let x = number(c)?;
+                if x.fract() != 0.0 {
+                    return Err(format!(
+                        "{origin}:{line}: column \"run\": {x} is not an integer"
+                    ));
+                }
+                x as i64
+            }
+            None => 0,
+        };
+        let t = number(self.time_col)?;
+        let mut f = [0.0; BENDS];
+        for (b, &c) in self.force_cols.iter().enumerate() {
+            f[b] = number(c)?;
+        }
+        Ok((id, t, f))
     }
 }
 

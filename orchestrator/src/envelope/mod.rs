@@ -459,7 +459,9 @@ pub fn study_default_run(
 }
 
 /// Builds the run for an opened system whose FMUs `cache` holds, with the settings
-/// `overrides` (those of `args.params` and `args.param_sets` already resolved).
+/// `overrides` (those of `args.params` and `args.param_sets` already resolved): the two
+/// components' settings and models, the arguments checked, the points, the case and its
+/// description.
 pub fn build_from(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
@@ -474,6 +476,42 @@ pub fn build_from(
         .map_err(|e| Error::parameters(BOOM, e))?;
     let pf_params = pipeline_force_model::params::PipelineParams::from_parameters(&named(&pf))
         .map_err(|e| Error::parameters(PF, e))?;
+    let base_height = checked_base_height(args, &pf_params)?;
+    let ranges = Ranges::parse(args.ranges.as_deref())?;
+    let points = points_of(args, &ranges, &boom, &pf)?;
+    let default_pose: [f64; JOINTS] = std::array::from_fn(|d| boom_params.pose[d + 1].to_degrees());
+    let per_stroke =
+        crate::per_stroke::Varying::parse(args.per_stroke.as_deref().unwrap_or("none"))?;
+    let case = Case {
+        boom,
+        pf,
+        step: args.step,
+        base_height,
+        startup: args.startup,
+        per_stroke,
+    };
+    let description = description(args, &case, &points, system_name);
+    // what the shards must agree on: the description and every setting of both components
+    let fingerprint_text = format!("{description}; boom {:?}; pf {:?}", case.boom, case.pf);
+    Ok(Run {
+        case,
+        points,
+        seed: args.seed,
+        default_pose,
+        section_lengths: std::array::from_fn(|d| boom_params.length[d + 1]),
+        stroke_period: pf_params.pump.stroke_period,
+        worst: args.worst,
+        description,
+        fingerprint_text,
+    })
+}
+
+/// Checks the step and the start-up; the base height (the argument's, else the pipe's inlet
+/// rise), checked.
+fn checked_base_height(
+    args: &RunArgs,
+    pf_params: &pipeline_force_model::params::PipelineParams,
+) -> Result<f64> {
     if !(args.step > 0.0 && args.step.is_finite()) {
         return Err(Error::Input(format!(
             "--step {}: must be positive",
@@ -492,7 +530,17 @@ pub fn build_from(
             args.startup
         )));
     }
-    let ranges = Ranges::parse(args.ranges.as_deref())?;
+    Ok(base_height)
+}
+
+/// The run's points as the arguments choose them (one of --poses, --grid, --pose-file,
+/// --sweep and --param-interval; 2000 poses of the hypercube if none), checked.
+fn points_of(
+    args: &RunArgs,
+    ranges: &Ranges,
+    boom: &[(String, String)],
+    pf: &[(String, String)],
+) -> Result<Points> {
     let modes = [
         args.poses.is_some(),
         args.grid.is_some(),
@@ -505,7 +553,7 @@ pub fn build_from(
             "choose one of --poses, --grid, --pose-file, --sweep, --param-interval".into(),
         ));
     }
-    let points = if let Some(k) = args.grid {
+    Ok(if let Some(k) = args.grid {
         if k == 0 || (k as f64).powi(JOINTS as i32) > MAX_POINTS as f64 {
             return Err(Error::Input(format!(
                 "--grid {k}: choose 1 to 21 values per joint (K^6 poses, at most {MAX_POINTS})"
@@ -520,45 +568,7 @@ pub fn build_from(
     } else if let Some(s) = &args.sweep {
         Points::Sweep(SweepSpec::parse(s)?)
     } else if !args.param_intervals.is_empty() {
-        let intervals: Vec<ParamInterval> = args
-            .param_intervals
-            .iter()
-            .map(|p| ParamInterval::parse(p))
-            .collect::<Result<_>>()?;
-        if intervals.len() > 10 {
-            return Err(Error::Input(format!(
-                "{} parameter intervals: at most 10 (2^10 vertices)",
-                intervals.len()
-            )));
-        }
-        for iv in &intervals {
-            let base = match iv.component.as_str() {
-                BOOM => &boom,
-                PF => &pf,
-                c => {
-                    return Err(Error::Input(format!(
-                        "--param-interval {c}.{}: unknown component {c:?} (boom or pf)",
-                        iv.name
-                    )))
-                }
-            };
-            if !base.iter().any(|(n, _)| iv.covers(n)) {
-                return Err(Error::Input(format!(
-                    "--param-interval {}.{}: no such parameter",
-                    iv.component, iv.name
-                )));
-            }
-            // a scale factor applies to real numbers only
-            let not_real = base
-                .iter()
-                .find(|(n, v)| iv.covers(n) && !v.trim().parse::<f64>().is_ok_and(f64::is_finite));
-            if let Some((n, v)) = not_real {
-                return Err(Error::Input(format!(
-                    "--param-interval {}.{}: {n} = {v:?} is not a real number to scale",
-                    iv.component, iv.name
-                )));
-            }
-        }
+        let intervals = checked_intervals(args, boom, pf)?;
         let factors = box_points(&intervals, args.lhs, args.seed);
         Points::Box { intervals, factors }
     } else {
@@ -572,19 +582,61 @@ pub fn build_from(
             count,
             ranges: ranges.clone(),
         }
-    };
-    let default_pose: [f64; JOINTS] = std::array::from_fn(|d| boom_params.pose[d + 1].to_degrees());
-    let per_stroke =
-        crate::per_stroke::Varying::parse(args.per_stroke.as_deref().unwrap_or("none"))?;
-    let case = Case {
-        boom,
-        pf,
-        step: args.step,
-        base_height,
-        startup: args.startup,
-        per_stroke,
-    };
-    let mode = match &points {
+    })
+}
+
+/// The --param-interval intervals, checked: at most 10, each on a real parameter of boom or pf
+/// (`boom` and `pf`: their settings).
+fn checked_intervals(
+    args: &RunArgs,
+    boom: &[(String, String)],
+    pf: &[(String, String)],
+) -> Result<Vec<ParamInterval>> {
+    let intervals: Vec<ParamInterval> = args
+        .param_intervals
+        .iter()
+        .map(|p| ParamInterval::parse(p))
+        .collect::<Result<_>>()?;
+    if intervals.len() > 10 {
+        return Err(Error::Input(format!(
+            "{} parameter intervals: at most 10 (2^10 vertices)",
+            intervals.len()
+        )));
+    }
+    for iv in &intervals {
+        let base = match iv.component.as_str() {
+            BOOM => boom,
+            PF => pf,
+            c => {
+                return Err(Error::Input(format!(
+                    "--param-interval {c}.{}: unknown component {c:?} (boom or pf)",
+                    iv.name
+                )))
+            }
+        };
+        if !base.iter().any(|(n, _)| iv.covers(n)) {
+            return Err(Error::Input(format!(
+                "--param-interval {}.{}: no such parameter",
+                iv.component, iv.name
+            )));
+        }
+        // a scale factor applies to real numbers only
+        let not_real = base
+            .iter()
+            .find(|(n, v)| iv.covers(n) && !v.trim().parse::<f64>().is_ok_and(f64::is_finite));
+        if let Some((n, v)) = not_real {
+            return Err(Error::Input(format!(
+                "--param-interval {}.{}: {n} = {v:?} is not a real number to scale",
+                iv.component, iv.name
+            )));
+        }
+    }
+    Ok(intervals)
+}
+
+/// How the run's points were chosen, for its description.
+fn points_text(args: &RunArgs, points: &Points) -> String {
+    match points {
         Points::Hypercube { count, ranges } => format!("latin hypercube of {count} poses, seed {}, ranges {}", args.seed, ranges.describe()),
         Points::Grid { per_joint, ranges } => format!("grid of {per_joint} values per joint, ranges {}", ranges.describe()),
         Points::File(p) => format!("{} poses from {}: {}", p.len(), args.pose_file.as_ref().map(|f| f.display().to_string()).unwrap_or_default(), shard::fingerprint(&format!("{p:?}"))),
@@ -596,14 +648,20 @@ pub fn build_from(
             args.lhs,
             args.seed
         ),
-    };
+    }
+}
+
+/// The run's description: the points, the step, base height, start-up, per-stroke bound,
+/// the system and the settings given.
+fn description(args: &RunArgs, case: &Case, points: &Points, system_name: &str) -> String {
+    let mode = points_text(args, points);
     let given: Vec<String> = args
         .param_sets
         .iter()
         .map(|s| format!("--param-set {s}"))
         .chain(args.params.iter().map(|p| format!("--param {p}")))
         .collect();
-    let description = format!(
+    format!(
         "{mode}; communication step at most {:?} s; base height {:?} m; start-up {:?} s; per-stroke bound {}; system {}{}",
         case.step,
         case.base_height,
@@ -611,20 +669,7 @@ pub fn build_from(
         case.per_stroke.map_or("off", |v| v.names()),
         system_name,
         if given.is_empty() { String::new() } else { format!(", {}", given.join(" ")) }
-    );
-    // what the shards must agree on: the description and every setting of both components
-    let fingerprint_text = format!("{description}; boom {:?}; pf {:?}", case.boom, case.pf);
-    Ok(Run {
-        case,
-        points,
-        seed: args.seed,
-        default_pose,
-        section_lengths: std::array::from_fn(|d| boom_params.length[d + 1]),
-        stroke_period: pf_params.pump.stroke_period,
-        worst: args.worst,
-        description,
-        fingerprint_text,
-    })
+    )
 }
 
 /// What a run or a merge reports back.
@@ -730,59 +775,119 @@ fn prepare_parts_dir(dir: &Path, shard: Shard) -> Result<()> {
     Ok(())
 }
 
-/// Writes `envelope.csv`, `worst.md`, the reach diagram and the report from the rows.
+/// Writes `envelope.csv`, `worst.md`, the reach diagram and the report from the rows: the
+/// rows parsed and the run's facts read from them, the tables, the figure, the report.
 fn write_results(dir: ResultDir, rows: &Rows, out: &Path, how: &str) -> Result<Outcome> {
     let parsed = results::parse(rows)?;
-    let labels: Vec<String> = rows
-        .header
-        .split(',')
-        .skip(2)
-        .take_while(|h| *h != "q2_deg")
-        .map(String::from)
-        .collect();
-    let stroke_period: f64 = rows
-        .meta("stroke_period")
-        .and_then(|x| x.parse().ok())
-        .unwrap_or(f64::NAN);
-    let base_height: f64 = rows
-        .meta("base_height")
-        .and_then(|x| x.parse().ok())
-        .unwrap_or(0.0);
-    let numbers = |key: &str| -> Result<[f64; JOINTS]> {
-        let text = rows.meta(key).unwrap_or("");
-        let values: Vec<f64> = text.split(';').filter_map(|x| x.parse().ok()).collect();
-        values.try_into().map_err(|_| {
-            Error::Input(format!(
-                "the run's {key} {text:?} is not {JOINTS} numbers (parts of an older boomsim?)"
-            ))
-        })
-    };
-    let default_pose = numbers("default_pose")?;
-    let section_lengths = numbers("section_lengths")?;
-    let count: usize = rows
-        .meta("worst")
-        .and_then(|x| x.parse().ok())
-        .unwrap_or(10);
-    let worst = results::worst_md(&parsed, &labels, count, 1.0 / stroke_period);
+    let meta = RunMeta::of(rows)?;
+    let worst = results::worst_md(&parsed, &meta.labels, meta.count, 1.0 / meta.stroke_period);
     dir.write("envelope.csv", &results::csv(rows))?;
     dir.write("worst.md", &worst)?;
-    let default_row = rows
-        .meta("default_point")
+    let default_row = default_point(rows)?;
+    let (stem, figure, caption) = figure_of(rows, &parsed, &meta, default_row.as_ref())?;
+    figure.write_to(&dir, stem)?;
+    let report = report_md(
+        rows,
+        &parsed,
+        how,
+        default_row.as_ref(),
+        &crate::provenance::boom_subject(&meta.section_lengths),
+        &format!("![{caption}]({stem}.svg)"),
+    );
+    dir.write("report.md", &report)?;
+    dir.write(
+        "report.html",
+        &crate::html::report_html(&report, |_| Ok(figure.svg.clone()))?,
+    )?;
+    dir.finish()?;
+    Ok(Outcome {
+        summary: summary_line(&parsed, rows, how, out),
+    })
+}
+
+/// What the run's meta lines say: the output columns' labels, the stroke period (s), the
+/// base height (m), the default pose (deg) and section lengths (m), and how many worst
+/// points to list.
+struct RunMeta {
+    labels: Vec<String>,
+    stroke_period: f64,
+    base_height: f64,
+    default_pose: [f64; JOINTS],
+    section_lengths: [f64; JOINTS],
+    count: usize,
+}
+
+impl RunMeta {
+    /// The meta lines of `rows`; an error names a list that is not one number per joint.
+    fn of(rows: &Rows) -> Result<RunMeta> {
+        let labels: Vec<String> = rows
+            .header
+            .split(',')
+            .skip(2)
+            .take_while(|h| *h != "q2_deg")
+            .map(String::from)
+            .collect();
+        let stroke_period: f64 = rows
+            .meta("stroke_period")
+            .and_then(|x| x.parse().ok())
+            .unwrap_or(f64::NAN);
+        let base_height: f64 = rows
+            .meta("base_height")
+            .and_then(|x| x.parse().ok())
+            .unwrap_or(0.0);
+        let numbers = |key: &str| -> Result<[f64; JOINTS]> {
+            let text = rows.meta(key).unwrap_or("");
+            let values: Vec<f64> = text.split(';').filter_map(|x| x.parse().ok()).collect();
+            values.try_into().map_err(|_| {
+                Error::Input(format!(
+                    "the run's {key} {text:?} is not {JOINTS} numbers (parts of an older boomsim?)"
+                ))
+            })
+        };
+        let default_pose = numbers("default_pose")?;
+        let section_lengths = numbers("section_lengths")?;
+        let count: usize = rows
+            .meta("worst")
+            .and_then(|x| x.parse().ok())
+            .unwrap_or(10);
+        Ok(RunMeta {
+            labels,
+            stroke_period,
+            base_height,
+            default_pose,
+            section_lengths,
+            count,
+        })
+    }
+}
+
+/// The default point's row of the run (its meta line), parsed (None without one).
+fn default_point(rows: &Rows) -> Result<Option<results::Parsed>> {
+    rows.meta("default_point")
         .map(|line| Rows {
             rows: [(0, line.to_string())].into_iter().collect(),
             header: results::header(&[]),
             ..rows.clone()
         })
         .map(|r| results::parse(&r))
-        .transpose()?
-        .and_then(|mut v| v.pop());
-    let (stem, figure, caption) = match rows.meta("sweep").filter(|s| !s.is_empty()) {
+        .transpose()
+        .map(|row| row.and_then(|mut v| v.pop()))
+}
+
+/// The run's figure: the resonance chart for a sweep at the default pose, else the reach
+/// diagram; (file stem, figure, caption).
+fn figure_of(
+    rows: &Rows,
+    parsed: &[results::Parsed],
+    meta: &RunMeta,
+    default_row: Option<&results::Parsed>,
+) -> Result<(&'static str, crate::plot::Figure, &'static str)> {
+    Ok(match rows.meta("sweep").filter(|s| !s.is_empty()) {
         // a sweep at the default pose: the resonance chart in steady pumping
         Some(text) => {
             let sweep = SweepSpec::parse(text)?;
-            let points = sweep_points(&parsed);
+            let points = sweep_points(parsed);
             let f1 = default_row
-                .as_ref()
                 .map(|d| d.get("f1_Hz"))
                 .unwrap_or(f64::NAN);
             (
@@ -794,42 +899,30 @@ fn write_results(dir: ResultDir, rows: &Rows, out: &Path, how: &str) -> Result<O
         None => (
             "reach_diagram",
             crate::plot::reach_diagram(
-                &parsed,
-                base_height,
-                &default_pose,
-                &section_lengths,
-                default_row.as_ref(),
+                parsed,
+                meta.base_height,
+                &meta.default_pose,
+                &meta.section_lengths,
+                default_row,
             )?,
             "Vibration reach diagram: the tip positions of the computed poses over reach and height, each cell coloured by the worst steady-pumping tip half-width there; the default pose's boom drawn, its tip marked.",
-        ),
-    };
-    figure.write_to(&dir, stem)?;
-    let (tried, ok, below, refused, invalid) = results::counts(&parsed);
-    let report = report_md(
-        rows,
-        &parsed,
-        how,
-        default_row.as_ref(),
-        &crate::provenance::boom_subject(&section_lengths),
-        &format!("![{caption}]({stem}.svg)"),
-    );
-    dir.write("report.md", &report)?;
-    dir.write(
-        "report.html",
-        &crate::html::report_html(&report, |_| Ok(figure.svg.clone()))?,
-    )?;
-    dir.finish()?;
-    Ok(Outcome {
-        summary: format!(
-            "Envelope ({how}): {tried} points, {ok} computed, {below} below the ground plane, {refused} refused, {invalid} outside the linear range; largest steady tip bound {:.4} m; {:.2} s of computation. Results in {}.",
-            parsed.iter().filter(|p| p.status == "ok").map(|p| p.get("tip_bound_m")).fold(0.0, f64::max),
-            rows.seconds,
-            out.display()
         ),
     })
 }
 
-/// The report text.
+/// The summary line: the points' counts, the largest steady tip bound and the time.
+fn summary_line(parsed: &[results::Parsed], rows: &Rows, how: &str, out: &Path) -> String {
+    let (tried, ok, below, refused, invalid) = results::counts(parsed);
+    format!(
+        "Envelope ({how}): {tried} points, {ok} computed, {below} below the ground plane, {refused} refused, {invalid} outside the linear range; largest steady tip bound {:.4} m; {:.2} s of computation. Results in {}.",
+        parsed.iter().filter(|p| p.status == "ok").map(|p| p.get("tip_bound_m")).fold(0.0, f64::max),
+        rows.seconds,
+        out.display()
+    )
+}
+
+/// The report text: the case and counts, the extremes over the computed points, the
+/// figure, the start-up, the default pose, the method and the timings.
 fn report_md(
     rows: &Rows,
     parsed: &[results::Parsed],
@@ -838,8 +931,33 @@ fn report_md(
     subject: &str,
     figure_line: &str,
 ) -> String {
-    let (tried, ok, below, refused, invalid) = results::counts(parsed);
     let computed: Vec<&results::Parsed> = parsed.iter().filter(|p| p.status == "ok").collect();
+    let mut s = case_md(rows, parsed, how, subject);
+    if !computed.is_empty() {
+        s.push_str(&extremes_md(&computed));
+    }
+    s.push_str(figure_line);
+    s.push_str("\n\n");
+    s.push_str(&startup_md(&computed));
+    s.push_str(&default_pose_md(default));
+    s.push_str(&method_md());
+    s.push_str(&timings_md(rows));
+    s
+}
+
+/// The title, the written-by line, the case, how it was computed and the points' counts.
+fn case_md(rows: &Rows, parsed: &[results::Parsed], how: &str, subject: &str) -> String {
+    let (tried, ok, below, refused, invalid) = results::counts(parsed);
+    format!(
+        "# Envelope — steady pumping bounds over the working range\n\n{}\n\nCase: {}.\n\nComputed as: {how}; case fingerprint {}.\n\n## Counts\n\n| points tried | computed | below the ground plane (skipped) | refused (the boom cannot hold the pose) | outside the linear range (invalid) |\n|---|---|---|---|---|\n| {tried} | {ok} | {below} | {refused} | {invalid} |\n\n",
+        crate::provenance::written_line(subject),
+        rows.meta("description").unwrap_or("?"),
+        rows.case
+    )
+}
+
+/// The smallest and largest of the main quantities over the `computed` points.
+fn extremes_md(computed: &[&results::Parsed]) -> String {
     let largest = |name: &str| {
         computed
             .iter()
@@ -852,25 +970,20 @@ fn report_md(
             .map(|p| p.get(name))
             .fold(f64::INFINITY, f64::min)
     };
-    let mut s = format!(
-        "# Envelope — steady pumping bounds over the working range\n\n{}\n\nCase: {}.\n\nComputed as: {how}; case fingerprint {}.\n\n## Counts\n\n| points tried | computed | below the ground plane (skipped) | refused (the boom cannot hold the pose) | outside the linear range (invalid) |\n|---|---|---|---|---|\n| {tried} | {ok} | {below} | {refused} | {invalid} |\n\n",
-        crate::provenance::written_line(subject),
-        rows.meta("description").unwrap_or("?"),
-        rows.case
-    );
-    if !computed.is_empty() {
-        s.push_str(&format!(
-            "## Over the computed points\n\n| quantity | smallest | largest |\n|---|---|---|\n| tip bound, steady pumping (m) | {:.4} | {:.4} |\n| tip half-width (m) | {:.4} | {:.4} |\n| tip half-width, physical sources alone (no radius_floor) (m) | {:.4} | {:.4} |\n| tip midpoint amplitude (m) | {:.4} | {:.4} |\n| largest rotation bound (deg) | {:.4} | {:.4} |\n| first mode (Hz) | {:.4} | {:.4} |\n\n",
-            smallest("tip_bound_m"), largest("tip_bound_m"),
-            smallest("tip_half_width_m"), largest("tip_half_width_m"),
-            smallest("physical_tip_half_width_m"), largest("physical_tip_half_width_m"),
-            smallest("tip_mid_amplitude_m"), largest("tip_mid_amplitude_m"),
-            smallest("max_rotation_deg"), largest("max_rotation_deg"),
-            smallest("f1_Hz"), largest("f1_Hz"),
-        ));
-    }
-    s.push_str(figure_line);
-    s.push_str("\n\n");
+    format!(
+        "## Over the computed points\n\n| quantity | smallest | largest |\n|---|---|---|\n| tip bound, steady pumping (m) | {:.4} | {:.4} |\n| tip half-width (m) | {:.4} | {:.4} |\n| tip half-width, physical sources alone (no radius_floor) (m) | {:.4} | {:.4} |\n| tip midpoint amplitude (m) | {:.4} | {:.4} |\n| largest rotation bound (deg) | {:.4} | {:.4} |\n| first mode (Hz) | {:.4} | {:.4} |\n\n",
+        smallest("tip_bound_m"), largest("tip_bound_m"),
+        smallest("tip_half_width_m"), largest("tip_half_width_m"),
+        smallest("physical_tip_half_width_m"), largest("physical_tip_half_width_m"),
+        smallest("tip_mid_amplitude_m"), largest("tip_mid_amplitude_m"),
+        smallest("max_rotation_deg"), largest("max_rotation_deg"),
+        smallest("f1_Hz"), largest("f1_Hz"),
+    )
+}
+
+/// The start-up from rest at the points it was computed for (nothing without any).
+fn startup_md(computed: &[&results::Parsed]) -> String {
+    let mut s = String::new();
     let with_startup: Vec<&&results::Parsed> = computed
         .iter()
         .filter(|p| p.get("startup_tip_bound_m").is_finite())
@@ -891,6 +1004,12 @@ Computed for {} points: at {larger} of them the start-up's tip bound exceeds the
             if larger == 0 { "; steady pumping covers the start from rest there" } else { "; worst.md marks them" }
         ));
     }
+    s
+}
+
+/// The default pose's results (or why it was not computed; nothing without it).
+fn default_pose_md(default: Option<&results::Parsed>) -> String {
+    let mut s = String::new();
     if let Some(d) = default.filter(|d| d.status != "ok") {
         s.push_str(&format!(
             "## The default pose\n\nq = {} deg: tip at {:.2} m reach, {:.2} m height; not computed: {}.\n\n",
@@ -916,12 +1035,20 @@ Computed for {} points: at {larger} of them the start-up's tip bound exceeds the
             if d.get("startup_tip_bound_m") > d.get("tip_bound_m") { "larger than the steady state" } else { "below the steady state: steady pumping covers the start from rest" }
         ));
     }
-    s.push_str("## Method\n\nEvery point is computed with the Boom and PipelineForce libraries directly, the same code the two FMUs run (a test holds a handful of points equal to a co-simulation of the FMUs): the PipelineForce load over one pump stroke at the pose (directions fixed at the pose, the linear model about it), held over communication steps of the stroke split into equal steps; the periodic steady state of the bound recursion from the one-stroke map and its discrete Lyapunov equation (doubling), with the PipelineForce's allowance radius_floor and without it (the physical sources alone: its exact ranges), and of the midpoint; one stroke from it for the largest half-width and bound over the period (a test holds it equal to a long time-marched run to 1e-6). Poses where a pin or the tip is below the ground plane of the turret base are skipped; poses the boom cannot hold (K + K_g not positive definite) are refused. The start-up from rest is computed for every point only with `--startup T` (a time-marched run of T seconds, the column `startup_tip_bound_m`), and always for the default pose.\n\n");
-    s.push_str(&format!(
+    s
+}
+
+/// How every point is computed.
+fn method_md() -> String {
+    "## Method\n\nEvery point is computed with the Boom and PipelineForce libraries directly, the same code the two FMUs run (a test holds a handful of points equal to a co-simulation of the FMUs): the PipelineForce load over one pump stroke at the pose (directions fixed at the pose, the linear model about it), held over communication steps of the stroke split into equal steps; the periodic steady state of the bound recursion from the one-stroke map and its discrete Lyapunov equation (doubling), with the PipelineForce's allowance radius_floor and without it (the physical sources alone: its exact ranges), and of the midpoint; one stroke from it for the largest half-width and bound over the period (a test holds it equal to a long time-marched run to 1e-6). Poses where a pin or the tip is below the ground plane of the turret base are skipped; poses the boom cannot hold (K + K_g not positive definite) are refused. The start-up from rest is computed for every point only with `--startup T` (a time-marched run of T seconds, the column `startup_tip_bound_m`), and always for the default pose.\n\n".to_string()
+}
+
+/// The Timings section: the computation's time over the points.
+fn timings_md(rows: &Rows) -> String {
+    format!(
         "## Timings (this machine)\n\n{:.3} s of computation for {} points ({:.3} ms per point, summed over the shards and threads' wall time).\n",
         rows.seconds,
         rows.rows.len(),
         1e3 * rows.seconds / rows.rows.len().max(1) as f64
-    ));
-    s
+    )
 }

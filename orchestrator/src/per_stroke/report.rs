@@ -113,7 +113,9 @@ pub struct Ellipsoid {
     pub physical: ((f64, f64), Option<f64>),
 }
 
-/// The report's section on the per-stroke bound.
+/// The report's section on the per-stroke bound: what it bounds with its table, the
+/// validity, the ellipsoid beside it, the replays through the FMUs, the search and what it
+/// leaves out.
 pub fn md(
     b: &PerStroke,
     setup: &Setup,
@@ -121,6 +123,20 @@ pub fn md(
     ellipsoid: &Ellipsoid,
     stop: f64,
 ) -> String {
+    let mut s = bounds_md(b, setup, stop);
+    s.push_str(&validity_md(b, setup));
+    s.push_str(&ellipsoid_md(b, ellipsoid));
+    if !replays.is_empty() {
+        s.push_str(&replays_md(b, replays));
+    }
+    s.push_str(&search_md(b));
+    s.push_str(&left_out_md(setup));
+    s
+}
+
+/// What the bound bounds, and its table: every quantity from rest over `stop` s and in
+/// steady pumping.
+fn bounds_md(b: &PerStroke, setup: &Setup, stop: f64) -> String {
     let mut s = format!(
         "What it bounds: {} (`--per-stroke`: the changeover time and the flow stall{} vary per stroke). Each stroke's load is the PipelineForce's section load with that stroke's own parameters; no allowance (`radius_floor` widens the ellipsoid's radius, it is no stroke parameter) and no correlation time enter. The Boom is the linear model about the pose with the forces along the pose's section axes (as in steady pumping). Exact for that set: the Boom is linear and a stroke's load depends on its own parameters only, so the largest response over all sequences is the sum over the strokes of each stroke's largest contribution, and the sequence of the strokes' maximisers attains it. The box's fixed-parameter loads (the box check) are histories of this set, every stroke alike: its bound contains them.\n\n| quantity | from rest, {stop} s | steady pumping |\n|---|---|---|\n",
         set_of_histories(setup),
@@ -132,6 +148,11 @@ pub fn md(
             q.name, q.unit, q.rest[0].value, q.rest[1].value, q.steady[0].value, q.steady[1].value
         ));
     }
+    s
+}
+
+/// The largest rotation bound against the linear model's validity limit.
+fn validity_md(b: &PerStroke, setup: &Setup) -> String {
     let largest_rotation = b
         .quantities
         .iter()
@@ -139,16 +160,20 @@ pub fn md(
         .flat_map(|q| q.rest.iter().chain(&q.steady).map(|e| e.value.abs()))
         .fold(0.0, f64::max);
     let limit = setup.boom.validity_limit.to_degrees();
-    s.push_str(&format!(
+    format!(
         "\nThe largest rotation bound is {largest_rotation:.3}°, {} the validity limit ±{limit}° of the linear model.\n",
         if largest_rotation <= limit { "within" } else { "OUTSIDE" }
-    ));
+    )
+}
+
+/// The ellipsoid's tip bounds beside the per-stroke bound, and which is larger and why.
+fn ellipsoid_md(b: &PerStroke, ellipsoid: &Ellipsoid) -> String {
     let tip = &b.quantities[0];
     let extent = |lo: f64, hi: f64| lo.abs().max(hi.abs());
     let steady_of = |x: Option<f64>| x.map_or("—".to_string(), |v| format!("±{v:.4} m"));
     let ((rest_all, steady_all), (rest_phys, steady_phys)) =
         (ellipsoid.with_allowance, ellipsoid.physical);
-    s.push_str(&format!(
+    format!(
         "\nBeside the ellipsoid's bound (the paper's interval process): the tip from rest [{:.4}, {:.4}] m with the allowance, [{:.4}, {:.4}] m from the physical ranges alone; in steady pumping {} and {}. {}\n\n",
         rest_all.0, rest_all.1, rest_phys.0, rest_phys.1,
         steady_of(steady_all), steady_of(steady_phys),
@@ -157,38 +182,45 @@ pub fn md(
             (extent(rest_phys.0, rest_phys.1), steady_phys),
             (extent(rest_all.0, rest_all.1), steady_all),
         ),
-    ));
-    if !replays.is_empty() {
+    )
+}
+
+/// The replays of the bounds' pump histories through the FMUs: the verdict and the table.
+fn replays_md(b: &PerStroke, replays: &[Replayed]) -> String {
+    let mut s = format!(
+        "Attained: **{}** — for each quantity its upper bound's pump history (the strokes' maximisers) run through the FMUs: from rest as a PipelineForce force table (`per_stroke/<quantity>_rest.csv`) read by the PipelineForce FMU, whose forces drive the Boom FMU; in steady pumping the {} summed strokes (`per_stroke/<quantity>_steady_strokes.csv`) driving the Boom FMU directly. Tolerance {ATTAINED_TOLERANCE:e} of the half-width.\n\n| quantity | run | at t (s) | bound | FMU response | relative error | PipelineForce − table (N) | steps |\n|---|---|---|---|---|---|---|---|\n",
+        if attained(replays) { "PASS" } else { "FAIL" },
+        b.strokes_summed,
+    );
+    for r in replays {
         s.push_str(&format!(
-            "Attained: **{}** — for each quantity its upper bound's pump history (the strokes' maximisers) run through the FMUs: from rest as a PipelineForce force table (`per_stroke/<quantity>_rest.csv`) read by the PipelineForce FMU, whose forces drive the Boom FMU; in steady pumping the {} summed strokes (`per_stroke/<quantity>_steady_strokes.csv`) driving the Boom FMU directly. Tolerance {ATTAINED_TOLERANCE:e} of the half-width.\n\n| quantity | run | at t (s) | bound | FMU response | relative error | PipelineForce − table (N) | steps |\n|---|---|---|---|---|---|---|---|\n",
-            if attained(replays) { "PASS" } else { "FAIL" },
-            b.strokes_summed,
+            "| {} ({}) | {} | {:.2} | {:.6} | {:.6} | {:.1e} | {} | {} |\n",
+            r.quantity,
+            r.unit,
+            if r.rest {
+                "from rest"
+            } else {
+                "steady pumping"
+            },
+            r.time,
+            r.bound,
+            r.response,
+            r.relative_error,
+            if r.table_difference.is_nan() {
+                "—".to_string()
+            } else {
+                format!("{:.1e}", r.table_difference)
+            },
+            r.steps
         ));
-        for r in replays {
-            s.push_str(&format!(
-                "| {} ({}) | {} | {:.2} | {:.6} | {:.6} | {:.1e} | {} | {} |\n",
-                r.quantity,
-                r.unit,
-                if r.rest {
-                    "from rest"
-                } else {
-                    "steady pumping"
-                },
-                r.time,
-                r.bound,
-                r.response,
-                r.relative_error,
-                if r.table_difference.is_nan() {
-                    "—".to_string()
-                } else {
-                    format!("{:.1e}", r.table_difference)
-                },
-                r.steps
-            ));
-        }
-        s.push('\n');
     }
-    s.push_str(&format!(
+    s.push('\n');
+    s
+}
+
+/// How the search finds each stroke's extremes, its resolution and its work.
+fn search_md(b: &PerStroke) -> String {
+    format!(
         "The search: each stroke's extremes over the flow stall are exact (at its ends: the load is the stall's factor s/(1 − s t_c/(2T)), positive and increasing in s, times a function of t_c alone); over the changeover time a search on {} cells of at most {} ms between the points where a communication point enters the changeover, refined on the load itself by Newton's method to 1e-13 s, every extreme evaluated with the PipelineForce's own rate. With cells half as wide the tip's four extremes move by {:.1e} of the bound's width. Steady pumping sums the last {} strokes ({} steps of {:.4} s each; the tail left out is at most {:.1e} of the bound, below {TAIL:e}, by the slowest mode's decay per stroke). Work: {} node evaluations, {} refinements, {} exact evaluations (its time: the timings below).\n\n",
         b.cells.0,
         b.cells.1 * 1e3,
@@ -200,12 +232,15 @@ pub fn md(
         b.cost.node_evaluations,
         b.cost.refinements,
         b.cost.exact_evaluations,
-    ));
-    s.push_str(&format!(
+    )
+}
+
+/// What the bound leaves out: the flow's level between strokes, a flow varying per stroke.
+fn left_out_md(setup: &Setup) -> String {
+    format!(
         "What it leaves out: each stroke delivers q̄ T, so the flow's level between changeovers is each stroke's own, q̄/(1 − s t_c/(2T)); between strokes of different parameters it changes by up to {:.1} % of q̄ (the box's extremes), a change the model takes up without a load of its own, as the PipelineForce's load is the plug inertia of the changeover alone. The mean flow does not vary per stroke: a flow that changes between strokes accelerates the whole line between them, a load of two neighbouring strokes that this separable bound does not cover (`--per-stroke flow` is refused).\n",
         100.0 * level_change(setup)
-    ));
-    s
+    )
 }
 
 /// Which of the two bounds is larger, from rest and in steady pumping, and why: the tip's
