@@ -20,8 +20,8 @@
 use crate::envelope::evaluate::{prepare, Point, Prepared};
 use crate::error::{Error, Result};
 use crate::naming::component_settings;
-use crate::naming::{BOOM, PF};
-use crate::study::{column, run_once};
+use crate::naming::PF;
+use crate::study::{column, run_once, without_sample};
 use boom_model::steady::{steady_midpoint, steady_state};
 use boom_model::DOF;
 use cosim::fmu_cache::FmuCache;
@@ -372,9 +372,7 @@ fn check_point(
     cosim::interrupt::check()?;
     let mut s = study.overrides.to_vec();
     s.extend(settings.iter().cloned());
-    let mut cosim = s.clone();
-    cosim.push(Setting::new(BOOM, "bounds_enabled", "false"));
-    cosim.push(Setting::new(PF, "sample_enabled", "false"));
+    let cosim = without_sample(&s, false);
     let series = run_once(study.spec, study.cache, &cosim, study.run, &study.names)
         .map_err(|e| Error::run(format!("box check, {text}"), e))?;
     let rest = contain(

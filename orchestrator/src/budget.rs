@@ -23,9 +23,9 @@
 
 use crate::envelope::evaluate::PointResult;
 use crate::error::{Error, Result};
-use crate::naming::component_settings;
+use crate::naming::{component_settings, CORR_CROSS, CORR_TIME};
 use crate::naming::{BOOM, PF};
-use crate::study::{column, run_once};
+use crate::study::{column, run_once, without_sample};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::series::Series;
@@ -342,7 +342,7 @@ fn process_cases(pf: &[(String, String)], table: bool) -> Result<Vec<Case>> {
     let mut out = Vec::new();
     if !table {
         let mut settings = vec![no_allowance()];
-        settings.extend(both("corr_cross", 1.0));
+        settings.extend(both(CORR_CROSS, 1.0));
         out.push(Case {
             label: "the physical ranges alone, no allowance, the six loads one process (corr_cross = 1, as the section balance makes them)".into(),
             id: "physical:corr_cross=1".into(),
@@ -354,9 +354,9 @@ fn process_cases(pf: &[(String, String)], table: bool) -> Result<Vec<Case>> {
         label: "everything, the six loads one process (corr_cross = 1)".into(),
         id: "corr_cross=1".into(),
         kind: Kind::Process,
-        settings: both("corr_cross", 1.0).to_vec(),
+        settings: both(CORR_CROSS, 1.0).to_vec(),
     });
-    let corr_time = real(pf, PF, "corr_time")?;
+    let corr_time = real(pf, PF, CORR_TIME)?;
     for factor in [0.5, 2.0] {
         out.push(Case {
             label: format!(
@@ -366,7 +366,7 @@ fn process_cases(pf: &[(String, String)], table: bool) -> Result<Vec<Case>> {
             ),
             id: format!("corr_time:{factor}"),
             kind: Kind::Process,
-            settings: both("corr_time", factor * corr_time).to_vec(),
+            settings: both(CORR_TIME, factor * corr_time).to_vec(),
         });
     }
     Ok(out)
@@ -488,9 +488,7 @@ pub fn compute(
                 let (from_rest, steady) = if case.kind == Kind::Everything {
                     (FromRest::of(everything.0)?, everything.1.cloned())
                 } else {
-                    let mut bounds = settings.clone();
-                    bounds.push(Setting::new(BOOM, "bounds_enabled", "true"));
-                    bounds.push(Setting::new(PF, "sample_enabled", "false"));
+                    let bounds = without_sample(&settings, true);
                     let series = run_once(spec, cache, &bounds, run, &columns())
                         .map_err(|e| Error::run(format!("budget, {}", case.label), e))?;
                     (FromRest::of(&series)?, steady(spec, cache, &settings)?)

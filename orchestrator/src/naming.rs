@@ -24,6 +24,36 @@ pub const BOOM: &str = "boom";
 /// The PipelineForce's component name in the boom-pumping system.
 pub const PF: &str = "pf";
 
+/// The Boom's switch of its bound outputs (off: a plain response).
+pub const BOUNDS_ENABLED: &str = "bounds_enabled";
+
+/// The PipelineForce's switch of its sampled load (off: the midpoint load).
+pub const SAMPLE_ENABLED: &str = "sample_enabled";
+
+/// The PipelineForce's seed of the sampled load.
+pub const SAMPLE_SEED: &str = "sample_seed";
+
+/// The PipelineForce's force table (a file; empty: the load model).
+pub const FORCE_TABLE: &str = "force_table";
+
+/// The force process's correlation time (s), a parameter of both components.
+pub const CORR_TIME: &str = "corr_time";
+
+/// The force process's correlation across the six loads, a parameter of both components.
+pub const CORR_CROSS: &str = "corr_cross";
+
+/// The load midpoints per bend (an array: the PipelineForce's outputs, the Boom's inputs).
+pub const F_MID: &str = "F_mid";
+
+/// The load radii per bend (an array: the PipelineForce's outputs, the Boom's inputs).
+pub const F_RAD: &str = "F_rad";
+
+/// The horizontal components of the load directions per bend (an array of both components).
+pub const DIR_X: &str = "dir_x";
+
+/// The vertical components of the load directions per bend (an array of both components).
+pub const DIR_Z: &str = "dir_z";
+
 /// `(base, first 2.0 index, count)` of every indexed run of an FMU's 2.0 description.
 type Arrays = &'static [(&'static str, u32, usize)];
 
@@ -168,6 +198,28 @@ mod tests {
             .insert("pf".into(), pipeline_force_model::starts::ARRAYS);
         n.fmi3.insert("boom".into(), boom_model::starts::ARRAYS);
         n
+    }
+
+    #[test]
+    fn the_variable_names_are_the_models() {
+        let known = |starts: &[(&str, &str)], arrays: Arrays, name: &str| {
+            starts.iter().any(|(n, _)| *n == name) || arrays.iter().any(|(b, _, _)| *b == name)
+        };
+        let boom = |n| known(boom_model::starts::STARTS, boom_model::starts::ARRAYS, n);
+        let pf = |n| {
+            known(
+                pipeline_force_model::starts::STARTS,
+                pipeline_force_model::starts::ARRAYS,
+                n,
+            )
+        };
+        assert!(boom(BOUNDS_ENABLED));
+        for n in [SAMPLE_ENABLED, SAMPLE_SEED, FORCE_TABLE] {
+            assert!(pf(n), "{n}");
+        }
+        for n in [CORR_TIME, CORR_CROSS, F_MID, F_RAD, DIR_X, DIR_Z] {
+            assert!(boom(n) && pf(n), "{n}");
+        }
     }
 
     #[test]

@@ -9,7 +9,7 @@
 //! Component names expected in the system: `boom` (the Boom FMU) and `pf` (PipelineForce).
 
 use crate::error::{Error, Result};
-use crate::naming::Naming;
+use crate::naming::{Naming, BOUNDS_ENABLED, SAMPLE_ENABLED, SAMPLE_SEED};
 use crate::naming::{BOOM, PF};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::{self, Algorithm, RunOptions, Simulation};
@@ -258,11 +258,18 @@ fn check_counts(opts: &StudyOptions) -> Result<()> {
 
 /// The bounds run: the study's settings with the bounds on and no sample.
 fn bounds_run(spec: &SystemSpec, cache: &FmuCache, opts: &StudyOptions) -> Result<Series> {
-    let mut bound_overrides = opts.overrides.clone();
-    bound_overrides.push(Setting::new(BOOM, "bounds_enabled", "true"));
-    // the bounds do not depend on the sample; skip computing one
-    bound_overrides.push(Setting::new(PF, "sample_enabled", "false"));
+    let bound_overrides = without_sample(&opts.overrides, true);
     run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())
+}
+
+/// `overrides` with the Boom's bounds on (`bounds`) or off and no sample: the settings of a
+/// bounds run or of a plain deterministic run.
+pub fn without_sample(overrides: &[Setting], bounds: bool) -> Vec<Setting> {
+    let mut o = overrides.to_vec();
+    o.push(Setting::new(BOOM, BOUNDS_ENABLED, bounds.to_string()));
+    // the bounds do not depend on the sample; skip computing one
+    o.push(Setting::new(PF, SAMPLE_ENABLED, "false"));
+    o
 }
 
 /// Checks the seeds of the samples; the error names the option.
@@ -295,9 +302,9 @@ fn seed_of(opts: &StudyOptions, s: usize) -> u64 {
 /// The settings of the sample of `seed`: the study's, the bounds off, sampling on.
 fn sample_overrides(opts: &StudyOptions, seed: u64) -> Vec<Setting> {
     let mut o = opts.overrides.clone();
-    o.push(Setting::new(BOOM, "bounds_enabled", "false"));
-    o.push(Setting::new(PF, "sample_enabled", "true"));
-    o.push(Setting::new(PF, "sample_seed", seed.to_string()));
+    o.push(Setting::new(BOOM, BOUNDS_ENABLED, "false"));
+    o.push(Setting::new(PF, SAMPLE_ENABLED, "true"));
+    o.push(Setting::new(PF, SAMPLE_SEED, seed.to_string()));
     o
 }
 
@@ -449,7 +456,7 @@ fn branch(
 ) -> Result<Series> {
     let tb = *prefix.times.last().expect("warm-up recorded");
     sim.restore_states(states, tb)?;
-    sim.set_now(PF, "sample_seed", &seed.to_string())?;
+    sim.set_now(PF, SAMPLE_SEED, &seed.to_string())?;
     let mut out = prefix.clone();
     if let Some(end) = master::advance(
         sim,

@@ -3,7 +3,7 @@
 //! complete or absent; an interrupted or failed study leaves no DIR).
 
 use crate::error::{file_error, Error, Result};
-use crate::naming::{BOOM, PF};
+use crate::naming::{BOOM, CORR_CROSS, CORR_TIME, FORCE_TABLE, PF};
 use crate::plot::{figure5, figure6, Figure};
 use crate::report::{
     envelope_csv, report_md, table8, table8_csv, table8_md, Findings, StudyConfig,
@@ -42,7 +42,7 @@ fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
             .find(|(cc, nn, _, _)| cc == c && nn == n)
             .map(|r| r.2.clone())
     };
-    let mut shared: Vec<String> = vec!["corr_time".into(), "corr_cross".into()];
+    let mut shared: Vec<String> = vec![CORR_TIME.into(), CORR_CROSS.into()];
     shared.extend((2..=7).map(|i| format!("l[{i}]")));
     for n in shared {
         if let (Some(b), Some(p)) = (value(BOOM, &n), value(PF, &n)) {
@@ -78,7 +78,7 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
     let text = std::fs::read_to_string(table)
         .map_err(|e| file_error(table, format!("cannot read the force table: {e}")))?;
     let path = std::fs::canonicalize(table).map_err(|e| file_error(table, e.to_string()))?;
-    let mut out = vec![Setting::new(PF, "force_table", path.display().to_string())];
+    let mut out = vec![Setting::new(PF, FORCE_TABLE, path.display().to_string())];
     let mut pose = None;
     for (key, value) in pipeline_force_model::table::table_parameters(&text) {
         if key == "pose" {
@@ -90,7 +90,7 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
             continue;
         }
         let components: &[&str] = match key.as_str() {
-            "corr_time" | "corr_cross" => &[BOOM, PF],
+            CORR_TIME | CORR_CROSS => &[BOOM, PF],
             "table_periodic" | "table_rel_radius" | "force_model" => &[PF],
             _ if !TABLE_NOTES.contains(&key.as_str()) => {
                 return Err(file_error(
@@ -233,7 +233,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
         check_table_pose(table, pose, &parameters)?;
     }
     for iv in &intervals {
-        let shared = ["corr_time", "corr_cross", "l"];
+        let shared = [CORR_TIME, CORR_CROSS, "l"];
         if shared.contains(&iv.name.as_str()) {
             return Err(Error::Input(format!(
                 "--param-interval {}.{}: {} is read by both components; intervals on shared parameters are not supported",
@@ -287,9 +287,7 @@ fn compute(
     let runs = run_study(spec, &mut case.cache, &opts, |k| progress(k, samples))?;
     let cache = &case.cache;
     // one deterministic run for the timings: bounds off, no sample
-    let mut plain = overrides.clone();
-    plain.push(Setting::new(BOOM, "bounds_enabled", "false"));
-    plain.push(Setting::new(PF, "sample_enabled", "false"));
+    let plain = crate::study::without_sample(overrides, false);
     let t = std::time::Instant::now();
     run_once(spec, cache, &plain, run, &["boom.theta_mid[3]".to_string()])?;
     let one_run = t.elapsed().as_secs_f64();

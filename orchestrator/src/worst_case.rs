@@ -16,8 +16,8 @@
 //! the part that is the nonlinearity alone (the same integrator on the linearised equations).
 
 use crate::error::{Error, Result};
-use crate::naming::BOOM;
 use crate::naming::{component_settings, Naming};
+use crate::naming::{BOOM, BOUNDS_ENABLED, DIR_X, DIR_Z, F_MID, F_RAD};
 use crate::study::column;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::params::BoomParams;
@@ -146,11 +146,11 @@ pub fn worst_cases(
     bounds: &Series,
 ) -> Result<WorstCases> {
     let params = boom_params(spec, cache, overrides)?;
-    let mid = joint_rows(bounds, "F_mid")?;
-    let (dx, dz) = (joint_rows(bounds, "dir_x")?, joint_rows(bounds, "dir_z")?);
+    let mid = joint_rows(bounds, F_MID)?;
+    let (dx, dz) = (joint_rows(bounds, DIR_X)?, joint_rows(bounds, DIR_Z)?);
     let history = HeldHistory {
         times: bounds.times.clone(),
-        radius: joint_rows(bounds, "F_rad")?,
+        radius: joint_rows(bounds, F_RAD)?,
         directions: dx
             .iter()
             .zip(&dz)
@@ -258,7 +258,7 @@ fn replay_worst_case(
 ) -> Result<Series> {
     let mut headers = Vec::new();
     let mut sources = Vec::new();
-    for base in ["F_mid", "F_rad", "dir_x", "dir_z"] {
+    for base in [F_MID, F_RAD, DIR_X, DIR_Z] {
         for j in 2..=7 {
             headers.push(format!("{base}[{j}]"));
             sources.push(bounds.col(&format!("pf.{base}[{j}]"))?);
@@ -302,7 +302,7 @@ pub fn replay_boom(
     columns: &[String],
 ) -> Result<Series> {
     let mut o = overrides.to_vec();
-    o.push(Setting::new(BOOM, "bounds_enabled", "false"));
+    o.push(Setting::new(BOOM, BOUNDS_ENABLED, "false"));
     let (times, rows) = (inputs.times, inputs.rows);
     replay_alone(
         spec,

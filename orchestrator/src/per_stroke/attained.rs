@@ -15,7 +15,7 @@
 use super::setup::Setup;
 use super::{Attained, PerStroke, QuantityBound};
 use crate::error::{Error, Result};
-use crate::naming::{BOOM, PF};
+use crate::naming::{BOOM, BOUNDS_ENABLED, DIR_X, DIR_Z, FORCE_TABLE, F_MID, PF, SAMPLE_ENABLED};
 use crate::worst_case::{replay_alone, Grid};
 use boom_model::BENDS;
 use cosim::fmu_cache::FmuCache;
@@ -141,7 +141,7 @@ pub fn strokes_csv(setup: &Setup, q: &QuantityBound, e: &Attained, b: &PerStroke
 
 /// The Boom's inputs of a replay that change: F_mid[2..7].
 fn boom_headers() -> Vec<String> {
-    (2..=7).map(|j| format!("F_mid[{j}]")).collect()
+    (2..=7).map(|j| format!("{F_MID}[{j}]")).collect()
 }
 
 /// The column of `quantity`'s midpoint in the Boom.
@@ -163,16 +163,16 @@ fn boom_response(
     force: &dyn Fn(usize) -> [f64; BENDS],
 ) -> Result<f64> {
     let mut o = overrides.to_vec();
-    o.push(Setting::new(BOOM, "bounds_enabled", "false"));
+    o.push(Setting::new(BOOM, BOUNDS_ENABLED, "false"));
     for (j, d) in (2..=7).zip(&setup.directions) {
         o.push(Setting::new(
             BOOM,
-            format!("dir_x[{j}]"),
+            format!("{DIR_X}[{j}]"),
             format!("{:?}", d[0]),
         ));
         o.push(Setting::new(
             BOOM,
-            format!("dir_z[{j}]"),
+            format!("{DIR_Z}[{j}]"),
             format!("{:?}", d[1]),
         ));
     }
@@ -217,10 +217,10 @@ pub fn replay_rest(
     let mut o = overrides.to_vec();
     o.push(Setting::new(
         PF,
-        "force_table",
+        FORCE_TABLE,
         file.path().display().to_string(),
     ));
-    o.push(Setting::new(PF, "sample_enabled", "false"));
+    o.push(Setting::new(PF, SAMPLE_ENABLED, "false"));
     let angles = {
         let chain = boom_model::kinematics::Chain::new(&setup.boom.length, &setup.boom.pose);
         chain.section_angles().map(f64::to_degrees)
