@@ -22,13 +22,14 @@
 //! bound.
 
 use crate::envelope::evaluate::PointResult;
-use crate::naming::component_settings;
+use crate::error::{Error, Result};
+use crate::naming::{component_settings, CORR_CROSS, CORR_TIME};
 use crate::naming::{BOOM, PF};
-use crate::study::{column, run_once};
-use cosim::error::{Error, Result};
+use crate::study::{column, run_once, without_sample};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::series::Series;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use model_params::{Named, Parameters};
 use pipeline_force_model::params::{PipelineParams, ALLOWANCE, RANGES};
@@ -58,7 +59,7 @@ pub struct Case {
     /// Which kind.
     pub kind: Kind,
     /// Settings on top of the study's: (component, variable, value).
-    pub settings: Vec<(String, String, String)>,
+    pub settings: Vec<Setting>,
 }
 
 /// The figures of one bounds run from rest.
@@ -169,7 +170,7 @@ impl Budget {
 fn real(settings: &[(String, String)], component: &str, name: &str) -> Result<f64> {
     Named(settings.to_vec())
         .real(name)
-        .map_err(|e| Error::System(format!("{component}: {e}")))
+        .map_err(|e| Error::parameters(component, e))
 }
 
 /// " unit", or nothing for a dimensionless quantity.
@@ -186,64 +187,121 @@ fn text(x: f64) -> String {
     format!("{x:?}")
 }
 
-/// The cases of the budget for the study's settings of the two components.
+/// The cases of the budget for the study's settings of the two components: everything,
+/// then each source alone (not for a force table), the force process's assumptions and the
+/// boom's damping.
 pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<Case>, Sources)> {
     let params = PipelineParams::from_parameters(&Named(pf.to_vec()))
-        .map_err(|e| Error::System(format!("pf: {e}")))?;
-    let entering = params.entering_ranges();
+        .map_err(|e| Error::parameters(PF, e))?;
     let allowance = real(pf, PF, ALLOWANCE)?;
-    let setting = |n: String, x: f64| (PF.to_string(), n, text(x));
-    let mut ranges = Vec::new();
-    let mut not_entering = Vec::new();
-    let mut collapse = Vec::new();
-    for (name, unit) in RANGES {
-        let (lo, hi) = (
-            real(pf, PF, &format!("{name}_lower"))?,
-            real(pf, PF, &format!("{name}_upper"))?,
-        );
-        let mid = 0.5 * (lo + hi);
-        collapse.push((
-            name,
-            [
-                setting(format!("{name}_lower"), mid),
-                setting(format!("{name}_upper"), mid),
-            ],
-        ));
-        if entering.contains(&name) {
-            let unit = if unit == "1" { "" } else { unit };
-            ranges.push((name.to_string(), lo, hi, unit.to_string()));
-        } else if lo != hi && params.force_table.is_empty() {
-            not_entering.push(name.to_string());
-        }
-    }
-    // every range collapsed but `keep`
-    let all_but = |keep: Option<&str>| -> Vec<(String, String, String)> {
-        collapse
-            .iter()
-            .filter(|(n, _)| Some(*n) != keep)
-            .flat_map(|(_, s)| s.iter().cloned())
-            .collect()
-    };
-    let no_allowance_setting = || setting(ALLOWANCE.to_string(), 0.0);
-    let no_allowance = no_allowance_setting();
+    let read = read_ranges(pf, &params)?;
+    let table = !params.force_table.is_empty();
     let mut out = vec![Case {
         label: "everything (the study)".into(),
         id: "everything".into(),
         kind: Kind::Everything,
         settings: vec![],
     }];
-    let table = !params.force_table.is_empty();
     if !table {
-        out.push(Case {
+        out.extend(source_cases(&read, allowance));
+    }
+    out.extend(process_cases(pf, table)?);
+    out.extend(damping_cases(boom)?);
+    Ok((
+        out,
+        Sources {
+            ranges: read.ranges,
+            not_entering: read.not_entering,
+            allowance,
+            force_table: table,
+        },
+    ))
+}
+
+/// The PipelineForce's ranges as the budget reads them.
+struct ReadRanges {
+    /// The ranges that enter the load model: (base name, lower, upper, unit).
+    ranges: Vec<(String, f64, f64, String)>,
+    /// The ranges that do not enter it although they are wide (base names).
+    not_entering: Vec<String>,
+    /// Each range's settings that collapse it to its midpoint, by base name.
+    collapse: Vec<(&'static str, [Setting; 2])>,
+}
+
+/// A PipelineForce setting of `name` to `x`.
+fn pf_setting(name: String, x: f64) -> Setting {
+    Setting::new(PF, name, text(x))
+}
+
+/// The setting that removes the allowance.
+fn no_allowance() -> Setting {
+    pf_setting(ALLOWANCE.to_string(), 0.0)
+}
+
+/// "halved" or "doubled", as `factor` is below 1 or not.
+fn halved_or_doubled(factor: f64) -> &'static str {
+    if factor < 1.0 {
+        "halved"
+    } else {
+        "doubled"
+    }
+}
+
+/// Reads every range of the PipelineForce's settings `pf` (`params`: them read): which enter
+/// the load model, which do not, and the settings collapsing each.
+fn read_ranges(pf: &[(String, String)], params: &PipelineParams) -> Result<ReadRanges> {
+    let entering = params.entering_ranges();
+    let mut read = ReadRanges {
+        ranges: Vec::new(),
+        not_entering: Vec::new(),
+        collapse: Vec::new(),
+    };
+    for (name, unit) in RANGES {
+        let (lo, hi) = (
+            real(pf, PF, &format!("{name}_lower"))?,
+            real(pf, PF, &format!("{name}_upper"))?,
+        );
+        let mid = 0.5 * (lo + hi);
+        read.collapse.push((
+            name,
+            [
+                pf_setting(format!("{name}_lower"), mid),
+                pf_setting(format!("{name}_upper"), mid),
+            ],
+        ));
+        if entering.contains(&name) {
+            let unit = if unit == "1" { "" } else { unit };
+            read.ranges
+                .push((name.to_string(), lo, hi, unit.to_string()));
+        } else if lo != hi && params.force_table.is_empty() {
+            read.not_entering.push(name.to_string());
+        }
+    }
+    Ok(read)
+}
+
+/// The sources alone: the allowance alone, the physical ranges alone, each range alone and
+/// no uncertainty (`allowance`: its value, N).
+fn source_cases(read: &ReadRanges, allowance: f64) -> Vec<Case> {
+    // every range collapsed but `keep`
+    let all_but = |keep: Option<&str>| -> Vec<Setting> {
+        read.collapse
+            .iter()
+            .filter(|(n, _)| Some(*n) != keep)
+            .flat_map(|(_, s)| s.iter().cloned())
+            .collect()
+    };
+    let mut out = vec![
+        Case {
             label: format!("the allowance alone ({ALLOWANCE} = {allowance} N)"),
             id: "allowance".into(),
             kind: Kind::Sources,
             settings: all_but(None),
-        });
-        out.push(Case {
+        },
+        Case {
             label: format!(
                 "the physical ranges alone ({}), no allowance",
-                ranges
+                read.ranges
                     .iter()
                     .map(|r| r.0.as_str())
                     .collect::<Vec<_>>()
@@ -251,34 +309,40 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
             ),
             id: "physical".into(),
             kind: Kind::Sources,
-            settings: vec![no_allowance.clone()],
-        });
-        for (name, lo, hi, unit) in &ranges {
-            let mut settings = all_but(Some(name));
-            settings.push(no_allowance.clone());
-            out.push(Case {
-                label: format!("{name} alone [{lo}, {hi}]{}", spaced(unit)),
-                id: format!("range:{name}"),
-                kind: Kind::Sources,
-                settings,
-            });
-        }
-        let mut settings = all_but(None);
-        settings.push(no_allowance);
+            settings: vec![no_allowance()],
+        },
+    ];
+    for (name, lo, hi, unit) in &read.ranges {
+        let mut settings = all_but(Some(name));
+        settings.push(no_allowance());
         out.push(Case {
-            label:
-                "no uncertainty: the nominal load alone (every range at its midpoint, no allowance)"
-                    .into(),
-            id: "midpoint".into(),
+            label: format!("{name} alone [{lo}, {hi}]{}", spaced(unit)),
+            id: format!("range:{name}"),
             kind: Kind::Sources,
             settings,
         });
     }
-    // the force process's own assumptions, set for both components (they must agree)
-    let both = |name: &str, x: f64| [BOOM, PF].map(|c| (c.to_string(), name.to_string(), text(x)));
+    let mut settings = all_but(None);
+    settings.push(no_allowance());
+    out.push(Case {
+        label: "no uncertainty: the nominal load alone (every range at its midpoint, no allowance)"
+            .into(),
+        id: "midpoint".into(),
+        kind: Kind::Sources,
+        settings,
+    });
+    out
+}
+
+/// The force process's own assumptions, set for both components (they must agree): the six
+/// loads one process (also with the physical ranges alone, not for a force `table`), the
+/// correlation time halved and doubled.
+fn process_cases(pf: &[(String, String)], table: bool) -> Result<Vec<Case>> {
+    let both = |name: &str, x: f64| [BOOM, PF].map(|c| Setting::new(c, name, text(x)));
+    let mut out = Vec::new();
     if !table {
-        let mut settings = vec![no_allowance_setting()];
-        settings.extend(both("corr_cross", 1.0));
+        let mut settings = vec![no_allowance()];
+        settings.extend(both(CORR_CROSS, 1.0));
         out.push(Case {
             label: "the physical ranges alone, no allowance, the six loads one process (corr_cross = 1, as the section balance makes them)".into(),
             id: "physical:corr_cross=1".into(),
@@ -290,50 +354,49 @@ pub fn cases(boom: &[(String, String)], pf: &[(String, String)]) -> Result<(Vec<
         label: "everything, the six loads one process (corr_cross = 1)".into(),
         id: "corr_cross=1".into(),
         kind: Kind::Process,
-        settings: both("corr_cross", 1.0).to_vec(),
+        settings: both(CORR_CROSS, 1.0).to_vec(),
     });
-    let corr_time = real(pf, PF, "corr_time")?;
+    let corr_time = real(pf, PF, CORR_TIME)?;
     for factor in [0.5, 2.0] {
         out.push(Case {
             label: format!(
                 "everything, the correlation time {} ({} s)",
-                if factor < 1.0 { "halved" } else { "doubled" },
+                halved_or_doubled(factor),
                 factor * corr_time
             ),
             id: format!("corr_time:{factor}"),
             kind: Kind::Process,
-            settings: both("corr_time", factor * corr_time).to_vec(),
+            settings: both(CORR_TIME, factor * corr_time).to_vec(),
         });
     }
-    for factor in [0.5, 2.0] {
-        out.push(Case {
-            label: format!(
-                "everything, the boom's damping {}",
-                if factor < 1.0 { "halved" } else { "doubled" }
-            ),
-            id: format!("damping:{factor}"),
-            kind: Kind::Damping,
-            settings: damping_scaled(boom, factor)?,
-        });
-    }
-    Ok((
-        out,
-        Sources {
-            ranges,
-            not_entering,
-            allowance,
-            force_table: table,
-        },
-    ))
+    Ok(out)
+}
+
+/// The boom's damping halved and doubled (`boom`: its settings).
+fn damping_cases(boom: &[(String, String)]) -> Result<Vec<Case>> {
+    [0.5, 2.0]
+        .into_iter()
+        .map(|factor| {
+            Ok(Case {
+                label: format!(
+                    "everything, the boom's damping {}",
+                    halved_or_doubled(factor)
+                ),
+                id: format!("damping:{factor}"),
+                kind: Kind::Damping,
+                settings: damping_scaled(boom, factor)?,
+            })
+        })
+        .collect()
 }
 
 /// The Boom settings that scale its damping by `factor`: the joint dampers c[2..7]
 /// (damping_model = 0), or the α in use of C = α M (damping_model = 1: damping_alpha set to
 /// factor × α, the target ratio cleared, so that α may exceed what a ratio below 1 gives).
-fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<(String, String, String)>> {
+fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<Setting>> {
     let params = boom_model::params::BoomParams::from_parameters(&Named(boom.to_vec()))
-        .map_err(|e| Error::System(format!("boom: {e}")))?;
-    let set = |name: String, x: f64| (BOOM.to_string(), name, text(x));
+        .map_err(|e| Error::parameters(BOOM, e))?;
+    let set = |name: String, x: f64| Setting::new(BOOM, name, text(x));
     if params.damping_model == boom_model::params::DampingModel::Joints {
         return Ok((2..=7)
             .map(|i| set(format!("c[{i}]"), factor * params.damping[i - 1]))
@@ -341,7 +404,7 @@ fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<(String,
     }
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
     let alpha = boom_model::structure::Structure::new(&params, &chain)
-        .map_err(|e| Error::System(format!("boom: {e}")))?
+        .map_err(|e| Error::parameters(BOOM, e))?
         .mass_damping_alpha;
     Ok(vec![
         set("damping_alpha".into(), factor * alpha),
@@ -363,7 +426,7 @@ fn columns() -> Vec<String> {
 pub fn steady(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
 ) -> Result<Option<PointResult>> {
     let env = crate::envelope::study_default_run(spec, cache, overrides)?;
     steady_of(&env)
@@ -372,7 +435,7 @@ pub fn steady(
 /// The steady pumping at the default pose of an envelope run (None with a force table).
 pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
     let pf = PipelineParams::from_parameters(&Named(env.case().pf.clone()))
-        .map_err(|e| Error::System(format!("pf: {e}")))?;
+        .map_err(|e| Error::parameters(PF, e))?;
     if !pf.force_table.is_empty() {
         return Ok(None);
     }
@@ -389,15 +452,10 @@ pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
 }
 
 /// The first mode's damping ratio of the Boom with `overrides`.
-fn first_mode_damping(
-    spec: &SystemSpec,
-    cache: &FmuCache,
-    overrides: &[(String, String, String)],
-) -> Result<f64> {
+fn first_mode_damping(spec: &SystemSpec, cache: &FmuCache, overrides: &[Setting]) -> Result<f64> {
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
-    let structure =
-        boom_model::structure::Structure::new(&params, &chain).map_err(Error::System)?;
+    let structure = boom_model::structure::Structure::new(&params, &chain).map_err(Error::Model)?;
     Ok(structure.modes()[0].damping)
 }
 
@@ -406,7 +464,7 @@ fn first_mode_damping(
 pub fn compute(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     run: &RunOptions,
     everything: (&Series, Option<&PointResult>),
     jobs: usize,
@@ -418,7 +476,7 @@ pub fn compute(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
+        .map_err(|source| Error::Threads { jobs, source })?;
     let rows: Vec<Row> = pool.install(|| {
         cases
             .into_par_iter()
@@ -430,11 +488,9 @@ pub fn compute(
                 let (from_rest, steady) = if case.kind == Kind::Everything {
                     (FromRest::of(everything.0)?, everything.1.cloned())
                 } else {
-                    let mut bounds = settings.clone();
-                    bounds.push((BOOM.into(), "bounds_enabled".into(), "true".into()));
-                    bounds.push((PF.into(), "sample_enabled".into(), "false".into()));
+                    let bounds = without_sample(&settings, true);
                     let series = run_once(spec, cache, &bounds, run, &columns())
-                        .map_err(|e| Error::System(format!("budget, {}: {e}", case.label)))?;
+                        .map_err(|e| Error::run(format!("budget, {}", case.label), e))?;
                     (FromRest::of(&series)?, steady(spec, cache, &settings)?)
                 };
                 Ok(Row {
@@ -476,7 +532,7 @@ pub fn csv(b: &Budget) -> String {
             r.case
                 .settings
                 .iter()
-                .map(|(c, n, v)| format!("{c}.{n}={v}"))
+                .map(|s| format!("{}.{}={}", s.component, s.variable, s.value))
                 .collect::<Vec<_>>()
                 .join(";"),
             num(r.zeta1),
@@ -675,8 +731,8 @@ mod tests {
         let get = |id: &str, name: &str| {
             settings(id)
                 .iter()
-                .find(|(_, n, _)| n == name)
-                .map(|(c, _, v)| (c.clone(), v.clone()))
+                .find(|s| s.variable == name)
+                .map(|s| (s.component.clone(), s.value.clone()))
         };
         let pf_value = |v: &str| Some(("pf".to_string(), v.to_string()));
         assert_eq!(get("allowance", "changeover_time_lower"), pf_value("0.25"));
@@ -699,8 +755,8 @@ mod tests {
         let corr = |id: &str, name: &str| {
             settings(id)
                 .iter()
-                .filter(|(_, n, _)| n == name)
-                .map(|(c, _, v)| format!("{c}={v}"))
+                .filter(|s| s.variable == name)
+                .map(|s| format!("{}={}", s.component, s.value))
                 .collect::<Vec<_>>()
         };
         assert_eq!(corr("corr_time:2", "corr_time"), ["boom=4.0", "pf=4.0"]);

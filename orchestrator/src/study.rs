@@ -8,13 +8,14 @@
 //!
 //! Component names expected in the system: `boom` (the Boom FMU) and `pf` (PipelineForce).
 
-use crate::naming::Naming;
+use crate::error::{Error, Result};
+use crate::naming::{Naming, BOUNDS_ENABLED, SAMPLE_ENABLED, SAMPLE_SEED};
 use crate::naming::{BOOM, PF};
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::{self, Algorithm, RunOptions, Simulation};
 use cosim::recording::SamplePlan;
 use cosim::series::Series;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use rayon::prelude::*;
 use std::sync::atomic::Ordering;
@@ -59,7 +60,7 @@ pub struct StudyOptions {
     /// Threads for the Monte Carlo.
     pub jobs: usize,
     /// Extra `component.variable=value` settings for every run.
-    pub overrides: Vec<(String, String, String)>,
+    pub overrides: Vec<Setting>,
     /// Share the warm-up up to this time (s) between the samples (FMU states).
     pub branch_at: Option<f64>,
 }
@@ -69,7 +70,7 @@ pub struct StudyOptions {
 fn simulation(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     names: &[String],
 ) -> Result<(Simulation, SamplePlan)> {
     let naming = Naming::of(spec, cache)?;
@@ -82,7 +83,7 @@ fn simulation(
 pub fn run_once(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     run: &RunOptions,
     names: &[String],
 ) -> Result<Series> {
@@ -94,7 +95,7 @@ pub fn run_once(
         |t, sim| series.record(t, sim, &plan),
         |_, _| {},
     )? {
-        return Err(end.into_error("the study"));
+        return Err(end.into_error("the study").into());
     }
     Ok(series)
 }
@@ -196,116 +197,42 @@ pub struct StudyRuns {
     pub monte_carlo_seconds: f64,
 }
 
-/// Runs the bounds co-simulation and the Monte Carlo.
+/// Runs the bounds co-simulation and the Monte Carlo: the counts checked, the bounds run,
+/// the seeds checked, then the samples, each run on its own or branched from a shared
+/// warm-up.
 pub fn run_study(
     spec: &SystemSpec,
     cache: &mut FmuCache,
     opts: &StudyOptions,
     progress: impl Fn(usize) + Sync,
 ) -> Result<StudyRuns> {
-    if opts.samples == 0 || opts.samples > 100_000 {
-        return Err(Error::System(format!(
-            "--samples {}: choose between 1 and 100000",
-            opts.samples
-        )));
-    }
-    if opts.jobs == 0 {
-        return Err(Error::System("--jobs 0: at least one job is needed".into()));
-    }
+    check_counts(opts)?;
     cache.preload(spec)?;
-    let mut bound_overrides = opts.overrides.clone();
-    bound_overrides.push((BOOM.into(), "bounds_enabled".into(), "true".into()));
-    // the bounds do not depend on the sample; skip computing one
-    bound_overrides.push((PF.into(), "sample_enabled".into(), "false".into()));
     let t = std::time::Instant::now();
-    let bounds = run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())?;
+    let bounds = bounds_run(spec, cache, opts)?;
     let bounds_seconds = t.elapsed().as_secs_f64();
     cosim::interrupt::check()?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(opts.jobs)
         .build()
-        .map_err(|e| Error::System(format!("cannot start {} threads: {e}", opts.jobs)))?;
+        .map_err(|source| Error::Threads {
+            jobs: opts.jobs,
+            source,
+        })?;
     let cache: &FmuCache = cache;
-    if opts.seed == 0 {
-        return Err(Error::System(
-            "--seed 0: seed 0 is the zero realisation; sample seeds start at 1".into(),
-        ));
-    }
+    check_seeds(opts)?;
     let t = std::time::Instant::now();
-    let done = std::sync::atomic::AtomicUsize::new(0);
-    let sample_overrides = |seed: u64| {
-        let mut o = opts.overrides.clone();
-        o.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
-        o.push((PF.into(), "sample_enabled".into(), "true".into()));
-        o.push((PF.into(), "sample_seed".into(), seed.to_string()));
-        o
+    let monte_carlo = MonteCarlo {
+        spec,
+        cache,
+        opts,
+        pool: &pool,
+        progress: &progress,
+        done: std::sync::atomic::AtomicUsize::new(0),
     };
-    // sample s uses seed + s (0 is the zero realisation; seeds are FMI Integers)
-    if opts
-        .seed
-        .checked_add(opts.samples as u64 - 1)
-        .is_none_or(|last| last > i32::MAX as u64)
-    {
-        return Err(Error::System(format!(
-            "--seed {}: seed + samples - 1 must not exceed {} (sample seeds are FMI Integers)",
-            opts.seed,
-            i32::MAX
-        )));
-    }
-    let seed_of = |s: usize| opts.seed + s as u64;
-    let samples: Vec<Series> = match opts.branch_at {
-        None => pool.install(|| {
-            (0..opts.samples)
-                .into_par_iter()
-                .map(|s| {
-                    cosim::interrupt::check()?;
-                    let r = run_once(
-                        spec,
-                        cache,
-                        &sample_overrides(seed_of(s)),
-                        &opts.run,
-                        &sample_columns(),
-                    );
-                    progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-                    r
-                })
-                .collect::<Result<Vec<Series>>>()
-        })?,
-        Some(tb) => {
-            let kb = branch_step(&opts.run, tb)?;
-            // one warm-up per job, each serving a contiguous chunk of samples
-            let chunk = opts.samples.div_ceil(opts.jobs);
-            let chunks: Vec<std::ops::Range<usize>> = (0..opts.samples)
-                .step_by(chunk)
-                .map(|a| a..(a + chunk).min(opts.samples))
-                .collect();
-            let per_chunk: Vec<Vec<Series>> = pool.install(|| {
-                chunks
-                    .into_par_iter()
-                    .map(|range| {
-                        cosim::interrupt::check()?;
-                        let (mut sim, states, prefix, plan) =
-                            warm_up(spec, cache, &sample_overrides(0), &opts.run, kb)?;
-                        let mut out = Vec::with_capacity(range.len());
-                        for s in range {
-                            cosim::interrupt::check()?;
-                            out.push(branch(
-                                &mut sim,
-                                &states,
-                                (&prefix, &plan),
-                                &opts.run,
-                                kb,
-                                seed_of(s),
-                            )?);
-                            progress(done.fetch_add(1, Ordering::Relaxed) + 1);
-                        }
-                        sim.free_states(states)?;
-                        Ok(out)
-                    })
-                    .collect::<Result<Vec<Vec<Series>>>>()
-            })?;
-            per_chunk.into_iter().flatten().collect()
-        }
+    let samples = match opts.branch_at {
+        None => independent_samples(&monte_carlo)?,
+        Some(tb) => branched_samples(&monte_carlo, tb)?,
     };
     Ok(StudyRuns {
         bounds,
@@ -315,19 +242,171 @@ pub fn run_study(
     })
 }
 
+/// Checks the number of samples and of jobs; the error names the option.
+fn check_counts(opts: &StudyOptions) -> Result<()> {
+    if opts.samples == 0 || opts.samples > 100_000 {
+        return Err(Error::Input(format!(
+            "--samples {}: choose between 1 and 100000",
+            opts.samples
+        )));
+    }
+    if opts.jobs == 0 {
+        return Err(Error::Input("--jobs 0: at least one job is needed".into()));
+    }
+    Ok(())
+}
+
+/// The bounds run: the study's settings with the bounds on and no sample.
+fn bounds_run(spec: &SystemSpec, cache: &FmuCache, opts: &StudyOptions) -> Result<Series> {
+    let bound_overrides = without_sample(&opts.overrides, true);
+    run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())
+}
+
+/// `overrides` with the Boom's bounds on (`bounds`) or off and no sample: the settings of a
+/// bounds run or of a plain deterministic run.
+pub fn without_sample(overrides: &[Setting], bounds: bool) -> Vec<Setting> {
+    let mut o = overrides.to_vec();
+    o.push(Setting::new(BOOM, BOUNDS_ENABLED, bounds.to_string()));
+    // the bounds do not depend on the sample; skip computing one
+    o.push(Setting::new(PF, SAMPLE_ENABLED, "false"));
+    o
+}
+
+/// Checks the seeds of the samples; the error names the option.
+fn check_seeds(opts: &StudyOptions) -> Result<()> {
+    if opts.seed == 0 {
+        return Err(Error::Input(
+            "--seed 0: seed 0 is the zero realisation; sample seeds start at 1".into(),
+        ));
+    }
+    // sample s uses seed + s (0 is the zero realisation; seeds are FMI Integers)
+    if opts
+        .seed
+        .checked_add(opts.samples as u64 - 1)
+        .is_none_or(|last| last > i32::MAX as u64)
+    {
+        return Err(Error::Input(format!(
+            "--seed {}: seed + samples - 1 must not exceed {} (sample seeds are FMI Integers)",
+            opts.seed,
+            i32::MAX
+        )));
+    }
+    Ok(())
+}
+
+/// The seed of sample `s`: the study's seed + s.
+fn seed_of(opts: &StudyOptions, s: usize) -> u64 {
+    opts.seed + s as u64
+}
+
+/// The settings of the sample of `seed`: the study's, the bounds off, sampling on.
+fn sample_overrides(opts: &StudyOptions, seed: u64) -> Vec<Setting> {
+    let mut o = opts.overrides.clone();
+    o.push(Setting::new(BOOM, BOUNDS_ENABLED, "false"));
+    o.push(Setting::new(PF, SAMPLE_ENABLED, "true"));
+    o.push(Setting::new(PF, SAMPLE_SEED, seed.to_string()));
+    o
+}
+
+/// What the Monte Carlo's samples run with: the system, its FMUs, the study's options,
+/// the threads, and the progress (`done`: the samples finished).
+struct MonteCarlo<'a, P: Fn(usize) + Sync> {
+    spec: &'a SystemSpec,
+    cache: &'a FmuCache,
+    opts: &'a StudyOptions,
+    pool: &'a rayon::ThreadPool,
+    progress: &'a P,
+    done: std::sync::atomic::AtomicUsize,
+}
+
+/// Every sample run on its own from the start, in sample order.
+fn independent_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>) -> Result<Vec<Series>> {
+    let MonteCarlo {
+        spec,
+        cache,
+        opts,
+        pool,
+        progress,
+        done,
+    } = mc;
+    pool.install(|| {
+        (0..opts.samples)
+            .into_par_iter()
+            .map(|s| {
+                cosim::interrupt::check()?;
+                let r = run_once(
+                    spec,
+                    cache,
+                    &sample_overrides(opts, seed_of(opts, s)),
+                    &opts.run,
+                    &sample_columns(),
+                );
+                progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                r
+            })
+            .collect::<Result<Vec<Series>>>()
+    })
+}
+
+/// The samples branched at `tb` (s): one warm-up per job, each serving a contiguous chunk
+/// of samples; in sample order.
+fn branched_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>, tb: f64) -> Result<Vec<Series>> {
+    let MonteCarlo {
+        spec,
+        cache,
+        opts,
+        pool,
+        progress,
+        done,
+    } = mc;
+    let kb = branch_step(&opts.run, tb)?;
+    // one warm-up per job, each serving a contiguous chunk of samples
+    let chunk = opts.samples.div_ceil(opts.jobs);
+    let chunks: Vec<std::ops::Range<usize>> = (0..opts.samples)
+        .step_by(chunk)
+        .map(|a| a..(a + chunk).min(opts.samples))
+        .collect();
+    let per_chunk: Vec<Vec<Series>> = pool.install(|| {
+        chunks
+            .into_par_iter()
+            .map(|range| {
+                cosim::interrupt::check()?;
+                let (mut sim, states, prefix, plan) =
+                    warm_up(spec, cache, &sample_overrides(opts, 0), &opts.run, kb)?;
+                let mut out = Vec::with_capacity(range.len());
+                for s in range {
+                    cosim::interrupt::check()?;
+                    out.push(branch(
+                        &mut sim,
+                        &states,
+                        (&prefix, &plan),
+                        &opts.run,
+                        kb,
+                        seed_of(opts, s),
+                    )?);
+                    progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                }
+                sim.free_states(states)?;
+                Ok(out)
+            })
+            .collect::<Result<Vec<Vec<Series>>>>()
+    })?;
+    Ok(per_chunk.into_iter().flatten().collect())
+}
+
 /// The grid index of the branch time; the error names the option.
 fn branch_step(run: &RunOptions, tb: f64) -> Result<usize> {
     let n = master::step_count(run);
     let exact = (tb - run.start) / run.step;
     let k = exact.round();
     if (exact - k).abs() > 1e-9 * k.abs().max(1.0) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--branch-at {tb}: not a communication point (multiples of {} s from {} s)",
             run.step, run.start
         )));
     }
     if !(k >= 1.0 && (k as usize) < n) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--branch-at {tb}: must lie on the run, after the first and before the last communication step ({} .. {} s)",
             run.start + run.step,
             run.stop - run.step
@@ -348,7 +427,7 @@ type WarmUp = (
 fn warm_up(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     run: &RunOptions,
     kb: usize,
 ) -> Result<WarmUp> {
@@ -360,7 +439,7 @@ fn warm_up(
     sim.initialize(run.start, Some(run.stop))?;
     record(run.start, &mut sim)?;
     if let Some(end) = master::advance(&mut sim, run, 0..kb, &mut record, |_, _| {})? {
-        return Err(end.into_error("the study's warm-up"));
+        return Err(end.into_error("the study's warm-up").into());
     }
     let states = sim.save_states()?;
     Ok((sim, states, prefix, plan))
@@ -377,7 +456,7 @@ fn branch(
 ) -> Result<Series> {
     let tb = *prefix.times.last().expect("warm-up recorded");
     sim.restore_states(states, tb)?;
-    sim.set_now(PF, "sample_seed", &seed.to_string())?;
+    sim.set_now(PF, SAMPLE_SEED, &seed.to_string())?;
     let mut out = prefix.clone();
     if let Some(end) = master::advance(
         sim,
@@ -386,7 +465,7 @@ fn branch(
         |t, sim| out.record(t, sim, plan),
         |_, _| {},
     )? {
-        return Err(end.into_error("the study"));
+        return Err(end.into_error("the study").into());
     }
     Ok(out)
 }
@@ -487,7 +566,7 @@ pub fn check(runs: &StudyRuns) -> Result<Checks> {
         for s in &runs.samples {
             let c = s.col(&column(&q, "sample"))?;
             if s.times != b.times {
-                return Err(Error::System(
+                return Err(Error::Check(
                     "a sample run has a different time grid from the bounds run".into(),
                 ));
             }
@@ -613,7 +692,7 @@ impl ParamInterval {
     /// Parses `comp.var=lo..hi`.
     pub fn parse(text: &str) -> Result<ParamInterval> {
         let bad = || {
-            Error::System(format!("--param-interval {text:?}: expected component.variable=lower..upper (scale factors)"))
+            Error::Input(format!("--param-interval {text:?}: expected component.variable=lower..upper (scale factors)"))
         };
         let (lhs, rhs) = text.split_once('=').ok_or_else(bad)?;
         let (component, name) = lhs.split_once('.').ok_or_else(bad)?;
@@ -623,7 +702,7 @@ impl ParamInterval {
             hi.trim().parse().map_err(|_| bad())?,
         );
         if !(lower <= upper) || !lower.is_finite() || !upper.is_finite() {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "--param-interval {text}: lower {lower} exceeds upper {upper}"
             )));
         }

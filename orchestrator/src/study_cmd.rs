@@ -2,15 +2,16 @@
 //! written into a temporary sibling directory that is renamed at the end, so DIR is
 //! complete or absent; an interrupted or failed study leaves no DIR).
 
-use crate::naming::{BOOM, PF};
+use crate::error::{file_error, Error, Result};
+use crate::naming::{BOOM, CORR_CROSS, CORR_TIME, FORCE_TABLE, PF};
 use crate::plot::{figure5, figure6, Figure};
 use crate::report::{
     envelope_csv, report_md, table8, table8_csv, table8_md, Findings, StudyConfig,
 };
 use crate::study::{check, default_run, run_once, run_study, ParamInterval, StudyOptions};
-use cosim::error::{file_error, Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::outdir::ResultDir;
+use cosim::settings::Setting;
 use cosim::system::open_system;
 use std::path::{Path, PathBuf};
 
@@ -41,7 +42,7 @@ fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
             .find(|(cc, nn, _, _)| cc == c && nn == n)
             .map(|r| r.2.clone())
     };
-    let mut shared: Vec<String> = vec!["corr_time".into(), "corr_cross".into()];
+    let mut shared: Vec<String> = vec![CORR_TIME.into(), CORR_CROSS.into()];
     shared.extend((2..=7).map(|i| format!("l[{i}]")));
     for n in shared {
         if let (Some(b), Some(p)) = (value(BOOM, &n), value(PF, &n)) {
@@ -50,7 +51,7 @@ fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
                 _ => b.trim() == p.trim(),
             };
             if !same {
-                return Err(Error::System(format!(
+                return Err(Error::Input(format!(
                     "boom.{n} = {b} but pf.{n} = {p}: the bounds (boom) and the samples (pf) must describe the same force process and geometry; set both"
                 )));
             }
@@ -62,8 +63,8 @@ fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
 /// What a force table binds: the settings and the Boom pose it was mapped for.
 #[derive(Debug, Clone, PartialEq)]
 pub struct TableBinding {
-    /// pf.force_table and the comment parameters, as (component, variable, value).
-    pub settings: Vec<(String, String, String)>,
+    /// pf.force_table and the comment parameters.
+    pub settings: Vec<Setting>,
     /// `# pose = q1,…,q7` (deg), if the table records one.
     pub pose: Option<Vec<f64>>,
 }
@@ -77,11 +78,7 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
     let text = std::fs::read_to_string(table)
         .map_err(|e| file_error(table, format!("cannot read the force table: {e}")))?;
     let path = std::fs::canonicalize(table).map_err(|e| file_error(table, e.to_string()))?;
-    let mut out = vec![(
-        PF.to_string(),
-        "force_table".to_string(),
-        path.display().to_string(),
-    )];
+    let mut out = vec![Setting::new(PF, FORCE_TABLE, path.display().to_string())];
     let mut pose = None;
     for (key, value) in pipeline_force_model::table::table_parameters(&text) {
         if key == "pose" {
@@ -93,7 +90,7 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
             continue;
         }
         let components: &[&str] = match key.as_str() {
-            "corr_time" | "corr_cross" => &[BOOM, PF],
+            CORR_TIME | CORR_CROSS => &[BOOM, PF],
             "table_periodic" | "table_rel_radius" | "force_model" => &[PF],
             _ if !TABLE_NOTES.contains(&key.as_str()) => {
                 return Err(file_error(
@@ -104,7 +101,7 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
             _ => &[],
         };
         for c in components {
-            out.push((c.to_string(), key.clone(), value.clone()));
+            out.push(Setting::new(*c, key.clone(), value.clone()));
         }
     }
     Ok(TableBinding {
@@ -151,7 +148,7 @@ struct Case {
     cache: FmuCache,
     /// The parameter settings over the system's, in order: a force table's, the parameter
     /// sets', the command line's.
-    overrides: Vec<(String, String, String)>,
+    overrides: Vec<Setting>,
     /// Every parameter (component, name, value, source) for the report.
     parameters: Vec<(String, String, String, String)>,
     samples: usize,
@@ -179,7 +176,7 @@ struct Computed {
 fn prepare(cfg: &StudyConfig) -> Result<Case> {
     let samples = cfg.samples.unwrap_or(200);
     if samples == 0 || samples > 100_000 {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--samples {samples}: choose between 1 and 100000"
         )));
     }
@@ -193,7 +190,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
         Some(table) => Some(force_table_settings(table)?),
         None => None,
     };
-    let mut overrides: Vec<(String, String, String)> = binding
+    let mut overrides: Vec<Setting> = binding
         .as_ref()
         .map(|b| b.settings.clone())
         .unwrap_or_default();
@@ -203,10 +200,10 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
     let naming = crate::naming::Naming::of(spec, &cache)?;
     let mut from_sets = Vec::new();
     for set in &cfg.param_sets {
-        for (c, v, x) in cosim::system::parameter_set(&opened, set)? {
-            for (v, x) in naming.study_settings(&c, &v, &x) {
-                from_sets.push((set.clone(), c.clone(), v.clone(), x.clone()));
-                overrides.push((c.clone(), v, x));
+        for s in cosim::system::parameter_set(&opened, set)? {
+            for (v, x) in naming.study_settings(&s.component, &s.variable, &s.value) {
+                from_sets.push((set.clone(), s.component.clone(), v.clone(), x.clone()));
+                overrides.push(Setting::new(s.component.clone(), v, x));
             }
         }
     }
@@ -224,7 +221,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
     cosim::settings::check_times(run.start, run.stop, run.step)?;
     for c in [BOOM, PF] {
         if !spec.components.iter().any(|x| x.name == c) {
-            return Err(Error::System(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));
+            return Err(Error::Input(format!("{}: the system has no component {c:?} (a study needs the boom-pumping system: boom and pf)", system.display())));
         }
     }
     let parameters = parameter_table(spec, &cache, &overrides, &from_sets, explicit_from)?;
@@ -236,16 +233,16 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
         check_table_pose(table, pose, &parameters)?;
     }
     for iv in &intervals {
-        let shared = ["corr_time", "corr_cross", "l"];
+        let shared = [CORR_TIME, CORR_CROSS, "l"];
         if shared.contains(&iv.name.as_str()) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "--param-interval {}.{}: {} is read by both components; intervals on shared parameters are not supported",
                 iv.component, iv.name, iv.name
             )));
         }
     }
     if intervals.len() > 10 {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "{} parameter intervals: at most 10 (2^10 vertex runs)",
             intervals.len()
         )));
@@ -290,9 +287,7 @@ fn compute(
     let runs = run_study(spec, &mut case.cache, &opts, |k| progress(k, samples))?;
     let cache = &case.cache;
     // one deterministic run for the timings: bounds off, no sample
-    let mut plain = overrides.clone();
-    plain.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
-    plain.push((PF.into(), "sample_enabled".into(), "false".into()));
+    let plain = crate::study::without_sample(overrides, false);
     let t = std::time::Instant::now();
     run_once(spec, cache, &plain, run, &["boom.theta_mid[3]".to_string()])?;
     let one_run = t.elapsed().as_secs_f64();
@@ -386,7 +381,7 @@ fn write_results(
                 .iter()
                 .find(|(stem, _)| name.strip_suffix(".svg") == Some(*stem))
                 .map(|(_, f)| f.svg.clone())
-                .ok_or_else(|| Error::System("not among the study's figures".into()))
+                .ok_or_else(|| Error::Output("not among the study's figures".into()))
         })?,
     )?;
     let html_seconds = html_start.elapsed().as_secs_f64();
@@ -499,7 +494,7 @@ pub fn execute(
     let html_seconds = write_results(&dir, &cfg, command, &case, &computed)?;
     let interrupted = || cosim::interrupt::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed);
     if interrupted() {
-        return Err(Error::System("interrupted: no results were written".into()));
+        return Err(Error::Interrupted);
     }
     // the PDF from the written HTML, in the partial directory: an error leaves it out and
     // is reported after the rest is in place
@@ -512,7 +507,7 @@ pub fn execute(
         .map(|()| start.elapsed().as_secs_f64())
     });
     if interrupted() {
-        return Err(Error::System("interrupted: no results were written".into()));
+        return Err(Error::Interrupted);
     }
     dir.finish()?;
     let summary = summary_line(&case, &computed, html_seconds, &pdf, out);
@@ -561,7 +556,7 @@ struct Asked<'a> {
 fn findings(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     runs: &crate::study::StudyRuns,
     run: &cosim::master::RunOptions,
     jobs: usize,
@@ -573,8 +568,7 @@ fn findings(
     } = asked;
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
-    let structure =
-        boom_model::structure::Structure::new(&params, &chain).map_err(Error::System)?;
+    let structure = boom_model::structure::Structure::new(&params, &chain).map_err(Error::Model)?;
     let validity = crate::study::validity(&runs.bounds, params.validity_limit.to_degrees())?;
     let t = std::time::Instant::now();
     let worst = crate::worst_case::worst_cases(spec, cache, overrides, &runs.bounds)?;
@@ -583,56 +577,23 @@ fn findings(
     // steady pumping (the points `boomsim envelope --sweep` shards) and the default pose
     // the resonance chart's points carry the tip's per-stroke bound (the default pose's own
     // steady state does not: the study computes its per-stroke bound itself)
-    let with_per_stroke = |args: crate::envelope::RunArgs| crate::envelope::RunArgs {
-        per_stroke: varying.map(|v| v.argument().to_string()),
-        ..args
-    };
     let env = crate::envelope::build_from(
         spec,
         cache,
         overrides,
         &sweep.map_or_else(crate::envelope::RunArgs::defaults, |s| {
-            with_per_stroke(crate::envelope::RunArgs::for_sweep(s))
+            with_per_stroke(crate::envelope::RunArgs::for_sweep(s), varying)
         }),
         crate::envelope::STUDY_SYSTEM,
     )?;
-    let sweep = match env.sweep() {
-        Some(sw) => {
-            let t = std::time::Instant::now();
-            let points_of = |run: &crate::envelope::Run| -> Result<Vec<crate::sweep::SweepPoint>> {
-                let rows = run.compute((0..run.total()).collect(), jobs)?;
-                Ok(crate::envelope::sweep_points(
-                    &crate::envelope::results::parse(&rows)?,
-                ))
-            };
-            let mut points = points_of(&env)?;
-            let first = structure.modes()[0];
-            for (k, fine) in crate::sweep::resonance_refinements(sw, first.frequency, first.damping)
-            {
-                let args = with_per_stroke(crate::envelope::RunArgs::for_sweep(&format!(
-                    "{}.{}={:?}..{:?}:{}",
-                    fine.component, fine.variable, fine.from, fine.to, fine.count
-                )));
-                let run = crate::envelope::build_from(
-                    spec,
-                    cache,
-                    overrides,
-                    &args,
-                    crate::envelope::STUDY_SYSTEM,
-                )?;
-                points.extend(
-                    points_of(&run)?
-                        .into_iter()
-                        .map(|p| crate::sweep::SweepPoint {
-                            near_harmonic: k,
-                            ..p
-                        }),
-                );
-            }
-            Some((sw.clone(), points, t.elapsed().as_secs_f64()))
-        }
-        None => None,
-    };
+    let first = structure.modes()[0];
+    let sweep = resonance_points(
+        (spec, cache, overrides),
+        &env,
+        (first.frequency, first.damping),
+        varying,
+        jobs,
+    )?;
     // steady pumping at the pose: the envelope's point, for a periodic load
     let steady = crate::budget::steady_of(&env)?;
     let budget = crate::budget::compute(
@@ -660,12 +621,72 @@ fn findings(
     })
 }
 
+/// The envelope's arguments `args` with the per-stroke bound of `varying` asked for.
+fn with_per_stroke(
+    args: crate::envelope::RunArgs,
+    varying: Option<crate::per_stroke::Varying>,
+) -> crate::envelope::RunArgs {
+    crate::envelope::RunArgs {
+        per_stroke: varying.map(|v| v.argument().to_string()),
+        ..args
+    }
+}
+
+/// The resonance chart of the envelope run `env` of the study's system, FMUs and settings
+/// (None without a sweep): its points, refined near the first mode's resonances (`first`:
+/// its frequency in Hz and damping ratio), each with the tip's per-stroke bound of `varying`
+/// (on `jobs` threads); its wall time (s).
+fn resonance_points(
+    (spec, cache, overrides): (&cosim::ssp::SystemSpec, &FmuCache, &[Setting]),
+    env: &crate::envelope::Run,
+    first: (f64, f64),
+    varying: Option<crate::per_stroke::Varying>,
+    jobs: usize,
+) -> Result<Option<(crate::sweep::SweepSpec, Vec<crate::sweep::SweepPoint>, f64)>> {
+    let Some(sw) = env.sweep() else {
+        return Ok(None);
+    };
+    let t = std::time::Instant::now();
+    let points_of = |run: &crate::envelope::Run| -> Result<Vec<crate::sweep::SweepPoint>> {
+        let rows = run.compute((0..run.total()).collect(), jobs)?;
+        Ok(crate::envelope::sweep_points(
+            &crate::envelope::results::parse(&rows)?,
+        ))
+    };
+    let mut points = points_of(env)?;
+    for (k, fine) in crate::sweep::resonance_refinements(sw, first.0, first.1) {
+        let args = with_per_stroke(
+            crate::envelope::RunArgs::for_sweep(&format!(
+                "{}.{}={:?}..{:?}:{}",
+                fine.component, fine.variable, fine.from, fine.to, fine.count
+            )),
+            varying,
+        );
+        let run = crate::envelope::build_from(
+            spec,
+            cache,
+            overrides,
+            &args,
+            crate::envelope::STUDY_SYSTEM,
+        )?;
+        points.extend(
+            points_of(&run)?
+                .into_iter()
+                .map(|p| crate::sweep::SweepPoint {
+                    near_harmonic: k,
+                    ..p
+                }),
+        );
+    }
+    Ok(Some((sw.clone(), points, t.elapsed().as_secs_f64())))
+}
+
 /// The per-stroke bound of the study's case and its replays through the FMUs (from rest
 /// for every quantity, in steady pumping for the tip), or why there is none.
 fn per_stroke(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     run: &cosim::master::RunOptions,
     steady_step: f64,
     jobs: usize,
@@ -678,7 +699,7 @@ fn per_stroke(
     let pf = pipeline_force_model::params::PipelineParams::from_parameters(&model_params::Named(
         crate::naming::component_settings(spec, cache, PF, overrides)?,
     ))
-    .map_err(|e| Error::System(format!("pf: {e}")))?;
+    .map_err(|e| Error::parameters(PF, e))?;
     if let Some(why) = Setup::not_applicable(&pf) {
         return Ok(Err(why));
     }
@@ -714,6 +735,18 @@ fn per_stroke(
     }))
 }
 
+/// The last of `settings` that sets `component.variable` (the one that applies).
+fn last_setting<'s>(
+    settings: &'s [Setting],
+    component: &str,
+    variable: &str,
+) -> Option<&'s Setting> {
+    settings
+        .iter()
+        .rev()
+        .find(|s| s.component == component && s.variable == variable)
+}
+
 /// Every parameter of every component with its value and where it came from.
 ///
 /// `overrides` are the settings in the order they apply; `from_sets` holds (set, component,
@@ -722,7 +755,7 @@ fn per_stroke(
 fn parameter_table(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     from_sets: &[(String, String, String, String)],
     explicit_from: usize,
 ) -> Result<Vec<(String, String, String, String)>> {
@@ -744,24 +777,18 @@ fn parameter_table(
         {
             let start = v.start.clone().unwrap_or_default();
             for (name, start) in naming.study_settings(&c.name, &v.name, &start) {
-                let explicit = overrides[explicit_from..]
-                    .iter()
-                    .rev()
-                    .find(|(cc, n, _)| cc == &c.name && n == &name);
+                let explicit = last_setting(&overrides[explicit_from..], &c.name, &name);
                 let set = from_sets
                     .iter()
                     .rev()
                     .find(|(_, cc, n, _)| cc == &c.name && n == &name);
-                let earlier = overrides[..explicit_from]
-                    .iter()
-                    .rev()
-                    .find(|(cc, n, _)| cc == &c.name && n == &name);
-                let (value, origin) = if let Some((_, _, x)) = explicit {
-                    (x.clone(), "command line / study.toml".to_string())
+                let earlier = last_setting(&overrides[..explicit_from], &c.name, &name);
+                let (value, origin) = if let Some(s) = explicit {
+                    (s.value.clone(), "command line / study.toml".to_string())
                 } else if let Some((set_name, _, _, x)) = set {
                     (x.clone(), format!("parameter set {set_name}"))
-                } else if let Some((_, _, x)) = earlier {
-                    (x.clone(), "force table".to_string())
+                } else if let Some(s) = earlier {
+                    (s.value.clone(), "force table".to_string())
                 } else if let Some((_, x)) = bound.iter().rev().find(|(n, _)| n == &name) {
                     (x.clone(), "system parameter set".to_string())
                 } else {
@@ -785,7 +812,7 @@ fn parameter_table(
 fn interval_study(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
-    base: &[(String, String, String)],
+    base: &[Setting],
     texts: &[String],
     lhs: usize,
     seed: u64,

@@ -15,16 +15,17 @@
 //! directions at the pose; its difference from the FMU's (linear) response is reported, and
 //! the part that is the nonlinearity alone (the same integrator on the linearised equations).
 
-use crate::naming::BOOM;
+use crate::error::{Error, Result};
 use crate::naming::{component_settings, Naming};
+use crate::naming::{BOOM, BOUNDS_ENABLED, DIR_X, DIR_Z, F_MID, F_RAD};
 use crate::study::column;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::params::BoomParams;
 use boom_model::worst_case::{process_norm, worst_case, HeldHistory, Quantity};
 use boom_model::{BENDS, DOF};
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::series::Series;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use model_params::Named;
 
@@ -113,10 +114,10 @@ impl WorstCases {
 pub fn boom_params(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
 ) -> Result<BoomParams> {
     let settings = component_settings(spec, cache, BOOM, overrides)?;
-    BoomParams::from_parameters(&Named(settings)).map_err(|e| Error::System(format!("boom: {e}")))
+    BoomParams::from_parameters(&Named(settings)).map_err(|e| Error::parameters(BOOM, e))
 }
 
 /// A bounds-run column by name.
@@ -129,7 +130,7 @@ fn values<'a>(s: &'a Series, name: &str) -> Result<impl Iterator<Item = f64> + '
 fn joint_rows(s: &Series, base: &str) -> Result<Vec<[f64; BENDS]>> {
     let cols: Vec<usize> = (2..=7)
         .map(|j| s.col(&format!("pf.{base}[{j}]")))
-        .collect::<Result<_>>()?;
+        .collect::<cosim::error::Result<_>>()?;
     Ok(s.rows
         .iter()
         .map(|r| std::array::from_fn(|b| r[cols[b]]))
@@ -141,15 +142,15 @@ fn joint_rows(s: &Series, base: &str) -> Result<Vec<[f64; BENDS]>> {
 pub fn worst_cases(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     bounds: &Series,
 ) -> Result<WorstCases> {
     let params = boom_params(spec, cache, overrides)?;
-    let mid = joint_rows(bounds, "F_mid")?;
-    let (dx, dz) = (joint_rows(bounds, "dir_x")?, joint_rows(bounds, "dir_z")?);
+    let mid = joint_rows(bounds, F_MID)?;
+    let (dx, dz) = (joint_rows(bounds, DIR_X)?, joint_rows(bounds, DIR_Z)?);
     let history = HeldHistory {
         times: bounds.times.clone(),
-        radius: joint_rows(bounds, "F_rad")?,
+        radius: joint_rows(bounds, F_RAD)?,
         directions: dx
             .iter()
             .zip(&dz)
@@ -172,7 +173,7 @@ pub fn worst_cases(
         let (k, hw) = (1..upper.len())
             .map(|k| (k, upper[k] - middle[k]))
             .fold((1, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
-        let wc = worst_case(&params, &history, quantity, k).map_err(Error::System)?;
+        let wc = worst_case(&params, &history, quantity, k).map_err(Error::Model)?;
         let scale = if unit == "deg" {
             1f64.to_degrees()
         } else {
@@ -251,13 +252,13 @@ fn replayed_quantities() -> Vec<String> {
 fn replay_worst_case(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     bounds: &Series,
     forces: &[[f64; BENDS]],
 ) -> Result<Series> {
     let mut headers = Vec::new();
     let mut sources = Vec::new();
-    for base in ["F_mid", "F_rad", "dir_x", "dir_z"] {
+    for base in [F_MID, F_RAD, DIR_X, DIR_Z] {
         for j in 2..=7 {
             headers.push(format!("{base}[{j}]"));
             sources.push(bounds.col(&format!("pf.{base}[{j}]"))?);
@@ -296,12 +297,12 @@ fn replay_worst_case(
 pub fn replay_boom(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     inputs: Series,
     columns: &[String],
 ) -> Result<Series> {
     let mut o = overrides.to_vec();
-    o.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
+    o.push(Setting::new(BOOM, BOUNDS_ENABLED, "false"));
     let (times, rows) = (inputs.times, inputs.rows);
     replay_alone(
         spec,
@@ -333,7 +334,7 @@ pub fn replay_alone(
     spec: &SystemSpec,
     cache: &FmuCache,
     component: &str,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     headers: &[String],
     grid: Grid,
     fill: &mut dyn FnMut(usize, &mut Vec<f64>),
@@ -347,7 +348,7 @@ pub fn replay_alone(
         .iter()
         .map(|c| {
             let name = c.strip_prefix(&prefix).ok_or_else(|| {
-                Error::System(format!("replay of {component}: column {c} is not its own"))
+                Error::Input(format!("replay of {component}: column {c} is not its own"))
             })?;
             naming.variable(component, name)
         })
@@ -399,10 +400,10 @@ fn nonlinear_check(
     };
     let nl = chain
         .simulate(&force, Dynamics::Nonlinear, NONLINEAR_STEP)
-        .map_err(Error::System)?;
+        .map_err(Error::Model)?;
     let lin = chain
         .simulate(&force, Dynamics::Linearised, NONLINEAR_STEP)
-        .map_err(Error::System)?;
+        .map_err(Error::Model)?;
     let tip_nl: Vec<f64> = nl.iter().map(|t| chain.tip_vertical(t)).collect();
     let tip_lin: Vec<f64> = lin.iter().map(|t| chain.tip_vertical(t)).collect();
     let max_diff =

@@ -14,12 +14,13 @@
 
 use super::setup::Setup;
 use super::{Attained, PerStroke, QuantityBound};
-use crate::naming::{BOOM, PF};
+use crate::error::{Error, Result};
+use crate::naming::{BOOM, BOUNDS_ENABLED, DIR_X, DIR_Z, FORCE_TABLE, F_MID, PF, SAMPLE_ENABLED};
 use crate::worst_case::{replay_alone, Grid};
 use boom_model::BENDS;
-use cosim::error::{Error, Result};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
+use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use pipeline_force_model::section::plug_force;
 
@@ -140,7 +141,7 @@ pub fn strokes_csv(setup: &Setup, q: &QuantityBound, e: &Attained, b: &PerStroke
 
 /// The Boom's inputs of a replay that change: F_mid[2..7].
 fn boom_headers() -> Vec<String> {
-    (2..=7).map(|j| format!("F_mid[{j}]")).collect()
+    (2..=7).map(|j| format!("{F_MID}[{j}]")).collect()
 }
 
 /// The column of `quantity`'s midpoint in the Boom.
@@ -155,17 +156,25 @@ fn mid_column(quantity: &str) -> String {
 fn boom_response(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     setup: &Setup,
     quantity: &str,
     (start, step, points): (f64, f64, usize),
     force: &dyn Fn(usize) -> [f64; BENDS],
 ) -> Result<f64> {
     let mut o = overrides.to_vec();
-    o.push((BOOM.into(), "bounds_enabled".into(), "false".into()));
+    o.push(Setting::new(BOOM, BOUNDS_ENABLED, "false"));
     for (j, d) in (2..=7).zip(&setup.directions) {
-        o.push((BOOM.into(), format!("dir_x[{j}]"), format!("{:?}", d[0])));
-        o.push((BOOM.into(), format!("dir_z[{j}]"), format!("{:?}", d[1])));
+        o.push(Setting::new(
+            BOOM,
+            format!("{DIR_X}[{j}]"),
+            format!("{:?}", d[0]),
+        ));
+        o.push(Setting::new(
+            BOOM,
+            format!("{DIR_Z}[{j}]"),
+            format!("{:?}", d[1]),
+        ));
     }
     let out = replay_alone(
         spec,
@@ -181,7 +190,7 @@ fn boom_response(
     out.rows
         .last()
         .map(|r| r[0])
-        .ok_or_else(|| Error::System("the replay recorded nothing".into()))
+        .ok_or_else(|| Error::Check("the replay recorded nothing".into()))
 }
 
 /// The from-rest upper bound of `q` attained: its history as a force table through the
@@ -189,7 +198,7 @@ fn boom_response(
 pub fn replay_rest(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     setup: &Setup,
     run: &RunOptions,
     q: &QuantityBound,
@@ -201,17 +210,17 @@ pub fn replay_rest(
         .prefix("boomsim-per-stroke-")
         .suffix(".csv")
         .tempfile()
-        .map_err(|err| Error::System(format!("a temporary force table: {err}")))?;
+        .map_err(|err| Error::Output(format!("a temporary force table: {err}")))?;
     std::fs::write(file.path(), &table)
-        .map_err(|err| Error::System(format!("{}: {err}", file.path().display())))?;
+        .map_err(|err| Error::Output(format!("{}: {err}", file.path().display())))?;
     // the PipelineForce alone, reading the table (its directions follow the pose's angles)
     let mut o = overrides.to_vec();
-    o.push((
-        PF.into(),
-        "force_table".into(),
+    o.push(Setting::new(
+        PF,
+        FORCE_TABLE,
         file.path().display().to_string(),
     ));
-    o.push((PF.into(), "sample_enabled".into(), "false".into()));
+    o.push(Setting::new(PF, SAMPLE_ENABLED, "false"));
     let angles = {
         let chain = boom_model::kinematics::Chain::new(&setup.boom.length, &setup.boom.pose);
         chain.section_angles().map(f64::to_degrees)
@@ -269,7 +278,7 @@ pub fn replay_rest(
 pub fn replay_steady(
     spec: &SystemSpec,
     cache: &FmuCache,
-    overrides: &[(String, String, String)],
+    overrides: &[Setting],
     setup: &Setup,
     b: &PerStroke,
     q: &QuantityBound,
