@@ -292,17 +292,6 @@ impl Fmu {
         self.dir.path()
     }
 
-    /// The `fmuResourceLocation` URI of the unpacked `resources/` folder (FMI 2.0).
-    pub fn resource_uri(&self) -> String {
-        resource_uri(self.dir.path())
-    }
-
-    /// The `resourcePath` of FMI 3.0: the absolute path of the unpacked `resources/` folder
-    /// with a trailing separator.
-    pub fn resource_path(&self) -> String {
-        resource_path(self.dir.path())
-    }
-
     /// The variable, or an error naming the FMU and the variable.
     pub fn variable(&self, name: &str) -> Result<&fmi_description::Variable> {
         self.md.variable(name).ok_or_else(|| Error::NoVariable {

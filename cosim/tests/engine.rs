@@ -46,3 +46,47 @@ fn a_run_is_on_the_grid_and_ends_where_the_fmu_asks() {
     assert_eq!(series.times.len(), 23);
     assert!((series.times[22] - 8.8).abs() < 1e-12);
 }
+
+/// `fmu` packed again as `out` with its model description passed through `edit`.
+#[cfg(unix)]
+fn repacked(fmu: &Path, out: &Path, edit: impl Fn(String) -> String) {
+    use std::io::{Read, Write};
+    let mut zip = zip::ZipArchive::new(std::fs::File::open(fmu).unwrap()).unwrap();
+    let mut w = zip::ZipWriter::new(std::fs::File::create(out).unwrap());
+    for i in 0..zip.len() {
+        let mut entry = zip.by_index(i).unwrap();
+        let mut bytes = Vec::new();
+        entry.read_to_end(&mut bytes).unwrap();
+        if entry.name() == "modelDescription.xml" {
+            bytes = edit(String::from_utf8(bytes).unwrap()).into_bytes();
+        }
+        w.start_file(entry.name(), zip::write::SimpleFileOptions::default())
+            .unwrap();
+        w.write_all(&bytes).unwrap();
+    }
+    w.finish().unwrap();
+}
+
+#[cfg(unix)]
+#[test]
+fn a_refused_instantiation_leaves_a_once_per_process_fmu_its_one_instance() {
+    use cosim::fmu::Fmu;
+    use cosim::instance::Instance;
+    let dir = tempfile::tempdir().unwrap();
+    let once = dir.path().join("Once.fmu");
+    repacked(&stair_fmu(dir.path()), &once, |md| {
+        md.replace(
+            r#"canBeInstantiatedOnlyOncePerProcess="false""#,
+            r#"canBeInstantiatedOnlyOncePerProcess="true""#,
+        )
+    });
+    let fmu = Fmu::open(&once).unwrap();
+    assert!(fmu.md.only_once_per_process);
+    let e = Instance::new(&fmu, "a\0b").err().unwrap().to_string();
+    assert!(e.contains("contains NUL"), "{e}");
+    let first = Instance::new(&fmu, "first").unwrap();
+    let e = Instance::new(&fmu, "second").err().unwrap().to_string();
+    assert!(e.contains("already has an instance"), "{e}");
+    drop(first);
+    Instance::new(&fmu, "third").unwrap();
+}

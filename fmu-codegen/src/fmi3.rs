@@ -44,8 +44,14 @@ pub struct Description3 {
 pub fn parse3(xml_text: &str) -> Result<Description3, String> {
     let doc = parse_tree(xml_text).map_err(|e| format!("malformed model description: {e}"))?;
     let root = doc.root_element();
+    if root.tag_name().name() != "fmiModelDescription" {
+        return Err(format!(
+            "the root element is <{}>, not <fmiModelDescription>",
+            root.tag_name().name()
+        ));
+    }
     let version = attribute(root, "fmiVersion").unwrap_or_default();
-    if root.tag_name().name() != "fmiModelDescription" || version != "3.0" {
+    if version != "3.0" {
         return Err(format!("fmiVersion {version:?} is not 3.0"));
     }
     let token = attribute(root, "instantiationToken").ok_or("no instantiationToken")?;

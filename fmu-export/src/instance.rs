@@ -16,6 +16,9 @@ use crate::{Experiment, Model};
 use std::ffi::{c_char, c_void, CString};
 
 /// Everything an instance holds; the version's C instance pointer points to one of these.
+/// The fields are public for the per-version layers (`fmi2-export`, `fmi3-export`), which
+/// translate their C calls to it; a model crate never sees an instance, and the state
+/// machine is kept by [`guard`] and the shell's calls, not by the fields.
 pub struct Instance<M: Model, V: Version> {
     /// The environment's logger and what it asked to see.
     pub logger: Logger<V>,

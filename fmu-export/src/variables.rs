@@ -189,7 +189,7 @@ pub unsafe fn slice<'a, T>(p: *const T, n: usize) -> Option<&'a [T]> {
 const DENSE_VR_LIMIT: u32 = 1 << 16;
 
 /// Lookup from (kind, value reference), and from name, to position in the variable table.
-/// Value references up to [`DENSE_VR_LIMIT`] are found in a direct table per kind (one load:
+/// Value references up to `DENSE_VR_LIMIT` are found in a direct table per kind (one load:
 /// the recording of every output reads 126 values per step), the others by binary search.
 #[derive(Debug)]
 struct Index {

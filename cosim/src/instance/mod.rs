@@ -28,15 +28,17 @@ use crate::fmu::Fmu;
 use crate::values::Values;
 use fmi_description::{FmiVersion, VarType};
 use std::ffi::{c_void, CString};
+use std::mem::ManuallyDrop;
 use std::sync::{Arc, Mutex};
 use version::{FmiInstance, Outcome, Refused, Status, Stepped};
 
 /// The C instance and what must outlive it (the log buffer, the name), shared by an
 /// instance and its saved states; the C instance is freed when the last holder is gone.
 struct Handle {
-    // the first field: dropped (the C instance freed) before the log it may log into and
+    // freed first, in `drop`: before the instance count goes down (a second instance of a
+    // once-per-process FMU must not exist beside it) and before the log it may log into and
     // the FMU whose library it calls
-    instance: Mutex<Box<dyn FmiInstance>>,
+    instance: ManuallyDrop<Mutex<Box<dyn FmiInstance>>>,
     log: Box<LogBuffer>,
     _name_c: CString,
     fmu: Arc<Fmu>,
@@ -52,6 +54,8 @@ impl Handle {
 
 impl Drop for Handle {
     fn drop(&mut self) {
+        // SAFETY: the field is not used again; the other fields are dropped after it.
+        unsafe { ManuallyDrop::drop(&mut self.instance) };
         count_down(&self.fmu);
     }
 }
@@ -171,6 +175,15 @@ impl Instance {
                         .into(),
             });
         }
+        let made = Self::instantiate(&fmu, name);
+        if made.is_err() {
+            count_down(&fmu);
+        }
+        made
+    }
+
+    /// The C instance of `fmu` called `name` (counted by [`Instance::new`]).
+    fn instantiate(fmu: &Arc<Fmu>, name: &str) -> Result<Instance> {
         let log = Box::<LogBuffer>::default();
         let name_c = CString::new(name)
             .map_err(|_| Error::InvalidArgument(format!("instance name {name:?} contains NUL")))?;
@@ -186,16 +199,15 @@ impl Instance {
                     time: 0.0,
                     log: log.error_log(),
                 };
-                count_down(&fmu);
                 return Err(error);
             }
         };
         Ok(Instance {
             handle: Arc::new(Handle {
-                instance: Mutex::new(instance),
+                instance: ManuallyDrop::new(Mutex::new(instance)),
                 log,
                 _name_c: name_c,
-                fmu,
+                fmu: fmu.clone(),
             }),
             name: name.to_string(),
             time: 0.0,
