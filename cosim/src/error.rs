@@ -96,9 +96,6 @@ pub enum Error {
     /// An FMU asked of the cache that it did not load (its file).
     #[error("{0}: FMU was not loaded")]
     NotLoaded(String),
-    /// A message of the orchestrator's own (the engine does not use it).
-    #[error("{0}")]
-    System(String),
 }
 
 /// Result with [`Error`].

@@ -11,11 +11,11 @@
 //! `pf_table.ssv`, `report.md`.
 
 use super::engine::{Engine, Launch};
+use super::error::{file_error, Error, Result};
 use super::material::Concrete;
 use super::mesh::ZBend;
 use super::pipe::{self, PipeCase, PipeRun};
 use super::slump::{self, SlumpCase, SlumpResult};
-use cosim::error::{file_error, Error, Result};
 use cosim::output::write_atomically;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -127,10 +127,10 @@ impl CommonArgs {
 
     fn prepare(&self) -> Result<(Engine, PathBuf)> {
         if self.seeds == 0 {
-            return Err(Error::System("--seeds must be at least 1".into()));
+            return Err(Error::Input("--seeds must be at least 1".into()));
         }
         if self.seed + self.seeds as u64 > MAX_SEED {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "--seed {} with --seeds {}: seeds go up to {MAX_SEED}",
                 self.seed, self.seeds
             )));
@@ -168,7 +168,10 @@ fn for_seeds<T: Send>(
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(jobs)
         .build()
-        .map_err(|e| Error::System(format!("cannot start {jobs} threads: {e}")))?;
+        .map_err(|e| Error::Threads {
+            jobs,
+            reason: e.to_string(),
+        })?;
     let results: Vec<Result<T>> = pool.install(|| {
         (0..common.seeds)
             .into_par_iter()
@@ -308,18 +311,18 @@ fn slump_case(args: &SlumpArgs, concrete: &Concrete, kappa: f64) -> SlumpCase {
 /// Checks the target, the calibration's start and its tolerance; the error names the option.
 fn check_slump_args(args: &SlumpArgs, kappa0: f64) -> Result<()> {
     if !(args.target_mm > 0.0 && args.target_mm < 300.0) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--target-mm {}: must be in (0, 300 mm), the full-size cone height",
             args.target_mm
         )));
     }
     if args.calibrate && !(kappa0 > 0.0) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--kappa {kappa0}: a calibration starts from kappa > 0 (it searches on log kappa)"
         )));
     }
     if !(args.tolerance > 0.0 && args.tolerance < 1.0) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "--tolerance {}: must be in (0, 1)",
             args.tolerance
         )));
@@ -477,7 +480,8 @@ fn write_slump_results(
     );
     write_atomically(&out.join("table7.csv"), csv.as_bytes())?;
     write_atomically(&out.join("table7.md"), md.as_bytes())?;
-    write_atomically(&out.join("slump.toml"), toml.as_bytes())
+    write_atomically(&out.join("slump.toml"), toml.as_bytes())?;
+    Ok(())
 }
 
 /// `boomsim dem pipe` arguments.
@@ -605,7 +609,7 @@ impl PipeArgs {
             return Ok(pipe::default_pose());
         }
         self.pose.clone().try_into().map_err(|p: Vec<f64>| {
-            Error::System(format!("--pose: 7 joint angles expected, got {}", p.len()))
+            Error::Input(format!("--pose: 7 joint angles expected, got {}", p.len()))
         })
     }
 }

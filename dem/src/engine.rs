@@ -6,8 +6,8 @@
 //! succeeded it is renamed to `NAME/`; otherwise to `NAME.failed/` with `FAILED.txt` giving
 //! the reason. A folder named without a suffix is therefore always complete.
 
+use super::error::{file_error, Error, Result};
 use super::parse::{EngineReader, EngineText, Line};
-use cosim::error::{file_error, Error, Result};
 use std::io::{BufRead, Write};
 use std::path::{Path, PathBuf};
 use std::process::{Command, Stdio};
@@ -89,7 +89,7 @@ impl Engine {
     /// On Windows there is no engine to find: LIGGGHTS is a Linux program.
     #[cfg(windows)]
     pub fn locate(_processes: usize) -> Result<Engine> {
-        Err(Error::System(format!(
+        Err(Error::EngineMissing(format!(
             "LIGGGHTS is a Linux program, so `dem` does not run on Windows: run `boomsim dem` \
              on Linux (install LIGGGHTS there with {INSTALL_HINT}) and give its force table \
              to the PipelineForce FMU here (parameter force_table)"
@@ -103,7 +103,7 @@ impl Engine {
             Some(p) => {
                 let p = PathBuf::from(p);
                 if !p.is_file() {
-                    return Err(Error::System(format!(
+                    return Err(Error::EngineMissing(format!(
                         "BOOMSIM_LIGGGHTS={}: no such file (install LIGGGHTS with {INSTALL_HINT})",
                         p.display()
                     )));
@@ -111,16 +111,16 @@ impl Engine {
                 p
             }
             None => find_on_path("liggghts").ok_or_else(|| {
-                Error::System(format!(
+                Error::EngineMissing(format!(
                     "LIGGGHTS is not installed (no `liggghts` on PATH): install it with {INSTALL_HINT}, or set BOOMSIM_LIGGGHTS to the binary"
                 ))
             })?,
         };
         if processes == 0 {
-            return Err(Error::System("--processes must be at least 1".into()));
+            return Err(Error::Input("--processes must be at least 1".into()));
         }
         if processes > 1 && find_on_path("mpirun").is_none() {
-            return Err(Error::System(format!(
+            return Err(Error::EngineMissing(format!(
                 "--processes {processes} needs `mpirun` (apt-get install -y openmpi-bin)"
             )));
         }
@@ -200,7 +200,7 @@ impl Launch<'_> {
 /// Refuses a run that lost more than `allowed` (a fraction) of `total` particles.
 pub fn check_loss(lost: f64, total: f64, allowed: f64, what: &str, dir: &Path) -> Result<()> {
     if lost > allowed * total.max(1.0) {
-        return Err(Error::System(format!(
+        return Err(Error::Results(format!(
             "{lost} of {total} particles ({:.1} %) {what}, more than the allowed {:.0} % (time step too large or a wall leaks; deck: {})",
             100.0 * lost / total.max(1.0),
             100.0 * allowed,
@@ -278,7 +278,7 @@ pub fn run<T>(
                 .replace(&work.display().to_string(), &failed.display().to_string());
             let _ = std::fs::write(work.join("FAILED.txt"), format!("{message}\n"));
             let _ = std::fs::rename(&work, &failed);
-            Err(Error::System(message))
+            Err(Error::Failed(message))
         }
     }
 }
@@ -299,10 +299,10 @@ fn execute(
     let deck = dir.join("deck.in");
     let interrupted = || cosim::interrupt::INTERRUPTED.load(std::sync::atomic::Ordering::Relaxed);
     if interrupted() {
-        return Err(Error::System(format!(
-            "interrupted (Ctrl-C) before the run started (deck: {})",
-            deck.display()
-        )));
+        return Err(Error::Interrupted {
+            deck,
+            started: false,
+        });
     }
     let stderr = std::fs::File::create(dir.join("stderr.txt"))
         .map_err(|e| file_error(dir, format!("cannot create stderr.txt: {e}")))?;
@@ -314,7 +314,7 @@ fn execute(
         .stderr(stderr)
         .spawn()
         .map_err(|e| {
-            Error::System(format!(
+            Error::EngineMissing(format!(
                 "cannot start {}: {e} (install LIGGGHTS with {INSTALL_HINT})",
                 engine.program.display()
             ))
@@ -339,12 +339,12 @@ fn execute(
     }
     let status = child
         .wait()
-        .map_err(|e| Error::System(format!("waiting for LIGGGHTS: {e}")))?;
+        .map_err(|e| Error::EngineFailed(format!("waiting for LIGGGHTS: {e}")))?;
     if interrupted() {
-        return Err(Error::System(format!(
-            "interrupted (Ctrl-C) (deck: {})",
-            deck.display()
-        )));
+        return Err(Error::Interrupted {
+            deck,
+            started: true,
+        });
     }
     if parsed.error.is_none() {
         // with MPI the error may reach only the log
@@ -352,7 +352,7 @@ fn execute(
         parsed.error = EngineText::parse(&log).error;
     }
     if let Some(e) = &parsed.error {
-        return Err(Error::System(format!(
+        return Err(Error::EngineFailed(format!(
             "LIGGGHTS stopped with an error: {e} (deck: {})",
             deck.display()
         )));
@@ -360,7 +360,7 @@ fn execute(
     if !status.success() {
         let stderr = std::fs::read_to_string(dir.join("stderr.txt")).unwrap_or_default();
         let last = stderr.lines().rev().find(|l| !l.trim().is_empty());
-        return Err(Error::System(format!(
+        return Err(Error::EngineFailed(format!(
             "LIGGGHTS exited with {status}{} (deck: {})",
             last.map(|l| format!(": {l}")).unwrap_or_default(),
             deck.display()
@@ -368,7 +368,7 @@ fn execute(
     }
     if let Some(f) = parsed.rayleigh_fraction() {
         if f > MAX_RAYLEIGH_FRACTION {
-            return Err(Error::System(format!(
+            return Err(Error::EngineFailed(format!(
                 "the engine's check/timestep/gran reports a time step of {:.0} % of the Rayleigh time, above the limit of {:.0} % (deck: {})",
                 100.0 * f,
                 100.0 * MAX_RAYLEIGH_FRACTION,
@@ -473,7 +473,7 @@ mod tests {
         let dir = tempfile::tempdir().unwrap();
         let e = fake_engine(dir.path(), "echo fine");
         let err = run(&e, dir.path(), &request("r3"), &|_, _| {}, |_| {
-            Err::<(), _>(Error::System("12 % of the particles were lost".into()))
+            Err::<(), _>(Error::Results("12 % of the particles were lost".into()))
         })
         .unwrap_err()
         .to_string();

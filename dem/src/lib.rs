@@ -6,7 +6,8 @@
 //! [`mesh`] (slump cone and Z-bend pipe as STL), [`engine`] (decks, run folders, progress,
 //! engine errors), [`parse`] (thermo, markers, dumps, tables), [`slump`] (virtual slump
 //! test and its calibration), [`pipe`] (bend force histories, the force table and the
-//! identified interval process), [`command`] (the two commands and their result files).
+//! identified interval process), [`command`] (the two commands and their result files),
+//! [`error`] (the cases the commands report).
 //! The deck bodies are `dem/decks/*.lmp`, embedded in
 //! the binary; `dem/decks/README.md` lists their variables and outputs.
 
@@ -15,6 +16,7 @@
 
 pub mod command;
 pub mod engine;
+pub mod error;
 pub mod material;
 pub mod mesh;
 pub mod parse;

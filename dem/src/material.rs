@@ -25,7 +25,7 @@
 //! - `radius_scale` > 1 coarse-grains the particles (both radii), used for the smoke runs
 //!   and for the full-size pipe; 1 is the paper's radii.
 
-use cosim::error::{Error, Result};
+use super::error::{Error, Result};
 
 /// One material of Table 6.
 #[derive(Debug, Clone, Copy, PartialEq)]
@@ -136,7 +136,7 @@ impl Concrete {
     /// Refuses non-physical values, naming the parameter.
     pub fn validate(&self) -> Result<()> {
         let bad = |name: String, v: f64, rule: &str| {
-            Err(Error::System(format!("{name} = {v}: must be {rule}")))
+            Err(Error::Input(format!("{name} = {v}: must be {rule}")))
         };
         for (m, name) in self.materials.iter().zip(TYPES) {
             if !(m.shear_modulus > 0.0 && m.shear_modulus.is_finite()) {
@@ -182,7 +182,7 @@ impl Concrete {
             );
         }
         if self.cohesion_overlap() > MAX_COHESION_OVERLAP {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "cohesion scale kappa = {} 1/m is too strong for the softened stiffness: a resting contact would overlap {:.1} % of its radius (at most {:.0} %; kappa <= {:.4e} 1/m at softening {})",
                 self.cohesion_scale,
                 100.0 * self.cohesion_overlap(),
@@ -232,7 +232,7 @@ impl Concrete {
     pub fn check_time_step(&self, dt: f64) -> Result<()> {
         let t_r = self.rayleigh_time();
         if !(dt > 0.0) || dt > super::engine::MAX_RAYLEIGH_FRACTION * t_r {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "time step {dt:e} s is above the Rayleigh limit: it must be in (0, {:.0} % of the Rayleigh time {t_r:.3e} s] = (0, {:.3e} s]",
                 super::engine::MAX_RAYLEIGH_FRACTION * 100.0,
                 super::engine::MAX_RAYLEIGH_FRACTION * t_r
@@ -393,9 +393,8 @@ impl Concrete {
     /// over these values; unknown tables, keys or pair names are errors naming them, and
     /// the result is validated.
     pub fn with_file(mut self, text: &str, origin: &str) -> Result<Concrete> {
-        let f: MaterialsFile = toml::from_str(text).map_err(|e| {
-            Error::System(format!("{origin}: {}", e.to_string().replace('\n', " ")))
-        })?;
+        let f: MaterialsFile = toml::from_str(text)
+            .map_err(|e| Error::Input(format!("{origin}: {}", e.to_string().replace('\n', " "))))?;
         for (t, patch) in [f.aggregate, f.mortar, f.steel].into_iter().enumerate() {
             if let Some(p) = patch {
                 let m = &mut self.materials[t];
@@ -413,7 +412,7 @@ impl Concrete {
             let (a, b) = match types.as_slice() {
                 [Some(a), Some(b)] => (*a.min(b), *a.max(b)),
                 _ => {
-                    return Err(Error::System(format!(
+                    return Err(Error::Input(format!(
                         "{origin}: pair `{name}`: expected two of aggregate, mortar, steel joined by `-`"
                     )))
                 }
@@ -429,7 +428,7 @@ impl Concrete {
             q.surface_energy = p.surface_energy.unwrap_or(q.surface_energy);
         }
         self.validate()
-            .map_err(|e| Error::System(format!("{origin}: {e}")))?;
+            .map_err(|e| Error::Input(format!("{origin}: {e}")))?;
         Ok(self)
     }
 }

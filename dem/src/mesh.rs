@@ -173,8 +173,8 @@ pub const SEGMENTS: [&str; 5] = ["inlet", "bend1", "middle", "bend2", "outlet"];
 
 impl ZBend {
     /// Refuses non-physical geometry, naming the parameter.
-    pub fn validate(&self) -> cosim::error::Result<()> {
-        let bad = |m: String| Err(cosim::error::Error::System(m));
+    pub fn validate(&self) -> super::error::Result<()> {
+        let bad = |m: String| Err(super::error::Error::Input(m));
         if !(self.radius > 0.0 && self.radius.is_finite()) {
             return bad(format!("pipe radius = {} m: must be > 0", self.radius));
         }

@@ -2,7 +2,7 @@
 //! marker lines, `ERROR` lines, custom dumps (`id type x y z radius`) and the pipe deck's
 //! whitespace force table. Every reader names the file and line of what it cannot read.
 
-use cosim::error::{file_error, Result};
+use super::error::{file_error, Result};
 use std::collections::BTreeMap;
 use std::path::Path;
 

@@ -58,10 +58,10 @@
 //! are information (the elbow load a clamp takes), not the table.
 
 use super::engine::{self, DeckCase, Launch, RunRequest};
+use super::error::{Error, Result};
 use super::material::Concrete;
 use super::mesh::{disk_x, ZBend, SEGMENTS};
 use super::parse::Table;
-use cosim::error::{Error, Result};
 use pipeline_force_model::pump::Pump;
 use std::path::{Path, PathBuf};
 
@@ -140,7 +140,7 @@ impl PipeCase {
             .particle_radius(0)
             .max(self.concrete.particle_radius(1));
         if !(self.pipe.radius > 2.0 * r_max) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "pipe radius {} m holds no particle of radius {r_max} m",
                 self.pipe.radius
             )));
@@ -155,29 +155,29 @@ impl PipeCase {
             ("output interval", self.output_interval),
         ] {
             if !(v > 0.0 && v.is_finite()) {
-                return Err(Error::System(format!("{name} = {v}: must be > 0")));
+                return Err(Error::Input(format!("{name} = {v}: must be > 0")));
             }
         }
         if !(self.changeover > 0.0 && self.changeover < self.stroke_period) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "changeover time = {} s: must be in (0, stroke period {} s) (the deck's changeover window divides by it)",
                 self.changeover, self.stroke_period
             )));
         }
         if !(self.flow_stall >= 0.0 && self.flow_stall < 1.0) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "flow stall = {}: must be in [0, 1)",
                 self.flow_stall
             )));
         }
         if !(self.drive_length < self.pipe.inlet) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "drive length {} m must be shorter than the inlet straight {} m",
                 self.drive_length, self.pipe.inlet
             )));
         }
         if self.pipe.angle > std::f64::consts::FRAC_PI_2 + 1e-12 {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "bend angle = {}°: the pipe deck supports bends up to 90° (it assigns particles to the segments by their x position and their projection on the middle straight, which holds only up to 90°)",
                 self.pipe.angle.to_degrees()
             )));
@@ -388,7 +388,7 @@ impl PipeRun {
     /// Reads `forces.txt`.
     pub fn read(path: &Path) -> Result<PipeRun> {
         let t = Table::read(path)?;
-        PipeRun::from_table(&t).map_err(|m| cosim::error::file_error(path, m))
+        PipeRun::from_table(&t).map_err(|m| super::error::file_error(path, m))
     }
 
     /// The histories from the table's columns; every row closes one output interval of
@@ -666,7 +666,7 @@ pub fn map_section_to_boom(
     lengths: &[f64; 6],
 ) -> Result<Vec<[f64; 6]>> {
     if !(dem_length > 0.0 && dem_length.is_finite()) {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "DEM section length l_DEM = {dem_length} m: must be > 0"
         )));
     }
@@ -723,7 +723,7 @@ pub fn identify(runs: &[Vec<Vec<f64>>], dt: f64) -> Result<Identified> {
     let envelope = Envelope::of(runs, channels, n);
     let energy: f64 = envelope.deviations.iter().flatten().map(|x| x * x).sum();
     if !(energy > 0.0) {
-        return Err(Error::System(
+        return Err(Error::Results(
             "the runs are identical: no spread to identify (different seeds expected)".into(),
         ));
     }
@@ -752,14 +752,14 @@ pub fn identify(runs: &[Vec<Vec<f64>>], dt: f64) -> Result<Identified> {
 /// at least 4 samples.
 fn checked_runs(runs: &[Vec<Vec<f64>>]) -> Result<(usize, usize)> {
     if runs.len() < 2 {
-        return Err(Error::System(format!(
+        return Err(Error::Input(format!(
             "{} run(s): identifying an interval process needs at least 2 seeds",
             runs.len()
         )));
     }
     let channels = runs[0].len();
     if channels == 0 || runs.iter().any(|r| r.len() != channels) {
-        return Err(Error::System(format!(
+        return Err(Error::Results(format!(
             "runs with {} channels: every run needs the same number (at least 1)",
             runs.iter()
                 .map(|r| r.len().to_string())
@@ -773,7 +773,7 @@ fn checked_runs(runs: &[Vec<Vec<f64>>]) -> Result<(usize, usize)> {
         .min()
         .unwrap_or(0);
     if n < 4 {
-        return Err(Error::System(format!(
+        return Err(Error::Results(format!(
             "{n} force samples per run: too few to identify a correlation time"
         )));
     }

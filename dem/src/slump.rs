@@ -14,10 +14,10 @@
 //! particle from the axis; the 95th percentile ignores the few particles that roll away).
 
 use super::engine::{self, DeckCase, Launch, RunRequest};
+use super::error::{Error, Result};
 use super::material::Concrete;
 use super::mesh;
 use super::parse::{read_dump, Particle};
-use cosim::error::{Error, Result};
 use std::path::PathBuf;
 
 /// The deck body.
@@ -67,7 +67,7 @@ impl SlumpCase {
         self.concrete.validate()?;
         let [rb, rt, h] = self.cone;
         if !(rb > 0.0 && rt > 0.0 && h > 0.0 && rt <= rb) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "cone radii {rb}, {rt} m and height {h} m: must be > 0 with the top radius not above the bottom one"
             )));
         }
@@ -76,7 +76,7 @@ impl SlumpCase {
             .particle_radius(0)
             .max(self.concrete.particle_radius(1));
         if !(rt > 2.0 * r_max) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "cone top radius {rt} m holds no particle of radius {r_max} m (scale the cone up or the radii down)"
             )));
         }
@@ -86,11 +86,11 @@ impl SlumpCase {
             ("flow time", self.flow_time),
         ] {
             if !(v > 0.0 && v.is_finite()) {
-                return Err(Error::System(format!("{name} = {v}: must be > 0")));
+                return Err(Error::Input(format!("{name} = {v}: must be > 0")));
             }
         }
         if !(self.cut_settle_time >= 0.0) {
-            return Err(Error::System(format!(
+            return Err(Error::Input(format!(
                 "cut settle time = {}: must be >= 0",
                 self.cut_settle_time
             )));
@@ -258,7 +258,7 @@ pub fn run_one(
         let initial = read_dump(&out.dir.join("initial.dump"))?;
         let last = read_dump(&out.dir.join("final.dump"))?;
         if initial.is_empty() {
-            return Err(Error::System(format!(
+            return Err(Error::Results(format!(
                 "no particles in the cone after the cut (deck: {})",
                 out.dir.join("deck.in").display()
             )));

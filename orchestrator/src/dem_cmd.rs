@@ -2,7 +2,7 @@
 //! progress bar (steps of the engine runs, from the thermo output); Ctrl-C stops the engine
 //! and marks its run folder failed.
 
-use anyhow::{bail, Result};
+use crate::error::Result;
 use dem_excitation::command::{self, PipeArgs, SlumpArgs};
 
 /// The two DEM commands.
@@ -41,13 +41,13 @@ pub fn execute(command: DemCommand) -> Result<()> {
             let outcome = outcome?;
             println!("{}", outcome.summary);
             if !outcome.reached {
-                bail!(
-                    "the calibration did not reach {} mm within {} % in {} iterations: see {}/table7.md",
-                    args.target_mm,
-                    100.0 * args.tolerance,
-                    args.max_iterations,
-                    args.common.out.display()
-                );
+                return Err(dem_excitation::error::Error::NotCalibrated {
+                    target_mm: args.target_mm,
+                    tolerance: args.tolerance,
+                    iterations: args.max_iterations,
+                    out: args.common.out.clone(),
+                }
+                .into());
             }
         }
         DemCommand::Pipe(args) => {

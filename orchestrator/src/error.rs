@@ -9,6 +9,9 @@ pub enum Error {
     /// The engine's error (a file, an FMU call, the system).
     #[error(transparent)]
     Cosim(#[from] cosim::error::Error),
+    /// A DEM command's error (a parameter, the engine LIGGGHTS, its runs).
+    #[error(transparent)]
+    Dem(#[from] dem_excitation::error::Error),
     /// An option, a setting or an input's content the command refuses (the message names
     /// the option, file, line or parameter).
     #[error("{0}")]
@@ -48,6 +51,9 @@ pub enum Error {
     /// A figure, report or temporary file that could not be made.
     #[error("{0}")]
     Output(String),
+    /// Ctrl-C could not be caught.
+    #[error("cannot install the Ctrl-C handler: {0}")]
+    CtrlC(ctrlc::Error),
     /// The command was interrupted before it wrote any result.
     #[error("interrupted: no results were written")]
     Interrupted,
@@ -63,6 +69,18 @@ impl Error {
             component: component.to_string(),
             message: message.to_string(),
         }
+    }
+
+    /// The message with its causes after it, `outer: inner`, as the command line prints
+    /// it.
+    pub fn chain(&self) -> String {
+        let mut text = self.to_string();
+        let mut cause = std::error::Error::source(self);
+        while let Some(c) = cause {
+            text.push_str(&format!(": {c}"));
+            cause = c.source();
+        }
+        text
     }
 
     /// The error of one run of several, named.

@@ -113,9 +113,7 @@ fn main() {
         } => orchestrator::study_cmd::from_command_line(case, config, force, out),
         Command::Dem { command } => orchestrator::dem_cmd::execute(command),
         Command::Envelope(args) => orchestrator::envelope::from_command_line(&args),
-        Command::Nonlinear(args) => {
-            orchestrator::nonlinear_cmd::execute(&args).map_err(anyhow::Error::from)
-        }
+        Command::Nonlinear(args) => orchestrator::nonlinear_cmd::execute(&args),
         Command::Report(args) => orchestrator::report_cmd::from_command_line(&args),
         Command::Info {
             fmu,
@@ -130,7 +128,7 @@ fn main() {
     let code = match result {
         Ok(()) => 0,
         Err(e) => {
-            eprintln!("boomsim: {e:#}");
+            eprintln!("boomsim: {}", e.chain());
             1
         }
     };

@@ -53,7 +53,7 @@ pub fn execute(args: &ReportArgs) -> Result<String> {
 }
 
 /// `boomsim report` on the command line: prints what it wrote.
-pub fn from_command_line(args: &ReportArgs) -> anyhow::Result<()> {
+pub fn from_command_line(args: &ReportArgs) -> Result<()> {
     println!("{}", execute(args)?);
     Ok(())
 }

@@ -1,6 +1,6 @@
 //! `boomsim run`, `info` and `check`: any system or FMU through the cosim engine.
 
-use anyhow::{bail, Result};
+use crate::error::{file_error, Error, Result};
 use clap::ValueEnum;
 use cosim::archive::entry_text;
 use cosim::fmu::Fmu;
@@ -76,11 +76,15 @@ pub fn run(args: RunArgs) -> Result<()> {
     let mut cache = cosim::fmu_cache::FmuCache::default();
     let mut sim = Simulation::new(spec, &mut cache, &overrides)?;
     let Some(step) = step.or(spec.step) else {
-        bail!("--step is required: the system defines no communication step");
+        return Err(Error::Input(
+            "--step is required: the system defines no communication step".into(),
+        ));
     };
     let start = start_time.or(spec.start_time).unwrap_or(0.0);
     let Some(stop) = stop_time.or(spec.stop_time) else {
-        bail!("--stop-time is required: the system defines no stop time");
+        return Err(Error::Input(
+            "--stop-time is required: the system defines no stop time".into(),
+        ));
     };
     cosim::settings::check_times(start, stop, step)?;
     let probes = if output.is_empty() {
@@ -123,12 +127,11 @@ pub fn xml_tree(path: &Path) -> Result<()> {
         .extension()
         .is_some_and(|e| e.eq_ignore_ascii_case("xml"))
     {
-        std::fs::read_to_string(path).map_err(|e| cosim::error::file_error(path, e.to_string()))?
+        std::fs::read_to_string(path).map_err(|e| file_error(path, e.to_string()))?
     } else {
         entry_text(path, "modelDescription.xml")?
     };
-    let tree =
-        fmi_description::xml::tree_json(&text).map_err(|e| cosim::error::file_error(path, e))?;
+    let tree = fmi_description::xml::tree_json(&text).map_err(|e| file_error(path, e))?;
     print!("{tree}");
     Ok(())
 }
@@ -215,7 +218,7 @@ pub fn info(path: PathBuf) -> Result<()> {
 /// instantiation; an error if there is any problem.
 pub fn check(path: PathBuf) -> Result<()> {
     if !path.exists() {
-        bail!("{}: no such file", path.display());
+        return Err(file_error(&path, "no such file"));
     }
     let text = entry_text(&path, "modelDescription.xml")?;
     let problems = ModelDescription::problems_in(&text);
@@ -223,7 +226,11 @@ pub fn check(path: PathBuf) -> Result<()> {
         for p in &problems {
             eprintln!("{}: {p}", path.display());
         }
-        bail!("{}: {} problem(s)", path.display(), problems.len());
+        return Err(Error::Check(format!(
+            "{}: {} problem(s)",
+            path.display(),
+            problems.len()
+        )));
     }
     let fmu = Fmu::open(&path)?;
     drop(cosim::instance::Instance::new(&fmu, "check")?);

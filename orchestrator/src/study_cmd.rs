@@ -884,7 +884,7 @@ pub fn from_command_line(
     config: Option<PathBuf>,
     force: bool,
     out: PathBuf,
-) -> anyhow::Result<()> {
+) -> Result<()> {
     let cfg = match &config {
         Some(p) => cli.over(StudyConfig::load(p)?),
         None => cli,
@@ -920,7 +920,7 @@ pub fn from_command_line(
         ));
     }
     if !failures.is_empty() {
-        anyhow::bail!("{}", failures.join("; "));
+        return Err(Error::Check(failures.join("; ")));
     }
     Ok(())
 }

@@ -1,14 +1,14 @@
 //! What boomsim does on a terminal: progress bars on stderr (only when it is a terminal)
 //! and Ctrl-C turned into a clean stop.
 
-use anyhow::{Context, Result};
+use crate::error::{Error, Result};
 use std::io::IsTerminal;
 use std::time::{Duration, Instant};
 
 /// Ctrl-C sets cosim's interrupt flag (runs stop cleanly and write nothing) instead of
 /// killing boomsim.
 pub fn catch_ctrl_c() -> Result<()> {
-    ctrlc::set_handler(cosim::interrupt::interrupt).context("cannot install the Ctrl-C handler")
+    ctrlc::set_handler(cosim::interrupt::interrupt).map_err(Error::CtrlC)
 }
 
 /// A progress bar with `template` on stderr, only on a terminal.

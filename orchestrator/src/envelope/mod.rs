@@ -681,7 +681,7 @@ pub struct Outcome {
 
 /// `boomsim envelope` on the command line: Ctrl-C stops between points and writes nothing;
 /// prints the summary.
-pub fn from_command_line(args: &EnvelopeArgs) -> anyhow::Result<()> {
+pub fn from_command_line(args: &EnvelopeArgs) -> Result<()> {
     crate::terminal::catch_ctrl_c()?;
     println!("{}", execute(args)?.summary);
     Ok(())
