@@ -21,7 +21,7 @@ use crate::envelope::evaluate::{prepare, Point, Prepared};
 use crate::error::{Error, Result};
 use crate::naming::component_settings;
 use crate::naming::PF;
-use crate::study::{column, run_once, without_sample};
+use crate::study::{column, deterministic_run, run_once};
 use boom_model::steady::{steady_midpoint, steady_state};
 use boom_model::DOF;
 use cosim::fmu_cache::FmuCache;
@@ -257,10 +257,7 @@ pub fn compute(
         rest,
         steady,
     };
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .map_err(|source| Error::Threads { jobs, source })?;
+    let pool = crate::error::thread_pool(jobs)?;
     let checked: Vec<(PointCheck, PointCheck)> = pool.install(|| {
         points
             .par_iter()
@@ -372,7 +369,7 @@ fn check_point(
     cosim::interrupt::check()?;
     let mut s = study.overrides.to_vec();
     s.extend(settings.iter().cloned());
-    let cosim = without_sample(&s, false);
+    let cosim = deterministic_run(&s, false);
     let series = run_once(study.spec, study.cache, &cosim, study.run, &study.names)
         .map_err(|e| Error::run(format!("box check, {text}"), e))?;
     let rest = contain(

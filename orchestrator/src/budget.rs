@@ -25,7 +25,7 @@ use crate::envelope::evaluate::PointResult;
 use crate::error::{Error, Result};
 use crate::naming::{component_settings, CORR_CROSS, CORR_TIME};
 use crate::naming::{BOOM, PF};
-use crate::study::{column, run_once, without_sample};
+use crate::study::{column, deterministic_run, run_once};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::series::Series;
@@ -473,10 +473,7 @@ pub fn compute(
     let boom = component_settings(spec, cache, BOOM, overrides)?;
     let pf = component_settings(spec, cache, PF, overrides)?;
     let (cases, sources) = cases(&boom, &pf)?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .map_err(|source| Error::Threads { jobs, source })?;
+    let pool = crate::error::thread_pool(jobs)?;
     let rows: Vec<Row> = pool.install(|| {
         cases
             .into_par_iter()
@@ -488,7 +485,7 @@ pub fn compute(
                 let (from_rest, steady) = if case.kind == Kind::Everything {
                     (FromRest::of(everything.0)?, everything.1.cloned())
                 } else {
-                    let bounds = without_sample(&settings, true);
+                    let bounds = deterministic_run(&settings, true);
                     let series = run_once(spec, cache, &bounds, run, &columns())
                         .map_err(|e| Error::run(format!("budget, {}", case.label), e))?;
                     (FromRest::of(&series)?, steady(spec, cache, &settings)?)

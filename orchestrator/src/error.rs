@@ -41,12 +41,13 @@ pub enum Error {
         message: String,
     },
     /// The worker threads could not be started.
-    #[error("cannot start {jobs} threads: {source}")]
+    #[error("cannot start {jobs} threads: {reason}")]
     Threads {
         /// The threads asked for.
         jobs: usize,
-        /// Why they could not start.
-        source: rayon::ThreadPoolBuildError,
+        /// Why they could not start (rayon's message; in the text, not a source, so that
+        /// [`Error::chain`] says it once).
+        reason: String,
     },
     /// A figure, report or temporary file that could not be made.
     #[error("{0}")]
@@ -92,7 +93,38 @@ impl Error {
     }
 }
 
+/// A pool of `jobs` worker threads, or the error that says why there is none.
+pub fn thread_pool(jobs: usize) -> Result<rayon::ThreadPool> {
+    rayon::ThreadPoolBuilder::new()
+        .num_threads(jobs)
+        .build()
+        .map_err(|e| Error::Threads {
+            jobs,
+            reason: e.to_string(),
+        })
+}
+
 /// A file error (the engine's, naming the file).
 pub fn file_error(path: impl AsRef<std::path::Path>, message: impl Into<String>) -> Error {
     cosim::error::file_error(path, message).into()
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn the_chain_says_each_cause_once() {
+        let threads = Error::Threads {
+            jobs: 3,
+            reason: "no memory".into(),
+        };
+        assert_eq!(threads.chain(), "cannot start 3 threads: no memory");
+        let engine: Error = cosim::error::Error::Interrupted.into();
+        assert_eq!(engine.chain(), "interrupted: no results were written");
+        assert_eq!(
+            thread_pool(2).map(|p| p.current_num_threads()).ok(),
+            Some(2)
+        );
+    }
 }

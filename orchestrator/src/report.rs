@@ -7,6 +7,29 @@ use crate::worst_case::WorstCases;
 use boom_model::structure::Mode;
 use cosim::output::csv;
 use cosim::series::Series;
+use cosim::settings::Setting;
+
+/// The value of `component`'s parameter `name` among a study's parameters.
+pub fn parameter_value<'a>(
+    parameters: &'a [ParameterRow],
+    component: &str,
+    name: &str,
+) -> Option<&'a str> {
+    parameters
+        .iter()
+        .find(|r| r.setting.component == component && r.setting.variable == name)
+        .map(|r| r.setting.value.as_str())
+}
+
+/// One parameter of a study: the value a component runs with and where it came from.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ParameterRow {
+    /// The component, the parameter's study name and its value.
+    pub setting: Setting,
+    /// Where the value came from (the command line, a parameter set, the FMU's default …)
+    /// and the parameter's description.
+    pub source: String,
+}
 
 /// The paper's Table 8: (angular offset ±deg, boom end offset ±m) for rods 1..7.
 pub const PAPER_TABLE8: [(f64, f64); 7] = [
@@ -683,14 +706,11 @@ fn verdict_md(failed: &[&str], findings: &Findings) -> String {
 }
 
 /// The Boom's section lengths l[2], l[3], … (m) among a study's parameters.
-fn section_lengths(parameters: &[(String, String, String, String)]) -> Vec<f64> {
+fn section_lengths(parameters: &[ParameterRow]) -> Vec<f64> {
     (2..)
         .map_while(|j| {
             let name = format!("l[{j}]");
-            parameters
-                .iter()
-                .find(|(c, n, _, _)| c == BOOM && *n == name)
-                .and_then(|(_, _, v, _)| v.trim().parse::<f64>().ok())
+            parameter_value(parameters, BOOM, &name).and_then(|v| v.trim().parse::<f64>().ok())
         })
         .collect()
 }
@@ -762,7 +782,7 @@ pub fn damping_md(b: &crate::budget::Budget) -> String {
 pub fn report_md(
     command: &str,
     config: &StudyConfig,
-    parameters: &[(String, String, String, String)],
+    parameters: &[ParameterRow],
     runs: &StudyRuns,
     checks: &Checks,
     table: &[Table8Row],
@@ -786,7 +806,7 @@ pub fn report_md(
 /// The title, the written-by line, the verdict and the command that reproduces the study.
 fn header_md(
     command: &str,
-    parameters: &[(String, String, String, String)],
+    parameters: &[ParameterRow],
     checks: &Checks,
     findings: &Findings,
 ) -> String {
@@ -996,11 +1016,7 @@ fn timings_md(runs: &StudyRuns, findings: &Findings, one_run_seconds: f64) -> St
 }
 
 /// The case: the run's settings and every parameter with its source.
-fn case_md(
-    config: &StudyConfig,
-    parameters: &[(String, String, String, String)],
-    runs: &StudyRuns,
-) -> String {
+fn case_md(config: &StudyConfig, parameters: &[ParameterRow], runs: &StudyRuns) -> String {
     let mut s = String::new();
     s.push_str("## The case\n\n");
     s.push_str(&format!(
@@ -1017,8 +1033,15 @@ fn case_md(
         }
     ));
     s.push_str("Every parameter (component, name, value, source):\n\n| component | parameter | value | source |\n|---|---|---|---|\n");
-    for (c, n, v, src) in parameters {
-        s.push_str(&format!("| {c} | `{n}` | {v} | {src} |\n"));
+    for ParameterRow { setting, source } in parameters {
+        let Setting {
+            component,
+            variable,
+            value,
+        } = setting;
+        s.push_str(&format!(
+            "| {component} | `{variable}` | {value} | {source} |\n"
+        ));
     }
     s
 }

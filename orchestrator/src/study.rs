@@ -212,13 +212,7 @@ pub fn run_study(
     let bounds = bounds_run(spec, cache, opts)?;
     let bounds_seconds = t.elapsed().as_secs_f64();
     cosim::interrupt::check()?;
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(opts.jobs)
-        .build()
-        .map_err(|source| Error::Threads {
-            jobs: opts.jobs,
-            source,
-        })?;
+    let pool = crate::error::thread_pool(opts.jobs)?;
     let cache: &FmuCache = cache;
     check_seeds(opts)?;
     let t = std::time::Instant::now();
@@ -258,13 +252,14 @@ fn check_counts(opts: &StudyOptions) -> Result<()> {
 
 /// The bounds run: the study's settings with the bounds on and no sample.
 fn bounds_run(spec: &SystemSpec, cache: &FmuCache, opts: &StudyOptions) -> Result<Series> {
-    let bound_overrides = without_sample(&opts.overrides, true);
+    let bound_overrides = deterministic_run(&opts.overrides, true);
     run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())
 }
 
-/// `overrides` with the Boom's bounds on (`bounds`) or off and no sample: the settings of a
-/// bounds run or of a plain deterministic run.
-pub fn without_sample(overrides: &[Setting], bounds: bool) -> Vec<Setting> {
+/// The settings of a deterministic run: `overrides` with the Boom's bounds on (`bounds`) or
+/// off and the PipelineForce's sample off — a bounds run, or a plain run of the midpoint
+/// load.
+pub fn deterministic_run(overrides: &[Setting], bounds: bool) -> Vec<Setting> {
     let mut o = overrides.to_vec();
     o.push(Setting::new(BOOM, BOUNDS_ENABLED, bounds.to_string()));
     // the bounds do not depend on the sample; skip computing one

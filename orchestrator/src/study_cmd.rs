@@ -6,7 +6,8 @@ use crate::error::{file_error, Error, Result};
 use crate::naming::{BOOM, CORR_CROSS, CORR_TIME, FORCE_TABLE, PF};
 use crate::plot::{figure5, figure6, Figure};
 use crate::report::{
-    envelope_csv, report_md, table8, table8_csv, table8_md, Findings, StudyConfig,
+    envelope_csv, parameter_value, report_md, table8, table8_csv, table8_md, Findings,
+    ParameterRow, StudyConfig,
 };
 use crate::study::{check, default_run, run_once, run_study, ParamInterval, StudyOptions};
 use cosim::fmu_cache::FmuCache;
@@ -35,13 +36,8 @@ pub struct StudyOutcome {
 
 /// The parameters both components read and that must agree: the force process
 /// (`corr_time`, `corr_cross`) and the section lengths the pipe runs along.
-fn check_shared(parameters: &[(String, String, String, String)]) -> Result<()> {
-    let value = |c: &str, n: &str| {
-        parameters
-            .iter()
-            .find(|(cc, nn, _, _)| cc == c && nn == n)
-            .map(|r| r.2.clone())
-    };
+fn check_shared(parameters: &[ParameterRow]) -> Result<()> {
+    let value = |c: &str, n: &str| parameter_value(parameters, c, n).map(str::to_string);
     let mut shared: Vec<String> = vec![CORR_TIME.into(), CORR_CROSS.into()];
     shared.extend((2..=7).map(|i| format!("l[{i}]")));
     for n in shared {
@@ -115,17 +111,10 @@ const TABLE_NOTES: [&str; 3] = ["radius_ratio", "runs", "source"];
 
 /// Refuses a study whose Boom pose differs from the pose (deg) a force table was mapped
 /// for (the mapping to the six bends depends on it).
-fn check_table_pose(
-    table: &Path,
-    pose: &[f64],
-    parameters: &[(String, String, String, String)],
-) -> Result<()> {
+fn check_table_pose(table: &Path, pose: &[f64], parameters: &[ParameterRow]) -> Result<()> {
     for (i, q) in pose.iter().enumerate() {
         let name = format!("pose[{}]", i + 1);
-        let value = parameters
-            .iter()
-            .find(|(c, n, _, _)| c == BOOM && *n == name)
-            .and_then(|(_, _, v, _)| v.parse::<f64>().ok());
+        let value = parameter_value(parameters, BOOM, &name).and_then(|v| v.parse::<f64>().ok());
         if let Some(v) = value {
             if (v - q).abs() > 1e-9 {
                 return Err(file_error(
@@ -150,7 +139,7 @@ struct Case {
     /// sets', the command line's.
     overrides: Vec<Setting>,
     /// Every parameter (component, name, value, source) for the report.
-    parameters: Vec<(String, String, String, String)>,
+    parameters: Vec<ParameterRow>,
     samples: usize,
     seed: u64,
     jobs: usize,
@@ -202,8 +191,9 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
     for set in &cfg.param_sets {
         for s in cosim::system::parameter_set(&opened, set)? {
             for (v, x) in naming.study_settings(&s.component, &s.variable, &s.value) {
-                from_sets.push((set.clone(), s.component.clone(), v.clone(), x.clone()));
-                overrides.push(Setting::new(s.component.clone(), v, x));
+                let setting = Setting::new(s.component.clone(), v, x);
+                from_sets.push((set.clone(), setting.clone()));
+                overrides.push(setting);
             }
         }
     }
@@ -287,7 +277,7 @@ fn compute(
     let runs = run_study(spec, &mut case.cache, &opts, |k| progress(k, samples))?;
     let cache = &case.cache;
     // one deterministic run for the timings: bounds off, no sample
-    let plain = crate::study::without_sample(overrides, false);
+    let plain = crate::study::deterministic_run(overrides, false);
     let t = std::time::Instant::now();
     run_once(spec, cache, &plain, run, &["boom.theta_mid[3]".to_string()])?;
     let one_run = t.elapsed().as_secs_f64();
@@ -749,16 +739,16 @@ fn last_setting<'s>(
 
 /// Every parameter of every component with its value and where it came from.
 ///
-/// `overrides` are the settings in the order they apply; `from_sets` holds (set, component,
-/// variable, value) of those that came from a parameter set, and the settings from index
+/// `overrides` are the settings in the order they apply; `from_sets` holds those that came
+/// from a parameter set, each with the set's name, and the settings from index
 /// `explicit_from` on came from the command line or study.toml.
 fn parameter_table(
     spec: &cosim::ssp::SystemSpec,
     cache: &FmuCache,
     overrides: &[Setting],
-    from_sets: &[(String, String, String, String)],
+    from_sets: &[(String, Setting)],
     explicit_from: usize,
-) -> Result<Vec<(String, String, String, String)>> {
+) -> Result<Vec<ParameterRow>> {
     // in study names: an FMI 3.0 array is one row per element, as its 2.0 twin lists them
     let naming = crate::naming::Naming::of(spec, cache)?;
     let mut rows = Vec::new();
@@ -781,12 +771,12 @@ fn parameter_table(
                 let set = from_sets
                     .iter()
                     .rev()
-                    .find(|(_, cc, n, _)| cc == &c.name && n == &name);
+                    .find(|(_, s)| s.component == c.name && s.variable == name);
                 let earlier = last_setting(&overrides[..explicit_from], &c.name, &name);
                 let (value, origin) = if let Some(s) = explicit {
                     (s.value.clone(), "command line / study.toml".to_string())
-                } else if let Some((set_name, _, _, x)) = set {
-                    (x.clone(), format!("parameter set {set_name}"))
+                } else if let Some((set_name, s)) = set {
+                    (s.value.clone(), format!("parameter set {set_name}"))
                 } else if let Some(s) = earlier {
                     (s.value.clone(), "force table".to_string())
                 } else if let Some((_, x)) = bound.iter().rev().find(|(n, _)| n == &name) {
@@ -794,12 +784,10 @@ fn parameter_table(
                 } else {
                     (start, "FMU default".to_string())
                 };
-                rows.push((
-                    c.name.clone(),
-                    name,
-                    value,
-                    format!("{origin}: {}", v.description),
-                ));
+                rows.push(ParameterRow {
+                    setting: Setting::new(c.name.clone(), name, value),
+                    source: format!("{origin}: {}", v.description),
+                });
             }
         }
     }

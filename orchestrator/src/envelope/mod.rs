@@ -346,10 +346,7 @@ impl Run {
 
     /// The rows of the indices `owned` (in index order), computed on `jobs` threads.
     pub fn compute(&self, owned: Vec<usize>, jobs: usize) -> Result<Rows> {
-        let pool = rayon::ThreadPoolBuilder::new()
-            .num_threads(jobs)
-            .build()
-            .map_err(|source| Error::Threads { jobs, source })?;
+        let pool = crate::error::thread_pool(jobs)?;
         let started = std::time::Instant::now();
         let with_startup = self.case.startup > 0.0;
         let rows: Vec<(usize, String)> = pool.install(|| {

@@ -159,10 +159,7 @@ pub fn compute(
     let rest = Grid::rest(setup, run, cell)?;
     let steady = Grid::steady(setup, steady_step, cell)?;
     let (n, step, strokes, _) = steady.steady.expect("a steady grid");
-    let pool = rayon::ThreadPoolBuilder::new()
-        .num_threads(jobs)
-        .build()
-        .map_err(|source| Error::Threads { jobs, source })?;
+    let pool = crate::error::thread_pool(jobs)?;
     let per_output: Vec<(QuantityBound, [[Extreme; 2]; 2], SearchCost, f64)> =
         pool.install(|| {
             quantity_outputs()
