@@ -314,17 +314,17 @@ struct MonteCarlo<'a, P: Fn(usize) + Sync> {
     done: std::sync::atomic::AtomicUsize,
 }
 
+impl<P: Fn(usize) + Sync> MonteCarlo<'_, P> {
+    /// Counts one more sample finished and reports the count.
+    fn finished_one(&self) {
+        (self.progress)(self.done.fetch_add(1, Ordering::Relaxed) + 1);
+    }
+}
+
 /// Every sample run on its own from the start, in sample order.
 fn independent_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>) -> Result<Vec<Series>> {
-    let MonteCarlo {
-        spec,
-        cache,
-        opts,
-        pool,
-        progress,
-        done,
-    } = mc;
-    pool.install(|| {
+    let (spec, cache, opts) = (mc.spec, mc.cache, mc.opts);
+    mc.pool.install(|| {
         (0..opts.samples)
             .into_par_iter()
             .map(|s| {
@@ -336,7 +336,7 @@ fn independent_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>) -> Result<Vec<Se
                     &opts.run,
                     &sample_columns(),
                 );
-                progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                mc.finished_one();
                 r
             })
             .collect::<Result<Vec<Series>>>()
@@ -346,14 +346,7 @@ fn independent_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>) -> Result<Vec<Se
 /// The samples branched at `tb` (s): one warm-up per job, each serving a contiguous chunk
 /// of samples; in sample order.
 fn branched_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>, tb: f64) -> Result<Vec<Series>> {
-    let MonteCarlo {
-        spec,
-        cache,
-        opts,
-        pool,
-        progress,
-        done,
-    } = mc;
+    let (spec, cache, opts) = (mc.spec, mc.cache, mc.opts);
     let kb = branch_step(&opts.run, tb)?;
     // one warm-up per job, each serving a contiguous chunk of samples
     let chunk = opts.samples.div_ceil(opts.jobs);
@@ -361,7 +354,7 @@ fn branched_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>, tb: f64) -> Result<
         .step_by(chunk)
         .map(|a| a..(a + chunk).min(opts.samples))
         .collect();
-    let per_chunk: Vec<Vec<Series>> = pool.install(|| {
+    let per_chunk: Vec<Vec<Series>> = mc.pool.install(|| {
         chunks
             .into_par_iter()
             .map(|range| {
@@ -379,7 +372,7 @@ fn branched_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>, tb: f64) -> Result<
                         kb,
                         seed_of(opts, s),
                     )?);
-                    progress(done.fetch_add(1, Ordering::Relaxed) + 1);
+                    mc.finished_one();
                 }
                 sim.free_states(states)?;
                 Ok(out)
