@@ -1658,25 +1658,6 @@ pub fn run(target: &Target3, data: &[u8]) {
     driver::drive(&mut h, ops);
 }
 
-/// Runs the seeds `scripts/fuzz_seeds.sh` wrote into `fuzz/corpus/<name>` (the tests in
-/// `fuzz/tests/`, one binary per FMU: the two FMUs' `fmi3*` symbols would clash in one).
-pub fn run_seeds(target: &Target3, name: &str) -> usize {
-    let dir = format!("{}/corpus/{name}", env!("CARGO_MANIFEST_DIR"));
-    let mut n = 0;
-    let Ok(entries) = std::fs::read_dir(&dir) else {
-        return n;
-    };
-    for e in entries.flatten() {
-        if e.file_name().to_string_lossy().starts_with("seed-") {
-            let data = std::fs::read(e.path()).expect("seed");
-            eprintln!("{}", e.path().display());
-            run(target, &data);
-            n += 1;
-        }
-    }
-    n
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
