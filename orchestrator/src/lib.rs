@@ -6,7 +6,8 @@
 //! (`boomsim study`: the study's findings and its results directory), [`budget`] (what the
 //! bound rests on: each source alone), [`box_check`] (the box's own fixed-parameter loads
 //! against the bound), [`per_stroke`] (the exact bound when every stroke has its own
-//! changeover), [`worst_case`] (the attained worst case and the nonlinear check),
+//! changeover), [`structure`] (the bounds over a box of uncertain structures),
+//! [`worst_case`] (the attained worst case and the nonlinear check),
 //! [`report`] (the report text and tables), [`html`] (the report as one HTML document;
 //! [`pdf`] printed by Chromium; [`provenance`] the line saying when and by what;
 //! [`report_cmd`] `boomsim report`),
@@ -38,6 +39,7 @@ pub mod report_cmd;
 pub mod run_cmd;
 pub mod shard;
 pub mod shipped;
+pub mod structure;
 pub mod study;
 pub mod study_cmd;
 pub mod sweep;
