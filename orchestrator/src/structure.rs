@@ -3,28 +3,34 @@
 //! scales, the damping's scale, the filled line's concrete density) together with the
 //! load's interval process (`../shared/design/structure.md`).
 //!
-//! For one structure the load bound is exact, as without the box: the Boom of that
-//! structure marched from rest with the stroke repeated (the run the FMU does) and its
-//! periodic steady state, both computed with the model libraries at the study's pose
-//! ([`crate::envelope::evaluate`]). Where the line's density is a dimension of the box it
-//! moves the load and the mass together: the structure's density is the PipelineForce's
-//! density too (its range collapsed to that value), so every pair (structure, load) is one
-//! physical boom and one concrete. Over the box the bound of each quantity is the largest
+//! A structure is a set of settings on top of the study's ([`Subject::settings`]: the joint
+//! stiffnesses `k[j]`, the dampers `c[j]` or `damping_alpha`, the line's `line_mass`), so
+//! that for one structure the load bound is exact and computed as the study computes its
+//! own: the bounds co-simulation from rest through the FMUs, and the periodic steady state
+//! at the study's pose ([`crate::envelope::evaluate`], the budget's path). Where the line's
+//! density is a dimension of the box it moves the load and the mass together: the
+//! structure's density is the PipelineForce's density too (its range collapsed to that
+//! value), so every pair (structure, load) is one physical boom and one concrete. Over the box the bound of each quantity is the largest
 //! found by [`boom_model::uncertain::search`] (every vertex, the structures that put a mode
 //! on a stroke harmonic, Latin-hypercube points, local refinement): an inner bound that a
 //! named structure attains, not a proof. One evaluation gives every quantity; the searches
 //! of all quantities share them.
 
-use crate::envelope::evaluate::{march, prepare, Case, Point, Prepared};
+use crate::envelope::evaluate::prepare;
 use crate::error::{Error, Result};
-use crate::naming::PF;
+use crate::naming::{BOOM, PF};
+use crate::study::{column, deterministic_run, quantities, run_once};
+use boom_model::params::{Alpha, BoomParams, DampingModel};
 use boom_model::steady::steady_state;
 use boom_model::structure::Structure;
 use boom_model::uncertain::{
-    self, SearchOptions, SearchOutcome, StructureBox, StructurePoint, DENSITY, DIMENSIONS,
+    self, SearchOptions, SearchOutcome, StructureBox, StructurePoint, DAMPING, DENSITY, DIMENSIONS,
 };
 use boom_model::DOF;
+use cosim::fmu_cache::FmuCache;
+use cosim::master::RunOptions;
 use cosim::settings::Setting;
+use cosim::ssp::SystemSpec;
 use std::collections::HashMap;
 use std::sync::Mutex;
 
@@ -45,69 +51,112 @@ pub struct StructureBounds {
     pub first_mode: (f64, f64),
 }
 
-/// The study's case at its pose, and the nominal structure the box's scales act on.
-pub struct Subject {
-    case: Case,
-    point: Point,
+/// The study's system and settings, and the nominal structure the box's scales act on.
+pub struct Subject<'a> {
+    spec: &'a SystemSpec,
+    cache: &'a FmuCache,
+    overrides: &'a [Setting],
+    run: RunOptions,
     /// The box of structures.
     pub structures: StructureBox,
-    /// The Boom as the case gives it: the nominal structure (every scale 1, the line at
-    /// [`Subject::base_density`]).
-    pub base: boom_model::params::BoomParams,
+    /// The Boom as the study's settings give it: the nominal structure (every scale 1, the
+    /// line at [`Subject::base_density`]).
+    pub base: BoomParams,
     /// The concrete density (kg/m³) the Boom's `line_mass` holds: the PipelineForce's
     /// density range's midpoint.
     pub base_density: f64,
     /// The stroke period (s).
     pub stroke_period: f64,
-    /// The run from rest (s).
-    pub horizon: f64,
+    /// α of C = α M of the nominal structure (1/s; 0 with joint dampers): a damping scale
+    /// scales it.
+    alpha: f64,
     memo: Mutex<HashMap<[u64; DIMENSIONS], StructureBounds>>,
 }
 
-impl Subject {
-    /// The subject of `case` at `point`, its structures in `structures` (checked against
-    /// the boom: [`uncertain::check`]), from rest over `horizon` seconds.
+impl<'a> Subject<'a> {
+    /// The subject of the study of `spec` with `overrides`, run from rest with `run`, its
+    /// structures in `structures` (checked against the boom: [`uncertain::check`]).
     pub fn new(
-        case: Case,
-        point: Point,
+        spec: &'a SystemSpec,
+        cache: &'a FmuCache,
+        overrides: &'a [Setting],
+        run: RunOptions,
         structures: StructureBox,
-        horizon: f64,
-    ) -> Result<Subject> {
-        let nominal = prepare(&case, &point)?;
+    ) -> Result<Subject<'a>> {
+        let env = crate::envelope::study_default_run(spec, cache, overrides)?;
+        let nominal = prepare(env.case(), &env.default_point())?;
         let density = nominal.pf.uncertain.density;
         let base_density = 0.5 * (density.lower + density.upper);
         uncertain::check(&nominal.boom, base_density, &structures).map_err(Error::Model)?;
-        if !(horizon > 0.0) {
-            return Err(Error::Input(format!(
-                "the run from rest of the structure search is {horizon} s: it must be positive"
-            )));
-        }
+        let alpha = match nominal.boom.damping_model {
+            DampingModel::Joints => 0.0,
+            DampingModel::MassProportional(Alpha::Given(a)) => a,
+            DampingModel::MassProportional(Alpha::FirstModeRatio(_)) => {
+                Structure::new(&nominal.boom, &nominal.chain)
+                    .map_err(Error::Model)?
+                    .mass_damping_alpha
+            }
+        };
         Ok(Subject {
+            spec,
+            cache,
+            overrides,
+            run,
             stroke_period: nominal.pf.pump.stroke_period,
             base: nominal.boom,
             base_density,
-            case,
-            point,
+            alpha,
             structures,
-            horizon,
             memo: Mutex::new(HashMap::new()),
         })
     }
 
-    /// The point and its load for the structure `p`: the line's density, where the box
-    /// varies it, set as the PipelineForce's density too.
-    fn prepared(&self, p: &StructurePoint) -> Result<Prepared> {
-        let mut point = self.point.clone();
-        if self.structures.free().contains(&DENSITY) {
-            for end in ["density_lower", "density_upper"] {
-                point
-                    .settings
-                    .push(Setting::new(PF, end, p[DENSITY].to_string()));
+    /// The settings that make the structure `p` of the nominal Boom, on top of the study's:
+    /// `k[j]` scaled by the common and the joint's scale, the dampers `c[j]` (or α of
+    /// C = α M, as `damping_alpha`) by the damping scale, `line_mass` by the density over
+    /// [`Subject::base_density`], and, where the box varies the density, the
+    /// PipelineForce's density range collapsed to it. Only what differs from the nominal
+    /// structure is set; the Boom they give is [`uncertain::apply`]'s.
+    pub fn settings(&self, p: &StructurePoint) -> Vec<Setting> {
+        let q = uncertain::apply(&self.base, self.base_density, p)
+            .expect("the nominal structure's modes were computed in Subject::new");
+        let mut out = Vec::new();
+        let mut set = |component: &str, name: String, value: f64| {
+            out.push(Setting::new(component, name, value.to_string()));
+        };
+        for j in 1..7 {
+            if q.stiffness[j] != self.base.stiffness[j] {
+                set(BOOM, format!("k[{}]", j + 1), q.stiffness[j]);
             }
         }
-        let mut prepared = prepare(&self.case, &point)?;
-        prepared.boom = uncertain::apply(&self.base, self.base_density, p).map_err(Error::Model)?;
-        Ok(prepared)
+        if p[DAMPING] != 1.0 {
+            match q.damping_model {
+                DampingModel::Joints => {
+                    for j in 1..7 {
+                        set(BOOM, format!("c[{}]", j + 1), q.damping[j]);
+                    }
+                }
+                DampingModel::MassProportional(_) => {
+                    set(BOOM, "damping_ratio_target".into(), 0.0);
+                    set(BOOM, "damping_alpha".into(), self.alpha * p[DAMPING]);
+                }
+            }
+        }
+        if q.line_mass != self.base.line_mass {
+            set(BOOM, "line_mass".into(), q.line_mass);
+        }
+        if self.structures.free().contains(&DENSITY) {
+            set(PF, "density_lower".into(), p[DENSITY]);
+            set(PF, "density_upper".into(), p[DENSITY]);
+        }
+        out
+    }
+
+    /// The study's settings with the structure `p`'s on top.
+    fn study_settings(&self, p: &StructurePoint) -> Vec<Setting> {
+        let mut s = self.overrides.to_vec();
+        s.extend(self.settings(p));
+        s
     }
 
     /// The bounds of the structure `p`, computed once per structure.
@@ -135,19 +184,38 @@ impl Subject {
     }
 
     fn compute(&self, p: &StructurePoint) -> Result<StructureBounds> {
-        let prepared = self.prepared(p)?;
+        let settings = self.study_settings(p);
+        // from rest: the bounds co-simulation through the FMUs, as the study's own
+        let names: Vec<String> = quantities()
+            .iter()
+            .flat_map(|(q, _)| [column(q, "lower"), column(q, "upper")])
+            .collect();
+        let series = run_once(
+            self.spec,
+            self.cache,
+            &deterministic_run(&settings, true),
+            &self.run,
+            &names,
+        )
+        .map_err(|e| {
+            Error::run(
+                format!("the structure {}", uncertain::describe(&self.structures, p)),
+                e,
+            )
+        })?;
+        let rest = std::array::from_fn(|i| {
+            series
+                .rows
+                .iter()
+                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                    (lo.min(r[2 * i]), hi.max(r[2 * i + 1]))
+                })
+        });
+        // in steady pumping: the periodic steady state at the study's pose
+        let env = crate::envelope::study_default_run(self.spec, self.cache, &settings)?;
+        let prepared = prepare(env.case(), &env.default_point())?;
         let structure = Structure::new(&prepared.boom, &prepared.chain).map_err(Error::Model)?;
         let mode = structure.try_modes().map_err(Error::Model)?[0];
-        let mut rest = [(f64::INFINITY, f64::NEG_INFINITY); REST_QUANTITIES];
-        for o in march(&prepared, self.horizon)? {
-            let values = (0..7)
-                .map(|i| (o.theta_lower[i], o.theta_upper[i]))
-                .chain((0..7).map(|i| (o.offset_lower[i], o.offset_upper[i])))
-                .chain([(o.tip_lower, o.tip_upper)]);
-            for (r, (lo, hi)) in rest.iter_mut().zip(values) {
-                *r = (r.0.min(lo), r.1.max(hi));
-            }
-        }
         let steady = steady_state(&prepared.boom, &prepared.stroke).map_err(Error::Model)?;
         let mut over_stroke = [(f64::INFINITY, f64::NEG_INFINITY); DOF + 1];
         for phase in &steady.phases {

@@ -1,30 +1,33 @@
-//! The bound over an uncertain boom (`orchestrator::structure`) on the shipped system at its
-//! default pose: a known structure gives the envelope's own bounds; over the typical box
+//! The bound over an uncertain boom (`orchestrator::structure`) on the shipped system: a
+//! structure's settings make the Boom `uncertain::apply` makes; the known structure gives
+//! the study's own bounds run and steady state, to the bit; over the typical box
 //! (stiffness ×0.9–1.1, damping ×0.5–2, the line's concrete 2350–2450 kg/m³) the search
-//! reaches the maximum of a dense grid (41 stiffness × 21 damping scales at each density
-//! end, plus the structures that put a mode on a stroke harmonic) from rest and in steady
+//! reaches the maximum of a dense grid (41 stiffness × 21 damping scales at the density's
+//! ends and middle, plus the structures that put a mode on a stroke harmonic) from rest and in steady
 //! pumping, with fewer evaluations than the grid.
+//!
+//! The box's own midpoint (every scale 1, the line and the load at 2400 kg/m³) is not the
+//! study's nominal case: there the load's interval covers the whole density range while
+//! the line holds 2400 kg/m³; in the box one density moves both.
 
 use boom_model::uncertain::{
-    SearchOptions, StructureBox, StructurePoint, DAMPING, DENSITY, STIFFNESS,
+    apply, SearchOptions, StructureBox, StructurePoint, DAMPING, DENSITY, STIFFNESS,
 };
-use orchestrator::envelope::evaluate::evaluate;
-use orchestrator::envelope::{build, RunArgs};
+use cosim::fmu_cache::FmuCache;
+use cosim::settings::Setting;
+use cosim::ssp::SystemSpec;
 use orchestrator::structure::{StructureBounds, Subject};
+use orchestrator::study::{bounds_columns, column, default_run, deterministic_run, run_once};
 
 mod common;
 
-/// The study's run from rest (s).
-const HORIZON: f64 = 30.0;
-
-fn subject(structures: StructureBox) -> (Subject, orchestrator::envelope::Run) {
-    let run = build(&RunArgs {
-        system: Some(common::ssp()),
-        ..RunArgs::defaults()
-    })
-    .unwrap();
-    let s = Subject::new(run.case().clone(), run.default_point(), structures, HORIZON).unwrap();
-    (s, run)
+/// The shipped system, its FMUs loaded, and its settings.
+fn system() -> (SystemSpec, FmuCache, Vec<Setting>) {
+    let opened = cosim::system::open_system(&common::ssp()).unwrap();
+    let overrides = cosim::system::overrides(&opened, &[], &[]).unwrap();
+    let mut cache = FmuCache::default();
+    cache.preload(&opened.spec).unwrap();
+    (opened.spec, cache, overrides)
 }
 
 fn typical() -> StructureBox {
@@ -45,36 +48,66 @@ fn tip_steady(b: &StructureBounds) -> f64 {
 }
 
 #[test]
-fn a_known_structure_gives_the_envelopes_own_bounds() {
-    let (s, run) = subject(StructureBox::known(2400.0));
+fn a_structures_settings_make_the_boom_of_that_structure_and_the_known_one_is_the_studys() {
+    let (spec, cache, overrides) = system();
+    let run = default_run(&spec, None, None);
+    let s = Subject::new(&spec, &cache, &overrides, run.clone(), typical()).unwrap();
     assert_eq!(s.base_density, 2400.0);
-    let b = s.bounds(&StructureBox::known(2400.0).midpoint()).unwrap();
-    let case = orchestrator::envelope::evaluate::Case {
-        startup: HORIZON,
-        per_stroke: None,
-        ..run.case().clone()
-    };
-    let point = evaluate(&case, &run.default_point(), true).unwrap();
-    let steady = b.steady[6].0.abs().max(b.steady[6].1);
-    assert!(
-        (steady - point.tip_bound).abs() <= 1e-12 * point.tip_bound,
-        "{steady} {}",
-        point.tip_bound
+    let mut p = typical().midpoint();
+    (p[STIFFNESS], p[3], p[DAMPING], p[DENSITY]) = (1.07, 0.95, 0.62, 2437.5);
+    let mut settings = overrides.clone();
+    settings.extend(s.settings(&p));
+    let boom = orchestrator::worst_case::boom_params(&spec, &cache, &settings).unwrap();
+    assert_eq!(boom, apply(&s.base, 2400.0, &p).unwrap());
+    assert!(s
+        .settings(&p)
+        .contains(&Setting::new("pf", "density_upper", "2437.5")));
+    // the nominal structure sets nothing, and its bounds are the study's bounds run's
+    let known = Subject::new(
+        &spec,
+        &cache,
+        &overrides,
+        run.clone(),
+        StructureBox::known(2400.0),
+    )
+    .unwrap();
+    let nominal = StructureBox::known(2400.0).midpoint();
+    assert!(known.settings(&nominal).is_empty());
+    let b = known.bounds(&nominal).unwrap();
+    let study = run_once(
+        &spec,
+        &cache,
+        &deterministic_run(&overrides, true),
+        &run,
+        &bounds_columns(),
+    )
+    .unwrap();
+    let (lo, hi) = (
+        study.col(&column("tip", "lower")).unwrap(),
+        study.col(&column("tip", "upper")).unwrap(),
     );
-    let rest = b.rest[14].0.abs().max(b.rest[14].1);
-    assert_eq!(rest, point.startup_tip_bound.unwrap());
-    assert_eq!(b.first_mode, point.first_mode);
-    // physical: the default boom's first mode and a tip bound of centimetres to metres
+    let lower = study
+        .rows
+        .iter()
+        .map(|r| r[lo])
+        .fold(f64::INFINITY, f64::min);
+    let upper = study
+        .rows
+        .iter()
+        .map(|r| r[hi])
+        .fold(f64::NEG_INFINITY, f64::max);
+    assert_eq!(b.rest[14], (lower, upper));
+    // physical: the default boom's first mode, tip bounds of the study's size
     assert!((b.first_mode.0 - 0.2475).abs() < 5e-4, "{:?}", b.first_mode);
     assert!(
-        rest > 0.1 && rest < 5.0 && steady > 0.1 && steady < 5.0,
-        "{rest} {steady}"
+        upper > 0.5 && upper < 1.5 && tip_steady(&b) > 0.5 && tip_steady(&b) < 3.0,
+        "{b:?}"
     );
 }
-
 /// The grid's largest value of `f`: 41 stiffness × 21 damping scales at each end and the
-/// middle of the density range, and the structures that put a mode on a harmonic.
-fn grid_max(s: &Subject, f: &dyn Fn(&StructureBounds) -> f64) -> (f64, usize) {
+/// middle of the density range, and the structures that put a mode on a harmonic; computed on every
+/// core.
+fn grid_max(s: &Subject, f: &(dyn Fn(&StructureBounds) -> f64 + Sync)) -> (f64, usize) {
     let b = &s.structures;
     let mut points: Vec<StructurePoint> = s.candidates().unwrap();
     for density in [
@@ -94,16 +127,25 @@ fn grid_max(s: &Subject, f: &dyn Fn(&StructureBounds) -> f64) -> (f64, usize) {
             }
         }
     }
+    use rayon::prelude::*;
     let best = points
-        .iter()
+        .par_iter()
         .map(|p| f(&s.bounds(p).unwrap()))
-        .fold(f64::NEG_INFINITY, f64::max);
+        .reduce(|| f64::NEG_INFINITY, f64::max);
     (best, points.len())
 }
 
 #[test]
 fn over_the_typical_box_the_search_reaches_the_dense_grids_maximum() {
-    let (s, _) = subject(typical());
+    let (spec, cache, overrides) = system();
+    let s = Subject::new(
+        &spec,
+        &cache,
+        &overrides,
+        default_run(&spec, None, None),
+        typical(),
+    )
+    .unwrap();
     let nominal = s.bounds(&StructureBox::known(2400.0).midpoint()).unwrap();
     let options = SearchOptions::default();
     for (what, f) in [
@@ -127,7 +169,7 @@ fn over_the_typical_box_the_search_reaches_the_dense_grids_maximum() {
         assert!(outcome.value >= f(&nominal), "{what}");
         assert_eq!(f(&s.bounds(&outcome.best).unwrap()), outcome.value);
         eprintln!(
-            "{what}: {:.4} m over the box (nominal {:.4} m) at stiffness {:.4}, damping {:.4}, density {:.1}; {} evaluations against the grid's {points} ({grid:.4} m); {} structures computed before the grid",
+            "{what}: {:.4} m over the box (its midpoint structure {:.4} m) at stiffness {:.4}, damping {:.4}, density {:.1}; {} evaluations against the grid's {points} ({grid:.4} m); {} structures computed before the grid",
             outcome.value,
             f(&nominal),
             outcome.best[STIFFNESS],
