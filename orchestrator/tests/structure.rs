@@ -6,8 +6,8 @@
 //! ends and middle, plus the structures that put a mode on a stroke harmonic) from rest and in steady
 //! pumping, with fewer evaluations than the grid.
 //!
-//! The box's own midpoint (every scale 1, the line and the load at 2400 kg/m³) is not the
-//! study's nominal case: there the load's interval covers the whole density range while
+//! The box's nominal structure (every scale 1, the line and the load at 2400 kg/m³) is not
+//! the study's nominal case: there the load's interval covers the whole density range while
 //! the line holds 2400 kg/m³; in the box one density moves both.
 
 use boom_model::uncertain::{
@@ -169,7 +169,7 @@ fn over_the_typical_box_the_search_reaches_the_dense_grids_maximum() {
         assert!(outcome.value >= f(&nominal), "{what}");
         assert_eq!(f(&s.bounds(&outcome.best).unwrap()), outcome.value);
         eprintln!(
-            "{what}: {:.4} m over the box (its midpoint structure {:.4} m) at stiffness {:.4}, damping {:.4}, density {:.1}; {} evaluations against the grid's {points} ({grid:.4} m); {} structures computed before the grid",
+            "{what}: {:.4} m over the box (the nominal structure, every scale 1 and 2400 kg/m³ in line and load: {:.4} m) at stiffness {:.4}, damping {:.4}, density {:.1}; {} evaluations against the grid's {points} ({grid:.4} m); {} structures computed before the grid",
             outcome.value,
             f(&nominal),
             outcome.best[STIFFNESS],

@@ -1,0 +1,88 @@
+//! The bound over the typical structure box for every quantity the study reports, timed:
+//! `cargo run --release -p orchestrator --example structure_cost -- [SYSTEM]` (default: the
+//! packed `target/systems/boom-pumping.ssp`; run `scripts/package.sh` first).
+//!
+//! Per quantity (θ and offsets of rods 2..7 and the tip from rest over 30 s; rods 2..7 and
+//! the tip in steady pumping), its largest upper and smallest lower bound over the box
+//! (stiffness ×0.9–1.1, damping ×0.5–2, line concrete 2350–2450 kg/m³), searched one after
+//! the other with the evaluations shared, and beside it the nominal structure's (every
+//! scale 1, 2400 kg/m³ in the line and in the load); then the
+//! structures computed, their cost and the whole time.
+use boom_model::uncertain::{SearchOptions, StructureBox, DAMPING, DENSITY, STIFFNESS};
+use cosim::fmu_cache::FmuCache;
+use orchestrator::structure::{StructureBounds, Subject};
+use orchestrator::study::{default_run, quantities};
+
+fn main() {
+    let ssp = std::env::args()
+        .nth(1)
+        .map(std::path::PathBuf::from)
+        .unwrap_or_else(|| {
+            std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+                .join("../target/systems/boom-pumping.ssp")
+        });
+    let opened = cosim::system::open_system(&ssp).expect("the system");
+    let overrides = cosim::system::overrides(&opened, &[], &[]).expect("its settings");
+    let mut cache = FmuCache::default();
+    cache.preload(&opened.spec).expect("its FMUs");
+    let structures = StructureBox {
+        stiffness_scale: (0.9, 1.1),
+        damping_scale: (0.5, 2.0),
+        line_density: (2350.0, 2450.0),
+        ..StructureBox::known(2400.0)
+    };
+    let started = std::time::Instant::now();
+    let s = Subject::new(
+        &opened.spec,
+        &cache,
+        &overrides,
+        default_run(&opened.spec, None, None),
+        structures.clone(),
+    )
+    .expect("the subject");
+    let nominal = s
+        .bounds(&StructureBox::known(2400.0).midpoint())
+        .expect("the nominal structure");
+    // (name, unit, the quantity's (lower, upper) in a structure's bounds)
+    type Pick = Box<dyn Fn(&StructureBounds) -> (f64, f64)>;
+    let mut wanted: Vec<(String, &str, Pick)> = Vec::new();
+    for (i, (q, unit)) in quantities().into_iter().enumerate() {
+        if !q.ends_with("[1]") {
+            wanted.push((format!("{q} from rest"), unit, Box::new(move |b| b.rest[i])));
+        }
+    }
+    for j in 0..7 {
+        let (name, unit) = if j < 6 {
+            (format!("theta[{}] steady", j + 2), "deg")
+        } else {
+            ("tip steady".to_string(), "m")
+        };
+        wanted.push((name, unit, Box::new(move |b| b.steady[j])));
+    }
+    println!("| quantity | lower over the box | upper over the box | nominal structure | worst upper at (stiffness, damping, density) | evaluations |");
+    println!("|---|---|---|---|---|---|");
+    let options = SearchOptions::default();
+    for (name, unit, pick) in &wanted {
+        let upper = s.search(&options, |b| pick(b).1).expect("search");
+        let lower = s.search(&options, |b| -pick(b).0).expect("search");
+        let (lo, hi) = pick(&nominal);
+        let w = upper.best;
+        println!(
+            "| {name} | {:.4} {unit} | {:.4} {unit} | [{lo:.4}, {hi:.4}] {unit} | ({:.3}, {:.3}, {:.0}) | {} + {} |",
+            -lower.value,
+            upper.value,
+            w[STIFFNESS],
+            w[DAMPING],
+            w[DENSITY],
+            upper.evaluations(),
+            lower.evaluations()
+        );
+    }
+    let seconds = started.elapsed().as_secs_f64();
+    println!(
+        "\n{} structures computed in {seconds:.1} s ({:.1} ms each: a bounds co-simulation from rest and a steady state), {} searches",
+        s.evaluations(),
+        1e3 * seconds / s.evaluations() as f64,
+        2 * wanted.len()
+    );
+}
