@@ -5,7 +5,7 @@
 //! Per quantity (θ and offsets of rods 2..7 and the tip from rest over 30 s; rods 2..7 and
 //! the tip in steady pumping), its largest upper and smallest lower bound over the box
 //! (stiffness ×0.9–1.1, damping ×0.5–2, line concrete 2350–2450 kg/m³), searched one after
-//! the other with the evaluations shared, and beside it the nominal structure's (every
+//! side by side on every core with the evaluations shared, and beside it the nominal structure's (every
 //! scale 1, 2400 kg/m³ in the line and in the load); then the
 //! structures computed, their cost and the whole time.
 use boom_model::uncertain::{SearchOptions, StructureBox, DAMPING, DENSITY, STIFFNESS};
@@ -44,7 +44,9 @@ fn main() {
         .bounds(&StructureBox::known(2400.0).midpoint())
         .expect("the nominal structure");
     // (name, unit, the quantity's (lower, upper) in a structure's bounds)
-    type Pick = Box<dyn Fn(&StructureBounds) -> (f64, f64)>;
+    type Pick = Box<dyn Fn(&StructureBounds) -> (f64, f64) + Sync>;
+    // one search's value of a structure's bounds
+    type Objective<'p> = Box<dyn Fn(&StructureBounds) -> f64 + Sync + 'p>;
     let mut wanted: Vec<(String, &str, Pick)> = Vec::new();
     for (i, (q, unit)) in quantities().into_iter().enumerate() {
         if !q.ends_with("[1]") {
@@ -62,9 +64,22 @@ fn main() {
     println!("| quantity | lower over the box | upper over the box | nominal structure | worst upper at (stiffness, damping, density) | evaluations |");
     println!("|---|---|---|---|---|---|");
     let options = SearchOptions::default();
-    for (name, unit, pick) in &wanted {
-        let upper = s.search(&options, |b| pick(b).1).expect("search");
-        let lower = s.search(&options, |b| -pick(b).0).expect("search");
+    let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
+    let objectives: Vec<Objective> = wanted
+        .iter()
+        .flat_map(|(_, _, pick)| {
+            let pick: &(dyn Fn(&StructureBounds) -> (f64, f64) + Sync) = pick.as_ref();
+            [
+                Box::new(move |b: &StructureBounds| pick(b).1) as Objective,
+                Box::new(move |b: &StructureBounds| -pick(b).0),
+            ]
+        })
+        .collect();
+    let outcomes = s
+        .search_many(&options, &objectives, jobs)
+        .expect("the searches");
+    for ((name, unit, pick), pair) in wanted.iter().zip(outcomes.chunks(2)) {
+        let (upper, lower) = (&pair[0], &pair[1]);
         let (lo, hi) = pick(&nominal);
         let w = upper.best;
         println!(
@@ -80,7 +95,7 @@ fn main() {
     }
     let seconds = started.elapsed().as_secs_f64();
     println!(
-        "\n{} structures computed in {seconds:.1} s ({:.1} ms each: a bounds co-simulation from rest and a steady state), {} searches",
+        "\n{} structures computed in {seconds:.1} s on {jobs} threads ({:.1} ms of wall time each: a bounds co-simulation from rest and a steady state), {} searches",
         s.evaluations(),
         1e3 * seconds / s.evaluations() as f64,
         2 * wanted.len()

@@ -275,4 +275,35 @@ impl<'a> Subject<'a> {
                 .unwrap_or(Error::Model(text))
         })
     }
+
+    /// The searches of every objective of `objectives` (each as [`Subject::search`]), on
+    /// `jobs` threads: first the structures every search starts from (the vertices, the
+    /// candidates and the Latin-hypercube points) computed in parallel, then the searches
+    /// side by side, their structures shared. The same outcomes as one search after the
+    /// other: a search's path depends only on the values, not on which thread computed them.
+    pub fn search_many<F: Fn(&StructureBounds) -> f64 + Sync>(
+        &self,
+        options: &SearchOptions,
+        objectives: &[F],
+        jobs: usize,
+    ) -> Result<Vec<SearchOutcome>> {
+        use rayon::prelude::*;
+        let pool = crate::error::thread_pool(jobs)?;
+        let mut shared = self.structures.vertices();
+        shared.extend(self.candidates()?.iter().map(|c| self.structures.clamp(c)));
+        shared.extend(uncertain::latin_hypercube(
+            &self.structures,
+            options.lhs,
+            options.seed,
+        ));
+        pool.install(|| {
+            shared
+                .par_iter()
+                .try_for_each(|p| self.bounds(p).map(|_| ()))?;
+            objectives
+                .par_iter()
+                .map(|f| self.search(options, f))
+                .collect()
+        })
+    }
 }

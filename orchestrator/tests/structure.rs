@@ -148,11 +148,18 @@ fn over_the_typical_box_the_search_reaches_the_dense_grids_maximum() {
     .unwrap();
     let nominal = s.bounds(&StructureBox::known(2400.0).midpoint()).unwrap();
     let options = SearchOptions::default();
+    // side by side on two threads first: the same outcomes as one search after the other
+    let fs = [tip_rest as fn(&StructureBounds) -> f64, tip_steady];
+    let parallel = s.search_many(&options, &fs, 2).unwrap();
     for (what, f) in [
         ("tip from rest", tip_rest as fn(&StructureBounds) -> f64),
         ("tip in steady pumping", tip_steady),
     ] {
         let outcome = s.search(&options, f).unwrap();
+        assert!(
+            parallel.contains(&outcome),
+            "{what}: {outcome:?} against {parallel:?}"
+        );
         let before = s.evaluations();
         let (grid, points) = grid_max(&s, &f);
         assert!(
