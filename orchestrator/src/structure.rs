@@ -306,4 +306,28 @@ impl<'a> Subject<'a> {
                 .collect()
         })
     }
+
+    /// The worst case of the study quantity `quantity` (`tip`, `theta[2..7]`) from rest for
+    /// the structure `p`: its bounds run through the FMUs, and the admissible load history
+    /// that reaches the largest upper bound of the run, built and run through the Boom FMU
+    /// of that structure ([`crate::worst_case::attained_at`]).
+    pub fn attained(
+        &self,
+        p: &StructurePoint,
+        quantity: &str,
+    ) -> Result<crate::worst_case::Attained> {
+        let settings = self.study_settings(p);
+        let bounds = run_once(
+            self.spec,
+            self.cache,
+            &deterministic_run(&settings, true),
+            &self.run,
+            &crate::study::bounds_columns(),
+        )?;
+        let upper = bounds.col(&column(quantity, "upper"))?;
+        let k = (1..bounds.rows.len())
+            .max_by(|&a, &b| bounds.rows[a][upper].total_cmp(&bounds.rows[b][upper]))
+            .unwrap_or(1);
+        crate::worst_case::attained_at(self.spec, self.cache, &settings, &bounds, quantity, k)
+    }
 }

@@ -137,26 +137,36 @@ fn joint_rows(s: &Series, base: &str) -> Result<Vec<[f64; BENDS]>> {
         .collect())
 }
 
-/// The attained worst cases and the nonlinear check from the bounds run `bounds` (which
-/// records pf.F_mid, pf.F_rad, pf.dir_x, pf.dir_z and the boom's bounds).
-pub fn worst_cases(
-    spec: &SystemSpec,
-    cache: &FmuCache,
-    overrides: &[Setting],
-    bounds: &Series,
-) -> Result<WorstCases> {
-    let params = boom_params(spec, cache, overrides)?;
-    let mid = joint_rows(bounds, F_MID)?;
-    let (dx, dz) = (joint_rows(bounds, DIR_X)?, joint_rows(bounds, DIR_Z)?);
-    let history = HeldHistory {
-        times: bounds.times.clone(),
-        radius: joint_rows(bounds, F_RAD)?,
-        directions: dx
-            .iter()
-            .zip(&dz)
-            .map(|(x, z)| std::array::from_fn(|b| [x[b], z[b]]))
-            .collect(),
-    };
+/// The bounds run's inputs the Boom saw: the held history of radii and directions, and the
+/// midpoint forces (N).
+struct RunInputs {
+    history: HeldHistory,
+    mid: Vec<[f64; BENDS]>,
+}
+
+impl RunInputs {
+    /// The inputs of the bounds run `bounds` (which records pf.F_mid, pf.F_rad, pf.dir_x
+    /// and pf.dir_z).
+    fn of(bounds: &Series) -> Result<RunInputs> {
+        let (dx, dz) = (joint_rows(bounds, DIR_X)?, joint_rows(bounds, DIR_Z)?);
+        Ok(RunInputs {
+            history: HeldHistory {
+                times: bounds.times.clone(),
+                radius: joint_rows(bounds, F_RAD)?,
+                directions: dx
+                    .iter()
+                    .zip(&dz)
+                    .map(|(x, z)| std::array::from_fn(|b| [x[b], z[b]]))
+                    .collect(),
+            },
+            mid: joint_rows(bounds, F_MID)?,
+        })
+    }
+}
+
+/// The study quantities that have an attained worst case: (name, force-table file stem,
+/// unit, the Boom output), the tip first, then rods 2..7.
+fn attainable() -> Vec<(String, String, &'static str, Quantity)> {
     let mut quantities = vec![("tip".to_string(), "tip".to_string(), "m", Quantity::Tip)];
     for i in 0..DOF {
         quantities.push((
@@ -166,54 +176,148 @@ pub fn worst_cases(
             Quantity::Rotation(i),
         ));
     }
+    quantities
+}
+
+/// The attained worst cases and the nonlinear check from the bounds run `bounds` (which
+/// records pf.F_mid, pf.F_rad, pf.dir_x, pf.dir_z and the boom's bounds): each quantity's
+/// at the communication point where its half-width is largest.
+pub fn worst_cases(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[Setting],
+    bounds: &Series,
+) -> Result<WorstCases> {
+    let params = boom_params(spec, cache, overrides)?;
+    let inputs = RunInputs::of(bounds)?;
     let mut attained = Vec::new();
-    for (name, file, unit, quantity) in quantities {
+    for (name, file, unit, quantity) in attainable() {
         let upper: Vec<f64> = values(bounds, &column(&name, "upper"))?.collect();
         let middle: Vec<f64> = values(bounds, &column(&name, "mid"))?.collect();
-        let (k, hw) = (1..upper.len())
+        let (k, _) = (1..upper.len())
             .map(|k| (k, upper[k] - middle[k]))
             .fold((1, f64::NEG_INFINITY), |a, b| if b.1 > a.1 { b } else { a });
-        let wc = worst_case(&params, &history, quantity, k).map_err(Error::Model)?;
-        let scale = if unit == "deg" {
-            1f64.to_degrees()
-        } else {
-            1.0
-        };
-        let forces: Vec<[f64; BENDS]> = (0..history.times.len())
-            .map(|n| std::array::from_fn(|b| mid[n][b] + history.radius[n][b] * wc.u[n][b]))
-            .collect();
-        let norm = process_norm(
-            &history.times,
-            &wc.u,
-            params.corr_time,
-            params.corr_cross,
-            params.coupling,
-        );
-        let replayed = replay_worst_case(spec, cache, overrides, bounds, &forces)?;
-        let trajectory: Vec<f64> = values(&replayed, &column(&name, "sample"))?.collect();
-        let response = trajectory[k];
-        attained.push(Attained {
-            table: force_table(&name, k, history.times[k], norm, &history.times, &forces),
-            replayed,
-            forces,
-            quantity: name,
+        let at = Target {
+            name,
             file,
             unit,
-            step: k,
-            time: history.times[k],
-            upper: upper[k],
-            half_width: hw,
-            constructed_half_width: wc.half_width * scale,
-            response,
-            relative_error: (response - upper[k]).abs() / hw.max(f64::MIN_POSITIVE),
-            norm,
-            trajectory,
-        });
+            quantity,
+            k,
+        };
+        attained.push(attain(
+            spec, cache, overrides, bounds, &params, &inputs, at,
+        )?);
     }
-    let nonlinear = nonlinear_check(&params, &history, &attained)?;
+    let nonlinear = nonlinear_check(&params, &inputs.history, &attained)?;
     Ok(WorstCases {
         attained,
         nonlinear,
+    })
+}
+
+/// The worst case of the study quantity `quantity` (`tip`, `theta[3]`) at communication
+/// point `k` of the bounds run `bounds` of the study's system with `overrides`: the
+/// admissible history that reaches its upper bound there, run through the Boom FMU.
+pub fn attained_at(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[Setting],
+    bounds: &Series,
+    quantity: &str,
+    k: usize,
+) -> Result<Attained> {
+    let (name, file, unit, quantity) = attainable()
+        .into_iter()
+        .find(|(name, ..)| name == quantity)
+        .ok_or_else(|| {
+            Error::Input(format!(
+                "{quantity}: an attained worst case exists for the tip and theta[2..7]"
+            ))
+        })?;
+    if !(1..bounds.rows.len()).contains(&k) {
+        return Err(Error::Input(format!(
+            "communication point {k} is not one of the run's 1..{}",
+            bounds.rows.len().saturating_sub(1)
+        )));
+    }
+    let params = boom_params(spec, cache, overrides)?;
+    let inputs = RunInputs::of(bounds)?;
+    let at = Target {
+        name,
+        file,
+        unit,
+        quantity,
+        k,
+    };
+    attain(spec, cache, overrides, bounds, &params, &inputs, at)
+}
+
+/// A quantity and the communication point where its worst case is built.
+struct Target {
+    name: String,
+    file: String,
+    unit: &'static str,
+    quantity: Quantity,
+    k: usize,
+}
+
+/// The worst case of `at`: built from the Boom's discrete map, its norm, and its replay
+/// through the Boom FMU held against the bound.
+fn attain(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[Setting],
+    bounds: &Series,
+    params: &BoomParams,
+    inputs: &RunInputs,
+    at: Target,
+) -> Result<Attained> {
+    let Target {
+        name,
+        file,
+        unit,
+        quantity,
+        k,
+    } = at;
+    let history = &inputs.history;
+    let upper: Vec<f64> = values(bounds, &column(&name, "upper"))?.collect();
+    let middle: Vec<f64> = values(bounds, &column(&name, "mid"))?.collect();
+    let hw = upper[k] - middle[k];
+    let wc = worst_case(params, history, quantity, k).map_err(Error::Model)?;
+    let scale = if unit == "deg" {
+        1f64.to_degrees()
+    } else {
+        1.0
+    };
+    let forces: Vec<[f64; BENDS]> = (0..history.times.len())
+        .map(|n| std::array::from_fn(|b| inputs.mid[n][b] + history.radius[n][b] * wc.u[n][b]))
+        .collect();
+    let norm = process_norm(
+        &history.times,
+        &wc.u,
+        params.corr_time,
+        params.corr_cross,
+        params.coupling,
+    );
+    let replayed = replay_worst_case(spec, cache, overrides, bounds, &forces)?;
+    let trajectory: Vec<f64> = values(&replayed, &column(&name, "sample"))?.collect();
+    let response = trajectory[k];
+    Ok(Attained {
+        table: force_table(&name, k, history.times[k], norm, &history.times, &forces),
+        replayed,
+        forces,
+        quantity: name,
+        file,
+        unit,
+        step: k,
+        time: history.times[k],
+        upper: upper[k],
+        half_width: hw,
+        constructed_half_width: wc.half_width * scale,
+        response,
+        relative_error: (response - upper[k]).abs() / hw.max(f64::MIN_POSITIVE),
+        norm,
+        trajectory,
     })
 }
 

@@ -4,7 +4,8 @@
 //! (stiffness ×0.9–1.1, damping ×0.5–2, the line's concrete 2350–2450 kg/m³) the search
 //! reaches the maximum of a dense grid (41 stiffness × 21 damping scales at the density's
 //! ends and middle, plus the structures that put a mode on a stroke harmonic) from rest and in steady
-//! pumping, with fewer evaluations than the grid.
+//! pumping, with fewer evaluations than the grid; and the worst structure's bound from rest
+//! is attained through the FMU, for the tip and every rod.
 //!
 //! The box's nominal structure (every scale 1, the line and the load at 2400 kg/m³) is not
 //! the study's nominal case: there the load's interval covers the whole density range while
@@ -184,6 +185,50 @@ fn over_the_typical_box_the_search_reaches_the_dense_grids_maximum() {
             outcome.best[DENSITY],
             outcome.evaluations(),
             before
+        );
+    }
+}
+
+#[test]
+fn the_worst_structures_bound_from_rest_is_attained_through_the_fmu() {
+    // for the tip and every rod: the structure the search finds, its bounds run through
+    // the FMUs, and the load history that reaches the bound, run through the Boom FMU of
+    // that structure, meets it
+    let (spec, cache, overrides) = system();
+    let s = Subject::new(
+        &spec,
+        &cache,
+        &overrides,
+        default_run(&spec, None, None),
+        typical(),
+    )
+    .unwrap();
+    let names: Vec<String> = std::iter::once("tip".to_string())
+        .chain((2..=7).map(|j| format!("theta[{j}]")))
+        .collect();
+    let picks: Vec<usize> = std::iter::once(14).chain(1..7).collect();
+    let objectives: Vec<_> = picks
+        .iter()
+        .map(|&i| move |b: &StructureBounds| b.rest[i].1)
+        .collect();
+    let outcomes = s
+        .search_many(&SearchOptions::default(), &objectives, 2)
+        .unwrap();
+    for (name, outcome) in names.iter().zip(&outcomes) {
+        let a = s.attained(&outcome.best, name).unwrap();
+        assert_eq!(
+            a.upper, outcome.value,
+            "{name}: the run's largest upper bound"
+        );
+        assert!(
+            a.relative_error <= 1e-9,
+            "{name}: {:.2e} of the half-width",
+            a.relative_error
+        );
+        assert!(a.norm <= 1.0 + 1e-9, "{name}: u*ᵀP⁻¹u* = {}", a.norm);
+        eprintln!(
+            "{name}: {:.6} {} at stiffness {:.4}, damping {:.4}, density {:.1}, t = {} s; the FMU's response meets it to {:.1e} of the half-width",
+            outcome.value, a.unit, outcome.best[STIFFNESS], outcome.best[DAMPING], outcome.best[DENSITY], a.time, a.relative_error
         );
     }
 }
