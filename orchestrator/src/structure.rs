@@ -51,6 +51,21 @@ pub struct StructureBounds {
     pub first_mode: (f64, f64),
 }
 
+/// The stroke rates at which a harmonic of the stroke meets one mode somewhere in the box.
+#[derive(Debug, Clone, PartialEq)]
+pub struct ResonanceBand {
+    /// The mode (1 = the first).
+    pub mode: usize,
+    /// The harmonic of the stroke (1 = the stroke rate itself).
+    pub harmonic: usize,
+    /// The band (strokes per minute): 60 f / k over the mode's frequency range f over the
+    /// box (exact over the stiffness scales, at the vertices; an estimate where the density
+    /// varies).
+    pub strokes_per_minute: (f64, f64),
+    /// The nominal structure's rate (strokes per minute).
+    pub nominal: f64,
+}
+
 /// The study's system and settings, and the nominal structure the box's scales act on.
 pub struct Subject<'a> {
     spec: &'a SystemSpec,
@@ -329,5 +344,29 @@ impl<'a> Subject<'a> {
             .max_by(|&a, &b| bounds.rows[a][upper].total_cmp(&bounds.rows[b][upper]))
             .unwrap_or(1);
         crate::worst_case::attained_at(self.spec, self.cache, &settings, &bounds, quantity, k)
+    }
+
+    /// The bands of stroke rates to avoid over the whole box: for each of the first
+    /// `modes` modes and `harmonics` harmonics, the rates whose harmonic meets the mode's
+    /// undamped frequency somewhere in the box ([`uncertain::frequency_ranges`]), in the
+    /// order of the bands' lower ends.
+    pub fn resonance_bands(&self, modes: usize, harmonics: usize) -> Result<Vec<ResonanceBand>> {
+        let ranges = uncertain::frequency_ranges(&self.base, self.base_density, &self.structures)
+            .map_err(Error::Model)?;
+        let nominal = uncertain::natural_frequencies(&self.base).map_err(Error::Model)?;
+        let mut bands = Vec::new();
+        for (n, (lo, hi)) in ranges.iter().enumerate().take(modes) {
+            for k in 1..=harmonics {
+                let rate = |f: f64| 60.0 * f / k as f64;
+                bands.push(ResonanceBand {
+                    mode: n + 1,
+                    harmonic: k,
+                    strokes_per_minute: (rate(*lo), rate(*hi)),
+                    nominal: rate(nominal[n]),
+                });
+            }
+        }
+        bands.sort_by(|a, b| a.strokes_per_minute.0.total_cmp(&b.strokes_per_minute.0));
+        Ok(bands)
     }
 }

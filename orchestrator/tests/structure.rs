@@ -232,3 +232,54 @@ fn the_worst_structures_bound_from_rest_is_attained_through_the_fmu() {
         );
     }
 }
+
+#[test]
+fn widening_the_stiffness_range_widens_the_resonance_band() {
+    let (spec, cache, overrides) = system();
+    let run = default_run(&spec, None, None);
+    let band = |stiffness: (f64, f64), line_density: (f64, f64)| {
+        let b = StructureBox {
+            stiffness_scale: stiffness,
+            line_density,
+            ..typical()
+        };
+        let s = Subject::new(&spec, &cache, &overrides, run.clone(), b).unwrap();
+        let bands = s.resonance_bands(1, 1).unwrap();
+        assert_eq!(bands.len(), 1);
+        bands[0].clone()
+    };
+    let typical_density = typical().line_density;
+    let (narrow, wide) = (
+        band((0.95, 1.05), typical_density),
+        band((0.9, 1.1), typical_density),
+    );
+    // the first mode on the stroke rate itself: the study's 14.8 strokes per minute nominal
+    assert_eq!((narrow.mode, narrow.harmonic), (1, 1));
+    assert!((narrow.nominal - 60.0 * 0.2475).abs() < 0.05, "{narrow:?}");
+    assert_eq!(narrow.nominal, wide.nominal);
+    let (n, w) = (narrow.strokes_per_minute, wide.strokes_per_minute);
+    assert!(
+        w.0 < n.0 && n.0 < narrow.nominal && narrow.nominal < n.1 && n.1 < w.1,
+        "{n:?} {w:?}"
+    );
+    // ±10 % stiffness alone moves the first mode by about √1.1 − √0.9 of it (ω ∝ √s for
+    // the springs alone); a little more here, as gravity's K_g, which is not scaled, softens
+    // this raised boom (ω² ∝ s K + K_g with K_g negative); the line's density widens it more
+    let alone = band((0.9, 1.1), (2400.0, 2400.0));
+    let spread = |b: &orchestrator::structure::ResonanceBand| {
+        (b.strokes_per_minute.1 - b.strokes_per_minute.0) / b.nominal
+    };
+    let root = 1.1f64.sqrt() - 0.9f64.sqrt();
+    assert!(
+        spread(&alone) > root && spread(&alone) < 1.15 * root,
+        "{alone:?}: {} against √ scaling {root}",
+        spread(&alone)
+    );
+    assert!(spread(&wide) > spread(&alone), "{wide:?} {alone:?}");
+    eprintln!(
+        "first mode on the stroke: {n:?} strokes/min over ±5 % stiffness, {w:?} over ±10 % (nominal {:.2}); ±10 % stiffness alone {:?}, {:.4} of the nominal against √ scaling's {root:.4}",
+        wide.nominal,
+        alone.strokes_per_minute,
+        spread(&alone)
+    );
+}
