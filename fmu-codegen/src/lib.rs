@@ -42,9 +42,10 @@ fn type_of(v: &Variable) -> Result<&'static str, String> {
     }
 }
 
-/// The project's rules beyond the standard's: FMI 2.0, no aliases (every value reference
-/// once), the causality and variability pairs the export layer implements, only Real
-/// continuous, a start for every parameter and input, none for a calculated one.
+/// The project's rules beyond the standard's (which [`ModelDescription::parse`] checks: the
+/// causality/variability table, only Real continuous, a start for every parameter and
+/// input, none for a calculated one): FMI 2.0, no aliases (every value reference once), the
+/// types and the causality and variability pairs the export layer implements.
 fn check(md: &ModelDescription) -> Result<(), String> {
     if md.fmi_version != FmiVersion::V2 {
         return Err(format!("fmiVersion {} is not 2.0", md.fmi_version.name()));
@@ -57,7 +58,7 @@ fn check(md: &ModelDescription) -> Result<(), String> {
                 v.name, v.vr
             ));
         }
-        let ty = type_of(v)?;
+        type_of(v)?;
         let (causality, variability) = (v.causality.as_str(), v.variability.as_str());
         match (causality, variability) {
             ("parameter" | "calculatedParameter", "fixed" | "tunable")
@@ -70,22 +71,6 @@ fn check(md: &ModelDescription) -> Result<(), String> {
                     v.name
                 ))
             }
-        }
-        if ty != "Real" && variability == "continuous" {
-            return Err(format!("variable {}: {ty} cannot be continuous", v.name));
-        }
-        let needs_start = matches!(causality, "parameter" | "input");
-        if needs_start && v.start.is_none() {
-            return Err(format!(
-                "variable {}: a {causality} needs a start value",
-                v.name
-            ));
-        }
-        if v.initial.as_deref() == Some("calculated") && v.start.is_some() {
-            return Err(format!(
-                "variable {}: initial=calculated must not have a start value",
-                v.name
-            ));
         }
     }
     Ok(())
