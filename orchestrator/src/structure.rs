@@ -82,9 +82,6 @@ pub struct Subject<'a> {
     pub base_density: f64,
     /// The stroke period (s).
     pub stroke_period: f64,
-    /// α of C = α M of the nominal structure (1/s; 0 with joint dampers): a damping scale
-    /// scales it.
-    alpha: f64,
     memo: Mutex<HashMap<[u64; DIMENSIONS], StructureBounds>>,
 }
 
@@ -103,15 +100,6 @@ impl<'a> Subject<'a> {
         let density = nominal.pf.uncertain.density;
         let base_density = 0.5 * (density.lower + density.upper);
         uncertain::check(&nominal.boom, base_density, &structures).map_err(Error::Model)?;
-        let alpha = match nominal.boom.damping_model {
-            DampingModel::Joints => 0.0,
-            DampingModel::MassProportional(Alpha::Given(a)) => a,
-            DampingModel::MassProportional(Alpha::FirstModeRatio(_)) => {
-                Structure::new(&nominal.boom, &nominal.chain)
-                    .map_err(Error::Model)?
-                    .mass_damping_alpha
-            }
-        };
         Ok(Subject {
             spec,
             cache,
@@ -120,7 +108,6 @@ impl<'a> Subject<'a> {
             stroke_period: nominal.pf.pump.stroke_period,
             base: nominal.boom,
             base_density,
-            alpha,
             structures,
             memo: Mutex::new(HashMap::new()),
         })
@@ -151,9 +138,14 @@ impl<'a> Subject<'a> {
                         set(BOOM, format!("c[{}]", j + 1), q.damping[j]);
                     }
                 }
-                DampingModel::MassProportional(_) => {
+                // apply resolved the nominal α (a first-mode ratio's) and scaled it
+                DampingModel::MassProportional(Alpha::Given(alpha)) => {
                     set(BOOM, "damping_ratio_target".into(), 0.0);
-                    set(BOOM, "damping_alpha".into(), self.alpha * p[DAMPING]);
+                    set(BOOM, "damping_alpha".into(), alpha);
+                }
+                // apply keeps a ratio only unscaled; the Boom it gives, said as a setting
+                DampingModel::MassProportional(Alpha::FirstModeRatio(ratio)) => {
+                    set(BOOM, "damping_ratio_target".into(), ratio);
                 }
             }
         }

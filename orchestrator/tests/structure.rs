@@ -31,6 +31,22 @@ fn system() -> (SystemSpec, FmuCache, Vec<Setting>) {
     (opened.spec, cache, overrides)
 }
 
+/// The subject of the shipped system's study over the typical box.
+fn typical_subject<'a>(
+    spec: &'a SystemSpec,
+    cache: &'a FmuCache,
+    overrides: &'a [Setting],
+) -> Subject<'a> {
+    Subject::new(
+        spec,
+        cache,
+        overrides,
+        default_run(spec, None, None),
+        typical(),
+    )
+    .unwrap()
+}
+
 fn typical() -> StructureBox {
     StructureBox {
         stiffness_scale: (0.9, 1.1),
@@ -63,6 +79,15 @@ fn a_structures_settings_make_the_boom_of_that_structure_and_the_known_one_is_th
     assert!(s
         .settings(&p)
         .contains(&Setting::new("pf", "density_upper", "2437.5")));
+    // mass-proportional damping set by a first-mode ratio: the scaled α of that ratio
+    let mut ratio = overrides.clone();
+    ratio.push(Setting::new("boom", "damping_model", "1"));
+    ratio.push(Setting::new("boom", "damping_ratio_target", "0.02"));
+    let r = Subject::new(&spec, &cache, &ratio, run.clone(), typical()).unwrap();
+    let mut settings = ratio.clone();
+    settings.extend(r.settings(&p));
+    let boom = orchestrator::worst_case::boom_params(&spec, &cache, &settings).unwrap();
+    assert_eq!(boom, apply(&r.base, 2400.0, &p).unwrap());
     // the nominal structure sets nothing, and its bounds are the study's bounds run's
     let known = Subject::new(
         &spec,
@@ -139,14 +164,7 @@ fn grid_max(s: &Subject, f: &(dyn Fn(&StructureBounds) -> f64 + Sync)) -> (f64, 
 #[test]
 fn over_the_typical_box_the_search_reaches_the_dense_grids_maximum() {
     let (spec, cache, overrides) = system();
-    let s = Subject::new(
-        &spec,
-        &cache,
-        &overrides,
-        default_run(&spec, None, None),
-        typical(),
-    )
-    .unwrap();
+    let s = typical_subject(&spec, &cache, &overrides);
     let nominal = s.bounds(&StructureBox::known(2400.0).midpoint()).unwrap();
     let options = SearchOptions::default();
     // side by side on two threads first: the same outcomes as one search after the other
@@ -195,14 +213,7 @@ fn the_worst_structures_bound_from_rest_is_attained_through_the_fmu() {
     // the FMUs, and the load history that reaches the bound, run through the Boom FMU of
     // that structure, meets it
     let (spec, cache, overrides) = system();
-    let s = Subject::new(
-        &spec,
-        &cache,
-        &overrides,
-        default_run(&spec, None, None),
-        typical(),
-    )
-    .unwrap();
+    let s = typical_subject(&spec, &cache, &overrides);
     let names: Vec<String> = std::iter::once("tip".to_string())
         .chain((2..=7).map(|j| format!("theta[{j}]")))
         .collect();
