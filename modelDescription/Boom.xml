@@ -7,6 +7,7 @@
     <Unit name="kg"><BaseUnit kg="1"/></Unit>
     <Unit name="m"><BaseUnit m="1"/></Unit>
     <Unit name="kg/m"><BaseUnit kg="1" m="-1"/></Unit>
+    <Unit name="kg/m3"><BaseUnit kg="1" m="-3"/></Unit>
     <Unit name="Hz"><BaseUnit s="-1"/></Unit>
     <Unit name="1/s"><BaseUnit s="-1"/></Unit>
     <Unit name="N.m/rad"><BaseUnit kg="1" m="2" s="-2" rad="-1"/></Unit>
@@ -176,365 +177,405 @@
     <!-- 51 --><ScalarVariable name="damping_ratio_target" valueReference="69" causality="parameter" variability="fixed" description="The first mode's damping ratio that sets alpha of C = alpha M (damping_model = 1): alpha = 2 zeta omega_1 with omega_1 the first undamped natural frequency at the pose (rad/s); 0: use damping_alpha. Must be below 1">
       <Real unit="1" min="0" max="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="mode_frequency[1]" valueReference="71" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 1 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 52 --><ScalarVariable name="stiffness_scale_lower" valueReference="150" causality="parameter" variability="fixed" description="Common scale of the joint stiffnesses k[2..7], lower end of its range (the structure box, typical not measured: +-10 %; equal ends: known). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="0.9"/>
+    </ScalarVariable>
+    <!-- 53 --><ScalarVariable name="stiffness_scale_upper" valueReference="151" causality="parameter" variability="fixed" description="Common scale of the joint stiffnesses k[2..7], upper end of its range (the structure box, typical not measured: +-10 %; equal ends: known). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.1"/>
+    </ScalarVariable>
+    <!-- 54 --><ScalarVariable name="k_scale_lower[1]" valueReference="152" causality="parameter" variability="fixed" description="Scale of joint 1's stiffness k[1] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 55 --><ScalarVariable name="k_scale_lower[2]" valueReference="153" causality="parameter" variability="fixed" description="Scale of joint 2's stiffness k[2] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 56 --><ScalarVariable name="k_scale_lower[3]" valueReference="154" causality="parameter" variability="fixed" description="Scale of joint 3's stiffness k[3] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 57 --><ScalarVariable name="k_scale_lower[4]" valueReference="155" causality="parameter" variability="fixed" description="Scale of joint 4's stiffness k[4] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 58 --><ScalarVariable name="k_scale_lower[5]" valueReference="156" causality="parameter" variability="fixed" description="Scale of joint 5's stiffness k[5] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 59 --><ScalarVariable name="k_scale_lower[6]" valueReference="157" causality="parameter" variability="fixed" description="Scale of joint 6's stiffness k[6] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 60 --><ScalarVariable name="k_scale_lower[7]" valueReference="158" causality="parameter" variability="fixed" description="Scale of joint 7's stiffness k[7] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 61 --><ScalarVariable name="k_scale_upper[1]" valueReference="162" causality="parameter" variability="fixed" description="Scale of joint 1's stiffness k[1] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 62 --><ScalarVariable name="k_scale_upper[2]" valueReference="163" causality="parameter" variability="fixed" description="Scale of joint 2's stiffness k[2] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 63 --><ScalarVariable name="k_scale_upper[3]" valueReference="164" causality="parameter" variability="fixed" description="Scale of joint 3's stiffness k[3] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 64 --><ScalarVariable name="k_scale_upper[4]" valueReference="165" causality="parameter" variability="fixed" description="Scale of joint 4's stiffness k[4] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 65 --><ScalarVariable name="k_scale_upper[5]" valueReference="166" causality="parameter" variability="fixed" description="Scale of joint 5's stiffness k[5] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 66 --><ScalarVariable name="k_scale_upper[6]" valueReference="167" causality="parameter" variability="fixed" description="Scale of joint 6's stiffness k[6] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 67 --><ScalarVariable name="k_scale_upper[7]" valueReference="168" causality="parameter" variability="fixed" description="Scale of joint 7's stiffness k[7] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="1.0"/>
+    </ScalarVariable>
+    <!-- 68 --><ScalarVariable name="damping_scale_lower" valueReference="170" causality="parameter" variability="fixed" description="Scale of the damping (the joint dampers c[2..7], or alpha of C = alpha M), lower end of its range (typical, not measured: 0.5 to 2; its lower end must leave every mode damped). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="0.5"/>
+    </ScalarVariable>
+    <!-- 69 --><ScalarVariable name="damping_scale_upper" valueReference="171" causality="parameter" variability="fixed" description="Scale of the damping (the joint dampers c[2..7], or alpha of C = alpha M), upper end of its range (typical, not measured: 0.5 to 2; its lower end must leave every mode damped). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="1" min="0" start="2.0"/>
+    </ScalarVariable>
+    <!-- 70 --><ScalarVariable name="line_density_lower" valueReference="172" causality="parameter" variability="fixed" description="Density of the concrete in the filled line, lower end of its range; line_mass is taken at the range's midpoint and scales with the density (in boomsim study: the PipelineForce's density range, which it must equal). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="kg/m3" min="0" start="2350.0"/>
+    </ScalarVariable>
+    <!-- 71 --><ScalarVariable name="line_density_upper" valueReference="173" causality="parameter" variability="fixed" description="Density of the concrete in the filled line, upper end of its range; line_mass is taken at the range's midpoint and scales with the density (in boomsim study: the PipelineForce's density range, which it must equal). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+      <Real unit="kg/m3" min="0" start="2450.0"/>
+    </ScalarVariable>
+    <!-- 72 --><ScalarVariable name="mode_frequency[1]" valueReference="71" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 1 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="mode_frequency[2]" valueReference="72" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 2 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 73 --><ScalarVariable name="mode_frequency[2]" valueReference="72" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 2 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="mode_frequency[3]" valueReference="73" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 3 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 74 --><ScalarVariable name="mode_frequency[3]" valueReference="73" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 3 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="mode_frequency[4]" valueReference="74" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 4 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 75 --><ScalarVariable name="mode_frequency[4]" valueReference="74" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 4 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="mode_frequency[5]" valueReference="75" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 5 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 76 --><ScalarVariable name="mode_frequency[5]" valueReference="75" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 5 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="mode_frequency[6]" valueReference="76" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 6 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 77 --><ScalarVariable name="mode_frequency[6]" valueReference="76" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 6 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 58 --><ScalarVariable name="mode_damping[1]" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 1 at the pose: -Re(lambda)/|lambda|">
+    <!-- 78 --><ScalarVariable name="mode_damping[1]" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 1 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="mode_damping[2]" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 2 at the pose: -Re(lambda)/|lambda|">
+    <!-- 79 --><ScalarVariable name="mode_damping[2]" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 2 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 60 --><ScalarVariable name="mode_damping[3]" valueReference="83" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 3 at the pose: -Re(lambda)/|lambda|">
+    <!-- 80 --><ScalarVariable name="mode_damping[3]" valueReference="83" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 3 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 61 --><ScalarVariable name="mode_damping[4]" valueReference="84" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 4 at the pose: -Re(lambda)/|lambda|">
+    <!-- 81 --><ScalarVariable name="mode_damping[4]" valueReference="84" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 4 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 62 --><ScalarVariable name="mode_damping[5]" valueReference="85" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 5 at the pose: -Re(lambda)/|lambda|">
+    <!-- 82 --><ScalarVariable name="mode_damping[5]" valueReference="85" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 5 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 63 --><ScalarVariable name="mode_damping[6]" valueReference="86" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 6 at the pose: -Re(lambda)/|lambda|">
+    <!-- 83 --><ScalarVariable name="mode_damping[6]" valueReference="86" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 6 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 64 --><ScalarVariable name="stiffness_min_eigenvalue" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="Smallest eigenvalue of the stiffness matrix K + K_g about the pose (must be positive: the boom holds the pose)">
+    <!-- 84 --><ScalarVariable name="stiffness_min_eigenvalue" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="Smallest eigenvalue of the stiffness matrix K + K_g about the pose (must be positive: the boom holds the pose)">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <!-- 65 --><ScalarVariable name="damping_alpha_used" valueReference="91" causality="calculatedParameter" variability="fixed" initial="calculated" description="alpha of C = alpha M in use (1/s): damping_alpha, or the value damping_ratio_target gives; 0 with joint dampers (damping_model = 0)">
+    <!-- 85 --><ScalarVariable name="damping_alpha_used" valueReference="91" causality="calculatedParameter" variability="fixed" initial="calculated" description="alpha of C = alpha M in use (1/s): damping_alpha, or the value damping_ratio_target gives; 0 with joint dampers (damping_model = 0)">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 66 --><ScalarVariable name="F_mid[2]" valueReference="102" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 2">
+    <!-- 86 --><ScalarVariable name="F_mid[2]" valueReference="102" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 2">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 67 --><ScalarVariable name="F_mid[3]" valueReference="103" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 3">
+    <!-- 87 --><ScalarVariable name="F_mid[3]" valueReference="103" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 3">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 68 --><ScalarVariable name="F_mid[4]" valueReference="104" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 4">
+    <!-- 88 --><ScalarVariable name="F_mid[4]" valueReference="104" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 4">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 69 --><ScalarVariable name="F_mid[5]" valueReference="105" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 5">
+    <!-- 89 --><ScalarVariable name="F_mid[5]" valueReference="105" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 5">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="F_mid[6]" valueReference="106" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 6">
+    <!-- 90 --><ScalarVariable name="F_mid[6]" valueReference="106" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 6">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 71 --><ScalarVariable name="F_mid[7]" valueReference="107" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 7">
+    <!-- 91 --><ScalarVariable name="F_mid[7]" valueReference="107" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 7">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 72 --><ScalarVariable name="F_rad[2]" valueReference="112" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 2">
+    <!-- 92 --><ScalarVariable name="F_rad[2]" valueReference="112" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 2">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 73 --><ScalarVariable name="F_rad[3]" valueReference="113" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 3">
+    <!-- 93 --><ScalarVariable name="F_rad[3]" valueReference="113" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 3">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 74 --><ScalarVariable name="F_rad[4]" valueReference="114" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 4">
+    <!-- 94 --><ScalarVariable name="F_rad[4]" valueReference="114" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 4">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 75 --><ScalarVariable name="F_rad[5]" valueReference="115" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 5">
+    <!-- 95 --><ScalarVariable name="F_rad[5]" valueReference="115" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 5">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 76 --><ScalarVariable name="F_rad[6]" valueReference="116" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 6">
+    <!-- 96 --><ScalarVariable name="F_rad[6]" valueReference="116" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 6">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 77 --><ScalarVariable name="F_rad[7]" valueReference="117" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 7">
+    <!-- 97 --><ScalarVariable name="F_rad[7]" valueReference="117" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 7">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 78 --><ScalarVariable name="dir_x[2]" valueReference="122" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 2">
+    <!-- 98 --><ScalarVariable name="dir_x[2]" valueReference="122" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 2">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 79 --><ScalarVariable name="dir_x[3]" valueReference="123" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 3">
+    <!-- 99 --><ScalarVariable name="dir_x[3]" valueReference="123" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 3">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 80 --><ScalarVariable name="dir_x[4]" valueReference="124" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 4">
+    <!-- 100 --><ScalarVariable name="dir_x[4]" valueReference="124" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 4">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 81 --><ScalarVariable name="dir_x[5]" valueReference="125" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 5">
+    <!-- 101 --><ScalarVariable name="dir_x[5]" valueReference="125" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 5">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 82 --><ScalarVariable name="dir_x[6]" valueReference="126" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 6">
+    <!-- 102 --><ScalarVariable name="dir_x[6]" valueReference="126" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 6">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="dir_x[7]" valueReference="127" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 7">
+    <!-- 103 --><ScalarVariable name="dir_x[7]" valueReference="127" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 7">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 84 --><ScalarVariable name="dir_z[2]" valueReference="132" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 2">
+    <!-- 104 --><ScalarVariable name="dir_z[2]" valueReference="132" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 2">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 85 --><ScalarVariable name="dir_z[3]" valueReference="133" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 3">
+    <!-- 105 --><ScalarVariable name="dir_z[3]" valueReference="133" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 3">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="dir_z[4]" valueReference="134" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 4">
+    <!-- 106 --><ScalarVariable name="dir_z[4]" valueReference="134" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 4">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 87 --><ScalarVariable name="dir_z[5]" valueReference="135" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 5">
+    <!-- 107 --><ScalarVariable name="dir_z[5]" valueReference="135" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 5">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 88 --><ScalarVariable name="dir_z[6]" valueReference="136" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 6">
+    <!-- 108 --><ScalarVariable name="dir_z[6]" valueReference="136" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 6">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 89 --><ScalarVariable name="dir_z[7]" valueReference="137" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 7">
+    <!-- 109 --><ScalarVariable name="dir_z[7]" valueReference="137" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 7">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 90 --><ScalarVariable name="F_sample[2]" valueReference="142" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 2 (Monte Carlo)">
+    <!-- 110 --><ScalarVariable name="F_sample[2]" valueReference="142" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 2 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 91 --><ScalarVariable name="F_sample[3]" valueReference="143" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 3 (Monte Carlo)">
+    <!-- 111 --><ScalarVariable name="F_sample[3]" valueReference="143" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 3 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 92 --><ScalarVariable name="F_sample[4]" valueReference="144" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 4 (Monte Carlo)">
+    <!-- 112 --><ScalarVariable name="F_sample[4]" valueReference="144" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 4 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 93 --><ScalarVariable name="F_sample[5]" valueReference="145" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 5 (Monte Carlo)">
+    <!-- 113 --><ScalarVariable name="F_sample[5]" valueReference="145" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 5 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 94 --><ScalarVariable name="F_sample[6]" valueReference="146" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 6 (Monte Carlo)">
+    <!-- 114 --><ScalarVariable name="F_sample[6]" valueReference="146" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 6 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 95 --><ScalarVariable name="F_sample[7]" valueReference="147" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 7 (Monte Carlo)">
+    <!-- 115 --><ScalarVariable name="F_sample[7]" valueReference="147" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 7 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 96 --><ScalarVariable name="theta_mid[1]" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 (absolute rotation about the pose) under the midpoint force">
+    <!-- 116 --><ScalarVariable name="theta_mid[1]" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 97 --><ScalarVariable name="theta_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 (absolute rotation about the pose) under the midpoint force">
+    <!-- 117 --><ScalarVariable name="theta_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 98 --><ScalarVariable name="theta_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 (absolute rotation about the pose) under the midpoint force">
+    <!-- 118 --><ScalarVariable name="theta_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 99 --><ScalarVariable name="theta_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 (absolute rotation about the pose) under the midpoint force">
+    <!-- 119 --><ScalarVariable name="theta_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 100 --><ScalarVariable name="theta_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 (absolute rotation about the pose) under the midpoint force">
+    <!-- 120 --><ScalarVariable name="theta_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 101 --><ScalarVariable name="theta_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 (absolute rotation about the pose) under the midpoint force">
+    <!-- 121 --><ScalarVariable name="theta_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 102 --><ScalarVariable name="theta_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 (absolute rotation about the pose) under the midpoint force">
+    <!-- 122 --><ScalarVariable name="theta_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 103 --><ScalarVariable name="theta_lower[1]" valueReference="211" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 1">
+    <!-- 123 --><ScalarVariable name="theta_lower[1]" valueReference="211" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 1">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 104 --><ScalarVariable name="theta_lower[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 2">
+    <!-- 124 --><ScalarVariable name="theta_lower[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 2">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 105 --><ScalarVariable name="theta_lower[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 3">
+    <!-- 125 --><ScalarVariable name="theta_lower[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 3">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 106 --><ScalarVariable name="theta_lower[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 4">
+    <!-- 126 --><ScalarVariable name="theta_lower[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 4">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 107 --><ScalarVariable name="theta_lower[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 5">
+    <!-- 127 --><ScalarVariable name="theta_lower[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 5">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 108 --><ScalarVariable name="theta_lower[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 6">
+    <!-- 128 --><ScalarVariable name="theta_lower[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 6">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 109 --><ScalarVariable name="theta_lower[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 7">
+    <!-- 129 --><ScalarVariable name="theta_lower[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 7">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 110 --><ScalarVariable name="theta_upper[1]" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 1">
+    <!-- 130 --><ScalarVariable name="theta_upper[1]" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 1">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 111 --><ScalarVariable name="theta_upper[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 2">
+    <!-- 131 --><ScalarVariable name="theta_upper[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 2">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 112 --><ScalarVariable name="theta_upper[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 3">
+    <!-- 132 --><ScalarVariable name="theta_upper[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 3">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 113 --><ScalarVariable name="theta_upper[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 4">
+    <!-- 133 --><ScalarVariable name="theta_upper[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 4">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 114 --><ScalarVariable name="theta_upper[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 5">
+    <!-- 134 --><ScalarVariable name="theta_upper[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 5">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 115 --><ScalarVariable name="theta_upper[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 6">
+    <!-- 135 --><ScalarVariable name="theta_upper[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 6">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 116 --><ScalarVariable name="theta_upper[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 7">
+    <!-- 136 --><ScalarVariable name="theta_upper[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 7">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 117 --><ScalarVariable name="theta_sample[1]" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 under the sample force">
+    <!-- 137 --><ScalarVariable name="theta_sample[1]" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 118 --><ScalarVariable name="theta_sample[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 under the sample force">
+    <!-- 138 --><ScalarVariable name="theta_sample[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 119 --><ScalarVariable name="theta_sample[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 under the sample force">
+    <!-- 139 --><ScalarVariable name="theta_sample[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 120 --><ScalarVariable name="theta_sample[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 under the sample force">
+    <!-- 140 --><ScalarVariable name="theta_sample[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 121 --><ScalarVariable name="theta_sample[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 under the sample force">
+    <!-- 141 --><ScalarVariable name="theta_sample[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 122 --><ScalarVariable name="theta_sample[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 under the sample force">
+    <!-- 142 --><ScalarVariable name="theta_sample[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 123 --><ScalarVariable name="theta_sample[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 under the sample force">
+    <!-- 143 --><ScalarVariable name="theta_sample[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 124 --><ScalarVariable name="offset_mid[1]" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 144 --><ScalarVariable name="offset_mid[1]" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 125 --><ScalarVariable name="offset_mid[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 145 --><ScalarVariable name="offset_mid[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 126 --><ScalarVariable name="offset_mid[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 146 --><ScalarVariable name="offset_mid[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 127 --><ScalarVariable name="offset_mid[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 147 --><ScalarVariable name="offset_mid[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 128 --><ScalarVariable name="offset_mid[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 148 --><ScalarVariable name="offset_mid[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 129 --><ScalarVariable name="offset_mid[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 149 --><ScalarVariable name="offset_mid[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 130 --><ScalarVariable name="offset_mid[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 150 --><ScalarVariable name="offset_mid[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 131 --><ScalarVariable name="offset_lower[1]" valueReference="251" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 1, l_i sin(theta_lower_i)">
+    <!-- 151 --><ScalarVariable name="offset_lower[1]" valueReference="251" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 1, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 132 --><ScalarVariable name="offset_lower[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 2, l_i sin(theta_lower_i)">
+    <!-- 152 --><ScalarVariable name="offset_lower[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 2, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 133 --><ScalarVariable name="offset_lower[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 3, l_i sin(theta_lower_i)">
+    <!-- 153 --><ScalarVariable name="offset_lower[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 3, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 134 --><ScalarVariable name="offset_lower[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 4, l_i sin(theta_lower_i)">
+    <!-- 154 --><ScalarVariable name="offset_lower[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 4, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 135 --><ScalarVariable name="offset_lower[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 5, l_i sin(theta_lower_i)">
+    <!-- 155 --><ScalarVariable name="offset_lower[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 5, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 136 --><ScalarVariable name="offset_lower[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 6, l_i sin(theta_lower_i)">
+    <!-- 156 --><ScalarVariable name="offset_lower[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 6, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 137 --><ScalarVariable name="offset_lower[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 7, l_i sin(theta_lower_i)">
+    <!-- 157 --><ScalarVariable name="offset_lower[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 7, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 138 --><ScalarVariable name="offset_upper[1]" valueReference="261" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 1, l_i sin(theta_upper_i)">
+    <!-- 158 --><ScalarVariable name="offset_upper[1]" valueReference="261" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 1, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 139 --><ScalarVariable name="offset_upper[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 2, l_i sin(theta_upper_i)">
+    <!-- 159 --><ScalarVariable name="offset_upper[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 2, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 140 --><ScalarVariable name="offset_upper[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 3, l_i sin(theta_upper_i)">
+    <!-- 160 --><ScalarVariable name="offset_upper[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 3, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 141 --><ScalarVariable name="offset_upper[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 4, l_i sin(theta_upper_i)">
+    <!-- 161 --><ScalarVariable name="offset_upper[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 4, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 142 --><ScalarVariable name="offset_upper[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 5, l_i sin(theta_upper_i)">
+    <!-- 162 --><ScalarVariable name="offset_upper[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 5, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 143 --><ScalarVariable name="offset_upper[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 6, l_i sin(theta_upper_i)">
+    <!-- 163 --><ScalarVariable name="offset_upper[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 6, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 144 --><ScalarVariable name="offset_upper[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 7, l_i sin(theta_upper_i)">
+    <!-- 164 --><ScalarVariable name="offset_upper[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 7, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 145 --><ScalarVariable name="offset_sample[1]" valueReference="271" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1 under the sample force">
+    <!-- 165 --><ScalarVariable name="offset_sample[1]" valueReference="271" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 146 --><ScalarVariable name="offset_sample[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2 under the sample force">
+    <!-- 166 --><ScalarVariable name="offset_sample[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 147 --><ScalarVariable name="offset_sample[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3 under the sample force">
+    <!-- 167 --><ScalarVariable name="offset_sample[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 148 --><ScalarVariable name="offset_sample[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4 under the sample force">
+    <!-- 168 --><ScalarVariable name="offset_sample[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 149 --><ScalarVariable name="offset_sample[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5 under the sample force">
+    <!-- 169 --><ScalarVariable name="offset_sample[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 150 --><ScalarVariable name="offset_sample[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6 under the sample force">
+    <!-- 170 --><ScalarVariable name="offset_sample[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 151 --><ScalarVariable name="offset_sample[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7 under the sample force">
+    <!-- 171 --><ScalarVariable name="offset_sample[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 152 --><ScalarVariable name="tip_mid" valueReference="280" causality="output" variability="continuous" initial="calculated" description="Vertical displacement of the boom tip (linearised kinematics) under the midpoint force">
+    <!-- 172 --><ScalarVariable name="tip_mid" valueReference="280" causality="output" variability="continuous" initial="calculated" description="Vertical displacement of the boom tip (linearised kinematics) under the midpoint force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 153 --><ScalarVariable name="tip_lower" valueReference="281" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the vertical tip displacement">
+    <!-- 173 --><ScalarVariable name="tip_lower" valueReference="281" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the vertical tip displacement">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 154 --><ScalarVariable name="tip_upper" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the vertical tip displacement">
+    <!-- 174 --><ScalarVariable name="tip_upper" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the vertical tip displacement">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 155 --><ScalarVariable name="tip_sample" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Vertical tip displacement under the sample force">
+    <!-- 175 --><ScalarVariable name="tip_sample" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Vertical tip displacement under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 156 --><ScalarVariable name="section_angle[1]" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 1 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 176 --><ScalarVariable name="section_angle[1]" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 1 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 157 --><ScalarVariable name="section_angle[2]" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 2 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 177 --><ScalarVariable name="section_angle[2]" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 2 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 158 --><ScalarVariable name="section_angle[3]" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 3 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 178 --><ScalarVariable name="section_angle[3]" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 3 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 159 --><ScalarVariable name="section_angle[4]" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 4 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 179 --><ScalarVariable name="section_angle[4]" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 4 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 160 --><ScalarVariable name="section_angle[5]" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 5 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 180 --><ScalarVariable name="section_angle[5]" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 5 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 161 --><ScalarVariable name="section_angle[6]" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 6 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 181 --><ScalarVariable name="section_angle[6]" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 6 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 162 --><ScalarVariable name="section_angle[7]" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 7 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 182 --><ScalarVariable name="section_angle[7]" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 7 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 163 --><ScalarVariable name="valid" valueReference="300" causality="output" variability="discrete" initial="calculated" description="True while every rotation bound of rods 2..7 has stayed within +-validity_limit since the start (the linear model is in its range); false from the first step that left it">
+    <!-- 183 --><ScalarVariable name="valid" valueReference="300" causality="output" variability="discrete" initial="calculated" description="True while every rotation bound of rods 2..7 has stayed within +-validity_limit since the start (the linear model is in its range); false from the first step that left it">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="96" dependencies=""/>
-      <Unknown index="97" dependencies=""/>
-      <Unknown index="98" dependencies=""/>
-      <Unknown index="99" dependencies=""/>
-      <Unknown index="100" dependencies=""/>
-      <Unknown index="101" dependencies=""/>
-      <Unknown index="102" dependencies=""/>
-      <Unknown index="103" dependencies=""/>
-      <Unknown index="104" dependencies=""/>
-      <Unknown index="105" dependencies=""/>
-      <Unknown index="106" dependencies=""/>
-      <Unknown index="107" dependencies=""/>
-      <Unknown index="108" dependencies=""/>
-      <Unknown index="109" dependencies=""/>
-      <Unknown index="110" dependencies=""/>
-      <Unknown index="111" dependencies=""/>
-      <Unknown index="112" dependencies=""/>
-      <Unknown index="113" dependencies=""/>
-      <Unknown index="114" dependencies=""/>
-      <Unknown index="115" dependencies=""/>
       <Unknown index="116" dependencies=""/>
       <Unknown index="117" dependencies=""/>
       <Unknown index="118" dependencies=""/>
@@ -583,42 +624,42 @@
       <Unknown index="161" dependencies=""/>
       <Unknown index="162" dependencies=""/>
       <Unknown index="163" dependencies=""/>
+      <Unknown index="164" dependencies=""/>
+      <Unknown index="165" dependencies=""/>
+      <Unknown index="166" dependencies=""/>
+      <Unknown index="167" dependencies=""/>
+      <Unknown index="168" dependencies=""/>
+      <Unknown index="169" dependencies=""/>
+      <Unknown index="170" dependencies=""/>
+      <Unknown index="171" dependencies=""/>
+      <Unknown index="172" dependencies=""/>
+      <Unknown index="173" dependencies=""/>
+      <Unknown index="174" dependencies=""/>
+      <Unknown index="175" dependencies=""/>
+      <Unknown index="176" dependencies=""/>
+      <Unknown index="177" dependencies=""/>
+      <Unknown index="178" dependencies=""/>
+      <Unknown index="179" dependencies=""/>
+      <Unknown index="180" dependencies=""/>
+      <Unknown index="181" dependencies=""/>
+      <Unknown index="182" dependencies=""/>
+      <Unknown index="183" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="52"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
-      <Unknown index="58"/>
-      <Unknown index="59"/>
-      <Unknown index="60"/>
-      <Unknown index="61"/>
-      <Unknown index="62"/>
-      <Unknown index="63"/>
-      <Unknown index="64"/>
-      <Unknown index="65"/>
-      <Unknown index="96"/>
-      <Unknown index="97"/>
-      <Unknown index="98"/>
-      <Unknown index="99"/>
-      <Unknown index="100"/>
-      <Unknown index="101"/>
-      <Unknown index="102"/>
-      <Unknown index="103"/>
-      <Unknown index="104"/>
-      <Unknown index="105"/>
-      <Unknown index="106"/>
-      <Unknown index="107"/>
-      <Unknown index="108"/>
-      <Unknown index="109"/>
-      <Unknown index="110"/>
-      <Unknown index="111"/>
-      <Unknown index="112"/>
-      <Unknown index="113"/>
-      <Unknown index="114"/>
-      <Unknown index="115"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
+      <Unknown index="85"/>
       <Unknown index="116"/>
       <Unknown index="117"/>
       <Unknown index="118"/>
@@ -667,6 +708,26 @@
       <Unknown index="161"/>
       <Unknown index="162"/>
       <Unknown index="163"/>
+      <Unknown index="164"/>
+      <Unknown index="165"/>
+      <Unknown index="166"/>
+      <Unknown index="167"/>
+      <Unknown index="168"/>
+      <Unknown index="169"/>
+      <Unknown index="170"/>
+      <Unknown index="171"/>
+      <Unknown index="172"/>
+      <Unknown index="173"/>
+      <Unknown index="174"/>
+      <Unknown index="175"/>
+      <Unknown index="176"/>
+      <Unknown index="177"/>
+      <Unknown index="178"/>
+      <Unknown index="179"/>
+      <Unknown index="180"/>
+      <Unknown index="181"/>
+      <Unknown index="182"/>
+      <Unknown index="183"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

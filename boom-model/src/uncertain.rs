@@ -20,6 +20,7 @@ use crate::kinematics::Chain;
 use crate::params::{Alpha, BoomParams, DampingModel};
 use crate::structure::Structure;
 use crate::DOF;
+use model_params::Parameters;
 
 /// A closed interval [lower, upper]; equal ends: a known value.
 pub type Range = (f64, f64);
@@ -74,7 +75,8 @@ impl StructureBox {
         r
     }
 
-    /// The parameter names of the dimensions (their `_lower`/`_upper` pairs).
+    /// The names of the dimensions, as a report says them (`stiffness_scale`,
+    /// `k_scale[2]` … `k_scale[7]`, `damping_scale`, `line_density`).
     pub fn names() -> [String; DIMENSIONS] {
         std::array::from_fn(|i| match i {
             STIFFNESS => "stiffness_scale".to_string(),
@@ -84,20 +86,60 @@ impl StructureBox {
         })
     }
 
+    /// The Boom parameter that holds the `end` (`lower` or `upper`) of dimension `i`'s range
+    /// (`stiffness_scale_lower`, `k_scale_upper[3]`, …).
+    pub fn parameter(i: usize, end: &str) -> String {
+        match i {
+            STIFFNESS => format!("stiffness_scale_{end}"),
+            DAMPING => format!("damping_scale_{end}"),
+            DENSITY => format!("line_density_{end}"),
+            j => format!("k_scale_{end}[{}]", j + 1),
+        }
+    }
+
+    /// The box the Boom's parameters give (`stiffness_scale_lower`/`_upper`,
+    /// `k_scale_lower[2..7]`/`_upper`, `damping_scale_lower`/`_upper`,
+    /// `line_density_lower`/`_upper`), validated ([`StructureBox::validate`]); errors name
+    /// the parameter. `k_scale_*[1]` are unused (the slewing joint is disregarded).
+    pub fn from_parameters(store: &impl Parameters) -> Result<StructureBox, String> {
+        let range = |i: usize| -> Result<Range, String> {
+            Ok((
+                store.real(&Self::parameter(i, "lower"))?,
+                store.real(&Self::parameter(i, "upper"))?,
+            ))
+        };
+        let b = StructureBox {
+            stiffness_scale: range(STIFFNESS)?,
+            k_scale: [
+                range(1)?,
+                range(2)?,
+                range(3)?,
+                range(4)?,
+                range(5)?,
+                range(6)?,
+            ],
+            damping_scale: range(DAMPING)?,
+            line_density: range(DENSITY)?,
+        };
+        b.validate()?;
+        Ok(b)
+    }
+
     /// The box, or an error naming the parameter: a lower end above its upper end, an end
     /// not finite or not above zero.
     pub fn validate(&self) -> Result<(), String> {
-        for ((lo, hi), name) in self.ranges().iter().zip(Self::names()) {
+        for (i, (lo, hi)) in self.ranges().iter().enumerate() {
+            let (lower, upper) = (Self::parameter(i, "lower"), Self::parameter(i, "upper"));
             if !(lo.is_finite() && hi.is_finite()) {
                 return Err(format!(
-                    "{name}_lower = {lo}, {name}_upper = {hi}: both must be finite"
+                    "{lower} = {lo}, {upper} = {hi}: both must be finite"
                 ));
             }
             if !(*lo > 0.0) {
-                return Err(format!("{name}_lower = {lo} must be above 0"));
+                return Err(format!("{lower} = {lo} must be above 0"));
             }
             if lo > hi {
-                return Err(format!("{name}_lower = {lo} is above {name}_upper = {hi}"));
+                return Err(format!("{lower} = {lo} is above {upper} = {hi}"));
             }
         }
         Ok(())
@@ -313,6 +355,9 @@ pub struct SearchOptions {
     /// Its last step, as a fraction of each range: finer than a resonance's half-power
     /// width in a stiffness scale (4 ζ₁: 1.5 % at ζ₁ = 0.37 %).
     pub resolution: f64,
+    /// A move counts only if it raises the value by more than this fraction of it (the
+    /// refinement stops once the maximum moves by less).
+    pub tolerance: f64,
 }
 
 impl Default for SearchOptions {
@@ -323,6 +368,7 @@ impl Default for SearchOptions {
             starts: 3,
             first_step: 0.1,
             resolution: 1e-3,
+            tolerance: 1e-4,
         }
     }
 }
@@ -392,7 +438,9 @@ pub fn latin_hypercube(b: &StructureBox, n: usize, seed: u64) -> Vec<StructurePo
 /// The largest value of `f` over the box (see the module documentation for the method):
 /// the vertices, `candidates` (moved into the box), `options.lhs` Latin-hypercube points,
 /// then from each of the `options.starts` best points a pattern search — each free
-/// dimension stepped up and down, a step that finds nothing halved — from
+/// dimension stepped up and down, a move counting if it raises the value by more than
+/// `options.tolerance` of it, a step that moved doubled (up to the first), one that found
+/// nothing halved — from
 /// `options.first_step` down to `options.resolution` of each range. An error of `f` ends the
 /// search with it.
 pub fn search(
@@ -448,14 +496,18 @@ pub fn search(
                     }
                     let v = f(&y)?;
                     refined += 1;
-                    if v > value {
+                    if v > value + options.tolerance * value.abs() {
                         (x, value, moved) = (y, v, true);
                     }
                 }
             }
-            if !moved {
-                step *= 0.5;
-            }
+            // a step that moved is doubled (a ridge is walked in few steps), one that
+            // found nothing halved
+            step = if moved {
+                (2.0 * step).min(options.first_step)
+            } else {
+                0.5 * step
+            };
         }
         if value > best.1 {
             best = (x, value);
@@ -486,13 +538,37 @@ mod tests {
     }
 
     #[test]
+    fn the_shipped_box_is_the_typical_one_read_from_the_parameters() {
+        use model_params::{Named, Starts};
+        let shipped = StructureBox::from_parameters(&Starts(crate::starts::STARTS)).unwrap();
+        assert_eq!(
+            shipped,
+            StructureBox {
+                line_density: (2350.0, 2450.0),
+                ..typical()
+            }
+        );
+        // a reversed range, named by its parameters
+        let mut named: Vec<(String, String)> = crate::starts::STARTS
+            .iter()
+            .map(|(n, v)| (n.to_string(), v.to_string()))
+            .collect();
+        named.push(("k_scale_lower[3]".into(), "1.05".into()));
+        named.push(("k_scale_upper[3]".into(), "0.95".into()));
+        assert_eq!(
+            StructureBox::from_parameters(&Named(named)),
+            Err("k_scale_lower[3] = 1.05 is above k_scale_upper[3] = 0.95".into())
+        );
+    }
+
+    #[test]
     fn a_bad_range_is_refused_by_name() {
         let mut b = typical();
         assert_eq!(b.validate(), Ok(()));
         b.k_scale[2] = (1.2, 1.1);
         assert_eq!(
             b.validate(),
-            Err("k_scale[4]_lower = 1.2 is above k_scale[4]_upper = 1.1".into())
+            Err("k_scale_lower[4] = 1.2 is above k_scale_upper[4] = 1.1".into())
         );
         let mut b = typical();
         b.damping_scale = (0.0, 2.0);

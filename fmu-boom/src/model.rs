@@ -4,6 +4,7 @@
 use crate::variables::{vr, GUID, MODEL_IDENTIFIER, VARIABLES};
 use boom_model::params::BoomParams;
 use boom_model::simulation::{BendInputs, BoomOutputs, BoomSimulation};
+use boom_model::uncertain::{self, StructureBox};
 use boom_model::BENDS;
 use fmu_export::{Context, Experiment, Kind, Model, Store, VariableInfo};
 
@@ -154,7 +155,12 @@ impl Model for BoomModel {
     fn initialize(&mut self, store: &mut Store, _experiment: &Experiment) -> Result<(), String> {
         // inputs are checked when they are used, at the first step: during initialisation a
         // master may set them one at a time, so they can be inconsistent in between
-        let simulation = BoomSimulation::new(BoomParams::from_parameters(store)?)?;
+        let params = BoomParams::from_parameters(store)?;
+        // the structure box is boomsim study's; the FMU refuses one its boom cannot be in
+        let structures = StructureBox::from_parameters(store)?;
+        let (lower, upper) = structures.line_density;
+        uncertain::check(&params, 0.5 * (lower + upper), &structures)?;
+        let simulation = BoomSimulation::new(params)?;
         let slots = Slots::new(store)?;
         write_calculated(store, &simulation);
         slots.write_outputs(store, &simulation.outputs());

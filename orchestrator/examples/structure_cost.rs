@@ -10,8 +10,8 @@
 //! structures computed, their cost and the whole time.
 use boom_model::uncertain::{SearchOptions, StructureBox, DAMPING, DENSITY, STIFFNESS};
 use cosim::fmu_cache::FmuCache;
-use orchestrator::structure::{StructureBounds, Subject};
-use orchestrator::study::{default_run, quantities};
+use orchestrator::structure::{searched_quantities, Objective, Regime, Subject};
+use orchestrator::study::default_run;
 
 fn main() {
     let ssp = std::env::args()
@@ -43,47 +43,32 @@ fn main() {
     let nominal = s
         .bounds(&StructureBox::known(2400.0).midpoint())
         .expect("the nominal structure");
-    // (name, unit, the quantity's (lower, upper) in a structure's bounds)
-    type Pick = Box<dyn Fn(&StructureBounds) -> (f64, f64) + Sync>;
-    // one search's value of a structure's bounds
-    type Objective<'p> = Box<dyn Fn(&StructureBounds) -> f64 + Sync + 'p>;
-    let mut wanted: Vec<(String, &str, Pick)> = Vec::new();
-    for (i, (q, unit)) in quantities().into_iter().enumerate() {
-        if !q.ends_with("[1]") {
-            wanted.push((format!("{q} from rest"), unit, Box::new(move |b| b.rest[i])));
-        }
-    }
-    for j in 0..7 {
-        let (name, unit) = if j < 6 {
-            (format!("theta[{}] steady", j + 2), "deg")
-        } else {
-            ("tip steady".to_string(), "m")
-        };
-        wanted.push((name, unit, Box::new(move |b| b.steady[j])));
-    }
+    let wanted = searched_quantities();
     println!("| quantity | lower over the box | upper over the box | nominal structure | worst upper at (stiffness, damping, density) | evaluations |");
     println!("|---|---|---|---|---|---|");
     let options = SearchOptions::default();
     let jobs = std::thread::available_parallelism().map_or(1, |n| n.get());
     let objectives: Vec<Objective> = wanted
         .iter()
-        .flat_map(|(_, _, pick)| {
-            let pick: &(dyn Fn(&StructureBounds) -> (f64, f64) + Sync) = pick.as_ref();
-            [
-                Box::new(move |b: &StructureBounds| pick(b).1) as Objective,
-                Box::new(move |b: &StructureBounds| -pick(b).0),
-            ]
-        })
+        .flat_map(|q| [q.objective(true), q.objective(false)])
         .collect();
     let outcomes = s
         .search_many(&options, &objectives, jobs)
         .expect("the searches");
-    for ((name, unit, pick), pair) in wanted.iter().zip(outcomes.chunks(2)) {
+    for (q, pair) in wanted.iter().zip(outcomes.chunks(2)) {
         let (upper, lower) = (&pair[0], &pair[1]);
-        let (lo, hi) = pick(&nominal);
-        let w = upper.best;
+        let (lo, hi) = (
+            -q.objective(false).of(&nominal),
+            q.objective(true).of(&nominal),
+        );
+        let (w, unit) = (upper.best, q.unit);
+        let regime = match q.regime {
+            Regime::Rest => "from rest",
+            Regime::Steady => "steady",
+        };
         println!(
-            "| {name} | {:.4} {unit} | {:.4} {unit} | [{lo:.4}, {hi:.4}] {unit} | ({:.3}, {:.3}, {:.0}) | {} + {} |",
+            "| {} {regime} | {:.4} {unit} | {:.4} {unit} | [{lo:.4}, {hi:.4}] {unit} | ({:.3}, {:.3}, {:.0}) | {} + {} |",
+            q.name,
             -lower.value,
             upper.value,
             w[STIFFNESS],
@@ -94,10 +79,9 @@ fn main() {
         );
     }
     let seconds = started.elapsed().as_secs_f64();
+    let (rest, steady) = s.evaluations();
     println!(
-        "\n{} structures computed in {seconds:.1} s on {jobs} threads ({:.1} ms of wall time each: a bounds co-simulation from rest and a steady state), {} searches",
-        s.evaluations(),
-        1e3 * seconds / s.evaluations() as f64,
+        "\n{rest} bounds runs from rest and {steady} steady states in {seconds:.1} s on {jobs} threads, {} searches",
         2 * wanted.len()
     );
 }

@@ -454,6 +454,8 @@ pub struct Findings {
     pub box_check: Option<crate::box_check::BoxCheck>,
     /// The per-stroke bound with its setup and its attained replays, or why there is none.
     pub per_stroke: std::result::Result<PerStrokeFindings, String>,
+    /// The bound over the structure box (None: the structure known, every range a point).
+    pub structure: Option<crate::structure_study::StructureFindings>,
 }
 
 /// The per-stroke bound of a study.
@@ -635,10 +637,17 @@ pub fn sweep_md(f: &Findings) -> String {
     }
     if sweep.is_stroke_period() {
         s.push_str(&format!(
-            "\nThe boom's first mode, {f1:.4} Hz, is excited when the stroke rate matches it: {:.1} strokes per minute (stroke period {:.2} s), and at {:.1} strokes per minute, where the stroke's second harmonic meets it. An operator should not pump near these rates at this pose.\n",
+            "\nThe boom's first mode, {f1:.4} Hz, is excited when the stroke rate matches it: {:.1} strokes per minute (stroke period {:.2} s), and at {:.1} strokes per minute, where the stroke's second harmonic meets it. {}\n",
             60.0 * f1,
             1.0 / f1,
-            30.0 * f1
+            30.0 * f1,
+            match &f.structure {
+                Some(st) => format!(
+                    "{} An operator should not pump in these bands at this pose.",
+                    crate::structure_study::bands_md(st)
+                ),
+                None => "An operator should not pump near these rates at this pose.".into(),
+            }
         ));
     }
     s
@@ -675,6 +684,9 @@ pub fn failed_checks(checks: &Checks, findings: &Findings) -> Vec<&'static str> 
     if !findings.per_stroke_attained() {
         failed.push("per-stroke bound attained");
     }
+    if findings.structure.as_ref().is_some_and(|s| !s.passed()) {
+        failed.push("structure box");
+    }
     failed
 }
 
@@ -692,6 +704,9 @@ fn verdict_md(failed: &[&str], findings: &Findings) -> String {
         let mut made = vec!["containment", "bound attained", "linear validity"];
         if findings.per_stroke.is_ok() {
             made.push("per-stroke bound attained");
+        }
+        if findings.structure.is_some() {
+            made.push("structure box");
         }
         format!(
             "Verdict: **PASS** — every check passed ({}).{box_note}\n\n",
@@ -856,6 +871,13 @@ fn result_md(runs: &StudyRuns, checks: &Checks, findings: &Findings) -> String {
         damping_md(&findings.budget),
     ));
     s.push_str(&per_stroke_result_md(findings));
+    if let Some(st) = &findings.structure {
+        s.push_str(&crate::structure_study::result_md(
+            st,
+            tip.bound_range,
+            findings.steady.as_ref().map(|p| p.tip_bound),
+        ));
+    }
     s.push_str(&process_md(&findings.budget));
     if let Some(b) = &findings.box_check {
         s.push_str(&format!(
@@ -961,6 +983,10 @@ fn further_sections_md(
             stop_time(runs),
         )),
         Err(why) => s.push_str(&format!("None: {why}.\n")),
+    }
+    if let Some(st) = &findings.structure {
+        s.push_str("\n## Over an uncertain structure: stiffness, damping and the line's mass as ranges\n\n");
+        s.push_str(&crate::structure_study::section_md(st));
     }
     if findings.sweep.is_some() {
         s.push_str("\n## Resonance chart\n\n");

@@ -51,6 +51,97 @@ pub struct StructureBounds {
     pub first_mode: (f64, f64),
 }
 
+/// Where a quantity's bound is taken.
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub enum Regime {
+    /// From rest over the run's horizon.
+    Rest,
+    /// In steady pumping, over the stroke.
+    Steady,
+}
+
+/// What one search maximises: a quantity's largest upper bound, or its smallest lower bound
+/// (negated, so that it too is a maximum).
+#[derive(Debug, Clone, Copy, PartialEq, Eq)]
+pub struct Objective {
+    /// From rest or in steady pumping.
+    pub regime: Regime,
+    /// The quantity's index in [`StructureBounds::rest`] or [`StructureBounds::steady`].
+    pub index: usize,
+    /// The upper bound (true) or the lower bound (false).
+    pub upper: bool,
+}
+
+impl Objective {
+    /// The objective's value for a structure's bounds: the upper bound, or minus the lower.
+    pub fn of(&self, b: &StructureBounds) -> f64 {
+        let (lo, hi) = match self.regime {
+            Regime::Rest => b.rest[self.index],
+            Regime::Steady => b.steady[self.index],
+        };
+        if self.upper {
+            hi
+        } else {
+            -lo
+        }
+    }
+}
+
+/// A quantity the study bounds over the box: its name, its unit and where it is taken.
+#[derive(Debug, Clone, PartialEq)]
+pub struct Quantity {
+    /// `tip`, `theta[3]`, `offset[5]`, as the study names them.
+    pub name: String,
+    /// `deg` or `m`.
+    pub unit: &'static str,
+    /// From rest or in steady pumping.
+    pub regime: Regime,
+    /// Its index in [`StructureBounds::rest`] or [`StructureBounds::steady`].
+    pub index: usize,
+}
+
+impl Quantity {
+    /// The search for its upper (true) or lower bound.
+    pub fn objective(&self, upper: bool) -> Objective {
+        Objective {
+            regime: self.regime,
+            index: self.index,
+            upper,
+        }
+    }
+}
+
+/// The quantities the study bounds over the box: from rest θ and the offset of rods 2..7
+/// and the tip ([`crate::study::quantities`] without joint 1's, which does not move), then
+/// in steady pumping rods 2..7 and the tip.
+pub fn searched_quantities() -> Vec<Quantity> {
+    let mut out: Vec<Quantity> = quantities()
+        .into_iter()
+        .enumerate()
+        .filter(|(_, (q, _))| !q.ends_with("[1]"))
+        .map(|(index, (name, unit))| Quantity {
+            name,
+            unit,
+            regime: Regime::Rest,
+            index,
+        })
+        .collect();
+    for index in 0..=DOF {
+        let (name, unit) = if index < DOF {
+            (format!("theta[{}]", index + 2), "deg")
+        } else {
+            ("tip".to_string(), "m")
+        };
+        out.push(Quantity {
+            name,
+            unit,
+            regime: Regime::Steady,
+            index,
+        });
+    }
+    out
+}
+
 /// The stroke rates at which a harmonic of the stroke meets one mode somewhere in the box.
 #[derive(Debug, Clone, PartialEq)]
 pub struct ResonanceBand {
@@ -82,7 +173,37 @@ pub struct Subject<'a> {
     pub base_density: f64,
     /// The stroke period (s).
     pub stroke_period: f64,
-    memo: Mutex<HashMap<[u64; DIMENSIONS], StructureBounds>>,
+    rest_memo: Memo<[(f64, f64); REST_QUANTITIES]>,
+    steady_memo: Memo<Steady>,
+}
+
+/// Per structure (its coordinates' bits), a part of its bounds computed once.
+type Memo<T> = Mutex<HashMap<[u64; DIMENSIONS], T>>;
+
+/// The steady-pumping part of a structure's bounds: per rod 2..7 and the tip, and the first
+/// mode.
+type Steady = ([(f64, f64); DOF + 1], (f64, f64));
+
+/// How many structures `memo` holds.
+fn count<T>(memo: &Memo<T>) -> usize {
+    memo.lock().unwrap_or_else(|e| e.into_inner()).len()
+}
+
+/// The value memoized in `memo` for `p`, or `compute`d and kept.
+fn memoized<T: Clone>(
+    memo: &Memo<T>,
+    p: &StructurePoint,
+    compute: impl FnOnce() -> Result<T>,
+) -> Result<T> {
+    let key = p.map(f64::to_bits);
+    if let Some(v) = memo.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
+        return Ok(v.clone());
+    }
+    let v = compute()?;
+    memo.lock()
+        .unwrap_or_else(|e| e.into_inner())
+        .insert(key, v.clone());
+    Ok(v)
 }
 
 impl<'a> Subject<'a> {
@@ -109,7 +230,8 @@ impl<'a> Subject<'a> {
             base: nominal.boom,
             base_density,
             structures,
-            memo: Mutex::new(HashMap::new()),
+            rest_memo: Mutex::new(HashMap::new()),
+            steady_memo: Mutex::new(HashMap::new()),
         })
     }
 
@@ -166,79 +288,102 @@ impl<'a> Subject<'a> {
         s
     }
 
-    /// The bounds of the structure `p`, computed once per structure.
+    /// The bounds of the structure `p`, each part computed once per structure.
     pub fn bounds(&self, p: &StructurePoint) -> Result<StructureBounds> {
-        let key = p.map(f64::to_bits);
-        if let Some(b) = self
-            .memo
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .get(&key)
-        {
-            return Ok(b.clone());
-        }
-        let b = self.compute(p)?;
-        self.memo
-            .lock()
-            .unwrap_or_else(|e| e.into_inner())
-            .insert(key, b.clone());
-        Ok(b)
+        let (steady, first_mode) = self.steady(p)?;
+        Ok(StructureBounds {
+            rest: self.rest(p)?,
+            steady,
+            first_mode,
+        })
     }
 
-    /// How many structures were computed.
-    pub fn evaluations(&self) -> usize {
-        self.memo.lock().unwrap_or_else(|e| e.into_inner()).len()
+    /// The value of `objective` for the structure `p` (only the part it needs computed).
+    pub fn value(&self, p: &StructurePoint, objective: &Objective) -> Result<f64> {
+        let (lo, hi) = match objective.regime {
+            Regime::Rest => self.rest(p)?[objective.index],
+            Regime::Steady => self.steady(p)?.0[objective.index],
+        };
+        Ok(if objective.upper { hi } else { -lo })
     }
 
-    fn compute(&self, p: &StructurePoint) -> Result<StructureBounds> {
-        let settings = self.study_settings(p);
-        // from rest: the bounds co-simulation through the FMUs, as the study's own
-        let names: Vec<String> = quantities()
-            .iter()
-            .flat_map(|(q, _)| [column(q, "lower"), column(q, "upper")])
-            .collect();
-        let series = run_once(
+    /// How many structures were computed: bounds runs from rest, steady states.
+    pub fn evaluations(&self) -> (usize, usize) {
+        (count(&self.rest_memo), count(&self.steady_memo))
+    }
+
+    /// The bounds from rest of the structure `p`: the bounds co-simulation through the
+    /// FMUs, as the study's own.
+    fn rest(&self, p: &StructurePoint) -> Result<[(f64, f64); REST_QUANTITIES]> {
+        memoized(&self.rest_memo, p, || {
+            let names: Vec<String> = quantities()
+                .iter()
+                .flat_map(|(q, _)| [column(q, "lower"), column(q, "upper")])
+                .collect();
+            let series = run_once(
+                self.spec,
+                self.cache,
+                &deterministic_run(&self.study_settings(p), true),
+                &self.run,
+                &names,
+            )
+            .map_err(|e| {
+                Error::run(
+                    format!("the structure {}", uncertain::describe(&self.structures, p)),
+                    e,
+                )
+            })?;
+            Ok(std::array::from_fn(|i| {
+                series
+                    .rows
+                    .iter()
+                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                        (lo.min(r[2 * i]), hi.max(r[2 * i + 1]))
+                    })
+            }))
+        })
+    }
+
+    /// The bounds in steady pumping of the structure `p` (the periodic steady state at the
+    /// study's pose; rods in deg) and its first mode.
+    fn steady(&self, p: &StructurePoint) -> Result<Steady> {
+        memoized(&self.steady_memo, p, || {
+            let settings = self.study_settings(p);
+            let env = crate::envelope::study_default_run(self.spec, self.cache, &settings)?;
+            let prepared = prepare(env.case(), &env.default_point())?;
+            let structure =
+                Structure::new(&prepared.boom, &prepared.chain).map_err(Error::Model)?;
+            let mode = structure.try_modes().map_err(Error::Model)?[0];
+            let steady = steady_state(&prepared.boom, &prepared.stroke).map_err(Error::Model)?;
+            let mut over_stroke = [(f64::INFINITY, f64::NEG_INFINITY); DOF + 1];
+            for phase in &steady.phases {
+                for (s, (mid, hw)) in over_stroke.iter_mut().zip(phase) {
+                    *s = (s.0.min(mid - hw), s.1.max(mid + hw));
+                }
+            }
+            // the steady state's rods in rad, as the study reports them in deg
+            for s in over_stroke.iter_mut().take(DOF) {
+                *s = (s.0.to_degrees(), s.1.to_degrees());
+            }
+            Ok((over_stroke, (mode.frequency, mode.damping)))
+        })
+    }
+
+    /// The first mode of the structure `p`: its damped frequency (Hz) and damping ratio.
+    pub fn first_mode(&self, p: &StructurePoint) -> Result<(f64, f64)> {
+        Ok(self.steady(p)?.1)
+    }
+
+    /// One Monte Carlo sample of the structure `p` from rest: the PipelineForce's sample of
+    /// `seed` through the Boom of `p`, every quantity of [`crate::study::sample_columns`].
+    pub fn sample(&self, p: &StructurePoint, seed: u64) -> Result<cosim::series::Series> {
+        run_once(
             self.spec,
             self.cache,
-            &deterministic_run(&settings, true),
+            &crate::study::sample_run(&self.study_settings(p), seed),
             &self.run,
-            &names,
+            &crate::study::sample_columns(),
         )
-        .map_err(|e| {
-            Error::run(
-                format!("the structure {}", uncertain::describe(&self.structures, p)),
-                e,
-            )
-        })?;
-        let rest = std::array::from_fn(|i| {
-            series
-                .rows
-                .iter()
-                .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
-                    (lo.min(r[2 * i]), hi.max(r[2 * i + 1]))
-                })
-        });
-        // in steady pumping: the periodic steady state at the study's pose
-        let env = crate::envelope::study_default_run(self.spec, self.cache, &settings)?;
-        let prepared = prepare(env.case(), &env.default_point())?;
-        let structure = Structure::new(&prepared.boom, &prepared.chain).map_err(Error::Model)?;
-        let mode = structure.try_modes().map_err(Error::Model)?[0];
-        let steady = steady_state(&prepared.boom, &prepared.stroke).map_err(Error::Model)?;
-        let mut over_stroke = [(f64::INFINITY, f64::NEG_INFINITY); DOF + 1];
-        for phase in &steady.phases {
-            for (s, (mid, hw)) in over_stroke.iter_mut().zip(phase) {
-                *s = (s.0.min(mid - hw), s.1.max(mid + hw));
-            }
-        }
-        // the steady state's rods in rad, as the study reports them in deg
-        for s in over_stroke.iter_mut().take(DOF) {
-            *s = (s.0.to_degrees(), s.1.to_degrees());
-        }
-        Ok(StructureBounds {
-            rest,
-            steady: over_stroke,
-            first_mode: (mode.frequency, mode.damping),
-        })
     }
 
     /// The structures that put one of the first three modes on one of the first four
@@ -257,16 +402,12 @@ impl<'a> Subject<'a> {
 
     /// The largest value of `objective` over the box, by [`uncertain::search`] with
     /// `options`, and the structure that attains it.
-    pub fn search(
-        &self,
-        options: &SearchOptions,
-        objective: impl Fn(&StructureBounds) -> f64,
-    ) -> Result<SearchOutcome> {
+    pub fn search(&self, options: &SearchOptions, objective: &Objective) -> Result<SearchOutcome> {
         let candidates = self.candidates()?;
         // the first evaluation error, kept whole (the search itself carries its text)
         let failed: Mutex<Option<Error>> = Mutex::new(None);
         uncertain::search(&self.structures, &candidates, options, |p| {
-            self.bounds(p).map(|b| objective(&b)).map_err(|e| {
+            self.value(p, objective).map_err(|e| {
                 let text = e.to_string();
                 failed
                     .lock()
@@ -288,10 +429,10 @@ impl<'a> Subject<'a> {
     /// candidates and the Latin-hypercube points) computed in parallel, then the searches
     /// side by side, their structures shared. The same outcomes as one search after the
     /// other: a search's path depends only on the values, not on which thread computed them.
-    pub fn search_many<F: Fn(&StructureBounds) -> f64 + Sync>(
+    pub fn search_many(
         &self,
         options: &SearchOptions,
-        objectives: &[F],
+        objectives: &[Objective],
         jobs: usize,
     ) -> Result<Vec<SearchOutcome>> {
         use rayon::prelude::*;
@@ -304,9 +445,18 @@ impl<'a> Subject<'a> {
             options.seed,
         ));
         pool.install(|| {
-            shared
-                .par_iter()
-                .try_for_each(|p| self.bounds(p).map(|_| ()))?;
+            // only the parts some objective needs
+            let rest = objectives.iter().any(|o| o.regime == Regime::Rest);
+            let steady = objectives.iter().any(|o| o.regime == Regime::Steady);
+            shared.par_iter().try_for_each(|p| -> Result<()> {
+                if rest {
+                    self.rest(p)?;
+                }
+                if steady {
+                    self.steady(p)?;
+                }
+                Ok(())
+            })?;
             objectives
                 .par_iter()
                 .map(|f| self.search(options, f))

@@ -296,7 +296,13 @@ fn seed_of(opts: &StudyOptions, s: usize) -> u64 {
 
 /// The settings of the sample of `seed`: the study's, the bounds off, sampling on.
 fn sample_overrides(opts: &StudyOptions, seed: u64) -> Vec<Setting> {
-    let mut o = opts.overrides.clone();
+    sample_run(&opts.overrides, seed)
+}
+
+/// `overrides` for one Monte Carlo sample: the bounds off, the PipelineForce's sample of
+/// `seed` on.
+pub fn sample_run(overrides: &[Setting], seed: u64) -> Vec<Setting> {
+    let mut o = overrides.to_vec();
     o.push(Setting::new(BOOM, BOUNDS_ENABLED, "false"));
     o.push(Setting::new(PF, SAMPLE_ENABLED, "true"));
     o.push(Setting::new(PF, SAMPLE_SEED, seed.to_string()));

@@ -389,6 +389,9 @@ fn write_results(
     if let Some((sw, points, _)) = &findings.sweep {
         write("sweep.csv", &crate::sweep::sweep_csv(sw, points))?;
     }
+    if let Some(st) = &findings.structure {
+        write("structure.csv", &crate::structure_study::csv(st))?;
+    }
     if cfg.keep_samples {
         dir.create_dir("samples")?;
         for (k, s) in runs.samples.iter().enumerate() {
@@ -412,7 +415,7 @@ fn summary_line(
     let tip = checks.quantities.last().expect("tip");
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let summary = format!(
-        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest (half-width ±{:.4} m{}){}; validity {} (largest rotation bound {:.2}° of ±{}°);{} containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e});{} bounds run {:.2} s, Monte Carlo {:.2} s, report.html {:.2} s{}. Results in {}.",
+        "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest (half-width ±{:.4} m{}){}; validity {} (largest rotation bound {:.2}° of ±{}°);{} containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e});{}{} bounds run {:.2} s, Monte Carlo {:.2} s, report.html {:.2} s{}. Results in {}.",
         system.display(),
         run.stop - run.start,
         run.step,
@@ -451,6 +454,11 @@ fn summary_line(
         pass(findings.attained()),
         findings.worst.worst_error(),
         per_stroke_summary(findings),
+        findings
+            .structure
+            .as_ref()
+            .map(crate::structure_study::summary)
+            .unwrap_or_default(),
         runs.bounds_seconds,
         runs.monte_carlo_seconds,
         html_seconds,
@@ -596,7 +604,9 @@ fn findings(
     )?;
     let box_check = crate::box_check::compute(spec, cache, overrides, run, &runs.bounds, jobs)?;
     let per_stroke = per_stroke(spec, cache, overrides, run, env.case().step, jobs, varying)?;
+    let over_box = crate::structure_study::compute(spec, cache, overrides, run, jobs)?;
     Ok(Findings {
+        structure: over_box,
         budget,
         box_check,
         steady,

@@ -11,13 +11,12 @@
 //! the study's nominal case: there the load's interval covers the whole density range while
 //! the line holds 2400 kg/m³; in the box one density moves both.
 
-use boom_model::uncertain::{
-    apply, SearchOptions, StructureBox, StructurePoint, DAMPING, DENSITY, STIFFNESS,
-};
+use boom_model::uncertain::{apply, StructureBox, StructurePoint, DAMPING, DENSITY, STIFFNESS};
 use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
-use orchestrator::structure::{StructureBounds, Subject};
+use orchestrator::structure::{searched_quantities, Objective, Regime, Subject};
+use orchestrator::structure_study::search_options;
 use orchestrator::study::{bounds_columns, column, default_run, deterministic_run, run_once};
 
 mod common;
@@ -56,13 +55,19 @@ fn typical() -> StructureBox {
     }
 }
 
-fn tip_rest(b: &StructureBounds) -> f64 {
-    b.rest[14].1
-}
+/// The tip's upper bound from rest.
+const TIP_REST: Objective = Objective {
+    regime: Regime::Rest,
+    index: 14,
+    upper: true,
+};
 
-fn tip_steady(b: &StructureBounds) -> f64 {
-    b.steady[6].1
-}
+/// The tip's upper bound in steady pumping.
+const TIP_STEADY: Objective = Objective {
+    regime: Regime::Steady,
+    index: 6,
+    upper: true,
+};
 
 #[test]
 fn a_structures_settings_make_the_boom_of_that_structure_and_the_known_one_is_the_studys() {
@@ -126,14 +131,13 @@ fn a_structures_settings_make_the_boom_of_that_structure_and_the_known_one_is_th
     // physical: the default boom's first mode, tip bounds of the study's size
     assert!((b.first_mode.0 - 0.2475).abs() < 5e-4, "{:?}", b.first_mode);
     assert!(
-        upper > 0.5 && upper < 1.5 && tip_steady(&b) > 0.5 && tip_steady(&b) < 3.0,
+        upper > 0.5 && upper < 1.5 && TIP_STEADY.of(&b) > 0.5 && TIP_STEADY.of(&b) < 3.0,
         "{b:?}"
     );
 }
-/// The grid's largest value of `f`: 41 stiffness × 21 damping scales at each end and the
-/// middle of the density range, and the structures that put a mode on a harmonic; computed on every
-/// core.
-fn grid_max(s: &Subject, f: &(dyn Fn(&StructureBounds) -> f64 + Sync)) -> (f64, usize) {
+/// The dense grid: 41 stiffness × 21 damping scales at each end and the middle of the
+/// density range, and the structures that put a mode on a harmonic.
+fn grid(s: &Subject) -> Vec<StructurePoint> {
     let b = &s.structures;
     let mut points: Vec<StructurePoint> = s.candidates().unwrap();
     for density in [
@@ -153,58 +157,74 @@ fn grid_max(s: &Subject, f: &(dyn Fn(&StructureBounds) -> f64 + Sync)) -> (f64, 
             }
         }
     }
-    use rayon::prelude::*;
-    let best = points
-        .par_iter()
-        .map(|p| f(&s.bounds(p).unwrap()))
-        .reduce(|| f64::NEG_INFINITY, f64::max);
-    (best, points.len())
+    points
 }
 
 #[test]
 fn over_the_typical_box_the_search_reaches_the_dense_grids_maximum() {
+    // every quantity the study bounds over the box, both sides, with the study's search
     let (spec, cache, overrides) = system();
     let s = typical_subject(&spec, &cache, &overrides);
     let nominal = s.bounds(&StructureBox::known(2400.0).midpoint()).unwrap();
-    let options = SearchOptions::default();
-    // side by side on two threads first: the same outcomes as one search after the other
-    let fs = [tip_rest as fn(&StructureBounds) -> f64, tip_steady];
-    let parallel = s.search_many(&options, &fs, 2).unwrap();
-    for (what, f) in [
-        ("tip from rest", tip_rest as fn(&StructureBounds) -> f64),
-        ("tip in steady pumping", tip_steady),
-    ] {
-        let outcome = s.search(&options, f).unwrap();
-        assert!(
-            parallel.contains(&outcome),
-            "{what}: {outcome:?} against {parallel:?}"
+    let options = search_options();
+    let quantities = searched_quantities();
+    let objectives: Vec<Objective> = quantities
+        .iter()
+        .flat_map(|q| [q.objective(false), q.objective(true)])
+        .collect();
+    let outcomes = s.search_many(&options, &objectives, 2).unwrap();
+    // one after the other: the same outcomes as side by side on two threads
+    for (f, outcome) in [TIP_REST, TIP_STEADY].iter().map(|f| {
+        let i = objectives.iter().position(|o| o == f).unwrap();
+        (f, &outcomes[i])
+    }) {
+        assert_eq!(&s.search(&options, f).unwrap(), outcome);
+    }
+    let searched = s.evaluations();
+    let points = grid(&s);
+    use rayon::prelude::*;
+    let bounds: Vec<_> = points.par_iter().map(|p| s.bounds(p).unwrap()).collect();
+    for (f, outcome) in objectives.iter().zip(&outcomes) {
+        let q = quantities
+            .iter()
+            .find(|q| q.regime == f.regime && q.index == f.index)
+            .unwrap();
+        let what = format!(
+            "{} {:?} {}",
+            q.name,
+            f.regime,
+            if f.upper { "upper" } else { "lower" }
         );
-        let before = s.evaluations();
-        let (grid, points) = grid_max(&s, &f);
+        let grid = bounds
+            .iter()
+            .map(|b| f.of(b))
+            .fold(f64::NEG_INFINITY, f64::max);
         assert!(
-            outcome.value >= grid * (1.0 - 1e-3),
-            "{what}: the search's {} m is below the grid's {grid} m by more than 0.1 %",
+            outcome.value >= grid - 1e-3 * grid.abs(),
+            "{what}: the search's {} is below the grid's {grid} by more than 0.1 %",
             outcome.value
         );
         assert!(
-            outcome.evaluations() < points,
+            outcome.evaluations() < points.len(),
             "{what}: {} evaluations",
             outcome.evaluations()
         );
         // the box's bound is at least the nominal structure's, and attained by its structure
-        assert!(outcome.value >= f(&nominal), "{what}");
-        assert_eq!(f(&s.bounds(&outcome.best).unwrap()), outcome.value);
+        assert!(outcome.value >= f.of(&nominal), "{what}");
+        assert_eq!(s.value(&outcome.best, f).unwrap(), outcome.value);
         eprintln!(
-            "{what}: {:.4} m over the box (the nominal structure, every scale 1 and 2400 kg/m³ in line and load: {:.4} m) at stiffness {:.4}, damping {:.4}, density {:.1}; {} evaluations against the grid's {points} ({grid:.4} m); {} structures computed before the grid",
-            outcome.value,
-            f(&nominal),
-            outcome.best[STIFFNESS],
-            outcome.best[DAMPING],
-            outcome.best[DENSITY],
+            "{what}: {:.4} {} over the box (the grid's {grid:.4}, the nominal structure's {:.4}) at {:?}; {} evaluations against the grid's {}",
+            if f.upper { outcome.value } else { -outcome.value },
+            q.unit,
+            if f.upper { f.of(&nominal) } else { -f.of(&nominal) },
+            [outcome.best[STIFFNESS], outcome.best[DAMPING], outcome.best[DENSITY]],
             outcome.evaluations(),
-            before
+            points.len()
         );
     }
+    eprintln!(
+        "the searches computed {searched:?} structures (bounds runs from rest, steady states)"
+    );
 }
 
 #[test]
@@ -218,13 +238,15 @@ fn the_worst_structures_bound_from_rest_is_attained_through_the_fmu() {
         .chain((2..=7).map(|j| format!("theta[{j}]")))
         .collect();
     let picks: Vec<usize> = std::iter::once(14).chain(1..7).collect();
-    let objectives: Vec<_> = picks
+    let objectives: Vec<Objective> = picks
         .iter()
-        .map(|&i| move |b: &StructureBounds| b.rest[i].1)
+        .map(|&index| Objective {
+            regime: Regime::Rest,
+            index,
+            upper: true,
+        })
         .collect();
-    let outcomes = s
-        .search_many(&SearchOptions::default(), &objectives, 2)
-        .unwrap();
+    let outcomes = s.search_many(&search_options(), &objectives, 2).unwrap();
     for (name, outcome) in names.iter().zip(&outcomes) {
         let a = s.attained(&outcome.best, name).unwrap();
         assert_eq!(
@@ -292,5 +314,124 @@ fn widening_the_stiffness_range_widens_the_resonance_band() {
         wide.nominal,
         alone.strokes_per_minute,
         spread(&alone)
+    );
+}
+
+#[test]
+fn at_the_resonant_stroke_rate_the_damping_range_alone_gives_its_lower_ends_bound() {
+    // in steady pumping with the first mode on the stroke, less damping a larger response:
+    // over the damping range alone the bound is that of the range's lower end
+    let (spec, cache, mut overrides) = system();
+    let run = default_run(&spec, None, None);
+    let known = StructureBox::known(2400.0);
+    let nominal = Subject::new(&spec, &cache, &overrides, run.clone(), known.clone())
+        .unwrap()
+        .first_mode(&known.midpoint())
+        .unwrap();
+    overrides.push(Setting::new(
+        "pf",
+        "stroke_period",
+        (1.0 / nominal.0).to_string(),
+    ));
+    let damping = StructureBox {
+        damping_scale: (0.5, 2.0),
+        ..known
+    };
+    let s = Subject::new(&spec, &cache, &overrides, run, damping.clone()).unwrap();
+    let outcome = s.search(&search_options(), &TIP_STEADY).unwrap();
+    let mut lower_end = damping.midpoint();
+    lower_end[DAMPING] = 0.5;
+    assert_eq!(outcome.best, lower_end, "{outcome:?}");
+    assert_eq!(outcome.value, s.value(&lower_end, &TIP_STEADY).unwrap());
+    // and the response falls as the damping grows, along the range
+    let along: Vec<f64> = [0.5, 0.75, 1.0, 1.5, 2.0]
+        .iter()
+        .map(|&c| {
+            let mut p = lower_end;
+            p[DAMPING] = c;
+            s.value(&p, &TIP_STEADY).unwrap()
+        })
+        .collect();
+    assert!(along.windows(2).all(|w| w[0] > w[1]), "{along:?}");
+    // physical: at resonance the steady amplitude goes as 1/ζ, roughly (the half-width
+    // holds a part that is not resonant)
+    assert!(
+        along[0] / along[2] > 1.4 && along[0] / along[2] < 2.0,
+        "{along:?}"
+    );
+    eprintln!(
+        "at {:.3} strokes/min (the first mode on the stroke): the tip's steady bound over damping ×0.5–2 is {:.4} m at ×0.5; along the range {along:?}",
+        60.0 * nominal.0,
+        outcome.value
+    );
+}
+
+/// Settings that make every structure range of the Boom one value: the nominal structure.
+fn collapsed(overrides: &[Setting]) -> Vec<Setting> {
+    let mut o = overrides.to_vec();
+    for (name, value) in [
+        ("stiffness_scale", "1"),
+        ("damping_scale", "1"),
+        ("line_density", "2400"),
+    ] {
+        for end in ["lower", "upper"] {
+            o.push(Setting::new("boom", format!("{name}_{end}"), value));
+        }
+    }
+    o
+}
+
+#[test]
+fn a_known_structure_adds_nothing_and_bad_ranges_are_refused_by_name() {
+    use orchestrator::structure_study::{compute, structure_box};
+    let (spec, cache, overrides) = system();
+    let run = default_run(&spec, None, None);
+    // the shipped box is the typical one, the PipelineForce's density range in the line
+    assert_eq!(structure_box(&spec, &cache, &overrides).unwrap(), typical());
+    assert!(compute(&spec, &cache, &collapsed(&overrides), &run, 1)
+        .unwrap()
+        .is_none());
+    // a line density range apart from the load's: one concrete, refused naming both
+    let mut apart = overrides.clone();
+    apart.push(Setting::new("boom", "line_density_upper", "2500"));
+    let e = structure_box(&spec, &cache, &apart)
+        .unwrap_err()
+        .to_string();
+    assert!(
+        e.contains("boom.line_density_lower/upper = 2350..2500")
+            && e.contains("pf.density_lower/upper = 2350..2450"),
+        "{e}"
+    );
+    // a reversed range: the study and the FMU itself refuse it, naming the parameters
+    let mut reversed = overrides.clone();
+    reversed.push(Setting::new("boom", "stiffness_scale_lower", "1.2"));
+    let said = "stiffness_scale_lower = 1.2 is above stiffness_scale_upper = 1.1";
+    let e = structure_box(&spec, &cache, &reversed)
+        .unwrap_err()
+        .to_string();
+    assert!(e.contains(said), "{e}");
+    let e = run_once(
+        &spec,
+        &cache,
+        &deterministic_run(&reversed, true),
+        &run,
+        &bounds_columns(),
+    )
+    .unwrap_err();
+    assert!(format!("{e:#}").contains(said), "{e:#}");
+    // a damping scale that leaves a mode undamped, refused by the FMU naming it
+    let mut undamped = overrides.clone();
+    undamped.push(Setting::new("boom", "damping_scale_lower", "1e-12"));
+    let e = run_once(
+        &spec,
+        &cache,
+        &deterministic_run(&undamped, true),
+        &run,
+        &bounds_columns(),
+    )
+    .unwrap_err();
+    assert!(
+        format!("{e:#}").contains("damping_scale_lower = 0.000000000001 leaves mode"),
+        "{e:#}"
     );
 }

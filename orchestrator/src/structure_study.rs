@@ -1,0 +1,513 @@
+//! The study's bound over an uncertain boom: the Boom's structure ranges read from its
+//! parameters, every quantity's bound searched over them ([`crate::structure::Subject`]),
+//! the worst structures' bounds attained through the FMU, Monte Carlo samples each with
+//! its own structure and load, the bands of stroke rates to avoid; `structure.csv` and the
+//! report's text.
+//!
+//! Where every range is a point (the structure known), nothing here is computed and the
+//! study is what it is without it.
+
+use crate::error::{Error, Result};
+use crate::naming::{BOOM, PF};
+use crate::structure::{searched_quantities, Quantity, Regime, ResonanceBand, Subject};
+use boom_model::uncertain::{self, SearchOptions, SearchOutcome, StructureBox, DENSITY};
+use cosim::fmu_cache::FmuCache;
+use cosim::master::RunOptions;
+use cosim::settings::Setting;
+use cosim::ssp::SystemSpec;
+use model_params::{Named, Parameters};
+
+/// The search the study runs (the dense-grid test holds it against a grid).
+pub fn search_options() -> SearchOptions {
+    SearchOptions::default()
+}
+
+/// Monte Carlo samples with structures drawn from the box.
+pub const SAMPLES: usize = 100;
+
+/// One quantity's bound over the box.
+#[derive(Debug, Clone)]
+pub struct Row {
+    /// The quantity.
+    pub quantity: Quantity,
+    /// The search of its smallest lower bound (values negated).
+    pub lower: SearchOutcome,
+    /// The search of its largest upper bound.
+    pub upper: SearchOutcome,
+    /// The first mode (Hz, damping ratio) of the lower's and the upper's worst structure.
+    pub modes: [(f64, f64); 2],
+}
+
+impl Row {
+    /// The bound over the box: (smallest lower, largest upper).
+    pub fn bound(&self) -> (f64, f64) {
+        (-self.lower.value, self.upper.value)
+    }
+}
+
+/// A worst structure's bound from rest reached through the FMU.
+#[derive(Debug, Clone)]
+pub struct Attained {
+    /// The quantity (`tip`, `theta[2..7]`).
+    pub quantity: String,
+    /// The bound over the box it is to reach.
+    pub bound: f64,
+    /// The attainment through the Boom FMU of that structure.
+    pub attained: crate::worst_case::Attained,
+}
+
+impl Attained {
+    /// True if the FMU's response meets the bound to 1e-9 of the half-width and the bounds
+    /// run of that structure gives the searched bound.
+    pub fn passed(&self) -> bool {
+        let a = &self.attained;
+        a.relative_error <= 1e-9
+            && (a.upper - self.bound).abs() <= 1e-12 * self.bound.abs().max(1.0)
+            && a.norm <= 1.0 + 1e-9
+    }
+}
+
+/// The Monte Carlo over the box: samples each with its own structure and load.
+#[derive(Debug, Clone)]
+pub struct Containment {
+    /// Samples run.
+    pub samples: usize,
+    /// Quantity values (all communication points) outside the bound over the box.
+    pub outside: usize,
+    /// The largest sample value over the box's upper bound, as a fraction of that bound's
+    /// half-range (upper − lower) / 2, over every quantity (≤ 1: inside).
+    pub largest_reach: f64,
+}
+
+/// What the study found over the structure box.
+#[derive(Debug, Clone)]
+pub struct StructureFindings {
+    /// The box.
+    pub structures: StructureBox,
+    /// Per quantity of [`searched_quantities`], its bound over the box.
+    pub rows: Vec<Row>,
+    /// The tip's and every rod's worst structure from rest, attained through the FMU.
+    pub attained: Vec<Attained>,
+    /// The samples with their own structures.
+    pub containment: Containment,
+    /// The stroke rates at which the first three modes meet the first four harmonics
+    /// somewhere in the box.
+    pub bands: Vec<ResonanceBand>,
+    /// Structures computed: bounds runs from rest, steady states.
+    pub evaluations: (usize, usize),
+    /// The search's options.
+    pub options: SearchOptions,
+    /// Wall time (s).
+    pub seconds: f64,
+    /// The Boom's validity limit (deg).
+    pub validity_limit: f64,
+}
+
+impl StructureFindings {
+    /// True if every worst structure's bound was attained and every sample lies inside.
+    pub fn passed(&self) -> bool {
+        self.attained.iter().all(Attained::passed) && self.containment.outside == 0
+    }
+
+    /// The row of `name` in `regime`.
+    pub fn row(&self, name: &str, regime: Regime) -> Option<&Row> {
+        self.rows
+            .iter()
+            .find(|r| r.quantity.name == name && r.quantity.regime == regime)
+    }
+}
+
+/// The structure box of the study's Boom (its `*_lower`/`*_upper` parameters), or an error
+/// naming the parameter. The line's density range must be a point (the line's mass known,
+/// the density's uncertainty in the load alone) or equal the PipelineForce's density range
+/// (one concrete in line and load).
+pub fn structure_box(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[Setting],
+) -> Result<StructureBox> {
+    let boom = Named(crate::naming::component_settings(
+        spec, cache, BOOM, overrides,
+    )?);
+    let b = StructureBox::from_parameters(&boom).map_err(|e| Error::parameters(BOOM, e))?;
+    let pf = Named(crate::naming::component_settings(
+        spec, cache, PF, overrides,
+    )?);
+    let density = (
+        pf.real("density_lower")
+            .map_err(|e| Error::parameters(PF, e))?,
+        pf.real("density_upper")
+            .map_err(|e| Error::parameters(PF, e))?,
+    );
+    let (lo, hi) = b.line_density;
+    if lo < hi && (lo, hi) != density {
+        return Err(Error::Input(format!(
+            "boom.line_density_lower/upper = {lo}..{hi} kg/m3 but pf.density_lower/upper = {}..{} kg/m3: one concrete fills the line and loads it; set the line's range equal to the load's, or to one value (the line's mass known)",
+            density.0, density.1
+        )));
+    }
+    Ok(b)
+}
+
+/// The study's bound over the structure box (None where the box is one structure): every
+/// quantity searched on `jobs` threads, the worst structures from rest attained, the
+/// samples with their own structures, the resonance bands.
+pub fn compute(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[Setting],
+    run: &RunOptions,
+    jobs: usize,
+) -> Result<Option<StructureFindings>> {
+    let structures = structure_box(spec, cache, overrides)?;
+    if structures.free().is_empty() {
+        return Ok(None);
+    }
+    let started = std::time::Instant::now();
+    let subject = Subject::new(spec, cache, overrides, run.clone(), structures.clone())?;
+    let options = search_options();
+    let quantities = searched_quantities();
+    let objectives: Vec<_> = quantities
+        .iter()
+        .flat_map(|q| [q.objective(false), q.objective(true)])
+        .collect();
+    let outcomes = subject.search_many(&options, &objectives, jobs)?;
+    let mut rows = Vec::new();
+    for (q, pair) in quantities.into_iter().zip(outcomes.chunks(2)) {
+        let (lower, upper) = (pair[0].clone(), pair[1].clone());
+        let modes = [
+            subject.first_mode(&lower.best)?,
+            subject.first_mode(&upper.best)?,
+        ];
+        rows.push(Row {
+            quantity: q,
+            lower,
+            upper,
+            modes,
+        });
+    }
+    let attained = attain(&subject, &rows)?;
+    let containment = containment(&subject, &rows, jobs)?;
+    Ok(Some(StructureFindings {
+        bands: subject.resonance_bands(3, 4)?,
+        evaluations: subject.evaluations(),
+        structures,
+        rows,
+        attained,
+        containment,
+        options,
+        validity_limit: subject.base.validity_limit.to_degrees(),
+        seconds: started.elapsed().as_secs_f64(),
+    }))
+}
+
+/// The tip's and every rod's upper bound from rest reached through the FMU at its worst
+/// structure.
+fn attain(subject: &Subject, rows: &[Row]) -> Result<Vec<Attained>> {
+    let names = std::iter::once("tip".to_string()).chain((2..=7).map(|j| format!("theta[{j}]")));
+    names
+        .map(|name| {
+            let row = rows
+                .iter()
+                .find(|r| r.quantity.name == name && r.quantity.regime == Regime::Rest)
+                .expect("every rod and the tip are searched from rest");
+            Ok(Attained {
+                attained: subject.attained(&row.upper.best, &name)?,
+                quantity: name,
+                bound: row.upper.value,
+            })
+        })
+        .collect()
+}
+
+/// [`SAMPLES`] samples from rest, sample k with the k-th of as many Latin-hypercube
+/// structures of the box and the PipelineForce's sample of seed k + 1, against the bounds
+/// over the box of every quantity from rest.
+fn containment(subject: &Subject, rows: &[Row], jobs: usize) -> Result<Containment> {
+    use rayon::prelude::*;
+    let structures = uncertain::latin_hypercube(&subject.structures, SAMPLES, 2);
+    let columns = crate::study::sample_columns();
+    let pool = crate::error::thread_pool(jobs)?;
+    let runs: Vec<cosim::series::Series> = pool.install(|| {
+        structures
+            .par_iter()
+            .enumerate()
+            .map(|(k, p)| subject.sample(p, k as u64 + 1))
+            .collect::<Result<_>>()
+    })?;
+    let (mut outside, mut largest_reach) = (0, f64::NEG_INFINITY);
+    for row in rows.iter().filter(|r| r.quantity.regime == Regime::Rest) {
+        let column = crate::study::column(&row.quantity.name, "sample");
+        let i = columns
+            .iter()
+            .position(|c| *c == column)
+            .expect("every quantity from rest has a sample column");
+        let (lo, hi) = row.bound();
+        let (mid, half) = (0.5 * (lo + hi), 0.5 * (hi - lo));
+        for r in runs.iter().flat_map(|s| &s.rows) {
+            let x = r[i];
+            if !(lo <= x && x <= hi) {
+                outside += 1;
+            }
+            largest_reach = largest_reach.max((x - mid).abs() / half.max(f64::MIN_POSITIVE));
+        }
+    }
+    Ok(Containment {
+        samples: structures.len(),
+        outside,
+        largest_reach,
+    })
+}
+
+/// The structure `p` as `structure.csv`'s columns: every dimension's value, then its first
+/// mode.
+fn structure_cells(p: &uncertain::StructurePoint, mode: (f64, f64)) -> String {
+    let mut cells: Vec<String> = p.iter().map(|x| format!("{x}")).collect();
+    cells.push(format!("{}", mode.0));
+    cells.push(format!("{}", mode.1));
+    cells.join(",")
+}
+
+/// `structure.csv`: per quantity and side, the bound over the box, the worst structure
+/// (every dimension: scales dimensionless, the density kg/m³), its first mode (Hz, damping
+/// ratio) and the search's evaluations.
+pub fn csv(f: &StructureFindings) -> String {
+    let names = StructureBox::names();
+    let mut s = format!(
+        "# The bound over the structure box ({}) together with the load's interval process: the largest found by search ({}), not a proof\nquantity,regime,unit,side,bound,{},first_mode_hz,first_mode_damping_ratio,evaluations\n",
+        describe_box(&f.structures),
+        method(&f.options),
+        names.join(","),
+    );
+    for r in &f.rows {
+        let regime = match r.quantity.regime {
+            Regime::Rest => "from_rest",
+            Regime::Steady => "steady",
+        };
+        for (side, outcome, value, mode) in [
+            ("lower", &r.lower, -r.lower.value, r.modes[0]),
+            ("upper", &r.upper, r.upper.value, r.modes[1]),
+        ] {
+            s.push_str(&format!(
+                "{},{regime},{},{side},{value},{},{}\n",
+                r.quantity.name,
+                r.quantity.unit,
+                structure_cells(&outcome.best, mode),
+                outcome.evaluations()
+            ));
+        }
+    }
+    s
+}
+
+/// The structure `p` by its free dimensions, rounded for reading (scales to 4 decimals, the
+/// density to 0.1 kg/m³; `structure.csv` has them exactly).
+fn structure_md(b: &StructureBox, p: &uncertain::StructurePoint) -> String {
+    let names = StructureBox::names();
+    b.free()
+        .iter()
+        .map(|&i| match i {
+            DENSITY => format!("{} {:.1} kg/m³", names[i], p[i]),
+            _ => format!("{} {:.4}", names[i], p[i]),
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// The search's method with its options, as the report and `structure.csv` say it.
+fn method(o: &SearchOptions) -> String {
+    format!(
+        "every vertex of the box, the structures that put one of the first three modes on one of the first four stroke harmonics, {} Latin-hypercube points, then a pattern search from the {} best points with steps from {} down to {} of each range, a move counting if it raises the value by more than {} of it",
+        o.lhs, o.starts, o.first_step, o.resolution, o.tolerance
+    )
+}
+
+/// The box's free ranges, as the report says them (`stiffness_scale 0.9–1.1, …`).
+pub fn describe_box(b: &StructureBox) -> String {
+    let (names, ranges) = (StructureBox::names(), b.ranges());
+    b.free()
+        .iter()
+        .map(|&i| {
+            let unit = if i == DENSITY { " kg/m³" } else { "" };
+            format!("{} {}–{}{unit}", names[i], ranges[i].0, ranges[i].1)
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
+
+/// Where the shipped ranges come from, as the report says it.
+const TYPICAL: &str = "the shipped ranges are typical, not measured for this boom: joint stiffness ±10 % (hydraulic cylinders' stiffness varies with oil and hose), damping ×0.5–2, the line's concrete the PipelineForce's density range";
+
+/// The Result section's line: the tip's bound over the box beside the nominal structure's.
+pub fn result_md(
+    f: &StructureFindings,
+    nominal_rest: (f64, f64),
+    nominal_steady: Option<f64>,
+) -> String {
+    let tip = f.row("tip", Regime::Rest).expect("the tip from rest");
+    let (lo, hi) = tip.bound();
+    let steady = match (f.row("tip", Regime::Steady), nominal_steady) {
+        (Some(r), Some(n)) => format!(
+            "; in steady pumping [{:.4}, {:.4}] m (nominal structure ±{n:.4} m)",
+            r.bound().0,
+            r.bound().1
+        ),
+        _ => String::new(),
+    };
+    format!(
+        "- Over the structure box: **{}** — {}; tip in [{lo:.4}, {hi:.4}] m from rest (nominal structure [{:.4}, {:.4}] m){steady}. Over the load exact; over the structure the largest found by search, not a proof ({TYPICAL}; the section below). The worst structures' bounds attained through the FMU (largest relative error {:.1e}); {} samples, each its own structure and load, {} points outside.\n",
+        if f.passed() { "PASS" } else { "FAIL" },
+        describe_box(&f.structures),
+        nominal_rest.0,
+        nominal_rest.1,
+        f.attained
+            .iter()
+            .map(|a| a.attained.relative_error)
+            .fold(0.0, f64::max),
+        f.containment.samples,
+        f.containment.outside,
+    )
+}
+
+/// The largest rotation bound over the box against the validity limit, from rest and in
+/// steady pumping.
+fn validity_md(f: &StructureFindings) -> String {
+    let largest = |regime: Regime| {
+        f.rows
+            .iter()
+            .filter(|r| r.quantity.regime == regime && r.quantity.name.starts_with("theta"))
+            .map(|r| {
+                let (lo, hi) = r.bound();
+                (lo.abs().max(hi.abs()), r.quantity.name.as_str())
+            })
+            .fold((0.0, ""), |a, b| if b.0 > a.0 { b } else { a })
+    };
+    let said = |regime: Regime, what: &str| {
+        let (x, name) = largest(regime);
+        format!(
+            "{what} {x:.3}° ({name}, {})",
+            if x <= f.validity_limit {
+                "within it"
+            } else {
+                "OUTSIDE it: there the linear model is outside its range and the figures are not the boom's"
+            }
+        )
+    };
+    format!(
+        "\nLinear validity over the box (limit ±{}°): the largest rotation bound {}; {}.\n",
+        f.validity_limit,
+        said(Regime::Rest, "from rest"),
+        said(Regime::Steady, "in steady pumping"),
+    )
+}
+
+/// The summary line's part (with a leading space).
+pub fn summary(f: &StructureFindings) -> String {
+    let rest = f
+        .row("tip", Regime::Rest)
+        .expect("the tip from rest")
+        .bound();
+    let steady = f
+        .row("tip", Regime::Steady)
+        .map(|r| {
+            format!(
+                ", [{:.4}, {:.4}] m in steady pumping",
+                r.bound().0,
+                r.bound().1
+            )
+        })
+        .unwrap_or_default();
+    format!(
+        " over the structure box ({}; typical, not measured; largest found by search, not a proof) tip in [{:.4}, {:.4}] m from rest{steady}, {} {} (attained through the FMU, {} samples with their own structures, {} outside);",
+        describe_box(&f.structures),
+        rest.0,
+        rest.1,
+        "structure check",
+        if f.passed() { "PASS" } else { "FAIL" },
+        f.containment.samples,
+        f.containment.outside,
+    )
+}
+
+/// The stroke rates to avoid over the box (the first mode on the first two harmonics), as
+/// the resonance chart's advice says them.
+pub fn bands_md(f: &StructureFindings) -> String {
+    let first: Vec<&ResonanceBand> = f
+        .bands
+        .iter()
+        .filter(|b| b.mode == 1 && b.harmonic <= 2)
+        .collect();
+    let said: Vec<String> = first
+        .iter()
+        .map(|b| {
+            format!(
+                "{:.1}–{:.1} strokes per minute (harmonic {}; nominal structure {:.1})",
+                b.strokes_per_minute.0, b.strokes_per_minute.1, b.harmonic, b.nominal
+            )
+        })
+        .collect();
+    format!(
+        "Over the structure box ({}) the first mode moves, and the rates to avoid at this pose are bands, not values: {}.",
+        describe_box(&f.structures),
+        said.join("; ")
+    )
+}
+
+/// The report's section: the method, the table of every quantity, the attainment, the
+/// samples, the bands of every mode and harmonic, the cost.
+pub fn section_md(f: &StructureFindings) -> String {
+    let mut s = format!(
+        "The boom's own parameters are uncertain too (the paper's m^I, k^I, c^I beside its f^I): {}; {TYPICAL}. For each structure the bound over the load is exact, as above; over the box the bound of each quantity is the largest found by a search — {} (a vertex misses a mode's interior peak) — **the largest found by this search, not a proof**. Every value is reached by a named structure and its worst load: an inner bound of the true maximum. The line's density moves the line's mass and the load together (one concrete): at each structure the PipelineForce's density range is collapsed to that structure's density.\n\n",
+        describe_box(&f.structures),
+        method(&f.options),
+    );
+    s.push_str("| quantity | over the box: lower | upper | worst upper at | its first mode | evaluations (lower + upper) |\n|---|---|---|---|---|---|\n");
+    for r in &f.rows {
+        let regime = match r.quantity.regime {
+            Regime::Rest => "from rest",
+            Regime::Steady => "steady pumping",
+        };
+        let (lo, hi) = r.bound();
+        s.push_str(&format!(
+            "| {} {regime} ({}) | {lo:.4} | {hi:.4} | {} | {:.4} Hz, {:.2} % | {} + {} |\n",
+            r.quantity.name,
+            r.quantity.unit,
+            structure_md(&f.structures, &r.upper.best),
+            r.modes[1].0,
+            100.0 * r.modes[1].1,
+            r.lower.evaluations(),
+            r.upper.evaluations()
+        ));
+    }
+    s.push_str(&validity_md(f));
+    s.push_str(&format!(
+        "\nAttained: for the tip and every rod, the worst structure from rest, its bounds run through the FMUs and the admissible load history that reaches its upper bound, run through the Boom FMU of that structure: {}. Monte Carlo over the box: {} samples from rest, each its own structure (a Latin hypercube of the box) and its own load sample, {} points of every quantity outside the bounds over the box (largest reach {:.3} of the half-range).\n\n",
+        f.attained
+            .iter()
+            .map(|a| format!(
+                "{} {:.4} {} ({}, {:.1e})",
+                a.quantity,
+                a.bound,
+                a.attained.unit,
+                if a.passed() { "PASS" } else { "FAIL" },
+                a.attained.relative_error
+            ))
+            .collect::<Vec<_>>()
+            .join(", "),
+        f.containment.samples,
+        f.containment.outside,
+        f.containment.largest_reach,
+    ));
+    s.push_str("Stroke rates at which a harmonic meets a mode somewhere in the box (exact over the stiffness scales, at the vertices; the density is searched):\n\n| mode | harmonic | strokes per minute over the box | nominal structure |\n|---|---|---|---|\n");
+    for b in &f.bands {
+        s.push_str(&format!(
+            "| {} | {} | {:.2}–{:.2} | {:.2} |\n",
+            b.mode, b.harmonic, b.strokes_per_minute.0, b.strokes_per_minute.1, b.nominal
+        ));
+    }
+    s.push_str(&format!(
+        "\nCost: {} bounds runs from rest and {} steady states, {:.2} s in all. `structure.csv` gives every quantity's worst structures.\n",
+        f.evaluations.0, f.evaluations.1, f.seconds
+    ));
+    s
+}
