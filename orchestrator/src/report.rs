@@ -961,6 +961,10 @@ fn steady_section_md(runs: &StudyRuns, findings: &Findings) -> String {
             st.max_rotation,
             if st.valid { "within the validity limit" } else { "OUTSIDE the validity limit" }
         ));
+        if let Some(over_box) = &findings.structure {
+            s.push('\n');
+            s.push_str(&crate::structure_study::steady_md(over_box));
+        }
     }
     s
 }

@@ -45,6 +45,19 @@ impl Row {
     }
 }
 
+/// The tip's bound over one structure range alone (the others at the nominal structure).
+#[derive(Debug, Clone)]
+pub struct Alone {
+    /// The range's name (`stiffness_scale`, …).
+    pub name: String,
+    /// The range.
+    pub range: uncertain::Range,
+    /// From rest: (smallest lower, largest upper) bound (m).
+    pub rest: (f64, f64),
+    /// In steady pumping: (smallest lower, largest upper) bound (m).
+    pub steady: (f64, f64),
+}
+
 /// A worst structure's bound from rest reached through the FMU.
 #[derive(Debug, Clone)]
 pub struct Attained {
@@ -86,6 +99,8 @@ pub struct StructureFindings {
     pub structures: StructureBox,
     /// Per quantity of [`searched_quantities`], its bound over the box.
     pub rows: Vec<Row>,
+    /// The tip's bound over each free range alone, the others at the nominal structure.
+    pub alone: Vec<Alone>,
     /// The tip's and every rod's worst structure from rest, attained through the FMU.
     pub attained: Vec<Attained>,
     /// The samples with their own structures.
@@ -120,7 +135,8 @@ impl StructureFindings {
 /// The structure box of the study's Boom (its `*_lower`/`*_upper` parameters), or an error
 /// naming the parameter. The line's density range must be a point (the line's mass known,
 /// the density's uncertainty in the load alone) or equal the PipelineForce's density range
-/// (one concrete in line and load).
+/// (one concrete in line and load); where the PipelineForce's density is one value, the
+/// line's is that value (the concrete known).
 pub fn structure_box(
     spec: &SystemSpec,
     cache: &FmuCache,
@@ -140,7 +156,11 @@ pub fn structure_box(
             .map_err(|e| Error::parameters(PF, e))?,
     );
     let (lo, hi) = b.line_density;
-    if lo < hi && (lo, hi) != density {
+    let mut b = b;
+    if lo < hi && density.0 == density.1 {
+        // the load's concrete known: the line's is that concrete
+        b.line_density = density;
+    } else if lo < hi && (lo, hi) != density {
         return Err(Error::Input(format!(
             "boom.line_density_lower/upper = {lo}..{hi} kg/m3 but pf.density_lower/upper = {}..{} kg/m3: one concrete fills the line and loads it; set the line's range equal to the load's, or to one value (the line's mass known)",
             density.0, density.1
@@ -188,7 +208,14 @@ pub fn compute(
     }
     let attained = attain(&subject, &rows)?;
     let containment = containment(&subject, &rows, jobs)?;
+    let alone = alone(
+        (spec, cache, overrides, run),
+        &structures,
+        subject.base_density,
+        jobs,
+    )?;
     Ok(Some(StructureFindings {
+        alone,
         bands: subject.resonance_bands(3, 4)?,
         evaluations: subject.evaluations(),
         structures,
@@ -199,6 +226,45 @@ pub fn compute(
         validity_limit: subject.base.validity_limit.to_degrees(),
         seconds: started.elapsed().as_secs_f64(),
     }))
+}
+
+/// The tip's bound over each free range of `structures` alone, every other dimension at
+/// the nominal structure (scale 1, the line at `density`, the load's density range whole),
+/// searched as the box is.
+fn alone(
+    (spec, cache, overrides, run): (&SystemSpec, &FmuCache, &[Setting], &RunOptions),
+    structures: &StructureBox,
+    density: f64,
+    jobs: usize,
+) -> Result<Vec<Alone>> {
+    let tip: Vec<Quantity> = searched_quantities()
+        .into_iter()
+        .filter(|q| q.name == "tip")
+        .collect();
+    let objectives: Vec<_> = tip
+        .iter()
+        .flat_map(|q| [q.objective(false), q.objective(true)])
+        .collect();
+    let (names, ranges) = (StructureBox::names(), structures.ranges());
+    let mut out = Vec::new();
+    for i in structures.free() {
+        let mut one = StructureBox::known(density);
+        match i {
+            uncertain::STIFFNESS => one.stiffness_scale = ranges[i],
+            uncertain::DAMPING => one.damping_scale = ranges[i],
+            DENSITY => one.line_density = ranges[i],
+            j => one.k_scale[j - 1] = ranges[i],
+        }
+        let subject = Subject::new(spec, cache, overrides, run.clone(), one)?;
+        let o = subject.search_many(&search_options(), &objectives, jobs)?;
+        out.push(Alone {
+            name: names[i].clone(),
+            range: ranges[i],
+            rest: (-o[0].value, o[1].value),
+            steady: (-o[2].value, o[3].value),
+        });
+    }
+    Ok(out)
 }
 
 /// The tip's and every rod's upper bound from rest reached through the FMU at its worst
@@ -369,6 +435,38 @@ pub fn result_md(
     )
 }
 
+/// The tip's bound over each range alone and over the box, beside the nominal structure's.
+fn alone_md(f: &StructureFindings) -> String {
+    let mut s = String::from("\nWhat the tip's bound over the box rests on — each range alone (the others at the nominal structure; with the line's density alone the load's density is the line's) and all together, with the load's interval process in every row:\n\n| ranges | tip from rest (m) | tip in steady pumping (m) |\n|---|---|---|\n");
+    let pair = |(lo, hi): (f64, f64)| format!("[{lo:.4}, {hi:.4}]");
+    for a in &f.alone {
+        let unit = if a.name == "line_density" {
+            " kg/m³"
+        } else {
+            ""
+        };
+        s.push_str(&format!(
+            "| {} {}–{}{unit} alone | {} | {} |\n",
+            a.name,
+            a.range.0,
+            a.range.1,
+            pair(a.rest),
+            pair(a.steady)
+        ));
+    }
+    let tip = |regime| {
+        f.row("tip", regime)
+            .map(|r| pair(r.bound()))
+            .unwrap_or_default()
+    };
+    s.push_str(&format!(
+        "| all together | {} | {} |\n",
+        tip(Regime::Rest),
+        tip(Regime::Steady)
+    ));
+    s
+}
+
 /// The largest rotation bound over the box against the validity limit, from rest and in
 /// steady pumping.
 fn validity_md(f: &StructureFindings) -> String {
@@ -398,6 +496,31 @@ fn validity_md(f: &StructureFindings) -> String {
         f.validity_limit,
         said(Regime::Rest, "from rest"),
         said(Regime::Steady, "in steady pumping"),
+    )
+}
+
+/// The steady-pumping section's sentence: the tip and the rods over the box.
+pub fn steady_md(f: &StructureFindings) -> String {
+    let rows: Vec<&Row> = f
+        .rows
+        .iter()
+        .filter(|r| r.quantity.regime == Regime::Steady)
+        .collect();
+    let rods: Vec<String> = rows
+        .iter()
+        .filter(|r| r.quantity.name != "tip")
+        .map(|r| format!("{:.3}", r.bound().0.abs().max(r.bound().1.abs())))
+        .collect();
+    let tip = f
+        .row("tip", Regime::Steady)
+        .expect("the tip in steady pumping")
+        .bound();
+    format!(
+        "Over the structure box ({}; typical ranges, the section below): tip in [{:.4}, {:.4}] m, rods 2..7 at most {} deg — the largest found by search, not a proof.\n",
+        describe_box(&f.structures),
+        tip.0,
+        tip.1,
+        rods.join(", ")
     )
 }
 
@@ -479,6 +602,7 @@ pub fn section_md(f: &StructureFindings) -> String {
             r.upper.evaluations()
         ));
     }
+    s.push_str(&alone_md(f));
     s.push_str(&validity_md(f));
     s.push_str(&format!(
         "\nAttained: for the tip and every rod, the worst structure from rest, its bounds run through the FMUs and the admissible load history that reaches its upper bound, run through the Boom FMU of that structure: {}. Monte Carlo over the box: {} samples from rest, each its own structure (a Latin hypercube of the box) and its own load sample, {} points of every quantity outside the bounds over the box (largest reach {:.3} of the half-range).\n\n",
