@@ -442,6 +442,7 @@ pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
     // the ellipsoid's steady state alone (a study computes its per-stroke bound itself)
     let case = crate::envelope::evaluate::Case {
         per_stroke: None,
+        structure: None,
         ..env.case().clone()
     };
     Ok(Some(crate::envelope::evaluate::evaluate(

@@ -40,6 +40,7 @@ pub mod run_cmd;
 pub mod shard;
 pub mod shipped;
 pub mod structure;
+pub mod structure_box;
 pub mod structure_study;
 pub mod study;
 pub mod study_cmd;

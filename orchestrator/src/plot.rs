@@ -395,6 +395,7 @@ pub fn sweep_figure(
     pts.sort_by(|a, b| sweep_x(sweep, a).total_cmp(&sweep_x(sweep, b)));
     let xr = range(pts.iter().map(|p| sweep_x(sweep, p)));
     let with_per_stroke = pts.iter().any(|p| per_stroke_tip(p).is_finite());
+    let with_box = pts.iter().any(|p| p.box_tip_bound.is_finite());
     // the upper 40 % left free for the legend (upper left): it covers no curve
     let yr = (
         0.0,
@@ -402,6 +403,7 @@ pub fn sweep_figure(
             pts.iter().map(|p| p.tip_bound).chain(
                 pts.iter()
                     .map(|p| per_stroke_tip(p))
+                    .chain(pts.iter().map(|p| p.box_tip_bound))
                     .filter(|y| y.is_finite()),
             ),
         )
@@ -437,6 +439,9 @@ pub fn sweep_figure(
         draw_sweep_curves(&mut chart, sweep, &pts)?;
         if with_per_stroke {
             draw_per_stroke_curve(&mut chart, sweep, &pts)?;
+        }
+        if with_box {
+            draw_box_curve(&mut chart, sweep, &pts)?;
         }
         if sweep.is_stroke_period() {
             mark_first_mode(&mut chart, f1, xr, yr)?;
@@ -497,16 +502,47 @@ fn draw_per_stroke_curve(
     pts: &[&crate::sweep::SweepPoint],
 ) -> Result<()> {
     // another set of histories: every stroke's changeover anywhere in its range
-    let colour = RGBColor(160, 0, 160);
+    draw_finite_curve(
+        chart,
+        (sweep, pts),
+        per_stroke_tip,
+        RGBColor(160, 0, 160),
+        "largest |tip|, per stroke (each stroke's changeover in its range)",
+    )
+}
+
+/// The tip's largest |bound| over the structure box, where computed.
+fn draw_box_curve(
+    chart: &mut SweepChart,
+    sweep: &crate::sweep::SweepSpec,
+    pts: &[&crate::sweep::SweepPoint],
+) -> Result<()> {
+    draw_finite_curve(
+        chart,
+        (sweep, pts),
+        |p| p.box_tip_bound,
+        RGBColor(140, 60, 20),
+        "largest |bound| over the structure box (largest found by search)",
+    )
+}
+
+/// One curve of `value` over the points where it is finite, 2 px wide, with its legend.
+fn draw_finite_curve(
+    chart: &mut SweepChart,
+    (sweep, pts): (&crate::sweep::SweepSpec, &[&crate::sweep::SweepPoint]),
+    value: fn(&crate::sweep::SweepPoint) -> f64,
+    colour: RGBColor,
+    label: &str,
+) -> Result<()> {
     chart
         .draw_series(LineSeries::new(
             pts.iter()
-                .filter(|p| per_stroke_tip(p).is_finite())
-                .map(|p| (sweep_x(sweep, p), per_stroke_tip(p))),
+                .filter(|p| value(p).is_finite())
+                .map(|p| (sweep_x(sweep, p), value(p))),
             colour.stroke_width(2),
         ))
         .map_err(plot_error)?
-        .label("largest |tip|, per stroke (each stroke's changeover in its range)")
+        .label(label)
         .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
     Ok(())
 }

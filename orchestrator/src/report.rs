@@ -623,6 +623,24 @@ pub fn sweep_md(f: &Findings) -> String {
         peak.tip_mid_amplitude,
         crate::sweep::spacing_note(sweep, f.modes[0].frequency, f.modes[0].damping)
     );
+    if let Some(worst) = points
+        .iter()
+        .filter(|p| p.box_tip_bound.is_finite())
+        .max_by(|a, b| a.box_tip_bound.total_cmp(&b.box_tip_bound))
+    {
+        s.push_str(&format!(
+            "\nOver the structure box (the brown curve: at each value the largest found by the study's search over the box, not a proof; the box in its section above) the largest tip bound is {:.4} m, at {}.{} = {:.4}{}. {}\n",
+            worst.box_tip_bound,
+            sweep.component,
+            sweep.variable,
+            worst.value,
+            if sweep.is_stroke_period() { format!(" ({:.1} strokes per minute)", 60.0 / worst.value) } else { String::new() },
+            match points.iter().filter(|p| p.box_max_rotation > f.validity.limit).count() {
+                0 => "Every rotation bound over the box stays within the validity limit.".to_string(),
+                n => format!("At {n} of the values a rotation bound over the box leaves the validity limit (±{}°): there the linear model is outside its range for some boom of the box, and the brown curve is not that boom's.", f.validity.limit),
+            }
+        ));
+    }
     let invalid: Vec<&crate::sweep::SweepPoint> = points.iter().filter(|p| !p.valid).collect();
     if let (Some(first), Some(last)) = (
         invalid.iter().map(|p| p.value).reduce(f64::min),
@@ -892,6 +910,10 @@ fn result_md(runs: &StudyRuns, checks: &Checks, findings: &Findings) -> String {
     }
     s.push_str("\n### What the bound rests on: the uncertainty budget\n\n");
     s.push_str(&crate::budget::tip_md(&findings.budget, stop_time(runs)));
+    if let Some(st) = &findings.structure {
+        s.push_str(&crate::structure_study::alone_md(st));
+        s.push('\n');
+    }
     if let Ok(p) = &findings.per_stroke {
         s.push_str(&format!(
             "Beside the rows, the per-stroke bound (the section below; the physical ranges of the changeover time and the flow stall per stroke, no allowance, no correlation): {}\n\n",

@@ -18,19 +18,21 @@
 
 use crate::envelope::evaluate::prepare;
 use crate::error::{Error, Result};
-use crate::naming::{BOOM, PF};
+use crate::naming::PF;
+use crate::structure_box::structure_settings;
 use crate::study::{column, deterministic_run, quantities, run_once};
-use boom_model::params::{Alpha, BoomParams, DampingModel};
+use boom_model::params::BoomParams;
 use boom_model::steady::steady_state;
 use boom_model::structure::Structure;
 use boom_model::uncertain::{
-    self, SearchOptions, SearchOutcome, StructureBox, StructurePoint, DAMPING, DENSITY, DIMENSIONS,
+    self, SearchOptions, SearchOutcome, StructureBox, StructurePoint, DIMENSIONS,
 };
 use boom_model::DOF;
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
+use pipeline_force_model::params::PipelineParams;
 use std::collections::HashMap;
 use std::sync::Mutex;
 
@@ -38,15 +40,30 @@ use std::sync::Mutex;
 /// offset[1..7] (m), tip (m).
 pub const REST_QUANTITIES: usize = 15;
 
+/// The index in [`StructureBounds::rest`] of the tip's bound from rest (m).
+pub const TIP_REST: usize = REST_QUANTITIES - 1;
+
+/// The index in [`StructureBounds::steady`] of the tip's bound in steady pumping (m).
+pub const TIP_STEADY: usize = DOF;
+
+/// The index in [`StructureBounds::rest`] of the tip's midpoint from rest (m): the response
+/// to the load's midpoint alone.
+pub const TIP_MID_REST: usize = REST_QUANTITIES;
+
+/// The index in [`StructureBounds::steady`] of the tip's midpoint in steady pumping (m).
+pub const TIP_MID_STEADY: usize = DOF + 1;
+
 /// The bounds of one structure.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StructureBounds {
     /// From rest over the horizon, per quantity of [`crate::study::quantities`]: the
     /// smallest lower and the largest upper bound (deg or m).
-    pub rest: [(f64, f64); REST_QUANTITIES],
+    /// Then, at [`TIP_MID_REST`], the tip midpoint's smallest and largest value.
+    pub rest: [(f64, f64); REST_QUANTITIES + 1],
     /// In steady pumping, rods 2..7 (deg) and the tip (m): the smallest lower and the
     /// largest upper bound over the stroke.
-    pub steady: [(f64, f64); DOF + 1],
+    /// Then, at [`TIP_MID_STEADY`], the tip midpoint's smallest and largest value.
+    pub steady: [(f64, f64); DOF + 2],
     /// The first mode: damped frequency (Hz) and damping ratio.
     pub first_mode: (f64, f64),
 }
@@ -173,7 +190,10 @@ pub struct Subject<'a> {
     pub base_density: f64,
     /// The stroke period (s).
     pub stroke_period: f64,
-    rest_memo: Memo<[(f64, f64); REST_QUANTITIES]>,
+    /// True if the load is the PipelineForce's periodic one (not a force table): only then
+    /// is there a steady state.
+    pub periodic: bool,
+    rest_memo: Memo<[(f64, f64); REST_QUANTITIES + 1]>,
     steady_memo: Memo<Steady>,
 }
 
@@ -182,7 +202,7 @@ type Memo<T> = Mutex<HashMap<[u64; DIMENSIONS], T>>;
 
 /// The steady-pumping part of a structure's bounds: per rod 2..7 and the tip, and the first
 /// mode.
-type Steady = ([(f64, f64); DOF + 1], (f64, f64));
+type Steady = [(f64, f64); DOF + 2];
 
 /// How many structures `memo` holds.
 fn count<T>(memo: &Memo<T>) -> usize {
@@ -216,18 +236,22 @@ impl<'a> Subject<'a> {
         run: RunOptions,
         structures: StructureBox,
     ) -> Result<Subject<'a>> {
-        let env = crate::envelope::study_default_run(spec, cache, overrides)?;
-        let nominal = prepare(env.case(), &env.default_point())?;
-        let density = nominal.pf.uncertain.density;
+        let base = crate::worst_case::boom_params(spec, cache, overrides)?;
+        let pf = PipelineParams::from_parameters(&model_params::Named(
+            crate::naming::component_settings(spec, cache, PF, overrides)?,
+        ))
+        .map_err(|e| Error::parameters(PF, e))?;
+        let density = pf.uncertain.density;
         let base_density = 0.5 * (density.lower + density.upper);
-        uncertain::check(&nominal.boom, base_density, &structures).map_err(Error::Model)?;
+        uncertain::check(&base, base_density, &structures).map_err(Error::Model)?;
         Ok(Subject {
             spec,
             cache,
             overrides,
             run,
-            stroke_period: nominal.pf.pump.stroke_period,
-            base: nominal.boom,
+            stroke_period: pf.pump.stroke_period,
+            periodic: pf.force_table.is_empty(),
+            base,
             base_density,
             structures,
             rest_memo: Mutex::new(HashMap::new()),
@@ -235,50 +259,10 @@ impl<'a> Subject<'a> {
         })
     }
 
-    /// The settings that make the structure `p` of the nominal Boom, on top of the study's:
-    /// `k[j]` scaled by the common and the joint's scale, the dampers `c[j]` (or α of
-    /// C = α M, as `damping_alpha`) by the damping scale, `line_mass` by the density over
-    /// [`Subject::base_density`], and, where the box varies the density, the
-    /// PipelineForce's density range collapsed to it. Only what differs from the nominal
-    /// structure is set; the Boom they give is [`uncertain::apply`]'s.
+    /// The settings that make the structure `p` of the nominal Boom, on top of the study's
+    /// ([`structure_settings`]).
     pub fn settings(&self, p: &StructurePoint) -> Vec<Setting> {
-        let q = uncertain::apply(&self.base, self.base_density, p)
-            .expect("the nominal structure's modes were computed in Subject::new");
-        let mut out = Vec::new();
-        let mut set = |component: &str, name: String, value: f64| {
-            out.push(Setting::new(component, name, value.to_string()));
-        };
-        for j in 1..7 {
-            if q.stiffness[j] != self.base.stiffness[j] {
-                set(BOOM, format!("k[{}]", j + 1), q.stiffness[j]);
-            }
-        }
-        if p[DAMPING] != 1.0 {
-            match q.damping_model {
-                DampingModel::Joints => {
-                    for j in 1..7 {
-                        set(BOOM, format!("c[{}]", j + 1), q.damping[j]);
-                    }
-                }
-                // apply resolved the nominal α (a first-mode ratio's) and scaled it
-                DampingModel::MassProportional(Alpha::Given(alpha)) => {
-                    set(BOOM, "damping_ratio_target".into(), 0.0);
-                    set(BOOM, "damping_alpha".into(), alpha);
-                }
-                // apply keeps a ratio only unscaled; the Boom it gives, said as a setting
-                DampingModel::MassProportional(Alpha::FirstModeRatio(ratio)) => {
-                    set(BOOM, "damping_ratio_target".into(), ratio);
-                }
-            }
-        }
-        if q.line_mass != self.base.line_mass {
-            set(BOOM, "line_mass".into(), q.line_mass);
-        }
-        if self.structures.free().contains(&DENSITY) {
-            set(PF, "density_lower".into(), p[DENSITY]);
-            set(PF, "density_upper".into(), p[DENSITY]);
-        }
-        out
+        structure_settings(&self.base, self.base_density, &self.structures, p)
     }
 
     /// The study's settings with the structure `p`'s on top.
@@ -290,11 +274,10 @@ impl<'a> Subject<'a> {
 
     /// The bounds of the structure `p`, each part computed once per structure.
     pub fn bounds(&self, p: &StructurePoint) -> Result<StructureBounds> {
-        let (steady, first_mode) = self.steady(p)?;
         Ok(StructureBounds {
             rest: self.rest(p)?,
-            steady,
-            first_mode,
+            steady: self.steady(p)?,
+            first_mode: self.first_mode(p)?,
         })
     }
 
@@ -302,7 +285,7 @@ impl<'a> Subject<'a> {
     pub fn value(&self, p: &StructurePoint, objective: &Objective) -> Result<f64> {
         let (lo, hi) = match objective.regime {
             Regime::Rest => self.rest(p)?[objective.index],
-            Regime::Steady => self.steady(p)?.0[objective.index],
+            Regime::Steady => self.steady(p)?[objective.index],
         };
         Ok(if objective.upper { hi } else { -lo })
     }
@@ -314,12 +297,13 @@ impl<'a> Subject<'a> {
 
     /// The bounds from rest of the structure `p`: the bounds co-simulation through the
     /// FMUs, as the study's own.
-    fn rest(&self, p: &StructurePoint) -> Result<[(f64, f64); REST_QUANTITIES]> {
+    fn rest(&self, p: &StructurePoint) -> Result<[(f64, f64); REST_QUANTITIES + 1]> {
         memoized(&self.rest_memo, p, || {
-            let names: Vec<String> = quantities()
+            let mut names: Vec<String> = quantities()
                 .iter()
                 .flat_map(|(q, _)| [column(q, "lower"), column(q, "upper")])
                 .collect();
+            names.push(column("tip", "mid"));
             let series = run_once(
                 self.spec,
                 self.cache,
@@ -333,45 +317,58 @@ impl<'a> Subject<'a> {
                     e,
                 )
             })?;
+            // the bounds' columns in pairs, then the tip's midpoint
+            let columns = |i: usize| {
+                if i == TIP_MID_REST {
+                    (2 * i, 2 * i)
+                } else {
+                    (2 * i, 2 * i + 1)
+                }
+            };
             Ok(std::array::from_fn(|i| {
+                let (a, b) = columns(i);
                 series
                     .rows
                     .iter()
                     .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
-                        (lo.min(r[2 * i]), hi.max(r[2 * i + 1]))
+                        (lo.min(r[a]), hi.max(r[b]))
                     })
             }))
         })
     }
 
     /// The bounds in steady pumping of the structure `p` (the periodic steady state at the
-    /// study's pose; rods in deg) and its first mode.
+    /// study's pose; rods in deg).
     fn steady(&self, p: &StructurePoint) -> Result<Steady> {
         memoized(&self.steady_memo, p, || {
             let settings = self.study_settings(p);
             let env = crate::envelope::study_default_run(self.spec, self.cache, &settings)?;
             let prepared = prepare(env.case(), &env.default_point())?;
-            let structure =
-                Structure::new(&prepared.boom, &prepared.chain).map_err(Error::Model)?;
-            let mode = structure.try_modes().map_err(Error::Model)?[0];
             let steady = steady_state(&prepared.boom, &prepared.stroke).map_err(Error::Model)?;
-            let mut over_stroke = [(f64::INFINITY, f64::NEG_INFINITY); DOF + 1];
+            let mut over_stroke = [(f64::INFINITY, f64::NEG_INFINITY); DOF + 2];
             for phase in &steady.phases {
                 for (s, (mid, hw)) in over_stroke.iter_mut().zip(phase) {
                     *s = (s.0.min(mid - hw), s.1.max(mid + hw));
                 }
+                let (mid, _) = phase[DOF];
+                let m = &mut over_stroke[TIP_MID_STEADY];
+                *m = (m.0.min(mid), m.1.max(mid));
             }
             // the steady state's rods in rad, as the study reports them in deg
             for s in over_stroke.iter_mut().take(DOF) {
                 *s = (s.0.to_degrees(), s.1.to_degrees());
             }
-            Ok((over_stroke, (mode.frequency, mode.damping)))
+            Ok(over_stroke)
         })
     }
 
     /// The first mode of the structure `p`: its damped frequency (Hz) and damping ratio.
     pub fn first_mode(&self, p: &StructurePoint) -> Result<(f64, f64)> {
-        Ok(self.steady(p)?.1)
+        let q = uncertain::apply(&self.base, self.base_density, p).map_err(Error::Model)?;
+        let chain = boom_model::kinematics::Chain::new(&q.length, &q.pose);
+        let structure = Structure::new(&q, &chain).map_err(Error::Model)?;
+        let mode = structure.try_modes().map_err(Error::Model)?[0];
+        Ok((mode.frequency, mode.damping))
     }
 
     /// One Monte Carlo sample of the structure `p` from rest: the PipelineForce's sample of

@@ -7,20 +7,17 @@
 //! Where every range is a point (the structure known), nothing here is computed and the
 //! study is what it is without it.
 
-use crate::error::{Error, Result};
-use crate::naming::{BOOM, PF};
-use crate::structure::{searched_quantities, Quantity, Regime, ResonanceBand, Subject};
+use crate::error::Result;
+use crate::structure::{
+    searched_quantities, Objective, Quantity, Regime, ResonanceBand, Subject, TIP_MID_REST,
+    TIP_MID_STEADY, TIP_REST, TIP_STEADY,
+};
+use crate::structure_box::{describe_box, search_options, structure_box};
 use boom_model::uncertain::{self, SearchOptions, SearchOutcome, StructureBox, DENSITY};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
-use model_params::{Named, Parameters};
-
-/// The search the study runs (the dense-grid test holds it against a grid).
-pub fn search_options() -> SearchOptions {
-    SearchOptions::default()
-}
 
 /// Monte Carlo samples with structures drawn from the box.
 pub const SAMPLES: usize = 100;
@@ -45,17 +42,17 @@ impl Row {
     }
 }
 
-/// The tip's bound over one structure range alone (the others at the nominal structure).
+/// The tip over part of the box: its midpoint over the whole box, or its bound over one
+/// structure range alone (the others at the nominal structure).
 #[derive(Debug, Clone)]
 pub struct Alone {
-    /// The range's name (`stiffness_scale`, …).
+    /// What the row is over, as the report says it (`stiffness_scale 0.9–1.1 alone`).
     pub name: String,
-    /// The range.
-    pub range: uncertain::Range,
     /// From rest: (smallest lower, largest upper) bound (m).
     pub rest: (f64, f64),
-    /// In steady pumping: (smallest lower, largest upper) bound (m).
-    pub steady: (f64, f64),
+    /// In steady pumping: (smallest lower, largest upper) bound (m); None with a force
+    /// table.
+    pub steady: Option<(f64, f64)>,
 }
 
 /// A worst structure's bound from rest reached through the FMU.
@@ -99,7 +96,9 @@ pub struct StructureFindings {
     pub structures: StructureBox,
     /// Per quantity of [`searched_quantities`], its bound over the box.
     pub rows: Vec<Row>,
-    /// The tip's bound over each free range alone, the others at the nominal structure.
+    /// The tip over the structure ranges alone (the load at its midpoint: the midpoint's
+    /// range over the box), then its bound over each free range alone, the others at the
+    /// nominal structure.
     pub alone: Vec<Alone>,
     /// The tip's and every rod's worst structure from rest, attained through the FMU.
     pub attained: Vec<Attained>,
@@ -132,43 +131,6 @@ impl StructureFindings {
     }
 }
 
-/// The structure box of the study's Boom (its `*_lower`/`*_upper` parameters), or an error
-/// naming the parameter. The line's density range must be a point (the line's mass known,
-/// the density's uncertainty in the load alone) or equal the PipelineForce's density range
-/// (one concrete in line and load); where the PipelineForce's density is one value, the
-/// line's is that value (the concrete known).
-pub fn structure_box(
-    spec: &SystemSpec,
-    cache: &FmuCache,
-    overrides: &[Setting],
-) -> Result<StructureBox> {
-    let boom = Named(crate::naming::component_settings(
-        spec, cache, BOOM, overrides,
-    )?);
-    let b = StructureBox::from_parameters(&boom).map_err(|e| Error::parameters(BOOM, e))?;
-    let pf = Named(crate::naming::component_settings(
-        spec, cache, PF, overrides,
-    )?);
-    let density = (
-        pf.real("density_lower")
-            .map_err(|e| Error::parameters(PF, e))?,
-        pf.real("density_upper")
-            .map_err(|e| Error::parameters(PF, e))?,
-    );
-    let (lo, hi) = b.line_density;
-    let mut b = b;
-    if lo < hi && density.0 == density.1 {
-        // the load's concrete known: the line's is that concrete
-        b.line_density = density;
-    } else if lo < hi && (lo, hi) != density {
-        return Err(Error::Input(format!(
-            "boom.line_density_lower/upper = {lo}..{hi} kg/m3 but pf.density_lower/upper = {}..{} kg/m3: one concrete fills the line and loads it; set the line's range equal to the load's, or to one value (the line's mass known)",
-            density.0, density.1
-        )));
-    }
-    Ok(b)
-}
-
 /// The study's bound over the structure box (None where the box is one structure): every
 /// quantity searched on `jobs` threads, the worst structures from rest attained, the
 /// samples with their own structures, the resonance bands.
@@ -186,7 +148,11 @@ pub fn compute(
     let started = std::time::Instant::now();
     let subject = Subject::new(spec, cache, overrides, run.clone(), structures.clone())?;
     let options = search_options();
-    let quantities = searched_quantities();
+    // in steady pumping only for the periodic load (not a force table)
+    let quantities: Vec<Quantity> = searched_quantities()
+        .into_iter()
+        .filter(|q| subject.periodic || q.regime == Regime::Rest)
+        .collect();
     let objectives: Vec<_> = quantities
         .iter()
         .flat_map(|q| [q.objective(false), q.objective(true)])
@@ -208,12 +174,13 @@ pub fn compute(
     }
     let attained = attain(&subject, &rows)?;
     let containment = containment(&subject, &rows, jobs)?;
-    let alone = alone(
+    let mut alone = vec![midpoint_alone(&subject, jobs)?];
+    alone.extend(each_alone(
         (spec, cache, overrides, run),
         &structures,
         subject.base_density,
         jobs,
-    )?;
+    )?);
     Ok(Some(StructureFindings {
         alone,
         bands: subject.resonance_bands(3, 4)?,
@@ -228,23 +195,53 @@ pub fn compute(
     }))
 }
 
+/// A smallest lower and a largest upper bound.
+type Bound = (f64, f64);
+
+/// The searches of the tip's lower and upper `indices` (from rest, in steady pumping) over
+/// `subject`'s box, the steady ones only where there is a steady state: (smallest lower,
+/// largest upper) from rest, and in steady pumping.
+fn tip_over(subject: &Subject, indices: [usize; 2], jobs: usize) -> Result<(Bound, Option<Bound>)> {
+    let regimes: &[(Regime, usize)] = if subject.periodic {
+        &[(Regime::Rest, indices[0]), (Regime::Steady, indices[1])]
+    } else {
+        &[(Regime::Rest, indices[0])]
+    };
+    let objectives: Vec<Objective> = regimes
+        .iter()
+        .flat_map(|&(regime, index)| {
+            [false, true].map(|upper| Objective {
+                regime,
+                index,
+                upper,
+            })
+        })
+        .collect();
+    let o = subject.search_many(&search_options(), &objectives, jobs)?;
+    let pair = |k: usize| (-o[k].value, o[k + 1].value);
+    Ok((pair(0), (o.len() > 2).then(|| pair(2))))
+}
+
+/// The tip's midpoint (the response to the load's midpoint alone) over the whole box of
+/// `subject`: what the structure ranges alone move it, from rest and in steady pumping.
+fn midpoint_alone(subject: &Subject, jobs: usize) -> Result<Alone> {
+    let (rest, steady) = tip_over(subject, [TIP_MID_REST, TIP_MID_STEADY], jobs)?;
+    Ok(Alone {
+        name: "the structure ranges alone (the load at its midpoint, no interval)".into(),
+        rest,
+        steady,
+    })
+}
+
 /// The tip's bound over each free range of `structures` alone, every other dimension at
 /// the nominal structure (scale 1, the line at `density`, the load's density range whole),
 /// searched as the box is.
-fn alone(
+fn each_alone(
     (spec, cache, overrides, run): (&SystemSpec, &FmuCache, &[Setting], &RunOptions),
     structures: &StructureBox,
     density: f64,
     jobs: usize,
 ) -> Result<Vec<Alone>> {
-    let tip: Vec<Quantity> = searched_quantities()
-        .into_iter()
-        .filter(|q| q.name == "tip")
-        .collect();
-    let objectives: Vec<_> = tip
-        .iter()
-        .flat_map(|q| [q.objective(false), q.objective(true)])
-        .collect();
     let (names, ranges) = (StructureBox::names(), structures.ranges());
     let mut out = Vec::new();
     for i in structures.free() {
@@ -256,12 +253,12 @@ fn alone(
             j => one.k_scale[j - 1] = ranges[i],
         }
         let subject = Subject::new(spec, cache, overrides, run.clone(), one)?;
-        let o = subject.search_many(&search_options(), &objectives, jobs)?;
+        let (rest, steady) = tip_over(&subject, [TIP_REST, TIP_STEADY], jobs)?;
+        let unit = if i == DENSITY { " kg/m³" } else { "" };
         out.push(Alone {
-            name: names[i].clone(),
-            range: ranges[i],
-            rest: (-o[0].value, o[1].value),
-            steady: (-o[2].value, o[3].value),
+            name: format!("{} {}–{}{unit} alone", names[i], ranges[i].0, ranges[i].1),
+            rest,
+            steady,
         });
     }
     Ok(out)
@@ -388,19 +385,6 @@ fn method(o: &SearchOptions) -> String {
     )
 }
 
-/// The box's free ranges, as the report says them (`stiffness_scale 0.9–1.1, …`).
-pub fn describe_box(b: &StructureBox) -> String {
-    let (names, ranges) = (StructureBox::names(), b.ranges());
-    b.free()
-        .iter()
-        .map(|&i| {
-            let unit = if i == DENSITY { " kg/m³" } else { "" };
-            format!("{} {}–{}{unit}", names[i], ranges[i].0, ranges[i].1)
-        })
-        .collect::<Vec<_>>()
-        .join(", ")
-}
-
 /// Where the shipped ranges come from, as the report says it.
 const TYPICAL: &str = "the shipped ranges are typical, not measured for this boom: joint stiffness ±10 % (hydraulic cylinders' stiffness varies with oil and hose), damping ×0.5–2, the line's concrete the PipelineForce's density range";
 
@@ -435,32 +419,26 @@ pub fn result_md(
     )
 }
 
-/// The tip's bound over each range alone and over the box, beside the nominal structure's.
-fn alone_md(f: &StructureFindings) -> String {
-    let mut s = String::from("\nWhat the tip's bound over the box rests on — each range alone (the others at the nominal structure; with the line's density alone the load's density is the line's) and all together, with the load's interval process in every row:\n\n| ranges | tip from rest (m) | tip in steady pumping (m) |\n|---|---|---|\n");
+/// The budget's table over the box: the tip's midpoint over the box, its bound over each
+/// range alone and over the box.
+pub fn alone_md(f: &StructureFindings) -> String {
+    let mut s = String::from("\nOver the structure box (its section below; the largest found by search, not a proof): the tip's midpoint over the box (what the structure ranges alone move it), the bound over each range alone with the load's interval (the others at the nominal structure; with the line's density alone the load's density is the line's), and all together:\n\n| ranges | tip from rest (m) | tip in steady pumping (m) |\n|---|---|---|\n");
     let pair = |(lo, hi): (f64, f64)| format!("[{lo:.4}, {hi:.4}]");
     for a in &f.alone {
-        let unit = if a.name == "line_density" {
-            " kg/m³"
-        } else {
-            ""
-        };
         s.push_str(&format!(
-            "| {} {}–{}{unit} alone | {} | {} |\n",
+            "| {} | {} | {} |\n",
             a.name,
-            a.range.0,
-            a.range.1,
             pair(a.rest),
-            pair(a.steady)
+            a.steady.map_or("—".to_string(), pair)
         ));
     }
     let tip = |regime| {
         f.row("tip", regime)
             .map(|r| pair(r.bound()))
-            .unwrap_or_default()
+            .unwrap_or("—".to_string())
     };
     s.push_str(&format!(
-        "| all together | {} | {} |\n",
+        "| all together, with the load's interval process | {} | {} |\n",
         tip(Regime::Rest),
         tip(Regime::Steady)
     ));
@@ -491,11 +469,15 @@ fn validity_md(f: &StructureFindings) -> String {
             }
         )
     };
+    let steady = if f.rows.iter().any(|r| r.quantity.regime == Regime::Steady) {
+        format!("; {}", said(Regime::Steady, "in steady pumping"))
+    } else {
+        String::new()
+    };
     format!(
-        "\nLinear validity over the box (limit ±{}°): the largest rotation bound {}; {}.\n",
+        "\nLinear validity over the box (limit ±{}°): the largest rotation bound {}{steady}.\n",
         f.validity_limit,
         said(Regime::Rest, "from rest"),
-        said(Regime::Steady, "in steady pumping"),
     )
 }
 
@@ -602,7 +584,6 @@ pub fn section_md(f: &StructureFindings) -> String {
             r.upper.evaluations()
         ));
     }
-    s.push_str(&alone_md(f));
     s.push_str(&validity_md(f));
     s.push_str(&format!(
         "\nAttained: for the tip and every rod, the worst structure from rest, its bounds run through the FMUs and the admissible load history that reaches its upper bound, run through the Boom FMU of that structure: {}. Monte Carlo over the box: {} samples from rest, each its own structure (a Latin hypercube of the box) and its own load sample, {} points of every quantity outside the bounds over the box (largest reach {:.3} of the half-range).\n\n",

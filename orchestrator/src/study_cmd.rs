@@ -565,6 +565,10 @@ fn findings(
         per_stroke: varying,
     } = asked;
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
+    // the resonance chart over the structure box too, where the box is more than one boom
+    let over_box = !crate::structure_box::structure_box(spec, cache, overrides)?
+        .free()
+        .is_empty();
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
     let structure = boom_model::structure::Structure::new(&params, &chain).map_err(Error::Model)?;
     let validity = crate::study::validity(&runs.bounds, params.validity_limit.to_degrees())?;
@@ -580,7 +584,7 @@ fn findings(
         cache,
         overrides,
         &sweep.map_or_else(crate::envelope::RunArgs::defaults, |s| {
-            with_per_stroke(crate::envelope::RunArgs::for_sweep(s), varying)
+            chart_args(crate::envelope::RunArgs::for_sweep(s), varying, over_box)
         }),
         crate::envelope::STUDY_SYSTEM,
     )?;
@@ -604,9 +608,9 @@ fn findings(
     )?;
     let box_check = crate::box_check::compute(spec, cache, overrides, run, &runs.bounds, jobs)?;
     let per_stroke = per_stroke(spec, cache, overrides, run, env.case().step, jobs, varying)?;
-    let over_box = crate::structure_study::compute(spec, cache, overrides, run, jobs)?;
+    let structure_findings = crate::structure_study::compute(spec, cache, overrides, run, jobs)?;
     Ok(Findings {
-        structure: over_box,
+        structure: structure_findings,
         budget,
         box_check,
         steady,
@@ -621,13 +625,16 @@ fn findings(
     })
 }
 
-/// The envelope's arguments `args` with the per-stroke bound of `varying` asked for.
-fn with_per_stroke(
+/// The envelope's arguments `args` of the resonance chart: the per-stroke bound of
+/// `varying` asked for, and the bound over the structure box if `structure`.
+fn chart_args(
     args: crate::envelope::RunArgs,
     varying: Option<crate::per_stroke::Varying>,
+    structure: bool,
 ) -> crate::envelope::RunArgs {
     crate::envelope::RunArgs {
         per_stroke: varying.map(|v| v.argument().to_string()),
+        structure,
         ..args
     }
 }
@@ -655,12 +662,13 @@ fn resonance_points(
     };
     let mut points = points_of(env)?;
     for (k, fine) in crate::sweep::resonance_refinements(sw, first.0, first.1) {
-        let args = with_per_stroke(
+        let args = chart_args(
             crate::envelope::RunArgs::for_sweep(&format!(
                 "{}.{}={:?}..{:?}:{}",
                 fine.component, fine.variable, fine.from, fine.to, fine.count
             )),
             varying,
+            env.case().structure.is_some(),
         );
         let run = crate::envelope::build_from(
             spec,

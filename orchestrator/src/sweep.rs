@@ -100,6 +100,12 @@ pub struct SweepPoint {
     /// The tip's per-stroke bound in steady pumping (lower, upper; m), NaN where not
     /// computed.
     pub per_stroke_tip: [f64; 2],
+    /// The tip's largest |bound| over the structure box (m; the largest found by search),
+    /// NaN where not computed.
+    pub box_tip_bound: f64,
+    /// The largest |rotation bound| of rods 2..7 over the structure box (deg), NaN where
+    /// not computed.
+    pub box_max_rotation: f64,
     /// 0 for a value of the sweep's own grid; k for a value added near the stroke period
     /// at which the stroke's k-th harmonic meets the first mode ([`resonance_refinements`]).
     pub near_harmonic: u8,
@@ -156,7 +162,14 @@ pub fn sweep_csv(sweep: &SweepSpec, points: &[SweepPoint]) -> String {
     if sweep.is_stroke_period() {
         s.push_str(",strokes_per_minute");
     }
-    s.push_str(",tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m,per_stroke_tip_lower_m,per_stroke_tip_upper_m,near_harmonic\n");
+    s.push_str(",tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m,per_stroke_tip_lower_m,per_stroke_tip_upper_m,near_harmonic");
+    // the structure box's column only where it was computed
+    let with_box = points.iter().any(|p| p.box_tip_bound.is_finite());
+    s.push_str(if with_box {
+        ",box_tip_bound_m,box_max_rotation_deg\n"
+    } else {
+        "\n"
+    });
     let mut sorted: Vec<&SweepPoint> = points.iter().collect();
     sorted.sort_by(|a, b| a.value.total_cmp(&b.value));
     for p in sorted {
@@ -172,7 +185,7 @@ pub fn sweep_csv(sweep: &SweepSpec, points: &[SweepPoint]) -> String {
             }
         };
         s.push_str(&format!(
-            ",{:?},{:?},{:?},{:?},{},{:?},{:?},{},{},{}\n",
+            ",{:?},{:?},{:?},{:?},{},{:?},{:?},{},{},{}",
             p.tip_half_width,
             p.tip_mid_amplitude,
             p.tip_bound,
@@ -184,6 +197,14 @@ pub fn sweep_csv(sweep: &SweepSpec, points: &[SweepPoint]) -> String {
             cell(p.per_stroke_tip[1]),
             p.near_harmonic
         ));
+        if with_box {
+            s.push_str(&format!(
+                ",{},{}",
+                cell(p.box_tip_bound),
+                cell(p.box_max_rotation)
+            ));
+        }
+        s.push('\n');
     }
     s
 }

@@ -16,7 +16,7 @@ use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use orchestrator::structure::{searched_quantities, Objective, Regime, Subject};
-use orchestrator::structure_study::search_options;
+use orchestrator::structure_box::search_options;
 use orchestrator::study::{bounds_columns, column, default_run, deterministic_run, run_once};
 
 mod common;
@@ -383,7 +383,8 @@ fn collapsed(overrides: &[Setting]) -> Vec<Setting> {
 
 #[test]
 fn a_known_structure_adds_nothing_and_bad_ranges_are_refused_by_name() {
-    use orchestrator::structure_study::{compute, structure_box};
+    use orchestrator::structure_box::structure_box;
+    use orchestrator::structure_study::compute;
     let (spec, cache, overrides) = system();
     let run = default_run(&spec, None, None);
     // the shipped box is the typical one, the PipelineForce's density range in the line
@@ -433,5 +434,51 @@ fn a_known_structure_adds_nothing_and_bad_ranges_are_refused_by_name() {
     assert!(
         format!("{e:#}").contains("damping_scale_lower = 0.000000000001 leaves mode"),
         "{e:#}"
+    );
+}
+
+#[test]
+fn the_envelopes_search_over_the_box_at_the_default_pose_meets_the_studys() {
+    // `boomsim envelope --structure` at the study's pose: the tip's largest |bound| and the
+    // largest rotation bound over the box, searched as such, against the study's searches
+    // of each side of each quantity (both inner bounds of one maximum: within 0.1 %)
+    let (spec, cache, overrides) = system();
+    let args = orchestrator::envelope::RunArgs {
+        structure: true,
+        ..orchestrator::envelope::RunArgs::defaults()
+    };
+    let env =
+        orchestrator::envelope::build_from(&spec, &cache, &overrides, &args, "shipped").unwrap();
+    let r = orchestrator::envelope::over_box::evaluate(env.case(), &env.default_point(), false)
+        .unwrap();
+    let over_box = r.over_box.clone().expect("computed with --structure");
+    let s = typical_subject(&spec, &cache, &overrides);
+    let steady: Vec<Objective> = (0..7)
+        .flat_map(|index| {
+            [true, false].map(|upper| Objective {
+                regime: Regime::Steady,
+                index,
+                upper,
+            })
+        })
+        .collect();
+    let found = s.search_many(&search_options(), &steady, 2).unwrap();
+    let study_tip = found[12].value.max(found[13].value);
+    let study_rotation = found[..12].iter().map(|o| o.value).fold(0.0, f64::max);
+    let close = |a: f64, b: f64| (a - b).abs() <= 1e-3 * a.abs().max(b.abs());
+    assert!(
+        close(over_box.tip_bound, study_tip),
+        "{over_box:?} against {study_tip}"
+    );
+    assert!(
+        close(over_box.max_rotation, study_rotation),
+        "{over_box:?} against {study_rotation}"
+    );
+    // the box holds the nominal boom: at least its bound
+    assert!(over_box.tip_bound >= r.tip_bound && over_box.max_rotation >= r.max_rotation);
+    assert!(over_box.evaluations > 0 && over_box.evaluations < 2583);
+    eprintln!(
+        "default pose over the box: tip {:.4} m (study {study_tip:.4}, nominal {:.4}), rotation {:.3} deg (study {study_rotation:.3}, nominal {:.3}), {} structures",
+        over_box.tip_bound, r.tip_bound, over_box.max_rotation, r.max_rotation, over_box.evaluations
     );
 }

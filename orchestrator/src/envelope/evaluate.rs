@@ -37,6 +37,9 @@ pub struct Case {
     /// What varies per stroke for the tip's per-stroke bound at every point (None: not
     /// computed).
     pub per_stroke: Option<crate::per_stroke::Varying>,
+    /// The Boom's structure box to bound the tip's steady bound and the largest rotation
+    /// over at every point (`--structure`; None: not computed).
+    pub structure: Option<boom_model::uncertain::StructureBox>,
 }
 
 impl Case {
@@ -100,10 +103,25 @@ pub struct PointResult {
     pub startup_tip_bound: Option<f64>,
     /// The tip's per-stroke bound in steady pumping (lower, upper; m), if computed.
     pub per_stroke_tip: Option<[f64; 2]>,
+    /// The steady pumping over the structure box, if computed
+    /// ([`super::over_box::evaluate`]).
+    pub over_box: Option<OverBox>,
+}
+
+/// A point's steady pumping over the structure box.
+#[derive(Debug, Clone, PartialEq)]
+pub struct OverBox {
+    /// The tip's largest |bound| over the box (m).
+    pub tip_bound: f64,
+    /// The largest |rotation bound| of rods 2..7 over the box (deg).
+    pub max_rotation: f64,
+    /// Structures computed (each a steady state).
+    pub evaluations: usize,
 }
 
 impl PointResult {
-    fn empty(status: Status, tip: [f64; 2]) -> PointResult {
+    /// A point without bounds: why, and where its tip is.
+    pub fn empty(status: Status, tip: [f64; 2]) -> PointResult {
         PointResult {
             status,
             tip,
@@ -118,6 +136,7 @@ impl PointResult {
             valid: false,
             startup_tip_bound: None,
             per_stroke_tip: None,
+            over_box: None,
         }
     }
 }
@@ -282,6 +301,7 @@ pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointR
         physical_tip_bound: physical.bound[DOF],
         max_rotation,
         valid: max_rotation <= deg(boom.validity_limit),
+        over_box: None,
         per_stroke_tip: match case.per_stroke {
             Some(varying) if crate::per_stroke::Setup::not_applicable(&prepared.pf).is_none() => {
                 let setup =

@@ -14,6 +14,7 @@
 //! command: points, computing, part files, merging, the results directory).
 
 pub mod evaluate;
+pub mod over_box;
 pub mod poses;
 pub mod results;
 
@@ -27,7 +28,7 @@ use cosim::fmu_cache::FmuCache;
 use cosim::outdir::ResultDir;
 use cosim::settings::Setting;
 use cosim::system::open_system;
-use evaluate::{evaluate, Case, Point};
+use evaluate::{Case, Point};
 use poses::{Ranges, JOINTS};
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
@@ -134,6 +135,12 @@ pub struct RunArgs {
     /// columns empty.
     #[arg(long, value_name = "NAMES")]
     pub per_stroke: Option<String>,
+    /// Also the tip's steady bound and the largest rotation bound over the Boom's
+    /// structure ranges (`stiffness_scale_lower`/`_upper`, `k_scale_*`, `damping_scale_*`,
+    /// `line_density_*`) at every point: the largest found by the study's search, not a
+    /// proof (columns `box_*`).
+    #[arg(long)]
+    pub structure: bool,
     /// Replace DIR even if it is not a previous envelope.
     #[arg(long)]
     pub force: bool,
@@ -175,6 +182,7 @@ impl RunArgs {
             startup: 0.0,
             worst: 10,
             per_stroke: None,
+            structure: false,
             force: false,
             out: None,
         }
@@ -202,6 +210,8 @@ pub fn sweep_points(parsed: &[results::Parsed]) -> Vec<crate::sweep::SweepPoint>
                 .map(|j| p.get(&format!("half_width_theta{j}_deg")))
                 .fold(0.0, f64::max),
             valid: p.valid,
+            box_tip_bound: p.get("box_tip_bound_m"),
+            box_max_rotation: p.get("box_max_rotation_deg"),
             near_harmonic: 0,
         })
         .collect()
@@ -340,7 +350,7 @@ impl Run {
             startup: 60.0,
             ..self.case.clone()
         };
-        let d = evaluate(&startup_case, &default, true)?;
+        let d = over_box::evaluate(&startup_case, &default, true)?;
         Ok(results::row(0, &[], &self.default_pose, &d))
     }
 
@@ -355,7 +365,7 @@ impl Run {
                 .map(|&i| {
                     cosim::interrupt::check()?;
                     let (point, labels) = self.point(i);
-                    let r = evaluate(&self.case, &point, with_startup)
+                    let r = over_box::evaluate(&self.case, &point, with_startup)
                         .map_err(|e| Error::run(format!("point {i}"), e))?;
                     Ok((i, results::row(i, &labels, &point.pose, &r)))
                 })
@@ -479,6 +489,11 @@ pub fn build_from(
     let default_pose: [f64; JOINTS] = std::array::from_fn(|d| boom_params.pose[d + 1].to_degrees());
     let per_stroke =
         crate::per_stroke::Varying::parse(args.per_stroke.as_deref().unwrap_or("none"))?;
+    let structure = if args.structure {
+        Some(crate::structure_box::structure_box_of(&boom, &pf)?)
+    } else {
+        None
+    };
     let case = Case {
         boom,
         pf,
@@ -486,6 +501,7 @@ pub fn build_from(
         base_height,
         startup: args.startup,
         per_stroke,
+        structure,
     };
     let description = description(args, &case, &points, system_name);
     // what the shards must agree on: the description and every setting of both components
@@ -659,11 +675,18 @@ fn description(args: &RunArgs, case: &Case, points: &Points, system_name: &str) 
         .chain(args.params.iter().map(|p| format!("--param {p}")))
         .collect();
     format!(
-        "{mode}; communication step at most {:?} s; base height {:?} m; start-up {:?} s; per-stroke bound {}; system {}{}",
+        "{mode}; communication step at most {:?} s; base height {:?} m; start-up {:?} s; per-stroke bound {}{}; system {}{}",
         case.step,
         case.base_height,
         case.startup,
         case.per_stroke.map_or("off", |v| v.names()),
+        match &case.structure {
+            Some(b) => format!(
+                "; over the structure box {}",
+                crate::structure_box::describe_box(b)
+            ),
+            None => String::new(),
+        },
         system_name,
         if given.is_empty() { String::new() } else { format!(", {}", given.join(" ")) }
     )
@@ -911,10 +934,32 @@ fn figure_of(
 fn summary_line(parsed: &[results::Parsed], rows: &Rows, how: &str, out: &Path) -> String {
     let (tried, ok, below, refused, invalid) = results::counts(parsed);
     format!(
-        "Envelope ({how}): {tried} points, {ok} computed, {below} below the ground plane, {refused} refused, {invalid} outside the linear range; largest steady tip bound {:.4} m; {:.2} s of computation. Results in {}.",
+        "Envelope ({how}): {tried} points, {ok} computed, {below} below the ground plane, {refused} refused, {invalid} outside the linear range; largest steady tip bound {:.4} m{}; {:.2} s of computation. Results in {}.",
         parsed.iter().filter(|p| p.status == "ok").map(|p| p.get("tip_bound_m")).fold(0.0, f64::max),
+        over_box_summary(parsed, rows.seconds),
         rows.seconds,
         out.display()
+    )
+}
+
+/// The summary's part on the structure box (`--structure`), or nothing: the largest tip
+/// bound and rotation bound over the box, the structures per point and the time per point.
+fn over_box_summary(parsed: &[results::Parsed], seconds: f64) -> String {
+    let ok: Vec<&results::Parsed> = parsed
+        .iter()
+        .filter(|p| p.status == "ok" && !p.get("box_tip_bound_m").is_nan())
+        .collect();
+    if ok.is_empty() {
+        return String::new();
+    }
+    let largest = |name: &str| ok.iter().map(|p| p.get(name)).fold(0.0, f64::max);
+    let structures: f64 = ok.iter().map(|p| p.get("box_evaluations")).sum();
+    format!(
+        " (over the structure box, the largest found by search, not a proof: {:.4} m, largest rotation bound {:.3} deg; {:.0} structures per point, {:.3} s of computation per point)",
+        largest("box_tip_bound_m"),
+        largest("box_max_rotation_deg"),
+        structures / ok.len() as f64,
+        seconds / ok.len() as f64
     )
 }
 

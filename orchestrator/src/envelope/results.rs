@@ -28,6 +28,9 @@ pub fn header(labels: &[String]) -> String {
             "physical_tip_bound_m",
             "per_stroke_tip_lower_m",
             "per_stroke_tip_upper_m",
+            "box_tip_bound_m",
+            "box_max_rotation_deg",
+            "box_evaluations",
         ]
         .map(String::from),
     );
@@ -63,6 +66,14 @@ pub fn row(index: usize, labels: &[f64], pose: &[f64; JOINTS], r: &PointResult) 
     match r.per_stroke_tip {
         Some(b) => cells.extend(b.map(num)),
         None => cells.extend([String::new(), String::new()]),
+    }
+    match &r.over_box {
+        Some(o) => cells.extend([
+            num(o.tip_bound),
+            num(o.max_rotation),
+            o.evaluations.to_string(),
+        ]),
+        None => cells.extend([String::new(), String::new(), String::new()]),
     }
     cells.join(",")
 }

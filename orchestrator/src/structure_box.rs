@@ -1,0 +1,126 @@
+//! The study's structure box: read from the Boom's parameters and checked against the
+//! PipelineForce's density range, the settings that make one of its structures, the search
+//! the study runs over it, and the box as a report says it. What every command that bounds
+//! over the box shares (`structure`, `structure_study`, `envelope --structure`).
+
+use crate::error::{Error, Result};
+use crate::naming::{BOOM, PF};
+use boom_model::params::{Alpha, BoomParams, DampingModel};
+use boom_model::uncertain::{self, SearchOptions, StructureBox, StructurePoint, DAMPING, DENSITY};
+use cosim::fmu_cache::FmuCache;
+use cosim::settings::Setting;
+use cosim::ssp::SystemSpec;
+use model_params::{Named, Parameters};
+
+/// The search the study runs (the dense-grid test holds it against a grid).
+pub fn search_options() -> SearchOptions {
+    SearchOptions::default()
+}
+
+/// The structure box of the study's Boom (its `*_lower`/`*_upper` parameters), or an error
+/// naming the parameter. The line's density range must be a point (the line's mass known,
+/// the density's uncertainty in the load alone) or equal the PipelineForce's density range
+/// (one concrete in line and load); where the PipelineForce's density is one value, the
+/// line's is that value (the concrete known).
+pub fn structure_box(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[Setting],
+) -> Result<StructureBox> {
+    structure_box_of(
+        &crate::naming::component_settings(spec, cache, BOOM, overrides)?,
+        &crate::naming::component_settings(spec, cache, PF, overrides)?,
+    )
+}
+
+/// [`structure_box`] of the Boom's and the PipelineForce's settings.
+pub fn structure_box_of(
+    boom: &[(String, String)],
+    pf: &[(String, String)],
+) -> Result<StructureBox> {
+    let b = StructureBox::from_parameters(&Named(boom.to_vec()))
+        .map_err(|e| Error::parameters(BOOM, e))?;
+    let pf = Named(pf.to_vec());
+    let density = (
+        pf.real("density_lower")
+            .map_err(|e| Error::parameters(PF, e))?,
+        pf.real("density_upper")
+            .map_err(|e| Error::parameters(PF, e))?,
+    );
+    let (lo, hi) = b.line_density;
+    let mut b = b;
+    if lo < hi && density.0 == density.1 {
+        // the load's concrete known: the line's is that concrete
+        b.line_density = density;
+    } else if lo < hi && (lo, hi) != density {
+        return Err(Error::Input(format!(
+            "boom.line_density_lower/upper = {lo}..{hi} kg/m3 but pf.density_lower/upper = {}..{} kg/m3: one concrete fills the line and loads it; set the line's range equal to the load's, or to one value (the line's mass known)",
+            density.0, density.1
+        )));
+    }
+    Ok(b)
+}
+
+/// The settings that make the structure `p` of the box `structures` of the Boom `base`
+/// (its line at `base_density`, kg/m³): `k[j]` scaled by the common and the joint's scale,
+/// the dampers `c[j]` (or α of C = α M, as `damping_alpha`) by the damping scale,
+/// `line_mass` by the density over `base_density`, and, where the box varies the density,
+/// the PipelineForce's density range collapsed to it. Only what differs from `base` is set;
+/// the Boom they give is [`uncertain::apply`]'s.
+pub fn structure_settings(
+    base: &BoomParams,
+    base_density: f64,
+    structures: &StructureBox,
+    p: &StructurePoint,
+) -> Vec<Setting> {
+    let q = uncertain::apply(base, base_density, p)
+        .expect("the nominal structure's modes are computed before its box is searched");
+    let mut out = Vec::new();
+    let mut set = |component: &str, name: String, value: f64| {
+        out.push(Setting::new(component, name, value.to_string()));
+    };
+    for j in 1..7 {
+        if q.stiffness[j] != base.stiffness[j] {
+            set(BOOM, format!("k[{}]", j + 1), q.stiffness[j]);
+        }
+    }
+    if p[DAMPING] != 1.0 {
+        match q.damping_model {
+            DampingModel::Joints => {
+                for j in 1..7 {
+                    set(BOOM, format!("c[{}]", j + 1), q.damping[j]);
+                }
+            }
+            // apply resolved the nominal α (a first-mode ratio's) and scaled it
+            DampingModel::MassProportional(Alpha::Given(alpha)) => {
+                set(BOOM, "damping_ratio_target".into(), 0.0);
+                set(BOOM, "damping_alpha".into(), alpha);
+            }
+            // apply keeps a ratio only unscaled; the Boom it gives, said as a setting
+            DampingModel::MassProportional(Alpha::FirstModeRatio(ratio)) => {
+                set(BOOM, "damping_ratio_target".into(), ratio);
+            }
+        }
+    }
+    if q.line_mass != base.line_mass {
+        set(BOOM, "line_mass".into(), q.line_mass);
+    }
+    if structures.free().contains(&DENSITY) {
+        set(PF, "density_lower".into(), p[DENSITY]);
+        set(PF, "density_upper".into(), p[DENSITY]);
+    }
+    out
+}
+
+/// The box's free ranges, as the report says them (`stiffness_scale 0.9–1.1, …`).
+pub fn describe_box(b: &StructureBox) -> String {
+    let (names, ranges) = (StructureBox::names(), b.ranges());
+    b.free()
+        .iter()
+        .map(|&i| {
+            let unit = if i == DENSITY { " kg/m³" } else { "" };
+            format!("{} {}–{}{unit}", names[i], ranges[i].0, ranges[i].1)
+        })
+        .collect::<Vec<_>>()
+        .join(", ")
+}
