@@ -108,6 +108,16 @@ impl StructureBox {
                 store.real(&Self::parameter(i, "upper"))?,
             ))
         };
+        // joint 1's scales are unused, and still refused when they could not be scales
+        let (lo, hi) = (
+            store.real("k_scale_lower[1]")?,
+            store.real("k_scale_upper[1]")?,
+        );
+        if !(lo > 0.0 && lo.is_finite() && hi.is_finite() && lo <= hi) {
+            return Err(format!(
+                "k_scale_lower[1] = {lo}, k_scale_upper[1] = {hi}: unused (the slewing joint), but must be a range of scales above 0 (1 by default)"
+            ));
+        }
         let b = StructureBox {
             stiffness_scale: range(STIFFNESS)?,
             k_scale: [
@@ -143,6 +153,14 @@ impl StructureBox {
             }
         }
         Ok(())
+    }
+
+    /// True if `p` lies in the box (every dimension within its range).
+    pub fn contains(&self, p: &StructurePoint) -> bool {
+        self.ranges()
+            .iter()
+            .zip(p)
+            .all(|((lo, hi), x)| lo <= x && x <= hi)
     }
 
     /// The dimensions whose range is not a point.
@@ -182,7 +200,8 @@ impl StructureBox {
 /// The Boom of `base` (its line filled with concrete of `base_density`, kg/m³) with the
 /// structure `p`: k_j scaled by p's common and joint scales, the damping by its damping
 /// scale (the joint dampers; or α of C = α M, resolved for `base` first — a first-mode ratio
-/// becomes the α it gives there), the line's mass per metre by p's density over
+/// becomes the α it gives there, for every structure but the nominal one: the dampers are
+/// physical, the ratio follows from them), the line's mass per metre by p's density over
 /// `base_density` (an empty line stays empty). `p` equal to every scale 1 and `base_density`
 /// gives `base` itself.
 pub fn apply(
@@ -207,8 +226,14 @@ pub fn apply(
                     Structure::new(base, &Chain::new(&base.length, &base.pose))?.mass_damping_alpha
                 }
             };
-            // α unchanged keeps the variant (and its bits) of the nominal structure
-            if p[DAMPING] != 1.0 {
+            // the dampers are physical: α (the nominal one, scaled) holds for every other
+            // structure, whose first-mode ratio it sets; the nominal structure keeps its
+            // variant (and its bits)
+            let nominal = (0..DIMENSIONS).all(|i| match i {
+                DENSITY => p[i] == base_density,
+                _ => p[i] == 1.0,
+            });
+            if !nominal {
                 out.damping_model =
                     DampingModel::MassProportional(Alpha::Given(alpha * p[DAMPING]));
             }
@@ -294,11 +319,12 @@ pub fn frequency_ranges(
     Ok(out)
 }
 
-/// The structures along the common stiffness scale (every other dimension at the box's
-/// midpoint) where one of the first `modes` natural frequencies meets one of the first
-/// `harmonics` harmonics k / `stroke_period` (s) of the stroke: the interior peaks a vertex
-/// misses. Each is found by bisection (the frequency is monotone in the scale) to 1e-12 of
-/// the scale's range.
+/// The structures along the common stiffness scale — every other dimension at the box's
+/// midpoint, and at each of the box's vertices in them (a mode's resonance ridge runs
+/// across the box: the density moves the frequency too) — where one of the first `modes`
+/// natural frequencies meets one of the first `harmonics` harmonics k / `stroke_period`
+/// (s) of the stroke: the interior peaks a vertex misses. Each is found by bisection (the
+/// frequency is monotone in the scale) to 1e-12 of the scale's range.
 pub fn resonant_points(
     base: &BoomParams,
     base_density: f64,
@@ -308,34 +334,42 @@ pub fn resonant_points(
     harmonics: usize,
 ) -> Result<Vec<StructurePoint>, String> {
     let (lo, hi) = b.stiffness_scale;
-    let mid = b.midpoint();
-    let at = |s: f64| {
-        let mut p = mid;
-        p[STIFFNESS] = s;
-        p
-    };
-    let frequencies = |s: f64| natural_frequencies(&apply(base, base_density, &at(s))?);
     let mut out = Vec::new();
     if !(hi > lo) {
         return Ok(out);
     }
-    let (f_lo, f_hi) = (frequencies(lo)?, frequencies(hi)?);
-    for n in 0..modes.min(DOF) {
-        for k in 1..=harmonics {
-            let target = k as f64 / stroke_period;
-            if !(f_lo[n] <= target && target <= f_hi[n]) {
-                continue;
-            }
-            let (mut a, mut c) = (lo, hi);
-            while c - a > 1e-12 * (hi - lo) {
-                let m = 0.5 * (a + c);
-                if frequencies(m)?[n] < target {
-                    a = m;
-                } else {
-                    c = m;
+    // the lines: through the midpoint and through every vertex of the other dimensions
+    let mut lines = vec![b.midpoint()];
+    for v in b.vertices() {
+        if v[STIFFNESS] == lo && !lines.contains(&v) {
+            lines.push(v);
+        }
+    }
+    for line in lines {
+        let at = |s: f64| {
+            let mut p = line;
+            p[STIFFNESS] = s;
+            p
+        };
+        let frequencies = |s: f64| natural_frequencies(&apply(base, base_density, &at(s))?);
+        let (f_lo, f_hi) = (frequencies(lo)?, frequencies(hi)?);
+        for n in 0..modes.min(DOF) {
+            for k in 1..=harmonics {
+                let target = k as f64 / stroke_period;
+                if !(f_lo[n] <= target && target <= f_hi[n]) {
+                    continue;
                 }
+                let (mut a, mut c) = (lo, hi);
+                while c - a > 1e-12 * (hi - lo) {
+                    let m = 0.5 * (a + c);
+                    if frequencies(m)?[n] < target {
+                        a = m;
+                    } else {
+                        c = m;
+                    }
+                }
+                out.push(at(0.5 * (a + c)));
             }
-            out.push(at(0.5 * (a + c)));
         }
     }
     Ok(out)
@@ -681,10 +715,15 @@ mod tests {
         let f1 = natural_frequencies(&base).unwrap()[0];
         let period = 1.0 / (1.03 * f1); // the first harmonic 3 % above the nominal mode
         let points = resonant_points(&base, DENSITY_KG_M3, &b, period, 1, 1).unwrap();
-        assert_eq!(points.len(), 1);
-        let f = natural_frequencies(&apply(&base, DENSITY_KG_M3, &points[0]).unwrap()).unwrap();
-        assert!((f[0] * period - 1.0).abs() < 1e-9, "{}", f[0] * period);
-        assert!(points[0][STIFFNESS] > 1.0 && points[0][STIFFNESS] < 1.1);
+        // one on the line through the midpoint, one through each damping end (the density
+        // is known here)
+        assert_eq!(points.len(), 3);
+        assert_eq!(points[0][DAMPING], 1.25);
+        for p in &points {
+            let f = natural_frequencies(&apply(&base, DENSITY_KG_M3, p).unwrap()).unwrap();
+            assert!((f[0] * period - 1.0).abs() < 1e-9, "{}", f[0] * period);
+            assert!(p[STIFFNESS] > 1.0 && p[STIFFNESS] < 1.1);
+        }
         // a harmonic outside the box's frequency range gives none
         assert!(
             resonant_points(&base, DENSITY_KG_M3, &b, 1.0 / (1.2 * f1), 1, 1)

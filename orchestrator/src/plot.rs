@@ -438,10 +438,23 @@ pub fn sweep_figure(
             .map_err(plot_error)?;
         draw_sweep_curves(&mut chart, sweep, &pts)?;
         if with_per_stroke {
-            draw_per_stroke_curve(&mut chart, sweep, &pts)?;
+            // another set of histories: every stroke's changeover anywhere in its range
+            draw_finite_curve(
+                &mut chart,
+                (sweep, &pts),
+                per_stroke_tip,
+                RGBColor(160, 0, 160),
+                "largest |tip|, per stroke (each stroke's changeover in its range)",
+            )?;
         }
         if with_box {
-            draw_box_curve(&mut chart, sweep, &pts)?;
+            draw_finite_curve(
+                &mut chart,
+                (sweep, &pts),
+                |p| p.box_tip_bound,
+                RGBColor(140, 60, 20),
+                "largest |bound| over the structure box (largest found by search)",
+            )?;
         }
         if sweep.is_stroke_period() {
             mark_first_mode(&mut chart, f1, xr, yr)?;
@@ -492,38 +505,6 @@ fn draw_sweep_curves(
             .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 20, y)], colour));
     }
     Ok(())
-}
-
-/// The per-stroke bound's curve: another set of histories, every stroke's changeover
-/// anywhere in its range.
-fn draw_per_stroke_curve(
-    chart: &mut SweepChart,
-    sweep: &crate::sweep::SweepSpec,
-    pts: &[&crate::sweep::SweepPoint],
-) -> Result<()> {
-    // another set of histories: every stroke's changeover anywhere in its range
-    draw_finite_curve(
-        chart,
-        (sweep, pts),
-        per_stroke_tip,
-        RGBColor(160, 0, 160),
-        "largest |tip|, per stroke (each stroke's changeover in its range)",
-    )
-}
-
-/// The tip's largest |bound| over the structure box, where computed.
-fn draw_box_curve(
-    chart: &mut SweepChart,
-    sweep: &crate::sweep::SweepSpec,
-    pts: &[&crate::sweep::SweepPoint],
-) -> Result<()> {
-    draw_finite_curve(
-        chart,
-        (sweep, pts),
-        |p| p.box_tip_bound,
-        RGBColor(140, 60, 20),
-        "largest |bound| over the structure box (largest found by search)",
-    )
 }
 
 /// One curve of `value` over the points where it is finite, 2 px wide, with its legend.

@@ -185,8 +185,8 @@ pub struct Subject<'a> {
     /// The Boom as the study's settings give it: the nominal structure (every scale 1, the
     /// line at [`Subject::base_density`]).
     pub base: BoomParams,
-    /// The concrete density (kg/m³) the Boom's `line_mass` holds: the PipelineForce's
-    /// density range's midpoint.
+    /// The concrete density (kg/m³) the Boom's `line_mass` holds: the midpoint of the box's
+    /// line density range.
     pub base_density: f64,
     /// The stroke period (s).
     pub stroke_period: f64,
@@ -241,8 +241,8 @@ impl<'a> Subject<'a> {
             crate::naming::component_settings(spec, cache, PF, overrides)?,
         ))
         .map_err(|e| Error::parameters(PF, e))?;
-        let density = pf.uncertain.density;
-        let base_density = 0.5 * (density.lower + density.upper);
+        // `line_mass` holds the line range's midpoint
+        let base_density = 0.5 * (structures.line_density.0 + structures.line_density.1);
         uncertain::check(&base, base_density, &structures).map_err(Error::Model)?;
         Ok(Subject {
             spec,
@@ -311,12 +311,7 @@ impl<'a> Subject<'a> {
                 &self.run,
                 &names,
             )
-            .map_err(|e| {
-                Error::run(
-                    format!("the structure {}", uncertain::describe(&self.structures, p)),
-                    e,
-                )
-            })?;
+            .map_err(|e| self.at(p, e))?;
             // the bounds' columns in pairs, then the tip's midpoint
             let columns = |i: usize| {
                 if i == TIP_MID_REST {
@@ -342,9 +337,12 @@ impl<'a> Subject<'a> {
     fn steady(&self, p: &StructurePoint) -> Result<Steady> {
         memoized(&self.steady_memo, p, || {
             let settings = self.study_settings(p);
-            let env = crate::envelope::study_default_run(self.spec, self.cache, &settings)?;
-            let prepared = prepare(env.case(), &env.default_point())?;
-            let steady = steady_state(&prepared.boom, &prepared.stroke).map_err(Error::Model)?;
+            let steady = crate::envelope::study_default_run(self.spec, self.cache, &settings)
+                .and_then(|env| prepare(env.case(), &env.default_point()))
+                .and_then(|prepared| {
+                    steady_state(&prepared.boom, &prepared.stroke).map_err(Error::Model)
+                })
+                .map_err(|e| self.at(p, e))?;
             let mut over_stroke = [(f64::INFINITY, f64::NEG_INFINITY); DOF + 2];
             for phase in &steady.phases {
                 for (s, (mid, hw)) in over_stroke.iter_mut().zip(phase) {
@@ -364,11 +362,20 @@ impl<'a> Subject<'a> {
 
     /// The first mode of the structure `p`: its damped frequency (Hz) and damping ratio.
     pub fn first_mode(&self, p: &StructurePoint) -> Result<(f64, f64)> {
-        let q = uncertain::apply(&self.base, self.base_density, p).map_err(Error::Model)?;
+        let q = uncertain::apply(&self.base, self.base_density, p).map_err(|e| self.at(p, e))?;
         let chain = boom_model::kinematics::Chain::new(&q.length, &q.pose);
-        let structure = Structure::new(&q, &chain).map_err(Error::Model)?;
-        let mode = structure.try_modes().map_err(Error::Model)?[0];
+        let mode = Structure::new(&q, &chain)
+            .and_then(|s| s.try_modes())
+            .map_err(|e| self.at(p, e))?[0];
         Ok((mode.frequency, mode.damping))
+    }
+
+    /// The error `e` of the structure `p`, naming it.
+    fn at(&self, p: &StructurePoint, e: impl std::fmt::Display) -> Error {
+        Error::run(
+            format!("the structure {}", uncertain::describe(&self.structures, p)),
+            e,
+        )
     }
 
     /// One Monte Carlo sample of the structure `p` from rest: the PipelineForce's sample of

@@ -6,7 +6,7 @@
 use crate::error::{Error, Result};
 use crate::naming::{BOOM, PF};
 use boom_model::params::{Alpha, BoomParams, DampingModel};
-use boom_model::uncertain::{self, SearchOptions, StructureBox, StructurePoint, DAMPING, DENSITY};
+use boom_model::uncertain::{self, SearchOptions, StructureBox, StructurePoint, DENSITY};
 use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
@@ -21,7 +21,7 @@ pub fn search_options() -> SearchOptions {
 /// naming the parameter. The line's density range must be a point (the line's mass known,
 /// the density's uncertainty in the load alone) or equal the PipelineForce's density range
 /// (one concrete in line and load); where the PipelineForce's density is one value, the
-/// line's is that value (the concrete known).
+/// line's mass is as given (its range collapsed to its midpoint, which `line_mass` holds).
 pub fn structure_box(
     spec: &SystemSpec,
     cache: &FmuCache,
@@ -50,8 +50,10 @@ pub fn structure_box_of(
     let (lo, hi) = b.line_density;
     let mut b = b;
     if lo < hi && density.0 == density.1 {
-        // the load's concrete known: the line's is that concrete
-        b.line_density = density;
+        // the load's density one value (as in the budget's rows): the line's mass as given,
+        // at its range's midpoint
+        let mid = 0.5 * (lo + hi);
+        b.line_density = (mid, mid);
     } else if lo < hi && (lo, hi) != density {
         return Err(Error::Input(format!(
             "boom.line_density_lower/upper = {lo}..{hi} kg/m3 but pf.density_lower/upper = {}..{} kg/m3: one concrete fills the line and loads it; set the line's range equal to the load's, or to one value (the line's mass known)",
@@ -65,8 +67,9 @@ pub fn structure_box_of(
 /// (its line at `base_density`, kg/m³): `k[j]` scaled by the common and the joint's scale,
 /// the dampers `c[j]` (or α of C = α M, as `damping_alpha`) by the damping scale,
 /// `line_mass` by the density over `base_density`, and, where the box varies the density,
-/// the PipelineForce's density range collapsed to it. Only what differs from `base` is set;
-/// the Boom they give is [`uncertain::apply`]'s.
+/// the PipelineForce's density range collapsed to it, and the Boom's structure ranges
+/// collapsed to the structure. Only what differs from `base` is set (nothing for a known
+/// box); the Boom they give is [`uncertain::apply`]'s.
 pub fn structure_settings(
     base: &BoomParams,
     base_density: f64,
@@ -84,23 +87,23 @@ pub fn structure_settings(
             set(BOOM, format!("k[{}]", j + 1), q.stiffness[j]);
         }
     }
-    if p[DAMPING] != 1.0 {
-        match q.damping_model {
-            DampingModel::Joints => {
-                for j in 1..7 {
+    match q.damping_model {
+        DampingModel::Joints => {
+            for j in 1..7 {
+                if q.damping[j] != base.damping[j] {
                     set(BOOM, format!("c[{}]", j + 1), q.damping[j]);
                 }
             }
-            // apply resolved the nominal α (a first-mode ratio's) and scaled it
-            DampingModel::MassProportional(Alpha::Given(alpha)) => {
-                set(BOOM, "damping_ratio_target".into(), 0.0);
-                set(BOOM, "damping_alpha".into(), alpha);
-            }
-            // apply keeps a ratio only unscaled; the Boom it gives, said as a setting
-            DampingModel::MassProportional(Alpha::FirstModeRatio(ratio)) => {
-                set(BOOM, "damping_ratio_target".into(), ratio);
-            }
         }
+        // apply froze α (a first-mode ratio's, scaled): the FMU must not resolve the ratio
+        // again at this structure
+        DampingModel::MassProportional(Alpha::Given(alpha))
+            if q.damping_model != base.damping_model =>
+        {
+            set(BOOM, "damping_ratio_target".into(), 0.0);
+            set(BOOM, "damping_alpha".into(), alpha);
+        }
+        DampingModel::MassProportional(_) => {}
     }
     if q.line_mass != base.line_mass {
         set(BOOM, "line_mass".into(), q.line_mass);
@@ -109,7 +112,23 @@ pub fn structure_settings(
         set(PF, "density_lower".into(), p[DENSITY]);
         set(PF, "density_upper".into(), p[DENSITY]);
     }
+    if !structures.free().is_empty() {
+        // the Boom of this structure is one structure: its ranges points (its own check at
+        // initialisation then checks this boom, not the box around a scaled one)
+        for i in 0..uncertain::DIMENSIONS {
+            let value = if i == DENSITY { p[DENSITY] } else { 1.0 };
+            for end in ["lower", "upper"] {
+                set(BOOM, StructureBox::parameter(i, end), value);
+            }
+        }
+    }
     out
+}
+
+/// True if `b` is the shipped box (the Boom's start values: the typical ranges).
+pub fn is_shipped(b: &StructureBox) -> bool {
+    StructureBox::from_parameters(&model_params::Starts(boom_model::starts::STARTS)).as_ref()
+        == Ok(b)
 }
 
 /// The box's free ranges, as the report says them (`stiffness_scale 0.9–1.1, …`).

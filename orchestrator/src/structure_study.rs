@@ -1,6 +1,6 @@
 //! The study's bound over an uncertain boom: the Boom's structure ranges read from its
 //! parameters, every quantity's bound searched over them ([`crate::structure::Subject`]),
-//! the worst structures' bounds attained through the FMU, Monte Carlo samples each with
+//! the worst structures' upper bounds from rest attained through the FMU, Monte Carlo samples each with
 //! its own structure and load, the bands of stroke rates to avoid; `structure.csv` and the
 //! report's text.
 //!
@@ -118,9 +118,26 @@ pub struct StructureFindings {
 }
 
 impl StructureFindings {
-    /// True if every worst structure's bound was attained and every sample lies inside.
+    /// True if every worst structure's upper bound from rest was attained, every sample lies
+    /// inside and every rotation bound from rest over the box is within the validity limit
+    /// (as the nominal study's validity check; in steady pumping it is reported).
     pub fn passed(&self) -> bool {
-        self.attained.iter().all(Attained::passed) && self.containment.outside == 0
+        self.attained.iter().all(Attained::passed)
+            && self.containment.outside == 0
+            && self.largest_rotation(Regime::Rest).0 <= self.validity_limit
+    }
+
+    /// The largest |rotation bound| of rods 2..7 over the box in `regime` (deg) and its rod
+    /// (0 and "" where the regime was not computed).
+    pub fn largest_rotation(&self, regime: Regime) -> (f64, &str) {
+        self.rows
+            .iter()
+            .filter(|r| r.quantity.regime == regime && r.quantity.name.starts_with("theta"))
+            .map(|r| {
+                let (lo, hi) = r.bound();
+                (lo.abs().max(hi.abs()), r.quantity.name.as_str())
+            })
+            .fold((0.0, ""), |a, b| if b.0 > a.0 { b } else { a })
     }
 
     /// The row of `name` in `regime`.
@@ -385,8 +402,15 @@ fn method(o: &SearchOptions) -> String {
     )
 }
 
-/// Where the shipped ranges come from, as the report says it.
-const TYPICAL: &str = "the shipped ranges are typical, not measured for this boom: joint stiffness ±10 % (hydraulic cylinders' stiffness varies with oil and hose), damping ×0.5–2, the line's concrete the PipelineForce's density range";
+/// Where the box's ranges come from, as the report says it: the shipped ranges are typical,
+/// not measured; others are the study's own.
+fn provenance(b: &StructureBox) -> &'static str {
+    if crate::structure_box::is_shipped(b) {
+        "the shipped ranges, typical, not measured for this boom: joint stiffness ±10 % (hydraulic cylinders' stiffness varies with oil and hose), damping ×0.5–2, the line's concrete the PipelineForce's density range"
+    } else {
+        "the ranges as set for this study (not the shipped typical ones)"
+    }
+}
 
 /// The Result section's line: the tip's bound over the box beside the nominal structure's.
 pub fn result_md(
@@ -404,19 +428,49 @@ pub fn result_md(
         ),
         _ => String::new(),
     };
+    // the box's loads have one density each, the nominal one the whole range: the larger
+    // bound covers both
+    let cover_rest = [lo, hi, nominal_rest.0, nominal_rest.1]
+        .iter()
+        .fold(0.0f64, |a, x| a.max(x.abs()));
+    let cover_steady = match (f.row("tip", Regime::Steady), nominal_steady) {
+        (Some(r), Some(n)) => format!(
+            ", ≤ {:.4} m in steady pumping",
+            n.max(r.bound().0.abs()).max(r.bound().1.abs())
+        ),
+        _ => String::new(),
+    };
+    let (rest_rotation, _) = f.largest_rotation(Regime::Rest);
     format!(
-        "- Over the structure box: **{}** — {}; tip in [{lo:.4}, {hi:.4}] m from rest (nominal structure [{:.4}, {:.4}] m){steady}. Over the load exact; over the structure the largest found by search, not a proof ({TYPICAL}; the section below). The worst structures' bounds attained through the FMU (largest relative error {:.1e}); {} samples, each its own structure and load, {} points outside.\n",
+        "- Over the structure box: **{}** — {}; tip in [{lo:.4}, {hi:.4}] m from rest (nominal structure [{:.4}, {:.4}] m){steady}. Over the load exact; over the structure the largest found by search, not a proof ({}; the section below). In the box one density moves the line and the load, in the nominal study the load keeps the whole density range: neither bound need exceed the other, and together |tip| ≤ {cover_rest:.4} m from rest{cover_steady}. The upper bound from rest of the tip and every rod at its worst structure attained through the FMU (largest relative error {:.1e}); {} samples from rest, each its own structure and load, {} points outside; largest rotation bound over the box {rest_rotation:.2}° from rest against ±{}°{}.\n",
         if f.passed() { "PASS" } else { "FAIL" },
         describe_box(&f.structures),
         nominal_rest.0,
         nominal_rest.1,
+        provenance(&f.structures),
         f.attained
             .iter()
             .map(|a| a.attained.relative_error)
             .fold(0.0, f64::max),
         f.containment.samples,
         f.containment.outside,
+        f.validity_limit,
+        match f.largest_rotation(Regime::Steady) {
+            (x, rod) if x > f.validity_limit => format!(
+                ", {x:.2}° in steady pumping ({rod}: OUTSIDE the validity limit for some boom of the box)"
+            ),
+            (_, "") => String::new(),
+            (x, _) => format!(", {x:.2}° in steady pumping"),
+        },
     )
+}
+
+/// The nominal structure in the coordinates of `b`: every scale 1, the line at the box's
+/// line density midpoint.
+fn nominal_point(b: &StructureBox) -> uncertain::StructurePoint {
+    let mut p = [1.0; uncertain::DIMENSIONS];
+    p[DENSITY] = 0.5 * (b.line_density.0 + b.line_density.1);
+    p
 }
 
 /// The budget's table over the box: the tip's midpoint over the box, its bound over each
@@ -448,18 +502,8 @@ pub fn alone_md(f: &StructureFindings) -> String {
 /// The largest rotation bound over the box against the validity limit, from rest and in
 /// steady pumping.
 fn validity_md(f: &StructureFindings) -> String {
-    let largest = |regime: Regime| {
-        f.rows
-            .iter()
-            .filter(|r| r.quantity.regime == regime && r.quantity.name.starts_with("theta"))
-            .map(|r| {
-                let (lo, hi) = r.bound();
-                (lo.abs().max(hi.abs()), r.quantity.name.as_str())
-            })
-            .fold((0.0, ""), |a, b| if b.0 > a.0 { b } else { a })
-    };
     let said = |regime: Regime, what: &str| {
-        let (x, name) = largest(regime);
+        let (x, name) = f.largest_rotation(regime);
         format!(
             "{what} {x:.3}° ({name}, {})",
             if x <= f.validity_limit {
@@ -498,7 +542,7 @@ pub fn steady_md(f: &StructureFindings) -> String {
         .expect("the tip in steady pumping")
         .bound();
     format!(
-        "Over the structure box ({}; typical ranges, the section below): tip in [{:.4}, {:.4}] m, rods 2..7 at most {} deg — the largest found by search, not a proof.\n",
+        "Over the structure box ({}; the section below): tip in [{:.4}, {:.4}] m, rods 2..7 at most {} deg — the largest found by search, not a proof.\n",
         describe_box(&f.structures),
         tip.0,
         tip.1,
@@ -523,11 +567,16 @@ pub fn summary(f: &StructureFindings) -> String {
         })
         .unwrap_or_default();
     format!(
-        " over the structure box ({}; typical, not measured; largest found by search, not a proof) tip in [{:.4}, {:.4}] m from rest{steady}, {} {} (attained through the FMU, {} samples with their own structures, {} outside);",
+        " over the structure box ({}; {}; largest found by search, not a proof) tip in [{:.4}, {:.4}] m from rest{steady}, largest rotation bound {:.2}° from rest{}, structure check {} (upper bounds from rest attained through the FMU, {} samples with their own structures, {} outside);",
         describe_box(&f.structures),
+        if crate::structure_box::is_shipped(&f.structures) { "typical, not measured" } else { "as set" },
         rest.0,
         rest.1,
-        "structure check",
+        f.largest_rotation(Regime::Rest).0,
+        match f.largest_rotation(Regime::Steady) {
+            (_, "") => String::new(),
+            (x, _) => format!(" and {x:.2}° in steady pumping (of ±{}°)", f.validity_limit),
+        },
         if f.passed() { "PASS" } else { "FAIL" },
         f.containment.samples,
         f.containment.outside,
@@ -562,10 +611,14 @@ pub fn bands_md(f: &StructureFindings) -> String {
 /// samples, the bands of every mode and harmonic, the cost.
 pub fn section_md(f: &StructureFindings) -> String {
     let mut s = format!(
-        "The boom's own parameters are uncertain too (the paper's m^I, k^I, c^I beside its f^I): {}; {TYPICAL}. For each structure the bound over the load is exact, as above; over the box the bound of each quantity is the largest found by a search — {} (a vertex misses a mode's interior peak) — **the largest found by this search, not a proof**. Every value is reached by a named structure and its worst load: an inner bound of the true maximum. The line's density moves the line's mass and the load together (one concrete): at each structure the PipelineForce's density range is collapsed to that structure's density.\n\n",
+        "The boom's own parameters are uncertain too (the paper's m^I, k^I, c^I beside its f^I): {}; {}. For each structure the bound over the load is exact, as above; over the box the bound of each quantity is the largest found by a search — {} (a vertex misses a mode's interior peak) — **the largest found by this search, not a proof**. Every value is reached by a named structure and its worst load: an inner bound of the true maximum. The line's density moves the line's mass and the load together (one concrete): at each structure the PipelineForce's density range is collapsed to that structure's density.\n\n",
         describe_box(&f.structures),
+        provenance(&f.structures),
         method(&f.options),
     );
+    if !f.structures.contains(&nominal_point(&f.structures)) {
+        s.push_str("The nominal structure (every scale 1: the Boom's own stiffness and damping, on which the study's bound, modes and budget are computed) lies outside this box.\n\n");
+    }
     s.push_str("| quantity | over the box: lower | upper | worst upper at | its first mode | evaluations (lower + upper) |\n|---|---|---|---|---|---|\n");
     for r in &f.rows {
         let regime = match r.quantity.regime {
@@ -586,7 +639,7 @@ pub fn section_md(f: &StructureFindings) -> String {
     }
     s.push_str(&validity_md(f));
     s.push_str(&format!(
-        "\nAttained: for the tip and every rod, the worst structure from rest, its bounds run through the FMUs and the admissible load history that reaches its upper bound, run through the Boom FMU of that structure: {}. Monte Carlo over the box: {} samples from rest, each its own structure (a Latin hypercube of the box) and its own load sample, {} points of every quantity outside the bounds over the box (largest reach {:.3} of the half-range).\n\n",
+        "\nAttained: for the tip and every rod, the structure of the largest upper bound from rest, its bounds run through the FMUs and the admissible load history that reaches that upper bound, run through the Boom FMU of that structure (the lower bounds and steady pumping are not replayed): {}. Monte Carlo over the box: {} samples from rest, each its own structure (a Latin hypercube of the box) and its own load sample, {} points of every quantity outside the bounds over the box (largest reach {:.3} of the half-range).\n\n",
         f.attained
             .iter()
             .map(|a| format!(
@@ -603,7 +656,7 @@ pub fn section_md(f: &StructureFindings) -> String {
         f.containment.outside,
         f.containment.largest_reach,
     ));
-    s.push_str("Stroke rates at which a harmonic meets a mode somewhere in the box (exact over the stiffness scales, at the vertices; the density is searched):\n\n| mode | harmonic | strokes per minute over the box | nominal structure |\n|---|---|---|---|\n");
+    s.push_str("Stroke rates at which a harmonic meets a mode somewhere in the box (each mode's frequency range over the box's vertices: exact over the stiffness scales, in which every natural frequency is monotone; where the line's density varies too, an estimate):\n\n| mode | harmonic | strokes per minute over the box | nominal structure |\n|---|---|---|---|\n");
     for b in &f.bands {
         s.push_str(&format!(
             "| {} | {} | {:.2}–{:.2} | {:.2} |\n",

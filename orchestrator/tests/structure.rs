@@ -93,6 +93,38 @@ fn a_structures_settings_make_the_boom_of_that_structure_and_the_known_one_is_th
     settings.extend(r.settings(&p));
     let boom = orchestrator::worst_case::boom_params(&spec, &cache, &settings).unwrap();
     assert_eq!(boom, apply(&r.base, 2400.0, &p).unwrap());
+    // the dampers are physical: off the nominal structure α is the nominal one (scaled),
+    // also at a damping scale of exactly 1 (no jump in the objective there)
+    let mut stiffer = typical().midpoint();
+    (stiffer[STIFFNESS], stiffer[DAMPING]) = (1.05, 1.0);
+    let nominal_alpha = boom_model::structure::Structure::new(
+        &r.base,
+        &boom_model::kinematics::Chain::new(&r.base.length, &r.base.pose),
+    )
+    .unwrap()
+    .mass_damping_alpha;
+    assert_eq!(
+        apply(&r.base, 2400.0, &stiffer).unwrap().damping_model,
+        boom_model::params::DampingModel::MassProportional(boom_model::params::Alpha::Given(
+            nominal_alpha
+        ))
+    );
+    let mut settings = ratio.clone();
+    settings.extend(r.settings(&stiffer));
+    let boom = orchestrator::worst_case::boom_params(&spec, &cache, &settings).unwrap();
+    assert_eq!(boom, apply(&r.base, 2400.0, &stiffer).unwrap());
+    // a structure's Boom is one structure: its ranges collapsed (the FMU checks that boom,
+    // not a box around it)
+    for (name, value) in [
+        ("stiffness_scale_lower", "1"),
+        ("damping_scale_upper", "1"),
+        ("line_density_lower", "2437.5"),
+    ] {
+        assert!(
+            s.settings(&p).contains(&Setting::new("boom", name, value)),
+            "{name}"
+        );
+    }
     // the nominal structure sets nothing, and its bounds are the study's bounds run's
     let known = Subject::new(
         &spec,
@@ -128,6 +160,13 @@ fn a_structures_settings_make_the_boom_of_that_structure_and_the_known_one_is_th
         .map(|r| r[hi])
         .fold(f64::NEG_INFINITY, f64::max);
     assert_eq!(b.rest[14], (lower, upper));
+    // and in steady pumping the study's own steady state (the budget's), to the bit
+    let env = orchestrator::envelope::study_default_run(&spec, &cache, &overrides).unwrap();
+    let study_steady = orchestrator::budget::steady_of(&env).unwrap().unwrap();
+    assert_eq!(
+        b.steady[6].0.abs().max(b.steady[6].1),
+        study_steady.tip_bound
+    );
     // physical: the default boom's first mode, tip bounds of the study's size
     assert!((b.first_mode.0 - 0.2475).abs() < 5e-4, "{:?}", b.first_mode);
     assert!(
@@ -136,10 +175,28 @@ fn a_structures_settings_make_the_boom_of_that_structure_and_the_known_one_is_th
     );
 }
 /// The dense grid: 41 stiffness × 21 damping scales at each end and the middle of the
-/// density range, and the structures that put a mode on a harmonic.
+/// density range, the structures that put a mode on a harmonic, and points near them.
 fn grid(s: &Subject) -> Vec<StructurePoint> {
     let b = &s.structures;
-    let mut points: Vec<StructurePoint> = s.candidates().unwrap();
+    let candidates = s.candidates().unwrap();
+    let mut points: Vec<StructurePoint> = candidates.clone();
+    // near each mode-on-harmonic structure: its stiffness moved by 0.1 %, 0.25 % and 0.5 %
+    // of the range either way (the resonance's half-power width is about 7 % of it), at
+    // the damping's ends and middle and the density's
+    let width = b.stiffness_scale.1 - b.stiffness_scale.0;
+    for c in &candidates {
+        for offset in [-0.005, -0.0025, -0.001, 0.001, 0.0025, 0.005] {
+            for damping in [b.damping_scale.0, 1.0, b.damping_scale.1] {
+                for density in [b.line_density.0, 2400.0, b.line_density.1] {
+                    let mut p = *c;
+                    p[STIFFNESS] = (c[STIFFNESS] + offset * width)
+                        .clamp(b.stiffness_scale.0, b.stiffness_scale.1);
+                    (p[DAMPING], p[DENSITY]) = (damping, density);
+                    points.push(p);
+                }
+            }
+        }
+    }
     for density in [
         b.line_density.0,
         0.5 * (b.line_density.0 + b.line_density.1),
@@ -317,22 +374,36 @@ fn widening_the_stiffness_range_widens_the_resonance_band() {
     );
 }
 
+/// The shipped system with the stroke on the nominal first mode (its stroke period 1/f₁),
+/// and that mode (Hz, damping ratio).
+fn resonant_system() -> (SystemSpec, FmuCache, Vec<Setting>, (f64, f64)) {
+    let (spec, cache, mut overrides) = system();
+    let known = StructureBox::known(2400.0);
+    let mode = Subject::new(
+        &spec,
+        &cache,
+        &overrides,
+        default_run(&spec, None, None),
+        known.clone(),
+    )
+    .unwrap()
+    .first_mode(&known.midpoint())
+    .unwrap();
+    overrides.push(Setting::new(
+        "pf",
+        "stroke_period",
+        (1.0 / mode.0).to_string(),
+    ));
+    (spec, cache, overrides, mode)
+}
+
 #[test]
 fn at_the_resonant_stroke_rate_the_damping_range_alone_gives_its_lower_ends_bound() {
     // in steady pumping with the first mode on the stroke, less damping a larger response:
     // over the damping range alone the bound is that of the range's lower end
-    let (spec, cache, mut overrides) = system();
+    let (spec, cache, overrides, nominal) = resonant_system();
     let run = default_run(&spec, None, None);
     let known = StructureBox::known(2400.0);
-    let nominal = Subject::new(&spec, &cache, &overrides, run.clone(), known.clone())
-        .unwrap()
-        .first_mode(&known.midpoint())
-        .unwrap();
-    overrides.push(Setting::new(
-        "pf",
-        "stroke_period",
-        (1.0 / nominal.0).to_string(),
-    ));
     let damping = StructureBox {
         damping_scale: (0.5, 2.0),
         ..known
@@ -480,5 +551,44 @@ fn the_envelopes_search_over_the_box_at_the_default_pose_meets_the_studys() {
     eprintln!(
         "default pose over the box: tip {:.4} m (study {study_tip:.4}, nominal {:.4}), rotation {:.3} deg (study {study_rotation:.3}, nominal {:.3}), {} structures",
         over_box.tip_bound, r.tip_bound, over_box.max_rotation, r.max_rotation, over_box.evaluations
+    );
+}
+
+#[test]
+fn at_the_resonant_stroke_rate_the_search_reaches_the_grid_near_the_mode_on_harmonic_structures() {
+    // the stroke on the nominal first mode: inside the box a structure puts a mode on a
+    // harmonic (the default stroke rate has none), the steady response peaks sharply there,
+    // and the grid holds points near those structures
+    let (spec, cache, overrides, (f1, _)) = resonant_system();
+    let run = default_run(&spec, None, None);
+    let s = Subject::new(&spec, &cache, &overrides, run, typical()).unwrap();
+    assert!(!s.candidates().unwrap().is_empty());
+    let steady: Vec<Objective> = searched_quantities()
+        .iter()
+        .filter(|q| q.regime == Regime::Steady)
+        .flat_map(|q| [q.objective(false), q.objective(true)])
+        .collect();
+    let outcomes = s.search_many(&search_options(), &steady, 2).unwrap();
+    let points = grid(&s);
+    assert!(points.len() > 2583, "{}", points.len());
+    use rayon::prelude::*;
+    for (f, outcome) in steady.iter().zip(&outcomes) {
+        let grid = points
+            .par_iter()
+            .map(|p| s.value(p, f).unwrap())
+            .reduce(|| f64::NEG_INFINITY, f64::max);
+        assert!(
+            outcome.value >= grid - 1e-3 * grid.abs(),
+            "{f:?}: the search's {} against the grid's {grid}",
+            outcome.value
+        );
+        assert!(outcome.evaluations() < points.len());
+    }
+    eprintln!(
+        "at {:.3} strokes/min: tip in steady pumping over the box up to {:.4} m; {} grid points, {:?} structures for the searches",
+        60.0 * f1,
+        outcomes[13].value,
+        points.len(),
+        s.evaluations()
     );
 }

@@ -371,7 +371,7 @@ fn sweep_writes_the_resonance_chart() {
     let mut lines = csv.lines();
     assert_eq!(
         lines.next().unwrap(),
-        "pf.stroke_period,strokes_per_minute,tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m,per_stroke_tip_lower_m,per_stroke_tip_upper_m,near_harmonic"
+        "pf.stroke_period,strokes_per_minute,tip_half_width_m,tip_mid_amplitude_m,tip_bound_m,rod_half_width_deg,valid,physical_tip_half_width_m,physical_tip_bound_m,per_stroke_tip_lower_m,per_stroke_tip_upper_m,near_harmonic,box_tip_bound_m,box_max_rotation_deg"
     );
     let rows: Vec<Vec<f64>> = lines
         .map(|l| {
@@ -443,6 +443,44 @@ fn sweep_writes_the_resonance_chart() {
         );
     }
     assert!(report.contains("14.8 strokes per minute"), "{report}");
+    // over the shipped structure box (damping ×0.5 among it): above the nominal bound at
+    // every value, and largest where a boom of the box has its first mode on the stroke
+    // (the band 14.0–15.6 strokes per minute: stroke periods 3.84–4.28 s)
+    for r in &rows {
+        assert!(r[12] >= r[4] && r[13] > 0.0, "{r:?}");
+    }
+    let box_peak = rows
+        .iter()
+        .fold(&rows[0], |a, r| if r[12] > a[12] { r } else { a });
+    assert!(
+        box_peak[0] > 3.84 && box_peak[0] < 4.28,
+        "box peak at {box_peak:?}"
+    );
+    assert!(
+        report.contains("## Over an uncertain structure")
+            && report.contains("the rates to avoid at this pose are bands, not values: 7.0–7.8 strokes per minute (harmonic 2; nominal structure 7.4); 14.0–15.6 strokes per minute"),
+        "{report}"
+    );
+    // structure.csv: what it rests on, then every quantity's two sides
+    let structure = std::fs::read_to_string(out.join("structure.csv")).unwrap();
+    let lines: Vec<&str> = structure.lines().collect();
+    assert!(
+        lines[0].starts_with("# The bound over the structure box")
+            && lines[0].ends_with("not a proof")
+    );
+    assert_eq!(lines.len(), 2 + 2 * 20, "{structure}");
+    let tip_rest_upper: Vec<&str> = lines
+        .iter()
+        .find(|l| l.starts_with("tip,from_rest,m,upper,"))
+        .unwrap()
+        .split(',')
+        .collect();
+    // the tip's worst from rest: the soft, lightly damped end of the box
+    assert_eq!(
+        (tip_rest_upper[5], tip_rest_upper[12]),
+        ("0.9", "0.5"),
+        "{structure}"
+    );
 }
 
 #[test]

@@ -46,8 +46,8 @@ pub fn search(
     nominal: &Prepared,
     structures: &StructureBox,
 ) -> std::result::Result<OverBox, String> {
-    let density = nominal.pf.uncertain.density;
-    let base_density = 0.5 * (density.lower + density.upper);
+    // `line_mass` holds the line range's midpoint
+    let base_density = 0.5 * (structures.line_density.0 + structures.line_density.1);
     let base = &nominal.boom;
     uncertain::check(base, base_density, structures)?;
     let memo: RefCell<HashMap<[u64; uncertain::DIMENSIONS], Values>> = RefCell::default();
