@@ -664,7 +664,7 @@ pub fn section_md(f: &StructureFindings) -> String {
         ));
     }
     s.push_str(&format!(
-        "\nCost: {} bounds runs from rest and {} steady states, {:.2} s in all. `structure.csv` gives every quantity's worst structures.\n",
+        "\nCost: {} bounds runs from rest and {} steady states (wall time {:.2} s). `structure.csv` gives every quantity's worst structures.\n",
         f.evaluations.0, f.evaluations.1, f.seconds
     ));
     s

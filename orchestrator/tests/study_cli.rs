@@ -501,8 +501,9 @@ fn the_paper_literal_set_reproduces_the_first_version_and_fails_validity() {
     ]);
     let stderr = String::from_utf8_lossy(&o.stderr);
     assert!(!o.status.success());
+    // over the structure box it is outside the linear range too
     assert!(
-        stderr.contains("study check failed (linear validity)"),
+        stderr.contains("study check failed (linear validity, structure box)"),
         "{stderr}"
     );
     let stdout = String::from_utf8_lossy(&o.stdout);
