@@ -397,8 +397,8 @@ fn structure_md(b: &StructureBox, p: &uncertain::StructurePoint) -> String {
 /// The search's method with its options, as the report and `structure.csv` say it.
 fn method(o: &SearchOptions) -> String {
     format!(
-        "every vertex of the box, the structures that put one of the first three modes on one of the first four stroke harmonics, {} Latin-hypercube points, then a pattern search from the {} best points with steps from {} down to {} of each range, a move counting if it raises the value by more than {} of it",
-        o.lhs, o.starts, o.first_step, o.resolution, o.tolerance
+        "every vertex of the box, the structures that put one of the first three modes on one of the first four stroke harmonics (interior peaks a vertex misses), {} Latin-hypercube points, then a pattern search from the {} best points with steps from {} % down to {} % of each range, a move counting if it raises the value by more than {} %",
+        o.lhs, o.starts, 100.0 * o.first_step, 100.0 * o.resolution, 100.0 * o.tolerance
     )
 }
 
@@ -611,7 +611,7 @@ pub fn bands_md(f: &StructureFindings) -> String {
 /// samples, the bands of every mode and harmonic, the cost.
 pub fn section_md(f: &StructureFindings) -> String {
     let mut s = format!(
-        "The boom's own parameters are uncertain too (the paper's m^I, k^I, c^I beside its f^I): {}; {}. For each structure the bound over the load is exact, as above; over the box the bound of each quantity is the largest found by a search — {} (a vertex misses a mode's interior peak) — **the largest found by this search, not a proof**. Every value is reached by a named structure and its worst load: an inner bound of the true maximum. The line's density moves the line's mass and the load together (one concrete): at each structure the PipelineForce's density range is collapsed to that structure's density.\n\n",
+        "The boom's own parameters are uncertain too (the paper's m^I, k^I, c^I beside its f^I): {}; {}. For each structure the bound over the load is exact, as above; over the box the bound of each quantity is the largest found by a search — {} — **the largest found by this search, not a proof**. Every value is reached by a named structure and its worst load: an inner bound of the true maximum. The line's density moves the line's mass and the load together (one concrete): at each structure the PipelineForce's density range is collapsed to that structure's density.\n\n",
         describe_box(&f.structures),
         provenance(&f.structures),
         method(&f.options),
