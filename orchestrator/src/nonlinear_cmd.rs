@@ -11,14 +11,10 @@
 //! atomically.
 
 use crate::error::{Error, Result};
-use crate::naming::component_settings;
-use crate::naming::PF;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::BENDS;
 use cosim::fmu_cache::FmuCache;
 use cosim::system::open_system;
-use model_params::Named;
-use pipeline_force_model::params::PipelineParams;
 use pipeline_force_model::table::ForceTable;
 use std::path::{Path, PathBuf};
 
@@ -77,9 +73,7 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     let mut cache = FmuCache::default();
     cache.preload(spec)?;
     let boom = crate::worst_case::boom_params(spec, &cache, &overrides)?;
-    let pf =
-        PipelineParams::from_parameters(&Named(component_settings(spec, &cache, PF, &overrides)?))
-            .map_err(|e| Error::parameters(PF, e))?;
+    let pf = crate::worst_case::pf_params(spec, &cache, &overrides)?;
     let chain = NonlinearChain::new(&boom).map_err(Error::Model)?;
     let (times, magnitudes) = read_table(&args.force_table)?;
     let elevation = boom_model::kinematics::Chain::new(&boom.length, &boom.pose).section_angles();

@@ -18,7 +18,6 @@
 
 use crate::envelope::evaluate::prepare;
 use crate::error::{Error, Result};
-use crate::naming::PF;
 use crate::structure_box::structure_settings;
 use crate::study::{column, deterministic_run, quantities, run_once};
 use boom_model::params::BoomParams;
@@ -32,7 +31,6 @@ use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
-use pipeline_force_model::params::PipelineParams;
 use std::collections::HashMap;
 use std::sync::Mutex;
 
@@ -237,10 +235,7 @@ impl<'a> Subject<'a> {
         structures: StructureBox,
     ) -> Result<Subject<'a>> {
         let base = crate::worst_case::boom_params(spec, cache, overrides)?;
-        let pf = PipelineParams::from_parameters(&model_params::Named(
-            crate::naming::component_settings(spec, cache, PF, overrides)?,
-        ))
-        .map_err(|e| Error::parameters(PF, e))?;
+        let pf = crate::worst_case::pf_params(spec, cache, overrides)?;
         // `line_mass` holds the line range's midpoint
         let base_density = 0.5 * (structures.line_density.0 + structures.line_density.1);
         uncertain::check(&base, base_density, &structures).map_err(Error::Model)?;

@@ -704,10 +704,7 @@ fn per_stroke(
     let Some(varying) = varying else {
         return Ok(Err("not computed (--per-stroke none)".into()));
     };
-    let pf = pipeline_force_model::params::PipelineParams::from_parameters(&model_params::Named(
-        crate::naming::component_settings(spec, cache, PF, overrides)?,
-    ))
-    .map_err(|e| Error::parameters(PF, e))?;
+    let pf = crate::worst_case::pf_params(spec, cache, overrides)?;
     if let Some(why) = Setup::not_applicable(&pf) {
         return Ok(Err(why));
     }

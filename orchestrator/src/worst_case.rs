@@ -17,7 +17,7 @@
 
 use crate::error::{Error, Result};
 use crate::naming::{component_settings, Naming};
-use crate::naming::{BOOM, BOUNDS_ENABLED, DIR_X, DIR_Z, F_MID, F_RAD};
+use crate::naming::{BOOM, BOUNDS_ENABLED, DIR_X, DIR_Z, F_MID, F_RAD, PF};
 use crate::study::column;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::params::BoomParams;
@@ -118,6 +118,17 @@ pub fn boom_params(
 ) -> Result<BoomParams> {
     let settings = component_settings(spec, cache, BOOM, overrides)?;
     BoomParams::from_parameters(&Named(settings)).map_err(|e| Error::parameters(BOOM, e))
+}
+
+/// The PipelineForce parameters a system run gives the `pf` component.
+pub fn pf_params(
+    spec: &SystemSpec,
+    cache: &FmuCache,
+    overrides: &[Setting],
+) -> Result<pipeline_force_model::params::PipelineParams> {
+    let settings = component_settings(spec, cache, PF, overrides)?;
+    pipeline_force_model::params::PipelineParams::from_parameters(&Named(settings))
+        .map_err(|e| Error::parameters(PF, e))
 }
 
 /// A bounds-run column by name.

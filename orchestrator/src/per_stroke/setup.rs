@@ -3,8 +3,6 @@
 //! sequence ([`StrokeChoice`]).
 
 use crate::error::{Error, Result};
-use crate::naming::component_settings;
-use crate::naming::PF;
 use crate::worst_case::boom_params;
 use boom_model::impulse::held_response;
 use boom_model::kinematics::Chain;
@@ -13,7 +11,6 @@ use boom_model::{BENDS, DOF};
 use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
-use model_params::Named;
 use pipeline_force_model::params::{ForceModel, PipelineParams};
 
 /// The parameters that vary per stroke by default (`--per-stroke`).
@@ -169,11 +166,11 @@ impl Setup {
         varying: Varying,
     ) -> Result<Setup> {
         let boom = boom_params(spec, cache, overrides)?;
-        let pf = PipelineParams::from_parameters(&Named(component_settings(
-            spec, cache, PF, overrides,
-        )?))
-        .map_err(|e| Error::parameters(PF, e))?;
-        Setup::new(boom, pf, varying)
+        Setup::new(
+            boom,
+            crate::worst_case::pf_params(spec, cache, overrides)?,
+            varying,
+        )
     }
 
     /// The output responses h(j), j = 1..=count, to the load shape l (the PipelineForce's
