@@ -261,7 +261,15 @@ fn stroke_load(
 
 /// The steady pumping at `point` (the start-up only with `with_startup`).
 pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointResult> {
-    let prepared = prepare(case, point)?;
+    evaluate_prepared(case, &prepare(case, point)?, with_startup)
+}
+
+/// [`evaluate`] of a point already prepared.
+pub fn evaluate_prepared(
+    case: &Case,
+    prepared: &Prepared,
+    with_startup: bool,
+) -> Result<PointResult> {
     let (boom, chain) = (&prepared.boom, &prepared.chain);
     let p = points(chain.length(), chain.elevation());
     let tip = [p[JOINTS][0], case.base_height + p[JOINTS][1]];
@@ -312,7 +320,7 @@ pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointR
         },
         startup_tip_bound: if with_startup {
             Some(
-                march(&prepared, case.startup)?
+                march(prepared, case.startup)?
                     .iter()
                     .map(|o| o.tip_lower.abs().max(o.tip_upper.abs()))
                     .fold(0.0, f64::max),

@@ -4,7 +4,9 @@
 //! structure's steady state computed as the point's own with that structure's settings
 //! ([`crate::structure_box::structure_settings`]).
 
-use super::evaluate::{prepare, Case, OverBox, Point, PointResult, Prepared, Status};
+use super::evaluate::{
+    evaluate_prepared, prepare, Case, OverBox, Point, PointResult, Prepared, Status,
+};
 use crate::error::{Error, Result};
 use boom_model::steady::steady_state;
 use boom_model::uncertain::{self, StructureBox, StructurePoint};
@@ -16,14 +18,15 @@ use std::collections::HashMap;
 /// structure box, over it: a point where some structure of the box cannot be (a vertex
 /// that does not hold the pose, a mode left undamped) is refused, naming it.
 pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointResult> {
-    let r = super::evaluate::evaluate(case, point, with_startup)?;
+    let prepared = prepare(case, point)?;
+    let r = evaluate_prepared(case, &prepared, with_startup)?;
     let Some(structures) = &case.structure else {
         return Ok(r);
     };
     if r.status != Status::Ok {
         return Ok(r);
     }
-    match search(case, point, &prepare(case, point)?, structures) {
+    match search(case, point, &prepared, structures) {
         Ok(o) => Ok(PointResult {
             over_box: Some(o),
             ..r
