@@ -75,6 +75,19 @@ impl StructureBox {
         r
     }
 
+    /// This box with dimension `i`'s range (in the order of a [`StructurePoint`]) set to
+    /// `range`.
+    pub fn with_range(&self, i: usize, range: Range) -> StructureBox {
+        let mut b = self.clone();
+        match i {
+            STIFFNESS => b.stiffness_scale = range,
+            DAMPING => b.damping_scale = range,
+            DENSITY => b.line_density = range,
+            j => b.k_scale[j - 1] = range,
+        }
+        b
+    }
+
     /// The names of the dimensions, as a report says them (`stiffness_scale`,
     /// `k_scale[2]` … `k_scale[7]`, `damping_scale`, `line_density`).
     pub fn names() -> [String; DIMENSIONS] {

@@ -90,10 +90,15 @@ pub struct Objective {
 impl Objective {
     /// The objective's value for a structure's bounds: the upper bound, or minus the lower.
     pub fn of(&self, b: &StructureBounds) -> f64 {
-        let (lo, hi) = match self.regime {
+        self.side(match self.regime {
             Regime::Rest => b.rest[self.index],
             Regime::Steady => b.steady[self.index],
-        };
+        })
+    }
+
+    /// The objective's side of a quantity's (smallest lower, largest upper) bound: the upper,
+    /// or minus the lower.
+    fn side(&self, (lo, hi): (f64, f64)) -> f64 {
         if self.upper {
             hi
         } else {
@@ -191,6 +196,8 @@ pub struct Subject<'a> {
     /// True if the load is the PipelineForce's periodic one (not a force table): only then
     /// is there a steady state.
     pub periodic: bool,
+    /// The structures that put a mode on a stroke harmonic ([`Subject::candidates`]).
+    candidates: Vec<StructurePoint>,
     rest_memo: Memo<[(f64, f64); REST_QUANTITIES + 1]>,
     steady_memo: Memo<Steady>,
 }
@@ -198,8 +205,8 @@ pub struct Subject<'a> {
 /// Per structure (its coordinates' bits), a part of its bounds computed once.
 type Memo<T> = Mutex<HashMap<[u64; DIMENSIONS], T>>;
 
-/// The steady-pumping part of a structure's bounds: per rod 2..7 and the tip, and the first
-/// mode.
+/// The steady-pumping part of a structure's bounds: per rod 2..7 and the tip, then the
+/// tip's midpoint.
 type Steady = [(f64, f64); DOF + 2];
 
 /// How many structures `memo` holds.
@@ -239,7 +246,17 @@ impl<'a> Subject<'a> {
         // `line_mass` holds the line range's midpoint
         let base_density = 0.5 * (structures.line_density.0 + structures.line_density.1);
         uncertain::check(&base, base_density, &structures).map_err(Error::Model)?;
+        let candidates = uncertain::resonant_points(
+            &base,
+            base_density,
+            &structures,
+            pf.pump.stroke_period,
+            3,
+            4,
+        )
+        .map_err(Error::Model)?;
         Ok(Subject {
+            candidates,
             spec,
             cache,
             overrides,
@@ -278,11 +295,10 @@ impl<'a> Subject<'a> {
 
     /// The value of `objective` for the structure `p` (only the part it needs computed).
     pub fn value(&self, p: &StructurePoint, objective: &Objective) -> Result<f64> {
-        let (lo, hi) = match objective.regime {
+        Ok(objective.side(match objective.regime {
             Regime::Rest => self.rest(p)?[objective.index],
             Regime::Steady => self.steady(p)?[objective.index],
-        };
-        Ok(if objective.upper { hi } else { -lo })
+        }))
     }
 
     /// How many structures were computed: bounds runs from rest, steady states.
@@ -387,25 +403,17 @@ impl<'a> Subject<'a> {
 
     /// The structures that put one of the first three modes on one of the first four
     /// stroke harmonics (the interior peaks a vertex misses).
-    pub fn candidates(&self) -> Result<Vec<StructurePoint>> {
-        uncertain::resonant_points(
-            &self.base,
-            self.base_density,
-            &self.structures,
-            self.stroke_period,
-            3,
-            4,
-        )
-        .map_err(Error::Model)
+    pub fn candidates(&self) -> &[StructurePoint] {
+        &self.candidates
     }
 
     /// The largest value of `objective` over the box, by [`uncertain::search`] with
     /// `options`, and the structure that attains it.
     pub fn search(&self, options: &SearchOptions, objective: &Objective) -> Result<SearchOutcome> {
-        let candidates = self.candidates()?;
+        let candidates = self.candidates();
         // the first evaluation error, kept whole (the search itself carries its text)
         let failed: Mutex<Option<Error>> = Mutex::new(None);
-        uncertain::search(&self.structures, &candidates, options, |p| {
+        uncertain::search(&self.structures, candidates, options, |p| {
             self.value(p, objective).map_err(|e| {
                 let text = e.to_string();
                 failed
@@ -437,7 +445,7 @@ impl<'a> Subject<'a> {
         use rayon::prelude::*;
         let pool = crate::error::thread_pool(jobs)?;
         let mut shared = self.structures.vertices();
-        shared.extend(self.candidates()?.iter().map(|c| self.structures.clamp(c)));
+        shared.extend(self.candidates().iter().map(|c| self.structures.clamp(c)));
         shared.extend(uncertain::latin_hypercube(
             &self.structures,
             options.lhs,

@@ -12,7 +12,7 @@ use crate::structure::{
     searched_quantities, Objective, Quantity, Regime, ResonanceBand, Subject, TIP_MID_REST,
     TIP_MID_STEADY, TIP_REST, TIP_STEADY,
 };
-use crate::structure_box::{describe_box, search_options, structure_box};
+use crate::structure_box::{describe_box, search_options};
 use boom_model::uncertain::{self, SearchOptions, SearchOutcome, StructureBox, DENSITY};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
@@ -142,23 +142,21 @@ impl StructureFindings {
 
     /// The row of `name` in `regime`.
     pub fn row(&self, name: &str, regime: Regime) -> Option<&Row> {
-        self.rows
-            .iter()
-            .find(|r| r.quantity.name == name && r.quantity.regime == regime)
+        row_of(&self.rows, name, regime)
     }
 }
 
-/// The study's bound over the structure box (None where the box is one structure): every
-/// quantity searched on `jobs` threads, the worst structures from rest attained, the
-/// samples with their own structures, the resonance bands.
+/// The study's bound over `structures`, the box of its Boom ([`crate::structure_box::structure_box`]; None where
+/// the box is one structure): every quantity searched on `jobs` threads, the worst
+/// structures from rest attained, the samples with their own structures, the resonance
+/// bands.
 pub fn compute(
     spec: &SystemSpec,
     cache: &FmuCache,
     overrides: &[Setting],
     run: &RunOptions,
-    jobs: usize,
+    (structures, jobs): (StructureBox, usize),
 ) -> Result<Option<StructureFindings>> {
-    let structures = structure_box(spec, cache, overrides)?;
     if structures.free().is_empty() {
         return Ok(None);
     }
@@ -212,6 +210,12 @@ pub fn compute(
     }))
 }
 
+/// The row of `name` in `regime` among `rows`.
+fn row_of<'r>(rows: &'r [Row], name: &str, regime: Regime) -> Option<&'r Row> {
+    rows.iter()
+        .find(|r| r.quantity.name == name && r.quantity.regime == regime)
+}
+
 /// A smallest lower and a largest upper bound.
 type Bound = (f64, f64);
 
@@ -262,13 +266,7 @@ fn each_alone(
     let (names, ranges) = (StructureBox::names(), structures.ranges());
     let mut out = Vec::new();
     for i in structures.free() {
-        let mut one = StructureBox::known(density);
-        match i {
-            uncertain::STIFFNESS => one.stiffness_scale = ranges[i],
-            uncertain::DAMPING => one.damping_scale = ranges[i],
-            DENSITY => one.line_density = ranges[i],
-            j => one.k_scale[j - 1] = ranges[i],
-        }
+        let one = StructureBox::known(density).with_range(i, ranges[i]);
         let subject = Subject::new(spec, cache, overrides, run.clone(), one)?;
         let (rest, steady) = tip_over(&subject, [TIP_REST, TIP_STEADY], jobs)?;
         let unit = if i == DENSITY { " kg/m³" } else { "" };
@@ -287,9 +285,7 @@ fn attain(subject: &Subject, rows: &[Row]) -> Result<Vec<Attained>> {
     let names = std::iter::once("tip".to_string()).chain((2..=7).map(|j| format!("theta[{j}]")));
     names
         .map(|name| {
-            let row = rows
-                .iter()
-                .find(|r| r.quantity.name == name && r.quantity.regime == Regime::Rest)
+            let row = row_of(rows, &name, Regime::Rest)
                 .expect("every rod and the tip are searched from rest");
             Ok(Attained {
                 attained: subject.attained(&row.upper.best, &name)?,

@@ -566,9 +566,8 @@ fn findings(
     } = asked;
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
     // the resonance chart over the structure box too, where the box is more than one boom
-    let over_box = !crate::structure_box::structure_box(spec, cache, overrides)?
-        .free()
-        .is_empty();
+    let structures = crate::structure_box::structure_box(spec, cache, overrides)?;
+    let over_box = !structures.free().is_empty();
     let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
     let structure = boom_model::structure::Structure::new(&params, &chain).map_err(Error::Model)?;
     let validity = crate::study::validity(&runs.bounds, params.validity_limit.to_degrees())?;
@@ -608,7 +607,8 @@ fn findings(
     )?;
     let box_check = crate::box_check::compute(spec, cache, overrides, run, &runs.bounds, jobs)?;
     let per_stroke = per_stroke(spec, cache, overrides, run, env.case().step, jobs, varying)?;
-    let structure_findings = crate::structure_study::compute(spec, cache, overrides, run, jobs)?;
+    let structure_findings =
+        crate::structure_study::compute(spec, cache, overrides, run, (structures, jobs))?;
     Ok(Findings {
         structure: structure_findings,
         budget,

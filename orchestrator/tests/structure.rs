@@ -178,7 +178,7 @@ fn a_structures_settings_make_the_boom_of_that_structure_and_the_known_one_is_th
 /// density range, the structures that put a mode on a harmonic, and points near them.
 fn grid(s: &Subject) -> Vec<StructurePoint> {
     let b = &s.structures;
-    let candidates = s.candidates().unwrap();
+    let candidates = s.candidates().to_vec();
     let mut points: Vec<StructurePoint> = candidates.clone();
     // near each mode-on-harmonic structure: its stiffness moved by 0.1 %, 0.25 % and 0.5 %
     // of the range either way (the resonance's half-power width is about 7 % of it), at
@@ -460,7 +460,9 @@ fn a_known_structure_adds_nothing_and_bad_ranges_are_refused_by_name() {
     let run = default_run(&spec, None, None);
     // the shipped box is the typical one, the PipelineForce's density range in the line
     assert_eq!(structure_box(&spec, &cache, &overrides).unwrap(), typical());
-    assert!(compute(&spec, &cache, &collapsed(&overrides), &run, 1)
+    let known = collapsed(&overrides);
+    let known_box = structure_box(&spec, &cache, &known).unwrap();
+    assert!(compute(&spec, &cache, &known, &run, (known_box, 1))
         .unwrap()
         .is_none());
     // a line density range apart from the load's: one concrete, refused naming both
@@ -562,7 +564,7 @@ fn at_the_resonant_stroke_rate_the_search_reaches_the_grid_near_the_mode_on_harm
     let (spec, cache, overrides, (f1, _)) = resonant_system();
     let run = default_run(&spec, None, None);
     let s = Subject::new(&spec, &cache, &overrides, run, typical()).unwrap();
-    assert!(!s.candidates().unwrap().is_empty());
+    assert!(!s.candidates().is_empty());
     let steady: Vec<Objective> = searched_quantities()
         .iter()
         .filter(|q| q.regime == Regime::Steady)
