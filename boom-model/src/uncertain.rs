@@ -122,15 +122,13 @@ impl StructureBox {
             ))
         };
         // joint 1's scales are unused, and still refused when they could not be scales
-        let (lo, hi) = (
-            store.real("k_scale_lower[1]")?,
-            store.real("k_scale_upper[1]")?,
-        );
-        if !(lo > 0.0 && lo.is_finite() && hi.is_finite() && lo <= hi) {
-            return Err(format!(
-                "k_scale_lower[1] = {lo}, k_scale_upper[1] = {hi}: unused (the slewing joint), but must be a range of scales above 0 (1 by default)"
-            ));
-        }
+        check_range(
+            ("k_scale_lower[1]", "k_scale_upper[1]"),
+            (
+                store.real("k_scale_lower[1]")?,
+                store.real("k_scale_upper[1]")?,
+            ),
+        )?;
         let b = StructureBox {
             stiffness_scale: range(STIFFNESS)?,
             k_scale: [
@@ -151,19 +149,11 @@ impl StructureBox {
     /// The box, or an error naming the parameter: a lower end above its upper end, an end
     /// not finite or not above zero.
     pub fn validate(&self) -> Result<(), String> {
-        for (i, (lo, hi)) in self.ranges().iter().enumerate() {
-            let (lower, upper) = (Self::parameter(i, "lower"), Self::parameter(i, "upper"));
-            if !(lo.is_finite() && hi.is_finite()) {
-                return Err(format!(
-                    "{lower} = {lo}, {upper} = {hi}: both must be finite"
-                ));
-            }
-            if !(*lo > 0.0) {
-                return Err(format!("{lower} = {lo} must be above 0"));
-            }
-            if lo > hi {
-                return Err(format!("{lower} = {lo} is above {upper} = {hi}"));
-            }
+        for (i, range) in self.ranges().into_iter().enumerate() {
+            check_range(
+                (&Self::parameter(i, "lower"), &Self::parameter(i, "upper")),
+                range,
+            )?;
         }
         Ok(())
     }
@@ -208,6 +198,23 @@ impl StructureBox {
         let r = self.ranges();
         std::array::from_fn(|i| p[i].clamp(r[i].0, r[i].1))
     }
+}
+
+/// The range `(lo, hi)` of the parameters `(lower, upper)`, or an error naming them: an end
+/// not finite, a lower end not above zero or above the upper end.
+fn check_range((lower, upper): (&str, &str), (lo, hi): Range) -> Result<(), String> {
+    if !(lo.is_finite() && hi.is_finite()) {
+        return Err(format!(
+            "{lower} = {lo}, {upper} = {hi}: both must be finite"
+        ));
+    }
+    if !(lo > 0.0) {
+        return Err(format!("{lower} = {lo} must be above 0"));
+    }
+    if lo > hi {
+        return Err(format!("{lower} = {lo} is above {upper} = {hi}"));
+    }
+    Ok(())
 }
 
 /// The Boom of `base` (its line filled with concrete of `base_density`, kg/m³) with the
