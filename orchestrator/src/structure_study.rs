@@ -124,12 +124,12 @@ impl StructureFindings {
     pub fn passed(&self) -> bool {
         self.attained.iter().all(Attained::passed)
             && self.containment.outside == 0
-            && self.largest_rotation(Regime::Rest).0 <= self.validity_limit
+            && self.rest_rotation() <= self.validity_limit
     }
 
     /// The largest |rotation bound| of rods 2..7 over the box in `regime` (deg) and its rod
-    /// (0 and "" where the regime was not computed).
-    pub fn largest_rotation(&self, regime: Regime) -> (f64, &str) {
+    /// (None where the regime was not computed: steady pumping with a force table).
+    pub fn largest_rotation(&self, regime: Regime) -> Option<(f64, &str)> {
         self.rows
             .iter()
             .filter(|r| r.quantity.regime == regime && r.quantity.name.starts_with("theta"))
@@ -137,7 +137,15 @@ impl StructureFindings {
                 let (lo, hi) = r.bound();
                 (lo.abs().max(hi.abs()), r.quantity.name.as_str())
             })
-            .fold((0.0, ""), |a, b| if b.0 > a.0 { b } else { a })
+            .reduce(|a, b| if b.0 > a.0 { b } else { a })
+    }
+
+    /// The largest |rotation bound| from rest over the box (deg); the rods are always
+    /// searched from rest.
+    pub fn rest_rotation(&self) -> f64 {
+        self.largest_rotation(Regime::Rest)
+            .expect("the rods are searched from rest")
+            .0
     }
 
     /// The row of `name` in `regime`.
@@ -436,7 +444,7 @@ pub fn result_md(
         ),
         _ => String::new(),
     };
-    let (rest_rotation, _) = f.largest_rotation(Regime::Rest);
+    let rest_rotation = f.rest_rotation();
     format!(
         "- Over the structure box: **{}** — {}; tip in [{lo:.4}, {hi:.4}] m from rest (nominal structure [{:.4}, {:.4}] m){steady}. Over the load exact; over the structure the largest found by search, not a proof ({}; the section below). In the box one density moves the line and the load, in the nominal study the load keeps the whole density range: neither bound need exceed the other, and together |tip| ≤ {cover_rest:.4} m from rest{cover_steady}. The upper bound from rest of the tip and every rod at its worst structure attained through the FMU (largest relative error {:.1e}); {} samples from rest, each its own structure and load, {} points outside; largest rotation bound over the box {rest_rotation:.2}° from rest against ±{}°{}.\n",
         if f.passed() { "PASS" } else { "FAIL" },
@@ -452,11 +460,11 @@ pub fn result_md(
         f.containment.outside,
         f.validity_limit,
         match f.largest_rotation(Regime::Steady) {
-            (x, rod) if x > f.validity_limit => format!(
+            Some((x, rod)) if x > f.validity_limit => format!(
                 ", {x:.2}° in steady pumping ({rod}: OUTSIDE the validity limit for some boom of the box)"
             ),
-            (_, "") => String::new(),
-            (x, _) => format!(", {x:.2}° in steady pumping"),
+            Some((x, _)) => format!(", {x:.2}° in steady pumping"),
+            None => String::new(),
         },
     )
 }
@@ -498,8 +506,7 @@ pub fn alone_md(f: &StructureFindings) -> String {
 /// The largest rotation bound over the box against the validity limit, from rest and in
 /// steady pumping.
 fn validity_md(f: &StructureFindings) -> String {
-    let said = |regime: Regime, what: &str| {
-        let (x, name) = f.largest_rotation(regime);
+    let said = |(x, name): (f64, &str), what: &str| {
         format!(
             "{what} {x:.3}° ({name}, {})",
             if x <= f.validity_limit {
@@ -509,15 +516,18 @@ fn validity_md(f: &StructureFindings) -> String {
             }
         )
     };
-    let steady = if f.rows.iter().any(|r| r.quantity.regime == Regime::Steady) {
-        format!("; {}", said(Regime::Steady, "in steady pumping"))
-    } else {
-        String::new()
-    };
+    let steady = f
+        .largest_rotation(Regime::Steady)
+        .map(|r| format!("; {}", said(r, "in steady pumping")))
+        .unwrap_or_default();
     format!(
         "\nLinear validity over the box (limit ±{}°): the largest rotation bound {}{steady}.\n",
         f.validity_limit,
-        said(Regime::Rest, "from rest"),
+        said(
+            f.largest_rotation(Regime::Rest)
+                .expect("the rods are searched from rest"),
+            "from rest"
+        ),
     )
 }
 
@@ -568,10 +578,10 @@ pub fn summary(f: &StructureFindings) -> String {
         if crate::structure_box::is_shipped(&f.structures) { "typical, not measured" } else { "as set" },
         rest.0,
         rest.1,
-        f.largest_rotation(Regime::Rest).0,
+        f.rest_rotation(),
         match f.largest_rotation(Regime::Steady) {
-            (_, "") => String::new(),
-            (x, _) => format!(" and {x:.2}° in steady pumping (of ±{}°)", f.validity_limit),
+            Some((x, _)) => format!(" and {x:.2}° in steady pumping (of ±{}°)", f.validity_limit),
+            None => String::new(),
         },
         if f.passed() { "PASS" } else { "FAIL" },
         f.containment.samples,
