@@ -132,464 +132,492 @@
     <!-- 36 --><ScalarVariable name="pose[7]" valueReference="47" causality="parameter" variability="fixed" description="Working pose: D-H joint angle 7 (relative to the previous section; pose[1] is the slew angle) about which the boom vibrates">
       <Real unit="deg" start="-35"/>
     </ScalarVariable>
-    <!-- 37 --><ScalarVariable name="beta" valueReference="50" causality="parameter" variability="fixed" description="Newmark beta (1/4: average acceleration, unconditionally stable)">
+    <!-- 37 --><ScalarVariable name="pose_lower[1]" valueReference="180" causality="parameter" variability="fixed" description="Lower end of joint 1's admissible angle range (deg, the D-H joint angle of pose[1], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="-180.0"/>
+    </ScalarVariable>
+    <!-- 38 --><ScalarVariable name="pose_lower[2]" valueReference="181" causality="parameter" variability="fixed" description="Lower end of joint 2's admissible angle range (deg, the D-H joint angle of pose[2], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="10.0"/>
+    </ScalarVariable>
+    <!-- 39 --><ScalarVariable name="pose_lower[3]" valueReference="182" causality="parameter" variability="fixed" description="Lower end of joint 3's admissible angle range (deg, the D-H joint angle of pose[3], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="-90.0"/>
+    </ScalarVariable>
+    <!-- 40 --><ScalarVariable name="pose_lower[4]" valueReference="183" causality="parameter" variability="fixed" description="Lower end of joint 4's admissible angle range (deg, the D-H joint angle of pose[4], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="-90.0"/>
+    </ScalarVariable>
+    <!-- 41 --><ScalarVariable name="pose_lower[5]" valueReference="184" causality="parameter" variability="fixed" description="Lower end of joint 5's admissible angle range (deg, the D-H joint angle of pose[5], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="-90.0"/>
+    </ScalarVariable>
+    <!-- 42 --><ScalarVariable name="pose_lower[6]" valueReference="185" causality="parameter" variability="fixed" description="Lower end of joint 6's admissible angle range (deg, the D-H joint angle of pose[6], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="-90.0"/>
+    </ScalarVariable>
+    <!-- 43 --><ScalarVariable name="pose_lower[7]" valueReference="186" causality="parameter" variability="fixed" description="Lower end of joint 7's admissible angle range (deg, the D-H joint angle of pose[7], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="-90.0"/>
+    </ScalarVariable>
+    <!-- 44 --><ScalarVariable name="pose_upper[1]" valueReference="190" causality="parameter" variability="fixed" description="Upper end of joint 1's admissible angle range (deg, the D-H joint angle of pose[1], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="180.0"/>
+    </ScalarVariable>
+    <!-- 45 --><ScalarVariable name="pose_upper[2]" valueReference="191" causality="parameter" variability="fixed" description="Upper end of joint 2's admissible angle range (deg, the D-H joint angle of pose[2], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="85.0"/>
+    </ScalarVariable>
+    <!-- 46 --><ScalarVariable name="pose_upper[3]" valueReference="192" causality="parameter" variability="fixed" description="Upper end of joint 3's admissible angle range (deg, the D-H joint angle of pose[3], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="30.0"/>
+    </ScalarVariable>
+    <!-- 47 --><ScalarVariable name="pose_upper[4]" valueReference="193" causality="parameter" variability="fixed" description="Upper end of joint 4's admissible angle range (deg, the D-H joint angle of pose[4], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="30.0"/>
+    </ScalarVariable>
+    <!-- 48 --><ScalarVariable name="pose_upper[5]" valueReference="194" causality="parameter" variability="fixed" description="Upper end of joint 5's admissible angle range (deg, the D-H joint angle of pose[5], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="30.0"/>
+    </ScalarVariable>
+    <!-- 49 --><ScalarVariable name="pose_upper[6]" valueReference="195" causality="parameter" variability="fixed" description="Upper end of joint 6's admissible angle range (deg, the D-H joint angle of pose[6], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="30.0"/>
+    </ScalarVariable>
+    <!-- 50 --><ScalarVariable name="pose_upper[7]" valueReference="196" causality="parameter" variability="fixed" description="Upper end of joint 7's admissible angle range (deg, the D-H joint angle of pose[7], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew)">
+      <Real unit="deg" start="30.0"/>
+    </ScalarVariable>
+    <!-- 51 --><ScalarVariable name="beta" valueReference="50" causality="parameter" variability="fixed" description="Newmark beta (1/4: average acceleration, unconditionally stable)">
       <Real unit="1" start="0.25"/>
     </ScalarVariable>
-    <!-- 38 --><ScalarVariable name="gamma" valueReference="51" causality="parameter" variability="fixed" description="Newmark gamma (1/2: second order, no numerical damping)">
+    <!-- 52 --><ScalarVariable name="gamma" valueReference="51" causality="parameter" variability="fixed" description="Newmark gamma (1/2: second order, no numerical damping)">
       <Real unit="1" start="0.5"/>
     </ScalarVariable>
-    <!-- 39 --><ScalarVariable name="h_internal" valueReference="52" causality="parameter" variability="fixed" description="Largest internal integration step; each communication step is split into equal sub-steps no longer than this">
+    <!-- 53 --><ScalarVariable name="h_internal" valueReference="52" causality="parameter" variability="fixed" description="Largest internal integration step; each communication step is split into equal sub-steps no longer than this">
       <Real unit="s" start="0.001"/>
     </ScalarVariable>
-    <!-- 40 --><ScalarVariable name="corr_time" valueReference="53" causality="parameter" variability="fixed" description="Correlation time l of the force interval process, rho(t) = exp(-|t|/l)">
+    <!-- 54 --><ScalarVariable name="corr_time" valueReference="53" causality="parameter" variability="fixed" description="Correlation time l of the force interval process, rho(t) = exp(-|t|/l)">
       <Real unit="s" start="2.0"/>
     </ScalarVariable>
-    <!-- 41 --><ScalarVariable name="corr_cross" valueReference="54" causality="parameter" variability="fixed" description="Uniform correlation coefficient between the six force channels (joint coupling only), in [-0.2, 1]">
+    <!-- 55 --><ScalarVariable name="corr_cross" valueReference="54" causality="parameter" variability="fixed" description="Uniform correlation coefficient between the six force channels (joint coupling only), in [-0.2, 1]">
       <Real unit="1" min="-0.2" max="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 42 --><ScalarVariable name="mass_model" valueReference="60" causality="parameter" variability="fixed" description="1 (default): consistent mass matrix of the planar chain about the pose, distal sections included; 0: the paper's diagonal inertia (I1 = 1/2 m d^2, Ij = 1/3 m l^2), which leaves out the distal sections' mass">
+    <!-- 56 --><ScalarVariable name="mass_model" valueReference="60" causality="parameter" variability="fixed" description="1 (default): consistent mass matrix of the planar chain about the pose, distal sections included; 0: the paper's diagonal inertia (I1 = 1/2 m d^2, Ij = 1/3 m l^2), which leaves out the distal sections' mass">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- 43 --><ScalarVariable name="coupling" valueReference="61" causality="parameter" variability="fixed" description="0: one joint ellipsoid over all six channels (the paper); 1: an independent ellipsoid per channel (half-widths add)">
+    <!-- 57 --><ScalarVariable name="coupling" valueReference="61" causality="parameter" variability="fixed" description="0: one joint ellipsoid over all six channels (the paper); 1: an independent ellipsoid per channel (half-widths add)">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 44 --><ScalarVariable name="bounds_enabled" valueReference="62" causality="parameter" variability="fixed" description="Compute the exact interval bounds (off for sample-only Monte Carlo instances)">
+    <!-- 58 --><ScalarVariable name="bounds_enabled" valueReference="62" causality="parameter" variability="fixed" description="Compute the exact interval bounds (off for sample-only Monte Carlo instances)">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 45 --><ScalarVariable name="allow_conditional_stability" valueReference="63" causality="parameter" variability="fixed" description="Accept Newmark parameters outside unconditional stability (gamma &lt; 1/2 or beta &lt; gamma/2)">
+    <!-- 59 --><ScalarVariable name="allow_conditional_stability" valueReference="63" causality="parameter" variability="fixed" description="Accept Newmark parameters outside unconditional stability (gamma &lt; 1/2 or beta &lt; gamma/2)">
       <Boolean start="false"/>
     </ScalarVariable>
-    <!-- 46 --><ScalarVariable name="line_mass" valueReference="64" causality="parameter" variability="fixed" description="Mass of the concrete in the delivery line per metre of every section 2..7, added along each section (default: full DN125 line at 2400 kg/m3, rho pi d^2/4; 0 = empty line)">
+    <!-- 60 --><ScalarVariable name="line_mass" valueReference="64" causality="parameter" variability="fixed" description="Mass of the concrete in the delivery line per metre of every section 2..7, added along each section (default: full DN125 line at 2400 kg/m3, rho pi d^2/4; 0 = empty line)">
       <Real unit="kg/m" min="0" start="29.45243112740431"/>
     </ScalarVariable>
-    <!-- 47 --><ScalarVariable name="gravity_stiffness" valueReference="65" causality="parameter" variability="fixed" description="Include the geometric stiffness of gravity about the pose, K_g = diag(-g sin(phi_k) l_k (m_k/2 + sum of distal masses)); the pose is the loaded equilibrium (the cylinders hold the static load)">
+    <!-- 61 --><ScalarVariable name="gravity_stiffness" valueReference="65" causality="parameter" variability="fixed" description="Include the geometric stiffness of gravity about the pose, K_g = diag(-g sin(phi_k) l_k (m_k/2 + sum of distal masses)); the pose is the loaded equilibrium (the cylinders hold the static load)">
       <Boolean start="true"/>
     </ScalarVariable>
-    <!-- 48 --><ScalarVariable name="validity_limit" valueReference="66" causality="parameter" variability="fixed" description="Largest rotation (absolute value of any rotation bound of rods 2..7) for which the linear model is taken as valid; beyond it the FMU warns once and the output valid becomes false">
+    <!-- 62 --><ScalarVariable name="validity_limit" valueReference="66" causality="parameter" variability="fixed" description="Largest rotation (absolute value of any rotation bound of rods 2..7) for which the linear model is taken as valid; beyond it the FMU warns once and the output valid becomes false">
       <Real unit="deg" start="5.0"/>
     </ScalarVariable>
-    <!-- 49 --><ScalarVariable name="damping_model" valueReference="67" causality="parameter" variability="fixed" description="0 (default): joint dampers c[2..7], the chain of Table 3 read with the text (first mode 0.37 %); 1: mass-proportional damping C = alpha M (paper section 2, alpha typically 0.01 to 10 1/s), alpha from damping_alpha or from damping_ratio_target">
+    <!-- 63 --><ScalarVariable name="damping_model" valueReference="67" causality="parameter" variability="fixed" description="0 (default): joint dampers c[2..7], the chain of Table 3 read with the text (first mode 0.37 %); 1: mass-proportional damping C = alpha M (paper section 2, alpha typically 0.01 to 10 1/s), alpha from damping_alpha or from damping_ratio_target">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
-    <!-- 50 --><ScalarVariable name="damping_alpha" valueReference="68" causality="parameter" variability="fixed" description="alpha of C = alpha M (damping_model = 1), used when damping_ratio_target is 0; every mode n then has the damping ratio alpha / (2 omega_n)">
+    <!-- 64 --><ScalarVariable name="damping_alpha" valueReference="68" causality="parameter" variability="fixed" description="alpha of C = alpha M (damping_model = 1), used when damping_ratio_target is 0; every mode n then has the damping ratio alpha / (2 omega_n)">
       <Real unit="1/s" min="0" start="0.0"/>
     </ScalarVariable>
-    <!-- 51 --><ScalarVariable name="damping_ratio_target" valueReference="69" causality="parameter" variability="fixed" description="The first mode's damping ratio that sets alpha of C = alpha M (damping_model = 1): alpha = 2 zeta omega_1 with omega_1 the first undamped natural frequency at the pose (rad/s); 0: use damping_alpha. Must be below 1">
+    <!-- 65 --><ScalarVariable name="damping_ratio_target" valueReference="69" causality="parameter" variability="fixed" description="The first mode's damping ratio that sets alpha of C = alpha M (damping_model = 1): alpha = 2 zeta omega_1 with omega_1 the first undamped natural frequency at the pose (rad/s); 0: use damping_alpha. Must be below 1">
       <Real unit="1" min="0" max="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 52 --><ScalarVariable name="stiffness_scale_lower" valueReference="150" causality="parameter" variability="fixed" description="Common scale of the joint stiffnesses k[2..7], lower end of its range (the structure box, typical not measured: +-10 %; equal ends: known). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 66 --><ScalarVariable name="stiffness_scale_lower" valueReference="150" causality="parameter" variability="fixed" description="Common scale of the joint stiffnesses k[2..7], lower end of its range (the structure box, typical not measured: +-10 %; equal ends: known). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="0.9"/>
     </ScalarVariable>
-    <!-- 53 --><ScalarVariable name="stiffness_scale_upper" valueReference="151" causality="parameter" variability="fixed" description="Common scale of the joint stiffnesses k[2..7], upper end of its range (the structure box, typical not measured: +-10 %; equal ends: known). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 67 --><ScalarVariable name="stiffness_scale_upper" valueReference="151" causality="parameter" variability="fixed" description="Common scale of the joint stiffnesses k[2..7], upper end of its range (the structure box, typical not measured: +-10 %; equal ends: known). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.1"/>
     </ScalarVariable>
-    <!-- 54 --><ScalarVariable name="k_scale_lower[1]" valueReference="152" causality="parameter" variability="fixed" description="Scale of joint 1's stiffness k[1] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 68 --><ScalarVariable name="k_scale_lower[1]" valueReference="152" causality="parameter" variability="fixed" description="Scale of joint 1's stiffness k[1] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 55 --><ScalarVariable name="k_scale_lower[2]" valueReference="153" causality="parameter" variability="fixed" description="Scale of joint 2's stiffness k[2] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 69 --><ScalarVariable name="k_scale_lower[2]" valueReference="153" causality="parameter" variability="fixed" description="Scale of joint 2's stiffness k[2] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 56 --><ScalarVariable name="k_scale_lower[3]" valueReference="154" causality="parameter" variability="fixed" description="Scale of joint 3's stiffness k[3] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 70 --><ScalarVariable name="k_scale_lower[3]" valueReference="154" causality="parameter" variability="fixed" description="Scale of joint 3's stiffness k[3] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 57 --><ScalarVariable name="k_scale_lower[4]" valueReference="155" causality="parameter" variability="fixed" description="Scale of joint 4's stiffness k[4] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 71 --><ScalarVariable name="k_scale_lower[4]" valueReference="155" causality="parameter" variability="fixed" description="Scale of joint 4's stiffness k[4] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 58 --><ScalarVariable name="k_scale_lower[5]" valueReference="156" causality="parameter" variability="fixed" description="Scale of joint 5's stiffness k[5] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 72 --><ScalarVariable name="k_scale_lower[5]" valueReference="156" causality="parameter" variability="fixed" description="Scale of joint 5's stiffness k[5] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 59 --><ScalarVariable name="k_scale_lower[6]" valueReference="157" causality="parameter" variability="fixed" description="Scale of joint 6's stiffness k[6] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 73 --><ScalarVariable name="k_scale_lower[6]" valueReference="157" causality="parameter" variability="fixed" description="Scale of joint 6's stiffness k[6] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 60 --><ScalarVariable name="k_scale_lower[7]" valueReference="158" causality="parameter" variability="fixed" description="Scale of joint 7's stiffness k[7] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 74 --><ScalarVariable name="k_scale_lower[7]" valueReference="158" causality="parameter" variability="fixed" description="Scale of joint 7's stiffness k[7] on top of the common scale, lower end of its range (1: known; k_scale_lower[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 61 --><ScalarVariable name="k_scale_upper[1]" valueReference="162" causality="parameter" variability="fixed" description="Scale of joint 1's stiffness k[1] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 75 --><ScalarVariable name="k_scale_upper[1]" valueReference="162" causality="parameter" variability="fixed" description="Scale of joint 1's stiffness k[1] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 62 --><ScalarVariable name="k_scale_upper[2]" valueReference="163" causality="parameter" variability="fixed" description="Scale of joint 2's stiffness k[2] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 76 --><ScalarVariable name="k_scale_upper[2]" valueReference="163" causality="parameter" variability="fixed" description="Scale of joint 2's stiffness k[2] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 63 --><ScalarVariable name="k_scale_upper[3]" valueReference="164" causality="parameter" variability="fixed" description="Scale of joint 3's stiffness k[3] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 77 --><ScalarVariable name="k_scale_upper[3]" valueReference="164" causality="parameter" variability="fixed" description="Scale of joint 3's stiffness k[3] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 64 --><ScalarVariable name="k_scale_upper[4]" valueReference="165" causality="parameter" variability="fixed" description="Scale of joint 4's stiffness k[4] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 78 --><ScalarVariable name="k_scale_upper[4]" valueReference="165" causality="parameter" variability="fixed" description="Scale of joint 4's stiffness k[4] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 65 --><ScalarVariable name="k_scale_upper[5]" valueReference="166" causality="parameter" variability="fixed" description="Scale of joint 5's stiffness k[5] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 79 --><ScalarVariable name="k_scale_upper[5]" valueReference="166" causality="parameter" variability="fixed" description="Scale of joint 5's stiffness k[5] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 66 --><ScalarVariable name="k_scale_upper[6]" valueReference="167" causality="parameter" variability="fixed" description="Scale of joint 6's stiffness k[6] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 80 --><ScalarVariable name="k_scale_upper[6]" valueReference="167" causality="parameter" variability="fixed" description="Scale of joint 6's stiffness k[6] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 67 --><ScalarVariable name="k_scale_upper[7]" valueReference="168" causality="parameter" variability="fixed" description="Scale of joint 7's stiffness k[7] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 81 --><ScalarVariable name="k_scale_upper[7]" valueReference="168" causality="parameter" variability="fixed" description="Scale of joint 7's stiffness k[7] on top of the common scale, upper end of its range (1: known; k_scale_upper[1] is unused: the slewing joint is disregarded). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="1.0"/>
     </ScalarVariable>
-    <!-- 68 --><ScalarVariable name="damping_scale_lower" valueReference="170" causality="parameter" variability="fixed" description="Scale of the damping (the joint dampers c[2..7], or alpha of C = alpha M), lower end of its range (typical, not measured: 0.5 to 2; its lower end must leave every mode damped). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 82 --><ScalarVariable name="damping_scale_lower" valueReference="170" causality="parameter" variability="fixed" description="Scale of the damping (the joint dampers c[2..7], or alpha of C = alpha M), lower end of its range (typical, not measured: 0.5 to 2; its lower end must leave every mode damped). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="0.5"/>
     </ScalarVariable>
-    <!-- 69 --><ScalarVariable name="damping_scale_upper" valueReference="171" causality="parameter" variability="fixed" description="Scale of the damping (the joint dampers c[2..7], or alpha of C = alpha M), upper end of its range (typical, not measured: 0.5 to 2; its lower end must leave every mode damped). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 83 --><ScalarVariable name="damping_scale_upper" valueReference="171" causality="parameter" variability="fixed" description="Scale of the damping (the joint dampers c[2..7], or alpha of C = alpha M), upper end of its range (typical, not measured: 0.5 to 2; its lower end must leave every mode damped). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="1" min="0" start="2.0"/>
     </ScalarVariable>
-    <!-- 70 --><ScalarVariable name="line_density_lower" valueReference="172" causality="parameter" variability="fixed" description="Density of the concrete in the filled line, lower end of its range; line_mass is taken at the range's midpoint and scales with the density (in boomsim study: the PipelineForce's density range, which it must equal). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 84 --><ScalarVariable name="line_density_lower" valueReference="172" causality="parameter" variability="fixed" description="Density of the concrete in the filled line, lower end of its range; line_mass is taken at the range's midpoint and scales with the density (in boomsim study: the PipelineForce's density range, which it must equal). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="kg/m3" min="0" start="2350.0"/>
     </ScalarVariable>
-    <!-- 71 --><ScalarVariable name="line_density_upper" valueReference="173" causality="parameter" variability="fixed" description="Density of the concrete in the filled line, upper end of its range; line_mass is taken at the range's midpoint and scales with the density (in boomsim study: the PipelineForce's density range, which it must equal). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
+    <!-- 85 --><ScalarVariable name="line_density_upper" valueReference="173" causality="parameter" variability="fixed" description="Density of the concrete in the filled line, upper end of its range; line_mass is taken at the range's midpoint and scales with the density (in boomsim study: the PipelineForce's density range, which it must equal). The Boom FMU computes its bounds for the nominal structure (scale 1) and only checks the structure ranges; boomsim study bounds over them.">
       <Real unit="kg/m3" min="0" start="2450.0"/>
     </ScalarVariable>
-    <!-- 72 --><ScalarVariable name="mode_frequency[1]" valueReference="71" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 1 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 86 --><ScalarVariable name="mode_frequency[1]" valueReference="71" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 1 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 73 --><ScalarVariable name="mode_frequency[2]" valueReference="72" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 2 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 87 --><ScalarVariable name="mode_frequency[2]" valueReference="72" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 2 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 74 --><ScalarVariable name="mode_frequency[3]" valueReference="73" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 3 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 88 --><ScalarVariable name="mode_frequency[3]" valueReference="73" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 3 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 75 --><ScalarVariable name="mode_frequency[4]" valueReference="74" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 4 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 89 --><ScalarVariable name="mode_frequency[4]" valueReference="74" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 4 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 76 --><ScalarVariable name="mode_frequency[5]" valueReference="75" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 5 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 90 --><ScalarVariable name="mode_frequency[5]" valueReference="75" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 5 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 77 --><ScalarVariable name="mode_frequency[6]" valueReference="76" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 6 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
+    <!-- 91 --><ScalarVariable name="mode_frequency[6]" valueReference="76" causality="calculatedParameter" variability="fixed" initial="calculated" description="Natural frequency of mode 6 at the pose (Hz): |lambda|/(2 pi) of the damped eigenvalue lambda, modes in ascending order">
       <Real unit="Hz"/>
     </ScalarVariable>
-    <!-- 78 --><ScalarVariable name="mode_damping[1]" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 1 at the pose: -Re(lambda)/|lambda|">
+    <!-- 92 --><ScalarVariable name="mode_damping[1]" valueReference="81" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 1 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 79 --><ScalarVariable name="mode_damping[2]" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 2 at the pose: -Re(lambda)/|lambda|">
+    <!-- 93 --><ScalarVariable name="mode_damping[2]" valueReference="82" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 2 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 80 --><ScalarVariable name="mode_damping[3]" valueReference="83" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 3 at the pose: -Re(lambda)/|lambda|">
+    <!-- 94 --><ScalarVariable name="mode_damping[3]" valueReference="83" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 3 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 81 --><ScalarVariable name="mode_damping[4]" valueReference="84" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 4 at the pose: -Re(lambda)/|lambda|">
+    <!-- 95 --><ScalarVariable name="mode_damping[4]" valueReference="84" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 4 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 82 --><ScalarVariable name="mode_damping[5]" valueReference="85" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 5 at the pose: -Re(lambda)/|lambda|">
+    <!-- 96 --><ScalarVariable name="mode_damping[5]" valueReference="85" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 5 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 83 --><ScalarVariable name="mode_damping[6]" valueReference="86" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 6 at the pose: -Re(lambda)/|lambda|">
+    <!-- 97 --><ScalarVariable name="mode_damping[6]" valueReference="86" causality="calculatedParameter" variability="fixed" initial="calculated" description="Damping ratio of mode 6 at the pose: -Re(lambda)/|lambda|">
       <Real unit="1"/>
     </ScalarVariable>
-    <!-- 84 --><ScalarVariable name="stiffness_min_eigenvalue" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="Smallest eigenvalue of the stiffness matrix K + K_g about the pose (must be positive: the boom holds the pose)">
+    <!-- 98 --><ScalarVariable name="stiffness_min_eigenvalue" valueReference="90" causality="calculatedParameter" variability="fixed" initial="calculated" description="Smallest eigenvalue of the stiffness matrix K + K_g about the pose (must be positive: the boom holds the pose)">
       <Real unit="N.m/rad"/>
     </ScalarVariable>
-    <!-- 85 --><ScalarVariable name="damping_alpha_used" valueReference="91" causality="calculatedParameter" variability="fixed" initial="calculated" description="alpha of C = alpha M in use (1/s): damping_alpha, or the value damping_ratio_target gives; 0 with joint dampers (damping_model = 0)">
+    <!-- 99 --><ScalarVariable name="damping_alpha_used" valueReference="91" causality="calculatedParameter" variability="fixed" initial="calculated" description="alpha of C = alpha M in use (1/s): damping_alpha, or the value damping_ratio_target gives; 0 with joint dampers (damping_model = 0)">
       <Real unit="1/s"/>
     </ScalarVariable>
-    <!-- 86 --><ScalarVariable name="F_mid[2]" valueReference="102" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 2">
+    <!-- 100 --><ScalarVariable name="F_mid[2]" valueReference="102" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 2">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 87 --><ScalarVariable name="F_mid[3]" valueReference="103" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 3">
+    <!-- 101 --><ScalarVariable name="F_mid[3]" valueReference="103" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 3">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 88 --><ScalarVariable name="F_mid[4]" valueReference="104" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 4">
+    <!-- 102 --><ScalarVariable name="F_mid[4]" valueReference="104" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 4">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 89 --><ScalarVariable name="F_mid[5]" valueReference="105" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 5">
+    <!-- 103 --><ScalarVariable name="F_mid[5]" valueReference="105" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 5">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 90 --><ScalarVariable name="F_mid[6]" valueReference="106" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 6">
+    <!-- 104 --><ScalarVariable name="F_mid[6]" valueReference="106" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 6">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 91 --><ScalarVariable name="F_mid[7]" valueReference="107" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 7">
+    <!-- 105 --><ScalarVariable name="F_mid[7]" valueReference="107" causality="input" variability="continuous" description="Midpoint of the force magnitude at the pipe bend of joint 7">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 92 --><ScalarVariable name="F_rad[2]" valueReference="112" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 2">
+    <!-- 106 --><ScalarVariable name="F_rad[2]" valueReference="112" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 2">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 93 --><ScalarVariable name="F_rad[3]" valueReference="113" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 3">
+    <!-- 107 --><ScalarVariable name="F_rad[3]" valueReference="113" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 3">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 94 --><ScalarVariable name="F_rad[4]" valueReference="114" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 4">
+    <!-- 108 --><ScalarVariable name="F_rad[4]" valueReference="114" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 4">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 95 --><ScalarVariable name="F_rad[5]" valueReference="115" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 5">
+    <!-- 109 --><ScalarVariable name="F_rad[5]" valueReference="115" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 5">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 96 --><ScalarVariable name="F_rad[6]" valueReference="116" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 6">
+    <!-- 110 --><ScalarVariable name="F_rad[6]" valueReference="116" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 6">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 97 --><ScalarVariable name="F_rad[7]" valueReference="117" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 7">
+    <!-- 111 --><ScalarVariable name="F_rad[7]" valueReference="117" causality="input" variability="continuous" description="Radius (&gt;= 0) of the force magnitude interval at the pipe bend of joint 7">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 98 --><ScalarVariable name="dir_x[2]" valueReference="122" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 2">
+    <!-- 112 --><ScalarVariable name="dir_x[2]" valueReference="122" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 2">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 99 --><ScalarVariable name="dir_x[3]" valueReference="123" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 3">
+    <!-- 113 --><ScalarVariable name="dir_x[3]" valueReference="123" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 3">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 100 --><ScalarVariable name="dir_x[4]" valueReference="124" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 4">
+    <!-- 114 --><ScalarVariable name="dir_x[4]" valueReference="124" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 4">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 101 --><ScalarVariable name="dir_x[5]" valueReference="125" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 5">
+    <!-- 115 --><ScalarVariable name="dir_x[5]" valueReference="125" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 5">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 102 --><ScalarVariable name="dir_x[6]" valueReference="126" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 6">
+    <!-- 116 --><ScalarVariable name="dir_x[6]" valueReference="126" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 6">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 103 --><ScalarVariable name="dir_x[7]" valueReference="127" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 7">
+    <!-- 117 --><ScalarVariable name="dir_x[7]" valueReference="127" causality="input" variability="continuous" description="Horizontal component of the unit force direction at the bend of joint 7">
       <Real unit="1" start="0.0"/>
     </ScalarVariable>
-    <!-- 104 --><ScalarVariable name="dir_z[2]" valueReference="132" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 2">
+    <!-- 118 --><ScalarVariable name="dir_z[2]" valueReference="132" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 2">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 105 --><ScalarVariable name="dir_z[3]" valueReference="133" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 3">
+    <!-- 119 --><ScalarVariable name="dir_z[3]" valueReference="133" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 3">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 106 --><ScalarVariable name="dir_z[4]" valueReference="134" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 4">
+    <!-- 120 --><ScalarVariable name="dir_z[4]" valueReference="134" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 4">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 107 --><ScalarVariable name="dir_z[5]" valueReference="135" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 5">
+    <!-- 121 --><ScalarVariable name="dir_z[5]" valueReference="135" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 5">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 108 --><ScalarVariable name="dir_z[6]" valueReference="136" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 6">
+    <!-- 122 --><ScalarVariable name="dir_z[6]" valueReference="136" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 6">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 109 --><ScalarVariable name="dir_z[7]" valueReference="137" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 7">
+    <!-- 123 --><ScalarVariable name="dir_z[7]" valueReference="137" causality="input" variability="continuous" description="Vertical (up) component of the unit force direction at the bend of joint 7">
       <Real unit="1" start="1.0"/>
     </ScalarVariable>
-    <!-- 110 --><ScalarVariable name="F_sample[2]" valueReference="142" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 2 (Monte Carlo)">
+    <!-- 124 --><ScalarVariable name="F_sample[2]" valueReference="142" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 2 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 111 --><ScalarVariable name="F_sample[3]" valueReference="143" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 3 (Monte Carlo)">
+    <!-- 125 --><ScalarVariable name="F_sample[3]" valueReference="143" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 3 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 112 --><ScalarVariable name="F_sample[4]" valueReference="144" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 4 (Monte Carlo)">
+    <!-- 126 --><ScalarVariable name="F_sample[4]" valueReference="144" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 4 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 113 --><ScalarVariable name="F_sample[5]" valueReference="145" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 5 (Monte Carlo)">
+    <!-- 127 --><ScalarVariable name="F_sample[5]" valueReference="145" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 5 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 114 --><ScalarVariable name="F_sample[6]" valueReference="146" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 6 (Monte Carlo)">
+    <!-- 128 --><ScalarVariable name="F_sample[6]" valueReference="146" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 6 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 115 --><ScalarVariable name="F_sample[7]" valueReference="147" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 7 (Monte Carlo)">
+    <!-- 129 --><ScalarVariable name="F_sample[7]" valueReference="147" causality="input" variability="continuous" description="One admissible realisation of the force magnitude at the bend of joint 7 (Monte Carlo)">
       <Real unit="N" start="0.0"/>
     </ScalarVariable>
-    <!-- 116 --><ScalarVariable name="theta_mid[1]" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 (absolute rotation about the pose) under the midpoint force">
+    <!-- 130 --><ScalarVariable name="theta_mid[1]" valueReference="201" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 117 --><ScalarVariable name="theta_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 (absolute rotation about the pose) under the midpoint force">
+    <!-- 131 --><ScalarVariable name="theta_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 118 --><ScalarVariable name="theta_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 (absolute rotation about the pose) under the midpoint force">
+    <!-- 132 --><ScalarVariable name="theta_mid[3]" valueReference="203" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 119 --><ScalarVariable name="theta_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 (absolute rotation about the pose) under the midpoint force">
+    <!-- 133 --><ScalarVariable name="theta_mid[4]" valueReference="204" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 120 --><ScalarVariable name="theta_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 (absolute rotation about the pose) under the midpoint force">
+    <!-- 134 --><ScalarVariable name="theta_mid[5]" valueReference="205" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 121 --><ScalarVariable name="theta_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 (absolute rotation about the pose) under the midpoint force">
+    <!-- 135 --><ScalarVariable name="theta_mid[6]" valueReference="206" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 122 --><ScalarVariable name="theta_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 (absolute rotation about the pose) under the midpoint force">
+    <!-- 136 --><ScalarVariable name="theta_mid[7]" valueReference="207" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 (absolute rotation about the pose) under the midpoint force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 123 --><ScalarVariable name="theta_lower[1]" valueReference="211" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 1">
+    <!-- 137 --><ScalarVariable name="theta_lower[1]" valueReference="211" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 1">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 124 --><ScalarVariable name="theta_lower[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 2">
+    <!-- 138 --><ScalarVariable name="theta_lower[2]" valueReference="212" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 2">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 125 --><ScalarVariable name="theta_lower[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 3">
+    <!-- 139 --><ScalarVariable name="theta_lower[3]" valueReference="213" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 3">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 126 --><ScalarVariable name="theta_lower[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 4">
+    <!-- 140 --><ScalarVariable name="theta_lower[4]" valueReference="214" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 4">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 127 --><ScalarVariable name="theta_lower[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 5">
+    <!-- 141 --><ScalarVariable name="theta_lower[5]" valueReference="215" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 5">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 128 --><ScalarVariable name="theta_lower[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 6">
+    <!-- 142 --><ScalarVariable name="theta_lower[6]" valueReference="216" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 6">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 129 --><ScalarVariable name="theta_lower[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 7">
+    <!-- 143 --><ScalarVariable name="theta_lower[7]" valueReference="217" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the angular offset of rod 7">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 130 --><ScalarVariable name="theta_upper[1]" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 1">
+    <!-- 144 --><ScalarVariable name="theta_upper[1]" valueReference="221" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 1">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 131 --><ScalarVariable name="theta_upper[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 2">
+    <!-- 145 --><ScalarVariable name="theta_upper[2]" valueReference="222" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 2">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 132 --><ScalarVariable name="theta_upper[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 3">
+    <!-- 146 --><ScalarVariable name="theta_upper[3]" valueReference="223" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 3">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 133 --><ScalarVariable name="theta_upper[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 4">
+    <!-- 147 --><ScalarVariable name="theta_upper[4]" valueReference="224" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 4">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 134 --><ScalarVariable name="theta_upper[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 5">
+    <!-- 148 --><ScalarVariable name="theta_upper[5]" valueReference="225" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 5">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 135 --><ScalarVariable name="theta_upper[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 6">
+    <!-- 149 --><ScalarVariable name="theta_upper[6]" valueReference="226" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 6">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 136 --><ScalarVariable name="theta_upper[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 7">
+    <!-- 150 --><ScalarVariable name="theta_upper[7]" valueReference="227" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the angular offset of rod 7">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 137 --><ScalarVariable name="theta_sample[1]" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 under the sample force">
+    <!-- 151 --><ScalarVariable name="theta_sample[1]" valueReference="231" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 1 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 138 --><ScalarVariable name="theta_sample[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 under the sample force">
+    <!-- 152 --><ScalarVariable name="theta_sample[2]" valueReference="232" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 2 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 139 --><ScalarVariable name="theta_sample[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 under the sample force">
+    <!-- 153 --><ScalarVariable name="theta_sample[3]" valueReference="233" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 3 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 140 --><ScalarVariable name="theta_sample[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 under the sample force">
+    <!-- 154 --><ScalarVariable name="theta_sample[4]" valueReference="234" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 4 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 141 --><ScalarVariable name="theta_sample[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 under the sample force">
+    <!-- 155 --><ScalarVariable name="theta_sample[5]" valueReference="235" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 5 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 142 --><ScalarVariable name="theta_sample[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 under the sample force">
+    <!-- 156 --><ScalarVariable name="theta_sample[6]" valueReference="236" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 6 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 143 --><ScalarVariable name="theta_sample[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 under the sample force">
+    <!-- 157 --><ScalarVariable name="theta_sample[7]" valueReference="237" causality="output" variability="continuous" initial="calculated" description="Angular offset of rod 7 under the sample force">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 144 --><ScalarVariable name="offset_mid[1]" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 158 --><ScalarVariable name="offset_mid[1]" valueReference="241" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 145 --><ScalarVariable name="offset_mid[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 159 --><ScalarVariable name="offset_mid[2]" valueReference="242" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 146 --><ScalarVariable name="offset_mid[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 160 --><ScalarVariable name="offset_mid[3]" valueReference="243" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 147 --><ScalarVariable name="offset_mid[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 161 --><ScalarVariable name="offset_mid[4]" valueReference="244" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 148 --><ScalarVariable name="offset_mid[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 162 --><ScalarVariable name="offset_mid[5]" valueReference="245" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 149 --><ScalarVariable name="offset_mid[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 163 --><ScalarVariable name="offset_mid[6]" valueReference="246" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 150 --><ScalarVariable name="offset_mid[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7, l_i sin(theta_mid_i) (paper eq. 28)">
+    <!-- 164 --><ScalarVariable name="offset_mid[7]" valueReference="247" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7, l_i sin(theta_mid_i) (paper eq. 28)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 151 --><ScalarVariable name="offset_lower[1]" valueReference="251" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 1, l_i sin(theta_lower_i)">
+    <!-- 165 --><ScalarVariable name="offset_lower[1]" valueReference="251" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 1, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 152 --><ScalarVariable name="offset_lower[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 2, l_i sin(theta_lower_i)">
+    <!-- 166 --><ScalarVariable name="offset_lower[2]" valueReference="252" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 2, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 153 --><ScalarVariable name="offset_lower[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 3, l_i sin(theta_lower_i)">
+    <!-- 167 --><ScalarVariable name="offset_lower[3]" valueReference="253" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 3, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 154 --><ScalarVariable name="offset_lower[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 4, l_i sin(theta_lower_i)">
+    <!-- 168 --><ScalarVariable name="offset_lower[4]" valueReference="254" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 4, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 155 --><ScalarVariable name="offset_lower[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 5, l_i sin(theta_lower_i)">
+    <!-- 169 --><ScalarVariable name="offset_lower[5]" valueReference="255" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 5, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 156 --><ScalarVariable name="offset_lower[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 6, l_i sin(theta_lower_i)">
+    <!-- 170 --><ScalarVariable name="offset_lower[6]" valueReference="256" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 6, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 157 --><ScalarVariable name="offset_lower[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 7, l_i sin(theta_lower_i)">
+    <!-- 171 --><ScalarVariable name="offset_lower[7]" valueReference="257" causality="output" variability="continuous" initial="calculated" description="Lower bound of the boom end offset of rod 7, l_i sin(theta_lower_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 158 --><ScalarVariable name="offset_upper[1]" valueReference="261" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 1, l_i sin(theta_upper_i)">
+    <!-- 172 --><ScalarVariable name="offset_upper[1]" valueReference="261" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 1, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 159 --><ScalarVariable name="offset_upper[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 2, l_i sin(theta_upper_i)">
+    <!-- 173 --><ScalarVariable name="offset_upper[2]" valueReference="262" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 2, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 160 --><ScalarVariable name="offset_upper[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 3, l_i sin(theta_upper_i)">
+    <!-- 174 --><ScalarVariable name="offset_upper[3]" valueReference="263" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 3, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 161 --><ScalarVariable name="offset_upper[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 4, l_i sin(theta_upper_i)">
+    <!-- 175 --><ScalarVariable name="offset_upper[4]" valueReference="264" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 4, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 162 --><ScalarVariable name="offset_upper[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 5, l_i sin(theta_upper_i)">
+    <!-- 176 --><ScalarVariable name="offset_upper[5]" valueReference="265" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 5, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 163 --><ScalarVariable name="offset_upper[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 6, l_i sin(theta_upper_i)">
+    <!-- 177 --><ScalarVariable name="offset_upper[6]" valueReference="266" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 6, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 164 --><ScalarVariable name="offset_upper[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 7, l_i sin(theta_upper_i)">
+    <!-- 178 --><ScalarVariable name="offset_upper[7]" valueReference="267" causality="output" variability="continuous" initial="calculated" description="Upper bound of the boom end offset of rod 7, l_i sin(theta_upper_i)">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 165 --><ScalarVariable name="offset_sample[1]" valueReference="271" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1 under the sample force">
+    <!-- 179 --><ScalarVariable name="offset_sample[1]" valueReference="271" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 1 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 166 --><ScalarVariable name="offset_sample[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2 under the sample force">
+    <!-- 180 --><ScalarVariable name="offset_sample[2]" valueReference="272" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 2 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 167 --><ScalarVariable name="offset_sample[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3 under the sample force">
+    <!-- 181 --><ScalarVariable name="offset_sample[3]" valueReference="273" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 3 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 168 --><ScalarVariable name="offset_sample[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4 under the sample force">
+    <!-- 182 --><ScalarVariable name="offset_sample[4]" valueReference="274" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 4 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 169 --><ScalarVariable name="offset_sample[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5 under the sample force">
+    <!-- 183 --><ScalarVariable name="offset_sample[5]" valueReference="275" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 5 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 170 --><ScalarVariable name="offset_sample[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6 under the sample force">
+    <!-- 184 --><ScalarVariable name="offset_sample[6]" valueReference="276" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 6 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 171 --><ScalarVariable name="offset_sample[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7 under the sample force">
+    <!-- 185 --><ScalarVariable name="offset_sample[7]" valueReference="277" causality="output" variability="continuous" initial="calculated" description="Boom end offset of rod 7 under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 172 --><ScalarVariable name="tip_mid" valueReference="280" causality="output" variability="continuous" initial="calculated" description="Vertical displacement of the boom tip (linearised kinematics) under the midpoint force">
+    <!-- 186 --><ScalarVariable name="tip_mid" valueReference="280" causality="output" variability="continuous" initial="calculated" description="Vertical displacement of the boom tip (linearised kinematics) under the midpoint force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 173 --><ScalarVariable name="tip_lower" valueReference="281" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the vertical tip displacement">
+    <!-- 187 --><ScalarVariable name="tip_lower" valueReference="281" causality="output" variability="continuous" initial="calculated" description="Exact lower bound of the vertical tip displacement">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 174 --><ScalarVariable name="tip_upper" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the vertical tip displacement">
+    <!-- 188 --><ScalarVariable name="tip_upper" valueReference="282" causality="output" variability="continuous" initial="calculated" description="Exact upper bound of the vertical tip displacement">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 175 --><ScalarVariable name="tip_sample" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Vertical tip displacement under the sample force">
+    <!-- 189 --><ScalarVariable name="tip_sample" valueReference="283" causality="output" variability="continuous" initial="calculated" description="Vertical tip displacement under the sample force">
       <Real unit="m"/>
     </ScalarVariable>
-    <!-- 176 --><ScalarVariable name="section_angle[1]" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 1 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 190 --><ScalarVariable name="section_angle[1]" valueReference="291" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 1 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 177 --><ScalarVariable name="section_angle[2]" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 2 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 191 --><ScalarVariable name="section_angle[2]" valueReference="292" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 2 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 178 --><ScalarVariable name="section_angle[3]" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 3 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 192 --><ScalarVariable name="section_angle[3]" valueReference="293" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 3 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 179 --><ScalarVariable name="section_angle[4]" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 4 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 193 --><ScalarVariable name="section_angle[4]" valueReference="294" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 4 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 180 --><ScalarVariable name="section_angle[5]" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 5 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 194 --><ScalarVariable name="section_angle[5]" valueReference="295" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 5 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 181 --><ScalarVariable name="section_angle[6]" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 6 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 195 --><ScalarVariable name="section_angle[6]" valueReference="296" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 6 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 182 --><ScalarVariable name="section_angle[7]" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 7 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
+    <!-- 196 --><ScalarVariable name="section_angle[7]" valueReference="297" causality="output" variability="continuous" initial="calculated" description="Absolute elevation of section 7 (pose plus theta_mid; the turret, index 1, is vertical: 90 deg)">
       <Real unit="deg"/>
     </ScalarVariable>
-    <!-- 183 --><ScalarVariable name="valid" valueReference="300" causality="output" variability="discrete" initial="calculated" description="True while every rotation bound of rods 2..7 has stayed within +-validity_limit since the start (the linear model is in its range); false from the first step that left it">
+    <!-- 197 --><ScalarVariable name="valid" valueReference="300" causality="output" variability="discrete" initial="calculated" description="True while every rotation bound of rods 2..7 has stayed within +-validity_limit since the start (the linear model is in its range); false from the first step that left it">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="116" dependencies=""/>
-      <Unknown index="117" dependencies=""/>
-      <Unknown index="118" dependencies=""/>
-      <Unknown index="119" dependencies=""/>
-      <Unknown index="120" dependencies=""/>
-      <Unknown index="121" dependencies=""/>
-      <Unknown index="122" dependencies=""/>
-      <Unknown index="123" dependencies=""/>
-      <Unknown index="124" dependencies=""/>
-      <Unknown index="125" dependencies=""/>
-      <Unknown index="126" dependencies=""/>
-      <Unknown index="127" dependencies=""/>
-      <Unknown index="128" dependencies=""/>
-      <Unknown index="129" dependencies=""/>
       <Unknown index="130" dependencies=""/>
       <Unknown index="131" dependencies=""/>
       <Unknown index="132" dependencies=""/>
@@ -644,36 +672,36 @@
       <Unknown index="181" dependencies=""/>
       <Unknown index="182" dependencies=""/>
       <Unknown index="183" dependencies=""/>
+      <Unknown index="184" dependencies=""/>
+      <Unknown index="185" dependencies=""/>
+      <Unknown index="186" dependencies=""/>
+      <Unknown index="187" dependencies=""/>
+      <Unknown index="188" dependencies=""/>
+      <Unknown index="189" dependencies=""/>
+      <Unknown index="190" dependencies=""/>
+      <Unknown index="191" dependencies=""/>
+      <Unknown index="192" dependencies=""/>
+      <Unknown index="193" dependencies=""/>
+      <Unknown index="194" dependencies=""/>
+      <Unknown index="195" dependencies=""/>
+      <Unknown index="196" dependencies=""/>
+      <Unknown index="197" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="72"/>
-      <Unknown index="73"/>
-      <Unknown index="74"/>
-      <Unknown index="75"/>
-      <Unknown index="76"/>
-      <Unknown index="77"/>
-      <Unknown index="78"/>
-      <Unknown index="79"/>
-      <Unknown index="80"/>
-      <Unknown index="81"/>
-      <Unknown index="82"/>
-      <Unknown index="83"/>
-      <Unknown index="84"/>
-      <Unknown index="85"/>
-      <Unknown index="116"/>
-      <Unknown index="117"/>
-      <Unknown index="118"/>
-      <Unknown index="119"/>
-      <Unknown index="120"/>
-      <Unknown index="121"/>
-      <Unknown index="122"/>
-      <Unknown index="123"/>
-      <Unknown index="124"/>
-      <Unknown index="125"/>
-      <Unknown index="126"/>
-      <Unknown index="127"/>
-      <Unknown index="128"/>
-      <Unknown index="129"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
       <Unknown index="130"/>
       <Unknown index="131"/>
       <Unknown index="132"/>
@@ -728,6 +756,20 @@
       <Unknown index="181"/>
       <Unknown index="182"/>
       <Unknown index="183"/>
+      <Unknown index="184"/>
+      <Unknown index="185"/>
+      <Unknown index="186"/>
+      <Unknown index="187"/>
+      <Unknown index="188"/>
+      <Unknown index="189"/>
+      <Unknown index="190"/>
+      <Unknown index="191"/>
+      <Unknown index="192"/>
+      <Unknown index="193"/>
+      <Unknown index="194"/>
+      <Unknown index="195"/>
+      <Unknown index="196"/>
+      <Unknown index="197"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -10,8 +10,10 @@ included) must be in both and equal byte for byte, except what a run cannot repe
 report.md and report.html before they are compared: the `Reproduce:` command (it names the
 output folder), the `Written by boomsim …` line's date (set SOURCE_DATE_EPOCH for both runs to
 keep it; its version is compared), the Timings section, and the sweep's durations
-(`3.18 s in all, 0.0454 s per value`); a time of the results (`at t = 4.42 s`) is compared. Prints one line per differing file (the first differing
-line for text) and exits 1 if any differs."""
+(`3.18 s in all, 0.0454 s per value`) and searches' (`(wall time 7.67 s)`), and the line that
+names a boom file (`The boom: the boom file …`, present only when the study was given one); a
+time of the results (`at t = 4.42 s`) is compared. Prints one line per differing file (the
+first differing line for text) and exits 1 if any differs."""
 import pathlib
 import re
 import sys
@@ -20,6 +22,8 @@ import sys
 # value" (a time of the results, "at t = 4.42 s", is compared)
 DURATION = re.compile(r"\b\d+\.\d+ s (in all|per value)\b")
 WRITTEN = re.compile(r"(Written by boomsim \S+) on \d{4}-\d{2}-\d{2} at \d{2}:\d{2} UTC")
+WALL = re.compile(r"\(wall time \d+\.\d+ s\)")
+BOOM_FILE = re.compile(r"(<p>)?The boom: the boom file .*?(</p>\n|\n\n)")
 REPRODUCE = re.compile(r"Reproduce: `[^`]*`|reproduce: [^\"]*\"|Reproduce: <code>.*?</code>")
 
 
@@ -36,6 +40,8 @@ def masked(name, data):
     text = re.sub(r"<h2>Timings \(this machine\)</h2>.*?(?=<h2>|</main>)", "<h2>Timings …</h2>",
                   text, flags=re.S)
     text = DURATION.sub(r"… s \1", text)
+    text = WALL.sub("(wall time … s)", text)
+    text = BOOM_FILE.sub("", text)
     return text.encode("utf-8")
 
 

@@ -427,3 +427,34 @@ def test_a_c_host_under_wine_gives_the_outputs_of_fmpy_on_linux(case, wine, app,
         # read from DIR\resources\dem.csv: the envelope's midpoint at t = 2 s is 2250 N
         by_name = {name_of[vr]: x for vr, x in got.items()}
         assert abs(by_name["F_mid[3]"] - 2250.0) < 1e-9, by_name["F_mid[3]"]
+
+
+def test_boomsim_exe_packages_a_truck_that_runs_like_the_linux_package(wine, app, work):
+    """`boomsim.exe package` from the release folder (no compiler): the same truck's FMUs as
+    the Linux boomsim packages, and its system, run by the Linux boomsim, gives the Linux
+    package's results byte for byte."""
+    from test_packaged_truck import truck_text
+    truck = work / "truck.toml"
+    truck.write_text(truck_text())
+    linux, windows = work / "truck-linux", work / "truck-windows"
+    r = boomsim("package", "--boom", truck, "--out", linux)
+    assert r.returncode == 0, r.stderr
+    r = boomsim_exe(wine, app, "package", "--boom", windows_path(truck), "--out", windows_path(windows))
+    assert r.returncode == 0, r.stderr
+    assert "9 Boom and 1 PipelineForce start values differ" in r.stdout, r.stdout
+    for fmu in ("fmu/Boom.fmu", "fmu/PipelineForce.fmu", "fmu3/Boom.fmu", "fmu3/PipelineForce.fmu"):
+        with zipfile.ZipFile(linux / fmu) as a, zipfile.ZipFile(windows / fmu) as b:
+            assert sorted(a.namelist()) == sorted(b.namelist()), fmu
+            for name in a.namelist():
+                x, y = a.read(name), b.read(name)
+                if name == "resources/start-values.txt":
+                    # the comment names the boom file as each boomsim was given it
+                    x, y = ([l for l in t.decode().splitlines() if not l.startswith("#")] for t in (x, y))
+                assert x == y, (fmu, name)
+    runs = []
+    for package in (linux, windows):
+        out = work / f"{package.name}.csv"
+        r = boomsim("run", package / "systems" / "boom-pumping.ssp", "--stop-time", 5, "--out", out)
+        assert r.returncode == 0, r.stderr
+        runs.append(out.read_bytes())
+    assert runs[0] == runs[1]

@@ -62,6 +62,9 @@ pub struct BoomParams {
     pub turntable_radius: f64,
     /// Working pose: D-H joint angles (rad), index 0 = slew (unused in plane).
     pub pose: [f64; 7],
+    /// Admissible range of each joint angle (rad, lower and upper end; `pose_lower[1..7]`,
+    /// `pose_upper[1..7]`): the working pose must lie within it.
+    pub pose_range: [(f64, f64); 7],
     /// Inertia model.
     pub mass_model: MassModel,
     /// Newmark β.
@@ -162,6 +165,10 @@ impl BoomParams {
             damping_model,
             turntable_radius: store.real("d1")?,
             pose: array(store, "pose")?.map(f64::to_radians),
+            pose_range: {
+                let (lower, upper) = (array(store, "pose_lower")?, array(store, "pose_upper")?);
+                std::array::from_fn(|i| (lower[i].to_radians(), upper[i].to_radians()))
+            },
             mass_model,
             beta: store.real("beta")?,
             gamma: store.real("gamma")?,
@@ -187,6 +194,28 @@ impl BoomParams {
     /// The defaults: the start values of the model description.
     pub fn defaults() -> BoomParams {
         BoomParams::from_parameters(&Starts(crate::starts::STARTS)).expect("start values are valid")
+    }
+
+    /// Checks every joint's range (`pose_lower[j]` ≤ `pose_upper[j]`, both finite) and that
+    /// the working pose lies within it; the error names the joint, its angle and its range.
+    pub fn check_pose(&self) -> Result<(), String> {
+        // degrees as given (the radians' round trip rounded off), for the messages
+        let deg = |x: f64| (x.to_degrees() * 1e9).round() / 1e9;
+        for (i, (&rad, &(lower, upper))) in self.pose.iter().zip(&self.pose_range).enumerate() {
+            let j = i + 1;
+            let (q, lo, hi) = (deg(rad), deg(lower), deg(upper));
+            if !lower.is_finite() || !upper.is_finite() || !(lower <= upper) {
+                return Err(format!(
+                    "joint {j}'s range pose_lower[{j}] = {lo} deg, pose_upper[{j}] = {hi} deg: the lower end must not be above the upper end (both finite)"
+                ));
+            }
+            if !(rad >= lower && rad <= upper) {
+                return Err(format!(
+                    "pose[{j}] = {q} deg is outside joint {j}'s range [{lo}, {hi}] deg (pose_lower[{j}], pose_upper[{j}]): the boom does not work there"
+                ));
+            }
+        }
+        Ok(())
     }
 
     /// Checks signs and ranges (matrix definiteness is checked when M, C, K are built).
@@ -222,6 +251,7 @@ impl BoomParams {
             }
         }
         non_negative("c", &self.damping, "N.m.s/rad")?;
+        self.check_pose()?;
         if !(self.turntable_radius >= 0.0) {
             return Err(format!(
                 "d1 = {} m must not be negative",
@@ -258,5 +288,42 @@ impl BoomParams {
             ));
         }
         Ok(())
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use model_params::Named;
+
+    /// The defaults with `settings` over them.
+    fn with(settings: &[(&str, &str)]) -> Result<BoomParams, String> {
+        let mut named: Vec<(String, String)> = crate::starts::STARTS
+            .iter()
+            .map(|(n, v)| (n.to_string(), v.to_string()))
+            .collect();
+        named.extend(settings.iter().map(|(n, v)| (n.to_string(), v.to_string())));
+        BoomParams::from_parameters(&Named(named))
+    }
+
+    #[test]
+    fn a_pose_outside_its_joints_range_is_refused_by_name() {
+        assert!(with(&[]).is_ok());
+        assert_eq!(
+            with(&[("pose[3]", "150")]).unwrap_err(),
+            "pose[3] = 150 deg is outside joint 3's range [-90, 30] deg (pose_lower[3], pose_upper[3]): the boom does not work there"
+        );
+        // the ends themselves are inside
+        assert!(with(&[("pose[2]", "85"), ("pose[3]", "-90")]).is_ok());
+        assert!(with(&[("pose[2]", "85.0001")])
+            .unwrap_err()
+            .starts_with("pose[2] = 85.0001 deg"));
+        assert!(with(&[("pose_upper[3]", "160"), ("pose[3]", "150")]).is_ok());
+        assert!(with(&[("pose_lower[5]", "40")])
+            .unwrap_err()
+            .starts_with("joint 5's range pose_lower[5] = 40 deg, pose_upper[5] = 30 deg: the lower end must not be above"));
+        assert!(with(&[("pose_upper[1]", "inf")])
+            .unwrap_err()
+            .starts_with("joint 1's range"));
     }
 }

@@ -543,6 +543,11 @@ pub struct PipeArgs {
     /// the section force table does not depend on the pose).
     #[arg(long, value_delimiter = ',', allow_negative_numbers = true)]
     pub pose: Vec<f64>,
+    /// The pipe lengths l_2..l_7 (m) of the boom's sections the force table is scaled to
+    /// (None: the PipelineForce defaults, [`pipe::boom_section_lengths`]); set by a caller
+    /// that knows the truck (boomsim's `dem pipe --boom`).
+    #[arg(skip)]
+    pub section_lengths: Option<[f64; 6]>,
 }
 
 /// Mean velocity of the PipelineForce FMU's mean flow (60 m³/h) in DN125 (m/s).
@@ -713,7 +718,10 @@ fn write_pipe_results(
     runs: &[(u64, PipeRun)],
 ) -> Result<PipeOutcome> {
     let out = &args.common.out;
-    let a = PipeAnalysis::of(case, runs)?;
+    let lengths = args
+        .section_lengths
+        .unwrap_or_else(pipe::boom_section_lengths);
+    let a = PipeAnalysis::of(case, runs, lengths)?;
     let table = write_force_table(args, case, runs, &a)?;
     write_series(out, case, runs, &a)?;
     let mut report = pipe_case_md(args, case, &a);
@@ -756,7 +764,7 @@ struct PipeAnalysis {
 
 impl PipeAnalysis {
     /// The analysis of `runs` of `case`.
-    fn of(case: &PipeCase, runs: &[(u64, PipeRun)]) -> Result<PipeAnalysis> {
+    fn of(case: &PipeCase, runs: &[(u64, PipeRun)], lengths: [f64; 6]) -> Result<PipeAnalysis> {
         let bisectors: Vec<[Vec<f64>; 2]> = runs
             .iter()
             .map(|(_, r)| {
@@ -783,7 +791,6 @@ impl PipeAnalysis {
             mean_ratio(stats.iter().map(|s| s.ratios().1)),
         );
         let l_dem = pipe::section_length(&case.pipe);
-        let lengths = pipe::boom_section_lengths();
         let axis = pipe::section_axis(&case.pipe);
         let dt = case.output_interval();
         let identified = if runs.len() >= 2 {

@@ -10,8 +10,9 @@
 use crate::state::{Func, State};
 use crate::version::Fmi2;
 use fmi_sys::fmi2 as ffi;
-use fmu_export::instance::{self as shell, check_token, Outcome};
+use fmu_export::instance::{self as shell, Outcome};
 use fmu_export::logger::{Level, Logger};
+use fmu_export::packaged::starts_for;
 use fmu_export::session::{catch_panic, Session};
 use fmu_export::variables::{c_str, Kind, Value};
 use fmu_export::{Context, Model, Version};
@@ -74,12 +75,19 @@ pub unsafe fn instantiate<M: Model>(
                 M::MODEL_IDENTIFIER
             ));
         }
-        if let Err(e) = check_token::<M>("fmuGUID", unsafe { c_str(guid) }) {
-            return refuse(e);
-        }
+        let resource_location = unsafe { c_str(resource_location) }.map(str::to_string);
+        let start_values = match starts_for::<M>(
+            "fmuGUID",
+            unsafe { c_str(guid) },
+            resource_location.as_deref(),
+        ) {
+            Ok(s) => s,
+            Err(e) => return refuse(e),
+        };
         let context = Context {
             instance_name: name,
-            resource_location: unsafe { c_str(resource_location) }.map(str::to_string),
+            resource_location,
+            start_values,
         };
         let session = match Session::<M>::new(context) {
             Ok(s) => s,

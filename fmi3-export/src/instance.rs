@@ -12,8 +12,9 @@ use crate::state::{Func, State};
 use crate::variables::{Entry, Index, Target, Variable3};
 use crate::version::Fmi3;
 use fmi_sys::fmi3 as ffi;
-use fmu_export::instance::{self as shell, check_token, Call, Outcome};
+use fmu_export::instance::{self as shell, Call, Outcome};
 use fmu_export::logger::{Level, Logger};
+use fmu_export::packaged::starts_for;
 use fmu_export::session::{catch_panic, Session};
 use fmu_export::variables::{c_str, slice};
 use fmu_export::{Context, Kind, Model, Value, Version};
@@ -112,20 +113,26 @@ pub unsafe fn instantiate<M: Model>(
         if name.trim().is_empty() {
             return refuse("instanceName must be a non-empty string".into());
         }
-        if let Err(e) = check_token::<M>("instantiationToken", unsafe { c_str(args.token) }) {
-            return refuse(e);
-        }
         if args.event_mode_used {
             return refuse(format!(
                 "eventModeUsed = true: {} has no event mode (hasEventMode=\"false\")",
                 M::MODEL_IDENTIFIER
             ));
         }
+        let resource_location = (!args.resource_path.is_null())
+            .then(|| path_to_file_uri(unsafe { CStr::from_ptr(args.resource_path) }.to_bytes()));
+        let start_values = match starts_for::<M>(
+            "instantiationToken",
+            unsafe { c_str(args.token) },
+            resource_location.as_deref(),
+        ) {
+            Ok(s) => s,
+            Err(e) => return refuse(e),
+        };
         let context = Context {
             instance_name: name.to_string(),
-            resource_location: (!args.resource_path.is_null()).then(|| {
-                path_to_file_uri(unsafe { CStr::from_ptr(args.resource_path) }.to_bytes())
-            }),
+            resource_location,
+            start_values,
         };
         let built = Session::<M>::new(context).and_then(|session| {
             let index = Index::new(table, &session.store)?;

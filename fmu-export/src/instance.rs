@@ -131,22 +131,6 @@ pub unsafe fn guard<M: Model, V: Version>(
     }
 }
 
-/// Refuses an instantiation token (FMI 2.0's fmuGUID, FMI 3.0's instantiationToken: the
-/// argument's name is `argument`) that is not the GUID of the model description the binary
-/// was generated from.
-pub fn check_token<M: Model>(argument: &str, token: Option<&str>) -> Result<(), String> {
-    match token {
-        Some(t) if t == M::GUID => Ok(()),
-        other => {
-            let given = other.map_or("NULL".to_string(), |t| format!("\"{t}\""));
-            Err(format!(
-                "{argument} {given} does not match this binary's {} (modelDescription.xml and binary are from different builds)",
-                M::GUID
-            ))
-        }
-    }
-}
-
 /// Frees the instance (with the FMU states it handed out).
 ///
 /// # Safety
@@ -337,30 +321,10 @@ pub unsafe fn free_fmu_state<M: Model, V: Version>(
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::{Context, Store, VariableInfo};
+    use crate::toy::Toy;
+    use crate::{Context, Store};
     use std::cell::RefCell;
     use std::ffi::CStr;
-
-    /// Steps by panicking.
-    #[derive(Clone)]
-    struct Toy;
-
-    impl Model for Toy {
-        const MODEL_IDENTIFIER: &'static str = "Toy";
-        const GUID: &'static str = "{toy}";
-        fn variables() -> &'static [VariableInfo] {
-            &[]
-        }
-        fn new(_: &Context) -> Result<Toy, String> {
-            Ok(Toy)
-        }
-        fn initialize(&mut self, _: &mut Store, _: &Experiment) -> Result<(), String> {
-            Ok(())
-        }
-        fn do_step(&mut self, _: &mut Store, _: f64, _: f64) -> Result<(), String> {
-            panic!("the toy broke")
-        }
-    }
 
     thread_local! {
         static LOG: RefCell<Vec<String>> = const { RefCell::new(Vec::new()) };
@@ -398,6 +362,7 @@ mod tests {
         let context = Context {
             instance_name: "t".into(),
             resource_location: None,
+            start_values: Vec::new(),
         };
         Instance::into_pointer(logger, Session::<Toy>::new(context).unwrap(), ())
     }
@@ -430,16 +395,6 @@ mod tests {
                 "4 \"logStatusError\" step: internal error (panic): the toy broke",
                 "3 \"logStatusError\" step: not allowed in state 'f'",
             ]
-        );
-    }
-
-    #[test]
-    fn a_token_other_than_the_guid_is_refused_by_name() {
-        assert_eq!(check_token::<Toy>("fmuGUID", Some("{toy}")), Ok(()));
-        let e = check_token::<Toy>("instantiationToken", None).unwrap_err();
-        assert!(
-            e.starts_with("instantiationToken NULL does not match this binary's {toy}"),
-            "{e}"
         );
     }
 }

@@ -14,7 +14,10 @@
 
 pub mod instance;
 pub mod logger;
+pub mod packaged;
 pub mod session;
+#[cfg(test)]
+mod toy;
 pub mod variables;
 pub mod version;
 
@@ -29,6 +32,9 @@ pub struct Context {
     /// The resource folder as a `file:` URI (e.g. `file:///tmp/x/resources`), if given
     /// (FMI 2.0's `fmuResourceLocation`; FMI 3.0's `resourcePath`, encoded as one).
     pub resource_location: Option<String>,
+    /// The start values of an FMU packaged for another truck, by variable name over the
+    /// built-in ones (empty for the shipped FMU; [`packaged::starts_for`]).
+    pub start_values: Vec<(String, String)>,
 }
 
 /// The experiment set up by fmi2SetupExperiment or fmi3EnterInitializationMode.

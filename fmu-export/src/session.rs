@@ -120,9 +120,11 @@ impl<M: Model> Session<M> {
     /// A fresh session holding the start values.
     pub fn new(context: Context) -> Result<Session<M>, String> {
         let model = M::new(&context)?;
+        let mut store = Store::new(M::variables());
+        store.apply_starts(&context.start_values)?;
         Ok(Session {
             context,
-            store: Store::new(M::variables()),
+            store,
             model,
             time: 0.0,
             stop_time: None,

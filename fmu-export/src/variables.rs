@@ -271,6 +271,41 @@ impl Store {
         }
     }
 
+    /// Replaces the start values of the parameters named in `starts` (text, read as each
+    /// variable's type): a packaged FMU's ([`crate::packaged`]). An unknown name, a variable
+    /// that is not a parameter, or text that is not a value of its type is refused by name.
+    pub fn apply_starts(&mut self, starts: &[(String, String)]) -> Result<(), String> {
+        for (name, text) in starts {
+            let file = model_params::packaged::FILE;
+            let (pos, v) = self
+                .vars
+                .iter()
+                .enumerate()
+                .find(|(_, v)| v.name == name)
+                .ok_or_else(|| format!("{file}: {name}: the model has no such variable"))?;
+            if v.causality != Causality::Parameter {
+                return Err(format!("{file}: {name} is not a parameter"));
+            }
+            let bad = || format!("{file}: {name} = {text:?} is not a {:?} value", v.kind);
+            self.values[pos] = match v.kind {
+                Kind::Real => Value::Real(
+                    text.parse()
+                        .ok()
+                        .filter(|x: &f64| x.is_finite())
+                        .ok_or_else(bad)?,
+                ),
+                Kind::Integer => Value::Integer(text.parse().map_err(|_| bad())?),
+                Kind::Boolean => match text.as_str() {
+                    "true" | "1" => Value::Boolean(true),
+                    "false" | "0" => Value::Boolean(false),
+                    _ => return Err(bad()),
+                },
+                Kind::String => Value::String(text.clone()),
+            };
+        }
+        Ok(())
+    }
+
     /// The variable table.
     pub fn variables(&self) -> &'static [VariableInfo] {
         self.vars

@@ -6,6 +6,9 @@
 //! worst case, nonlinear check and envelope collect them). One reader per model, so the FMU
 //! and a sweep that calls the library directly cannot read the same settings differently.
 
+pub mod packaged;
+pub mod resources;
+
 /// One parameter value: typed (from an FMU value store) or as written (start values and
 /// settings are text, parsed when read).
 #[derive(Debug, Clone, PartialEq)]

@@ -13,7 +13,54 @@ pub enum DemCommand {
     Slump(SlumpArgs),
     /// Concrete pumped through a Z-bend pipe: bend force histories over several seeds, the
     /// PipelineForce force table and the identified interval process.
-    Pipe(PipeArgs),
+    Pipe(PipeCommand),
+}
+
+/// `dem pipe`'s arguments with the truck they are for.
+#[derive(clap::Args)]
+pub struct PipeCommand {
+    /// The DEM run.
+    #[command(flatten)]
+    pub args: PipeArgs,
+    /// A boom file (docs/boom-file.md): the force table scaled to its sections' pipe
+    /// lengths, the bend forces to its working pose (instead of --pose).
+    #[arg(long)]
+    pub boom: Option<std::path::PathBuf>,
+}
+
+impl PipeCommand {
+    /// The DEM arguments with the boom file's pose and section lengths, if one is given.
+    pub fn resolved(mut self) -> Result<PipeArgs> {
+        let Some(file) = &self.boom else {
+            return Ok(self.args);
+        };
+        if !self.args.pose.is_empty() {
+            return Err(crate::error::Error::Input(format!(
+                "--pose and --boom {}: give one (the boom file has its working pose)",
+                file.display()
+            )));
+        }
+        let boom = crate::boom_file::BoomFile::load(file)?;
+        let value = |values: &[(String, f64)], name: &str| {
+            values.iter().find(|(n, _)| n == name).map(|(_, x)| *x)
+        };
+        let n = boom.sections.len();
+        let lengths: Option<Vec<f64>> = (2..=7)
+            .map(|j| value(boom.pipeline_values(), &format!("l[{j}]")))
+            .collect();
+        let pose: Option<Vec<f64>> = (1..=7)
+            .map(|j| value(boom.boom_values(), &format!("pose[{j}]")))
+            .collect();
+        let (Some(lengths), Some(pose), 6) = (lengths, pose, n) else {
+            return Err(crate::error::file_error(
+                file,
+                format!("{n} sections: dem pipe maps its force table to 6 sections (booms of 3 to 7 sections are not yet supported)"),
+            ));
+        };
+        self.args.pose = pose;
+        self.args.section_lengths = lengths.try_into().ok();
+        Ok(self.args)
+    }
 }
 
 /// Runs a DEM command and prints its summary.
@@ -50,7 +97,8 @@ pub fn execute(command: DemCommand) -> Result<()> {
                 .into());
             }
         }
-        DemCommand::Pipe(args) => {
+        DemCommand::Pipe(pipe) => {
+            let args = pipe.resolved()?;
             let outcome = command::pipe(&args, &progress);
             finish();
             println!("{}", outcome?.summary);

@@ -21,6 +21,7 @@
 // `!(x > 0.0)` is deliberate: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod boom_file;
 pub mod box_check;
 pub mod budget;
 pub mod dem_cmd;
@@ -29,6 +30,7 @@ pub mod error;
 pub mod html;
 pub mod naming;
 pub mod nonlinear_cmd;
+pub mod package_cmd;
 pub mod pdf;
 pub mod per_stroke;
 pub mod plot;

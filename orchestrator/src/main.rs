@@ -53,6 +53,9 @@ enum Command {
     /// A results folder's report.html written again from its report.md and figures, and
     /// with --pdf its report.pdf (headless Chromium).
     Report(orchestrator::report_cmd::ReportArgs),
+    /// A truck's FMUs and systems from its boom file (FMI 2.0 and 3.0, start values from the
+    /// file): DIR/fmu/, DIR/fmu3/, DIR/systems/.
+    Package(orchestrator::package_cmd::PackageArgs),
     /// Show an FMU's (FMI 2.0 or 3.0) variables, causality, units and capabilities.
     Info {
         /// The FMU (with --xml-tree also a modelDescription.xml).
@@ -115,6 +118,7 @@ fn main() {
         Command::Envelope(args) => orchestrator::envelope::from_command_line(&args),
         Command::Nonlinear(args) => orchestrator::nonlinear_cmd::execute(&args),
         Command::Report(args) => orchestrator::report_cmd::from_command_line(&args),
+        Command::Package(args) => orchestrator::package_cmd::from_command_line(&args),
         Command::Info {
             fmu,
             xml_tree: false,

@@ -23,6 +23,9 @@ use std::path::{Path, PathBuf};
 pub struct NonlinearArgs {
     /// The system whose `boom` and `pf` parameters apply (default: the shipped one).
     pub system: Option<PathBuf>,
+    /// A boom file (docs/boom-file.md): that truck's packaged system instead of SYSTEM.
+    #[arg(long)]
+    pub boom: Option<PathBuf>,
     /// The force table (PipelineForce format, one run: time,F2..F7 in N).
     #[arg(long)]
     pub force_table: PathBuf,
@@ -63,10 +66,8 @@ pub fn read_table(path: &Path) -> Result<(Vec<f64>, Vec<[f64; BENDS]>)> {
 
 /// Runs the command.
 pub fn execute(args: &NonlinearArgs) -> Result<()> {
-    let system = args
-        .system
-        .clone()
-        .unwrap_or_else(crate::shipped::default_system);
+    let (system, _truck) =
+        crate::package_cmd::system_of(args.system.clone(), args.boom.as_deref())?;
     let opened = open_system(&system)?;
     let spec = &opened.spec;
     let overrides = cosim::system::overrides(&opened, &args.param_sets, &args.params)?;

@@ -239,6 +239,10 @@ pub fn checks_md(c: &Checks) -> String {
 pub struct StudyConfig {
     /// The system (default: the shipped boom-pumping.ssp beside the executable).
     pub system: Option<std::path::PathBuf>,
+    /// A boom file (docs/boom-file.md): the study of that truck's packaged system instead
+    /// of SYSTEM.
+    #[arg(long)]
+    pub boom: Option<std::path::PathBuf>,
     /// Monte Carlo samples (default 200).
     #[arg(long)]
     pub samples: Option<usize>,
@@ -317,6 +321,7 @@ impl StudyConfig {
     pub fn over(self, other: StudyConfig) -> StudyConfig {
         StudyConfig {
             system: self.system.or(other.system),
+            boom: self.boom.or(other.boom),
             samples: self.samples.or(other.samples),
             seed: self.seed.or(other.seed),
             stop_time: self.stop_time.or(other.stop_time),
@@ -1084,6 +1089,12 @@ fn case_md(config: &StudyConfig, parameters: &[ParameterRow], runs: &StudyRuns) 
             None => String::new(),
         }
     ));
+    if let Some(boom) = &config.boom {
+        s.push_str(&format!(
+            "The boom: the boom file `{}`, packaged as its truck's FMUs (`boomsim package`): the FMU defaults below are that file's values.\n\n",
+            boom.display()
+        ));
+    }
     s.push_str("Every parameter (component, name, value, source):\n\n| component | parameter | value | source |\n|---|---|---|---|\n");
     for ParameterRow { setting, source } in parameters {
         let Setting {

@@ -22,8 +22,12 @@ pub enum AlgorithmArg {
 /// `boomsim run`'s arguments.
 #[derive(clap::Args)]
 pub struct RunArgs {
-    /// The system.
-    pub system: PathBuf,
+    /// The system (or --boom).
+    #[arg(required_unless_present = "boom")]
+    pub system: Option<PathBuf>,
+    /// A boom file (docs/boom-file.md): that truck's packaged system instead of SYSTEM.
+    #[arg(long)]
+    pub boom: Option<PathBuf>,
     /// Stop time (s); default: the DefaultExperiment.
     #[arg(long, allow_negative_numbers = true)]
     pub stop_time: Option<f64>,
@@ -57,6 +61,7 @@ pub struct RunArgs {
 pub fn run(args: RunArgs) -> Result<()> {
     let RunArgs {
         system,
+        boom,
         stop_time,
         start_time,
         step,
@@ -70,6 +75,7 @@ pub fn run(args: RunArgs) -> Result<()> {
         .iter()
         .flat_map(|o| cosim::settings::split_names(o))
         .collect();
+    let (system, _truck) = crate::package_cmd::system_of(system, boom.as_deref())?;
     let opened = open_system(&system)?;
     let spec = &opened.spec;
     let overrides = system_overrides(&opened, &param_sets, &params)?;

@@ -131,6 +131,8 @@ fn check_table_pose(table: &Path, pose: &[f64], parameters: &[ParameterRow]) -> 
 struct Case {
     /// The system file.
     system: PathBuf,
+    /// The truck of `--boom`, packaged (its system is `system`).
+    truck: Option<crate::package_cmd::Truck>,
     /// The system opened.
     opened: cosim::system::OpenedSystem,
     /// Its FMUs, loaded.
@@ -169,10 +171,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
             "--samples {samples}: choose between 1 and 100000"
         )));
     }
-    let system: PathBuf = cfg
-        .system
-        .clone()
-        .unwrap_or_else(crate::shipped::default_system);
+    let (system, truck) = crate::package_cmd::system_of(cfg.system.clone(), cfg.boom.as_deref())?;
     let opened = open_system(&system)?;
     let spec = &opened.spec;
     let binding = match &cfg.force_table {
@@ -244,6 +243,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
     )?;
     Ok(Case {
         system,
+        truck,
         opened,
         cache,
         overrides,
@@ -416,7 +416,7 @@ fn summary_line(
     let pass = |ok: bool| if ok { "PASS" } else { "FAIL" };
     let summary = format!(
         "Study of {} ({} s at {} s, {} samples, {} jobs): first mode {:.3} Hz; tip vertical displacement bounded in [{:.4}, {:.4}] m from rest (half-width ±{:.4} m{}){}; validity {} (largest rotation bound {:.2}° of ±{}°);{} containment {} ({} points outside, largest sample norm {:.4}); bound attained {} (relative error {:.1e});{}{} bounds run {:.2} s, Monte Carlo {:.2} s, report.html {:.2} s{}. Results in {}.",
-        system.display(),
+        case.truck.as_ref().map_or_else(|| system.display().to_string(), |t| t.label()),
         run.stop - run.start,
         run.step,
         samples,

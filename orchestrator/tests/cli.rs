@@ -656,6 +656,7 @@ fn help_names_both_fmi_versions() {
         &["envelope", "merge"],
         &["nonlinear"],
         &["report"],
+        &["package"],
         &["info"],
         &["check"],
     ];

@@ -287,7 +287,7 @@ fn bad_input_is_refused_by_name() {
     );
     fails(
         &["envelope", "--ranges", "3=-200..0", "--out", o],
-        "outside joint 3's limits",
+        "outside joint 3's range [-90, 30]",
     );
     fails(
         &["envelope", "--ranges", "2=60..40", "--out", o],

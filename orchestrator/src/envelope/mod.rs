@@ -75,6 +75,10 @@ pub enum MergeCommand {
 pub struct RunArgs {
     /// The system whose `boom` and `pf` parameters apply (default: the shipped one).
     pub system: Option<PathBuf>,
+    /// A boom file (docs/boom-file.md): that truck's packaged system instead of SYSTEM; the
+    /// default working ranges are its joints' ranges.
+    #[arg(long)]
+    pub boom: Option<PathBuf>,
     /// Number of poses of the Latin hypercube (the default mode).
     #[arg(long)]
     pub poses: Option<usize>,
@@ -94,7 +98,8 @@ pub struct RunArgs {
     /// Latin-hypercube points beside the box's vertices.
     #[arg(long, default_value_t = 4)]
     pub lhs: usize,
-    /// Working ranges j=lo..hi (deg, joints 2..7), comma-separated, over the defaults.
+    /// Working ranges j=lo..hi (deg, joints 2..7), comma-separated, over the defaults: the
+    /// Boom's joint ranges (pose_lower, pose_upper), which they must lie within.
     #[arg(long)]
     pub ranges: Option<String>,
     /// Seed of the Latin hypercubes.
@@ -164,6 +169,7 @@ impl RunArgs {
     pub fn defaults() -> RunArgs {
         RunArgs {
             system: None,
+            boom: None,
             poses: None,
             grid: None,
             pose_file: None,
@@ -440,16 +446,20 @@ fn join(values: &[f64]) -> String {
 
 /// Builds the run from the arguments.
 pub fn build(args: &RunArgs) -> Result<Run> {
-    let system = args
-        .system
-        .clone()
-        .unwrap_or_else(crate::shipped::default_system);
+    let (system, truck) = crate::package_cmd::system_of(args.system.clone(), args.boom.as_deref())?;
     let opened = open_system(&system)?;
     let overrides = cosim::system::overrides(&opened, &args.param_sets, &args.params)?;
     let mut cache = FmuCache::default();
     cache.preload(&opened.spec)?;
-    let name = system.file_name().and_then(|n| n.to_str()).unwrap_or("?");
-    build_from(&opened.spec, &cache, &overrides, args, name)
+    let name = match &truck {
+        Some(t) => t.label(),
+        None => system
+            .file_name()
+            .and_then(|n| n.to_str())
+            .unwrap_or("?")
+            .to_string(),
+    };
+    build_from(&opened.spec, &cache, &overrides, args, &name)
 }
 
 /// How the study's messages name its system.
@@ -484,7 +494,7 @@ pub fn build_from(
     let pf_params = pipeline_force_model::params::PipelineParams::from_parameters(&named(&pf))
         .map_err(|e| Error::parameters(PF, e))?;
     let base_height = checked_base_height(args, &pf_params)?;
-    let ranges = Ranges::parse(args.ranges.as_deref())?;
+    let ranges = Ranges::parse(args.ranges.as_deref(), &Ranges::of_boom(&named(&boom))?)?;
     let points = points_of(args, &ranges, &boom, &pf)?;
     let default_pose: [f64; JOINTS] = std::array::from_fn(|d| boom_params.pose[d + 1].to_degrees());
     let per_stroke =
@@ -577,7 +587,10 @@ fn points_of(
             ranges: ranges.clone(),
         }
     } else if let Some(f) = &args.pose_file {
-        Points::File(poses::read_pose_file(f)?)
+        Points::File(poses::read_pose_file(
+            f,
+            &Ranges::of_boom(&model_params::Named(boom.to_vec()))?,
+        )?)
     } else if let Some(s) = &args.sweep {
         Points::Sweep(SweepSpec::parse(s)?)
     } else if !args.param_intervals.is_empty() {

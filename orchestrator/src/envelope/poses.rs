@@ -15,37 +15,30 @@ use std::path::Path;
 /// Joints 2..7.
 pub const JOINTS: usize = 6;
 
-/// The mechanical limits of joints 2..7 (deg): ranges must lie inside them.
-pub const LIMITS: [(f64, f64); JOINTS] = [
-    (-5.0, 95.0),
-    (-180.0, 180.0),
-    (-180.0, 180.0),
-    (-180.0, 180.0),
-    (-180.0, 180.0),
-    (-180.0, 180.0),
-];
-
-/// The default working ranges of joints 2..7 (deg): the first section luffs from 10° to
-/// 85° above the horizontal, the others fold between 90° down and 30° up against the
-/// previous section.
-pub const WORKING: [(f64, f64); JOINTS] = [
-    (10.0, 85.0),
-    (-90.0, 30.0),
-    (-90.0, 30.0),
-    (-90.0, 30.0),
-    (-90.0, 30.0),
-    (-90.0, 30.0),
-];
-
 /// The working range of every joint 2..7 (deg).
 #[derive(Debug, Clone, PartialEq)]
 pub struct Ranges(pub [(f64, f64); JOINTS]);
 
 impl Ranges {
-    /// The default ranges changed by `spec`: `j=lo..hi` entries, comma-separated (joint
-    /// j in 2..7); each must be non-empty and inside the joint's limits.
-    pub fn parse(spec: Option<&str>) -> Result<Ranges> {
-        let mut r = WORKING;
+    /// The boom's own ranges of joints 2..7 (deg): `pose_lower[j]`..`pose_upper[j]` of its
+    /// parameters (the Boom FMU's, a boom file's), the envelope's default.
+    pub fn of_boom(boom: &impl model_params::Parameters) -> Result<Ranges> {
+        let mut r = [(0.0, 0.0); JOINTS];
+        for (d, range) in r.iter_mut().enumerate() {
+            let end = |side: &str| {
+                boom.real(&format!("pose_{side}[{}]", d + 2))
+                    .map_err(|e| Error::parameters(crate::naming::BOOM, e))
+            };
+            *range = (end("lower")?, end("upper")?);
+        }
+        Ok(Ranges(r))
+    }
+
+    /// The boom's ranges `boom` changed by `spec`: `j=lo..hi` entries, comma-separated
+    /// (joint j in 2..7); each must be non-empty and inside the boom's range of the joint
+    /// (a pose outside it the Boom refuses).
+    pub fn parse(spec: Option<&str>, boom: &Ranges) -> Result<Ranges> {
+        let mut r = boom.0;
         for part in spec
             .unwrap_or("")
             .split(',')
@@ -76,9 +69,11 @@ impl Ranges {
             if !(lo <= hi) {
                 return Err(bad("the range is empty (lo > hi)"));
             }
-            let (a, b) = LIMITS[j - 2];
+            let (a, b) = boom.0[j - 2];
             if lo < a || hi > b {
-                return Err(bad(&format!("outside joint {j}'s limits [{a}, {b}]")));
+                return Err(bad(&format!(
+                    "outside joint {j}'s range [{a}, {b}] (the Boom's pose_lower[{j}], pose_upper[{j}])"
+                )));
             }
             r[j - 2] = (lo, hi);
         }
@@ -159,8 +154,8 @@ pub fn grid(k: usize, i: usize, ranges: &Ranges) -> [f64; JOINTS] {
 }
 
 /// The poses of a CSV file with columns q2..q7 (deg; other columns ignored, `#` lines are
-/// comments); errors name the file and line, and a pose outside the joints' limits.
-pub fn read_pose_file(path: &Path) -> Result<Vec<[f64; JOINTS]>> {
+/// comments); errors name the file and line, and a pose outside the boom's ranges `boom`.
+pub fn read_pose_file(path: &Path, boom: &Ranges) -> Result<Vec<[f64; JOINTS]>> {
     let csv = cosim::csvtext::CsvText::read(path)?;
     let cols: Vec<usize> = (2..=7)
         .map(|j| csv.column(&format!("q{j}"), "expected q2..q7 in deg"))
@@ -170,13 +165,15 @@ pub fn read_pose_file(path: &Path) -> Result<Vec<[f64; JOINTS]>> {
         let mut q = [0.0; JOINTS];
         for (d, &c) in cols.iter().enumerate() {
             let x = csv.number(*line, cells, c)?;
-            let (a, b) = LIMITS[d];
+            let (a, b) = boom.0[d];
             if x < a || x > b {
                 return Err(csv
                     .error(
                         *line,
                         &format!(
-                            "q{} = {x} deg is outside the joint's limits [{a}, {b}]",
+                            "q{} = {x} deg is outside the joint's range [{a}, {b}] (the Boom's pose_lower[{}], pose_upper[{}])",
+                            d + 2,
+                            d + 2,
                             d + 2
                         ),
                     )
@@ -209,6 +206,18 @@ pub fn points(length: &[f64; JOINTS], elevation: &[f64; JOINTS]) -> [[f64; 2]; J
 mod tests {
     use super::*;
 
+    /// The shipped Boom's ranges (its start values).
+    fn paper() -> Ranges {
+        Ranges::of_boom(&model_params::Starts(boom_model::starts::STARTS)).unwrap()
+    }
+
+    #[test]
+    fn the_shipped_booms_ranges_are_its_working_ranges() {
+        let mut want = [(-90.0, 30.0); JOINTS];
+        want[0] = (10.0, 85.0);
+        assert_eq!(paper(), Ranges(want));
+    }
+
     #[test]
     fn permutations_are_bijections() {
         for n in [1, 2, 3, 10, 97, 1000] {
@@ -227,7 +236,7 @@ mod tests {
 
     #[test]
     fn latin_hypercube_hits_every_stratum_of_every_joint_once() {
-        let r = Ranges::parse(Some("2=20..40")).unwrap();
+        let r = Ranges::parse(Some("2=20..40"), &paper()).unwrap();
         let n = 50;
         let poses: Vec<_> = (0..n).map(|i| latin_hypercube(7, n, i, &r)).collect();
         for d in 0..JOINTS {
@@ -248,11 +257,11 @@ mod tests {
     fn bad_ranges_and_pose_files_are_named() {
         for (spec, want) in [
             ("2=50..40", "empty"),
-            ("3=-200..0", "outside joint 3's limits"),
+            ("3=-200..0", "outside joint 3's range [-90, 30]"),
             ("8=0..1", "no such joint"),
             ("4=a..1", "is not a number"),
         ] {
-            let e = Ranges::parse(Some(spec)).unwrap_err().to_string();
+            let e = Ranges::parse(Some(spec), &paper()).unwrap_err().to_string();
             assert!(e.contains(want) && e.contains("--ranges"), "{spec}: {e}");
         }
         let dir = tempfile::tempdir().unwrap();
@@ -262,28 +271,31 @@ mod tests {
             "q2,q3,q4,q5,q6,q7\n50,-30,-30,-10,-25,-35\n50,-30,x,-10,-25,-35\n",
         )
         .unwrap();
-        let e = read_pose_file(&f).unwrap_err().to_string();
+        let e = read_pose_file(&f, &paper()).unwrap_err().to_string();
         assert!(
             e.contains("p.csv") && e.contains("line 3: q4 = \"x\" is not a number"),
             "{e}"
         );
         std::fs::write(&f, "q2,q3,q4,q5,q6,q7\n120,-30,-30,-10,-25,-35\n").unwrap();
-        let e = read_pose_file(&f).unwrap_err().to_string();
-        assert!(e.contains("line 2: q2 = 120 deg is outside"), "{e}");
+        let e = read_pose_file(&f, &paper()).unwrap_err().to_string();
+        assert!(
+            e.contains("line 2: q2 = 120 deg is outside the joint's range [10, 85] (the Boom's pose_lower[2], pose_upper[2])"),
+            "{e}"
+        );
         std::fs::write(
             &f,
             "# mine\nq2,q3,q4,q5,q6,q7,name\n50,-30,-30,-10,-25,-35,a\n",
         )
         .unwrap();
         assert_eq!(
-            read_pose_file(&f).unwrap(),
+            read_pose_file(&f, &paper()).unwrap(),
             vec![[50.0, -30.0, -30.0, -10.0, -25.0, -35.0]]
         );
     }
 
     #[test]
     fn grid_walks_every_combination() {
-        let r = Ranges(WORKING);
+        let r = paper();
         let k: usize = 3;
         let all: std::collections::HashSet<Vec<i64>> = (0..k.pow(6))
             .map(|i| {

@@ -1,0 +1,89 @@
+//! An FMU packaged for another truck (`boomsim package`): its model description carries
+//! that truck's start values and a guid of its own, and `resources/start-values.txt`
+//! (`model_params::packaged`) gives the library the same values. This module decides, from
+//! the instantiation token, which start values an instance begins with.
+
+use crate::Model;
+use model_params::packaged;
+
+/// The start values an instantiation token (FMI 2.0's fmuGUID, FMI 3.0's
+/// instantiationToken: the argument's name is `argument`) asks for, over the built-in ones:
+/// none for the guid the binary was generated from; for another token, those of the
+/// resource folder's `start-values.txt` if the file belongs to that token. Anything else is
+/// refused with a message naming the token and the file.
+pub fn starts_for<M: Model>(
+    argument: &str,
+    token: Option<&str>,
+    resource_location: Option<&str>,
+) -> Result<Vec<(String, String)>, String> {
+    let given = match token {
+        Some(t) if t == M::GUID => return Ok(Vec::new()),
+        Some(t) => t,
+        None => {
+            return Err(format!(
+                "{argument} NULL does not match this binary's {}",
+                M::GUID
+            ))
+        }
+    };
+    let mismatch = |why: String| {
+        format!(
+            "{argument} \"{given}\" does not match this binary's {} (modelDescription.xml and binary are from different builds) and {why}",
+            M::GUID
+        )
+    };
+    let folder = resource_location
+        .and_then(model_params::resources::file_uri_to_path)
+        .ok_or_else(|| {
+            mismatch("no resource folder was given to read packaged start values from".into())
+        })?;
+    let path = folder.join(packaged::FILE);
+    let text = match std::fs::read_to_string(&path) {
+        Ok(t) => t,
+        Err(e) => return Err(mismatch(format!("{} cannot be read: {e}", path.display()))),
+    };
+    let starts = packaged::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    if starts.guid != given {
+        return Err(mismatch(format!(
+            "{} belongs to {}",
+            path.display(),
+            starts.guid
+        )));
+    }
+    Ok(starts.values)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::toy::Toy;
+
+    #[test]
+    fn the_built_in_guid_needs_no_file_and_another_needs_its_own() {
+        assert_eq!(
+            starts_for::<Toy>("fmuGUID", Some("{toy}"), None),
+            Ok(vec![])
+        );
+        let e = starts_for::<Toy>("instantiationToken", None, None).unwrap_err();
+        assert!(
+            e.starts_with("instantiationToken NULL does not match this binary's {toy}"),
+            "{e}"
+        );
+        let e = starts_for::<Toy>("fmuGUID", Some("{truck}"), None).unwrap_err();
+        assert!(e.contains("no resource folder"), "{e}");
+        let dir = std::env::temp_dir().join(format!("packaged-{}", std::process::id()));
+        std::fs::create_dir_all(&dir).unwrap();
+        let uri = format!("file://{}", dir.display());
+        let e = starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)).unwrap_err();
+        assert!(e.contains("start-values.txt cannot be read"), "{e}");
+        std::fs::write(dir.join(packaged::FILE), "guid = {other}\nm[2] = 5\n").unwrap();
+        let e = starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)).unwrap_err();
+        assert!(e.ends_with("start-values.txt belongs to {other}"), "{e}");
+        std::fs::write(dir.join(packaged::FILE), "# x\nguid = {truck}\nm[2] = 5\n").unwrap();
+        assert_eq!(
+            starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)),
+            Ok(vec![("m[2]".to_string(), "5".to_string())])
+        );
+        std::fs::remove_dir_all(&dir).unwrap();
+    }
+}
