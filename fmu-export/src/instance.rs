@@ -322,7 +322,7 @@ pub unsafe fn free_fmu_state<M: Model, V: Version>(
 mod tests {
     use super::*;
     use crate::toy::Toy;
-    use crate::{Context, Store};
+    use crate::Context;
     use std::cell::RefCell;
     use std::ffi::CStr;
 

@@ -102,10 +102,10 @@ pub struct BoomFile {
     pub note: Option<String>,
     /// The sections, from the turret outwards (3 to 7).
     pub sections: Vec<Section>,
-    /// `(name, value)` of the Boom FMU's parameters the file sets (FMI 2.0 names).
-    boom: Vec<(String, f64)>,
-    /// `(name, value)` of the PipelineForce FMU's parameters the file sets.
-    pipeline: Vec<(String, f64)>,
+    /// The Boom FMU's parameters the file sets.
+    boom: Values,
+    /// The PipelineForce FMU's parameters the file sets.
+    pipeline: Values,
 }
 
 /// The default working range of a joint (deg) that the file does not give: the shipped
@@ -117,6 +117,9 @@ fn default_range(section: usize) -> std::result::Result<(f64, f64), String> {
         boom_start(&format!("pose_upper[{joint}]"))?,
     ))
 }
+
+/// `(FMI 2.0 name, value)` of FMU parameters.
+type Values = Vec<(String, f64)>;
 
 /// A start value of the shipped Boom FMU (the default of a field).
 fn boom_start(name: &str) -> std::result::Result<f64, String> {
@@ -172,7 +175,7 @@ fn section(i: usize, s: &RawSection) -> std::result::Result<Section, String> {
 }
 
 /// The Boom's turret entries (index 1, `d1`), checked.
-fn turret(t: &RawTurret) -> std::result::Result<Vec<(String, f64)>, String> {
+fn turret(t: &RawTurret) -> std::result::Result<Values, String> {
     let or = |value: Option<f64>, start: &str| value.map_or_else(|| boom_start(start), Ok);
     let slew = or(t.slew, "pose[1]")?;
     let slew_range = match t.slew_range {
@@ -210,7 +213,7 @@ fn turret(t: &RawTurret) -> std::result::Result<Vec<(String, f64)>, String> {
 fn line_and_inlet(
     line: &RawLine,
     inlet: &RawInlet,
-) -> std::result::Result<((String, f64), Vec<(String, f64)>), String> {
+) -> std::result::Result<((String, f64), Values), String> {
     let diameter = line
         .diameter
         .map_or_else(|| pipeline_start("pipe_diameter"), Ok)?;
