@@ -4,6 +4,11 @@
 //! communication step of ten 1 ms sub-steps (a 10 ms step, the FMU's) and of one, with the
 //! operation count of its arithmetic and the floating-point rate it reaches.
 //!
+//! Then the whole step of a run, `BoomSimulation::step` with the bounds on (a 10 ms
+//! communication step of ten 1 ms sub-steps, both trajectories and the lifted bound), for
+//! booms of 3 to 7 sections: the shipped boom's first N sections (N ≤ 6; N = 7 with its
+//! tip section twice).
+//!
 //! Run: `cargo bench -p boom-model --bench step_cost`. Prints the fastest of several
 //! repetitions (the figure of a quiet machine). A figure to record, not a test: nothing
 //! fails on wall time.
@@ -12,6 +17,7 @@ use boom_model::bounds::{uniform_correlation, Covariance, Lift};
 use boom_model::kinematics::Chain;
 use boom_model::newmark::{Motion, Newmark};
 use boom_model::params::BoomParams;
+use boom_model::simulation::{BendInputs, BoomSimulation};
 use boom_model::structure::Structure;
 use boom_model::{Mat, Vector, BENDS, DOF};
 use std::hint::black_box;
@@ -129,4 +135,44 @@ fn main() {
         "the two trajectories' ten sub-steps and the bound's lifted step: {:.2} µs",
         (10.0 * mid_only + lifted10) / 1e3
     );
+    println!("a run's 10 ms step (BoomSimulation::step, bounds on), by sections:");
+    for (n, ns) in [
+        (3, run_step::<3>()),
+        (4, run_step::<4>()),
+        (5, run_step::<5>()),
+        (6, run_step::<6>()),
+        (7, run_step::<7>()),
+    ] {
+        println!("  N = {n}: {:8.2} µs per communication step", ns / 1e3);
+    }
+}
+
+/// ns per 10 ms communication step of a run of the shipped boom's first `N` sections (the
+/// tip section repeated for N = 7), bounds on, a sample different from the midpoint.
+fn run_step<const N: usize>() -> f64 {
+    let six = BoomParams::defaults();
+    let joints = |x: &[f64]| -> Vec<f64> { (0..=N).map(|i| x[i.min(6)]).collect() };
+    let p = BoomParams {
+        mass: joints(&six.mass),
+        length: joints(&six.length),
+        stiffness: joints(&six.stiffness),
+        damping: joints(&six.damping),
+        pose: joints(&six.pose),
+        pose_range: (0..=N).map(|i| six.pose_range[i.min(6)]).collect(),
+        ..six
+    };
+    let inputs = BendInputs::<N> {
+        mid: [3000.0; N],
+        radius: [600.0; N],
+        sample: [3300.0; N],
+        directions: [[0.0, 1.0]; N],
+    };
+    let steps = STEPS / 100;
+    best_ns_per_step(steps, || {
+        let mut sim = BoomSimulation::<N>::of_sections(p.clone()).unwrap();
+        for k in 0..steps {
+            sim.step(k as f64 * 0.01, 0.01, &inputs).unwrap();
+        }
+        sim.outputs().tip_upper
+    })
 }

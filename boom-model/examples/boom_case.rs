@@ -48,7 +48,7 @@ fn modes_line(p: &BoomParams) -> String {
 fn main() {
     let defaults = BoomParams::defaults();
     let literal = BoomParams {
-        stiffness: defaults.stiffness.map(|k| k / 1000.0),
+        stiffness: defaults.stiffness.iter().map(|k| k / 1000.0).collect(),
         mass_model: MassModel::PaperDiagonal,
         line_mass: 0.0,
         gravity_stiffness: false,

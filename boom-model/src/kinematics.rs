@@ -76,28 +76,52 @@ pub fn frame_origins(
     out
 }
 
-/// The boom's in-plane geometry about the working pose.
+/// The in-plane geometry of a boom of `N` sections about the working pose (the shipped
+/// boom's six by default).
 #[derive(Debug, Clone)]
-pub struct Chain {
-    /// Section lengths l_2..l_7 (m).
-    length: [f64; DOF],
-    /// Absolute elevations φ_2..φ_7 (rad).
-    elevation: [f64; DOF],
-    /// l_i (−sin φ_i, cos φ_i) of sections 2..7 (m), computed once from the two above (which
-    /// are therefore read-only): see [`Chain::lever`].
-    levers: [[f64; 2]; DOF],
+pub struct Chain<const N: usize = DOF> {
+    /// Section lengths l_2..l_{N+1} (m).
+    length: [f64; N],
+    /// Absolute elevations φ_2..φ_{N+1} (rad).
+    elevation: [f64; N],
+    /// l_i (−sin φ_i, cos φ_i) of sections 2..N+1 (m), computed once from the two above
+    /// (which are therefore read-only): see [`Chain::lever`].
+    levers: [[f64; 2]; N],
 }
 
-impl Chain {
-    /// The chain for rod lengths l_1..l_7 and D-H joint angles q_1..q_7 (rad).
-    pub fn new(length: &[f64; 7], pose: &[f64; 7]) -> Chain {
-        let mut elevation = [0.0; DOF];
+impl Chain<DOF> {
+    /// The shipped boom's chain of six sections for rod lengths l_1..l_7 and D-H joint
+    /// angles q_1..q_7 (rad); [`Chain::of_sections`] for any number.
+    pub fn new(length: &[f64], pose: &[f64]) -> Chain {
+        Chain::of_sections(length, pose)
+    }
+
+    /// [`Chain::section_angles`] of the six sections as the PipelineForce model takes them
+    /// (`section_angle[1..7]`, rad).
+    pub fn section_angles_of_six(&self) -> [f64; 7] {
+        let angles = self.section_angles();
+        std::array::from_fn(|i| angles[i])
+    }
+}
+
+impl<const N: usize> Chain<N> {
+    /// The chain of N sections for rod lengths l_1..l_{N+1} and D-H joint angles
+    /// q_1..q_{N+1} (rad): N + 1 joints each, index 0 the turret (unused in plane).
+    pub fn of_sections(length: &[f64], pose: &[f64]) -> Chain<N> {
+        assert!(
+            length.len() == N + 1 && pose.len() == N + 1,
+            "a chain of {N} sections takes {} rod lengths and joint angles, not {} and {}",
+            N + 1,
+            length.len(),
+            pose.len()
+        );
+        let mut elevation = [0.0; N];
         let mut phi = 0.0;
-        for i in 0..DOF {
+        for i in 0..N {
             phi += pose[i + 1];
             elevation[i] = phi;
         }
-        let mut l = [0.0; DOF];
+        let mut l = [0.0; N];
         l.copy_from_slice(&length[1..]);
         let levers = std::array::from_fn(|i| {
             let (s, c) = elevation[i].sin_cos();
@@ -110,13 +134,13 @@ impl Chain {
         }
     }
 
-    /// Section lengths l_2..l_7 (m).
-    pub fn length(&self) -> &[f64; DOF] {
+    /// Section lengths l_2..l_{N+1} (m).
+    pub fn length(&self) -> &[f64; N] {
         &self.length
     }
 
-    /// Absolute elevations φ_2..φ_7 (rad), positive above the horizontal.
-    pub fn elevation(&self) -> &[f64; DOF] {
+    /// Absolute elevations φ_2..φ_{N+1} (rad), positive above the horizontal.
+    pub fn elevation(&self) -> &[f64; N] {
         &self.elevation
     }
 
@@ -125,10 +149,14 @@ impl Chain {
         self.levers[i]
     }
 
-    /// Jacobian (2 × DOF, rows x and z) of the bend at joint `j` (2..=7) with respect to θ.
-    pub fn bend_jacobian(&self, j: usize) -> Mat<2, DOF> {
-        assert!((2..=7).contains(&j), "bend joint {j} out of 2..=7");
-        let mut jac = Mat::<2, DOF>::zeros();
+    /// Jacobian (2 × N, rows x and z) of the bend at joint `j` (2..=N+1) with respect to θ.
+    pub fn bend_jacobian(&self, j: usize) -> Mat<2, N> {
+        assert!(
+            (2..=N + 1).contains(&j),
+            "bend joint {j} out of 2..={}",
+            N + 1
+        );
+        let mut jac = Mat::<2, N>::zeros();
         for i in 0..(j - 2) {
             let [x, z] = self.lever(i);
             jac[(0, i)] = x;
@@ -137,11 +165,12 @@ impl Chain {
         jac
     }
 
-    /// Generalised force matrix G (DOF × 6): column b is τ per unit force magnitude at the
-    /// bend of joint b+2 along the direction (dir_x, dir_z): τ = Σ_b G[:, b] F_b.
-    pub fn force_map(&self, directions: &[[f64; 2]; 6]) -> Mat<DOF, 6> {
+    /// Generalised force matrix G (N × N: one force channel per bend, joints 2..N+1):
+    /// column b is τ per unit force magnitude at the bend of joint b+2 along the direction
+    /// (dir_x, dir_z): τ = Σ_b G[:, b] F_b.
+    pub fn force_map(&self, directions: &[[f64; 2]; N]) -> Mat<N, N> {
         // the bend of joint b + 2 moves with sections 2..b + 1: G[i, b] = lever(i) · dir_b, i < b
-        Mat::<DOF, 6>::from_fn(|i, b| {
+        Mat::<N, N>::from_fn(|i, b| {
             let ([x, z], [dx, dz]) = (self.lever(i), directions[b]);
             if i < b {
                 x * dx + z * dz
@@ -153,32 +182,28 @@ impl Chain {
 
     /// Gradient of the tip's vertical position with respect to θ (m/rad):
     /// δz_tip = Σ_i l_i cos φ_i θ_i (linearised kinematics).
-    pub fn tip_vertical_gradient(&self) -> Vector<DOF> {
+    pub fn tip_vertical_gradient(&self) -> Vector<N> {
         Vector::from_fn(|i, _| self.lever(i)[1])
     }
 
-    /// The elevations (rad) of the turret (vertical, π/2) and of sections 2..7 at the pose:
-    /// the PipelineForce model's `section_angle[1..7]` for the Boom at rest (the Boom FMU
-    /// outputs them in degrees, rotations added).
-    pub fn section_angles(&self) -> [f64; 7] {
-        std::array::from_fn(|i| {
-            if i == 0 {
-                std::f64::consts::FRAC_PI_2
-            } else {
-                self.elevation[i - 1]
-            }
-        })
+    /// The elevations (rad) of the turret (vertical, π/2) and of sections 2..N+1 at the
+    /// pose: the PipelineForce model's `section_angle[1..]` for the Boom at rest (the Boom
+    /// FMU outputs them in degrees, rotations added).
+    pub fn section_angles(&self) -> Vec<f64> {
+        std::iter::once(std::f64::consts::FRAC_PI_2)
+            .chain(self.elevation)
+            .collect()
     }
 
     /// Mass beyond the start of each section that its weight lever sees (kg):
     /// μ'_i = ½ m_i + Σ_{r>i} m_r (the centre of section i, and every distal section whole).
-    pub fn weight_levers(mass: &[f64; DOF]) -> [f64; DOF] {
+    pub fn weight_levers(mass: &[f64; N]) -> [f64; N] {
         std::array::from_fn(|i| 0.5 * mass[i] + mass[i + 1..].iter().sum::<f64>())
     }
 
     /// Generalised gravity force at the pose (N·m), τ_g,i = −∂V/∂θ_i = −g μ'_i l_i cos φ_i:
     /// the static load that the cylinders hold at the loaded pose (V = Σ_r m_r g z_r).
-    pub fn gravity_load(&self, mass: &[f64; DOF]) -> Vector<DOF> {
+    pub fn gravity_load(&self, mass: &[f64; N]) -> Vector<N> {
         let mu = Chain::weight_levers(mass);
         Vector::from_fn(|i, _| -GRAVITY * mu[i] * self.length[i] * self.elevation[i].cos())
     }
@@ -186,7 +211,7 @@ impl Chain {
     /// Geometric stiffness of gravity about the pose (N·m/rad), diagonal in the absolute
     /// coordinates: ∂²V/∂θ_i² = −g μ'_i l_i sin φ_i. Negative (softening) for a section that
     /// points up, positive for one that hangs down.
-    pub fn gravity_stiffness(&self, mass: &[f64; DOF]) -> Vector<DOF> {
+    pub fn gravity_stiffness(&self, mass: &[f64; N]) -> Vector<N> {
         let mu = Chain::weight_levers(mass);
         Vector::from_fn(|i, _| -GRAVITY * mu[i] * self.length[i] * self.elevation[i].sin())
     }
@@ -195,10 +220,10 @@ impl Chain {
     /// J_ci the Jacobian of the centre of section i (full lever for proximal sections, half
     /// for its own). Diagonal: ⅓ m_i l_i² + l_i² Σ_{k>i} m_k; off-diagonal coupling through
     /// cos(φ_i − φ_j).
-    pub fn consistent_mass(&self, mass: &[f64; DOF]) -> Mat<DOF, DOF> {
-        let mut m = Mat::<DOF, DOF>::zeros();
-        for rod in 0..DOF {
-            let mut jc = Mat::<2, DOF>::zeros();
+    pub fn consistent_mass(&self, mass: &[f64; N]) -> Mat<N, N> {
+        let mut m = Mat::<N, N>::zeros();
+        for rod in 0..N {
+            let mut jc = Mat::<2, N>::zeros();
             for i in 0..=rod {
                 let [x, z] = self.lever(i);
                 let share = if i == rod { 0.5 } else { 1.0 };

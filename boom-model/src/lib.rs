@@ -33,6 +33,8 @@ pub mod simulation;
 pub mod sine;
 pub mod steady;
 pub mod structure;
+#[cfg(test)]
+mod test_booms;
 pub mod uncertain;
 pub mod worst_case;
 

@@ -86,7 +86,7 @@ impl NonlinearChain {
         if p.mass_model != MassModel::Consistent || !p.gravity_stiffness {
             return Err("the nonlinear chain is the model that the linear one with mass_model = 1 (consistent mass) and gravity_stiffness = true linearises; set both".into());
         }
-        let chain = Chain::new(&p.length, &p.pose);
+        let chain = Chain::<DOF>::new(&p.length, &p.pose);
         let linear = crate::structure::Structure::new(p, &chain)?;
         let m = p.section_masses();
         let a = |r: usize, j: usize| match j.cmp(&r) {

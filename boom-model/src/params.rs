@@ -48,23 +48,24 @@ pub enum Coupling {
 /// Every parameter of the Boom FMU, in SI units except where stated.
 #[derive(Debug, Clone, PartialEq)]
 pub struct BoomParams {
-    /// Rod masses m_1..m_7 (kg).
-    pub mass: [f64; 7],
-    /// Rod lengths l_1..l_7 (m).
-    pub length: [f64; 7],
-    /// Joint stiffnesses k_1..k_7 (N·m/rad); k_1 unused (joint 1 disregarded).
-    pub stiffness: [f64; 7],
-    /// Joint damping c_1..c_7 (N·m·s/rad); c_1 unused; used with [`DampingModel::Joints`].
-    pub damping: [f64; 7],
+    /// Rod masses m_1..m_{N+1} (kg): the turret and the boom's N sections (every joint
+    /// array has N + 1 entries, index 0 the turret; [`BoomParams::sections`]).
+    pub mass: Vec<f64>,
+    /// Rod lengths l_1..l_{N+1} (m).
+    pub length: Vec<f64>,
+    /// Joint stiffnesses k_1..k_{N+1} (N·m/rad); k_1 unused (joint 1 disregarded).
+    pub stiffness: Vec<f64>,
+    /// Joint damping c_1..c_{N+1} (N·m·s/rad); c_1 unused; used with [`DampingModel::Joints`].
+    pub damping: Vec<f64>,
     /// Which damping builds C.
     pub damping_model: DampingModel,
     /// Turntable radius d_1 (m), for I_1 = ½ m_1 d_1² only.
     pub turntable_radius: f64,
     /// Working pose: D-H joint angles (rad), index 0 = slew (unused in plane).
-    pub pose: [f64; 7],
-    /// Admissible range of each joint angle (rad, lower and upper end; `pose_lower[1..7]`,
-    /// `pose_upper[1..7]`): the working pose must lie within it.
-    pub pose_range: [(f64, f64); 7],
+    pub pose: Vec<f64>,
+    /// Admissible range of each joint angle (rad, lower and upper end; `pose_lower[1..]`,
+    /// `pose_upper[1..]`): the working pose must lie within it.
+    pub pose_range: Vec<(f64, f64)>,
     /// Inertia model.
     pub mass_model: MassModel,
     /// Newmark β.
@@ -91,13 +92,30 @@ pub struct BoomParams {
     pub validity_limit: f64,
 }
 
-/// The array parameter `name[1..7]`.
-fn array(p: &impl Parameters, name: &str) -> Result<[f64; 7], String> {
-    let mut out = [0.0; 7];
-    for (i, x) in out.iter_mut().enumerate() {
-        *x = p.real(&format!("{name}[{}]", i + 1))?;
+/// The most sections a boom has (and the fewest): joint arrays have one entry more.
+pub const SECTIONS: std::ops::RangeInclusive<usize> = 3..=7;
+
+/// The number of joints of the boom in `p`: how many rod masses `m[1]`, `m[2]`, … it has
+/// (the turret and the sections).
+fn joints(p: &impl Parameters) -> Result<usize, String> {
+    let n = (1..)
+        .take_while(|i| p.value(&format!("m[{i}]")).is_some())
+        .count();
+    if !SECTIONS.contains(&n.saturating_sub(1)) {
+        return Err(format!(
+            "m[1..{n}]: a boom has {} to {} sections, so 4 to 8 rods (the turret and its sections)",
+            SECTIONS.start(),
+            SECTIONS.end()
+        ));
     }
-    Ok(out)
+    Ok(n)
+}
+
+/// The array parameter `name[1..joints]`.
+fn array(p: &impl Parameters, name: &str, joints: usize) -> Result<Vec<f64>, String> {
+    (1..=joints)
+        .map(|i| p.real(&format!("{name}[{i}]")))
+        .collect()
 }
 
 /// The damping model from `damping_model`, `damping_alpha` and `damping_ratio_target`;
@@ -157,17 +175,26 @@ impl BoomParams {
             }
         };
         let damping_model = damping_model(store)?;
+        let n = joints(store)?;
         let p = BoomParams {
-            mass: array(store, "m")?,
-            length: array(store, "l")?,
-            stiffness: array(store, "k")?,
-            damping: array(store, "c")?,
+            mass: array(store, "m", n)?,
+            length: array(store, "l", n)?,
+            stiffness: array(store, "k", n)?,
+            damping: array(store, "c", n)?,
             damping_model,
             turntable_radius: store.real("d1")?,
-            pose: array(store, "pose")?.map(f64::to_radians),
+            pose: array(store, "pose", n)?
+                .into_iter()
+                .map(f64::to_radians)
+                .collect(),
             pose_range: {
-                let (lower, upper) = (array(store, "pose_lower")?, array(store, "pose_upper")?);
-                std::array::from_fn(|i| (lower[i].to_radians(), upper[i].to_radians()))
+                let lower = array(store, "pose_lower", n)?;
+                let upper = array(store, "pose_upper", n)?;
+                lower
+                    .iter()
+                    .zip(&upper)
+                    .map(|(lo, hi)| (lo.to_radians(), hi.to_radians()))
+                    .collect()
             },
             mass_model,
             beta: store.real("beta")?,
@@ -186,8 +213,20 @@ impl BoomParams {
         Ok(p)
     }
 
-    /// Mass of sections 2..7 with the concrete in the line (kg): m_i + line_mass · l_i.
-    pub fn section_masses(&self) -> [f64; crate::DOF] {
+    /// The boom's number of sections N (its joint arrays have N + 1 entries).
+    pub fn sections(&self) -> usize {
+        self.mass.len() - 1
+    }
+
+    /// Mass of sections 2..N+1 with the concrete in the line (kg): m_i + line_mass · l_i.
+    /// `N` must be the boom's number of sections.
+    pub fn section_masses<const N: usize>(&self) -> [f64; N] {
+        assert_eq!(
+            N,
+            self.sections(),
+            "section masses of a {}-section boom",
+            self.sections()
+        );
         std::array::from_fn(|i| self.mass[i + 1] + self.line_mass * self.length[i + 1])
     }
 
@@ -220,7 +259,30 @@ impl BoomParams {
 
     /// Checks signs and ranges (matrix definiteness is checked when M, C, K are built).
     pub fn check(&self) -> Result<(), String> {
-        let positive = |name: &str, values: &[f64; 7], unit: &str| {
+        let joints = self.mass.len();
+        for (name, len) in [
+            ("l", self.length.len()),
+            ("k", self.stiffness.len()),
+            ("c", self.damping.len()),
+            ("pose", self.pose.len()),
+            ("pose_lower", self.pose_range.len()),
+        ] {
+            if len != joints {
+                return Err(format!(
+                    "{name}[1..{len}] and m[1..{joints}]: every joint array has one entry per rod"
+                ));
+            }
+        }
+        if self.sections() != crate::DOF {
+            return Err(format!(
+                "m[1..{joints}]: a boom of {} sections; this build's simulation runs booms of {} (the chain and the structure take {} to {})",
+                self.sections(),
+                crate::DOF,
+                SECTIONS.start(),
+                SECTIONS.end()
+            ));
+        }
+        let positive = |name: &str, values: &[f64], unit: &str| {
             for (i, x) in values.iter().enumerate() {
                 if !(*x > 0.0) || !x.is_finite() {
                     return Err(format!("{name}[{}] = {x} {unit} must be positive", i + 1));
@@ -228,7 +290,7 @@ impl BoomParams {
             }
             Ok(())
         };
-        let non_negative = |name: &str, values: &[f64; 7], unit: &str| {
+        let non_negative = |name: &str, values: &[f64], unit: &str| {
             for (i, x) in values.iter().enumerate() {
                 if !(*x >= 0.0) || !x.is_finite() {
                     return Err(format!(
@@ -245,8 +307,9 @@ impl BoomParams {
         for (i, k) in self.stiffness.iter().enumerate().skip(1) {
             if !(*k > 0.0) {
                 return Err(format!(
-                    "k[{}] = {k} N.m/rad must be positive: every joint 2..7 is held by its cylinder",
-                    i + 1
+                    "k[{}] = {k} N.m/rad must be positive: every joint 2..{} is held by its cylinder",
+                    i + 1,
+                    joints
                 ));
             }
         }
@@ -280,10 +343,11 @@ impl BoomParams {
         if !(self.corr_time > 0.0) {
             return Err(format!("corr_time = {} s must be positive", self.corr_time));
         }
-        let lower = -1.0 / (crate::BENDS as f64 - 1.0);
+        let channels = self.sections();
+        let lower = -1.0 / (channels as f64 - 1.0);
         if !(self.corr_cross >= lower && self.corr_cross <= 1.0) {
             return Err(format!(
-                "corr_cross = {} must lie in [{lower}, 1] (a uniform correlation matrix of 6 channels is positive semi-definite only there)",
+                "corr_cross = {} must lie in [{lower}, 1] (a uniform correlation matrix of {channels} channels is positive semi-definite only there)",
                 self.corr_cross
             ));
         }

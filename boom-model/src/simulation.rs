@@ -28,45 +28,45 @@ use crate::newmark::{Motion, Newmark};
 use crate::params::{BoomParams, Coupling};
 use crate::sine;
 use crate::structure::{Mode, Structure};
-use crate::{Mat, Vector, BENDS, DOF};
+use crate::{Mat, Vector, DOF};
 
 /// Tolerance on |dir| − 1 for the force direction inputs.
 const DIRECTION_TOLERANCE: f64 = 1e-6;
 
 /// The bound recursion(s) of the chosen coupling.
 #[derive(Debug, Clone)]
-enum Bounds {
-    Joint(Box<Covariance<DOF, BENDS>>),
-    Independent(Box<[Covariance<DOF, 1>; BENDS]>),
+enum Bounds<const N: usize> {
+    Joint(Box<Covariance<N, N>>),
+    Independent(Box<[Covariance<N, 1>; N]>),
 }
 
 /// The bend forces held over one communication step (index b = bend of joint b + 2).
 #[derive(Debug, Clone, PartialEq)]
-pub struct BendInputs {
+pub struct BendInputs<const N: usize = DOF> {
     /// Force magnitude midpoints Fm (N).
-    pub mid: [f64; BENDS],
+    pub mid: [f64; N],
     /// Force magnitude radii Fr ≥ 0 (N).
-    pub radius: [f64; BENDS],
+    pub radius: [f64; N],
     /// One admissible realisation of the magnitudes (N).
-    pub sample: [f64; BENDS],
+    pub sample: [f64; N],
     /// Unit directions (x horizontal, z up) of the forces.
-    pub directions: [[f64; 2]; BENDS],
+    pub directions: [[f64; 2]; N],
 }
 
-impl BendInputs {
+impl<const N: usize> BendInputs<N> {
     /// No force; directions straight up.
-    pub fn zero() -> BendInputs {
+    pub fn zero() -> BendInputs<N> {
         BendInputs {
-            mid: [0.0; BENDS],
-            radius: [0.0; BENDS],
-            sample: [0.0; BENDS],
-            directions: [[0.0, 1.0]; BENDS],
+            mid: [0.0; N],
+            radius: [0.0; N],
+            sample: [0.0; N],
+            directions: [[0.0, 1.0]; N],
         }
     }
 
     /// Checks radii and directions (|dir| = 1 within 1e-6, then normalised exactly);
     /// the error names the FMU variable.
-    pub fn checked(mut self) -> Result<BendInputs, String> {
+    pub fn checked(mut self) -> Result<BendInputs<N>, String> {
         for (b, dir) in self.directions.iter_mut().enumerate() {
             let [x, z] = *dir;
             let norm = x.hypot(z);
@@ -87,25 +87,26 @@ impl BendInputs {
     }
 }
 
-/// Every output at one time, in the FMU's units (deg, m); index i = rod i + 1.
+/// Every output at one time, in the FMU's units (deg, m); index i = rod i + 1 (the rod
+/// arrays have an entry per rod: the turret and the boom's sections).
 #[derive(Debug, Clone, Default, PartialEq)]
 pub struct BoomOutputs {
     /// Angular offsets under the midpoint force (deg).
-    pub theta_mid: [f64; 7],
+    pub theta_mid: Vec<f64>,
     /// Exact lower bounds of the angular offsets (deg).
-    pub theta_lower: [f64; 7],
+    pub theta_lower: Vec<f64>,
     /// Exact upper bounds of the angular offsets (deg).
-    pub theta_upper: [f64; 7],
+    pub theta_upper: Vec<f64>,
     /// Angular offsets under the sample force (deg).
-    pub theta_sample: [f64; 7],
+    pub theta_sample: Vec<f64>,
     /// Boom end offsets l sin θ_mid (m).
-    pub offset_mid: [f64; 7],
+    pub offset_mid: Vec<f64>,
     /// Lower bounds of the end offsets (m).
-    pub offset_lower: [f64; 7],
+    pub offset_lower: Vec<f64>,
     /// Upper bounds of the end offsets (m).
-    pub offset_upper: [f64; 7],
+    pub offset_upper: Vec<f64>,
     /// End offsets under the sample force (m).
-    pub offset_sample: [f64; 7],
+    pub offset_sample: Vec<f64>,
     /// Vertical tip displacement under the midpoint force (m).
     pub tip_mid: f64,
     /// Exact lower bound of the vertical tip displacement (m).
@@ -115,7 +116,7 @@ pub struct BoomOutputs {
     /// Vertical tip displacement under the sample force (m).
     pub tip_sample: f64,
     /// Absolute section elevations, pose plus θ_mid (deg); section 1 is the turret, 90°.
-    pub section_angle: [f64; 7],
+    pub section_angle: Vec<f64>,
     /// True while every rotation bound has stayed within ±validity_limit since the start.
     pub valid: bool,
 }
@@ -123,36 +124,51 @@ pub struct BoomOutputs {
 /// One boom run: the structure about its pose, the midpoint and sample motions and the
 /// bound recursion.
 #[derive(Debug, Clone)]
-pub struct BoomSimulation {
+pub struct BoomSimulation<const N: usize = DOF> {
     params: BoomParams,
-    chain: Chain,
-    structure: Structure,
-    mass_inverse: Mat<DOF, DOF>,
-    tip_gradient: Vector<DOF>,
-    newmark: Option<Newmark<DOF>>,
+    chain: Chain<N>,
+    structure: Structure<N>,
+    mass_inverse: Mat<N, N>,
+    tip_gradient: Vector<N>,
+    newmark: Option<Newmark<N>>,
     /// The lifted sub-step map for the bound recursion (rebuilt when h or m changes).
-    lift: Option<Lift<DOF>>,
-    mid: Motion<DOF>,
-    sample: Motion<DOF>,
+    lift: Option<Lift<N>>,
+    mid: Motion<N>,
+    sample: Motion<N>,
     /// True while every sample input so far has been the midpoint's to the bit (F_sample =
     /// F_mid: the PipelineForce with its sample off): the sample's motion is then the
     /// midpoint's to the bit, and is copied instead of stepped.
     sample_is_mid: bool,
-    bounds: Option<Bounds>,
+    bounds: Option<Bounds<N>>,
     /// Time of the previous communication point (the process advances from it).
     previous_point: Option<f64>,
     /// The damped modes at the pose, computed once.
-    modes: [Mode; DOF],
+    modes: [Mode; N],
     /// Every rotation bound within ±validity_limit so far.
     valid: bool,
     /// Warnings not yet handed out.
     warnings: Vec<String>,
 }
 
-impl BoomSimulation {
-    /// Builds the run for checked parameters; fails if M, K or K̂ is not positive definite.
+impl BoomSimulation<DOF> {
+    /// The shipped boom's run (six sections) for checked parameters; fails if M, K or K̂ is
+    /// not positive definite ([`BoomSimulation::of_sections`] for any number).
     pub fn new(params: BoomParams) -> Result<BoomSimulation, String> {
-        let chain = Chain::new(&params.length, &params.pose);
+        BoomSimulation::of_sections(params)
+    }
+}
+
+impl<const N: usize> BoomSimulation<N> {
+    /// Builds the run of a boom of `N` sections for checked parameters (joint arrays of
+    /// N + 1 entries); fails if M, K or K̂ is not positive definite.
+    pub fn of_sections(params: BoomParams) -> Result<BoomSimulation<N>, String> {
+        if params.sections() != N {
+            return Err(format!(
+                "a boom of {} sections in a run of {N}",
+                params.sections()
+            ));
+        }
+        let chain = Chain::<N>::of_sections(&params.length, &params.pose);
         let structure = Structure::new(&params, &chain)?;
         let mass_inverse = structure
             .mass
@@ -177,7 +193,7 @@ impl BoomSimulation {
             warnings: Vec::new(),
         };
         // build the first step's matrices now so that a bad combination fails here
-        Newmark::<DOF>::new(
+        Newmark::<N>::new(
             &sim.structure.mass,
             &sim.structure.damping,
             &sim.structure.stiffness,
@@ -194,17 +210,17 @@ impl BoomSimulation {
     }
 
     /// The structure (M, C, K) of this run.
-    pub fn structure(&self) -> &Structure {
+    pub fn structure(&self) -> &Structure<N> {
         &self.structure
     }
 
     /// The geometry of this run.
-    pub fn chain(&self) -> &Chain {
+    pub fn chain(&self) -> &Chain<N> {
         &self.chain
     }
 
-    /// The six damped modes at the pose, ascending in frequency.
-    pub fn modes(&self) -> &[Mode; DOF] {
+    /// The N damped modes at the pose, ascending in frequency.
+    pub fn modes(&self) -> &[Mode; N] {
         &self.modes
     }
 
@@ -220,7 +236,7 @@ impl BoomSimulation {
             return;
         }
         let limit = self.params.validity_limit;
-        for i in 0..DOF {
+        for i in 0..N {
             let extremes = if self.params.bounds_enabled {
                 let hw = self.half_width(&self.tip_gradient, Some(i));
                 [self.mid.d[i] - hw, self.mid.d[i] + hw]
@@ -259,7 +275,7 @@ impl BoomSimulation {
     }
 
     /// Starts (first step) or advances (later steps) the moments and initial accelerations.
-    fn begin_step(&mut self, time: f64, g: &Mat<DOF, BENDS>, inputs: &BendInputs) {
+    fn begin_step(&mut self, time: f64, g: &Mat<N, N>, inputs: &BendInputs<N>) {
         match self.previous_point {
             None => {
                 self.mid.a = self.mass_inverse * (g * Vector::from(inputs.mid));
@@ -296,7 +312,7 @@ impl BoomSimulation {
 
     /// Advances from `time` by `step` (s) with `inputs` (checked by [`BendInputs::checked`])
     /// held over the step.
-    pub fn step(&mut self, time: f64, step: f64, inputs: &BendInputs) -> Result<(), String> {
+    pub fn step(&mut self, time: f64, step: f64, inputs: &BendInputs<N>) -> Result<(), String> {
         if !(step > 0.0) || !step.is_finite() {
             return Err(format!("communication step {step} s must be positive"));
         }
@@ -312,8 +328,7 @@ impl BoomSimulation {
         );
         // on locals: the motions stay in registers instead of being copied back each sub-step
         let (mut mid, mut sample) = (self.mid, self.sample);
-        self.sample_is_mid &=
-            (0..BENDS).all(|b| inputs.sample[b].to_bits() == inputs.mid[b].to_bits());
+        self.sample_is_mid &= (0..N).all(|b| inputs.sample[b].to_bits() == inputs.mid[b].to_bits());
         if self.sample_is_mid {
             for _ in 0..substeps as u64 {
                 mid = nm.step_preloaded(&mid, &load_mid);
@@ -333,7 +348,7 @@ impl BoomSimulation {
                 self.lift = Some(Lift::new(nm, m));
             }
             let lift = self.lift.as_ref().expect("built above");
-            let gd = Mat::<DOF, BENDS>::from_fn(|i, b| g[(i, b)] * inputs.radius[b]);
+            let gd = Mat::<N, N>::from_fn(|i, b| g[(i, b)] * inputs.radius[b]);
             match &mut self.bounds {
                 Some(Bounds::Joint(c)) => c.lifted_step(lift, &gd),
                 Some(Bounds::Independent(cs)) => {
@@ -350,7 +365,7 @@ impl BoomSimulation {
 
     /// Half-width (rad or m) of gᵀ θ, or of θ_i when `component` is given: NaN with
     /// bounds disabled, 0 before the first step (the start state is exact).
-    fn half_width(&self, g: &Vector<DOF>, component: Option<usize>) -> f64 {
+    fn half_width(&self, g: &Vector<N>, component: Option<usize>) -> f64 {
         if !self.params.bounds_enabled {
             return f64::NAN;
         }
@@ -377,9 +392,21 @@ impl BoomSimulation {
         // l sin θ is monotone on [−90°, 90°]; a bound beyond that is clamped to ±l
         let quarter = std::f64::consts::FRAC_PI_2;
         let offset = |i: usize, theta: f64| l[i + 1] * sine::sin(theta.clamp(-quarter, quarter));
-        let mut out = BoomOutputs::default();
+        let rods = vec![0.0; N + 1];
+        let mut out = BoomOutputs {
+            theta_mid: rods.clone(),
+            theta_lower: rods.clone(),
+            theta_upper: rods.clone(),
+            theta_sample: rods.clone(),
+            offset_mid: rods.clone(),
+            offset_lower: rods.clone(),
+            offset_upper: rods.clone(),
+            offset_sample: rods.clone(),
+            section_angle: rods,
+            ..BoomOutputs::default()
+        };
         out.section_angle[0] = 90.0;
-        for i in 0..DOF {
+        for i in 0..N {
             let (mid, sample) = (self.mid.d[i], self.sample.d[i]);
             let hw = self.half_width(&self.tip_gradient, Some(i));
             let (lo, hi) = (mid - hw, mid + hw);
@@ -435,9 +462,9 @@ pub fn on_nanoseconds(duration: f64) -> f64 {
     }
 }
 
-/// Column b of a DOF × BENDS matrix as a DOF × 1 matrix.
-fn column(m: &Mat<DOF, BENDS>, b: usize) -> Mat<DOF, 1> {
-    Mat::<DOF, 1>::from_column_slice(m.column(b).as_slice())
+/// Column b of an N × N matrix as an N × 1 matrix.
+fn column<const N: usize>(m: &Mat<N, N>, b: usize) -> Mat<N, 1> {
+    Mat::<N, 1>::from_column_slice(m.column(b).as_slice())
 }
 
 #[cfg(test)]
@@ -471,6 +498,7 @@ fn two_default_runs() -> (BoomSimulation, BoomSimulation) {
 #[cfg(test)]
 mod master_time {
     use super::*;
+    use crate::BENDS;
 
     /// Two masters' ways to the same communication points — t₀ + k·h with a constant step
     /// (boomsim) and times counted in integer nanoseconds with steps as their differences
@@ -510,6 +538,7 @@ mod master_time {
 #[cfg(test)]
 mod sample_motion {
     use super::*;
+    use crate::BENDS;
 
     /// While the sample input is the midpoint's the sample's motion is copied, not stepped;
     /// when it departs the sample is stepped from there on. Either way it is to the bit the
@@ -539,5 +568,125 @@ mod sample_motion {
             assert_eq!(o.tip_sample, r.tip_mid, "step {k}");
             assert_eq!(k < 150, o.theta_sample == o.theta_mid, "step {k}");
         }
+    }
+}
+
+#[cfg(test)]
+mod sections {
+    //! Booms of 3 to 7 sections: the run's bounds of the tip and of every rotation against
+    //! the direct ellipsoid form sqrt(sᵀ P s) (bounds.md section 3), its sensitivities s
+    //! taken from runs of the same boom's sample path (linear in the sample force, from
+    //! rest): one run per held unit force, channel and communication step.
+    use super::*;
+    use crate::test_booms::sections;
+    use rand::{Rng, SeedableRng};
+
+    const STEPS: usize = 5;
+    const DT: f64 = 0.1;
+
+    /// Random held inputs for every communication step.
+    fn inputs<const N: usize>() -> Vec<BendInputs<N>> {
+        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(N as u64);
+        (0..STEPS)
+            .map(|_| BendInputs {
+                mid: std::array::from_fn(|_| rng.gen_range(-5e3..5e3)),
+                radius: std::array::from_fn(|_| rng.gen_range(500.0..3e3)),
+                sample: [0.0; N],
+                directions: std::array::from_fn(|_| {
+                    let a: f64 = rng.gen_range(0.0..std::f64::consts::TAU);
+                    [a.cos(), a.sin()]
+                }),
+            })
+            .collect()
+    }
+
+    /// Every output of `p`'s run with `inputs`, after each step.
+    fn run<const N: usize>(p: &BoomParams, inputs: &[BendInputs<N>]) -> Vec<BoomOutputs> {
+        let mut sim = BoomSimulation::<N>::of_sections(p.clone()).unwrap();
+        (0..STEPS)
+            .map(|k| {
+                sim.step(k as f64 * DT, DT, &inputs[k]).unwrap();
+                sim.outputs()
+            })
+            .collect()
+    }
+
+    fn check<const N: usize>() {
+        let p = BoomParams {
+            h_internal: 0.05,
+            corr_time: 0.8,
+            corr_cross: 0.3,
+            ..sections(N)
+        };
+        let given = inputs::<N>();
+        let bounds = run(&p, &given);
+        // s[n][b]: the outputs when the sample is F_rad of channel b at step n alone
+        let quiet = BoomParams {
+            bounds_enabled: false,
+            ..p.clone()
+        };
+        let mut sens = vec![vec![]; STEPS];
+        for (n, row) in sens.iter_mut().enumerate() {
+            for b in 0..N {
+                let mut ins: Vec<BendInputs<N>> = given
+                    .iter()
+                    .map(|i| BendInputs {
+                        mid: [0.0; N],
+                        ..i.clone()
+                    })
+                    .collect();
+                ins[n].sample[b] = given[n].radius[b];
+                row.push(run(&quiet, &ins));
+            }
+        }
+        let rho_t =
+            |n: usize, m: usize| (-((n as f64) - (m as f64)).abs() * DT / p.corr_time).exp();
+        let r = |b: usize, c: usize| if b == c { 1.0 } else { p.corr_cross };
+        // quantity q: rod q + 2's rotation (deg) for q < N, the tip (m) for q = N
+        let sample = |o: &BoomOutputs, q: usize| {
+            if q < N {
+                o.theta_sample[q + 1]
+            } else {
+                o.tip_sample
+            }
+        };
+        let half = |o: &BoomOutputs, q: usize| {
+            if q < N {
+                o.theta_upper[q + 1] - o.theta_mid[q + 1]
+            } else {
+                o.tip_upper - o.tip_mid
+            }
+        };
+        for k in 0..STEPS {
+            for q in 0..=N {
+                let mut sum = 0.0;
+                for n in 0..=k {
+                    for m in 0..=k {
+                        for b in 0..N {
+                            for c in 0..N {
+                                sum += sample(&sens[n][b][k], q)
+                                    * rho_t(n, m)
+                                    * r(b, c)
+                                    * sample(&sens[m][c][k], q);
+                            }
+                        }
+                    }
+                }
+                let (direct, run) = (sum.sqrt(), half(&bounds[k], q));
+                assert!(
+                    (run - direct).abs() <= 1e-8 * direct,
+                    "{N} sections, step {k}, quantity {q}: the run's half-width {run:e} against the direct form's {direct:e}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_bounds_of_three_to_seven_sections_are_the_direct_forms() {
+        check::<3>();
+        check::<4>();
+        check::<5>();
+        check::<6>();
+        check::<7>();
     }
 }

@@ -28,7 +28,7 @@ use crate::newmark::Newmark;
 use crate::params::BoomParams;
 use crate::simulation::{substeps, BendInputs};
 use crate::structure::Structure;
-use crate::{Mat, Vector, BENDS, DOF};
+use crate::{Mat, Vector, DOF};
 
 /// Most doublings of the Lyapunov sum: a steady state that needs more than 2^40 strokes to
 /// settle (a damping ratio of about 1e-12) is refused as undamped.
@@ -37,50 +37,52 @@ const MAX_DOUBLINGS: usize = 40;
 /// One period of the inputs the Boom holds: at t_k = k Δ (k = 0..n−1) the midpoint and the
 /// radius of the six forces (N), held until t_{k+1}; the directions are fixed.
 #[derive(Debug, Clone, PartialEq)]
-pub struct PeriodicInputs {
+pub struct PeriodicInputs<const N: usize = DOF> {
     /// Communication step Δ (s).
     pub step: f64,
     /// Midpoints per step of the period (N).
-    pub mid: Vec<[f64; BENDS]>,
+    pub mid: Vec<[f64; N]>,
     /// Radii per step of the period (N).
-    pub radius: Vec<[f64; BENDS]>,
+    pub radius: Vec<[f64; N]>,
     /// Unit directions (x, z) of the forces.
-    pub directions: [[f64; 2]; BENDS],
+    pub directions: [[f64; 2]; N],
 }
 
-impl PeriodicInputs {
+impl<const N: usize> PeriodicInputs<N> {
     /// The Boom's inputs at communication step `k` from the start, the period repeated
     /// (the midpoint sample: no sample force).
-    pub fn at_step(&self, k: usize) -> BendInputs {
+    pub fn at_step(&self, k: usize) -> BendInputs<N> {
         let phase = k % self.mid.len();
         BendInputs {
             mid: self.mid[phase],
             radius: self.radius[phase],
-            sample: [0.0; BENDS],
+            sample: [0.0; N],
             directions: self.directions,
         }
     }
 }
 
-/// The steady pumping bounds: per output — rods 2..7 (index 0..5, rad) and the tip's
-/// vertical displacement (index 6, m) — over one period of the periodic steady state.
+/// The steady pumping bounds: per output — rods 2..N+1 (index 0..N−1, rad) and the tip's
+/// vertical displacement (index N, m) — over one period of the periodic steady state.
 #[derive(Debug, Clone, PartialEq)]
 pub struct SteadyState {
     /// Largest half-width.
-    pub half_width: [f64; DOF + 1],
+    pub half_width: Vec<f64>,
     /// Largest |midpoint|.
-    pub mid_amplitude: [f64; DOF + 1],
+    pub mid_amplitude: Vec<f64>,
     /// Largest |bound|, max(|mid − hw|, |mid + hw|).
-    pub bound: [f64; DOF + 1],
+    pub bound: Vec<f64>,
     /// (midpoint, half-width) of every output at the end of each step of the period
     /// (phase k: t = (k + 1) Δ into the stroke).
-    pub phases: Vec<[(f64, f64); DOF + 1]>,
+    pub phases: Vec<Vec<(f64, f64)>>,
 }
 
 impl SteadyState {
-    /// The largest |rotation bound| of rods 2..7 (rad).
+    /// The largest |rotation bound| of rods 2..N+1 (rad).
     pub fn max_rotation(&self) -> f64 {
-        self.bound[..DOF].iter().fold(0.0, |m, &b| m.max(b))
+        self.bound[..self.bound.len() - 1]
+            .iter()
+            .fold(0.0, |m, &b| m.max(b))
     }
 }
 
@@ -89,25 +91,25 @@ impl SteadyState {
 /// (A 3N × 3N, X 3N × C, α the process's decay over the steps) and Q held as moments
 /// (its blocks P, S and R).
 #[derive(Clone)]
-struct Affine {
-    phi: Phi,
-    q: Covariance<DOF, BENDS>,
+struct Affine<const N: usize, const Z: usize> {
+    phi: Phi<N, Z>,
+    q: Covariance<N, N>,
 }
 
 /// Φ = [[A, X], [0, α I]] of an [`Affine`], A also in the bound kernel's storage.
 #[derive(Clone)]
-struct Phi {
-    a: Box<Mat<{ 3 * DOF }, { 3 * DOF }>>,
+struct Phi<const N: usize, const Z: usize> {
+    a: Box<Mat<Z, Z>>,
     kernel_a: KernelMatrix,
-    x: Mat<{ 3 * DOF }, BENDS>,
+    x: Mat<Z, N>,
     alpha: f64,
 }
 
-impl Phi {
+impl<const N: usize, const Z: usize> Phi<N, Z> {
     /// Φ from its blocks A (3N × 3N), X (3N × C) and the decay α.
-    fn new(a: Mat<{ 3 * DOF }, { 3 * DOF }>, x: Mat<{ 3 * DOF }, BENDS>, alpha: f64) -> Phi {
+    fn new(a: Mat<Z, Z>, x: Mat<Z, N>, alpha: f64) -> Phi<N, Z> {
         Phi {
-            kernel_a: KernelMatrix::new(3 * DOF, |i, j| a[(i, j)]),
+            kernel_a: KernelMatrix::new(3 * N, |i, j| a[(i, j)]),
             a: Box::new(a),
             x,
             alpha,
@@ -115,12 +117,12 @@ impl Phi {
     }
 
     /// Σ ↦ Φ Σ Φᵀ applied to the moments `sigma`.
-    fn transform(&self, sigma: &mut Covariance<DOF, BENDS>) {
+    fn transform(&self, sigma: &mut Covariance<N, N>) {
         sigma.transform(&self.kernel_a, |i, k| self.x[(i, k)], self.alpha);
     }
 
     /// `self` then `next`: [[A₂A₁, A₂X₁ + α₁X₂], [0, α₁α₂ I]].
-    fn then(&self, next: &Phi) -> Phi {
+    fn then(&self, next: &Phi<N, Z>) -> Phi<N, Z> {
         Phi::new(
             *next.a * *self.a,
             *next.a * self.x + next.x * self.alpha,
@@ -129,9 +131,9 @@ impl Phi {
     }
 }
 
-impl Affine {
+impl<const N: usize, const Z: usize> Affine<N, Z> {
     /// `self` then `next`.
-    fn then(&self, next: &Affine) -> Affine {
+    fn then(&self, next: &Affine<N, Z>) -> Affine<N, Z> {
         let mut q = self.q.clone();
         next.phi.transform(&mut q);
         q.add(&next.q);
@@ -142,12 +144,12 @@ impl Affine {
     }
 
     /// The maps one after the other (None if there are none).
-    fn compose(maps: impl IntoIterator<Item = Affine>) -> Option<Affine> {
+    fn compose(maps: impl IntoIterator<Item = Affine<N, Z>>) -> Option<Affine<N, Z>> {
         maps.into_iter().reduce(|done, next| done.then(&next))
     }
 
     /// `self` applied `count` ≥ 1 times (squaring).
-    fn power(&self, mut count: usize) -> Affine {
+    fn power(&self, mut count: usize) -> Affine<N, Z> {
         let mut factors = vec![];
         let mut base = self.clone();
         while count > 0 {
@@ -164,39 +166,41 @@ impl Affine {
 }
 
 /// The outputs: rods 2..7 then the tip's vertical displacement, as gradients on d.
-fn output_gradients(chain: &Chain) -> [Vector<DOF>; DOF + 1] {
-    std::array::from_fn(|o| {
-        if o < DOF {
-            Vector::<DOF>::from_fn(|j, _| (j == o) as u8 as f64)
-        } else {
-            chain.tip_vertical_gradient()
-        }
-    })
+fn output_gradients<const N: usize>(chain: &Chain<N>) -> Vec<Vector<N>> {
+    (0..=N)
+        .map(|o| {
+            if o < N {
+                Vector::<N>::from_fn(|j, _| (j == o) as u8 as f64)
+            } else {
+                chain.tip_vertical_gradient()
+            }
+        })
+        .collect()
 }
 
 /// What a stroke of the Boom's held-input map needs: the lifted Newmark map over one
 /// communication step, the force map at the pose and the outputs.
-pub(crate) struct StrokeMap {
+pub(crate) struct StrokeMap<const N: usize = DOF, const Z: usize = 18> {
     /// The lifted map of one communication step (m sub-steps).
-    lift: Lift<DOF>,
+    lift: Lift<N>,
     /// A^m as one 18 × 18 matrix.
-    big_a: Mat<{ 3 * DOF }, { 3 * DOF }>,
+    big_a: Mat<Z, Z>,
     /// L_m G: the held force's effect on the three blocks of z.
-    lg: [Mat<DOF, BENDS>; 3],
+    lg: [Mat<N, N>; 3],
     /// G: the force map at the pose.
-    g: Mat<DOF, BENDS>,
+    g: Mat<N, N>,
     /// Output gradients on d.
-    pub(crate) outputs: [Vector<DOF>; DOF + 1],
+    pub(crate) outputs: Vec<Vector<N>>,
 }
 
-impl StrokeMap {
-    fn new(params: &BoomParams, inputs: &PeriodicInputs) -> Result<StrokeMap, String> {
-        StrokeMap::check(inputs)?;
+impl<const N: usize, const Z: usize> StrokeMap<N, Z> {
+    fn new(params: &BoomParams, inputs: &PeriodicInputs<N>) -> Result<StrokeMap<N, Z>, String> {
+        StrokeMap::<N, Z>::check(inputs)?;
         StrokeMap::held(params, inputs.step, &inputs.directions)
     }
 
     /// A period has as many radius rows as midpoint rows, at least one.
-    fn check(inputs: &PeriodicInputs) -> Result<(), String> {
+    fn check(inputs: &PeriodicInputs<N>) -> Result<(), String> {
         let n = inputs.mid.len();
         if n == 0 || inputs.radius.len() != n {
             return Err("a period needs as many radius rows as midpoint rows, at least one".into());
@@ -209,12 +213,19 @@ impl StrokeMap {
     pub(crate) fn held(
         params: &BoomParams,
         step: f64,
-        directions: &[[f64; 2]; BENDS],
-    ) -> Result<StrokeMap, String> {
+        directions: &[[f64; 2]; N],
+    ) -> Result<StrokeMap<N, Z>, String> {
+        const { assert!(Z == 3 * N, "the state z = (d, v, a) has 3 N entries") };
+        if params.sections() != N {
+            return Err(format!(
+                "a boom of {} sections in a stroke map of {N}",
+                params.sections()
+            ));
+        }
         if !(step > 0.0) {
             return Err(format!("step = {step} s must be positive"));
         }
-        let chain = Chain::new(&params.length, &params.pose);
+        let chain = Chain::<N>::of_sections(&params.length, &params.pose);
         let s = Structure::new(params, &chain)?;
         let m = substeps(step, params.h_internal)?;
         let nm = Newmark::new(
@@ -227,10 +238,8 @@ impl StrokeMap {
         )?;
         let lift = Lift::new(&nm, m);
         let g = chain.force_map(directions);
-        let big_a = Mat::<{ 3 * DOF }, { 3 * DOF }>::from_fn(|i, j| {
-            lift.am[i / DOF][j / DOF][(i % DOF, j % DOF)]
-        });
-        let lg: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lift.lm[b] * g);
+        let big_a = Mat::<Z, Z>::from_fn(|i, j| lift.am[i / N][j / N][(i % N, j % N)]);
+        let lg: [Mat<N, N>; 3] = std::array::from_fn(|b| lift.lm[b] * g);
         Ok(StrokeMap {
             lift,
             big_a,
@@ -241,35 +250,31 @@ impl StrokeMap {
     }
 
     /// z after one held step from z under the force magnitudes f.
-    pub(crate) fn mid_step(
-        &self,
-        z: &Vector<{ 3 * DOF }>,
-        f: &[f64; BENDS],
-    ) -> Vector<{ 3 * DOF }> {
-        let tau = Vector::<BENDS>::from(*f);
-        let blocks: [Vector<DOF>; 3] = std::array::from_fn(|b| self.lg[b] * tau);
-        let load = Vector::<{ 3 * DOF }>::from_fn(|i, _| blocks[i / DOF][i % DOF]);
+    pub(crate) fn mid_step(&self, z: &Vector<Z>, f: &[f64; N]) -> Vector<Z> {
+        let tau = Vector::<N>::from(*f);
+        let blocks: [Vector<N>; 3] = std::array::from_fn(|b| self.lg[b] * tau);
+        let load = Vector::<Z>::from_fn(|i, _| blocks[i / N][i % N]);
         self.big_a * z + load
     }
 
     /// The map A^m of one communication step as one matrix.
-    pub(crate) fn matrix(&self) -> Mat<{ 3 * DOF }, { 3 * DOF }> {
+    pub(crate) fn matrix(&self) -> Mat<Z, Z> {
         self.big_a
     }
 
     /// z after one held step from z without a force.
-    pub(crate) fn free_step(&self, z: &Vector<{ 3 * DOF }>) -> Vector<{ 3 * DOF }> {
+    pub(crate) fn free_step(&self, z: &Vector<Z>) -> Vector<Z> {
         self.big_a * z
     }
 
     /// The midpoint's outputs at the end of every step of the period in its periodic
     /// state z* = (I − A^n)⁻¹ b (b one stroke from rest).
-    fn midpoint(&self, mid: &[[f64; BENDS]]) -> Result<Vec<[f64; DOF + 1]>, String> {
-        let mut z = Vector::<{ 3 * DOF }>::zeros();
+    fn midpoint(&self, mid: &[[f64; N]]) -> Result<Vec<Vec<f64>>, String> {
+        let mut z = Vector::<Z>::zeros();
         for f in mid {
             z = self.mid_step(&z, f);
         }
-        let mut an = Mat::<{ 3 * DOF }, { 3 * DOF }>::identity();
+        let mut an = Mat::<Z, Z>::identity();
         let (mut base, mut count) = (self.big_a, mid.len());
         while count > 0 {
             if count & 1 == 1 {
@@ -278,16 +283,18 @@ impl StrokeMap {
             count >>= 1;
             base = base * base;
         }
-        let mut z = (Mat::<{ 3 * DOF }, { 3 * DOF }>::identity() - an)
+        // LU on the run-time sized copy (the same bits: `structure::dynamic`)
+        let solved = crate::structure::dynamic(&(Mat::<Z, Z>::identity() - an))
             .lu()
-            .solve(&z)
+            .solve(&crate::structure::dynamic(&z))
             .ok_or("I − A^n is singular: the midpoint has no periodic state")?;
+        let mut z = Vector::<Z>::from_column_slice(solved.as_slice());
         Ok(mid
             .iter()
             .map(|f| {
                 z = self.mid_step(&z, f);
-                let d = Vector::<DOF>::from_fn(|i, _| z[i]);
-                std::array::from_fn(|o| self.outputs[o].dot(&d))
+                let d = Vector::<N>::from_fn(|i, _| z[i]);
+                self.outputs.iter().map(|g| g.dot(&d)).collect()
             })
             .collect())
     }
@@ -295,25 +302,51 @@ impl StrokeMap {
 
 /// The periodic steady state of the Boom's midpoint alone under the held load `inputs.mid`
 /// (the radius is not used): rods 2..7 (rad) and the tip's vertical displacement (m) at the
-/// end of every step of the period. The response to a known periodic load.
+/// end of every step of the period. The response to a known periodic load. The shipped
+/// boom's six sections; [`steady_midpoint_of`] for any number.
 pub fn steady_midpoint(
     params: &BoomParams,
     inputs: &PeriodicInputs,
-) -> Result<Vec<[f64; DOF + 1]>, String> {
-    StrokeMap::new(params, inputs)?.midpoint(&inputs.mid)
+) -> Result<Vec<Vec<f64>>, String> {
+    steady_midpoint_of::<DOF, 18>(params, inputs)
 }
 
-/// The periodic steady state of the Boom of `params` under `inputs`.
+/// [`steady_midpoint`] of a boom of `N` sections (`Z` = 3 N, the state's size).
+pub fn steady_midpoint_of<const N: usize, const Z: usize>(
+    params: &BoomParams,
+    inputs: &PeriodicInputs<N>,
+) -> Result<Vec<Vec<f64>>, String> {
+    StrokeMap::<N, Z>::new(params, inputs)?.midpoint(&inputs.mid)
+}
+
+/// The periodic steady state of the Boom of `params` under `inputs` (six sections;
+/// [`steady_state_of`] for any number).
 pub fn steady_state(params: &BoomParams, inputs: &PeriodicInputs) -> Result<SteadyState, String> {
-    steady_on(&StrokeMap::new(params, inputs)?, params, inputs)
+    steady_state_of::<DOF, 18>(params, inputs)
+}
+
+/// [`steady_state`] of a boom of `N` sections (`Z` = 3 N).
+pub fn steady_state_of<const N: usize, const Z: usize>(
+    params: &BoomParams,
+    inputs: &PeriodicInputs<N>,
+) -> Result<SteadyState, String> {
+    steady_on(&StrokeMap::<N, Z>::new(params, inputs)?, params, inputs)
 }
 
 /// The periodic steady states of the Boom of `params` under each of `periods`, which share
 /// their step and directions (e.g. one load with and without an allowance): the held-step
-/// map is built once. Each is [`steady_state`]'s to the bit.
+/// map is built once. Each is [`steady_state`]'s to the bit (six sections).
 pub fn steady_states(
     params: &BoomParams,
     periods: &[&PeriodicInputs],
+) -> Result<Vec<SteadyState>, String> {
+    steady_states_of::<DOF, 18>(params, periods)
+}
+
+/// [`steady_states`] of a boom of `N` sections (`Z` = 3 N).
+pub fn steady_states_of<const N: usize, const Z: usize>(
+    params: &BoomParams,
+    periods: &[&PeriodicInputs<N>],
 ) -> Result<Vec<SteadyState>, String> {
     let Some(first) = periods.first() else {
         return Ok(vec![]);
@@ -331,11 +364,11 @@ pub fn steady_states(
             ));
         }
     }
-    let map = StrokeMap::new(params, first)?;
+    let map = StrokeMap::<N, Z>::new(params, first)?;
     periods
         .iter()
         .map(|inputs| {
-            StrokeMap::check(inputs)?;
+            StrokeMap::<N, Z>::check(inputs)?;
             steady_on(&map, params, inputs)
         })
         .collect()
@@ -344,27 +377,28 @@ pub fn steady_states(
 /// The periodic steady state under `inputs` with the held-step map `map` of their step and
 /// directions: the stroke's map, its stationary covariance, the variance at every phase, the
 /// half-widths and bounds with the midpoint.
-fn steady_on(
-    map: &StrokeMap,
+fn steady_on<const N: usize, const Z: usize>(
+    map: &StrokeMap<N, Z>,
     params: &BoomParams,
-    inputs: &PeriodicInputs,
+    inputs: &PeriodicInputs<N>,
 ) -> Result<SteadyState, String> {
     let n = inputs.mid.len();
-    let r = uniform_correlation::<BENDS>(params.corr_cross);
+    let r = uniform_correlation::<N>(params.corr_cross);
     let a = (-inputs.step / params.corr_time).exp();
     let stroke = stroke_map(map, &r, a, inputs);
     let stationary = stationary_covariance(stroke)?;
     let variance = phase_variances(map, &r, a, inputs, stationary);
     let mid = map.midpoint(&inputs.mid)?;
     let mut result = SteadyState {
-        half_width: [0.0; DOF + 1],
-        mid_amplitude: [0.0; DOF + 1],
-        bound: [0.0; DOF + 1],
+        half_width: vec![0.0; N + 1],
+        mid_amplitude: vec![0.0; N + 1],
+        bound: vec![0.0; N + 1],
         phases: Vec::with_capacity(n),
     };
     for (k, y) in mid.iter().enumerate() {
-        let phase: [(f64, f64); DOF + 1] =
-            std::array::from_fn(|o| (y[o], variance[k][o].max(0.0).sqrt()));
+        let phase: Vec<(f64, f64)> = (0..=N)
+            .map(|o| (y[o], variance[k][o].max(0.0).sqrt()))
+            .collect();
         for (o, (mid, hw)) in phase.iter().enumerate() {
             result.half_width[o] = result.half_width[o].max(*hw);
             result.mid_amplitude[o] = result.mid_amplitude[o].max(mid.abs());
@@ -379,17 +413,21 @@ fn steady_on(
 /// One held step's map at the bends' `radius`: Φ = [[A, a W], [0, a I]] and
 /// Q = (1 − a²) Γ R Γᵀ with Γ = [[W], [I]], W = L_m G diag(radius) as one 18 × 6 matrix
 /// (`r`: the loads' correlation, `a`: the process's decay over the step).
-fn held_step(map: &StrokeMap, r: &Mat<BENDS, BENDS>, a: f64, radius: &[f64; BENDS]) -> Affine {
+fn held_step<const N: usize, const Z: usize>(
+    map: &StrokeMap<N, Z>,
+    r: &Mat<N, N>,
+    a: f64,
+    radius: &[f64; N],
+) -> Affine<N, Z> {
     let (big_a, lg, r) = (&map.big_a, &map.lg, *r);
-    let d = Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(*radius));
-    let blocks: [Mat<DOF, BENDS>; 3] = std::array::from_fn(|b| lg[b] * d);
-    let w = Mat::<{ 3 * DOF }, BENDS>::from_fn(|i, j| blocks[i / DOF][(i % DOF, j)]);
+    let d = Mat::<N, N>::from_diagonal(&Vector::from(*radius));
+    let blocks: [Mat<N, N>; 3] = std::array::from_fn(|b| lg[b] * d);
+    let w = Mat::<Z, N>::from_fn(|i, j| blocks[i / N][(i % N, j)]);
     let innovation = 1.0 - a * a;
     let wr = w * r * innovation;
     let wrw = wr * w.transpose();
-    let block =
-        |i: usize, j: usize| Mat::<DOF, DOF>::from_fn(|p, q| wrw[(i * DOF + p, j * DOF + q)]);
-    let cross = |i: usize| Mat::<DOF, BENDS>::from_fn(|p, q| wr[(i * DOF + p, q)]);
+    let block = |i: usize, j: usize| Mat::<N, N>::from_fn(|p, q| wrw[(i * N + p, j * N + q)]);
+    let cross = |i: usize| Mat::<N, N>::from_fn(|p, q| wr[(i * N + p, q)]);
     Affine {
         phi: Phi::new(*big_a, w * a, a),
         q: Covariance::from_blocks(
@@ -401,7 +439,12 @@ fn held_step(map: &StrokeMap, r: &Mat<BENDS, BENDS>, a: f64, radius: &[f64; BEND
 }
 
 /// The map of one stroke of `inputs`: runs of equal radius composed by squaring.
-fn stroke_map(map: &StrokeMap, r: &Mat<BENDS, BENDS>, a: f64, inputs: &PeriodicInputs) -> Affine {
+fn stroke_map<const N: usize, const Z: usize>(
+    map: &StrokeMap<N, Z>,
+    r: &Mat<N, N>,
+    a: f64,
+    inputs: &PeriodicInputs<N>,
+) -> Affine<N, Z> {
     let n = inputs.mid.len();
     let mut runs = vec![];
     let mut k = 0;
@@ -418,7 +461,9 @@ fn stroke_map(map: &StrokeMap, r: &Mat<BENDS, BENDS>, a: f64, inputs: &PeriodicI
 
 /// The stationary covariance Σ* = Σ_j 𝒜^j Q 𝒜^jᵀ of the `stroke` map, by doubling; an error
 /// if it does not contract.
-fn stationary_covariance(stroke: Affine) -> Result<Covariance<DOF, BENDS>, String> {
+fn stationary_covariance<const N: usize, const Z: usize>(
+    stroke: Affine<N, Z>,
+) -> Result<Covariance<N, N>, String> {
     let mut x = stroke.q;
     let mut b = stroke.phi;
     let mut converged = false;
@@ -447,18 +492,18 @@ fn stationary_covariance(stroke: Affine) -> Result<Covariance<DOF, BENDS>, Strin
 
 /// The variance of every output at every phase of the stroke: one stroke of the recursion
 /// from the `stationary` covariance (its u-block is R_c).
-fn phase_variances(
-    map: &StrokeMap,
-    r: &Mat<BENDS, BENDS>,
+fn phase_variances<const N: usize, const Z: usize>(
+    map: &StrokeMap<N, Z>,
+    r: &Mat<N, N>,
     a: f64,
-    inputs: &PeriodicInputs,
-    stationary: Covariance<DOF, BENDS>,
-) -> Vec<[f64; DOF + 1]> {
+    inputs: &PeriodicInputs<N>,
+    stationary: Covariance<N, N>,
+) -> Vec<Vec<f64>> {
     let (lift, r, n) = (&map.lift, *r, inputs.mid.len());
     // one stroke of the recursion from Σ* (its u-block is R_c): the half-width at every phase
     let (p_star, s_star) = stationary.to_blocks();
-    let mut cov = Covariance::<DOF, BENDS>::from_blocks(p_star, s_star, r);
-    let mut variance = vec![[0.0; DOF + 1]; n];
+    let mut cov = Covariance::<N, N>::from_blocks(p_star, s_star, r);
+    let mut variance = vec![vec![0.0; N + 1]; n];
     for (k, radius) in inputs.radius.iter().enumerate() {
         cov.advance_process(a);
         cov.lifted_step(lift, &Mat::from_fn(|i, b| map.g[(i, b)] * radius[b]));
@@ -522,9 +567,9 @@ mod tests {
         let mut sim = BoomSimulation::new(p.clone()).unwrap();
         let n = inputs.mid.len();
         let mut last = SteadyState {
-            half_width: [0.0; DOF + 1],
-            mid_amplitude: [0.0; DOF + 1],
-            bound: [0.0; DOF + 1],
+            half_width: vec![0.0; DOF + 1],
+            mid_amplitude: vec![0.0; DOF + 1],
+            bound: vec![0.0; DOF + 1],
             phases: vec![],
         };
         let periods = 2730;
@@ -597,10 +642,72 @@ mod tests {
     #[test]
     fn an_undamped_boom_is_refused() {
         let p = BoomParams {
-            damping: [0.0; 7],
+            damping: vec![0.0; 7],
             ..BoomParams::defaults()
         };
         let e = steady_state(&p, &period(55)).unwrap_err();
         assert!(e.contains("the boom is undamped or nearly so"), "{e}");
+    }
+
+    /// The six-section period's load cut or extended to `N` bends.
+    fn period_of<const N: usize>(n: usize) -> PeriodicInputs<N> {
+        let six = period(n);
+        let take = |rows: &[[f64; 6]]| -> Vec<[f64; N]> {
+            rows.iter()
+                .map(|r| std::array::from_fn(|b| r[b % 6]))
+                .collect()
+        };
+        PeriodicInputs {
+            step: six.step,
+            mid: take(&six.mid),
+            radius: take(&six.radius),
+            directions: std::array::from_fn(|b| six.directions[b % 6]),
+        }
+    }
+
+    /// A boom of `N` sections (5 % damping in its first mode, so that a run from rest
+    /// settles in minutes): the steady state against the last stroke of 250 s from rest.
+    fn limit_of_a_run<const N: usize, const Z: usize>() {
+        use crate::params::{Alpha, DampingModel};
+        let p = BoomParams {
+            damping_model: DampingModel::MassProportional(Alpha::FirstModeRatio(0.05)),
+            ..crate::test_booms::sections(N)
+        };
+        let inputs = period_of::<N>(50);
+        let steady = steady_state_of::<N, Z>(&p, &inputs).unwrap();
+        let midpoint = steady_midpoint_of::<N, Z>(&p, &inputs).unwrap();
+        assert_eq!((steady.bound.len(), midpoint[0].len()), (N + 1, N + 1));
+        let mut sim = BoomSimulation::<N>::of_sections(p.clone()).unwrap();
+        let n = inputs.mid.len();
+        let periods = 250;
+        for k in 0..periods * n {
+            sim.step(k as f64 * inputs.step, inputs.step, &inputs.at_step(k))
+                .unwrap();
+            if k >= (periods - 1) * n {
+                let (o, phase) = (sim.outputs(), k % n);
+                let (mid, hw) = steady.phases[phase][N];
+                let scale = steady.bound[N];
+                assert!(
+                    (o.tip_mid - mid).abs() < 1e-6 * scale,
+                    "{N}: phase {phase} midpoint {} against {mid}",
+                    o.tip_mid
+                );
+                assert!((o.tip_mid - midpoint[phase][N]).abs() < 1e-6 * scale);
+                let run_hw = o.tip_upper - o.tip_mid;
+                assert!(
+                    (run_hw - hw).abs() < 1e-6 * scale,
+                    "{N}: phase {phase} half-width {run_hw} against {hw}"
+                );
+            }
+        }
+    }
+
+    #[test]
+    fn the_steady_state_of_three_to_seven_sections_is_a_long_runs_limit() {
+        limit_of_a_run::<3, 9>();
+        limit_of_a_run::<4, 12>();
+        limit_of_a_run::<5, 15>();
+        limit_of_a_run::<6, 18>();
+        limit_of_a_run::<7, 21>();
     }
 }

@@ -30,27 +30,35 @@ pub struct Mode {
     pub damping: f64,
 }
 
-/// The linear structure M θ'' + C θ' + K θ = τ.
+/// The linear structure M θ'' + C θ' + K θ = τ of a boom of `N` sections (the shipped
+/// boom's six by default).
 #[derive(Debug, Clone)]
-pub struct Structure {
+pub struct Structure<const N: usize = DOF> {
     /// Mass (inertia) matrix, kg·m².
-    pub mass: Mat<DOF, DOF>,
+    pub mass: Mat<N, N>,
     /// Damping matrix, N·m·s/rad.
-    pub damping: Mat<DOF, DOF>,
+    pub damping: Mat<N, N>,
     /// Stiffness matrix used by the dynamics, K_joint + K_g (N·m/rad).
-    pub stiffness: Mat<DOF, DOF>,
+    pub stiffness: Mat<N, N>,
     /// The joint springs alone, K_joint (N·m/rad).
-    pub joint_stiffness: Mat<DOF, DOF>,
+    pub joint_stiffness: Mat<N, N>,
     /// Diagonal of the gravity stiffness K_g (N·m/rad; zero when it is switched off).
-    pub gravity_stiffness: Vector<DOF>,
+    pub gravity_stiffness: Vector<N>,
     /// α of C = α M in use (1/s); 0 with joint dampers.
     pub mass_damping_alpha: f64,
 }
 
-/// The tridiagonal chain matrix of joint coefficients x_2..x_7 (x_1 unused).
-pub fn chain_matrix(x: &[f64; 7]) -> Mat<DOF, DOF> {
-    let mut m = Mat::<DOF, DOF>::zeros();
-    for i in 0..DOF {
+/// The tridiagonal chain matrix of joint coefficients x_2..x_{N+1} (x_1 unused: `x` has
+/// N + 1 entries).
+pub fn chain_matrix<const N: usize>(x: &[f64]) -> Mat<N, N> {
+    assert_eq!(
+        x.len(),
+        N + 1,
+        "the chain of {N} sections has {} joints",
+        N + 1
+    );
+    let mut m = Mat::<N, N>::zeros();
+    for i in 0..N {
         // joint i+2 connects θ_{i+1} (or the turret) with θ_{i+2}
         let xi = x[i + 1];
         m[(i, i)] += xi;
@@ -67,27 +75,37 @@ pub fn chain_matrix(x: &[f64; 7]) -> Mat<DOF, DOF> {
 /// few dozen).
 pub const SCHUR_ITERATIONS: usize = 10_000;
 
+/// `a` as a matrix of run-time size: nalgebra's decompositions need the dimension's typenum
+/// for a fixed size, which a generic `N` does not have. They give the same bits on either
+/// (the products, which differ, stay on the fixed sizes).
+pub(crate) fn dynamic<const R: usize, const C: usize>(a: &Mat<R, C>) -> nalgebra::DMatrix<f64> {
+    nalgebra::DMatrix::from_column_slice(R, C, a.as_slice())
+}
+
 /// Smallest eigenvalue of a symmetric matrix and its unit eigenvector.
-pub fn smallest_eigen(a: &Mat<DOF, DOF>) -> (f64, Vector<DOF>) {
-    let e = nalgebra::SymmetricEigen::new(*a);
+pub fn smallest_eigen<const N: usize>(a: &Mat<N, N>) -> (f64, Vector<N>) {
+    let e = nalgebra::SymmetricEigen::new(dynamic(a));
     let i = e.eigenvalues.imin();
-    (e.eigenvalues[i], e.eigenvectors.column(i).into_owned())
+    (
+        e.eigenvalues[i],
+        Vector::<N>::from_column_slice(e.eigenvectors.column(i).as_slice()),
+    )
 }
 
 /// Undamped natural frequencies (Hz, ascending) of K φ = ω² M φ, M positive definite.
-fn undamped(mass: &Mat<DOF, DOF>, stiffness: &Mat<DOF, DOF>) -> [f64; DOF] {
+fn undamped<const N: usize>(mass: &Mat<N, N>, stiffness: &Mat<N, N>) -> [f64; N] {
     let l = nalgebra::Cholesky::new(*mass)
         .expect("M checked positive definite")
         .l();
     let li = l.try_inverse().expect("triangular factor is invertible");
     let a = li * stiffness * li.transpose();
-    let mut w: Vec<f64> = nalgebra::SymmetricEigen::new(a)
+    let mut w: Vec<f64> = nalgebra::SymmetricEigen::new(dynamic(&a))
         .eigenvalues
         .iter()
         .map(|x| x.max(0.0).sqrt() / (2.0 * std::f64::consts::PI))
         .collect();
     w.sort_by(f64::total_cmp);
-    let mut out = [0.0; DOF];
+    let mut out = [0.0; N];
     out.copy_from_slice(&w);
     out
 }
@@ -97,14 +115,15 @@ fn degrees(x: &[f64]) -> String {
     parts.join(", ")
 }
 
-impl Structure {
+impl<const N: usize> Structure<N> {
     /// Builds M, C, K about the pose; fails if M is not positive definite or if K (with K_g)
     /// is not: the error then names the pose and the softest mode (the boom cannot hold it).
-    pub fn new(p: &BoomParams, chain: &Chain) -> Result<Structure, String> {
-        let rods = p.section_masses();
+    /// `p` is a boom of `N` sections.
+    pub fn new(p: &BoomParams, chain: &Chain<N>) -> Result<Structure<N>, String> {
+        let rods = p.section_masses::<N>();
         let mass = match p.mass_model {
             MassModel::PaperDiagonal => {
-                Mat::<DOF, DOF>::from_diagonal(&Vector::<DOF>::from_fn(|i, _| {
+                Mat::<N, N>::from_diagonal(&Vector::<N>::from_fn(|i, _| {
                     rods[i] * chain.length()[i].powi(2) / 3.0
                 }))
             }
@@ -113,29 +132,31 @@ impl Structure {
         let joint_stiffness = chain_matrix(&p.stiffness);
         if nalgebra::Cholesky::new(joint_stiffness).is_none() {
             return Err(format!(
-                "stiffness matrix is not positive definite (k[2..7] = {:?} N.m/rad; every k[2..7] must be > 0)",
-                &p.stiffness[1..]
+                "stiffness matrix is not positive definite (k[2..{last}] = {:?} N.m/rad; every k[2..{last}] must be > 0)",
+                &p.stiffness[1..],
+                last = N + 1
             ));
         }
         let gravity_stiffness = if p.gravity_stiffness {
             chain.gravity_stiffness(&rods)
         } else {
-            Vector::<DOF>::zeros()
+            Vector::<N>::zeros()
         };
-        let stiffness = joint_stiffness + Mat::<DOF, DOF>::from_diagonal(&gravity_stiffness);
+        let stiffness = joint_stiffness + Mat::<N, N>::from_diagonal(&gravity_stiffness);
         let (lowest, shape) = smallest_eigen(&stiffness);
         if !(lowest > 0.0) || nalgebra::Cholesky::new(stiffness).is_none() {
             let dominant = shape.iamax();
             let shape = shape / shape[dominant];
             let parts: Vec<String> = shape.iter().map(|x| format!("{x:.2}")).collect();
             return Err(format!(
-                "the boom cannot hold the pose pose[2..7] = [{}] deg (section elevations [{}] deg): K + K_g is not positive definite; softest mode: eigenvalue {lowest:.4e} N.m/rad, shape theta[2..7] = ({}), mostly section {}, whose gravity stiffness {:.4e} N.m/rad the joint springs k[2..7] = {:?} N.m/rad cannot carry (gravity_stiffness = false drops K_g)",
+                "the boom cannot hold the pose pose[2..{last}] = [{}] deg (section elevations [{}] deg): K + K_g is not positive definite; softest mode: eigenvalue {lowest:.4e} N.m/rad, shape theta[2..{last}] = ({}), mostly section {}, whose gravity stiffness {:.4e} N.m/rad the joint springs k[2..{last}] = {:?} N.m/rad cannot carry (gravity_stiffness = false drops K_g)",
                 degrees(&p.pose[1..]),
                 degrees(chain.elevation()),
                 parts.join(", "),
                 dominant + 2,
                 gravity_stiffness[dominant],
-                &p.stiffness[1..]
+                &p.stiffness[1..],
+                last = N + 1
             ));
         }
         if nalgebra::Cholesky::new(mass).is_none() {
@@ -164,7 +185,7 @@ impl Structure {
     }
 
     /// Undamped natural frequencies (Hz, ascending) from K φ = ω² M φ.
-    pub fn natural_frequencies(&self) -> [f64; DOF] {
+    pub fn natural_frequencies(&self) -> [f64; N] {
         undamped(&self.mass, &self.stiffness)
     }
 
@@ -176,12 +197,12 @@ impl Structure {
     ///
     /// A first-order system whose Schur decomposition does not converge (extreme parameter
     /// scales: the QR iteration is bounded) gives NaN modes; [`Structure::try_modes`] says so.
-    pub fn modes(&self) -> [Mode; DOF] {
+    pub fn modes(&self) -> [Mode; N] {
         self.try_modes().unwrap_or(
             [Mode {
                 frequency: f64::NAN,
                 damping: f64::NAN,
-            }; DOF],
+            }; N],
         )
     }
 
@@ -189,17 +210,17 @@ impl Structure {
     /// non-finite system matrix, or a Schur iteration that does not converge in
     /// [`SCHUR_ITERATIONS`]; nalgebra's own `complex_eigenvalues` iterates without bound and
     /// hung on such a case, found by fuzzing the Boom FMU with a section length of 1.6e-83 m).
-    pub fn try_modes(&self) -> Result<[Mode; DOF], String> {
+    pub fn try_modes(&self) -> Result<[Mode; N], String> {
         let minv = self
             .mass
             .try_inverse()
             .ok_or("the mass matrix is singular")?;
-        let mut a = nalgebra::SMatrix::<f64, { 2 * DOF }, { 2 * DOF }>::zeros();
-        a.view_mut((0, DOF), (DOF, DOF))
-            .copy_from(&Mat::<DOF, DOF>::identity());
-        a.view_mut((DOF, 0), (DOF, DOF))
+        let mut a = nalgebra::DMatrix::<f64>::zeros(2 * N, 2 * N);
+        a.view_mut((0, N), (N, N))
+            .copy_from(&Mat::<N, N>::identity());
+        a.view_mut((N, 0), (N, N))
             .copy_from(&(-minv * self.stiffness));
-        a.view_mut((DOF, DOF), (DOF, DOF))
+        a.view_mut((N, N), (N, N))
             .copy_from(&(-minv * self.damping));
         if !a.iter().all(|x| x.is_finite()) {
             return Err("the modes cannot be computed: M^-1 K or M^-1 C is not finite (parameters of extreme scale)".into());
@@ -208,7 +229,7 @@ impl Structure {
             .ok_or_else(|| format!("the modes did not converge in {SCHUR_ITERATIONS} iterations (parameters of extreme scale)"))?
             .complex_eigenvalues();
         let scale = lambda.iter().map(|l| l.norm()).fold(0.0, f64::max);
-        let mut modes = Vec::with_capacity(DOF);
+        let mut modes = Vec::with_capacity(N);
         let mut real = Vec::new();
         for l in lambda.iter() {
             if l.im.abs() <= 1e-12 * scale {
@@ -234,7 +255,7 @@ impl Structure {
         let mut out = [Mode {
             frequency: f64::NAN,
             damping: f64::NAN,
-        }; DOF];
+        }; N];
         for (o, m) in out.iter_mut().zip(modes) {
             *o = m;
         }
@@ -246,17 +267,17 @@ impl Structure {
     /// (absolute section rotations, rad) and the joint rotations θ_j − θ_{j−1}, which are
     /// the gravity moment about each joint over its stiffness, M_j / k_j. Returns
     /// (section rotations, joint rotations, moments M_j in N·m).
-    pub fn self_weight(&self, chain: &Chain, section_masses: &[f64; DOF]) -> [[f64; DOF]; 3] {
+    pub fn self_weight(&self, chain: &Chain<N>, section_masses: &[f64; N]) -> [[f64; N]; 3] {
         let tau = chain.gravity_load(section_masses);
         let theta = self
             .joint_stiffness
             .cholesky()
             .expect("K_joint checked positive definite")
             .solve(&tau);
-        let joint: [f64; DOF] =
+        let joint: [f64; N] =
             std::array::from_fn(|j| theta[j] - if j > 0 { theta[j - 1] } else { 0.0 });
         // the moment about joint j is the generalised force summed over the distal sections
-        let moment: [f64; DOF] = std::array::from_fn(|j| tau.rows(j, DOF - j).sum());
+        let moment: [f64; N] = std::array::from_fn(|j| tau.rows(j, N - j).sum());
         [theta.into(), joint, moment]
     }
 
@@ -285,7 +306,7 @@ mod tests {
     #[test]
     fn chain_matrix_is_the_papers() {
         let k = [0.5, 1.0, 2.0, 3.0, 4.0, 5.0, 6.0];
-        let m = chain_matrix(&k);
+        let m = chain_matrix::<6>(&k);
         assert_eq!(m[(0, 0)], 3.0);
         assert_eq!(m[(0, 1)], -2.0);
         assert_eq!(m[(4, 4)], 11.0);
@@ -533,7 +554,90 @@ mod tests {
         for (f, e) in full.iter().zip(&empty) {
             assert!(f < e && *f > 0.8 * e, "{full:?} vs {empty:?}");
         }
-        let m = BoomParams::defaults().section_masses();
+        let m = BoomParams::defaults().section_masses::<6>();
         assert!((m[0] - (3352.785 + 29.45243112740431 * 11.85)).abs() < 1e-9);
+    }
+
+    use crate::test_booms::sections;
+
+    /// Natural frequencies (Hz) and modes of `p`, a boom of `N` sections.
+    fn frequencies<const N: usize>(p: &BoomParams) -> (Vec<f64>, Vec<Mode>) {
+        let chain = Chain::<N>::of_sections(&p.length, &p.pose);
+        let s = Structure::<N>::new(p, &chain).unwrap();
+        (
+            s.natural_frequencies().to_vec(),
+            s.try_modes().unwrap().to_vec(),
+        )
+    }
+
+    #[test]
+    fn booms_of_three_to_seven_sections_have_their_modes() {
+        let all = [
+            frequencies::<3>(&sections(3)),
+            frequencies::<4>(&sections(4)),
+            frequencies::<5>(&sections(5)),
+            frequencies::<6>(&sections(6)),
+            frequencies::<7>(&sections(7)),
+        ];
+        for (n, (undamped, modes)) in (3..=7).zip(&all) {
+            assert_eq!(undamped.len(), n);
+            assert_eq!(modes.len(), n);
+            for (w, m) in undamped.iter().zip(modes) {
+                // lightly damped: the damped modes sit on the undamped frequencies
+                assert!(
+                    m.frequency > 0.0 && (m.frequency - w).abs() < 0.01 * w,
+                    "{n}: {modes:?} vs {undamped:?}"
+                );
+                assert!(m.damping > 0.0 && m.damping < 0.1, "{n}: {modes:?}");
+            }
+            assert!(
+                undamped.windows(2).all(|w| w[0] <= w[1]),
+                "{n}: {undamped:?}"
+            );
+        }
+        // each section added beyond the tip lowers the first mode (more reach, more mass)
+        let first: Vec<f64> = all.iter().map(|(u, _)| u[0]).collect();
+        assert!(first.windows(2).all(|w| w[1] < w[0]), "{first:?}");
+        // the six-section boom is the shipped one, bit for bit
+        let shipped = Structure::new(
+            &BoomParams::defaults(),
+            &Chain::new(&BoomParams::defaults().length, &BoomParams::defaults().pose),
+        )
+        .unwrap();
+        assert_eq!(all[3].0, shipped.natural_frequencies().to_vec());
+        assert_eq!(all[3].1, shipped.modes().to_vec());
+    }
+
+    /// Continuity: a boom whose last section shrinks to nearly nothing (its length and mass
+    /// to a thousandth, its inertia to a billionth, its joint spring then carrying nothing)
+    /// approaches the boom without it; the shrunk section's own mode goes off to high
+    /// frequency. (Smaller still, M's condition number leaves double precision.)
+    #[test]
+    fn a_vanishing_last_section_leaves_the_boom_without_it() {
+        for n in [4usize, 5, 6, 7] {
+            let mut shrunk = sections(n);
+            shrunk.length[n] *= 1e-3;
+            shrunk.mass[n] *= 1e-3;
+            let without = sections(n - 1);
+            let (a, b) = match n {
+                4 => (frequencies::<4>(&shrunk).0, frequencies::<3>(&without).0),
+                5 => (frequencies::<5>(&shrunk).0, frequencies::<4>(&without).0),
+                6 => (frequencies::<6>(&shrunk).0, frequencies::<5>(&without).0),
+                _ => (frequencies::<7>(&shrunk).0, frequencies::<6>(&without).0),
+            };
+            for i in 0..3 {
+                assert!(
+                    (a[i] - b[i]).abs() < 0.005 * b[i],
+                    "{n} sections, mode {}: {} against {}",
+                    i + 1,
+                    a[i],
+                    b[i]
+                );
+            }
+            assert!(
+                a[n - 1] > 100.0 * b[n - 2],
+                "{n}: the vanishing section's mode {a:?}"
+            );
+        }
     }
 }

@@ -243,7 +243,8 @@ pub fn apply(
             let alpha = match alpha {
                 Alpha::Given(a) => a,
                 Alpha::FirstModeRatio(_) => {
-                    Structure::new(base, &Chain::new(&base.length, &base.pose))?.mass_damping_alpha
+                    Structure::new(base, &Chain::<DOF>::new(&base.length, &base.pose))?
+                        .mass_damping_alpha
                 }
             };
             // the dampers are physical: α (the nominal one, scaled) holds for every other
@@ -654,7 +655,7 @@ mod tests {
         // no joint damper: no scale of the dampers damps a mode
         let mut lame = base.clone();
         lame.damping_model = DampingModel::Joints;
-        lame.damping = [0.0; 7];
+        lame.damping = vec![0.0; 7];
         let e = check(&lame, DENSITY_KG_M3, &typical()).unwrap_err();
         assert!(
             e.starts_with("damping_scale_lower = 0.5 leaves mode "),

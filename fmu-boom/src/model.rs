@@ -22,7 +22,7 @@ struct Running {
 }
 
 /// A per-rod output array: its value references and where the run's outputs hold it.
-type RodOutput = ([u32; 7], fn(&BoomOutputs) -> &[f64; 7]);
+type RodOutput = ([u32; 7], fn(&BoomOutputs) -> &[f64]);
 
 /// A tip output: its value reference and where the run's outputs hold it.
 type TipOutput = (u32, fn(&BoomOutputs) -> f64);

@@ -77,7 +77,8 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     let pf = crate::worst_case::pf_params(spec, &cache, &overrides)?;
     let chain = NonlinearChain::new(&boom).map_err(Error::Model)?;
     let (times, magnitudes) = read_table(&args.force_table)?;
-    let elevation = boom_model::kinematics::Chain::new(&boom.length, &boom.pose).section_angles();
+    let elevation =
+        boom_model::kinematics::Chain::new(&boom.length, &boom.pose).section_angles_of_six();
     let directions =
         pipeline_force_model::forces::bend_forces(&pf, None, &elevation, times[0]).direction;
     let history = ForceHistory {

@@ -184,7 +184,7 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
         ));
     }
     let chain = Chain::new(&boom.length, &boom.pose);
-    let elevation = chain.section_angles();
+    let elevation = chain.section_angles_of_six();
     let period = pf.pump.stroke_period;
     let n = (period / case.step - 1e-9).ceil().max(1.0) as usize;
     let step = period / n as f64;

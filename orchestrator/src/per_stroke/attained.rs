@@ -223,7 +223,7 @@ pub fn replay_rest(
     o.push(Setting::new(PF, SAMPLE_ENABLED, "false"));
     let angles = {
         let chain = boom_model::kinematics::Chain::new(&setup.boom.length, &setup.boom.pose);
-        chain.section_angles().map(f64::to_degrees)
+        chain.section_angles_of_six().map(f64::to_degrees)
     };
     let headers: Vec<String> = (1..=7).map(|j| format!("section_angle[{j}]")).collect();
     let columns: Vec<String> = (2..=7).map(|j| format!("pf.F_mid[{j}]")).collect();
