@@ -235,11 +235,17 @@ pub fn held_response(
     params: &BoomParams,
     step: f64,
     directions: &[[f64; 2]; BENDS],
-    shape: &[f64; BENDS],
+    shape: &[f64],
     count: usize,
 ) -> Result<Vec<[f64; DOF + 1]>, String> {
+    let shape: [f64; BENDS] = shape.try_into().map_err(|_| {
+        format!(
+            "a load shape of {} bends on a boom of {BENDS} sections",
+            shape.len()
+        )
+    })?;
     let map = StrokeMap::held(params, step, directions)?;
-    let mut z = map.mid_step(&Vector::<{ 3 * DOF }>::zeros(), shape);
+    let mut z = map.mid_step(&Vector::<{ 3 * DOF }>::zeros(), &shape);
     let mut out = Vec::with_capacity(count);
     for _ in 0..count {
         let d = Vector::<DOF>::from_fn(|i, _| z[i]);

@@ -520,9 +520,10 @@ pub fn section_volume(pipe: &ZBend) -> f64 {
 /// The lengths l_2..l_7 (m) of the boom sections' pipes: the PipelineForce defaults
 /// (11.85, 9.25, 9, 11.635, 7.31, 4.25 m).
 pub fn boom_section_lengths() -> [f64; 6] {
-    pipeline_force_model::params::PipelineParams::defaults()
+    let lengths = pipeline_force_model::params::PipelineParams::defaults()
         .pipe
-        .length
+        .length;
+    std::array::from_fn(|j| lengths[j])
 }
 
 /// The DEM section's load histories (module doc), one value per output interval; forces

@@ -19,27 +19,27 @@
 /// Standard gravity (m/s²).
 pub const GRAVITY: f64 = 9.80665;
 
-/// Number of bends (joints 2..7).
+/// Number of bends of the shipped boom (joints 2..7); a boom of N sections has N.
 pub const BENDS: usize = 6;
 
-/// Where each bend is along the pipe, for one pose.
+/// Where each bend is along the pipe, for one pose (`N` bends: joints 2..N+1).
 #[derive(Debug, Clone, PartialEq)]
-pub struct BendGeometry {
+pub struct BendGeometry<const N: usize = BENDS> {
     /// Bend angle φ_j (rad), index b = joint b + 2.
-    pub angle: [f64; BENDS],
+    pub angle: [f64; N],
     /// Unit direction (x, z) of the force: the bisector, out of the bend.
-    pub direction: [[f64; 2]; BENDS],
+    pub direction: [[f64; 2]; N],
     /// Friction length L_j from the pump outlet (m).
-    pub friction_length: [f64; BENDS],
+    pub friction_length: [f64; N],
     /// Height z_j above the pump outlet (m).
-    pub height: [f64; BENDS],
+    pub height: [f64; N],
 }
 
 /// The fixed pipe layout.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Pipe {
-    /// Section lengths l_2..l_7 (m).
-    pub length: [f64; BENDS],
+    /// Section lengths l_2..l_{N+1} (m): one per bend.
+    pub length: Vec<f64>,
     /// Inner diameter (m).
     pub diameter: f64,
     /// Pipe length from the pump outlet to the bend of joint 2 (m).
@@ -56,18 +56,25 @@ impl Pipe {
         std::f64::consts::PI * self.diameter * self.diameter / 4.0
     }
 
-    /// Bend angles, force directions, friction lengths and heights for section elevations
-    /// ψ_1..ψ_7 (rad).
-    pub fn geometry(&self, elevation: &[f64; 7]) -> BendGeometry {
+    /// Bend angles, force directions, friction lengths and heights of the `N` bends (the
+    /// pipe's sections) for section elevations ψ_1..ψ_{N+1} (rad).
+    pub fn geometry<const N: usize>(&self, elevation: &[f64]) -> BendGeometry<N> {
+        assert!(
+            self.length.len() == N && elevation.len() == N + 1,
+            "{N} bends take {N} section lengths and {} elevations, not {} and {}",
+            N + 1,
+            self.length.len(),
+            elevation.len()
+        );
         let flow_dir = |psi: f64| [psi.cos(), psi.sin()];
         let mut g = BendGeometry {
-            angle: [0.0; BENDS],
-            direction: [[0.0; 2]; BENDS],
-            friction_length: [0.0; BENDS],
-            height: [0.0; BENDS],
+            angle: [0.0; N],
+            direction: [[0.0; 2]; N],
+            friction_length: [0.0; N],
+            height: [0.0; N],
         };
         let (mut length, mut height) = (self.inlet_length, self.inlet_rise);
-        for b in 0..BENDS {
+        for b in 0..N {
             let (t_in, t_out) = (flow_dir(elevation[b]), flow_dir(elevation[b + 1]));
             let d = [t_in[0] - t_out[0], t_in[1] - t_out[1]];
             let norm = d[0].hypot(d[1]);
@@ -117,7 +124,7 @@ mod tests {
 
     fn pipe() -> Pipe {
         Pipe {
-            length: [11.85, 9.25, 9.0, 11.635, 7.31, 4.25],
+            length: vec![11.85, 9.25, 9.0, 11.635, 7.31, 4.25],
             diameter: 0.125,
             inlet_length: 8.0,
             inlet_rise: 4.0,
@@ -136,7 +143,7 @@ mod tests {
 
     #[test]
     fn straight_pipe_carries_no_force() {
-        let g = pipe().geometry(&[90f64.to_radians(); 7]);
+        let g = pipe().geometry::<BENDS>(&[90f64.to_radians(); 7]);
         for b in 0..BENDS {
             assert!(g.angle[b].abs() < 1e-12);
             assert!(
@@ -159,7 +166,7 @@ mod tests {
         let mut e = [0.0f64; 7];
         e[0] = 90f64.to_radians();
         let p = pipe();
-        let g = p.geometry(&e);
+        let g = p.geometry::<BENDS>(&e);
         assert!((g.angle[0] - std::f64::consts::FRAC_PI_2).abs() < 1e-12);
         let c = concrete();
         let a = p.area();
@@ -186,7 +193,7 @@ mod tests {
             ..concrete()
         };
         let e = [90f64, 50.0, 20.0, -10.0, -20.0, -45.0, -80.0].map(f64::to_radians);
-        let g = p.geometry(&e);
+        let g = p.geometry::<BENDS>(&e);
         for b in 1..BENDS {
             let dz = g.height[b] - g.height[b - 1];
             assert!((dz - p.length[b - 1] * e[b].sin()).abs() < 1e-12);
@@ -199,7 +206,7 @@ mod tests {
     #[test]
     fn friction_length_counts_pipe_and_bends_passed() {
         let p = pipe();
-        let g = p.geometry(&[1.0; 7]);
+        let g = p.geometry::<BENDS>(&[1.0; 7]);
         assert_eq!(g.friction_length[0], 8.0);
         assert!((g.friction_length[2] - (8.0 + 11.85 + 9.25 + 2.0)).abs() < 1e-12);
     }

@@ -22,25 +22,30 @@ use crate::table::ForceTable;
 
 /// The force interval and its parts at one time.
 #[derive(Debug, Clone)]
-pub struct BendForces {
+pub struct BendForces<const N: usize = BENDS> {
     /// Bend geometry for the pose.
-    pub geometry: BendGeometry,
+    pub geometry: BendGeometry<N>,
     /// Unit direction (x, z) of each force as applied: the section axis (section model) or
     /// the elbow's bisector (elbow model).
-    pub direction: [[f64; 2]; BENDS],
+    pub direction: [[f64; 2]; N],
     /// Midpoints (N).
-    pub mid: [f64; BENDS],
+    pub mid: [f64; N],
     /// Radii (N).
-    pub radius: [f64; BENDS],
+    pub radius: [f64; N],
     /// Midpoint pressure at each bend (Pa).
-    pub pressure: [f64; BENDS],
+    pub pressure: [f64; N],
     /// Acceleration of the concrete along the pipe at the box's midpoint (m/s²).
     pub acceleration: f64,
 }
 
+/// [`section_directions_of`] for the shipped boom's six sections.
+pub fn section_directions(elevation: &[f64]) -> [[f64; 2]; BENDS] {
+    section_directions_of(elevation)
+}
+
 /// The directions (x, z) of the section model's loads: along each section's axis, at
-/// elevations ψ_2..ψ_7 (rad, `elevation` ψ_1..ψ_7).
-pub fn section_directions(elevation: &[f64; 7]) -> [[f64; 2]; BENDS] {
+/// elevations ψ_2..ψ_{N+1} (rad, `elevation` ψ_1..ψ_{N+1}).
+pub fn section_directions_of<const N: usize>(elevation: &[f64]) -> [[f64; 2]; N] {
     std::array::from_fn(|b| {
         let psi = elevation[b + 1];
         [psi.cos(), psi.sin()]
@@ -55,13 +60,24 @@ pub fn pose_independent(params: &PipelineParams) -> bool {
     params.force_model == ForceModel::Section && params.force_table.is_empty()
 }
 
-/// The force interval at time t for section elevations ψ_1..ψ_7 (rad).
+/// [`bend_forces_of`] for the shipped boom's six sections.
 pub fn bend_forces(
     params: &PipelineParams,
     table: Option<&ForceTable>,
-    elevation: &[f64; 7],
+    elevation: &[f64],
     t: f64,
 ) -> BendForces {
+    bend_forces_of(params, table, elevation, t)
+}
+
+/// The force interval at time t for section elevations ψ_1..ψ_{N+1} (rad) of a boom of
+/// `N` sections (the pipe's bends, `params.pipe.length`).
+pub fn bend_forces_of<const N: usize>(
+    params: &PipelineParams,
+    table: Option<&ForceTable<N>>,
+    elevation: &[f64],
+    t: f64,
+) -> BendForces<N> {
     let geometry = params.pipe.geometry(elevation);
     let nominal = params.pump.nominal();
     let s = nominal.at(t);
@@ -72,20 +88,20 @@ pub fn bend_forces(
     });
     let rate = nominal.flow_rate_derivative(t);
     let direction = match params.force_model {
-        ForceModel::Section => section_directions(elevation),
+        ForceModel::Section => section_directions_of(elevation),
         ForceModel::Elbow => geometry.direction,
     };
     // a table carries its own envelope; the model's radius has the floor
     let (mid, radius) = match table {
         Some(tab) => tab.interval(t),
         None => {
-            let mut mid = [0.0; BENDS];
-            let mut radius = [0.0; BENDS];
+            let mut mid = [0.0; N];
+            let mut radius = [0.0; N];
             let rates = match params.force_model {
                 ForceModel::Section => params.pump.rate_range(t).map(|e| e.rate),
                 ForceModel::Elbow => [rate; 2],
             };
-            for b in 0..BENDS {
+            for b in 0..N {
                 let (lo, hi) = match params.force_model {
                     ForceModel::Section => {
                         params.uncertain.section_range(params.pipe.length[b], rates)
@@ -326,5 +342,69 @@ mod tests {
             ..p
         };
         assert!(!pose_independent(&elbow));
+    }
+
+    /// A pipe of `N` sections, the shipped one's cut or extended (a seventh of 3.5 m), at
+    /// elevations cut or extended likewise (a seventh section 30° below the sixth).
+    fn sections<const N: usize>(model: ForceModel) -> (PipelineParams, Vec<f64>) {
+        let p = PipelineParams {
+            force_model: model,
+            ..PipelineParams::defaults()
+        };
+        let mut length = p.pipe.length.clone();
+        length.resize(N.max(6), 3.5);
+        length.truncate(N);
+        let mut e = elevation().to_vec();
+        e.push(e[6] - 30f64.to_radians());
+        e.truncate(N + 1);
+        let pipe = crate::bends::Pipe {
+            length,
+            ..p.pipe.clone()
+        };
+        (PipelineParams { pipe, ..p }, e)
+    }
+
+    /// Booms of 3 to 7 sections: a bend's load depends on the pipe up to it, not beyond, so
+    /// the loads of the sections a boom shares with the shipped one are the shipped one's
+    /// to the bit (the section model and the elbow model), and the added section's load
+    /// is its own length's share.
+    fn shared_loads<const N: usize>() {
+        for model in [ForceModel::Section, ForceModel::Elbow] {
+            let (p, e) = sections::<N>(model);
+            let (six, six_e) = sections::<6>(model);
+            for k in 0..200 {
+                let t = k as f64 * 0.011;
+                let (a, b) = (
+                    bend_forces_of::<N>(&p, None, &e, t),
+                    bend_forces(&six, None, &six_e, t),
+                );
+                for j in 0..N.min(6) {
+                    assert_eq!(
+                        (a.mid[j], a.radius[j], a.direction[j]),
+                        (b.mid[j], b.radius[j], b.direction[j]),
+                        "{N}: bend {}",
+                        j + 2
+                    );
+                }
+                if N == 7 && model == ForceModel::Section {
+                    // the plug's inertia load scales with the section's length
+                    let per_metre =
+                        |f: &BendForces<N>, j: usize, l: f64| (f.mid[j] / l, f.radius[j]);
+                    let (m6, _) = per_metre(&a, 5, p.pipe.length[5]);
+                    let (m7, r7) = per_metre(&a, 6, p.pipe.length[6]);
+                    assert!((m6 - m7).abs() <= 1e-12 * m6.abs().max(1.0), "{m6} {m7}");
+                    assert!(r7 >= p.radius_floor);
+                }
+            }
+        }
+    }
+
+    #[test]
+    fn booms_of_three_to_seven_sections_share_the_loads_of_their_common_sections() {
+        shared_loads::<3>();
+        shared_loads::<4>();
+        shared_loads::<5>();
+        shared_loads::<6>();
+        shared_loads::<7>();
     }
 }

@@ -1,7 +1,7 @@
 //! The PipelineForce FMU's parameters, read from the value store, checked and converted to
 //! SI units (the model description states pressures in MPa, flows in m³/h).
 
-use crate::bends::{Pipe, BENDS};
+use crate::bends::Pipe;
 use crate::changeover::PumpBox;
 use crate::interval::{Interval, ParameterBox};
 use model_params::{Parameters, Starts};
@@ -111,7 +111,7 @@ impl PipelineParams {
         let pressure_drop = read_pressure_drop(store)?;
         let uncertain = read_uncertain(store)?;
         let pump = read_pump(store, stroke, pressure_drop)?;
-        let process = read_process(store)?;
+        let process = read_process(store, pipe.length.len())?;
         let force_model = read_force_model(store, &pump)?;
         Ok(PipelineParams {
             pipe,
@@ -135,10 +135,19 @@ impl PipelineParams {
 /// The pipe: the section lengths, the diameter, the inlet and the bends' equivalent length.
 fn read_pipe(store: &impl Parameters) -> Result<Pipe, String> {
     let r = |v: &str| store.real(v);
-    let mut length = [0.0; BENDS];
-    for (b, l) in length.iter_mut().enumerate() {
-        *l = positive(&format!("l[{}]", b + 2), r(&format!("l[{}]", b + 2))?, "m")?;
+    // one bend per section: l[2], l[3], … as many as the model has
+    let bends = (2..)
+        .take_while(|j| store.value(&format!("l[{j}]")).is_some())
+        .count();
+    if !(3..=7).contains(&bends) {
+        return Err(format!(
+            "l[2..{}]: a boom has 3 to 7 sections, each with its pipe length",
+            bends + 1
+        ));
     }
+    let length = (2..bends + 2)
+        .map(|j| positive(&format!("l[{j}]"), r(&format!("l[{j}]"))?, "m"))
+        .collect::<Result<Vec<f64>, String>>()?;
     Ok(Pipe {
         length,
         diameter: positive("pipe_diameter", r("pipe_diameter")?, "m")?,
@@ -280,12 +289,13 @@ struct Process {
     sample_modes: usize,
 }
 
-/// The force process: correlation time and across the loads, the sample's seed and modes.
-fn read_process(store: &impl Parameters) -> Result<Process, String> {
+/// The force process of `bends` loads: correlation time and across the loads, the
+/// sample's seed and modes.
+fn read_process(store: &impl Parameters, bends: usize) -> Result<Process, String> {
     let r = |v: &str| store.real(v);
     let corr_time = positive("corr_time", r("corr_time")?, "s")?;
     let corr_cross = r("corr_cross")?;
-    let lowest = -1.0 / (BENDS as f64 - 1.0);
+    let lowest = -1.0 / (bends as f64 - 1.0);
     if !(corr_cross > lowest && corr_cross <= 1.0) {
         return Err(format!(
             "corr_cross = {corr_cross} must lie in ({lowest}, 1]"

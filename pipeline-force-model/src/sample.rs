@@ -122,8 +122,8 @@ fn conditioned_modes(ell: f64, length: f64, count: usize) -> Vec<Mode> {
         .collect()
 }
 
-/// Coefficients uniform on the unit sphere of dimension `modes` × BENDS, from `seed`.
-fn sphere_coefficients(seed: u64, modes: usize) -> Vec<[f64; BENDS]> {
+/// Coefficients uniform on the unit sphere of dimension `modes` × N, from `seed`.
+fn sphere_coefficients<const N: usize>(seed: u64, modes: usize) -> Vec<[f64; N]> {
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(seed);
     // standard normals by Box–Muller, then normalised: a uniform direction on the sphere
     let mut normal = || {
@@ -131,7 +131,7 @@ fn sphere_coefficients(seed: u64, modes: usize) -> Vec<[f64; BENDS]> {
         let u2: f64 = rng.gen();
         (-2.0 * u1.ln()).sqrt() * (2.0 * std::f64::consts::PI * u2).cos()
     };
-    let mut coefficients: Vec<[f64; BENDS]> = (0..modes)
+    let mut coefficients: Vec<[f64; N]> = (0..modes)
         .map(|_| std::array::from_fn(|_| normal()))
         .collect();
     let total: f64 = coefficients
@@ -148,34 +148,59 @@ fn sphere_coefficients(seed: u64, modes: usize) -> Vec<[f64; BENDS]> {
     coefficients
 }
 
-/// The symmetric square root of the uniform correlation matrix (valid for ρ ∈ (−1/5, 1]).
-fn correlation_root(rho: f64) -> SMatrix<f64, BENDS, BENDS> {
-    let r = SMatrix::<f64, BENDS, BENDS>::from_fn(|i, j| if i == j { 1.0 } else { rho });
-    let eig = nalgebra::SymmetricEigen::new(r);
-    let sqrt_vals = eig.eigenvalues.map(|x| x.max(0.0).sqrt());
-    eig.eigenvectors * SMatrix::from_diagonal(&sqrt_vals) * eig.eigenvectors.transpose()
+/// The symmetric square root of the uniform correlation matrix of `N` channels (valid for
+/// ρ ∈ (−1/(N − 1), 1]). The eigen-decomposition on the run-time sized copy (nalgebra's
+/// needs the dimension's typenum for a fixed size; the same bits), the products fixed.
+fn correlation_root<const N: usize>(rho: f64) -> SMatrix<f64, N, N> {
+    let r = SMatrix::<f64, N, N>::from_fn(|i, j| if i == j { 1.0 } else { rho });
+    let eig =
+        nalgebra::SymmetricEigen::new(nalgebra::DMatrix::from_column_slice(N, N, r.as_slice()));
+    let vectors = SMatrix::<f64, N, N>::from_column_slice(eig.eigenvectors.as_slice());
+    let sqrt_vals =
+        SVector::<f64, N>::from_column_slice(eig.eigenvalues.as_slice()).map(|x| x.max(0.0).sqrt());
+    vectors * SMatrix::from_diagonal(&sqrt_vals) * vectors.transpose()
 }
 
-/// A seeded admissible sample of the six-channel unit process, with its running norm.
+/// A seeded admissible sample of the unit process of `N` channels (the shipped boom's six
+/// by default), with its running norm.
 #[derive(Debug, Clone)]
-pub struct Sample {
+pub struct Sample<const N: usize = BENDS> {
     modes: Vec<Mode>,
     /// coefficients a[c][k], Σ a² = 1
-    coefficients: Vec<[f64; BENDS]>,
-    root: SMatrix<f64, BENDS, BENDS>,
+    coefficients: Vec<[f64; N]>,
+    root: SMatrix<f64, N, N>,
     start: f64,
     horizon: f64,
     ell: f64,
     /// modes of the centred interval (true) or of the process started at zero at `start`
     centred: bool,
     /// last grid point (time, whitened value) and the norm so far
-    last: Option<(f64, SVector<f64, BENDS>)>,
+    last: Option<(f64, SVector<f64, N>)>,
     norm: f64,
 }
 
-impl Sample {
-    /// The sample for `seed` on [start, start + horizon] with `count` modes per channel.
+impl Sample<BENDS> {
+    /// [`Sample::seeded`] of the shipped boom's six channels.
     pub fn new(seed: u64, ell: f64, rho: f64, start: f64, horizon: f64, count: usize) -> Sample {
+        Sample::seeded(seed, ell, rho, start, horizon, count)
+    }
+
+    /// [`Sample::zeroed`] of six channels.
+    pub fn zero(ell: f64, rho: f64, start: f64) -> Sample {
+        Sample::zeroed(ell, rho, start)
+    }
+}
+
+impl<const N: usize> Sample<N> {
+    /// The sample for `seed` on [start, start + horizon] with `count` modes per channel.
+    pub fn seeded(
+        seed: u64,
+        ell: f64,
+        rho: f64,
+        start: f64,
+        horizon: f64,
+        count: usize,
+    ) -> Sample<N> {
         let modes = modes(ell, horizon / 2.0, count);
         Sample {
             coefficients: sphere_coefficients(seed, modes.len()),
@@ -191,7 +216,7 @@ impl Sample {
     }
 
     /// The zero realisation (F_sample = F_mid), e.g. for a shared warm-up before branching.
-    pub fn zero(ell: f64, rho: f64, start: f64) -> Sample {
+    pub fn zeroed(ell: f64, rho: f64, start: f64) -> Sample<N> {
         Sample {
             modes: vec![],
             coefficients: vec![],
@@ -233,7 +258,7 @@ impl Sample {
     }
 
     /// Whitened channels ũ(t).
-    fn whitened(&self, t: f64) -> SVector<f64, BENDS> {
+    fn whitened(&self, t: f64) -> SVector<f64, N> {
         let end = self.start + self.horizon;
         let (tt, decay) = if self.is_zero() {
             return SVector::zeros();
@@ -247,10 +272,10 @@ impl Sample {
         } else {
             tt - self.start
         };
-        let mut u = SVector::<f64, BENDS>::zeros();
+        let mut u = SVector::<f64, N>::zeros();
         for (mode, a) in self.modes.iter().zip(&self.coefficients) {
             let phi = mode.value(s);
-            for c in 0..BENDS {
+            for c in 0..N {
                 u[c] += a[c] * phi;
             }
         }
@@ -259,7 +284,7 @@ impl Sample {
 
     /// The sample u(t) (unit process values, |u_c| ≤ 1 is not implied per point but the
     /// whole history is admissible).
-    pub fn value(&self, t: f64) -> [f64; BENDS] {
+    pub fn value(&self, t: f64) -> [f64; N] {
         (self.root * self.whitened(t)).into()
     }
 
@@ -403,21 +428,20 @@ mod tests {
         }
     }
 
-    #[test]
-    fn norm_from_outputs_matches_the_tracked_norm() {
-        // independent check with R_c⁻¹ on the correlated values u (not the whitened ones)
-        let rho = 0.4;
-        let mut s = Sample::new(5, 1.5, rho, 0.0, 10.0, 6);
-        let rinv = SMatrix::<f64, BENDS, BENDS>::from_fn(|i, j| if i == j { 1.0 } else { rho })
+    /// The tracked norm of `N` channels against R_c⁻¹ on the correlated values u (not the
+    /// whitened ones): an independent check of the channels' correlation root.
+    fn norm_from_outputs<const N: usize>(rho: f64) {
+        let mut s = Sample::<N>::seeded(5, 1.5, rho, 0.0, 10.0, 6);
+        let rinv = SMatrix::<f64, N, N>::from_fn(|i, j| if i == j { 1.0 } else { rho })
             .try_inverse()
             .unwrap();
         let times: Vec<f64> = (0..400).map(|k| 0.025 * k as f64).collect();
         let mut q = 0.0;
-        let mut prev: Option<(f64, SVector<f64, BENDS>)> = None;
+        let mut prev: Option<(f64, SVector<f64, N>)> = None;
         let mut tracked = 0.0;
         for &t in &times {
             tracked = s.record(t);
-            let u = SVector::<f64, BENDS>::from(s.value(t));
+            let u = SVector::<f64, N>::from(s.value(t));
             q += match prev {
                 None => (u.transpose() * rinv * u)[(0, 0)],
                 Some((tp, up)) => {
@@ -428,6 +452,20 @@ mod tests {
             };
             prev = Some((t, u));
         }
-        assert!((q - tracked).abs() < 1e-9, "{q} vs {tracked}");
+        assert!((q - tracked).abs() < 1e-9, "{N} channels: {q} vs {tracked}");
+        assert!(
+            tracked > 0.3 && tracked <= 1.0 + 1e-9,
+            "{N} channels: {tracked}"
+        );
+    }
+
+    #[test]
+    fn norm_from_outputs_matches_the_tracked_norm() {
+        norm_from_outputs::<BENDS>(0.4);
+        // booms of 3 to 7 sections, at a correlation each admits (ρ > −1/(N − 1))
+        norm_from_outputs::<3>(-0.3);
+        norm_from_outputs::<4>(0.4);
+        norm_from_outputs::<5>(0.7);
+        norm_from_outputs::<7>(-0.1);
     }
 }

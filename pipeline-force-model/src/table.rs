@@ -17,13 +17,13 @@ use std::path::{Path, PathBuf};
 
 /// One run: times and the six force columns.
 #[derive(Debug, Clone, PartialEq)]
-struct Run {
+struct Run<const N: usize> {
     time: Vec<f64>,
-    force: Vec<[f64; BENDS]>,
+    force: Vec<[f64; N]>,
 }
 
-impl Run {
-    fn at(&self, t: f64) -> [f64; BENDS] {
+impl<const N: usize> Run<N> {
+    fn at(&self, t: f64) -> [f64; N] {
         let n = self.time.len();
         if t <= self.time[0] {
             return self.force[0];
@@ -52,8 +52,8 @@ pub fn table_parameters(text: &str) -> Vec<(String, String)> {
 
 /// A loaded force table.
 #[derive(Debug, Clone, PartialEq)]
-pub struct ForceTable {
-    runs: Vec<Run>,
+pub struct ForceTable<const N: usize = BENDS> {
+    runs: Vec<Run<N>>,
     relative_radius: f64,
     periodic: bool,
     start: f64,
@@ -74,12 +74,34 @@ pub fn resolve(name: &str, resource_location: Option<&str>) -> PathBuf {
 
 pub use model_params::resources::{file_uri_to_path, uri_to_path};
 
-impl ForceTable {
-    /// Reads and checks a table; errors name the file and line.
+impl ForceTable<BENDS> {
+    /// [`ForceTable::load_of`] of the shipped boom's six bends (columns F2..F7).
     pub fn load(path: &Path, relative_radius: f64, periodic: bool) -> Result<ForceTable, String> {
+        ForceTable::load_of(path, relative_radius, periodic)
+    }
+
+    /// [`ForceTable::parse_of`] of six bends.
+    pub fn parse(
+        text: &str,
+        origin: &str,
+        relative_radius: f64,
+        periodic: bool,
+    ) -> Result<ForceTable, String> {
+        ForceTable::parse_of(text, origin, relative_radius, periodic)
+    }
+}
+
+impl<const N: usize> ForceTable<N> {
+    /// Reads and checks a table of `N` bends (columns F2..F{N+1}); errors name the file and
+    /// line.
+    pub fn load_of(
+        path: &Path,
+        relative_radius: f64,
+        periodic: bool,
+    ) -> Result<ForceTable<N>, String> {
         let text = std::fs::read_to_string(path)
             .map_err(|e| format!("force_table {}: cannot read: {e}", path.display()))?;
-        ForceTable::parse(
+        ForceTable::parse_of(
             &text,
             &path.display().to_string(),
             relative_radius,
@@ -89,19 +111,19 @@ impl ForceTable {
 
     /// Parses table text; `origin` names the file in messages: the header, every row into its
     /// run (times increasing), the table's span.
-    pub fn parse(
+    pub fn parse_of(
         text: &str,
         origin: &str,
         relative_radius: f64,
         periodic: bool,
-    ) -> Result<ForceTable, String> {
+    ) -> Result<ForceTable<N>, String> {
         let mut lines = text
             .lines()
             .enumerate()
             .map(|(i, l)| (i + 1, l.trim()))
             .filter(|(_, l)| !l.is_empty() && !l.starts_with('#'));
         let header = Header::parse(&mut lines, origin)?;
-        let mut runs: BTreeMap<i64, Run> = BTreeMap::new();
+        let mut runs: BTreeMap<i64, Run<N>> = BTreeMap::new();
         for (line, row) in lines {
             let (id, t, f) = header.row(origin, line, row)?;
             let run = runs.entry(id).or_insert(Run {
@@ -121,7 +143,7 @@ impl ForceTable {
         if runs.is_empty() {
             return Err(format!("{origin}: the table has a header but no rows"));
         }
-        let runs: Vec<Run> = runs.into_values().collect();
+        let runs: Vec<Run<N>> = runs.into_values().collect();
         let start = runs.iter().map(|r| r.time[0]).fold(f64::INFINITY, f64::min);
         let end = runs
             .iter()
@@ -147,12 +169,12 @@ impl ForceTable {
     }
 
     /// Run `k` (in the order of the run ids): its times (s, increasing) and forces F2..F7 (N).
-    pub fn run(&self, k: usize) -> (&[f64], &[[f64; BENDS]]) {
+    pub fn run(&self, k: usize) -> (&[f64], &[[f64; N]]) {
         (&self.runs[k].time, &self.runs[k].force)
     }
 
     /// Midpoint and radius (N) of the six bend forces at time t (s).
-    pub fn interval(&self, t: f64) -> ([f64; BENDS], [f64; BENDS]) {
+    pub fn interval(&self, t: f64) -> ([f64; N], [f64; N]) {
         let t = if self.periodic {
             self.start + (t - self.start).rem_euclid(self.period)
         } else {
@@ -162,11 +184,11 @@ impl ForceTable {
             let f = self.runs[0].at(t);
             return (f, f.map(|x| self.relative_radius * x.abs()));
         }
-        let mut lo = [f64::INFINITY; BENDS];
-        let mut hi = [f64::NEG_INFINITY; BENDS];
+        let mut lo = [f64::INFINITY; N];
+        let mut hi = [f64::NEG_INFINITY; N];
         for run in &self.runs {
             let f = run.at(t);
-            for b in 0..BENDS {
+            for b in 0..N {
                 lo[b] = lo[b].min(f[b]);
                 hi[b] = hi[b].max(f[b]);
             }
@@ -179,20 +201,20 @@ impl ForceTable {
 }
 
 /// A table's header: its column names and where the time, the forces and the run id are.
-struct Header<'a> {
+struct Header<'a, const N: usize> {
     names: Vec<&'a str>,
     time_col: usize,
-    force_cols: [usize; BENDS],
+    force_cols: [usize; N],
     run_col: Option<usize>,
 }
 
-impl<'a> Header<'a> {
+impl<'a, const N: usize> Header<'a, N> {
     /// The first of `lines` (line number, text) as the header; an error without one or
     /// without the time and F2..F7 columns.
     fn parse(
         lines: &mut impl Iterator<Item = (usize, &'a str)>,
         origin: &str,
-    ) -> Result<Header<'a>, String> {
+    ) -> Result<Header<'a, N>, String> {
         let (header_line, header) = lines
             .next()
             .ok_or_else(|| format!("{origin}: the table is empty (no header line)"))?;
@@ -201,7 +223,7 @@ impl<'a> Header<'a> {
         let time_col = column("time").ok_or_else(|| {
             format!("{origin}:{header_line}: missing column \"time\" (header: {header})")
         })?;
-        let mut force_cols = [0usize; BENDS];
+        let mut force_cols = [0usize; N];
         for (b, col) in force_cols.iter_mut().enumerate() {
             let name = format!("F{}", b + 2);
             *col = column(&name).ok_or_else(|| {
@@ -219,12 +241,7 @@ impl<'a> Header<'a> {
 
     /// The run id (0 without a run column), the time and the forces F2..F7 of the `row` on
     /// `line`; errors name the line and the column.
-    fn row(
-        &self,
-        origin: &str,
-        line: usize,
-        row: &str,
-    ) -> Result<(i64, f64, [f64; BENDS]), String> {
+    fn row(&self, origin: &str, line: usize, row: &str) -> Result<(i64, f64, [f64; N]), String> {
         let names = &self.names;
         let cells: Vec<&str> = row.split(',').map(str::trim).collect();
         if cells.len() != names.len() {
@@ -262,7 +279,7 @@ impl<'a> Header<'a> {
             None => 0,
         };
         let t = number(self.time_col)?;
-        let mut f = [0.0; BENDS];
+        let mut f = [0.0; N];
         for (b, &c) in self.force_cols.iter().enumerate() {
             f[b] = number(c)?;
         }
@@ -275,6 +292,17 @@ mod tests {
     use super::*;
 
     const TWO_RUNS: &str = "# DEM export\nrun,time,F2,F3,F4,F5,F6,F7\n0,0,0,10,20,30,40,50\n0,1,0,20,20,30,40,50\n1,0,0,14,20,30,40,50\n1,1,0,12,20,30,40,70\n";
+
+    #[test]
+    fn a_table_has_a_column_per_bend_of_its_boom() {
+        // three sections: F2..F4; the shipped six's table has more columns than it needs
+        let t = ForceTable::<3>::parse_of(TWO_RUNS, "x.csv", 0.1, false).unwrap();
+        let (mid, rad) = t.interval(0.5);
+        assert_eq!((mid, rad), ([0.0, 14.0, 20.0], [0.0, 1.0, 0.0]));
+        // seven: F8 is missing
+        let e = ForceTable::<7>::parse_of(TWO_RUNS, "x.csv", 0.1, false).unwrap_err();
+        assert!(e.contains("missing column \"F8\""), "{e}");
+    }
 
     #[test]
     fn envelope_of_runs_and_interpolation() {
