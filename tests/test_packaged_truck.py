@@ -39,7 +39,7 @@ def truck(tmp_path_factory):
     out = folder / "package"
     r = boomsim("package", "--boom", file, "--out", out)
     assert r.returncode == 0, r.stderr
-    assert "9 Boom and 1 PipelineForce start values differ" in r.stdout, r.stdout
+    assert "9 Boom and 4 PipelineForce start values differ" in r.stdout, r.stdout
     return out
 
 
@@ -52,10 +52,11 @@ def test_the_trucks_fmus_pass_fmpys_validation(truck, fmu):
 
 
 def float_starts(md):
-    """{name: [start values]} of the Float64/Real parameters (FMI 3.0 arrays as lists)."""
+    """{name: [start values]} of the Float64/Real parameters and inputs (FMI 3.0 arrays as
+    lists)."""
     out = {}
     for v in md.modelVariables:
-        if v.causality == "parameter" and v.type in ("Real", "Float64") and v.start is not None:
+        if v.causality in ("parameter", "input") and v.type in ("Real", "Float64") and v.start is not None:
             out[v.name] = [float(x) for x in str(v.start).split()]
     return out
 
@@ -76,7 +77,9 @@ def test_an_fmi2_instance_starts_from_the_trucks_start_values(truck, name):
         assert starts["k[2]"] == [15735500.0 * 1.4] and starts["m[2]"] == [4023.342]
         assert starts["line_mass"][0] == pytest.approx(2400 * 3.141592653589793 * 0.1 ** 2 / 4, rel=1e-15)
     else:
+        # the section angles the PipelineForce starts from are the truck's pose
         assert starts["pipe_diameter"] == [0.1]
+        assert [starts[f"section_angle[{j}]"][0] for j in range(1, 8)] == [90.0, 50.0, 20.0, -10.0, -25.0, -50.0, -85.0]
 
 
 @pytest.mark.parametrize("name", ["Boom", "PipelineForce"])
@@ -90,7 +93,7 @@ def test_an_fmi3_instance_starts_from_the_trucks_start_values(truck, name):
         slave.instantiate()
         slave.enterInitializationMode()
         for v in md.modelVariables:
-            if v.causality != "parameter" or v.type != "Float64" or v.start is None:
+            if v.causality not in ("parameter", "input") or v.type != "Float64" or v.start is None:
                 continue
             want = [float(x) for x in str(v.start).split()]
             got = slave.getFloat64([v.valueReference], nValues=len(want))
@@ -183,3 +186,43 @@ def test_the_trucks_study_passes_and_reports_its_own_first_mode(truck, tmp_path)
     report = (tmp_path / "study" / "report.md").read_text()
     # the parameter table gives the truck's values as its FMUs' defaults
     assert f"| boom | `k[2]` | {15735500.0 * 1.4!r} | FMU default:" in report, report
+
+
+def test_the_trucks_systems_leave_out_the_papers_literal_set(truck):
+    """The shipped parameter set `paper-literal` sets the paper's own stiffnesses: a truck's
+    systems (FMI 2.0 and 3.0) do not carry it; the paper's own package does."""
+    for ssp in ("boom-pumping.ssp", "boom-pumping-fmi3.ssp"):
+        with zipfile.ZipFile(truck / "systems" / ssp) as z:
+            names = z.namelist()
+        assert "resources/paper-literal.ssv" not in names, (ssp, names)
+        assert "resources/Boom.fmu" in names and "resources/process.ssv" in names, names
+
+
+def test_a_reset_starts_the_truck_again_from_its_own_values(truck):
+    inst = Instance(str(truck / "fmu" / "Boom.fmu"))
+    try:
+        inst.initialize({"k[3]": 1.0e8})
+        inst.slave.reset()
+        inst.slave.setupExperiment(startTime=0.0)
+        inst.slave.enterInitializationMode()
+        assert inst.get(["k[2]", "k[3]"]) == [15735500.0 * 1.4, 29246800.0 * 1.4]
+    finally:
+        inst.close()
+
+
+def test_the_start_values_file_names_the_description_it_was_packaged_from(truck):
+    shipped = read_model_description(fmu_path("Boom")).guid
+    with zipfile.ZipFile(truck / "fmu" / "Boom.fmu") as z:
+        lines = z.read("resources/start-values.txt").decode().splitlines()
+    entries = [l for l in lines if not l.startswith("#")]
+    assert entries[0] == f"guid = {read_model_description(str(truck / 'fmu' / 'Boom.fmu')).guid}"
+    assert entries[1] == f"base = {shipped}"
+
+
+def test_a_truck_its_own_fmu_would_refuse_is_not_packaged(tmp_path):
+    file = tmp_path / "weak.toml"
+    file.write_text(PAPER.read_text().replace("stiffness = 15735500.0", "stiffness = 1000.0", 1))
+    r = boomsim("package", "--boom", file, "--out", tmp_path / "out")
+    assert r.returncode == 1, r.stdout
+    assert "weak.toml" in r.stderr and "the Boom FMU would refuse this boom: the boom cannot hold the pose" in r.stderr, r.stderr
+    assert not (tmp_path / "out").exists()

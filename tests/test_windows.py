@@ -441,7 +441,7 @@ def test_boomsim_exe_packages_a_truck_that_runs_like_the_linux_package(wine, app
     assert r.returncode == 0, r.stderr
     r = boomsim_exe(wine, app, "package", "--boom", windows_path(truck), "--out", windows_path(windows))
     assert r.returncode == 0, r.stderr
-    assert "9 Boom and 1 PipelineForce start values differ" in r.stdout, r.stdout
+    assert "9 Boom and 4 PipelineForce start values differ" in r.stdout, r.stdout
     for fmu in ("fmu/Boom.fmu", "fmu/PipelineForce.fmu", "fmu3/Boom.fmu", "fmu3/PipelineForce.fmu"):
         with zipfile.ZipFile(linux / fmu) as a, zipfile.ZipFile(windows / fmu) as b:
             assert sorted(a.namelist()) == sorted(b.namelist()), fmu

@@ -387,24 +387,33 @@ impl<const N: usize> BoomSimulation<N> {
 
     /// Every output at the current time (deg, m).
     pub fn outputs(&self) -> BoomOutputs {
+        let mut out = BoomOutputs::default();
+        self.write_outputs(&mut out);
+        out
+    }
+
+    /// [`BoomSimulation::outputs`] into `out`, its arrays kept (no allocation once they
+    /// have the boom's N + 1 rods: the FMU's every step).
+    pub fn write_outputs(&self, out: &mut BoomOutputs) {
         let deg = f64::to_degrees;
         let l = &self.params.length;
         // l sin θ is monotone on [−90°, 90°]; a bound beyond that is clamped to ±l
         let quarter = std::f64::consts::FRAC_PI_2;
         let offset = |i: usize, theta: f64| l[i + 1] * sine::sin(theta.clamp(-quarter, quarter));
-        let rods = vec![0.0; N + 1];
-        let mut out = BoomOutputs {
-            theta_mid: rods.clone(),
-            theta_lower: rods.clone(),
-            theta_upper: rods.clone(),
-            theta_sample: rods.clone(),
-            offset_mid: rods.clone(),
-            offset_lower: rods.clone(),
-            offset_upper: rods.clone(),
-            offset_sample: rods.clone(),
-            section_angle: rods,
-            ..BoomOutputs::default()
-        };
+        for rods in [
+            &mut out.theta_mid,
+            &mut out.theta_lower,
+            &mut out.theta_upper,
+            &mut out.theta_sample,
+            &mut out.offset_mid,
+            &mut out.offset_lower,
+            &mut out.offset_upper,
+            &mut out.offset_sample,
+            &mut out.section_angle,
+        ] {
+            rods.clear();
+            rods.resize(N + 1, 0.0);
+        }
         out.section_angle[0] = 90.0;
         for i in 0..N {
             let (mid, sample) = (self.mid.d[i], self.sample.d[i]);
@@ -428,7 +437,6 @@ impl<const N: usize> BoomSimulation<N> {
         out.tip_upper = out.tip_mid + hw;
         out.tip_sample = g.dot(&self.sample.d);
         out.valid = self.valid;
-        out
     }
 }
 

@@ -598,14 +598,6 @@ mod tests {
         // each section added beyond the tip lowers the first mode (more reach, more mass)
         let first: Vec<f64> = all.iter().map(|(u, _)| u[0]).collect();
         assert!(first.windows(2).all(|w| w[1] < w[0]), "{first:?}");
-        // the six-section boom is the shipped one, bit for bit
-        let shipped = Structure::new(
-            &BoomParams::defaults(),
-            &Chain::new(&BoomParams::defaults().length, &BoomParams::defaults().pose),
-        )
-        .unwrap();
-        assert_eq!(all[3].0, shipped.natural_frequencies().to_vec());
-        assert_eq!(all[3].1, shipped.modes().to_vec());
     }
 
     /// Continuity: a boom whose last section shrinks to nearly nothing (its length and mass

@@ -19,6 +19,8 @@ pub struct BoomModel {
 struct Running {
     simulation: BoomSimulation,
     slots: Slots,
+    /// The outputs of the last step, kept to be written over at the next.
+    outputs: BoomOutputs,
 }
 
 /// A per-rod output array: its value references and where the run's outputs hold it.
@@ -163,19 +165,29 @@ impl Model for BoomModel {
         let simulation = BoomSimulation::new(params)?;
         let slots = Slots::new(store)?;
         write_calculated(store, &simulation);
-        slots.write_outputs(store, &simulation.outputs());
-        self.running = Some(Running { simulation, slots });
+        let outputs = simulation.outputs();
+        slots.write_outputs(store, &outputs);
+        self.running = Some(Running {
+            simulation,
+            slots,
+            outputs,
+        });
         Ok(())
     }
 
     fn do_step(&mut self, store: &mut Store, time: f64, step: f64) -> Result<(), String> {
-        let Running { simulation, slots } = self
+        let Running {
+            simulation,
+            slots,
+            outputs,
+        } = self
             .running
             .as_mut()
             .ok_or_else(|| "model is not initialised".to_string())?;
         let inputs = slots.read_inputs(store)?;
         simulation.step(time, step, &inputs)?;
-        slots.write_outputs(store, &simulation.outputs());
+        simulation.write_outputs(outputs);
+        slots.write_outputs(store, outputs);
         Ok(())
     }
 

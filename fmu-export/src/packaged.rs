@@ -9,8 +9,9 @@ use model_params::packaged;
 /// The start values an instantiation token (FMI 2.0's fmuGUID, FMI 3.0's
 /// instantiationToken: the argument's name is `argument`) asks for, over the built-in ones:
 /// none for the guid the binary was generated from; for another token, those of the
-/// resource folder's `start-values.txt` if the file belongs to that token. Anything else is
-/// refused with a message naming the token and the file.
+/// resource folder's `start-values.txt` if the file belongs to that token and was packaged
+/// from this binary's description (its `base`). Anything else is refused with a message
+/// naming the token and the file.
 pub fn starts_for<M: Model>(
     argument: &str,
     token: Option<&str>,
@@ -50,6 +51,13 @@ pub fn starts_for<M: Model>(
             starts.guid
         )));
     }
+    if starts.base != M::GUID {
+        return Err(mismatch(format!(
+            "{} was packaged from a description of another build ({})",
+            path.display(),
+            starts.base
+        )));
+    }
     Ok(starts.values)
 }
 
@@ -76,10 +84,28 @@ mod tests {
         let uri = format!("file://{}", dir.display());
         let e = starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)).unwrap_err();
         assert!(e.contains("start-values.txt cannot be read"), "{e}");
-        std::fs::write(dir.join(packaged::FILE), "guid = {other}\nm[2] = 5\n").unwrap();
+        std::fs::write(
+            dir.join(packaged::FILE),
+            "guid = {other}\nbase = {toy}\nm[2] = 5\n",
+        )
+        .unwrap();
         let e = starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)).unwrap_err();
         assert!(e.ends_with("start-values.txt belongs to {other}"), "{e}");
-        std::fs::write(dir.join(packaged::FILE), "# x\nguid = {truck}\nm[2] = 5\n").unwrap();
+        std::fs::write(
+            dir.join(packaged::FILE),
+            "guid = {truck}\nbase = {old}\nm[2] = 5\n",
+        )
+        .unwrap();
+        let e = starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)).unwrap_err();
+        assert!(
+            e.ends_with("was packaged from a description of another build ({old})"),
+            "{e}"
+        );
+        std::fs::write(
+            dir.join(packaged::FILE),
+            "# x\nguid = {truck}\nbase = {toy}\nm[2] = 5\n",
+        )
+        .unwrap();
         assert_eq!(
             starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)),
             Ok(vec![("m[2]".to_string(), "5".to_string())])

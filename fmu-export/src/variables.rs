@@ -271,9 +271,10 @@ impl Store {
         }
     }
 
-    /// Replaces the start values of the parameters named in `starts` (text, read as each
-    /// variable's type): a packaged FMU's ([`crate::packaged`]). An unknown name, a variable
-    /// that is not a parameter, or text that is not a value of its type is refused by name.
+    /// Replaces the start values of the parameters and inputs named in `starts` (text, read
+    /// as each variable's type): a packaged FMU's ([`crate::packaged`]). An unknown name, a
+    /// variable of another causality, text that is not a value of its type or a value
+    /// beyond the variable's limits is refused by name.
     pub fn apply_starts(&mut self, starts: &[(String, String)]) -> Result<(), String> {
         for (name, text) in starts {
             let file = model_params::packaged::FILE;
@@ -283,18 +284,40 @@ impl Store {
                 .enumerate()
                 .find(|(_, v)| v.name == name)
                 .ok_or_else(|| format!("{file}: {name}: the model has no such variable"))?;
-            if v.causality != Causality::Parameter {
-                return Err(format!("{file}: {name} is not a parameter"));
+            if !matches!(v.causality, Causality::Parameter | Causality::Input) {
+                return Err(format!(
+                    "{file}: {name} is not a parameter or an input (it has no start value to give)"
+                ));
             }
             let bad = || format!("{file}: {name} = {text:?} is not a {:?} value", v.kind);
+            let in_limits = |x: f64| {
+                let (lo, hi) = (
+                    v.min.unwrap_or(f64::NEG_INFINITY),
+                    v.max.unwrap_or(f64::INFINITY),
+                );
+                if (lo..=hi).contains(&x) {
+                    Ok(())
+                } else {
+                    Err(format!(
+                        "{file}: {name} = {x} is outside its limits [{lo}, {hi}]"
+                    ))
+                }
+            };
             self.values[pos] = match v.kind {
-                Kind::Real => Value::Real(
-                    text.parse()
+                Kind::Real => {
+                    let x = text
+                        .parse()
                         .ok()
                         .filter(|x: &f64| x.is_finite())
-                        .ok_or_else(bad)?,
-                ),
-                Kind::Integer => Value::Integer(text.parse().map_err(|_| bad())?),
+                        .ok_or_else(bad)?;
+                    in_limits(x)?;
+                    Value::Real(x)
+                }
+                Kind::Integer => {
+                    let x: i32 = text.parse().map_err(|_| bad())?;
+                    in_limits(x as f64)?;
+                    Value::Integer(x)
+                }
                 Kind::Boolean => match text.as_str() {
                     "true" | "1" => Value::Boolean(true),
                     "false" | "0" => Value::Boolean(false),
@@ -440,6 +463,48 @@ mod tests {
             start: Start::None,
             min: None,
             max: None,
+        }
+    }
+
+    /// A packaged FMU's start values replace the parameters' and refuse an unknown name, an
+    /// output, text of the wrong type and a value beyond a limit.
+    #[test]
+    fn packaged_start_values_are_checked_by_name() {
+        let parameter = |name, kind, vr, max| VariableInfo {
+            causality: Causality::Parameter,
+            variability: Variability::Fixed,
+            initial: Initial::Exact,
+            start: Start::Real(1.0),
+            max,
+            ..var(name, kind, vr)
+        };
+        let vars: &'static [VariableInfo] = Box::leak(Box::new([
+            parameter("m[2]", Kind::Real, 2, None),
+            parameter("n", Kind::Integer, 3, Some(10.0)),
+            var("y", Kind::Real, 9),
+        ]));
+        let starts = |pairs: &[(&str, &str)]| -> Vec<(String, String)> {
+            pairs
+                .iter()
+                .map(|(n, v)| (n.to_string(), v.to_string()))
+                .collect()
+        };
+        let mut store = Store::new(vars);
+        store
+            .apply_starts(&starts(&[("m[2]", "5000.5"), ("n", "4")]))
+            .unwrap();
+        assert_eq!((store.real(2), store.integer(3)), (5000.5, 4));
+        for (pairs, want) in [
+            (vec![("m[9]", "1")], "start-values.txt: m[9]: the model has no such variable"),
+            (
+                vec![("y", "1")],
+                "start-values.txt: y is not a parameter or an input (it has no start value to give)",
+            ),
+            (vec![("m[2]", "heavy")], "start-values.txt: m[2] = \"heavy\" is not a Real value"),
+            (vec![("m[2]", "inf")], "start-values.txt: m[2] = \"inf\" is not a Real value"),
+            (vec![("n", "11")], "start-values.txt: n = 11 is outside its limits [-inf, 10]"),
+        ] {
+            assert_eq!(Store::new(vars).apply_starts(&starts(&pairs)).unwrap_err(), want);
         }
     }
 

@@ -42,10 +42,10 @@
     <Float64 name="pose" valueReference="41" causality="parameter" variability="fixed" description="Working pose: D-H joint angle k (relative to the previous section; pose[1] is the slew angle) about which the boom vibrates (k = 1…7)" unit="deg" start="0 50 -30 -30 -10 -25 -35">
       <Dimension start="7"/>
     </Float64>
-    <Float64 name="pose_lower" valueReference="180" causality="parameter" variability="fixed" description="Lower end of joint k's admissible angle range (deg, the D-H joint angle of pose[k], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew) (k = 1…7)" unit="deg" start="-180.0 10.0 -90.0 -90.0 -90.0 -90.0 -90.0">
+    <Float64 name="pose_lower" valueReference="180" causality="parameter" variability="fixed" description="Lower end of joint k's admissible angle range (deg, the D-H joint angle as pose gives it, relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use, the slew within a half turn each way) (k = 1…7)" unit="deg" start="-180.0 10.0 -90.0 -90.0 -90.0 -90.0 -90.0">
       <Dimension start="7"/>
     </Float64>
-    <Float64 name="pose_upper" valueReference="190" causality="parameter" variability="fixed" description="Upper end of joint k's admissible angle range (deg, the D-H joint angle of pose[k], relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use; joint 1: the slew) (k = 1…7)" unit="deg" start="180.0 85.0 30.0 30.0 30.0 30.0 30.0">
+    <Float64 name="pose_upper" valueReference="190" causality="parameter" variability="fixed" description="Upper end of joint k's admissible angle range (deg, the D-H joint angle as pose gives it, relative to the previous section): the working pose must lie within pose_lower and pose_upper, else the FMU refuses it by name (default: the paper's boom in working use, the slew within a half turn each way) (k = 1…7)" unit="deg" start="180.0 85.0 30.0 30.0 30.0 30.0 30.0">
       <Dimension start="7"/>
     </Float64>
     <Float64 name="beta" valueReference="50" causality="parameter" variability="fixed" description="Newmark beta (1/4: average acceleration, unconditionally stable)" unit="1" start="0.25"/>

@@ -96,6 +96,8 @@ pub struct Section {
 pub struct BoomFile {
     /// The file it was read from.
     pub path: PathBuf,
+    /// Its text, as read (what a package keeps as its `boom.toml`).
+    pub text: String,
     /// Its name (free text, shown in reports; the file's stem if not given).
     pub name: String,
     /// Free text about where the values come from, if given.
@@ -253,11 +255,11 @@ impl BoomFile {
     pub fn parse(text: &str, path: &Path) -> Result<BoomFile> {
         let raw: RawFile =
             toml::from_str(text).map_err(|e| file_error(path, e.to_string().replace('\n', " ")))?;
-        BoomFile::checked(raw, path).map_err(|e| file_error(path, e))
+        BoomFile::checked(raw, text, path).map_err(|e| file_error(path, e))
     }
 
     /// The boom of `raw`, read from `path`, checked.
-    fn checked(raw: RawFile, path: &Path) -> std::result::Result<BoomFile, String> {
+    fn checked(raw: RawFile, text: &str, path: &Path) -> std::result::Result<BoomFile, String> {
         let n = raw.section.len();
         if !SECTIONS.contains(&n) {
             return Err(format!(
@@ -273,7 +275,14 @@ impl BoomFile {
             .map(|(i, s)| section(i, s))
             .collect::<std::result::Result<Vec<_>, _>>()?;
         let mut boom = turret(&raw.turret)?;
-        let mut pipeline = Vec::new();
+        // the PipelineForce's section angles (an input, deg) start at the pose: the
+        // turret's 90°, then each section's elevation, the D-H angles summed
+        let mut pipeline = vec![("section_angle[1]".to_string(), 90.0)];
+        let mut elevation = 0.0;
+        for (i, s) in sections.iter().enumerate() {
+            elevation += s.pose;
+            pipeline.push((format!("section_angle[{}]", i + 2), elevation));
+        }
         for (i, s) in sections.iter().enumerate() {
             let j = i + 2;
             boom.extend([
@@ -300,6 +309,7 @@ impl BoomFile {
         };
         Ok(BoomFile {
             path: path.to_path_buf(),
+            text: text.to_string(),
             name,
             note: raw.note,
             sections,
@@ -445,11 +455,12 @@ mod tests {
         assert_eq!(b.sections[0].range, (10.0, 85.0));
         assert_eq!(b.sections[2].range, (-90.0, 30.0));
         let get = |v: &[(String, f64)], n: &str| v.iter().find(|(x, _)| x == n).unwrap().1;
-        assert_eq!(
-            get(b.boom_values(), "line_mass"),
-            line_mass_of(0.125).unwrap()
-        );
+        // a full DN125 line at 2400 kg/m³: 2400 π 0.125²/4
         assert!((get(b.boom_values(), "line_mass") - 29.452431127404).abs() < 1e-9);
+        assert_eq!(
+            get(b.pipeline_values(), "section_angle[4]"),
+            45.0 - 20.0 - 20.0
+        );
         assert_eq!(get(b.pipeline_values(), "inlet_length"), 8.0);
         assert_eq!(get(b.pipeline_values(), "l[4]"), 8.0);
         assert!(!b.pipeline_values().iter().any(|(n, _)| n == "l[5]"));

@@ -84,6 +84,7 @@ pub fn package(boom: &BoomFile, out: &Path, force: bool) -> Result<Packaged> {
             ),
         ));
     }
+    check_holds(boom)?;
     let shipped = crate::shipped::default_system();
     let shipped3 = shipped.with_file_name("boom-pumping-fmi3.ssp");
     let dir = cosim::outdir::ResultDir::open(out, ".package", "package", force)?;
@@ -93,38 +94,37 @@ pub fn package(boom: &BoomFile, out: &Path, force: bool) -> Result<Packaged> {
     let mut changed = [0; 2];
     // the FMI 2.0 descriptions give the FMI 3.0 arrays their element names, by FMU
     let mut elements: std::collections::BTreeMap<&str, Elements> = Default::default();
+    let mut systems = Vec::new();
     for (ssp, fmu_dir, name) in [
         (&shipped, "fmu", "boom-pumping.ssp"),
         (&shipped3, "fmu3", "boom-pumping-fmi3.ssp"),
     ] {
-        let entries = read_zip(ssp)?;
-        let mut rewritten = Vec::with_capacity(entries.len());
-        for (entry, bytes) in entries {
-            let fmu = fmus(boom)
-                .into_iter()
-                .enumerate()
-                .find(|(_, (f, _))| entry == format!("resources/{f}"));
-            let bytes = match fmu {
-                Some((i, (file, values))) => {
-                    let which = format!("{}!{entry}", ssp.display());
-                    let arrays = elements.entry(file).or_default();
-                    let (b, count) = rewrite_fmu(&bytes, values, boom, arrays, &which)?;
-                    changed[i] = count;
-                    dir.write_bytes(&format!("{fmu_dir}/{file}"), &b)?;
-                    b
-                }
-                None if entry.ends_with("paper-literal.ssv") && changed != [0, 0] => {
-                    // the paper's literal reading sets the paper's stiffnesses: not this truck's
-                    continue;
-                }
-                None => bytes,
+        let mut entries = read_zip(ssp)?;
+        for (i, (file, values)) in fmus(boom).into_iter().enumerate() {
+            let entry = format!("resources/{file}");
+            let Some(slot) = entries.iter_mut().find(|e| e.name == entry) else {
+                return Err(file_error(
+                    ssp,
+                    format!("the shipped system has no {entry} (run scripts/package.sh)"),
+                ));
             };
-            rewritten.push((entry, bytes));
+            let which = format!("{}!{entry}", ssp.display());
+            let arrays = elements.entry(file).or_default();
+            let (b, count) = rewrite_fmu(&slot.bytes, values, boom, arrays, &which)?;
+            changed[i] = count;
+            dir.write_bytes(&format!("{fmu_dir}/{file}"), &b)?;
+            slot.bytes = b;
         }
-        dir.write_bytes(&format!("systems/{name}"), &write_zip(&rewritten)?)?;
+        systems.push((name, entries));
     }
-    let text = std::fs::read(&boom.path).map_err(|e| file_error(&boom.path, e.to_string()))?;
-    dir.write_bytes("boom.toml", &text)?;
+    for (name, mut entries) in systems {
+        if changed != [0, 0] {
+            // the paper's literal reading sets the paper's stiffnesses: not this truck's
+            entries.retain(|e| !e.name.ends_with("paper-literal.ssv"));
+        }
+        dir.write_bytes(&format!("systems/{name}"), &write_zip(&entries)?)?;
+    }
+    dir.write("boom.toml", &boom.text)?;
     dir.finish()?;
     Ok(Packaged {
         system: out.join("systems").join("boom-pumping.ssp"),
@@ -150,9 +150,9 @@ fn rewrite_fmu(
     let bad = |m: String| Error::Input(format!("{which}: {m}"));
     let md = entries
         .iter()
-        .find(|(n, _)| n == "modelDescription.xml")
+        .find(|e| e.name == "modelDescription.xml")
         .ok_or_else(|| bad("no modelDescription.xml".into()))?;
-    let mut xml = String::from_utf8(md.1.clone()).map_err(|e| bad(e.to_string()))?;
+    let mut xml = String::from_utf8(md.bytes.clone()).map_err(|e| bad(e.to_string()))?;
     let fmi3 = xml.contains("fmiVersion=\"3.0\"");
     if !fmi3 {
         elements.extend(array_elements(&xml));
@@ -195,6 +195,7 @@ fn rewrite_fmu(
     let count = changes.len();
     let starts = PackagedStarts {
         guid,
+        base: old_guid,
         values: changes,
     };
     let comment = format!(
@@ -202,21 +203,18 @@ fn rewrite_fmu(
         boom.name,
         boom.path.display()
     );
-    let mut out: Vec<(String, Vec<u8>)> = entries
-        .into_iter()
-        .filter(|(n, _)| n != &format!("resources/{}", packaged::FILE))
-        .map(|(n, b)| {
-            if n == "modelDescription.xml" {
-                (n, xml.clone().into_bytes())
-            } else {
-                (n, b)
-            }
-        })
-        .collect();
-    out.push((
-        format!("resources/{}", packaged::FILE),
-        packaged::render(&comment, &starts).into_bytes(),
-    ));
+    let file = format!("resources/{}", packaged::FILE);
+    let mut out: Vec<Entry> = entries.into_iter().filter(|e| e.name != file).collect();
+    for e in &mut out {
+        if e.name == "modelDescription.xml" {
+            e.bytes = xml.clone().into_bytes();
+        }
+    }
+    out.push(Entry {
+        name: file,
+        bytes: packaged::render(&comment, &starts).into_bytes(),
+        mode: None,
+    });
     Ok((write_zip(&out)?, count))
 }
 
@@ -366,8 +364,16 @@ fn derived_guid(old: &str, changes: &[(String, String)]) -> String {
     )
 }
 
+/// One file of a zip archive: its name, its bytes and its Unix permissions if it has them
+/// (an FMU's library keeps its mode bits).
+struct Entry {
+    name: String,
+    bytes: Vec<u8>,
+    mode: Option<u32>,
+}
+
 /// Every entry of the zip archive at `path`, in order.
-fn read_zip(path: &Path) -> Result<Vec<(String, Vec<u8>)>> {
+fn read_zip(path: &Path) -> Result<Vec<Entry>> {
     let bytes = std::fs::read(path).map_err(|e| {
         file_error(
             path,
@@ -378,7 +384,7 @@ fn read_zip(path: &Path) -> Result<Vec<(String, Vec<u8>)>> {
 }
 
 /// Every entry of a zip archive in memory; errors name `which`.
-fn read_zip_bytes(bytes: &[u8], which: &str) -> Result<Vec<(String, Vec<u8>)>> {
+fn read_zip_bytes(bytes: &[u8], which: &str) -> Result<Vec<Entry>> {
     let bad = |e: String| Error::Input(format!("{which}: {e}"));
     let mut zip =
         zip::ZipArchive::new(std::io::Cursor::new(bytes)).map_err(|e| bad(e.to_string()))?;
@@ -390,23 +396,56 @@ fn read_zip_bytes(bytes: &[u8], which: &str) -> Result<Vec<(String, Vec<u8>)>> {
         }
         let mut b = Vec::with_capacity(f.size() as usize);
         f.read_to_end(&mut b).map_err(|e| bad(e.to_string()))?;
-        out.push((f.name().to_string(), b));
+        out.push(Entry {
+            name: f.name().to_string(),
+            bytes: b,
+            mode: f.unix_mode(),
+        });
     }
     Ok(out)
 }
 
 /// A zip archive (deflated) of `entries`.
-fn write_zip(entries: &[(String, Vec<u8>)]) -> Result<Vec<u8>> {
+fn write_zip(entries: &[Entry]) -> Result<Vec<u8>> {
     let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
-    let options = zip::write::SimpleFileOptions::default()
+    let deflated = zip::write::SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated);
     let fail = |e: String| Error::Input(format!("cannot write an archive: {e}"));
-    for (name, bytes) in entries {
-        zip.start_file(name.as_str(), options)
-            .map_err(|e| fail(e.to_string()))?;
-        zip.write_all(bytes).map_err(|e| fail(e.to_string()))?;
+    for e in entries {
+        let options = match e.mode {
+            Some(mode) => deflated.unix_permissions(mode),
+            None => deflated,
+        };
+        zip.start_file(e.name.as_str(), options)
+            .map_err(|x| fail(x.to_string()))?;
+        zip.write_all(&e.bytes).map_err(|x| fail(x.to_string()))?;
     }
     Ok(zip.finish().map_err(|e| fail(e.to_string()))?.into_inner())
+}
+
+/// Refuses a six-section truck whose Boom the FMU would refuse at initialisation (its
+/// parameters, a pose its structure cannot hold, its structure box), naming the file.
+fn check_holds(boom: &BoomFile) -> Result<()> {
+    let mut named: Vec<(String, String)> = boom_model::starts::STARTS
+        .iter()
+        .map(|(n, v)| (n.to_string(), v.to_string()))
+        .collect();
+    named.extend(
+        boom.boom_values()
+            .iter()
+            .map(|(n, x)| (n.clone(), format!("{x:?}"))),
+    );
+    let refuse = |e: String| {
+        file_error(
+            &boom.path,
+            format!("the Boom FMU would refuse this boom: {e}"),
+        )
+    };
+    let params = boom_model::params::BoomParams::from_parameters(&model_params::Named(named))
+        .map_err(refuse)?;
+    let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
+    boom_model::structure::Structure::new(&params, &chain).map_err(refuse)?;
+    Ok(())
 }
 
 /// A truck of `--boom FILE` packaged for one command into a temporary folder, which lives
@@ -438,6 +477,11 @@ impl Truck {
     /// `boom NAME (FILE)`, for summaries.
     pub fn label(&self) -> String {
         format!("boom {:?} ({})", self.boom.name, self.boom.path.display())
+    }
+
+    /// `boom NAME`: the truck without where its file is (its values are in the settings).
+    pub fn name(&self) -> String {
+        format!("boom {:?}", self.boom.name)
     }
 }
 

@@ -320,8 +320,17 @@ impl StudyConfig {
     /// Fills unset fields from `other` (the file), keeping this one's (the command line).
     pub fn over(self, other: StudyConfig) -> StudyConfig {
         StudyConfig {
-            system: self.system.or(other.system),
-            boom: self.boom.or(other.boom),
+            // a system or a boom on the command line replaces either of the file's
+            system: if self.boom.is_some() {
+                self.system.clone()
+            } else {
+                self.system.clone().or(other.system)
+            },
+            boom: if self.system.is_some() {
+                self.boom
+            } else {
+                self.boom.or(other.boom)
+            },
             samples: self.samples.or(other.samples),
             seed: self.seed.or(other.seed),
             stop_time: self.stop_time.or(other.stop_time),

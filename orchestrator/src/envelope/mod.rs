@@ -452,7 +452,9 @@ pub fn build(args: &RunArgs) -> Result<Run> {
     let mut cache = FmuCache::default();
     cache.preload(&opened.spec)?;
     let name = match &truck {
-        Some(t) => t.label(),
+        // the truck's name, not its file's path: shards given the same truck by another
+        // path still merge (its values are in the case's settings)
+        Some(t) => t.name(),
         None => system
             .file_name()
             .and_then(|n| n.to_str())

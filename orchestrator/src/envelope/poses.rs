@@ -134,7 +134,8 @@ pub fn latin_hypercube(seed: u64, n: usize, i: usize, ranges: &Ranges) -> [f64; 
         );
         let u = (stratum as f64 + rng.gen::<f64>()) / n as f64;
         let (lo, hi) = ranges.0[d];
-        lo + (hi - lo) * u
+        // within the range to the bit: the Boom refuses a pose an ulp beyond its end
+        (lo + (hi - lo) * u).clamp(lo, hi)
     })
 }
 
@@ -148,7 +149,8 @@ pub fn grid(k: usize, i: usize, ranges: &Ranges) -> [f64; JOINTS] {
         if k == 1 {
             0.5 * (lo + hi)
         } else {
-            lo + (hi - lo) * step as f64 / (k - 1) as f64
+            // within the range to the bit (the last point its upper end, not an ulp beyond)
+            (lo + (hi - lo) * step as f64 / (k - 1) as f64).clamp(lo, hi)
         }
     })
 }
