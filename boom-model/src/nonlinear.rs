@@ -35,7 +35,7 @@ use crate::kinematics::{Chain, GRAVITY};
 use crate::params::{BoomParams, MassModel};
 use crate::simulation::substeps;
 use crate::structure::chain_matrix;
-use crate::{Mat, Vector, BENDS, DOF};
+use crate::{Mat, Vector, DOF};
 use nalgebra::{Cholesky, Const};
 
 /// Which equations [`NonlinearChain::simulate`] integrates.
@@ -51,50 +51,64 @@ pub enum Dynamics {
 /// [times[n], times[n+1]) at the pin of joint b+2 along `directions[b]` at the pose
 /// (unit, x horizontal away from the truck, z up).
 #[derive(Debug, Clone, PartialEq)]
-pub struct ForceHistory {
+pub struct ForceHistory<const N: usize = DOF> {
     /// Grid times (s), increasing.
     pub times: Vec<f64>,
     /// Magnitudes per grid time (N); the last one is not used.
-    pub magnitudes: Vec<[f64; BENDS]>,
+    pub magnitudes: Vec<[f64; N]>,
     /// Unit directions at the pose.
-    pub directions: [[f64; 2]; BENDS],
+    pub directions: [[f64; 2]; N],
 }
 
 /// The planar chain with its constants, ready to integrate.
 #[derive(Debug, Clone)]
-pub struct NonlinearChain {
+pub struct NonlinearChain<const N: usize = DOF> {
     /// The geometry at the pose: section lengths and elevations φ⁰.
-    chain: Chain,
-    mu: Mat<DOF, DOF>,
-    lever: [f64; DOF],
-    inertia: [f64; DOF],
-    stiffness: Mat<DOF, DOF>,
-    damping: Mat<DOF, DOF>,
-    preload: Vector<DOF>,
-    linear: crate::structure::Structure,
+    chain: Chain<N>,
+    mu: Mat<N, N>,
+    lever: [f64; N],
+    inertia: [f64; N],
+    stiffness: Mat<N, N>,
+    damping: Mat<N, N>,
+    preload: Vector<N>,
+    linear: crate::structure::Structure<N>,
     /// Cholesky factor of the linear model's mass matrix (constant).
-    linear_mass: Cholesky<f64, Const<DOF>>,
+    linear_mass: Cholesky<f64, Const<N>>,
 }
 
 /// The state (θ, θ') of the chain.
-type State = (Vector<DOF>, Vector<DOF>);
+type State<const N: usize> = (Vector<N>, Vector<N>);
 
-impl NonlinearChain {
-    /// The chain of `p`; it is the nonlinear model of the linear one only with the
-    /// consistent mass matrix and the gravity stiffness, so other settings are refused.
+impl NonlinearChain<DOF> {
+    /// The shipped boom's chain of six sections ([`NonlinearChain::of_sections`]).
     pub fn new(p: &BoomParams) -> Result<NonlinearChain, String> {
+        NonlinearChain::of_sections(p)
+    }
+}
+
+impl<const N: usize> NonlinearChain<N> {
+    /// The chain of `p`, a boom of `N` sections; it is the nonlinear model of the linear one
+    /// only with the consistent mass matrix and the gravity stiffness, so other settings
+    /// are refused.
+    pub fn of_sections(p: &BoomParams) -> Result<NonlinearChain<N>, String> {
+        if p.sections() != N {
+            return Err(format!(
+                "a boom of {} sections in a chain of {N}",
+                p.sections()
+            ));
+        }
         if p.mass_model != MassModel::Consistent || !p.gravity_stiffness {
             return Err("the nonlinear chain is the model that the linear one with mass_model = 1 (consistent mass) and gravity_stiffness = true linearises; set both".into());
         }
-        let chain = Chain::<DOF>::new(&p.length, &p.pose);
+        let chain = Chain::<N>::of_sections(&p.length, &p.pose);
         let linear = crate::structure::Structure::new(p, &chain)?;
-        let m = p.section_masses();
+        let m = p.section_masses::<N>();
         let a = |r: usize, j: usize| match j.cmp(&r) {
             std::cmp::Ordering::Less => 1.0,
             std::cmp::Ordering::Equal => 0.5,
             std::cmp::Ordering::Greater => 0.0,
         };
-        let mu = Mat::<DOF, DOF>::from_fn(|j, k| (0..DOF).map(|r| m[r] * a(r, j) * a(r, k)).sum());
+        let mu = Mat::<N, N>::from_fn(|j, k| (0..N).map(|r| m[r] * a(r, j) * a(r, k)).sum());
         let linear_mass = linear
             .mass
             .cholesky()
@@ -116,7 +130,7 @@ impl NonlinearChain {
 
     /// θ'' of the linearised model at state (θ, θ') under the generalised force `load`
     /// (N·m, J(φ⁰)ᵀ F at the pose).
-    fn linear_acceleration(&self, (theta, omega): &State, load: &Vector<DOF>) -> Vector<DOF> {
+    fn linear_acceleration(&self, (theta, omega): &State<N>, load: &Vector<N>) -> Vector<N> {
         let rhs = load - self.linear.stiffness * theta - self.linear.damping * omega;
         self.linear_mass.solve(&rhs)
     }
@@ -125,17 +139,17 @@ impl NonlinearChain {
     /// `dirs` (at the pose, turning with their sections).
     fn nonlinear_acceleration(
         &self,
-        (theta, omega): &State,
-        f: &[f64; BENDS],
-        dirs: &[[f64; 2]; BENDS],
-    ) -> Vector<DOF> {
-        let phi = Vector::<DOF>::from_fn(|i, _| self.chain.elevation()[i] + theta[i]);
+        (theta, omega): &State<N>,
+        f: &[f64; N],
+        dirs: &[[f64; 2]; N],
+    ) -> Vector<N> {
+        let phi = Vector::<N>::from_fn(|i, _| self.chain.elevation()[i] + theta[i]);
         let l = self.chain.length();
-        let mut mass = Mat::<DOF, DOF>::zeros();
+        let mut mass = Mat::<N, N>::zeros();
         let mut rhs = self.preload - self.stiffness * theta - self.damping * omega;
-        for j in 0..DOF {
+        for j in 0..N {
             rhs[j] -= GRAVITY * self.lever[j] * l[j] * phi[j].cos();
-            for k in 0..DOF {
+            for k in 0..N {
                 let (s, c) = (phi[j] - phi[k]).sin_cos();
                 let m = self.mu[(j, k)] * l[j] * l[k];
                 mass[(j, k)] = m * c;
@@ -143,7 +157,7 @@ impl NonlinearChain {
             }
             mass[(j, j)] += self.inertia[j];
         }
-        for b in 0..BENDS {
+        for b in 0..N {
             // the pin of joint b+2 is the far end of sections 2..b+1 (indices < b);
             // the force turns with section b+2 (index b)
             let (s, c) = theta[b].sin_cos();
@@ -163,10 +177,10 @@ impl NonlinearChain {
     /// Runge–Kutta sub-steps no longer than `max_step` (s).
     pub fn simulate(
         &self,
-        history: &ForceHistory,
+        history: &ForceHistory<N>,
         dynamics: Dynamics,
         max_step: f64,
-    ) -> Result<Vec<Vector<DOF>>, String> {
+    ) -> Result<Vec<Vector<N>>, String> {
         if !(max_step > 0.0) {
             return Err(format!("max_step = {max_step} s must be positive"));
         }
@@ -179,7 +193,7 @@ impl NonlinearChain {
         }
         // the linearised model's force map, at the pose for the whole run
         let force_map = self.chain.force_map(&history.directions);
-        let mut state: State = (Vector::zeros(), Vector::zeros());
+        let mut state: State<N> = (Vector::zeros(), Vector::zeros());
         let mut out = Vec::with_capacity(history.times.len());
         out.push(state.0);
         for n in 1..history.times.len() {
@@ -195,7 +209,7 @@ impl NonlinearChain {
             let h = dt / steps as f64;
             let f = &history.magnitudes[n - 1];
             let load = force_map * Vector::from(*f);
-            let deriv = |s: &State| {
+            let deriv = |s: &State<N>| {
                 let a = match dynamics {
                     Dynamics::Linearised => self.linear_acceleration(s, &load),
                     Dynamics::Nonlinear => self.nonlinear_acceleration(s, f, &history.directions),
@@ -222,8 +236,8 @@ impl NonlinearChain {
 
     /// Vertical displacement of the tip (m) at rotations θ: Σ l_i (sin φ_i − sin φ⁰_i)
     /// (exact); its linearisation is Σ l_i cos φ⁰_i θ_i.
-    pub fn tip_vertical(&self, theta: &Vector<DOF>) -> f64 {
-        (0..DOF)
+    pub fn tip_vertical(&self, theta: &Vector<N>) -> f64 {
+        (0..N)
             .map(|i| {
                 let (l, pose) = (self.chain.length()[i], self.chain.elevation()[i]);
                 l * ((pose + theta[i]).sin() - pose.sin())
@@ -378,5 +392,43 @@ mod tests {
         assert!(NonlinearChain::new(&p)
             .unwrap_err()
             .contains("mass_model = 1"));
+    }
+
+    /// For a boom of `N` sections: its pose is an equilibrium of the nonlinear chain, and
+    /// the chain's difference from its linearisation shrinks quadratically with the force.
+    fn chain_of<const N: usize>() {
+        let chain = NonlinearChain::<N>::of_sections(&crate::test_booms::sections(N)).unwrap();
+        let six = history(1.0, 6.0);
+        let at = |scale: f64| ForceHistory::<N> {
+            times: six.times.clone(),
+            magnitudes: six
+                .magnitudes
+                .iter()
+                .map(|m| std::array::from_fn(|b| scale * m[b % 6]))
+                .collect(),
+            directions: std::array::from_fn(|b| six.directions[b % 6]),
+        };
+        let largest = |v: &[Vector<N>]| v.iter().map(|x| x.amax()).fold(0.0, f64::max);
+        let rest = chain.simulate(&at(0.0), Dynamics::Nonlinear, 1e-3).unwrap();
+        assert!(largest(&rest) < 1e-12, "{N}: {}", largest(&rest));
+        let diff = |scale: f64| {
+            let h = at(scale);
+            let nl = chain.simulate(&h, Dynamics::Nonlinear, 2e-3).unwrap();
+            let lin = chain.simulate(&h, Dynamics::Linearised, 2e-3).unwrap();
+            let d: Vec<Vector<N>> = nl.iter().zip(&lin).map(|(a, b)| a - b).collect();
+            (largest(&d), largest(&lin))
+        };
+        let ((d1, a1), (d2, a2)) = (diff(4.0), diff(2.0));
+        assert!(a1 > 1e-4 && d1 < 0.05 * a1, "{N}: {d1:e} of {a1:e}");
+        let order = (d1 / d2).log2();
+        assert!(
+            (1.7..2.3).contains(&order) && (a1 / a2 - 2.0).abs() < 1e-9,
+            "{N}: order {order}"
+        );
+    }
+
+    #[test]
+    fn booms_of_three_to_seven_sections_hold_their_pose_and_linearise() {
+        crate::test_booms::for_three_to_seven!(chain_of);
     }
 }

@@ -691,10 +691,6 @@ mod sections {
 
     #[test]
     fn the_bounds_of_three_to_seven_sections_are_the_direct_forms() {
-        check::<3>();
-        check::<4>();
-        check::<5>();
-        check::<6>();
-        check::<7>();
+        crate::test_booms::for_three_to_seven!(check);
     }
 }

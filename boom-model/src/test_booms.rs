@@ -25,3 +25,15 @@ pub fn sections(n: usize) -> BoomParams {
         ..p
     }
 }
+
+/// Calls `$check::<N>()` for booms of 3 to 7 sections.
+macro_rules! for_three_to_seven {
+    ($check:ident) => {
+        $check::<3>();
+        $check::<4>();
+        $check::<5>();
+        $check::<6>();
+        $check::<7>();
+    };
+}
+pub(crate) use for_three_to_seven;

@@ -21,24 +21,25 @@ use crate::newmark::Newmark;
 use crate::params::{BoomParams, Coupling};
 use crate::simulation::substeps;
 use crate::structure::Structure;
-use crate::{Mat, Vector, BENDS, DOF};
+use crate::{Mat, Vector, DOF};
 
 /// The inputs the Boom held over each communication step: at `times[n]` the radius and
-/// directions of the six forces, held until `times[n+1]`.
+/// directions of its `N` forces (the shipped boom's six by default), held until
+/// `times[n+1]`.
 #[derive(Debug, Clone, PartialEq)]
-pub struct HeldHistory {
+pub struct HeldHistory<const N: usize = DOF> {
     /// Communication points (s), increasing.
     pub times: Vec<f64>,
     /// Force radii (N) per communication point.
-    pub radius: Vec<[f64; BENDS]>,
+    pub radius: Vec<[f64; N]>,
     /// Unit force directions (x, z) per communication point.
-    pub directions: Vec<[[f64; 2]; BENDS]>,
+    pub directions: Vec<[[f64; 2]; N]>,
 }
 
 /// A bounded output of the Boom.
 #[derive(Debug, Clone, Copy, PartialEq, Eq)]
 pub enum Quantity {
-    /// θ_{i+2}, the rotation of section i + 2 (index i in 0..6).
+    /// θ_{i+2}, the rotation of section i + 2 (index i in 0..N).
     Rotation(usize),
     /// The tip's vertical displacement (linearised kinematics).
     Tip,
@@ -46,11 +47,11 @@ pub enum Quantity {
 
 /// The worst case of one output at one communication point.
 #[derive(Debug, Clone, PartialEq)]
-pub struct WorstCase {
+pub struct WorstCase<const N: usize = DOF> {
     /// The communication point k.
     pub step: usize,
     /// u*_{n,b} for every communication point n of the history.
-    pub u: Vec<[f64; BENDS]>,
+    pub u: Vec<[f64; N]>,
     /// The half-width of the output at k (rad or m): sqrt(sᵀ P s) (joint coupling).
     pub half_width: f64,
 }
@@ -85,12 +86,12 @@ fn time_correlate(times: &[f64], x: &[f64], corr_time: f64) -> Vec<f64> {
 
 /// The sensitivity s_{n,b} = ∂(gᵀ θ_k)/∂u_{n,b} of the Boom of `params` over `history`, for
 /// every n (zero for n ≥ k: the output at k has not seen those inputs yet).
-pub fn sensitivity(
+pub fn sensitivity<const N: usize>(
     params: &BoomParams,
-    history: &HeldHistory,
-    g: &Vector<DOF>,
+    history: &HeldHistory<N>,
+    g: &Vector<N>,
     k: usize,
-) -> Result<Vec<[f64; BENDS]>, String> {
+) -> Result<Vec<[f64; N]>, String> {
     let n_points = history.times.len();
     if history.radius.len() != n_points || history.directions.len() != n_points {
         return Err(
@@ -102,17 +103,23 @@ pub fn sensitivity(
             "communication point {k} is not after the start of a history of {n_points} points"
         ));
     }
-    let chain = Chain::new(&params.length, &params.pose);
+    if params.sections() != N {
+        return Err(format!(
+            "a boom of {} sections and a history of {N} forces",
+            params.sections()
+        ));
+    }
+    let chain = Chain::<N>::of_sections(&params.length, &params.pose);
     let s = Structure::new(params, &chain)?;
     let minv = s.mass.try_inverse().ok_or("mass matrix is singular")?;
     // G_n D_n: generalised force per unit u at communication point n
     let gd = |n: usize| {
         chain.force_map(&history.directions[n])
-            * Mat::<BENDS, BENDS>::from_diagonal(&Vector::from(history.radius[n]))
+            * Mat::<N, N>::from_diagonal(&Vector::from(history.radius[n]))
     };
-    let mut lifts: Vec<((u64, usize), Lift<DOF>)> = Vec::new();
-    let mut out = vec![[0.0; BENDS]; n_points];
-    let mut lambda = [*g, Vector::<DOF>::zeros(), Vector::<DOF>::zeros()];
+    let mut lifts: Vec<((u64, usize), Lift<N>)> = Vec::new();
+    let mut out = vec![[0.0; N]; n_points];
+    let mut lambda = [*g, Vector::<N>::zeros(), Vector::<N>::zeros()];
     for n in (0..k).rev() {
         let step = history.times[n + 1] - history.times[n];
         if !(step > 0.0) {
@@ -141,24 +148,24 @@ pub fn sensitivity(
             }
         };
         let w = gd(n);
-        let mut through = Vector::<DOF>::zeros();
+        let mut through = Vector::<N>::zeros();
         for a in 0..3 {
             through += lift.lm[a].transpose() * lambda[a];
         }
         let sn = w.transpose() * through;
-        let next: [Vector<DOF>; 3] = std::array::from_fn(|c| {
+        let next: [Vector<N>; 3] = std::array::from_fn(|c| {
             (0..3)
                 .map(|a| lift.am_t[a][c] * lambda[a])
-                .fold(Vector::<DOF>::zeros(), |acc, x| acc + x)
+                .fold(Vector::<N>::zeros(), |acc, x| acc + x)
         });
         lambda = next;
-        for b in 0..BENDS {
+        for b in 0..N {
             out[n][b] += sn[b];
         }
     }
     // u_0 also sets the initial acceleration a_0 = M⁻¹ G_0 (Fm + D_0 u_0)
     let s0 = (minv * gd(0)).transpose() * lambda[2];
-    for b in 0..BENDS {
+    for b in 0..N {
         out[0][b] += s0[b];
     }
     Ok(out)
@@ -166,36 +173,42 @@ pub fn sensitivity(
 
 /// The worst case of `quantity` at communication point `k` for the Boom of `params` over
 /// `history` (for the independent coupling, `half_width` is the sum over the channels).
-pub fn worst_case(
+pub fn worst_case<const N: usize>(
     params: &BoomParams,
-    history: &HeldHistory,
+    history: &HeldHistory<N>,
     quantity: Quantity,
     k: usize,
-) -> Result<WorstCase, String> {
-    let chain = Chain::new(&params.length, &params.pose);
+) -> Result<WorstCase<N>, String> {
+    if params.sections() != N {
+        return Err(format!(
+            "a boom of {} sections and a history of {N} forces",
+            params.sections()
+        ));
+    }
+    let chain = Chain::<N>::of_sections(&params.length, &params.pose);
     let g = match quantity {
-        Quantity::Rotation(i) if i < DOF => Vector::<DOF>::from_fn(|j, _| (j == i) as u8 as f64),
-        Quantity::Rotation(i) => return Err(format!("no rotation {i} (0..{DOF})")),
+        Quantity::Rotation(i) if i < N => Vector::<N>::from_fn(|j, _| (j == i) as u8 as f64),
+        Quantity::Rotation(i) => return Err(format!("no rotation {i} (0..{N})")),
         Quantity::Tip => chain.tip_vertical_gradient(),
     };
     let s = sensitivity(params, history, &g, k)?;
     let n = s.len();
     let t = &history.times;
     // P_t per channel, then R_c across channels (joint) — or per channel alone
-    let pt: Vec<Vec<f64>> = (0..BENDS)
+    let pt: Vec<Vec<f64>> = (0..N)
         .map(|b| {
             let x: Vec<f64> = s.iter().map(|r| r[b]).collect();
             time_correlate(t, &x, params.corr_time)
         })
         .collect();
-    let mut u = vec![[0.0; BENDS]; n];
+    let mut u = vec![[0.0; N]; n];
     let half_width = match params.coupling {
         Coupling::Joint => {
-            let r = uniform_correlation::<BENDS>(params.corr_cross);
+            let r = uniform_correlation::<N>(params.corr_cross);
             let mut quad = 0.0;
             for i in 0..n {
-                let ps = r * Vector::<BENDS>::from_fn(|b, _| pt[b][i]);
-                for b in 0..BENDS {
+                let ps = r * Vector::<N>::from_fn(|b, _| pt[b][i]);
+                for b in 0..N {
                     u[i][b] = ps[b];
                     quad += s[i][b] * ps[b];
                 }
@@ -210,7 +223,7 @@ pub fn worst_case(
         }
         Coupling::Independent => {
             let mut total = 0.0;
-            for b in 0..BENDS {
+            for b in 0..N {
                 let quad: f64 = (0..n).map(|i| s[i][b] * pt[b][i]).sum();
                 let hw = quad.max(0.0).sqrt();
                 total += hw;
@@ -233,26 +246,26 @@ pub fn worst_case(
 /// e_n = u_n − a_n u_{n−1}, a_n = exp(−(t_n − t_{n−1})/ℓ). Joint coupling: R = R_c; for the
 /// independent coupling the largest of the per-channel norms (each must be ≤ 1).
 ///
-/// A singular R_c (corr_cross = 1: the six channels one process, or −1/5) makes the
+/// A singular R_c (corr_cross = 1: the channels one process, or −1/(N − 1)) makes the
 /// ellipsoid flat: R⁻¹ is then the pseudo-inverse, and a history with a part outside R_c's
 /// range (channels that should move together but do not) has an infinite norm.
-pub fn process_norm(
+pub fn process_norm<const N: usize>(
     times: &[f64],
-    u: &[[f64; BENDS]],
+    u: &[[f64; N]],
     corr_time: f64,
     corr_cross: f64,
     coupling: Coupling,
 ) -> f64 {
     let channels: Vec<Vec<usize>> = match coupling {
-        Coupling::Joint => vec![(0..BENDS).collect()],
-        Coupling::Independent => (0..BENDS).map(|b| vec![b]).collect(),
+        Coupling::Joint => vec![(0..N).collect()],
+        Coupling::Independent => (0..N).map(|b| vec![b]).collect(),
     };
     let (rinv, null) = match coupling {
-        Coupling::Joint => pseudo_inverse(&uniform_correlation::<BENDS>(corr_cross)),
-        Coupling::Independent => (Mat::<BENDS, BENDS>::identity(), Mat::zeros()),
+        Coupling::Joint => pseudo_inverse(&uniform_correlation::<N>(corr_cross)),
+        Coupling::Independent => (Mat::<N, N>::identity(), Mat::zeros()),
     };
-    let quad = |e: &[f64; BENDS], set: &[usize]| -> f64 {
-        let v = Vector::<BENDS>::from(*e);
+    let quad = |e: &[f64; N], set: &[usize]| -> f64 {
+        let v = Vector::<N>::from(*e);
         let outside = (null * v).norm();
         if outside > 1e-9 * v.norm().max(1e-300) {
             return f64::INFINITY;
@@ -271,7 +284,7 @@ pub fn process_norm(
             let mut q = quad(&u[0], set);
             for n in 1..u.len() {
                 let a = (-(times[n] - times[n - 1]) / corr_time).exp();
-                let e: [f64; BENDS] = std::array::from_fn(|b| u[n][b] - a * u[n - 1][b]);
+                let e: [f64; N] = std::array::from_fn(|b| u[n][b] - a * u[n - 1][b]);
                 q += quad(&e, set) / (1.0 - a * a);
             }
             q
@@ -281,12 +294,13 @@ pub fn process_norm(
 
 /// The pseudo-inverse of a symmetric positive semi-definite matrix and the projector onto
 /// its null space (eigenvalues below 1e-12 of the largest count as zero).
-fn pseudo_inverse(r: &Mat<BENDS, BENDS>) -> (Mat<BENDS, BENDS>, Mat<BENDS, BENDS>) {
-    let e = nalgebra::SymmetricEigen::new(*r);
+fn pseudo_inverse<const N: usize>(r: &Mat<N, N>) -> (Mat<N, N>, Mat<N, N>) {
+    // on the run-time sized copy (the same bits: `structure::dynamic`)
+    let e = nalgebra::SymmetricEigen::new(crate::structure::dynamic(r));
     let largest = e.eigenvalues.iter().fold(0.0_f64, |m, x| m.max(x.abs()));
-    let (mut inverse, mut null) = (Mat::<BENDS, BENDS>::zeros(), Mat::<BENDS, BENDS>::zeros());
+    let (mut inverse, mut null) = (Mat::<N, N>::zeros(), Mat::<N, N>::zeros());
     for (k, lambda) in e.eigenvalues.iter().enumerate() {
-        let v = e.eigenvectors.column(k);
+        let v = Vector::<N>::from_column_slice(e.eigenvectors.column(k).as_slice());
         if *lambda > 1e-12 * largest {
             inverse += v * v.transpose() / *lambda;
         } else {
@@ -300,14 +314,15 @@ fn pseudo_inverse(r: &Mat<BENDS, BENDS>) -> (Mat<BENDS, BENDS>, Mat<BENDS, BENDS
 mod tests {
     use super::*;
     use crate::simulation::{BendInputs, BoomSimulation};
+    use crate::BENDS;
 
     /// A run with time-varying radius and directions, a midpoint force and a communication
     /// step that changes once (two lifted maps).
-    fn case() -> (BoomParams, HeldHistory, Vec<[f64; BENDS]>) {
+    fn case<const N: usize>() -> (BoomParams, HeldHistory<N>, Vec<[f64; N]>) {
         let p = BoomParams {
             corr_cross: 0.3,
             corr_time: 0.7,
-            ..BoomParams::defaults()
+            ..crate::test_booms::sections(N)
         };
         let mut times = vec![0.0];
         for n in 1..400 {
@@ -344,13 +359,13 @@ mod tests {
 
     /// Runs the Boom over the history with the sample force Fm + D u; returns the outputs
     /// at every communication point.
-    fn run(
+    fn run<const N: usize>(
         p: &BoomParams,
-        h: &HeldHistory,
-        mid: &[[f64; BENDS]],
-        u: &[[f64; BENDS]],
+        h: &HeldHistory<N>,
+        mid: &[[f64; N]],
+        u: &[[f64; N]],
     ) -> Vec<crate::simulation::BoomOutputs> {
-        let mut sim = BoomSimulation::new(p.clone()).unwrap();
+        let mut sim = BoomSimulation::<N>::of_sections(p.clone()).unwrap();
         let mut out = vec![sim.outputs()];
         for n in 0..h.times.len() - 1 {
             let inputs = BendInputs {
@@ -366,21 +381,21 @@ mod tests {
         out
     }
 
-    #[test]
-    fn worst_case_attains_the_bound_of_the_run_and_has_norm_one() {
-        // corr_cross = 1: the six channels one process (a singular R_c, the flat ellipsoid)
+    /// For a boom of `N` sections.
+    fn attains<const N: usize>() {
+        // corr_cross = 1: the channels one process (a singular R_c, the flat ellipsoid)
         for (coupling, rho) in [
             (Coupling::Joint, 0.3),
             (Coupling::Independent, 0.3),
             (Coupling::Joint, 1.0),
         ] {
-            let (mut p, h, mid) = case();
+            let (mut p, h, mid) = case::<N>();
             p.coupling = coupling;
             p.corr_cross = rho;
             for (quantity, k) in [
                 (Quantity::Tip, 150),
                 (Quantity::Rotation(2), 390),
-                (Quantity::Rotation(5), 230),
+                (Quantity::Rotation(N - 1), 230),
             ] {
                 let wc = worst_case(&p, &h, quantity, k).unwrap();
                 let out = run(&p, &h, &mid, &wc.u);
@@ -395,17 +410,23 @@ mod tests {
                 let hw = upper - mid_k;
                 assert!(
                     (wc.half_width - hw).abs() < 1e-9 * hw,
-                    "{coupling:?} {quantity:?}: {} vs {hw}",
+                    "{N}, {coupling:?} {quantity:?}: {} vs {hw}",
                     wc.half_width
                 );
                 assert!(
                     (sample - upper).abs() < 1e-9 * hw,
-                    "{coupling:?} {quantity:?}: response {sample} vs bound {upper}"
+                    "{N}, {coupling:?} {quantity:?}: response {sample} vs bound {upper}"
                 );
                 let norm = process_norm(&h.times, &wc.u, p.corr_time, p.corr_cross, coupling);
-                assert!((norm - 1.0).abs() < 1e-9, "{coupling:?}: norm {norm}");
+                assert!((norm - 1.0).abs() < 1e-9, "{N}, {coupling:?}: norm {norm}");
             }
         }
+    }
+
+    #[test]
+    fn worst_case_attains_the_bound_of_the_run_and_has_norm_one() {
+        // the shipped six sections and booms of 3 to 7
+        crate::test_booms::for_three_to_seven!(attains);
     }
 
     /// With a singular R_c a history whose channels do not move together lies outside the

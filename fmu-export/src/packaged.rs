@@ -38,23 +38,25 @@ pub fn starts_for<M: Model>(
         .ok_or_else(|| {
             mismatch("no resource folder was given to read packaged start values from".into())
         })?;
-    let path = folder.join(packaged::FILE);
-    let text = match std::fs::read_to_string(&path) {
+    // messages name the file in the resource folder, not its path: the same on every
+    // platform
+    let file = format!("resources/{}", packaged::FILE);
+    let text = match std::fs::read_to_string(folder.join(packaged::FILE)) {
         Ok(t) => t,
-        Err(e) => return Err(mismatch(format!("{} cannot be read: {e}", path.display()))),
+        Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
+            return Err(mismatch(format!(
+                "the FMU has no {file} (a packaged FMU's start values)"
+            )))
+        }
+        Err(e) => return Err(mismatch(format!("{file} cannot be read ({:?})", e.kind()))),
     };
-    let starts = packaged::parse(&text).map_err(|e| format!("{}: {e}", path.display()))?;
+    let starts = packaged::parse(&text).map_err(|e| format!("{file}: {e}"))?;
     if starts.guid != given {
-        return Err(mismatch(format!(
-            "{} belongs to {}",
-            path.display(),
-            starts.guid
-        )));
+        return Err(mismatch(format!("{file} belongs to {}", starts.guid)));
     }
     if starts.base != M::GUID {
         return Err(mismatch(format!(
-            "{} was packaged from a description of another build ({})",
-            path.display(),
+            "{file} was packaged from a description of another build ({})",
             starts.base
         )));
     }
@@ -83,7 +85,12 @@ mod tests {
         std::fs::create_dir_all(&dir).unwrap();
         let uri = format!("file://{}", dir.display());
         let e = starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)).unwrap_err();
-        assert!(e.contains("start-values.txt cannot be read"), "{e}");
+        assert!(
+            e.ends_with(
+                "and the FMU has no resources/start-values.txt (a packaged FMU's start values)"
+            ),
+            "{e}"
+        );
         std::fs::write(
             dir.join(packaged::FILE),
             "guid = {other}\nbase = {toy}\nm[2] = 5\n",
