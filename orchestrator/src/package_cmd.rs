@@ -185,7 +185,7 @@ fn rewrite_fmu(
         1,
     );
     if let Some(d) = attribute(&xml, "description") {
-        let mine = format!("{}: {d}", xml_escape(&boom.name));
+        let mine = format!("{}: {d}", crate::html::escape(&boom.name));
         xml = xml.replacen(
             &format!("description=\"{d}\""),
             &format!("description=\"{mine}\""),
@@ -223,13 +223,6 @@ fn attribute(xml: &str, key: &str) -> Option<String> {
     let at = xml.find(&format!(" {key}=\""))? + key.len() + 3;
     let end = xml[at..].find('"')?;
     Some(xml[at..at + end].to_string())
-}
-
-/// `"` `&` `<` escaped for an attribute.
-fn xml_escape(s: &str) -> String {
-    s.replace('&', "&amp;")
-        .replace('"', "&quot;")
-        .replace('<', "&lt;")
 }
 
 /// Sets the start of FMI 2.0 scalar `name` to `text` if `differs` says so of the old one;
