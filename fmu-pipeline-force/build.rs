@@ -1,6 +1,7 @@
 //! Generates the value-reference tables from modelDescription/PipelineForce.xml (the single
 //! source of truth) and, checked against it, the FMI 3.0 table from
-//! modelDescription/fmi3/PipelineForce.xml.
+//! modelDescription/fmi3/PipelineForce.xml; then the tables of the descriptions for other
+//! section counts (modelDescription/sections/).
 fn main() {
     let md = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join("../modelDescription");
     let out = std::path::PathBuf::from(std::env::var("OUT_DIR").unwrap());
@@ -12,5 +13,10 @@ fn main() {
         &md.join("PipelineForce.xml"),
         &md.join("fmi3/PipelineForce.xml"),
         &out.join("pipeline_force_variables3.rs"),
+    );
+    fmu_codegen::generate_sections(
+        &md,
+        "PipelineForce",
+        &out.join("pipeline_force_sections.rs"),
     );
 }

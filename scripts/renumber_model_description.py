@@ -27,7 +27,7 @@ def attributes(text):
     return dict(re.findall(r'(\w+)="([^"]*)"', text))
 
 
-def renumber(path):
+def renumber(path, quiet=False):
     with open(path, encoding="utf-8") as f:
         text = f.read()
     old = {}
@@ -69,7 +69,8 @@ def renumber(path):
     with os.fdopen(fd, "w", encoding="utf-8") as f:
         f.write(out)
     os.replace(tmp, path)
-    print(f"{path}: {len(variables)} variables, {len(outputs)} outputs, {len(initial)} initial unknowns")
+    if not quiet:
+        print(f"{path}: {len(variables)} variables, {len(outputs)} outputs, {len(initial)} initial unknowns")
 
 
 if __name__ == "__main__":

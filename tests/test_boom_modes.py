@@ -22,19 +22,20 @@ def pulse(times, values, name="F_mid[5]"):
     return signal
 
 
-def free_decay(boom, start_values, window):
-    """A 20 kN pulse up at the pin of joint 5 for 0.2 s, then free vibration for 200 s; the
-    first mode read off the tip's motion (zero-phase low-pass between the first and the
-    second mode, one damped sinusoid fitted over `window`): (measured frequency, measured
-    damping ratio, relative rms of the fit, the FMU's calculated parameters)."""
+def free_decay(boom, start_values, window, joint=5, cutoff=0.6):
+    """A 20 kN pulse up at the pin of `joint` for 0.2 s, then free vibration for 200 s; the
+    first mode read off the tip's motion (zero-phase low-pass at `cutoff` Hz, between the
+    first and the second mode, one damped sinusoid fitted over `window`): (measured
+    frequency, measured damping ratio, relative rms of the fit, the FMU's calculated
+    parameters)."""
     dt = 0.02
     res = simulate_fmu(boom, fmi_type="CoSimulation", stop_time=200.0, output_interval=dt,
                        start_values=start_values,
-                       input=pulse([0.0, 0.2, 0.2, 200.0], [2e4, 2e4, 0.0, 0.0]),
+                       input=pulse([0.0, 0.2, 0.2, 200.0], [2e4, 2e4, 0.0, 0.0], f"F_mid[{joint}]"),
                        output=["tip_mid", "mode_frequency[1]", "mode_damping[1]", "mode_frequency[2]",
                                "damping_alpha_used"])
     t, y = res["time"], res["tip_mid"]
-    b, a = butter(4, 0.6 / (0.5 / dt))
+    b, a = butter(4, cutoff / (0.5 / dt))
     yf = filtfilt(b, a, y)
     inside = (t > window[0]) & (t < window[1])
     tw, yw = t[inside], yf[inside]

@@ -429,19 +429,26 @@ def test_a_c_host_under_wine_gives_the_outputs_of_fmpy_on_linux(case, wine, app,
         assert abs(by_name["F_mid[3]"] - 2250.0) < 1e-9, by_name["F_mid[3]"]
 
 
-def test_boomsim_exe_packages_a_truck_that_runs_like_the_linux_package(wine, app, work):
+@pytest.mark.parametrize("sections", [6, 5])
+def test_boomsim_exe_packages_a_truck_that_runs_like_the_linux_package(wine, app, work, sections):
     """`boomsim.exe package` from the release folder (no compiler): the same truck's FMUs as
     the Linux boomsim packages, and its system, run by the Linux boomsim, gives the Linux
-    package's results byte for byte."""
+    package's results byte for byte; for a six-section truck and for the illustrative
+    five-section one (the library serves its description too)."""
     from test_packaged_truck import truck_text
-    truck = work / "truck.toml"
-    truck.write_text(truck_text())
-    linux, windows = work / "truck-linux", work / "truck-windows"
+    truck = work / f"truck-{sections}.toml"
+    if sections == 6:
+        truck.write_text(truck_text())
+        summary = "9 Boom and 4 PipelineForce start values differ"
+    else:
+        truck.write_text((ROOT / "booms" / "illustrative-5-section-42m.toml").read_text())
+        summary = "(5 sections, reach 42.000 m)"
+    linux, windows = work / f"truck-{sections}-linux", work / f"truck-{sections}-windows"
     r = boomsim("package", "--boom", truck, "--out", linux)
     assert r.returncode == 0, r.stderr
     r = boomsim_exe(wine, app, "package", "--boom", windows_path(truck), "--out", windows_path(windows))
     assert r.returncode == 0, r.stderr
-    assert "9 Boom and 4 PipelineForce start values differ" in r.stdout, r.stdout
+    assert summary in r.stdout, r.stdout
     for fmu in ("fmu/Boom.fmu", "fmu/PipelineForce.fmu", "fmu3/Boom.fmu", "fmu3/PipelineForce.fmu"):
         with zipfile.ZipFile(linux / fmu) as a, zipfile.ZipFile(windows / fmu) as b:
             assert sorted(a.namelist()) == sorted(b.namelist()), fmu

@@ -273,11 +273,10 @@ impl BoomParams {
                 ));
             }
         }
-        if self.sections() != crate::DOF {
+        if !SECTIONS.contains(&self.sections()) {
             return Err(format!(
-                "m[1..{joints}]: a boom of {} sections; this build's simulation runs booms of {} (the chain and the structure take {} to {})",
+                "m[1..{joints}]: a boom of {} sections; the model takes {} to {}",
                 self.sections(),
-                crate::DOF,
                 SECTIONS.start(),
                 SECTIONS.end()
             ));

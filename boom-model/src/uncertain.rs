@@ -91,23 +91,13 @@ impl StructureBox {
     /// The names of the dimensions, as a report says them (`stiffness_scale`,
     /// `k_scale[2]` … `k_scale[7]`, `damping_scale`, `line_density`).
     pub fn names() -> [String; DIMENSIONS] {
-        std::array::from_fn(|i| match i {
-            STIFFNESS => "stiffness_scale".to_string(),
-            DAMPING => "damping_scale".to_string(),
-            DENSITY => "line_density".to_string(),
-            j => format!("k_scale[{}]", j + 1),
-        })
+        std::array::from_fn(|i| name_of(i, DOF))
     }
 
     /// The Boom parameter that holds the `end` (`lower` or `upper`) of dimension `i`'s range
     /// (`stiffness_scale_lower`, `k_scale_upper[3]`, …).
     pub fn parameter(i: usize, end: &str) -> String {
-        match i {
-            STIFFNESS => format!("stiffness_scale_{end}"),
-            DAMPING => format!("damping_scale_{end}"),
-            DENSITY => format!("line_density_{end}"),
-            j => format!("k_scale_{end}[{}]", j + 1),
-        }
+        parameter_of(i, DOF, end)
     }
 
     /// The box the Boom's parameters give (`stiffness_scale_lower`/`_upper`,
@@ -115,47 +105,19 @@ impl StructureBox {
     /// `line_density_lower`/`_upper`), validated ([`StructureBox::validate`]); errors name
     /// the parameter. `k_scale_*[1]` are unused (the slewing joint is disregarded).
     pub fn from_parameters(store: &impl Parameters) -> Result<StructureBox, String> {
-        let range = |i: usize| -> Result<Range, String> {
-            Ok((
-                store.real(&Self::parameter(i, "lower"))?,
-                store.real(&Self::parameter(i, "upper"))?,
-            ))
-        };
-        // joint 1's scales are unused, and still refused when they could not be scales
-        check_range(
-            ("k_scale_lower[1]", "k_scale_upper[1]"),
-            (
-                store.real("k_scale_lower[1]")?,
-                store.real("k_scale_upper[1]")?,
-            ),
-        )?;
-        let b = StructureBox {
-            stiffness_scale: range(STIFFNESS)?,
-            k_scale: [
-                range(1)?,
-                range(2)?,
-                range(3)?,
-                range(4)?,
-                range(5)?,
-                range(6)?,
-            ],
-            damping_scale: range(DAMPING)?,
-            line_density: range(DENSITY)?,
-        };
-        b.validate()?;
-        Ok(b)
+        let r = ranges_from_parameters(store, DOF)?;
+        Ok(StructureBox {
+            stiffness_scale: r[STIFFNESS],
+            k_scale: std::array::from_fn(|j| r[j + 1]),
+            damping_scale: r[DAMPING],
+            line_density: r[DENSITY],
+        })
     }
 
     /// The box, or an error naming the parameter: a lower end above its upper end, an end
     /// not finite or not above zero.
     pub fn validate(&self) -> Result<(), String> {
-        for (i, range) in self.ranges().into_iter().enumerate() {
-            check_range(
-                (&Self::parameter(i, "lower"), &Self::parameter(i, "upper")),
-                range,
-            )?;
-        }
-        Ok(())
+        validate_ranges(&self.ranges())
     }
 
     /// True if `p` lies in the box (every dimension within its range).
@@ -179,17 +141,9 @@ impl StructureBox {
 
     /// Every vertex of the box (2^free of them; a fixed dimension at its value).
     pub fn vertices(&self) -> Vec<StructurePoint> {
-        let (r, free) = (self.ranges(), self.free());
-        (0..1usize << free.len())
-            .map(|bits| {
-                let mut p = r.map(|(lo, _)| lo);
-                for (k, &i) in free.iter().enumerate() {
-                    if bits >> k & 1 == 1 {
-                        p[i] = r[i].1;
-                    }
-                }
-                p
-            })
+        vertices_of(&self.ranges())
+            .into_iter()
+            .map(|v| std::array::from_fn(|i| v[i]))
             .collect()
     }
 
@@ -198,6 +152,92 @@ impl StructureBox {
         let r = self.ranges();
         std::array::from_fn(|i| p[i].clamp(r[i].0, r[i].1))
     }
+}
+
+/// The name of dimension `i` of a box over a boom of `sections` sections, as a report says
+/// it (`stiffness_scale`, `k_scale[2]` … `k_scale[sections + 1]`, `damping_scale`,
+/// `line_density`).
+pub fn name_of(i: usize, sections: usize) -> String {
+    match i {
+        STIFFNESS => "stiffness_scale".to_string(),
+        j if j == sections + 1 => "damping_scale".to_string(),
+        j if j == sections + 2 => "line_density".to_string(),
+        j => format!("k_scale[{}]", j + 1),
+    }
+}
+
+/// The Boom parameter that holds the `end` (`lower` or `upper`) of dimension `i`'s range in
+/// a box over a boom of `sections` sections.
+pub fn parameter_of(i: usize, sections: usize, end: &str) -> String {
+    match i {
+        STIFFNESS => format!("stiffness_scale_{end}"),
+        j if j == sections + 1 => format!("damping_scale_{end}"),
+        j if j == sections + 2 => format!("line_density_{end}"),
+        j => format!("k_scale_{end}[{}]", j + 1),
+    }
+}
+
+/// The ranges of the structure box over a boom of `sections` sections that the Boom's
+/// parameters give (`stiffness_scale_*`, `k_scale_*[2..sections+1]`, `damping_scale_*`,
+/// `line_density_*`), in a point's order, validated; errors name the parameter.
+/// `k_scale_*[1]` are unused (the slewing joint is disregarded) and still refused when they
+/// could not be scales.
+pub fn ranges_from_parameters(
+    store: &impl Parameters,
+    sections: usize,
+) -> Result<Vec<Range>, String> {
+    check_range(
+        ("k_scale_lower[1]", "k_scale_upper[1]"),
+        (
+            store.real("k_scale_lower[1]")?,
+            store.real("k_scale_upper[1]")?,
+        ),
+    )?;
+    let ranges = (0..sections + 3)
+        .map(|i| {
+            Ok((
+                store.real(&parameter_of(i, sections, "lower"))?,
+                store.real(&parameter_of(i, sections, "upper"))?,
+            ))
+        })
+        .collect::<Result<Vec<Range>, String>>()?;
+    validate_ranges(&ranges)?;
+    Ok(ranges)
+}
+
+/// The ranges of a box over a boom of any number of sections (N + 3, a point's order), or
+/// an error naming the parameter ([`StructureBox::validate`]).
+fn validate_ranges(ranges: &[Range]) -> Result<(), String> {
+    let sections = ranges.len() - 3;
+    for (i, range) in ranges.iter().enumerate() {
+        check_range(
+            (
+                &parameter_of(i, sections, "lower"),
+                &parameter_of(i, sections, "upper"),
+            ),
+            *range,
+        )?;
+    }
+    Ok(())
+}
+
+/// Every vertex of the box of `ranges` (2^free of them; a fixed dimension at its value), in
+/// the order of [`StructureBox::vertices`].
+fn vertices_of(ranges: &[Range]) -> Vec<Vec<f64>> {
+    let free: Vec<usize> = (0..ranges.len())
+        .filter(|&i| ranges[i].0 < ranges[i].1)
+        .collect();
+    (0..1usize << free.len())
+        .map(|bits| {
+            let mut p: Vec<f64> = ranges.iter().map(|(lo, _)| *lo).collect();
+            for (k, &i) in free.iter().enumerate() {
+                if bits >> k & 1 == 1 {
+                    p[i] = ranges[i].1;
+                }
+            }
+            p
+        })
+        .collect()
 }
 
 /// The range `(lo, hi)` of the parameters `(lower, upper)`, or an error naming them: an end
@@ -229,39 +269,61 @@ pub fn apply(
     base_density: f64,
     p: &StructurePoint,
 ) -> Result<BoomParams, String> {
+    apply_of::<DOF>(base, base_density, p)
+}
+
+/// [`apply`] for a boom of `N` sections: `p` holds the common stiffness scale, the scales
+/// of joints 2..N+1, the damping scale and the density (N + 3 values, [`names_of`]).
+pub fn apply_of<const N: usize>(
+    base: &BoomParams,
+    base_density: f64,
+    p: &[f64],
+) -> Result<BoomParams, String> {
+    let (damping, density) = (N + 1, N + 2);
+    if p.len() != N + 3 || base.sections() != N {
+        return Err(format!(
+            "a structure of {} values for a boom of {} sections (expected {} values, {N} sections)",
+            p.len(),
+            base.sections(),
+            N + 3
+        ));
+    }
     let mut out = base.clone();
-    for j in 1..7 {
+    for j in 1..=N {
         out.stiffness[j] = base.stiffness[j] * (p[STIFFNESS] * p[j]);
     }
     match base.damping_model {
         DampingModel::Joints => {
-            for j in 1..7 {
-                out.damping[j] = base.damping[j] * p[DAMPING];
+            for j in 1..=N {
+                out.damping[j] = base.damping[j] * p[damping];
             }
         }
         DampingModel::MassProportional(alpha) => {
             let alpha = match alpha {
                 Alpha::Given(a) => a,
                 Alpha::FirstModeRatio(_) => {
-                    Structure::new(base, &Chain::<DOF>::new(&base.length, &base.pose))?
+                    Structure::new(base, &Chain::<N>::of_sections(&base.length, &base.pose))?
                         .mass_damping_alpha
                 }
             };
             // the dampers are physical: α (the nominal one, scaled) holds for every other
             // structure, whose first-mode ratio it sets; the nominal structure keeps its
             // variant (and its bits)
-            let nominal = (0..DIMENSIONS).all(|i| match i {
-                DENSITY => p[i] == base_density,
-                _ => p[i] == 1.0,
+            let nominal = (0..N + 3).all(|i| {
+                if i == density {
+                    p[i] == base_density
+                } else {
+                    p[i] == 1.0
+                }
             });
             if !nominal {
                 out.damping_model =
-                    DampingModel::MassProportional(Alpha::Given(alpha * p[DAMPING]));
+                    DampingModel::MassProportional(Alpha::Given(alpha * p[damping]));
             }
         }
     }
-    if p[DENSITY] != base_density {
-        out.line_mass = base.line_mass * (p[DENSITY] / base_density);
+    if p[density] != base_density {
+        out.line_mass = base.line_mass * (p[density] / base_density);
     }
     Ok(out)
 }
@@ -273,15 +335,23 @@ pub const UNDAMPED: f64 = 1e-9;
 /// The structure `p` named by its free dimensions (`stiffness_scale = 0.9, line_density =
 /// 2450 kg/m³`), for errors and reports.
 pub fn describe(b: &StructureBox, p: &StructurePoint) -> String {
-    let names = StructureBox::names();
-    let free = b.free();
+    describe_ranges(&b.ranges(), p)
+}
+
+/// [`describe`] for the ranges of a box over a boom of any number of sections (N + 3 of
+/// them, in a point's order) and a point `p` of it.
+fn describe_ranges(ranges: &[Range], p: &[f64]) -> String {
+    let sections = ranges.len() - 3;
+    let free: Vec<usize> = (0..ranges.len())
+        .filter(|&i| ranges[i].0 < ranges[i].1)
+        .collect();
     if free.is_empty() {
         return "the known structure".into();
     }
     free.iter()
         .map(|&i| {
-            let unit = if i == DENSITY { " kg/m³" } else { "" };
-            format!("{} = {}{unit}", names[i], p[i])
+            let unit = if i == sections + 2 { " kg/m³" } else { "" };
+            format!("{} = {}{unit}", name_of(i, sections), p[i])
         })
         .collect::<Vec<_>>()
         .join(", ")
@@ -294,21 +364,41 @@ pub fn describe(b: &StructureBox, p: &StructurePoint) -> String {
 /// box's midpoint structure is damped (ζ above [`UNDAMPED`]), else the error names
 /// `damping_scale_lower` and the mode.
 pub fn check(base: &BoomParams, base_density: f64, b: &StructureBox) -> Result<(), String> {
-    b.validate()?;
-    for v in b.vertices() {
-        let params = apply(base, base_density, &v)?;
-        Structure::new(&params, &Chain::new(&params.length, &params.pose))
-            .map_err(|e| format!("the structure box's vertex {}: {e}", describe(b, &v)))?;
+    check_of::<DOF>(base, base_density, &b.ranges())
+}
+
+/// [`check`] for a boom of `N` sections and the ranges of its box (N + 3, in a point's
+/// order: [`ranges_from_parameters`]).
+pub fn check_of<const N: usize>(
+    base: &BoomParams,
+    base_density: f64,
+    ranges: &[Range],
+) -> Result<(), String> {
+    validate_ranges(ranges)?;
+    let structure = |params: &BoomParams| {
+        Structure::new(
+            params,
+            &Chain::<N>::of_sections(&params.length, &params.pose),
+        )
+    };
+    for v in vertices_of(ranges) {
+        let params = apply_of::<N>(base, base_density, &v)?;
+        structure(&params).map_err(|e| {
+            format!(
+                "the structure box's vertex {}: {e}",
+                describe_ranges(ranges, &v)
+            )
+        })?;
     }
-    let mut least = b.midpoint();
-    least[DAMPING] = b.damping_scale.0;
-    let params = apply(base, base_density, &least)?;
-    let modes = Structure::new(&params, &Chain::new(&params.length, &params.pose))?.try_modes()?;
+    let mut least: Vec<f64> = ranges.iter().map(|(lo, hi)| 0.5 * (lo + hi)).collect();
+    least[N + 1] = ranges[N + 1].0;
+    let params = apply_of::<N>(base, base_density, &least)?;
+    let modes = structure(&params)?.try_modes()?;
     for (n, m) in modes.iter().enumerate() {
         if !(m.damping > UNDAMPED) {
             return Err(format!(
                 "damping_scale_lower = {} leaves mode {} ({:.4} Hz) undamped (damping ratio {})",
-                b.damping_scale.0,
+                ranges[N + 1].0,
                 n + 1,
                 m.frequency,
                 m.damping

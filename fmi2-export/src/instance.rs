@@ -76,7 +76,7 @@ pub unsafe fn instantiate<M: Model>(
             ));
         }
         let resource_location = unsafe { c_str(resource_location) }.map(str::to_string);
-        let start_values = match starts_for::<M>(
+        let (description, start_values) = match starts_for::<M>(
             "fmuGUID",
             unsafe { c_str(guid) },
             resource_location.as_deref(),
@@ -88,6 +88,7 @@ pub unsafe fn instantiate<M: Model>(
             instance_name: name,
             resource_location,
             start_values,
+            description,
         };
         let session = match Session::<M>::new(context) {
             Ok(s) => s,

@@ -97,7 +97,7 @@ pub struct Instantiation {
 /// # Safety
 /// Pointer arguments must follow the FMI 3.0 standard (NUL-terminated strings or null).
 pub unsafe fn instantiate<M: Model>(
-    table: &'static [Variable3],
+    tables: &[&'static [Variable3]],
     args: Instantiation,
 ) -> ffi::fmi3Instance {
     catch_panic(|| {
@@ -121,7 +121,7 @@ pub unsafe fn instantiate<M: Model>(
         }
         let resource_location = (!args.resource_path.is_null())
             .then(|| path_to_file_uri(unsafe { CStr::from_ptr(args.resource_path) }.to_bytes()));
-        let start_values = match starts_for::<M>(
+        let (description, start_values) = match starts_for::<M>(
             "instantiationToken",
             unsafe { c_str(args.token) },
             resource_location.as_deref(),
@@ -133,8 +133,15 @@ pub unsafe fn instantiate<M: Model>(
             instance_name: name.to_string(),
             resource_location,
             start_values,
+            description,
         };
         let built = Session::<M>::new(context).and_then(|session| {
+            let table = tables.get(session.context.description).ok_or_else(|| {
+                format!(
+                    "the binary has no FMI 3.0 table for model description {}",
+                    session.context.description
+                )
+            })?;
             let index = Index::new(table, &session.store)?;
             Ok((session, index))
         });

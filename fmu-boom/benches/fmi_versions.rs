@@ -13,10 +13,12 @@
 
 use fmu_boom::variables::{vr, GUID};
 use fmu_boom::variables3::VARIABLES3;
-use fmu_boom::{fmi2_entry_points as f2, fmi3_entry_points as f3};
-use std::time::Instant;
+#[path = "fmi2_loop.rs"]
+mod fmi2_loop;
 
-const H: f64 = 0.01;
+use fmi2_loop::H;
+use fmu_boom::fmi3_entry_points as f3;
+use std::time::Instant;
 
 /// Value references of the 2.0 bend inputs (F_mid, F_rad, dir_x, dir_z, F_sample by bend).
 fn inputs2() -> Vec<u32> {
@@ -65,9 +67,7 @@ const OUTPUTS3: [&str; 13] = [
 ];
 
 /// Runs `steps` steps of a fresh FMI 2.0 instance; seconds of the stepping loop.
-#[inline(never)]
 fn run2(steps: usize, transfer: bool) -> f64 {
-    use fmi_sys::fmi2::*;
     let outputs: Vec<u32> = [
         &vr::THETA_MID[..],
         &vr::THETA_LOWER,
@@ -82,41 +82,7 @@ fn run2(steps: usize, transfer: bool) -> f64 {
     ]
     .concat();
     let (ins, values) = (inputs2(), input_values());
-    let mut out = vec![0.0; outputs.len()];
-    let guid = std::ffi::CString::new(GUID).unwrap();
-    unsafe {
-        let c = f2::fmi2Instantiate(
-            c"bench".as_ptr(),
-            fmi2Type_fmi2CoSimulation,
-            guid.as_ptr(),
-            std::ptr::null(),
-            std::ptr::null(),
-            0,
-            0,
-        );
-        assert!(!c.is_null());
-        assert_eq!(f2::fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0), 0);
-        assert_eq!(f2::fmi2EnterInitializationMode(c), 0);
-        assert_eq!(
-            f2::fmi2SetReal(c, ins.as_ptr(), ins.len(), values.as_ptr()),
-            0
-        );
-        assert_eq!(f2::fmi2ExitInitializationMode(c), 0);
-        let t0 = Instant::now();
-        for k in 0..steps {
-            if transfer {
-                f2::fmi2SetReal(c, ins.as_ptr(), ins.len(), values.as_ptr());
-            }
-            assert!(f2::fmi2DoStep(c, k as f64 * H, H, 1) <= 1);
-            if transfer {
-                f2::fmi2GetReal(c, outputs.as_ptr(), outputs.len(), out.as_mut_ptr());
-            }
-        }
-        let s = t0.elapsed().as_secs_f64();
-        std::hint::black_box(&out);
-        f2::fmi2FreeInstance(c);
-        s
-    }
+    fmi2_loop::run_fmi2(GUID, &ins, &values, &outputs, steps, transfer)
 }
 
 /// As [`run2`], through FMI 3.0.

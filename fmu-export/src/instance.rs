@@ -363,6 +363,7 @@ mod tests {
             instance_name: "t".into(),
             resource_location: None,
             start_values: Vec::new(),
+            description: 0,
         };
         Instance::into_pointer(logger, Session::<Toy>::new(context).unwrap(), ())
     }

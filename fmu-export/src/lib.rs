@@ -24,6 +24,40 @@ pub mod version;
 pub use variables::{Causality, Initial, Kind, Start, Store, Value, Variability, VariableInfo};
 pub use version::Version;
 
+/// The items of a [`Model`] impl that the generated tables give: `MODEL_IDENTIFIER`, `GUID`,
+/// `variables()` from the crate's `variables` module (its six-section description) and
+/// `other_descriptions()` from its `sections` module (the other section counts). Invoke
+/// inside `impl Model for …` of an FMU crate with both modules (`crate` is that crate's, on
+/// purpose).
+#[allow(clippy::crate_in_macro_def)]
+#[macro_export]
+macro_rules! generated_descriptions {
+    () => {
+        const MODEL_IDENTIFIER: &'static str = crate::variables::MODEL_IDENTIFIER;
+        const GUID: &'static str = crate::variables::GUID;
+
+        fn variables() -> &'static [$crate::VariableInfo] {
+            crate::variables::VARIABLES
+        }
+
+        fn other_descriptions() -> &'static [$crate::Description] {
+            crate::sections::other_descriptions()
+        }
+    };
+}
+
+/// The guid and variable table of description `index` of `M` (0: the shipped one, i ≥ 1:
+/// [`Model::other_descriptions`]`[i - 1]`), if it has one of that index.
+pub fn description_of<M: Model>(index: usize) -> Option<Description> {
+    match index {
+        0 => Some(Description {
+            guid: M::GUID,
+            variables: M::variables(),
+        }),
+        i => M::other_descriptions().get(i - 1).copied(),
+    }
+}
+
 /// What a model learns about its instance at instantiation.
 #[derive(Debug, Clone)]
 pub struct Context {
@@ -35,6 +69,19 @@ pub struct Context {
     /// The start values of an FMU packaged for another truck, by variable name over the
     /// built-in ones (empty for the shipped FMU; [`packaged::starts_for`]).
     pub start_values: Vec<(String, String)>,
+    /// Which of the binary's model descriptions the instance runs: 0 the shipped one
+    /// ([`Model::GUID`], [`Model::variables`]), i ≥ 1 [`Model::other_descriptions`]`[i - 1]`.
+    pub description: usize,
+}
+
+/// A model description a binary serves beside its shipped one (the Boom's for a boom of
+/// another number of sections): its guid and the variable table generated from it.
+#[derive(Debug, Clone, Copy)]
+pub struct Description {
+    /// The guid (FMI 3.0: instantiationToken).
+    pub guid: &'static str,
+    /// The variable table generated from it.
+    pub variables: &'static [VariableInfo],
 }
 
 /// The experiment set up by fmi2SetupExperiment or fmi3EnterInitializationMode.
@@ -58,6 +105,12 @@ pub trait Model: Clone + Send + 'static {
 
     /// The variable table generated from the model description.
     fn variables() -> &'static [VariableInfo];
+
+    /// The other model descriptions this binary serves (none by default); an instance runs
+    /// the one its instantiation token names ([`Context::description`]).
+    fn other_descriptions() -> &'static [Description] {
+        &[]
+    }
 
     /// A fresh model for an instance (at instantiation and reset).
     fn new(context: &Context) -> Result<Self, String>;

@@ -3,23 +3,31 @@
 //! (`model_params::packaged`) gives the library the same values. This module decides, from
 //! the instantiation token, which start values an instance begins with.
 
-use crate::Model;
+use crate::{description_of, Model};
 use model_params::packaged;
 
-/// The start values an instantiation token (FMI 2.0's fmuGUID, FMI 3.0's
-/// instantiationToken: the argument's name is `argument`) asks for, over the built-in ones:
-/// none for the guid the binary was generated from; for another token, those of the
-/// resource folder's `start-values.txt` if the file belongs to that token and was packaged
-/// from this binary's description (its `base`). Anything else is refused with a message
-/// naming the token and the file.
+/// The description and the start values an instantiation token (FMI 2.0's fmuGUID, FMI
+/// 3.0's instantiationToken: the argument's name is `argument`) asks for: for the guid of one
+/// of the binary's descriptions (the shipped one or another, [`crate::description_of`]),
+/// that one's index and no values over its built-in ones; for another token, the index of
+/// the description the resource folder's `start-values.txt` was packaged from (its `base`)
+/// and that file's values, if the file belongs to that token. Anything else is refused with
+/// a message naming the token and the file.
 pub fn starts_for<M: Model>(
     argument: &str,
     token: Option<&str>,
     resource_location: Option<&str>,
-) -> Result<Vec<(String, String)>, String> {
+) -> Result<(usize, Vec<(String, String)>), String> {
+    let index_of = |guid: &str| {
+        (0..)
+            .map_while(description_of::<M>)
+            .position(|d| d.guid == guid)
+    };
     let given = match token {
-        Some(t) if t == M::GUID => return Ok(Vec::new()),
-        Some(t) => t,
+        Some(t) => match index_of(t) {
+            Some(i) => return Ok((i, Vec::new())),
+            None => t,
+        },
         None => {
             return Err(format!(
                 "{argument} NULL does not match this binary's {}",
@@ -54,13 +62,13 @@ pub fn starts_for<M: Model>(
     if starts.guid != given {
         return Err(mismatch(format!("{file} belongs to {}", starts.guid)));
     }
-    if starts.base != M::GUID {
-        return Err(mismatch(format!(
+    let index = index_of(&starts.base).ok_or_else(|| {
+        mismatch(format!(
             "{file} was packaged from a description of another build ({})",
             starts.base
-        )));
-    }
-    Ok(starts.values)
+        ))
+    })?;
+    Ok((index, starts.values))
 }
 
 #[cfg(test)]
@@ -72,7 +80,7 @@ mod tests {
     fn the_built_in_guid_needs_no_file_and_another_needs_its_own() {
         assert_eq!(
             starts_for::<Toy>("fmuGUID", Some("{toy}"), None),
-            Ok(vec![])
+            Ok((0, vec![]))
         );
         let e = starts_for::<Toy>("instantiationToken", None, None).unwrap_err();
         assert!(
@@ -115,7 +123,20 @@ mod tests {
         .unwrap();
         assert_eq!(
             starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)),
-            Ok(vec![("m[2]".to_string(), "5".to_string())])
+            Ok((0, vec![("m[2]".to_string(), "5".to_string())]))
+        );
+        assert_eq!(
+            starts_for::<Toy>("fmuGUID", Some("{toy-4}"), None),
+            Ok((1, vec![]))
+        );
+        std::fs::write(
+            dir.join(packaged::FILE),
+            "guid = {truck}\nbase = {toy-4}\nm[2] = 5\n",
+        )
+        .unwrap();
+        assert_eq!(
+            starts_for::<Toy>("fmuGUID", Some("{truck}"), Some(&uri)),
+            Ok((1, vec![("m[2]".to_string(), "5".to_string())]))
         );
         std::fs::remove_dir_all(&dir).unwrap();
     }

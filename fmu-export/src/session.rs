@@ -120,7 +120,15 @@ impl<M: Model> Session<M> {
     /// A fresh session holding the start values.
     pub fn new(context: Context) -> Result<Session<M>, String> {
         let model = M::new(&context)?;
-        let mut store = Store::new(M::variables());
+        let variables = crate::description_of::<M>(context.description)
+            .ok_or_else(|| {
+                format!(
+                    "the binary has no model description {}",
+                    context.description
+                )
+            })?
+            .variables;
+        let mut store = Store::new(variables);
         store.apply_starts(&context.start_values)?;
         Ok(Session {
             context,

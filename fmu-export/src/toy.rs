@@ -1,6 +1,6 @@
-//! A model for the crate's tests: no variables, guid `{toy}`, and a step that panics.
+//! A model for the crate's tests: no variables, guid `{toy}` (and a second description, `{toy-4}`), and a step that panics.
 
-use crate::{Context, Experiment, Model, Store, VariableInfo};
+use crate::{Context, Description, Experiment, Model, Store, VariableInfo};
 
 /// Steps by panicking.
 #[derive(Clone)]
@@ -11,6 +11,12 @@ impl Model for Toy {
     const GUID: &'static str = "{toy}";
     fn variables() -> &'static [VariableInfo] {
         &[]
+    }
+    fn other_descriptions() -> &'static [Description] {
+        &[Description {
+            guid: "{toy-4}",
+            variables: &[],
+        }]
     }
     fn new(_: &Context) -> Result<Toy, String> {
         Ok(Toy)

@@ -20,5 +20,18 @@ pub mod variables3 {
     include!(concat!(env!("OUT_DIR"), "/pipeline_force_variables3.rs"));
 }
 
+/// The variable tables of the PipelineForce's descriptions for booms of 3, 4, 5 and 7
+/// sections (`modelDescription/sections/`), which the same binary serves.
+pub mod sections {
+    include!(concat!(env!("OUT_DIR"), "/pipeline_force_sections.rs"));
+}
+
 fmi2_export::export_fmu!(model::PipelineForceModel);
-fmi3_export::export_fmu3!(model::PipelineForceModel, crate::variables3::VARIABLES3);
+fmi3_export::export_fmu3!(
+    model::PipelineForceModel,
+    crate::variables3::VARIABLES3,
+    crate::sections::s3::fmi3::VARIABLES3,
+    crate::sections::s4::fmi3::VARIABLES3,
+    crate::sections::s5::fmi3::VARIABLES3,
+    crate::sections::s7::fmi3::VARIABLES3,
+);

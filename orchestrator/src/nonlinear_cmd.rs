@@ -66,8 +66,11 @@ pub fn read_table(path: &Path) -> Result<(Vec<f64>, Vec<[f64; BENDS]>)> {
 
 /// Runs the command.
 pub fn execute(args: &NonlinearArgs) -> Result<()> {
-    let (system, _truck) =
-        crate::package_cmd::system_of(args.system.clone(), args.boom.as_deref())?;
+    let (system, _truck) = crate::package_cmd::six_section_system_of(
+        args.system.clone(),
+        args.boom.as_deref(),
+        "nonlinear",
+    )?;
     let opened = open_system(&system)?;
     let spec = &opened.spec;
     let overrides = cosim::system::overrides(&opened, &args.param_sets, &args.params)?;

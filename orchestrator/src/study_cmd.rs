@@ -171,7 +171,11 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
             "--samples {samples}: choose between 1 and 100000"
         )));
     }
-    let (system, truck) = crate::package_cmd::system_of(cfg.system.clone(), cfg.boom.as_deref())?;
+    let (system, truck) = crate::package_cmd::six_section_system_of(
+        cfg.system.clone(),
+        cfg.boom.as_deref(),
+        "study",
+    )?;
     let opened = open_system(&system)?;
     let spec = &opened.spec;
     let binding = match &cfg.force_table {

@@ -446,7 +446,11 @@ fn join(values: &[f64]) -> String {
 
 /// Builds the run from the arguments.
 pub fn build(args: &RunArgs) -> Result<Run> {
-    let (system, truck) = crate::package_cmd::system_of(args.system.clone(), args.boom.as_deref())?;
+    let (system, truck) = crate::package_cmd::six_section_system_of(
+        args.system.clone(),
+        args.boom.as_deref(),
+        "envelope",
+    )?;
     let opened = open_system(&system)?;
     let overrides = cosim::system::overrides(&opened, &args.param_sets, &args.params)?;
     let mut cache = FmuCache::default();

@@ -1,0 +1,180 @@
+"""Booms of 3 to 7 sections from one library per platform: the model descriptions for each
+section count are what scripts/section_descriptions.py generates from the six-section ones
+(and are valid FMI 2.0 and 3.0); a truck of N = 3..7 sections packaged by `boomsim package`
+passes fmpy's validation, runs in fmpy, and its first mode seen from outside (a free decay
+after a pulse) is the FMU's own modal figure to 0.5 %; its FMI 2.0 and 3.0 systems give the
+same numbers in `boomsim run`; the shipped illustrative trucks are the derivation their
+comments state; the commands that compute six-section booms only refuse the others by
+name."""
+import csv
+import math
+import subprocess
+import sys
+import tomllib
+import xml.etree.ElementTree as ET
+
+import pytest
+from fmpy import read_model_description, simulate_fmu
+from fmpy.validation import validate_fmu
+
+from conftest import ROOT, Instance, boomsim
+from test_boom_modes import free_decay
+
+SCRIPT = ROOT / "scripts" / "section_descriptions.py"
+PAPER = ROOT / "booms" / "paper-53m.toml"
+ILLUSTRATIVE = {4: ("illustrative-4-section-28m.toml", 28.0), 5: ("illustrative-5-section-42m.toml", 42.0)}
+# the test's own trucks of 3 and 7 sections, by the illustrative rule
+DERIVED = {3: 20.0, 7: 62.0}
+
+
+def test_the_section_descriptions_are_what_the_script_generates():
+    r = subprocess.run([sys.executable, str(SCRIPT), "--check"], capture_output=True, text=True)
+    assert r.returncode == 0, r.stdout + r.stderr
+
+
+@pytest.mark.parametrize("n", [3, 4, 5, 7])
+@pytest.mark.parametrize("name", ["Boom", "PipelineForce"])
+def test_a_section_description_sizes_every_array_for_its_sections(name, n):
+    """Joint and rod arrays N + 1 elements, bend arrays N, modes N; element k keeps the
+    six-section file's value reference (first + k - first index); its own guid; valid in
+    fmpy in both versions."""
+    six = ET.parse(ROOT / "modelDescription" / f"{name}.xml").getroot()
+    path = ROOT / "modelDescription" / "sections" / f"{name}-{n}.xml"
+    mine = ET.parse(path).getroot()
+    assert mine.get("guid") != six.get("guid")
+
+    def arrays(root):
+        out = {}
+        for sv in root.iter("ScalarVariable"):
+            base, _, k = sv.get("name").partition("[")
+            if k:
+                out.setdefault(base, []).append((int(k[:-1]), int(sv.get("valueReference"))))
+        return out
+
+    six_arrays, my_arrays = arrays(six), arrays(mine)
+    assert six_arrays.keys() == my_arrays.keys()
+    for base, elements in six_arrays.items():
+        first, last = elements[0][0], elements[-1][0]
+        want_last = {7: n + 1, 6: n}[last]
+        got = my_arrays[base]
+        assert [k for k, _ in got] == list(range(first, want_last + 1)), base
+        assert all(vr == elements[0][1] + k - first for k, vr in got), base
+    for p in (path, path.parent / "fmi3" / f"{name}-{n}.xml"):
+        read_model_description(str(p), validate=True)
+
+
+def scaled(n, target):
+    """The illustrative rule: the paper's sections 1..n-1 and its tip section 6, scaled by
+    s = target / their reach (lengths x s, masses x s^3, stiffness x s^3, damping x s^4),
+    poses and ranges kept."""
+    sections = tomllib.loads(PAPER.read_text())["section"]
+    chosen = sections[: n - 1] + [sections[-1]]
+    s = target / sum(x["length"] for x in chosen)
+    return [dict(length=x["length"] * s, mass=x["mass"] * s ** 3, stiffness=x["stiffness"] * s ** 3,
+                 damping=x["damping"] * s ** 4, pose=x["pose"], range=x["range"]) for x in chosen]
+
+
+@pytest.mark.parametrize("n", sorted(ILLUSTRATIVE))
+def test_the_illustrative_trucks_are_the_scaled_paper_boom_they_say(n):
+    file, target = ILLUSTRATIVE[n]
+    text = (ROOT / "booms" / file).read_text()
+    assert text.startswith("# ILLUSTRATIVE, NOT A VENDOR'S DATA")
+    boom = tomllib.loads(text)
+    assert "ILLUSTRATIVE, not a vendor's data" in boom["note"]
+    assert boom["section"] == scaled(n, target)
+    assert sum(x["length"] for x in boom["section"]) == pytest.approx(target, rel=1e-12)
+
+
+def boom_text(n, name):
+    lines = [f'name = "{name}"', f'note = "test truck: the illustrative rule for {n} sections"']
+    for x in scaled(n, DERIVED[n]):
+        lines += ["[[section]]"] + [f"{k} = {v!r}" for k, v in x.items()]
+    return "\n".join(lines + ["[line]", "diameter = 0.125", ""])
+
+
+def boom_file(n, folder):
+    if n == 6:
+        return PAPER
+    if n in ILLUSTRATIVE:
+        return ROOT / "booms" / ILLUSTRATIVE[n][0]
+    file = folder / f"derived-{n}.toml"
+    file.write_text(boom_text(n, f"derived-{n}-section"))
+    return file
+
+
+@pytest.fixture(scope="module", params=[3, 4, 5, 6, 7])
+def truck(request, tmp_path_factory):
+    n = request.param
+    folder = tmp_path_factory.mktemp(f"sections-{n}")
+    out = folder / "package"
+    r = boomsim("package", "--boom", boom_file(n, folder), "--out", out)
+    assert r.returncode == 0, r.stderr
+    assert f"({n} sections" in r.stdout, r.stdout
+    return n, out
+
+
+def test_every_fmu_of_the_truck_passes_fmpys_validation(truck):
+    n, out = truck
+    for fmu in ("fmu/Boom.fmu", "fmu/PipelineForce.fmu", "fmu3/Boom.fmu", "fmu3/PipelineForce.fmu"):
+        assert validate_fmu(str(out / fmu)) == [], fmu
+        md = read_model_description(str(out / fmu))
+        names = {v.name for v in md.modelVariables}
+        if md.fmiVersion == "2.0":
+            assert f"F_mid[{n + 1}]" in names and f"F_mid[{n + 2}]" not in names, fmu
+
+
+def calculated(fmu, n):
+    inst = Instance(fmu)
+    try:
+        inst.initialize()
+        return inst.get([f"mode_frequency[{i}]" for i in range(1, n + 1)])
+    finally:
+        inst.close()
+
+
+def test_the_first_mode_seen_from_outside_is_the_fmus_to_half_a_percent(truck):
+    """A pulse at the bend of joint N, free vibration: the fitted first mode against the
+    FMU's mode_frequency[1] (0.5 %); the FMI 3.0 Boom reports the same modes; the modes
+    are credible for the truck's size (the first between 0.1 and 1 Hz, ascending)."""
+    n, out = truck
+    fmu = str(out / "fmu" / "Boom.fmu")
+    f = calculated(fmu, n)
+    assert list(f) == sorted(f) and 0.1 < f[0] < 1.0, f
+    assert 2.0 * f[0] < f[1], f
+    f_measured, zeta, rms, c = free_decay(fmu, {}, (20.0, 180.0), joint=n, cutoff=math.sqrt(f[0] * f[1]))
+    print(f"N = {n}: first mode {f_measured:.6f} Hz from the free decay, {f[0]:.6f} Hz the FMU's "
+          f"(difference {abs(f_measured / f[0] - 1):.2e}), damping ratio {zeta:.4f}, fit rms {rms:.2e}")
+    assert rms < 0.01
+    assert abs(f_measured - f[0]) <= 0.005 * f[0], (f_measured, f[0])
+    fmi3 = simulate_fmu(str(out / "fmu3" / "Boom.fmu"), stop_time=0.02, output=["mode_frequency"])
+    assert list(fmi3["mode_frequency"][0]) == list(f)
+
+
+def rows(path):
+    with open(path, newline="") as f:
+        return list(csv.reader(f))
+
+
+def test_the_trucks_fmi2_and_fmi3_systems_run_alike(truck, tmp_path):
+    """`boomsim run` on both systems: the same numbers column by column (the FMI 3.0 arrays'
+    columns count elements from 1)."""
+    n, out = truck
+    results = []
+    for ssp in ("boom-pumping.ssp", "boom-pumping-fmi3.ssp"):
+        csv_path = tmp_path / f"{ssp}.csv"
+        r = boomsim("run", out / "systems" / ssp, "--stop-time", 5, "--out", csv_path)
+        assert r.returncode == 0, r.stderr
+        results.append(rows(csv_path))
+    two, three = results
+    assert f"boom.theta_upper[{n + 1}]" in two[0] and f"boom.theta_upper[{n + 2}]" not in two[0]
+    assert len(two[0]) == len(three[0]) and two[1:] == three[1:]
+
+
+@pytest.mark.parametrize("command", ["study", "envelope"])
+def test_six_section_commands_refuse_another_count_by_name(command, tmp_path):
+    file = ROOT / "booms" / ILLUSTRATIVE[4][0]
+    r = boomsim(command, "--boom", file, "--out", tmp_path / "out")
+    assert r.returncode != 0
+    assert f"{file.relative_to(ROOT)}" in r.stderr or str(file) in r.stderr, r.stderr
+    assert f"a boom of 4 sections: `boomsim {command}` computes booms of 6 sections" in r.stderr, r.stderr
+    assert not (tmp_path / "out").exists()
