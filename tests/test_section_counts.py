@@ -3,7 +3,8 @@ section count are what scripts/section_descriptions.py generates from the six-se
 (and are valid FMI 2.0 and 3.0); a truck of N = 3..7 sections packaged by `boomsim package`
 passes fmpy's validation, runs in fmpy, and its first mode seen from outside (a free decay
 after a pulse) is the FMU's own modal figure to 0.5 %; its FMI 2.0 and 3.0 systems give the
-same numbers in `boomsim run`; the shipped illustrative trucks are the derivation their
+same numbers in `boomsim run`; an FMU state restores its run; its documentation says its
+tables are the six-section boom's; the shipped illustrative trucks are the derivation their
 comments state; the commands that compute six-section booms only refuse the others by
 name."""
 import csv
@@ -12,6 +13,7 @@ import subprocess
 import sys
 import tomllib
 import xml.etree.ElementTree as ET
+import zipfile
 
 import pytest
 from fmpy import read_model_description, simulate_fmu
@@ -121,6 +123,12 @@ def test_every_fmu_of_the_truck_passes_fmpys_validation(truck):
         names = {v.name for v in md.modelVariables}
         if md.fmiVersion == "2.0":
             assert f"F_mid[{n + 1}]" in names and f"F_mid[{n + 2}]" not in names, fmu
+        page = zipfile.ZipFile(out / fmu).read("documentation/index.html").decode()
+        if n != 6:
+            # the shipped page's tables are the six-section boom's, and it says so first
+            assert f"({n} sections) from " in page.split("<h1>")[0], fmu
+        else:
+            assert "Packaged by" not in page, "the paper's boom packages the shipped FMUs"
 
 
 def calculated(fmu, n):
@@ -178,3 +186,34 @@ def test_six_section_commands_refuse_another_count_by_name(command, tmp_path):
     assert f"{file.relative_to(ROOT)}" in r.stderr or str(file) in r.stderr, r.stderr
     assert f"a boom of 4 sections: `boomsim {command}` computes booms of 6 sections" in r.stderr, r.stderr
     assert not (tmp_path / "out").exists()
+
+
+def test_an_fmu_state_of_the_truck_restores_its_run(truck):
+    """fmi2GetFMUstate after 1 s with a load held, two more seconds; back to the state, the
+    same two seconds: the same outputs to the bit (the run of N sections is copied whole)."""
+    n, out = truck
+    inst = Instance(str(out / "fmu" / "Boom.fmu"))
+    try:
+        inst.initialize({f"F_mid[{j}]": 1000.0 * j for j in range(2, n + 2)} | {f"F_rad[{n + 1}]": 500.0})
+        names = [f"theta_upper[{n + 1}]", "tip_lower", "tip_upper", f"offset_mid[{n}]"]
+        t = 0.0
+        for _ in range(100):
+            inst.slave.doStep(t, 0.01)
+            t += 0.01
+        state = inst.slave.getFMUstate()
+
+        def two_seconds(t):
+            seen = []
+            for _ in range(200):
+                inst.slave.doStep(t, 0.01)
+                t += 0.01
+                seen.append(inst.get(names))
+            return seen
+
+        first = two_seconds(t)
+        inst.slave.setFMUstate(state)
+        assert two_seconds(t) == first
+        assert first[0] != first[-1] and first[-1][1] < first[-1][2], "the boom moves, inside its bounds"
+        inst.slave.freeFMUstate(state)
+    finally:
+        inst.close()

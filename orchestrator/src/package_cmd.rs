@@ -222,6 +222,7 @@ fn rewrite_fmu(
     let count = changes.len();
     let file = format!("resources/{}", packaged::FILE);
     let mut out: Vec<Entry> = entries.into_iter().filter(|e| e.name != file).collect();
+    annotate_documentation(&mut out, boom, fmi3);
     if changes.is_empty() {
         // the description of another section count as it is: its own guid, no file
         set_description(&mut out, &xml);
@@ -285,6 +286,30 @@ fn resized_connections(ssd: &str, sections: usize) -> String {
         }
     }
     out
+}
+
+/// The shipped `documentation/index.html` of the archive's `entries` with a notice first:
+/// its tables are the shipped six-section boom's, this FMU's variables and start values are
+/// its model description's (the page is not regenerated: no compiler, no Python).
+fn annotate_documentation(entries: &mut [Entry], boom: &BoomFile, fmi3: bool) {
+    let notice = format!(
+        "<p><strong>Packaged by <code>boomsim package</code> for boom {} ({} sections) from {}.</strong> This FMU's variables and start values are those of its <code>modelDescription.xml</code>{}; the tables and defaults on this page are the shipped six-section boom's.</p>\n",
+        crate::html::escape(&format!("{:?}", boom.name)),
+        boom.sections.len(),
+        // the file's name, not its path: the same page from every platform's boomsim
+        crate::html::escape(&boom.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned())),
+        if fmi3 { "" } else { " and resources/start-values.txt" }
+    );
+    for e in entries
+        .iter_mut()
+        .filter(|e| e.name == "documentation/index.html")
+    {
+        let page = String::from_utf8_lossy(&e.bytes).into_owned();
+        if let Some(at) = page.find("<body>") {
+            let at = at + "<body>".len();
+            e.bytes = format!("{}\n{notice}{}", &page[..at], &page[at..]).into_bytes();
+        }
+    }
 }
 
 /// `xml` as the `modelDescription.xml` of the archive's `entries`.
