@@ -217,3 +217,35 @@ def test_an_fmu_state_of_the_truck_restores_its_run(truck):
         inst.slave.freeFMUstate(state)
     finally:
         inst.close()
+
+
+def test_every_admissible_sample_lies_inside_the_trucks_bounds(truck, tmp_path):
+    """The bound's claim through the packaged system, for N sections: runs of 30 s with
+    five admissible samples of the force process (pf.sample_seed 1..5), each recording the
+    bounds and its sample; at every communication point every rotation, end offset and the
+    tip's sample lies within [lower, upper]; the bounds are not trivial (the tip's widest
+    half-width above 1 cm) and physical (below 3 % of the reach); the linear model stays
+    valid."""
+    n, out = truck
+    reach = sum(x["length"] for x in tomllib.loads((out / "boom.toml").read_text())["section"])
+    quantities = [f"{q}[{k}]" for q in ("theta", "offset") for k in range(1, n + 2)] + ["tip"]
+    widest = 0.0
+    for seed in range(1, 6):
+        path = tmp_path / f"seed-{seed}.csv"
+        r = boomsim("run", out / "systems" / "boom-pumping.ssp", "--stop-time", 30,
+                    "--param", f"pf.sample_seed={seed}", "--out", path)
+        assert r.returncode == 0, r.stderr
+        table = rows(path)
+        head, values = table[0], [[float(x) for x in row] for row in table[1:]]
+        at = {name: i for i, name in enumerate(head)}
+        assert {float(row[at["boom.valid"]]) for row in values} == {1.0}
+        for q in quantities:
+            base, _, k = q.partition("[")
+            name = (lambda kind: f"boom.{base}_{kind}" + (f"[{k}" if k else ""))
+            lo, hi, x = at[name("lower")], at[name("upper")], at[name("sample")]
+            outside = [row[0] for row in values if not row[lo] <= row[x] <= row[hi]]
+            assert not outside, f"N = {n}, seed {seed}: {q} leaves its bounds at t = {outside[:3]} s"
+        tip = max(0.5 * (row[at["boom.tip_upper"]] - row[at["boom.tip_lower"]]) for row in values)
+        widest = max(widest, tip)
+    print(f"N = {n}: the tip's widest half-width over 30 s from rest {widest:.4f} m (reach {reach:.3f} m)")
+    assert 0.01 < widest < 0.03 * reach, widest
