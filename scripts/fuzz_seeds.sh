@@ -11,7 +11,7 @@ set -euo pipefail
 ROOT="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 cd "$ROOT"
 C=fuzz/corpus
-mkdir -p $C/{model_description,ssd,ssv,force_table,study_toml,dem_parse,fmu_archive,binary_check,fmi_boom,fmi_pipeline_force,fmi3_boom,fmi3_pipeline_force}
+mkdir -p $C/{model_description,ssd,ssv,force_table,study_toml,dem_parse,fmu_archive,binary_check,fmi_boom,fmi_pipeline_force,fmi3_boom,fmi3_pipeline_force,fmi_boom_sections,fmi3_boom_sections}
 
 cp modelDescription/Boom.xml $C/model_description/seed-Boom.xml
 cp modelDescription/PipelineForce.xml $C/model_description/seed-PipelineForce.xml

@@ -122,10 +122,12 @@ def input_signals(columns):
 
 
 def chain_matrix(x):
-    """The boom's 6×6 chain matrix of joint coefficients x[1..6] (x[0], joint 1, unused):
-    joint i+2 couples the absolute rotations θ_{i+1} (or the turret) and θ_{i+2}."""
-    K = np.zeros((6, 6))
-    for n in range(6):
+    """The boom's N×N chain matrix of joint coefficients x[1..N] (x[0], joint 1, unused; N = 6
+    for the shipped boom): joint i+2 couples the absolute rotations θ_{i+1} (or the turret)
+    and θ_{i+2}."""
+    size = len(x) - 1
+    K = np.zeros((size, size))
+    for n in range(size):
         K[n, n] += x[n + 1]
         if n > 0:
             K[n - 1, n - 1] += x[n + 1]

@@ -2,19 +2,23 @@
 //! force table, beside its linearisation, for the Boom and PipelineForce parameters of a
 //! system (the same settings a co-simulation would give the two FMUs).
 //!
-//! The table is the PipelineForce format with one run: `time,F2..F7` (N), the magnitude at
-//! joint j held from its row's time to the next. The directions are those the PipelineForce
+//! The table is the PipelineForce format with one run: `time,F2..F{N+1}` (N) for a boom of N
+//! sections (3 to 7; the shipped six: `F2..F7`), the magnitude at joint j held from its
+//! row's time to the next. The directions are those the PipelineForce
 //! model applies at the Boom's pose (force_model 0: the section axes; 1: the elbows'
 //! bisectors), and they turn with the sections in the nonlinear chain. The output CSV has,
-//! at every row time, θ of rods 2..7 (deg) and the tip's vertical displacement (m) of the
+//! at every row time, θ of rods 2..N+1 (deg) and the tip's vertical displacement (m) of the
 //! nonlinear chain and of its linearisation (the same Runge–Kutta integrator), written
 //! atomically.
 
 use crate::error::{Error, Result};
+use boom_model::kinematics::Chain;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
-use boom_model::BENDS;
+use boom_model::params::BoomParams;
 use cosim::fmu_cache::FmuCache;
 use cosim::system::open_system;
+use pipeline_force_model::forces::bend_forces_of;
+use pipeline_force_model::params::PipelineParams;
 use pipeline_force_model::table::ForceTable;
 use std::path::{Path, PathBuf};
 
@@ -26,7 +30,7 @@ pub struct NonlinearArgs {
     /// A boom file (docs/boom-file.md): that truck's packaged system instead of SYSTEM.
     #[arg(long)]
     pub boom: Option<PathBuf>,
-    /// The force table (PipelineForce format, one run: time,F2..F7 in N).
+    /// The force table (PipelineForce format, one run: time,F2..F{N+1} in N for N sections).
     #[arg(long)]
     pub force_table: PathBuf,
     /// Parameter setting component.variable=value (repeatable).
@@ -43,10 +47,10 @@ pub struct NonlinearArgs {
     pub out: PathBuf,
 }
 
-/// Reads a one-run force table (the PipelineForce format, read by its own parser): times
-/// (s) and magnitudes F2..F7 (N).
-pub fn read_table(path: &Path) -> Result<(Vec<f64>, Vec<[f64; BENDS]>)> {
-    let table = ForceTable::load(path, 0.0, false).map_err(Error::Input)?;
+/// Reads a one-run force table of a boom of `N` sections (the PipelineForce format, read by
+/// its own parser): times (s) and magnitudes F2..F{N+1} (N).
+pub fn read_table<const N: usize>(path: &Path) -> Result<(Vec<f64>, Vec<[f64; N]>)> {
+    let table = ForceTable::<N>::load_of(path, 0.0, false).map_err(Error::Input)?;
     if table.runs() != 1 {
         return Err(Error::Input(format!(
             "{}: {} runs: the nonlinear chain takes one force history",
@@ -64,26 +68,20 @@ pub fn read_table(path: &Path) -> Result<(Vec<f64>, Vec<[f64; BENDS]>)> {
     Ok((times.to_vec(), forces.to_vec()))
 }
 
-/// Runs the command.
-pub fn execute(args: &NonlinearArgs) -> Result<()> {
-    let (system, _truck) = crate::package_cmd::six_section_system_of(
-        args.system.clone(),
-        args.boom.as_deref(),
-        "nonlinear",
-    )?;
-    let opened = open_system(&system)?;
-    let spec = &opened.spec;
-    let overrides = cosim::system::overrides(&opened, &args.param_sets, &args.params)?;
-    let mut cache = FmuCache::default();
-    cache.preload(spec)?;
-    let boom = crate::worst_case::boom_params(spec, &cache, &overrides)?;
-    let pf = crate::worst_case::pf_params(spec, &cache, &overrides)?;
-    let chain = NonlinearChain::new(&boom).map_err(Error::Model)?;
-    let (times, magnitudes) = read_table(&args.force_table)?;
-    let elevation =
-        boom_model::kinematics::Chain::new(&boom.length, &boom.pose).section_angles_of_six();
-    let directions =
-        pipeline_force_model::forces::bend_forces(&pf, None, &elevation, times[0]).direction;
+/// The CSV's headers and rows: θ of rods 2..N+1 (deg) and the tip (m), nonlinear then
+/// linearised.
+type Compared = (Vec<String>, Vec<(f64, Vec<f64>)>);
+
+/// The nonlinear chain and its linearisation of a boom of `N` sections under the table.
+fn compare<const N: usize>(
+    boom: &BoomParams,
+    pf: &PipelineParams,
+    args: &NonlinearArgs,
+) -> Result<Compared> {
+    let chain = NonlinearChain::<N>::of_sections(boom).map_err(Error::Model)?;
+    let (times, magnitudes) = read_table::<N>(&args.force_table)?;
+    let elevation = Chain::<N>::of_sections(&boom.length, &boom.pose).section_angles();
+    let directions = bend_forces_of::<N>(pf, None, &elevation, times[0]).direction;
     let history = ForceHistory {
         times: times.clone(),
         magnitudes,
@@ -95,11 +93,15 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     let lin = chain
         .simulate(&history, Dynamics::Linearised, args.max_step)
         .map_err(Error::Model)?;
-    let mut headers: Vec<String> = (2..=7).map(|i| format!("theta_nonlinear[{i}]")).collect();
-    headers.extend((2..=7).map(|i| format!("theta_linear[{i}]")));
+    let rods = 2..=N + 1;
+    let mut headers: Vec<String> = rods
+        .clone()
+        .map(|i| format!("theta_nonlinear[{i}]"))
+        .collect();
+    headers.extend(rods.map(|i| format!("theta_linear[{i}]")));
     headers.push("tip_nonlinear".into());
     headers.push("tip_linear".into());
-    let rows: Vec<(f64, Vec<f64>)> = times
+    let rows = times
         .iter()
         .zip(nl.iter().zip(&lin))
         .map(|(t, (a, b))| {
@@ -110,6 +112,32 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
             (*t, r)
         })
         .collect();
+    Ok((headers, rows))
+}
+
+/// Runs the command.
+pub fn execute(args: &NonlinearArgs) -> Result<()> {
+    let (system, _truck) =
+        crate::package_cmd::system_of(args.system.clone(), args.boom.as_deref())?;
+    let opened = open_system(&system)?;
+    let spec = &opened.spec;
+    let overrides = cosim::system::overrides(&opened, &args.param_sets, &args.params)?;
+    let mut cache = FmuCache::default();
+    cache.preload(spec)?;
+    let boom = crate::worst_case::boom_params(spec, &cache, &overrides)?;
+    let pf = crate::worst_case::pf_params(spec, &cache, &overrides)?;
+    let (headers, rows) = match boom.sections() {
+        3 => compare::<3>(&boom, &pf, args)?,
+        4 => compare::<4>(&boom, &pf, args)?,
+        5 => compare::<5>(&boom, &pf, args)?,
+        6 => compare::<6>(&boom, &pf, args)?,
+        7 => compare::<7>(&boom, &pf, args)?,
+        n => {
+            return Err(Error::Model(format!(
+                "a boom of {n} sections: the chain takes 3 to 7"
+            )))
+        }
+    };
     Ok(cosim::output::write_atomically(
         &args.out,
         cosim::output::csv(&headers, &rows).as_bytes(),

@@ -615,8 +615,7 @@ pub fn system_of(system: Option<PathBuf>, boom: Option<&Path>) -> Result<(PathBu
 }
 
 /// [`system_of`] for a command that computes booms of the shipped FMUs' six sections only
-/// (the study, the envelope, the nonlinear check: their tables, figures and checks are per
-/// joint 2..7): a truck or an `.ssp` system whose Boom has another number of sections is
+/// (the study and the envelope: their tables, figures and checks are per joint 2..7): a truck or an `.ssp` system whose Boom has another number of sections is
 /// refused, naming the file, the count and what does run it.
 pub fn six_section_system_of(
     system: Option<PathBuf>,
@@ -632,7 +631,7 @@ pub fn six_section_system_of(
         Some(n) if n != SHIPPED_SECTIONS => Err(file_error(
             truck.as_ref().map_or(&path, |t| &t.boom.path),
             format!(
-                "a boom of {n} sections: `boomsim {command}` computes booms of {SHIPPED_SECTIONS} sections so far (its tables, figures and checks are per joint 2..7); the packaged FMUs run booms of 3 to 7 sections in `boomsim run` and in any FMI tool"
+                "a boom of {n} sections: `boomsim {command}` computes booms of {SHIPPED_SECTIONS} sections so far (its tables, figures and checks are per joint 2..7); the packaged FMUs run booms of 3 to 7 sections in `boomsim run`, `boomsim nonlinear` and any FMI tool"
             ),
         )),
         _ => Ok((path, truck)),
