@@ -547,7 +547,7 @@ pub struct PipeArgs {
     /// (None: the PipelineForce defaults, [`pipe::boom_section_lengths`]); set by a caller
     /// that knows the truck (boomsim's `dem pipe --boom`).
     #[arg(skip)]
-    pub section_lengths: Option<[f64; 6]>,
+    pub section_lengths: Option<Vec<f64>>,
 }
 
 /// Mean velocity of the PipelineForce FMU's mean flow (60 m³/h) in DN125 (m/s).
@@ -609,13 +609,19 @@ impl PipeArgs {
         Ok(case)
     }
 
-    fn pose(&self) -> Result<[f64; 7]> {
+    fn pose(&self) -> Result<Vec<f64>> {
         if self.pose.is_empty() {
             return Ok(pipe::default_pose());
         }
-        self.pose.clone().try_into().map_err(|p: Vec<f64>| {
-            Error::Input(format!("--pose: 7 joint angles expected, got {}", p.len()))
-        })
+        // one joint angle per rod: the turret's and each section's
+        let joints = self.section_lengths.as_ref().map_or(7, |l| l.len() + 1);
+        if self.pose.len() != joints {
+            return Err(Error::Input(format!(
+                "--pose: {joints} joint angles expected, got {}",
+                self.pose.len()
+            )));
+        }
+        Ok(self.pose.clone())
     }
 }
 
@@ -714,12 +720,13 @@ fn mean_ratio(r: impl Iterator<Item = Option<f64>>) -> Option<f64> {
 fn write_pipe_results(
     args: &PipeArgs,
     case: &PipeCase,
-    pose: &[f64; 7],
+    pose: &[f64],
     runs: &[(u64, PipeRun)],
 ) -> Result<PipeOutcome> {
     let out = &args.common.out;
     let lengths = args
         .section_lengths
+        .clone()
         .unwrap_or_else(pipe::boom_section_lengths);
     let a = PipeAnalysis::of(case, runs, lengths)?;
     let table = write_force_table(args, case, runs, &a)?;
@@ -750,8 +757,8 @@ struct PipeAnalysis {
     ratio_rms: Option<f64>,
     /// The DEM section's extent along its axis (m).
     l_dem: f64,
-    /// The boom's section lengths l_2..7 (m).
-    lengths: [f64; 6],
+    /// The boom's section lengths l_2..l_{N+1} (m; six for the shipped boom).
+    lengths: Vec<f64>,
     axis: [f64; 2],
     /// The output interval (s).
     dt: f64,
@@ -764,7 +771,7 @@ struct PipeAnalysis {
 
 impl PipeAnalysis {
     /// The analysis of `runs` of `case`.
-    fn of(case: &PipeCase, runs: &[(u64, PipeRun)], lengths: [f64; 6]) -> Result<PipeAnalysis> {
+    fn of(case: &PipeCase, runs: &[(u64, PipeRun)], lengths: Vec<f64>) -> Result<PipeAnalysis> {
         let bisectors: Vec<[Vec<f64>; 2]> = runs
             .iter()
             .map(|(_, r)| {
@@ -834,7 +841,7 @@ fn write_force_table(
     let out = &args.common.out;
     let sections = &a.sections;
     let l_dem = a.l_dem;
-    let lengths = a.lengths;
+    let lengths = &a.lengths;
     let axis = a.axis;
     let dt = a.dt;
     let identified = &a.identified;
@@ -850,8 +857,9 @@ fn write_force_table(
             case.v_mean
         ),
         format!(
-            "mapping: F_j = (DEM section resultant along its axis) less its run mean, times l_j / l_DEM; section bend1 + middle + bend2 (meshes + weight of the concrete in them - the drive on its particles), axis (cos a, sin a) = ({:.4}, {:.4}), l_DEM = {l_dem} m (extent along the axis), l_2..7 = {:?} m (PipelineForce defaults)",
-            axis[0], axis[1], lengths
+            "mapping: F_j = (DEM section resultant along its axis) less its run mean, times l_j / l_DEM; section bend1 + middle + bend2 (meshes + weight of the concrete in them - the drive on its particles), axis (cos a, sin a) = ({:.4}, {:.4}), l_DEM = {l_dem} m (extent along the axis), l_2..{} = {:?} m ({})",
+            axis[0], axis[1], lengths.len() + 1, lengths,
+            if args.section_lengths.is_some() { "the boom's" } else { "PipelineForce defaults" }
         ),
         "meaning: the net load of the concrete in section j's pipe along its axis at the pin of joint j (PipelineForce force_model 0, directions from the section angles: any pose)".into(),
         "force_model = 0".into(),
@@ -867,7 +875,7 @@ fn write_force_table(
         table_rows.push(pipe::TableRun {
             id: *seed,
             time: pump_clock(case, dt, r),
-            force: pipe::map_section_to_boom(&s.fluctuation, l_dem, &lengths)?,
+            force: pipe::map_section_to_boom(&s.fluctuation, l_dem, lengths)?,
         });
     }
     let table = out.join("force_table.csv");
@@ -1127,13 +1135,13 @@ fn identified_process(
 fn use_md(
     out: &Path,
     case: &PipeCase,
-    turns: &[f64; 6],
+    turns: &[f64],
     table: &Path,
     a: &PipeAnalysis,
 ) -> Result<String> {
     let bisectors = &a.bisectors;
     let l_dem = a.l_dem;
-    let lengths = a.lengths;
+    let lengths = &a.lengths;
     let periodic = a.periodic;
     let mut report = String::new();
     let table_abs = std::fs::canonicalize(table).map_err(|e| file_error(table, e.to_string()))?;
@@ -1149,14 +1157,16 @@ fn use_md(
         )
         .as_bytes(),
     )?;
-    let elbow: Vec<[f64; 6]> = bisectors
+    let elbow: Vec<Vec<f64>> = bisectors
         .iter()
         .flat_map(|b| pipe::map_to_boom(b, case.pipe.angle, turns))
         .collect();
-    let elbow_mean: [f64; 6] =
-        std::array::from_fn(|j| pipe::mean(&elbow.iter().map(|f| f[j]).collect::<Vec<_>>()));
+    let elbow_mean: Vec<f64> = (0..turns.len())
+        .map(|j| pipe::mean(&elbow.iter().map(|f| f[j]).collect::<Vec<_>>()))
+        .collect();
+    let last = turns.len() + 1;
     report.push_str(&format!(
-        "## Use\n\n`boomsim study --force-table {}` runs the bounds and the Monte Carlo with this excitation (binds pf.force_table, pf.table_periodic, pf.force_model = 0 and corr_time of both components). In an SSP: bind `pf_table.ssv` to the PipelineForce component and `process.ssv` to both.\n\nMapping to the boom's sections 2–7: F_j = (section fluctuation) × l_j / l_DEM with l_j = {:?} m and l_DEM = {l_dem:.4} m, applied by the FMU along section j's axis at the pin of joint j (force_model 0); the table does not depend on the pose.\n\nBend forces (information, `bend_forces.csv`; the previous mapping's table): the DEM bend force less the weight of the concrete in it, on its bisector, scaled to the boom's bends at the pose (turns at joints 2–7: {:?}°) by sin(|φ_j|/2)/sin(α/2), has the means {} N — elbow loads of the kind force_model 1 describes (what a clamp takes), not a net load on a section.\n",
+        "## Use\n\n`boomsim study --force-table {}` runs the bounds and the Monte Carlo with this excitation (binds pf.force_table, pf.table_periodic, pf.force_model = 0 and corr_time of both components). In an SSP: bind `pf_table.ssv` to the PipelineForce component and `process.ssv` to both.\n\nMapping to the boom's sections 2–{last}: F_j = (section fluctuation) × l_j / l_DEM with l_j = {:?} m and l_DEM = {l_dem:.4} m, applied by the FMU along section j's axis at the pin of joint j (force_model 0); the table does not depend on the pose.\n\nBend forces (information, `bend_forces.csv`; the previous mapping's table): the DEM bend force less the weight of the concrete in it, on its bisector, scaled to the boom's bends at the pose (turns at joints 2–{last}: {:?}°) by sin(|φ_j|/2)/sin(α/2), has the means {} N — elbow loads of the kind force_model 1 describes (what a clamp takes), not a net load on a section.\n",
         table.display(),
         lengths,
         turns,

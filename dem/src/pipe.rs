@@ -76,27 +76,30 @@ pub const MAX_LOST_FRACTION: f64 = 0.01;
 
 /// The D-H joint angles of the Boom FMU's default pose (deg): the start values of its
 /// modelDescription (the single source of truth), as the Boom's model library reads them.
-pub fn default_pose() -> [f64; 7] {
+pub fn default_pose() -> Vec<f64> {
     use model_params::Parameters;
     let starts = model_params::Starts(boom_model::starts::STARTS);
-    std::array::from_fn(|i| {
-        starts
-            .real(&format!("pose[{}]", i + 1))
-            .expect("Boom.xml gives every pose start value")
-    })
+    (1..=7)
+        .map(|i| {
+            starts
+                .real(&format!("pose[{i}]"))
+                .expect("Boom.xml gives every pose start value")
+        })
+        .collect()
 }
 
-/// Turn angles (deg, counter-clockwise positive) of the boom's six bends (joints 2–7) for
-/// D-H joint angles `pose` (deg): section elevations ψ_1 = 90° (the vertical turret),
-/// ψ_i = Σ_{j=2..i} pose_j, and the bend of joint j turns from ψ_{j−1} to ψ_j.
-pub fn boom_turns(pose: &[f64; 7]) -> [f64; 6] {
-    let mut elevation = [90.0; 7];
+/// Turn angles (deg, counter-clockwise positive) of the boom's bends (joints 2..N+1: six
+/// for the shipped boom) for D-H joint angles `pose` (deg, N + 1 of them): section
+/// elevations ψ_1 = 90° (the vertical turret), ψ_i = Σ_{j=2..i} pose_j, and the bend of
+/// joint j turns from ψ_{j−1} to ψ_j.
+pub fn boom_turns(pose: &[f64]) -> Vec<f64> {
+    let mut elevation = vec![90.0; pose.len()];
     let mut psi = 0.0;
-    for i in 1..7 {
+    for i in 1..pose.len() {
         psi += pose[i];
         elevation[i] = psi;
     }
-    std::array::from_fn(|b| elevation[b + 1] - elevation[b])
+    elevation.windows(2).map(|w| w[1] - w[0]).collect()
 }
 
 /// One pipe case.
@@ -519,11 +522,10 @@ pub fn section_volume(pipe: &ZBend) -> f64 {
 
 /// The lengths l_2..l_7 (m) of the boom sections' pipes: the PipelineForce defaults
 /// (11.85, 9.25, 9, 11.635, 7.31, 4.25 m).
-pub fn boom_section_lengths() -> [f64; 6] {
-    let lengths = pipeline_force_model::params::PipelineParams::defaults()
+pub fn boom_section_lengths() -> Vec<f64> {
+    pipeline_force_model::params::PipelineParams::defaults()
         .pipe
-        .length;
-    std::array::from_fn(|j| lengths[j])
+        .length
 }
 
 /// The DEM section's load histories (module doc), one value per output interval; forces
@@ -658,14 +660,14 @@ pub fn correlation(a: &[f64], b: &[f64]) -> Option<f64> {
 }
 
 /// The boom table from the DEM section's fluctuation (N, along the section axis): F_j =
-/// fluctuation × l_j / l_DEM for the boom sections' pipe lengths `lengths` (m) and the DEM
-/// section's `dem_length` (m, [`section_length`]); module doc. Refuses a non-positive or
-/// non-finite `dem_length`.
+/// fluctuation × l_j / l_DEM for the boom sections' pipe lengths `lengths` (m, one per
+/// bend: six for the shipped boom) and the DEM section's `dem_length` (m,
+/// [`section_length`]); module doc. Refuses a non-positive or non-finite `dem_length`.
 pub fn map_section_to_boom(
     fluctuation: &[f64],
     dem_length: f64,
-    lengths: &[f64; 6],
-) -> Result<Vec<[f64; 6]>> {
+    lengths: &[f64],
+) -> Result<Vec<Vec<f64>>> {
     if !(dem_length > 0.0 && dem_length.is_finite()) {
         return Err(Error::Input(format!(
             "DEM section length l_DEM = {dem_length} m: must be > 0"
@@ -673,24 +675,27 @@ pub fn map_section_to_boom(
     }
     Ok(fluctuation
         .iter()
-        .map(|f| std::array::from_fn(|j| f * lengths[j] / dem_length))
+        .map(|f| lengths.iter().map(|l| f * l / dem_length).collect())
         .collect())
 }
 
-/// Maps the DEM bend histories (along their bisectors) to the boom's six bends with the
-/// turn angles `turns` (deg), the elbow loads of the previous (bend) mapping, kept as
-/// information: boom bend j takes the DEM bend turning the same way (bend 1 for φ_j ≥ 0),
-/// scaled by sin(|φ_j|/2)/sin(α/2).
-pub fn map_to_boom(bisector: &[Vec<f64>; 2], alpha: f64, turns: &[f64; 6]) -> Vec<[f64; 6]> {
-    let scale: [(usize, f64); 6] = std::array::from_fn(|j| {
-        let k = if turns[j] >= 0.0 { 0 } else { 1 };
-        (
-            k,
-            (turns[j].abs().to_radians() / 2.0).sin() / (alpha / 2.0).sin(),
-        )
-    });
+/// Maps the DEM bend histories (along their bisectors) to the boom's bends with the turn
+/// angles `turns` (deg, one per bend), the elbow loads of the previous (bend) mapping, kept
+/// as information: boom bend j takes the DEM bend turning the same way (bend 1 for
+/// φ_j ≥ 0), scaled by sin(|φ_j|/2)/sin(α/2).
+pub fn map_to_boom(bisector: &[Vec<f64>; 2], alpha: f64, turns: &[f64]) -> Vec<Vec<f64>> {
+    let scale: Vec<(usize, f64)> = turns
+        .iter()
+        .map(|turn| {
+            let k = if *turn >= 0.0 { 0 } else { 1 };
+            (
+                k,
+                (turn.abs().to_radians() / 2.0).sin() / (alpha / 2.0).sin(),
+            )
+        })
+        .collect();
     (0..bisector[0].len())
-        .map(|i| std::array::from_fn(|j| bisector[scale[j].0][i] * scale[j].1))
+        .map(|i| scale.iter().map(|(k, x)| bisector[*k][i] * x).collect())
         .collect()
 }
 
@@ -873,11 +878,12 @@ pub struct TableRun {
     pub id: u64,
     /// Times (s).
     pub time: Vec<f64>,
-    /// F2 … F7 (N).
-    pub force: Vec<[f64; 6]>,
+    /// F2 … F{N+1} (N), one per bend (F2 … F7 for the shipped boom).
+    pub force: Vec<Vec<f64>>,
 }
 
-/// The force table in the PipelineForce format: `run,time,F2..F7` (N), preceded by
+/// The force table in the PipelineForce format: `run,time,F2..F{N+1}` (N; F2..F7 for the
+/// shipped boom, N the runs' number of bends), preceded by
 /// comment lines (`#`) with the provenance and the identified parameters as
 /// `# key = value` lines that `boomsim study --force-table` binds. With `period` (s) each
 /// run ends with its first row repeated one period later, so a periodic table (whose
@@ -887,15 +893,18 @@ pub fn force_table_csv(comments: &[String], runs: &[TableRun], period: Option<f6
     for c in comments {
         s.push_str(&format!("# {c}\n"));
     }
-    s.push_str("run,time,F2,F3,F4,F5,F6,F7\n");
+    let bends = runs
+        .first()
+        .and_then(|r| r.force.first())
+        .map_or(6, Vec::len);
+    s.push_str("run,time");
+    for j in 2..bends + 2 {
+        s.push_str(&format!(",F{j}"));
+    }
+    s.push('\n');
     for TableRun { id, time, force } in runs {
-        let closing = period.map(|p| (time[0] + p, force[0]));
-        for (t, f) in time
-            .iter()
-            .copied()
-            .zip(force.iter().copied())
-            .chain(closing)
-        {
+        let closing = period.map(|p| (time[0] + p, &force[0]));
+        for (t, f) in time.iter().copied().zip(force).chain(closing) {
             s.push_str(&format!("{id},{t:?}"));
             for x in f {
                 s.push_str(&format!(",{x:?}"));
@@ -1039,6 +1048,7 @@ mod tests {
     }
 
     fn run(id: u64, time: Vec<f64>, force: Vec<[f64; 6]>) -> TableRun {
+        let force = force.into_iter().map(Vec::from).collect();
         TableRun { id, time, force }
     }
 
@@ -1103,6 +1113,41 @@ mod tests {
         }
     }
 
+    #[test]
+    fn a_table_of_another_boom_has_its_own_bends_and_reads_as_one() {
+        let lengths = [10.0, 8.0, 7.5, 4.0];
+        let force = map_section_to_boom(&[100.0, -50.0], 2.0, &lengths).unwrap();
+        assert_eq!(
+            force,
+            [
+                vec![500.0, 400.0, 375.0, 200.0],
+                vec![-250.0, -200.0, -187.5, -100.0]
+            ]
+        );
+        let text = force_table_csv(
+            &[],
+            &[TableRun {
+                id: 1,
+                time: vec![0.0, 0.1],
+                force,
+            }],
+            None,
+        );
+        assert!(
+            text.starts_with("run,time,F2,F3,F4,F5\n1,0.0,500.0,400.0,375.0,200.0\n"),
+            "{text}"
+        );
+        let table =
+            pipeline_force_model::table::ForceTable::<4>::parse_of(&text, "t", 0.0, false).unwrap();
+        assert_eq!(table.run(0).1[1], [-250.0, -200.0, -187.5, -100.0]);
+        assert!(
+            pipeline_force_model::table::ForceTable::<6>::parse_of(&text, "t", 0.0, false).is_err()
+        );
+        assert_eq!(
+            boom_turns(&[0.0, 50.0, -30.0, -30.0, -35.0]),
+            [-40.0, -30.0, -30.0, -35.0]
+        );
+    }
     #[test]
     fn pump_velocity_has_the_mean_and_the_stall() {
         let case = case_at(90.0);

@@ -45,20 +45,20 @@ impl PipeCommand {
             values.iter().find(|(n, _)| n == name).map(|(_, x)| *x)
         };
         let n = boom.sections.len();
-        let lengths: Option<Vec<f64>> = (2..=7)
+        let lengths: Option<Vec<f64>> = (2..=n + 1)
             .map(|j| value(boom.pipeline_values(), &format!("l[{j}]")))
             .collect();
-        let pose: Option<Vec<f64>> = (1..=7)
+        let pose: Option<Vec<f64>> = (1..=n + 1)
             .map(|j| value(boom.boom_values(), &format!("pose[{j}]")))
             .collect();
-        let (Some(lengths), Some(pose), 6) = (lengths, pose, n) else {
+        let (Some(lengths), Some(pose)) = (lengths, pose) else {
             return Err(crate::error::file_error(
                 file,
-                format!("{n} sections: dem pipe maps its force table to 6 sections (booms of 3 to 7 sections are not yet supported)"),
+                "the boom file gives no pose or section length of some section",
             ));
         };
         self.args.pose = pose;
-        self.args.section_lengths = lengths.try_into().ok();
+        self.args.section_lengths = Some(lengths);
         Ok(self.args)
     }
 }
@@ -105,4 +105,35 @@ pub fn execute(command: DemCommand) -> Result<()> {
         }
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use clap::Parser;
+
+    /// `dem pipe`'s options alone.
+    #[derive(Parser)]
+    struct Pipe {
+        #[command(flatten)]
+        command: super::PipeCommand,
+    }
+
+    const FIVE: &str = concat!(
+        env!("CARGO_MANIFEST_DIR"),
+        "/../booms/illustrative-5-section-42m.toml"
+    );
+
+    #[test]
+    fn a_boom_file_gives_its_pose_and_section_lengths_for_any_count() {
+        let parsed = Pipe::try_parse_from(["pipe", "--out", "o", "--boom", FIVE]).unwrap();
+        let args = parsed.command.resolved().unwrap();
+        let boom = crate::boom_file::BoomFile::load(std::path::Path::new(FIVE)).unwrap();
+        let lengths: Vec<f64> = boom.sections.iter().map(|s| s.length).collect();
+        assert_eq!(args.section_lengths, Some(lengths));
+        assert_eq!(args.pose.len(), 6, "the turret's joint and five sections'");
+        assert_eq!(&args.pose[1..], [50.0, -30.0, -30.0, -10.0, -35.0]);
+        let both = Pipe::try_parse_from(["pipe", "--out", "o", "--boom", FIVE, "--pose", "0,1"]);
+        let e = both.unwrap().command.resolved().err().unwrap().to_string();
+        assert!(e.contains("--pose and --boom"), "{e}");
+    }
 }
