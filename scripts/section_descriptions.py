@@ -18,10 +18,12 @@ N):
    Element k's valueReference is the first element's plus k minus the first index (the
    six-section file leaves room for an eighth element; a clash is an error).
 2. Dropped elements are left out. An added element (N = 7: the eighth) copies the last
-   element's start and attributes; its description is the last element's with the index
+   element's start and attributes (the PipelineForce's section_angle, an absolute
+   elevation, continues by the last section's turn instead: element 8 = 2 x 7th - 6th, as
+   the Boom's added pose repeats its last joint angle); its description is the last element's with the index
    put in where the last two elements' descriptions differ (their digit runs equal to their
    index), as fmi3_description.py reads them.
-3. In every variable's text: "2..7" becomes "2..N+1", "the six" "the N"; corr_cross's
+3. In every variable's text: "2..7" becomes "2..N+1", the word "six" N's; corr_cross's
    lower limit (min and text) -1/(N - 1), the least a uniform correlation of N channels
    can be.
 4. The root: the guid is a uuid5 of the six-section guid and N (the same N always gets the
@@ -39,6 +41,7 @@ file's values.
 import os
 import re
 import sys
+import tempfile
 import uuid
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
@@ -53,6 +56,8 @@ BLOCK = re.compile(r'    (?:<!-- \d+ -->)?<ScalarVariable name="([^"]+)".*?</Sca
 ELEMENT = re.compile(r"(.+)\[(\d+)\]$")
 VR = re.compile(r'valueReference="(\d+)"')
 DIGITS = re.compile(r"(\d+)")
+# arrays of absolute section elevations, extended by the last section's turn (rule 2)
+CONTINUED = {"section_angle"}
 
 
 class Error(Exception):
@@ -93,6 +98,11 @@ def index_positions(prev, last, k_prev, k_last):
     return out
 
 
+def start_of(block):
+    """The start value's text of a variable's block."""
+    return re.search(r'start="([^"]*)"', block).group(1)
+
+
 def description(block):
     return re.search(r'description="([^"]*)"', block).group(1)
 
@@ -110,16 +120,23 @@ def resize(arrays, n):
             (k_prev, b_prev), (k_last, b_last) = elements[-2], elements[-1]
             index = index_positions(description(b_prev), description(b_last), k_prev, k_last)
             for k in range(last + 1, target + 1):
-                kept.append((k, retitled(b_last, f"{base}[{k_last}]", k, index)))
+                added = retitled(b_last, f"{base}[{k_last}]", k, index)
+                if base in CONTINUED and 'start="' in b_last:
+                    # an elevation: the added section turns as the last (the Boom's added
+                    # joint repeats the last joint angle), not parallel to it
+                    a, b = start_of(b_prev), start_of(b_last)
+                    added = added.replace(f'start="{b}"', f'start="{2 * float(b) - float(a)!r}"', 1)
+                kept.append((k, added))
         out[base] = kept
     return out
 
 
 def counted(block, n):
     """`block` with the six-section counts of its text put for N sections: "2..7" (the
-    sections with a bend), "the six" (channels), and corr_cross's lower limit -1/(channels -
-    1), below which a uniform correlation matrix is not positive semi-definite."""
-    out = block.replace("2..7", f"2..{n + 1}").replace("the six ", f"the {WORDS[n].lower()} ")
+    sections with a bend), "six" (the channels, the bends), and corr_cross's lower limit
+    -1/(channels - 1), below which a uniform correlation matrix is not positive
+    semi-definite."""
+    out = re.sub(r"\bsix\b", WORDS[n].lower(), block.replace("2..7", f"2..{n + 1}"))
     if 'name="corr_cross"' in out:
         lowest = repr(-1.0 / (n - 1))
         out = out.replace('min="-0.2"', f'min="{lowest}"').replace("[-0.2, 1]", f"[{lowest}, 1]")
@@ -186,10 +203,14 @@ def renumbered(text, scratch):
 
 def outputs():
     """Every generated file: (path, text)."""
-    out = []
     sections = os.path.join(ROOT, "modelDescription", "sections")
-    scratch_dir = os.path.join(ROOT, "target", "section-descriptions")
-    os.makedirs(scratch_dir, exist_ok=True)
+    with tempfile.TemporaryDirectory(prefix="section-descriptions-") as scratch_dir:
+        return outputs_in(sections, scratch_dir)
+
+
+def outputs_in(sections, scratch_dir):
+    """`outputs()` with its scratch files in `scratch_dir`."""
+    out = []
     for name in MODELS:
         for n in SECTIONS:
             path2 = os.path.join(sections, f"{name}-{n}.xml")

@@ -224,5 +224,7 @@ def test_a_truck_its_own_fmu_would_refuse_is_not_packaged(tmp_path):
     file.write_text(PAPER.read_text().replace("stiffness = 15735500.0", "stiffness = 1000.0", 1))
     r = boomsim("package", "--boom", file, "--out", tmp_path / "out")
     assert r.returncode == 1, r.stdout
-    assert "weak.toml" in r.stderr and "the Boom FMU would refuse this boom: the boom cannot hold the pose" in r.stderr, r.stderr
+    # the FMU's own message: it checks the structure box's vertices first
+    assert "weak.toml" in r.stderr and "the Boom FMU would refuse this boom: the structure box's vertex" in r.stderr, r.stderr
+    assert "the boom cannot hold the pose" in r.stderr, r.stderr
     assert not (tmp_path / "out").exists()

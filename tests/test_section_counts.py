@@ -249,3 +249,65 @@ def test_every_admissible_sample_lies_inside_the_trucks_bounds(truck, tmp_path):
         widest = max(widest, tip)
     print(f"N = {n}: the tip's widest half-width over 30 s from rest {widest:.4f} m (reach {reach:.3f} m)")
     assert 0.01 < widest < 0.03 * reach, widest
+
+
+def test_a_truck_whose_structure_box_it_cannot_hold_is_not_packaged(tmp_path):
+    """The check the Boom FMU makes at initialisation, made by `package` first: a 4-section
+    truck whose first joint holds the nominal pose but not the box's softest vertex
+    (stiffness_scale 0.9) is refused with the FMU's message, and nothing is written."""
+    text = (ROOT / "booms" / ILLUSTRATIVE[4][0]).read_text()
+    first = tomllib.loads(text)["section"][0]["stiffness"]
+    weak = tmp_path / "weak.toml"
+    weak.write_text(text.replace(f"stiffness = {first!r}", "stiffness = 330000.0", 1))
+    r = boomsim("package", "--boom", weak, "--out", tmp_path / "out")
+    assert r.returncode != 0
+    assert "the Boom FMU would refuse this boom: the structure box's vertex stiffness_scale = 0.9" in r.stderr, r.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_force_table_of_another_boom_is_refused_by_column(truck, tmp_path):
+    """A table of the shipped six bends (F2..F7) given to a truck of another count names the
+    column it cannot use (its forces would otherwise be dropped or missing)."""
+    n, out = truck
+    table = tmp_path / "six.csv"
+    table.write_text("time,F2,F3,F4,F5,F6,F7\n0,1,2,3,4,5,6\n1,1,2,3,4,5,6\n")
+    r = boomsim("run", out / "systems" / "boom-pumping.ssp", "--stop-time", 0.1,
+                "--param", f"pf.force_table={table}", "--out", tmp_path / "x.csv")
+    if n == 6:
+        assert r.returncode == 0, r.stderr
+    elif n < 6:
+        assert r.returncode != 0
+        assert f'column "F{n + 2}" is not a bend of this boom: a boom of {n} sections has the bends F2..F{n + 1}' in r.stderr, r.stderr
+    else:
+        assert r.returncode != 0 and 'missing column "F8"' in r.stderr, r.stderr
+
+
+def unpacked(ssp, folder):
+    with zipfile.ZipFile(ssp) as z:
+        z.extractall(folder)
+    return folder / "SystemStructure.ssd"
+
+
+def test_an_unpacked_system_of_another_count_is_refused_by_the_study_too(tmp_path):
+    """The study's check reads the system's Boom, from an .ssd beside its FMUs as from an
+    .ssp."""
+    out = tmp_path / "package"
+    assert boomsim("package", "--boom", ROOT / "booms" / ILLUSTRATIVE[4][0], "--out", out).returncode == 0
+    ssd = unpacked(out / "systems" / "boom-pumping.ssp", tmp_path / "unpacked")
+    r = boomsim("study", ssd, "--out", tmp_path / "study")
+    assert r.returncode != 0
+    assert "a boom of 4 sections: `boomsim study` computes booms of 6 sections" in r.stderr, r.stderr
+
+
+def test_nonlinear_refuses_a_boom_and_a_pipeline_of_different_counts(tmp_path):
+    """A 4-section Boom beside the shipped six-section PipelineForce: `nonlinear` names both
+    counts instead of mapping six bends' directions onto four."""
+    out = tmp_path / "package"
+    assert boomsim("package", "--boom", ROOT / "booms" / ILLUSTRATIVE[4][0], "--out", out).returncode == 0
+    ssd = unpacked(out / "systems" / "boom-pumping.ssp", tmp_path / "mixed")
+    (ssd.parent / "resources" / "PipelineForce.fmu").write_bytes((ROOT / "target" / "fmu" / "PipelineForce.fmu").read_bytes())
+    table = tmp_path / "f.csv"
+    table.write_text("time,F2,F3,F4,F5\n0,0,100,100,100\n1,0,0,0,0\n")
+    r = boomsim("nonlinear", ssd, "--force-table", table, "--out", tmp_path / "nl.csv")
+    assert r.returncode != 0
+    assert "the boom has 4 sections (m[1..5]) and the pipeline 6 (l[2..7])" in r.stderr, r.stderr

@@ -115,22 +115,6 @@ fn degrees(x: &[f64]) -> String {
     parts.join(", ")
 }
 
-/// Whether the boom of `params` (3 to 7 sections) holds its pose: [`Structure::new`] for
-/// its number of sections, the error that one gives.
-pub fn holds(params: &BoomParams) -> Result<(), String> {
-    fn build<const N: usize>(p: &BoomParams) -> Result<(), String> {
-        Structure::new(p, &Chain::<N>::of_sections(&p.length, &p.pose)).map(|_| ())
-    }
-    match params.sections() {
-        3 => build::<3>(params),
-        4 => build::<4>(params),
-        5 => build::<5>(params),
-        6 => build::<6>(params),
-        7 => build::<7>(params),
-        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")),
-    }
-}
-
 impl<const N: usize> Structure<N> {
     /// Builds M, C, K about the pose; fails if M is not positive definite or if K (with K_g)
     /// is not: the error then names the pose and the softest mode (the boom cannot hold it).

@@ -408,6 +408,28 @@ pub fn check_of<const N: usize>(
     Ok(())
 }
 
+/// What the Boom FMU checks of a boom of any number of sections (3 to 7) at initialisation,
+/// beyond its parameters: that the structure box of `store`'s parameters fits it
+/// ([`ranges_from_parameters`], [`check_of`], with the line's density at the box's
+/// midpoint) and that it holds its pose ([`Structure::new`]); the error is the one the FMU
+/// gives.
+pub fn check_parameters(params: &BoomParams, store: &impl Parameters) -> Result<(), String> {
+    fn holds<const N: usize>(p: &BoomParams, store: &impl Parameters) -> Result<(), String> {
+        let ranges = ranges_from_parameters(store, N)?;
+        let (lower, upper) = ranges[N + 2];
+        check_of::<N>(p, 0.5 * (lower + upper), &ranges)?;
+        Structure::new(p, &Chain::<N>::of_sections(&p.length, &p.pose)).map(|_| ())
+    }
+    match params.sections() {
+        3 => holds::<3>(params, store),
+        4 => holds::<4>(params, store),
+        5 => holds::<5>(params, store),
+        6 => holds::<6>(params, store),
+        7 => holds::<7>(params, store),
+        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")),
+    }
+}
+
 /// The undamped natural frequencies (Hz, ascending) of the Boom of `params`.
 pub fn natural_frequencies(params: &BoomParams) -> Result<[f64; DOF], String> {
     Ok(Structure::new(params, &Chain::new(&params.length, &params.pose))?.natural_frequencies())

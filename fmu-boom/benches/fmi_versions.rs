@@ -13,7 +13,7 @@
 
 use fmu_boom::variables::{vr, GUID};
 use fmu_boom::variables3::VARIABLES3;
-#[path = "fmi2_loop.rs"]
+#[path = "common/fmi2_loop.rs"]
 mod fmi2_loop;
 
 use fmi2_loop::H;

@@ -9,7 +9,7 @@
 //! Run: `cargo bench -p fmu-boom --bench sections [-- STEPS REPEATS]`. Prints µs per step
 //! for N = 3 … 7. A figure to record, not a test: nothing fails on wall time.
 
-#[path = "fmi2_loop.rs"]
+#[path = "common/fmi2_loop.rs"]
 mod fmi2_loop;
 
 use fmu_boom::variables::vr;

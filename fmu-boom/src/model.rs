@@ -175,10 +175,6 @@ impl<const N: usize> Running<N> {
     /// The run of the checked parameters in `store`, its calculated parameters and first
     /// outputs written.
     fn start(params: BoomParams, store: &mut Store) -> Result<Running<N>, String> {
-        // the structure box is boomsim study's; the FMU refuses one its boom cannot be in
-        let ranges = uncertain::ranges_from_parameters(store, N)?;
-        let (lower, upper) = ranges[N + 2];
-        uncertain::check_of::<N>(&params, 0.5 * (lower + upper), &ranges)?;
         let simulation = BoomSimulation::<N>::of_sections(params)?;
         let slots = Slots::new(store)?;
         write_calculated(store, &simulation);
@@ -213,6 +209,8 @@ impl<const N: usize> Run for Running<N> {
 /// The run of the parameters in `store`, for as many sections as they have.
 fn start(store: &mut Store) -> Result<Box<dyn Run>, String> {
     let params = BoomParams::from_parameters(store)?;
+    // the structure box is boomsim study's; the FMU refuses one its boom cannot be in
+    uncertain::check_parameters(&params, store)?;
     Ok(match params.sections() {
         3 => Box::new(Running::<3>::start(params, store)?),
         4 => Box::new(Running::<4>::start(params, store)?),

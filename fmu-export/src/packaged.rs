@@ -23,6 +23,15 @@ pub fn starts_for<M: Model>(
             .map_while(description_of::<M>)
             .position(|d| d.guid == guid)
     };
+    // the binary's guids: the shipped description's, then its others' (section counts)
+    let own = match M::other_descriptions() {
+        [] => M::GUID.to_string(),
+        others => format!(
+            "{} (or its other descriptions' {})",
+            M::GUID,
+            others.iter().map(|d| d.guid).collect::<Vec<_>>().join(", ")
+        ),
+    };
     let given = match token {
         Some(t) => match index_of(t) {
             Some(i) => return Ok((i, Vec::new())),
@@ -30,15 +39,13 @@ pub fn starts_for<M: Model>(
         },
         None => {
             return Err(format!(
-                "{argument} NULL does not match this binary's {}",
-                M::GUID
+                "{argument} NULL does not match this binary's {own}"
             ))
         }
     };
     let mismatch = |why: String| {
         format!(
-            "{argument} \"{given}\" does not match this binary's {} (modelDescription.xml and binary are from different builds) and {why}",
-            M::GUID
+            "{argument} \"{given}\" does not match this binary's {own} (modelDescription.xml and binary are from different builds) and {why}"
         )
     };
     let folder = resource_location
@@ -83,9 +90,9 @@ mod tests {
             Ok((0, vec![]))
         );
         let e = starts_for::<Toy>("instantiationToken", None, None).unwrap_err();
-        assert!(
-            e.starts_with("instantiationToken NULL does not match this binary's {toy}"),
-            "{e}"
+        assert_eq!(
+            e,
+            "instantiationToken NULL does not match this binary's {toy} (or its other descriptions' {toy-4})"
         );
         let e = starts_for::<Toy>("fmuGUID", Some("{truck}"), None).unwrap_err();
         assert!(e.contains("no resource folder"), "{e}");

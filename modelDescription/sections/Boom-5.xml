@@ -172,7 +172,7 @@
     <!-- 49 --><ScalarVariable name="mass_model" valueReference="60" causality="parameter" variability="fixed" description="1 (default): consistent mass matrix of the planar chain about the pose, distal sections included; 0: the paper's diagonal inertia (I1 = 1/2 m d^2, Ij = 1/3 m l^2), which leaves out the distal sections' mass">
       <Integer min="0" max="1" start="1"/>
     </ScalarVariable>
-    <!-- 50 --><ScalarVariable name="coupling" valueReference="61" causality="parameter" variability="fixed" description="0: one joint ellipsoid over all six channels (the paper); 1: an independent ellipsoid per channel (half-widths add)">
+    <!-- 50 --><ScalarVariable name="coupling" valueReference="61" causality="parameter" variability="fixed" description="0: one joint ellipsoid over all five channels (the paper); 1: an independent ellipsoid per channel (half-widths add)">
       <Integer min="0" max="1" start="0"/>
     </ScalarVariable>
     <!-- 51 --><ScalarVariable name="bounds_enabled" valueReference="62" causality="parameter" variability="fixed" description="Compute the exact interval bounds (off for sample-only Monte Carlo instances)">

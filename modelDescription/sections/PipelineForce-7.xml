@@ -153,7 +153,7 @@
       <Real unit="deg" start="-80.0"/>
     </ScalarVariable>
     <!-- 44 --><ScalarVariable name="section_angle[8]" valueReference="108" causality="input" variability="continuous" description="Absolute elevation of boom section 8 (the Boom FMU&#x27;s output; section 1 is the vertical turret)">
-      <Real unit="deg" start="-80.0"/>
+      <Real unit="deg" start="-115.0"/>
     </ScalarVariable>
     <!-- 45 --><ScalarVariable name="F_mid[2]" valueReference="202" causality="output" variability="continuous" initial="calculated" description="Midpoint of the force at joint 2 (N, signed along dir): force_model 0, the plug inertia of the concrete in section 2's pipe along its axis, at the pin of joint 2 ((lower + upper)/2 of its exact range: every load of the box has zero mean over a stroke, the midpoint nearly so); force_model 1, the thrust on the elbow of joint 2">
       <Real unit="N"/>

@@ -126,6 +126,16 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     cache.preload(spec)?;
     let boom = crate::worst_case::boom_params(spec, &cache, &overrides)?;
     let pf = crate::worst_case::pf_params(spec, &cache, &overrides)?;
+    if pf.pipe.length.len() != boom.sections() {
+        return Err(Error::Input(format!(
+            "{}: the boom has {} sections (m[1..{}]) and the pipeline {} (l[2..{}]): the chain takes the forces of the boom's own bends",
+            system.display(),
+            boom.sections(),
+            boom.sections() + 1,
+            pf.pipe.length.len(),
+            pf.pipe.length.len() + 1
+        )));
+    }
     let (headers, rows) = match boom.sections() {
         3 => compare::<3>(&boom, &pf, args)?,
         4 => compare::<4>(&boom, &pf, args)?,

@@ -152,7 +152,9 @@ pub fn package(boom: &BoomFile, out: &Path, force: bool) -> Result<Packaged> {
         {
             let text = String::from_utf8(std::mem::take(&mut e.bytes))
                 .map_err(|_| file_error(&shipped, "SystemStructure.ssd is not UTF-8"))?;
-            e.bytes = resized_connections(&text, sections).into_bytes();
+            e.bytes = resized_connections(&text, sections)
+                .map_err(|m| file_error(&shipped, m))?
+                .into_bytes();
         }
         dir.write_bytes(&format!("systems/{name}"), &write_zip(&entries)?)?;
     }
@@ -222,9 +224,18 @@ fn rewrite_fmu(
     let count = changes.len();
     let file = format!("resources/{}", packaged::FILE);
     let mut out: Vec<Entry> = entries.into_iter().filter(|e| e.name != file).collect();
-    annotate_documentation(&mut out, boom, fmi3);
+    annotate_documentation(&mut out, boom, !changes.is_empty());
+    if let Some(d) = attribute(&xml, "description") {
+        let mine = format!("{}: {d}", crate::html::escape(&boom.name));
+        xml = xml.replacen(
+            &format!("description=\"{d}\""),
+            &format!("description=\"{mine}\""),
+            1,
+        );
+    }
     if changes.is_empty() {
-        // the description of another section count as it is: its own guid, no file
+        // the description of another section count with the file's name: its own guid
+        // (the library's), no start-values file
         set_description(&mut out, &xml);
         return Ok((write_zip(&out)?, 0));
     }
@@ -236,14 +247,6 @@ fn rewrite_fmu(
         &format!("{key}=\"{guid}\""),
         1,
     );
-    if let Some(d) = attribute(&xml, "description") {
-        let mine = format!("{}: {d}", crate::html::escape(&boom.name));
-        xml = xml.replacen(
-            &format!("description=\"{d}\""),
-            &format!("description=\"{mine}\""),
-            1,
-        );
-    }
     let starts = PackagedStarts {
         guid,
         base: old_guid,
@@ -266,18 +269,25 @@ fn rewrite_fmu(
 /// The system structure `ssd` (its FMI 2.0 connectors and connections by element, `F_mid[7]`
 /// …: a joint's or a section's, the last index 7) for a boom of `sections` sections: the
 /// elements beyond `sections + 1` left out, an eighth added after each seventh. Lines
-/// without an element index (the FMI 3.0 system connects whole arrays) stay as they are.
-fn resized_connections(ssd: &str, sections: usize) -> String {
+/// without an element index (the FMI 3.0 system connects whole arrays) stay as they are; a
+/// line naming two different elements is refused (it could not be resized line by line).
+fn resized_connections(ssd: &str, sections: usize) -> std::result::Result<String, String> {
     let last = sections + 1;
     let mut out = String::with_capacity(ssd.len());
-    for line in ssd.split_inclusive('\n') {
-        let index = line
+    for (n, line) in ssd.split_inclusive('\n').enumerate() {
+        let indices: Vec<usize> = line
             .split('[')
             .skip(1)
             .filter_map(|rest| rest.split(']').next()?.parse::<usize>().ok())
-            .next();
-        match index {
-            Some(k) if k > last => {}
+            .collect();
+        if indices.windows(2).any(|w| w[0] != w[1]) {
+            return Err(format!(
+                "SystemStructure.ssd:{}: elements {indices:?} on one line: it cannot be resized for {sections} sections",
+                n + 1
+            ));
+        }
+        match indices.first() {
+            Some(&k) if k > last => {}
             Some(7) if last == 8 => {
                 out.push_str(line);
                 out.push_str(&line.replace("[7]", "[8]"));
@@ -285,20 +295,21 @@ fn resized_connections(ssd: &str, sections: usize) -> String {
             _ => out.push_str(line),
         }
     }
-    out
+    Ok(out)
 }
 
 /// The shipped `documentation/index.html` of the archive's `entries` with a notice first:
 /// its tables are the shipped six-section boom's, this FMU's variables and start values are
-/// its model description's (the page is not regenerated: no compiler, no Python).
-fn annotate_documentation(entries: &mut [Entry], boom: &BoomFile, fmi3: bool) {
+/// its model description's (and its `start_values` file's, if it has one); the page is not
+/// regenerated (no compiler, no Python).
+fn annotate_documentation(entries: &mut [Entry], boom: &BoomFile, start_values: bool) {
     let notice = format!(
         "<p><strong>Packaged by <code>boomsim package</code> for boom {} ({} sections) from {}.</strong> This FMU's variables and start values are those of its <code>modelDescription.xml</code>{}; the tables and defaults on this page are the shipped six-section boom's.</p>\n",
         crate::html::escape(&format!("{:?}", boom.name)),
         boom.sections.len(),
         // the file's name, not its path: the same page from every platform's boomsim
         crate::html::escape(&boom.path.file_name().map_or_else(String::new, |n| n.to_string_lossy().into_owned())),
-        if fmi3 { "" } else { " and resources/start-values.txt" }
+        if start_values { " and resources/start-values.txt" } else { "" }
     );
     for e in entries
         .iter_mut()
@@ -534,9 +545,9 @@ fn check_holds(boom: &BoomFile) -> Result<()> {
             format!("the Boom FMU would refuse this boom: {e}"),
         )
     };
-    let params = boom_model::params::BoomParams::from_parameters(&model_params::Named(named))
-        .map_err(refuse)?;
-    boom_model::structure::holds(&params).map_err(refuse)
+    let store = model_params::Named(named);
+    let params = boom_model::params::BoomParams::from_parameters(&store).map_err(refuse)?;
+    boom_model::uncertain::check_parameters(&params, &store).map_err(refuse)
 }
 
 /// `(name, start)` of every Boom start value of the description for `sections` sections
@@ -638,13 +649,17 @@ pub fn six_section_system_of(
     }
 }
 
-/// The number of sections of the Boom in the `.ssp` system `path` (its `resources/Boom.fmu`'s
-/// description: how many `mode_frequency` values it has), if it can be read; anything else
-/// is left to the command to report.
+/// The number of sections of the Boom in the system `path` (`.ssp`, or an `.ssd` beside its
+/// FMUs: its `boom` component's description, how many `mode_frequency` values it has), if
+/// it can be read; anything else is left to the command to report.
 fn system_sections(path: &Path) -> Option<usize> {
-    let entries = read_zip(path).ok()?;
-    let fmu = entries.iter().find(|e| e.name == "resources/Boom.fmu")?;
-    let inner = read_zip_bytes(&fmu.bytes, "Boom.fmu").ok()?;
+    let opened = cosim::system::open_system(path).ok()?;
+    let boom = opened
+        .spec
+        .components
+        .iter()
+        .find(|c| c.name == crate::naming::BOOM)?;
+    let inner = read_zip(&boom.source).ok()?;
     let md = inner.iter().find(|e| e.name == "modelDescription.xml")?;
     let md = fmi_description::ModelDescription::parse(std::str::from_utf8(&md.bytes).ok()?).ok()?;
     let mut count = 0;
@@ -712,17 +727,27 @@ mod tests {
     #[test]
     fn a_systems_connections_are_resized_by_element() {
         let ssd = "<a>\n<c name=\"F_mid[2]\"/>\n<c name=\"F_mid[7]\"/>\n<x from=\"pf.section_angle[5]\" to=\"boom.section_angle[5]\"/>\n<y name=\"dir_x\"/>\n</a>\n";
-        assert_eq!(resized_connections(ssd, 6), ssd);
+        assert_eq!(resized_connections(ssd, 6).unwrap(), ssd);
         assert_eq!(
-            resized_connections(ssd, 3),
+            resized_connections(ssd, 3).unwrap(),
             "<a>\n<c name=\"F_mid[2]\"/>\n<y name=\"dir_x\"/>\n</a>\n"
         );
         assert_eq!(
-            resized_connections(ssd, 7),
+            resized_connections(ssd, 7).unwrap(),
             ssd.replace(
                 "<c name=\"F_mid[7]\"/>\n",
                 "<c name=\"F_mid[7]\"/>\n<c name=\"F_mid[8]\"/>\n"
             )
+        );
+    }
+
+    #[test]
+    fn a_line_naming_two_elements_is_refused() {
+        let ssd = "<a>\n<x from=\"pf.F_mid[3]\" to=\"boom.F_mid[4]\"/>\n</a>\n";
+        let e = resized_connections(ssd, 5).unwrap_err();
+        assert!(
+            e.starts_with("SystemStructure.ssd:2: elements [3, 4] on one line"),
+            "{e}"
         );
     }
 

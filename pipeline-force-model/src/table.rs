@@ -209,8 +209,9 @@ struct Header<'a, const N: usize> {
 }
 
 impl<'a, const N: usize> Header<'a, N> {
-    /// The first of `lines` (line number, text) as the header; an error without one or
-    /// without the time and F2..F7 columns.
+    /// The first of `lines` (line number, text) as the header; an error without one, without
+    /// the time and F2..F{N+1} columns, or with a force column `Fj` of a bend the boom does
+    /// not have.
     fn parse(
         lines: &mut impl Iterator<Item = (usize, &'a str)>,
         origin: &str,
@@ -229,6 +230,18 @@ impl<'a, const N: usize> Header<'a, N> {
             *col = column(&name).ok_or_else(|| {
                 format!("{origin}:{header_line}: missing column \"{name}\" (header: {header})")
             })?;
+        }
+        // a force column of another boom's bends would be dropped silently: refuse it
+        if let Some(extra) = names.iter().find(|n| {
+            let bend = n
+                .strip_prefix(['F', 'f'])
+                .and_then(|j| j.parse::<usize>().ok());
+            bend.is_some_and(|j| !(2..=N + 1).contains(&j))
+        }) {
+            return Err(format!(
+                "{origin}:{header_line}: column \"{extra}\" is not a bend of this boom: a boom of {N} sections has the bends F2..F{} (header: {header})",
+                N + 1
+            ));
         }
         let run_col = column("run");
         Ok(Header {
@@ -295,10 +308,17 @@ mod tests {
 
     #[test]
     fn a_table_has_a_column_per_bend_of_its_boom() {
-        // three sections: F2..F4; the shipped six's table has more columns than it needs
-        let t = ForceTable::<3>::parse_of(TWO_RUNS, "x.csv", 0.1, false).unwrap();
+        // three sections: F2..F4
+        let three = "run,time,F2,F3,F4\n0,0,0,10,20\n0,1,0,20,20\n1,0,0,14,20\n1,1,0,12,20\n";
+        let t = ForceTable::<3>::parse_of(three, "x.csv", 0.1, false).unwrap();
         let (mid, rad) = t.interval(0.5);
         assert_eq!((mid, rad), ([0.0, 14.0, 20.0], [0.0, 1.0, 0.0]));
+        // the shipped six's table is another boom's: its F5..F7 would be dropped
+        let e = ForceTable::<3>::parse_of(TWO_RUNS, "x.csv", 0.1, false).unwrap_err();
+        assert!(
+            e.contains("x.csv:2: column \"F5\" is not a bend of this boom: a boom of 3 sections has the bends F2..F4"),
+            "{e}"
+        );
         // seven: F8 is missing
         let e = ForceTable::<7>::parse_of(TWO_RUNS, "x.csv", 0.1, false).unwrap_err();
         assert!(e.contains("missing column \"F8\""), "{e}");

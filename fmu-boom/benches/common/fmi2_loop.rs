@@ -1,4 +1,5 @@
-//! The FMI 2.0 stepping loop the Boom FMU's benchmarks share (included by `#[path]`).
+//! The FMI 2.0 stepping loop the Boom FMU's benchmarks share (included by `#[path]`; in a
+//! subfolder, so not a bench target of its own).
 
 use fmu_boom::fmi2_entry_points as f2;
 use std::time::Instant;
