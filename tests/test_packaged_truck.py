@@ -171,6 +171,9 @@ def test_the_papers_boom_file_gives_the_shipped_systems_study_bit_for_bit(tmp_pa
          str(tmp_path / "file")], capture_output=True, text=True)
     assert compared.returncode == 0, compared.stdout + compared.stderr
     assert "The boom: the boom file" in (tmp_path / "file" / "report.md").read_text()
+    # the paper's boom is compared with the paper's Table 8
+    assert "## Table 8 beside the paper" in (tmp_path / "file" / "report.md").read_text()
+    assert (tmp_path / "file" / "table8.csv").exists() and not (tmp_path / "file" / "rods.csv").exists()
 
 
 def test_the_trucks_study_passes_and_reports_its_own_first_mode(truck, tmp_path):
@@ -186,6 +189,15 @@ def test_the_trucks_study_passes_and_reports_its_own_first_mode(truck, tmp_path)
     report = (tmp_path / "study" / "report.md").read_text()
     # the parameter table gives the truck's values as its FMUs' defaults
     assert f"| boom | `k[2]` | {15735500.0 * 1.4!r} | FMU default:" in report, report
+    # the paper's Table 8 is the paper's boom's: not compared with this one's
+    assert "## Table 8 beside the paper" not in report and "## The bounds per rod" in report
+    assert ("The paper's Table 8 is its own boom's, so it is not compared here: this boom is another "
+            "(its m[2] = 4023.342 kg, the paper's 3352.785 kg)") in report, report
+    files = {p.name for p in (tmp_path / "study").iterdir()}
+    assert {"rods.csv", "rods.md"} <= files and not files & {"table8.csv", "table8.md"}, files
+    rods = (tmp_path / "study" / "rods.csv").read_text().splitlines()
+    assert rods[0] == "rod,angle_lower_deg,angle_upper_deg,angle_half_width_deg,offset_lower_m,offset_upper_m,offset_half_width_m"
+    assert len(rods) == 1 + 7 + 2 and "paper" not in "".join(rods)
 
 
 def test_the_trucks_systems_leave_out_the_papers_literal_set(truck):

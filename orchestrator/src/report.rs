@@ -140,8 +140,28 @@ pub fn table8(checks: &Checks, bounds: &Series) -> Vec<Table8Row> {
         .collect()
 }
 
-/// `table8.csv`.
-pub fn table8_csv(rows: &[Table8Row], checks: &Checks) -> String {
+/// `table8.csv` (`beside_paper`: the paper's boom, with the paper's columns) or `rods.csv`
+/// (another boom: the same rows without them).
+pub fn table8_csv(rows: &[Table8Row], checks: &Checks, beside_paper: bool) -> String {
+    let tip = checks.quantities.last().expect("tip");
+    let sum: f64 = rows.iter().map(|r| r.offset_half).sum();
+    if !beside_paper {
+        let mut s = String::from(
+            "rod,angle_lower_deg,angle_upper_deg,angle_half_width_deg,offset_lower_m,offset_upper_m,offset_half_width_m\n",
+        );
+        for r in rows {
+            s.push_str(&format!(
+                "{},{:?},{:?},{:?},{:?},{:?},{:?}\n",
+                r.rod, r.angle.0, r.angle.1, r.angle_half, r.offset.0, r.offset.1, r.offset_half,
+            ));
+        }
+        s.push_str(&format!("total_sum_of_offsets,,,,,,{sum:?}\n"));
+        s.push_str(&format!(
+            "tip_exact,,,,{:?},{:?},\n",
+            tip.bound_range.0, tip.bound_range.1
+        ));
+        return s;
+    }
     let mut s = String::from(
         "rod,angle_lower_deg,angle_upper_deg,angle_half_width_deg,paper_angle_half_width_deg,angle_ratio,offset_lower_m,offset_upper_m,offset_half_width_m,paper_offset_half_width_m,offset_ratio\n",
     );
@@ -153,8 +173,6 @@ pub fn table8_csv(rows: &[Table8Row], checks: &Checks) -> String {
             r.rod, r.angle.0, r.angle.1, r.angle_half, r.offset.0, r.offset.1, r.offset_half,
         ));
     }
-    let tip = checks.quantities.last().expect("tip");
-    let sum: f64 = rows.iter().map(|r| r.offset_half).sum();
     s.push_str(&format!(
         "total_sum_of_offsets,,,,,,,,{sum:?},{PAPER_TOTAL:?},{:?}\n",
         sum / PAPER_TOTAL
@@ -166,11 +184,14 @@ pub fn table8_csv(rows: &[Table8Row], checks: &Checks) -> String {
     s
 }
 
-/// `table8.md`.
-pub fn table8_md(rows: &[Table8Row], checks: &Checks) -> String {
-    let mut s = String::from(
-        "| rod | our angular offset (deg) | ± (deg) | paper ± (deg) | ratio ours / paper | our end offset (m) | ± (m) | paper ± (m) | ratio ours / paper |\n|---|---|---|---|---|---|---|---|---|\n",
-    );
+/// `table8.md` (`beside_paper`: the paper's boom, with the paper's columns and ratios) or
+/// `rods.md` (another boom: our columns alone).
+pub fn table8_md(rows: &[Table8Row], checks: &Checks, beside_paper: bool) -> String {
+    let mut s = String::from(if beside_paper {
+        "| rod | our angular offset (deg) | ± (deg) | paper ± (deg) | ratio ours / paper | our end offset (m) | ± (m) | paper ± (m) | ratio ours / paper |\n|---|---|---|---|---|---|---|---|---|\n"
+    } else {
+        "| rod | angular offset (deg) | ± (deg) | end offset (m) | ± (m) |\n|---|---|---|---|---|\n"
+    });
     let shown = |x: f64| {
         if x.is_finite() {
             format!("{x:.2}")
@@ -179,28 +200,81 @@ pub fn table8_md(rows: &[Table8Row], checks: &Checks) -> String {
         }
     };
     for r in rows {
-        let (pa, po) = PAPER_TABLE8[r.rod - 1];
-        let (ra, ro) = r.ratios();
-        s.push_str(&format!(
-            "| {} | [{:.4}, {:.4}] | {:.4} | {pa} | {} | [{:.4}, {:.4}] | {:.4} | {po} | {} |\n",
-            r.rod,
-            r.angle.0,
-            r.angle.1,
-            r.angle_half,
-            shown(ra),
-            r.offset.0,
-            r.offset.1,
-            r.offset_half,
-            shown(ro)
-        ));
+        let angle = format!("[{:.4}, {:.4}] | {:.4}", r.angle.0, r.angle.1, r.angle_half);
+        let offset = format!(
+            "[{:.4}, {:.4}] | {:.4}",
+            r.offset.0, r.offset.1, r.offset_half
+        );
+        if beside_paper {
+            let (pa, po) = PAPER_TABLE8[r.rod - 1];
+            let (ra, ro) = r.ratios();
+            s.push_str(&format!(
+                "| {} | {angle} | {pa} | {} | {offset} | {po} | {} |\n",
+                r.rod,
+                shown(ra),
+                shown(ro)
+            ));
+        } else {
+            s.push_str(&format!("| {} | {angle} | {offset} |\n", r.rod));
+        }
     }
     let sum: f64 = rows.iter().map(|r| r.offset_half).sum();
     let tip = checks.quantities.last().expect("tip");
+    let paper = if beside_paper {
+        format!("the paper's way; paper ±{PAPER_TOTAL} m")
+    } else {
+        "the paper's way".to_string()
+    };
     s.push_str(&format!(
-        "\nTotal end displacement: sum of the rows' offset half-widths ±{sum:.4} m (the paper's way; paper ±{PAPER_TOTAL} m); exact bound of the tip's vertical displacement over the run [{:.4}, {:.4}] m.\n",
+        "\nTotal end displacement: sum of the rows' offset half-widths ±{sum:.4} m ({paper}); exact bound of the tip's vertical displacement over the run [{:.4}, {:.4}] m.\n",
         tip.bound_range.0, tip.bound_range.1
     ));
     s
+}
+
+/// Why the boom of `params` is not the paper's, or None when it is: the first of its rod
+/// masses m[2..7], lengths l[2..7] and working pose pose[1..7] that differs from the
+/// paper's (Tables 1–2, the shipped Boom's start values). The paper's Table 8 is that boom's
+/// in that pose, and is compared with no other (stiffness and damping may differ: the
+/// paper's literal reading, a structure study).
+pub fn not_the_papers_boom(params: &boom_model::params::BoomParams) -> Option<String> {
+    let paper = boom_model::params::BoomParams::from_parameters(&model_params::Starts(
+        boom_model::starts::STARTS,
+    ))
+    .expect("the shipped start values are a boom");
+    if params.sections() != paper.sections() {
+        return Some(format!(
+            "it has {} sections, the paper's {}",
+            params.sections(),
+            paper.sections()
+        ));
+    }
+    // a value as the FMU's parameter says it: in its unit, the pose in degrees
+    let shown = |name: &str, x: f64| match name {
+        "m" => format!("{x} kg"),
+        "l" => format!("{x} m"),
+        _ => format!("{:.4} deg", x.to_degrees()),
+    };
+    let fields = [
+        ("m", &params.mass, &paper.mass),
+        ("l", &params.length, &paper.length),
+        ("pose", &params.pose, &paper.pose),
+    ];
+    for (name, ours, theirs) in fields {
+        // m[1] and l[1] are the turret's, not compared; pose[1] is the slew
+        let first = if name == "pose" { 0 } else { 1 };
+        for k in first..ours.len() {
+            if ours[k].to_bits() != theirs[k].to_bits() {
+                return Some(format!(
+                    "its {name}[{}] = {}, the paper's {}",
+                    k + 1,
+                    shown(name, ours[k]),
+                    shown(name, theirs[k])
+                ));
+            }
+        }
+    }
+    None
 }
 
 /// The checks as a Markdown table, with pass/fail.
@@ -832,7 +906,7 @@ pub fn report_md(
     parameters: &[ParameterRow],
     runs: &StudyRuns,
     checks: &Checks,
-    table: &[Table8Row],
+    table: (&[Table8Row], Option<&str>),
     findings: &Findings,
     one_run_seconds: f64,
     intervals: Option<&str>,
@@ -937,21 +1011,39 @@ fn result_md(runs: &StudyRuns, checks: &Checks, findings: &Findings) -> String {
     s
 }
 
-/// The boom at the working pose, Table 8 beside the paper, where the forces come from and Figure 5.
+/// The boom at the working pose, Table 8 beside the paper (`table`: the rows, and why the
+/// boom is not the paper's if it is not: then the rows alone), where the forces come from
+/// and Figure 5.
 fn boom_and_table8_md(
     config: &StudyConfig,
     runs: &StudyRuns,
     checks: &Checks,
-    table: &[Table8Row],
+    (table, not_the_papers): (&[Table8Row], Option<&str>),
     findings: &Findings,
 ) -> String {
     let mut s = String::new();
     s.push_str("## The boom at the working pose\n\n");
     s.push_str(&boom_md(findings));
-    s.push_str("\n## Table 8 beside the paper\n\n");
-    s.push_str(&table8_md(table, checks));
+    match not_the_papers {
+        None => {
+            s.push_str("\n## Table 8 beside the paper\n\n");
+            s.push_str(&table8_md(table, checks, true));
+        }
+        Some(why) => {
+            s.push_str("\n## The bounds per rod\n\n");
+            s.push_str(&format!(
+                "The paper's Table 8 is its own boom's, so it is not compared here: this boom is another ({why}).\n\n"
+            ));
+            s.push_str(&table8_md(table, checks, false));
+        }
+    }
+    let rows_2_and_7 = if not_the_papers.is_none() {
+        format!("{TABLE8_ROWS_2_AND_7}\n\n")
+    } else {
+        String::new()
+    };
     s.push_str(&format!(
-        "\nWhere the forces come from: {}. The paper's own excitation is an unpublished EDEM run (its Figure 5 exists only as a caption), so its force magnitudes are unknown; the bounds here are the exact bounds of the linear model for the force process it receives (see the checks), valid while the rotations stay small (see the validity).\n\n{TABLE8_ROWS_2_AND_7}\n\n",
+        "\nWhere the forces come from: {}. The paper's own excitation is an unpublished EDEM run (its Figure 5 exists only as a caption), so its force magnitudes are unknown; the bounds here are the exact bounds of the linear model for the force process it receives (see the checks), valid while the rotations stay small (see the validity).\n\n{rows_2_and_7}",
         match &config.force_table {
             Some(t) => format!("the force table {} (midpoint and radius its envelope over the runs)", t.display()),
             None => "the PipelineForce FMU (see its force_model, its ranges and radius_floor in the parameter table: by default the section momentum balance — the plug inertia of the concrete in each section's pipe as the pump's flow pulses, zero mean over a stroke — with the exact range over density, mean flow, changeover time and flow stall as its radius, at least the allowance radius_floor; the uncertainty budget above says what each carries)".to_string(),
@@ -1116,4 +1208,35 @@ fn case_md(config: &StudyConfig, parameters: &[ParameterRow], runs: &StudyRuns) 
         ));
     }
     s
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use boom_model::params::BoomParams;
+
+    fn paper() -> BoomParams {
+        BoomParams::from_parameters(&model_params::Starts(boom_model::starts::STARTS)).unwrap()
+    }
+
+    #[test]
+    fn only_the_papers_boom_in_its_pose_is_compared_with_its_table_8() {
+        assert_eq!(not_the_papers_boom(&paper()), None);
+        // its stiffness read another way is still the paper's boom
+        let mut stiffer = paper();
+        stiffer.stiffness[3] *= 1.5;
+        assert_eq!(not_the_papers_boom(&stiffer), None);
+        let mut folded = paper();
+        folded.pose[3] = (-35f64).to_radians();
+        assert_eq!(
+            not_the_papers_boom(&folded).unwrap(),
+            "its pose[4] = -35.0000 deg, the paper's -30.0000 deg"
+        );
+        let mut heavier = paper();
+        heavier.mass[6] = 250.0;
+        assert_eq!(
+            not_the_papers_boom(&heavier).unwrap(),
+            "its m[7] = 250 kg, the paper's 207.387 kg"
+        );
+    }
 }

@@ -157,6 +157,8 @@ struct Computed {
     one_run: f64,
     checks: crate::study::Checks,
     table: Vec<crate::report::Table8Row>,
+    /// Why the boom is not the paper's (then Table 8 is not compared), None if it is.
+    not_the_papers: Option<String>,
     findings: Findings,
     /// The parameter intervals' section of the report, if asked.
     intervals: Option<String>,
@@ -287,6 +289,9 @@ fn compute(
     let one_run = t.elapsed().as_secs_f64();
     let checks = check(&runs)?;
     let table = table8(&checks, &runs.bounds);
+    let not_the_papers = crate::report::not_the_papers_boom(&crate::worst_case::boom_params(
+        spec, cache, overrides,
+    )?);
     let findings = findings(
         spec,
         cache,
@@ -317,6 +322,7 @@ fn compute(
         one_run,
         checks,
         table,
+        not_the_papers,
         findings,
         intervals: interval_text,
     })
@@ -336,8 +342,21 @@ fn write_results(
     write("bounds.csv", &runs.bounds.to_csv())?;
     write("budget.csv", &crate::budget::csv(&findings.budget))?;
     write("mc_envelope.csv", &envelope_csv(runs))?;
-    write("table8.csv", &table8_csv(table, checks))?;
-    write("table8.md", &table8_md(table, checks))?;
+    // the paper's Table 8 beside the paper's boom only; another boom's rows alone
+    let stem = if c.not_the_papers.is_none() {
+        "table8"
+    } else {
+        "rods"
+    };
+    let beside_paper = c.not_the_papers.is_none();
+    write(
+        &format!("{stem}.csv"),
+        &table8_csv(table, checks, beside_paper),
+    )?;
+    write(
+        &format!("{stem}.md"),
+        &table8_md(table, checks, beside_paper),
+    )?;
     let mut figures = vec![
         ("figure5", figure5(&runs.bounds)?),
         ("figure6", figure6(runs, &findings.worst)?),
@@ -361,7 +380,7 @@ fn write_results(
         &case.parameters,
         runs,
         checks,
-        table,
+        (table, c.not_the_papers.as_deref()),
         findings,
         c.one_run,
         c.intervals.as_deref(),
