@@ -85,6 +85,7 @@ def figures(report):
     keep = []
     for line in report.splitlines():
         if ("Reproduce" in line or " s)" in line or "seconds" in line.lower()
+                or line.startswith("Written by")  # the time written: two studies, two minutes
                 or re.search(r"\| \d+\.\d+ \|$", line) or "Bounds run in Monte Carlo" in line
                 or line.startswith("Study of")):
             continue
@@ -128,7 +129,8 @@ def test_parameter_sets_and_study_names_act_on_the_fmi3_system(tmp):
         assert p.returncode == 0, p.stderr
         report = open(f"{tmp}/{name}/report.md").read()
         assert "| pf | `l[3]` | 9.5 | command line" in report
-        tips[name] = open(f"{tmp}/{name}/table8.csv").read()
+        # l[3] is not the paper's: the rods' bounds, not Table 8 beside the paper
+        tips[name] = open(f"{tmp}/{name}/rods.csv").read()
     assert tips["2"] == tips["3"]
     # paper-literal: the boom cannot hold its weight, on either system, with the same words
     errors = {}
