@@ -148,12 +148,7 @@ fn run3(steps: usize, transfer: bool) -> f64 {
 }
 
 fn main() {
-    let args: Vec<usize> = std::env::args()
-        .skip(1)
-        .filter_map(|a| a.parse().ok())
-        .collect();
-    let steps = args.first().copied().unwrap_or(3000);
-    let repeats = args.get(1).copied().unwrap_or(7);
+    let (steps, repeats) = fmi2_loop::steps_and_repeats();
     for transfer in [true, false] {
         let (mut best2, mut best3) = (f64::INFINITY, f64::INFINITY);
         for _ in 0..repeats {

@@ -582,9 +582,8 @@ pub struct Truck {
 }
 
 impl Truck {
-    /// `file` read and packaged.
-    pub fn package(file: &Path) -> Result<Truck> {
-        let boom = BoomFile::load(file)?;
+    /// The boom file `boom` packaged.
+    pub fn package(boom: BoomFile) -> Result<Truck> {
         let folder = tempfile::Builder::new()
             .prefix("boomsim-boom-")
             .tempdir()
@@ -611,6 +610,15 @@ impl Truck {
 /// The system a command runs: `system` (default the shipped one), or the FMI 2.0 system of
 /// the truck of `boom` (then `system` must not be given: the truck is the system).
 pub fn system_of(system: Option<PathBuf>, boom: Option<&Path>) -> Result<(PathBuf, Option<Truck>)> {
+    system_for(system, boom, |_| Ok(()))
+}
+
+/// [`system_of`] with the boom file checked by `accept` before it is packaged.
+fn system_for(
+    system: Option<PathBuf>,
+    boom: Option<&Path>,
+    accept: impl Fn(&BoomFile) -> Result<()>,
+) -> Result<(PathBuf, Option<Truck>)> {
     match (system, boom) {
         (Some(s), Some(b)) => Err(Error::Input(format!(
             "both a system ({}) and --boom {}: give one (--boom packages that truck's system)",
@@ -618,7 +626,9 @@ pub fn system_of(system: Option<PathBuf>, boom: Option<&Path>) -> Result<(PathBu
             b.display()
         ))),
         (_, Some(b)) => {
-            let truck = Truck::package(b)?;
+            let file = BoomFile::load(b)?;
+            accept(&file)?;
+            let truck = Truck::package(file)?;
             Ok((truck.packaged.system.clone(), Some(truck)))
         }
         (s, None) => Ok((s.unwrap_or_else(crate::shipped::default_system), None)),
@@ -626,27 +636,33 @@ pub fn system_of(system: Option<PathBuf>, boom: Option<&Path>) -> Result<(PathBu
 }
 
 /// [`system_of`] for a command that computes booms of the shipped FMUs' six sections only
-/// (the study and the envelope: their tables, figures and checks are per joint 2..7): a truck or an `.ssp` system whose Boom has another number of sections is
+/// (the study and the envelope: their tables, figures and checks are per joint 2..7): a
+/// truck (before it is packaged) or a system whose Boom has another number of sections is
 /// refused, naming the file, the count and what does run it.
 pub fn six_section_system_of(
     system: Option<PathBuf>,
     boom: Option<&Path>,
     command: &str,
 ) -> Result<(PathBuf, Option<Truck>)> {
-    let (path, truck) = system_of(system, boom)?;
-    let sections = match &truck {
-        Some(t) => Some(t.boom.sections.len()),
-        None => system_sections(&path),
-    };
-    match sections {
-        Some(n) if n != SHIPPED_SECTIONS => Err(file_error(
-            truck.as_ref().map_or(&path, |t| &t.boom.path),
+    let refuse = |file: &Path, n: usize| -> Result<()> {
+        if n == SHIPPED_SECTIONS {
+            return Ok(());
+        }
+        Err(file_error(
+            file,
             format!(
                 "a boom of {n} sections: `boomsim {command}` computes booms of {SHIPPED_SECTIONS} sections so far (its tables, figures and checks are per joint 2..7); the packaged FMUs run booms of 3 to 7 sections in `boomsim run`, `boomsim nonlinear` and any FMI tool"
             ),
-        )),
-        _ => Ok((path, truck)),
+        ))
+    };
+    // a truck is refused before it is packaged; a system by its Boom's description
+    let (path, truck) = system_for(system, boom, |b| refuse(&b.path, b.sections.len()))?;
+    if truck.is_none() {
+        if let Some(n) = system_sections(&path) {
+            refuse(&path, n)?;
+        }
     }
+    Ok((path, truck))
 }
 
 /// The number of sections of the Boom in the system `path` (`.ssp`, or an `.ssd` beside its

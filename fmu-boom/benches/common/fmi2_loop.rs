@@ -1,11 +1,23 @@
-//! The FMI 2.0 stepping loop the Boom FMU's benchmarks share (included by `#[path]`; in a
-//! subfolder, so not a bench target of its own).
+//! What the Boom FMU's benchmarks share: the FMI 2.0 stepping loop and the arguments
+//! (included by `#[path]`; in a subfolder, so not a bench target of its own).
 
 use fmu_boom::fmi2_entry_points as f2;
 use std::time::Instant;
 
 /// The communication step (s).
 pub const H: f64 = 0.01;
+
+/// The benchmark's `STEPS REPEATS` arguments (default 3000 and 7).
+pub fn steps_and_repeats() -> (usize, usize) {
+    let args: Vec<usize> = std::env::args()
+        .skip(1)
+        .filter_map(|a| a.parse().ok())
+        .collect();
+    (
+        args.first().copied().unwrap_or(3000),
+        args.get(1).copied().unwrap_or(7),
+    )
+}
 
 /// Runs `steps` steps of a fresh FMI 2.0 instance of description `guid`: the inputs `ins`
 /// set to `values` at initialisation (and before every step if `transfer`), a 10 ms
