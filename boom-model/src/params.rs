@@ -93,7 +93,7 @@ pub struct BoomParams {
 }
 
 /// The most sections a boom has (and the fewest): joint arrays have one entry more.
-pub const SECTIONS: std::ops::RangeInclusive<usize> = 3..=7;
+pub use model_params::SECTION_COUNTS as SECTIONS;
 
 /// The number of joints of the boom in `p`: how many rod masses `m[1]`, `m[2]`, … it has
 /// (the turret and the sections).

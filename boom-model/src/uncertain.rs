@@ -420,14 +420,8 @@ pub fn check_parameters(params: &BoomParams, store: &impl Parameters) -> Result<
         check_of::<N>(p, 0.5 * (lower + upper), &ranges)?;
         Structure::new(p, &Chain::<N>::of_sections(&p.length, &p.pose)).map(|_| ())
     }
-    match params.sections() {
-        3 => holds::<3>(params, store),
-        4 => holds::<4>(params, store),
-        5 => holds::<5>(params, store),
-        6 => holds::<6>(params, store),
-        7 => holds::<7>(params, store),
-        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")),
-    }
+    model_params::for_sections!(params.sections(), N => holds::<N>(params, store),
+        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")))
 }
 
 /// The undamped natural frequencies (Hz, ascending) of the Boom of `params`.

@@ -211,14 +211,9 @@ fn start(store: &mut Store) -> Result<Box<dyn Run>, String> {
     let params = BoomParams::from_parameters(store)?;
     // the structure box is boomsim study's; the FMU refuses one its boom cannot be in
     uncertain::check_parameters(&params, store)?;
-    Ok(match params.sections() {
-        3 => Box::new(Running::<3>::start(params, store)?),
-        4 => Box::new(Running::<4>::start(params, store)?),
-        5 => Box::new(Running::<5>::start(params, store)?),
-        6 => Box::new(Running::<6>::start(params, store)?),
-        7 => Box::new(Running::<7>::start(params, store)?),
-        n => return Err(format!("a boom of {n} sections: the Boom FMU runs 3 to 7")),
-    })
+    model_params::for_sections!(params.sections(),
+        N => Ok(Box::new(Running::<N>::start(params, store)?)),
+        n => Err(format!("a boom of {n} sections: the Boom FMU runs 3 to 7")))
 }
 
 impl Model for BoomModel {

@@ -182,43 +182,9 @@ fn start(
     resource_location: Option<&str>,
 ) -> Result<Box<dyn Run>, String> {
     let params = PipelineParams::from_parameters(store)?;
-    Ok(match params.pipe.length.len() {
-        3 => Box::new(Running::<3>::start(
-            params,
-            store,
-            experiment,
-            resource_location,
-        )?),
-        4 => Box::new(Running::<4>::start(
-            params,
-            store,
-            experiment,
-            resource_location,
-        )?),
-        5 => Box::new(Running::<5>::start(
-            params,
-            store,
-            experiment,
-            resource_location,
-        )?),
-        6 => Box::new(Running::<6>::start(
-            params,
-            store,
-            experiment,
-            resource_location,
-        )?),
-        7 => Box::new(Running::<7>::start(
-            params,
-            store,
-            experiment,
-            resource_location,
-        )?),
-        n => {
-            return Err(format!(
-                "a pipe of {n} sections: the PipelineForce FMU runs 3 to 7"
-            ))
-        }
-    })
+    model_params::for_sections!(params.pipe.length.len(),
+        N => Ok(Box::new(Running::<N>::start(params, store, experiment, resource_location)?)),
+        n => Err(format!("a pipe of {n} sections: the PipelineForce FMU runs 3 to 7")))
 }
 
 impl Model for PipelineForceModel {

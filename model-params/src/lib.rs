@@ -142,3 +142,44 @@ mod tests {
         assert_eq!(named.real("missing").unwrap_err(), "no parameter missing");
     }
 }
+
+/// The boom section counts every model and FMU serves (3 to 7 sections: joints 2..N+1).
+pub const SECTION_COUNTS: std::ops::RangeInclusive<usize> = 3..=7;
+
+/// Runs `$body` with the constant `$n` set to the section count `$count` (3 to 7), so code
+/// generic over a const section count is called for a count known only at run time; any
+/// other count gives `$other` (bound to the count).
+///
+/// ```
+/// let twice = |n: usize| model_params::for_sections!(n, N => Ok(2 * N), k => Err(k));
+/// assert_eq!(twice(5), Ok(10));
+/// assert_eq!(twice(8), Err(8));
+/// ```
+#[macro_export]
+macro_rules! for_sections {
+    ($count:expr, $n:ident => $body:expr, $other:ident => $refused:expr) => {
+        match $count {
+            3 => {
+                const $n: usize = 3;
+                $body
+            }
+            4 => {
+                const $n: usize = 4;
+                $body
+            }
+            5 => {
+                const $n: usize = 5;
+                $body
+            }
+            6 => {
+                const $n: usize = 6;
+                $body
+            }
+            7 => {
+                const $n: usize = 7;
+                $body
+            }
+            $other => $refused,
+        }
+    };
+}

@@ -13,7 +13,7 @@ use serde::Deserialize;
 use std::path::{Path, PathBuf};
 
 /// The fewest and the most sections a boom file may have.
-pub const SECTIONS: std::ops::RangeInclusive<usize> = 3..=7;
+pub use model_params::SECTION_COUNTS as SECTIONS;
 
 /// One section as written: every field optional here, so that a missing one is named by
 /// [`BoomFile::parse`] with its section and unit.

@@ -136,18 +136,9 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
             pf.pipe.length.len() + 1
         )));
     }
-    let (headers, rows) = match boom.sections() {
-        3 => compare::<3>(&boom, &pf, args)?,
-        4 => compare::<4>(&boom, &pf, args)?,
-        5 => compare::<5>(&boom, &pf, args)?,
-        6 => compare::<6>(&boom, &pf, args)?,
-        7 => compare::<7>(&boom, &pf, args)?,
-        n => {
-            return Err(Error::Model(format!(
-                "a boom of {n} sections: the chain takes 3 to 7"
-            )))
-        }
-    };
+    let (headers, rows) = model_params::for_sections!(boom.sections(),
+        N => compare::<N>(&boom, &pf, args)?,
+        n => return Err(Error::Model(format!("a boom of {n} sections: the chain takes 3 to 7"))));
     Ok(cosim::output::write_atomically(
         &args.out,
         cosim::output::csv(&headers, &rows).as_bytes(),
