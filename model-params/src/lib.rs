@@ -111,38 +111,6 @@ impl Parameters for Named {
     }
 }
 
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    static STARTS: &[(&str, &str)] = &[("k[2]", "15735.5"), ("on", "true"), ("n", "3")];
-
-    #[test]
-    fn typed_readers_parse_text_and_name_the_variable() {
-        let s = Starts(STARTS);
-        assert_eq!(s.real("k[2]").unwrap(), 15735.5);
-        assert!(s.boolean("on").unwrap());
-        assert_eq!(s.integer("n").unwrap(), 3);
-        assert_eq!(s.real("n").unwrap(), 3.0);
-        assert_eq!(s.real("missing").unwrap_err(), "no parameter missing");
-        assert!(s.integer("k[2]").unwrap_err().contains("k[2]"));
-    }
-
-    #[test]
-    fn settings_are_read_in_order_and_the_last_wins() {
-        let text = |(n, v): (&str, &str)| (n.to_string(), v.to_string());
-        let named = Named(
-            [("k[2]", "1"), ("n", "3"), ("k[2]", "2")]
-                .into_iter()
-                .map(text)
-                .collect(),
-        );
-        assert_eq!(named.real("k[2]").unwrap(), 2.0);
-        assert_eq!(named.integer("n").unwrap(), 3);
-        assert_eq!(named.real("missing").unwrap_err(), "no parameter missing");
-    }
-}
-
 /// The boom section counts every model and FMU serves (3 to 7 sections: joints 2..N+1).
 pub const SECTION_COUNTS: std::ops::RangeInclusive<usize> = 3..=7;
 
@@ -182,4 +150,36 @@ macro_rules! for_sections {
             $other => $refused,
         }
     };
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    static STARTS: &[(&str, &str)] = &[("k[2]", "15735.5"), ("on", "true"), ("n", "3")];
+
+    #[test]
+    fn typed_readers_parse_text_and_name_the_variable() {
+        let s = Starts(STARTS);
+        assert_eq!(s.real("k[2]").unwrap(), 15735.5);
+        assert!(s.boolean("on").unwrap());
+        assert_eq!(s.integer("n").unwrap(), 3);
+        assert_eq!(s.real("n").unwrap(), 3.0);
+        assert_eq!(s.real("missing").unwrap_err(), "no parameter missing");
+        assert!(s.integer("k[2]").unwrap_err().contains("k[2]"));
+    }
+
+    #[test]
+    fn settings_are_read_in_order_and_the_last_wins() {
+        let text = |(n, v): (&str, &str)| (n.to_string(), v.to_string());
+        let named = Named(
+            [("k[2]", "1"), ("n", "3"), ("k[2]", "2")]
+                .into_iter()
+                .map(text)
+                .collect(),
+        );
+        assert_eq!(named.real("k[2]").unwrap(), 2.0);
+        assert_eq!(named.integer("n").unwrap(), 3);
+        assert_eq!(named.real("missing").unwrap_err(), "no parameter missing");
+    }
 }
