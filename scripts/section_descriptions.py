@@ -23,7 +23,7 @@ N):
    the Boom's added pose repeats its last joint angle); its description is the last element's with the index
    put in where the last two elements' descriptions differ (their digit runs equal to their
    index), as fmi3_description.py reads them.
-3. In every variable's text: "2..7" becomes "2..N+1", the word "six" N's; corr_cross's
+3. In every variable's text: "2..7" becomes "2..N+1" ("F2..F7" "F2..F(N+1)"), the word "six" N's; corr_cross's
    lower limit (min and text) -1/(N - 1), the least a uniform correlation of N channels
    can be.
 4. The root: the guid is a uuid5 of the six-section guid and N (the same N always gets the
@@ -136,7 +136,8 @@ def counted(block, n):
     sections with a bend), "six" (the channels, the bends), and corr_cross's lower limit
     -1/(channels - 1), below which a uniform correlation matrix is not positive
     semi-definite."""
-    out = re.sub(r"\bsix\b", WORDS[n].lower(), block.replace("2..7", f"2..{n + 1}"))
+    out = block.replace("2..7", f"2..{n + 1}").replace("F2..F7", f"F2..F{n + 1}")
+    out = re.sub(r"\bsix\b", WORDS[n].lower(), out)
     if 'name="corr_cross"' in out:
         lowest = repr(-1.0 / (n - 1))
         out = out.replace('min="-0.2"', f'min="{lowest}"').replace("[-0.2, 1]", f"[{lowest}, 1]")

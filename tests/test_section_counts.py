@@ -5,8 +5,8 @@ passes fmpy's validation, runs in fmpy, and its first mode seen from outside (a 
 after a pulse) is the FMU's own modal figure to 0.5 %; its FMI 2.0 and 3.0 systems give the
 same numbers in `boomsim run`; an FMU state restores its run; its documentation says its
 tables are the six-section boom's; the shipped illustrative trucks are the derivation their
-comments state; the commands that compute six-section booms only refuse the others by
-name."""
+comments state; the study of each passes containment, attainment and validity with its
+tables and figures per joint, and the envelope takes its joints."""
 import csv
 import math
 import subprocess
@@ -21,6 +21,9 @@ from fmpy.validation import validate_fmu
 
 from conftest import ROOT, Instance, boomsim
 from test_boom_modes import free_decay
+
+sys.path.insert(0, str(ROOT / "scripts"))
+from illustrative_boom import boom_text, scaled  # noqa: E402
 
 SCRIPT = ROOT / "scripts" / "section_descriptions.py"
 PAPER = ROOT / "booms" / "paper-53m.toml"
@@ -65,17 +68,6 @@ def test_a_section_description_sizes_every_array_for_its_sections(name, n):
         read_model_description(str(p), validate=True)
 
 
-def scaled(n, target):
-    """The illustrative rule: the paper's sections 1..n-1 and its tip section 6, scaled by
-    s = target / their reach (lengths x s, masses x s^3, stiffness x s^3, damping x s^4),
-    poses and ranges kept."""
-    sections = tomllib.loads(PAPER.read_text())["section"]
-    chosen = sections[: n - 1] + [sections[-1]]
-    s = target / sum(x["length"] for x in chosen)
-    return [dict(length=x["length"] * s, mass=x["mass"] * s ** 3, stiffness=x["stiffness"] * s ** 3,
-                 damping=x["damping"] * s ** 4, pose=x["pose"], range=x["range"]) for x in chosen]
-
-
 @pytest.mark.parametrize("n", sorted(ILLUSTRATIVE))
 def test_the_illustrative_trucks_are_the_scaled_paper_boom_they_say(n):
     file, target = ILLUSTRATIVE[n]
@@ -87,20 +79,13 @@ def test_the_illustrative_trucks_are_the_scaled_paper_boom_they_say(n):
     assert sum(x["length"] for x in boom["section"]) == pytest.approx(target, rel=1e-12)
 
 
-def boom_text(n, name):
-    lines = [f'name = "{name}"', f'note = "test truck: the illustrative rule for {n} sections"']
-    for x in scaled(n, DERIVED[n]):
-        lines += ["[[section]]"] + [f"{k} = {v!r}" for k, v in x.items()]
-    return "\n".join(lines + ["[line]", "diameter = 0.125", ""])
-
-
 def boom_file(n, folder):
     if n == 6:
         return PAPER
     if n in ILLUSTRATIVE:
         return ROOT / "booms" / ILLUSTRATIVE[n][0]
     file = folder / f"derived-{n}.toml"
-    file.write_text(boom_text(n, f"derived-{n}-section"))
+    file.write_text(boom_text(n, DERIVED[n], f"derived-{n}-section", f"test truck: the illustrative rule for {n} sections"))
     return file
 
 
@@ -178,14 +163,68 @@ def test_the_trucks_fmi2_and_fmi3_systems_run_alike(truck, tmp_path):
     assert len(two[0]) == len(three[0]) and two[1:] == three[1:]
 
 
-@pytest.mark.parametrize("command", ["study", "envelope"])
-def test_six_section_commands_refuse_another_count_by_name(command, tmp_path):
+def test_the_trucks_study_passes_containment_attainment_and_validity(truck, tmp_path):
+    """`boomsim study` of the packaged truck (N ≠ 6; the paper's boom has its own study
+    tests), its defaults: the verdict PASS with containment, the attained bound and the
+    linear validity each PASS; every table and figure per joint 2..N+1 (the bounds per rod
+    in rods.csv, not the paper's Table 8; one panel per joint; the budget's and the worst
+    cases' columns); the modal table has N modes, the first the FMU's own."""
+    n, out = truck
+    if n == 6:
+        pytest.skip("the paper's boom: tests/test_packaged_truck.py and the study's own tests")
+    r = boomsim("study", out / "systems" / "boom-pumping.ssp", "--out", tmp_path / "study")
+    assert r.returncode == 0, r.stderr
+    report = (tmp_path / "study" / "report.md").read_text()
+    assert "Verdict: **PASS**" in report, report[:600]
+    for check in ("Containment: **PASS**", "Bound attained: **PASS**", "Linear validity: **PASS**"):
+        assert check in report, check
+    assert f"the boom: {n} sections" in report
+    assert not (tmp_path / "study" / "table8.csv").exists()
+    rods = rows(tmp_path / "study" / "rods.csv")
+    assert [row[0] for row in rods[1 : n + 2]] == [str(k) for k in range(1, n + 2)]
+    figure6 = (tmp_path / "study" / "figure6.svg").read_text()
+    assert f">joint {n + 1}<" in figure6 and f">joint {n + 2}<" not in figure6
+    figure5 = (tmp_path / "study" / "figure5.svg").read_text()
+    assert f">bend of joint {n + 1}<" in figure5 and f">bend of joint {n + 2}<" not in figure5
+    budget = rows(tmp_path / "study" / "budget.csv")[0]
+    assert f"rest_half_width_theta{n + 1}_deg" in budget and f"rest_half_width_theta{n + 2}_deg" not in budget
+    table = (tmp_path / "study" / "worst_case" / f"theta_{n + 1}.csv").read_text()
+    assert "time," + ",".join(f"F{j}" for j in range(2, n + 2)) + "\n" in table
+    lines = report.splitlines()
+    start = lines.index("| mode | frequency (Hz) | damping ratio |") + 2
+    table = lines[start : next(k for k in range(start, len(lines)) if not lines[k].startswith("| "))]
+    modes = [line.split("|")[2].strip() for line in table]
+    assert len(modes) == n, modes
+    first = float(r.stdout.split("first mode ")[1].split(" Hz")[0])
+    assert abs(float(modes[0]) - first) <= 5e-4, (modes[0], first)
+
+
+def test_the_envelope_of_a_truck_has_its_joints(tmp_path):
+    """`boomsim envelope --boom` of the four-section truck: poses q2..q5 within the file's
+    ranges, a half-width per rod 2..5; a range of a joint the boom lacks is refused naming
+    the joints it has; the same envelope from the truck's unpacked system (an .ssd beside
+    its FMUs)."""
     file = ROOT / "booms" / ILLUSTRATIVE[4][0]
-    r = boomsim(command, "--boom", file, "--out", tmp_path / "out")
-    assert r.returncode != 0
-    assert f"{file.relative_to(ROOT)}" in r.stderr or str(file) in r.stderr, r.stderr
-    assert f"a boom of 4 sections: `boomsim {command}` computes booms of 6 sections" in r.stderr, r.stderr
-    assert not (tmp_path / "out").exists()
+    r = boomsim("envelope", "--boom", file, "--poses", 20, "--out", tmp_path / "env")
+    assert r.returncode == 0, r.stderr
+    table = rows(tmp_path / "env" / "envelope.csv")
+    head = table[0]
+    assert [h for h in head if h.startswith("q")] == ["q2_deg", "q3_deg", "q4_deg", "q5_deg"]
+    assert "half_width_theta5_deg" in head and "half_width_theta6_deg" not in head
+    ranges = [(s["range"][0], s["range"][1]) for s in tomllib.loads(file.read_text())["section"]]
+    for row in table[1:]:
+        for k, (lo, hi) in enumerate(ranges):
+            assert lo <= float(row[head.index(f"q{k + 2}_deg")]) <= hi
+    assert any(row[1] == "ok" for row in table[1:])
+    r = boomsim("envelope", "--boom", file, "--ranges", "6=0..1", "--out", tmp_path / "bad")
+    assert r.returncode != 0 and "no such joint (expected j=lo..hi with j in 2..5, deg)" in r.stderr, r.stderr
+    out = tmp_path / "package"
+    assert boomsim("package", "--boom", file, "--out", out).returncode == 0
+    ssd = unpacked(out / "systems" / "boom-pumping.ssp", tmp_path / "unpacked")
+    r = boomsim("envelope", ssd, "--poses", 20, "--out", tmp_path / "env-ssd")
+    assert r.returncode == 0, r.stderr
+    same = rows(tmp_path / "env-ssd" / "envelope.csv")
+    assert same == table
 
 
 def test_an_fmu_state_of_the_truck_restores_its_run(truck):
@@ -286,17 +325,6 @@ def unpacked(ssp, folder):
     with zipfile.ZipFile(ssp) as z:
         z.extractall(folder)
     return folder / "SystemStructure.ssd"
-
-
-def test_an_unpacked_system_of_another_count_is_refused_by_the_study_too(tmp_path):
-    """The study's check reads the system's Boom, from an .ssd beside its FMUs as from an
-    .ssp."""
-    out = tmp_path / "package"
-    assert boomsim("package", "--boom", ROOT / "booms" / ILLUSTRATIVE[4][0], "--out", out).returncode == 0
-    ssd = unpacked(out / "systems" / "boom-pumping.ssp", tmp_path / "unpacked")
-    r = boomsim("study", ssd, "--out", tmp_path / "study")
-    assert r.returncode != 0
-    assert "a boom of 4 sections: `boomsim study` computes booms of 6 sections" in r.stderr, r.stderr
 
 
 def test_nonlinear_refuses_a_boom_and_a_pipeline_of_different_counts(tmp_path):

@@ -20,34 +20,30 @@ use crate::kinematics::Chain;
 use crate::params::{Alpha, BoomParams, DampingModel};
 use crate::structure::Structure;
 use crate::DOF;
-use model_params::Parameters;
+use model_params::{for_sections, Parameters};
 
 /// A closed interval [lower, upper]; equal ends: a known value.
 pub type Range = (f64, f64);
 
-/// The dimensions of a structure: the common stiffness scale, the scales of joints 2..7, the
-/// damping scale, the line's concrete density.
-pub const DIMENSIONS: usize = DOF + 3;
-
-/// Index of the common stiffness scale in a [`StructurePoint`].
+/// Index of the common stiffness scale in a [`StructurePoint`]; the scales of joints
+/// 2..N+1 follow it (indices 1..=N), then the damping scale (N + 1) and the line's concrete
+/// density (N + 2): [`StructureBox::damping_index`], [`StructureBox::density_index`].
 pub const STIFFNESS: usize = 0;
-/// Index of the damping scale.
-pub const DAMPING: usize = DOF + 1;
-/// Index of the line's concrete density.
-pub const DENSITY: usize = DOF + 2;
 
-/// One structure: the values of the [`DIMENSIONS`] in their order (scales dimensionless,
-/// the density kg/m³).
-pub type StructurePoint = [f64; DIMENSIONS];
+/// One structure of a boom of N sections: the values of the box's N + 3 dimensions in
+/// their order — the common stiffness scale, the scales of joints 2..N+1, the damping
+/// scale (dimensionless) and the line's concrete density (kg/m³).
+pub type StructurePoint = Vec<f64>;
 
-/// The box of admissible structures.
+/// The box of admissible structures of a boom of N sections.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StructureBox {
-    /// Common scale of the joint stiffnesses k_2..k_7.
+    /// Common scale of the joint stiffnesses k_2..k_{N+1}.
     pub stiffness_scale: Range,
-    /// Scale of each joint's stiffness, joints 2..7 (index 0..5), on top of the common one.
-    pub k_scale: [Range; DOF],
-    /// Scale of the damping: the joint dampers c_2..c_7, or α of C = α M.
+    /// Scale of each joint's stiffness, joints 2..N+1 (index 0..N−1), on top of the common
+    /// one: one per section.
+    pub k_scale: Vec<Range>,
+    /// Scale of the damping: the joint dampers c_2..c_{N+1}, or α of C = α M.
     pub damping_scale: Range,
     /// Density of the concrete in the filled line (kg/m³); the line's mass per metre scales
     /// with it.
@@ -55,23 +51,47 @@ pub struct StructureBox {
 }
 
 impl StructureBox {
-    /// The box of one structure: every scale 1, the density `density` (kg/m³).
-    pub fn known(density: f64) -> StructureBox {
+    /// The box of one structure of a boom of `sections` sections: every scale 1, the
+    /// density `density` (kg/m³).
+    pub fn known_of(sections: usize, density: f64) -> StructureBox {
         StructureBox {
             stiffness_scale: (1.0, 1.0),
-            k_scale: [(1.0, 1.0); DOF],
+            k_scale: vec![(1.0, 1.0); sections],
             damping_scale: (1.0, 1.0),
             line_density: (density, density),
         }
     }
 
+    /// [`StructureBox::known_of`] the shipped boom's six sections.
+    pub fn known(density: f64) -> StructureBox {
+        StructureBox::known_of(DOF, density)
+    }
+
+    /// The boom's number of sections N.
+    pub fn sections(&self) -> usize {
+        self.k_scale.len()
+    }
+
+    /// The number of dimensions, N + 3.
+    pub fn dimensions(&self) -> usize {
+        self.sections() + 3
+    }
+
+    /// Index of the damping scale in a [`StructurePoint`] (N + 1).
+    pub fn damping_index(&self) -> usize {
+        self.sections() + 1
+    }
+
+    /// Index of the line's concrete density in a [`StructurePoint`] (N + 2).
+    pub fn density_index(&self) -> usize {
+        self.sections() + 2
+    }
+
     /// The ranges in the order of a [`StructurePoint`].
-    pub fn ranges(&self) -> [Range; DIMENSIONS] {
-        let mut r = [(0.0, 0.0); DIMENSIONS];
-        r[STIFFNESS] = self.stiffness_scale;
-        r[1..=DOF].copy_from_slice(&self.k_scale);
-        r[DAMPING] = self.damping_scale;
-        r[DENSITY] = self.line_density;
+    pub fn ranges(&self) -> Vec<Range> {
+        let mut r = vec![self.stiffness_scale];
+        r.extend_from_slice(&self.k_scale);
+        r.extend([self.damping_scale, self.line_density]);
         r
     }
 
@@ -81,37 +101,48 @@ impl StructureBox {
         let mut b = self.clone();
         match i {
             STIFFNESS => b.stiffness_scale = range,
-            DAMPING => b.damping_scale = range,
-            DENSITY => b.line_density = range,
+            j if j == self.damping_index() => b.damping_scale = range,
+            j if j == self.density_index() => b.line_density = range,
             j => b.k_scale[j - 1] = range,
         }
         b
     }
 
     /// The names of the dimensions, as a report says them (`stiffness_scale`,
-    /// `k_scale[2]` … `k_scale[7]`, `damping_scale`, `line_density`).
-    pub fn names() -> [String; DIMENSIONS] {
-        std::array::from_fn(|i| name_of(i, DOF))
+    /// `k_scale[2]` … `k_scale[N+1]`, `damping_scale`, `line_density`).
+    pub fn names(&self) -> Vec<String> {
+        (0..self.dimensions())
+            .map(|i| name_of(i, self.sections()))
+            .collect()
     }
 
     /// The Boom parameter that holds the `end` (`lower` or `upper`) of dimension `i`'s range
     /// (`stiffness_scale_lower`, `k_scale_upper[3]`, …).
-    pub fn parameter(i: usize, end: &str) -> String {
-        parameter_of(i, DOF, end)
+    pub fn parameter(&self, i: usize, end: &str) -> String {
+        parameter_of(i, self.sections(), end)
     }
 
-    /// The box the Boom's parameters give (`stiffness_scale_lower`/`_upper`,
-    /// `k_scale_lower[2..7]`/`_upper`, `damping_scale_lower`/`_upper`,
-    /// `line_density_lower`/`_upper`), validated ([`StructureBox::validate`]); errors name
-    /// the parameter. `k_scale_*[1]` are unused (the slewing joint is disregarded).
-    pub fn from_parameters(store: &impl Parameters) -> Result<StructureBox, String> {
-        let r = ranges_from_parameters(store, DOF)?;
+    /// The box the Boom's parameters give for a boom of `sections` sections
+    /// (`stiffness_scale_lower`/`_upper`, `k_scale_lower[2..N+1]`/`_upper`,
+    /// `damping_scale_lower`/`_upper`, `line_density_lower`/`_upper`), validated
+    /// ([`StructureBox::validate`]); errors name the parameter. `k_scale_*[1]` are unused
+    /// (the slewing joint is disregarded).
+    pub fn from_parameters_of(
+        store: &impl Parameters,
+        sections: usize,
+    ) -> Result<StructureBox, String> {
+        let r = ranges_from_parameters(store, sections)?;
         Ok(StructureBox {
             stiffness_scale: r[STIFFNESS],
-            k_scale: std::array::from_fn(|j| r[j + 1]),
-            damping_scale: r[DAMPING],
-            line_density: r[DENSITY],
+            k_scale: r[1..=sections].to_vec(),
+            damping_scale: r[sections + 1],
+            line_density: r[sections + 2],
         })
+    }
+
+    /// [`StructureBox::from_parameters_of`] the shipped boom's six sections.
+    pub fn from_parameters(store: &impl Parameters) -> Result<StructureBox, String> {
+        StructureBox::from_parameters_of(store, DOF)
     }
 
     /// The box, or an error naming the parameter: a lower end above its upper end, an end
@@ -121,36 +152,41 @@ impl StructureBox {
     }
 
     /// True if `p` lies in the box (every dimension within its range).
-    pub fn contains(&self, p: &StructurePoint) -> bool {
-        self.ranges()
-            .iter()
-            .zip(p)
-            .all(|((lo, hi), x)| lo <= x && x <= hi)
+    pub fn contains(&self, p: &[f64]) -> bool {
+        p.len() == self.dimensions()
+            && self
+                .ranges()
+                .iter()
+                .zip(p)
+                .all(|((lo, hi), x)| lo <= x && x <= hi)
     }
 
     /// The dimensions whose range is not a point.
     pub fn free(&self) -> Vec<usize> {
         let r = self.ranges();
-        (0..DIMENSIONS).filter(|&i| r[i].0 < r[i].1).collect()
+        (0..r.len()).filter(|&i| r[i].0 < r[i].1).collect()
     }
 
     /// The box's midpoint.
     pub fn midpoint(&self) -> StructurePoint {
-        self.ranges().map(|(lo, hi)| 0.5 * (lo + hi))
+        self.ranges()
+            .iter()
+            .map(|(lo, hi)| 0.5 * (lo + hi))
+            .collect()
     }
 
     /// Every vertex of the box (2^free of them; a fixed dimension at its value).
     pub fn vertices(&self) -> Vec<StructurePoint> {
         vertices_of(&self.ranges())
-            .into_iter()
-            .map(|v| std::array::from_fn(|i| v[i]))
-            .collect()
     }
 
     /// `p` moved into the box, dimension by dimension.
-    pub fn clamp(&self, p: &StructurePoint) -> StructurePoint {
+    pub fn clamp(&self, p: &[f64]) -> StructurePoint {
         let r = self.ranges();
-        std::array::from_fn(|i| p[i].clamp(r[i].0, r[i].1))
+        p.iter()
+            .zip(&r)
+            .map(|(x, (lo, hi))| x.clamp(*lo, *hi))
+            .collect()
     }
 }
 
@@ -264,12 +300,9 @@ fn check_range((lower, upper): (&str, &str), (lo, hi): Range) -> Result<(), Stri
 /// physical, the ratio follows from them), the line's mass per metre by p's density over
 /// `base_density` (an empty line stays empty). `p` equal to every scale 1 and `base_density`
 /// gives `base` itself.
-pub fn apply(
-    base: &BoomParams,
-    base_density: f64,
-    p: &StructurePoint,
-) -> Result<BoomParams, String> {
-    apply_of::<DOF>(base, base_density, p)
+pub fn apply(base: &BoomParams, base_density: f64, p: &[f64]) -> Result<BoomParams, String> {
+    for_sections!(base.sections(), N => apply_of::<N>(base, base_density, p),
+        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")))
 }
 
 /// [`apply`] for a boom of `N` sections: `p` holds the common stiffness scale, the scales
@@ -334,7 +367,7 @@ pub const UNDAMPED: f64 = 1e-9;
 
 /// The structure `p` named by its free dimensions (`stiffness_scale = 0.9, line_density =
 /// 2450 kg/m³`), for errors and reports.
-pub fn describe(b: &StructureBox, p: &StructurePoint) -> String {
+pub fn describe(b: &StructureBox, p: &[f64]) -> String {
     describe_ranges(&b.ranges(), p)
 }
 
@@ -364,7 +397,15 @@ fn describe_ranges(ranges: &[Range], p: &[f64]) -> String {
 /// box's midpoint structure is damped (ζ above [`UNDAMPED`]), else the error names
 /// `damping_scale_lower` and the mode.
 pub fn check(base: &BoomParams, base_density: f64, b: &StructureBox) -> Result<(), String> {
-    check_of::<DOF>(base, base_density, &b.ranges())
+    if b.sections() != base.sections() {
+        return Err(format!(
+            "a structure box of {} sections for a boom of {}",
+            b.sections(),
+            base.sections()
+        ));
+    }
+    for_sections!(base.sections(), N => check_of::<N>(base, base_density, &b.ranges()),
+        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")))
 }
 
 /// [`check`] for a boom of `N` sections and the ranges of its box (N + 3, in a point's
@@ -420,13 +461,21 @@ pub fn check_parameters(params: &BoomParams, store: &impl Parameters) -> Result<
         check_of::<N>(p, 0.5 * (lower + upper), &ranges)?;
         Structure::new(p, &Chain::<N>::of_sections(&p.length, &p.pose)).map(|_| ())
     }
-    model_params::for_sections!(params.sections(), N => holds::<N>(params, store),
+    for_sections!(params.sections(), N => holds::<N>(params, store),
         n => Err(format!("a boom of {n} sections: the model takes 3 to 7")))
 }
 
-/// The undamped natural frequencies (Hz, ascending) of the Boom of `params`.
-pub fn natural_frequencies(params: &BoomParams) -> Result<[f64; DOF], String> {
-    Ok(Structure::new(params, &Chain::new(&params.length, &params.pose))?.natural_frequencies())
+/// The undamped natural frequencies (Hz, ascending; one per section) of the Boom of
+/// `params`.
+pub fn natural_frequencies(params: &BoomParams) -> Result<Vec<f64>, String> {
+    fn of<const N: usize>(p: &BoomParams) -> Result<Vec<f64>, String> {
+        let chain = Chain::<N>::of_sections(&p.length, &p.pose);
+        Ok(Structure::<N>::new(p, &chain)?
+            .natural_frequencies()
+            .to_vec())
+    }
+    for_sections!(params.sections(), N => of::<N>(params),
+        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")))
 }
 
 /// Each natural frequency's smallest and largest value (Hz) over the box's vertices: exact
@@ -435,8 +484,8 @@ pub fn frequency_ranges(
     base: &BoomParams,
     base_density: f64,
     b: &StructureBox,
-) -> Result<[Range; DOF], String> {
-    let mut out = [(f64::INFINITY, f64::NEG_INFINITY); DOF];
+) -> Result<Vec<Range>, String> {
+    let mut out = vec![(f64::INFINITY, f64::NEG_INFINITY); base.sections()];
     for v in b.vertices() {
         let f = natural_frequencies(&apply(base, base_density, &v)?)?;
         for (o, f) in out.iter_mut().zip(f) {
@@ -474,13 +523,13 @@ pub fn resonant_points(
     }
     for line in lines {
         let at = |s: f64| {
-            let mut p = line;
+            let mut p = line.clone();
             p[STIFFNESS] = s;
             p
         };
         let frequencies = |s: f64| natural_frequencies(&apply(base, base_density, &at(s))?);
         let (f_lo, f_hi) = (frequencies(lo)?, frequencies(hi)?);
-        for n in 0..modes.min(DOF) {
+        for n in 0..modes.min(base.sections()) {
             for k in 1..=harmonics {
                 let target = k as f64 / stroke_period;
                 if !(f_lo[n] <= target && target <= f_hi[n]) {
@@ -642,15 +691,15 @@ pub fn search(
     order.sort_by(|&x, &y| known[y].1.total_cmp(&known[x].1));
     let (r, free) = (b.ranges(), b.free());
     let mut refined = 0;
-    let mut best = known[order[0]];
+    let mut best = known[order[0]].clone();
     for &start in order.iter().take(options.starts) {
-        let (mut x, mut value) = known[start];
+        let (mut x, mut value) = known[start].clone();
         let mut step = options.first_step;
         while step >= options.resolution && !free.is_empty() {
             let mut moved = false;
             for &i in &free {
                 for sign in [1.0, -1.0] {
-                    let mut y = x;
+                    let mut y = x.clone();
                     y[i] = (x[i] + sign * step * (r[i].1 - r[i].0)).clamp(r[i].0, r[i].1);
                     if y[i] == x[i] {
                         continue;
@@ -685,6 +734,10 @@ pub fn search(
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    /// The six-section box's damping scale and density indices.
+    const DAMPING: usize = DOF + 1;
+    const DENSITY: usize = DOF + 2;
     use crate::steady::{steady_state, PeriodicInputs};
     use crate::BENDS;
 
@@ -810,7 +863,7 @@ mod tests {
     fn every_natural_frequency_rises_with_the_stiffness_scale() {
         let base = BoomParams::defaults();
         let b = typical();
-        let mut last = [0.0; DOF];
+        let mut last = vec![0.0; DOF];
         for k in 0..=8 {
             let mut p = b.midpoint();
             p[STIFFNESS] = 0.9 + 0.025 * k as f64;

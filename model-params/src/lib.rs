@@ -125,7 +125,7 @@ pub const SECTION_COUNTS: std::ops::RangeInclusive<usize> = 3..=7;
 /// ```
 #[macro_export]
 macro_rules! for_sections {
-    ($count:expr, $n:ident => $body:expr, $other:ident => $refused:expr) => {
+    ($count:expr, $n:ident => $body:expr, $other:pat => $refused:expr) => {
         match $count {
             3 => {
                 const $n: usize = 3;

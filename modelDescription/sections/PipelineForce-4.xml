@@ -107,7 +107,7 @@
     <!-- 28 --><ScalarVariable name="sample_horizon" valueReference="43" causality="parameter" variability="fixed" description="Length of the interval carrying the Karhunen-Loeve basis; 0: the experiment&#x27;s stop time (60 s if none). Beyond it the sample decays as exp(-t/l), which keeps it admissible">
       <Real unit="s" min="0" start="0.0"/>
     </ScalarVariable>
-    <!-- 29 --><ScalarVariable name="force_table" valueReference="50" causality="parameter" variability="fixed" description="CSV force history (columns time, F2..F7, optional run), absolute or relative to the FMU&#x27;s resources folder; empty: the physics model">
+    <!-- 29 --><ScalarVariable name="force_table" valueReference="50" causality="parameter" variability="fixed" description="CSV force history (columns time, F2..F5, optional run), absolute or relative to the FMU&#x27;s resources folder; empty: the physics model">
       <String start=""/>
     </ScalarVariable>
     <!-- 30 --><ScalarVariable name="table_rel_radius" valueReference="51" causality="parameter" variability="fixed" description="Relative radius of a single-run force table (F_rad = table_rel_radius |F|)">

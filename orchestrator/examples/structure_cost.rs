@@ -8,7 +8,11 @@
 //! side by side on every core with the evaluations shared, and beside it the nominal structure's (every
 //! scale 1, 2400 kg/m³ in the line and in the load); then the
 //! structures computed, their cost and the whole time.
-use boom_model::uncertain::{SearchOptions, StructureBox, DAMPING, DENSITY, STIFFNESS};
+use boom_model::uncertain::{SearchOptions, StructureBox, STIFFNESS};
+
+/// The six-section box's damping scale and density indices.
+const DAMPING: usize = boom_model::DOF + 1;
+const DENSITY: usize = boom_model::DOF + 2;
 use cosim::fmu_cache::FmuCache;
 use orchestrator::structure::{searched_quantities, Objective, Regime, Subject};
 use orchestrator::study::default_run;
@@ -43,7 +47,7 @@ fn main() {
     let nominal = s
         .bounds(&StructureBox::known(2400.0).midpoint())
         .expect("the nominal structure");
-    let wanted = searched_quantities();
+    let wanted = searched_quantities(6);
     println!("| quantity | lower over the box | upper over the box | nominal structure | worst upper at (stiffness, damping, density) | evaluations |");
     println!("|---|---|---|---|---|---|");
     let options = SearchOptions::default();
@@ -61,7 +65,7 @@ fn main() {
             -q.objective(false).of(&nominal),
             q.objective(true).of(&nominal),
         );
-        let (w, unit) = (upper.best, q.unit);
+        let (w, unit) = (upper.best.clone(), q.unit);
         let regime = match q.regime {
             Regime::Rest => "from rest",
             Regime::Steady => "steady",

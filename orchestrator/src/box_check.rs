@@ -22,8 +22,6 @@ use crate::error::{Error, Result};
 use crate::naming::component_settings;
 use crate::naming::PF;
 use crate::study::{column, deterministic_run, run_once};
-use boom_model::steady::{steady_midpoint, steady_state};
-use boom_model::DOF;
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::series::Series;
@@ -84,10 +82,12 @@ impl BoxCheck {
     }
 }
 
-/// The quantities checked: rods 2..7 (deg) and the tip (m).
-fn quantities() -> Vec<(String, &'static str)> {
-    let mut q: Vec<(String, &'static str)> =
-        (2..=7).map(|i| (format!("theta[{i}]"), "deg")).collect();
+/// The quantities checked on a boom of `sections` sections: rods 2..N+1 (deg) and the tip
+/// (m), last.
+fn quantities(sections: usize) -> Vec<(String, &'static str)> {
+    let mut q: Vec<(String, &'static str)> = (2..=sections + 1)
+        .map(|i| (format!("theta[{i}]"), "deg"))
+        .collect();
     q.push(("tip".into(), "m"));
     q
 }
@@ -172,16 +172,16 @@ fn worse(a: Reach, b: Reach) -> Reach {
 type PointCheck = (bool, Reach, (f64, f64));
 
 /// Holds `value(k, q)` of `point` against the bound (mid, half-width) `bound(k, q)` over
-/// `steps` times `time(k)`; `largest[q]` is the quantity's largest half-width.
+/// `steps` times `time(k)` for the `quantities` ([`quantities`]); `largest[q]` is the
+/// quantity's largest half-width.
 fn contain(
-    point: &str,
+    (point, quantities): (&str, &[(String, &'static str)]),
     steps: usize,
     time: impl Fn(usize) -> f64,
     value: impl Fn(usize, usize) -> f64,
     bound: impl Fn(usize, usize) -> (f64, f64),
     largest: &[f64],
 ) -> PointCheck {
-    let quantities = quantities();
     let mut worst = Reach {
         quantity: quantities[0].clone(),
         coverage: f64::NEG_INFINITY,
@@ -238,7 +238,7 @@ pub fn compute(
     let Some(points) = points(&pf)? else {
         return Ok(None);
     };
-    let quantities = quantities();
+    let quantities = quantities(crate::worst_case::boom_params(spec, cache, overrides)?.sections());
     let rest = rest_bound(bounds, &quantities)?;
     // the study's bound in steady pumping, phase by phase (rad for the rods)
     let env = crate::envelope::study_default_run(spec, cache, overrides)?;
@@ -251,6 +251,7 @@ pub fn compute(
         overrides,
         run,
         names: quantities.iter().map(|(q, _)| column(q, "mid")).collect(),
+        quantities: quantities.clone(),
         env: &env,
         default: &default,
         step: own.stroke.step,
@@ -315,9 +316,10 @@ fn rest_bound(bounds: &Series, quantities: &[(String, &str)]) -> Result<Bound> {
     Ok(Bound::new(at, quantities.len()))
 }
 
-/// A rod's value `x` in degrees (quantity `q` below [`DOF`]); the tip's as it is.
-fn rod_deg(q: usize, x: f64) -> f64 {
-    if q < DOF {
+/// A rod's value `x` in degrees (quantity `q` of [`quantities`], the tip last at `tip`);
+/// the tip's as it is.
+fn rod_deg(q: usize, x: f64, tip: usize) -> f64 {
+    if q < tip {
         x.to_degrees()
     } else {
         x
@@ -326,7 +328,7 @@ fn rod_deg(q: usize, x: f64) -> f64 {
 
 /// The study's bound in steady pumping at its own point, phase by phase (deg for the rods).
 fn steady_bound(own: &Prepared, quantities: usize) -> Result<Bound> {
-    let steady = steady_state(&own.boom, &own.stroke).map_err(Error::Model)?;
+    let steady = own.steady_state()?;
     let at = steady
         .phases
         .iter()
@@ -334,7 +336,7 @@ fn steady_bound(own: &Prepared, quantities: usize) -> Result<Bound> {
             (0..quantities)
                 .map(|q| {
                     let (m, h) = phase[q];
-                    (rod_deg(q, m), rod_deg(q, h))
+                    (rod_deg(q, m, quantities - 1), rod_deg(q, h, quantities - 1))
                 })
                 .collect()
         })
@@ -351,6 +353,8 @@ struct Study<'a> {
     run: &'a RunOptions,
     /// The recorded columns: every quantity's midpoint.
     names: Vec<String>,
+    /// The quantities checked ([`quantities`]).
+    quantities: Vec<(String, &'static str)>,
     env: &'a crate::envelope::Run,
     default: &'a Point,
     /// The steady state's step (s).
@@ -373,7 +377,7 @@ fn check_point(
     let series = run_once(study.spec, study.cache, &cosim, study.run, &study.names)
         .map_err(|e| Error::run(format!("box check, {text}"), e))?;
     let rest = contain(
-        text,
+        (text, &study.quantities),
         series.rows.len(),
         |k| series.times[k],
         |k, q| series.rows[k][q],
@@ -393,12 +397,13 @@ fn check_point(
         ..study.env.case().clone()
     };
     let point = prepare(&case, study.default)?;
-    let response = steady_midpoint(&point.boom, &point.stroke).map_err(Error::Model)?;
+    let response = point.steady_midpoint()?;
+    let tip = study.quantities.len() - 1;
     let steady = contain(
-        text,
+        (text, &study.quantities),
         response.len(),
         |k| (k + 1) as f64 * study.step,
-        |k, q| rod_deg(q, response[k][q]),
+        |k, q| rod_deg(q, response[k][q], tip),
         |k, q| study.steady.at[k][q],
         &study.steady.largest,
     );

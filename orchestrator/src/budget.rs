@@ -71,14 +71,14 @@ pub struct FromRest {
     pub tip_half_width: f64,
     /// The tip midpoint's largest |excursion| (m).
     pub tip_mid_amplitude: f64,
-    /// The largest half-width of rods 2..7 over the run (deg).
-    pub rod_half_width: [f64; 6],
+    /// The largest half-width of rods 2..N+1 over the run (deg), one per section.
+    pub rod_half_width: Vec<f64>,
 }
 
 impl FromRest {
-    /// The figures of a bounds run (the study's bounds columns, or a subset with the tip's
-    /// and rods 2..7's lower, mid and upper).
-    pub fn of(bounds: &Series) -> Result<FromRest> {
+    /// The figures of a bounds run of a boom of `sections` sections (the study's bounds
+    /// columns, or a subset with the tip's and rods 2..N+1's lower, mid and upper).
+    pub fn of(bounds: &Series, sections: usize) -> Result<FromRest> {
         let cols = |q: &str| -> Result<[usize; 3]> {
             Ok([
                 bounds.col(&column(q, "lower"))?,
@@ -94,7 +94,7 @@ impl FromRest {
                 .fold(0.0, f64::max)
         };
         let tip = cols("tip")?;
-        let rods: Vec<[usize; 3]> = (2..=7)
+        let rods: Vec<[usize; 3]> = (2..=sections + 1)
             .map(|i| cols(&format!("theta[{i}]")))
             .collect::<Result<_>>()?;
         Ok(FromRest {
@@ -116,7 +116,7 @@ impl FromRest {
                 .iter()
                 .map(|r| r[tip[1]].abs())
                 .fold(0.0, f64::max),
-            rod_half_width: std::array::from_fn(|i| half(rods[i])),
+            rod_half_width: rods.iter().map(|r| half(*r)).collect(),
         })
     }
 }
@@ -334,24 +334,31 @@ fn source_cases(read: &ReadRanges, allowance: f64) -> Vec<Case> {
     out
 }
 
-/// The force process's own assumptions, set for both components (they must agree): the six
-/// loads one process (also with the physical ranges alone, not for a force `table`), the
+/// The force process's own assumptions, set for both components (they must agree): the
+/// bends' loads one process (also with the physical ranges alone, not for a force `table`), the
 /// correlation time halved and doubled.
 fn process_cases(pf: &[(String, String)], table: bool) -> Result<Vec<Case>> {
     let both = |name: &str, x: f64| [BOOM, PF].map(|c| Setting::new(c, name, text(x)));
+    let loads = crate::report::count_word(
+        PipelineParams::from_parameters(&Named(pf.to_vec()))
+            .map_err(|e| Error::parameters(PF, e))?
+            .pipe
+            .length
+            .len(),
+    );
     let mut out = Vec::new();
     if !table {
         let mut settings = vec![no_allowance()];
         settings.extend(both(CORR_CROSS, 1.0));
         out.push(Case {
-            label: "the physical ranges alone, no allowance, the six loads one process (corr_cross = 1, as the section balance makes them)".into(),
+            label: format!("the physical ranges alone, no allowance, the {loads} loads one process (corr_cross = 1, as the section balance makes them)"),
             id: "physical:corr_cross=1".into(),
             kind: Kind::Process,
             settings,
         });
     }
     out.push(Case {
-        label: "everything, the six loads one process (corr_cross = 1)".into(),
+        label: format!("everything, the {loads} loads one process (corr_cross = 1)"),
         id: "corr_cross=1".into(),
         kind: Kind::Process,
         settings: both(CORR_CROSS, 1.0).to_vec(),
@@ -390,7 +397,7 @@ fn damping_cases(boom: &[(String, String)]) -> Result<Vec<Case>> {
         .collect()
 }
 
-/// The Boom settings that scale its damping by `factor`: the joint dampers c[2..7]
+/// The Boom settings that scale its damping by `factor`: the joint dampers c[2..N+1]
 /// (damping_model = 0), or the α in use of C = α M (damping_model = 1: damping_alpha set to
 /// factor × α, the target ratio cleared, so that α may exceed what a ratio below 1 gives).
 fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<Setting>> {
@@ -398,23 +405,20 @@ fn damping_scaled(boom: &[(String, String)], factor: f64) -> Result<Vec<Setting>
         .map_err(|e| Error::parameters(BOOM, e))?;
     let set = |name: String, x: f64| Setting::new(BOOM, name, text(x));
     if params.damping_model == boom_model::params::DampingModel::Joints {
-        return Ok((2..=7)
+        return Ok((2..=params.sections() + 1)
             .map(|i| set(format!("c[{i}]"), factor * params.damping[i - 1]))
             .collect());
     }
-    let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
-    let alpha = boom_model::structure::Structure::new(&params, &chain)
-        .map_err(|e| Error::parameters(BOOM, e))?
-        .mass_damping_alpha;
+    let alpha = crate::at_pose::AtPose::of(&params)?.mass_damping_alpha;
     Ok(vec![
         set("damping_alpha".into(), factor * alpha),
         set("damping_ratio_target".into(), 0.0),
     ])
 }
 
-/// The columns a budget case records from its bounds run.
-fn columns() -> Vec<String> {
-    let mut q: Vec<String> = (2..=7).map(|i| format!("theta[{i}]")).collect();
+/// The columns a budget case records from its bounds run of a boom of `sections` sections.
+fn columns(sections: usize) -> Vec<String> {
+    let mut q: Vec<String> = (2..=sections + 1).map(|i| format!("theta[{i}]")).collect();
     q.push("tip".into());
     q.iter()
         .flat_map(|q| ["lower", "mid", "upper"].map(|k| column(q, k)))
@@ -455,9 +459,7 @@ pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
 /// The first mode's damping ratio of the Boom with `overrides`.
 fn first_mode_damping(spec: &SystemSpec, cache: &FmuCache, overrides: &[Setting]) -> Result<f64> {
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
-    let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
-    let structure = boom_model::structure::Structure::new(&params, &chain).map_err(Error::Model)?;
-    Ok(structure.modes()[0].damping)
+    Ok(crate::at_pose::AtPose::of(&params)?.modes[0].damping)
 }
 
 /// The study's figures (`everything`: its bounds run and steady state) and every other case
@@ -474,6 +476,7 @@ pub fn compute(
     let boom = component_settings(spec, cache, BOOM, overrides)?;
     let pf = component_settings(spec, cache, PF, overrides)?;
     let (cases, sources) = cases(&boom, &pf)?;
+    let sections = crate::worst_case::boom_params(spec, cache, overrides)?.sections();
     let pool = crate::error::thread_pool(jobs)?;
     let rows: Vec<Row> = pool.install(|| {
         cases
@@ -484,12 +487,15 @@ pub fn compute(
                 settings.extend(case.settings.iter().cloned());
                 let zeta1 = first_mode_damping(spec, cache, &settings)?;
                 let (from_rest, steady) = if case.kind == Kind::Everything {
-                    (FromRest::of(everything.0)?, everything.1.cloned())
+                    (FromRest::of(everything.0, sections)?, everything.1.cloned())
                 } else {
                     let bounds = deterministic_run(&settings, true);
-                    let series = run_once(spec, cache, &bounds, run, &columns())
+                    let series = run_once(spec, cache, &bounds, run, &columns(sections))
                         .map_err(|e| Error::run(format!("budget, {}", case.label), e))?;
-                    (FromRest::of(&series)?, steady(spec, cache, &settings)?)
+                    (
+                        FromRest::of(&series, sections)?,
+                        steady(spec, cache, &settings)?,
+                    )
                 };
                 Ok(Row {
                     case,
@@ -513,11 +519,15 @@ pub fn compute(
 /// the quoted `label` (which may hold commas) comes last.
 pub fn csv(b: &Budget) -> String {
     let mut s = String::from("case,settings,zeta1,rest_tip_lower_m,rest_tip_upper_m,rest_tip_half_width_m,rest_tip_mid_amplitude_m");
-    for j in 2..=7 {
+    let sections = b
+        .rows
+        .first()
+        .map_or(0, |r| r.from_rest.rod_half_width.len());
+    for j in 2..=sections + 1 {
         s.push_str(&format!(",rest_half_width_theta{j}_deg"));
     }
     s.push_str(",steady_tip_half_width_m,steady_tip_mid_amplitude_m,steady_tip_bound_m");
-    for j in 2..=7 {
+    for j in 2..=sections + 1 {
         s.push_str(&format!(",steady_half_width_theta{j}_deg"));
     }
     s.push_str(",share_rest,share_steady,label\n");
@@ -545,7 +555,7 @@ pub fn csv(b: &Budget) -> String {
                 cells.extend([st.tip_half_width, st.tip_mid_amplitude, st.tip_bound].map(num));
                 cells.extend(st.rod_half_width.iter().map(|x| num(*x)));
             }
-            None => cells.extend((0..9).map(|_| String::new())),
+            None => cells.extend((0..3 + sections).map(|_| String::new())),
         }
         let share = |x: f64, y: Option<f64>| y.map(|y| num(x / y)).unwrap_or_default();
         cells.push(share(
@@ -583,13 +593,14 @@ pub fn tip_md(b: &Budget, stop: f64) -> String {
         s.push_str("The force table's envelope is the uncertainty (no parameter box, no allowance): no source budget; the damping cases follow.\n\n");
     } else {
         s.push_str(&format!(
-            "What the bound rests on: the force radius at every time is the exact range of each section's force over the box of {} (each `_lower`/`_upper` pair of the PipelineForce; typical ranges, not measured on this pump — see its model description), and at least the allowance `{ALLOWANCE}` = {} N, an engineering allowance for what the model leaves out, not derived from anything. The bound is exact for the interval process: every force history F_mid + F_rad·u whose normalised deviation u lies in the ellipsoid of the correlation exp(−|τ|/ℓ) in time (`corr_time` ℓ) and `corr_cross` between the six loads — the force at each time anywhere in its exact range, changing from time to time as fast as ℓ allows. Both correlations are assumptions, not derived (rows below). It is not a bound on the box's fixed-parameter histories: a constant-parameter load swings through its whole range within each changeover, which the ellipsoid counts as a large deviation (the box check below runs them).{}\n\n",
+            "What the bound rests on: the force radius at every time is the exact range of each section's force over the box of {} (each `_lower`/`_upper` pair of the PipelineForce; typical ranges, not measured on this pump — see its model description), and at least the allowance `{ALLOWANCE}` = {} N, an engineering allowance for what the model leaves out, not derived from anything. The bound is exact for the interval process: every force history F_mid + F_rad·u whose normalised deviation u lies in the ellipsoid of the correlation exp(−|τ|/ℓ) in time (`corr_time` ℓ) and `corr_cross` between the {} loads — the force at each time anywhere in its exact range, changing from time to time as fast as ℓ allows. Both correlations are assumptions, not derived (rows below). It is not a bound on the box's fixed-parameter histories: a constant-parameter load swings through its whole range within each changeover, which the ellipsoid counts as a large deviation (the box check below runs them).{}\n\n",
             b.sources.ranges
                 .iter()
                 .map(|(n, lo, hi, u)| format!("{n} [{lo}, {hi}]{}", spaced(u)))
                 .collect::<Vec<_>>()
                 .join(", "),
             b.sources.allowance,
+            crate::report::count_word(all.from_rest.rod_half_width.len()),
             if b.sources.not_entering.is_empty() {
                 String::new()
             } else {
@@ -633,7 +644,11 @@ pub fn tip_md(b: &Budget, stop: f64) -> String {
 
 /// The rods' half-widths of every case as a Markdown table.
 pub fn rods_md(b: &Budget) -> String {
-    let mut s = String::from("| case | from rest: rods 2–7 half-width (deg) | steady pumping: rods 2–7 half-width (deg) |\n|---|---|---|\n");
+    let last = b
+        .rows
+        .first()
+        .map_or(1, |r| r.from_rest.rod_half_width.len() + 1);
+    let mut s = format!("| case | from rest: rods 2–{last} half-width (deg) | steady pumping: rods 2–{last} half-width (deg) |\n|---|---|---|\n");
     let list = |x: &[f64]| {
         x.iter()
             .map(|v| format!("{v:.3}"))

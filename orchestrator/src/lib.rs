@@ -21,6 +21,7 @@
 // `!(x > 0.0)` is deliberate: it rejects NaN together with the out-of-range values.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+pub mod at_pose;
 pub mod boom_file;
 pub mod box_check;
 pub mod budget;

@@ -39,7 +39,7 @@ pub const FORCE_TABLE: &str = "force_table";
 /// The force process's correlation time (s), a parameter of both components.
 pub const CORR_TIME: &str = "corr_time";
 
-/// The force process's correlation across the six loads, a parameter of both components.
+/// The force process's correlation across the bends' loads, a parameter of both components.
 pub const CORR_CROSS: &str = "corr_cross";
 
 /// The load midpoints per bend (an array: the PipelineForce's outputs, the Boom's inputs).

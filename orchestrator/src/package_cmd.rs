@@ -610,15 +610,6 @@ impl Truck {
 /// The system a command runs: `system` (default the shipped one), or the FMI 2.0 system of
 /// the truck of `boom` (then `system` must not be given: the truck is the system).
 pub fn system_of(system: Option<PathBuf>, boom: Option<&Path>) -> Result<(PathBuf, Option<Truck>)> {
-    system_for(system, boom, |_| Ok(()))
-}
-
-/// [`system_of`] with the boom file checked by `accept` before it is packaged.
-fn system_for(
-    system: Option<PathBuf>,
-    boom: Option<&Path>,
-    accept: impl Fn(&BoomFile) -> Result<()>,
-) -> Result<(PathBuf, Option<Truck>)> {
     match (system, boom) {
         (Some(s), Some(b)) => Err(Error::Input(format!(
             "both a system ({}) and --boom {}: give one (--boom packages that truck's system)",
@@ -626,70 +617,11 @@ fn system_for(
             b.display()
         ))),
         (_, Some(b)) => {
-            let file = BoomFile::load(b)?;
-            accept(&file)?;
-            let truck = Truck::package(file)?;
+            let truck = Truck::package(BoomFile::load(b)?)?;
             Ok((truck.packaged.system.clone(), Some(truck)))
         }
         (s, None) => Ok((s.unwrap_or_else(crate::shipped::default_system), None)),
     }
-}
-
-/// [`system_of`] for a command that computes booms of the shipped FMUs' six sections only
-/// (the study and the envelope: their tables, figures and checks are per joint 2..7): a
-/// truck (before it is packaged) or a system whose Boom has another number of sections is
-/// refused, naming the file, the count and what does run it.
-pub fn six_section_system_of(
-    system: Option<PathBuf>,
-    boom: Option<&Path>,
-    command: &str,
-) -> Result<(PathBuf, Option<Truck>)> {
-    let refuse = |file: &Path, n: usize| -> Result<()> {
-        if n == SHIPPED_SECTIONS {
-            return Ok(());
-        }
-        Err(file_error(
-            file,
-            format!(
-                "a boom of {n} sections: `boomsim {command}` computes booms of {SHIPPED_SECTIONS} sections so far (its tables, figures and checks are per joint 2..7); the packaged FMUs run booms of 3 to 7 sections in `boomsim run`, `boomsim nonlinear` and any FMI tool"
-            ),
-        ))
-    };
-    // a truck is refused before it is packaged; a system by its Boom's description
-    let (path, truck) = system_for(system, boom, |b| refuse(&b.path, b.sections.len()))?;
-    if truck.is_none() {
-        if let Some(n) = system_sections(&path) {
-            refuse(&path, n)?;
-        }
-    }
-    Ok((path, truck))
-}
-
-/// The number of sections of the Boom in the system `path` (`.ssp`, or an `.ssd` beside its
-/// FMUs: its `boom` component's description, how many `mode_frequency` values it has), if
-/// it can be read; anything else is left to the command to report.
-fn system_sections(path: &Path) -> Option<usize> {
-    let opened = cosim::system::open_system(path).ok()?;
-    let boom = opened
-        .spec
-        .components
-        .iter()
-        .find(|c| c.name == crate::naming::BOOM)?;
-    let inner = read_zip(&boom.source).ok()?;
-    let md = inner.iter().find(|e| e.name == "modelDescription.xml")?;
-    let md = fmi_description::ModelDescription::parse(std::str::from_utf8(&md.bytes).ok()?).ok()?;
-    let mut count = 0;
-    for v in &md.variables {
-        if v.name == "mode_frequency" {
-            if let Some(fmi_description::Dimension::Fixed(n)) = v.dimensions.first() {
-                return Some(*n as usize);
-            }
-        }
-        if v.name.starts_with("mode_frequency[") {
-            count += 1;
-        }
-    }
-    (count > 0).then_some(count)
 }
 
 #[cfg(test)]

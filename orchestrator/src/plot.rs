@@ -186,6 +186,11 @@ struct Panel {
     curves: Vec<(Vec<(f64, f64)>, RGBColor)>,
 }
 
+/// The (rows, columns) of a figure of `panels` panels in two columns.
+fn two_columns(panels: usize) -> (usize, usize) {
+    (panels.div_ceil(2), 2)
+}
+
 /// Panels of `size` (px) in `rows` × `cols` under the figure's `title`.
 fn draw(
     panels: &[Panel],
@@ -279,11 +284,11 @@ impl Figure {
     }
 }
 
-/// Figure 5: the six bend forces (kN), midpoint near-black (#141414), interval band blue
-/// (#5A78C8).
-pub fn figure5(bounds: &Series) -> Result<Figure> {
+/// Figure 5: the forces on the bends of joints 2..N+1 (kN) of a boom of `sections`
+/// sections, one panel each, midpoint near-black (#141414), interval band blue (#5A78C8).
+pub fn figure5(bounds: &Series, sections: usize) -> Result<Figure> {
     let mut panels = Vec::new();
-    for j in 2..=7 {
+    for j in 2..=sections + 1 {
         let mid = series_of(bounds, &format!("pf.F_mid[{j}]"))?;
         let rad = series_of(bounds, &format!("pf.F_rad[{j}]"))?;
         let kn = |f: &dyn Fn(f64, f64) -> f64| -> Vec<(f64, f64)> {
@@ -305,13 +310,13 @@ pub fn figure5(bounds: &Series) -> Result<Figure> {
     }
     Figure::from_svg(draw(
         &panels,
-        (3, 2),
+        two_columns(panels.len()),
         (450, 300),
         "Figure 5: pipe-bend forces, midpoint and interval",
     )?)
 }
 
-/// Figure 6: per joint 2–7 and for the tip, the Monte Carlo curves (grey #A0A0A0), the
+/// Figure 6: per joint 2–N+1 and for the tip, the Monte Carlo curves (grey #A0A0A0), the
 /// upper bound (red), the lower bound (blue) and the attained worst case (green #009600:
 /// the admissible history that reaches the upper bound at the marked time).
 pub fn figure6(runs: &StudyRuns, worst: &crate::worst_case::WorstCases) -> Result<Figure> {
@@ -342,7 +347,7 @@ pub fn figure6(runs: &StudyRuns, worst: &crate::worst_case::WorstCases) -> Resul
             curves,
         })
     };
-    for i in 2..=7 {
+    for i in 2..=runs.sections + 1 {
         panels.push(panel(
             &format!("theta[{i}]"),
             format!("joint {i}"),
@@ -352,7 +357,7 @@ pub fn figure6(runs: &StudyRuns, worst: &crate::worst_case::WorstCases) -> Resul
     panels.push(panel("tip", "tip (vertical)".into(), "displacement (m)")?);
     Figure::from_svg(draw(
         &panels,
-        (4, 2),
+        two_columns(panels.len()),
         (450, 260),
         "Figure 6: Monte Carlo samples inside the bounds; the worst case (green) reaches them",
     )?)
@@ -588,8 +593,8 @@ pub const REACH_PLOT_WIDTH: u32 = 770;
 pub fn reach_diagram(
     points: &[crate::envelope::results::Parsed],
     base_height: f64,
-    default_pose: &[f64; crate::envelope::poses::JOINTS],
-    section_lengths: &[f64; crate::envelope::poses::JOINTS],
+    default_pose: &[f64],
+    section_lengths: &[f64],
     default: Option<&crate::envelope::results::Parsed>,
 ) -> Result<Figure> {
     let ok: Vec<&crate::envelope::results::Parsed> = points
@@ -724,12 +729,8 @@ fn draw_truck_and_boom<DB: DrawingBackend>(
 
 /// The default pose's boom (m; the run's section lengths), pin by pin from joint 2 at
 /// (0, `base_height`), `default_pose` in degrees.
-fn boom_line(
-    base_height: f64,
-    default_pose: &[f64; crate::envelope::poses::JOINTS],
-    section_lengths: &[f64; crate::envelope::poses::JOINTS],
-) -> Vec<(f64, f64)> {
-    let mut elevation = [0.0; crate::envelope::poses::JOINTS];
+fn boom_line(base_height: f64, default_pose: &[f64], section_lengths: &[f64]) -> Vec<(f64, f64)> {
+    let mut elevation = vec![0.0; default_pose.len()];
     let mut phi = 0.0_f64;
     for (e, q) in elevation.iter_mut().zip(default_pose) {
         phi += q.to_radians();

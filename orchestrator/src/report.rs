@@ -47,12 +47,12 @@ pub const PAPER_TOTAL: f64 = 1.05;
 /// `mc_envelope.csv`: per time, the min and max over the samples of every quantity.
 pub fn envelope_csv(runs: &StudyRuns) -> String {
     let mut headers = Vec::new();
-    for (q, _) in quantities() {
+    for (q, _) in quantities(runs.sections) {
         headers.push(format!("{q}_min"));
         headers.push(format!("{q}_max"));
     }
     let first = &runs.samples[0];
-    let cols: Vec<usize> = quantities()
+    let cols: Vec<usize> = quantities(runs.sections)
         .iter()
         .map(|(q, _)| {
             first
@@ -109,8 +109,21 @@ impl Table8Row {
     }
 }
 
-/// Our Table 8 from the bounds run (with the checks' envelopes).
+/// A section count as a word in running text ("six"), the digits beyond nine.
+pub fn count_word(n: usize) -> String {
+    const WORDS: [&str; 10] = [
+        "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
+    ];
+    WORDS
+        .get(n)
+        .map_or_else(|| n.to_string(), |w| w.to_string())
+}
+
+/// Our Table 8 from the bounds run (with the checks' envelopes): one row per rod 1..N+1 of
+/// the boom (the paper's boom: rods 1..7).
 pub fn table8(checks: &Checks, bounds: &Series) -> Vec<Table8Row> {
+    // the checks hold theta[1..N+1], offset[1..N+1], then the tip
+    let rods = (checks.quantities.len() - 1) / 2;
     let half = |q: &str| -> f64 {
         let (lo, hi) = (
             bounds.col(&column(q, "lower")),
@@ -125,10 +138,10 @@ pub fn table8(checks: &Checks, bounds: &Series) -> Vec<Table8Row> {
             _ => f64::NAN,
         }
     };
-    (1..=7)
+    (1..=rods)
         .map(|rod| {
             let a = &checks.quantities[rod - 1];
-            let o = &checks.quantities[7 + rod - 1];
+            let o = &checks.quantities[rods + rod - 1];
             Table8Row {
                 rod,
                 angle: a.bound_range,
@@ -518,13 +531,14 @@ pub const NONLINEAR_TARGET: f64 = 0.05;
 /// attained worst cases, the nonlinear check and the optional sweep.
 #[derive(Debug, Clone)]
 pub struct Findings {
-    /// The damped modes at the pose (the Boom FMU's calculated parameters).
-    pub modes: [Mode; 6],
+    /// The damped modes at the pose (the Boom FMU's calculated parameters), one per
+    /// section.
+    pub modes: Vec<Mode>,
     /// Smallest eigenvalue of K + K_g (N·m/rad).
     pub stiffness_min: f64,
     /// Self-weight (section rotations, joint rotations in rad; moments about the joints in
-    /// N·m), for information.
-    pub self_weight: [[f64; 6]; 3],
+    /// N·m), one per section each, for information.
+    pub self_weight: [Vec<f64>; 3],
     /// The linear model's validity over the bounds run.
     pub validity: Validity,
     /// The attained worst cases and the nonlinear check.
@@ -606,11 +620,12 @@ pub fn boom_md(f: &Findings) -> String {
             100.0 * m.damping
         ));
     }
-    let [theta, joint, moment] = f.self_weight;
+    let [theta, joint, moment] = &f.self_weight;
     s.push_str(&format!(
-        "\nSmallest eigenvalue of K + K_g: {:.4e} N·m/rad ({}). Self-weight, for information (the loaded pose absorbs it: the cylinders hold the static load, the FMU computes the vibration about it): gravity moment about joints 2–7 {} kN·m; joint rotation M/k {} deg; section rotations {} deg.\n",
+        "\nSmallest eigenvalue of K + K_g: {:.4e} N·m/rad ({}). Self-weight, for information (the loaded pose absorbs it: the cylinders hold the static load, the FMU computes the vibration about it): gravity moment about joints 2–{} {} kN·m; joint rotation M/k {} deg; section rotations {} deg.\n",
         f.stiffness_min,
         if f.stiffness_min > 0.0 { "positive: the boom holds the pose" } else { "NOT positive: the boom cannot hold the pose" },
+        moment.len() + 1,
         moment.iter().map(|m| format!("{:.1}", m / 1e3)).collect::<Vec<_>>().join(", "),
         joint.iter().map(|x| format!("{:.3}", x.to_degrees())).collect::<Vec<_>>().join(", "),
         theta.iter().map(|x| format!("{:.3}", x.to_degrees())).collect::<Vec<_>>().join(", "),
@@ -640,8 +655,9 @@ pub fn worst_case_md(f: &Findings) -> String {
 pub fn validity_md(f: &Findings) -> String {
     let v = &f.validity;
     let mut s = format!(
-        "Linear validity: **{}** — the largest rotation bound of rods 2–7 over the run is {:.4}° (rod {}), validity_limit ±{}°{}.\n\n",
+        "Linear validity: **{}** — the largest rotation bound of rods 2–{} over the run is {:.4}° (rod {}), validity_limit ±{}°{}.\n\n",
         if v.passed() { "PASS" } else { "FAIL" },
+        f.modes.len() + 1,
         v.largest.0,
         v.largest.1,
         v.limit,
@@ -662,7 +678,7 @@ pub fn validity_md(f: &Findings) -> String {
                 100.0 * NONLINEAR_TARGET,
                 n.tip_nonlinearity
             ));
-            for i in 0..6 {
+            for i in 0..n.rod_difference.len() {
                 s.push_str(&format!(
                     "| {} | {:.5} | {:.5} | {:.3} |\n",
                     i + 2,
@@ -843,7 +859,7 @@ fn stop_time(runs: &StudyRuns) -> f64 {
 }
 
 /// The force process's assumptions in the Result section: the tip's half-width with the
-/// six loads one process (corr_cross = 1) and with the correlation time halved and doubled.
+/// bends' loads one process (corr_cross = 1) and with the correlation time halved and doubled.
 pub fn process_md(b: &crate::budget::Budget) -> String {
     let hw = |id: &str| {
         b.row(id).map(|r| {
@@ -860,8 +876,13 @@ pub fn process_md(b: &crate::budget::Budget) -> String {
     else {
         return String::new();
     };
+    let loads = count_word(
+        b.rows
+            .first()
+            .map_or(0, |r| r.from_rest.rod_half_width.len()),
+    );
     format!(
-        "- The force process's correlations are assumptions, not derived: `corr_time` ℓ (how fast the force may change within its range) and `corr_cross` (between the six loads). The tip's half-width with the six loads one process (corr_cross = 1, as the section balance makes the physical loads: each is l_j ρ q̄ s_q'(t)) is {cross}; with ℓ halved {short}, doubled {long}.\n"
+        "- The force process's correlations are assumptions, not derived: `corr_time` ℓ (how fast the force may change within its range) and `corr_cross` (between the {loads} loads). The tip's half-width with the {loads} loads one process (corr_cross = 1, as the section balance makes the physical loads: each is l_j ρ q̄ s_q'(t)) is {cross}; with ℓ halved {short}, doubled {long}.\n"
     )
 }
 
@@ -1050,7 +1071,8 @@ fn boom_and_table8_md(
         },
     ));
     s.push_str(&format!(
-        "![Figure 5: the forces on the six pipe bends (kN) over the {} s run, the PipelineForce FMU's output: midpoint (black) and interval F_mid ± F_rad (blue).](figure5.svg)\n\n",
+        "![Figure 5: the forces on the {} pipe bends (kN) over the {} s run, the PipelineForce FMU's output: midpoint (black) and interval F_mid ± F_rad (blue).](figure5.svg)\n\n",
+        count_word(runs.sections),
         stop_time(runs)
     ));
     s
@@ -1062,7 +1084,8 @@ fn worst_case_section_md(runs: &StudyRuns, findings: &Findings) -> String {
     s.push_str("## Attained worst case\n\n");
     s.push_str(&worst_case_md(findings));
     s.push_str(&format!(
-        "\n![Figure 6: joints 2–7 (angular offset, deg) and the tip (vertical displacement, m) over {} s from rest: the {} Monte Carlo samples (grey) inside the bounds (upper red, lower blue); the attained worst case (green) reaches the upper bound.](figure6.svg)\n",
+        "\n![Figure 6: joints 2–{} (angular offset, deg) and the tip (vertical displacement, m) over {} s from rest: the {} Monte Carlo samples (grey) inside the bounds (upper red, lower blue); the attained worst case (green) reaches the upper bound.](figure6.svg)\n",
+        runs.sections + 1,
         stop_time(runs),
         runs.samples.len()
     ));
@@ -1154,8 +1177,9 @@ fn timings_md(runs: &StudyRuns, findings: &Findings, one_run_seconds: f64) -> St
         runs.monte_carlo_seconds / runs.bounds_seconds.max(1e-12)
     ));
     s.push_str(&format!(
-        "Bounds run in Monte Carlo samples (bounds run / one deterministic run): {:.2}. Worst cases (7 adjoint passes and replays) and the nonlinear check: {:.3} s. Uncertainty budget ({} cases beside the study, each a bounds run and a steady state): {:.3} s. Box check ({} fixed-parameter loads, each a co-simulation and a steady state): {:.3} s.{}{}\n\n",
+        "Bounds run in Monte Carlo samples (bounds run / one deterministic run): {:.2}. Worst cases ({} adjoint passes and replays) and the nonlinear check: {:.3} s. Uncertainty budget ({} cases beside the study, each a bounds run and a steady state): {:.3} s. Box check ({} fixed-parameter loads, each a co-simulation and a steady state): {:.3} s.{}{}\n\n",
         runs.bounds_seconds / one_run_seconds.max(1e-12),
+        findings.worst.attained.len(),
         findings.worst_seconds,
         findings.budget.rows.len() - 1,
         findings.budget.seconds,

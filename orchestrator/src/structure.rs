@@ -21,12 +21,8 @@ use crate::error::{Error, Result};
 use crate::structure_box::structure_settings;
 use crate::study::{column, deterministic_run, quantities, run_once};
 use boom_model::params::BoomParams;
-use boom_model::steady::steady_state;
 use boom_model::structure::Structure;
-use boom_model::uncertain::{
-    self, SearchOptions, SearchOutcome, StructureBox, StructurePoint, DIMENSIONS,
-};
-use boom_model::DOF;
+use boom_model::uncertain::{self, SearchOptions, SearchOutcome, StructureBox, StructurePoint};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::settings::Setting;
@@ -34,34 +30,44 @@ use cosim::ssp::SystemSpec;
 use std::collections::HashMap;
 use std::sync::Mutex;
 
-/// The quantities from rest, in [`crate::study::quantities`]' order: theta[1..7] (deg),
-/// offset[1..7] (m), tip (m).
-pub const REST_QUANTITIES: usize = 15;
+/// The number of quantities from rest of a boom of `sections` sections, in
+/// [`crate::study::quantities`]' order: theta[1..N+1] (deg), offset[1..N+1] (m), tip (m).
+pub fn rest_quantities(sections: usize) -> usize {
+    2 * (sections + 1) + 1
+}
 
 /// The index in [`StructureBounds::rest`] of the tip's bound from rest (m).
-pub const TIP_REST: usize = REST_QUANTITIES - 1;
+pub fn tip_rest(sections: usize) -> usize {
+    rest_quantities(sections) - 1
+}
 
 /// The index in [`StructureBounds::steady`] of the tip's bound in steady pumping (m).
-pub const TIP_STEADY: usize = DOF;
+pub fn tip_steady(sections: usize) -> usize {
+    sections
+}
 
 /// The index in [`StructureBounds::rest`] of the tip's midpoint from rest (m): the response
 /// to the load's midpoint alone.
-pub const TIP_MID_REST: usize = REST_QUANTITIES;
+pub fn tip_mid_rest(sections: usize) -> usize {
+    rest_quantities(sections)
+}
 
 /// The index in [`StructureBounds::steady`] of the tip's midpoint in steady pumping (m).
-pub const TIP_MID_STEADY: usize = DOF + 1;
+pub fn tip_mid_steady(sections: usize) -> usize {
+    sections + 1
+}
 
-/// The bounds of one structure.
+/// The bounds of one structure of a boom of N sections.
 #[derive(Debug, Clone, PartialEq)]
 pub struct StructureBounds {
     /// From rest over the horizon, per quantity of [`crate::study::quantities`]: the
     /// smallest lower and the largest upper bound (deg or m).
-    /// Then, at [`TIP_MID_REST`], the tip midpoint's smallest and largest value.
-    pub rest: [(f64, f64); REST_QUANTITIES + 1],
-    /// In steady pumping, rods 2..7 (deg) and the tip (m): the smallest lower and the
+    /// Then, at [`tip_mid_rest`], the tip midpoint's smallest and largest value.
+    pub rest: Vec<(f64, f64)>,
+    /// In steady pumping, rods 2..N+1 (deg) and the tip (m): the smallest lower and the
     /// largest upper bound over the stroke.
-    /// Then, at [`TIP_MID_STEADY`], the tip midpoint's smallest and largest value.
-    pub steady: [(f64, f64); DOF + 2],
+    /// Then, at [`tip_mid_steady`], the tip midpoint's smallest and largest value.
+    pub steady: Vec<(f64, f64)>,
     /// The first mode: damped frequency (Hz) and damping ratio.
     pub first_mode: (f64, f64),
 }
@@ -131,11 +137,11 @@ impl Quantity {
     }
 }
 
-/// The quantities the study bounds over the box: from rest θ and the offset of rods 2..7
-/// and the tip ([`crate::study::quantities`] without joint 1's, which does not move), then
-/// in steady pumping rods 2..7 and the tip.
-pub fn searched_quantities() -> Vec<Quantity> {
-    let mut out: Vec<Quantity> = quantities()
+/// The quantities the study bounds over the box of a boom of `sections` sections: from rest
+/// θ and the offset of rods 2..N+1 and the tip ([`crate::study::quantities`] without joint
+/// 1's, which does not move), then in steady pumping rods 2..N+1 and the tip.
+pub fn searched_quantities(sections: usize) -> Vec<Quantity> {
+    let mut out: Vec<Quantity> = quantities(sections)
         .into_iter()
         .enumerate()
         .filter(|(_, (q, _))| !q.ends_with("[1]"))
@@ -146,8 +152,8 @@ pub fn searched_quantities() -> Vec<Quantity> {
             index,
         })
         .collect();
-    for index in 0..=DOF {
-        let (name, unit) = if index < DOF {
+    for index in 0..=sections {
+        let (name, unit) = if index < sections {
             (format!("theta[{}]", index + 2), "deg")
         } else {
             ("tip".to_string(), "m")
@@ -198,16 +204,16 @@ pub struct Subject<'a> {
     pub periodic: bool,
     /// The structures that put a mode on a stroke harmonic ([`Subject::candidates`]).
     candidates: Vec<StructurePoint>,
-    rest_memo: Memo<[(f64, f64); REST_QUANTITIES + 1]>,
+    rest_memo: Memo<Vec<(f64, f64)>>,
     steady_memo: Memo<Steady>,
 }
 
 /// Per structure (its coordinates' bits), a part of its bounds computed once.
-type Memo<T> = Mutex<HashMap<[u64; DIMENSIONS], T>>;
+type Memo<T> = Mutex<HashMap<Vec<u64>, T>>;
 
-/// The steady-pumping part of a structure's bounds: per rod 2..7 and the tip, then the
+/// The steady-pumping part of a structure's bounds: per rod 2..N+1 and the tip, then the
 /// tip's midpoint.
-type Steady = [(f64, f64); DOF + 2];
+type Steady = Vec<(f64, f64)>;
 
 /// How many structures `memo` holds.
 fn count<T>(memo: &Memo<T>) -> usize {
@@ -220,7 +226,7 @@ fn memoized<T: Clone>(
     p: &StructurePoint,
     compute: impl FnOnce() -> Result<T>,
 ) -> Result<T> {
-    let key = p.map(f64::to_bits);
+    let key: Vec<u64> = p.iter().map(|x| x.to_bits()).collect();
     if let Some(v) = memo.lock().unwrap_or_else(|e| e.into_inner()).get(&key) {
         return Ok(v.clone());
     }
@@ -308,9 +314,10 @@ impl<'a> Subject<'a> {
 
     /// The bounds from rest of the structure `p`: the bounds co-simulation through the
     /// FMUs, as the study's own.
-    fn rest(&self, p: &StructurePoint) -> Result<[(f64, f64); REST_QUANTITIES + 1]> {
+    fn rest(&self, p: &StructurePoint) -> Result<Vec<(f64, f64)>> {
+        let sections = self.base.sections();
         memoized(&self.rest_memo, p, || {
-            let mut names: Vec<String> = quantities()
+            let mut names: Vec<String> = quantities(sections)
                 .iter()
                 .flat_map(|(q, _)| [column(q, "lower"), column(q, "upper")])
                 .collect();
@@ -325,21 +332,23 @@ impl<'a> Subject<'a> {
             .map_err(|e| self.at(p, e))?;
             // the bounds' columns in pairs, then the tip's midpoint
             let columns = |i: usize| {
-                if i == TIP_MID_REST {
+                if i == tip_mid_rest(sections) {
                     (2 * i, 2 * i)
                 } else {
                     (2 * i, 2 * i + 1)
                 }
             };
-            Ok(std::array::from_fn(|i| {
-                let (a, b) = columns(i);
-                series
-                    .rows
-                    .iter()
-                    .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
-                        (lo.min(r[a]), hi.max(r[b]))
-                    })
-            }))
+            Ok((0..=tip_mid_rest(sections))
+                .map(|i| {
+                    let (a, b) = columns(i);
+                    series
+                        .rows
+                        .iter()
+                        .fold((f64::INFINITY, f64::NEG_INFINITY), |(lo, hi), r| {
+                            (lo.min(r[a]), hi.max(r[b]))
+                        })
+                })
+                .collect())
         })
     }
 
@@ -350,21 +359,20 @@ impl<'a> Subject<'a> {
             let settings = self.study_settings(p);
             let steady = crate::envelope::study_default_run(self.spec, self.cache, &settings)
                 .and_then(|env| prepare(env.case(), &env.default_point()))
-                .and_then(|prepared| {
-                    steady_state(&prepared.boom, &prepared.stroke).map_err(Error::Model)
-                })
+                .and_then(|prepared| prepared.steady_state())
                 .map_err(|e| self.at(p, e))?;
-            let mut over_stroke = [(f64::INFINITY, f64::NEG_INFINITY); DOF + 2];
+            let sections = self.base.sections();
+            let mut over_stroke = vec![(f64::INFINITY, f64::NEG_INFINITY); sections + 2];
             for phase in &steady.phases {
                 for (s, (mid, hw)) in over_stroke.iter_mut().zip(phase) {
                     *s = (s.0.min(mid - hw), s.1.max(mid + hw));
                 }
-                let (mid, _) = phase[DOF];
-                let m = &mut over_stroke[TIP_MID_STEADY];
+                let (mid, _) = phase[tip_steady(sections)];
+                let m = &mut over_stroke[tip_mid_steady(sections)];
                 *m = (m.0.min(mid), m.1.max(mid));
             }
             // the steady state's rods in rad, as the study reports them in deg
-            for s in over_stroke.iter_mut().take(DOF) {
+            for s in over_stroke.iter_mut().take(sections) {
                 *s = (s.0.to_degrees(), s.1.to_degrees());
             }
             Ok(over_stroke)
@@ -374,10 +382,7 @@ impl<'a> Subject<'a> {
     /// The first mode of the structure `p`: its damped frequency (Hz) and damping ratio.
     pub fn first_mode(&self, p: &StructurePoint) -> Result<(f64, f64)> {
         let q = uncertain::apply(&self.base, self.base_density, p).map_err(|e| self.at(p, e))?;
-        let chain = boom_model::kinematics::Chain::new(&q.length, &q.pose);
-        let mode = Structure::new(&q, &chain)
-            .and_then(|s| s.try_modes())
-            .map_err(|e| self.at(p, e))?[0];
+        let mode = first_mode_of(&q).map_err(|e| self.at(p, e))?;
         Ok((mode.frequency, mode.damping))
     }
 
@@ -397,7 +402,7 @@ impl<'a> Subject<'a> {
             self.cache,
             &crate::study::sample_run(&self.study_settings(p), seed),
             &self.run,
-            &crate::study::sample_columns(),
+            &crate::study::sample_columns(self.base.sections()),
         )
     }
 
@@ -471,7 +476,7 @@ impl<'a> Subject<'a> {
         })
     }
 
-    /// The worst case of the study quantity `quantity` (`tip`, `theta[2..7]`) from rest for
+    /// The worst case of the study quantity `quantity` (`tip`, `theta[2..N+1]`) from rest for
     /// the structure `p`: its bounds run through the FMUs, and the admissible load history
     /// that reaches the largest upper bound of the run, built and run through the Boom FMU
     /// of that structure ([`crate::worst_case::attained_at`]).
@@ -486,7 +491,7 @@ impl<'a> Subject<'a> {
             self.cache,
             &deterministic_run(&settings, true),
             &self.run,
-            &crate::study::bounds_columns(),
+            &crate::study::bounds_columns(self.base.sections()),
         )?;
         let upper = bounds.col(&column(quantity, "upper"))?;
         let k = (1..bounds.rows.len())
@@ -518,4 +523,17 @@ impl<'a> Subject<'a> {
         bands.sort_by(|a, b| a.strokes_per_minute.0.total_cmp(&b.strokes_per_minute.0));
         Ok(bands)
     }
+}
+
+/// The first mode of the Boom of `q` (its modes computed with the eigenvalue check of
+/// [`Structure::try_modes`]), for any number of sections.
+fn first_mode_of(q: &BoomParams) -> std::result::Result<boom_model::structure::Mode, String> {
+    fn of<const N: usize>(
+        q: &BoomParams,
+    ) -> std::result::Result<boom_model::structure::Mode, String> {
+        let chain = boom_model::kinematics::Chain::<N>::of_sections(&q.length, &q.pose);
+        Ok(Structure::<N>::new(q, &chain)?.try_modes()?[0])
+    }
+    model_params::for_sections!(q.sections(), N => of::<N>(q),
+        n => Err(crate::at_pose::no_such_boom(n).to_string()))
 }

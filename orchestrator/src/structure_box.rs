@@ -6,7 +6,7 @@
 use crate::error::{Error, Result};
 use crate::naming::{BOOM, PF};
 use boom_model::params::{Alpha, BoomParams, DampingModel};
-use boom_model::uncertain::{self, SearchOptions, StructureBox, StructurePoint, DENSITY};
+use boom_model::uncertain::{self, SearchOptions, StructureBox};
 use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
@@ -38,7 +38,11 @@ pub fn structure_box_of(
     boom: &[(String, String)],
     pf: &[(String, String)],
 ) -> Result<StructureBox> {
-    let b = StructureBox::from_parameters(&Named(boom.to_vec()))
+    let boom = Named(boom.to_vec());
+    let sections = BoomParams::from_parameters(&boom)
+        .map_err(|e| Error::parameters(BOOM, e))?
+        .sections();
+    let b = StructureBox::from_parameters_of(&boom, sections)
         .map_err(|e| Error::parameters(BOOM, e))?;
     let pf = Named(pf.to_vec());
     let density = (
@@ -74,7 +78,7 @@ pub fn structure_settings(
     base: &BoomParams,
     base_density: f64,
     structures: &StructureBox,
-    p: &StructurePoint,
+    p: &[f64],
 ) -> Vec<Setting> {
     let q = uncertain::apply(base, base_density, p)
         .expect("the nominal structure's modes are computed before its box is searched");
@@ -82,14 +86,15 @@ pub fn structure_settings(
     let mut set = |component: &str, name: String, value: f64| {
         out.push(Setting::new(component, name, value.to_string()));
     };
-    for j in 1..7 {
+    let joints = base.sections() + 1;
+    for j in 1..joints {
         if q.stiffness[j] != base.stiffness[j] {
             set(BOOM, format!("k[{}]", j + 1), q.stiffness[j]);
         }
     }
     match q.damping_model {
         DampingModel::Joints => {
-            for j in 1..7 {
+            for j in 1..joints {
                 if q.damping[j] != base.damping[j] {
                     set(BOOM, format!("c[{}]", j + 1), q.damping[j]);
                 }
@@ -108,17 +113,18 @@ pub fn structure_settings(
     if q.line_mass != base.line_mass {
         set(BOOM, "line_mass".into(), q.line_mass);
     }
-    if structures.free().contains(&DENSITY) {
-        set(PF, "density_lower".into(), p[DENSITY]);
-        set(PF, "density_upper".into(), p[DENSITY]);
+    let density = structures.density_index();
+    if structures.free().contains(&density) {
+        set(PF, "density_lower".into(), p[density]);
+        set(PF, "density_upper".into(), p[density]);
     }
     if !structures.free().is_empty() {
         // the Boom of this structure is one structure: its ranges points (its own check at
         // initialisation then checks this boom, not the box around a scaled one)
-        for i in 0..uncertain::DIMENSIONS {
-            let value = if i == DENSITY { p[DENSITY] } else { 1.0 };
+        for i in 0..structures.dimensions() {
+            let value = if i == density { p[density] } else { 1.0 };
             for end in ["lower", "upper"] {
-                set(BOOM, StructureBox::parameter(i, end), value);
+                set(BOOM, structures.parameter(i, end), value);
             }
         }
     }
@@ -133,11 +139,15 @@ pub fn is_shipped(b: &StructureBox) -> bool {
 
 /// The box's free ranges, as the report says them (`stiffness_scale 0.9–1.1, …`).
 pub fn describe_box(b: &StructureBox) -> String {
-    let (names, ranges) = (StructureBox::names(), b.ranges());
+    let (names, ranges) = (b.names(), b.ranges());
     b.free()
         .iter()
         .map(|&i| {
-            let unit = if i == DENSITY { " kg/m³" } else { "" };
+            let unit = if i == b.density_index() {
+                " kg/m³"
+            } else {
+                ""
+            };
             format!("{} {}–{}{unit}", names[i], ranges[i].0, ranges[i].1)
         })
         .collect::<Vec<_>>()

@@ -9,11 +9,11 @@
 
 use crate::error::Result;
 use crate::structure::{
-    searched_quantities, Objective, Quantity, Regime, ResonanceBand, Subject, TIP_MID_REST,
-    TIP_MID_STEADY, TIP_REST, TIP_STEADY,
+    searched_quantities, tip_mid_rest, tip_mid_steady, tip_rest, tip_steady, Objective, Quantity,
+    Regime, ResonanceBand, Subject,
 };
 use crate::structure_box::{describe_box, search_options};
-use boom_model::uncertain::{self, SearchOptions, SearchOutcome, StructureBox, DENSITY};
+use boom_model::uncertain::{self, SearchOptions, SearchOutcome, StructureBox};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::settings::Setting;
@@ -172,7 +172,7 @@ pub fn compute(
     let subject = Subject::new(spec, cache, overrides, run.clone(), structures.clone())?;
     let options = search_options();
     // in steady pumping only for the periodic load (not a force table)
-    let quantities: Vec<Quantity> = searched_quantities()
+    let quantities: Vec<Quantity> = searched_quantities(structures.sections())
         .into_iter()
         .filter(|q| subject.periodic || q.regime == Regime::Rest)
         .collect();
@@ -254,7 +254,8 @@ fn tip_over(subject: &Subject, indices: [usize; 2], jobs: usize) -> Result<(Boun
 /// The tip's midpoint (the response to the load's midpoint alone) over the whole box of
 /// `subject`: what the structure ranges alone move it, from rest and in steady pumping.
 fn midpoint_alone(subject: &Subject, jobs: usize) -> Result<Alone> {
-    let (rest, steady) = tip_over(subject, [TIP_MID_REST, TIP_MID_STEADY], jobs)?;
+    let n = subject.structures.sections();
+    let (rest, steady) = tip_over(subject, [tip_mid_rest(n), tip_mid_steady(n)], jobs)?;
     Ok(Alone {
         name: "the structure ranges alone (the load at its midpoint, no interval)".into(),
         rest,
@@ -271,13 +272,18 @@ fn each_alone(
     density: f64,
     jobs: usize,
 ) -> Result<Vec<Alone>> {
-    let (names, ranges) = (StructureBox::names(), structures.ranges());
+    let (names, ranges) = (structures.names(), structures.ranges());
+    let n = structures.sections();
     let mut out = Vec::new();
     for i in structures.free() {
-        let one = StructureBox::known(density).with_range(i, ranges[i]);
+        let one = StructureBox::known_of(n, density).with_range(i, ranges[i]);
         let subject = Subject::new(spec, cache, overrides, run.clone(), one)?;
-        let (rest, steady) = tip_over(&subject, [TIP_REST, TIP_STEADY], jobs)?;
-        let unit = if i == DENSITY { " kg/m³" } else { "" };
+        let (rest, steady) = tip_over(&subject, [tip_rest(n), tip_steady(n)], jobs)?;
+        let unit = if i == structures.density_index() {
+            " kg/m³"
+        } else {
+            ""
+        };
         out.push(Alone {
             name: format!("{} {}–{}{unit} alone", names[i], ranges[i].0, ranges[i].1),
             rest,
@@ -290,7 +296,8 @@ fn each_alone(
 /// The tip's and every rod's upper bound from rest reached through the FMU at its worst
 /// structure.
 fn attain(subject: &Subject, rows: &[Row]) -> Result<Vec<Attained>> {
-    let names = std::iter::once("tip".to_string()).chain((2..=7).map(|j| format!("theta[{j}]")));
+    let last = subject.structures.sections() + 1;
+    let names = std::iter::once("tip".to_string()).chain((2..=last).map(|j| format!("theta[{j}]")));
     names
         .map(|name| {
             let row = row_of(rows, &name, Regime::Rest)
@@ -310,7 +317,7 @@ fn attain(subject: &Subject, rows: &[Row]) -> Result<Vec<Attained>> {
 fn containment(subject: &Subject, rows: &[Row], jobs: usize) -> Result<Containment> {
     use rayon::prelude::*;
     let structures = uncertain::latin_hypercube(&subject.structures, SAMPLES, 2);
-    let columns = crate::study::sample_columns();
+    let columns = crate::study::sample_columns(subject.structures.sections());
     let pool = crate::error::thread_pool(jobs)?;
     let runs: Vec<cosim::series::Series> = pool.install(|| {
         structures
@@ -356,7 +363,7 @@ fn structure_cells(p: &uncertain::StructurePoint, mode: (f64, f64)) -> String {
 /// (every dimension: scales dimensionless, the density kg/m³), its first mode (Hz, damping
 /// ratio) and the search's evaluations.
 pub fn csv(f: &StructureFindings) -> String {
-    let names = StructureBox::names();
+    let names = f.structures.names();
     let mut s = format!(
         "# The bound over the structure box ({}) together with the load's interval process: the largest found by search ({}), not a proof\nquantity,regime,unit,side,bound,{},first_mode_hz,first_mode_damping_ratio,evaluations\n",
         describe_box(&f.structures),
@@ -386,13 +393,16 @@ pub fn csv(f: &StructureFindings) -> String {
 
 /// The structure `p` by its free dimensions, rounded for reading (scales to 4 decimals, the
 /// density to 0.1 kg/m³; `structure.csv` has them exactly).
-fn structure_md(b: &StructureBox, p: &uncertain::StructurePoint) -> String {
-    let names = StructureBox::names();
+fn structure_md(b: &StructureBox, p: &[f64]) -> String {
+    let names = b.names();
     b.free()
         .iter()
-        .map(|&i| match i {
-            DENSITY => format!("{} {:.1} kg/m³", names[i], p[i]),
-            _ => format!("{} {:.4}", names[i], p[i]),
+        .map(|&i| {
+            if i == b.density_index() {
+                format!("{} {:.1} kg/m³", names[i], p[i])
+            } else {
+                format!("{} {:.4}", names[i], p[i])
+            }
         })
         .collect::<Vec<_>>()
         .join(", ")
@@ -472,8 +482,8 @@ pub fn result_md(
 /// The nominal structure in the coordinates of `b`: every scale 1, the line at the box's
 /// line density midpoint.
 fn nominal_point(b: &StructureBox) -> uncertain::StructurePoint {
-    let mut p = [1.0; uncertain::DIMENSIONS];
-    p[DENSITY] = 0.5 * (b.line_density.0 + b.line_density.1);
+    let mut p = vec![1.0; b.dimensions()];
+    p[b.density_index()] = 0.5 * (b.line_density.0 + b.line_density.1);
     p
 }
 
@@ -548,10 +558,11 @@ pub fn steady_md(f: &StructureFindings) -> String {
         .expect("the tip in steady pumping")
         .bound();
     format!(
-        "Over the structure box ({}; the section below): tip in [{:.4}, {:.4}] m, rods 2..7 at most {} deg — the largest found by search, not a proof.\n",
+        "Over the structure box ({}; the section below): tip in [{:.4}, {:.4}] m, rods 2..{} at most {} deg — the largest found by search, not a proof.\n",
         describe_box(&f.structures),
         tip.0,
         tip.1,
+        f.structures.sections() + 1,
         rods.join(", ")
     )
 }

@@ -27,13 +27,14 @@ pub fn default_jobs() -> usize {
         .unwrap_or(1)
 }
 
-/// The outputs a study compares: (bounded quantity, unit), one per rod and the tip.
-pub fn quantities() -> Vec<(String, &'static str)> {
+/// The outputs a study compares for a boom of `sections` sections: (bounded quantity,
+/// unit), one per rod 1..N+1 (its rotation, then its end offset) and the tip.
+pub fn quantities(sections: usize) -> Vec<(String, &'static str)> {
     let mut q = Vec::new();
-    for i in 1..=7 {
+    for i in 1..=sections + 1 {
         q.push((format!("theta[{i}]"), "deg"));
     }
-    for i in 1..=7 {
+    for i in 1..=sections + 1 {
         q.push((format!("offset[{i}]"), "m"));
     }
     q.push(("tip".to_string(), "m"));
@@ -63,6 +64,8 @@ pub struct StudyOptions {
     pub overrides: Vec<Setting>,
     /// Share the warm-up up to this time (s) between the samples (FMU states).
     pub branch_at: Option<f64>,
+    /// The boom's number of sections N (its quantities: [`quantities`]).
+    pub sections: usize,
 }
 
 /// A simulation of `spec` with `overrides` and the plan that records `names`, both in the
@@ -100,15 +103,16 @@ pub fn run_once(
     Ok(series)
 }
 
-/// The bounds run's columns: lower, mid, upper of every quantity and the bend forces.
-pub fn bounds_columns() -> Vec<String> {
+/// The bounds run's columns for a boom of `sections` sections: lower, mid, upper of every
+/// quantity and the bend forces.
+pub fn bounds_columns(sections: usize) -> Vec<String> {
     let mut c = Vec::new();
-    for (q, _) in quantities() {
+    for (q, _) in quantities(sections) {
         for kind in ["lower", "mid", "upper"] {
             c.push(column(&q, kind));
         }
     }
-    for j in 2..=7 {
+    for j in 2..=sections + 1 {
         c.push(format!("pf.F_mid[{j}]"));
         c.push(format!("pf.F_rad[{j}]"));
         c.push(format!("pf.dir_x[{j}]"));
@@ -123,7 +127,7 @@ pub fn bounds_columns() -> Vec<String> {
 pub struct Validity {
     /// The Boom's validity_limit (deg).
     pub limit: f64,
-    /// The largest |rotation bound| of rods 2..7 over the run (deg), and its rod.
+    /// The largest |rotation bound| of rods 2..N+1 over the run (deg), and its rod.
     pub largest: (f64, usize),
     /// The first communication point where `valid` was false: (time, rod, rotation bound).
     pub first_exceeded: Option<(f64, usize, f64)>,
@@ -136,10 +140,11 @@ impl Validity {
     }
 }
 
-/// The validity of the bounds run for the Boom's `validity_limit` (deg).
-pub fn validity(bounds: &Series, limit: f64) -> Result<Validity> {
+/// The validity of the bounds run of a boom of `sections` sections for the Boom's
+/// `validity_limit` (deg).
+pub fn validity(bounds: &Series, limit: f64, sections: usize) -> Result<Validity> {
     let valid = bounds.col("boom.valid")?;
-    let cols: Vec<(usize, usize)> = (2..=7)
+    let cols: Vec<(usize, usize)> = (2..=sections + 1)
         .map(|i| {
             Ok((
                 bounds.col(&column(&format!("theta[{i}]"), "lower"))?,
@@ -174,9 +179,10 @@ pub fn validity(bounds: &Series, limit: f64) -> Result<Validity> {
     })
 }
 
-/// A sample run's columns: the sample of every quantity and the sample's norm.
-pub fn sample_columns() -> Vec<String> {
-    let mut c: Vec<String> = quantities()
+/// A sample run's columns for a boom of `sections` sections: the sample of every quantity
+/// and the sample's norm.
+pub fn sample_columns(sections: usize) -> Vec<String> {
+    let mut c: Vec<String> = quantities(sections)
         .iter()
         .map(|(q, _)| column(q, "sample"))
         .collect();
@@ -195,6 +201,8 @@ pub struct StudyRuns {
     pub bounds_seconds: f64,
     /// Wall time of the whole Monte Carlo (s).
     pub monte_carlo_seconds: f64,
+    /// The boom's number of sections N (its quantities: [`quantities`]).
+    pub sections: usize,
 }
 
 /// Runs the bounds co-simulation and the Monte Carlo: the counts checked, the bounds run,
@@ -233,6 +241,7 @@ pub fn run_study(
         samples,
         bounds_seconds,
         monte_carlo_seconds: t.elapsed().as_secs_f64(),
+        sections: opts.sections,
     })
 }
 
@@ -253,7 +262,13 @@ fn check_counts(opts: &StudyOptions) -> Result<()> {
 /// The bounds run: the study's settings with the bounds on and no sample.
 fn bounds_run(spec: &SystemSpec, cache: &FmuCache, opts: &StudyOptions) -> Result<Series> {
     let bound_overrides = deterministic_run(&opts.overrides, true);
-    run_once(spec, cache, &bound_overrides, &opts.run, &bounds_columns())
+    run_once(
+        spec,
+        cache,
+        &bound_overrides,
+        &opts.run,
+        &bounds_columns(opts.sections),
+    )
 }
 
 /// The settings of a deterministic run: `overrides` with the Boom's bounds on (`bounds`) or
@@ -340,7 +355,7 @@ fn independent_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>) -> Result<Vec<Se
                     cache,
                     &sample_overrides(opts, seed_of(opts, s)),
                     &opts.run,
-                    &sample_columns(),
+                    &sample_columns(opts.sections),
                 );
                 mc.finished_one();
                 r
@@ -365,8 +380,13 @@ fn branched_samples<P: Fn(usize) + Sync>(mc: &MonteCarlo<P>, tb: f64) -> Result<
             .into_par_iter()
             .map(|range| {
                 cosim::interrupt::check()?;
-                let (mut sim, states, prefix, plan) =
-                    warm_up(spec, cache, &sample_overrides(opts, 0), &opts.run, kb)?;
+                let (mut sim, states, prefix, plan) = warm_up(
+                    spec,
+                    cache,
+                    &sample_overrides(opts, 0),
+                    &opts.run,
+                    (kb, opts.sections),
+                )?;
                 let mut out = Vec::with_capacity(range.len());
                 for s in range {
                     cosim::interrupt::check()?;
@@ -423,9 +443,9 @@ fn warm_up(
     cache: &FmuCache,
     overrides: &[Setting],
     run: &RunOptions,
-    kb: usize,
+    (kb, sections): (usize, usize),
 ) -> Result<WarmUp> {
-    let names = sample_columns();
+    let names = sample_columns(sections);
     let (mut sim, plan) = simulation(spec, cache, overrides, &names)?;
     let mut prefix = Series::new(names);
     let mut record = |t: f64, sim: &mut Simulation| prefix.record(t, sim, &plan);
@@ -525,7 +545,7 @@ pub fn check(runs: &StudyRuns) -> Result<Checks> {
             }
         }
     }
-    for (q, unit) in quantities() {
+    for (q, unit) in quantities(runs.sections) {
         let (lo, mid, hi) = (
             b.col(&column(&q, "lower"))?,
             b.col(&column(&q, "mid"))?,
@@ -610,7 +630,8 @@ mod tests {
     fn columns_name_the_boom_outputs() {
         assert_eq!(column("theta[3]", "lower"), "boom.theta_lower[3]");
         assert_eq!(column("tip", "sample"), "boom.tip_sample");
-        assert_eq!(bounds_columns().len(), 15 * 3 + 24 + 1);
+        assert_eq!(bounds_columns(6).len(), 15 * 3 + 24 + 1);
+        assert_eq!(bounds_columns(4).len(), 11 * 3 + 16 + 1);
     }
 
     fn series(headers: &[&str], rows: Vec<Vec<f64>>) -> Series {
@@ -623,7 +644,7 @@ mod tests {
 
     #[test]
     fn containment_counts_points_outside() {
-        let mut bh: Vec<String> = bounds_columns();
+        let mut bh: Vec<String> = bounds_columns(6);
         bh.sort();
         let bhr: Vec<&str> = bh.iter().map(|s| s.as_str()).collect();
         // bounds [−1, 1] around 0 for every quantity
@@ -640,7 +661,7 @@ mod tests {
             })
             .collect();
         let bounds = series(&bhr, vec![brow.clone(), brow]);
-        let sh = sample_columns();
+        let sh = sample_columns(6);
         let shr: Vec<&str> = sh.iter().map(|s| s.as_str()).collect();
         let inside: Vec<f64> = sh.iter().map(|_| 0.5).collect();
         let mut outside = inside.clone();
@@ -650,6 +671,7 @@ mod tests {
             samples: vec![series(&shr, vec![inside.clone(), outside])],
             bounds_seconds: 0.0,
             monte_carlo_seconds: 0.0,
+            sections: 6,
         };
         let c = check(&runs).unwrap();
         assert!(!c.passed());

@@ -36,10 +36,10 @@ pub struct StudyOutcome {
 
 /// The parameters both components read and that must agree: the force process
 /// (`corr_time`, `corr_cross`) and the section lengths the pipe runs along.
-fn check_shared(parameters: &[ParameterRow]) -> Result<()> {
+fn check_shared(parameters: &[ParameterRow], sections: usize) -> Result<()> {
     let value = |c: &str, n: &str| parameter_value(parameters, c, n).map(str::to_string);
     let mut shared: Vec<String> = vec![CORR_TIME.into(), CORR_CROSS.into()];
-    shared.extend((2..=7).map(|i| format!("l[{i}]")));
+    shared.extend((2..=sections + 1).map(|i| format!("l[{i}]")));
     for n in shared {
         if let (Some(b), Some(p)) = (value(BOOM, &n), value(PF, &n)) {
             let same = match (b.trim().parse::<f64>(), p.trim().parse::<f64>()) {
@@ -148,6 +148,8 @@ struct Case {
     run: cosim::master::RunOptions,
     /// What varies per stroke for the per-stroke bound (None: no per-stroke bound).
     varying: Option<crate::per_stroke::Varying>,
+    /// The boom's number of sections N.
+    sections: usize,
 }
 
 /// What [`compute`] found.
@@ -173,11 +175,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
             "--samples {samples}: choose between 1 and 100000"
         )));
     }
-    let (system, truck) = crate::package_cmd::six_section_system_of(
-        cfg.system.clone(),
-        cfg.boom.as_deref(),
-        "study",
-    )?;
+    let (system, truck) = crate::package_cmd::system_of(cfg.system.clone(), cfg.boom.as_deref())?;
     let opened = open_system(&system)?;
     let spec = &opened.spec;
     let binding = match &cfg.force_table {
@@ -220,7 +218,18 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
         }
     }
     let parameters = parameter_table(spec, &cache, &overrides, &from_sets, explicit_from)?;
-    check_shared(&parameters)?;
+    let sections = crate::worst_case::boom_params(spec, &cache, &overrides)?.sections();
+    let bends = crate::worst_case::pf_params(spec, &cache, &overrides)?
+        .pipe
+        .length
+        .len();
+    if bends != sections {
+        return Err(Error::Input(format!(
+            "{}: the Boom has {sections} sections and the PipelineForce's pipe {bends} (its l[]): a study takes the loads of the boom's own bends",
+            system.display()
+        )));
+    }
+    check_shared(&parameters, sections)?;
     if let (Some(table), Some(pose)) = (
         &cfg.force_table,
         binding.as_ref().and_then(|b| b.pose.as_ref()),
@@ -257,6 +266,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
         samples,
         seed: cfg.seed.unwrap_or(1),
         jobs,
+        sections,
         run,
         varying,
     })
@@ -279,6 +289,7 @@ fn compute(
         jobs,
         overrides: overrides.clone(),
         branch_at: cfg.branch_at,
+        sections: case.sections,
     };
     let runs = run_study(spec, &mut case.cache, &opts, |k| progress(k, samples))?;
     let cache = &case.cache;
@@ -358,7 +369,7 @@ fn write_results(
         &table8_md(table, checks, beside_paper),
     )?;
     let mut figures = vec![
-        ("figure5", figure5(&runs.bounds)?),
+        ("figure5", figure5(&runs.bounds, runs.sections)?),
         ("figure6", figure6(runs, &findings.worst)?),
     ];
     if let Some((sw, points, _)) = &findings.sweep {
@@ -591,9 +602,12 @@ fn findings(
     // the resonance chart over the structure box too, where the box is more than one boom
     let structures = crate::structure_box::structure_box(spec, cache, overrides)?;
     let over_box = !structures.free().is_empty();
-    let chain = boom_model::kinematics::Chain::new(&params.length, &params.pose);
-    let structure = boom_model::structure::Structure::new(&params, &chain).map_err(Error::Model)?;
-    let validity = crate::study::validity(&runs.bounds, params.validity_limit.to_degrees())?;
+    let pose = crate::at_pose::AtPose::of(&params)?;
+    let validity = crate::study::validity(
+        &runs.bounds,
+        params.validity_limit.to_degrees(),
+        params.sections(),
+    )?;
     let t = std::time::Instant::now();
     let worst = crate::worst_case::worst_cases(spec, cache, overrides, &runs.bounds)?;
     let worst_seconds = t.elapsed().as_secs_f64();
@@ -610,7 +624,7 @@ fn findings(
         }),
         crate::envelope::STUDY_SYSTEM,
     )?;
-    let first = structure.modes()[0];
+    let first = pose.modes[0];
     let sweep = resonance_points(
         (spec, cache, overrides),
         &env,
@@ -637,9 +651,9 @@ fn findings(
         budget,
         box_check,
         steady,
-        modes: structure.modes(),
-        stiffness_min: structure.stiffness_min_eigenvalue(),
-        self_weight: structure.self_weight(&chain, &params.section_masses()),
+        modes: pose.modes,
+        stiffness_min: pose.stiffness_min,
+        self_weight: pose.self_weight,
         validity,
         worst,
         worst_seconds,
@@ -869,7 +883,8 @@ fn interval_study(
         1usize << intervals.len(),
         ok.len()
     );
-    let mut names: Vec<(String, String)> = (2..=7)
+    let sections = crate::worst_case::boom_params(spec, cache, base)?.sections();
+    let mut names: Vec<(String, String)> = (2..=sections + 1)
         .map(|j| {
             (
                 format!("half_width_theta{j}_deg"),

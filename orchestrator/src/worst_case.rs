@@ -1,10 +1,10 @@
 //! The study's attained worst case and its nonlinear check (boom-pumping systems).
 //!
-//! For the tip and for each rod 2..7, at the communication point where its half-width is
+//! For the tip and for each rod 2..N+1 (N the boom's sections), at the communication point where its half-width is
 //! largest, the admissible force history that reaches the upper bound is constructed from
 //! the Boom's own discrete map ([`boom_model::worst_case`]), with the bounds run's
 //! recorded inputs (radius and directions at every point), and written as a force table in
-//! the PipelineForce format (`worst_case/<quantity>.csv`: `time,F2..F7`, N). It is then run
+//! the PipelineForce format (`worst_case/<quantity>.csv`: `time,F2..F(N+1)`, N). It is then run
 //! through the same Boom FMU — alone, its inputs replayed from the bounds run with
 //! `F_sample` = the worst case ([`cosim::replay`]) — and the response at that point is held
 //! against the bound, and the history's norm u*ᵀP⁻¹u* (computed independently from the
@@ -22,11 +22,11 @@ use crate::study::column;
 use boom_model::nonlinear::{Dynamics, ForceHistory, NonlinearChain};
 use boom_model::params::BoomParams;
 use boom_model::worst_case::{process_norm, worst_case, HeldHistory, Quantity};
-use boom_model::{BENDS, DOF};
 use cosim::fmu_cache::FmuCache;
 use cosim::series::Series;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
+use model_params::for_sections;
 use model_params::Named;
 
 /// The largest Runge–Kutta sub-step of the nonlinear check (s).
@@ -60,10 +60,10 @@ pub struct Attained {
     /// The replayed response at every communication point (for the figures).
     pub trajectory: Vec<f64>,
     /// The replayed FMU under this worst case: the sample of every quantity (`tip`, then
-    /// `theta[2..7]` in deg) at every communication point.
+    /// `theta[2..N+1]` in deg) at every communication point.
     pub replayed: Series,
-    /// The worst-case forces F_mid + F_rad u* per communication point (N).
-    pub forces: Vec<[f64; BENDS]>,
+    /// The worst-case forces F_mid + F_rad u* per communication point, one per bend (N).
+    pub forces: Vec<Vec<f64>>,
     /// The force table text.
     pub table: String,
 }
@@ -78,10 +78,10 @@ pub struct NonlinearCheck {
     /// The same for the nonlinearity alone: nonlinear against the linearised chain, same
     /// integrator (m).
     pub tip_nonlinearity: f64,
-    /// Per rod 2..7: largest |θ_nonlinear − θ_FMU| over the run (deg).
-    pub rod_difference: [f64; DOF],
-    /// Per rod 2..7: the rod's largest half-width over the run (deg).
-    pub rod_half_width: [f64; DOF],
+    /// Per rod 2..N+1: largest |θ_nonlinear − θ_FMU| over the run (deg).
+    pub rod_difference: Vec<f64>,
+    /// Per rod 2..N+1: the rod's largest half-width over the run (deg).
+    pub rod_half_width: Vec<f64>,
     /// The nonlinear tip response at every communication point (m).
     pub tip_trajectory: Vec<f64>,
 }
@@ -89,7 +89,7 @@ pub struct NonlinearCheck {
 /// Everything the worst-case part of a study produced.
 #[derive(Debug, Clone, PartialEq)]
 pub struct WorstCases {
-    /// One per quantity: the tip, then rods 2..7.
+    /// One per quantity: the tip, then rods 2..N+1.
     pub attained: Vec<Attained>,
     /// The nonlinear check, or why it does not apply.
     pub nonlinear: std::result::Result<NonlinearCheck, String>,
@@ -137,49 +137,65 @@ fn values<'a>(s: &'a Series, name: &str) -> Result<impl Iterator<Item = f64> + '
     Ok(s.rows.iter().map(move |r| r[c]))
 }
 
-/// The six per-joint columns `pf.{base}[2..7]` as rows.
-fn joint_rows(s: &Series, base: &str) -> Result<Vec<[f64; BENDS]>> {
-    let cols: Vec<usize> = (2..=7)
+/// The per-bend columns `pf.{base}[2..N+1]` of a boom of `sections` sections as rows.
+fn joint_rows(s: &Series, base: &str, sections: usize) -> Result<Vec<Vec<f64>>> {
+    let cols: Vec<usize> = (2..=sections + 1)
         .map(|j| s.col(&format!("pf.{base}[{j}]")))
         .collect::<cosim::error::Result<_>>()?;
     Ok(s.rows
         .iter()
-        .map(|r| std::array::from_fn(|b| r[cols[b]]))
+        .map(|r| cols.iter().map(|&c| r[c]).collect())
         .collect())
 }
 
-/// The bounds run's inputs the Boom saw: the held history of radii and directions, and the
-/// midpoint forces (N).
+/// The bounds run's inputs the Boom saw, one per bend 2..N+1: the held history of radii
+/// and directions, and the midpoint forces (N).
 struct RunInputs {
-    history: HeldHistory,
-    mid: Vec<[f64; BENDS]>,
+    times: Vec<f64>,
+    radius: Vec<Vec<f64>>,
+    directions: Vec<Vec<[f64; 2]>>,
+    mid: Vec<Vec<f64>>,
 }
 
 impl RunInputs {
-    /// The inputs of the bounds run `bounds` (which records pf.F_mid, pf.F_rad, pf.dir_x
-    /// and pf.dir_z).
-    fn of(bounds: &Series) -> Result<RunInputs> {
-        let (dx, dz) = (joint_rows(bounds, DIR_X)?, joint_rows(bounds, DIR_Z)?);
+    /// The inputs of the bounds run `bounds` of a boom of `sections` sections (which records
+    /// pf.F_mid, pf.F_rad, pf.dir_x and pf.dir_z).
+    fn of(bounds: &Series, sections: usize) -> Result<RunInputs> {
+        let dx = joint_rows(bounds, DIR_X, sections)?;
+        let dz = joint_rows(bounds, DIR_Z, sections)?;
         Ok(RunInputs {
-            history: HeldHistory {
-                times: bounds.times.clone(),
-                radius: joint_rows(bounds, F_RAD)?,
-                directions: dx
-                    .iter()
-                    .zip(&dz)
-                    .map(|(x, z)| std::array::from_fn(|b| [x[b], z[b]]))
-                    .collect(),
-            },
-            mid: joint_rows(bounds, F_MID)?,
+            times: bounds.times.clone(),
+            radius: joint_rows(bounds, F_RAD, sections)?,
+            directions: dx
+                .iter()
+                .zip(&dz)
+                .map(|(x, z)| x.iter().zip(z).map(|(x, z)| [*x, *z]).collect())
+                .collect(),
+            mid: joint_rows(bounds, F_MID, sections)?,
         })
+    }
+
+    /// The held history of `N` bends the Boom model takes (the same numbers).
+    fn history<const N: usize>(&self) -> HeldHistory<N> {
+        HeldHistory {
+            times: self.times.clone(),
+            radius: self
+                .radius
+                .iter()
+                .map(|r| std::array::from_fn(|b| r[b]))
+                .collect(),
+            directions: (self.directions.iter())
+                .map(|d| std::array::from_fn(|b| d[b]))
+                .collect(),
+        }
     }
 }
 
-/// The study quantities that have an attained worst case: (name, force-table file stem,
-/// unit, the Boom output), the tip first, then rods 2..7.
-fn attainable() -> Vec<(String, String, &'static str, Quantity)> {
+/// The study quantities that have an attained worst case on a boom of `sections` sections:
+/// (name, force-table file stem, unit, the Boom output), the tip first, then rods 2..N+1.
+fn attainable(sections: usize) -> Vec<(String, String, &'static str, Quantity)> {
     let mut quantities = vec![("tip".to_string(), "tip".to_string(), "m", Quantity::Tip)];
-    for i in 0..DOF {
+    for i in 0..sections {
         quantities.push((
             format!("theta[{}]", i + 2),
             format!("theta_{}", i + 2),
@@ -200,9 +216,9 @@ pub fn worst_cases(
     bounds: &Series,
 ) -> Result<WorstCases> {
     let params = boom_params(spec, cache, overrides)?;
-    let inputs = RunInputs::of(bounds)?;
+    let inputs = RunInputs::of(bounds, params.sections())?;
     let mut attained = Vec::new();
-    for (name, file, unit, quantity) in attainable() {
+    for (name, file, unit, quantity) in attainable(params.sections()) {
         let upper: Vec<f64> = values(bounds, &column(&name, "upper"))?.collect();
         let middle: Vec<f64> = values(bounds, &column(&name, "mid"))?.collect();
         let (k, _) = (1..upper.len())
@@ -219,7 +235,9 @@ pub fn worst_cases(
             spec, cache, overrides, bounds, &params, &inputs, at,
         )?);
     }
-    let nonlinear = nonlinear_check(&params, &inputs.history, &attained)?;
+    let nonlinear = for_sections!(params.sections(),
+        N => nonlinear_check::<N>(&params, &inputs, &attained)?,
+        n => return Err(crate::at_pose::no_such_boom(n)));
     Ok(WorstCases {
         attained,
         nonlinear,
@@ -237,12 +255,14 @@ pub fn attained_at(
     quantity: &str,
     k: usize,
 ) -> Result<Attained> {
-    let (name, file, unit, quantity) = attainable()
+    let params = boom_params(spec, cache, overrides)?;
+    let (name, file, unit, quantity) = attainable(params.sections())
         .into_iter()
         .find(|(name, ..)| name == quantity)
         .ok_or_else(|| {
             Error::Input(format!(
-                "{quantity}: an attained worst case exists for the tip and theta[2..7]"
+                "{quantity}: an attained worst case exists for the tip and theta[2..{}]",
+                params.sections() + 1
             ))
         })?;
     if !(1..bounds.rows.len()).contains(&k) {
@@ -251,8 +271,7 @@ pub fn attained_at(
             bounds.rows.len().saturating_sub(1)
         )));
     }
-    let params = boom_params(spec, cache, overrides)?;
-    let inputs = RunInputs::of(bounds)?;
+    let inputs = RunInputs::of(bounds, params.sections())?;
     let at = Target {
         name,
         file,
@@ -290,41 +309,40 @@ fn attain(
         quantity,
         k,
     } = at;
-    let history = &inputs.history;
+    let times = &inputs.times;
     let upper: Vec<f64> = values(bounds, &column(&name, "upper"))?.collect();
     let middle: Vec<f64> = values(bounds, &column(&name, "mid"))?.collect();
     let hw = upper[k] - middle[k];
-    let wc = worst_case(params, history, quantity, k).map_err(Error::Model)?;
+    let (u, half_width, norm) = for_sections!(params.sections(),
+        N => constructed::<N>(params, inputs, quantity, k)?,
+        n => return Err(crate::at_pose::no_such_boom(n)));
     let scale = if unit == "deg" {
         1f64.to_degrees()
     } else {
         1.0
     };
-    let forces: Vec<[f64; BENDS]> = (0..history.times.len())
-        .map(|n| std::array::from_fn(|b| inputs.mid[n][b] + history.radius[n][b] * wc.u[n][b]))
+    let forces: Vec<Vec<f64>> = (0..times.len())
+        .map(|n| {
+            (0..u[n].len())
+                .map(|b| inputs.mid[n][b] + inputs.radius[n][b] * u[n][b])
+                .collect()
+        })
         .collect();
-    let norm = process_norm(
-        &history.times,
-        &wc.u,
-        params.corr_time,
-        params.corr_cross,
-        params.coupling,
-    );
     let replayed = replay_worst_case(spec, cache, overrides, bounds, &forces)?;
     let trajectory: Vec<f64> = values(&replayed, &column(&name, "sample"))?.collect();
     let response = trajectory[k];
     Ok(Attained {
-        table: force_table(&name, k, history.times[k], norm, &history.times, &forces),
+        table: force_table(&name, k, times[k], norm, times, &forces),
         replayed,
         forces,
         quantity: name,
         file,
         unit,
         step: k,
-        time: history.times[k],
+        time: times[k],
         upper: upper[k],
         half_width: hw,
-        constructed_half_width: wc.half_width * scale,
+        constructed_half_width: half_width * scale,
         response,
         relative_error: (response - upper[k]).abs() / hw.max(f64::MIN_POSITIVE),
         norm,
@@ -332,17 +350,44 @@ fn attain(
     })
 }
 
-/// The worst-case force table in the PipelineForce format.
+/// The worst case u* of `quantity` at point `k` from the Boom's discrete map over the
+/// inputs of a boom of `N` sections: u* per point and bend, the half-width it reaches (rad
+/// or m) and its norm u*ᵀP⁻¹u* computed independently of the construction.
+fn constructed<const N: usize>(
+    params: &BoomParams,
+    inputs: &RunInputs,
+    quantity: Quantity,
+    k: usize,
+) -> Result<(Vec<Vec<f64>>, f64, f64)> {
+    let history = inputs.history::<N>();
+    let wc = worst_case(params, &history, quantity, k).map_err(Error::Model)?;
+    let norm = process_norm(
+        &history.times,
+        &wc.u,
+        params.corr_time,
+        params.corr_cross,
+        params.coupling,
+    );
+    Ok((
+        wc.u.iter().map(|u| u.to_vec()).collect(),
+        wc.half_width,
+        norm,
+    ))
+}
+
+/// The worst-case force table in the PipelineForce format (`time,F2..F(N+1)`).
 fn force_table(
     quantity: &str,
     k: usize,
     time: f64,
     norm: f64,
     times: &[f64],
-    forces: &[[f64; BENDS]],
+    forces: &[Vec<f64>],
 ) -> String {
+    let bends = forces.first().map_or(0, Vec::len);
+    let columns: String = (2..=bends + 1).map(|j| format!(",F{j}")).collect();
     let mut s = format!(
-        "# worst case of {quantity}: the admissible force history (F = F_mid + F_rad u*) that reaches its upper bound at t = {time} s (communication point {k})\n# u*^T P^-1 u* = {norm:.12}\ntime,F2,F3,F4,F5,F6,F7\n"
+        "# worst case of {quantity}: the admissible force history (F = F_mid + F_rad u*) that reaches its upper bound at t = {time} s (communication point {k})\n# u*^T P^-1 u* = {norm:.12}\ntime{columns}\n"
     );
     for (t, f) in times.iter().zip(forces) {
         s.push_str(&format!("{t:?}"));
@@ -354,10 +399,10 @@ fn force_table(
     s
 }
 
-/// The study quantities whose samples a replay records: the tip and rods 2..7.
-fn replayed_quantities() -> Vec<String> {
+/// The study quantities whose samples a replay records: the tip and rods 2..N+1.
+fn replayed_quantities(sections: usize) -> Vec<String> {
     std::iter::once("tip".to_string())
-        .chain((2..=7).map(|i| format!("theta[{i}]")))
+        .chain((2..=sections + 1).map(|i| format!("theta[{i}]")))
         .collect()
 }
 
@@ -369,17 +414,18 @@ fn replay_worst_case(
     cache: &FmuCache,
     overrides: &[Setting],
     bounds: &Series,
-    forces: &[[f64; BENDS]],
+    forces: &[Vec<f64>],
 ) -> Result<Series> {
+    let sections = forces.first().map_or(0, Vec::len);
     let mut headers = Vec::new();
     let mut sources = Vec::new();
     for base in [F_MID, F_RAD, DIR_X, DIR_Z] {
-        for j in 2..=7 {
+        for j in 2..=sections + 1 {
             headers.push(format!("{base}[{j}]"));
             sources.push(bounds.col(&format!("pf.{base}[{j}]"))?);
         }
     }
-    for j in 2..=7 {
+    for j in 2..=sections + 1 {
         headers.push(format!("F_sample[{j}]"));
     }
     let inputs = Series {
@@ -398,7 +444,7 @@ fn replay_worst_case(
             })
             .collect(),
     };
-    let columns: Vec<String> = replayed_quantities()
+    let columns: Vec<String> = replayed_quantities(sections)
         .iter()
         .map(|q| column(q, "sample"))
         .collect();
@@ -498,20 +544,22 @@ pub fn replay_alone(
 
 /// The nonlinear chain under the tip's worst case (directions at the pose, turning with the
 /// sections) against the FMU's response to the same history.
-fn nonlinear_check(
+fn nonlinear_check<const N: usize>(
     params: &BoomParams,
-    history: &HeldHistory,
+    inputs: &RunInputs,
     attained: &[Attained],
 ) -> Result<std::result::Result<NonlinearCheck, String>> {
-    let chain = match NonlinearChain::new(params) {
+    let chain = match NonlinearChain::<N>::of_sections(params) {
         Ok(c) => c,
         Err(why) => return Ok(Err(why)),
     };
     let tip = &attained[0];
-    let force = ForceHistory {
-        times: history.times.clone(),
-        magnitudes: tip.forces.clone(),
-        directions: history.directions[0],
+    let force = ForceHistory::<N> {
+        times: inputs.times.clone(),
+        magnitudes: (tip.forces.iter())
+            .map(|f| std::array::from_fn(|b| f[b]))
+            .collect(),
+        directions: std::array::from_fn(|b| inputs.directions[0][b]),
     };
     let nl = chain
         .simulate(&force, Dynamics::Nonlinear, NONLINEAR_STEP)
@@ -523,9 +571,9 @@ fn nonlinear_check(
     let tip_lin: Vec<f64> = lin.iter().map(|t| chain.tip_vertical(t)).collect();
     let max_diff =
         |a: &mut dyn Iterator<Item = (f64, f64)>| a.map(|(x, y)| (x - y).abs()).fold(0.0, f64::max);
-    let mut rod_difference = [0.0; DOF];
-    let mut rod_half_width = [0.0; DOF];
-    for i in 0..DOF {
+    let mut rod_difference = vec![0.0; N];
+    let mut rod_half_width = vec![0.0; N];
+    for i in 0..N {
         let fmu = values(
             &tip.replayed,
             &column(&format!("theta[{}]", i + 2), "sample"),

@@ -117,7 +117,8 @@ fn check_figure(figure: &Figure, size: (u32, u32), colours: &[[u8; 3]]) {
 
 /// A small synthetic study: `n` samples of 3001 points (30 s at 0.01 s), every sample
 /// between the bounds.
-fn synthetic(n: usize) -> StudyRuns {
+/// `n` samples of a study of a boom of `sections` sections, its curves made up.
+fn synthetic(n: usize, sections: usize) -> StudyRuns {
     let times: Vec<f64> = (0..=3000).map(|k| k as f64 * 0.01).collect();
     let series = |headers: Vec<String>, value: &dyn Fn(&str, f64) -> f64| Series {
         rows: times
@@ -127,7 +128,7 @@ fn synthetic(n: usize) -> StudyRuns {
         times: times.clone(),
         headers,
     };
-    let bounds = series(bounds_columns(), &|h, t| {
+    let bounds = series(bounds_columns(sections), &|h, t| {
         let wave = (1.5 * t).sin();
         if h.contains("_upper") {
             wave + 2.0
@@ -144,7 +145,7 @@ fn synthetic(n: usize) -> StudyRuns {
     let samples = (0..n)
         .map(|s| {
             let phase = s as f64;
-            series(sample_columns(), &|_, t| {
+            series(sample_columns(sections), &|_, t| {
                 (1.5 * t).sin() + 0.8 * (7.0 * t + phase).sin() * (0.2 * t + phase).cos()
             })
         })
@@ -154,12 +155,13 @@ fn synthetic(n: usize) -> StudyRuns {
         samples,
         bounds_seconds: 0.0,
         monte_carlo_seconds: 0.0,
+        sections,
     }
 }
 
 #[test]
 fn figures_of_a_synthetic_study_are_valid_pngs_of_the_svgs_size() {
-    let runs = synthetic(5);
+    let runs = synthetic(5, 6);
     let red = [255, 0, 0];
     let blue = [0, 0, 255];
     let grey = [160, 160, 160];
@@ -191,10 +193,30 @@ fn figures_of_a_synthetic_study_are_valid_pngs_of_the_svgs_size() {
         &[red, blue, grey, [0, 150, 0]],
     );
     check_figure(
-        &figure5(&runs.bounds).unwrap(),
+        &figure5(&runs.bounds, 6).unwrap(),
         SIZE5,
         &[[90, 120, 200], [20, 20, 20]],
     );
+}
+
+/// A boom of four sections: one panel per joint 2..5 and the tip (five panels, three rows of
+/// two), and one per bend (four panels, two rows).
+#[test]
+fn figures_of_a_four_section_boom_have_a_panel_per_joint() {
+    let runs = synthetic(2, 4);
+    let worst = WorstCases {
+        attained: vec![],
+        nonlinear: Err("not run".into()),
+    };
+    let six = figure6(&runs, &worst).unwrap();
+    assert!(six.svg.contains("joint 5") && !six.svg.contains("joint 6"));
+    check_figure(&six, (900, 3 * 260 + 40), &[[255, 0, 0], [0, 0, 255]]);
+    let five = figure5(&runs.bounds, 4).unwrap();
+    assert!(five.svg.contains("bend of joint 5") && !five.svg.contains("bend of joint 6"));
+    check_figure(&five, (900, 2 * 300 + 40), &[[90, 120, 200], [20, 20, 20]]);
+    // a bend the boom lacks is an error naming its column
+    let e = figure5(&runs.bounds, 5).unwrap_err().to_string();
+    assert!(e.contains("F_mid[6]"), "{e}");
 }
 
 #[test]
@@ -208,7 +230,7 @@ fn figure_from_svg_renders_the_svg_it_is_given() {
     assert!(px.iter().any(|p| p[..3] == [0, 0, 255]), "the line");
     assert_eq!(px[63], [255, 255, 255, 255], "white elsewhere");
     // a figure of a series without the figure's columns is an error, not a panic
-    let mut runs = synthetic(1);
+    let mut runs = synthetic(1, 6);
     let c = runs.bounds.col("boom.theta_upper[2]").unwrap();
     runs.bounds.headers[c] = "renamed".into();
     let none = WorstCases {

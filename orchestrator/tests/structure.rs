@@ -11,7 +11,11 @@
 //! the study's nominal case: there the load's interval covers the whole density range while
 //! the line holds 2400 kg/m³; in the box one density moves both.
 
-use boom_model::uncertain::{apply, StructureBox, StructurePoint, DAMPING, DENSITY, STIFFNESS};
+use boom_model::uncertain::{apply, StructureBox, StructurePoint, STIFFNESS};
+
+/// The six-section box's damping scale and density indices.
+const DAMPING: usize = boom_model::DOF + 1;
+const DENSITY: usize = boom_model::DOF + 2;
 use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
@@ -142,7 +146,7 @@ fn a_structures_settings_make_the_boom_of_that_structure_and_the_known_one_is_th
         &cache,
         &deterministic_run(&overrides, true),
         &run,
-        &bounds_columns(),
+        &bounds_columns(6),
     )
     .unwrap();
     let (lo, hi) = (
@@ -188,7 +192,7 @@ fn grid(s: &Subject) -> Vec<StructurePoint> {
         for offset in [-0.005, -0.0025, -0.001, 0.001, 0.0025, 0.005] {
             for damping in [b.damping_scale.0, 1.0, b.damping_scale.1] {
                 for density in [b.line_density.0, 2400.0, b.line_density.1] {
-                    let mut p = *c;
+                    let mut p = c.clone();
                     p[STIFFNESS] = (c[STIFFNESS] + offset * width)
                         .clamp(b.stiffness_scale.0, b.stiffness_scale.1);
                     (p[DAMPING], p[DENSITY]) = (damping, density);
@@ -224,7 +228,7 @@ fn over_the_typical_box_the_search_reaches_the_dense_grids_maximum() {
     let s = typical_subject(&spec, &cache, &overrides);
     let nominal = s.bounds(&StructureBox::known(2400.0).midpoint()).unwrap();
     let options = search_options();
-    let quantities = searched_quantities();
+    let quantities = searched_quantities(6);
     let objectives: Vec<Objective> = quantities
         .iter()
         .flat_map(|q| [q.objective(false), q.objective(true)])
@@ -418,7 +422,7 @@ fn at_the_resonant_stroke_rate_the_damping_range_alone_gives_its_lower_ends_boun
     let along: Vec<f64> = [0.5, 0.75, 1.0, 1.5, 2.0]
         .iter()
         .map(|&c| {
-            let mut p = lower_end;
+            let mut p = lower_end.clone();
             p[DAMPING] = c;
             s.value(&p, &TIP_STEADY).unwrap()
         })
@@ -489,7 +493,7 @@ fn a_known_structure_adds_nothing_and_bad_ranges_are_refused_by_name() {
         &cache,
         &deterministic_run(&reversed, true),
         &run,
-        &bounds_columns(),
+        &bounds_columns(6),
     )
     .unwrap_err();
     assert!(format!("{e:#}").contains(said), "{e:#}");
@@ -501,7 +505,7 @@ fn a_known_structure_adds_nothing_and_bad_ranges_are_refused_by_name() {
         &cache,
         &deterministic_run(&undamped, true),
         &run,
-        &bounds_columns(),
+        &bounds_columns(6),
     )
     .unwrap_err();
     assert!(
@@ -565,7 +569,7 @@ fn at_the_resonant_stroke_rate_the_search_reaches_the_grid_near_the_mode_on_harm
     let run = default_run(&spec, None, None);
     let s = Subject::new(&spec, &cache, &overrides, run, typical()).unwrap();
     assert!(!s.candidates().is_empty());
-    let steady: Vec<Objective> = searched_quantities()
+    let steady: Vec<Objective> = searched_quantities(6)
         .iter()
         .filter(|q| q.regime == Regime::Steady)
         .flat_map(|q| [q.objective(false), q.objective(true)])

@@ -23,6 +23,7 @@ fn short_study_contains_every_sample_and_is_deterministic() {
         jobs: 1,
         overrides: vec![],
         branch_at: None,
+        sections: 6,
     };
     let one = run_study(&opened.spec, &mut cache, &opts, |_| {}).unwrap();
     opts.jobs = 2;
@@ -105,6 +106,7 @@ fn branched_samples_share_the_warm_up_and_stay_inside() {
         jobs: 2,
         overrides: vec![],
         branch_at: Some(1.0),
+        sections: 6,
     };
     let runs = run_study(&opened.spec, &mut cache, &opts, |_| {}).unwrap();
     let c = check(&runs).unwrap();

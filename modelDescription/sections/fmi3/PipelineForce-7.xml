@@ -51,7 +51,7 @@
     <Boolean name="sample_enabled" valueReference="41" causality="parameter" variability="fixed" description="Produce the admissible sample F_sample (off: F_sample = F_mid)" start="true"/>
     <Int32 name="sample_modes" valueReference="42" causality="parameter" variability="fixed" description="Karhunen-Loeve modes per channel in the sample" min="1" max="200" start="10"/>
     <Float64 name="sample_horizon" valueReference="43" causality="parameter" variability="fixed" description="Length of the interval carrying the Karhunen-Loeve basis; 0: the experiment's stop time (60 s if none). Beyond it the sample decays as exp(-t/l), which keeps it admissible" unit="s" min="0" start="0.0"/>
-    <String name="force_table" valueReference="50" causality="parameter" variability="fixed" description="CSV force history (columns time, F2..F7, optional run), absolute or relative to the FMU's resources folder; empty: the physics model">
+    <String name="force_table" valueReference="50" causality="parameter" variability="fixed" description="CSV force history (columns time, F2..F8, optional run), absolute or relative to the FMU's resources folder; empty: the physics model">
       <Start value=""/>
     </String>
     <Float64 name="table_rel_radius" valueReference="51" causality="parameter" variability="fixed" description="Relative radius of a single-run force table (F_rad = table_rel_radius |F|)" unit="1" min="0" start="0.1"/>

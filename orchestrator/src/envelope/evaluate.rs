@@ -6,19 +6,18 @@
 //! without it (the physical sources alone); the first mode; the validity; and, when asked,
 //! the start-up from rest by time-marching the same Boom run the FMU does.
 
-use super::poses::{points, JOINTS};
+use super::poses::points;
+use crate::at_pose::no_such_boom;
 use crate::error::{Error, Result};
 use crate::naming::{BOOM, PF};
 use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
-use boom_model::simulation::BoomSimulation;
-use boom_model::steady::{steady_state, steady_states, PeriodicInputs, SteadyState};
-use boom_model::structure::Structure;
-use boom_model::DOF;
+use boom_model::simulation::{BoomOutputs, BoomSimulation};
+use boom_model::steady::{steady_midpoint_of, steady_states_of, PeriodicInputs, SteadyState};
+use boom_model::structure::{Mode, Structure};
 use cosim::settings::Setting;
-use model_params::Named;
-use pipeline_force_model::bends::BENDS;
-use pipeline_force_model::forces::{bend_forces, pose_independent, section_directions};
+use model_params::{for_sections, Named};
+use pipeline_force_model::forces::{bend_forces_of, pose_independent, section_directions_of};
 use pipeline_force_model::params::PipelineParams;
 
 /// What every point of a run shares.
@@ -53,11 +52,11 @@ impl Case {
     }
 }
 
-/// One point: a pose (deg, joints 2..7) and extra `component.variable = value` settings.
+/// One point: a pose (deg, joints 2..N+1) and extra `component.variable = value` settings.
 #[derive(Debug, Clone, PartialEq)]
 pub struct Point {
-    /// D-H joint angles q2..q7 (deg).
-    pub pose: [f64; JOINTS],
+    /// D-H joint angles q2..q(N+1) (deg), one per section.
+    pub pose: Vec<f64>,
     /// Settings for `boom` or `pf`: (component, variable, value).
     pub settings: Vec<Setting>,
 }
@@ -82,8 +81,9 @@ pub struct PointResult {
     pub tip: [f64; 2],
     /// First mode: frequency (Hz) and damping ratio.
     pub first_mode: (f64, f64),
-    /// Largest half-width of rods 2..7 over a stroke of the steady state (deg).
-    pub rod_half_width: [f64; DOF],
+    /// Largest half-width of rods 2..N+1 over a stroke of the steady state (deg), one per
+    /// section (empty where not computed).
+    pub rod_half_width: Vec<f64>,
     /// The tip's largest half-width (m).
     pub tip_half_width: f64,
     /// The tip midpoint's largest |excursion| (m).
@@ -95,7 +95,7 @@ pub struct PointResult {
     pub physical_tip_half_width: f64,
     /// The tip's largest |bound| from the physical sources alone (m).
     pub physical_tip_bound: f64,
-    /// The largest |rotation bound| of rods 2..7 (deg).
+    /// The largest |rotation bound| of rods 2..N+1 (deg).
     pub max_rotation: f64,
     /// True if every rotation bound is within the Boom's validity_limit.
     pub valid: bool,
@@ -113,7 +113,7 @@ pub struct PointResult {
 pub struct OverBox {
     /// The tip's largest |bound| over the box (m).
     pub tip_bound: f64,
-    /// The largest |rotation bound| of rods 2..7 over the box (deg).
+    /// The largest |rotation bound| of rods 2..N+1 over the box (deg).
     pub max_rotation: f64,
     /// Structures computed (each a steady state).
     pub evaluations: usize,
@@ -126,7 +126,7 @@ impl PointResult {
             status,
             tip,
             first_mode: (f64::NAN, f64::NAN),
-            rod_half_width: [f64::NAN; DOF],
+            rod_half_width: Vec::new(),
             tip_half_width: f64::NAN,
             tip_mid_amplitude: f64::NAN,
             tip_bound: f64::NAN,
@@ -141,19 +141,111 @@ impl PointResult {
     }
 }
 
+/// One stroke of the inputs the Boom holds at a pose, for a boom of any number N of
+/// sections: at every step of the stroke the N bends' force midpoints and radii (N), and
+/// the forces' fixed unit directions (x, z).
+#[derive(Debug, Clone, PartialEq)]
+pub struct Stroke {
+    /// The communication step (s): the stroke split into equal steps.
+    pub step: f64,
+    /// Per step, the midpoint of the force at each bend 2..N+1 (N).
+    pub mid: Vec<Vec<f64>>,
+    /// Per step, the radius of the force at each bend (N).
+    pub radius: Vec<Vec<f64>>,
+    /// The unit direction (x, z) of each bend's force.
+    pub directions: Vec<[f64; 2]>,
+}
+
+impl Stroke {
+    /// The stroke as the Boom model's periodic inputs of `N` sections (the same numbers).
+    pub fn inputs<const N: usize>(&self) -> PeriodicInputs<N> {
+        let fixed = |v: &Vec<f64>| -> [f64; N] { std::array::from_fn(|b| v[b]) };
+        PeriodicInputs {
+            step: self.step,
+            mid: self.mid.iter().map(fixed).collect(),
+            radius: self.radius.iter().map(fixed).collect(),
+            directions: std::array::from_fn(|b| self.directions[b]),
+        }
+    }
+}
+
 /// The parameters of one point and one stroke of its load.
 pub struct Prepared {
     /// The Boom's parameters at the point.
     pub boom: BoomParams,
     /// One stroke of held inputs at the pose.
-    pub stroke: PeriodicInputs,
+    pub stroke: Stroke,
     /// The same stroke without the allowance `radius_floor` (the physical sources alone);
     /// None when the allowance is 0 (then it is `stroke`).
-    pub physical: Option<PeriodicInputs>,
-    /// The Boom's geometry at the pose.
-    pub chain: Chain,
+    pub physical: Option<Stroke>,
     /// The PipelineForce's parameters at the point.
     pub pf: PipelineParams,
+}
+
+impl Prepared {
+    /// The boom's number of sections N.
+    pub fn sections(&self) -> usize {
+        self.boom.sections()
+    }
+
+    /// Section lengths l_2..l_{N+1} (m) and their elevations φ_2..φ_{N+1} at the pose
+    /// (rad, positive above the horizontal): the sums of the D-H angles q_2..q_{k}.
+    pub fn geometry(&self) -> (Vec<f64>, Vec<f64>) {
+        let mut phi = 0.0;
+        let elevation = self.boom.pose[1..]
+            .iter()
+            .map(|q| {
+                phi += q;
+                phi
+            })
+            .collect();
+        (self.boom.length[1..].to_vec(), elevation)
+    }
+
+    /// The periodic steady state of the Boom under the stroke and, where there is one,
+    /// under the stroke without the allowance ([`boom_model::steady`]; the map built once).
+    pub fn steady_states(&self) -> Result<Vec<SteadyState>> {
+        fn of<const N: usize, const Z: usize>(p: &Prepared) -> Result<Vec<SteadyState>> {
+            let strokes: Vec<PeriodicInputs<N>> = std::iter::once(&p.stroke)
+                .chain(&p.physical)
+                .map(Stroke::inputs)
+                .collect();
+            let periods: Vec<&PeriodicInputs<N>> = strokes.iter().collect();
+            steady_states_of::<N, Z>(&p.boom, &periods).map_err(Error::Model)
+        }
+        for_sections!(self.sections(), N => { const Z: usize = 3 * N; of::<N, Z>(self) },
+            n => Err(no_such_boom(n)))
+    }
+
+    /// The periodic steady state of the Boom under the stroke (with the allowance).
+    pub fn steady_state(&self) -> Result<SteadyState> {
+        fn of<const N: usize, const Z: usize>(p: &Prepared) -> Result<SteadyState> {
+            let stroke = p.stroke.inputs::<N>();
+            let mut states = steady_states_of::<N, Z>(&p.boom, &[&stroke]).map_err(Error::Model)?;
+            Ok(states.remove(0))
+        }
+        for_sections!(self.sections(), N => { const Z: usize = 3 * N; of::<N, Z>(self) },
+            n => Err(no_such_boom(n)))
+    }
+
+    /// The periodic steady state of the midpoint alone: rods 2..N+1 (rad) and the tip's
+    /// vertical displacement (m) at the end of every step of the stroke.
+    pub fn steady_midpoint(&self) -> Result<Vec<Vec<f64>>> {
+        for_sections!(self.sections(), N => {
+            const Z: usize = 3 * N;
+            steady_midpoint_of::<N, Z>(&self.boom, &self.stroke.inputs::<N>()).map_err(Error::Model)
+        }, n => Err(no_such_boom(n)))
+    }
+
+    /// The Boom's first mode at the pose, or why the boom cannot hold it.
+    pub fn first_mode(&self) -> std::result::Result<Mode, String> {
+        fn of<const N: usize>(boom: &BoomParams) -> std::result::Result<Mode, String> {
+            let chain = Chain::<N>::of_sections(&boom.length, &boom.pose);
+            Ok(Structure::<N>::new(boom, &chain)?.modes()[0])
+        }
+        for_sections!(self.sections(), N => of::<N>(&self.boom),
+            n => Err(no_such_boom(n).to_string()))
+    }
 }
 
 /// The settings of `component` for `point`: the case's, the point's, then its pose.
@@ -167,7 +259,10 @@ fn settings(case: &Case, point: &Point, component: &str) -> Vec<(String, String)
             .map(|s| (s.variable.clone(), s.value.clone())),
     );
     if component == BOOM {
-        s.extend((0..JOINTS).map(|d| (format!("pose[{}]", d + 2), format!("{:?}", point.pose[d]))));
+        s.extend(
+            (point.pose.iter().enumerate())
+                .map(|(d, q)| (format!("pose[{}]", d + 2), format!("{q:?}"))),
+        );
     }
     s
 }
@@ -183,8 +278,16 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
             "pf.force_table is set: the envelope needs the PipelineForce model's periodic load (a stroke), not a table".into(),
         ));
     }
-    let chain = Chain::new(&boom.length, &boom.pose);
-    let elevation = chain.section_angles_of_six();
+    if pf.pipe.length.len() != boom.sections() {
+        return Err(Error::Input(format!(
+            "the Boom has {} sections and the PipelineForce's pipe {} (its l[]): a point takes the loads of the boom's own bends",
+            boom.sections(),
+            pf.pipe.length.len()
+        )));
+    }
+    let elevation = for_sections!(boom.sections(),
+        N => Chain::<N>::of_sections(&boom.length, &boom.pose).section_angles(),
+        n => return Err(no_such_boom(n)));
     let period = pf.pump.stroke_period;
     let n = (period / case.step - 1e-9).ceil().max(1.0) as usize;
     let step = period / n as f64;
@@ -196,24 +299,29 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
         ..pf.clone()
     };
     let (load, directions) = stroke_load(&exact, &elevation, n, step);
-    let stroke = |radius: &dyn Fn(f64) -> f64| PeriodicInputs {
+    let stroke = |radius: &dyn Fn(f64) -> f64| Stroke {
         step,
-        mid: load.iter().map(|(mid, _)| *mid).collect(),
-        radius: load.iter().map(|(_, r)| r.map(radius)).collect(),
-        directions,
+        mid: load.iter().map(|(mid, _)| mid.clone()).collect(),
+        radius: load
+            .iter()
+            .map(|(_, r)| r.iter().map(|&r| radius(r)).collect())
+            .collect(),
+        directions: directions.clone(),
     };
     let physical = (floor > 0.0).then(|| stroke(&|r| r));
     Ok(Prepared {
         stroke: stroke(&|r| r.max(floor)),
         physical,
         boom,
-        chain,
         pf,
     })
 }
 
-/// One stroke's force midpoints and radii (N) at the `n` steps of `step` (s).
-type StrokeLoad = std::sync::Arc<Vec<([f64; BENDS], [f64; BENDS])>>;
+/// The force midpoints and radii (N, one per bend) at one time.
+type Load = (Vec<f64>, Vec<f64>);
+
+/// One stroke's force midpoints and radii at the `n` steps of `step` (s).
+type StrokeLoad = std::sync::Arc<Vec<Load>>;
 
 thread_local! {
     /// The last pose-independent stroke load this thread computed, with its parameters,
@@ -229,22 +337,19 @@ thread_local! {
 /// box at each time are most of a point's load); otherwise per pose.
 fn stroke_load(
     pf: &PipelineParams,
-    elevation: &[f64; 7],
+    elevation: &[f64],
     n: usize,
     step: f64,
-) -> (StrokeLoad, [[f64; 2]; BENDS]) {
+) -> (StrokeLoad, Vec<[f64; 2]>) {
     let compute = || -> StrokeLoad {
         std::sync::Arc::new(
             (0..n)
-                .map(|k| {
-                    let f = bend_forces(pf, None, elevation, k as f64 * step);
-                    (f.mid, f.radius)
-                })
+                .map(|k| load_at(pf, elevation, k as f64 * step).0)
                 .collect(),
         )
     };
     if !pose_independent(pf) {
-        return (compute(), bend_forces(pf, None, elevation, 0.0).direction);
+        return (compute(), load_at(pf, elevation, 0.0).1);
     }
     let load = LAST_LOAD.with_borrow_mut(|last| match last {
         Some((p, count, bits, load)) if p == pf && *count == n && *bits == step.to_bits() => {
@@ -256,7 +361,20 @@ fn stroke_load(
             load
         }
     });
-    (load, section_directions(elevation))
+    let directions = for_sections!(pf.pipe.length.len(),
+        N => section_directions_of::<N>(elevation).to_vec(),
+        _ => Vec::new());
+    (load, directions)
+}
+
+/// The PipelineForce's force midpoints and radii at time `t` (s) at the pose of
+/// `elevation` (rad, ψ_1..ψ_{N+1}), and their directions, for its pipe's N bends (a count
+/// the model does not take gives none: [`prepare`] refuses it before).
+fn load_at(pf: &PipelineParams, elevation: &[f64], t: f64) -> (Load, Vec<[f64; 2]>) {
+    for_sections!(pf.pipe.length.len(), N => {
+        let f = bend_forces_of::<N>(pf, None, elevation, t);
+        ((f.mid.to_vec(), f.radius.to_vec()), f.direction.to_vec())
+    }, _ => ((Vec::new(), Vec::new()), Vec::new()))
 }
 
 /// The steady pumping at `point` (the start-up only with `with_startup`).
@@ -270,43 +388,37 @@ pub fn evaluate_prepared(
     prepared: &Prepared,
     with_startup: bool,
 ) -> Result<PointResult> {
-    let (boom, chain) = (&prepared.boom, &prepared.chain);
-    let p = points(chain.length(), chain.elevation());
-    let tip = [p[JOINTS][0], case.base_height + p[JOINTS][1]];
+    let boom = &prepared.boom;
+    let (length, elevation) = prepared.geometry();
+    let p = points(&length, &elevation);
+    let end = p[p.len() - 1];
+    let tip = [end[0], case.base_height + end[1]];
     if p.iter().any(|q| q[1] < -case.base_height) {
         return Ok(PointResult::empty(Status::BelowGround, tip));
     }
-    let structure = match Structure::new(boom, chain) {
-        Ok(s) => s,
+    let mode = match prepared.first_mode() {
+        Ok(m) => m,
         Err(e) => return Ok(PointResult::empty(Status::Refused(e), tip)),
     };
-    let mode = structure.modes()[0];
-    let (steady, physical) = match &prepared.physical {
-        Some(stroke) => {
-            let [steady, physical]: [SteadyState; 2] =
-                steady_states(boom, &[&prepared.stroke, stroke])
-                    .map_err(Error::Model)?
-                    .try_into()
-                    .expect("two periods, two steady states");
-            (steady, physical)
-        }
-        None => {
-            let steady = steady_state(boom, &prepared.stroke).map_err(Error::Model)?;
-            (steady.clone(), steady)
-        }
-    };
+    let mut states = prepared.steady_states()?.into_iter();
+    let steady = states.next().expect("one period, one steady state");
+    let physical = states.next().unwrap_or_else(|| steady.clone());
+    let tip_index = prepared.sections();
     let deg = f64::to_degrees;
     let max_rotation = deg(steady.max_rotation());
     Ok(PointResult {
         status: Status::Ok,
         tip,
         first_mode: (mode.frequency, mode.damping),
-        rod_half_width: std::array::from_fn(|i| deg(steady.half_width[i])),
-        tip_half_width: steady.half_width[DOF],
-        tip_mid_amplitude: steady.mid_amplitude[DOF],
-        tip_bound: steady.bound[DOF],
-        physical_tip_half_width: physical.half_width[DOF],
-        physical_tip_bound: physical.bound[DOF],
+        rod_half_width: steady.half_width[..tip_index]
+            .iter()
+            .map(|&h| deg(h))
+            .collect(),
+        tip_half_width: steady.half_width[tip_index],
+        tip_mid_amplitude: steady.mid_amplitude[tip_index],
+        tip_bound: steady.bound[tip_index],
+        physical_tip_half_width: physical.half_width[tip_index],
+        physical_tip_bound: physical.bound[tip_index],
         max_rotation,
         valid: max_rotation <= deg(boom.validity_limit),
         over_box: None,
@@ -333,21 +445,22 @@ pub fn evaluate_prepared(
 
 /// The Boom run from rest over `horizon` seconds with the stroke repeated, as the FMU runs
 /// it: its outputs at every communication point.
-pub fn march(
-    prepared: &Prepared,
-    horizon: f64,
-) -> Result<Vec<boom_model::simulation::BoomOutputs>> {
-    let s = &prepared.stroke;
-    let mut sim = BoomSimulation::new(prepared.boom.clone()).map_err(Error::Model)?;
-    let steps = (horizon / s.step).round() as usize;
-    let mut out = Vec::with_capacity(steps + 1);
-    out.push(sim.outputs());
-    for k in 0..steps {
-        sim.step(k as f64 * s.step, s.step, &s.at_step(k))
-            .map_err(Error::Model)?;
+pub fn march(prepared: &Prepared, horizon: f64) -> Result<Vec<BoomOutputs>> {
+    fn of<const N: usize>(prepared: &Prepared, horizon: f64) -> Result<Vec<BoomOutputs>> {
+        let s = prepared.stroke.inputs::<N>();
+        let mut sim =
+            BoomSimulation::<N>::of_sections(prepared.boom.clone()).map_err(Error::Model)?;
+        let steps = (horizon / s.step).round() as usize;
+        let mut out = Vec::with_capacity(steps + 1);
         out.push(sim.outputs());
+        for k in 0..steps {
+            sim.step(k as f64 * s.step, s.step, &s.at_step(k))
+                .map_err(Error::Model)?;
+            out.push(sim.outputs());
+        }
+        Ok(out)
     }
-    Ok(out)
+    for_sections!(prepared.sections(), N => of::<N>(prepared, horizon), n => Err(no_such_boom(n)))
 }
 
 #[cfg(test)]
@@ -365,16 +478,11 @@ mod tests {
     }
 
     /// The stroke load as computed fresh at one pose, with no cache.
-    fn fresh(
-        pf: &PipelineParams,
-        e: &[f64; 7],
-        n: usize,
-        step: f64,
-    ) -> Vec<([f64; BENDS], [f64; BENDS])> {
+    fn fresh(pf: &PipelineParams, e: &[f64; 7], n: usize, step: f64) -> Vec<(Vec<f64>, Vec<f64>)> {
         (0..n)
             .map(|k| {
-                let f = bend_forces(pf, None, e, k as f64 * step);
-                (f.mid, f.radius)
+                let f = pipeline_force_model::forces::bend_forces(pf, None, e, k as f64 * step);
+                (f.mid.to_vec(), f.radius.to_vec())
             })
             .collect()
     }
@@ -398,7 +506,10 @@ mod tests {
             fresh(&pf, &b, n, step),
             "cached load at the second pose"
         );
-        assert_eq!(dirs, bend_forces(&pf, None, &b, 0.0).direction);
+        assert_eq!(
+            dirs,
+            pipeline_force_model::forces::bend_forces(&pf, None, &b, 0.0).direction
+        );
         // a changed parameter, step count or step computes anew
         let mut floored = pf.clone();
         floored.radius_floor *= 2.0;

@@ -29,7 +29,7 @@ use cosim::outdir::ResultDir;
 use cosim::settings::Setting;
 use cosim::system::open_system;
 use evaluate::{Case, Point};
-use poses::{Ranges, JOINTS};
+use poses::Ranges;
 use rayon::prelude::*;
 use std::path::{Path, PathBuf};
 
@@ -82,10 +82,10 @@ pub struct RunArgs {
     /// Number of poses of the Latin hypercube (the default mode).
     #[arg(long)]
     pub poses: Option<usize>,
-    /// A grid of K values per joint (K^6 poses) instead of the Latin hypercube.
+    /// A grid of K values per joint (K^N poses, N the boom's sections) instead of the Latin hypercube.
     #[arg(long)]
     pub grid: Option<usize>,
-    /// Poses from a CSV file with columns q2..q7 (deg).
+    /// Poses from a CSV file with columns q2..q(N+1) (deg).
     #[arg(long)]
     pub pose_file: Option<PathBuf>,
     /// A one-parameter sweep at the default pose, component.variable=A..B:N.
@@ -212,7 +212,7 @@ pub fn sweep_points(parsed: &[results::Parsed]) -> Vec<crate::sweep::SweepPoint>
             tip_bound: p.get("tip_bound_m"),
             physical_tip_half_width: p.get("physical_tip_half_width_m"),
             physical_tip_bound: p.get("physical_tip_bound_m"),
-            rod_half_width: (2..=7)
+            rod_half_width: (2..=p.pose.len() + 1)
                 .map(|j| p.get(&format!("half_width_theta{j}_deg")))
                 .fold(0.0, f64::max),
             valid: p.valid,
@@ -234,7 +234,7 @@ enum Points {
         per_joint: usize,
         ranges: Ranges,
     },
-    File(Vec<[f64; JOINTS]>),
+    File(Vec<Vec<f64>>),
     Sweep(SweepSpec),
     Box {
         intervals: Vec<ParamInterval>,
@@ -247,9 +247,10 @@ pub struct Run {
     case: Case,
     points: Points,
     seed: u64,
-    default_pose: [f64; JOINTS],
-    /// Lengths of sections 2..7 (m), for the reach diagram's boom.
-    section_lengths: [f64; JOINTS],
+    /// The system's pose q2..q(N+1) (deg).
+    default_pose: Vec<f64>,
+    /// Lengths of sections 2..N+1 (m), for the reach diagram's boom.
+    section_lengths: Vec<f64>,
     stroke_period: f64,
     worst: usize,
     description: String,
@@ -260,7 +261,7 @@ impl Run {
     /// The default pose (the system's), no other settings.
     pub fn default_point(&self) -> Point {
         Point {
-            pose: self.default_pose,
+            pose: self.default_pose.clone(),
             settings: vec![],
         }
     }
@@ -285,7 +286,7 @@ impl Run {
     pub fn total(&self) -> usize {
         match &self.points {
             Points::Hypercube { count, .. } => *count,
-            Points::Grid { per_joint, .. } => per_joint.pow(JOINTS as u32),
+            Points::Grid { per_joint, .. } => per_joint.pow(self.default_pose.len() as u32),
             Points::File(p) => p.len(),
             Points::Sweep(s) => s.count,
             Points::Box { factors, .. } => factors.len(),
@@ -311,7 +312,7 @@ impl Run {
 
     /// Point i and its label values.
     pub fn point(&self, i: usize) -> (Point, Vec<f64>) {
-        let pose = |q: [f64; JOINTS]| Point {
+        let pose = |q: Vec<f64>| Point {
             pose: q,
             settings: vec![],
         };
@@ -323,12 +324,12 @@ impl Run {
             Points::Grid { per_joint, ranges } => {
                 (pose(poses::grid(*per_joint, i, ranges)), vec![])
             }
-            Points::File(list) => (pose(list[i]), vec![]),
+            Points::File(list) => (pose(list[i].clone()), vec![]),
             Points::Sweep(s) => {
                 let x = s.value(i);
                 (
                     Point {
-                        pose: self.default_pose,
+                        pose: self.default_pose.clone(),
                         settings: vec![Setting::new(
                             s.component.clone(),
                             s.variable.clone(),
@@ -340,7 +341,7 @@ impl Run {
             }
             Points::Box { intervals, factors } => (
                 Point {
-                    pose: self.default_pose,
+                    pose: self.default_pose.clone(),
                     settings: scaled(&self.case, intervals, &factors[i]),
                 },
                 factors[i].clone(),
@@ -380,7 +381,7 @@ impl Run {
         Ok(Rows {
             case: shard::fingerprint(&self.fingerprint_text),
             total: self.total(),
-            header: results::header(&self.labels()),
+            header: results::header(&self.labels(), self.default_pose.len()),
             meta: vec![
                 ("description".into(), self.description.clone()),
                 ("default_pose".into(), join(&self.default_pose)),
@@ -446,11 +447,7 @@ fn join(values: &[f64]) -> String {
 
 /// Builds the run from the arguments.
 pub fn build(args: &RunArgs) -> Result<Run> {
-    let (system, truck) = crate::package_cmd::six_section_system_of(
-        args.system.clone(),
-        args.boom.as_deref(),
-        "envelope",
-    )?;
+    let (system, truck) = crate::package_cmd::system_of(args.system.clone(), args.boom.as_deref())?;
     let opened = open_system(&system)?;
     let overrides = cosim::system::overrides(&opened, &args.param_sets, &args.params)?;
     let mut cache = FmuCache::default();
@@ -500,9 +497,14 @@ pub fn build_from(
     let pf_params = pipeline_force_model::params::PipelineParams::from_parameters(&named(&pf))
         .map_err(|e| Error::parameters(PF, e))?;
     let base_height = checked_base_height(args, &pf_params)?;
-    let ranges = Ranges::parse(args.ranges.as_deref(), &Ranges::of_boom(&named(&boom))?)?;
-    let points = points_of(args, &ranges, &boom, &pf)?;
-    let default_pose: [f64; JOINTS] = std::array::from_fn(|d| boom_params.pose[d + 1].to_degrees());
+    let sections = boom_params.sections();
+    let boom_ranges = Ranges::of_boom(&named(&boom), sections)?;
+    let ranges = Ranges::parse(args.ranges.as_deref(), &boom_ranges)?;
+    let points = points_of(args, &ranges, &boom_ranges, &boom, &pf)?;
+    let default_pose: Vec<f64> = boom_params.pose[1..]
+        .iter()
+        .map(|q| q.to_degrees())
+        .collect();
     let per_stroke =
         crate::per_stroke::Varying::parse(args.per_stroke.as_deref().unwrap_or("none"))?;
     let structure = if args.structure {
@@ -527,7 +529,7 @@ pub fn build_from(
         points,
         seed: args.seed,
         default_pose,
-        section_lengths: std::array::from_fn(|d| boom_params.length[d + 1]),
+        section_lengths: boom_params.length[1..].to_vec(),
         stroke_period: pf_params.pump.stroke_period,
         worst: args.worst,
         description,
@@ -567,6 +569,7 @@ fn checked_base_height(
 fn points_of(
     args: &RunArgs,
     ranges: &Ranges,
+    boom_ranges: &Ranges,
     boom: &[(String, String)],
     pf: &[(String, String)],
 ) -> Result<Points> {
@@ -583,9 +586,14 @@ fn points_of(
         ));
     }
     Ok(if let Some(k) = args.grid {
-        if k == 0 || (k as f64).powi(JOINTS as i32) > MAX_POINTS as f64 {
+        let joints = ranges.0.len();
+        if k == 0 || (k as f64).powi(joints as i32) > MAX_POINTS as f64 {
+            let most = (1..)
+                .take_while(|k: &usize| (*k as f64).powi(joints as i32) <= MAX_POINTS as f64)
+                .last()
+                .unwrap_or(1);
             return Err(Error::Input(format!(
-                "--grid {k}: choose 1 to 21 values per joint (K^6 poses, at most {MAX_POINTS})"
+                "--grid {k}: choose 1 to {most} values per joint (K^{joints} poses for the boom's {joints} joints, at most {MAX_POINTS})"
             )));
         }
         Points::Grid {
@@ -593,10 +601,7 @@ fn points_of(
             ranges: ranges.clone(),
         }
     } else if let Some(f) = &args.pose_file {
-        Points::File(poses::read_pose_file(
-            f,
-            &Ranges::of_boom(&model_params::Named(boom.to_vec()))?,
-        )?)
+        Points::File(poses::read_pose_file(f, boom_ranges)?)
     } else if let Some(s) = &args.sweep {
         Points::Sweep(SweepSpec::parse(s)?)
     } else if !args.param_intervals.is_empty() {
@@ -851,8 +856,8 @@ struct RunMeta {
     labels: Vec<String>,
     stroke_period: f64,
     base_height: f64,
-    default_pose: [f64; JOINTS],
-    section_lengths: [f64; JOINTS],
+    default_pose: Vec<f64>,
+    section_lengths: Vec<f64>,
     count: usize,
 }
 
@@ -874,14 +879,16 @@ impl RunMeta {
             .meta("base_height")
             .and_then(|x| x.parse().ok())
             .unwrap_or(0.0);
-        let numbers = |key: &str| -> Result<[f64; JOINTS]> {
+        let joints = joints_of(rows);
+        let numbers = |key: &str| -> Result<Vec<f64>> {
             let text = rows.meta(key).unwrap_or("");
             let values: Vec<f64> = text.split(';').filter_map(|x| x.parse().ok()).collect();
-            values.try_into().map_err(|_| {
-                Error::Input(format!(
-                    "the run's {key} {text:?} is not {JOINTS} numbers (parts of an older boomsim?)"
-                ))
-            })
+            if values.len() != joints || !crate::boom_file::SECTIONS.contains(&joints) {
+                return Err(Error::Input(format!(
+                    "the run's {key} {text:?} is not {joints} numbers, one per pose column (parts of an older boomsim?)"
+                )));
+            }
+            Ok(values)
         };
         let default_pose = numbers("default_pose")?;
         let section_lengths = numbers("section_lengths")?;
@@ -900,12 +907,20 @@ impl RunMeta {
     }
 }
 
+/// The number of joints of the run's poses: its pose columns q2_deg, q3_deg, ….
+fn joints_of(rows: &Rows) -> usize {
+    rows.header
+        .split(',')
+        .filter(|h| h.starts_with('q') && h.ends_with("_deg"))
+        .count()
+}
+
 /// The default point's row of the run (its meta line), parsed (None without one).
 fn default_point(rows: &Rows) -> Result<Option<results::Parsed>> {
     rows.meta("default_point")
         .map(|line| Rows {
             rows: [(0, line.to_string())].into_iter().collect(),
-            header: results::header(&[]),
+            header: results::header(&[], joints_of(rows)),
             ..rows.clone()
         })
         .map(|r| results::parse(&r))

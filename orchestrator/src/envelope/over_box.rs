@@ -7,10 +7,8 @@
 use super::evaluate::{
     evaluate_prepared, prepare, Case, OverBox, Point, PointResult, Prepared, Status,
 };
-use crate::error::{Error, Result};
-use boom_model::steady::steady_state;
+use crate::error::Result;
 use boom_model::uncertain::{self, StructureBox, StructurePoint};
-use boom_model::DOF;
 use std::cell::RefCell;
 use std::collections::HashMap;
 
@@ -53,9 +51,9 @@ pub fn search(
     let base_density = 0.5 * (structures.line_density.0 + structures.line_density.1);
     let base = &nominal.boom;
     uncertain::check(base, base_density, structures)?;
-    let memo: RefCell<HashMap<[u64; uncertain::DIMENSIONS], Values>> = RefCell::default();
+    let memo: RefCell<HashMap<Vec<u64>, Values>> = RefCell::default();
     let values = |p: &StructurePoint| -> std::result::Result<Values, String> {
-        let key = p.map(f64::to_bits);
+        let key: Vec<u64> = p.iter().map(|x| x.to_bits()).collect();
         if let Some(v) = memo.borrow().get(&key) {
             return Ok(*v);
         }
@@ -103,10 +101,13 @@ fn steady_of(
     let prepared = prepare(
         case,
         &Point {
-            pose: point.pose,
+            pose: point.pose.clone(),
             settings,
         },
     )?;
-    let steady = steady_state(&prepared.boom, &prepared.stroke).map_err(Error::Model)?;
-    Ok((steady.bound[DOF], steady.max_rotation().to_degrees()))
+    let steady = prepared.steady_state()?;
+    Ok((
+        steady.bound[prepared.sections()],
+        steady.max_rotation().to_degrees(),
+    ))
 }

@@ -1,4 +1,4 @@
-//! The working poses of an envelope: D-H joint angles q2..q7 (deg) within the working
+//! The working poses of an envelope: D-H joint angles q2..q(N+1) (deg) within the working
 //! ranges, as a Latin hypercube (default), a grid, or a list from a CSV file; the geometry
 //! of a pose (pins, tip, ground clearance).
 //!
@@ -12,18 +12,16 @@ use crate::error::{Error, Result};
 use rand::{Rng, SeedableRng};
 use std::path::Path;
 
-/// Joints 2..7.
-pub const JOINTS: usize = 6;
-
-/// The working range of every joint 2..7 (deg).
+/// The working range of every joint 2..N+1 (deg), one per section.
 #[derive(Debug, Clone, PartialEq)]
-pub struct Ranges(pub [(f64, f64); JOINTS]);
+pub struct Ranges(pub Vec<(f64, f64)>);
 
 impl Ranges {
-    /// The boom's own ranges of joints 2..7 (deg): `pose_lower[j]`..`pose_upper[j]` of its
-    /// parameters (the Boom FMU's, a boom file's), the envelope's default.
-    pub fn of_boom(boom: &impl model_params::Parameters) -> Result<Ranges> {
-        let mut r = [(0.0, 0.0); JOINTS];
+    /// The ranges of the `sections` joints 2..N+1 of a boom (deg): `pose_lower[j]`..
+    /// `pose_upper[j]` of its parameters (the Boom FMU's, a boom file's), the envelope's
+    /// default.
+    pub fn of_boom(boom: &impl model_params::Parameters, sections: usize) -> Result<Ranges> {
+        let mut r = vec![(0.0, 0.0); sections];
         for (d, range) in r.iter_mut().enumerate() {
             let end = |side: &str| {
                 boom.real(&format!("pose_{side}[{}]", d + 2))
@@ -35,10 +33,11 @@ impl Ranges {
     }
 
     /// The boom's ranges `boom` changed by `spec`: `j=lo..hi` entries, comma-separated
-    /// (joint j in 2..7); each must be non-empty and inside the boom's range of the joint
+    /// (joint j in 2..N+1); each must be non-empty and inside the boom's range of the joint
     /// (a pose outside it the Boom refuses).
     pub fn parse(spec: Option<&str>, boom: &Ranges) -> Result<Ranges> {
-        let mut r = boom.0;
+        let mut r = boom.0.clone();
+        let last = r.len() + 1;
         for part in spec
             .unwrap_or("")
             .split(',')
@@ -46,7 +45,7 @@ impl Ranges {
         {
             let bad = |why: &str| {
                 Error::Input(format!(
-                    "--ranges {part:?}: {why} (expected j=lo..hi with j in 2..7, deg)"
+                    "--ranges {part:?}: {why} (expected j=lo..hi with j in 2..{last}, deg)"
                 ))
             };
             let (j, range) = part.split_once('=').ok_or_else(|| bad("no '='"))?;
@@ -54,7 +53,7 @@ impl Ranges {
                 .trim()
                 .parse()
                 .map_err(|_| bad("the joint is not a number"))?;
-            if !(2..=7).contains(&j) {
+            if !(2..=last).contains(&j) {
                 return Err(bad("no such joint"));
             }
             let (lo, hi) = range.split_once("..").ok_or_else(|| bad("no 'lo..hi'"))?;
@@ -123,48 +122,55 @@ pub fn permute(key: u64, i: usize, n: usize) -> usize {
     }
 }
 
-/// Pose i of an n-pose Latin hypercube over `ranges` for `seed` (deg, joints 2..7).
-pub fn latin_hypercube(seed: u64, n: usize, i: usize, ranges: &Ranges) -> [f64; JOINTS] {
-    std::array::from_fn(|d| {
-        let key = seed.wrapping_mul(0x1000_0000_01B3)
-            ^ (d as u64 + 1).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
-        let stratum = permute(key, i, n);
-        let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(
-            key ^ (i as u64).wrapping_mul(0x1656_67B1_9E37_79F9),
-        );
-        let u = (stratum as f64 + rng.gen::<f64>()) / n as f64;
-        let (lo, hi) = ranges.0[d];
-        // within the range to the bit: the Boom refuses a pose an ulp beyond its end
-        (lo + (hi - lo) * u).clamp(lo, hi)
-    })
+/// Pose i of an n-pose Latin hypercube over `ranges` for `seed` (deg, joints 2..N+1).
+pub fn latin_hypercube(seed: u64, n: usize, i: usize, ranges: &Ranges) -> Vec<f64> {
+    (0..ranges.0.len())
+        .map(|d| {
+            let key = seed.wrapping_mul(0x1000_0000_01B3)
+                ^ (d as u64 + 1).wrapping_mul(0xC2B2_AE3D_27D4_EB4F);
+            let stratum = permute(key, i, n);
+            let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(
+                key ^ (i as u64).wrapping_mul(0x1656_67B1_9E37_79F9),
+            );
+            let u = (stratum as f64 + rng.gen::<f64>()) / n as f64;
+            let (lo, hi) = ranges.0[d];
+            // within the range to the bit: the Boom refuses a pose an ulp beyond its end
+            (lo + (hi - lo) * u).clamp(lo, hi)
+        })
+        .collect()
 }
 
-/// Pose i of a grid of `k` values per joint (k^6 poses, the first joint fastest).
-pub fn grid(k: usize, i: usize, ranges: &Ranges) -> [f64; JOINTS] {
+/// Pose i of a grid of `k` values per joint (k^N poses, the first joint fastest).
+pub fn grid(k: usize, i: usize, ranges: &Ranges) -> Vec<f64> {
     let mut rest = i;
-    std::array::from_fn(|d| {
-        let step = rest % k;
-        rest /= k;
-        let (lo, hi) = ranges.0[d];
-        if k == 1 {
-            0.5 * (lo + hi)
-        } else {
-            // within the range to the bit (the last point its upper end, not an ulp beyond)
-            (lo + (hi - lo) * step as f64 / (k - 1) as f64).clamp(lo, hi)
-        }
-    })
+    (0..ranges.0.len())
+        .map(|d| {
+            let step = rest % k;
+            rest /= k;
+            let (lo, hi) = ranges.0[d];
+            if k == 1 {
+                0.5 * (lo + hi)
+            } else {
+                // within the range to the bit (the last point its upper end, not an ulp beyond)
+                (lo + (hi - lo) * step as f64 / (k - 1) as f64).clamp(lo, hi)
+            }
+        })
+        .collect()
 }
 
-/// The poses of a CSV file with columns q2..q7 (deg; other columns ignored, `#` lines are
-/// comments); errors name the file and line, and a pose outside the boom's ranges `boom`.
-pub fn read_pose_file(path: &Path, boom: &Ranges) -> Result<Vec<[f64; JOINTS]>> {
+/// The poses of a CSV file with columns q2..q(N+1) (deg, N the boom's sections of `boom`;
+/// other columns ignored, `#` lines are comments); errors name the file and line, and a
+/// pose outside the boom's ranges `boom`.
+pub fn read_pose_file(path: &Path, boom: &Ranges) -> Result<Vec<Vec<f64>>> {
     let csv = cosim::csvtext::CsvText::read(path)?;
-    let cols: Vec<usize> = (2..=7)
-        .map(|j| csv.column(&format!("q{j}"), "expected q2..q7 in deg"))
+    let last = boom.0.len() + 1;
+    let expected = format!("expected q2..q{last} in deg");
+    let cols: Vec<usize> = (2..=last)
+        .map(|j| csv.column(&format!("q{j}"), &expected))
         .collect::<cosim::error::Result<_>>()?;
     let mut poses = Vec::new();
     for (line, cells) in csv.rows() {
-        let mut q = [0.0; JOINTS];
+        let mut q = vec![0.0; boom.0.len()];
         for (d, &c) in cols.iter().enumerate() {
             let x = csv.number(*line, cells, c)?;
             let (a, b) = boom.0[d];
@@ -191,11 +197,11 @@ pub fn read_pose_file(path: &Path, boom: &Ranges) -> Result<Vec<[f64; JOINTS]>> 
     Ok(poses)
 }
 
-/// The in-plane points of a pose (m, relative to joint 2): the pins of joints 2..7 and the
-/// tip, for section lengths `length` (sections 2..7) and elevations `elevation` (rad).
-pub fn points(length: &[f64; JOINTS], elevation: &[f64; JOINTS]) -> [[f64; 2]; JOINTS + 1] {
-    let mut p = [[0.0; 2]; JOINTS + 1];
-    for i in 0..JOINTS {
+/// The in-plane points of a pose (m, relative to joint 2): the pins of joints 2..N+1 and
+/// the tip, for section lengths `length` (sections 2..N+1) and elevations `elevation` (rad).
+pub fn points(length: &[f64], elevation: &[f64]) -> Vec<[f64; 2]> {
+    let mut p = vec![[0.0; 2]; length.len() + 1];
+    for i in 0..length.len() {
         p[i + 1] = [
             p[i][0] + length[i] * elevation[i].cos(),
             p[i][1] + length[i] * elevation[i].sin(),
@@ -210,12 +216,12 @@ mod tests {
 
     /// The shipped Boom's ranges (its start values).
     fn paper() -> Ranges {
-        Ranges::of_boom(&model_params::Starts(boom_model::starts::STARTS)).unwrap()
+        Ranges::of_boom(&model_params::Starts(boom_model::starts::STARTS), 6).unwrap()
     }
 
     #[test]
     fn the_shipped_booms_ranges_are_its_working_ranges() {
-        let mut want = [(-90.0, 30.0); JOINTS];
+        let mut want = vec![(-90.0, 30.0); 6];
         want[0] = (10.0, 85.0);
         assert_eq!(paper(), Ranges(want));
     }
@@ -241,7 +247,7 @@ mod tests {
         let r = Ranges::parse(Some("2=20..40"), &paper()).unwrap();
         let n = 50;
         let poses: Vec<_> = (0..n).map(|i| latin_hypercube(7, n, i, &r)).collect();
-        for d in 0..JOINTS {
+        for d in 0..6 {
             let (lo, hi) = r.0[d];
             let mut strata: Vec<usize> = poses
                 .iter()
@@ -309,5 +315,46 @@ mod tests {
             .collect();
         assert_eq!(all.len(), k.pow(6));
         assert_eq!(grid(k, 0, &r)[0], 10.0);
+    }
+
+    /// A boom of four sections: the ranges of its four joints 2..5, a range of joint 6
+    /// refused as no joint of it, a pose file read by its q2..q5 (a file without q5
+    /// refused), and poses of four angles.
+    #[test]
+    fn a_four_section_boom_has_four_joints_2_to_5() {
+        let mut named: Vec<(String, String)> = Vec::new();
+        for j in 2..=5 {
+            named.push((format!("pose_lower[{j}]"), "-80".into()));
+            named.push((format!("pose_upper[{j}]"), format!("{}", 10 * j)));
+        }
+        let boom = Ranges::of_boom(&model_params::Named(named), 4).unwrap();
+        assert_eq!(
+            boom.0,
+            vec![(-80.0, 20.0), (-80.0, 30.0), (-80.0, 40.0), (-80.0, 50.0)]
+        );
+        let e = Ranges::parse(Some("6=0..1"), &boom)
+            .unwrap_err()
+            .to_string();
+        assert!(
+            e.contains("no such joint") && e.contains("j in 2..5"),
+            "{e}"
+        );
+        let r = Ranges::parse(Some("5=0..10"), &boom).unwrap();
+        assert_eq!(r.0[3], (0.0, 10.0));
+        assert_eq!(latin_hypercube(3, 10, 4, &r).len(), 4);
+        assert_eq!(grid(2, 15, &r), vec![20.0, 30.0, 40.0, 10.0]);
+        let dir = tempfile::tempdir().unwrap();
+        let f = dir.path().join("p.csv");
+        std::fs::write(&f, "q2,q3,q4,q5\n10,-20,-30,5\n").unwrap();
+        assert_eq!(
+            read_pose_file(&f, &boom).unwrap(),
+            vec![vec![10.0, -20.0, -30.0, 5.0]]
+        );
+        std::fs::write(&f, "q2,q3,q4\n10,-20,-30\n").unwrap();
+        let e = read_pose_file(&f, &boom).unwrap_err().to_string();
+        assert!(
+            e.contains("q5") && e.contains("expected q2..q5 in deg"),
+            "{e}"
+        );
     }
 }

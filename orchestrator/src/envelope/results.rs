@@ -4,18 +4,17 @@
 //! bytes as one process.
 
 use super::evaluate::{PointResult, Status};
-use super::poses::JOINTS;
 use crate::error::{Error, Result};
 use crate::shard::Rows;
 
-/// The CSV header: the point's label columns (e.g. a swept parameter) between the index
-/// and the pose.
-pub fn header(labels: &[String]) -> String {
+/// The CSV header of a boom of `sections` sections: the point's label columns (e.g. a
+/// swept parameter) between the index and the pose q2..q(N+1).
+pub fn header(labels: &[String], sections: usize) -> String {
     let mut h = vec!["index".to_string(), "status".to_string()];
     h.extend(labels.iter().cloned());
-    h.extend((2..=7).map(|j| format!("q{j}_deg")));
+    h.extend((2..=sections + 1).map(|j| format!("q{j}_deg")));
     h.extend(["reach_m", "height_m", "f1_Hz", "zeta1"].map(String::from));
-    h.extend((2..=7).map(|j| format!("half_width_theta{j}_deg")));
+    h.extend((2..=sections + 1).map(|j| format!("half_width_theta{j}_deg")));
     h.extend(
         [
             "tip_half_width_m",
@@ -38,8 +37,8 @@ pub fn header(labels: &[String]) -> String {
 }
 
 /// One row: shortest round-trip numbers, `ok` / `below_ground` / `refused` and an empty
-/// start-up cell where it was not computed.
-pub fn row(index: usize, labels: &[f64], pose: &[f64; JOINTS], r: &PointResult) -> String {
+/// start-up cell where it was not computed (empty rod cells where no bounds are).
+pub fn row(index: usize, labels: &[f64], pose: &[f64], r: &PointResult) -> String {
     let status = match &r.status {
         Status::Ok => "ok",
         Status::BelowGround => "below_ground",
@@ -50,7 +49,12 @@ pub fn row(index: usize, labels: &[f64], pose: &[f64; JOINTS], r: &PointResult) 
     cells.extend(labels.iter().map(|x| num(*x)));
     cells.extend(pose.iter().map(|x| num(*x)));
     cells.extend([r.tip[0], r.tip[1], r.first_mode.0, r.first_mode.1].map(num));
-    cells.extend(r.rod_half_width.iter().map(|x| num(*x)));
+    if r.rod_half_width.is_empty() {
+        // no bounds: as many NaN rod cells as the pose has joints
+        cells.extend(pose.iter().map(|_| num(f64::NAN)));
+    } else {
+        cells.extend(r.rod_half_width.iter().map(|x| num(*x)));
+    }
     cells.extend(
         [
             r.tip_half_width,
@@ -87,8 +91,8 @@ pub struct Parsed {
     pub status: String,
     /// Label values.
     pub labels: Vec<f64>,
-    /// The pose (deg).
-    pub pose: [f64; JOINTS],
+    /// The pose q2..q(N+1) (deg).
+    pub pose: Vec<f64>,
     /// The numbers after the pose, by header name.
     pub values: Vec<(String, f64)>,
     /// The validity flag.
@@ -113,6 +117,11 @@ pub fn parse(rows: &Rows) -> Result<Vec<Parsed>> {
         .iter()
         .position(|n| *n == "q2_deg")
         .ok_or_else(|| Error::Input("envelope rows without q2_deg".into()))?;
+    // the pose's columns q2_deg, q3_deg, … in a row
+    let joints = names[q2..]
+        .iter()
+        .take_while(|n| n.starts_with('q') && n.ends_with("_deg"))
+        .count();
     let bad = |i: usize, why: &str| Error::Input(format!("envelope row {i}: {why}"));
     rows.rows
         .iter()
@@ -131,7 +140,7 @@ pub fn parse(rows: &Rows) -> Result<Vec<Parsed>> {
             };
             let mut values = Vec::new();
             let mut valid = false;
-            for (n, c) in names.iter().zip(&cells).skip(q2 + JOINTS) {
+            for (n, c) in names.iter().zip(&cells).skip(q2 + joints) {
                 if *n == "valid" {
                     valid = *c == "true";
                 } else {
@@ -142,7 +151,9 @@ pub fn parse(rows: &Rows) -> Result<Vec<Parsed>> {
                 index,
                 status: cells[1].to_string(),
                 labels: cells[2..q2].iter().map(|c| num(c)).collect::<Result<_>>()?,
-                pose: std::array::from_fn(|d| num(cells[q2 + d]).unwrap_or(f64::NAN)),
+                pose: (0..joints)
+                    .map(|d| num(cells[q2 + d]).unwrap_or(f64::NAN))
+                    .collect(),
                 values,
                 valid,
             })
@@ -191,14 +202,15 @@ pub fn worst_md(
             .then(a.index.cmp(&b.index))
     });
     let mut s = format!(
-        "# The worst points of the envelope\n\nThe {} points with the largest steady-pumping tip bound (of {} computed). \"Of which physical\": the tip's half-width from the physical sources alone (the PipelineForce's ranges, without the allowance radius_floor). \"Dominated by\": the interval process (the force radius) when the tip's half-width exceeds its midpoint's excursion, else the periodic midpoint — then the ratio of the first mode to the stroke frequency ({stroke_frequency:.4} Hz) says how near the stroke or one of its harmonics is to resonance.\n\n| index |{} pose q2..q7 (deg) | reach (m) | height (m) | f1 (Hz) | f1 / stroke | tip bound (m) | half-width (m) | of which physical (m) | midpoint (m) | start-up bound (m) | largest rod | dominated by | valid |\n|---|{}---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
+        "# The worst points of the envelope\n\nThe {} points with the largest steady-pumping tip bound (of {} computed). \"Of which physical\": the tip's half-width from the physical sources alone (the PipelineForce's ranges, without the allowance radius_floor). \"Dominated by\": the interval process (the force radius) when the tip's half-width exceeds its midpoint's excursion, else the periodic midpoint — then the ratio of the first mode to the stroke frequency ({stroke_frequency:.4} Hz) says how near the stroke or one of its harmonics is to resonance.\n\n| index |{} pose q2..q{} (deg) | reach (m) | height (m) | f1 (Hz) | f1 / stroke | tip bound (m) | half-width (m) | of which physical (m) | midpoint (m) | start-up bound (m) | largest rod | dominated by | valid |\n|---|{}---|---|---|---|---|---|---|---|---|---|---|---|---|\n",
         count.min(ok.len()),
         ok.len(),
         labels.iter().map(|l| format!(" {l} |")).collect::<String>(),
+        ok.first().map_or(7, |p| p.pose.len() + 1),
         labels.iter().map(|_| "---|").collect::<String>(),
     );
     for p in ok.iter().take(count) {
-        let rods: Vec<f64> = (2..=7)
+        let rods: Vec<f64> = (2..=p.pose.len() + 1)
             .map(|j| p.get(&format!("half_width_theta{j}_deg")))
             .collect();
         let (rod, hw) = rods
