@@ -98,7 +98,11 @@ fn grid_and_sequence(setup: &Setup, b: &PerStroke, up: &Attained) -> (f64, f64) 
     let h = boom_model::impulse::held_response(
         &setup.boom,
         step,
-        &setup.directions,
+        setup
+            .directions
+            .as_slice()
+            .try_into()
+            .expect("the shipped boom's six sections"),
         &pf.pipe.length,
         lags,
     )
@@ -146,7 +150,7 @@ fn write_table(file: &str, setup: &Setup, b: &PerStroke, up: &Attained) {
     let history = steady_history(setup, b, up);
     let mut out = std::io::BufWriter::new(std::fs::File::create(file).unwrap());
     writeln!(out, "time,F2,F3,F4,F5,F6,F7").unwrap();
-    for (k, f) in history.iter().chain([[0.0; 6]].iter()).enumerate() {
+    for (k, f) in history.iter().chain([vec![0.0; 6]].iter()).enumerate() {
         write!(out, "{:?}", k as f64 * step).unwrap();
         for x in f {
             write!(out, ",{x:?}").unwrap();

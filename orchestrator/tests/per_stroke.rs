@@ -34,6 +34,19 @@ fn run(stop: f64) -> RunOptions {
     }
 }
 
+/// The force directions of the shipped boom's six bends.
+fn directions(setup: &Setup) -> [[f64; 2]; BENDS] {
+    setup.directions.as_slice().try_into().expect("six bends")
+}
+
+/// A force history of the shipped boom's six bends as arrays.
+fn arrays(history: &[Vec<f64>]) -> Vec<[f64; BENDS]> {
+    history
+        .iter()
+        .map(|f| f.as_slice().try_into().expect("six bends"))
+        .collect()
+}
+
 /// The forces (N) of a stroke with parameters (t_c, s, ρ) and mean flow q̄ (m³/s) at t.
 fn forces(setup: &Setup, (tc, s, rho): (f64, f64, f64), flow: f64, t: f64) -> [f64; BENDS] {
     let rate = setup.pf.pump.at(tc, s).flow_rate_derivative(t);
@@ -54,7 +67,7 @@ fn simulate(setup: &Setup, step: f64, history: &[[f64; BENDS]]) -> Vec<[f64; DOF
         .map(|(k, f)| {
             let inputs = BendInputs {
                 mid: *f,
-                directions: setup.directions,
+                directions: directions(setup),
                 ..BendInputs::zero()
             };
             sim.step(k as f64 * step, step, &inputs).unwrap();
@@ -85,7 +98,7 @@ fn rest_response(setup: &Setup, r: &RunOptions, e: &Attained, o: usize) -> f64 {
     let history: Vec<[f64; BENDS]> = rest_history(setup, r, e)
         .iter()
         .take(e.index)
-        .map(|(_, f)| *f)
+        .map(|(_, f)| f.as_slice().try_into().expect("six bends"))
         .collect();
     reported(o, simulate(setup, r.step, &history)[e.index - 1][o])
 }
@@ -158,7 +171,7 @@ fn brute_force_over_every_sequence_of_a_coarse_grid_is_the_separable_formula() {
     }
     assert_eq!(sequences, 2 * 1296);
     // the separable formula: Σ over strokes of each stroke's grid extreme, via h
-    let h = held_response(&s.boom, r.step, &s.directions, &s.pf.pipe.length, steps).unwrap();
+    let h = held_response(&s.boom, r.step, &directions(&s), &s.pf.pipe.length, steps).unwrap();
     let mut largest = [0.0_f64; DOF + 1];
     let mut worst = [0.0_f64; DOF + 1];
     for n in 1..=steps {
@@ -245,7 +258,7 @@ fn random_histories_stay_inside_and_the_attaining_ones_meet_the_bound() {
     let period = s.pf.pump.stroke_period;
     let u = s.pf.uncertain;
     let mut rng = rand_chacha::ChaCha8Rng::seed_from_u64(32);
-    let h = held_response(&s.boom, r.step, &s.directions, &s.pf.pipe.length, steps).unwrap();
+    let h = held_response(&s.boom, r.step, &directions(&s), &s.pf.pipe.length, steps).unwrap();
     // each stroke's points (the last 0.3 s of it) on the grid
     let stroke_of = |m: usize| ((m as f64 * r.step) / period + 1e-9).floor() as usize;
     let loading: Vec<usize> = (0..steps)
@@ -320,7 +333,7 @@ fn random_histories_stay_inside_and_the_attaining_ones_meet_the_bound() {
                             step,
                             mid: period_forces.clone(),
                             radius: vec![[0.0; BENDS]; n],
-                            directions: s.directions,
+                            directions: directions(&s),
                         },
                     )
                     .unwrap();
@@ -358,7 +371,7 @@ fn random_histories_stay_inside_and_the_attaining_ones_meet_the_bound() {
         let e = &q.steady[1];
         let y = reported(
             o,
-            simulate(&s, step, &steady_history(&s, &b, e))
+            simulate(&s, step, &arrays(&steady_history(&s, &b, e)))
                 .last()
                 .unwrap()[o],
         );
@@ -371,7 +384,7 @@ fn random_histories_stay_inside_and_the_attaining_ones_meet_the_bound() {
     let h = held_response(
         &s.boom,
         step,
-        &s.directions,
+        &directions(&s),
         &s.pf.pipe.length,
         history.len() + 1,
     )
@@ -502,7 +515,7 @@ fn a_stroke_off_the_grid_is_bounded_and_attained() {
     }
     let tip = &b.quantities[0];
     let e = &tip.steady[0];
-    let y = simulate(&s, b.period_steps.1, &steady_history(&s, &b, e))
+    let y = simulate(&s, b.period_steps.1, &arrays(&steady_history(&s, &b, e)))
         .last()
         .unwrap()[DOF];
     assert_attains(y, e, &tip.steady, "tip steady, off the grid");

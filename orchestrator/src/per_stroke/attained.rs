@@ -1,7 +1,7 @@
 //! The per-stroke bound attained: for a quantity's upper bound, the pump history of its
 //! strokes' parameters as the PipelineForce's loads, run through the FMUs, against the bound.
 //!
-//! From rest the history is written as a PipelineForce force table (`time,F2..F7`, N, one
+//! From rest the history is written as a PipelineForce force table (`time,F2..F{N+1}`, N, one
 //! row per communication point): the PipelineForce FMU alone reads it (its `F_mid` is the
 //! table's value at every point), and the Boom FMU alone takes those forces as `F_mid`
 //! along the pose's section axes (the linear model's fixed directions, `F_rad` = 0, bounds
@@ -12,12 +12,11 @@
 //! do not load the quantity at that time (those after it) take the box's midpoint (with the
 //! run's density).
 
-use super::setup::Setup;
+use super::setup::{section_angles, Setup};
 use super::{Attained, PerStroke, QuantityBound};
 use crate::error::{Error, Result};
 use crate::naming::{BOOM, BOUNDS_ENABLED, DIR_X, DIR_Z, FORCE_TABLE, F_MID, PF, SAMPLE_ENABLED};
 use crate::worst_case::{replay_alone, Grid};
-use boom_model::BENDS;
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
 use cosim::settings::Setting;
@@ -69,15 +68,21 @@ fn stroke_parameters(setup: &Setup, e: &Attained, count: usize) -> Vec<(f64, f64
     out
 }
 
-/// The forces (N, bends 2..7) at time t of a stroke with parameters (t_c, s, ρ) and the
+/// The forces (N, bends 2..N+1) at time t of a stroke with parameters (t_c, s, ρ) and the
 /// run's mean flow `flow` (m³/h): the PipelineForce's section load.
-fn forces(setup: &Setup, (tc, s, rho): (f64, f64, f64), flow: f64, t: f64) -> [f64; BENDS] {
+fn forces(setup: &Setup, (tc, s, rho): (f64, f64, f64), flow: f64, t: f64) -> Vec<f64> {
     let rate = setup.pf.pump.at(tc, s).flow_rate_derivative(t);
-    std::array::from_fn(|b| plug_force(rho, flow / 3600.0, setup.pf.pipe.length[b], rate))
+    setup
+        .pf
+        .pipe
+        .length
+        .iter()
+        .map(|&l| plug_force(rho, flow / 3600.0, l, rate))
+        .collect()
 }
 
 /// The from-rest history of `e` over the run: the forces at every communication point.
-pub fn rest_history(setup: &Setup, run: &RunOptions, e: &Attained) -> Vec<(f64, [f64; BENDS])> {
+pub fn rest_history(setup: &Setup, run: &RunOptions, e: &Attained) -> Vec<(f64, Vec<f64>)> {
     let steps = cosim::master::step_count(run);
     let period = setup.pf.pump.stroke_period;
     let nominal = setup.pf.pump.nominal();
@@ -94,7 +99,7 @@ pub fn rest_history(setup: &Setup, run: &RunOptions, e: &Attained) -> Vec<(f64, 
 
 /// The steady history of `e`: every summed stroke, the oldest first, each of the period's
 /// steps, up to the bound's phase of the current stroke (the forces at every step, N).
-pub fn steady_history(setup: &Setup, b: &PerStroke, e: &Attained) -> Vec<[f64; BENDS]> {
+pub fn steady_history(setup: &Setup, b: &PerStroke, e: &Attained) -> Vec<Vec<f64>> {
     let (n, step) = b.period_steps;
     let strokes = b.strokes_summed;
     let parameters = stroke_parameters(setup, e, strokes);
@@ -108,10 +113,13 @@ pub fn steady_history(setup: &Setup, b: &PerStroke, e: &Attained) -> Vec<[f64; B
         .collect()
 }
 
-/// The force table text of a from-rest history (the PipelineForce format).
-pub fn force_table(q: &QuantityBound, e: &Attained, history: &[(f64, [f64; BENDS])]) -> String {
+/// The force table text of a from-rest history (the PipelineForce format: `time`, then
+/// `F2..F{N+1}`, as many as the history's forces).
+pub fn force_table(q: &QuantityBound, e: &Attained, history: &[(f64, Vec<f64>)]) -> String {
+    let bends = history.first().map_or(0, |(_, f)| f.len());
+    let header: String = (2..bends + 2).map(|j| format!(",F{j}")).collect();
     let mut s = format!(
-        "# per-stroke worst case of {}: the pump history (every stroke's changeover time and flow stall in their ranges, the run's mean flow {} m3/h) whose response reaches the upper bound {} {} at t = {} s from rest\ntime,F2,F3,F4,F5,F6,F7\n",
+        "# per-stroke worst case of {}: the pump history (every stroke's changeover time and flow stall in their ranges, the run's mean flow {} m3/h) whose response reaches the upper bound {} {} at t = {} s from rest\ntime{header}\n",
         q.name, e.flow, e.value, q.unit, e.time
     );
     for (t, f) in history {
@@ -139,9 +147,10 @@ pub fn strokes_csv(setup: &Setup, q: &QuantityBound, e: &Attained, b: &PerStroke
     s
 }
 
-/// The Boom's inputs of a replay that change: F_mid[2..7].
-fn boom_headers() -> Vec<String> {
-    (2..=7).map(|j| format!("{F_MID}[{j}]")).collect()
+/// The Boom's inputs of a replay that change: F_mid[2..=N+1] of a boom of `sections`
+/// sections N.
+fn boom_headers(sections: usize) -> Vec<String> {
+    (2..sections + 2).map(|j| format!("{F_MID}[{j}]")).collect()
 }
 
 /// The column of `quantity`'s midpoint in the Boom.
@@ -150,21 +159,21 @@ fn mid_column(quantity: &str) -> String {
 }
 
 /// The Boom FMU alone over `points` communication points of `step` from `start`, its
-/// forces `force(k)` along the pose's axes (set once, as the inputs' start values): the
-/// quantity's midpoint at the last point.
+/// forces `force(k)` (bends 2..N+1) along the pose's axes (set once, as the inputs' start
+/// values): the quantity's midpoint at the last point.
 #[allow(clippy::too_many_arguments)]
-fn boom_response(
+fn boom_response<'f>(
     spec: &SystemSpec,
     cache: &FmuCache,
     overrides: &[Setting],
     setup: &Setup,
     quantity: &str,
     (start, step, points): (f64, f64, usize),
-    force: &dyn Fn(usize) -> [f64; BENDS],
+    force: &dyn Fn(usize) -> &'f [f64],
 ) -> Result<f64> {
     let mut o = overrides.to_vec();
     o.push(Setting::new(BOOM, BOUNDS_ENABLED, "false"));
-    for (j, d) in (2..=7).zip(&setup.directions) {
+    for (j, d) in (2..).zip(&setup.directions) {
         o.push(Setting::new(
             BOOM,
             format!("{DIR_X}[{j}]"),
@@ -181,9 +190,9 @@ fn boom_response(
         cache,
         BOOM,
         &o,
-        &boom_headers(),
+        &boom_headers(setup.sections()),
         Grid::Even(start, step, points),
-        &mut |k, row| row.extend(force(k)),
+        &mut |k, row| row.extend_from_slice(force(k)),
         &[mid_column(quantity)],
         &|k| k + 1 == points,
     )?;
@@ -221,12 +230,17 @@ pub fn replay_rest(
         file.path().display().to_string(),
     ));
     o.push(Setting::new(PF, SAMPLE_ENABLED, "false"));
-    let angles = {
-        let chain = boom_model::kinematics::Chain::new(&setup.boom.length, &setup.boom.pose);
-        chain.section_angles_of_six().map(f64::to_degrees)
-    };
-    let headers: Vec<String> = (1..=7).map(|j| format!("section_angle[{j}]")).collect();
-    let columns: Vec<String> = (2..=7).map(|j| format!("pf.F_mid[{j}]")).collect();
+    let angles: Vec<f64> = section_angles(&setup.boom)?
+        .into_iter()
+        .map(f64::to_degrees)
+        .collect();
+    let sections = setup.sections();
+    let headers: Vec<String> = (1..sections + 2)
+        .map(|j| format!("section_angle[{j}]"))
+        .collect();
+    let columns: Vec<String> = (2..sections + 2)
+        .map(|j| format!("pf.F_mid[{j}]"))
+        .collect();
     let points = history.len();
     let pf = replay_alone(
         spec,
@@ -245,11 +259,7 @@ pub fn replay_rest(
         .zip(&history)
         .flat_map(|(r, (_, f))| r.iter().zip(f).map(|(a, b)| (a - b).abs()))
         .fold(0.0, f64::max);
-    let through_pf: Vec<[f64; BENDS]> = pf
-        .rows
-        .iter()
-        .map(|r| std::array::from_fn(|b| r[b]))
-        .collect();
+    let through_pf: Vec<&[f64]> = pf.rows.iter().map(|r| &r[..sections]).collect();
     let response = boom_response(
         spec,
         cache,
@@ -293,7 +303,7 @@ pub fn replay_steady(
         setup,
         &q.name,
         (0.0, b.period_steps.1, points),
-        &|k| history[k.min(history.len() - 1)],
+        &|k| history[k.min(history.len() - 1)].as_slice(),
     )?;
     Ok(replayed(
         q,

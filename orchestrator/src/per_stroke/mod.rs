@@ -40,7 +40,6 @@ mod search;
 mod setup;
 
 use crate::error::{Error, Result};
-use boom_model::DOF;
 use cosim::master::RunOptions;
 use pipeline_force_model::stroke::{SearchCost, StrokeWindow};
 use rayon::prelude::*;
@@ -81,10 +80,10 @@ pub struct QuantityBound {
 pub struct PerStroke {
     /// What varies per stroke.
     pub varying: Varying,
-    /// The tip, then rods 2..7.
+    /// The tip, then rods 2..N+1 (the boom's N sections).
     pub quantities: Vec<QuantityBound>,
-    /// Section lengths l_2..l_7 (m), for the end offsets l sin θ.
-    pub lengths: [f64; DOF],
+    /// Section lengths l_2..l_{N+1} (m), for the end offsets l sin θ.
+    pub lengths: Vec<f64>,
     /// The steady period's communication steps and their length (s).
     pub period_steps: (usize, f64),
     /// Past strokes summed in steady pumping.
@@ -103,26 +102,27 @@ pub struct PerStroke {
     pub seconds: f64,
 }
 
-/// The quantities in order: the tip (output DOF, m), then rods 2..7 (outputs 0..5, deg).
-fn quantity_outputs() -> Vec<(String, &'static str, usize)> {
-    let mut q = vec![("tip".to_string(), "m", DOF)];
-    q.extend((0..DOF).map(|i| (format!("theta[{}]", i + 2), "deg", i)));
+/// The quantities of a boom of `sections` sections N in order: the tip (output N, m), then
+/// rods 2..N+1 (outputs 0..N−1, deg).
+fn quantity_outputs(sections: usize) -> Vec<(String, &'static str, usize)> {
+    let mut q = vec![("tip".to_string(), "m", sections)];
+    q.extend((0..sections).map(|i| (format!("theta[{}]", i + 2), "deg", i)));
     q
 }
 
-/// A value of output `o` in the report's unit (rods in deg).
-fn in_unit(o: usize, x: f64) -> f64 {
-    if o < DOF {
+/// A value in the report's unit `unit` (rods in deg, from rad).
+fn in_unit(unit: &str, x: f64) -> f64 {
+    if unit == "deg" {
         x.to_degrees()
     } else {
         x
     }
 }
 
-/// The extreme of output `o` as reported, its time (s) from `time(index)`.
-fn attained(o: usize, e: &Extreme, time: impl Fn(usize) -> f64) -> Attained {
+/// The extreme of a quantity in `unit` as reported, its time (s) from `time(index)`.
+fn attained(unit: &str, e: &Extreme, time: impl Fn(usize) -> f64) -> Attained {
     Attained {
-        value: in_unit(o, e.value),
+        value: in_unit(unit, e.value),
         index: e.index,
         time: time(e.index),
         flow: e.flow * 3600.0,
@@ -162,7 +162,7 @@ pub fn compute(
     let pool = crate::error::thread_pool(jobs)?;
     let per_output: Vec<(QuantityBound, [[Extreme; 2]; 2], SearchCost, f64)> =
         pool.install(|| {
-            quantity_outputs()
+            quantity_outputs(setup.sections())
                 .into_par_iter()
                 .map(|(name, unit, o)| {
                     cosim::interrupt::check()?;
@@ -176,8 +176,8 @@ pub fn compute(
                         QuantityBound {
                             name,
                             unit,
-                            rest: [0, 1].map(|e| attained(o, &rest_ext[e], at_rest)),
-                            steady: [0, 1].map(|e| attained(o, &steady_ext[e], into_stroke)),
+                            rest: [0, 1].map(|e| attained(unit, &rest_ext[e], at_rest)),
+                            steady: [0, 1].map(|e| attained(unit, &steady_ext[e], into_stroke)),
                         },
                         [rest_ext, steady_ext],
                         cost,
@@ -207,7 +207,7 @@ pub fn compute(
         (Grid::steady(setup, steady_step, cell / 2.0)?, &tip[1]),
     ] {
         for (upper, e) in [(false, &ends[0]), (true, &ends[1])] {
-            let again = fine.at(setup, DOF, e.index, upper, &mut cost);
+            let again = fine.at(setup, setup.sections(), e.index, upper, &mut cost);
             let width = (ends[1].value - ends[0].value).abs().max(f64::MIN_POSITIVE);
             resolution = resolution.max((again.value - e.value).abs() / width);
         }
@@ -215,7 +215,7 @@ pub fn compute(
     Ok(PerStroke {
         varying: setup.varying,
         quantities,
-        lengths: std::array::from_fn(|i| setup.boom.length[i + 1]),
+        lengths: setup.boom.length[1..].to_vec(),
         period_steps: (n, step),
         strokes_summed: strokes,
         tail,
@@ -232,7 +232,7 @@ pub fn compute(
 pub fn steady_tip(setup: &Setup, steady_step: f64) -> Result<[f64; 2]> {
     let steady = Grid::steady(setup, steady_step, StrokeWindow::cell(&setup.pf.pump))?;
     let mut cost = SearchCost::default();
-    let (ends, last) = steady.extremes(setup, DOF, &mut cost);
+    let (ends, last) = steady.extremes(setup, setup.sections(), &mut cost);
     let tail = relative_tail(setup, &steady, &ends, last);
     if tail > TAIL {
         return Err(Error::Check(format!(
@@ -240,4 +240,160 @@ pub fn steady_tip(setup: &Setup, steady_step: f64) -> Result<[f64; 2]> {
         )));
     }
     Ok([ends[0].value, ends[1].value])
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use boom_model::params::BoomParams;
+    use cosim::master::Algorithm;
+    use model_params::Named;
+    use pipeline_force_model::params::PipelineParams;
+
+    /// The two models' parameters of the truck of `booms/<file>`: the start values of the
+    /// joints it has, with its own values over them.
+    fn truck(file: &str) -> (BoomParams, PipelineParams) {
+        let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR"))
+            .join("../booms")
+            .join(file);
+        let truck = crate::boom_file::BoomFile::load(&path).unwrap();
+        let joints = truck.sections.len() + 1;
+        let named = |starts: &[(&str, &str)], values: &[(String, f64)]| {
+            // an array element `name[j]` beyond the truck's joints is not the truck's
+            let joint = |name: &str| {
+                let (_, j) = name.strip_suffix(']')?.split_once('[')?;
+                j.parse::<usize>().ok()
+            };
+            let mut v: Vec<(String, String)> = starts
+                .iter()
+                .filter(|(n, _)| joint(n).is_none_or(|j| j <= joints))
+                .map(|(n, s)| (n.to_string(), s.to_string()))
+                .collect();
+            v.extend(values.iter().map(|(n, x)| (n.clone(), format!("{x:?}"))));
+            Named(v)
+        };
+        let boom =
+            BoomParams::from_parameters(&named(boom_model::starts::STARTS, truck.boom_values()))
+                .unwrap();
+        let pf = PipelineParams::from_parameters(&named(
+            pipeline_force_model::starts::STARTS,
+            truck.pipeline_values(),
+        ))
+        .unwrap();
+        (boom, pf)
+    }
+
+    /// Output `o` of the linear model at communication point `n` of `run` for the forces of
+    /// `history` (rest_history's, along the pose's axes): Σ_{m<n} h(n − m) x_m, x_m the
+    /// load's scale of the shape l.
+    fn response(
+        setup: &Setup,
+        run: &RunOptions,
+        history: &[(f64, Vec<f64>)],
+        o: usize,
+    ) -> Vec<f64> {
+        let outputs = setup.sections() + 1;
+        let h = setup.responses(run.step, history.len()).unwrap();
+        let l = setup.pf.pipe.length[0];
+        let x: Vec<f64> = history.iter().map(|(_, f)| f[0] / l).collect();
+        (0..history.len())
+            .map(|n| (0..n).map(|m| h[(n - m - 1) * outputs + o] * x[m]).sum())
+            .collect()
+    }
+
+    /// The per-stroke bound of a four-section boom: its quantities are the tip and rods
+    /// 2..5 with the truck's lengths; from rest every upper bound is met by the linear
+    /// response to its own pump history, and the response to every stroke at the box's
+    /// midpoint (at the middle flow and density) lies inside every bound at every time;
+    /// steady pumping bounds more than from rest, and `steady_tip` is compute's tip.
+    #[test]
+    fn a_four_section_boom_has_its_own_bound() {
+        let (boom, pf) = truck("illustrative-4-section-28m.toml");
+        let setup = Setup::new(boom, pf, Varying { density: false }).unwrap();
+        assert_eq!(setup.sections(), 4);
+        assert_eq!(setup.directions.len(), 4);
+        let run = RunOptions {
+            start: 0.0,
+            stop: 12.0,
+            step: 0.01,
+            algorithm: Algorithm::Jacobi,
+        };
+        let b = compute(&setup, &run, 0.01, 2).unwrap();
+        let names: Vec<&str> = b.quantities.iter().map(|q| q.name.as_str()).collect();
+        assert_eq!(
+            names,
+            ["tip", "theta[2]", "theta[3]", "theta[4]", "theta[5]"]
+        );
+        assert_eq!(b.lengths, setup.boom.length[1..]);
+        assert!((b.lengths[0] - 9.659388646288209).abs() < 1e-12);
+        let csv = report::csv(&b);
+        assert_eq!(csv.lines().count(), 1 + 5 + 4, "{csv}");
+        assert!(
+            csv.contains("\noffset[5],m,") && !csv.contains("theta[6]"),
+            "{csv}"
+        );
+        let nominal = Attained {
+            value: f64::NAN,
+            index: 0,
+            time: 0.0,
+            flow: setup.pf.uncertain.flow.mid() * 3600.0,
+            strokes: Vec::new(),
+        };
+        let nominal_history = attained::rest_history(&setup, &run, &nominal);
+        assert_eq!(nominal_history[0].1.len(), 4);
+        for (q, o) in b.quantities.iter().zip([4, 0, 1, 2, 3]) {
+            let unit = |x: f64| in_unit(q.unit, x);
+            let [lower, upper] = &q.rest;
+            assert!(lower.value < 0.0 && upper.value > 0.0, "{}", q.name);
+            assert!(
+                q.steady[1].value > upper.value && q.steady[0].value < lower.value,
+                "{}",
+                q.name
+            );
+            // the upper bound's own history attains it
+            let history = attained::rest_history(&setup, &run, upper);
+            let table = attained::force_table(q, upper, &history);
+            assert!(table.contains("\ntime,F2,F3,F4,F5\n0.0,"), "{}", q.name);
+            let y = unit(response(&setup, &run, &history, o)[upper.index]);
+            let width = upper.value - lower.value;
+            assert!(
+                (y - upper.value).abs() <= 1e-9 * width,
+                "{}: {y} against {}",
+                q.name,
+                upper.value
+            );
+            // the box's midpoint in every stroke is one of the set's histories
+            for (n, y) in response(&setup, &run, &nominal_history, o)
+                .into_iter()
+                .enumerate()
+            {
+                let y = unit(y);
+                assert!(
+                    lower.value - 1e-12 * width <= y && y <= upper.value + 1e-12 * width,
+                    "{} at {n}: {y} outside [{}, {}]",
+                    q.name,
+                    lower.value,
+                    upper.value
+                );
+            }
+        }
+        let tip = steady_tip(&setup, 0.01).unwrap();
+        assert_eq!(
+            tip,
+            [
+                b.quantities[0].steady[0].value,
+                b.quantities[0].steady[1].value
+            ]
+        );
+    }
+
+    /// A PipelineForce of another section count than the Boom's is refused.
+    #[test]
+    fn the_two_models_must_have_the_same_sections() {
+        let (boom, _) = truck("illustrative-4-section-28m.toml");
+        let e = Setup::new(boom, PipelineParams::defaults(), Varying { density: false })
+            .unwrap_err()
+            .to_string();
+        assert!(e.contains("6 sections, the Boom 4"), "{e}");
+    }
 }

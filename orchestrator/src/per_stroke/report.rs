@@ -27,7 +27,12 @@ pub fn csv(b: &PerStroke) -> String {
         row(&mut s, &q.name, q.unit, v);
     }
     for q in b.quantities.iter().filter(|q| q.unit == "deg") {
-        let j: usize = q.name[6..q.name.len() - 1].parse().expect("theta[j]");
+        let j: usize = q
+            .name
+            .strip_prefix("theta[")
+            .and_then(|r| r.strip_suffix(']'))
+            .and_then(|j| j.parse().ok())
+            .expect("theta[j]");
         let l = b.lengths[j - 2];
         let v = [
             q.rest[0].value,

@@ -13,9 +13,6 @@
 use super::setup::{Setup, StrokeChoice, TAIL};
 use crate::error::{Error, Result};
 use boom_model::impulse::{ModalResponse, MODAL_FROM};
-use boom_model::kinematics::Chain;
-use boom_model::structure::Structure;
-use boom_model::DOF;
 use cosim::master::RunOptions;
 use pipeline_force_model::stroke::{Basis, NodeSums, SearchCost, StrokeExtreme, StrokeWindow};
 
@@ -51,41 +48,48 @@ const MAX_CANDIDATES: usize = 24;
 /// to settle is refused as undamped.
 const MAX_LAGS: usize = 20_000_000;
 
+/// The most outputs of a boom: rods 2..N+1 and the tip of the most sections the models take.
+const MOST_OUTPUTS: usize = *model_params::SECTION_COUNTS.end() + 1;
+
+/// The held responses in modal form of a boom of any section count N: its N + 1 outputs
+/// (rods 2..N+1, then the tip) first, the coefficients of the others zero.
+pub(super) type Modal = ModalResponse<MOST_OUTPUTS>;
+
 /// The Boom's responses h(j), j ≥ 1, to the load shape held over one step: stepped for the
 /// first lags, the modal form beyond.
 pub(super) struct Responses {
-    direct: Vec<[f64; DOF + 1]>,
+    /// The stepped lags' outputs, `outputs` per lag (rods 2..N+1, then the tip).
+    direct: Vec<f64>,
+    /// The outputs per lag, N + 1.
+    outputs: usize,
+    /// The stepped lags.
+    lags: usize,
     /// The modal form beyond the stepped lags, if there are any.
-    pub(super) modal: Option<ModalResponse>,
+    pub(super) modal: Option<Modal>,
 }
 
 impl Responses {
     /// Responses for lags 1..=lags; with `stepped` every lag stepped (no modal form).
     fn new(setup: &Setup, step: f64, lags: usize, stepped: bool) -> Result<Responses> {
+        let outputs = setup.sections() + 1;
+        let of = |direct: Vec<f64>, modal: Option<Modal>| Responses {
+            lags: direct.len() / outputs,
+            direct,
+            outputs,
+            modal,
+        };
         if stepped {
-            return Ok(Responses {
-                direct: setup.responses(step, lags)?,
-                modal: None,
-            });
+            return Ok(of(setup.responses(step, lags)?, None));
         }
         let direct = setup.responses(step, lags.min(DIRECT_LAGS))?;
         if lags <= DIRECT_LAGS {
-            return Ok(Responses {
-                direct,
-                modal: None,
-            });
+            return Ok(of(direct, None));
         }
-        let modal = ModalResponse::fit(&setup.boom, step, &setup.directions, &direct).ok();
+        let modal = setup.modal(step, &direct).ok();
         match modal {
-            Some(m) if m.fit_error <= MODAL_TOLERANCE => Ok(Responses {
-                direct,
-                modal: Some(m),
-            }),
+            Some(m) if m.fit_error <= MODAL_TOLERANCE => Ok(of(direct, Some(m))),
             // no trustworthy modal form: step the map over every lag
-            _ => Ok(Responses {
-                direct: setup.responses(step, lags)?,
-                modal: None,
-            }),
+            _ => Ok(of(setup.responses(step, lags)?, None)),
         }
     }
 
@@ -93,8 +97,8 @@ impl Responses {
     fn value(&self, o: usize, j: usize) -> f64 {
         if j == 0 {
             0.0
-        } else if j <= self.direct.len() {
-            self.direct[j - 1][o]
+        } else if j <= self.lags {
+            self.direct[(j - 1) * self.outputs + o]
         } else {
             self.modal.as_ref().map_or(0.0, |m| m.value(o, j))
         }
@@ -179,7 +183,7 @@ impl Window {
         let n = self.window.times().len();
         out.clear();
         match (&self.modal, &responses.modal) {
-            (Some(mw), Some(m)) if lag > responses.direct.len() => {
+            (Some(mw), Some(m)) if lag > responses.lags => {
                 out.resize(n, 0.0);
                 for (r, mu) in m.coefficients(o, lag).enumerate() {
                     let (re, im) = (&mw.vectors[2 * r], &mw.vectors[2 * r + 1]);
@@ -622,13 +626,7 @@ impl Grid {
 /// slowest mode's decay per stroke r = exp(−min ζω · T), the tail after J strokes is at
 /// most r^(J+1)/(1 − r) of the first stroke's size; J with that below TAIL/10.
 fn strokes_to_sum(setup: &Setup, steps_per_stroke: usize) -> Result<(usize, f64)> {
-    let chain = Chain::new(&setup.boom.length, &setup.boom.pose);
-    let structure = Structure::new(&setup.boom, &chain).map_err(Error::Model)?;
-    let sigma = structure
-        .modes()
-        .iter()
-        .map(|m| m.damping * 2.0 * std::f64::consts::PI * m.frequency)
-        .fold(f64::INFINITY, f64::min);
+    let sigma = setup.slowest_decay()?;
     let r = (-sigma * setup.pf.pump.stroke_period).exp();
     let tail = TAIL;
     let strokes = if r < 1.0 {
@@ -664,7 +662,8 @@ mod tests {
         let modal = Grid::steady_with(&setup, 0.01, cell, false).unwrap();
         let stepped = Grid::steady_with(&setup, 0.01, cell, true).unwrap();
         assert!(modal.responses.modal.is_some() && stepped.responses.modal.is_none());
-        for o in [DOF, 0, 5] {
+        let tip = setup.sections();
+        for o in [tip, 0, tip - 1] {
             let mut cost = SearchCost::default();
             let (a, _) = modal.extremes(&setup, o, &mut cost);
             let (b, _) = stepped.extremes(&setup, o, &mut cost);

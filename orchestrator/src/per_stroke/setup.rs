@@ -2,12 +2,13 @@
 //! the two models' parameters at the pose ([`Setup`]), and one stroke of an attaining
 //! sequence ([`StrokeChoice`]).
 
+use super::search::Modal;
 use crate::error::{Error, Result};
 use crate::worst_case::boom_params;
-use boom_model::impulse::held_response;
+use boom_model::impulse::{held_response_of, ModalResponse};
 use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
-use boom_model::{BENDS, DOF};
+use boom_model::structure::Structure;
 use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
@@ -122,8 +123,9 @@ pub struct Setup {
     pub pf: PipelineParams,
     /// What varies per stroke.
     pub varying: Varying,
-    /// Directions of the forces at the pose (the section axes).
-    pub directions: [[f64; 2]; BENDS],
+    /// Directions of the forces at the pose (the section axes): unit (x, z) per bend,
+    /// bends 2..N+1.
+    pub directions: Vec<[f64; 2]>,
 }
 
 impl Setup {
@@ -133,11 +135,20 @@ impl Setup {
         if let Some(why) = Setup::not_applicable(&pf) {
             return Err(Error::Input(why));
         }
-        let elevation = Chain::new(&boom.length, &boom.pose).section_angles();
-        let directions = std::array::from_fn(|b| {
-            let psi = elevation[b + 1];
-            [psi.cos(), psi.sin()]
-        });
+        let sections = boom.sections();
+        if pf.pipe.length.len() != sections {
+            return Err(Error::Input(format!(
+                "the per-stroke bound: the PipelineForce's pipe has {} sections, the Boom {sections}",
+                pf.pipe.length.len()
+            )));
+        }
+        let elevation = section_angles(&boom)?;
+        let directions = (0..sections)
+            .map(|b| {
+                let psi = elevation[b + 1];
+                [psi.cos(), psi.sin()]
+            })
+            .collect();
         Ok(Setup {
             boom,
             pf,
@@ -173,17 +184,83 @@ impl Setup {
         )
     }
 
+    /// The boom's number of sections N: the outputs are rods 2..N+1 (0..N) and the tip (N).
+    pub fn sections(&self) -> usize {
+        self.boom.sections()
+    }
+
+    /// The directions as the N-section models take them.
+    fn directions_of<const N: usize>(&self) -> Result<[[f64; 2]; N]> {
+        self.directions.as_slice().try_into().map_err(|_| {
+            Error::Input(format!(
+                "{} force directions on a boom of {N} sections",
+                self.directions.len()
+            ))
+        })
+    }
+
     /// The output responses h(j), j = 1..=count, to the load shape l (the PipelineForce's
-    /// section lengths, N per unit of −ρ q̄ s_q') held over one step of `step` s.
-    pub(super) fn responses(&self, step: f64, count: usize) -> Result<Vec<[f64; DOF + 1]>> {
-        held_response(
-            &self.boom,
-            step,
-            &self.directions,
-            &self.pf.pipe.length,
-            count,
-        )
-        .map_err(Error::Model)
+    /// section lengths, N per unit of −ρ q̄ s_q') held over one step of `step` s: N + 1
+    /// values per lag (rods 2..N+1, then the tip), lag after lag.
+    pub(super) fn responses(&self, step: f64, count: usize) -> Result<Vec<f64>> {
+        model_params::for_sections!(self.sections(),
+            N => {
+                const Z: usize = 3 * N;
+                const O: usize = N + 1;
+                let directions = self.directions_of::<N>()?;
+                held_response_of::<N, Z, O>(
+                    &self.boom,
+                    step,
+                    &directions,
+                    &self.pf.pipe.length,
+                    count,
+                )
+                .map(Vec::into_flattened)
+                .map_err(Error::Model)
+            },
+            n => Err(refused(n)))
+    }
+
+    /// The modal form of the responses at `step`, fitted to `direct` (of
+    /// [`Setup::responses`] at that step), the outputs beyond N + 1 zero; an error if the
+    /// map's modes cannot be computed.
+    pub(super) fn modal(&self, step: f64, direct: &[f64]) -> Result<Modal> {
+        model_params::for_sections!(self.sections(),
+            N => {
+                const Z: usize = 3 * N;
+                const O: usize = N + 1;
+                let directions = self.directions_of::<N>()?;
+                let (direct, _) = direct.as_chunks::<O>();
+                ModalResponse::<O>::fit_of::<N, Z>(&self.boom, step, &directions, direct)
+                    .map(|m| Modal {
+                        z: m.z,
+                        beta: m
+                            .beta
+                            .iter()
+                            .map(|b| std::array::from_fn(|o| b.get(o).copied().unwrap_or_default()))
+                            .collect(),
+                        fit_error: m.fit_error,
+                        checked: m.checked,
+                    })
+                    .map_err(Error::Model)
+            },
+            n => Err(refused(n)))
+    }
+
+    /// The slowest decay rate of the Boom's modes at the pose, min ζω (1/s).
+    pub(super) fn slowest_decay(&self) -> Result<f64> {
+        let boom = &self.boom;
+        model_params::for_sections!(self.sections(),
+            N => {
+                let chain = Chain::<N>::of_sections(&boom.length, &boom.pose);
+                let structure = Structure::new(boom, &chain).map_err(Error::Model)?;
+                Ok(structure
+                    .modes()
+                    .iter()
+                    .map(|m| m.damping * 2.0 * std::f64::consts::PI * m.frequency)
+                    .fold(f64::INFINITY, f64::min))
+            },
+            n => Err(refused(n)))
     }
 
     /// The run's range of ρ q̄ (kg/s), or of q̄ alone (m³/s) when the density varies per
@@ -200,4 +277,21 @@ impl Setup {
             ]
         }
     }
+}
+
+/// A boom of `n` sections, which the models do not take.
+fn refused(n: usize) -> Error {
+    Error::Model(format!(
+        "the per-stroke bound of a boom of {n} sections: the models take {} to {}",
+        model_params::SECTION_COUNTS.start(),
+        model_params::SECTION_COUNTS.end()
+    ))
+}
+
+/// The elevations (rad) of the turret and of sections 2..N+1 at the pose of `boom`: the
+/// PipelineForce's `section_angle[1..=N+1]` for the Boom at rest.
+pub(super) fn section_angles(boom: &BoomParams) -> Result<Vec<f64>> {
+    model_params::for_sections!(boom.sections(),
+        N => Ok(Chain::<N>::of_sections(&boom.length, &boom.pose).section_angles()),
+        n => Err(refused(n)))
 }
