@@ -16,8 +16,8 @@ python3 scripts/illustrative_boom.py 3 20 "$WORK/boom-3.toml"
 python3 scripts/illustrative_boom.py 7 62 "$WORK/boom-7.toml"
 declare -A FILE=([3]="$WORK/boom-3.toml" [4]=booms/illustrative-4-section-28m.toml
   [5]=booms/illustrative-5-section-42m.toml [6]=booms/paper-53m.toml [7]="$WORK/boom-7.toml")
-echo "| N | reach (m) | default study, wall time (s, best of $REPEATS) | first mode (Hz) | tip bound from rest (m) |"
-echo "|---|---|---|---|---|"
+echo "| N | reach (m) | default study, wall time (s, best of $REPEATS) | of which the structure box's search | first mode (Hz) | tip bound from rest (m) |"
+echo "|---|---|---|---|---|---|"
 for n in 3 4 5 6 7; do
   "$B" package --boom "${FILE[$n]}" --out "$WORK/truck-$n" >/dev/null
   best=""
@@ -31,5 +31,6 @@ for n in 3 4 5 6 7; do
   reach=$(sed -n 's/.*the boom: [0-9]* sections, \([0-9.]*\) m.*/\1/p' "$WORK/study-$n/report.md" | head -1)
   mode=$(echo "$line" | sed -n 's/.*first mode \([0-9.]*\) Hz.*/\1/p')
   tip=$(echo "$line" | sed -n 's/.*bounded in \(\[[^]]*\]\) m from rest.*/\1/p')
-  printf '| %s | %s | %.1f | %s | %s |\n' "$n" "$reach" "$best" "$mode" "$tip"
+  search=$(sed -n 's/^Cost: \([0-9]*\) bounds runs from rest and \([0-9]*\) steady states (wall time \([0-9.]*\) s).*/\3 s (\1 bounds runs, \2 steady states)/p' "$WORK/study-$n/report.md")
+  printf '| %s | %s | %.1f | %s | %s | %s |\n' "$n" "$reach" "$best" "${search:-none}" "$mode" "$tip"
 done

@@ -9,6 +9,7 @@ comments state; the study of each passes containment, attainment and validity wi
 tables and figures per joint, and the envelope takes its joints."""
 import csv
 import math
+import re
 import subprocess
 import sys
 import tomllib
@@ -28,7 +29,8 @@ from illustrative_boom import boom_text, scaled  # noqa: E402
 SCRIPT = ROOT / "scripts" / "section_descriptions.py"
 PAPER = ROOT / "booms" / "paper-53m.toml"
 ILLUSTRATIVE = {4: ("illustrative-4-section-28m.toml", 28.0), 5: ("illustrative-5-section-42m.toml", 42.0)}
-# the test's own trucks of 3 and 7 sections, by the illustrative rule
+# the test's own trucks of 3 and 7 sections, by the illustrative rule (the seven-section
+# one's working pose puts its tip 3 m below the ground plane of the turret base)
 DERIVED = {3: 20.0, 7: 62.0}
 
 
@@ -179,13 +181,17 @@ def test_the_trucks_study_passes_containment_attainment_and_validity(truck, tmp_
     for check in ("Containment: **PASS**", "Bound attained: **PASS**", "Linear validity: **PASS**"):
         assert check in report, check
     assert f"the boom: {n} sections" in report
+    assert "NaN" not in report
+    # the seven-section test truck's pose folds its tip 3 m below the ground plane: said,
+    # and its steady state computed all the same
+    assert ("below the ground plane of the turret base" in report) == (n == 7)
     assert not (tmp_path / "study" / "table8.csv").exists()
     rods = rows(tmp_path / "study" / "rods.csv")
     assert [row[0] for row in rods[1 : n + 2]] == [str(k) for k in range(1, n + 2)]
-    figure6 = (tmp_path / "study" / "figure6.svg").read_text()
-    assert f">joint {n + 1}<" in figure6 and f">joint {n + 2}<" not in figure6
-    figure5 = (tmp_path / "study" / "figure5.svg").read_text()
-    assert f">bend of joint {n + 1}<" in figure5 and f">bend of joint {n + 2}<" not in figure5
+    titles = lambda name: re.findall(r">\s*([^<>]*?)\s*</text>", (tmp_path / "study" / name).read_text())
+    assert [t for t in titles("figure6.svg") if t.startswith("joint ")] == [f"joint {j}" for j in range(2, n + 2)]
+    assert [t for t in titles("figure5.svg") if t.startswith("bend of joint ")] == [
+        f"bend of joint {j}" for j in range(2, n + 2)]
     budget = rows(tmp_path / "study" / "budget.csv")[0]
     assert f"rest_half_width_theta{n + 1}_deg" in budget and f"rest_half_width_theta{n + 2}_deg" not in budget
     table = (tmp_path / "study" / "worst_case" / f"theta_{n + 1}.csv").read_text()

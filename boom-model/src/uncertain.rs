@@ -1009,4 +1009,52 @@ mod tests {
         // the bound of the nominal structure is below the box's
         assert!(tip(&StructureBox::known(DENSITY_KG_M3).midpoint()).unwrap() < outcome.value);
     }
+
+    /// A box over a boom of four sections: four joint scales, its dimensions named for
+    /// joints 2..5 and indexed N + 1, N + 2; its structures scale that boom's own k and c;
+    /// it is checked against that boom and refused against another count; its search finds
+    /// a function's maximum at the box's corner.
+    #[test]
+    fn a_box_over_four_sections_has_four_joint_scales() {
+        let base = crate::test_booms::sections(4);
+        let b = StructureBox {
+            stiffness_scale: (0.9, 1.1),
+            damping_scale: (0.5, 2.0),
+            ..StructureBox::known_of(4, DENSITY_KG_M3)
+        };
+        assert_eq!(b.dimensions(), 7);
+        assert_eq!((b.damping_index(), b.density_index()), (5, 6));
+        assert_eq!(
+            b.names(),
+            [
+                "stiffness_scale",
+                "k_scale[2]",
+                "k_scale[3]",
+                "k_scale[4]",
+                "k_scale[5]",
+                "damping_scale",
+                "line_density"
+            ]
+        );
+        assert_eq!(b.parameter(4, "upper"), "k_scale_upper[5]");
+        assert_eq!(b.vertices().len(), 4);
+        assert_eq!(check(&base, DENSITY_KG_M3, &b), Ok(()));
+        let e = check(&crate::test_booms::sections(5), DENSITY_KG_M3, &b).unwrap_err();
+        assert!(
+            e.contains("a structure box of 4 sections for a boom of 5"),
+            "{e}"
+        );
+        let mut p = b.midpoint();
+        (p[STIFFNESS], p[3], p[5]) = (1.1, 0.8, 0.5);
+        let q = apply(&base, DENSITY_KG_M3, &p).unwrap();
+        assert_eq!(q.stiffness[3], base.stiffness[3] * (1.1 * 0.8));
+        assert_eq!(q.stiffness[4], base.stiffness[4] * 1.1);
+        assert_eq!(q.damping[2], base.damping[2] * 0.5);
+        assert_eq!(natural_frequencies(&q).unwrap().len(), 4);
+        let outcome = search(&b, &[], &SearchOptions::default(), |p| {
+            Ok(p[STIFFNESS] / p[b.damping_index()])
+        })
+        .unwrap();
+        assert_eq!((outcome.best[STIFFNESS], outcome.best[5]), (1.1, 0.5));
+    }
 }

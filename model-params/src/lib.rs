@@ -114,7 +114,8 @@ impl Parameters for Named {
 /// The boom section counts every model and FMU serves (3 to 7 sections: joints 2..N+1).
 pub const SECTION_COUNTS: std::ops::RangeInclusive<usize> = 3..=7;
 
-/// Runs `$body` with the constant `$n` set to the section count `$count` (3 to 7), so code
+/// Runs `$body` with the constant `$n` set to the section count `$count` (3 to 7: the counts
+/// of [`SECTION_COUNTS`], a test holds them equal), so code
 /// generic over a const section count is called for a count known only at run time; any
 /// other count gives `$other` (bound to the count).
 ///
@@ -126,27 +127,14 @@ pub const SECTION_COUNTS: std::ops::RangeInclusive<usize> = 3..=7;
 #[macro_export]
 macro_rules! for_sections {
     ($count:expr, $n:ident => $body:expr, $other:pat => $refused:expr) => {
+        $crate::for_sections!(@arms $count, $n => $body, $other => $refused; 3 4 5 6 7)
+    };
+    (@arms $count:expr, $n:ident => $body:expr, $other:pat => $refused:expr; $($k:literal)*) => {
         match $count {
-            3 => {
-                const $n: usize = 3;
+            $($k => {
+                const $n: usize = $k;
                 $body
-            }
-            4 => {
-                const $n: usize = 4;
-                $body
-            }
-            5 => {
-                const $n: usize = 5;
-                $body
-            }
-            6 => {
-                const $n: usize = 6;
-                $body
-            }
-            7 => {
-                const $n: usize = 7;
-                $body
-            }
+            })*
             $other => $refused,
         }
     };
@@ -157,6 +145,15 @@ mod tests {
     use super::*;
 
     static STARTS: &[(&str, &str)] = &[("k[2]", "15735.5"), ("on", "true"), ("n", "3")];
+
+    /// The macro's arms are the counts of SECTION_COUNTS, each its own constant.
+    #[test]
+    fn for_sections_serves_exactly_the_section_counts() {
+        for n in 0..12 {
+            let got = crate::for_sections!(n, N => Some(N), _ => None);
+            assert_eq!(got, SECTION_COUNTS.contains(&n).then_some(n), "{n}");
+        }
+    }
 
     #[test]
     fn typed_readers_parse_text_and_name_the_variable() {

@@ -339,7 +339,7 @@ fn source_cases(read: &ReadRanges, allowance: f64) -> Vec<Case> {
 /// correlation time halved and doubled.
 fn process_cases(pf: &[(String, String)], table: bool) -> Result<Vec<Case>> {
     let both = |name: &str, x: f64| [BOOM, PF].map(|c| Setting::new(c, name, text(x)));
-    let loads = crate::report::count_word(
+    let loads = crate::naming::count_word(
         PipelineParams::from_parameters(&Named(pf.to_vec()))
             .map_err(|e| Error::parameters(PF, e))?
             .pipe
@@ -443,10 +443,12 @@ pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
     if !pf.force_table.is_empty() {
         return Ok(None);
     }
-    // the ellipsoid's steady state alone (a study computes its per-stroke bound itself)
+    // the ellipsoid's steady state alone (a study computes its per-stroke bound itself), at
+    // the study's pose wherever it is (the report says if it is below the ground plane)
     let case = crate::envelope::evaluate::Case {
         per_stroke: None,
         structure: None,
+        skip_below_ground: false,
         ..env.case().clone()
     };
     Ok(Some(crate::envelope::evaluate::evaluate(
@@ -600,7 +602,7 @@ pub fn tip_md(b: &Budget, stop: f64) -> String {
                 .collect::<Vec<_>>()
                 .join(", "),
             b.sources.allowance,
-            crate::report::count_word(all.from_rest.rod_half_width.len()),
+            crate::naming::count_word(all.from_rest.rod_half_width.len()),
             if b.sources.not_entering.is_empty() {
                 String::new()
             } else {

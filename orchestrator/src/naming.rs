@@ -188,6 +188,16 @@ pub fn component_settings(
     )
 }
 
+/// A section count as a word in running text ("six"), the digits beyond nine.
+pub fn count_word(n: usize) -> String {
+    const WORDS: [&str; 10] = [
+        "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
+    ];
+    WORDS
+        .get(n)
+        .map_or_else(|| n.to_string(), |w| w.to_string())
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;

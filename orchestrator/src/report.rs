@@ -109,16 +109,6 @@ impl Table8Row {
     }
 }
 
-/// A section count as a word in running text ("six"), the digits beyond nine.
-pub fn count_word(n: usize) -> String {
-    const WORDS: [&str; 10] = [
-        "zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine",
-    ];
-    WORDS
-        .get(n)
-        .map_or_else(|| n.to_string(), |w| w.to_string())
-}
-
 /// Our Table 8 from the bounds run (with the checks' envelopes): one row per rod 1..N+1 of
 /// the boom (the paper's boom: rods 1..7).
 pub fn table8(checks: &Checks, bounds: &Series) -> Vec<Table8Row> {
@@ -876,7 +866,7 @@ pub fn process_md(b: &crate::budget::Budget) -> String {
     else {
         return String::new();
     };
-    let loads = count_word(
+    let loads = crate::naming::count_word(
         b.rows
             .first()
             .map_or(0, |r| r.from_rest.rod_half_width.len()),
@@ -1072,7 +1062,7 @@ fn boom_and_table8_md(
     ));
     s.push_str(&format!(
         "![Figure 5: the forces on the {} pipe bends (kN) over the {} s run, the PipelineForce FMU's output: midpoint (black) and interval F_mid ± F_rad (blue).](figure5.svg)\n\n",
-        count_word(runs.sections),
+        crate::naming::count_word(runs.sections),
         stop_time(runs)
     ));
     s
@@ -1112,6 +1102,12 @@ fn steady_section_md(runs: &StudyRuns, findings: &Findings) -> String {
             st.max_rotation,
             if st.valid { "within the validity limit" } else { "OUTSIDE the validity limit" }
         ));
+        if st.lowest < 0.0 {
+            s.push_str(&format!(
+                "\nThis pose puts a pin or the tip {:.2} m below the ground plane of the turret base (joint 2 at the PipelineForce's inlet_rise above it): not a pose the truck can take. The steady state above is the model's at it; `boomsim envelope` skips such poses.\n",
+                -st.lowest
+            ));
+        }
         if let Some(over_box) = &findings.structure {
             s.push('\n');
             s.push_str(&crate::structure_study::steady_md(over_box));

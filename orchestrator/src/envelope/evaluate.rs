@@ -31,6 +31,10 @@ pub struct Case {
     pub step: f64,
     /// Height of joint 2 above the ground plane of the turret base (m).
     pub base_height: f64,
+    /// Skip a pose with a pin or the tip below the ground plane ([`Status::BelowGround`]:
+    /// the envelope's reachable poses); false: compute it all the same (the study's own
+    /// pose, whose report says where it is: [`PointResult::lowest`]).
+    pub skip_below_ground: bool,
     /// Start-up horizon (s) of [`startup`].
     pub startup: f64,
     /// What varies per stroke for the tip's per-stroke bound at every point (None: not
@@ -79,6 +83,8 @@ pub struct PointResult {
     pub status: Status,
     /// Tip reach from the slewing axis and height above the ground plane (m).
     pub tip: [f64; 2],
+    /// Height above the ground plane of the lowest pin or the tip (m; below it: negative).
+    pub lowest: f64,
     /// First mode: frequency (Hz) and damping ratio.
     pub first_mode: (f64, f64),
     /// Largest half-width of rods 2..N+1 over a stroke of the steady state (deg), one per
@@ -121,10 +127,11 @@ pub struct OverBox {
 
 impl PointResult {
     /// A point without bounds: why, and where its tip is.
-    pub fn empty(status: Status, tip: [f64; 2]) -> PointResult {
+    pub fn empty(status: Status, tip: [f64; 2], lowest: f64) -> PointResult {
         PointResult {
             status,
             tip,
+            lowest,
             first_mode: (f64::NAN, f64::NAN),
             rod_half_width: Vec::new(),
             tip_half_width: f64::NAN,
@@ -393,12 +400,13 @@ pub fn evaluate_prepared(
     let p = points(&length, &elevation);
     let end = p[p.len() - 1];
     let tip = [end[0], case.base_height + end[1]];
-    if p.iter().any(|q| q[1] < -case.base_height) {
-        return Ok(PointResult::empty(Status::BelowGround, tip));
+    let lowest = case.base_height + p.iter().map(|q| q[1]).fold(f64::INFINITY, f64::min);
+    if case.skip_below_ground && p.iter().any(|q| q[1] < -case.base_height) {
+        return Ok(PointResult::empty(Status::BelowGround, tip, lowest));
     }
     let mode = match prepared.first_mode() {
         Ok(m) => m,
-        Err(e) => return Ok(PointResult::empty(Status::Refused(e), tip)),
+        Err(e) => return Ok(PointResult::empty(Status::Refused(e), tip, lowest)),
     };
     let mut states = prepared.steady_states()?.into_iter();
     let steady = states.next().expect("one period, one steady state");
@@ -409,6 +417,7 @@ pub fn evaluate_prepared(
     Ok(PointResult {
         status: Status::Ok,
         tip,
+        lowest,
         first_mode: (mode.frequency, mode.damping),
         rod_half_width: steady.half_width[..tip_index]
             .iter()

@@ -517,6 +517,7 @@ pub fn build_from(
         pf,
         step: args.step,
         base_height,
+        skip_below_ground: true,
         startup: args.startup,
         per_stroke,
         structure,

@@ -32,6 +32,7 @@ pub fn evaluate(case: &Case, point: &Point, with_startup: bool) -> Result<PointR
         Err(e) => Ok(PointResult::empty(
             Status::Refused(format!("over the structure box: {e}")),
             r.tip,
+            r.lowest,
         )),
     }
 }

@@ -10,9 +10,9 @@
 //! within [`CANDIDATE_MARGIN`] of the best); at each candidate every stroke's extreme is
 //! [`StrokeWindow::range`] (exact in the stall, refined in the changeover time, attained).
 
-use super::setup::{Setup, StrokeChoice, TAIL};
+use super::setup::{Modal, Setup, StrokeChoice, TAIL};
 use crate::error::{Error, Result};
-use boom_model::impulse::{ModalResponse, MODAL_FROM};
+use boom_model::impulse::MODAL_FROM;
 use cosim::master::RunOptions;
 use pipeline_force_model::stroke::{Basis, NodeSums, SearchCost, StrokeExtreme, StrokeWindow};
 
@@ -47,13 +47,6 @@ const MAX_CANDIDATES: usize = 24;
 /// The most lags a steady sum may take (strokes × steps per stroke): a boom that needs more
 /// to settle is refused as undamped.
 const MAX_LAGS: usize = 20_000_000;
-
-/// The most outputs of a boom: rods 2..N+1 and the tip of the most sections the models take.
-const MOST_OUTPUTS: usize = *model_params::SECTION_COUNTS.end() + 1;
-
-/// The held responses in modal form of a boom of any section count N: its N + 1 outputs
-/// (rods 2..N+1, then the tip) first, the coefficients of the others zero.
-pub(super) type Modal = ModalResponse<MOST_OUTPUTS>;
 
 /// The Boom's responses h(j), j ≥ 1, to the load shape held over one step: stepped for the
 /// first lags, the modal form beyond.

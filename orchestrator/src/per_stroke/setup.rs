@@ -2,7 +2,6 @@
 //! the two models' parameters at the pose ([`Setup`]), and one stroke of an attaining
 //! sequence ([`StrokeChoice`]).
 
-use super::search::Modal;
 use crate::error::{Error, Result};
 use crate::worst_case::boom_params;
 use boom_model::impulse::{held_response_of, ModalResponse};
@@ -13,6 +12,13 @@ use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
 use pipeline_force_model::params::{ForceModel, PipelineParams};
+
+/// The most outputs of a boom: rods 2..N+1 and the tip of the most sections the models take.
+const MOST_OUTPUTS: usize = *model_params::SECTION_COUNTS.end() + 1;
+
+/// The held responses in modal form of a boom of any section count N: its N + 1 outputs
+/// (rods 2..N+1, then the tip) first, the coefficients of the others zero.
+pub(super) type Modal = ModalResponse<MOST_OUTPUTS>;
 
 /// The parameters that vary per stroke by default (`--per-stroke`).
 pub const DEFAULT_VARYING: &str = "changeover_time,flow_stall";
