@@ -205,6 +205,26 @@ def test_the_trucks_study_passes_containment_attainment_and_validity(truck, tmp_
     assert abs(float(modes[0]) - first) <= 5e-4, (modes[0], first)
 
 
+def test_the_studys_own_points_are_computed_at_its_pose_below_the_ground(truck, tmp_path):
+    """The seven-section test truck's pose folds its tip below the ground plane: the
+    study's resonance chart and parameter box are computed at that pose all the same (its
+    report says where it is), not skipped as the envelope's reachable poses are."""
+    n, out = truck
+    if n != 7:
+        pytest.skip("the seven-section test truck's pose is the one below the ground")
+    r = boomsim("study", out / "systems" / "boom-pumping.ssp", "--samples", 10, "--per-stroke", "none",
+                "--sweep", "pf.stroke_period=1.5..8:4", "--param-interval", "boom.c=0.5..2", "--lhs", 2,
+                "--out", tmp_path / "study")
+    assert r.returncode == 0, r.stderr
+    sweep = rows(tmp_path / "study" / "sweep.csv")
+    # the four values and the chart's points refined near the stroke's harmonics
+    assert len(sweep) > 4 and all(math.isfinite(float(row[sweep[0].index("tip_bound_m")])) for row in sweep[1:])
+    report = (tmp_path / "study" / "report.md").read_text()
+    # the box of one interval: its two vertices and two Latin-hypercube points, all computed
+    assert "the 2 vertices of the box and 2 Latin-hypercube points; 4 computed" in report
+    assert "NaN" not in report and not re.search(r"\binf\b", report)
+
+
 def test_the_envelope_of_a_truck_has_its_joints(tmp_path):
     """`boomsim envelope --boom` of the four-section truck: poses q2..q5 within the file's
     ranges, a half-width per rod 2..5; a range of a joint the boom lacks is refused naming

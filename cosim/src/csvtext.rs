@@ -45,6 +45,11 @@ impl CsvText {
             .ok_or_else(|| file_error(&self.path, format!("no column {name} ({hint})")))
     }
 
+    /// The header's column names, in order.
+    pub fn headers(&self) -> &[String] {
+        &self.header
+    }
+
     /// The index of column `name`, if present.
     pub fn optional_column(&self, name: &str) -> Option<usize> {
         self.header.iter().position(|h| h == name)

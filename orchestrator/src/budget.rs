@@ -443,12 +443,10 @@ pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
     if !pf.force_table.is_empty() {
         return Ok(None);
     }
-    // the ellipsoid's steady state alone (a study computes its per-stroke bound itself), at
-    // the study's pose wherever it is (the report says if it is below the ground plane)
+    // the ellipsoid's steady state alone (a study computes its per-stroke bound itself)
     let case = crate::envelope::evaluate::Case {
         per_stroke: None,
         structure: None,
-        skip_below_ground: false,
         ..env.case().clone()
     };
     Ok(Some(crate::envelope::evaluate::evaluate(
@@ -555,7 +553,11 @@ pub fn csv(b: &Budget) -> String {
         match &r.steady {
             Some(st) => {
                 cells.extend([st.tip_half_width, st.tip_mid_amplitude, st.tip_bound].map(num));
-                cells.extend(st.rod_half_width.iter().map(|x| num(*x)));
+                // no bounds at the pose: a NaN per rod, as the envelope's rows
+                match st.rod_half_width.len() {
+                    0 => cells.extend((0..sections).map(|_| num(f64::NAN))),
+                    _ => cells.extend(st.rod_half_width.iter().map(|x| num(*x))),
+                }
             }
             None => cells.extend((0..3 + sections).map(|_| String::new())),
         }

@@ -688,10 +688,15 @@ pub fn sweep_md(f: &Findings) -> String {
     let Some((sweep, points, seconds)) = &f.sweep else {
         return String::new();
     };
-    let peak = points.iter().fold(
-        &points[0],
-        |a, p| if p.tip_bound > a.tip_bound { p } else { a },
-    );
+    let Some(first) = points.first() else {
+        return format!(
+            "{}.{} swept over {} values: none of them has a steady state at the default pose (each refused: the envelope's `sweep.csv` rows say why).\n",
+            sweep.component, sweep.variable, sweep.count
+        );
+    };
+    let peak = points
+        .iter()
+        .fold(first, |a, p| if p.tip_bound > a.tip_bound { p } else { a });
     let f1 = f.modes[0].frequency;
     let mut s = format!(
         "{}.{} swept over {} values from {} to {}{} in steady pumping at the default pose (the periodic steady state of each value, computed as `boomsim envelope --sweep` does; {:.2} s in all, {:.4} s per value). Largest tip bound {:.4} m at {}.{} = {:.4} ({}); tip half-width there {:.4} m (the physical sources alone, without radius_floor: {:.4} m, tip bound {:.4} m), midpoint amplitude {:.4} m. The chart draws the physical-only bound beside the total.{} `sweep.csv`, `sweep.svg`, `sweep.png`.\n",

@@ -131,10 +131,21 @@ pub fn structure_settings(
     out
 }
 
-/// True if `b` is the shipped box (the Boom's start values: the typical ranges).
+/// True if `b` is the shipped box (the Boom's start values: the typical ranges) for its
+/// boom's count: the shipped six-section box's common ranges, and every joint scale the
+/// shipped one (the start values give every joint the same).
 pub fn is_shipped(b: &StructureBox) -> bool {
-    StructureBox::from_parameters(&model_params::Starts(boom_model::starts::STARTS)).as_ref()
-        == Ok(b)
+    let Ok(six) = StructureBox::from_parameters(&model_params::Starts(boom_model::starts::STARTS))
+    else {
+        return false;
+    };
+    let joint = six.k_scale[0];
+    six.k_scale.iter().all(|k| *k == joint)
+        && *b
+            == StructureBox {
+                k_scale: vec![joint; b.sections()],
+                ..six
+            }
 }
 
 /// The box's free ranges, as the report says them (`stiffness_scale 0.9–1.1, …`).
@@ -152,4 +163,31 @@ pub fn describe_box(b: &StructureBox) -> String {
         })
         .collect::<Vec<_>>()
         .join(", ")
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The shipped typical ranges are the shipped box for every count of sections (one
+    /// joint scale per joint); a changed range is not.
+    #[test]
+    fn the_typical_ranges_are_the_shipped_box_of_any_count() {
+        let six = StructureBox::from_parameters(&model_params::Starts(boom_model::starts::STARTS))
+            .unwrap();
+        assert!(is_shipped(&six));
+        for n in [3, 4, 5, 7] {
+            let b = StructureBox {
+                k_scale: vec![six.k_scale[0]; n],
+                ..six.clone()
+            };
+            assert!(is_shipped(&b), "{n} sections");
+            let mut changed = b.clone();
+            changed.k_scale[1] = (0.95, 1.05);
+            assert!(!is_shipped(&changed), "{n} sections, k_scale[3] changed");
+        }
+        let mut narrower = six.clone();
+        narrower.stiffness_scale = (0.95, 1.05);
+        assert!(!is_shipped(&narrower));
+    }
 }

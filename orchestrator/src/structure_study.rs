@@ -58,7 +58,7 @@ pub struct Alone {
 /// A worst structure's bound from rest reached through the FMU.
 #[derive(Debug, Clone)]
 pub struct Attained {
-    /// The quantity (`tip`, `theta[2..7]`).
+    /// The quantity (`tip`, `theta[2..N+1]`).
     pub quantity: String,
     /// The bound over the box it is to reach.
     pub bound: f64,
@@ -127,7 +127,7 @@ impl StructureFindings {
             && self.rest_rotation() <= self.validity_limit
     }
 
-    /// The largest |rotation bound| of rods 2..7 over the box in `regime` (deg) and its rod
+    /// The largest |rotation bound| of rods 2..N+1 over the box in `regime` (deg) and its rod
     /// (None where the regime was not computed: steady pumping with a force table).
     pub fn largest_rotation(&self, regime: Regime) -> Option<(f64, &str)> {
         self.rows

@@ -61,7 +61,7 @@ fn check_shared(parameters: &[ParameterRow], sections: usize) -> Result<()> {
 pub struct TableBinding {
     /// pf.force_table and the comment parameters.
     pub settings: Vec<Setting>,
-    /// `# pose = q1,…,q7` (deg), if the table records one.
+    /// `# pose = q1,…,q(N+1)` (deg), if the table records one.
     pub pose: Option<Vec<f64>>,
 }
 
@@ -110,8 +110,23 @@ pub fn force_table_settings(table: &Path) -> Result<TableBinding> {
 const TABLE_NOTES: [&str; 3] = ["radius_ratio", "runs", "source"];
 
 /// Refuses a study whose Boom pose differs from the pose (deg) a force table was mapped
-/// for (the mapping to the six bends depends on it).
-fn check_table_pose(table: &Path, pose: &[f64], parameters: &[ParameterRow]) -> Result<()> {
+/// for (the mapping to the boom's bends depends on it), or that was mapped for a boom of
+/// another number of sections than the study's `sections`.
+fn check_table_pose(
+    table: &Path,
+    pose: &[f64],
+    (parameters, sections): (&[ParameterRow], usize),
+) -> Result<()> {
+    if pose.len() != sections + 1 {
+        return Err(file_error(
+            table,
+            format!(
+                "mapped for a boom of {} sections (its pose has {} angles), the study's has {sections}: rerun `boomsim dem pipe --boom` for this boom",
+                pose.len().saturating_sub(1),
+                pose.len()
+            ),
+        ));
+    }
     for (i, q) in pose.iter().enumerate() {
         let name = format!("pose[{}]", i + 1);
         let value = parameter_value(parameters, BOOM, &name).and_then(|v| v.parse::<f64>().ok());
@@ -234,7 +249,7 @@ fn prepare(cfg: &StudyConfig) -> Result<Case> {
         &cfg.force_table,
         binding.as_ref().and_then(|b| b.pose.as_ref()),
     ) {
-        check_table_pose(table, pose, &parameters)?;
+        check_table_pose(table, pose, (&parameters, sections))?;
     }
     for iv in &intervals {
         let shared = [CORR_TIME, CORR_CROSS, "l"];

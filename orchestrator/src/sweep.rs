@@ -93,7 +93,7 @@ pub struct SweepPoint {
     pub physical_tip_half_width: f64,
     /// The tip's largest |bound| from the physical sources alone (m).
     pub physical_tip_bound: f64,
-    /// The largest rotation half-width of rods 2..7 over a stroke (deg).
+    /// The largest rotation half-width of rods 2..N+1 over a stroke (deg).
     pub rod_half_width: f64,
     /// Whether every rotation bound is within the Boom's validity_limit.
     pub valid: bool,
@@ -103,7 +103,7 @@ pub struct SweepPoint {
     /// The tip's largest |bound| over the structure box (m; the largest found by search),
     /// NaN where not computed.
     pub box_tip_bound: f64,
-    /// The largest |rotation bound| of rods 2..7 over the structure box (deg), NaN where
+    /// The largest |rotation bound| of rods 2..N+1 over the structure box (deg), NaN where
     /// not computed.
     pub box_max_rotation: f64,
     /// 0 for a value of the sweep's own grid; k for a value added near the stroke period

@@ -33,7 +33,8 @@ pub struct Case {
     pub base_height: f64,
     /// Skip a pose with a pin or the tip below the ground plane ([`Status::BelowGround`]:
     /// the envelope's reachable poses); false: compute it all the same (the study's own
-    /// pose, whose report says where it is: [`PointResult::lowest`]).
+    /// points, at its pose: [`super::STUDY_SYSTEM`]; its report says where it is:
+    /// [`PointResult::lowest`]).
     pub skip_below_ground: bool,
     /// Start-up horizon (s) of [`startup`].
     pub startup: f64,
@@ -305,7 +306,9 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
         radius_floor: 0.0,
         ..pf.clone()
     };
-    let (load, directions) = stroke_load(&exact, &elevation, n, step);
+    let (load, directions) = for_sections!(boom.sections(),
+        N => stroke_load::<N>(&exact, &elevation, n, step),
+        n => return Err(no_such_boom(n)));
     let stroke = |radius: &dyn Fn(f64) -> f64| Stroke {
         step,
         mid: load.iter().map(|(mid, _)| mid.clone()).collect(),
@@ -341,8 +344,8 @@ thread_local! {
 /// directions. Where the load's size does not depend on the pose
 /// ([`pose_independent`]: the section model) it is computed once per thread for the
 /// parameters and reused at every pose (the same numbers: the rate extremes of the pump's
-/// box at each time are most of a point's load); otherwise per pose.
-fn stroke_load(
+/// box at each time are most of a point's load); otherwise per pose. `N`: the pipe's bends.
+fn stroke_load<const N: usize>(
     pf: &PipelineParams,
     elevation: &[f64],
     n: usize,
@@ -351,12 +354,12 @@ fn stroke_load(
     let compute = || -> StrokeLoad {
         std::sync::Arc::new(
             (0..n)
-                .map(|k| load_at(pf, elevation, k as f64 * step).0)
+                .map(|k| load_at::<N>(pf, elevation, k as f64 * step).0)
                 .collect(),
         )
     };
     if !pose_independent(pf) {
-        return (compute(), load_at(pf, elevation, 0.0).1);
+        return (compute(), load_at::<N>(pf, elevation, 0.0).1);
     }
     let load = LAST_LOAD.with_borrow_mut(|last| match last {
         Some((p, count, bits, load)) if p == pf && *count == n && *bits == step.to_bits() => {
@@ -368,20 +371,18 @@ fn stroke_load(
             load
         }
     });
-    let directions = for_sections!(pf.pipe.length.len(),
-        N => section_directions_of::<N>(elevation).to_vec(),
-        _ => Vec::new());
-    (load, directions)
+    (load, section_directions_of::<N>(elevation).to_vec())
 }
 
 /// The PipelineForce's force midpoints and radii at time `t` (s) at the pose of
-/// `elevation` (rad, ψ_1..ψ_{N+1}), and their directions, for its pipe's N bends (a count
-/// the model does not take gives none: [`prepare`] refuses it before).
-fn load_at(pf: &PipelineParams, elevation: &[f64], t: f64) -> (Load, Vec<[f64; 2]>) {
-    for_sections!(pf.pipe.length.len(), N => {
-        let f = bend_forces_of::<N>(pf, None, elevation, t);
-        ((f.mid.to_vec(), f.radius.to_vec()), f.direction.to_vec())
-    }, _ => ((Vec::new(), Vec::new()), Vec::new()))
+/// `elevation` (rad, ψ_1..ψ_{N+1}), and their directions, for its pipe's `N` bends.
+fn load_at<const N: usize>(
+    pf: &PipelineParams,
+    elevation: &[f64],
+    t: f64,
+) -> (Load, Vec<[f64; 2]>) {
+    let f = bend_forces_of::<N>(pf, None, elevation, t);
+    ((f.mid.to_vec(), f.radius.to_vec()), f.direction.to_vec())
 }
 
 /// The steady pumping at `point` (the start-up only with `with_startup`).
@@ -508,8 +509,8 @@ mod tests {
             elevation([70.0, 10.0, -80.0, 20.0, -10.0, 5.0]),
         );
         let (n, step) = (40, 0.2);
-        let _ = stroke_load(&pf, &a, n, step);
-        let (load, dirs) = stroke_load(&pf, &b, n, step);
+        let _ = stroke_load::<6>(&pf, &a, n, step);
+        let (load, dirs) = stroke_load::<6>(&pf, &b, n, step);
         assert_eq!(
             *load,
             fresh(&pf, &b, n, step),
@@ -522,16 +523,16 @@ mod tests {
         // a changed parameter, step count or step computes anew
         let mut floored = pf.clone();
         floored.radius_floor *= 2.0;
-        let (load, _) = stroke_load(&floored, &b, n, step);
+        let (load, _) = stroke_load::<6>(&floored, &b, n, step);
         assert_eq!(*load, fresh(&floored, &b, n, step));
         assert_ne!(
             *load,
             fresh(&pf, &b, n, step),
             "the allowance changes the load"
         );
-        let (load, _) = stroke_load(&floored, &b, n + 3, step);
+        let (load, _) = stroke_load::<6>(&floored, &b, n + 3, step);
         assert_eq!(*load, fresh(&floored, &b, n + 3, step));
-        let (load, _) = stroke_load(&floored, &b, n + 3, 0.15);
+        let (load, _) = stroke_load::<6>(&floored, &b, n + 3, 0.15);
         assert_eq!(*load, fresh(&floored, &b, n + 3, 0.15));
     }
 }

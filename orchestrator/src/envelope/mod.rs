@@ -98,7 +98,7 @@ pub struct RunArgs {
     /// Latin-hypercube points beside the box's vertices.
     #[arg(long, default_value_t = 4)]
     pub lhs: usize,
-    /// Working ranges j=lo..hi (deg, joints 2..7), comma-separated, over the defaults: the
+    /// Working ranges j=lo..hi (deg, joints 2..N+1), comma-separated, over the defaults: the
     /// Boom's joint ranges (pose_lower, pose_upper), which they must lie within.
     #[arg(long)]
     pub ranges: Option<String>,
@@ -517,7 +517,8 @@ pub fn build_from(
         pf,
         step: args.step,
         base_height,
-        skip_below_ground: true,
+        // the study's own points are at its pose, wherever it is: its report says where
+        skip_below_ground: system_name != STUDY_SYSTEM,
         startup: args.startup,
         per_stroke,
         structure,

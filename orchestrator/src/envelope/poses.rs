@@ -168,6 +168,19 @@ pub fn read_pose_file(path: &Path, boom: &Ranges) -> Result<Vec<Vec<f64>>> {
     let cols: Vec<usize> = (2..=last)
         .map(|j| csv.column(&format!("q{j}"), &expected))
         .collect::<cosim::error::Result<_>>()?;
+    // a pose of another boom (a joint column this one lacks) is not cut to this one's
+    if let Some(extra) = csv.headers().iter().find(|h| {
+        h.strip_prefix('q')
+            .and_then(|j| j.parse::<usize>().ok())
+            .is_some_and(|j| !(2..=last).contains(&j))
+    }) {
+        return Err(csv
+            .file_error(&format!(
+                "column {extra}: a boom of {} sections has the joints q2..q{last}",
+                boom.0.len()
+            ))
+            .into());
+    }
     let mut poses = Vec::new();
     for (line, cells) in csv.rows() {
         let mut q = vec![0.0; boom.0.len()];
@@ -349,6 +362,12 @@ mod tests {
         assert_eq!(
             read_pose_file(&f, &boom).unwrap(),
             vec![vec![10.0, -20.0, -30.0, 5.0]]
+        );
+        std::fs::write(&f, "q2,q3,q4,q5,q6,q7\n10,-20,-30,5,0,0\n").unwrap();
+        let e = read_pose_file(&f, &boom).unwrap_err().to_string();
+        assert!(
+            e.contains("column q6: a boom of 4 sections has the joints q2..q5"),
+            "{e}"
         );
         std::fs::write(&f, "q2,q3,q4\n10,-20,-30\n").unwrap();
         let e = read_pose_file(&f, &boom).unwrap_err().to_string();

@@ -206,7 +206,7 @@ pub fn worst_md(
         count.min(ok.len()),
         ok.len(),
         labels.iter().map(|l| format!(" {l} |")).collect::<String>(),
-        ok.first().map_or(7, |p| p.pose.len() + 1),
+        parsed.first().map_or(1, |p| p.pose.len() + 1),
         labels.iter().map(|_| "---|").collect::<String>(),
     );
     for p in ok.iter().take(count) {
