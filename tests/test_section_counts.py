@@ -212,7 +212,11 @@ def test_the_studys_own_points_are_computed_at_its_pose_below_the_ground(truck, 
     n, out = truck
     if n != 7:
         pytest.skip("the seven-section test truck's pose is the one below the ground")
+    # the structure known (its box a point: the search is not what this test is about)
+    known = [f"boom.{name}_{end}=1" for name in ("stiffness_scale", "damping_scale") for end in ("lower", "upper")]
+    known += ["pf.density_lower=2400", "pf.density_upper=2400"]
     r = boomsim("study", out / "systems" / "boom-pumping.ssp", "--samples", 10, "--per-stroke", "none",
+                *[x for setting in known for x in ("--param", setting)],
                 "--sweep", "pf.stroke_period=1.5..8:4", "--param-interval", "boom.c=0.5..2", "--lhs", 2,
                 "--out", tmp_path / "study")
     assert r.returncode == 0, r.stderr
