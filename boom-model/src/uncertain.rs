@@ -302,7 +302,7 @@ fn check_range((lower, upper): (&str, &str), (lo, hi): Range) -> Result<(), Stri
 /// gives `base` itself.
 pub fn apply(base: &BoomParams, base_density: f64, p: &[f64]) -> Result<BoomParams, String> {
     for_sections!(base.sections(), N => apply_of::<N>(base, base_density, p),
-        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")))
+        n => Err(no_such_boom(n)))
 }
 
 /// [`apply`] for a boom of `N` sections: `p` holds the common stiffness scale, the scales
@@ -361,6 +361,11 @@ pub fn apply_of<const N: usize>(
     Ok(out)
 }
 
+/// The error of a boom of `n` sections, a count the model does not take.
+fn no_such_boom(n: usize) -> String {
+    format!("a boom of {n} sections: the model takes 3 to 7")
+}
+
 /// A damping ratio at or below this counts as undamped in [`check`] (the eigenvalues of an
 /// undamped boom give ratios of order 1e-16, not exactly 0).
 pub const UNDAMPED: f64 = 1e-9;
@@ -405,7 +410,7 @@ pub fn check(base: &BoomParams, base_density: f64, b: &StructureBox) -> Result<(
         ));
     }
     for_sections!(base.sections(), N => check_of::<N>(base, base_density, &b.ranges()),
-        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")))
+        n => Err(no_such_boom(n)))
 }
 
 /// [`check`] for a boom of `N` sections and the ranges of its box (N + 3, in a point's
@@ -462,7 +467,7 @@ pub fn check_parameters(params: &BoomParams, store: &impl Parameters) -> Result<
         Structure::new(p, &Chain::<N>::of_sections(&p.length, &p.pose)).map(|_| ())
     }
     for_sections!(params.sections(), N => holds::<N>(params, store),
-        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")))
+        n => Err(no_such_boom(n)))
 }
 
 /// The undamped natural frequencies (Hz, ascending; one per section) of the Boom of
@@ -475,7 +480,7 @@ pub fn natural_frequencies(params: &BoomParams) -> Result<Vec<f64>, String> {
             .to_vec())
     }
     for_sections!(params.sections(), N => of::<N>(params),
-        n => Err(format!("a boom of {n} sections: the model takes 3 to 7")))
+        n => Err(no_such_boom(n)))
 }
 
 /// Each natural frequency's smallest and largest value (Hz) over the box's vertices: exact

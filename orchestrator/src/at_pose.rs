@@ -1,6 +1,8 @@
-//! The boom at its working pose, for any number of sections N (3 to 7): its modes, the
-//! stiffness margin, the self-weight and the mass-damping α, from the Boom model's
-//! structure (M, C, K) — what the study's modal table, self-weight rows and budget read.
+//! The boom at its working pose, for any number of sections N (3 to 7): its section
+//! angles, its modes, the stiffness margin, the self-weight and the mass-damping α, from the
+//! Boom model's chain and structure (M, C, K) — what the study's modal table, self-weight
+//! rows, budget, envelope points and per-stroke bound read. The one place the orchestrator
+//! builds a chain or a structure of a run-time count.
 
 use crate::error::{Error, Result};
 use boom_model::kinematics::Chain;
@@ -12,6 +14,31 @@ pub fn no_such_boom(sections: usize) -> Error {
     Error::Model(format!(
         "a boom of {sections} sections: the models take 3 to 7"
     ))
+}
+
+/// The elevations (rad) of the turret (π/2) and of sections 2..N+1 at the pose of
+/// `params`: the PipelineForce's `section_angle[1..=N+1]` for the Boom at rest
+/// ([`Chain::section_angles`]).
+pub fn section_angles(params: &BoomParams) -> Result<Vec<f64>> {
+    model_params::for_sections!(params.sections(),
+        N => Ok(Chain::<N>::of_sections(&params.length, &params.pose).section_angles()),
+        n => Err(no_such_boom(n)))
+}
+
+/// The damped modes (N, ascending) of the Boom of `params` at its pose, or why the boom
+/// cannot hold it: [`Structure::modes`] (NaN where the eigenvalues cannot be computed) or,
+/// `checked`, [`Structure::try_modes`] (an error there).
+pub fn modes(params: &BoomParams, checked: bool) -> std::result::Result<Vec<Mode>, String> {
+    fn of<const N: usize>(p: &BoomParams, checked: bool) -> std::result::Result<Vec<Mode>, String> {
+        let structure = Structure::<N>::new(p, &Chain::<N>::of_sections(&p.length, &p.pose))?;
+        Ok(if checked {
+            structure.try_modes()?.to_vec()
+        } else {
+            structure.modes().to_vec()
+        })
+    }
+    model_params::for_sections!(params.sections(), N => of::<N>(params, checked),
+        n => Err(no_such_boom(n).to_string()))
 }
 
 /// The boom of some parameters at their pose.

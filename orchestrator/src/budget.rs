@@ -459,7 +459,7 @@ pub fn steady_of(env: &crate::envelope::Run) -> Result<Option<PointResult>> {
 /// The first mode's damping ratio of the Boom with `overrides`.
 fn first_mode_damping(spec: &SystemSpec, cache: &FmuCache, overrides: &[Setting]) -> Result<f64> {
     let params = crate::worst_case::boom_params(spec, cache, overrides)?;
-    Ok(crate::at_pose::AtPose::of(&params)?.modes[0].damping)
+    Ok(crate::at_pose::modes(&params, false).map_err(Error::Model)?[0].damping)
 }
 
 /// The study's figures (`everything`: its bounds run and steady state) and every other case

@@ -138,7 +138,7 @@ pub fn execute(args: &NonlinearArgs) -> Result<()> {
     }
     let (headers, rows) = model_params::for_sections!(boom.sections(),
         N => compare::<N>(&boom, &pf, args)?,
-        n => return Err(Error::Model(format!("a boom of {n} sections: the chain takes 3 to 7"))));
+        n => return Err(crate::at_pose::no_such_boom(n)));
     Ok(cosim::output::write_atomically(
         &args.out,
         cosim::output::csv(&headers, &rows).as_bytes(),

@@ -21,7 +21,6 @@ use crate::error::{Error, Result};
 use crate::structure_box::structure_settings;
 use crate::study::{column, deterministic_run, quantities, run_once};
 use boom_model::params::BoomParams;
-use boom_model::structure::Structure;
 use boom_model::uncertain::{self, SearchOptions, SearchOutcome, StructureBox, StructurePoint};
 use cosim::fmu_cache::FmuCache;
 use cosim::master::RunOptions;
@@ -382,7 +381,7 @@ impl<'a> Subject<'a> {
     /// The first mode of the structure `p`: its damped frequency (Hz) and damping ratio.
     pub fn first_mode(&self, p: &StructurePoint) -> Result<(f64, f64)> {
         let q = uncertain::apply(&self.base, self.base_density, p).map_err(|e| self.at(p, e))?;
-        let mode = first_mode_of(&q).map_err(|e| self.at(p, e))?;
+        let mode = crate::at_pose::modes(&q, true).map_err(|e| self.at(p, e))?[0];
         Ok((mode.frequency, mode.damping))
     }
 
@@ -523,17 +522,4 @@ impl<'a> Subject<'a> {
         bands.sort_by(|a, b| a.strokes_per_minute.0.total_cmp(&b.strokes_per_minute.0));
         Ok(bands)
     }
-}
-
-/// The first mode of the Boom of `q` (its modes computed with the eigenvalue check of
-/// [`Structure::try_modes`]), for any number of sections.
-fn first_mode_of(q: &BoomParams) -> std::result::Result<boom_model::structure::Mode, String> {
-    fn of<const N: usize>(
-        q: &BoomParams,
-    ) -> std::result::Result<boom_model::structure::Mode, String> {
-        let chain = boom_model::kinematics::Chain::<N>::of_sections(&q.length, &q.pose);
-        Ok(Structure::<N>::new(q, &chain)?.try_modes()?[0])
-    }
-    model_params::for_sections!(q.sections(), N => of::<N>(q),
-        n => Err(crate::at_pose::no_such_boom(n).to_string()))
 }

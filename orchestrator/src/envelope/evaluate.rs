@@ -10,11 +10,9 @@ use super::poses::points;
 use crate::at_pose::no_such_boom;
 use crate::error::{Error, Result};
 use crate::naming::{BOOM, PF};
-use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
 use boom_model::simulation::{BoomOutputs, BoomSimulation};
 use boom_model::steady::{steady_midpoint_of, steady_states_of, PeriodicInputs, SteadyState};
-use boom_model::structure::{Mode, Structure};
 use cosim::settings::Setting;
 use model_params::{for_sections, Named};
 use pipeline_force_model::forces::{bend_forces_of, pose_independent, section_directions_of};
@@ -213,26 +211,29 @@ impl Prepared {
     /// The periodic steady state of the Boom under the stroke and, where there is one,
     /// under the stroke without the allowance ([`boom_model::steady`]; the map built once).
     pub fn steady_states(&self) -> Result<Vec<SteadyState>> {
-        fn of<const N: usize, const Z: usize>(p: &Prepared) -> Result<Vec<SteadyState>> {
-            let strokes: Vec<PeriodicInputs<N>> = std::iter::once(&p.stroke)
-                .chain(&p.physical)
-                .map(Stroke::inputs)
-                .collect();
-            let periods: Vec<&PeriodicInputs<N>> = strokes.iter().collect();
-            steady_states_of::<N, Z>(&p.boom, &periods).map_err(Error::Model)
-        }
-        for_sections!(self.sections(), N => { const Z: usize = 3 * N; of::<N, Z>(self) },
-            n => Err(no_such_boom(n)))
+        let strokes: Vec<&Stroke> = std::iter::once(&self.stroke)
+            .chain(&self.physical)
+            .collect();
+        self.steady_states_of(&strokes)
     }
 
     /// The periodic steady state of the Boom under the stroke (with the allowance).
     pub fn steady_state(&self) -> Result<SteadyState> {
-        fn of<const N: usize, const Z: usize>(p: &Prepared) -> Result<SteadyState> {
-            let stroke = p.stroke.inputs::<N>();
-            let mut states = steady_states_of::<N, Z>(&p.boom, &[&stroke]).map_err(Error::Model)?;
-            Ok(states.remove(0))
+        Ok(self.steady_states_of(&[&self.stroke])?.remove(0))
+    }
+
+    /// The periodic steady states of the Boom under each of `strokes` (they share the step
+    /// and the directions: one map).
+    fn steady_states_of(&self, strokes: &[&Stroke]) -> Result<Vec<SteadyState>> {
+        fn of<const N: usize, const Z: usize>(
+            boom: &BoomParams,
+            strokes: &[&Stroke],
+        ) -> Result<Vec<SteadyState>> {
+            let inputs: Vec<PeriodicInputs<N>> = strokes.iter().map(|s| s.inputs()).collect();
+            let periods: Vec<&PeriodicInputs<N>> = inputs.iter().collect();
+            steady_states_of::<N, Z>(boom, &periods).map_err(Error::Model)
         }
-        for_sections!(self.sections(), N => { const Z: usize = 3 * N; of::<N, Z>(self) },
+        for_sections!(self.sections(), N => { const Z: usize = 3 * N; of::<N, Z>(&self.boom, strokes) },
             n => Err(no_such_boom(n)))
     }
 
@@ -243,16 +244,6 @@ impl Prepared {
             const Z: usize = 3 * N;
             steady_midpoint_of::<N, Z>(&self.boom, &self.stroke.inputs::<N>()).map_err(Error::Model)
         }, n => Err(no_such_boom(n)))
-    }
-
-    /// The Boom's first mode at the pose, or why the boom cannot hold it.
-    pub fn first_mode(&self) -> std::result::Result<Mode, String> {
-        fn of<const N: usize>(boom: &BoomParams) -> std::result::Result<Mode, String> {
-            let chain = Chain::<N>::of_sections(&boom.length, &boom.pose);
-            Ok(Structure::<N>::new(boom, &chain)?.modes()[0])
-        }
-        for_sections!(self.sections(), N => of::<N>(&self.boom),
-            n => Err(no_such_boom(n).to_string()))
     }
 }
 
@@ -293,9 +284,7 @@ pub fn prepare(case: &Case, point: &Point) -> Result<Prepared> {
             pf.pipe.length.len()
         )));
     }
-    let elevation = for_sections!(boom.sections(),
-        N => Chain::<N>::of_sections(&boom.length, &boom.pose).section_angles(),
-        n => return Err(no_such_boom(n)));
+    let elevation = crate::at_pose::section_angles(&boom)?;
     let period = pf.pump.stroke_period;
     let n = (period / case.step - 1e-9).ceil().max(1.0) as usize;
     let step = period / n as f64;
@@ -405,8 +394,8 @@ pub fn evaluate_prepared(
     if case.skip_below_ground && p.iter().any(|q| q[1] < -case.base_height) {
         return Ok(PointResult::empty(Status::BelowGround, tip, lowest));
     }
-    let mode = match prepared.first_mode() {
-        Ok(m) => m,
+    let mode = match crate::at_pose::modes(boom, false) {
+        Ok(m) => m[0],
         Err(e) => return Ok(PointResult::empty(Status::Refused(e), tip, lowest)),
     };
     let mut states = prepared.steady_states()?.into_iter();

@@ -12,8 +12,9 @@
 //! do not load the quantity at that time (those after it) take the box's midpoint (with the
 //! run's density).
 
-use super::setup::{section_angles, Setup};
+use super::setup::Setup;
 use super::{Attained, PerStroke, QuantityBound};
+use crate::at_pose::section_angles;
 use crate::error::{Error, Result};
 use crate::naming::{BOOM, BOUNDS_ENABLED, DIR_X, DIR_Z, FORCE_TABLE, F_MID, PF, SAMPLE_ENABLED};
 use crate::worst_case::{replay_alone, Grid};

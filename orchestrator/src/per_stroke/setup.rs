@@ -2,12 +2,11 @@
 //! the two models' parameters at the pose ([`Setup`]), and one stroke of an attaining
 //! sequence ([`StrokeChoice`]).
 
+use crate::at_pose::{no_such_boom, section_angles};
 use crate::error::{Error, Result};
 use crate::worst_case::boom_params;
 use boom_model::impulse::{held_response_of, ModalResponse};
-use boom_model::kinematics::Chain;
 use boom_model::params::BoomParams;
-use boom_model::structure::Structure;
 use cosim::fmu_cache::FmuCache;
 use cosim::settings::Setting;
 use cosim::ssp::SystemSpec;
@@ -224,7 +223,7 @@ impl Setup {
                 .map(Vec::into_flattened)
                 .map_err(Error::Model)
             },
-            n => Err(refused(n)))
+            n => Err(no_such_boom(n)))
     }
 
     /// The modal form of the responses at `step`, fitted to `direct` (of
@@ -250,23 +249,16 @@ impl Setup {
                     })
                     .map_err(Error::Model)
             },
-            n => Err(refused(n)))
+            n => Err(no_such_boom(n)))
     }
 
     /// The slowest decay rate of the Boom's modes at the pose, min ζω (1/s).
     pub(super) fn slowest_decay(&self) -> Result<f64> {
-        let boom = &self.boom;
-        model_params::for_sections!(self.sections(),
-            N => {
-                let chain = Chain::<N>::of_sections(&boom.length, &boom.pose);
-                let structure = Structure::new(boom, &chain).map_err(Error::Model)?;
-                Ok(structure
-                    .modes()
-                    .iter()
-                    .map(|m| m.damping * 2.0 * std::f64::consts::PI * m.frequency)
-                    .fold(f64::INFINITY, f64::min))
-            },
-            n => Err(refused(n)))
+        Ok(crate::at_pose::modes(&self.boom, false)
+            .map_err(Error::Model)?
+            .iter()
+            .map(|m| m.damping * 2.0 * std::f64::consts::PI * m.frequency)
+            .fold(f64::INFINITY, f64::min))
     }
 
     /// The run's range of ρ q̄ (kg/s), or of q̄ alone (m³/s) when the density varies per
@@ -283,21 +275,4 @@ impl Setup {
             ]
         }
     }
-}
-
-/// A boom of `n` sections, which the models do not take.
-fn refused(n: usize) -> Error {
-    Error::Model(format!(
-        "the per-stroke bound of a boom of {n} sections: the models take {} to {}",
-        model_params::SECTION_COUNTS.start(),
-        model_params::SECTION_COUNTS.end()
-    ))
-}
-
-/// The elevations (rad) of the turret and of sections 2..N+1 at the pose of `boom`: the
-/// PipelineForce's `section_angle[1..=N+1]` for the Boom at rest.
-pub(super) fn section_angles(boom: &BoomParams) -> Result<Vec<f64>> {
-    model_params::for_sections!(boom.sections(),
-        N => Ok(Chain::<N>::of_sections(&boom.length, &boom.pose).section_angles()),
-        n => Err(refused(n)))
 }
